@@ -1,0 +1,11 @@
+add_library(compensim_cli_lib STATIC
+  cli_options.cpp
+  commands.cpp
+  output.cpp
+  progress_reporter.cpp
+)
+target_include_directories(compensim_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(compensim_cli_lib PUBLIC compensim::core)
+
+add_executable(compensim-cli main.cpp)
+target_link_libraries(compensim-cli PRIVATE compensim_cli_lib)

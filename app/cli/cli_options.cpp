@@ -1,0 +1,200 @@
+#include "cli_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "compensim/angle_grid.h"
+#include "compensim/errors.h"
+#include "compensim/presets.h"
+
+namespace compensim::cli {
+namespace {
+
+double parse_double(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw InputError(option + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::uint64_t parse_whole(const std::string& option, const std::string& text, std::uint64_t minimum) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE || value < minimum)
+    throw InputError(option + ": must be a whole number >= " + std::to_string(minimum) + ", got '" + text + "'");
+  return value;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.emplace_back();
+  return parts;
+}
+
+std::vector<EstimatorKind> parse_estimators(const std::string& text) {
+  if (text == "all") return all_estimators();
+  std::vector<EstimatorKind> kinds;
+  for (const std::string& name : split(text, ',')) {
+    const auto kind = estimator_from_string(name);
+    if (!kind) throw InputError("--estimator: unknown estimator '" + name + "'; use paper, paper-pm, refined or all");
+    for (EstimatorKind k : kinds)
+      if (k == *kind) throw InputError("--estimator: '" + name + "' is named twice");
+    kinds.push_back(*kind);
+  }
+  return kinds;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::vector<double> parse_values(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  for (const std::string& part : split(text, ',')) values.push_back(parse_double(option, part));
+  if (values.empty()) throw InputError(option + ": no values given");
+  return values;
+}
+
+std::vector<double> parse_range(const std::string& option, const std::string& text) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
+  const double from = parse_double(option, parts[0]), to = parse_double(option, parts[1]),
+               step = parse_double(option, parts[2]);
+  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
+  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
+  if (grid_size(from, to, step) > 100000) throw InputError(option + ": more than 100000 values");
+  return grid_values(from, to, step);
+}
+
+CliOptions parse_command_line(const std::vector<std::string>& args) {
+  CliOptions o;
+  if (args.empty()) throw InputError("no command given\n" + usage());
+  o.command = args[0];
+  if (o.command == "--help" || o.command == "-h" || o.command == "help") {
+    o.command = "help";
+    return o;
+  }
+  if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep")
+    throw InputError("unknown command '" + o.command + "'; commands: presets, preset, run, sweep (see --help)");
+
+  std::size_t i = 1;
+  const auto value_of = [&](const std::string& option) -> std::string {
+    if (i + 1 >= args.size()) throw InputError(option + ": missing value");
+    return args[++i];
+  };
+  std::optional<std::string> param_path, param2_path;
+  std::optional<std::vector<double>> values1, values2;
+  for (; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--trials") o.trials = parse_whole(a, value_of(a), 1);
+    else if (a == "--seed") o.seed = parse_whole(a, value_of(a), 0);
+    else if (a == "--threads") o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
+    else if (a == "--estimator") o.estimators = parse_estimators(value_of(a));
+    else if (a == "--set") {
+      const std::string assignment = value_of(a);
+      const auto eq = assignment.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError("--set: expected PATH=VALUE, got '" + assignment + "'");
+      o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+    } else if (a == "--json") o.json_path = value_of(a);
+    else if (a == "--csv") o.csv_path = value_of(a);
+    else if (a == "--quiet") o.quiet = true;
+    else if (a == "--param") param_path = value_of(a);
+    else if (a == "--param2") param2_path = value_of(a);
+    else if (a == "--values") values1 = parse_values(a, value_of(a));
+    else if (a == "--values2") values2 = parse_values(a, value_of(a));
+    else if (a == "--range") values1 = parse_range(a, value_of(a));
+    else if (a == "--range2") values2 = parse_range(a, value_of(a));
+    else if (!a.empty() && a[0] == '-' && a != "-") throw InputError("unknown option '" + a + "' (see --help)");
+    else if (o.scenario.empty()) o.scenario = a;
+    else throw InputError("unexpected argument '" + a + "'");
+  }
+
+  if (o.command == "presets") {
+    if (!o.scenario.empty()) throw InputError("presets: takes no argument");
+    return o;
+  }
+  if (o.scenario.empty()) throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
+  if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
+  if (o.command == "sweep") {
+    if (!param_path) throw InputError("sweep: --param PATH is required");
+    if (!values1) throw InputError("sweep: --values or --range is required for --param");
+    o.param = SweepAxis{*param_path, *values1};
+    if (param2_path) {
+      if (!values2) throw InputError("sweep: --values2 or --range2 is required for --param2");
+      o.param2 = SweepAxis{*param2_path, *values2};
+    } else if (values2) {
+      throw InputError("sweep: --values2/--range2 given without --param2");
+    }
+  } else if (param_path || param2_path || values1 || values2) {
+    throw InputError(o.command + ": --param/--values/--range belong to sweep");
+  }
+  return o;
+}
+
+Scenario resolve_scenario(const CliOptions& o) {
+  Scenario scenario;
+  if (auto preset = find_preset(o.scenario)) {
+    scenario = *preset;
+  } else {
+    const std::string text = read_file(o.scenario);
+    if (text.empty()) {
+      std::string names;
+      for (const auto& p : preset_list()) names += (names.empty() ? "" : ", ") + p.name;
+      throw InputError("SCENARIO '" + o.scenario + "': no such preset, and no readable scenario file (presets: " + names + ")");
+    }
+    try {
+      scenario = parse_scenario(text);
+    } catch (const InputError& e) {
+      throw InputError(o.scenario + ": " + e.what());
+    }
+  }
+  for (const auto& [path, value] : o.overrides) {
+    try {
+      scenario = with_override(scenario, path, value);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--set ") + e.what());
+    }
+  }
+  if (o.trials) scenario.trials = *o.trials;
+  if (o.seed) scenario.seed = *o.seed;
+  return scenario;
+}
+
+std::string usage() {
+  return R"(usage:
+  compensim-cli presets                       list built-in presets, one line each
+  compensim-cli preset NAME                   print that preset's scenario JSON
+  compensim-cli run SCENARIO [options]        one Monte Carlo study
+  compensim-cli sweep SCENARIO --param PATH (--values v1,v2,... | --range from:to:step)
+                [--param2 PATH (--values2 ... | --range2 ...)] [options]
+
+SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
+options:
+  --trials N          override the scenario's trial count
+  --seed S            override the seed
+  --threads K         worker threads (default: all cores); results never depend on K
+  --estimator E       paper | paper-pm | refined | all, or a comma list (default all)
+  --set PATH=VALUE    override a scenario field, e.g. --set errors.magnetometer_uT=0.001
+  --json FILE|-       machine-readable result (- = stdout, and nothing else goes there)
+  --csv FILE          flat table: one row per (sweep point, estimator, view, quantity)
+  --quiet             no progress on stderr
+exit status: 0 success; 2 rejected input; 1 anything else.
+)";
+}
+
+}  // namespace compensim::cli

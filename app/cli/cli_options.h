@@ -1,0 +1,41 @@
+// compensim-cli's command line (CLI.md), parsed into plain values. Every rejection is an
+// InputError naming the option, so the CLI exits 2 with one clear line.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "compensim/estimator.h"
+#include "compensim/scenario.h"
+#include "compensim/sweep.h"
+
+namespace compensim::cli {
+
+struct CliOptions {
+  std::string command;   ///< presets | preset | run | sweep
+  std::string scenario;  ///< preset name or scenario file path
+  std::optional<std::uint64_t> trials, seed;
+  unsigned threads = 0;
+  std::vector<EstimatorKind> estimators = all_estimators();
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< --set PATH=VALUE, in order
+  std::optional<std::string> json_path, csv_path;              ///< "-" = stdout (json only)
+  bool quiet = false;
+  // sweep
+  std::optional<SweepAxis> param, param2;
+};
+
+/// Parses argv[1..]; throws InputError.
+CliOptions parse_command_line(const std::vector<std::string>& args);
+
+/// `from:to:step` (inclusive, METHOD.md §2's grid rule) or `v1,v2,…`; throws InputError.
+std::vector<double> parse_range(const std::string& option, const std::string& text);
+std::vector<double> parse_values(const std::string& option, const std::string& text);
+
+/// The scenario named on the command line with --set, --trials and --seed applied and validated.
+Scenario resolve_scenario(const CliOptions& options);
+
+std::string usage();
+
+}  // namespace compensim::cli

@@ -1,0 +1,87 @@
+#include "commands.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "compensim/errors.h"
+#include "compensim/presets.h"
+#include "compensim/result_io.h"
+#include "output.h"
+#include "progress_reporter.h"
+
+namespace compensim::cli {
+namespace {
+
+void emit_json(const CliOptions& o, const nlohmann::ordered_json& document, std::ostream& out) {
+  if (!o.json_path) return;
+  const std::string text = document.dump(2) + "\n";
+  if (*o.json_path == "-") out << text;
+  else write_file_atomically(*o.json_path, text);
+}
+
+template <class Write>
+void emit_csv(const CliOptions& o, Write&& write) {
+  if (!o.csv_path) return;
+  std::ostringstream csv;
+  write(csv);
+  write_file_atomically(*o.csv_path, csv.str());
+}
+
+bool human_output(const CliOptions& o) { return !(o.json_path && *o.json_path == "-"); }
+
+int presets(std::ostream& out) {
+  for (const auto& p : preset_list()) out << std::left << std::setw(26) << p.name << p.description << "\n";
+  return 0;
+}
+
+int preset(const CliOptions& o, std::ostream& out) {
+  const auto scenario = find_preset(o.scenario);
+  if (!scenario) throw InputError("preset '" + o.scenario + "': no such preset (see compensim-cli presets)");
+  out << to_json_text(*scenario) << "\n";
+  return 0;
+}
+
+int run(const CliOptions& o, std::ostream& out) {
+  const Scenario scenario = resolve_scenario(o);
+  ProgressReporter progress("run " + scenario.name, o.quiet);
+  RunOptions options;
+  options.threads = o.threads;
+  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const StudyResult result = run_study(scenario, o.estimators, options);
+  progress.finish();
+  emit_json(o, run_document(result), out);
+  emit_csv(o, [&](std::ostream& csv) { write_run_csv(csv, result); });
+  if (human_output(o)) print_run_summary(out, result);
+  return 0;
+}
+
+int sweep(const CliOptions& o, std::ostream& out) {
+  const Scenario base = resolve_scenario(o);
+  SweepSpec spec{*o.param, o.param2};
+  ProgressReporter progress("sweep " + base.name, o.quiet);
+  RunOptions options;
+  options.threads = o.threads;
+  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const SweepResult result = run_sweep(base, spec, o.estimators, options);
+  progress.finish();
+  emit_json(o, sweep_document(result), out);
+  emit_csv(o, [&](std::ostream& csv) { write_sweep_csv(csv, result); });
+  if (human_output(o)) print_sweep_summary(out, result);
+  return 0;
+}
+
+}  // namespace
+
+int run_command(const CliOptions& o, std::ostream& out) {
+  if (o.command == "help") {
+    out << usage();
+    return 0;
+  }
+  if (o.command == "presets") return presets(out);
+  if (o.command == "preset") return preset(o, out);
+  if (o.command == "run") return run(o, out);
+  if (o.command == "sweep") return sweep(o, out);
+  throw InputError("unknown command '" + o.command + "'");
+}
+
+}  // namespace compensim::cli

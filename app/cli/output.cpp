@@ -1,0 +1,117 @@
+#include "output.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace compensim::cli {
+namespace {
+
+struct Row {
+  const char* name;
+  const char* unit;
+  const QuantityStats* stats;
+};
+
+void print_estimator(std::ostream& out, const EstimatorResult& r) {
+  out << "\n" << to_string(r.kind);
+  if (!r.degenerate.empty()) {
+    out << ": degenerate plan (" << r.degenerate << ")\n";
+    return;
+  }
+  out << "  (failed trials: " << r.failed_trials << ")\n";
+  out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
+      << std::setw(15) << "mean" << std::setw(13) << "bias" << std::setw(13) << "std" << std::setw(12)
+      << "rel RMS %" << "   95 % CI of RMS %\n";
+  const ChainedStats& c = r.chained;
+  const IsolatedStats& s = r.isolated;
+  const Row rows[] = {{"H", "uT", &c.H},           {"Z", "uT", &c.Z},
+                      {"a", "", &c.a},             {"P", "uT", &c.P},
+                      {"a_m", "", &c.a_m},         {"P_m", "uT", &c.P_m},
+                      {"stage1 H1", "uT", &s.stage1_H1}, {"stage1 Z1", "uT", &s.stage1_Z1},
+                      {"stage1 P_m", "uT", &s.stage1_P_m}, {"stage2 a_m", "", &s.stage2_a_m},
+                      {"stage2 H", "uT", &s.stage2_H},   {"stage2 Z", "uT", &s.stage2_Z},
+                      {"stage3 a", "", &s.stage3_a},     {"stage3 P", "uT", &s.stage3_P}};
+  for (const Row& row : rows) {
+    if (!r.has_isolated && std::strncmp(row.name, "stage", 5) == 0) continue;
+    const QuantityStats& q = *row.stats;
+    const std::string label = std::string(row.name) + (*row.unit ? std::string(" [") + row.unit + "]" : "");
+    out << "  " << std::left << std::setw(16) << label << std::right << std::setprecision(6) << std::setw(13)
+        << q.truth << std::setw(15) << q.mean << std::setw(13) << q.bias << std::setw(13) << q.std
+        << std::setw(12) << std::setprecision(4) << q.rel_rms_pct << "   [" << q.ci95_low_pct << ", "
+        << q.ci95_high_pct << "]\n";
+  }
+  out << "  " << std::left << std::setw(16) << "field |(H,Z)|" << std::right << std::setw(66)
+      << std::setprecision(4) << c.field.rel_rms_pct << "   [" << c.field.ci95_low_pct << ", "
+      << c.field.ci95_high_pct << "]\n";
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    out << content;
+    out.flush();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
+  }
+}
+
+void print_run_summary(std::ostream& out, const StudyResult& r) {
+  out << r.scenario.name << ": " << r.trials_done << " trials, seed " << r.scenario.seed << ", " << r.threads
+      << " thread(s), " << std::setprecision(3) << r.elapsed_s << " s" << (r.cancelled ? " (cancelled)" : "")
+      << "\nchained = the whole method; stageN = that stage fed the truth of the stages before it\n";
+  for (const auto& e : r.estimators) print_estimator(out, e);
+}
+
+void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {
+  out << sweep.base.name << ": sweep of " << sweep.spec.first.path
+      << (sweep.spec.second ? " x " + sweep.spec.second->path : std::string()) << ", " << sweep.base.trials
+      << " trials per point, seed " << sweep.base.seed << ", " << std::setprecision(3) << sweep.elapsed_s
+      << " s\nrelative RMS error, % (chained)\n";
+  out << std::left << std::setw(12) << sweep.spec.first.path.substr(sweep.spec.first.path.rfind('.') + 1);
+  if (sweep.spec.second) out << std::setw(12) << sweep.spec.second->path.substr(sweep.spec.second->path.rfind('.') + 1);
+  out << std::setw(10) << "estimator" << std::right;
+  for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"}) out << std::setw(11) << q;
+  out << "\n";
+  for (const auto& p : sweep.points) {
+    const auto lead = [&] {
+      out << std::left << std::setprecision(6) << std::setw(12) << p.value;
+      if (p.value2) out << std::setw(12) << *p.value2;
+    };
+    if (!p.degenerate.empty()) {
+      lead();
+      out << "degenerate: " << p.degenerate << "\n";
+      continue;
+    }
+    for (const auto& e : p.result.estimators) {
+      lead();
+      out << std::setw(10) << to_string(e.kind) << std::right;
+      if (!e.degenerate.empty()) {
+        out << "  degenerate: " << e.degenerate << "\n";
+        continue;
+      }
+      const ChainedStats& c = e.chained;
+      for (double v : {c.H.rel_rms_pct, c.Z.rel_rms_pct, c.a.rel_rms_pct, c.P.rel_rms_pct, c.a_m.rel_rms_pct,
+                       c.P_m.rel_rms_pct, c.field.rel_rms_pct})
+        out << std::setw(11) << std::setprecision(4) << v;
+      out << "\n";
+    }
+  }
+}
+
+}  // namespace compensim::cli

@@ -1,0 +1,37 @@
+#include "progress_reporter.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace compensim::cli {
+
+ProgressReporter::ProgressReporter(std::string label, bool quiet)
+    : label_(std::move(label)), quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0) {}
+
+void ProgressReporter::update(const Progress& p) {
+  if (quiet_ || p.trials_total == 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(2000);
+  const bool done = p.trials_done == p.trials_total;
+  if (!done && drawn_ && now - last_ < interval) return;
+  if (!drawn_ && !done && p.elapsed_s < 0.5) return;  // quick runs print nothing until the end
+  last_ = now;
+  const double fraction = static_cast<double>(p.trials_done) / static_cast<double>(p.trials_total);
+  const double rate = p.elapsed_s > 0 ? static_cast<double>(p.trials_done) / p.elapsed_s : 0;
+  const double left_s = rate > 0 ? static_cast<double>(p.trials_total - p.trials_done) / rate : 0;
+  std::fprintf(stderr, "%s%s: %llu/%llu trials (%.0f %%)", terminal_ ? "\r" : "", label_.c_str(),
+               static_cast<unsigned long long>(p.trials_done), static_cast<unsigned long long>(p.trials_total),
+               100.0 * fraction);
+  if (p.studies_total > 1)
+    std::fprintf(stderr, ", point %zu/%zu", p.studies_done, p.studies_total);
+  std::fprintf(stderr, ", %.3g trials/s, %.1f s left   %s", rate, left_s, terminal_ ? "" : "\n");
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void ProgressReporter::finish() {
+  if (!quiet_ && drawn_ && terminal_) std::fputc('\n', stderr);
+  drawn_ = false;
+}
+
+}  // namespace compensim::cli

@@ -1,0 +1,26 @@
+// Progress of long work on stderr (never stdout): trials done, rate and time left. On a
+// terminal the line is redrawn in place; into a file or pipe a line is written every 2 s.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "compensim/monte_carlo.h"
+
+namespace compensim::cli {
+
+class ProgressReporter {
+ public:
+  ProgressReporter(std::string label, bool quiet);
+  /// Suitable as RunOptions::on_progress (calls are serialised by the engine).
+  void update(const Progress& progress);
+  /// Ends the progress line.
+  void finish();
+
+ private:
+  std::string label_;
+  bool quiet_, terminal_, drawn_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace compensim::cli

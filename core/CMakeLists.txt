@@ -1,0 +1,24 @@
+# The Qt-free core: model, simulator, estimators, Monte Carlo engine, scenario and result I/O.
+# Depends on Eigen and nlohmann-json only, so its tests need no GUI library.
+add_library(compensim_core STATIC
+  src/angle_grid.cpp
+  src/errors.cpp
+  src/least_squares.cpp
+  src/monte_carlo.cpp
+  src/nominal_plan.cpp
+  src/presets.cpp
+  src/result_io.cpp
+  src/scenario.cpp
+  src/simulator.cpp
+  src/statistics.cpp
+  src/sweep.cpp
+  src/estimators/sequential_estimator.cpp
+  src/estimators/stage1.cpp
+  src/estimators/stage2.cpp
+  src/estimators/stage3.cpp
+)
+add_library(compensim::core ALIAS compensim_core)
+target_include_directories(compensim_core PUBLIC include PRIVATE src)
+target_link_libraries(compensim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(compensim_core PUBLIC Threads::Threads)

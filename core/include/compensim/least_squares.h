@@ -1,0 +1,26 @@
+// Least squares for designs fixed by the plan, and the rank diagnosis that refuses
+// degenerate plans (METHOD.md §3).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace compensim {
+
+/// Below this ratio of smallest to largest singular value a noise-free design counts as
+/// rank-deficient: a plan that near-singular would turn a 1e-3 µT error into a 1e6 µT one.
+inline constexpr double kDegenerateSingularRatio = 1e-9;
+
+/// The least-squares solution operator of a full-column-rank design A (m × k): the k × m
+/// matrix A⁺ with x = A⁺ b minimising |A x − b|. Computed once by column-pivoting Householder
+/// QR (never by forming AᵀA), so that every trial's solve is one matrix–vector product.
+Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design);
+
+/// Why a design is unusable, or an empty string when it has full column rank.
+/// `column_names` label A's columns in the message.
+std::string rank_deficiency(const Eigen::MatrixXd& design,
+                            const std::vector<std::string>& column_names);
+
+}  // namespace compensim

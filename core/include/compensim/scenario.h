@@ -1,0 +1,103 @@
+// The scenario: everything one Monte Carlo study needs (METHOD.md §6, schema
+// "compensim.scenario/1"). A plain struct tree; JSON in and out with full validation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace compensim {
+
+enum class ObjectKind { Small, Large };          ///< small UAV (still carrier) / large ship (moving)
+enum class ErrorDistribution { Uniform, Gaussian };  ///< uniform: value = half-width; gaussian: σ
+enum class MotionProfile { Ramp, Roll };         ///< METHOD.md §2, large object only
+
+/// Unknown truth of the model (METHOD.md §1). Defaults: METHOD.md §5 mid-latitude values.
+struct Truth {
+  double H_uT = 20.0;   ///< Earth field, horizontal component, µT
+  double Z_uT = 46.0;   ///< Earth field, vertical component, µT
+  double a = 0.1;       ///< carrier Poisson parameter, dimensionless
+  double P_uT = 5.0;    ///< carrier hard-iron field, µT
+  double a_m = 0.05;    ///< DFM Poisson parameter, dimensionless
+  double P_m_uT = 2.0;  ///< DFM hard-iron field, µT
+};
+
+/// Instrument errors (METHOD.md §1): a half-width for `uniform`, a σ for `gaussian`.
+struct InstrumentErrors {
+  ErrorDistribution distribution = ErrorDistribution::Uniform;
+  double magnetometer_uT = 0.005;  ///< ΔT, µT, drawn per magnetometer output
+  double dfm_angle_rad = 3e-3;     ///< ΔA, rad, drawn per DFM position
+  double gyro_deg = 0.5;           ///< ΔG, degrees, drawn per carrier attitude
+};
+
+struct Stage1Plan {  ///< DFM turns through a grid while the carrier holds object_angle_deg
+  double alpha_from_deg = 0, alpha_to_deg = 360, alpha_step_deg = 60;
+  double object_angle_deg = 30;  ///< carrier angle j for stages 1-2 (start of motion if large)
+};
+struct Stage2Plan {  ///< as stage 1, each position read with the reference source off and on
+  double alpha_from_deg = 0, alpha_to_deg = 360, alpha_step_deg = 180;
+};
+struct Stage3Plan {  ///< DFM parked; carrier through the attitude grid
+  double j_from_deg = 0, j_to_deg = 360, j_step_deg = 60;
+  double dfm_park_deg = 90;  ///< where the DFM's field projection vanishes
+};
+struct Motion {  ///< large object only (METHOD.md §2)
+  MotionProfile profile = MotionProfile::Ramp;
+  double object_rate_deg_s = 1;         ///< ω, carrier angular rate, °/s
+  double dfm_to_object_rate_ratio = 100;  ///< Ω/ω, DFM rate over carrier rate
+  double roll_amplitude_deg = 10;       ///< A of the roll profile, °
+  double roll_period_s = 12;            ///< period of the roll profile, s
+};
+struct Plan {
+  Stage1Plan stage1;
+  Stage2Plan stage2;
+  Stage3Plan stage3;
+  Motion motion;
+};
+
+struct Scenario {
+  std::string name = "custom";
+  ObjectKind object = ObjectKind::Small;
+  Truth truth;
+  double reference_field_uT = 20;  ///< X_s, the known field the source applies to the DFM, µT
+  InstrumentErrors errors;
+  Plan plan;
+  std::uint64_t trials = 10000;
+  std::uint64_t seed = 1;
+};
+
+inline constexpr const char* kScenarioSchema = "compensim.scenario/1";
+/// Largest grid accepted, per stage: beyond it a plan is a typing error, not a study.
+inline constexpr std::size_t kMaxGridPositions = 100000;
+
+/// Parses and validates a scenario document. Keys missing from the document take the defaults
+/// above (the carrier angle defaults to 30° for a small object, 0° for a large one, METHOD.md §5).
+/// Throws InputError naming the key path and the rule.
+Scenario parse_scenario(std::string_view json_text);
+
+/// Validates a scenario built in code; throws InputError as parse_scenario does.
+void validate(const Scenario& scenario);
+
+/// The fully resolved scenario as a JSON document (every key written), pretty-printed.
+std::string to_json_text(const Scenario& scenario, int indent = 2);
+
+/// Applies `path=value` (dotted path, e.g. "plan.stage1.alpha_step_deg"; value is JSON, or a
+/// bare word taken as a string) and validates the result. Throws InputError.
+Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value);
+
+/// Same, with a number (used by sweeps).
+Scenario with_number(const Scenario& scenario, std::string_view path, double value);
+
+/// The numeric field at `path`; throws InputError if the path is unknown or not numeric.
+double number_at(const Scenario& scenario, std::string_view path);
+
+/// Every numeric path of the schema, in document order (the GUI's sweep list).
+std::vector<std::string> numeric_paths();
+
+const char* to_string(ObjectKind kind);
+const char* to_string(ErrorDistribution distribution);
+const char* to_string(MotionProfile profile);
+
+}  // namespace compensim

@@ -1,0 +1,50 @@
+// Sweeps (CLI.md `sweep`): a study at every value of one or two numeric scenario fields.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compensim/monte_carlo.h"
+
+namespace compensim {
+
+struct SweepAxis {
+  std::string path;            ///< dotted scenario path, e.g. "plan.stage1.alpha_step_deg"
+  std::vector<double> values;  ///< in the field's own unit
+};
+
+struct SweepSpec {
+  SweepAxis first;
+  std::optional<SweepAxis> second;  ///< a 2-D sweep runs every (first, second) pair
+};
+
+struct SweepPoint {
+  double value = 0;
+  std::optional<double> value2;
+  /// Non-empty when the plan is degenerate for every estimator: no study was run.
+  std::string degenerate;
+  StudyResult result;  ///< estimators degenerate at this point carry their own reason
+};
+
+struct SweepResult {
+  SweepSpec spec;
+  Scenario base;
+  unsigned threads = 1;
+  double elapsed_s = 0;
+  bool cancelled = false;
+  std::vector<SweepPoint> points;  ///< first axis outer, second inner
+};
+
+/// Checks the axes (numeric paths, values valid for the scenario) before any trial runs;
+/// throws InputError naming the point and the rule.
+std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec);
+
+/// Runs every point on one shared thread pool; `on_point` receives points in order as they
+/// complete (the GUI streams them in).
+SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
+                      const RunOptions& options = {},
+                      const std::function<void(std::size_t, const SweepPoint&)>& on_point = {});
+
+}  // namespace compensim

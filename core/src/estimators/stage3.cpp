@@ -1,0 +1,88 @@
+// Stage 3 of the sequential estimators (METHOD.md §3; paper eqs. (9), (17), §3.1 matrix A_j).
+#include <cmath>
+#include <string>
+
+#include "compensim/errors.h"
+#include "compensim/least_squares.h"
+#include "stages.h"
+
+namespace compensim::stages {
+namespace {
+
+void require_positions(const NominalPlan& plan, std::size_t minimum, const char* estimator) {
+  if (plan.stage3().size() < minimum)
+    throw DegeneratePlanError(estimator, 3,
+                              "the attitude grid has " + std::to_string(plan.stage3().size()) +
+                                  " attitude(s); at least " + std::to_string(minimum) + " are needed");
+}
+
+}  // namespace
+
+PaperStage3::PaperStage3(const NominalPlan& plan, const Truth& truth, const char* estimator) {
+  const auto& s3 = plan.stage3();
+  require_positions(plan, 3, estimator);  // paper: "not fewer than 3 measurements"
+  const auto n = static_cast<Eigen::Index>(s3.size());
+  Eigen::MatrixXd noise_free(n, 3), B(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& r = s3[static_cast<std::size_t>(k)];
+    B.row(k) << r.cos_j, r.sin_j, 1.0;
+    noise_free.row(k) << truth.H_uT * r.cos_j, truth.Z_uT * r.sin_j, 1.0;  // A_j of §3.1
+  }
+  const std::string why = rank_deficiency(noise_free, {"H cos j", "Z sin j", "1 [P]"});
+  if (!why.empty()) throw DegeneratePlanError(estimator, 3, why);
+  pinv_ = least_squares_operator(B);
+}
+
+bool PaperStage3::solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const {
+  const Eigen::Map<const Eigen::VectorXd> T(outputs_uT, pinv_.cols());
+  const Eigen::Vector3d y = pinv_ * T;
+  // Ĥ or Ẑ ≈ 0 makes the column scaling singular: an ill-conditioned trial, not averaged in.
+  if (!(std::fabs(H_uT) > 1e-9 * std::hypot(H_uT, Z_uT) && std::fabs(Z_uT) > 1e-9 * std::hypot(H_uT, Z_uT)))
+    return false;
+  const double x1 = y(0) / H_uT, x2 = y(1) / Z_uT;
+  a = 0.5 * (x1 + x2) - 1.0;  // METHOD.md §3: a = (x1 + x2)/2 − 1
+  P_uT = y(2);                // P = x3
+  return std::isfinite(a) && std::isfinite(P_uT);
+}
+
+RefinedStage3::RefinedStage3(const NominalPlan& plan, const Truth& truth, const char* estimator) {
+  const auto& s3 = plan.stage3();
+  require_positions(plan, 2, estimator);
+  const auto n = static_cast<Eigen::Index>(s3.size());
+  Eigen::MatrixXd noise_free(n, 2);
+  double sum_cos = 0, sum_sin = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& r = s3[static_cast<std::size_t>(k)];
+    noise_free.row(k) << truth.H_uT * r.cos_j + truth.Z_uT * r.sin_j, 1.0;
+    sum_cos += r.cos_j;
+    sum_sin += r.sin_j;
+  }
+  const std::string why = rank_deficiency(noise_free, {"H cos j + Z sin j", "1 [P]"});
+  if (!why.empty()) throw DegeneratePlanError(estimator, 3, why);
+  inverse_count_ = 1.0 / static_cast<double>(n);
+  mean_cos_ = sum_cos * inverse_count_;
+  mean_sin_ = sum_sin * inverse_count_;
+  centred_cos_.resize(n);
+  centred_sin_.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    centred_cos_(k) = s3[static_cast<std::size_t>(k)].cos_j - mean_cos_;
+    centred_sin_(k) = s3[static_cast<std::size_t>(k)].sin_j - mean_sin_;
+  }
+  s_cc_ = centred_cos_.squaredNorm();
+  s_ss_ = centred_sin_.squaredNorm();
+  s_cs_ = centred_cos_.dot(centred_sin_);
+}
+
+bool RefinedStage3::solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const {
+  const Eigen::Map<const Eigen::VectorXd> T(outputs_uT, centred_cos_.size());
+  // u_k = Ĥ cos ĵ_k + Ẑ sin ĵ_k; the LS slope (1 + a) = Σ(u−ū)T / Σ(u−ū)², P = T̄ − (1+a) ū.
+  const double s_uT = H_uT * centred_cos_.dot(T) + Z_uT * centred_sin_.dot(T);
+  const double s_uu = H_uT * H_uT * s_cc_ + 2 * H_uT * Z_uT * s_cs_ + Z_uT * Z_uT * s_ss_;
+  if (!(s_uu > 1e-18 * (H_uT * H_uT + Z_uT * Z_uT) * (s_cc_ + s_ss_))) return false;
+  const double slope = s_uT / s_uu;
+  a = slope - 1.0;
+  P_uT = T.sum() * inverse_count_ - slope * (H_uT * mean_cos_ + Z_uT * mean_sin_);
+  return std::isfinite(a) && std::isfinite(P_uT);
+}
+
+}  // namespace compensim::stages

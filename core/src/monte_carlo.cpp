@@ -1,0 +1,297 @@
+#include "compensim/monte_carlo.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "compensim/errors.h"
+
+namespace compensim {
+namespace {
+
+// Accumulator slots of one estimator: chained quantities, the field vector error, and the
+// isolated per-stage quantities.
+enum Slot {
+  kH, kZ, kA, kP, kAm, kPm, kField,
+  kS1H1, kS1Z1, kS1Pm, kS2Am, kS2H, kS2Z, kS3A, kS3P,
+  kSlotCount
+};
+
+struct EstimatorSums {
+  PowerSums slot[kSlotCount];
+  std::uint64_t failed = 0, failed_stage[3] = {0, 0, 0};
+};
+
+struct EstimatorMoments {
+  Moments slot[kSlotCount];
+  std::uint64_t failed = 0, failed_stage[3] = {0, 0, 0};
+
+  void merge(const EstimatorSums& sums) {
+    for (int k = 0; k < kSlotCount; ++k) slot[k].merge(sums.slot[k].moments());
+    failed += sums.failed;
+    for (int s = 0; s < 3; ++s) failed_stage[s] += sums.failed_stage[s];
+  }
+};
+
+struct ChunkStats {
+  std::uint64_t trials = 0;
+  std::vector<EstimatorSums> per_estimator;
+};
+
+/// Adds one trial's errors against the truth (METHOD.md §4).
+void accumulate(const TrialEstimate& e, const Truth& t, EstimatorSums& sums) {
+  if (e.chained_ok) {
+    const Quantities& q = e.chained;
+    const double dH = q.H_uT - t.H_uT, dZ = q.Z_uT - t.Z_uT;
+    sums.slot[kH].add(dH);
+    sums.slot[kZ].add(dZ);
+    sums.slot[kA].add(q.a - t.a);
+    sums.slot[kP].add(q.P_uT - t.P_uT);
+    sums.slot[kAm].add(q.a_m - t.a_m);
+    sums.slot[kPm].add(q.P_m_uT - t.P_m_uT);
+    sums.slot[kField].add(dH * dH + dZ * dZ);
+  } else {
+    ++sums.failed;
+  }
+  if (e.stage1_ok) {
+    sums.slot[kS1H1].add(e.stage1_H1_uT - t.a_m * t.H_uT);
+    sums.slot[kS1Z1].add(e.stage1_Z1_uT - t.a_m * t.Z_uT);
+    sums.slot[kS1Pm].add(e.stage1_P_m_uT - t.P_m_uT);
+  } else {
+    ++sums.failed_stage[0];
+  }
+  if (e.stage2_ok) {
+    sums.slot[kS2Am].add(e.stage2_a_m - t.a_m);
+    sums.slot[kS2H].add(e.stage2_H_uT - t.H_uT);
+    sums.slot[kS2Z].add(e.stage2_Z_uT - t.Z_uT);
+  } else {
+    ++sums.failed_stage[1];
+  }
+  if (e.stage3_ok) {
+    sums.slot[kS3A].add(e.stage3_a - t.a);
+    sums.slot[kS3P].add(e.stage3_P_uT - t.P_uT);
+  } else {
+    ++sums.failed_stage[2];
+  }
+}
+
+EstimatorResult summarize(EstimatorKind kind, const Estimator& estimator, const EstimatorMoments& m,
+                          const Truth& t) {
+  EstimatorResult r;
+  r.kind = kind;
+  r.failed_trials = m.failed;
+  r.chained.H = summarize_errors(m.slot[kH], t.H_uT);
+  r.chained.Z = summarize_errors(m.slot[kZ], t.Z_uT);
+  r.chained.a = summarize_errors(m.slot[kA], t.a);
+  r.chained.P = summarize_errors(m.slot[kP], t.P_uT);
+  r.chained.a_m = summarize_errors(m.slot[kAm], t.a_m);
+  r.chained.P_m = summarize_errors(m.slot[kPm], t.P_m_uT);
+  r.chained.field = summarize_squared_field_errors(m.slot[kField], t.H_uT, t.Z_uT);
+  r.has_isolated = estimator.has_isolated_stages();
+  if (r.has_isolated) {
+    IsolatedStats& s = r.isolated;
+    s.stage1_H1 = summarize_errors(m.slot[kS1H1], t.a_m * t.H_uT);
+    s.stage1_Z1 = summarize_errors(m.slot[kS1Z1], t.a_m * t.Z_uT);
+    s.stage1_P_m = summarize_errors(m.slot[kS1Pm], t.P_m_uT);
+    s.stage2_a_m = summarize_errors(m.slot[kS2Am], t.a_m);
+    s.stage2_H = summarize_errors(m.slot[kS2H], t.H_uT);
+    s.stage2_Z = summarize_errors(m.slot[kS2Z], t.Z_uT);
+    s.stage3_a = summarize_errors(m.slot[kS3A], t.a);
+    s.stage3_P = summarize_errors(m.slot[kS3P], t.P_uT);
+    for (int k = 0; k < 3; ++k) s.failed_trials[k] = m.failed_stage[k];
+  }
+  return r;
+}
+
+/// A study while it runs: its ordered merge state.
+struct StudyRun {
+  const PreparedStudy* study = nullptr;
+  std::uint64_t chunks = 0, next_merge = 0, trials_merged = 0;
+  std::map<std::uint64_t, ChunkStats> pending;  // finished out of order; at most ~threads entries
+  std::vector<EstimatorMoments> totals;
+  bool finished = false, emitted = false;
+  double elapsed_s = 0;
+};
+
+StudyResult finalize(const StudyRun& run, unsigned threads, bool cancelled) {
+  const PreparedStudy& study = *run.study;
+  StudyResult result;
+  result.scenario = study.simulator().scenario();
+  result.trials_done = run.trials_merged;
+  result.threads = threads;
+  result.elapsed_s = run.elapsed_s;
+  result.cancelled = cancelled;
+  for (std::size_t e = 0; e < study.kinds().size(); ++e) {
+    if (!study.estimators()[e]) {
+      EstimatorResult r;
+      r.kind = study.kinds()[e];
+      r.degenerate = study.degenerate_reasons()[e];
+      result.estimators.push_back(r);
+      continue;
+    }
+    result.estimators.push_back(
+        summarize(study.kinds()[e], *study.estimators()[e], run.totals[e], result.scenario.truth));
+  }
+  return result;
+}
+
+}  // namespace
+
+PreparedStudy::PreparedStudy(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
+                             bool refuse_degenerate)
+    : simulator_(scenario), kinds_(kinds) {
+  for (EstimatorKind kind : kinds) {
+    try {
+      estimators_.push_back(make_estimator(kind, scenario, simulator_.plan()));
+      degenerate_.emplace_back();
+    } catch (const DegeneratePlanError& e) {
+      if (refuse_degenerate) throw;
+      estimators_.push_back(nullptr);
+      degenerate_.push_back("stage " + std::to_string(e.stage()) + ": " + e.reason());
+    }
+  }
+}
+
+bool PreparedStudy::all_degenerate() const {
+  return std::all_of(estimators_.begin(), estimators_.end(), [](const auto& e) { return !e; });
+}
+
+unsigned resolve_thread_count(unsigned requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOptions& options,
+                 const std::function<void(std::size_t, StudyResult&&)>& on_done) {
+  const unsigned threads = resolve_thread_count(options.threads);
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  std::vector<StudyRun> runs(studies.size());
+  std::vector<std::uint64_t> first_task(studies.size() + 1, 0);  // prefix sums of chunk counts
+  Progress progress;
+  progress.studies_total = studies.size();
+  for (std::size_t s = 0; s < studies.size(); ++s) {
+    StudyRun& run = runs[s];
+    run.study = studies[s];
+    const std::uint64_t trials = studies[s]->all_degenerate() ? 0 : studies[s]->simulator().scenario().trials;
+    run.chunks = (trials + kChunkTrials - 1) / kChunkTrials;
+    run.totals.resize(studies[s]->kinds().size());
+    first_task[s + 1] = first_task[s] + run.chunks;
+    progress.trials_total += trials;
+  }
+  const std::uint64_t task_count = first_task.back();
+
+  std::mutex merge_mutex;
+  std::size_t next_emit = 0;
+  std::atomic<std::uint64_t> next_task{0};
+  std::exception_ptr failure;
+
+  // Under merge_mutex: emit finished studies in order.
+  const auto emit_ready = [&] {
+    while (next_emit < runs.size() && runs[next_emit].finished) {
+      runs[next_emit].emitted = true;
+      on_done(next_emit, finalize(runs[next_emit], threads, false));
+      ++next_emit;
+    }
+  };
+  {  // Studies with nothing to run (all estimators degenerate) are finished from the start.
+    std::lock_guard<std::mutex> lock(merge_mutex);
+    for (auto& run : runs)
+      if (run.chunks == 0) run.finished = true;
+    progress.studies_done = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](const StudyRun& r) { return r.finished; }));
+    emit_ready();
+  }
+
+  const auto merge = [&](std::size_t s, std::uint64_t chunk, ChunkStats&& stats) {
+    std::lock_guard<std::mutex> lock(merge_mutex);
+    StudyRun& run = runs[s];
+    run.pending.emplace(chunk, std::move(stats));
+    // Merge in chunk order only: the floating-point sums then never depend on scheduling.
+    for (auto it = run.pending.find(run.next_merge); it != run.pending.end(); it = run.pending.find(run.next_merge)) {
+      for (std::size_t e = 0; e < run.totals.size(); ++e) run.totals[e].merge(it->second.per_estimator[e]);
+      run.trials_merged += it->second.trials;
+      progress.trials_done += it->second.trials;
+      run.pending.erase(it);
+      ++run.next_merge;
+    }
+    if (run.next_merge == run.chunks && !run.finished) {
+      run.finished = true;
+      run.elapsed_s = seconds_since_start();
+      ++progress.studies_done;
+    }
+    if (options.on_progress) {
+      progress.elapsed_s = seconds_since_start();
+      options.on_progress(progress);
+    }
+    emit_ready();
+  };
+
+  const auto worker = [&] {
+    TrialReadings readings;
+    TrialEstimate estimate;
+    try {
+      for (;;) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
+        const std::uint64_t task = next_task.fetch_add(1);
+        if (task >= task_count) return;
+        const std::size_t s = static_cast<std::size_t>(
+            std::upper_bound(first_task.begin(), first_task.end(), task) - first_task.begin() - 1);
+        const std::uint64_t chunk = task - first_task[s];
+        const PreparedStudy& study = *studies[s];
+        const Scenario& scenario = study.simulator().scenario();
+        const std::uint64_t begin = chunk * kChunkTrials;
+        const std::uint64_t end = std::min(scenario.trials, begin + kChunkTrials);
+
+        ChunkStats stats;
+        stats.trials = end - begin;
+        stats.per_estimator.resize(study.kinds().size());
+        for (std::uint64_t trial = begin; trial < end; ++trial) {
+          study.simulator().simulate(trial, readings);
+          for (std::size_t e = 0; e < study.estimators().size(); ++e) {
+            const Estimator* estimator = study.estimators()[e].get();
+            if (!estimator) continue;
+            estimator->estimate(readings, estimate);
+            accumulate(estimate, scenario.truth, stats.per_estimator[e]);
+          }
+        }
+        merge(s, chunk, std::move(stats));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(merge_mutex);
+      if (!failure) failure = std::current_exception();
+      next_task.store(task_count);  // stop the others
+    }
+  };
+
+  const unsigned spawned = static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(task_count, 1)));
+  if (spawned <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < spawned; ++t) pool.emplace_back(worker);
+    for (auto& thread : pool) thread.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  // Cancelled: what was merged in order stands, marked as cancelled; the rest is reported empty.
+  for (std::size_t s = next_emit; s < runs.size(); ++s) {
+    if (!runs[s].finished) runs[s].elapsed_s = seconds_since_start();
+    on_done(s, finalize(runs[s], threads, !runs[s].finished));
+  }
+}
+
+StudyResult run_study(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
+                      const RunOptions& options) {
+  const PreparedStudy study(scenario, kinds, /*refuse_degenerate=*/true);
+  StudyResult result;
+  run_studies({&study}, options, [&](std::size_t, StudyResult&& r) { result = std::move(r); });
+  return result;
+}
+
+}  // namespace compensim

@@ -1,0 +1,169 @@
+#include "compensim/result_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace compensim {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json quantity(const QuantityStats& q) {
+  return json{{"true", number(q.truth)},
+              {"mean", number(q.mean)},
+              {"bias", number(q.bias)},
+              {"std", number(q.std)},
+              {"rel_rms_pct", number(q.rel_rms_pct)},
+              {"ci95_pct", json::array({number(q.ci95_low_pct), number(q.ci95_high_pct)})},
+              {"n", q.count}};
+}
+
+json field(const FieldStats& f) {
+  return json{{"rel_rms_pct", number(f.rel_rms_pct)},
+              {"ci95_pct", json::array({number(f.ci95_low_pct), number(f.ci95_high_pct)})},
+              {"n", f.count}};
+}
+
+/// (view, quantity name, stats) in the order of the JSON schema.
+template <class Visit>
+void for_each_quantity(const EstimatorResult& r, Visit&& visit) {
+  const ChainedStats& c = r.chained;
+  visit("chained", "H", c.H);
+  visit("chained", "Z", c.Z);
+  visit("chained", "a", c.a);
+  visit("chained", "P", c.P);
+  visit("chained", "a_m", c.a_m);
+  visit("chained", "P_m", c.P_m);
+  if (!r.has_isolated) return;
+  const IsolatedStats& s = r.isolated;
+  visit("stage1", "H1", s.stage1_H1);
+  visit("stage1", "Z1", s.stage1_Z1);
+  visit("stage1", "P_m", s.stage1_P_m);
+  visit("stage2", "a_m", s.stage2_a_m);
+  visit("stage2", "H", s.stage2_H);
+  visit("stage2", "Z", s.stage2_Z);
+  visit("stage3", "a", s.stage3_a);
+  visit("stage3", "P", s.stage3_P);
+}
+
+json estimator(const EstimatorResult& r) {
+  if (!r.degenerate.empty()) return json{{"degenerate", r.degenerate}};
+  json out{{"failed_trials", r.failed_trials}};
+  json chained = json::object(), isolated = json::object();
+  for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
+    if (std::string(view) == "chained") chained[name] = quantity(q);
+    else isolated[view][name] = quantity(q);
+  });
+  chained["field"] = field(r.chained.field);
+  out["chained"] = chained;
+  if (r.has_isolated) {
+    out["isolated"] = isolated;
+    out["isolated_failed_trials"] = {{"stage1", r.isolated.failed_trials[0]},
+                                     {"stage2", r.isolated.failed_trials[1]},
+                                     {"stage3", r.isolated.failed_trials[2]}};
+  }
+  return out;
+}
+
+json estimators(const StudyResult& result) {
+  json out = json::object();
+  for (const auto& r : result.estimators) out[to_string(r.kind)] = estimator(r);
+  return out;
+}
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", x);
+  return buffer;
+}
+
+std::string csv_text(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+const char* kCsvHeader =
+    "value,value2,estimator,view,quantity,true,mean,bias,std,rel_rms_pct,ci95_low_pct,ci95_high_pct,n,degenerate\n";
+
+void write_rows(std::ostream& out, const std::string& value, const std::string& value2,
+                const StudyResult& result) {
+  for (const auto& r : result.estimators) {
+    const std::string prefix = value + "," + value2 + "," + to_string(r.kind) + ",";
+    if (!r.degenerate.empty()) {
+      out << prefix << ",,,,,,,,,," << csv_text(r.degenerate) << "\n";
+      continue;
+    }
+    for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
+      out << prefix << view << "," << name << "," << csv_number(q.truth) << "," << csv_number(q.mean) << ","
+          << csv_number(q.bias) << "," << csv_number(q.std) << "," << csv_number(q.rel_rms_pct) << ","
+          << csv_number(q.ci95_low_pct) << "," << csv_number(q.ci95_high_pct) << "," << q.count << ",\n";
+    });
+    const FieldStats& f = r.chained.field;
+    out << prefix << "chained,field,,,,," << csv_number(f.rel_rms_pct) << "," << csv_number(f.ci95_low_pct)
+        << "," << csv_number(f.ci95_high_pct) << "," << f.count << ",\n";
+  }
+}
+
+}  // namespace
+
+json run_document(const StudyResult& result) {
+  json out{{"schema", "compensim.run/1"},
+           {"scenario", scenario_document(result.scenario)},
+           {"trials", result.trials_done},
+           {"seed", result.scenario.seed},
+           {"threads", result.threads},
+           {"elapsed_s", result.elapsed_s}};
+  if (result.cancelled) {
+    out["cancelled"] = true;
+    out["trials_requested"] = result.scenario.trials;
+  }
+  out["estimators"] = estimators(result);
+  return out;
+}
+
+json sweep_document(const SweepResult& sweep) {
+  json out{{"schema", "compensim.sweep/1"},
+           {"param", sweep.spec.first.path},
+           {"param2", sweep.spec.second ? json(sweep.spec.second->path) : json(nullptr)},
+           {"trials", sweep.base.trials},
+           {"seed", sweep.base.seed},
+           {"threads", sweep.threads},
+           {"elapsed_s", sweep.elapsed_s},
+           {"scenario", scenario_document(sweep.base)}};
+  if (sweep.cancelled) out["cancelled"] = true;
+  json points = json::array();
+  for (const auto& p : sweep.points) {
+    json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
+    if (!p.degenerate.empty()) point["degenerate"] = p.degenerate;
+    else point["estimators"] = estimators(p.result);
+    if (p.result.cancelled) point["cancelled"] = true;
+    points.push_back(std::move(point));
+  }
+  out["points"] = std::move(points);
+  return out;
+}
+
+void write_run_csv(std::ostream& out, const StudyResult& result) {
+  out << kCsvHeader;
+  write_rows(out, "", "", result);
+}
+
+void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
+  out << kCsvHeader;
+  for (const auto& p : sweep.points) {
+    const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
+    if (!p.degenerate.empty()) {
+      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << "\n";
+      continue;
+    }
+    write_rows(out, v1, v2, p.result);
+  }
+}
+
+}  // namespace compensim
