@@ -248,7 +248,7 @@ json write_scenario_document(const Scenario& s) {
 json parse_json(std::string_view text, const std::string& what) {
   try {
     return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors and numbers beyond double range
     throw InputError(what + ": not valid JSON (" + e.what() + ")");
   }
 }
@@ -324,6 +324,8 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
     parsed = json::parse(value.begin(), value.end());
   } catch (const json::parse_error&) {
     parsed = std::string(value);  // a bare word, e.g. --set object=large
+  } catch (const json::out_of_range&) {
+    reject(std::string(path), "must be a finite number, got " + std::string(value));
   }
   node_at(document, path) = parsed;
   Scenario s = read_scenario(document);

@@ -1,0 +1,32 @@
+// Small helpers shared by the core tests.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "compensim/presets.h"
+#include "compensim/scenario.h"
+
+namespace compensim::fixtures {
+
+inline Scenario preset(const std::string& name) { return *find_preset(name); }
+
+/// |estimate − truth| / |truth|.
+inline double relative_error(double estimate, double truth) {
+  return std::fabs(estimate - truth) / std::fabs(truth);
+}
+
+/// A still-carrier plan small enough to solve by hand: j = 0, stage 1 α = 0, 60, 120, 180;
+/// stage 2 α = 0, 180; stage 3 j = 0, 90, 180, 270; truth H = 20, Z = 40 µT.
+inline Scenario hand_plan() {
+  Scenario s;
+  s.name = "hand";
+  s.truth.H_uT = 20;
+  s.truth.Z_uT = 40;
+  s.plan.stage1 = {0, 180, 60, 0};
+  s.plan.stage2 = {0, 180, 180};
+  s.plan.stage3 = {0, 270, 90, 90};
+  return s;
+}
+
+}  // namespace compensim::fixtures

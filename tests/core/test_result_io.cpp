@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "compensim/result_io.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 1000;
+  const auto doc = run_document(run_study(s, all_estimators()));
+  EXPECT_EQ(doc["schema"], "compensim.run/1");
+  EXPECT_EQ(doc["trials"], 1000);
+  EXPECT_EQ(doc["seed"], 1);
+  EXPECT_EQ(doc["scenario"]["name"], "small-object-paper");
+  for (const char* name : {"paper", "paper-pm", "refined"}) {
+    SCOPED_TRACE(name);
+    const auto& e = doc["estimators"][name];
+    EXPECT_EQ(e["failed_trials"], 0);
+    for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m"}) {
+      const auto& stats = e["chained"][q];
+      for (const char* key : {"true", "mean", "bias", "std", "rel_rms_pct"}) EXPECT_TRUE(stats[key].is_number()) << q << key;
+      ASSERT_EQ(stats["ci95_pct"].size(), 2u);
+      EXPECT_LE(stats["ci95_pct"][0].get<double>(), stats["rel_rms_pct"].get<double>());
+    }
+    EXPECT_TRUE(e["chained"]["field"]["rel_rms_pct"].is_number());
+    for (const auto& [stage, quantities] : std::vector<std::pair<const char*, std::vector<const char*>>>{
+             {"stage1", {"H1", "Z1", "P_m"}}, {"stage2", {"a_m", "H", "Z"}}, {"stage3", {"a", "P"}}})
+      for (const char* q : quantities) EXPECT_TRUE(e["isolated"][stage][q]["rel_rms_pct"].is_number()) << stage << q;
+  }
+  EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["chained"]["Z"]["true"].get<double>(), 46);
+  EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["isolated"]["stage1"]["Z1"]["true"].get<double>(), 0.05 * 46);
+}
+
+TEST(ResultIo, CsvHasOneRowPerEstimatorViewAndQuantity) {
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 500;
+  const StudyResult r = run_study(s, all_estimators());
+  std::ostringstream csv;
+  write_run_csv(csv, r);
+  std::istringstream lines(csv.str());
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("value,value2,estimator,view,quantity,true,mean", 0), 0u);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13) << line;
+  }
+  EXPECT_EQ(rows, 3 * (6 + 8 + 1));  // chained 6 + isolated 8 + field, per estimator
+}
+
+TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 200;
+  // Step 120: all three difference columns depend on one another — a reason with commas.
+  const SweepResult r = run_sweep(s, {{"plan.stage1.alpha_step_deg", {120}}, {}}, {EstimatorKind::Paper});
+  std::ostringstream csv;
+  write_sweep_csv(csv, r);
+  EXPECT_NE(csv.str().find("120,,,,,,,,,,,,,\"paper: stage 1: the columns a_m*H"), std::string::npos) << csv.str();
+  EXPECT_EQ(csv.str().back(), '\n');
+}

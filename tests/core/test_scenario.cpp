@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "compensim/errors.h"
+#include "compensim/presets.h"
+#include "compensim/scenario.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+namespace {
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST(Scenario, JsonRoundTripKeepsEveryField) {
+  Scenario s = fixtures::preset("large-object-paper");
+  s.errors.distribution = ErrorDistribution::Gaussian;
+  s.plan.motion.profile = MotionProfile::Roll;
+  s.plan.motion.roll_amplitude_deg = 7.5;
+  s.truth.P_m_uT = -1.25;
+  s.seed = 123456789012345ull;
+  s.trials = 77;
+  const std::string text = to_json_text(s);
+  const Scenario back = parse_scenario(text);
+  EXPECT_EQ(to_json_text(back), text);
+  EXPECT_EQ(back.seed, 123456789012345ull);
+  EXPECT_EQ(back.plan.motion.profile, MotionProfile::Roll);
+  EXPECT_DOUBLE_EQ(back.truth.P_m_uT, -1.25);
+}
+
+TEST(Scenario, EveryPresetRoundTripsAndMatchesItsShippedFile) {
+  for (const auto& info : preset_list()) {
+    SCOPED_TRACE(info.name);
+    const Scenario built_in = fixtures::preset(info.name);
+    const std::string file = read(std::string(COMPENSIM_SOURCE_DIR) + "/resources/scenarios/" + info.name + ".json");
+    ASSERT_FALSE(file.empty());
+    EXPECT_EQ(to_json_text(parse_scenario(file)), to_json_text(built_in));
+  }
+}
+
+TEST(Scenario, PresetsFollowMethodTable) {
+  // METHOD.md §5.
+  const Scenario small = fixtures::preset("small-object-paper");
+  EXPECT_EQ(small.object, ObjectKind::Small);
+  EXPECT_DOUBLE_EQ(small.errors.magnetometer_uT, 0.005);
+  EXPECT_DOUBLE_EQ(small.errors.gyro_deg, 0.5);
+  EXPECT_DOUBLE_EQ(small.plan.stage1.object_angle_deg, 30);
+  const Scenario large = fixtures::preset("large-object-conclusion");
+  EXPECT_EQ(large.object, ObjectKind::Large);
+  EXPECT_DOUBLE_EQ(large.errors.magnetometer_uT, 0.001);
+  EXPECT_DOUBLE_EQ(large.errors.gyro_deg, 0.1);
+  EXPECT_DOUBLE_EQ(large.plan.stage3.j_step_deg, 0.2);
+  EXPECT_DOUBLE_EQ(large.plan.stage1.object_angle_deg, 0);
+  EXPECT_DOUBLE_EQ(large.plan.motion.dfm_to_object_rate_ratio, 100);
+  const Scenario ideal = fixtures::preset("ideal");
+  EXPECT_EQ(ideal.errors.magnetometer_uT + ideal.errors.dfm_angle_rad + ideal.errors.gyro_deg, 0);
+  EXPECT_FALSE(find_preset("no-such-preset"));
+}
+
+TEST(Scenario, MissingKeysTakeDefaultsAndLargeObjectStartsAtZero) {
+  const Scenario s = parse_scenario(R"({"schema": "compensim.scenario/1", "object": "large"})");
+  EXPECT_DOUBLE_EQ(s.plan.stage1.object_angle_deg, 0);
+  EXPECT_DOUBLE_EQ(s.truth.Z_uT, 46);
+  const Scenario small = parse_scenario(R"({"schema": "compensim.scenario/1"})");
+  EXPECT_DOUBLE_EQ(small.plan.stage1.object_angle_deg, 30);
+}
+
+TEST(Scenario, InvalidJsonIsAnInputError) {
+  EXPECT_NE(message_of([] { parse_scenario("{\"schema\": "); }).find("not valid JSON"), std::string::npos);
+}
+
+// Every validation rule of METHOD.md §6, applied as an override of a valid scenario so that
+// --set goes through the same validation: (path, JSON value, the exact message expected).
+struct Rule {
+  const char* path;
+  const char* value;
+  const char* message;
+};
+
+class ValidationRule : public ::testing::TestWithParam<Rule> {};
+
+TEST_P(ValidationRule, IsRejectedWithPathAndRule) {
+  const Rule rule = GetParam();
+  const Scenario base = fixtures::preset("small-object-paper");
+  EXPECT_EQ(message_of([&] { with_override(base, rule.path, rule.value); }), rule.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenario, ValidationRule,
+    ::testing::Values(
+        Rule{"plan.stage1.alpha_step_deg", "0", "plan.stage1.alpha_step_deg: must be > 0, got 0"},
+        Rule{"plan.stage2.alpha_step_deg", "-5", "plan.stage2.alpha_step_deg: must be > 0, got -5"},
+        Rule{"plan.stage3.j_step_deg", "0", "plan.stage3.j_step_deg: must be > 0, got 0"},
+        Rule{"plan.stage1.alpha_from_deg", "400", "plan.stage1.alpha_from_deg: must be <= alpha_to_deg (360), got 400"},
+        Rule{"plan.stage3.j_from_deg", "361", "plan.stage3.j_from_deg: must be <= j_to_deg (360), got 361"},
+        Rule{"plan.stage1.alpha_step_deg", "0.001",
+             "plan.stage1.alpha_step_deg: gives 360001 positions; at most 100000 are allowed"},
+        Rule{"errors.magnetometer_uT", "-0.1", "errors.magnetometer_uT: must be >= 0, got -0.1"},
+        Rule{"errors.dfm_angle_rad", "-1", "errors.dfm_angle_rad: must be >= 0, got -1"},
+        Rule{"errors.gyro_deg", "-0.5", "errors.gyro_deg: must be >= 0, got -0.5"},
+        Rule{"errors.gyro_deg", "1e999", "errors.gyro_deg: must be a finite number, got 1e999"},
+        Rule{"errors.distribution", "\"cauchy\"",
+             "errors.distribution: must be one of \"uniform\", \"gaussian\", got string \"cauchy\""},
+        Rule{"object", "medium", "object: must be one of \"small\", \"large\", got string \"medium\""},
+        Rule{"truth.H_uT", "\"twenty\"", "truth.H_uT: must be a number, got string \"twenty\""},
+        Rule{"truth.a_m", "0", "truth.a_m: must be != 0 (stage 2 divides by it, paper eq. (8)), got 0"},
+        Rule{"reference_field_uT", "0", "reference_field_uT: must be > 0, got 0"},
+        Rule{"plan.motion.object_rate_deg_s", "0", "plan.motion.object_rate_deg_s: must be > 0, got 0"},
+        Rule{"plan.motion.dfm_to_object_rate_ratio", "-1", "plan.motion.dfm_to_object_rate_ratio: must be > 0, got -1"},
+        Rule{"plan.motion.roll_amplitude_deg", "-2", "plan.motion.roll_amplitude_deg: must be >= 0, got -2"},
+        Rule{"plan.motion.roll_period_s", "0", "plan.motion.roll_period_s: must be > 0, got 0"},
+        Rule{"plan.motion.profile", "\"sine\"", "plan.motion.profile: must be one of \"ramp\", \"roll\", got string \"sine\""},
+        Rule{"trials", "0", "trials: must be >= 1, got 0"},
+        Rule{"trials", "2.5", "trials: must be a whole number >= 0, got number 2.5"},
+        Rule{"seed", "-1", "seed: must be a whole number >= 0, got number -1"},
+        Rule{"name", "\"\"", "name: must not be empty"},
+        Rule{"name", "5", "name: must be a string, got number 5"},
+        Rule{"plan.stage1", "7", "plan.stage1: must be an object, got number 7"},
+        Rule{"plan.stage9", "{}", "plan.stage9: unknown key"},
+        Rule{"truth.H_uT.x", "1", "truth.H_uT.x: unknown key"}),
+    [](const ::testing::TestParamInfo<Rule>& info) {
+      std::string name = std::to_string(info.index) + "_" + info.param.path;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+TEST(Scenario, UnknownKeysAreRejectedWithTheirPath) {
+  EXPECT_EQ(message_of([] { parse_scenario(R"({"schema": "compensim.scenario/1", "colour": 1})"); }),
+            "colour: unknown key");
+  EXPECT_EQ(message_of([] {
+              parse_scenario(R"({"schema": "compensim.scenario/1", "plan": {"stage1": {"alpha_stp_deg": 1}}})");
+            }),
+            "plan.stage1.alpha_stp_deg: unknown key");
+}
+
+TEST(Scenario, SchemaIsRequired) {
+  EXPECT_EQ(message_of([] { parse_scenario("{}"); }), "schema: missing; must be \"compensim.scenario/1\"");
+  EXPECT_EQ(message_of([] { parse_scenario(R"({"schema": "compensim.scenario/2"})"); }),
+            "schema: must be \"compensim.scenario/1\", got string \"compensim.scenario/2\"");
+}
+
+TEST(Scenario, OverridesApplyNumbersAndBareWords) {
+  const Scenario base = fixtures::preset("small-object-paper");
+  const Scenario large = with_override(base, "object", "large");
+  EXPECT_EQ(large.object, ObjectKind::Large);
+  const Scenario finer = with_override(base, "plan.stage1.alpha_step_deg", "45");
+  EXPECT_DOUBLE_EQ(finer.plan.stage1.alpha_step_deg, 45);
+  EXPECT_DOUBLE_EQ(number_at(finer, "plan.stage1.alpha_step_deg"), 45);
+  EXPECT_DOUBLE_EQ(with_number(base, "errors.gyro_deg", 0.25).errors.gyro_deg, 0.25);
+  EXPECT_EQ(message_of([&] { number_at(base, "object"); }), "object: is not a numeric field");
+}
+
+TEST(Scenario, NumericPathsListEveryNumberAndNothingElse) {
+  const auto paths = numeric_paths();
+  const auto has = [&](const std::string& p) { return std::find(paths.begin(), paths.end(), p) != paths.end(); };
+  EXPECT_TRUE(has("plan.stage1.alpha_step_deg"));
+  EXPECT_TRUE(has("errors.gyro_deg"));
+  EXPECT_TRUE(has("plan.motion.dfm_to_object_rate_ratio"));
+  EXPECT_FALSE(has("object"));
+  EXPECT_FALSE(has("errors.distribution"));
+  for (const auto& p : paths) EXPECT_NO_THROW(number_at(Scenario{}, p)) << p;
+}

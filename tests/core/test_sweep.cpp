@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include "compensim/errors.h"
+#include "compensim/result_io.h"
+#include "compensim/sweep.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+namespace {
+Scenario quick(const char* name, std::uint64_t trials = 2000) {
+  Scenario s = fixtures::preset(name);
+  s.trials = trials;
+  return s;
+}
+}  // namespace
+
+TEST(Sweep, StepNinetyIsKeptAndMarkedDegenerate) {
+  const SweepResult r = run_sweep(quick("small-object-paper"), {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}},
+                                  all_estimators());
+  ASSERT_EQ(r.points.size(), 4u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(r.points[i].degenerate.empty());
+    EXPECT_GT(r.points[i].result.estimators[0].chained.H.rel_rms_pct, 0);
+  }
+  EXPECT_DOUBLE_EQ(r.points[3].value, 90);
+  EXPECT_NE(r.points[3].degenerate.find("paper: stage 1"), std::string::npos) << r.points[3].degenerate;
+  EXPECT_NE(r.points[3].degenerate.find("refined: stage 1"), std::string::npos);
+  const auto doc = sweep_document(r);
+  EXPECT_TRUE(doc["points"][3].contains("degenerate"));
+  EXPECT_FALSE(doc["points"][3].contains("estimators"));
+  EXPECT_TRUE(doc["points"][0].contains("estimators"));
+}
+
+TEST(Sweep, AnEstimatorDegenerateAtOnePointIsMarkedAlone) {
+  // Step 75: no 180° position, so only paper-pm is degenerate.
+  const SweepResult r = run_sweep(quick("small-object-paper"), {{"plan.stage1.alpha_step_deg", {75}}, {}}, all_estimators());
+  EXPECT_TRUE(r.points[0].degenerate.empty());
+  EXPECT_TRUE(r.points[0].result.estimators[0].degenerate.empty());
+  EXPECT_NE(r.points[0].result.estimators[1].degenerate.find("180"), std::string::npos);
+  EXPECT_EQ(sweep_document(r)["points"][0]["estimators"]["paper-pm"].count("degenerate"), 1u);
+}
+
+TEST(Sweep, PointEqualsTheSameRunAlone) {
+  const Scenario base = quick("small-object-paper", 9000);
+  const SweepResult r = run_sweep(base, {{"errors.gyro_deg", {0.1, 0.25}}, {}}, all_estimators());
+  const StudyResult alone = run_study(with_number(base, "errors.gyro_deg", 0.25), all_estimators());
+  auto a = run_document(r.points[1].result), b = run_document(alone);
+  for (auto* doc : {&a, &b}) {
+    doc->erase("elapsed_s");
+    doc->erase("threads");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST(Sweep, TwoParametersRunEveryPairFirstAxisOuter) {
+  std::vector<std::pair<double, double>> order;
+  const SweepResult r = run_sweep(quick("small-object-paper", 500),
+                                  {{"plan.stage1.alpha_step_deg", {45, 60}}, SweepAxis{"errors.gyro_deg", {0.1, 0.2, 0.3}}},
+                                  {EstimatorKind::Paper}, {},
+                                  [&](std::size_t, const SweepPoint& p) { order.emplace_back(p.value, *p.value2); });
+  ASSERT_EQ(r.points.size(), 6u);
+  const std::vector<std::pair<double, double>> expected = {{45, 0.1}, {45, 0.2}, {45, 0.3}, {60, 0.1}, {60, 0.2}, {60, 0.3}};
+  EXPECT_EQ(order, expected);
+  EXPECT_DOUBLE_EQ(r.points[4].result.scenario.errors.gyro_deg, 0.2);
+  EXPECT_DOUBLE_EQ(r.points[4].result.scenario.plan.stage1.alpha_step_deg, 60);
+  // More gyro error, more error in a: monotone along the second axis at this trial count.
+  EXPECT_LT(r.points[3].result.estimators[0].chained.a.rel_rms_pct, r.points[5].result.estimators[0].chained.a.rel_rms_pct);
+}
+
+TEST(Sweep, InvalidPointsAndPathsAreRejectedBeforeAnyTrial) {
+  const Scenario base = quick("small-object-paper");
+  try {
+    run_sweep(base, {{"plan.stage1.alpha_step_deg", {30, 0}}, {}}, all_estimators());
+    FAIL() << "accepted a zero step";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "sweep point plan.stage1.alpha_step_deg=0: plan.stage1.alpha_step_deg: must be > 0, got 0");
+  }
+  EXPECT_THROW(run_sweep(base, {{"object", {1}}, {}}, all_estimators()), InputError);
+  EXPECT_THROW(run_sweep(base, {{"plan.stage1.no_such", {1}}, {}}, all_estimators()), InputError);
+  EXPECT_THROW(run_sweep(base, {{"errors.gyro_deg", {0.1}}, SweepAxis{"errors.gyro_deg", {0.2}}}, all_estimators()),
+               InputError);
+}
