@@ -20,8 +20,7 @@ double draw(TrialRng& rng, double width) {
 struct Trig {
   double c, s;
 };
-inline Trig deviate(double cos_nominal, double sin_nominal, double deviation_rad) {
-  const SinCos d = small_angle_sincos(deviation_rad);
+inline Trig deviate(double cos_nominal, double sin_nominal, SinCos d) {
   return {cos_nominal * d.cos - sin_nominal * d.sin, sin_nominal * d.cos + cos_nominal * d.sin};
 }
 
@@ -81,13 +80,15 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
   const auto& s1 = plan_.stage1();
   resize_like(out.stage1_uT, s1.size());
   if (record) record->stage1.resize(s1.size());
+  // A still carrier's one deviation has one sine and cosine: taken once, not per reading.
   double gyro = moving ? 0.0 : draw<D>(rng, gyro_rad_);
+  SinCos gyro_trig = small_angle_sincos(gyro);
   for (std::size_t i = 0; i < s1.size(); ++i) {
-    if (moving) gyro = draw<D>(rng, gyro_rad_);
+    if (moving) gyro_trig = small_angle_sincos(gyro = draw<D>(rng, gyro_rad_));
     const double dfm = draw<D>(rng, e.dfm_angle_rad);
     const double mag = draw<D>(rng, e.magnetometer_uT);
-    out.stage1_uT[i] = output(deviate(s1[i].cos_j, s1[i].sin_j, gyro),
-                              deviate(s1[i].cos_alpha, s1[i].sin_alpha, dfm), 0.0, mag);
+    out.stage1_uT[i] = output(deviate(s1[i].cos_j, s1[i].sin_j, gyro_trig),
+                              deviate(s1[i].cos_alpha, s1[i].sin_alpha, small_angle_sincos(dfm)), 0.0, mag);
     if (record) record->stage1[i] = {gyro, dfm, mag};
   }
 
@@ -101,13 +102,14 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
     record->stage2_on.resize(s2.size());
   }
   gyro = moving ? 0.0 : draw<D>(rng, gyro_rad_);
+  gyro_trig = small_angle_sincos(gyro);
   for (std::size_t i = 0; i < s2.size(); ++i) {
-    if (moving) gyro = draw<D>(rng, gyro_rad_);
+    if (moving) gyro_trig = small_angle_sincos(gyro = draw<D>(rng, gyro_rad_));
     const double dfm = draw<D>(rng, e.dfm_angle_rad);
     const double mag_off = draw<D>(rng, e.magnetometer_uT);
     const double mag_on = draw<D>(rng, e.magnetometer_uT);
-    const Trig j = deviate(s2[i].cos_j, s2[i].sin_j, gyro);
-    const Trig alpha = deviate(s2[i].cos_alpha, s2[i].sin_alpha, dfm);
+    const Trig j = deviate(s2[i].cos_j, s2[i].sin_j, gyro_trig);
+    const Trig alpha = deviate(s2[i].cos_alpha, s2[i].sin_alpha, small_angle_sincos(dfm));
     out.stage2_off_uT[i] = output(j, alpha, 0.0, mag_off);
     out.stage2_on_uT[i] = output(j, alpha, 1.0, mag_on);
     if (record) {
@@ -121,11 +123,11 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
   resize_like(out.stage3_uT, s3.size());
   if (record) record->stage3.resize(s3.size());
   const double park = draw<D>(rng, e.dfm_angle_rad);
-  const Trig alpha = deviate(s3.front().cos_alpha, s3.front().sin_alpha, park);
+  const Trig alpha = deviate(s3.front().cos_alpha, s3.front().sin_alpha, small_angle_sincos(park));
   for (std::size_t k = 0; k < s3.size(); ++k) {
     const double attitude = draw<D>(rng, gyro_rad_);
     const double mag = draw<D>(rng, e.magnetometer_uT);
-    out.stage3_uT[k] = output(deviate(s3[k].cos_j, s3[k].sin_j, attitude), alpha, 0.0, mag);
+    out.stage3_uT[k] = output(deviate(s3[k].cos_j, s3[k].sin_j, small_angle_sincos(attitude)), alpha, 0.0, mag);
     if (record) record->stage3[k] = {attitude, park, mag};
   }
 }

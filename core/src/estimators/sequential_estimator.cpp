@@ -43,7 +43,8 @@ class SequentialEstimator final : public Estimator {
     out.stage2_Z_uT = truth_.a_m * truth_.Z_uT / a_m;
 
     // Stage 3 isolated: from the true H, Z.
-    out.stage3_ok = stage3_.solve(r.stage3_uT.data(), truth_.H_uT, truth_.Z_uT, out.stage3_a, out.stage3_P_uT);
+    const typename Stage3::Projection stage3_sums = stage3_.project(r.stage3_uT.data());
+    out.stage3_ok = stage3_.solve(stage3_sums, truth_.H_uT, truth_.Z_uT, out.stage3_a, out.stage3_P_uT);
 
     // Chained: eq. (8)/(16) with the estimated H1, Z1, then stage 3 from the estimated H, Z.
     Quantities& q = out.chained;
@@ -52,7 +53,7 @@ class SequentialEstimator final : public Estimator {
     q.H_uT = x1(0) / a_m;
     q.Z_uT = x1(1) / a_m;
     out.chained_ok = out.stage1_ok && a_m_ok &&
-                     stage3_.solve(r.stage3_uT.data(), q.H_uT, q.Z_uT, q.a, q.P_uT);
+                     stage3_.solve(stage3_sums, q.H_uT, q.Z_uT, q.a, q.P_uT);
   }
 
  private:

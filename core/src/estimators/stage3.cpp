@@ -33,12 +33,14 @@ PaperStage3::PaperStage3(const NominalPlan& plan, const Truth& truth, const char
   pinv_ = least_squares_operator(B);
 }
 
-bool PaperStage3::solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const {
-  const Eigen::Map<const Eigen::VectorXd> T(outputs_uT, pinv_.cols());
-  const Eigen::Vector3d y = pinv_ * T;
+PaperStage3::Projection PaperStage3::project(const double* outputs_uT) const {
+  return pinv_ * Eigen::Map<const Eigen::VectorXd>(outputs_uT, pinv_.cols());
+}
+
+bool PaperStage3::solve(const Projection& y, double H_uT, double Z_uT, double& a, double& P_uT) const {
   // Ĥ or Ẑ ≈ 0 makes the column scaling singular: an ill-conditioned trial, not averaged in.
-  if (!(std::fabs(H_uT) > 1e-9 * std::hypot(H_uT, Z_uT) && std::fabs(Z_uT) > 1e-9 * std::hypot(H_uT, Z_uT)))
-    return false;
+  const double scale = std::fabs(H_uT) + std::fabs(Z_uT);
+  if (!(std::fabs(H_uT) > 1e-9 * scale && std::fabs(Z_uT) > 1e-9 * scale)) return false;
   const double x1 = y(0) / H_uT, x2 = y(1) / Z_uT;
   a = 0.5 * (x1 + x2) - 1.0;  // METHOD.md §3: a = (x1 + x2)/2 − 1
   P_uT = y(2);                // P = x3
@@ -73,15 +75,19 @@ RefinedStage3::RefinedStage3(const NominalPlan& plan, const Truth& truth, const 
   s_cs_ = centred_cos_.dot(centred_sin_);
 }
 
-bool RefinedStage3::solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const {
+RefinedStage3::Projection RefinedStage3::project(const double* outputs_uT) const {
   const Eigen::Map<const Eigen::VectorXd> T(outputs_uT, centred_cos_.size());
+  return {centred_cos_.dot(T), centred_sin_.dot(T), T.sum() * inverse_count_};
+}
+
+bool RefinedStage3::solve(const Projection& p, double H_uT, double Z_uT, double& a, double& P_uT) const {
   // u_k = Ĥ cos ĵ_k + Ẑ sin ĵ_k; the LS slope (1 + a) = Σ(u−ū)T / Σ(u−ū)², P = T̄ − (1+a) ū.
-  const double s_uT = H_uT * centred_cos_.dot(T) + Z_uT * centred_sin_.dot(T);
+  const double s_uT = H_uT * p.centred_cos_T + Z_uT * p.centred_sin_T;
   const double s_uu = H_uT * H_uT * s_cc_ + 2 * H_uT * Z_uT * s_cs_ + Z_uT * Z_uT * s_ss_;
   if (!(s_uu > 1e-18 * (H_uT * H_uT + Z_uT * Z_uT) * (s_cc_ + s_ss_))) return false;
   const double slope = s_uT / s_uu;
   a = slope - 1.0;
-  P_uT = T.sum() * inverse_count_ - slope * (H_uT * mean_cos_ + Z_uT * mean_sin_);
+  P_uT = p.mean_T - slope * (H_uT * mean_cos_ + Z_uT * mean_sin_);
   return std::isfinite(a) && std::isfinite(P_uT);
 }
 

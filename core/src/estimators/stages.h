@@ -30,13 +30,19 @@ Stage2Weights paper_stage2(const NominalPlan& plan, double reference_field_uT, c
 /// difference has no constant term, METHOD.md §1).
 Stage2Weights refined_stage2(const NominalPlan& plan, double reference_field_uT, const char* estimator);
 
+/// Stage 3 runs in two steps so that the chained and the isolated solves of one trial share
+/// the pass over its outputs: `project` reduces the outputs to the few sums the solution needs,
+/// `solve` finishes for a given (Ĥ, Ẑ).
+
 /// `paper` stage 3 (eq. (9)/(17), §3.1): rows [Ĥ cos ĵ_k, Ẑ sin ĵ_k, 1] → X_T = [x1, x2, x3],
 /// a = (x1 + x2)/2 − 1, P = x3.
 class PaperStage3 {
  public:
+  using Projection = Eigen::Vector3d;  ///< B⁺T
   PaperStage3(const NominalPlan& plan, const Truth& truth, const char* estimator);
+  Projection project(const double* outputs_uT) const;
   /// false when Ĥ or Ẑ is ≈ 0 (the scaled design is then singular) or a result is not finite.
-  bool solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const;
+  bool solve(const Projection& y, double H_uT, double Z_uT, double& a, double& P_uT) const;
 
  private:
   // The design is B·diag(Ĥ, Ẑ, 1) with B = [cos ĵ, sin ĵ, 1] fixed by the plan, so
@@ -47,8 +53,12 @@ class PaperStage3 {
 /// `refined` stage 3: rows [Ĥ cos ĵ_k + Ẑ sin ĵ_k, 1] → (1 + a), P (two unknowns).
 class RefinedStage3 {
  public:
+  struct Projection {
+    double centred_cos_T, centred_sin_T, mean_T;  ///< Σ(c−c̄)T, Σ(s−s̄)T, T̄
+  };
   RefinedStage3(const NominalPlan& plan, const Truth& truth, const char* estimator);
-  bool solve(const double* outputs_uT, double H_uT, double Z_uT, double& a, double& P_uT) const;
+  Projection project(const double* outputs_uT) const;
+  bool solve(const Projection& p, double H_uT, double Z_uT, double& a, double& P_uT) const;
 
  private:
   // Closed-form two-unknown least squares on centred regressors (exact, and as well
