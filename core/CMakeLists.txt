@@ -8,6 +8,7 @@ add_library(compensim_core STATIC
   src/nominal_plan.cpp
   src/presets.cpp
   src/result_io.cpp
+  src/result_views.cpp
   src/scenario.cpp
   src/simulator.cpp
   src/statistics.cpp

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "compensim/result_views.h"
+
 namespace compensim {
 namespace {
 
@@ -27,26 +29,12 @@ json field(const FieldStats& f) {
               {"n", f.count}};
 }
 
-/// (view, quantity name, stats) in the order of the JSON schema.
+/// (view, quantity name, stats) in the order of the JSON schema; "field" is written apart.
 template <class Visit>
 void for_each_quantity(const EstimatorResult& r, Visit&& visit) {
-  const ChainedStats& c = r.chained;
-  visit("chained", "H", c.H);
-  visit("chained", "Z", c.Z);
-  visit("chained", "a", c.a);
-  visit("chained", "P", c.P);
-  visit("chained", "a_m", c.a_m);
-  visit("chained", "P_m", c.P_m);
-  if (!r.has_isolated) return;
-  const IsolatedStats& s = r.isolated;
-  visit("stage1", "H1", s.stage1_H1);
-  visit("stage1", "Z1", s.stage1_Z1);
-  visit("stage1", "P_m", s.stage1_P_m);
-  visit("stage2", "a_m", s.stage2_a_m);
-  visit("stage2", "H", s.stage2_H);
-  visit("stage2", "Z", s.stage2_Z);
-  visit("stage3", "a", s.stage3_a);
-  visit("stage3", "P", s.stage3_P);
+  for (ResultView view : all_views())
+    for (const std::string& name : view_quantities(view))
+      if (const QuantityStats* q = quantity_stats(r, view, name)) visit(to_string(view), name.c_str(), *q);
 }
 
 json estimator(const EstimatorResult& r) {
