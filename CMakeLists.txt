@@ -15,13 +15,30 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 option(COMPENSIM_BUILD_TESTS "Build the test suite" ON)
 option(COMPENSIM_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+option(COMPENSIM_BUILD_GUI "Build the Qt/Qwt/VTK parts: plots, the desktop application and the report" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+if(COMPENSIM_BUILD_GUI)
+  # Qt 6 where Qwt and VTK are built for it; Qt 5.15 on Debian 12/13 (README, "Qt 5 and Qt 6").
+  find_package(QT NAMES Qt6 Qt5 REQUIRED COMPONENTS Widgets)
+  find_package(Qt${QT_VERSION_MAJOR} 5.15 REQUIRED COMPONENTS Widgets Svg PrintSupport Test LinguistTools)
+  find_package(Qwt REQUIRED)
+  # Debian's VTK 9.1 configuration fails on VTK::mpi unless MPI is found first.
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+               RenderingAnnotation RenderingFreeType IOImage InteractionStyle GUISupportQt)
+  find_package(OpenGL REQUIRED)
+  find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)  # headless report only, never the GUI
+endif()
+
 add_subdirectory(core)
+if(COMPENSIM_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(COMPENSIM_BUILD_TESTS)

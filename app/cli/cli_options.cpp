@@ -89,8 +89,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     o.command = "help";
     return o;
   }
-  if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep")
-    throw InputError("unknown command '" + o.command + "'; commands: presets, preset, run, sweep (see --help)");
+  if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
+      o.command != "report")
+    throw InputError("unknown command '" + o.command + "'; commands: presets, preset, run, sweep, report (see --help)");
 
   std::size_t i = 1;
   const auto value_of = [&](const std::string& option) -> std::string {
@@ -113,6 +114,15 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     } else if (a == "--json") o.json_path = value_of(a);
     else if (a == "--csv") o.csv_path = value_of(a);
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--out") o.out_dir = value_of(a);
+    else if (a == "--figure-size") {
+      const std::string size = value_of(a);
+      const auto x = size.find('x');
+      if (x == std::string::npos) throw InputError("--figure-size: expected WIDTHxHEIGHT in pixels, got '" + size + "'");
+      o.figure_width_px = static_cast<int>(parse_whole(a, size.substr(0, x), 200));
+      o.figure_height_px = static_cast<int>(parse_whole(a, size.substr(x + 1), 150));
+      if (o.figure_width_px > 8000 || o.figure_height_px > 8000) throw InputError("--figure-size: at most 8000x8000");
+    }
     else if (a == "--param") param_path = value_of(a);
     else if (a == "--param2") param2_path = value_of(a);
     else if (a == "--values") values1 = parse_values(a, value_of(a));
@@ -130,9 +140,12 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   }
   if (o.scenario.empty()) throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
-  if (o.command == "sweep") {
-    if (!param_path) throw InputError("sweep: --param PATH is required");
-    if (!values1) throw InputError("sweep: --values or --range is required for --param");
+  if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
+  if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
+  const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
+  if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
+    if (!param_path) throw InputError(o.command + ": --param PATH is required");
+    if (!values1) throw InputError(o.command + ": --values or --range is required for --param");
     o.param = SweepAxis{*param_path, *values1};
     if (param2_path) {
       if (!values2) throw InputError("sweep: --values2 or --range2 is required for --param2");
@@ -140,8 +153,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     } else if (values2) {
       throw InputError("sweep: --values2/--range2 given without --param2");
     }
-  } else if (param_path || param2_path || values1 || values2) {
-    throw InputError(o.command + ": --param/--values/--range belong to sweep");
+  } else if (!optional_sweep && (param_path || param2_path || values1 || values2)) {
+    throw InputError(o.command + ": --param/--values/--range belong to sweep and report");
   }
   return o;
 }
@@ -182,6 +195,8 @@ std::string usage() {
   compensim-cli run SCENARIO [options]        one Monte Carlo study
   compensim-cli sweep SCENARIO --param PATH (--values v1,v2,... | --range from:to:step)
                 [--param2 PATH (--values2 ... | --range2 ...)] [options]
+  compensim-cli report SCENARIO --out DIR [--param ... as sweep] [--figure-size WxH] [options]
+                                              headless figures, report.html, results.json/.csv
 
 SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
 options:

@@ -14,7 +14,7 @@
 namespace compensim::cli {
 
 struct CliOptions {
-  std::string command;   ///< presets | preset | run | sweep
+  std::string command;   ///< presets | preset | run | sweep | report
   std::string scenario;  ///< preset name or scenario file path
   std::optional<std::uint64_t> trials, seed;
   unsigned threads = 0;
@@ -22,8 +22,11 @@ struct CliOptions {
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set PATH=VALUE, in order
   std::optional<std::string> json_path, csv_path;              ///< "-" = stdout (json only)
   bool quiet = false;
-  // sweep
+  // sweep (and report, where a sweep replaces the default studies)
   std::optional<SweepAxis> param, param2;
+  // report
+  std::optional<std::string> out_dir;
+  int figure_width_px = 1000, figure_height_px = 620;
 };
 
 /// Parses argv[1..]; throws InputError.

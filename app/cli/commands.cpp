@@ -81,6 +81,7 @@ int run_command(const CliOptions& o, std::ostream& out) {
   if (o.command == "preset") return preset(o, out);
   if (o.command == "run") return run(o, out);
   if (o.command == "sweep") return sweep(o, out);
+  if (o.command == "report") throw std::runtime_error("report is run by compensim-report");
   throw InputError("unknown command '" + o.command + "'");
 }
 

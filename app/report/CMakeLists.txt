@@ -1,0 +1,10 @@
+# The headless report: Qwt figures on Qt's offscreen platform, VTK figures through OSMesa.
+add_library(compensim_report_lib STATIC headless_vtk.cpp report_builder.cpp)
+target_include_directories(compensim_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(compensim_report_lib PUBLIC compensim_plots compensim_cli_lib ${OSMESA_LIBRARY}
+                      VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOImage)
+
+# OSMesa before VTK, and the glX shim in this executable only (README, "Headless rendering").
+add_executable(compensim-report main.cpp osmesa_glx_shim.cpp)
+target_link_libraries(compensim-report PRIVATE ${OSMESA_LIBRARY} compensim_report_lib)
+vtk_module_autoinit(TARGETS compensim_report_lib MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

@@ -1,0 +1,69 @@
+#include "headless_vtk.h"
+
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include <GL/osmesa.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+namespace compensim::report {
+namespace {
+
+/// Receives the render window's error events (VTK then does not log them itself) and prints
+/// them, except the one GLEW raises when it finds no GLX display: GL still loads through the
+/// OSMesa shim, so that message is noise. Every other message is kept.
+void print_unless_glew_without_glx(vtkObject*, unsigned long, void*, void* call_data) {
+  const char* text = static_cast<const char*>(call_data);
+  if (!text || std::strstr(text, "GLEW could not be initialized: Unknown error")) return;
+  std::fprintf(stderr, "%s", text);
+}
+
+}  // namespace
+
+void render_png_headless(vtkRenderer* renderer, int width, int height, const std::string& path) {
+  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!context) throw std::runtime_error("OSMesa: cannot create an offscreen GL context");
+  std::vector<unsigned char> buffer(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(context);
+    throw std::runtime_error("OSMesa: cannot make the offscreen context current");
+  }
+  {
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkNew<vtkCallbackCommand> on_error;
+    on_error->SetCallback(print_unless_glew_without_glx);
+    window->AddObserver(vtkCommand::ErrorEvent, on_error);
+    window->SetOwnContext(false);  // the context is ours, made current above
+    window->SetSize(width, height);
+    window->SetIsCurrent(true);
+    window->SetReadyForRendering(true);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> capture;
+    capture->SetInput(window);
+    capture->ReadFrontBufferOff();
+    capture->Update();
+    const std::string temporary = path + ".tmp.png";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(temporary.c_str());
+    writer->SetInputConnection(capture->GetOutputPort());
+    writer->Write();
+    window->RemoveRenderer(renderer);
+    if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0) {
+      std::remove(temporary.c_str());
+      OSMesaDestroyContext(context);
+      throw std::runtime_error("cannot write " + path);
+    }
+  }
+  OSMesaDestroyContext(context);
+}
+
+}  // namespace compensim::report

@@ -1,0 +1,39 @@
+// compensim-report: the headless side of `compensim-cli report` (CLI.md). compensim-cli hands
+// `report` over to this program so that the plain CLI needs no Qt, Qwt or VTK at all.
+#include <cstdlib>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <iostream>
+
+#include <QApplication>
+
+#include "cli_options.h"
+#include "compensim/errors.h"
+#include "report_builder.h"
+
+int main(int argc, char** argv) {
+  using namespace compensim;
+  // No display needed: Qt draws the 2-D figures on its offscreen platform.
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {  // Qt wants a private one (0700)
+    const std::string runtime = "/tmp/compensim-runtime-" + std::to_string(getuid());
+    mkdir(runtime.c_str(), 0700);
+    qputenv("XDG_RUNTIME_DIR", runtime.c_str());
+  }
+  try {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] != "report") args.insert(args.begin(), "report");
+    const cli::CliOptions options = cli::parse_command_line(args);
+    int qt_argc = 1;
+    QApplication app(qt_argc, argv);
+    report::write_report(options);
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "compensim-cli: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "compensim-cli: error: " << e.what() << "\n";
+    return 1;
+  }
+}

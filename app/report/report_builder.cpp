@@ -1,0 +1,347 @@
+#include "report_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <QImage>
+#include <QString>
+
+#include "compensim/errors.h"
+#include "compensim/result_io.h"
+#include "compensim/result_views.h"
+#include "error_plot.h"
+#include "headless_vtk.h"
+#include "output.h"
+#include "param_labels.h"
+#include "progress_reporter.h"
+#include "surface_scene.h"
+
+namespace compensim::report {
+namespace {
+
+namespace fs = std::filesystem;
+using widgets::fieldLabel;
+
+struct Figure {
+  std::string file;     ///< PNG name inside the report folder
+  std::string caption;  ///< HTML
+};
+
+struct SweepStudy {
+  std::string id;     ///< file stem
+  std::string title;  ///< HTML heading
+  SweepSpec spec;
+};
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double v, int precision = 4) {
+  if (!std::isfinite(v)) return "&ndash;";
+  std::ostringstream out;
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+std::string join(const std::vector<double>& values) {
+  std::ostringstream out;
+  out.precision(6);
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
+  return out.str();
+}
+
+std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
+  std::string out;
+  for (EstimatorKind k : kinds) {
+    const char* style = k == EstimatorKind::Paper ? "solid line, circles"
+                        : k == EstimatorKind::PaperPm ? "dashed line, squares" : "dotted line, triangles";
+    out += (out.empty() ? "" : "; ") + std::string(to_string(k)) + " (" + style + ")";
+  }
+  return out;
+}
+
+/// The paper's plan studies (issue: "error vs stage-1 α step, stage-2 α step, stage-3 j step,
+/// and for a large object vs the DFM-to-carrier rate ratio"), each over values that span the
+/// paper's choice, plus the stage-1 step × ΔG surface.
+std::vector<SweepStudy> default_sweeps(const Scenario& s) {
+  std::vector<SweepStudy> sweeps = {
+      {"stage1-alpha-step", "Stage 1: DFM step", {{"plan.stage1.alpha_step_deg", {10, 15, 20, 30, 36, 40, 45, 60, 72, 90, 120}}, {}}},
+      {"stage2-alpha-step", "Stage 2: DFM step with the reference source", {{"plan.stage2.alpha_step_deg", {30, 45, 60, 90, 120, 180, 360}}, {}}},
+  };
+  const double span = s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg;
+  std::vector<double> j_steps;
+  for (double fraction : {1.0 / 200, 1.0 / 100, 1.0 / 40, 1.0 / 20, 1.0 / 12, 1.0 / 8, 1.0 / 6, 1.0 / 4, 1.0 / 3})
+    j_steps.push_back(std::round(span * fraction * 1000) / 1000);
+  sweeps.push_back({"stage3-j-step", "Stage 3: carrier attitude step", {{"plan.stage3.j_step_deg", j_steps}, {}}});
+  if (s.object == ObjectKind::Large)
+    sweeps.push_back({"dfm-rate-ratio", "Large object: DFM-to-carrier rate ratio",
+                      {{"plan.motion.dfm_to_object_rate_ratio", {10, 20, 50, 100, 200, 500, 1000}}, {}}});
+  const double gyro = s.errors.gyro_deg > 0 ? s.errors.gyro_deg : 0.5;
+  std::vector<double> gyros;
+  for (int k = 1; k <= 10; ++k) gyros.push_back(std::round(gyro * 0.2 * k * 1e6) / 1e6);
+  sweeps.push_back({"surface-stage1-step-gyro", "Stage-1 DFM step × gyro-horizon error",
+                    {{"plan.stage1.alpha_step_deg", {15, 20, 30, 36, 45, 60}}, SweepAxis{"errors.gyro_deg", gyros}}});
+  return sweeps;
+}
+
+class ReportWriter {
+ public:
+  ReportWriter(const cli::CliOptions& o, Scenario scenario) : o_(o), scenario_(std::move(scenario)), dir_(*o.out_dir) {
+    std::error_code error;
+    fs::create_directories(dir_, error);
+    if (error || !fs::is_directory(dir_))
+      throw std::runtime_error("cannot create the report folder " + dir_.string() + ": " + error.message());
+  }
+
+  void write_text(const std::string& name, const std::string& content) {
+    cli::write_file_atomically((dir_ / name).string(), content);
+  }
+
+  RunOptions run_options(cli::ProgressReporter& progress) const {
+    RunOptions options;
+    options.threads = o_.threads;
+    options.on_progress = [&progress](const Progress& p) { progress.update(p); };
+    return options;
+  }
+
+  StudyResult run_scenario() {
+    cli::ProgressReporter progress("report: " + scenario_.name, o_.quiet);
+    StudyResult r = run_study(scenario_, o_.estimators, run_options(progress));
+    progress.finish();
+    return r;
+  }
+
+  SweepResult run(const SweepStudy& study, std::size_t index, std::size_t count) {
+    cli::ProgressReporter progress("report: sweep " + std::to_string(index + 1) + "/" + std::to_string(count) + " " + study.id,
+                                   o_.quiet);
+    SweepResult r = run_sweep(scenario_, study.spec, o_.estimators, run_options(progress));
+    progress.finish();
+    return r;
+  }
+
+  /// The line figure of a 1-D sweep (or the first slice of a 2-D one).
+  Figure line_figure(const SweepResult& sweep, const std::string& id) {
+    widgets::ErrorPlot plot;
+    plot.setLogScale(true);
+    const auto& xs = sweep.spec.first.values;
+    plot.setLogX(*std::min_element(xs.begin(), xs.end()) > 0 &&
+                 *std::max_element(xs.begin(), xs.end()) >= 50 * *std::min_element(xs.begin(), xs.end()));
+    plot.setSweep(sweep, ResultView::Chained, {"H", "Z", "a", "P"}, sweep.points.size());
+    plot.resize(o_.figure_width_px, o_.figure_height_px);
+    plot.replot();
+    const std::string file = "fig-" + id + ".png";
+    save_atomically(file, [&](const std::string& path) { return plot.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px}); });
+    std::string degenerate;
+    for (const auto& p : sweep.points)
+      if (!p.degenerate.empty()) degenerate += (degenerate.empty() ? "" : ", ") + number(p.value);
+    std::string caption = "Relative RMS error (log scale) of H, Z, a and P, whole method (chained), against " +
+                          html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
+                          std::to_string(sweep.base.trials) + " trials per point, seed " + std::to_string(sweep.base.seed) +
+                          "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals.";
+    if (sweep.spec.second)
+      caption += " Slice at " + html_escape(fieldLabel(sweep.spec.second->path).name.toStdString()) + " = " +
+                 number(sweep.spec.second->values[0]) + ".";
+    if (!degenerate.empty()) caption += " Degenerate plans (dashed vertical lines, not plotted): " + degenerate + ".";
+    return {file, caption};
+  }
+
+  /// One VTK surface per estimator of a 2-D sweep: the Earth-field vector error.
+  std::vector<Figure> surface_figures(const SweepResult& sweep, const std::string& id) {
+    std::vector<Figure> figures;
+    const widgets::SurfaceTitles titles{fieldLabel(sweep.spec.first.path).withUnit().toStdString(),
+                                        fieldLabel(sweep.spec.second->path).withUnit().toStdString(),
+                                        "|(H, Z)| error, %"};
+    for (EstimatorKind kind : o_.estimators) {
+      widgets::SurfaceScene scene;
+      if (scene.setSweep(sweep, kind, ResultView::Chained, "field", titles) == 0) continue;
+      const std::string file = id + "-" + to_string(kind) + ".png";
+      render_png_headless(scene.renderer(), o_.figure_width_px, o_.figure_height_px, (dir_ / file).string());
+      figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " + std::string(to_string(kind)) +
+                                   ", over " + html_escape(titles.x) + " × " + html_escape(titles.y) + ". " +
+                                   std::to_string(sweep.base.trials) + " trials per point, seed " +
+                                   std::to_string(sweep.base.seed) + ". Holes: degenerate plans."});
+    }
+    return figures;
+  }
+
+  template <class Save>
+  void save_atomically(const std::string& name, Save&& save) {
+    const fs::path final_path = dir_ / name, temporary = dir_ / (name + ".tmp.png");
+    if (!save(temporary.string())) throw std::runtime_error("cannot write " + final_path.string());
+    std::error_code error;
+    fs::rename(temporary, final_path, error);
+    if (error) throw std::runtime_error("cannot write " + final_path.string() + ": " + error.message());
+  }
+
+  const Scenario& scenario() const { return scenario_; }
+  const cli::CliOptions& options() const { return o_; }
+
+ private:
+  const cli::CliOptions& o_;
+  Scenario scenario_;
+  fs::path dir_;
+};
+
+std::string scenario_table(const Scenario& s) {
+  std::string html = "<table><tr><th>field</th><th>value</th><th>unit</th></tr>\n";
+  const auto row = [&](const std::string& name, const std::string& value, const std::string& unit) {
+    html += "<tr><td>" + html_escape(name) + "</td><td>" + html_escape(value) + "</td><td>" + html_escape(unit) + "</td></tr>\n";
+  };
+  row("Name", s.name, "");
+  row("Object", to_string(s.object), "");
+  row("Error distribution", to_string(s.errors.distribution), "");
+  if (s.object == ObjectKind::Large) row("Motion profile", to_string(s.plan.motion.profile), "");
+  for (const std::string& path : numeric_paths()) {
+    if (s.object == ObjectKind::Small && path.rfind("plan.motion.", 0) == 0) continue;
+    const auto label = fieldLabel(path);
+    std::ostringstream value;
+    value.precision(10);
+    value << number_at(s, path);
+    row(label.name.toStdString() + "  (" + path + ")", value.str(), label.unit.toStdString());
+  }
+  return html + "</table>\n";
+}
+
+std::string result_tables(const StudyResult& r) {
+  std::string html;
+  for (const auto& e : r.estimators) {
+    html += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n";
+    if (!e.degenerate.empty()) {
+      html += "<p>Degenerate plan: " + html_escape(e.degenerate) + "</p>\n";
+      continue;
+    }
+    html += "<p>Failed trials (ill-conditioned or a<sub>m</sub> &asymp; 0, not averaged): " + std::to_string(e.failed_trials) +
+            "</p>\n<table><tr><th>view</th><th>quantity</th><th>true</th><th>mean</th><th>bias</th><th>std</th>"
+            "<th>rel. RMS, %</th><th>95 % CI, %</th></tr>\n";
+    for (ResultView view : all_views())
+      for (const std::string& q : view_quantities(view)) {
+        const auto summary = error_summary(e, view, q);
+        if (!summary) continue;
+        const QuantityStats* s = quantity_stats(e, view, q);
+        const std::string unit = widgets::quantityUnit(q).toStdString();
+        html += "<tr><td>" + html_escape(widgets::viewLabel(view).toStdString()) + "</td><td>" +
+                html_escape(widgets::quantityLabel(q).toStdString()) + (unit.empty() ? "" : ", " + unit) + "</td><td>" +
+                (s ? number(s->truth, 6) : "") + "</td><td>" + (s ? number(s->mean, 8) : "") + "</td><td>" +
+                (s ? number(s->bias, 3) : "") + "</td><td>" + (s ? number(s->std, 3) : "") + "</td><td>" +
+                number(summary->rel_rms_pct) + "</td><td>" + number(summary->ci95_low_pct) + " &ndash; " +
+                number(summary->ci95_high_pct) + "</td></tr>\n";
+      }
+    html += "</table>\n";
+  }
+  return html;
+}
+
+std::string sweep_table(const SweepResult& sweep) {
+  const auto label = fieldLabel(sweep.spec.first.path);
+  std::string html = "<table><tr><th>" + html_escape(label.withUnit().toStdString()) + "</th>";
+  if (sweep.spec.second) html += "<th>" + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) + "</th>";
+  html += "<th>estimator</th><th>H, %</th><th>Z, %</th><th>|(H, Z)|, %</th><th>a, %</th><th>P, %</th><th>a<sub>m</sub>, %</th><th>P<sub>m</sub>, %</th></tr>\n";
+  for (const auto& p : sweep.points) {
+    std::string lead = "<td>" + number(p.value, 6) + "</td>";
+    if (p.value2) lead += "<td>" + number(*p.value2, 6) + "</td>";
+    if (!p.degenerate.empty()) {
+      html += "<tr>" + lead + "<td colspan=\"8\">degenerate: " + html_escape(p.degenerate) + "</td></tr>\n";
+      continue;
+    }
+    for (const auto& e : p.result.estimators) {
+      html += "<tr>" + lead + "<td>" + to_string(e.kind) + "</td>";
+      if (!e.degenerate.empty()) {
+        html += "<td colspan=\"7\">degenerate: " + html_escape(e.degenerate) + "</td></tr>\n";
+        continue;
+      }
+      for (const char* q : {"H", "Z", "field", "a", "P", "a_m", "P_m"})
+        html += "<td>" + number(error_summary(e, ResultView::Chained, q)->rel_rms_pct) + "</td>";
+      html += "</tr>\n";
+    }
+  }
+  return html + "</table>\n";
+}
+
+std::string figure_html(const Figure& f) {
+  return "<figure><img src=\"" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption + "</figcaption></figure>\n";
+}
+
+std::string page(const std::string& title, const std::string& body) {
+  std::time_t now = std::time(nullptr);
+  char stamp[64];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
+         "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+         "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}"
+         "td:first-child,th:first-child{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}"
+         "figcaption{font-size:0.9em;color:#444}</style></head><body>\n<h1>" +
+         html_escape(title) + "</h1>\n<p>Generated " + stamp +
+         " by compensim. Relative RMS error = 100&middot;sqrt(mean((q&#770; &minus; q)&sup2;))/|q| "
+         "(METHOD.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N isolated</em>: that stage "
+         "fed the truth of the stages before it. Machine-readable: <a href=\"results.json\">results.json</a>, "
+         "<a href=\"results.csv\">results.csv</a>.</p>\n" +
+         body + "</body></html>\n";
+}
+
+}  // namespace
+
+void write_report(const cli::CliOptions& o) {
+  ReportWriter writer(o, cli::resolve_scenario(o));
+  const Scenario& s = writer.scenario();
+  std::string body = "<h2>Scenario</h2>\n" + scenario_table(s);
+
+  if (o.param) {  // the sweep the user asked for replaces the default studies
+    const SweepStudy study{"sweep", "Sweep", {*o.param, o.param2}};
+    const SweepResult sweep = writer.run(study, 0, 1);
+    writer.write_text("results.json", sweep_document(sweep).dump(2) + "\n");
+    std::ostringstream csv;
+    write_sweep_csv(csv, sweep);
+    writer.write_text("results.csv", csv.str());
+    body += "<h2>Sweep of " + html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) +
+            (sweep.spec.second ? " &times; " + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) : "") +
+            "</h2>\n";
+    if (sweep.spec.second)
+      for (const Figure& f : writer.surface_figures(sweep, "surface")) body += figure_html(f);
+    body += figure_html(writer.line_figure(sweep, "sweep")) + sweep_table(sweep);
+  } else {
+    const StudyResult run = writer.run_scenario();
+    writer.write_text("results.json", run_document(run).dump(2) + "\n");
+    std::ostringstream csv;
+    write_run_csv(csv, run);
+    writer.write_text("results.csv", csv.str());
+    body += "<h2>Result of the scenario</h2>\n<p>" + std::to_string(run.trials_done) + " trials, seed " +
+            std::to_string(s.seed) + ".</p>\n" + result_tables(run);
+    const auto sweeps = default_sweeps(s);
+    for (std::size_t i = 0; i < sweeps.size(); ++i) {
+      const SweepResult sweep = writer.run(sweeps[i], i, sweeps.size());
+      writer.write_text("sweep-" + sweeps[i].id + ".json", sweep_document(sweep).dump(2) + "\n");
+      std::ostringstream sweep_csv;
+      write_sweep_csv(sweep_csv, sweep);
+      writer.write_text("sweep-" + sweeps[i].id + ".csv", sweep_csv.str());
+      body += "<h2>" + html_escape(sweeps[i].title) + "</h2>\n<p>Values: " + join(sweeps[i].spec.first.values) +
+              (sweeps[i].spec.second ? " &times; " + join(sweeps[i].spec.second->values) : "") +
+              ". Data: <a href=\"sweep-" + sweeps[i].id + ".json\">JSON</a>, <a href=\"sweep-" + sweeps[i].id +
+              ".csv\">CSV</a>.</p>\n";
+      if (sweep.spec.second) {
+        for (const Figure& f : writer.surface_figures(sweep, sweeps[i].id)) body += figure_html(f);
+      } else {
+        body += figure_html(writer.line_figure(sweep, sweeps[i].id)) + sweep_table(sweep);
+      }
+    }
+  }
+  writer.write_text("report.html", page("compensim report — " + s.name, body));
+  if (!o.quiet) std::fprintf(stderr, "report: wrote %s/report.html\n", o.out_dir->c_str());
+}
+
+}  // namespace compensim::report

@@ -1,0 +1,18 @@
+# Plot classes shared by the desktop application and the headless report: one drawing path
+# for screen and file. Qt Widgets + Qwt for 2-D, VTK for the 3-D surface.
+add_library(compensim_plots STATIC
+  plots/error_plot.cpp
+  plots/param_labels.cpp
+  plots/plot_style.cpp
+  plots/surface_scene.cpp
+  plots/sweep_series.cpp
+)
+target_include_directories(compensim_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plots)
+target_link_libraries(compensim_plots PUBLIC compensim::core Qt::Widgets Qt::Svg Qt::PrintSupport Qwt::Qwt
+                      VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingAnnotation)
+target_compile_definitions(compensim_plots PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)
+set_target_properties(compensim_plots PROPERTIES AUTOMOC ON)
+# VTK's object factories (OpenGL renderer and mappers, FreeType text) register through
+# definitions on the code that creates the objects: the scene is built here.
+target_link_libraries(compensim_plots PUBLIC VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS compensim_plots MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

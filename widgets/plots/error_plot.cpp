@@ -1,0 +1,224 @@
+#include "error_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <QFileInfo>
+#include <QImage>
+#include <QPainter>
+#include <qwt_interval_symbol.h>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_renderer.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_picker_machine.h>
+#include <qwt_scale_engine.h>
+#include <qwt_symbol.h>
+
+#include "param_labels.h"
+#include "plot_style.h"
+
+namespace compensim::widgets {
+
+ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
+  setCanvasBackground(Qt::white);
+  setAutoFillBackground(true);
+  QPalette p = palette();
+  p.setColor(QPalette::Window, Qt::white);
+  setPalette(p);
+  auto* grid = new QwtPlotGrid;
+  grid->setMajorPen(QColor(220, 220, 220), 0, Qt::SolidLine);
+  grid->attach(this);
+  insertLegend(new QwtLegend, QwtPlot::RightLegend);
+  setAxisTitle(QwtPlot::yLeft, tr("Relative RMS error, %"));
+}
+
+void ErrorPlot::clearSweep() {
+  for (auto& c : curves_) {
+    delete c.curve;
+    delete c.interval;
+  }
+  curves_.clear();
+  for (auto* m : markers_) delete m;
+  markers_.clear();
+  replot();
+}
+
+void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
+                         std::size_t points_ready, std::size_t value2_index) {
+  clearSweep();
+  const std::vector<Series> all = sweep_series(sweep, view, quantities, points_ready, value2_index);
+  std::set<double> degenerate;
+  for (const Series& s : all) {
+    QVector<QPointF> points;
+    QVector<QwtIntervalSample> intervals;
+    for (const SeriesPoint& p : s.points) {
+      if (log_scale_ && !(p.rel_rms_pct > 0)) continue;  // no place for 0 on a log axis
+      points.append({p.x, p.rel_rms_pct});
+      intervals.append(QwtIntervalSample(p.x, p.ci95_low_pct, p.ci95_high_pct));
+    }
+    // A point degenerate for every estimator is marked once for all.
+    for (double x : s.degenerate_x) degenerate.insert(x);
+    const QColor colour = quantityColor(s.quantity);
+    auto* curve = new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
+    curve->setPen(QPen(colour, 1.6, estimatorPenStyle(s.estimator)));
+    curve->setSymbol(new QwtSymbol(static_cast<QwtSymbol::Style>(estimatorSymbolStyle(s.estimator)), QBrush(colour),
+                                   QPen(colour), QSize(7, 7)));
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased);
+    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
+    curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol);
+    curve->setSamples(points);
+    curve->attach(this);
+    auto* interval = new QwtPlotIntervalCurve;
+    interval->setStyle(QwtPlotIntervalCurve::NoCurve);
+    auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+    bar->setWidth(7);
+    bar->setPen(QPen(colour, 1.0));
+    interval->setSymbol(bar);
+    interval->setItemAttribute(QwtPlotItem::Legend, false);
+    interval->setSamples(intervals);
+    interval->attach(this);
+    curves_.push_back({s.estimator, s.quantity, curve, interval});
+  }
+  // Only points with no estimate from any estimator get a marker; one estimator's gap shows
+  // as a missing point on its own curve.
+  for (double x : degenerate) {
+    bool any_number = false;
+    for (const Series& s : all)
+      for (const SeriesPoint& p : s.points) any_number = any_number || p.x == x;
+    if (any_number) continue;
+    auto* marker = new QwtPlotMarker;
+    marker->setLineStyle(QwtPlotMarker::VLine);
+    marker->setLinePen(QPen(QColor(150, 150, 150), 1.0, Qt::DashLine));
+    marker->setXValue(x);
+    QwtText label(tr("degenerate"));
+    label.setColor(QColor(110, 110, 110));
+    marker->setLabel(label);
+    marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    marker->setLabelOrientation(Qt::Vertical);
+    marker->attach(this);
+    markers_.push_back(marker);
+  }
+  // The x range covers every swept value, degenerate ones included, so their markers show.
+  const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
+  x_range_.reset();
+  for (std::size_t i = 0; i < std::min(points_ready, sweep.points.size()); i += inner) {
+    const double x = sweep.points[i].value;
+    x_range_ = x_range_ ? std::make_pair(std::min(x_range_->first, x), std::max(x_range_->second, x)) : std::make_pair(x, x);
+  }
+  const FieldLabel x = fieldLabel(sweep.spec.first.path);
+  setAxisTitle(QwtPlot::xBottom, x.withUnit());
+  QString title = viewLabel(view);
+  if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
+    const FieldLabel y = fieldLabel(sweep.spec.second->path);
+    title += QStringLiteral("; %1 = %2 %3").arg(y.name).arg(sweep.spec.second->values[value2_index]).arg(y.unit);
+  }
+  setTitle(QwtText(title));
+  updateAxes();
+}
+
+void ErrorPlot::setLogScale(bool on) {
+  log_scale_ = on;
+  if (on) setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
+  else setAxisScaleEngine(QwtPlot::yLeft, new QwtLinearScaleEngine);
+  updateAxes();
+}
+
+void ErrorPlot::setLogX(bool on) {
+  log_x_ = on;
+  if (on) setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
+  else setAxisScaleEngine(QwtPlot::xBottom, new QwtLinearScaleEngine);
+  updateAxes();
+}
+
+void ErrorPlot::updateAxes() {
+  if (x_range_ && x_range_->second > x_range_->first && !(log_x_ && x_range_->first <= 0)) {
+    const double lo = x_range_->first, hi = x_range_->second;
+    if (log_x_) setAxisScale(QwtPlot::xBottom, lo / 1.15, hi * 1.15);
+    else setAxisScale(QwtPlot::xBottom, lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo));
+  } else {
+    setAxisAutoScale(QwtPlot::xBottom);
+  }
+  setAxisAutoScale(QwtPlot::yLeft);
+  replot();
+  if (zoomer_) zoomer_->setZoomBase();
+}
+
+void ErrorPlot::enableInteraction() {
+  zoomer_ = new QwtPlotZoomer(canvas());
+  zoomer_->setRubberBandPen(QPen(Qt::darkGray, 1, Qt::DashLine));
+  zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
+  auto* panner = new QwtPlotPanner(canvas());
+  panner->setMouseButton(Qt::MiddleButton);
+  auto* picker = new QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::CrossRubberBand,
+                                   QwtPicker::AlwaysOn, canvas());
+  picker->setStateMachine(new QwtPickerTrackerMachine);
+  picker->setTrackerPen(QPen(Qt::black));
+  // Legend entries toggle their curve (and its error bars).
+  auto* legend = new QwtLegend;
+  legend->setDefaultItemMode(QwtLegendData::Checkable);
+  insertLegend(legend, QwtPlot::RightLegend);
+  connect(legend, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
+    QwtPlotItem* item = infoToItem(info);
+    if (!item) return;
+    item->setVisible(!on);
+    for (auto& c : curves_)
+      if (c.curve == item) c.interval->setVisible(!on);
+    replot();
+  });
+}
+
+QVector<QPointF> ErrorPlot::curvePoints(EstimatorKind estimator, const std::string& quantity) const {
+  QVector<QPointF> out;
+  for (const auto& c : curves_)
+    if (c.estimator == estimator && c.quantity == quantity)
+      for (size_t i = 0; i < c.curve->dataSize(); ++i) out.append(c.curve->sample(static_cast<int>(i)));
+  return out;
+}
+
+QVector<QPointF> ErrorPlot::intervalBounds(EstimatorKind estimator, const std::string& quantity) const {
+  QVector<QPointF> out;
+  for (const auto& c : curves_)
+    if (c.estimator == estimator && c.quantity == quantity)
+      for (size_t i = 0; i < c.interval->dataSize(); ++i) {
+        const QwtIntervalSample s = c.interval->sample(static_cast<int>(i));
+        out.append({s.interval.minValue(), s.interval.maxValue()});
+      }
+  return out;
+}
+
+QVector<double> ErrorPlot::degenerateMarkers() const {
+  QVector<double> out;
+  for (const auto* m : markers_) out.append(m->xValue());
+  return out;
+}
+
+bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == QLatin1String("svg") || suffix == QLatin1String("pdf")) {
+    const double dpi = 96.0;  // size_px at 96 dpi, in millimetres
+    renderer.renderDocument(const_cast<ErrorPlot*>(this), path, suffix,
+                            QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi), static_cast<int>(dpi));
+    return QFileInfo::exists(path);
+  }
+  QImage image(size_px, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
+  }
+  return image.save(path, "PNG");
+}
+
+}  // namespace compensim::widgets

@@ -1,0 +1,72 @@
+// The paper's "error against step size" plot: relative RMS error (%) against a swept scenario
+// field, one curve per quantity × estimator, 95 % intervals as error bars, degenerate points
+// marked by a vertical line instead of a number. The same class draws on screen (with zoom,
+// pan, picker and legend toggles) and into PNG/SVG/PDF files through QwtPlotRenderer.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QPointF>
+#include <QVector>
+#include <qwt_plot.h>
+
+#include "compensim/sweep.h"
+#include "sweep_series.h"
+
+class QwtPlotCurve;
+class QwtPlotIntervalCurve;
+class QwtPlotMarker;
+class QwtPlotZoomer;
+
+namespace compensim::widgets {
+
+class ErrorPlot : public QwtPlot {
+  Q_OBJECT
+
+ public:
+  explicit ErrorPlot(QWidget* parent = nullptr);
+
+  /// Shows `quantities` of `view` for every estimator of the sweep, over its first
+  /// `points_ready` points (call again as points stream in). For a 2-D sweep, the slice at
+  /// the `value2_index`-th value of the second axis.
+  void setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
+                std::size_t points_ready, std::size_t value2_index = 0);
+  void clearSweep();
+
+  void setLogScale(bool on);
+  bool logScale() const { return log_scale_; }
+  /// A logarithmic x axis, for parameters swept over decades (e.g. the DFM rate ratio).
+  void setLogX(bool on);
+
+  /// Zoom (left drag), pan (middle drag), a picker showing the values under the cursor and
+  /// legend entries that toggle their curves: for the interactive window, not for files.
+  void enableInteraction();
+
+  /// The (swept value, rel RMS %) points of one curve and the CI of each, as plotted (tests).
+  QVector<QPointF> curvePoints(EstimatorKind estimator, const std::string& quantity) const;
+  QVector<QPointF> intervalBounds(EstimatorKind estimator, const std::string& quantity) const;
+  /// x of every degenerate marker.
+  QVector<double> degenerateMarkers() const;
+
+  /// Writes the plot to `path`: PNG (exactly size_px), SVG or PDF (by suffix). false on error.
+  bool exportTo(const QString& path, QSize size_px) const;
+
+ private:
+  struct CurveItems {
+    EstimatorKind estimator;
+    std::string quantity;
+    QwtPlotCurve* curve;
+    QwtPlotIntervalCurve* interval;
+  };
+  void updateAxes();
+
+  std::vector<CurveItems> curves_;
+  std::vector<QwtPlotMarker*> markers_;
+  std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
+  bool log_scale_ = false, log_x_ = false;
+  QwtPlotZoomer* zoomer_ = nullptr;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,90 @@
+#include "param_labels.h"
+
+#include <QCoreApplication>
+
+namespace compensim::widgets {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("compensim::FieldLabels", text); }
+
+QString unitFromSuffix(const std::string& path) {
+  const auto ends = [&](const char* suffix) {
+    const std::string s(suffix);
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  if (ends("_deg_s")) return QStringLiteral("°/s");
+  if (ends("_deg")) return QStringLiteral("°");
+  if (ends("_uT")) return QStringLiteral("µT");
+  if (ends("_rad")) return QStringLiteral("rad");
+  if (ends("_s")) return QStringLiteral("s");
+  return {};
+}
+
+}  // namespace
+
+FieldLabel fieldLabel(const std::string& path) {
+  struct Known {
+    const char* path;
+    const char* name;
+  };
+  static const Known known[] = {
+      {"truth.H_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field H")},
+      {"truth.Z_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field Z")},
+      {"truth.a", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier Poisson parameter a")},
+      {"truth.P_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier hard iron P")},
+      {"truth.a_m", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM Poisson parameter aₘ")},
+      {"truth.P_m_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM hard iron Pₘ")},
+      {"reference_field_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Reference field Xₛ")},
+      {"errors.magnetometer_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer error ΔT")},
+      {"errors.dfm_angle_rad", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM angle error ΔA")},
+      {"errors.gyro_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon error ΔG")},
+      {"plan.stage1.alpha_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α from")},
+      {"plan.stage1.alpha_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α to")},
+      {"plan.stage1.alpha_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α step")},
+      {"plan.stage1.object_angle_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier angle j")},
+      {"plan.stage2.alpha_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α from")},
+      {"plan.stage2.alpha_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α to")},
+      {"plan.stage2.alpha_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α step")},
+      {"plan.stage3.j_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j from")},
+      {"plan.stage3.j_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j to")},
+      {"plan.stage3.j_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j step")},
+      {"plan.stage3.dfm_park_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM park angle")},
+      {"plan.motion.object_rate_deg_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier rate ω")},
+      {"plan.motion.dfm_to_object_rate_ratio", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM-to-carrier rate ratio")},
+      {"plan.motion.roll_amplitude_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll amplitude")},
+      {"plan.motion.roll_period_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll period")},
+      {"trials", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials")},
+      {"seed", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Seed")},
+  };
+  QString unit = unitFromSuffix(path);
+  if (path == "errors.dfm_angle_rad") unit = QStringLiteral("rad");
+  if (path == "plan.motion.dfm_to_object_rate_ratio") unit = QStringLiteral("×");
+  for (const Known& k : known)
+    if (path == k.path) return {tr(k.name), unit};
+  return {QString::fromStdString(path), unit};
+}
+
+QString quantityLabel(const std::string& q) {
+  if (q == "a_m") return QStringLiteral("aₘ");
+  if (q == "P_m") return QStringLiteral("Pₘ");
+  if (q == "H1") return QStringLiteral("H₁");
+  if (q == "Z1") return QStringLiteral("Z₁");
+  if (q == "field") return QStringLiteral("|(H, Z)|");
+  return QString::fromStdString(q);
+}
+
+QString quantityUnit(const std::string& q) {
+  return std::string(quantity_unit(q)) == "uT" ? QStringLiteral("µT") : QString();
+}
+
+QString viewLabel(ResultView view) {
+  switch (view) {
+    case ResultView::Chained: return tr("chained (whole method)");
+    case ResultView::Stage1: return tr("stage 1 isolated");
+    case ResultView::Stage2: return tr("stage 2 isolated");
+    case ResultView::Stage3: return tr("stage 3 isolated");
+  }
+  return {};
+}
+
+}  // namespace compensim::widgets

@@ -1,0 +1,32 @@
+// Human names with units for scenario paths and result quantities, translated (tr) for the
+// GUI and the report alike.
+#pragma once
+
+#include <string>
+
+#include <QString>
+
+#include "compensim/result_views.h"
+
+namespace compensim::widgets {
+
+struct FieldLabel {
+  QString name;  ///< e.g. "Stage-1 α step"
+  QString unit;  ///< e.g. "°"; empty for a dimensionless field
+  QString withUnit() const { return unit.isEmpty() ? name : name + QStringLiteral(", ") + unit; }
+};
+
+/// Label of a numeric scenario field, e.g. "plan.stage1.alpha_step_deg" → {"Stage-1 α step", "°"};
+/// an unknown path falls back to the path itself, its unit read from the suffix.
+FieldLabel fieldLabel(const std::string& path);
+
+/// Display name of a quantity: "a_m" → "aₘ", "H1" → "H₁", "field" → "|(H, Z)|".
+QString quantityLabel(const std::string& quantity);
+
+/// "µT" or "" for a quantity.
+QString quantityUnit(const std::string& quantity);
+
+/// "chained (whole method)", "stage 1 isolated", …
+QString viewLabel(ResultView view);
+
+}  // namespace compensim::widgets

@@ -1,0 +1,19 @@
+// One visual language for screen and file: a colour per quantity, a line style and marker
+// per estimator (the issue: "estimators told apart by style").
+#pragma once
+
+#include <string>
+
+#include <QColor>
+#include <QPen>
+
+#include "compensim/estimator.h"
+
+namespace compensim::widgets {
+
+QColor quantityColor(const std::string& quantity);
+Qt::PenStyle estimatorPenStyle(EstimatorKind kind);
+/// QwtSymbol::Style value for the estimator's marker (int keeps Qwt out of this header).
+int estimatorSymbolStyle(EstimatorKind kind);
+
+}  // namespace compensim::widgets

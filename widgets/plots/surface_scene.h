@@ -1,0 +1,42 @@
+// The error surface of a two-parameter sweep as a VTK scene: relative RMS error over
+// (first value, second value), coloured by a lookup table, with unit-labelled axes and a
+// scalar bar. Pure VTK, so the GUI's QVTKOpenGLNativeWidget and the headless OSMesa report
+// render the same scene.
+#pragma once
+
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+#include "compensim/result_views.h"
+#include "compensim/sweep.h"
+
+class vtkRenderer;
+class vtkPolyData;
+
+namespace compensim::widgets {
+
+struct SurfaceTitles {
+  std::string x, y, z;  ///< axis titles with units, UTF-8
+};
+
+class SurfaceScene {
+ public:
+  SurfaceScene();
+
+  /// Builds the surface of `quantity` in `view` for `estimator` over a 2-D sweep. Grid cells
+  /// with a degenerate or failed corner are left out (a hole, not a number). Returns the
+  /// number of grid points with a finite error (0: nothing to show).
+  std::size_t setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
+                       const std::string& quantity, const SurfaceTitles& titles);
+
+  vtkRenderer* renderer() const;
+  /// The surface geometry (tests): points in the unit cube, scalars = rel RMS %.
+  vtkPolyData* surface() const;
+
+ private:
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkPolyData> surface_;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,36 @@
+#include "sweep_series.h"
+
+#include <cmath>
+
+namespace compensim::widgets {
+
+std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
+                                 std::size_t points_ready, std::size_t value2_index) {
+  std::vector<Series> series;
+  const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
+  // The estimator list is the same at every point; take it from the first point that ran.
+  std::vector<EstimatorKind> kinds;
+  for (const auto& p : sweep.points)
+    if (!p.result.estimators.empty()) {
+      for (const auto& e : p.result.estimators) kinds.push_back(e.kind);
+      break;
+    }
+  for (EstimatorKind kind : kinds)
+    for (const std::string& q : quantities) series.push_back({kind, q, {}, {}});
+
+  const std::size_t ready = std::min(points_ready, sweep.points.size());
+  for (std::size_t i = 0; i < ready; ++i) {
+    if (i % inner != value2_index) continue;
+    const SweepPoint& p = sweep.points[i];
+    for (Series& s : series) {
+      std::optional<ErrorSummary> e;
+      for (const auto& r : p.result.estimators)
+        if (r.kind == s.estimator) e = error_summary(r, view, s.quantity);
+      if (e && std::isfinite(e->rel_rms_pct)) s.points.push_back({p.value, e->rel_rms_pct, e->ci95_low_pct, e->ci95_high_pct});
+      else s.degenerate_x.push_back(p.value);
+    }
+  }
+  return series;
+}
+
+}  // namespace compensim::widgets
