@@ -1,3 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+if(COMPENSIM_BUILD_GUI)
+  add_subdirectory(report)
+endif()

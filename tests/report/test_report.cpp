@@ -1,0 +1,135 @@
+// The headless report (CLI.md `report`), run as a user would, with DISPLAY and WAYLAND_DISPLAY
+// unset and no X server: files, figure sizes, non-blank figures, the 3-D surface, and
+// results.json equal to `run --json` for the same seed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <QColor>
+#include <QImage>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCli = COMPENSIM_CLI;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int run(const std::string& args, const fs::path& stdout_file = "/dev/null") {
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " > " + stdout_file.string() + " 2>" +
+                              (stdout_file.string() + ".err");
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct PixelStats {
+  double luminance_variance;
+  double non_background_fraction;  ///< pixels differing from the corner (background) colour
+};
+
+PixelStats pixel_stats(const QImage& image) {
+  const QRgb background = image.pixel(0, 0);
+  double sum = 0, sum2 = 0, differing = 0;
+  const double n = static_cast<double>(image.width()) * image.height();
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      const double l = qGray(p);
+      sum += l;
+      sum2 += l * l;
+      if (p != background) ++differing;
+    }
+  return {sum2 / n - (sum / n) * (sum / n), differing / n};
+}
+
+class Report : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("compensim-report-test-" + std::string(GetParam()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
+  const std::string preset = GetParam();
+  ASSERT_EQ(run("report " + preset + " --out " + dir_.string() + " --trials 2000 --figure-size 900x560 --quiet"), 0)
+      << read(dir_.string() + ".err");
+  for (const char* name : {"report.html", "results.json", "results.csv"}) EXPECT_TRUE(fs::exists(dir_ / name)) << name;
+
+  std::vector<std::string> line_figures = {"fig-stage1-alpha-step.png", "fig-stage2-alpha-step.png", "fig-stage3-j-step.png"};
+  if (preset.rfind("large", 0) == 0) line_figures.push_back("fig-dfm-rate-ratio.png");
+  const std::vector<std::string> surfaces = {"surface-stage1-step-gyro-paper.png", "surface-stage1-step-gyro-paper-pm.png",
+                                             "surface-stage1-step-gyro-refined.png"};
+  const std::string html = read(dir_ / "report.html");
+  for (const auto& names : {line_figures, surfaces})
+    for (const std::string& name : names) {
+      SCOPED_TRACE(name);
+      const QImage image(QString::fromStdString((dir_ / name).string()));
+      ASSERT_FALSE(image.isNull());
+      EXPECT_EQ(image.width(), 900);
+      EXPECT_EQ(image.height(), 560);
+      EXPECT_GT(pixel_stats(image).luminance_variance, 100.0);  // not blank
+      EXPECT_NE(html.find("src=\"" + name + "\""), std::string::npos);
+    }
+  for (const std::string& name : surfaces) {
+    // The coloured surface covers a good part of the frame, not just axes and text.
+    EXPECT_GT(pixel_stats(QImage(QString::fromStdString((dir_ / name).string()))).non_background_fraction, 0.12) << name;
+  }
+  EXPECT_NE(html.find("2000 trials per point, seed 1"), std::string::npos);
+  EXPECT_NE(html.find("estimators paper (solid line, circles)"), std::string::npos);
+  EXPECT_EQ(fs::exists(dir_ / "report.html.tmp"), false);
+
+  // results.json is the run document of `run --json` for the same seed (timing aside).
+  const fs::path run_json = dir_.string() + "-run.json";
+  ASSERT_EQ(run("run " + preset + " --trials 2000 --json - --quiet", run_json), 0);
+  auto expected = nlohmann::json::parse(read(run_json)), actual = nlohmann::json::parse(read(dir_ / "results.json"));
+  for (auto* doc : {&expected, &actual}) {
+    doc->erase("elapsed_s");
+    doc->erase("threads");
+  }
+  EXPECT_EQ(actual, expected);
+  fs::remove(run_json);
+  fs::remove(run_json.string() + ".err");
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, Report, ::testing::Values("small-object-paper", "large-object-paper"),
+                         [](const auto& info) { return std::string(info.param) == "small-object-paper" ? "small" : "large"; });
+
+TEST(ReportOptions, ASweepReplacesTheDefaultStudies) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-sweep";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("report small-object-paper --out " + dir.string() +
+                " --trials 500 --quiet --param plan.stage1.alpha_step_deg --values 30,60,90 --param2 errors.gyro_deg --values2 0.2,0.4"),
+            0);
+  const auto doc = nlohmann::json::parse(read(dir / "results.json"));
+  EXPECT_EQ(doc["schema"], "compensim.sweep/1");
+  EXPECT_EQ(doc["points"].size(), 6u);
+  EXPECT_TRUE(doc["points"][4].contains("degenerate"));  // step 90
+  EXPECT_TRUE(fs::exists(dir / "fig-sweep.png"));
+  EXPECT_TRUE(fs::exists(dir / "surface-paper.png"));
+  EXPECT_FALSE(fs::exists(dir / "fig-stage1-alpha-step.png"));
+  fs::remove_all(dir);
+}
+
+TEST(ReportOptions, UnwritableFolderIsAClearError) {
+  const fs::path err = fs::temp_directory_path() / "compensim-report-unwritable";
+  EXPECT_EQ(run("report ideal --out /proc/compensim-cannot-be-here --trials 10 --quiet", err), 1);
+  EXPECT_NE(read(err.string() + ".err").find("cannot create the report folder /proc/compensim-cannot-be-here"), std::string::npos);
+  EXPECT_EQ(run("report ideal --trials 10 --quiet", err), 2);  // --out missing
+  EXPECT_NE(read(err.string() + ".err").find("--out DIR is required"), std::string::npos);
+}
