@@ -1,4 +1,5 @@
 add_subdirectory(cli)
 if(COMPENSIM_BUILD_GUI)
   add_subdirectory(report)
+  add_subdirectory(gui)
 endif()

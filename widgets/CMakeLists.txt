@@ -16,3 +16,22 @@ set_target_properties(compensim_plots PROPERTIES AUTOMOC ON)
 # definitions on the code that creates the objects: the scene is built here.
 target_link_libraries(compensim_plots PUBLIC VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS compensim_plots MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+
+# The desktop application's feature panels (a panel and its model side by side per folder).
+add_library(compensim_widgets STATIC
+  common/event_loop_probe.cpp
+  plots/plot_panel.cpp
+  plots/surface_panel.cpp
+  results/results_panel.cpp
+  run/run_bar.cpp
+  run/run_controller.cpp
+  run/run_panels.cpp
+  scenario/field_editors.cpp
+  scenario/scenario_model.cpp
+  scenario/scenario_panels.cpp
+)
+target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/plots
+                           ${CMAKE_CURRENT_SOURCE_DIR}/results ${CMAKE_CURRENT_SOURCE_DIR}/run ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+target_link_libraries(compensim_widgets PUBLIC compensim_plots VTK::GUISupportQt VTK::InteractionStyle)
+set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON)
+vtk_module_autoinit(TARGETS compensim_widgets MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)

@@ -6,21 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 
 namespace compensim::cli {
 namespace {
-
-double parse_double(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": '" + text + "' is not a finite number");
-  return value;
-}
 
 std::uint64_t parse_whole(const std::string& option, const std::string& text, std::uint64_t minimum) {
   char* end = nullptr;
@@ -63,23 +53,6 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-std::vector<double> parse_values(const std::string& option, const std::string& text) {
-  std::vector<double> values;
-  for (const std::string& part : split(text, ',')) values.push_back(parse_double(option, part));
-  if (values.empty()) throw InputError(option + ": no values given");
-  return values;
-}
-
-std::vector<double> parse_range(const std::string& option, const std::string& text) {
-  const auto parts = split(text, ':');
-  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
-  const double from = parse_double(option, parts[0]), to = parse_double(option, parts[1]),
-               step = parse_double(option, parts[2]);
-  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
-  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
-  if (grid_size(from, to, step) > 100000) throw InputError(option + ": more than 100000 values");
-  return grid_values(from, to, step);
-}
 
 CliOptions parse_command_line(const std::vector<std::string>& args) {
   CliOptions o;
@@ -125,10 +98,10 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     }
     else if (a == "--param") param_path = value_of(a);
     else if (a == "--param2") param2_path = value_of(a);
-    else if (a == "--values") values1 = parse_values(a, value_of(a));
-    else if (a == "--values2") values2 = parse_values(a, value_of(a));
-    else if (a == "--range") values1 = parse_range(a, value_of(a));
-    else if (a == "--range2") values2 = parse_range(a, value_of(a));
+    else if (a == "--values") values1 = sweep_values_from_list(a, value_of(a));
+    else if (a == "--values2") values2 = sweep_values_from_list(a, value_of(a));
+    else if (a == "--range") values1 = sweep_values_from_range(a, value_of(a));
+    else if (a == "--range2") values2 = sweep_values_from_range(a, value_of(a));
     else if (!a.empty() && a[0] == '-' && a != "-") throw InputError("unknown option '" + a + "' (see --help)");
     else if (o.scenario.empty()) o.scenario = a;
     else throw InputError("unexpected argument '" + a + "'");

@@ -32,10 +32,6 @@ struct CliOptions {
 /// Parses argv[1..]; throws InputError.
 CliOptions parse_command_line(const std::vector<std::string>& args);
 
-/// `from:to:step` (inclusive, METHOD.md §2's grid rule) or `v1,v2,…`; throws InputError.
-std::vector<double> parse_range(const std::string& option, const std::string& text);
-std::vector<double> parse_values(const std::string& option, const std::string& text);
-
 /// The scenario named on the command line with --set, --trials and --seed applied and validated.
 Scenario resolve_scenario(const CliOptions& options);
 

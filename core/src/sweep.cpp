@@ -1,8 +1,12 @@
 #include "compensim/sweep.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
+#include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 
 namespace compensim {
@@ -26,7 +30,47 @@ Scenario point_scenario(const Scenario& base, const SweepSpec& spec, double v1, 
   }
 }
 
+double parse_value(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw InputError(option + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t at = text.find(separator, start);
+    std::string part = text.substr(start, at == std::string::npos ? std::string::npos : at - start);
+    // Spaces around values are allowed ("30, 45"), not inside them.
+    part.erase(0, part.find_first_not_of(' '));
+    part.erase(part.find_last_not_of(' ') + 1);
+    parts.push_back(part);
+    if (at == std::string::npos) return parts;
+    start = at + 1;
+  }
+}
+
 }  // namespace
+
+std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  for (const std::string& part : split(text, ',')) values.push_back(parse_value(option, part));
+  return values;
+}
+
+std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
+  const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]), step = parse_value(option, parts[2]);
+  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
+  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
+  if (grid_size(from, to, step) > 100000) throw InputError(option + ": more than 100000 values");
+  return grid_values(from, to, step);
+}
 
 std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec) {
   if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");

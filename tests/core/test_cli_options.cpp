@@ -10,14 +10,16 @@ using namespace compensim;
 using namespace compensim::cli;
 
 TEST(CliOptions, RangeIsInclusiveAndValuesAreParsed) {
-  const auto range = parse_range("--range", "15:75:5");
+  const auto range = sweep_values_from_range("--range", "15:75:5");
   ASSERT_EQ(range.size(), 13u);
   EXPECT_DOUBLE_EQ(range.back(), 75);
-  EXPECT_EQ(parse_values("--values", "30,45,60,90"), (std::vector<double>{30, 45, 60, 90}));
-  EXPECT_THROW(parse_range("--range", "15:75"), InputError);
-  EXPECT_THROW(parse_range("--range", "75:15:5"), InputError);
-  EXPECT_THROW(parse_values("--values", "30,,60"), InputError);
-  EXPECT_THROW(parse_values("--values", "30,abc"), InputError);
+  EXPECT_EQ(sweep_values_from_list("--values", "30,45,60,90"), (std::vector<double>{30, 45, 60, 90}));
+  EXPECT_EQ(sweep_values_from_list("values", "30, 45 ,60"), (std::vector<double>{30, 45, 60}));
+  EXPECT_THROW(sweep_values_from_range("--range", "15:75"), InputError);
+  EXPECT_THROW(sweep_values_from_range("--range", "75:15:5"), InputError);
+  EXPECT_THROW(sweep_values_from_list("--values", "30,,60"), InputError);
+  EXPECT_THROW(sweep_values_from_list("--values", "30,abc"), InputError);
+  EXPECT_THROW(sweep_values_from_list("--values", "30 45"), InputError);
 }
 
 TEST(CliOptions, FullSweepCommandLine) {

@@ -5,7 +5,7 @@
 namespace compensim::widgets {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("compensim::FieldLabels", text); }
+QString translated(const char* text) { return QCoreApplication::translate("compensim::FieldLabels", text); }
 
 QString unitFromSuffix(const std::string& path) {
   const auto ends = [&](const char* suffix) {
@@ -60,7 +60,7 @@ FieldLabel fieldLabel(const std::string& path) {
   if (path == "errors.dfm_angle_rad") unit = QStringLiteral("rad");
   if (path == "plan.motion.dfm_to_object_rate_ratio") unit = QStringLiteral("×");
   for (const Known& k : known)
-    if (path == k.path) return {tr(k.name), unit};
+    if (path == k.path) return {translated(k.name), unit};
   return {QString::fromStdString(path), unit};
 }
 
@@ -79,10 +79,10 @@ QString quantityUnit(const std::string& q) {
 
 QString viewLabel(ResultView view) {
   switch (view) {
-    case ResultView::Chained: return tr("chained (whole method)");
-    case ResultView::Stage1: return tr("stage 1 isolated");
-    case ResultView::Stage2: return tr("stage 2 isolated");
-    case ResultView::Stage3: return tr("stage 3 isolated");
+    case ResultView::Chained: return QCoreApplication::translate("compensim::FieldLabels", "chained (whole method)");
+    case ResultView::Stage1: return QCoreApplication::translate("compensim::FieldLabels", "stage 1 isolated");
+    case ResultView::Stage2: return QCoreApplication::translate("compensim::FieldLabels", "stage 2 isolated");
+    case ResultView::Stage3: return QCoreApplication::translate("compensim::FieldLabels", "stage 3 isolated");
   }
   return {};
 }

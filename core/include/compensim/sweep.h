@@ -37,6 +37,12 @@ struct SweepResult {
   std::vector<SweepPoint> points;  ///< first axis outer, second inner
 };
 
+/// Sweep values from text, as the CLI and the GUI take them; `option` names the source in
+/// messages. A list "v1,v2,…", or an inclusive range "from:to:step" (METHOD.md §2's grid rule,
+/// at most 100 000 values). Throws InputError.
+std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text);
+std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text);
+
 /// Checks the axes (numeric paths, values valid for the scenario) before any trial runs;
 /// throws InputError naming the point and the rule.
 std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec);

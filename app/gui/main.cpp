@@ -1,0 +1,21 @@
+// compensim: the desktop application (issue: GUI).
+#include <QApplication>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include "main_window.h"
+#include "translations.h"
+
+int main(int argc, char** argv) {
+  // VTK's Qt widget needs its OpenGL format before the application exists.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName(QStringLiteral("compensim"));
+  QCoreApplication::setApplicationName(QStringLiteral("compensim"));
+  compensim::gui::applyLanguage(QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString());
+  compensim::gui::MainWindow window;
+  window.show();
+  if (argc > 1) window.openFile(QString::fromLocal8Bit(argv[1]));
+  return app.exec();
+}

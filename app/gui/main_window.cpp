@@ -1,0 +1,402 @@
+#include "main_window.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "compensim/errors.h"
+#include "compensim/presets.h"
+#include "compensim/result_io.h"
+#include "plot_panel.h"
+#include "results_panel.h"
+#include "run_bar.h"
+#include "run_controller.h"
+#include "run_panels.h"
+#include "scenario_model.h"
+#include "scenario_panels.h"
+#include "surface_panel.h"
+#include "translations.h"
+
+namespace compensim::gui {
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+
+std::string read_file(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  if (!in) return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Untranslated texts of the menu actions, translated in retranslate().
+struct ActionText {
+  QAction* action;
+  const char* text;
+};
+std::vector<ActionText> g_action_texts;
+
+QAction* add_action(QMenu* menu, const char* text, const QKeySequence& shortcut = {}) {
+  QAction* action = menu->addAction(QString());
+  if (!shortcut.isEmpty()) action->setShortcut(shortcut);
+  g_action_texts.push_back({action, text});
+  return action;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      model_(new widgets::ScenarioModel(this)),
+      controller_(new widgets::RunController(this)),
+      monte_carlo_(new widgets::MonteCarloPanel(model_)),
+      sweep_panel_(new widgets::SweepPanel),
+      plot_(new widgets::PlotPanel),
+      surface_(new widgets::SurfacePanel),
+      results_(new widgets::ResultsPanel),
+      run_bar_(new widgets::RunBar),
+      tabs_(new QTabWidget) {
+  g_action_texts.clear();
+  // Left: the scenario, one panel per feature, scrolling as one column.
+  auto* form = new QWidget;
+  auto* column = new QVBoxLayout(form);
+  column->addWidget(widgets::makeObjectPanel(model_));
+  column->addWidget(widgets::makeTruthPanel(model_));
+  column->addWidget(widgets::makeErrorsPanel(model_));
+  for (auto* panel : widgets::makePlanPanels(model_)) column->addWidget(panel);
+  column->addWidget(monte_carlo_);
+  column->addWidget(sweep_panel_);
+  column->addStretch(1);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(form);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(430);
+  // Right: the results, over the run bar.
+  tabs_->addTab(plot_, QString());
+  tabs_->addTab(surface_, QString());
+  tabs_->addTab(results_, QString());
+  auto* right = new QWidget;
+  auto* right_column = new QVBoxLayout(right);
+  right_column->setContentsMargins(0, 0, 0, 0);
+  right_column->addWidget(tabs_, 1);
+  right_column->addWidget(run_bar_);
+  auto* splitter = new QSplitter;
+  splitter->addWidget(scroll);
+  splitter->addWidget(right);
+  splitter->setStretchFactor(1, 1);
+  setCentralWidget(splitter);
+  setAcceptDrops(true);
+  buildMenus();
+
+  connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
+  connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
+  connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
+  connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
+  connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
+  connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
+  connect(run_bar_, &widgets::RunBar::cancelRequested, controller_, &widgets::RunController::cancel);
+  connect(controller_, &widgets::RunController::started, this, [this] { run_bar_->setBusy(true); });
+  connect(controller_, &widgets::RunController::progress, run_bar_, &widgets::RunBar::showProgress);
+  connect(controller_, &widgets::RunController::runFinished, this, [this](const StudyResult& r) {
+    last_run_ = r;
+    results_->showStudy(r);
+    tabs_->setCurrentWidget(results_);
+    statusBar()->showMessage(tr("Run finished: %1 trials in %2 s%3").arg(r.trials_done).arg(r.elapsed_s, 0, 'f', 2)
+                                 .arg(r.cancelled ? tr(" (cancelled)") : QString()));
+  });
+  connect(controller_, &widgets::RunController::sweepStarted, this, [this](const SweepResult& frame) {
+    sweep_ = frame;
+    sweep_ready_ = 0;
+    tabs_->setCurrentWidget(frame.spec.second ? static_cast<QWidget*>(surface_) : plot_);
+  });
+  connect(controller_, &widgets::RunController::sweepPointReady, this, [this](int index, const SweepPoint& point) {
+    if (!sweep_) return;
+    sweep_->points[static_cast<std::size_t>(index)] = point;
+    sweep_ready_ = static_cast<std::size_t>(index) + 1;  // points arrive in order
+    if (!sweep_redraw_.isActive()) sweep_redraw_.start();
+  });
+  connect(controller_, &widgets::RunController::sweepFinished, this, [this](const SweepResult& result) {
+    sweep_ = result;
+    sweep_ready_ = result.points.size();
+    sweep_redraw_.stop();
+    showSweepProgress();
+    statusBar()->showMessage(tr("Sweep finished: %1 points in %2 s%3").arg(result.points.size()).arg(result.elapsed_s, 0, 'f', 2)
+                                 .arg(result.cancelled ? tr(" (cancelled)") : QString()));
+  });
+  connect(controller_, &widgets::RunController::failed, this, [this](const QString& message) {
+    run_bar_->showMessage(message);
+    statusBar()->showMessage(message);
+  });
+  connect(controller_, &widgets::RunController::idle, this, [this] {
+    run_bar_->setBusy(false);
+    updateAllowed();
+  });
+  sweep_redraw_.setSingleShot(true);
+  sweep_redraw_.setInterval(100);
+  connect(&sweep_redraw_, &QTimer::timeout, this, &MainWindow::showSweepProgress);
+
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
+  loadPreset(QStringLiteral("small-object-paper"));
+  retranslate();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  file_menu_ = menuBar()->addMenu(QString());
+  connect(add_action(file_menu_, QT_TR_NOOP("&New"), QKeySequence::New), &QAction::triggered, this, [this] {
+    if (maybeSave()) model_->setScenario(Scenario{});
+  });
+  connect(add_action(file_menu_, QT_TR_NOOP("&Open…"), QKeySequence::Open), &QAction::triggered, this, [this] {
+    if (!maybeSave()) return;
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
+                                                      tr("Scenario files (*.json);;All files (*)"));
+    if (!path.isEmpty()) openFile(path);
+  });
+  recent_menu_ = file_menu_->addMenu(QString());
+  presets_menu_ = file_menu_->addMenu(QString());
+  for (const PresetInfo& p : preset_list()) {
+    QAction* action = presets_menu_->addAction(QString::fromStdString(p.name));
+    action->setToolTip(QString::fromStdString(p.description));
+    connect(action, &QAction::triggered, this, [this, name = QString::fromStdString(p.name)] {
+      if (maybeSave()) loadPreset(name);
+    });
+  }
+  file_menu_->addSeparator();
+  connect(add_action(file_menu_, QT_TR_NOOP("&Save"), QKeySequence::Save), &QAction::triggered, this, [this] {
+    if (model_->filePath().isEmpty()) saveAs();
+    else saveTo(model_->filePath());
+  });
+  connect(add_action(file_menu_, QT_TR_NOOP("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, this, &MainWindow::saveAs);
+  file_menu_->addSeparator();
+  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &CSV…")), &QAction::triggered, this, [this] { exportResults(false); });
+  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &JSON…")), &QAction::triggered, this, [this] { exportResults(true); });
+  file_menu_->addSeparator();
+  connect(add_action(file_menu_, QT_TR_NOOP("&Quit"), QKeySequence::Quit), &QAction::triggered, this, &QWidget::close);
+
+  language_menu_ = menuBar()->addMenu(QString());
+  auto* group = new QActionGroup(this);
+  const QString current = QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
+  for (const auto& [code, name] : availableLanguages()) {
+    QAction* action = language_menu_->addAction(name);  // each language in its own words
+    action->setCheckable(true);
+    action->setChecked(code == current);
+    action->setData(code);
+    group->addAction(action);
+    connect(action, &QAction::triggered, this, [this, code = code] { setLanguage(code); });
+  }
+  help_menu_ = menuBar()->addMenu(QString());
+  connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this, [this] {
+    QMessageBox::about(this, tr("About compensim"),
+                       tr("compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's "
+                          "magnetic field components aboard a moving ferromagnetic carrier (Nelepov & Meleshko, 2015)."));
+  });
+  rebuildRecentMenu();
+}
+
+void MainWindow::retranslate() {
+  file_menu_->setTitle(tr("&File"));
+  recent_menu_->setTitle(tr("Open &Recent"));
+  presets_menu_->setTitle(tr("&Presets"));
+  language_menu_->setTitle(tr("&Language"));
+  help_menu_->setTitle(tr("&Help"));
+  for (const ActionText& a : g_action_texts) a.action->setText(tr(a.text));
+  tabs_->setTabText(0, tr("Error vs parameter"));
+  tabs_->setTabText(1, tr("3-D surface"));
+  tabs_->setTabText(2, tr("Results table"));
+  updateTitle();
+  updateAllowed();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::updateTitle() {
+  const QString name = model_->filePath().isEmpty() ? QString::fromStdString(model_->scenario().name)
+                                                    : QFileInfo(model_->filePath()).fileName();
+  setWindowTitle(name + (model_->isModified() ? QStringLiteral(" *") : QString()) + QStringLiteral(" — compensim"));
+}
+
+void MainWindow::updateAllowed() {
+  if (controller_->isRunning()) return;
+  const auto kinds = monte_carlo_->estimators();
+  if (model_->hasErrors()) {
+    run_bar_->setAllowed(false, false, tr("Fix the marked fields first: %1").arg(model_->errorSummary()));
+    return;
+  }
+  if (kinds.empty()) {
+    run_bar_->setAllowed(false, false, tr("Choose at least one estimator."));
+    return;
+  }
+  QString sweep_error;
+  const bool sweep_ok = sweep_panel_->spec(&sweep_error).has_value();
+  QString why;
+  const auto degenerate = model_->degeneracies(kinds);
+  for (const auto& [kind, reason] : degenerate)
+    why += (why.isEmpty() ? QString() : QStringLiteral("\n")) +
+           tr("Run is off: the plan is degenerate for %1, %2").arg(QString::fromLatin1(to_string(kind)), reason);
+  if (!sweep_ok) why += (why.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Sweep is off: %1").arg(sweep_error);
+  run_bar_->setAllowed(degenerate.empty(), sweep_ok, why);
+}
+
+void MainWindow::startRun() {
+  controller_->startRun(model_->scenario(), monte_carlo_->estimators(), monte_carlo_->threads());
+}
+
+void MainWindow::startSweep() {
+  QString error;
+  const auto spec = sweep_panel_->spec(&error);
+  if (!spec) return;
+  controller_->startSweep(model_->scenario(), *spec, monte_carlo_->estimators(), monte_carlo_->threads());
+}
+
+void MainWindow::showSweepProgress() {
+  if (!sweep_) return;
+  plot_->showSweep(*sweep_, sweep_ready_);
+  surface_->showSweep(*sweep_, sweep_ready_);
+  results_->showSweep(*sweep_, sweep_ready_);
+}
+
+void MainWindow::loadPreset(const QString& name) {
+  if (auto preset = find_preset(name.toStdString())) model_->setScenario(*preset);
+  updateTitle();
+}
+
+bool MainWindow::openFile(const QString& path) {
+  const std::string text = read_file(path);
+  try {
+    if (text.empty()) throw InputError("cannot read the file, or it is empty");
+    model_->setScenario(parse_scenario(text), path);
+  } catch (const InputError& e) {
+    QMessageBox::warning(this, tr("Open scenario"), tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  rememberRecent(path);
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
+  out << to_json_text(model_->scenario()) << "\n";
+  out.close();
+  if (!out) {
+    QMessageBox::warning(this, tr("Save scenario"), tr("Cannot write %1").arg(path));
+    return false;
+  }
+  model_->setFilePath(path);
+  model_->setModified(false);
+  rememberRecent(path);
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::saveAs() {
+  QSettings settings;
+  QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
+                                              tr("Scenario files (*.json)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".json");
+  return saveTo(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (!model_->isModified()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("The scenario has unsaved changes. Save them?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return model_->filePath().isEmpty() ? saveAs() : saveTo(model_->filePath());
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::exportResults(bool json) {
+  if (!last_run_ && !sweep_) {
+    QMessageBox::information(this, tr("Export results"), tr("No results yet: press Run or Sweep."));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export results"), QString(),
+                                                    json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  std::ostringstream text;
+  const bool sweep_is_latest = sweep_ && (!last_run_ || tabs_->currentWidget() != results_ || sweep_ready_ > 0);
+  if (json) text << (sweep_is_latest ? sweep_document(*sweep_) : run_document(*last_run_)).dump(2) << "\n";
+  else if (sweep_is_latest) write_sweep_csv(text, *sweep_);
+  else write_run_csv(text, *last_run_);
+  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
+  out << text.str();
+  if (!out) QMessageBox::warning(this, tr("Export results"), tr("Cannot write %1").arg(path));
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kMaxRecentFiles) recent.removeLast();
+  settings.setValue(QStringLiteral("recentFiles"), recent);
+  settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  for (const QString& path : QSettings().value(QStringLiteral("recentFiles")).toStringList())
+    connect(recent_menu_->addAction(path), &QAction::triggered, this, [this, path] {
+      if (maybeSave()) openFile(path);
+    });
+  recent_menu_->setEnabled(!recent_menu_->isEmpty());
+}
+
+void MainWindow::setLanguage(const QString& code) {
+  applyLanguage(code);
+  QSettings().setValue(QStringLiteral("language"), code);
+  for (QAction* action : language_menu_->actions()) action->setChecked(action->data().toString() == code);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  controller_->cancel();
+  QSettings().setValue(QStringLiteral("geometry"), saveGeometry());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (urls.size() == 1 && urls.front().isLocalFile() && urls.front().toLocalFile().endsWith(QLatin1String(".json")))
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = event->mimeData()->urls().front().toLocalFile();
+  if (maybeSave()) openFile(path);
+  event->acceptProposedAction();
+}
+
+}  // namespace compensim::gui

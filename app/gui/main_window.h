@@ -1,0 +1,96 @@
+// The main window: a thin assembler of the feature panels of widgets/ — scenario forms on the
+// left, plot / 3-D surface / results on the right, the run bar below — plus the menus for
+// scenario files, presets, export and language. Logic lives in the panels and the core.
+#pragma once
+
+#include <optional>
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include "compensim/monte_carlo.h"
+#include "compensim/sweep.h"
+
+class QMenu;
+class QTabWidget;
+
+namespace compensim::widgets {
+class MonteCarloPanel;
+class PlotPanel;
+class ResultsPanel;
+class RunBar;
+class RunController;
+class ScenarioModel;
+class SurfacePanel;
+class SweepPanel;
+}  // namespace compensim::widgets
+
+namespace compensim::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  widgets::ScenarioModel* model() const { return model_; }
+  widgets::RunController* controller() const { return controller_; }
+  widgets::MonteCarloPanel* monteCarloPanel() const { return monte_carlo_; }
+  widgets::SweepPanel* sweepPanel() const { return sweep_panel_; }
+  widgets::PlotPanel* plotPanel() const { return plot_; }
+  widgets::SurfacePanel* surfacePanel() const { return surface_; }
+  widgets::ResultsPanel* resultsPanel() const { return results_; }
+  widgets::RunBar* runBar() const { return run_bar_; }
+  QTabWidget* tabs() const { return tabs_; }
+
+  void loadPreset(const QString& name);
+  /// Opens a scenario file; on error shows it and returns false.
+  bool openFile(const QString& path);
+  bool saveTo(const QString& path);
+  void setLanguage(const QString& code);  ///< "en", "uk" or "ru"
+
+  const std::optional<StudyResult>& lastRun() const { return last_run_; }
+  const std::optional<SweepResult>& lastSweep() const { return sweep_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void buildMenus();
+  void retranslate();
+  void updateAllowed();
+  void updateTitle();
+  void startRun();
+  void startSweep();
+  void showSweepProgress();
+  bool maybeSave();
+  bool saveAs();
+  void exportResults(bool json);
+  void rememberRecent(const QString& path);
+  void rebuildRecentMenu();
+
+  widgets::ScenarioModel* model_;
+  widgets::RunController* controller_;
+  widgets::MonteCarloPanel* monte_carlo_;
+  widgets::SweepPanel* sweep_panel_;
+  widgets::PlotPanel* plot_;
+  widgets::SurfacePanel* surface_;
+  widgets::ResultsPanel* results_;
+  widgets::RunBar* run_bar_;
+  QTabWidget* tabs_;
+  QMenu* file_menu_ = nullptr;
+  QMenu* presets_menu_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* language_menu_ = nullptr;
+  QMenu* help_menu_ = nullptr;
+  std::optional<StudyResult> last_run_;
+  std::optional<SweepResult> sweep_;
+  std::size_t sweep_ready_ = 0;
+  QTimer sweep_redraw_;  ///< coalesces redraws while points stream in
+};
+
+}  // namespace compensim::gui

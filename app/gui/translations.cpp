@@ -1,0 +1,31 @@
+#include "translations.h"
+
+#include <memory>
+
+#include <QCoreApplication>
+#include <QTranslator>
+
+namespace compensim::gui {
+
+std::vector<std::pair<QString, QString>> availableLanguages() {
+  return {{QStringLiteral("en"), QStringLiteral("English")},
+          {QStringLiteral("uk"), QStringLiteral("Українська")},
+          {QStringLiteral("ru"), QStringLiteral("Русский")}};
+}
+
+bool applyLanguage(const QString& code) {
+  static std::unique_ptr<QTranslator> installed;
+  if (installed) {
+    QCoreApplication::removeTranslator(installed.get());
+    installed.reset();
+  }
+  if (code == QLatin1String("en")) return true;
+  auto translator = std::make_unique<QTranslator>();
+  const QString folder = QCoreApplication::applicationDirPath() + QStringLiteral("/translations");
+  if (!translator->load(QStringLiteral("compensim_") + code, folder)) return false;
+  QCoreApplication::installTranslator(translator.get());
+  installed = std::move(translator);
+  return true;
+}
+
+}  // namespace compensim::gui

@@ -1,0 +1,16 @@
+add_executable(compensim_gui_tests test_gui.cpp)
+target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
+add_dependencies(compensim_gui_tests compensim_translations)
+vtk_module_autoinit(TARGETS compensim_gui_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
+gtest_discover_tests(compensim_gui_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+
+# A real window under Xvfb for the screenshots (a build artifact, shown in the README).
+add_executable(compensim_gui_screenshot screenshot.cpp)
+target_link_libraries(compensim_gui_screenshot PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
+target_compile_definitions(compensim_gui_screenshot PRIVATE COMPENSIM_ARTIFACTS="${CMAKE_BINARY_DIR}/artifacts")
+vtk_module_autoinit(TARGETS compensim_gui_screenshot MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME gui.screenshot
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:compensim_gui_screenshot>)
+set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)

@@ -1,0 +1,48 @@
+// Takes the README's screenshots in a real window (run under xvfb-run by CTest): the main
+// window after a stage-1 step sweep over 15…75°, then after a two-parameter sweep with its
+// error surface. Saves build/artifacts/main-window-sweep.png and main-window-surface.png.
+#include <QCheckBox>
+#include <QDir>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTest>
+
+#include "gui_test_main.h"
+#include "main_window.h"
+#include "run_bar.h"
+#include "run_controller.h"
+#include "run_panels.h"
+#include "scenario_model.h"
+
+using namespace compensim::gui;
+
+namespace {
+void sweep_and_save(MainWindow& w, const QString& file) {
+  QSignalSpy idle(w.controller(), &compensim::widgets::RunController::idle);
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(idle.wait(120000));
+  QTest::qWait(500);  // let the last redraw land
+  QDir().mkpath(QStringLiteral(COMPENSIM_ARTIFACTS));
+  const QString path = QStringLiteral(COMPENSIM_ARTIFACTS "/") + file;
+  ASSERT_TRUE(w.grab().save(path));
+  std::printf("screenshot: %s\n", qPrintable(path));
+}
+}  // namespace
+
+TEST(Screenshot, MainWindowAfterSweeps) {
+  MainWindow w;
+  w.resize(1500, 940);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  w.model()->setField("trials", QStringLiteral("4000"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
+  sweep_and_save(w, QStringLiteral("main-window-sweep.png"));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));
+  sweep_and_save(w, QStringLiteral("main-window-surface.png"));
+}
+
+COMPENSIM_GUI_TEST_MAIN

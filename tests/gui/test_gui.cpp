@@ -1,0 +1,205 @@
+// The desktop application, driven as a user would (offscreen platform): results equal the
+// core's for the same seed, sweeps stream in order, cancel ends a run, invalid fields disable
+// Run with the core's message, save/open round trip, language switch.
+#include <cmath>
+#include <cstdio>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "compensim/presets.h"
+#include "compensim/result_io.h"
+#include "event_loop_probe.h"
+#include "gui_test_main.h"
+#include "main_window.h"
+#include "plot_panel.h"
+#include "results_panel.h"
+#include "run_bar.h"
+#include "run_controller.h"
+#include "run_panels.h"
+#include "scenario_model.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+
+namespace {
+
+/// Types into a scenario field as a user would.
+void type_into(MainWindow& w, const char* path, const QString& text) {
+  auto* edit = w.findChild<QLineEdit*>(QString::fromLatin1(path));
+  ASSERT_NE(edit, nullptr) << path;
+  edit->selectAll();
+  QTest::keyClick(edit, Qt::Key_Backspace);
+  QTest::keyClicks(edit, text);
+}
+
+bool wait_idle(MainWindow& w, int timeout_ms = 60000) {
+  if (!w.controller()->isRunning()) return true;
+  QSignalSpy idle(w.controller(), &widgets::RunController::idle);
+  return idle.wait(timeout_ms);
+}
+
+/// The table cell (column) of one estimator × view × quantity row, as the exact double.
+double table_value(const QTableWidget* table, const QString& estimator, const QString& view, const QString& quantity, int column) {
+  for (int r = 0; r < table->rowCount(); ++r)
+    if (table->item(r, 0)->text() == estimator && table->item(r, 1) && table->item(r, 1)->text() == view &&
+        table->item(r, 2) && table->item(r, 2)->text() == quantity)
+      return table->item(r, column)->data(Qt::UserRole).toDouble();
+  return std::nan("");
+}
+
+}  // namespace
+
+TEST(Gui, RunShowsTheCoresNumbersForTheSameSeed) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("6000"));
+  ASSERT_TRUE(w.runBar()->runButton()->isEnabled());
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 6000;
+  const StudyResult core = run_study(s, all_estimators());
+  const QTableWidget* table = w.resultsPanel()->table();
+  const QString chained = QStringLiteral("chained (whole method)");
+  EXPECT_EQ(table_value(table, "paper", chained, "H, µT", 7), core.estimators[0].chained.H.rel_rms_pct);
+  EXPECT_EQ(table_value(table, "paper", chained, "H, µT", 4), core.estimators[0].chained.H.mean);
+  EXPECT_EQ(table_value(table, "refined", chained, "a", 7), core.estimators[2].chained.a.rel_rms_pct);
+  EXPECT_EQ(table_value(table, "paper-pm", "stage 2 isolated", "aₘ", 8), core.estimators[1].isolated.stage2_a_m.ci95_low_pct);
+  EXPECT_EQ(table_value(table, "paper", chained, "|(H, Z)|", 7), core.estimators[0].chained.field.rel_rms_pct);
+  EXPECT_TRUE(w.resultsPanel()->tableText().contains(QString::number(core.estimators[0].chained.H.rel_rms_pct, 'g', 17)));
+}
+
+TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("3000"));
+  auto* values = w.findChild<QLineEdit*>(QStringLiteral("sweep-values"));
+  values->setText(QStringLiteral("30, 45, 60, 90"));
+  std::vector<int> order;
+  QObject::connect(w.controller(), &widgets::RunController::sweepPointReady, [&](int i, const SweepPoint&) { order.push_back(i); });
+  ASSERT_TRUE(w.runBar()->sweepButton()->isEnabled());
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3}));
+
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 3000;
+  const SweepResult core = run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}}, all_estimators());
+  const auto curve = w.plotPanel()->plot()->curvePoints(EstimatorKind::Refined, "H");
+  ASSERT_EQ(curve.size(), 3);  // 90° is degenerate: marked, not plotted
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(curve[i].x(), core.points[static_cast<std::size_t>(i)].value);
+    EXPECT_EQ(curve[i].y(), core.points[static_cast<std::size_t>(i)].result.estimators[2].chained.H.rel_rms_pct);
+  }
+  const auto bars = w.plotPanel()->plot()->intervalBounds(EstimatorKind::Paper, "a");
+  ASSERT_EQ(bars.size(), 3);
+  EXPECT_EQ(bars[1].x(), core.points[1].result.estimators[0].chained.a.ci95_low_pct);
+  EXPECT_EQ(bars[1].y(), core.points[1].result.estimators[0].chained.a.ci95_high_pct);
+  EXPECT_EQ(w.plotPanel()->plot()->degenerateMarkers(), QVector<double>{90});
+}
+
+TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("500000000"));  // minutes of work if the cancel failed
+  widgets::EventLoopProbe probe;
+  QSignalSpy progress(w.controller(), &widgets::RunController::progress);
+  probe.start();
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.controller()->isRunning());
+  ASSERT_TRUE(progress.wait(10000));
+  QTest::qWait(400);  // let it run a while, the GUI thread spinning its event loop
+  QElapsedTimer cancel_to_idle;
+  QSignalSpy idle(w.controller(), &widgets::RunController::idle);
+  cancel_to_idle.start();
+  QTest::mouseClick(w.runBar()->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(idle.wait(10000));
+  const double cancel_ms = cancel_to_idle.nsecsElapsed() / 1e6;
+  probe.stop();
+  ASSERT_TRUE(w.lastRun().has_value());
+  EXPECT_TRUE(w.lastRun()->cancelled);
+  EXPECT_LT(w.lastRun()->trials_done, 500000000u);
+  EXPECT_GT(w.lastRun()->trials_done, 0u);
+  EXPECT_TRUE(w.runBar()->runButton()->isEnabled());
+  // Figures for the README (measured, not asserted: wall-clock limits make flaky tests).
+  std::printf("[probe] cancel to idle: %.1f ms; longest event-loop gap during the run: %.1f ms\n", cancel_ms,
+              probe.longestGapMs());
+}
+
+TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("0"));
+  EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
+  EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
+  EXPECT_EQ(w.model()->fieldError("plan.stage1.alpha_step_deg"), QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"));
+  bool shown = false;
+  for (auto* label : w.findChildren<QLabel*>())
+    shown = shown || (label->isVisibleTo(&w) && label->text() == QStringLiteral("must be > 0, got 0"));
+  EXPECT_TRUE(shown);
+  EXPECT_TRUE(w.runBar()->statusLabel()->text().contains(QStringLiteral("must be > 0, got 0")));
+  EXPECT_DOUBLE_EQ(w.model()->scenario().plan.stage1.alpha_step_deg, 60);  // the last valid value stays
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("45"));
+  EXPECT_TRUE(w.runBar()->runButton()->isEnabled());
+  EXPECT_TRUE(w.model()->fieldError("plan.stage1.alpha_step_deg").isEmpty());
+}
+
+TEST(Gui, DegeneratePlanIsExplainedBeforeRunning) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("90"));
+  EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
+  EXPECT_TRUE(w.runBar()->sweepButton()->isEnabled());  // a sweep varies the plan anyway
+  const QString status = w.runBar()->statusLabel()->text();
+  EXPECT_TRUE(status.contains(QStringLiteral("degenerate for paper, stage 1"))) << status.toStdString();
+  EXPECT_TRUE(status.contains(QStringLiteral("proportional"))) << status.toStdString();
+}
+
+TEST(Gui, SaveThenOpenRoundTrip) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("ship.json"));
+  MainWindow w;
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.25"));
+  EXPECT_TRUE(w.model()->isModified());
+  ASSERT_TRUE(w.saveTo(path));
+  EXPECT_FALSE(w.model()->isModified());
+  const std::string saved = to_json_text(w.model()->scenario());
+  w.loadPreset(QStringLiteral("ideal"));
+  ASSERT_TRUE(w.openFile(path));
+  EXPECT_EQ(to_json_text(w.model()->scenario()), saved);
+  EXPECT_DOUBLE_EQ(w.model()->scenario().errors.gyro_deg, 0.25);
+  EXPECT_EQ(w.model()->filePath(), path);
+  EXPECT_TRUE(w.windowTitle().startsWith(QStringLiteral("ship.json")));
+}
+
+TEST(Gui, LanguageSwitchChangesVisibleLabels) {
+  MainWindow w;
+  // Qt posts LanguageChange to the windows: let the event loop deliver it, as it does for a user.
+  const auto switch_to = [&](const char* code) {
+    w.setLanguage(QString::fromLatin1(code));
+    QCoreApplication::processEvents();
+  };
+  EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+  switch_to("uk");
+  EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустити"));
+  EXPECT_EQ(w.sweepPanel()->title(), QStringLiteral("Розгортка"));
+  switch_to("ru");
+  EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустить"));
+  EXPECT_EQ(w.tabs()->tabText(2), QStringLiteral("Таблица результатов"));
+  switch_to("en");
+  EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+}
+
+COMPENSIM_GUI_TEST_MAIN

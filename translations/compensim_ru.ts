@@ -1,0 +1,596 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="ru_RU">
+<context>
+    <name>compensim::Choices</name>
+    <message>
+        <source>small object (UAV), still carrier</source>
+        <translation>малый объект (БПЛА), неподвижный носитель</translation>
+    </message>
+    <message>
+        <source>large object (ship), moving carrier</source>
+        <translation>большой объект (судно), подвижный носитель</translation>
+    </message>
+    <message>
+        <source>ramp: j = j0 + ωt</source>
+        <translation>линейный: j = j0 + ωt</translation>
+    </message>
+    <message>
+        <source>roll: j = j0 + A sin(2πt/T)</source>
+        <translation>качка: j = j0 + A sin(2πt/T)</translation>
+    </message>
+    <message>
+        <source>uniform (value = ± half-width)</source>
+        <translation>равномерное (значение = ± полуширина)</translation>
+    </message>
+    <message>
+        <source>gaussian (value = σ)</source>
+        <translation>гауссово (значение = σ)</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::FieldLabels</name>
+    <message>
+        <source>Earth field H</source>
+        <translation>МПЗ, составляющая H</translation>
+    </message>
+    <message>
+        <source>Earth field Z</source>
+        <translation>МПЗ, составляющая Z</translation>
+    </message>
+    <message>
+        <source>Carrier Poisson parameter a</source>
+        <translation>Параметр Пуассона объекта a</translation>
+    </message>
+    <message>
+        <source>Carrier hard iron P</source>
+        <translation>Твёрдое железо объекта P</translation>
+    </message>
+    <message>
+        <source>DFM Poisson parameter aₘ</source>
+        <translation>Параметр Пуассона ДФМ aₘ</translation>
+    </message>
+    <message>
+        <source>DFM hard iron Pₘ</source>
+        <translation>Твёрдое железо ДФМ Pₘ</translation>
+    </message>
+    <message>
+        <source>Reference field Xₛ</source>
+        <translation>Эталонное поле Xₛ</translation>
+    </message>
+    <message>
+        <source>Magnetometer error ΔT</source>
+        <translation>Погрешность магнитометра ΔT</translation>
+    </message>
+    <message>
+        <source>DFM angle error ΔA</source>
+        <translation>Погрешность угла ДФМ ΔA</translation>
+    </message>
+    <message>
+        <source>Gyro-horizon error ΔG</source>
+        <translation>Погрешность гирогоризонта ΔG</translation>
+    </message>
+    <message>
+        <source>Stage-1 α from</source>
+        <translation>Этап 1: α от</translation>
+    </message>
+    <message>
+        <source>Stage-1 α to</source>
+        <translation>Этап 1: α до</translation>
+    </message>
+    <message>
+        <source>Stage-1 α step</source>
+        <translation>Этап 1: шаг α</translation>
+    </message>
+    <message>
+        <source>Carrier angle j</source>
+        <translation>Угол объекта j</translation>
+    </message>
+    <message>
+        <source>Stage-2 α from</source>
+        <translation>Этап 2: α от</translation>
+    </message>
+    <message>
+        <source>Stage-2 α to</source>
+        <translation>Этап 2: α до</translation>
+    </message>
+    <message>
+        <source>Stage-2 α step</source>
+        <translation>Этап 2: шаг α</translation>
+    </message>
+    <message>
+        <source>Stage-3 j from</source>
+        <translation>Этап 3: j от</translation>
+    </message>
+    <message>
+        <source>Stage-3 j to</source>
+        <translation>Этап 3: j до</translation>
+    </message>
+    <message>
+        <source>Stage-3 j step</source>
+        <translation>Этап 3: шаг j</translation>
+    </message>
+    <message>
+        <source>DFM park angle</source>
+        <translation>Угол стоянки ДФМ</translation>
+    </message>
+    <message>
+        <source>Carrier rate ω</source>
+        <translation>Скорость объекта ω</translation>
+    </message>
+    <message>
+        <source>DFM-to-carrier rate ratio</source>
+        <translation>Отношение скоростей ДФМ и объекта</translation>
+    </message>
+    <message>
+        <source>Roll amplitude</source>
+        <translation>Амплитуда качки</translation>
+    </message>
+    <message>
+        <source>Roll period</source>
+        <translation>Период качки</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Число испытаний</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Зерно генератора</translation>
+    </message>
+    <message>
+        <source>chained (whole method)</source>
+        <translation>цепочка (весь метод)</translation>
+    </message>
+    <message>
+        <source>stage 1 isolated</source>
+        <translation>этап 1 отдельно</translation>
+    </message>
+    <message>
+        <source>stage 2 isolated</source>
+        <translation>этап 2 отдельно</translation>
+    </message>
+    <message>
+        <source>stage 3 isolated</source>
+        <translation>этап 3 отдельно</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::Panels</name>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Объект</translation>
+    </message>
+    <message>
+        <source>Carrier</source>
+        <translation>Носитель</translation>
+    </message>
+    <message>
+        <source>Motion profile</source>
+        <translation>Закон движения</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>Истинные значения</translation>
+    </message>
+    <message>
+        <source>Instrument errors</source>
+        <translation>Погрешности измерителей</translation>
+    </message>
+    <message>
+        <source>Distribution</source>
+        <translation>Распределение</translation>
+    </message>
+    <message>
+        <source>Plan, stage 1: DFM turns, no source</source>
+        <translation>План, этап 1: ДФМ вращается, без источника</translation>
+    </message>
+    <message>
+        <source>Plan, stage 2: source off and on</source>
+        <translation>План, этап 2: источник выключен и включён</translation>
+    </message>
+    <message>
+        <source>Plan, stage 3: carrier turns, DFM parked</source>
+        <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::gui::MainWindow</name>
+    <message>
+        <source>Run finished: %1 trials in %2 s%3</source>
+        <translation>Расчёт завершён: %1 испытаний за %2 с%3</translation>
+    </message>
+    <message>
+        <source> (cancelled)</source>
+        <translation> (отменено)</translation>
+    </message>
+    <message>
+        <source>Sweep finished: %1 points in %2 s%3</source>
+        <translation>Развёртка завершена: %1 точек за %2 с%3</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Новый</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Открыть…</translation>
+    </message>
+    <message>
+        <source>Open scenario</source>
+        <translation>Открыть сценарий</translation>
+    </message>
+    <message>
+        <source>Scenario files (*.json);;All files (*)</source>
+        <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Сохранить</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Сохранить &amp;как…</translation>
+    </message>
+    <message>
+        <source>Export results as &amp;CSV…</source>
+        <translation>Экспорт результатов в &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Export results as &amp;JSON…</source>
+        <translation>Экспорт результатов в &amp;JSON…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Выход</translation>
+    </message>
+    <message>
+        <source>&amp;About compensim</source>
+        <translation>&amp;О compensim</translation>
+    </message>
+    <message>
+        <source>About compensim</source>
+        <translation>О compensim</translation>
+    </message>
+    <message>
+        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
+        <translation>compensim: исследование точности методом Монте-Карло для метода В. А. Бледнова определения компонент магнитного поля Земли на движущемся ферромагнитном носителе (Нелепов и Мелешко, 2015).</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Недавние файлы</translation>
+    </message>
+    <message>
+        <source>&amp;Presets</source>
+        <translation>&amp;Шаблоны</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Язык</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>Error vs parameter</source>
+        <translation>Погрешность от параметра</translation>
+    </message>
+    <message>
+        <source>3-D surface</source>
+        <translation>3-D поверхность</translation>
+    </message>
+    <message>
+        <source>Results table</source>
+        <translation>Таблица результатов</translation>
+    </message>
+    <message>
+        <source>Fix the marked fields first: %1</source>
+        <translation>Сначала исправьте отмеченные поля: %1</translation>
+    </message>
+    <message>
+        <source>Choose at least one estimator.</source>
+        <translation>Выберите хотя бы один алгоритм оценивания.</translation>
+    </message>
+    <message>
+        <source>Run is off: the plan is degenerate for %1, %2</source>
+        <translation>Расчёт недоступен: план вырожден для %1, %2</translation>
+    </message>
+    <message>
+        <source>Sweep is off: %1</source>
+        <translation>Развёртка недоступна: %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a valid scenario:
+%2</source>
+        <translation>%1 не является корректным сценарием:
+%2</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>Сохранить сценарий</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>Не удаётся записать %1</translation>
+    </message>
+    <message>
+        <source>Scenario files (*.json)</source>
+        <translation>Файлы сценариев (*.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Несохранённые изменения</translation>
+    </message>
+    <message>
+        <source>The scenario has unsaved changes. Save them?</source>
+        <translation>В сценарии есть несохранённые изменения. Сохранить их?</translation>
+    </message>
+    <message>
+        <source>Export results</source>
+        <translation>Экспорт результатов</translation>
+    </message>
+    <message>
+        <source>No results yet: press Run or Sweep.</source>
+        <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ErrorPlot</name>
+    <message>
+        <source>Relative RMS error, %</source>
+        <translation>Относительная СКП, %</translation>
+    </message>
+    <message>
+        <source>degenerate</source>
+        <translation>вырожден</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::MonteCarloPanel</name>
+    <message>
+        <source>Worker threads</source>
+        <translation>Рабочие потоки</translation>
+    </message>
+    <message>
+        <source>all cores (%1)</source>
+        <translation>все ядра (%1)</translation>
+    </message>
+    <message>
+        <source>Results never depend on the thread count.</source>
+        <translation>Результаты не зависят от числа потоков.</translation>
+    </message>
+    <message>
+        <source>Estimators</source>
+        <translation>Алгоритмы оценивания</translation>
+    </message>
+    <message>
+        <source>The paper's three-stage algorithm, literally</source>
+        <translation>Трёхэтапный алгоритм статьи, дословно</translation>
+    </message>
+    <message>
+        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
+        <translation>Вариант статьи: Pₘ из измерений при 0° и 180°</translation>
+    </message>
+    <message>
+        <source>Same readings, better algebra (METHOD.md §3)</source>
+        <translation>Те же измерения, лучшая алгебра (METHOD.md §3)</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::PlotPanel</name>
+    <message>
+        <source>Save plot</source>
+        <translation>Сохранить график</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>Не удаётся записать %1</translation>
+    </message>
+    <message>
+        <source>log y</source>
+        <translation>лог. y</translation>
+    </message>
+    <message>
+        <source>Save plot…</source>
+        <translation>Сохранить график…</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ResultsPanel</name>
+    <message>
+        <source>%1: %2 trials, seed %3, %4 s</source>
+        <translation>%1: %2 испытаний, зерно %3, %4 с</translation>
+    </message>
+    <message>
+        <source> (cancelled)</source>
+        <translation> (отменено)</translation>
+    </message>
+    <message>
+        <source>Sweep: %1 of %2 points</source>
+        <translation>Развёртка: %1 из %2 точек</translation>
+    </message>
+    <message>
+        <source>degenerate plan: %1</source>
+        <translation>вырожденный план: %1</translation>
+    </message>
+    <message>
+        <source>estimator</source>
+        <translation>алгоритм</translation>
+    </message>
+    <message>
+        <source>view</source>
+        <translation>вид</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>величина</translation>
+    </message>
+    <message>
+        <source>true</source>
+        <translation>истинное</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>среднее</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>смещение</translation>
+    </message>
+    <message>
+        <source>std</source>
+        <translation>СКО</translation>
+    </message>
+    <message>
+        <source>rel. RMS, %</source>
+        <translation>отн. СКП, %</translation>
+    </message>
+    <message>
+        <source>95 % CI low, %</source>
+        <translation>95 % ДИ, нижняя, %</translation>
+    </message>
+    <message>
+        <source>95 % CI high, %</source>
+        <translation>95 % ДИ, верхняя, %</translation>
+    </message>
+    <message>
+        <source>Copy table</source>
+        <translation>Копировать таблицу</translation>
+    </message>
+    <message>
+        <source>No results yet: press Run or Sweep.</source>
+        <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::RunBar</name>
+    <message>
+        <source>%1 / %2 trials, %3 s left</source>
+        <translation>%1 / %2 испытаний, осталось %3 с</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Запустить</translation>
+    </message>
+    <message>
+        <source>One Monte Carlo study of the scenario</source>
+        <translation>Одно исследование сценария методом Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <translation>Развёртка</translation>
+    </message>
+    <message>
+        <source>A study at every value of the sweep parameter(s)</source>
+        <translation>Исследование для каждого значения параметра(ов) развёртки</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отменить</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>ожидание</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ScenarioModel</name>
+    <message>
+        <source>stage %1: %2</source>
+        <translation>этап %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::SurfacePanel</name>
+    <message>
+        <source>Save 3-D view</source>
+        <translation>Сохранить 3-D вид</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>Изображение PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>Не удаётся записать %1</translation>
+    </message>
+    <message>
+        <source> error, %</source>
+        <translation>, погрешность, %</translation>
+    </message>
+    <message>
+        <source>Save 3-D view…</source>
+        <translation>Сохранить 3-D вид…</translation>
+    </message>
+    <message>
+        <source>Run a sweep with a second parameter to see the error surface here.</source>
+        <translation>Запустите развёртку со вторым параметром, чтобы увидеть здесь поверхность погрешности.</translation>
+    </message>
+    <message>
+        <source>Estimator</source>
+        <translation>Алгоритм</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Величина</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::SweepAxisEditor</name>
+    <message>
+        <source>values v1, v2, …</source>
+        <translation>значения v1, v2, …</translation>
+    </message>
+    <message>
+        <source>range from:to:step</source>
+        <translation>диапазон от:до:шаг</translation>
+    </message>
+    <message>
+        <source>e.g. 15, 30, 45, 60</source>
+        <translation>напр. 15, 30, 45, 60</translation>
+    </message>
+    <message>
+        <source>e.g. 15:75:15</source>
+        <translation>напр. 15:75:15</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::SweepPanel</name>
+    <message>
+        <source>The second parameter repeats the first.</source>
+        <translation>Второй параметр повторяет первый.</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <translation>Развёртка</translation>
+    </message>
+    <message>
+        <source>Error against a plan or instrument parameter, as in the paper: every value runs the whole Monte Carlo study. A second parameter gives a surface.</source>
+        <translation>Погрешность в зависимости от параметра плана или измерителя, как в статье: для каждого значения выполняется полное исследование Монте-Карло. Второй параметр даёт поверхность.</translation>
+    </message>
+    <message>
+        <source>Second parameter (surface)</source>
+        <translation>Второй параметр (поверхность)</translation>
+    </message>
+</context>
+</TS>

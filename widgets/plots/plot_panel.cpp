@@ -1,0 +1,110 @@
+#include "plot_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "param_labels.h"
+
+namespace compensim::widgets {
+
+PlotPanel::PlotPanel(QWidget* parent)
+    : QWidget(parent), plot_(new ErrorPlot), view_(new QComboBox), slice_(new QComboBox), log_(new QCheckBox),
+      save_(new QPushButton), quantity_row_(new QHBoxLayout) {
+  auto* column = new QVBoxLayout(this);
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(view_);
+  controls->addLayout(quantity_row_);
+  controls->addStretch(1);
+  controls->addWidget(slice_);
+  controls->addWidget(log_);
+  controls->addWidget(save_);
+  column->addLayout(controls);
+  column->addWidget(plot_, 1);
+  plot_->enableInteraction();
+  plot_->setObjectName(QStringLiteral("error-plot"));
+  view_->setObjectName(QStringLiteral("plot-view"));
+  for (ResultView v : all_views()) view_->addItem(QString(), static_cast<int>(v));
+  slice_->setVisible(false);
+  log_->setChecked(true);
+  plot_->setLogScale(true);
+  rebuildQuantityBoxes();
+  connect(view_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
+    rebuildQuantityBoxes();
+    redraw();
+  });
+  connect(slice_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &PlotPanel::redraw);
+  connect(log_, &QCheckBox::toggled, this, [this](bool on) {
+    plot_->setLogScale(on);
+    redraw();
+  });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save plot"), QString(),
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save plot"), tr("Cannot write %1").arg(path));
+  });
+  retranslate();
+}
+
+void PlotPanel::rebuildQuantityBoxes() {
+  for (auto& [q, box] : quantity_boxes_) delete box;
+  quantity_boxes_.clear();
+  const auto view = static_cast<ResultView>(view_->currentData().toInt());
+  for (const std::string& q : view_quantities(view)) {
+    auto* box = new QCheckBox(quantityLabel(q));
+    box->setObjectName(QStringLiteral("plot-quantity-") + QString::fromStdString(q));
+    // By default the paper's headline quantities: field components, Poisson parameter, hard iron.
+    box->setChecked(view != ResultView::Chained || q == "H" || q == "Z" || q == "a" || q == "P");
+    connect(box, &QCheckBox::toggled, this, &PlotPanel::redraw);
+    quantity_row_->addWidget(box);
+    quantity_boxes_.emplace_back(q, box);
+  }
+}
+
+void PlotPanel::showSweep(const SweepResult& sweep, std::size_t ready) {
+  const bool new_sweep = !sweep_ || sweep_->spec.first.path != sweep.spec.first.path ||
+                         (sweep_->spec.second.has_value() != sweep.spec.second.has_value());
+  sweep_ = sweep;
+  ready_ = ready;
+  if (new_sweep) {
+    const QSignalBlocker block(slice_);
+    slice_->clear();
+    if (sweep.spec.second) {
+      const FieldLabel y = fieldLabel(sweep.spec.second->path);
+      for (double v : sweep.spec.second->values) slice_->addItem(QStringLiteral("%1 = %2 %3").arg(y.name).arg(v).arg(y.unit));
+    }
+    slice_->setVisible(sweep.spec.second.has_value());
+  }
+  redraw();
+}
+
+void PlotPanel::redraw() {
+  if (!sweep_) return;
+  std::vector<std::string> quantities;
+  for (const auto& [q, box] : quantity_boxes_)
+    if (box->isChecked()) quantities.push_back(q);
+  plot_->setSweep(*sweep_, static_cast<ResultView>(view_->currentData().toInt()), quantities, ready_,
+                  static_cast<std::size_t>(std::max(0, slice_->currentIndex())));
+}
+
+bool PlotPanel::saveTo(const QString& path) const { return plot_->exportTo(path, plot_->size().expandedTo({900, 560})); }
+
+void PlotPanel::retranslate() {
+  for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
+  log_->setText(tr("log y"));
+  save_->setText(tr("Save plot…"));
+  redraw();
+}
+
+void PlotPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace compensim::widgets

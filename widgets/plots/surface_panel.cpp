@@ -1,0 +1,90 @@
+#include "surface_panel.h"
+
+#include <QComboBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include "param_labels.h"
+
+namespace compensim::widgets {
+
+SurfacePanel::SurfacePanel(QWidget* parent)
+    : QWidget(parent), column_(new QVBoxLayout(this)), estimator_(new QComboBox), quantity_(new QComboBox),
+      save_(new QPushButton), hint_(new QLabel) {
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(estimator_);
+  controls->addWidget(quantity_);
+  controls->addStretch(1);
+  controls->addWidget(save_);
+  column_->addLayout(controls);
+  hint_->setAlignment(Qt::AlignCenter);
+  hint_->setWordWrap(true);
+  column_->addWidget(hint_, 1);
+  for (EstimatorKind k : all_estimators()) estimator_->addItem(QString::fromLatin1(to_string(k)), static_cast<int>(k));
+  for (const std::string& q : view_quantities(ResultView::Chained)) quantity_->addItem(quantityLabel(q), QString::fromStdString(q));
+  quantity_->setCurrentIndex(quantity_->findData(QStringLiteral("field")));
+  connect(estimator_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
+  connect(quantity_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save 3-D view"), QString(), tr("PNG image (*.png)"));
+    if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save 3-D view"), tr("Cannot write %1").arg(path));
+  });
+  retranslate();
+}
+
+SurfacePanel::~SurfacePanel() = default;
+
+void SurfacePanel::showSweep(const SweepResult& sweep, std::size_t ready) {
+  sweep_ = sweep;
+  ready_ = ready;
+  if (sweep.spec.second && !view_) {
+    view_ = new QVTKOpenGLNativeWidget;
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    view_->setRenderWindow(window);
+    view_->renderWindow()->AddRenderer(scene_.renderer());
+    column_->replaceWidget(hint_, view_);
+    hint_->hide();
+  }
+  redraw();
+}
+
+void SurfacePanel::redraw() {
+  if (!sweep_ || !sweep_->spec.second || !view_) return;
+  SweepResult shown = *sweep_;
+  shown.points.resize(std::min(ready_, shown.points.size()));  // only what has arrived
+  const std::string q = quantity_->currentData().toString().toStdString();
+  const QString unit = quantityUnit(q);
+  scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
+                  {fieldLabel(shown.spec.first.path).withUnit().toStdString(), fieldLabel(shown.spec.second->path).withUnit().toStdString(),
+                   (quantityLabel(q) + tr(" error, %")).toStdString()});
+  view_->renderWindow()->Render();
+  view_->update();
+}
+
+bool SurfacePanel::saveTo(const QString& path) {
+  if (!view_) return false;
+  return view_->grabFramebuffer().save(path, "PNG");
+}
+
+void SurfacePanel::retranslate() {
+  save_->setText(tr("Save 3-D view…"));
+  hint_->setText(tr("Run a sweep with a second parameter to see the error surface here."));
+  estimator_->setToolTip(tr("Estimator"));
+  quantity_->setToolTip(tr("Quantity"));
+}
+
+void SurfacePanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace compensim::widgets

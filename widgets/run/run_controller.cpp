@@ -1,0 +1,83 @@
+#include "run_controller.h"
+
+#include <chrono>
+
+#include <QMetaObject>
+
+#include "compensim/errors.h"
+
+Q_DECLARE_METATYPE(compensim::StudyResult)
+Q_DECLARE_METATYPE(compensim::SweepResult)
+Q_DECLARE_METATYPE(compensim::SweepPoint)
+
+namespace compensim::widgets {
+
+RunController::RunController(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<compensim::StudyResult>("compensim::StudyResult");
+  qRegisterMetaType<compensim::SweepResult>("compensim::SweepResult");
+  qRegisterMetaType<compensim::SweepPoint>("compensim::SweepPoint");
+}
+
+RunController::~RunController() {
+  cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+RunOptions RunController::options(unsigned threads) {
+  RunOptions o;
+  o.threads = threads;
+  o.cancel = &cancel_;
+  // Called from a worker thread; emitting is thread-safe and the GUI receives it queued.
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  o.on_progress = [this, last](const Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (p.trials_done != p.trials_total && now - *last < std::chrono::milliseconds(50)) return;
+    *last = now;
+    emit progress(p.trials_done, p.trials_total, p.elapsed_s);
+  };
+  return o;
+}
+
+template <class Work>
+void RunController::launch(Work work) {
+  if (running_) return;
+  if (worker_.joinable()) worker_.join();  // the previous run has ended (idle was sent)
+  cancel_ = false;
+  running_ = true;
+  emit started();
+  worker_ = std::thread([this, work = std::move(work)]() mutable {
+    try {
+      work();
+    } catch (const std::exception& e) {
+      emit failed(QString::fromUtf8(e.what()));
+    }
+    QMetaObject::invokeMethod(this, [this] {
+      running_ = false;
+      emit idle();
+    }, Qt::QueuedConnection);
+  });
+}
+
+void RunController::startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads) {
+  launch([this, scenario, kinds, o = options(threads)] { emit runFinished(run_study(scenario, kinds, o)); });
+}
+
+void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
+                               unsigned threads) {
+  launch([this, scenario, spec, kinds, o = options(threads)] {
+    SweepResult frame;
+    frame.spec = spec;
+    frame.base = scenario;
+    frame.threads = resolve_thread_count(o.threads);
+    frame.points.resize(sweep_scenarios(scenario, spec).size());  // validates every point first
+    emit sweepStarted(frame);
+    const SweepResult result = run_sweep(scenario, spec, kinds, o, [this](std::size_t i, const SweepPoint& p) {
+      emit sweepPointReady(static_cast<int>(i), p);
+    });
+    emit sweepFinished(result);
+  });
+}
+
+void RunController::cancel() { cancel_ = true; }
+
+}  // namespace compensim::widgets

@@ -1,0 +1,54 @@
+// Runs studies and sweeps on a worker thread, never on the GUI thread. Signals arrive on the
+// GUI thread (queued): progress at most every 50 ms, sweep points one by one in order, then the
+// whole result. cancel() stops the engine between chunks of trials (≈ 1–10 ms of work).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "compensim/monte_carlo.h"
+#include "compensim/sweep.h"
+
+namespace compensim::widgets {
+
+class RunController : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit RunController(QObject* parent = nullptr);
+  ~RunController() override;
+
+  bool isRunning() const { return running_; }
+  /// One study; a degenerate plan arrives as failed().
+  void startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads);
+  void startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds, unsigned threads);
+  void cancel();
+
+ signals:
+  void started();
+  void progress(quint64 trials_done, quint64 trials_total, double elapsed_s);
+  void runFinished(const compensim::StudyResult& result);
+  /// A sweep's frame (spec, base scenario) before its first point.
+  void sweepStarted(const compensim::SweepResult& frame);
+  void sweepPointReady(int index, const compensim::SweepPoint& point);
+  void sweepFinished(const compensim::SweepResult& result);
+  void failed(const QString& message);
+  /// After every run, finished, cancelled or failed: the controller can start again.
+  void idle();
+
+ private:
+  template <class Work>
+  void launch(Work work);
+  RunOptions options(unsigned threads);
+
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  bool running_ = false;
+};
+
+}  // namespace compensim::widgets

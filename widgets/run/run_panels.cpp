@@ -1,0 +1,186 @@
+#include "run_panels.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include "compensim/errors.h"
+#include "param_labels.h"
+
+namespace compensim::widgets {
+
+MonteCarloPanel::MonteCarloPanel(ScenarioModel* model, QWidget* parent)
+    : ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Monte Carlo"), parent),
+      threads_(new QSpinBox),
+      threads_label_(new QLabel),
+      estimators_label_(new QLabel) {
+  addNumber("trials");
+  addNumber("seed");
+  auto* form = static_cast<QFormLayout*>(layout());
+  threads_->setRange(0, 256);
+  threads_->setObjectName(QStringLiteral("threads"));
+  form->addRow(threads_label_, threads_);
+  auto* column = new QWidget;
+  auto* boxes = new QVBoxLayout(column);
+  boxes->setContentsMargins(0, 0, 0, 0);
+  for (EstimatorKind kind : all_estimators()) {
+    auto* box = new QCheckBox(QString::fromLatin1(to_string(kind)));
+    box->setObjectName(QStringLiteral("estimator-") + to_string(kind));
+    box->setChecked(true);
+    connect(box, &QCheckBox::toggled, this, &MonteCarloPanel::estimatorsChanged);
+    boxes->addWidget(box);
+    boxes_.emplace_back(kind, box);
+  }
+  form->addRow(estimators_label_, column);
+  retranslate();
+}
+
+std::vector<EstimatorKind> MonteCarloPanel::estimators() const {
+  std::vector<EstimatorKind> kinds;
+  for (const auto& [kind, box] : boxes_)
+    if (box->isChecked()) kinds.push_back(kind);
+  return kinds;
+}
+
+unsigned MonteCarloPanel::threads() const { return static_cast<unsigned>(threads_->value()); }
+
+QCheckBox* MonteCarloPanel::estimatorBox(EstimatorKind kind) const {
+  for (const auto& [k, box] : boxes_)
+    if (k == kind) return box;
+  return nullptr;
+}
+
+void MonteCarloPanel::retranslate() {
+  threads_label_->setText(tr("Worker threads"));
+  threads_->setSpecialValueText(tr("all cores (%1)").arg(QThread::idealThreadCount()));
+  threads_->setToolTip(tr("Results never depend on the thread count."));
+  estimators_label_->setText(tr("Estimators"));
+  for (const auto& [kind, box] : boxes_)
+    box->setToolTip(kind == EstimatorKind::Paper     ? tr("The paper's three-stage algorithm, literally")
+                    : kind == EstimatorKind::PaperPm ? tr("The paper's variant: Pₘ from the 0° and 180° outputs")
+                                                     : tr("Same readings, better algebra (METHOD.md §3)"));
+}
+
+void MonteCarloPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  ScenarioPanel::changeEvent(event);
+}
+
+SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
+    : QWidget(parent), field_(new QComboBox), mode_(new QComboBox), values_(new QLineEdit(default_values)) {
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(0, 0, 0, 0);
+  row->addWidget(field_, 3);
+  row->addWidget(mode_, 1);
+  row->addWidget(values_, 2);
+  for (const std::string& path : numeric_paths())
+    if (path != "seed" && path != "trials") field_->addItem(QString(), QString::fromStdString(path));
+  retranslate();
+  connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
+  connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
+  connect(values_, &QLineEdit::textChanged, this, &SweepAxisEditor::changed);
+}
+
+void SweepAxisEditor::retranslate() {
+  for (int i = 0; i < field_->count(); ++i) {
+    const FieldLabel label = fieldLabel(field_->itemData(i).toString().toStdString());
+    field_->setItemText(i, label.withUnit());
+  }
+  const int mode = std::max(0, mode_->currentIndex());
+  const QSignalBlocker block(mode_);
+  mode_->clear();
+  mode_->addItem(tr("values v1, v2, …"));
+  mode_->addItem(tr("range from:to:step"));
+  mode_->setCurrentIndex(mode);
+  values_->setPlaceholderText(mode == 0 ? tr("e.g. 15, 30, 45, 60") : tr("e.g. 15:75:15"));
+}
+
+std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
+  const std::string path = field_->currentData().toString().toStdString();
+  try {
+    const std::string text = values_->text().toStdString();
+    return SweepAxis{path, mode_->currentIndex() == 0 ? sweep_values_from_list(path, text) : sweep_values_from_range(path, text)};
+  } catch (const InputError& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return std::nullopt;
+  }
+}
+
+SweepPanel::SweepPanel(QWidget* parent)
+    : QGroupBox(parent),
+      first_(new SweepAxisEditor(QStringLiteral("15, 20, 30, 36, 45, 60, 72"))),
+      second_(new SweepAxisEditor(QStringLiteral("0.1, 0.25, 0.5, 0.75, 1"))),
+      use_second_(new QCheckBox),
+      error_(new QLabel),
+      help_(new QLabel) {
+  auto* column = new QVBoxLayout(this);
+  help_->setWordWrap(true);
+  column->addWidget(help_);
+  column->addWidget(first_);
+  column->addWidget(use_second_);
+  column->addWidget(second_);
+  error_->setStyleSheet(QStringLiteral("color: #b00020; font-size: 90%;"));
+  error_->setWordWrap(true);
+  column->addWidget(error_);
+  first_->fieldBox()->setObjectName(QStringLiteral("sweep-param"));
+  first_->valuesEdit()->setObjectName(QStringLiteral("sweep-values"));
+  second_->fieldBox()->setObjectName(QStringLiteral("sweep-param2"));
+  second_->valuesEdit()->setObjectName(QStringLiteral("sweep-values2"));
+  use_second_->setObjectName(QStringLiteral("sweep-use-param2"));
+  const int step = first_->fieldBox()->findData(QStringLiteral("plan.stage1.alpha_step_deg"));
+  first_->fieldBox()->setCurrentIndex(step);
+  second_->fieldBox()->setCurrentIndex(second_->fieldBox()->findData(QStringLiteral("errors.gyro_deg")));
+  second_->setEnabled(false);
+  connect(use_second_, &QCheckBox::toggled, second_, &QWidget::setEnabled);
+  for (auto* editor : {first_, second_}) connect(editor, &SweepAxisEditor::changed, this, &SweepPanel::changed);
+  connect(use_second_, &QCheckBox::toggled, this, &SweepPanel::changed);
+  connect(this, &SweepPanel::changed, this, [this] {
+    QString why;
+    spec(&why);
+    error_->setText(why);
+    error_->setVisible(!why.isEmpty());
+  });
+  retranslate();
+  emit changed();
+}
+
+std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
+  const auto first = first_->axis(error);
+  if (!first) return std::nullopt;
+  if (!use_second_->isChecked()) {
+    if (error) error->clear();
+    return SweepSpec{*first, std::nullopt};
+  }
+  const auto second = second_->axis(error);
+  if (!second) return std::nullopt;
+  if (second->path == first->path) {
+    if (error) *error = tr("The second parameter repeats the first.");
+    return std::nullopt;
+  }
+  if (error) error->clear();
+  return SweepSpec{*first, *second};
+}
+
+void SweepPanel::retranslate() {
+  setTitle(tr("Sweep"));
+  help_->setText(tr("Error against a plan or instrument parameter, as in the paper: every value runs the whole "
+                    "Monte Carlo study. A second parameter gives a surface."));
+  use_second_->setText(tr("Second parameter (surface)"));
+  first_->retranslate();
+  second_->retranslate();
+}
+
+void SweepPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QGroupBox::changeEvent(event);
+}
+
+}  // namespace compensim::widgets

@@ -1,0 +1,92 @@
+// Monte Carlo settings (trials, seed, threads, estimators) and the sweep definition: any
+// numeric scenario field, a list of values or a range, and an optional second field.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <QGroupBox>
+
+#include "compensim/estimator.h"
+#include "compensim/sweep.h"
+#include "scenario_panels.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace compensim::widgets {
+
+class MonteCarloPanel : public ScenarioPanel {
+  Q_OBJECT
+
+ public:
+  explicit MonteCarloPanel(ScenarioModel* model, QWidget* parent = nullptr);
+  std::vector<EstimatorKind> estimators() const;
+  unsigned threads() const;  ///< 0 = all cores
+  QCheckBox* estimatorBox(EstimatorKind kind) const;
+
+ signals:
+  void estimatorsChanged();
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  QSpinBox* threads_;
+  QLabel* threads_label_;
+  QLabel* estimators_label_;
+  std::vector<std::pair<EstimatorKind, QCheckBox*>> boxes_;
+};
+
+/// One sweep axis: the field and its values.
+class SweepAxisEditor : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit SweepAxisEditor(const QString& default_values, QWidget* parent = nullptr);
+  /// The axis, or nullopt with `error` set (InputError text from the core's parser).
+  std::optional<SweepAxis> axis(QString* error) const;
+  QComboBox* fieldBox() const { return field_; }
+  QLineEdit* valuesEdit() const { return values_; }
+  void retranslate();
+
+ signals:
+  void changed();
+
+ private:
+  QComboBox* field_;
+  QComboBox* mode_;
+  QLineEdit* values_;
+};
+
+class SweepPanel : public QGroupBox {
+  Q_OBJECT
+
+ public:
+  explicit SweepPanel(QWidget* parent = nullptr);
+  /// The sweep to run, or nullopt with the reason in `error`.
+  std::optional<SweepSpec> spec(QString* error) const;
+  SweepAxisEditor* first() const { return first_; }
+  SweepAxisEditor* second() const { return second_; }
+  QCheckBox* secondEnabled() const { return use_second_; }
+
+ signals:
+  void changed();
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  SweepAxisEditor* first_;
+  SweepAxisEditor* second_;
+  QCheckBox* use_second_;
+  QLabel* error_;
+  QLabel* help_;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,62 @@
+// Editors bound to one scenario path: a number with its unit, or a choice. Each shows the
+// core's validation message inline, under the field, as the user types.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <QWidget>
+
+#include "scenario_model.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+
+namespace compensim::widgets {
+
+class NumberEditor : public QWidget {
+  Q_OBJECT
+
+ public:
+  NumberEditor(ScenarioModel* model, std::string path, QWidget* parent = nullptr);
+  const std::string& path() const { return path_; }
+  QLineEdit* lineEdit() const { return edit_; }
+  QLabel* errorLabel() const { return error_; }
+
+ private:
+  void refresh();
+  void showError();
+
+  ScenarioModel* model_;
+  std::string path_;
+  QLineEdit* edit_;
+  QLabel* unit_;
+  QLabel* error_;
+};
+
+/// A choice between the schema's strings (object, distribution, motion profile).
+class ChoiceEditor : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// `options`: (schema value, untranslated label); labels are translated at display.
+  ChoiceEditor(ScenarioModel* model, std::string path, std::vector<std::pair<std::string, const char*>> options,
+               QWidget* parent = nullptr);
+  QComboBox* comboBox() const { return combo_; }
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void refresh();
+  void retranslate();
+
+  ScenarioModel* model_;
+  std::string path_;
+  std::vector<std::pair<std::string, const char*>> options_;
+  QComboBox* combo_;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,81 @@
+#include "scenario_model.h"
+
+#include "compensim/errors.h"
+#include "compensim/nominal_plan.h"
+#include "compensim/result_io.h"
+
+namespace compensim::widgets {
+
+ScenarioModel::ScenarioModel(QObject* parent) : QObject(parent) {}
+
+void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_path) {
+  scenario_ = scenario;
+  file_path_ = file_path;
+  const auto had_errors = errors_;
+  errors_.clear();
+  for (const auto& [path, error] : had_errors) emit fieldErrorChanged(QString::fromStdString(path));
+  setModified(false);
+  emit scenarioReplaced();
+  emit scenarioChanged();
+}
+
+void ScenarioModel::setField(const std::string& path, const QString& text) {
+  const bool had_error = errors_.erase(path) > 0;
+  try {
+    scenario_ = with_override(scenario_, path, text.trimmed().toStdString());
+  } catch (const InputError& e) {
+    errors_[path] = {text, QString::fromUtf8(e.what())};
+    emit fieldErrorChanged(QString::fromStdString(path));
+    return;
+  }
+  if (had_error) emit fieldErrorChanged(QString::fromStdString(path));
+  setModified(true);
+  emit scenarioChanged();
+}
+
+QString ScenarioModel::fieldText(const std::string& path) const {
+  if (auto it = errors_.find(path); it != errors_.end()) return it->second.first;
+  const auto document = scenario_document(scenario_);
+  const nlohmann::ordered_json* node = &document;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', start), path.size());
+    node = &(*node)[path.substr(start, dot - start)];
+    start = dot + 1;
+  }
+  if (node->is_string()) return QString::fromStdString(node->get<std::string>());
+  if (node->is_number_float()) return QString::number(node->get<double>(), 'g', 12);
+  return QString::fromStdString(node->dump());
+}
+
+QString ScenarioModel::fieldError(const std::string& path) const {
+  auto it = errors_.find(path);
+  return it == errors_.end() ? QString() : it->second.second;
+}
+
+QString ScenarioModel::errorSummary() const {
+  QString summary;
+  for (const auto& [path, error] : errors_) summary += (summary.isEmpty() ? "" : "; ") + error.second;
+  return summary;
+}
+
+void ScenarioModel::setModified(bool modified) {
+  if (modified_ == modified) return;
+  modified_ = modified;
+  emit modifiedChanged(modified);
+}
+
+std::vector<std::pair<EstimatorKind, QString>> ScenarioModel::degeneracies(const std::vector<EstimatorKind>& kinds) const {
+  std::vector<std::pair<EstimatorKind, QString>> out;
+  const NominalPlan plan(scenario_);
+  for (EstimatorKind kind : kinds) {
+    try {
+      make_estimator(kind, scenario_, plan);
+    } catch (const DegeneratePlanError& e) {
+      out.emplace_back(kind, tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
+    }
+  }
+  return out;
+}
+
+}  // namespace compensim::widgets

@@ -1,0 +1,61 @@
+// The scenario being edited. Every change goes through the core's own validation
+// (compensim::with_override), so the GUI shows exactly the core's messages and never
+// duplicates a rule. An invalid value keeps the last valid scenario and is remembered, with
+// the core's message, against the field that holds it.
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "compensim/estimator.h"
+#include "compensim/scenario.h"
+
+namespace compensim::widgets {
+
+class ScenarioModel : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ScenarioModel(QObject* parent = nullptr);
+
+  const Scenario& scenario() const { return scenario_; }
+  /// Replaces the whole scenario (New, Open, a preset): field errors cleared, not modified.
+  void setScenario(const Scenario& scenario, const QString& file_path = {});
+
+  /// Applies the text a user typed into the field at `path` (a JSON value, or a bare word).
+  void setField(const std::string& path, const QString& text);
+  /// The pending text of an invalid field, else the scenario's value as text.
+  QString fieldText(const std::string& path) const;
+  /// The core's message for an invalid field ("plan.stage1.alpha_step_deg: must be > 0, got 0"), or empty.
+  QString fieldError(const std::string& path) const;
+  bool hasErrors() const { return !errors_.empty(); }
+  /// One line naming every invalid field, for the status line.
+  QString errorSummary() const;
+
+  bool isModified() const { return modified_; }
+  void setModified(bool modified);
+  QString filePath() const { return file_path_; }
+  void setFilePath(const QString& path) { file_path_ = path; }
+
+  /// For each estimator whose noise-free design is rank-deficient for this plan: why, in words.
+  std::vector<std::pair<EstimatorKind, QString>> degeneracies(const std::vector<EstimatorKind>& kinds) const;
+
+ signals:
+  void scenarioChanged();    ///< a valid change, or a new scenario
+  void scenarioReplaced();   ///< New/Open/preset: editors re-read their text
+  void fieldErrorChanged(const QString& path);
+  void modifiedChanged(bool modified);
+
+ private:
+  Scenario scenario_;
+  std::map<std::string, std::pair<QString, QString>> errors_;  ///< path → (pending text, message)
+  bool modified_ = false;
+  QString file_path_;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,58 @@
+// The scenario's feature panels (issue: Object, Truth, Instrument errors, Plan). Each is a
+// titled form of editors bound to scenario paths; labels and units come from fieldLabel, so
+// they are the same words as in the plots and the report.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <QGroupBox>
+
+#include "scenario_model.h"
+
+class QFormLayout;
+class QLabel;
+
+namespace compensim::widgets {
+
+class ScenarioPanel : public QGroupBox {
+  Q_OBJECT
+
+ public:
+  /// `title` is untranslated (translated at display, and again on a language change).
+  ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent = nullptr);
+
+  void addNumber(const std::string& path);
+  void addChoice(const std::string& path, const char* label, std::vector<std::pair<std::string, const char*>> options);
+  /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object).
+  void setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  struct Row {
+    std::string path;
+    const char* label;  ///< untranslated; null: the field's own label
+    QLabel* label_widget;
+    QWidget* editor;
+  };
+  void retranslate();
+  void updateVisibility();
+
+  ScenarioModel* model_;
+  const char* title_;
+  QFormLayout* form_;
+  std::vector<Row> rows_;
+  std::vector<std::string> conditional_;
+  std::function<bool(const Scenario&)> visible_;
+};
+
+ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent = nullptr);
+ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent = nullptr);
+ScenarioPanel* makeErrorsPanel(ScenarioModel* model, QWidget* parent = nullptr);
+/// Stage 1, 2 and 3 of the measurement plan, one panel each.
+std::vector<ScenarioPanel*> makePlanPanels(ScenarioModel* model, QWidget* parent = nullptr);
+
+}  // namespace compensim::widgets
