@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt-get, through
 # sudo when not root), configures and builds into build/, then runs what was asked.
-#   scripts/compensim.sh run     build, then the main job
+#   scripts/compensim.sh run     build, then the main job: the desktop application (with no
+#                                display, the command-line study it would start from)
 #   scripts/compensim.sh test    build, then the whole test suite (what .ci/run calls)
 #   scripts/compensim.sh build   build only
 set -euo pipefail
@@ -28,7 +29,10 @@ cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$root/build" -j "$(nproc)"
 
 case "$mode" in
-  run) exec "$root/build/bin/compensim-cli" run small-object-paper ;;
+  run)
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then exec "$root/build/bin/compensim"; fi
+    echo "no display: running the command-line study instead (the GUI needs X11 or Wayland)" >&2
+    exec "$root/build/bin/compensim-cli" run small-object-paper ;;
   test) cd "$root/build" && exec ctest --output-on-failure -j "$(nproc)" ;;
   build) ;;
 esac

@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -151,6 +152,14 @@ MainWindow::MainWindow(QWidget* parent)
     run_bar_->setBusy(false);
     updateAllowed();
   });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+    QWidget* shown = tabs_->currentWidget();
+    if (std::find(stale_tabs_.begin(), stale_tabs_.end(), shown) == stale_tabs_.end()) return;
+    stale_tabs_.erase(std::remove(stale_tabs_.begin(), stale_tabs_.end(), shown), stale_tabs_.end());
+    if (shown == plot_) plot_->showSweep(*sweep_, sweep_ready_);
+    else if (shown == surface_) surface_->showSweep(*sweep_, sweep_ready_);
+    else results_->showSweep(*sweep_, sweep_ready_);
+  });
   sweep_redraw_.setSingleShot(true);
   sweep_redraw_.setInterval(100);
   connect(&sweep_redraw_, &QTimer::timeout, this, &MainWindow::showSweepProgress);
@@ -271,14 +280,23 @@ void MainWindow::startSweep() {
   QString error;
   const auto spec = sweep_panel_->spec(&error);
   if (!spec) return;
+  if (spec->second) {  // the surface's OpenGL set-up happens now, before the run starts
+    tabs_->setCurrentWidget(surface_);
+    surface_->prepareView(*spec);
+  }
   controller_->startSweep(model_->scenario(), *spec, monte_carlo_->estimators(), monte_carlo_->threads());
 }
 
 void MainWindow::showSweepProgress() {
   if (!sweep_) return;
-  plot_->showSweep(*sweep_, sweep_ready_);
-  surface_->showSweep(*sweep_, sweep_ready_);
-  results_->showSweep(*sweep_, sweep_ready_);
+  // Only the visible tab redraws now; the others catch up when shown (a surface render costs
+  // tens of ms with software OpenGL, and the event loop must not stall for all three at once).
+  QWidget* shown = tabs_->currentWidget();
+  if (shown == plot_) plot_->showSweep(*sweep_, sweep_ready_);
+  else if (shown == surface_) surface_->showSweep(*sweep_, sweep_ready_);
+  else results_->showSweep(*sweep_, sweep_ready_);
+  stale_tabs_ = {plot_, surface_, results_};
+  stale_tabs_.erase(std::remove(stale_tabs_.begin(), stale_tabs_.end(), shown), stale_tabs_.end());
 }
 
 void MainWindow::loadPreset(const QString& name) {

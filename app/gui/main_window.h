@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <QMainWindow>
 #include <QTimer>
@@ -91,6 +92,7 @@ class MainWindow : public QMainWindow {
   std::optional<SweepResult> sweep_;
   std::size_t sweep_ready_ = 0;
   QTimer sweep_redraw_;  ///< coalesces redraws while points stream in
+  std::vector<QWidget*> stale_tabs_;  ///< result tabs not yet showing the latest sweep points
 };
 
 }  // namespace compensim::gui

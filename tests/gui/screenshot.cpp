@@ -3,12 +3,14 @@
 // error surface. Saves build/artifacts/main-window-sweep.png and main-window-surface.png.
 #include <QCheckBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTest>
 
+#include "event_loop_probe.h"
 #include "gui_test_main.h"
 #include "main_window.h"
 #include "run_bar.h"
@@ -21,8 +23,17 @@ using namespace compensim::gui;
 namespace {
 void sweep_and_save(MainWindow& w, const QString& file) {
   QSignalSpy idle(w.controller(), &compensim::widgets::RunController::idle);
+  // A real window: the redraws as points stream in. The click itself may take a while for a
+  // surface (OpenGL's first set-up, before the run starts): it is reported apart.
+  compensim::widgets::EventLoopProbe probe;
+  QElapsedTimer click;
+  click.start();
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  std::printf("[probe] %s: the Sweep click returned after %.1f ms\n", qPrintable(file), click.nsecsElapsed() / 1e6);
+  probe.start();
   ASSERT_TRUE(idle.wait(120000));
+  probe.stop();
+  std::printf("[probe] %s: longest event-loop gap during the sweep %.1f ms\n", qPrintable(file), probe.longestGapMs());
   QTest::qWait(500);  // let the last redraw land
   QDir().mkpath(QStringLiteral(COMPENSIM_ARTIFACTS));
   const QString path = QStringLiteral(COMPENSIM_ARTIFACTS "/") + file;
@@ -37,7 +48,7 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   w.loadPreset(QStringLiteral("small-object-paper"));
-  w.model()->setField("trials", QStringLiteral("4000"));
+  w.model()->setField("trials", QStringLiteral("20000"));
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
   sweep_and_save(w, QStringLiteral("main-window-sweep.png"));
   w.sweepPanel()->secondEnabled()->setChecked(true);

@@ -1,6 +1,7 @@
 #include "surface_panel.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -32,6 +33,8 @@ SurfacePanel::SurfacePanel(QWidget* parent)
   for (EstimatorKind k : all_estimators()) estimator_->addItem(QString::fromLatin1(to_string(k)), static_cast<int>(k));
   for (const std::string& q : view_quantities(ResultView::Chained)) quantity_->addItem(quantityLabel(q), QString::fromStdString(q));
   quantity_->setCurrentIndex(quantity_->findData(QStringLiteral("field")));
+  pending_render_.setSingleShot(true);
+  connect(&pending_render_, &QTimer::timeout, this, &SurfacePanel::redraw);
   connect(estimator_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
   connect(quantity_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
   connect(save_, &QPushButton::clicked, this, [this] {
@@ -43,29 +46,55 @@ SurfacePanel::SurfacePanel(QWidget* parent)
 
 SurfacePanel::~SurfacePanel() = default;
 
+void SurfacePanel::createView() {
+  if (view_) return;
+  view_ = new QVTKOpenGLNativeWidget;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  view_->setRenderWindow(window);
+  view_->renderWindow()->AddRenderer(scene_.renderer());
+  column_->replaceWidget(hint_, view_);
+  hint_->hide();
+}
+
+void SurfacePanel::prepareView(const SweepSpec& spec) {
+  createView();
+  scene_.setPlaceholder(spec, titles(spec));
+  view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
+  // The window's first paint with an OpenGL widget in it sets up GL composition (slow under
+  // software rendering too): paint now, before the run starts, not at the next paint event.
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+}
+
+SurfaceTitles SurfacePanel::titles(const SweepSpec& spec) const {
+  const std::string q = quantity_->currentData().toString().toStdString();
+  return {fieldLabel(spec.first.path).withUnit().toStdString(),
+          spec.second ? fieldLabel(spec.second->path).withUnit().toStdString() : std::string(),
+          (quantityLabel(q) + tr(" error, %")).toStdString()};
+}
+
 void SurfacePanel::showSweep(const SweepResult& sweep, std::size_t ready) {
   sweep_ = sweep;
   ready_ = ready;
-  if (sweep.spec.second && !view_) {
-    view_ = new QVTKOpenGLNativeWidget;
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
-    view_->setRenderWindow(window);
-    view_->renderWindow()->AddRenderer(scene_.renderer());
-    column_->replaceWidget(hint_, view_);
-    hint_->hide();
+  if (!sweep.spec.second) return;
+  createView();
+  const bool complete = ready >= sweep.points.size();
+  if (complete || !since_render_.isValid() || since_render_.elapsed() >= kStreamingRenderInterval_ms) {
+    pending_render_.stop();
+    redraw();
+  } else if (!pending_render_.isActive()) {
+    pending_render_.start(static_cast<int>(kStreamingRenderInterval_ms - since_render_.elapsed()));
   }
-  redraw();
 }
 
 void SurfacePanel::redraw() {
   if (!sweep_ || !sweep_->spec.second || !view_) return;
+  since_render_.start();
   SweepResult shown = *sweep_;
   shown.points.resize(std::min(ready_, shown.points.size()));  // only what has arrived
   const std::string q = quantity_->currentData().toString().toStdString();
-  const QString unit = quantityUnit(q);
-  scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
-                  {fieldLabel(shown.spec.first.path).withUnit().toStdString(), fieldLabel(shown.spec.second->path).withUnit().toStdString(),
-                   (quantityLabel(q) + tr(" error, %")).toStdString()});
+  if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
+                      titles(shown.spec)) == 0)
+    scene_.setPlaceholder(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
   view_->renderWindow()->Render();
   view_->update();
 }

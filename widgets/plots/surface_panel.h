@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QWidget>
 
 #include "compensim/sweep.h"
@@ -27,6 +29,11 @@ class SurfacePanel : public QWidget {
   ~SurfacePanel() override;
   void showSweep(const SweepResult& sweep, std::size_t ready);
   bool saveTo(const QString& path);
+  /// Creates the VTK view and paints it once now. OpenGL's first initialisation is slow under
+  /// software rendering (≈ 0.5 s with llvmpipe), so the window calls this when a two-parameter
+  /// sweep is started — before the run, not in the middle of it — drawing the sweep's grid
+  /// flat so that the surface's shaders and fonts are ready too. The panel must be visible.
+  void prepareView(const SweepSpec& spec);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -34,6 +41,12 @@ class SurfacePanel : public QWidget {
  private:
   void redraw();
   void retranslate();
+  void createView();
+  SurfaceTitles titles(const SweepSpec& spec) const;
+
+  /// Renders cost tens of ms with software OpenGL: while points stream in, at most one per
+  /// kStreamingRenderInterval_ms; the last point always renders at once.
+  static constexpr int kStreamingRenderInterval_ms = 400;
 
   QVBoxLayout* column_;
   QComboBox* estimator_;
@@ -44,6 +57,8 @@ class SurfacePanel : public QWidget {
   SurfaceScene scene_;
   std::optional<SweepResult> sweep_;
   std::size_t ready_ = 0;
+  QTimer pending_render_;
+  QElapsedTimer since_render_;
 };
 
 }  // namespace compensim::widgets

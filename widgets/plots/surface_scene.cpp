@@ -46,17 +46,30 @@ vtkPolyData* SurfaceScene::surface() const { return surface_; }
 
 std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
                                    const std::string& quantity, const SurfaceTitles& titles) {
-  renderer_->RemoveAllViewProps();
-  if (!sweep.spec.second) return 0;
+  if (!sweep.spec.second) {
+    renderer_->RemoveAllViewProps();
+    return 0;
+  }
   const auto& xs = sweep.spec.first.values;
   const auto& ys = sweep.spec.second->values;
-  const std::size_t nx = xs.size(), ny = ys.size();
-  std::vector<double> z(nx * ny, std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < std::min(sweep.points.size(), nx * ny); ++i)
+  std::vector<double> z(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < std::min(sweep.points.size(), z.size()); ++i)
     for (const auto& r : sweep.points[i].result.estimators)
       if (r.kind == estimator)
         if (auto e = error_summary(r, view, quantity)) z[i] = e->rel_rms_pct;
+  return build(xs, ys, z, titles);
+}
 
+void SurfaceScene::setPlaceholder(const SweepSpec& spec, const SurfaceTitles& titles) {
+  if (!spec.second) return;
+  build(spec.first.values, spec.second->values, std::vector<double>(spec.first.values.size() * spec.second->values.size(), 0.0),
+        titles);
+}
+
+std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
+                                const SurfaceTitles& titles) {
+  renderer_->RemoveAllViewProps();
+  const std::size_t nx = xs.size(), ny = ys.size();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   std::size_t finite = 0;
   for (double v : z)

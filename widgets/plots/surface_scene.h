@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -30,11 +31,19 @@ class SurfaceScene {
   std::size_t setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
                        const std::string& quantity, const SurfaceTitles& titles);
 
+  /// A flat surface over the sweep's grid, titled as the real one will be: the same actors,
+  /// shaders and fonts, so that rendering it once warms every cache before data arrives.
+  void setPlaceholder(const SweepSpec& spec, const SurfaceTitles& titles);
+
   vtkRenderer* renderer() const;
   /// The surface geometry (tests): points in the unit cube, scalars = rel RMS %.
   vtkPolyData* surface() const;
 
  private:
+  /// Builds the scene over xs × ys with z[i·ny + j] (NaN: no value); false when none is finite.
+  std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
+                    const SurfaceTitles& titles);
+
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPolyData> surface_;
 };
