@@ -8,7 +8,6 @@
 
 #include "cli_options.h"
 #include "commands.h"
-#include "compensim/errors.h"
 
 namespace {
 
@@ -32,14 +31,8 @@ namespace {
 int main(int argc, char** argv) {
   using namespace compensim;
   if (argc > 1 && std::string(argv[1]) == "report") hand_over_report(argv);
-  try {
+  return cli::exit_status_of([&] {
     const std::vector<std::string> args(argv + 1, argv + argc);
     return cli::run_command(cli::parse_command_line(args), std::cout);
-  } catch (const InputError& e) {
-    std::cerr << "compensim-cli: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "compensim-cli: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

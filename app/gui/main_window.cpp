@@ -152,14 +152,7 @@ MainWindow::MainWindow(QWidget* parent)
     run_bar_->setBusy(false);
     updateAllowed();
   });
-  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
-    QWidget* shown = tabs_->currentWidget();
-    if (std::find(stale_tabs_.begin(), stale_tabs_.end(), shown) == stale_tabs_.end()) return;
-    stale_tabs_.erase(std::remove(stale_tabs_.begin(), stale_tabs_.end(), shown), stale_tabs_.end());
-    if (shown == plot_) plot_->showSweep(*sweep_, sweep_ready_);
-    else if (shown == surface_) surface_->showSweep(*sweep_, sweep_ready_);
-    else results_->showSweep(*sweep_, sweep_ready_);
-  });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] { refreshTab(tabs_->currentWidget()); });
   sweep_redraw_.setSingleShot(true);
   sweep_redraw_.setInterval(100);
   connect(&sweep_redraw_, &QTimer::timeout, this, &MainWindow::showSweepProgress);
@@ -291,12 +284,17 @@ void MainWindow::showSweepProgress() {
   if (!sweep_) return;
   // Only the visible tab redraws now; the others catch up when shown (a surface render costs
   // tens of ms with software OpenGL, and the event loop must not stall for all three at once).
-  QWidget* shown = tabs_->currentWidget();
-  if (shown == plot_) plot_->showSweep(*sweep_, sweep_ready_);
-  else if (shown == surface_) surface_->showSweep(*sweep_, sweep_ready_);
-  else results_->showSweep(*sweep_, sweep_ready_);
   stale_tabs_ = {plot_, surface_, results_};
-  stale_tabs_.erase(std::remove(stale_tabs_.begin(), stale_tabs_.end(), shown), stale_tabs_.end());
+  refreshTab(tabs_->currentWidget());
+}
+
+void MainWindow::refreshTab(QWidget* tab) {
+  const auto stale = std::find(stale_tabs_.begin(), stale_tabs_.end(), tab);
+  if (!sweep_ || stale == stale_tabs_.end()) return;
+  stale_tabs_.erase(stale);
+  if (tab == plot_) plot_->showSweep(*sweep_, sweep_ready_);
+  else if (tab == surface_) surface_->showSweep(*sweep_, sweep_ready_);
+  else if (tab == results_) results_->showSweep(*sweep_, sweep_ready_);
 }
 
 void MainWindow::loadPreset(const QString& name) {

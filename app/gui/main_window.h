@@ -68,6 +68,7 @@ class MainWindow : public QMainWindow {
   void startRun();
   void startSweep();
   void showSweepProgress();
+  void refreshTab(QWidget* tab);  ///< brings a stale result tab up to the latest sweep points
   bool maybeSave();
   bool saveAs();
   void exportResults(bool json);

@@ -9,7 +9,7 @@
 #include <QApplication>
 
 #include "cli_options.h"
-#include "compensim/errors.h"
+#include "commands.h"
 #include "report_builder.h"
 
 int main(int argc, char** argv) {
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     mkdir(runtime.c_str(), 0700);
     qputenv("XDG_RUNTIME_DIR", runtime.c_str());
   }
-  try {
+  return cli::exit_status_of([&] {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] != "report") args.insert(args.begin(), "report");
     const cli::CliOptions options = cli::parse_command_line(args);
@@ -29,11 +29,5 @@ int main(int argc, char** argv) {
     QApplication app(qt_argc, argv);
     report::write_report(options);
     return 0;
-  } catch (const InputError& e) {
-    std::cerr << "compensim-cli: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "compensim-cli: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

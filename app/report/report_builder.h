@@ -3,8 +3,6 @@
 // results.csv and one PNG per figure. No display needed.
 #pragma once
 
-#include <ostream>
-
 #include "cli_options.h"
 
 namespace compensim::report {

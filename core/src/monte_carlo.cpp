@@ -112,7 +112,7 @@ struct StudyRun {
   std::uint64_t chunks = 0, next_merge = 0, trials_merged = 0;
   std::map<std::uint64_t, ChunkStats> pending;  // finished out of order; at most ~threads entries
   std::vector<EstimatorMoments> totals;
-  bool finished = false, emitted = false;
+  bool finished = false;
   double elapsed_s = 0;
 };
 
@@ -195,7 +195,6 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
   // Under merge_mutex: emit finished studies in order.
   const auto emit_ready = [&] {
     while (next_emit < runs.size() && runs[next_emit].finished) {
-      runs[next_emit].emitted = true;
       on_done(next_emit, finalize(runs[next_emit], threads, false));
       ++next_emit;
     }

@@ -68,7 +68,8 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
   const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]), step = parse_value(option, parts[2]);
   if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
   if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
-  if (grid_size(from, to, step) > 100000) throw InputError(option + ": more than 100000 values");
+  if (grid_size(from, to, step) > kMaxGridPositions)
+    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) + " values");
   return grid_values(from, to, step);
 }
 

@@ -57,6 +57,14 @@ Scenario still_ship() {
   return s;
 }
 
+/// H's relative error of a noise-free large-object run (ramp) at a DFM-to-carrier rate ratio:
+/// pure motion bias, since no instrument error is drawn.
+double motion_bias_of_H(EstimatorKind kind, double ratio) {
+  Scenario s = noise_free(fixtures::preset("large-object-paper"));
+  s.plan.motion.dfm_to_object_rate_ratio = ratio;
+  return fixtures::relative_error(estimate_once(kind, s).chained.H_uT, s.truth.H_uT);
+}
+
 std::string degenerate_reason(EstimatorKind kind, const Scenario& s, int expected_stage) {
   try {
     make_estimator(kind, s, NominalPlan(s));
@@ -283,12 +291,7 @@ TEST(MovingCarrier, PaperDifferencingBiasShrinksWithTheDfmRateRatio) {
   // and over a full 0..360° cycle the difference columns sum to zero (the cycle closes), so
   // that constant is orthogonal to them and drops out of the fit exactly: what remains is
   // second order in the turn per step, ∝ 1/ratio².
-  Scenario s = noise_free(fixtures::preset("large-object-paper"));
-  const auto error_at = [&](double ratio) {
-    s.plan.motion.dfm_to_object_rate_ratio = ratio;
-    return fixtures::relative_error(estimate_once(EstimatorKind::Paper, s).chained.H_uT, s.truth.H_uT);
-  };
-  const double at_100 = error_at(100), at_1000 = error_at(1000);
+  const double at_100 = motion_bias_of_H(EstimatorKind::Paper, 100), at_1000 = motion_bias_of_H(EstimatorKind::Paper, 1000);
   EXPECT_GT(at_100, 1e-4);  // a real bias, far above rounding
   EXPECT_NEAR(at_100 / at_1000, 100.0, 20.0);
 }
@@ -296,12 +299,8 @@ TEST(MovingCarrier, PaperDifferencingBiasShrinksWithTheDfmRateRatio) {
 TEST(MovingCarrier, RefinedDriftColumnLeavesOnlyASecondOrderBias) {
   // The raw-output fit sees the own field f(ĵ_i) itself; the column ĵ_i − ĵ_1 absorbs its
   // linear part, so the remaining bias is the curvature term, ∝ (turn per stage)² ∝ 1/ratio².
-  Scenario s = noise_free(fixtures::preset("large-object-paper"));
-  const auto error_at = [&](double ratio) {
-    s.plan.motion.dfm_to_object_rate_ratio = ratio;
-    return fixtures::relative_error(estimate_once(EstimatorKind::Refined, s).chained.H_uT, s.truth.H_uT);
-  };
-  const double at_100 = error_at(100), at_1000 = error_at(1000);
+  const double at_100 = motion_bias_of_H(EstimatorKind::Refined, 100),
+               at_1000 = motion_bias_of_H(EstimatorKind::Refined, 1000);
   EXPECT_GT(at_100, 1e-4);
   EXPECT_NEAR(at_100 / at_1000, 100.0, 20.0);
 }
