@@ -17,6 +17,12 @@ struct TrialReadings {
   std::vector<double> stage2_off_uT;
   std::vector<double> stage2_on_uT;
   std::vector<double> stage3_uT;
+
+  /// The simulator's working space: one stage's drawn errors, kept here so that a worker's
+  /// buffers serve every trial it runs.
+  struct Draws {
+    std::vector<double> gyro_rad, dfm_rad, magnetometer_uT, magnetometer_on_uT;
+  } draws;
 };
 
 /// The errors behind one output, for tests and diagnostics: truth = nominal + deviation.
@@ -50,6 +56,14 @@ class Simulator {
   template <ErrorDistribution D>
   void simulate_with(std::uint64_t trial_index, TrialReadings& out, DrawnErrors* record) const;
 
+  /// The nominal trig of one stage's readings, one array per function, so the output loops
+  /// below run over contiguous data (and vectorise).
+  struct StageTrig {
+    std::vector<double> cos_j, sin_j, cos_alpha, sin_alpha;
+    explicit StageTrig(const std::vector<NominalReading>& readings);
+    std::size_t size() const { return cos_j.size(); }
+  };
+
   Scenario scenario_;
   NominalPlan plan_;
   // Model coefficients of METHOD.md §1, expanded once.
@@ -57,6 +71,10 @@ class Simulator {
   double m_H_, m_Z_;  // a_m H, a_m Z
   double source_uT_;  // (1+a_m) X_s
   double gyro_rad_;   // ΔG width in radians
+  StageTrig stage1_, stage2_, stage3_;
+  // Whether every ΔA / ΔG draw is within the four-term sine–cosine series (a uniform width
+  // ≤ kTinyAngleSeriesLimit_rad): the output loops then need no branch per reading.
+  bool tiny_dfm_, tiny_gyro_;
 };
 
 }  // namespace compensim
