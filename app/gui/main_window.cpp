@@ -120,6 +120,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(controller_, &widgets::RunController::progress, run_bar_, &widgets::RunBar::showProgress);
   connect(controller_, &widgets::RunController::runFinished, this, [this](const StudyResult& r) {
     last_run_ = r;
+    sweep_is_latest_ = false;
     results_->showStudy(r);
     tabs_->setCurrentWidget(results_);
     statusBar()->showMessage(tr("Run finished: %1 trials in %2 s%3").arg(r.trials_done).arg(r.elapsed_s, 0, 'f', 2)
@@ -138,6 +139,7 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(controller_, &widgets::RunController::sweepFinished, this, [this](const SweepResult& result) {
     sweep_ = result;
+    sweep_is_latest_ = true;
     sweep_ready_ = result.points.size();
     sweep_redraw_.stop();
     showSweepProgress();
@@ -355,15 +357,20 @@ void MainWindow::exportResults(bool json) {
   }
   const QString path = QFileDialog::getSaveFileName(this, tr("Export results"), QString(),
                                                     json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
-  if (path.isEmpty()) return;
+  if (!path.isEmpty() && !exportResultsTo(path, json))
+    QMessageBox::warning(this, tr("Export results"), tr("Cannot write %1").arg(path));
+}
+
+bool MainWindow::exportResultsTo(const QString& path, bool json) {
+  const bool sweep = sweep_is_latest_ && sweep_;
+  if (!sweep && !last_run_) return false;
   std::ostringstream text;
-  const bool sweep_is_latest = sweep_ && (!last_run_ || tabs_->currentWidget() != results_ || sweep_ready_ > 0);
-  if (json) text << (sweep_is_latest ? sweep_document(*sweep_) : run_document(*last_run_)).dump(2) << "\n";
-  else if (sweep_is_latest) write_sweep_csv(text, *sweep_);
+  if (json) text << (sweep ? sweep_document(*sweep_) : run_document(*last_run_)).dump(2) << "\n";
+  else if (sweep) write_sweep_csv(text, *sweep_);
   else write_run_csv(text, *last_run_);
   std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
   out << text.str();
-  if (!out) QMessageBox::warning(this, tr("Export results"), tr("Cannot write %1").arg(path));
+  return static_cast<bool>(out);
 }
 
 void MainWindow::rememberRecent(const QString& path) {

@@ -50,6 +50,9 @@ class MainWindow : public QMainWindow {
   bool openFile(const QString& path);
   bool saveTo(const QString& path);
   void setLanguage(const QString& code);  ///< "en", "uk" or "ru"
+  /// Writes the latest results (a sweep if one ran last, else the run) in the CLI's JSON
+  /// schema or CSV table; false if there are none or the file cannot be written.
+  bool exportResultsTo(const QString& path, bool json);
 
   const std::optional<StudyResult>& lastRun() const { return last_run_; }
   const std::optional<SweepResult>& lastSweep() const { return sweep_; }
@@ -72,6 +75,7 @@ class MainWindow : public QMainWindow {
   bool maybeSave();
   bool saveAs();
   void exportResults(bool json);
+  bool sweep_is_latest_ = false;  ///< which of last_run_ / sweep_ finished last
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
 

@@ -5,6 +5,13 @@
 #include <cstdio>
 
 #include <QCheckBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QSettings>
+#include <QUrl>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -15,6 +22,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <nlohmann/json.hpp>
 
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
@@ -182,6 +191,61 @@ TEST(Gui, SaveThenOpenRoundTrip) {
   EXPECT_DOUBLE_EQ(w.model()->scenario().errors.gyro_deg, 0.25);
   EXPECT_EQ(w.model()->filePath(), path);
   EXPECT_TRUE(w.windowTitle().startsWith(QStringLiteral("ship.json")));
+}
+
+TEST(Gui, ExportWritesTheCliSchemas) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.loadPreset(QStringLiteral("ideal"));
+  EXPECT_FALSE(w.exportResultsTo(dir.filePath(QStringLiteral("none.json")), true));  // nothing ran yet
+  type_into(w, "trials", QStringLiteral("100"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("run.json")), true));
+  ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("run.csv")), false));
+  QFile json(dir.filePath(QStringLiteral("run.json"))), csv(dir.filePath(QStringLiteral("run.csv")));
+  ASSERT_TRUE(json.open(QIODevice::ReadOnly) && csv.open(QIODevice::ReadOnly));
+  const auto doc = nlohmann::json::parse(json.readAll().toStdString());
+  EXPECT_EQ(doc["schema"], "compensim.run/1");
+  EXPECT_EQ(doc["estimators"]["refined"]["failed_trials"], 0);
+  EXPECT_TRUE(csv.readLine().startsWith("value,value2,estimator,view,quantity"));
+  // After a sweep, the sweep is what gets exported.
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("sweep.json")), true));
+  QFile sweep(dir.filePath(QStringLiteral("sweep.json")));
+  ASSERT_TRUE(sweep.open(QIODevice::ReadOnly));
+  EXPECT_EQ(nlohmann::json::parse(sweep.readAll().toStdString())["schema"], "compensim.sweep/1");
+}
+
+TEST(Gui, DroppingAScenarioFileOpensItAndRemembersIt) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("dropped.json"));
+  {
+    Scenario s = *find_preset("large-object-conclusion");
+    s.name = "dropped";
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(QByteArray::fromStdString(to_json_text(s)));
+  }
+  MainWindow w;
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(path)});
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&w, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&w, &drop);
+  EXPECT_EQ(w.model()->scenario().name, "dropped");
+  EXPECT_EQ(w.model()->scenario().object, ObjectKind::Large);
+  EXPECT_TRUE(QSettings().value(QStringLiteral("recentFiles")).toStringList().contains(QFileInfo(path).absoluteFilePath()));
+  // A file that is not a scenario is refused at the door.
+  QMimeData text;
+  text.setUrls({QUrl::fromLocalFile(dir.filePath(QStringLiteral("notes.txt")))});
+  QDragEnterEvent refused(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&w, &refused);
+  EXPECT_FALSE(refused.isAccepted());
 }
 
 TEST(Gui, LanguageSwitchChangesVisibleLabels) {

@@ -95,8 +95,7 @@ void SurfacePanel::redraw() {
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
                       titles(shown.spec)) == 0)
     scene_.setPlaceholder(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
-  view_->renderWindow()->Render();
-  view_->update();
+  view_->renderWindow()->Render();  // the widget repaints from the render window's frame
 }
 
 bool SurfacePanel::saveTo(const QString& path) {
