@@ -14,3 +14,9 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME gui.screenshot
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:compensim_gui_screenshot>)
 set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)
+
+# Link rules that must hold: the GUI never links OSMesa (it renders through the window
+# system), and the plain CLI stays free of Qt and VTK (report hands over to compensim-report).
+add_test(NAME link.gui_without_osmesa COMMAND sh -c "! ldd \"$1\" | grep -qi osmesa" sh $<TARGET_FILE:compensim>)
+add_test(NAME link.cli_without_qt_or_vtk COMMAND sh -c "! ldd \"$1\" | grep -qiE 'libQt|libvtk'" sh $<TARGET_FILE:compensim-cli>)
+add_test(NAME link.report_with_osmesa COMMAND sh -c "ldd \"$1\" | grep -qi osmesa" sh $<TARGET_FILE:compensim-report>)
