@@ -62,7 +62,7 @@ double table_value(const QTableWidget* table, const QString& estimator, const QS
   for (int r = 0; r < table->rowCount(); ++r)
     if (table->item(r, 0)->text() == estimator && table->item(r, 1) && table->item(r, 1)->text() == view &&
         table->item(r, 2) && table->item(r, 2)->text() == quantity)
-      return table->item(r, column)->data(Qt::UserRole).toDouble();
+      return table->item(r, column)->data(Qt::UserRole).value<double>();
   return std::nan("");
 }
 

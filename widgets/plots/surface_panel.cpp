@@ -58,7 +58,7 @@ void SurfacePanel::createView() {
 
 void SurfacePanel::prepareView(const SweepSpec& spec) {
   createView();
-  scene_.setPlaceholder(spec, titles(spec));
+  scene_.setFlatGrid(spec, titles(spec));
   view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
   // The window's first paint with an OpenGL widget in it sets up GL composition (slow under
   // software rendering too): paint now, before the run starts, not at the next paint event.
@@ -94,7 +94,7 @@ void SurfacePanel::redraw() {
   const std::string q = quantity_->currentData().toString().toStdString();
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
                       titles(shown.spec)) == 0)
-    scene_.setPlaceholder(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
+    scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
   view_->renderWindow()->Render();  // the widget repaints from the render window's frame
 }
 

@@ -60,7 +60,7 @@ std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estim
   return build(xs, ys, z, titles);
 }
 
-void SurfaceScene::setPlaceholder(const SweepSpec& spec, const SurfaceTitles& titles) {
+void SurfaceScene::setFlatGrid(const SweepSpec& spec, const SurfaceTitles& titles) {
   if (!spec.second) return;
   build(spec.first.values, spec.second->values, std::vector<double>(spec.first.values.size() * spec.second->values.size(), 0.0),
         titles);

@@ -33,7 +33,7 @@ class SurfaceScene {
 
   /// A flat surface over the sweep's grid, titled as the real one will be: the same actors,
   /// shaders and fonts, so that rendering it once warms every cache before data arrives.
-  void setPlaceholder(const SweepSpec& spec, const SurfaceTitles& titles);
+  void setFlatGrid(const SweepSpec& spec, const SurfaceTitles& titles);
 
   vtkRenderer* renderer() const;
   /// The surface geometry (tests): points in the unit cube, scalars = rel RMS %.

@@ -129,7 +129,7 @@ QString ResultsPanel::tableText() const {
     for (int c = 0; c < table_->columnCount(); ++c) {
       const QTableWidgetItem* item = table_->item(r, c);
       QString cell;
-      if (item) cell = item->data(Qt::UserRole).isValid() ? QString::number(item->data(Qt::UserRole).toDouble(), 'g', 17) : item->text();
+      if (item) cell = item->data(Qt::UserRole).isValid() ? QString::number(item->data(Qt::UserRole).value<double>(), 'g', 17) : item->text();
       text += (c ? QStringLiteral("\t") : QString()) + cell;
     }
     text += QLatin1Char('\n');
