@@ -95,7 +95,7 @@ void SurfacePanel::redraw() {
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
                       titles(shown.spec)) == 0)
     scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
-  view_->renderWindow()->Render();  // the widget repaints from the render window's frame
+  view_->renderWindow()->Render();  // renders now; the widget shows the new frame
 }
 
 bool SurfacePanel::saveTo(const QString& path) {

@@ -37,19 +37,74 @@ void use_unicode_font(vtkTextProperty* text) {
 }  // namespace
 
 SurfaceScene::SurfaceScene()
-    : renderer_(vtkSmartPointer<vtkRenderer>::New()), surface_(vtkSmartPointer<vtkPolyData>::New()) {
+    : renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      surface_(vtkSmartPointer<vtkPolyData>::New()),
+      lut_(vtkSmartPointer<vtkLookupTable>::New()),
+      mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
+      actor_(vtkSmartPointer<vtkActor>::New()),
+      axes_(vtkSmartPointer<vtkCubeAxesActor>::New()),
+      bar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
   renderer_->SetBackground(1, 1, 1);
-}
+  lut_->SetHueRange(0.667, 0.0);  // blue (small error) to red (large)
+  mapper_->SetInputData(surface_);
+  mapper_->SetLookupTable(lut_);
+  mapper_->SetInterpolateScalarsBeforeMapping(true);
+  actor_->SetMapper(mapper_);
+  actor_->GetProperty()->SetEdgeVisibility(true);
+  actor_->GetProperty()->SetEdgeColor(0.25, 0.25, 0.25);
+  actor_->GetProperty()->SetLineWidth(0.5);
 
-vtkRenderer* SurfaceScene::renderer() const { return renderer_; }
-vtkPolyData* SurfaceScene::surface() const { return surface_; }
+  // Geometry lives in the unit cube and the axes carry the real ranges, so parameters of
+  // different units and magnitudes share one well-proportioned view.
+  axes_->SetBounds(0, 1, 0, 1, 0, 1);
+  axes_->SetCamera(renderer_->GetActiveCamera());
+  axes_->SetFlyModeToOuterEdges();
+  axes_->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+  axes_->DrawXGridlinesOn();
+  axes_->DrawYGridlinesOn();
+  axes_->DrawZGridlinesOn();
+  for (int k = 0; k < 3; ++k) {
+    axes_->GetTitleTextProperty(k)->SetColor(0, 0, 0);
+    axes_->GetLabelTextProperty(k)->SetColor(0.1, 0.1, 0.1);
+    use_unicode_font(axes_->GetTitleTextProperty(k));
+    use_unicode_font(axes_->GetLabelTextProperty(k));
+    axes_->GetTitleTextProperty(k)->SetFontSize(13);
+    axes_->GetLabelTextProperty(k)->SetFontSize(11);
+  }
+  axes_->SetUse2DMode(true);  // screen-aligned FreeType text (the font above), not ASCII vector text
+  axes_->SetScreenSize(8.0);  // smaller labels: ten ticks on a short axis stay apart
+  axes_->SetXLabelFormat("%-#6.3g");
+  axes_->SetYLabelFormat("%-#6.3g");
+  axes_->SetZLabelFormat("%-#6.3g");
+  for (auto* p : {axes_->GetXAxesLinesProperty(), axes_->GetYAxesLinesProperty(), axes_->GetZAxesLinesProperty(),
+                  axes_->GetXAxesGridlinesProperty(), axes_->GetYAxesGridlinesProperty(), axes_->GetZAxesGridlinesProperty()})
+    p->SetColor(0.45, 0.45, 0.45);
+
+  bar_->SetLookupTable(lut_);
+  bar_->SetNumberOfLabels(5);
+  bar_->GetTitleTextProperty()->SetColor(0, 0, 0);
+  bar_->GetLabelTextProperty()->SetColor(0, 0, 0);
+  use_unicode_font(bar_->GetTitleTextProperty());
+  use_unicode_font(bar_->GetLabelTextProperty());
+  bar_->GetTitleTextProperty()->SetFontSize(14);
+  bar_->GetTitleTextProperty()->ItalicOff();
+  bar_->GetLabelTextProperty()->ItalicOff();
+  bar_->SetUnconstrainedFontSize(true);
+  bar_->GetLabelTextProperty()->SetFontSize(13);
+  bar_->SetWidth(0.1);
+  bar_->SetHeight(0.6);
+  bar_->SetPosition(0.87, 0.2);
+
+  renderer_->AddActor(actor_);
+  renderer_->AddActor(axes_);
+  renderer_->AddActor2D(bar_);
+  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+    prop->SetVisibility(false);
+}
 
 std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
                                    const std::string& quantity, const SurfaceTitles& titles) {
-  if (!sweep.spec.second) {
-    renderer_->RemoveAllViewProps();
-    return 0;
-  }
+  if (!sweep.spec.second) return build({}, {}, {}, titles);
   const auto& xs = sweep.spec.first.values;
   const auto& ys = sweep.spec.second->values;
   std::vector<double> z(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
@@ -68,7 +123,6 @@ void SurfaceScene::setFlatGrid(const SweepSpec& spec, const SurfaceTitles& title
 
 std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
                                 const SurfaceTitles& titles) {
-  renderer_->RemoveAllViewProps();
   const std::size_t nx = xs.size(), ny = ys.size();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   std::size_t finite = 0;
@@ -78,12 +132,12 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
       z_hi = std::max(z_hi, v);
       ++finite;
     }
+  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+    prop->SetVisibility(finite > 0);
   if (finite == 0) return 0;
   const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
   const auto [y_lo, y_hi] = std::minmax_element(ys.begin(), ys.end());
 
-  // Geometry in the unit cube (the axes carry the real ranges): parameters of different units
-  // and magnitudes then share one well-proportioned view.
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   scalars->SetName("rel_rms_pct");
@@ -100,88 +154,39 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
     for (std::size_t j = 0; j + 1 < ny; ++j) {
       if (!(std::isfinite(z[i * ny + j]) && std::isfinite(z[(i + 1) * ny + j]) && std::isfinite(z[i * ny + j + 1]) &&
             std::isfinite(z[(i + 1) * ny + j + 1])))
-        continue;
+        continue;  // a degenerate or failed corner: a hole, not a number
       const vtkIdType quad[4] = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
       cells->InsertNextCell(4, quad);
     }
-  surface_ = vtkSmartPointer<vtkPolyData>::New();
   surface_->SetPoints(points);
   surface_->SetPolys(cells);
   surface_->GetPointData()->SetScalars(scalars);
+  surface_->Modified();
 
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetHueRange(0.667, 0.0);  // blue (small error) to red (large)
-  lut->SetTableRange(z_lo, z_hi > z_lo ? z_hi : z_lo + 1e-12);
-  lut->Build();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(surface_);
-  mapper->SetLookupTable(lut);
-  mapper->SetScalarRange(lut->GetTableRange());
-  mapper->SetInterpolateScalarsBeforeMapping(true);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetEdgeVisibility(true);
-  actor->GetProperty()->SetEdgeColor(0.25, 0.25, 0.25);
-  actor->GetProperty()->SetLineWidth(0.5);
-  renderer_->AddActor(actor);
+  lut_->SetTableRange(z_lo, z_hi > z_lo ? z_hi : z_lo + 1e-12);
+  lut_->Build();
+  mapper_->SetScalarRange(lut_->GetTableRange());
+  axes_->SetXAxisRange(*x_lo, *x_hi);
+  axes_->SetYAxisRange(*y_lo, *y_hi);
+  axes_->SetZAxisRange(z_lo, z_hi);
+  axes_->SetXTitle(titles.x.c_str());
+  axes_->SetYTitle(titles.y.c_str());
+  axes_->SetZTitle(titles.z.c_str());
+  bar_->SetTitle(titles.z.c_str());
 
-  auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
-  axes->SetBounds(0, 1, 0, 1, 0, 1);
-  axes->SetXAxisRange(*x_lo, *x_hi);
-  axes->SetYAxisRange(*y_lo, *y_hi);
-  axes->SetZAxisRange(z_lo, z_hi);
-  axes->SetXTitle(titles.x.c_str());
-  axes->SetYTitle(titles.y.c_str());
-  axes->SetZTitle(titles.z.c_str());
-  axes->SetCamera(renderer_->GetActiveCamera());
-  axes->SetFlyModeToOuterEdges();
-  axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
-  axes->DrawXGridlinesOn();
-  axes->DrawYGridlinesOn();
-  axes->DrawZGridlinesOn();
-  for (int k = 0; k < 3; ++k) {
-    axes->GetTitleTextProperty(k)->SetColor(0, 0, 0);
-    axes->GetLabelTextProperty(k)->SetColor(0.1, 0.1, 0.1);
-    use_unicode_font(axes->GetTitleTextProperty(k));
-    use_unicode_font(axes->GetLabelTextProperty(k));
-    axes->GetTitleTextProperty(k)->SetFontSize(13);
-    axes->GetLabelTextProperty(k)->SetFontSize(11);
+  if (!camera_placed_) {  // later redraws keep the user's rotation and zoom
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    camera->SetFocalPoint(0.5, 0.5, 0.4);
+    camera->SetPosition(2.3, -1.6, 1.9);
+    camera->SetViewUp(0, 0, 1);
+    renderer_->ResetCamera();
+    camera->Zoom(0.75);
+    camera_placed_ = true;
   }
-  axes->SetUse2DMode(true);  // screen-aligned FreeType text (the font above), not ASCII vector text
-  axes->SetScreenSize(8.0);  // smaller labels: ten ticks on a short axis stay apart
-  axes->SetXLabelFormat("%-#6.3g");
-  axes->SetYLabelFormat("%-#6.3g");
-  axes->SetZLabelFormat("%-#6.3g");
-  for (auto* p : {axes->GetXAxesLinesProperty(), axes->GetYAxesLinesProperty(), axes->GetZAxesLinesProperty(),
-                  axes->GetXAxesGridlinesProperty(), axes->GetYAxesGridlinesProperty(), axes->GetZAxesGridlinesProperty()})
-    p->SetColor(0.45, 0.45, 0.45);
-  renderer_->AddActor(axes);
-
-  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(lut);
-  bar->SetTitle(titles.z.c_str());
-  bar->SetNumberOfLabels(5);
-  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-  use_unicode_font(bar->GetTitleTextProperty());
-  use_unicode_font(bar->GetLabelTextProperty());
-  bar->GetTitleTextProperty()->SetFontSize(14);
-  bar->GetTitleTextProperty()->ItalicOff();
-  bar->GetLabelTextProperty()->ItalicOff();
-  bar->SetUnconstrainedFontSize(true);
-  bar->GetLabelTextProperty()->SetFontSize(13);
-  bar->SetWidth(0.1);
-  bar->SetHeight(0.6);
-  bar->SetPosition(0.87, 0.2);
-  renderer_->AddActor2D(bar);
-
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  camera->SetFocalPoint(0.5, 0.5, 0.4);
-  camera->SetPosition(2.3, -1.6, 1.9);
-  camera->SetViewUp(0, 0, 1);
-  renderer_->ResetCamera();
-  camera->Zoom(0.75);
   return finite;
 }
+
+vtkRenderer* SurfaceScene::renderer() const { return renderer_; }
+vtkPolyData* SurfaceScene::surface() const { return surface_; }
 
 }  // namespace compensim::widgets

@@ -12,8 +12,13 @@
 #include "compensim/result_views.h"
 #include "compensim/sweep.h"
 
-class vtkRenderer;
+class vtkActor;
+class vtkCubeAxesActor;
+class vtkLookupTable;
 class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkRenderer;
+class vtkScalarBarActor;
 
 namespace compensim::widgets {
 
@@ -44,8 +49,16 @@ class SurfaceScene {
   std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
                     const SurfaceTitles& titles);
 
+  // Created once and updated in place: re-creating the axes and the scalar bar would lay out
+  // and rasterise their text again at every redraw, and reset the user's camera.
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPolyData> surface_;
+  vtkSmartPointer<vtkLookupTable> lut_;
+  vtkSmartPointer<vtkPolyDataMapper> mapper_;
+  vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkCubeAxesActor> axes_;
+  vtkSmartPointer<vtkScalarBarActor> bar_;
+  bool camera_placed_ = false;
 };
 
 }  // namespace compensim::widgets
