@@ -49,17 +49,13 @@ std::string read_file(const QString& path) {
   return text.str();
 }
 
-/// Untranslated texts of the menu actions, translated in retranslate().
-struct ActionText {
-  QAction* action;
-  const char* text;
-};
-std::vector<ActionText> g_action_texts;
+/// The action's untranslated text is kept on the action itself, for retranslate().
+constexpr const char* kSourceText = "compensimSourceText";
 
 QAction* add_action(QMenu* menu, const char* text, const QKeySequence& shortcut = {}) {
   QAction* action = menu->addAction(QString());
   if (!shortcut.isEmpty()) action->setShortcut(shortcut);
-  g_action_texts.push_back({action, text});
+  action->setProperty(kSourceText, QByteArray(text));
   return action;
 }
 
@@ -76,7 +72,6 @@ MainWindow::MainWindow(QWidget* parent)
       results_(new widgets::ResultsPanel),
       run_bar_(new widgets::RunBar),
       tabs_(new QTabWidget) {
-  g_action_texts.clear();
   // Left: the scenario, one panel per feature, scrolling as one column.
   auto* form = new QWidget;
   auto* column = new QVBoxLayout(form);
@@ -226,7 +221,10 @@ void MainWindow::retranslate() {
   presets_menu_->setTitle(tr("&Presets"));
   language_menu_->setTitle(tr("&Language"));
   help_menu_->setTitle(tr("&Help"));
-  for (const ActionText& a : g_action_texts) a.action->setText(tr(a.text));
+  for (QAction* action : findChildren<QAction*>()) {
+    const QByteArray source = action->property(kSourceText).toByteArray();
+    if (!source.isEmpty()) action->setText(tr(source.constData()));
+  }
   tabs_->setTabText(0, tr("Error vs parameter"));
   tabs_->setTabText(1, tr("3-D surface"));
   tabs_->setTabText(2, tr("Results table"));

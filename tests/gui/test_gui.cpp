@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -256,7 +257,15 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
     QCoreApplication::processEvents();
   };
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+  MainWindow second;  // a second window must not take the first one's menus out of translation
+  const auto has_action = [](const MainWindow& window, const QString& text) {
+    for (const QAction* action : window.findChildren<QAction*>())
+      if (action->text() == text) return true;
+    return false;
+  };
   switch_to("uk");
+  EXPECT_TRUE(has_action(w, QStringLiteral("&Зберегти")));
+  EXPECT_TRUE(has_action(second, QStringLiteral("&Зберегти")));
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустити"));
   EXPECT_EQ(w.sweepPanel()->title(), QStringLiteral("Розгортка"));
   switch_to("ru");
