@@ -23,6 +23,7 @@ add_library(compensim_widgets STATIC
   plots/plot_panel.cpp
   plots/surface_panel.cpp
   results/results_panel.cpp
+  run/background_priority.cpp
   run/run_bar.cpp
   run/run_controller.cpp
   run/run_panels.cpp

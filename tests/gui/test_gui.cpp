@@ -3,9 +3,16 @@
 // Run with the core's message, save/open round trip, language switch.
 #include <cmath>
 #include <cstdio>
+#include <map>
+
+#if defined(__linux__)
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
@@ -26,6 +33,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "background_priority.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "event_loop_probe.h"
@@ -146,6 +154,50 @@ TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {
   std::printf("[probe] cancel to idle: %.1f ms; longest event-loop gap during the run: %.1f ms\n", cancel_ms,
               probe.longestGapMs());
 }
+
+#if defined(__linux__)
+/// The nice value of every thread of this process (/proc/self/task/TID/stat, field 19).
+std::map<long, int> thread_nice_values() {
+  std::map<long, int> nice;
+  for (const QString& tid : QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QFile stat(QStringLiteral("/proc/self/task/%1/stat").arg(tid));
+    if (!stat.open(QIODevice::ReadOnly)) continue;  // the thread has ended
+    const QByteArray line = stat.readAll();
+    // After "pid (comm) " come fields 3…; the name may hold spaces, so count from the last ')'.
+    const QList<QByteArray> fields = line.mid(line.lastIndexOf(')') + 2).split(' ');
+    if (fields.size() > 16) nice[tid.toLong()] = fields[16].toInt();  // field 19 is index 16 here
+  }
+  return nice;
+}
+
+TEST(Gui, SimulationThreadsRunBelowTheGuiThreadsPriority) {
+  const long gui_tid = static_cast<long>(::syscall(SYS_gettid));
+  const int gui_nice = thread_nice_values().at(gui_tid);
+  if (gui_nice >= 19) GTEST_SKIP() << "the test runs at the lowest priority already";
+  const int expected = std::min(19, gui_nice + widgets::kWorkerNiceIncrement);
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 500000000;  // minutes of work: it is cancelled once seen
+  widgets::RunController controller;
+  QSignalSpy progress(&controller, &widgets::RunController::progress);
+  controller.startRun(s, {EstimatorKind::Paper}, 2);
+  ASSERT_TRUE(progress.wait(10000));  // the pool is running
+  const auto lowered = [expected] {
+    int n = 0;
+    for (const auto& [tid, nice] : thread_nice_values()) n += nice == expected;
+    return n;
+  };
+  QElapsedTimer waited;  // the pool's threads start one after another: poll a little
+  waited.start();
+  while (lowered() < 3 && waited.elapsed() < 5000) QTest::qWait(10);
+  const int lowered_threads = lowered();
+  const int gui_nice_during = thread_nice_values().at(gui_tid);
+  QSignalSpy idle(&controller, &widgets::RunController::idle);
+  controller.cancel();
+  ASSERT_TRUE(idle.wait(10000));
+  EXPECT_GE(lowered_threads, 3) << "the controller's thread and both pool threads";
+  EXPECT_EQ(gui_nice_during, gui_nice) << "the GUI thread keeps its priority";
+}
+#endif
 
 TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
   MainWindow w;

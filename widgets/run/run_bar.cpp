@@ -53,10 +53,15 @@ void RunBar::setBusy(bool busy) {
 
 void RunBar::showProgress(quint64 done, quint64 total, double elapsed_s) {
   const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
-  progress_->setValue(static_cast<int>(1000 * fraction));
   const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
   const double left_s = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  // QProgressBar::setValue repaints at once, outside the event loop's coalescing, and with an
+  // OpenGL widget in the window every paint recomposes the whole window (10–20 ms with software
+  // OpenGL). Updates held off, the new text and value arrive as one ordinary update.
+  progress_->setUpdatesEnabled(false);
   progress_->setFormat(tr("%1 / %2 trials, %3 s left").arg(done).arg(total).arg(left_s, 0, 'f', 1));
+  progress_->setValue(static_cast<int>(1000 * fraction));
+  progress_->setUpdatesEnabled(true);  // schedules the one update
 }
 
 void RunBar::showMessage(const QString& message) { status_->setText(message); }

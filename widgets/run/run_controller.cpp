@@ -4,6 +4,7 @@
 
 #include <QMetaObject>
 
+#include "background_priority.h"
 #include "compensim/errors.h"
 
 Q_DECLARE_METATYPE(compensim::StudyResult)
@@ -31,7 +32,7 @@ RunOptions RunController::options(unsigned threads) {
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
   o.on_progress = [this, last](const Progress& p) {
     const auto now = std::chrono::steady_clock::now();
-    if (p.trials_done != p.trials_total && now - *last < std::chrono::milliseconds(50)) return;
+    if (p.trials_done != p.trials_total && now - *last < kProgressInterval) return;
     *last = now;
     emit progress(p.trials_done, p.trials_total, p.elapsed_s);
   };
@@ -46,6 +47,7 @@ void RunController::launch(Work work) {
   running_ = true;
   emit started();
   worker_ = std::thread([this, work = std::move(work)]() mutable {
+    lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
     try {
       work();
     } catch (const std::exception& e) {

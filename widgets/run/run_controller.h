@@ -1,9 +1,11 @@
-// Runs studies and sweeps on a worker thread, never on the GUI thread. Signals arrive on the
-// GUI thread (queued): progress at most every 50 ms, sweep points one by one in order, then the
+// Runs studies and sweeps on a worker thread, never on the GUI thread, and at a lower priority
+// than it (background_priority.h) so the window stays responsive. Signals arrive on the
+// GUI thread (queued): progress at most every 100 ms, sweep points one by one in order, then the
 // whole result. cancel() stops the engine between chunks of trials (≈ 1–10 ms of work).
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -45,6 +47,10 @@ class RunController : public QObject {
   template <class Work>
   void launch(Work work);
   RunOptions options(unsigned threads);
+
+  /// Each progress update repaints the window: with the 3-D view in it, a whole-window
+  /// composition (10–20 ms with software OpenGL). Twenty a second read as continuous.
+  static constexpr std::chrono::milliseconds kProgressInterval{50};
 
   std::thread worker_;
   std::atomic<bool> cancel_{false};
