@@ -13,6 +13,7 @@
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
 #include "main_window.h"
+#include "opengl_renderer.h"
 #include "run_bar.h"
 #include "run_controller.h"
 #include "run_panels.h"
@@ -43,6 +44,7 @@ void sweep_and_save(MainWindow& w, const QString& file) {
 }  // namespace
 
 TEST(Screenshot, MainWindowAfterSweeps) {
+  std::printf("[probe] OpenGL renderer: %s\n", qPrintable(compensim::widgets::defaultOpenGLRenderer()));
   MainWindow w;
   w.resize(1500, 940);
   w.show();
@@ -51,6 +53,8 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.model()->setField("trials", QStringLiteral("20000"));
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
   sweep_and_save(w, QStringLiteral("main-window-sweep.png"));
+  // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in.
+  w.model()->setField("trials", QStringLiteral("200000"));
   w.sweepPanel()->secondEnabled()->setChecked(true);
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));
   sweep_and_save(w, QStringLiteral("main-window-surface.png"));

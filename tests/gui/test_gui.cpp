@@ -39,6 +39,7 @@
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
 #include "main_window.h"
+#include "opengl_renderer.h"
 #include "plot_panel.h"
 #include "results_panel.h"
 #include "run_bar.h"
@@ -198,6 +199,16 @@ TEST(Gui, SimulationThreadsRunBelowTheGuiThreadsPriority) {
   EXPECT_EQ(gui_nice_during, gui_nice) << "the GUI thread keeps its priority";
 }
 #endif
+
+TEST(OpenGl, SoftwareRenderersAreToldFromGpus) {
+  // GL_RENDERER strings as Mesa, NVIDIA, AMD, Intel and Windows report them.
+  for (const char* cpu : {"llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Mesa X11 swrast", "Software Rasterizer",
+                          "GDI Generic", "Microsoft Basic Render Driver"})
+    EXPECT_TRUE(widgets::isSoftwareRenderer(QString::fromLatin1(cpu))) << cpu;
+  for (const char* gpu : {"NVIDIA GeForce RTX 3060/PCIe/SSE2", "AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)",
+                          "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "Apple M1", ""})
+    EXPECT_FALSE(widgets::isSoftwareRenderer(QString::fromLatin1(gpu))) << gpu;
+}
 
 TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
   MainWindow w;

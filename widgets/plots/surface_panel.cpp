@@ -1,5 +1,7 @@
 #include "surface_panel.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QEvent>
@@ -14,6 +16,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include "opengl_renderer.h"
 #include "param_labels.h"
 
 namespace compensim::widgets {
@@ -50,6 +53,7 @@ void SurfacePanel::createView() {
   if (view_) return;
   view_ = new QVTKOpenGLNativeWidget;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
+  if (isSoftwareRenderer(defaultOpenGLRenderer())) window->SetMultiSamples(0);  // see opengl_renderer.h
   view_->setRenderWindow(window);
   view_->renderWindow()->AddRenderer(scene_.renderer());
   column_->replaceWidget(hint_, view_);
@@ -60,9 +64,11 @@ void SurfacePanel::prepareView(const SweepSpec& spec) {
   createView();
   scene_.setFlatGrid(spec, titles(spec));
   view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
-  // The window's first paint with an OpenGL widget in it sets up GL composition (slow under
-  // software rendering too): paint now, before the run starts, not at the next paint event.
+  // The window's first paint with an OpenGL widget in it sets up GL composition (≈ 90 ms under
+  // software rendering): the layout settles, then repaint() composes now, before the run starts
+  // (an ordinary update would only be delivered once the run is under way).
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  window()->repaint();
 }
 
 SurfaceTitles SurfacePanel::titles(const SweepSpec& spec) const {
@@ -77,13 +83,11 @@ void SurfacePanel::showSweep(const SweepResult& sweep, std::size_t ready) {
   ready_ = ready;
   if (!sweep.spec.second) return;
   createView();
+  // Always through the timer, even for the last point: the render then runs as a timer event of
+  // its own, not chained behind the queued events it arrived with (the event loop breathes).
   const bool complete = ready >= sweep.points.size();
-  if (complete || !since_render_.isValid() || since_render_.elapsed() >= kStreamingRenderInterval_ms) {
-    pending_render_.stop();
-    redraw();
-  } else if (!pending_render_.isActive()) {
-    pending_render_.start(static_cast<int>(kStreamingRenderInterval_ms - since_render_.elapsed()));
-  }
+  const qint64 wait_ms = complete || !since_render_.isValid() ? 0 : kStreamingRenderInterval_ms - since_render_.elapsed();
+  if (complete || !pending_render_.isActive()) pending_render_.start(static_cast<int>(std::max<qint64>(0, wait_ms)));
 }
 
 void SurfacePanel::redraw() {
