@@ -360,6 +360,20 @@
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
+    <message>
+        <source>%1 = %2
+error %3 %</source>
+        <translation>%1 = %2
+погрешность %3 %</translation>
+    </message>
+    <message>
+        <source>%1 — %2
+%3 = %4
+RMS error %5 % (95 % CI %6…%7 %)</source>
+        <translation>%1 — %2
+%3 = %4
+СКО погрешность %5 % (95 % ДИ %6…%7 %)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>

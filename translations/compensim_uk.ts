@@ -360,6 +360,20 @@
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
+    <message>
+        <source>%1 = %2
+error %3 %</source>
+        <translation>%1 = %2
+похибка %3 %</translation>
+    </message>
+    <message>
+        <source>%1 — %2
+%3 = %4
+RMS error %5 % (95 % CI %6…%7 %)</source>
+        <translation>%1 — %2
+%3 = %4
+СКВ похибка %5 % (95 % ДІ %6…%7 %)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>

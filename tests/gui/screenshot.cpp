@@ -1,6 +1,8 @@
 // Takes the README's screenshots in a real window (run under xvfb-run by CTest): the main
 // window after a stage-1 step sweep over 15…75°, then after a two-parameter sweep with its
 // error surface. Saves build/artifacts/main-window-sweep.png and main-window-surface.png.
+#include <functional>
+
 #include <QCheckBox>
 #include <QDir>
 #include <QElapsedTimer>
@@ -12,7 +14,9 @@
 
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
+#include "error_plot.h"
 #include "main_window.h"
+#include "plot_panel.h"
 #include "opengl_renderer.h"
 #include "run_bar.h"
 #include "run_controller.h"
@@ -22,7 +26,20 @@
 using namespace compensim::gui;
 
 namespace {
-void sweep_and_save(MainWindow& w, const QString& file) {
+/// Rests the mouse on the plotted point of `quantity` (paper estimator) at swept value `x`, so
+/// the screenshot shows the picker's read-out.
+void hover_point(MainWindow& w, const std::string& quantity, double x) {
+  compensim::widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  for (const QPointF& p : plot->curvePoints(compensim::EstimatorKind::Paper, quantity))
+    if (p.x() == x) {
+      const QPoint at(static_cast<int>(plot->canvasMap(QwtPlot::xBottom).transform(p.x())),
+                      static_cast<int>(plot->canvasMap(QwtPlot::yLeft).transform(p.y())));
+      QTest::mouseMove(plot->canvas(), at);
+      QTest::qWait(100);
+    }
+}
+
+void sweep_and_save(MainWindow& w, const QString& file, const std::function<void()>& before_grab = {}) {
   QSignalSpy idle(w.controller(), &compensim::widgets::RunController::idle);
   // A real window: the redraws as points stream in. The click itself may take a while for a
   // surface (OpenGL's first set-up, before the run starts): it is reported apart.
@@ -36,6 +53,7 @@ void sweep_and_save(MainWindow& w, const QString& file) {
   probe.stop();
   std::printf("[probe] %s: longest event-loop gap during the sweep %.1f ms\n", qPrintable(file), probe.longestGapMs());
   QTest::qWait(500);  // let the last redraw land
+  if (before_grab) before_grab();
   QDir().mkpath(QStringLiteral(COMPENSIM_ARTIFACTS));
   const QString path = QStringLiteral(COMPENSIM_ARTIFACTS "/") + file;
   ASSERT_TRUE(w.grab().save(path));
@@ -52,7 +70,7 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.loadPreset(QStringLiteral("small-object-paper"));
   w.model()->setField("trials", QStringLiteral("20000"));
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
-  sweep_and_save(w, QStringLiteral("main-window-sweep.png"));
+  sweep_and_save(w, QStringLiteral("main-window-sweep.png"), [&w] { hover_point(w, "a", 45); });
   // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in.
   w.model()->setField("trials", QStringLiteral("200000"));
   w.sweepPanel()->secondEnabled()->setChecked(true);

@@ -40,6 +40,7 @@
 #include "gui_test_main.h"
 #include "main_window.h"
 #include "opengl_renderer.h"
+#include "error_plot.h"
 #include "plot_panel.h"
 #include "results_panel.h"
 #include "run_bar.h"
@@ -126,6 +127,40 @@ TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
   EXPECT_EQ(bars[1].x(), core.points[1].result.estimators[0].chained.a.ci95_low_pct);
   EXPECT_EQ(bars[1].y(), core.points[1].result.estimators[0].chained.a.ci95_high_pct);
   EXPECT_EQ(w.plotPanel()->plot()->degenerateMarkers(), QVector<double>{90});
+}
+
+TEST(Plot, PickerShowsTheNearestPointsValuesWithUnits) {
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 3000;
+  const SweepResult sweep = run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60}}, {}}, {EstimatorKind::Paper});
+  widgets::ErrorPlot plot;
+  plot.resize(900, 600);
+  plot.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+  plot.setSweep(sweep, ResultView::Chained, {"H"}, sweep.points.size());
+  const QuantityStats& h = sweep.points[1].result.estimators[0].chained.H;  // at 45°
+  const QPoint at(static_cast<int>(plot.canvasMap(QwtPlot::xBottom).transform(45.0)),
+                  static_cast<int>(plot.canvasMap(QwtPlot::yLeft).transform(h.rel_rms_pct)));
+  const auto g4 = [](double v) { return QString::number(v, 'g', 4); };
+  EXPECT_EQ(plot.pointDescription(at + QPoint(3, -2)),  // a few pixels off still picks it
+            QStringLiteral("H — paper\nStage-1 α step = 45 °\nRMS error %1 % (95 % CI %2…%3 %)")
+                .arg(g4(h.rel_rms_pct), g4(h.ci95_low_pct), g4(h.ci95_high_pct)));
+  // Far from every point: the cursor's own coordinates, with units.
+  const QPoint corner(2, 2);
+  const QString far = plot.pointDescription(corner);
+  EXPECT_TRUE(far.startsWith(QStringLiteral("Stage-1 α step = "))) << far.toStdString();
+  EXPECT_TRUE(far.contains(QStringLiteral(" °\nerror "))) << far.toStdString();
+
+  // paper and paper-pm give the same H here (to 1e-13): one point, both named.
+  const SweepResult both = run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60}}, {}},
+                                     {EstimatorKind::Paper, EstimatorKind::PaperPm});
+  const double h_paper = both.points[1].result.estimators[0].chained.H.rel_rms_pct;
+  ASSERT_NEAR(both.points[1].result.estimators[1].chained.H.rel_rms_pct, h_paper, 1e-12 * h_paper);
+  plot.setSweep(both, ResultView::Chained, {"H"}, both.points.size());
+  const QPoint shared(static_cast<int>(plot.canvasMap(QwtPlot::xBottom).transform(45.0)),
+                      static_cast<int>(plot.canvasMap(QwtPlot::yLeft).transform(h_paper)));
+  EXPECT_TRUE(plot.pointDescription(shared).startsWith(QStringLiteral("H — paper, paper-pm\n")))
+      << plot.pointDescription(shared).toStdString();
 }
 
 TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {

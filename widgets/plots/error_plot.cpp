@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
+#include <QStringList>
 #include <qwt_interval_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
@@ -27,6 +28,33 @@
 #include "plot_style.h"
 
 namespace compensim::widgets {
+namespace {
+
+/// Tracks the mouse and shows ErrorPlot::pointDescription under it.
+class PointPicker : public QwtPlotPicker {
+ public:
+  explicit PointPicker(ErrorPlot* plot)
+      : QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::CrossRubberBand, QwtPicker::AlwaysOn, plot->canvas()),
+        plot_(plot) {
+    setStateMachine(new QwtPickerTrackerMachine);
+    setTrackerPen(QPen(Qt::black));
+  }
+
+ protected:
+  QwtText trackerTextF(const QPointF&) const override {
+    QwtText text(plot_->pointDescription(trackerPosition()));
+    text.setBackgroundBrush(QColor(255, 255, 255, 230));
+    text.setRenderFlags(Qt::AlignLeft);
+    return text;
+  }
+
+ private:
+  const ErrorPlot* plot_;
+};
+
+QString number(double v) { return QString::number(v, 'g', 4); }
+
+}  // namespace
 
 ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
   setCanvasBackground(Qt::white);
@@ -114,7 +142,8 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
     const double x = sweep.points[i].value;
     x_range_ = x_range_ ? std::make_pair(std::min(x_range_->first, x), std::max(x_range_->second, x)) : std::make_pair(x, x);
   }
-  const FieldLabel x = fieldLabel(sweep.spec.first.path);
+  x_label_ = fieldLabel(sweep.spec.first.path);
+  const FieldLabel& x = x_label_;
   setAxisTitle(QwtPlot::xBottom, x.withUnit());
   QString title = viewLabel(view);
   if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
@@ -158,10 +187,7 @@ void ErrorPlot::enableInteraction() {
   zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
   auto* panner = new QwtPlotPanner(canvas());
   panner->setMouseButton(Qt::MiddleButton);
-  auto* picker = new QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::CrossRubberBand,
-                                   QwtPicker::AlwaysOn, canvas());
-  picker->setStateMachine(new QwtPickerTrackerMachine);
-  picker->setTrackerPen(QPen(Qt::black));
+  new PointPicker(this);
   // Legend entries toggle their curve (and its error bars).
   auto* legend = new QwtLegend;
   legend->setDefaultItemMode(QwtLegendData::Checkable);
@@ -174,6 +200,42 @@ void ErrorPlot::enableInteraction() {
       if (c.curve == item) c.interval->setVisible(!on);
     replot();
   });
+}
+
+QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
+  const CurveItems* nearest = nullptr;
+  int index = -1;
+  double best_px = kPickRadius_px;
+  for (const auto& c : curves_) {
+    if (!c.curve->isVisible()) continue;
+    double distance_px = 0;
+    const int i = c.curve->closestPoint(canvas_pos, &distance_px);
+    if (i >= 0 && (nearest ? distance_px < best_px : distance_px <= best_px)) {  // a tie keeps the first
+      best_px = distance_px;
+      nearest = &c;
+      index = i;
+    }
+  }
+  const auto with_unit = [](const QString& value, const QString& unit) {
+    return unit.isEmpty() ? value : value + QLatin1Char(' ') + unit;
+  };
+  if (!nearest) {
+    const double x = canvasMap(QwtPlot::xBottom).invTransform(canvas_pos.x());
+    const double y = canvasMap(QwtPlot::yLeft).invTransform(canvas_pos.y());
+    return tr("%1 = %2\nerror %3 %").arg(x_label_.name, with_unit(number(x), x_label_.unit), number(y));
+  }
+  const QPointF p = nearest->curve->sample(index);
+  const QwtIntervalSample ci = nearest->interval->sample(index);
+  // Estimators with the very same value here (paper and paper-pm often agree) are named together.
+  QStringList estimators;
+  for (const auto& c : curves_)
+    if (c.curve->isVisible() && c.quantity == nearest->quantity)
+      for (size_t i = 0; i < c.curve->dataSize(); ++i)
+        if (c.curve->sample(static_cast<int>(i)) == p) estimators << QString::fromLatin1(to_string(c.estimator));
+  return tr("%1 — %2\n%3 = %4\nRMS error %5 % (95 % CI %6…%7 %)")
+      .arg(quantityLabel(nearest->quantity), estimators.join(QStringLiteral(", ")), x_label_.name,
+           with_unit(number(p.x()), x_label_.unit), number(p.y()), number(ci.interval.minValue()),
+           number(ci.interval.maxValue()));
 }
 
 QVector<QPointF> ErrorPlot::curvePoints(EstimatorKind estimator, const std::string& quantity) const {

@@ -13,6 +13,7 @@
 #include <qwt_plot.h>
 
 #include "compensim/sweep.h"
+#include "param_labels.h"
 #include "sweep_series.h"
 
 class QwtPlotCurve;
@@ -50,6 +51,12 @@ class ErrorPlot : public QwtPlot {
   /// x of every degenerate marker.
   QVector<double> degenerateMarkers() const;
 
+  /// What the picker shows at canvas pixel `canvas_pos`: the nearest visible point within
+  /// kPickRadius_px — its curve, the swept value with its unit, the RMS error and its 95 % CI —
+  /// or else the cursor's own coordinates with their units.
+  QString pointDescription(const QPoint& canvas_pos) const;
+  static constexpr double kPickRadius_px = 12.0;
+
   /// Writes the plot to `path`: PNG (exactly size_px), SVG or PDF (by suffix). false on error.
   bool exportTo(const QString& path, QSize size_px) const;
 
@@ -64,6 +71,7 @@ class ErrorPlot : public QwtPlot {
 
   std::vector<CurveItems> curves_;
   std::vector<QwtPlotMarker*> markers_;
+  FieldLabel x_label_;
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;
   QwtPlotZoomer* zoomer_ = nullptr;
