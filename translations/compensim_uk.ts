@@ -587,6 +587,14 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>e.g. 15:75:15</source>
         <translation>напр. 15:75:15</translation>
     </message>
+    <message>
+        <source>one value: %1%2</source>
+        <translation>одне значення: %1%2</translation>
+    </message>
+    <message>
+        <source>values: %1 (%2 … %3%4)</source>
+        <translation>значень: %1 (%2 … %3%4)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::SweepPanel</name>

@@ -100,6 +100,20 @@ TEST(Gui, RunShowsTheCoresNumbersForTheSameSeed) {
   EXPECT_TRUE(w.resultsPanel()->tableText().contains(QString::number(core.estimators[0].chained.H.rel_rms_pct, 'g', 17)));
 }
 
+TEST(Gui, SweepValuesAreReadBackAsTheyAreTyped) {
+  MainWindow w;
+  widgets::SweepAxisEditor* axis = w.sweepPanel()->first();
+  axis->modeBox()->setCurrentIndex(1);  // range from:to:step
+  axis->valuesEdit()->selectAll();
+  QTest::keyClicks(axis->valuesEdit(), QStringLiteral("15:75:15"));
+  EXPECT_EQ(axis->summary(), QStringLiteral("values: 5 (15 … 75 °)"));  // 15, 30, 45, 60, 75
+  QTest::keyClick(axis->valuesEdit(), Qt::Key_Backspace);               // "15:75:1"
+  EXPECT_EQ(axis->summary(), QStringLiteral("values: 61 (15 … 75 °)"));
+  axis->valuesEdit()->setText(QStringLiteral("15:75:0"));
+  EXPECT_EQ(axis->summary(), QString());  // invalid: no read-back, the core's message instead
+  EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
+}
+
 TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));

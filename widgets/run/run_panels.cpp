@@ -1,5 +1,7 @@
 #include "run_panels.h"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -75,18 +77,43 @@ void MonteCarloPanel::changeEvent(QEvent* event) {
 }
 
 SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
-    : QWidget(parent), field_(new QComboBox), mode_(new QComboBox), values_(new QLineEdit(default_values)) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(0, 0, 0, 0);
-  row->addWidget(field_, 3);
-  row->addWidget(mode_, 1);
-  row->addWidget(values_, 2);
+    : QWidget(parent), field_(new QComboBox), mode_(new QComboBox), values_(new QLineEdit(default_values)),
+      summary_(new QLabel) {
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(3);
+  column->addWidget(field_);
+  auto* row = new QHBoxLayout;
+  row->addWidget(mode_);
+  row->addWidget(values_, 1);
+  column->addLayout(row);
+  summary_->setStyleSheet(QStringLiteral("color: #555555; font-size: 90%;"));
+  column->addWidget(summary_);
   for (const std::string& path : numeric_paths())
     if (path != "seed" && path != "trials") field_->addItem(QString(), QString::fromStdString(path));
   retranslate();
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(values_, &QLineEdit::textChanged, this, &SweepAxisEditor::changed);
+  connect(this, &SweepAxisEditor::changed, this, &SweepAxisEditor::updateSummary);
+}
+
+QString SweepAxisEditor::summary() const { return summary_->text(); }
+
+void SweepAxisEditor::updateSummary() {
+  const auto parsed = axis(nullptr);
+  if (!parsed || parsed->values.empty()) {
+    summary_->clear();
+    return;
+  }
+  const FieldLabel label = fieldLabel(parsed->path);
+  const auto [lo, hi] = std::minmax_element(parsed->values.begin(), parsed->values.end());
+  const QString unit = label.unit.isEmpty() ? QString() : QLatin1Char(' ') + label.unit;
+  summary_->setText(parsed->values.size() == 1
+                        ? tr("one value: %1%2").arg(QString::number(*lo, 'g', 6), unit)
+                        : tr("values: %1 (%2 … %3%4)")
+                              .arg(QString::number(parsed->values.size()), QString::number(*lo, 'g', 6),
+                                   QString::number(*hi, 'g', 6), unit));
 }
 
 void SweepAxisEditor::retranslate() {
@@ -101,6 +128,7 @@ void SweepAxisEditor::retranslate() {
   mode_->addItem(tr("range from:to:step"));
   mode_->setCurrentIndex(mode);
   values_->setPlaceholderText(mode == 0 ? tr("e.g. 15, 30, 45, 60") : tr("e.g. 15:75:15"));
+  updateSummary();
 }
 
 std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {

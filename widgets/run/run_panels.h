@@ -42,7 +42,8 @@ class MonteCarloPanel : public ScenarioPanel {
   std::vector<std::pair<EstimatorKind, QCheckBox*>> boxes_;
 };
 
-/// One sweep axis: the field and its values.
+/// One sweep axis: the field, on its own row, then how its values are given and the values,
+/// with a read-back of what they expand to ("5 values: 15 … 75 °").
 class SweepAxisEditor : public QWidget {
   Q_OBJECT
 
@@ -51,7 +52,10 @@ class SweepAxisEditor : public QWidget {
   /// The axis, or nullopt with `error` set (InputError text from the core's parser).
   std::optional<SweepAxis> axis(QString* error) const;
   QComboBox* fieldBox() const { return field_; }
+  QComboBox* modeBox() const { return mode_; }  ///< 0: a list of values, 1: a from:to:step range
   QLineEdit* valuesEdit() const { return values_; }
+  /// The read-back line under the values (empty while they are invalid).
+  QString summary() const;
   void retranslate();
 
  signals:
@@ -61,6 +65,8 @@ class SweepAxisEditor : public QWidget {
   QComboBox* field_;
   QComboBox* mode_;
   QLineEdit* values_;
+  QLabel* summary_;
+  void updateSummary();
 };
 
 class SweepPanel : public QGroupBox {
