@@ -23,14 +23,22 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 if(COMPENSIM_BUILD_GUI)
-  # Qt 6 where Qwt and VTK are built for it; Qt 5.15 on Debian 12/13 (README, "Qt 5 and Qt 6").
-  find_package(QT NAMES Qt6 Qt5 REQUIRED COMPONENTS Widgets)
-  find_package(Qt${QT_VERSION_MAJOR} 5.15 REQUIRED COMPONENTS Widgets Svg PrintSupport Test LinguistTools)
-  find_package(Qwt REQUIRED)
   # Debian's VTK 9.1 configuration fails on VTK::mpi unless MPI is found first.
   find_package(MPI REQUIRED COMPONENTS C CXX)
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
                RenderingAnnotation RenderingFreeType IOImage InteractionStyle GUISupportQt)
+  # One process holds one Qt: the one VTK's Qt module is built for (VTK_QT_VERSION), so Qt 6
+  # where VTK is built for Qt 6, and Qt 5.15 on Debian 12/13, even with qt6-base-dev installed
+  # beside it (README, "Qt 5 and Qt 6"). Qwt must then be a build for the same Qt.
+  set(QT_VERSION_MAJOR ${VTK_QT_VERSION})
+  find_package(QT NAMES Qt${QT_VERSION_MAJOR} REQUIRED COMPONENTS Widgets)
+  find_package(Qt${QT_VERSION_MAJOR} 5.15 REQUIRED COMPONENTS Widgets Svg PrintSupport Test LinguistTools)
+  if(QT_VERSION_MAJOR EQUAL 6)
+    find_package(Qwt 6.2 REQUIRED)  # the first Qwt for Qt 6
+  else()
+    find_package(Qwt 6.1 REQUIRED)
+  endif()
+  message(STATUS "compensim GUI: Qt ${Qt${QT_VERSION_MAJOR}_VERSION} (VTK's), Qwt ${Qwt_VERSION} (${Qwt_LIBRARY})")
   find_package(OpenGL REQUIRED)
   find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)  # headless report only, never the GUI
 endif()

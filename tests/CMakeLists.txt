@@ -5,3 +5,8 @@ if(COMPENSIM_BUILD_GUI)
   add_subdirectory(report)
   add_subdirectory(gui)
 endif()
+
+# The Qt-only half of the GUI built and run against Qt 6 in a build of its own (tests/qt6);
+# skipped where CMake finds no Qt 6.
+add_test(NAME qt6.qt_only_half COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-qt6.sh ${CMAKE_BINARY_DIR}/qt6-check)
+set_tests_properties(qt6.qt_only_half PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
