@@ -495,6 +495,14 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
     </message>
+    <message>
+        <source>The sweep point whose results the table shows</source>
+        <translation>Точка развёртки, результаты которой показывает таблица</translation>
+    </message>
+    <message>
+        <source>Copy the table to the clipboard, tab-separated, with full precision</source>
+        <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::RunBar</name>

@@ -495,6 +495,14 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
     </message>
+    <message>
+        <source>The sweep point whose results the table shows</source>
+        <translation>Точка розгортки, результати якої показує таблиця</translation>
+    </message>
+    <message>
+        <source>Copy the table to the clipboard, tab-separated, with full precision</source>
+        <translation>Копіювати таблицю в буфер обміну, з табуляціями, з повною точністю</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::RunBar</name>

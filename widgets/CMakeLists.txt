@@ -24,8 +24,10 @@ add_library(compensim_widgets STATIC
   plots/plot_panel.cpp
   plots/surface_panel.cpp
   results/results_panel.cpp
+  results/results_panel.ui
   run/background_priority.cpp
   run/run_bar.cpp
+  run/run_bar.ui
   run/run_controller.cpp
   run/run_panels.cpp
   scenario/field_editors.cpp
@@ -35,5 +37,5 @@ add_library(compensim_widgets STATIC
 target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/plots
                            ${CMAKE_CURRENT_SOURCE_DIR}/results ${CMAKE_CURRENT_SOURCE_DIR}/run ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(compensim_widgets PUBLIC compensim_plots VTK::GUISupportQt VTK::InteractionStyle)
-set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON)
+set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)
 vtk_module_autoinit(TARGETS compensim_widgets MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)

@@ -3,10 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <QApplication>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
+
+/// Failed comparisons print QStrings as text, not as arrays of UTF-16 code units.
+inline void PrintTo(const QString& text, std::ostream* os) { *os << '"' << text.toStdString() << '"'; }
 
 #define COMPENSIM_GUI_TEST_MAIN                                                  \
   int main(int argc, char** argv) {                                              \

@@ -369,6 +369,10 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
     QCoreApplication::processEvents();
   };
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+  type_into(w, "trials", QStringLiteral("2000"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  ASSERT_EQ(w.resultsPanel()->table()->item(0, 1)->text(), QStringLiteral("chained (whole method)"));
   MainWindow second;  // a second window must not take the first one's menus out of translation
   const auto has_action = [](const MainWindow& window, const QString& text) {
     for (const QAction* action : window.findChildren<QAction*>())
@@ -380,8 +384,10 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
   EXPECT_TRUE(has_action(second, QStringLiteral("&Зберегти")));
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустити"));
   EXPECT_EQ(w.sweepPanel()->title(), QStringLiteral("Розгортка"));
+  EXPECT_EQ(w.resultsPanel()->table()->item(0, 1)->text(), QStringLiteral("ланцюжок (весь метод)"));  // shown before the switch
   switch_to("ru");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустить"));
+  EXPECT_EQ(w.resultsPanel()->table()->horizontalHeaderItem(0)->text(), QStringLiteral("алгоритм"));
   EXPECT_EQ(w.tabs()->tabText(2), QStringLiteral("Таблица результатов"));
   switch_to("en");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));

@@ -24,8 +24,10 @@ add_library(qt_only_widgets STATIC
   ${ROOT}/widgets/plots/param_labels.cpp
   ${ROOT}/widgets/plots/sweep_series.cpp
   ${ROOT}/widgets/results/results_panel.cpp
+  ${ROOT}/widgets/results/results_panel.ui
   ${ROOT}/widgets/run/background_priority.cpp
   ${ROOT}/widgets/run/run_bar.cpp
+  ${ROOT}/widgets/run/run_bar.ui
   ${ROOT}/widgets/run/run_controller.cpp
   ${ROOT}/widgets/run/run_panels.cpp
   ${ROOT}/widgets/scenario/field_editors.cpp
@@ -38,7 +40,7 @@ target_include_directories(qt_only_widgets PUBLIC ${ROOT}/widgets/common ${ROOT}
 target_link_libraries(qt_only_widgets PUBLIC compensim::core Qt6::Widgets)
 # The same rule as the main build: nothing deprecated before Qt 6.0.
 target_compile_definitions(qt_only_widgets PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)
-set_target_properties(qt_only_widgets PROPERTIES AUTOMOC ON)
+set_target_properties(qt_only_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)
 
 add_executable(qt6_smoke qt6_smoke.cpp)
 target_link_libraries(qt6_smoke PRIVATE qt_only_widgets)

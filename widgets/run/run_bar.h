@@ -1,27 +1,31 @@
 // Run / Sweep / Cancel, the progress bar with trials done and time left, and a line that
 // explains in words why the buttons are disabled (an invalid field, a degenerate plan).
+// The layout is run_bar.ui (Qt Designer); this class gives it its behaviour.
 #pragma once
 
-#include <chrono>
+#include <memory>
 
 #include <QWidget>
 
 class QLabel;
-class QProgressBar;
 class QPushButton;
 
 namespace compensim::widgets {
+namespace Ui {
+class RunBar;
+}
 
 class RunBar : public QWidget {
   Q_OBJECT
 
  public:
   explicit RunBar(QWidget* parent = nullptr);
+  ~RunBar() override;
 
-  QPushButton* runButton() const { return run_; }
-  QPushButton* sweepButton() const { return sweep_; }
-  QPushButton* cancelButton() const { return cancel_; }
-  QLabel* statusLabel() const { return status_; }
+  QPushButton* runButton() const;
+  QPushButton* sweepButton() const;
+  QPushButton* cancelButton() const;
+  QLabel* statusLabel() const;
 
   /// Whether a run / a sweep may start, and why not (shown under the buttons).
   void setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not);
@@ -39,11 +43,7 @@ class RunBar : public QWidget {
 
  private:
   void retranslate();
-  QPushButton* run_;
-  QPushButton* sweep_;
-  QPushButton* cancel_;
-  QProgressBar* progress_;
-  QLabel* status_;
+  std::unique_ptr<Ui::RunBar> ui_;
   bool busy_ = false, run_allowed_ = true, sweep_allowed_ = true;
 };
 
