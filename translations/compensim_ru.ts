@@ -372,7 +372,7 @@ error %3 %</source>
 RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>%1 — %2
 %3 = %4
-СКО погрешность %5 % (95 % ДИ %6…%7 %)</translation>
+СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
 </context>
 <context>

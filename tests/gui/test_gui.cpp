@@ -388,6 +388,7 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
   switch_to("ru");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустить"));
   EXPECT_EQ(w.resultsPanel()->table()->horizontalHeaderItem(0)->text(), QStringLiteral("алгоритм"));
+  EXPECT_EQ(w.plotPanel()->plot()->axisTitle(QwtPlot::yLeft).text(), QStringLiteral("Относительная СКП, %"));
   EXPECT_EQ(w.tabs()->tabText(2), QStringLiteral("Таблица результатов"));
   switch_to("en");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include <QEvent>
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
@@ -67,6 +68,11 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
   grid->attach(this);
   insertLegend(new QwtLegend, QwtPlot::RightLegend);
   setAxisTitle(QwtPlot::yLeft, tr("Relative RMS error, %"));
+}
+
+void ErrorPlot::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) setAxisTitle(QwtPlot::yLeft, tr("Relative RMS error, %"));
+  QwtPlot::changeEvent(event);
 }
 
 void ErrorPlot::clearSweep() {

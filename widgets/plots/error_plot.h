@@ -60,6 +60,9 @@ class ErrorPlot : public QwtPlot {
   /// Writes the plot to `path`: PNG (exactly size_px), SVG or PDF (by suffix). false on error.
   bool exportTo(const QString& path, QSize size_px) const;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
   struct CurveItems {
     EstimatorKind estimator;

@@ -1,5 +1,7 @@
 #include "plot_panel.h"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
@@ -73,15 +75,22 @@ void PlotPanel::showSweep(const SweepResult& sweep, std::size_t ready) {
   sweep_ = sweep;
   ready_ = ready;
   if (new_sweep) {
+    fillSliceLabels();
     const QSignalBlocker block(slice_);
-    slice_->clear();
-    if (sweep.spec.second) {
-      const FieldLabel y = fieldLabel(sweep.spec.second->path);
-      for (double v : sweep.spec.second->values) slice_->addItem(QStringLiteral("%1 = %2 %3").arg(y.name).arg(v).arg(y.unit));
-    }
+    slice_->setCurrentIndex(0);  // a new sweep starts at the first slice
     slice_->setVisible(sweep.spec.second.has_value());
   }
   redraw();
+}
+
+void PlotPanel::fillSliceLabels() {
+  const QSignalBlocker block(slice_);
+  const int keep = slice_->currentIndex();
+  slice_->clear();
+  if (!sweep_ || !sweep_->spec.second) return;
+  const FieldLabel y = fieldLabel(sweep_->spec.second->path);
+  for (double v : sweep_->spec.second->values) slice_->addItem(QStringLiteral("%1 = %2 %3").arg(y.name).arg(v).arg(y.unit));
+  slice_->setCurrentIndex(std::clamp(keep, 0, slice_->count() - 1));
 }
 
 void PlotPanel::redraw() {
@@ -99,6 +108,7 @@ void PlotPanel::retranslate() {
   for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
   log_->setText(tr("log y"));
   save_->setText(tr("Save plot…"));
+  fillSliceLabels();
   redraw();
 }
 

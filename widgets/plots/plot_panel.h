@@ -35,6 +35,8 @@ class PlotPanel : public QWidget {
 
  private:
   void rebuildQuantityBoxes();
+  /// The second parameter's values in the slice selector, in the current language.
+  void fillSliceLabels();
   void redraw();
   void retranslate();
 

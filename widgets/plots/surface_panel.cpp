@@ -112,6 +112,7 @@ void SurfacePanel::retranslate() {
   hint_->setText(tr("Run a sweep with a second parameter to see the error surface here."));
   estimator_->setToolTip(tr("Estimator"));
   quantity_->setToolTip(tr("Quantity"));
+  if (sweep_) redraw();  // the axis titles follow the language
 }
 
 void SurfacePanel::changeEvent(QEvent* event) {
