@@ -19,6 +19,7 @@ vtk_module_autoinit(TARGETS compensim_plots MODULES VTK::RenderingOpenGL2 VTK::R
 
 # The desktop application's feature panels (a panel and its model side by side per folder).
 add_library(compensim_widgets STATIC
+  common/column_scroll_area.cpp
   common/event_loop_probe.cpp
   plots/opengl_renderer.cpp
   plots/plot_panel.cpp

@@ -16,7 +16,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -25,6 +24,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/presets.h"
+#include "column_scroll_area.h"
 #include "compensim/result_io.h"
 #include "plot_panel.h"
 #include "results_panel.h"
@@ -82,10 +82,7 @@ MainWindow::MainWindow(QWidget* parent)
   column->addWidget(monte_carlo_);
   column->addWidget(sweep_panel_);
   column->addStretch(1);
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(form);
-  scroll->setWidgetResizable(true);
-  scroll->setMinimumWidth(430);
+  scenario_column_ = new widgets::ColumnScrollArea(form);
   // Right: the results, over the run bar.
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
@@ -96,7 +93,7 @@ MainWindow::MainWindow(QWidget* parent)
   right_column->addWidget(tabs_, 1);
   right_column->addWidget(run_bar_);
   auto* splitter = new QSplitter;
-  splitter->addWidget(scroll);
+  splitter->addWidget(scenario_column_);
   splitter->addWidget(right);
   splitter->setStretchFactor(1, 1);
   setCentralWidget(splitter);

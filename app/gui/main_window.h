@@ -16,6 +16,7 @@ class QMenu;
 class QTabWidget;
 
 namespace compensim::widgets {
+class ColumnScrollArea;
 class MonteCarloPanel;
 class PlotPanel;
 class ResultsPanel;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   widgets::SurfacePanel* surfacePanel() const { return surface_; }
   widgets::ResultsPanel* resultsPanel() const { return results_; }
   widgets::RunBar* runBar() const { return run_bar_; }
+  widgets::ColumnScrollArea* scenarioColumn() const { return scenario_column_; }
   QTabWidget* tabs() const { return tabs_; }
 
   void loadPreset(const QString& name);
@@ -87,6 +89,7 @@ class MainWindow : public QMainWindow {
   widgets::SurfacePanel* surface_;
   widgets::ResultsPanel* results_;
   widgets::RunBar* run_bar_;
+  widgets::ColumnScrollArea* scenario_column_ = nullptr;
   QTabWidget* tabs_;
   QMenu* file_menu_ = nullptr;
   QMenu* presets_menu_ = nullptr;

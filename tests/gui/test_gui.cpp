@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "background_priority.h"
+#include "column_scroll_area.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "event_loop_probe.h"
@@ -359,6 +360,20 @@ TEST(Gui, DroppingAScenarioFileOpensItAndRemembersIt) {
   QDragEnterEvent refused(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
   QCoreApplication::sendEvent(&w, &refused);
   EXPECT_FALSE(refused.isAccepted());
+}
+
+TEST(Gui, ScenarioColumnShowsItsRowsWholeInEveryLanguage) {
+  MainWindow w;
+  w.resize(900, 700);  // narrow: the splitter gives the column no more than it asks for
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  for (const char* code : {"en", "uk", "ru", "en"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    QTest::qWait(50);  // LanguageChange, then the layouts settle on the new labels
+    const widgets::ColumnScrollArea* column = w.scenarioColumn();
+    EXPECT_GE(column->viewport()->width(), column->widget()->minimumSizeHint().width())
+        << code << ": rows would be cut or scrolled sideways";
+  }
 }
 
 TEST(Gui, LanguageSwitchChangesVisibleLabels) {

@@ -19,6 +19,7 @@ set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_subdirectory(${ROOT}/core core)
 
 add_library(qt_only_widgets STATIC
+  ${ROOT}/widgets/common/column_scroll_area.cpp
   ${ROOT}/widgets/common/event_loop_probe.cpp
   ${ROOT}/widgets/plots/opengl_renderer.cpp
   ${ROOT}/widgets/plots/param_labels.cpp

@@ -1,0 +1,24 @@
+// A column of panels that scrolls up and down but never sideways: it stays as wide as its
+// widest row needs (labels, fields and units in full), also after a language switch makes the
+// labels longer.
+#pragma once
+
+#include <QScrollArea>
+
+namespace compensim::widgets {
+
+class ColumnScrollArea : public QScrollArea {
+  Q_OBJECT
+
+ public:
+  /// Takes ownership of `column`.
+  explicit ColumnScrollArea(QWidget* column, QWidget* parent = nullptr);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void fitWidth();
+};
+
+}  // namespace compensim::widgets
