@@ -428,6 +428,18 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>Save plot…</source>
         <translation>Сохранить график…</translation>
     </message>
+    <message>
+        <source>No sweep yet.
+
+In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
+give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo
+study, and the error of each quantity appears here against that parameter.</source>
+        <translation>Развёртки ещё нет.
+
+В панели «Развёртка» (слева внизу) выберите параметр, скажем шаг α этапа 1,
+задайте его значения, напр. 15, 30, 45, 60, 75, и нажмите «Развёртка»: для каждого значения
+выполняется исследование Монте-Карло, и здесь появляется погрешность каждой величины в зависимости от параметра.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ResultsPanel</name>

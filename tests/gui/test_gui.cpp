@@ -144,6 +144,21 @@ TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
   EXPECT_EQ(w.plotPanel()->plot()->degenerateMarkers(), QVector<double>{90});
 }
 
+TEST(Plot, BeforeTheFirstSweepAHintShowsNotArbitraryAxes) {
+  MainWindow w;
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  EXPECT_FALSE(plot->axisEnabled(QwtPlot::yLeft));
+  EXPECT_FALSE(plot->axisEnabled(QwtPlot::xBottom));
+  EXPECT_EQ(plot->pointDescription(QPoint(10, 10)), QString());
+  type_into(w, "trials", QStringLiteral("2000"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  QTest::qWait(150);  // the coalesced redraw
+  EXPECT_TRUE(plot->axisEnabled(QwtPlot::yLeft));
+  EXPECT_TRUE(plot->axisEnabled(QwtPlot::xBottom));
+}
+
 TEST(Plot, PickerShowsTheNearestPointsValuesWithUnits) {
   Scenario s = *find_preset("small-object-paper");
   s.trials = 3000;

@@ -20,6 +20,7 @@
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_picker_machine.h>
 #include <qwt_scale_engine.h>
@@ -63,9 +64,9 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
   QPalette p = palette();
   p.setColor(QPalette::Window, Qt::white);
   setPalette(p);
-  auto* grid = new QwtPlotGrid;
-  grid->setMajorPen(QColor(220, 220, 220), 0, Qt::SolidLine);
-  grid->attach(this);
+  grid_ = new QwtPlotGrid;
+  grid_->setMajorPen(QColor(220, 220, 220), 0, Qt::SolidLine);
+  grid_->attach(this);
   insertLegend(new QwtLegend, QwtPlot::RightLegend);
   setAxisTitle(QwtPlot::yLeft, tr("Relative RMS error, %"));
 }
@@ -76,6 +77,13 @@ void ErrorPlot::changeEvent(QEvent* event) {
 }
 
 void ErrorPlot::clearSweep() {
+  removeSweepItems();
+  x_range_.reset();
+  showEmptyState(true);
+  replot();
+}
+
+void ErrorPlot::removeSweepItems() {
   for (auto& c : curves_) {
     delete c.curve;
     delete c.interval;
@@ -83,12 +91,35 @@ void ErrorPlot::clearSweep() {
   curves_.clear();
   for (auto* m : markers_) delete m;
   markers_.clear();
+}
+
+void ErrorPlot::setEmptyText(const QString& text) {
+  if (!empty_label_) {
+    empty_label_ = new QwtPlotTextLabel;
+    empty_label_->attach(this);
+  }
+  QwtText label(text);
+  label.setColor(QColor(90, 90, 90));
+  QFont font = label.font();
+  font.setPointSizeF(font.pointSizeF() * 1.15);
+  label.setFont(font);
+  empty_label_->setText(label);
+  showEmptyState(curves_.empty());
   replot();
+}
+
+void ErrorPlot::showEmptyState(bool empty) {
+  // An empty plot's axes would show arbitrary ranges (1e-100 … 1 % on a log axis): hide them.
+  enableAxis(QwtPlot::xBottom, !empty);
+  enableAxis(QwtPlot::yLeft, !empty);
+  if (empty_label_) empty_label_->setVisible(empty);
+  grid_->setVisible(!empty);
+  if (picker_) picker_->setEnabled(!empty);  // no crosshair over the hint
 }
 
 void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                          std::size_t points_ready, std::size_t value2_index) {
-  clearSweep();
+  removeSweepItems();
   const std::vector<Series> all = sweep_series(sweep, view, quantities, points_ready, value2_index);
   std::set<double> degenerate;
   for (const Series& s : all) {
@@ -157,6 +188,7 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
     title += QStringLiteral("; %1 = %2 %3").arg(y.name).arg(sweep.spec.second->values[value2_index]).arg(y.unit);
   }
   setTitle(QwtText(title));
+  showEmptyState(false);
   updateAxes();
 }
 
@@ -193,7 +225,8 @@ void ErrorPlot::enableInteraction() {
   zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
   auto* panner = new QwtPlotPanner(canvas());
   panner->setMouseButton(Qt::MiddleButton);
-  new PointPicker(this);
+  picker_ = new PointPicker(this);
+  picker_->setEnabled(!curves_.empty());
   // Legend entries toggle their curve (and its error bars).
   auto* legend = new QwtLegend;
   legend->setDefaultItemMode(QwtLegendData::Checkable);
@@ -209,6 +242,7 @@ void ErrorPlot::enableInteraction() {
 }
 
 QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
+  if (curves_.empty()) return {};  // nothing plotted: no coordinates to read
   const CurveItems* nearest = nullptr;
   int index = -1;
   double best_px = kPickRadius_px;

@@ -18,7 +18,10 @@
 
 class QwtPlotCurve;
 class QwtPlotIntervalCurve;
+class QwtPlotGrid;
 class QwtPlotMarker;
+class QwtPlotPicker;
+class QwtPlotTextLabel;
 class QwtPlotZoomer;
 
 namespace compensim::widgets {
@@ -35,6 +38,8 @@ class ErrorPlot : public QwtPlot {
   void setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                 std::size_t points_ready, std::size_t value2_index = 0);
   void clearSweep();
+  /// Shown in the middle of the canvas, axes hidden, while no sweep is shown (a first-time hint).
+  void setEmptyText(const QString& text);
 
   void setLogScale(bool on);
   bool logScale() const { return log_scale_; }
@@ -71,6 +76,8 @@ class ErrorPlot : public QwtPlot {
     QwtPlotIntervalCurve* interval;
   };
   void updateAxes();
+  void removeSweepItems();
+  void showEmptyState(bool empty);
 
   std::vector<CurveItems> curves_;
   std::vector<QwtPlotMarker*> markers_;
@@ -78,6 +85,9 @@ class ErrorPlot : public QwtPlot {
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;
   QwtPlotZoomer* zoomer_ = nullptr;
+  QwtPlotTextLabel* empty_label_ = nullptr;
+  QwtPlotGrid* grid_ = nullptr;
+  QwtPlotPicker* picker_ = nullptr;
 };
 
 }  // namespace compensim::widgets

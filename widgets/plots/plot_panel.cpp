@@ -108,6 +108,9 @@ void PlotPanel::retranslate() {
   for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
   log_->setText(tr("log y"));
   save_->setText(tr("Save plot…"));
+  plot_->setEmptyText(tr("No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
+                         "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
+                         "study, and the error of each quantity appears here against that parameter."));
   fillSliceLabels();
   redraw();
 }
