@@ -2,6 +2,7 @@
 # for screen and file. Qt Widgets + Qwt for 2-D, VTK for the 3-D surface.
 add_library(compensim_plots STATIC
   plots/error_plot.cpp
+  plots/nice_range.cpp
   plots/param_labels.cpp
   plots/plot_style.cpp
   plots/surface_scene.cpp

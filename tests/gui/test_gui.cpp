@@ -40,6 +40,7 @@
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
 #include "main_window.h"
+#include "nice_range.h"
 #include "opengl_renderer.h"
 #include "error_plot.h"
 #include "plot_panel.h"
@@ -264,6 +265,32 @@ TEST(Gui, SimulationThreadsRunBelowTheGuiThreadsPriority) {
   EXPECT_EQ(gui_nice_during, gui_nice) << "the GUI thread keeps its priority";
 }
 #endif
+
+TEST(NiceRange, RoundStepsHoldTheDataWithinTenIntervals) {
+  struct Case {
+    double lo, hi, want_lo, want_hi, want_step;
+  };
+  for (const Case& c : {Case{0.32, 0.94, 0.3, 1.0, 0.1},       // the README's surface
+                        Case{1.2, 8.7, 1, 9, 1},
+                        Case{0.00123, 0.00456, 0.001, 0.005, 0.0005},
+                        Case{3, 97, 0, 100, 10},
+                        Case{-2.5, 7.5, -4, 8, 2},             // 1 per step would need 11 intervals
+                        Case{0.3, 0.9, 0.3, 0.9, 0.1},         // already round: kept
+                        Case{5, 5, 4.5, 5.5, 0.5},             // one value: ± a tenth
+                        Case{0, 0, -1, 1, 1}}) {
+    const widgets::NiceRange r = widgets::nice_range(c.lo, c.hi);
+    EXPECT_NEAR(r.lo, c.want_lo, 1e-12) << c.lo << " … " << c.hi;
+    EXPECT_NEAR(r.hi, c.want_hi, 1e-12) << c.lo << " … " << c.hi;
+    EXPECT_NEAR(r.step, c.want_step, 1e-15) << c.lo << " … " << c.hi;
+    EXPECT_LE(r.lo, c.lo);
+    EXPECT_GE(r.hi, c.hi);
+    EXPECT_LE(r.intervals(), 10);
+  }
+  // Steady while data stream in: new values inside the steps change nothing.
+  const widgets::NiceRange before = widgets::nice_range(0.32, 0.87), after = widgets::nice_range(0.31, 0.89);
+  EXPECT_EQ(before.lo, after.lo);
+  EXPECT_EQ(before.hi, after.hi);
+}
 
 TEST(OpenGl, SoftwareRenderersAreToldFromGpus) {
   // GL_RENDERER strings as Mesa, NVIDIA, AMD, Intel and Windows report them.

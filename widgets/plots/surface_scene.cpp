@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <vtkActor.h>
@@ -19,6 +20,8 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+
+#include "nice_range.h"
 
 namespace compensim::widgets {
 namespace {
@@ -81,7 +84,6 @@ SurfaceScene::SurfaceScene()
     p->SetColor(0.45, 0.45, 0.45);
 
   bar_->SetLookupTable(lut_);
-  bar_->SetNumberOfLabels(5);
   bar_->GetTitleTextProperty()->SetColor(0, 0, 0);
   bar_->GetLabelTextProperty()->SetColor(0, 0, 0);
   use_unicode_font(bar_->GetTitleTextProperty());
@@ -137,6 +139,10 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   if (finite == 0) return 0;
   const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
   const auto [y_lo, y_hi] = std::minmax_element(ys.begin(), ys.end());
+  // A round, steady z range: round tick and colour-bar labels, and while points stream in the
+  // labels change only when a value crosses a step. Relabelling (FreeType text into textures)
+  // costs more than the rest of a render under software OpenGL: 12–20 ms against 5.
+  const NiceRange z_range = nice_range(z_lo, z_hi);
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
@@ -145,7 +151,7 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
     for (std::size_t j = 0; j < ny; ++j) {
       const double v = z[i * ny + j];
       points->InsertNextPoint(normalise(xs[i], *x_lo, *x_hi), normalise(ys[j], *y_lo, *y_hi),
-                              std::isfinite(v) ? normalise(v, z_lo, z_hi) : 0.0);
+                              std::isfinite(v) ? normalise(v, z_range.lo, z_range.hi) : 0.0);
       scalars->InsertNextValue(std::isfinite(v) ? v : z_lo);
     }
   auto cells = vtkSmartPointer<vtkCellArray>::New();
@@ -163,12 +169,15 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   surface_->GetPointData()->SetScalars(scalars);
   surface_->Modified();
 
-  lut_->SetTableRange(z_lo, z_hi > z_lo ? z_hi : z_lo + 1e-12);
+  lut_->SetTableRange(z_range.lo, z_range.hi);
   lut_->Build();
   mapper_->SetScalarRange(lut_->GetTableRange());
+  bar_->SetNumberOfLabels(z_range.intervals() + 1);  // one label per step: 0.3, 0.4, …, 1.0
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(z_range.step) + 1e-9)));
+  bar_->SetLabelFormat(("%." + std::to_string(decimals) + "f").c_str());  // as many decimals as the step
   axes_->SetXAxisRange(*x_lo, *x_hi);
   axes_->SetYAxisRange(*y_lo, *y_hi);
-  axes_->SetZAxisRange(z_lo, z_hi);
+  axes_->SetZAxisRange(z_range.lo, z_range.hi);
   axes_->SetXTitle(titles.x.c_str());
   axes_->SetYTitle(titles.y.c_str());
   axes_->SetZTitle(titles.z.c_str());

@@ -1,0 +1,51 @@
+#include "nice_range.h"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace compensim::widgets {
+namespace {
+
+/// m × 10ⁿ with m ∈ {1, 2, 5}, as exact as a double allows: for n < 0 divided by 10⁻ⁿ (exact),
+/// so that 3 steps of 0.1 are the double 0.3 itself, not 0.30000000000000004.
+struct Step {
+  double mantissa;
+  int exponent;
+  double times(double k) const {
+    return exponent >= 0 ? k * mantissa * std::pow(10.0, exponent) : k * mantissa / std::pow(10.0, -exponent);
+  }
+};
+
+/// The smallest m × 10ⁿ, m ∈ {1, 2, 5}, that is ≥ x (x > 0).
+Step nice_step_at_least(double x) {
+  int exponent = static_cast<int>(std::floor(std::log10(x)));
+  for (;;) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      const Step step{m, exponent};
+      if (step.times(1) >= x * (1 - 1e-12)) return step;
+    }
+    ++exponent;
+  }
+}
+
+}  // namespace
+
+int NiceRange::intervals() const { return static_cast<int>(std::lround((hi - lo) / step)); }
+
+NiceRange nice_range(double lo, double hi, int max_intervals) {
+  if (!(hi > lo)) {
+    const Step step = lo != 0 ? nice_step_at_least(std::abs(lo) / 10) : Step{1, 0};
+    const double k = std::round(lo / step.times(1));
+    return {step.times(k - 1), step.times(k + 1), step.times(1)};
+  }
+  // Steps from span / max_intervals upwards: whole-step rounding can add one interval at each
+  // end, so take the next step when it does not fit.
+  for (Step step = nice_step_at_least((hi - lo) / max_intervals);; step = nice_step_at_least(step.times(1.5))) {
+    // A tolerance of 1e-9 steps keeps 0.3 / 0.1 = 2.9999999999999996 from becoming 2 steps.
+    const double k_lo = std::floor(lo / step.times(1) + 1e-9);
+    const double k_hi = std::ceil(hi / step.times(1) - 1e-9);
+    if (k_hi - k_lo <= max_intervals) return {step.times(k_lo), step.times(k_hi), step.times(1)};
+  }
+}
+
+}  // namespace compensim::widgets

@@ -1,0 +1,19 @@
+// A value range widened to round numbers ("nice" steps 1, 2 or 5 × 10ⁿ), for axes whose ticks
+// and labels should be round and should stay put while data stream in: the range changes only
+// when a value crosses a step boundary, not with every new point.
+#pragma once
+
+namespace compensim::widgets {
+
+struct NiceRange {
+  double lo, hi;  ///< lo ≤ every value ≤ hi (to 1e-9 of a step), both whole multiples of step
+  double step;    ///< 1, 2 or 5 × 10ⁿ
+  int intervals() const;  ///< (hi − lo) / step, rounded
+};
+
+/// The smallest range of whole steps holding [lo, hi], with the step the smallest of 1, 2, 5 × 10ⁿ
+/// that keeps it to at most `max_intervals` steps. A single value v gets v ± one step of about
+/// |v|/10 (± 1 for v = 0). lo ≤ hi, both finite.
+NiceRange nice_range(double lo, double hi, int max_intervals = 10);
+
+}  // namespace compensim::widgets
