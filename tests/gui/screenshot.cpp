@@ -10,7 +10,9 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QSet>
 #include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
 
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
@@ -21,6 +23,7 @@
 #include "run_bar.h"
 #include "run_controller.h"
 #include "run_panels.h"
+#include "surface_panel.h"
 #include "scenario_model.h"
 
 using namespace compensim::gui;
@@ -76,6 +79,15 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.sweepPanel()->secondEnabled()->setChecked(true);
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));
   sweep_and_save(w, QStringLiteral("main-window-surface.png"));
+  // The last frame reached the screen: updates are back on, and the view shows a coloured surface.
+  auto* view = w.surfacePanel()->findChild<QVTKOpenGLNativeWidget*>();
+  ASSERT_NE(view, nullptr);
+  EXPECT_TRUE(view->updatesEnabled());
+  const QImage shown = view->grab().toImage();
+  QSet<QRgb> colours;
+  for (int y = 0; y < shown.height(); y += 4)
+    for (int x = 0; x < shown.width(); x += 4) colours.insert(shown.pixel(x, y));
+  EXPECT_GT(colours.size(), 200) << "the 3-D view looks empty";
 }
 
 COMPENSIM_GUI_TEST_MAIN

@@ -99,7 +99,12 @@ void SurfacePanel::redraw() {
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
                       titles(shown.spec)) == 0)
     scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
-  view_->renderWindow()->Render();  // renders now; the widget shows the new frame
+  // Render now, compose a moment later: with updates held off, the frame waits for a 0 ms
+  // timer, so the event loop handles input (and anything due) between the two. Each takes
+  // 15–20 ms under software OpenGL; chained they made the longest stall of a 2-D sweep.
+  view_->setUpdatesEnabled(false);
+  view_->renderWindow()->Render();
+  QTimer::singleShot(0, view_, [view = view_] { view->setUpdatesEnabled(true); });  // schedules the paint
 }
 
 bool SurfacePanel::saveTo(const QString& path) {
