@@ -24,6 +24,7 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -300,6 +301,30 @@ TEST(OpenGl, SoftwareRenderersAreToldFromGpus) {
   for (const char* gpu : {"NVIDIA GeForce RTX 3060/PCIe/SSE2", "AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)",
                           "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "Apple M1", ""})
     EXPECT_FALSE(widgets::isSoftwareRenderer(QString::fromLatin1(gpu))) << gpu;
+}
+
+TEST(Gui, EachProgressTickPaintsTheBarOnce) {
+  // With an OpenGL widget in the window every paint recomposes the whole window: one per tick.
+  widgets::RunBar bar;
+  bar.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&bar));
+  auto* progress = bar.findChild<QProgressBar*>();
+  ASSERT_NE(progress, nullptr);
+  struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+      paints += e->type() == QEvent::Paint;
+      return false;
+    }
+  } counter;
+  progress->installEventFilter(&counter);
+  QTest::qWait(20);
+  counter.paints = 0;
+  bar.showProgress(250, 1000, 0.5);
+  QTest::qWait(50);
+  EXPECT_EQ(counter.paints, 1);
+  EXPECT_EQ(progress->value(), 250);
+  EXPECT_EQ(progress->format(), QStringLiteral("250 / 1000 trials, 1.5 s left"));  // 500 trials/s
 }
 
 TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
