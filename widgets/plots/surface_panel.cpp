@@ -64,9 +64,9 @@ void SurfacePanel::prepareView(const SweepSpec& spec) {
   createView();
   scene_.setFlatGrid(spec, titles(spec));
   view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
-  // The window's first paint with an OpenGL widget in it sets up GL composition (≈ 90 ms under
-  // software rendering): the layout settles, then repaint() composes now, before the run starts
-  // (an ordinary update would only be delivered once the run is under way).
+  // The window's first composition with an OpenGL widget in it is slow too (≈ 0.2 s with
+  // llvmpipe): the pending layout and paint are handled now and repaint() composes at once, so
+  // it happens before the run starts, not in the middle of it.
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   window()->repaint();
 }

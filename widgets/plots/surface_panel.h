@@ -45,7 +45,7 @@ class SurfacePanel : public QWidget {
   SurfaceTitles titles(const SweepSpec& spec) const;
 
   /// Renders cost tens of ms with software OpenGL: while points stream in, at most one per
-  /// kStreamingRenderInterval_ms; the last point always renders at once.
+  /// kStreamingRenderInterval_ms; the last point renders at the next turn of the event loop.
   static constexpr int kStreamingRenderInterval_ms = 400;
 
   QVBoxLayout* column_;
