@@ -287,6 +287,9 @@ TEST(NiceRange, RoundStepsHoldTheDataWithinTenIntervals) {
     EXPECT_GE(r.hi, c.hi);
     EXPECT_LE(r.intervals(), 10);
   }
+  EXPECT_EQ(widgets::nice_range(0.32, 0.94).decimals(), 1);
+  EXPECT_EQ(widgets::nice_range(0.00123, 0.00456).decimals(), 4);
+  EXPECT_EQ(widgets::nice_range(3, 97).decimals(), 0);
   // Steady while data stream in: new values inside the steps change nothing.
   const widgets::NiceRange before = widgets::nice_range(0.32, 0.87), after = widgets::nice_range(0.31, 0.89);
   EXPECT_EQ(before.lo, after.lo);

@@ -1,5 +1,6 @@
 #include "nice_range.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -31,6 +32,8 @@ Step nice_step_at_least(double x) {
 }  // namespace
 
 int NiceRange::intervals() const { return static_cast<int>(std::lround((hi - lo) / step)); }
+
+int NiceRange::decimals() const { return std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))); }
 
 NiceRange nice_range(double lo, double hi, int max_intervals) {
   if (!(hi > lo)) {

@@ -173,8 +173,7 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   lut_->Build();
   mapper_->SetScalarRange(lut_->GetTableRange());
   bar_->SetNumberOfLabels(z_range.intervals() + 1);  // one label per step: 0.3, 0.4, …, 1.0
-  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(z_range.step) + 1e-9)));
-  bar_->SetLabelFormat(("%." + std::to_string(decimals) + "f").c_str());  // as many decimals as the step
+  bar_->SetLabelFormat(("%." + std::to_string(z_range.decimals()) + "f").c_str());
   axes_->SetXAxisRange(*x_lo, *x_hi);
   axes_->SetYAxisRange(*y_lo, *y_hi);
   axes_->SetZAxisRange(z_range.lo, z_range.hi);
