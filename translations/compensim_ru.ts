@@ -608,12 +608,12 @@ study, and the error of each quantity appears here against that parameter.</sour
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
-        <source>one value: %1%2</source>
-        <translation>одно значение: %1%2</translation>
+        <source>one value: %1</source>
+        <translation>одно значение: %1</translation>
     </message>
     <message>
-        <source>values: %1 (%2 … %3%4)</source>
-        <translation>значений: %1 (%2 … %3%4)</translation>
+        <source>values: %1 (%2 … %3)</source>
+        <translation>значений: %1 (%2 … %3)</translation>
     </message>
 </context>
 <context>

@@ -22,9 +22,9 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "column_scroll_area.h"
 #include "compensim/errors.h"
 #include "compensim/presets.h"
-#include "column_scroll_area.h"
 #include "compensim/result_io.h"
 #include "plot_panel.h"
 #include "results_panel.h"

@@ -185,7 +185,7 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
   QString title = viewLabel(view);
   if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
     const FieldLabel y = fieldLabel(sweep.spec.second->path);
-    title += QStringLiteral("; %1 = %2 %3").arg(y.name).arg(sweep.spec.second->values[value2_index]).arg(y.unit);
+    title += QStringLiteral("; ") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
   }
   setTitle(QwtText(title));
   showEmptyState(false);
@@ -256,13 +256,10 @@ QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
       index = i;
     }
   }
-  const auto with_unit = [](const QString& value, const QString& unit) {
-    return unit.isEmpty() ? value : value + QLatin1Char(' ') + unit;
-  };
   if (!nearest) {
     const double x = canvasMap(QwtPlot::xBottom).invTransform(canvas_pos.x());
     const double y = canvasMap(QwtPlot::yLeft).invTransform(canvas_pos.y());
-    return tr("%1 = %2\nerror %3 %").arg(x_label_.name, with_unit(number(x), x_label_.unit), number(y));
+    return tr("%1 = %2\nerror %3 %").arg(x_label_.name, x_label_.valueText(number(x)), number(y));
   }
   const QPointF p = nearest->curve->sample(index);
   const QwtIntervalSample ci = nearest->interval->sample(index);
@@ -274,7 +271,7 @@ QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
         if (c.curve->sample(static_cast<int>(i)) == p) estimators << QString::fromLatin1(to_string(c.estimator));
   return tr("%1 — %2\n%3 = %4\nRMS error %5 % (95 % CI %6…%7 %)")
       .arg(quantityLabel(nearest->quantity), estimators.join(QStringLiteral(", ")), x_label_.name,
-           with_unit(number(p.x()), x_label_.unit), number(p.y()), number(ci.interval.minValue()),
+           x_label_.valueText(number(p.x())), number(p.y()), number(ci.interval.minValue()),
            number(ci.interval.maxValue()));
 }
 

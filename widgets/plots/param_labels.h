@@ -14,6 +14,10 @@ struct FieldLabel {
   QString name;  ///< e.g. "Stage-1 α step"
   QString unit;  ///< e.g. "°"; empty for a dimensionless field
   QString withUnit() const { return unit.isEmpty() ? name : name + QStringLiteral(", ") + unit; }
+  /// `value` followed by the unit, e.g. "45 °"; the value alone for a dimensionless field.
+  QString valueText(const QString& value) const { return unit.isEmpty() ? value : value + QLatin1Char(' ') + unit; }
+  /// e.g. "Stage-1 α step = 45 °".
+  QString withValue(const QString& value) const { return name + QStringLiteral(" = ") + valueText(value); }
 };
 
 /// Label of a numeric scenario field, e.g. "plan.stage1.alpha_step_deg" → {"Stage-1 α step", "°"};

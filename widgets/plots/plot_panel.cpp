@@ -89,7 +89,7 @@ void PlotPanel::fillSliceLabels() {
   slice_->clear();
   if (!sweep_ || !sweep_->spec.second) return;
   const FieldLabel y = fieldLabel(sweep_->spec.second->path);
-  for (double v : sweep_->spec.second->values) slice_->addItem(QStringLiteral("%1 = %2 %3").arg(y.name).arg(v).arg(y.unit));
+  for (double v : sweep_->spec.second->values) slice_->addItem(y.withValue(QString::number(v)));
   slice_->setCurrentIndex(std::clamp(keep, 0, slice_->count() - 1));
 }
 

@@ -67,8 +67,8 @@ void ResultsPanel::showSweep(const SweepResult& sweep, std::size_t ready) {
   const FieldLabel x = fieldLabel(sweep.spec.first.path);
   for (std::size_t i = 0; i < std::min(ready, sweep.points.size()); ++i) {
     const SweepPoint& p = sweep.points[i];
-    QString label = QStringLiteral("%1 = %2 %3").arg(x.name).arg(p.value).arg(x.unit);
-    if (p.value2) label += QStringLiteral(", %1 = %2").arg(fieldLabel(sweep.spec.second->path).name).arg(*p.value2);
+    QString label = x.withValue(QString::number(p.value));
+    if (p.value2) label += QStringLiteral(", ") + fieldLabel(sweep.spec.second->path).withValue(QString::number(*p.value2));
     point->addItem(label);
   }
   point->setVisible(true);

@@ -108,12 +108,11 @@ void SweepAxisEditor::updateSummary() {
   }
   const FieldLabel label = fieldLabel(parsed->path);
   const auto [lo, hi] = std::minmax_element(parsed->values.begin(), parsed->values.end());
-  const QString unit = label.unit.isEmpty() ? QString() : QLatin1Char(' ') + label.unit;
   summary_->setText(parsed->values.size() == 1
-                        ? tr("one value: %1%2").arg(QString::number(*lo, 'g', 6), unit)
-                        : tr("values: %1 (%2 … %3%4)")
-                              .arg(QString::number(parsed->values.size()), QString::number(*lo, 'g', 6),
-                                   QString::number(*hi, 'g', 6), unit));
+                        ? tr("one value: %1").arg(label.valueText(QString::number(*lo)))
+                        : tr("values: %1 (%2 … %3)")
+                              .arg(QString::number(parsed->values.size()), QString::number(*lo),
+                                   label.valueText(QString::number(*hi))));
 }
 
 void SweepAxisEditor::retranslate() {

@@ -43,7 +43,7 @@ class MonteCarloPanel : public ScenarioPanel {
 };
 
 /// One sweep axis: the field, on its own row, then how its values are given and the values,
-/// with a read-back of what they expand to ("5 values: 15 … 75 °").
+/// with a read-back of what they expand to ("values: 5 (15 … 75 °)").
 class SweepAxisEditor : public QWidget {
   Q_OBJECT
 
