@@ -1,6 +1,7 @@
 # The Qt-free core: model, simulator, estimators, Monte Carlo engine, scenario and result I/O.
 # Depends on Eigen and nlohmann-json only, so its tests need no GUI library.
 add_library(compensim_core STATIC
+  src/accuracy_limit.cpp
   src/angle_grid.cpp
   src/errors.cpp
   src/least_squares.cpp
@@ -13,6 +14,7 @@ add_library(compensim_core STATIC
   src/simulator.cpp
   src/statistics.cpp
   src/sweep.cpp
+  src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp
   src/estimators/stage2.cpp

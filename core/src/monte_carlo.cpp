@@ -22,16 +22,17 @@ enum Slot {
 
 struct EstimatorSums {
   PowerSums slot[kSlotCount];
-  std::uint64_t failed = 0, failed_stage[3] = {0, 0, 0};
+  std::uint64_t failed = 0, unconverged = 0, failed_stage[3] = {0, 0, 0};
 };
 
 struct EstimatorMoments {
   Moments slot[kSlotCount];
-  std::uint64_t failed = 0, failed_stage[3] = {0, 0, 0};
+  std::uint64_t failed = 0, unconverged = 0, failed_stage[3] = {0, 0, 0};
 
   void merge(const EstimatorSums& sums) {
     for (int k = 0; k < kSlotCount; ++k) slot[k].merge(sums.slot[k].moments());
     failed += sums.failed;
+    unconverged += sums.unconverged;
     for (int s = 0; s < 3; ++s) failed_stage[s] += sums.failed_stage[s];
   }
 };
@@ -55,6 +56,7 @@ void accumulate(const TrialEstimate& e, const Truth& t, EstimatorSums& sums) {
     sums.slot[kField].add(dH * dH + dZ * dZ);
   } else {
     ++sums.failed;
+    if (e.unconverged) ++sums.unconverged;
   }
   if (e.stage1_ok) {
     sums.slot[kS1H1].add(e.stage1_H1_uT - t.a_m * t.H_uT);
@@ -83,6 +85,7 @@ EstimatorResult summarize(EstimatorKind kind, const Estimator& estimator, const 
   EstimatorResult r;
   r.kind = kind;
   r.failed_trials = m.failed;
+  r.unconverged_trials = m.unconverged;
   r.chained.H = summarize_errors(m.slot[kH], t.H_uT);
   r.chained.Z = summarize_errors(m.slot[kZ], t.Z_uT);
   r.chained.a = summarize_errors(m.slot[kA], t.a);
@@ -124,6 +127,7 @@ StudyResult finalize(const StudyRun& run, unsigned threads, bool cancelled) {
   result.threads = threads;
   result.elapsed_s = run.elapsed_s;
   result.cancelled = cancelled;
+  result.bound = study.bound();
   for (std::size_t e = 0; e < study.kinds().size(); ++e) {
     if (!study.estimators()[e]) {
       EstimatorResult r;
@@ -142,7 +146,10 @@ StudyResult finalize(const StudyRun& run, unsigned threads, bool cancelled) {
 
 PreparedStudy::PreparedStudy(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                              bool refuse_degenerate)
-    : simulator_(scenario), kinds_(kinds) {
+    : simulator_(scenario),
+      kinds_(kinds),
+      // Once per scenario, never per trial (METHOD.md §7).
+      bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()), ErrorSigmas::of(scenario.errors))) {
   for (EstimatorKind kind : kinds) {
     try {
       estimators_.push_back(make_estimator(kind, scenario, simulator_.plan()));
@@ -150,7 +157,7 @@ PreparedStudy::PreparedStudy(const Scenario& scenario, const std::vector<Estimat
     } catch (const DegeneratePlanError& e) {
       if (refuse_degenerate) throw;
       estimators_.push_back(nullptr);
-      degenerate_.push_back("stage " + std::to_string(e.stage()) + ": " + e.reason());
+      degenerate_.push_back(stage_label(e.stage()) + ": " + e.reason());
     }
   }
 }

@@ -1,4 +1,5 @@
 add_executable(compensim_core_tests
+  test_accuracy_limit.cpp
   test_angle_grid.cpp
   test_scenario.cpp
   test_simulator.cpp

@@ -11,6 +11,15 @@ using namespace compensim;
 
 namespace {
 
+/// The estimators with isolated stages (paper, paper-pm, refined): the hand-computed stage
+/// values below are theirs.
+std::vector<EstimatorKind> staged_estimators() {
+  std::vector<EstimatorKind> kinds;
+  for (const EstimatorInfo& info : estimator_registry())
+    if (info.has_isolated_stages) kinds.push_back(info.kind);
+  return kinds;
+}
+
 TrialEstimate estimate_once(EstimatorKind kind, const Scenario& s, std::uint64_t trial = 0) {
   const Simulator sim(s);
   const auto estimator = make_estimator(kind, s, sim.plan());
@@ -161,7 +170,7 @@ TEST(HandComputed, RefinedStage1WithIntercept) {
 }
 
 TEST(HandComputed, Stage2FormulaSevenAndSlope) {
-  for (EstimatorKind kind : all_estimators()) {
+  for (EstimatorKind kind : staged_estimators()) {
     SCOPED_TRACE(to_string(kind));
     const TrialEstimate e = hand_estimate(kind);
     EXPECT_NEAR(e.stage2_a_m, 0.075, 1e-12);
@@ -171,7 +180,7 @@ TEST(HandComputed, Stage2FormulaSevenAndSlope) {
 }
 
 TEST(HandComputed, Stage3PaperAndRefined) {
-  for (EstimatorKind kind : all_estimators()) {
+  for (EstimatorKind kind : staged_estimators()) {
     SCOPED_TRACE(to_string(kind));
     const TrialEstimate e = hand_estimate(kind);
     ASSERT_TRUE(e.stage3_ok);
@@ -272,7 +281,7 @@ TEST(FailedTrial, ZeroDfmPoissonEstimateFailsTheChainAndStageTwo) {
   TrialReadings r = hand_readings();
   // T_on − T_off = X_s cos α exactly ⇒ 1 + a_m = 1 ⇒ a_m = 0: H = H1/a_m is meaningless.
   r.stage2_on_uT = {r.stage2_off_uT[0] + 20, r.stage2_off_uT[1] - 20};
-  for (EstimatorKind kind : all_estimators()) {
+  for (EstimatorKind kind : staged_estimators()) {
     TrialEstimate e;
     make_estimator(kind, s, NominalPlan(s))->estimate(r, e);
     EXPECT_FALSE(e.chained_ok);

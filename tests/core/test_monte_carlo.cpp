@@ -50,7 +50,7 @@ TEST(MonteCarlo, IdealRunRecoversTheTruthForEveryEstimator) {
   Scenario s = fixtures::preset("ideal");
   s.trials = 50;
   const StudyResult r = run_study(s, all_estimators());
-  ASSERT_EQ(r.estimators.size(), 3u);
+  ASSERT_EQ(r.estimators.size(), estimator_registry().size());
   for (const auto& e : r.estimators) {
     EXPECT_EQ(e.failed_trials, 0u);
     for (const QuantityStats* q : {&e.chained.H, &e.chained.Z, &e.chained.a, &e.chained.P, &e.chained.a_m, &e.chained.P_m})

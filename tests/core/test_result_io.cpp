@@ -49,7 +49,9 @@ TEST(ResultIo, CsvHasOneRowPerEstimatorViewAndQuantity) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13) << line;
   }
-  EXPECT_EQ(rows, 3 * (6 + 8 + 1));  // chained 6 + isolated 8 + field, per estimator
+  // Per staged estimator (paper, paper-pm, refined): chained 6 + isolated 8 + field; joint has
+  // no isolated stages: chained 6 + field.
+  EXPECT_EQ(rows, 3 * (6 + 8 + 1) + (6 + 1));
 }
 
 TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {

@@ -15,7 +15,11 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A plan whose noise-free design matrix is rank-deficient for an estimator (METHOD.md §3).
+/// "stage 2", or "all stages" for 0 (an estimator that solves every stage at once).
+std::string stage_label(int stage);
+
+/// A plan whose noise-free design matrix is rank-deficient for an estimator (METHOD.md §3);
+/// `stage` 0 means the whole plan at once.
 class DegeneratePlanError : public InputError {
  public:
   DegeneratePlanError(std::string estimator, int stage, std::string reason);

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,11 +14,25 @@
 
 namespace compensim {
 
-enum class EstimatorKind { Paper, PaperPm, Refined };
+enum class EstimatorKind { Paper, PaperPm, Refined, Joint };
+
+/// The one description of each estimator (docs/estimators.md): the CLI, the result writers,
+/// the GUI and the report list estimators, and their properties, from this table.
+struct EstimatorInfo {
+  EstimatorKind kind;
+  const char* name;          ///< as the CLI and the result schemas spell it
+  bool has_isolated_stages;  ///< whether per-stage isolated results exist
+  bool iterative;            ///< whether trials can fail to converge (counted apart)
+  const char* summary;       ///< one English sentence on what it does
+};
+const std::vector<EstimatorInfo>& estimator_registry();
+const EstimatorInfo& estimator_info(EstimatorKind kind);
 
 const char* to_string(EstimatorKind kind);
 std::optional<EstimatorKind> estimator_from_string(std::string_view name);
 std::vector<EstimatorKind> all_estimators();
+/// "paper, paper-pm, refined, joint": for messages.
+std::string estimator_names();
 
 /// Every unknown of METHOD.md §1.
 struct Quantities {
@@ -28,6 +43,7 @@ struct Quantities {
 /// the isolated results feed stage k the truth of stages < k, so each stage's own error shows.
 struct TrialEstimate {
   bool chained_ok = false;  ///< false: some stage was ill-conditioned or a_m ≈ 0 (not averaged)
+  bool unconverged = false;  ///< an iterative estimator stopped before converging (then !chained_ok)
   Quantities chained{};
 
   bool stage1_ok = false;  ///< isolated stage 1: H1 = a_m H, Z1 = a_m Z, P_m (paper eq. 4)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "compensim/accuracy_limit.h"
 #include "compensim/estimator.h"
 #include "compensim/scenario.h"
 #include "compensim/simulator.h"
@@ -36,7 +37,8 @@ struct IsolatedStats {
 struct EstimatorResult {
   EstimatorKind kind;
   std::string degenerate;          ///< non-empty: the plan is degenerate for it; no statistics
-  std::uint64_t failed_trials = 0;  ///< chained failures (ill-conditioned or a_m ≈ 0)
+  std::uint64_t failed_trials = 0;  ///< chained failures (ill-conditioned, a_m ≈ 0, or unconverged)
+  std::uint64_t unconverged_trials = 0;  ///< of those, an iterative estimator's non-converged trials
   ChainedStats chained;
   bool has_isolated = false;
   IsolatedStats isolated;
@@ -49,6 +51,7 @@ struct StudyResult {
   double elapsed_s = 0;
   bool cancelled = false;
   std::vector<EstimatorResult> estimators;
+  AccuracyBound bound;  ///< the scenario's accuracy limit (METHOD.md §7)
 };
 
 /// One study ready to run: the simulator and the estimators prepared for its plan.
@@ -64,10 +67,12 @@ class PreparedStudy {
   const std::vector<std::unique_ptr<Estimator>>& estimators() const { return estimators_; }
   const std::vector<std::string>& degenerate_reasons() const { return degenerate_; }
   bool all_degenerate() const;
+  const AccuracyBound& bound() const { return bound_; }
 
  private:
   Simulator simulator_;
   std::vector<EstimatorKind> kinds_;
+  AccuracyBound bound_;
   std::vector<std::unique_ptr<Estimator>> estimators_;
   std::vector<std::string> degenerate_;
 };

@@ -4,6 +4,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/estimator.h"
+#include "compensim/joint_estimator.h"
 #include "stages.h"
 
 namespace compensim {
@@ -66,23 +67,45 @@ class SequentialEstimator final : public Estimator {
 
 }  // namespace
 
-const char* to_string(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::Paper: return "paper";
-    case EstimatorKind::PaperPm: return "paper-pm";
-    case EstimatorKind::Refined: return "refined";
-  }
-  return "?";
+const std::vector<EstimatorInfo>& estimator_registry() {
+  // METHOD.md §3 (paper, paper-pm, refined) and §7 (joint).
+  static const std::vector<EstimatorInfo> registry = {
+      {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally"},
+      {EstimatorKind::PaperPm, "paper-pm", true, false,
+       "the paper's variant: P_m from the 0 deg and 180 deg outputs, then as paper"},
+      {EstimatorKind::Refined, "refined", true, false,
+       "the same readings with better algebra: raw outputs with an intercept, a slope for a_m, two unknowns in stage 3"},
+      {EstimatorKind::Joint, "joint", false, true,
+       "all readings of all stages at once: iteratively reweighted GLS with the angle errors marginalised, "
+       "started from refined"},
+  };
+  return registry;
 }
 
+const EstimatorInfo& estimator_info(EstimatorKind kind) {
+  for (const EstimatorInfo& info : estimator_registry())
+    if (info.kind == kind) return info;
+  throw std::logic_error("estimator missing from the registry");
+}
+
+const char* to_string(EstimatorKind kind) { return estimator_info(kind).name; }
+
 std::optional<EstimatorKind> estimator_from_string(std::string_view name) {
-  for (EstimatorKind kind : all_estimators())
-    if (name == to_string(kind)) return kind;
+  for (const EstimatorInfo& info : estimator_registry())
+    if (name == info.name) return info.kind;
   return std::nullopt;
 }
 
 std::vector<EstimatorKind> all_estimators() {
-  return {EstimatorKind::Paper, EstimatorKind::PaperPm, EstimatorKind::Refined};
+  std::vector<EstimatorKind> kinds;
+  for (const EstimatorInfo& info : estimator_registry()) kinds.push_back(info.kind);
+  return kinds;
+}
+
+std::string estimator_names() {
+  std::string names;
+  for (const EstimatorInfo& info : estimator_registry()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  return names;
 }
 
 std::unique_ptr<Estimator> make_estimator(EstimatorKind kind, const Scenario& scenario,
@@ -103,6 +126,8 @@ std::unique_ptr<Estimator> make_estimator(EstimatorKind kind, const Scenario& sc
       return std::make_unique<SequentialEstimator<stages::RefinedStage3>>(
           kind, truth, stages::refined_stage1(plan, name), stages::refined_stage2(plan, X_s, name),
           stages::RefinedStage3(plan, truth, name));
+    case EstimatorKind::Joint:
+      return make_joint_estimator(scenario, plan);
   }
   throw std::logic_error("unknown estimator");
 }

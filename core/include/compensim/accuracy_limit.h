@@ -1,0 +1,128 @@
+// The accuracy limit (docs/accuracy-limit.md; METHOD.md §7): the linearised measurement model
+// of one plan, its weighted normal equations with the instrument errors marginalised, and the
+// Cramér–Rao bound they give. The joint estimator iterates the same normal equations.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "compensim/nominal_plan.h"
+#include "compensim/scenario.h"
+#include "compensim/simulator.h"
+
+namespace compensim {
+
+/// θ of METHOD.md §7, in this order: H (µT), Z (µT), a, P (µT), a_m, P_m (µT).
+enum Parameter : int { kParamH, kParamZ, kParamA, kParamP, kParamAm, kParamPm };
+inline constexpr int kParameterCount = 6;
+using ParameterVector = Eigen::Matrix<double, kParameterCount, 1>;
+using InformationMatrix = Eigen::Matrix<double, kParameterCount, kParameterCount>;
+
+/// θ's names as the result schema spells them ("H", "Z", "a", "P", "a_m", "P_m").
+const char* parameter_name(int parameter);
+ParameterVector parameters_of(const Truth& truth);
+
+/// The instrument errors as standard deviations (METHOD.md §7): the value itself for
+/// `gaussian`, half-width/√3 for `uniform` (the σ of a uniform draw on ±half-width).
+struct ErrorSigmas {
+  double magnetometer_uT = 0;  ///< σ of ΔT, µT
+  double dfm_angle_rad = 0;    ///< σ of ΔA, rad
+  double gyro_rad = 0;         ///< σ of ΔG, rad
+  static ErrorSigmas of(const InstrumentErrors& errors);
+};
+
+/// Below this σ of ΔT the weighting takes this one, so that C stays invertible for a noise-free
+/// magnetometer. It is 10⁻⁶ of the smallest error of any preset: a bound moves by less than that.
+inline constexpr double kMagnetometerSigmaFloor_uT = 1e-9;
+
+/// The weighted normal equations at one θ: F = Gθᵀ C⁻¹ Gθ, Gθᵀ C⁻¹ r and rᵀ C⁻¹ r, where
+/// r = y − f(θ, 0) (zero when no readings are given).
+struct NormalEquations {
+  InformationMatrix information;
+  ParameterVector gradient;
+  double weighted_residual = 0;
+};
+
+/// Every reading of one plan as a function of θ and of the nuisance vector ε, the ΔG and ΔA
+/// draws of METHOD.md §1, linearised in ε at ε = 0 (docs/accuracy-limit.md). Immutable; the
+/// const calls may run on many threads at once and allocate nothing.
+class LinearisedModel {
+ public:
+  LinearisedModel(const Scenario& scenario, const NominalPlan& plan);
+
+  /// Accumulates the normal equations at θ with C = σ_T² I + G_ε Σ_ε G_εᵀ evaluated at θ
+  /// (`sigmas`), in O(m): every reading's own nuisances and the stage-2 off/on pairs are small
+  /// blocks, and the few nuisances shared across a stage are a low-rank term (Woodbury).
+  /// With `readings`, the residual terms are filled too.
+  void normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
+                        const TrialReadings* readings, NormalEquations& out) const;
+
+  // Dense forms, for tests and diagnostics. Outputs in the order stage 1, stage-2 off,
+  // stage-2 on, stage 3; the nuisances in the order of nuisance_names().
+  std::size_t output_count() const { return outputs_.size(); }
+  std::size_t nuisance_count() const { return nuisance_is_gyro_.size(); }
+  std::vector<std::string> nuisance_names() const;
+  /// f(θ, ε): the exact model at true angles nominal + ε (no linearisation).
+  Eigen::VectorXd outputs(const ParameterVector& theta, const Eigen::VectorXd& nuisance) const;
+  Eigen::MatrixXd jacobian_theta(const ParameterVector& theta) const;     ///< ∂f/∂θ at ε = 0
+  Eigen::MatrixXd jacobian_nuisance(const ParameterVector& theta) const;  ///< ∂f/∂ε at ε = 0
+  Eigen::VectorXd nuisance_sigmas(const ErrorSigmas& sigmas) const;
+
+  /// At most this many nuisances are shared between readings of different blocks (a still
+  /// carrier's ΔG of stages 1 and 2, the parked DFM's ΔA).
+  static constexpr int kMaxSharedNuisances = 3;
+
+ private:
+  /// One output: its nominal angles and their trig, and which nuisances it depends on.
+  struct Output {
+    double j_rad, alpha_rad;                                      ///< nominal ĵ, α̂
+    double cos_j, sin_j, cos_alpha, sin_alpha, cos_sum, sin_sum;  ///< of ĵ, α̂ and ĵ+α̂
+    double source;                                                ///< 0 off, 1 on
+    std::uint32_t gyro, dfm;                                      ///< indices into ε
+    int gyro_shared, dfm_shared;  ///< slot among the shared nuisances, or −1 if local
+  };
+
+  // Outputs in dense order. The covariance blocks that local nuisances couple are single
+  // outputs (stages 1 and 3) and the stage-2 off/on pairs, which share their instant.
+  double reference_field_uT_;
+  std::size_t stage1_count_ = 0, stage2_count_ = 0, stage3_count_ = 0;
+  std::vector<Output> outputs_;
+  std::vector<bool> nuisance_is_gyro_;
+  std::vector<std::string> nuisance_names_;
+  int shared_count_ = 0;
+};
+
+/// The bound on one quantity: its standard deviation and that relative to |truth|, %.
+struct QuantityBound {
+  double sd = 0;       ///< in the quantity's unit
+  double rel_pct = 0;  ///< 100 · sd / |q|; NaN when q = 0
+};
+
+/// The Cramér–Rao bound of one scenario (METHOD.md §7).
+struct AccuracyBound {
+  /// Non-empty when the plan cannot identify θ at all: names the combination.
+  std::string unidentifiable;
+  /// True for uniform errors: the bound of Gaussian errors with the same σ, not a strict limit.
+  bool gaussian_equivalent = false;
+  QuantityBound parameter[kParameterCount];
+  double field_rel_pct = 0;  ///< 100 · sqrt(var H + var Z) / sqrt(H² + Z²)
+
+  bool valid() const { return unidentifiable.empty(); }
+  const char* kind() const { return gaussian_equivalent ? "gaussian-equivalent" : "gaussian"; }
+  /// The relative bound of a chained quantity by its schema name ("H" … "P_m", "field"), or
+  /// NaN for another name or an unidentifiable plan.
+  double rel_pct(const std::string& quantity) const;
+};
+
+/// The bound at the scenario's truth and instrument errors.
+AccuracyBound accuracy_bound(const Scenario& scenario);
+/// The same with the plan already expanded and other error σ (the error budget's one-source runs).
+AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model, const ErrorSigmas& sigmas);
+
+/// Why F is singular (names the combination of θ no plan reading can tell apart), or "".
+std::string unidentifiable_combination(const InformationMatrix& information);
+
+}  // namespace compensim

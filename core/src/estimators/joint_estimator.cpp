@@ -1,0 +1,99 @@
+// `joint` (METHOD.md §7): minimise r(θ)ᵀ C(θ)⁻¹ r(θ), r = y − f(θ, 0), by Gauss–Newton steps on
+// the weighted normal equations with C re-evaluated at each new θ (iteratively reweighted GLS).
+// The normal equations come from LinearisedModel in O(m), allocation-free.
+#include "compensim/joint_estimator.h"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "compensim/accuracy_limit.h"
+#include "compensim/errors.h"
+
+namespace compensim {
+namespace {
+
+class JointEstimator final : public Estimator {
+ public:
+  JointEstimator(const Scenario& scenario, const NominalPlan& plan, std::unique_ptr<Estimator> start,
+                 const JointSettings& settings)
+      : model_(scenario, plan), sigmas_(ErrorSigmas::of(scenario.errors)), start_(std::move(start)),
+        settings_(settings) {}
+
+  EstimatorKind kind() const override { return EstimatorKind::Joint; }
+  bool has_isolated_stages() const override { return false; }
+
+  void estimate(const TrialReadings& readings, TrialEstimate& out) const override {
+    start_->estimate(readings, out);
+    out.stage1_ok = out.stage2_ok = out.stage3_ok = false;  // joint has no isolated stages
+    out.unconverged = false;
+    if (!out.chained_ok) return;
+    const Quantities& q0 = out.chained;
+    ParameterVector theta;
+    theta << q0.H_uT, q0.Z_uT, q0.a, q0.P_uT, q0.a_m, q0.P_m_uT;
+
+    out.chained_ok = false;
+    NormalEquations ne;
+    for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
+      model_.normal_equations(theta, sigmas_, &readings, ne);
+      // Equilibrated Cholesky of the 6 × 6 information: θ's entries differ in unit and size.
+      const ParameterVector diagonal = ne.information.diagonal();
+      if (!(diagonal.minCoeff() > 0) || !ne.information.allFinite()) return;
+      const ParameterVector scale = diagonal.cwiseSqrt().cwiseInverse();
+      const InformationMatrix R = scale.asDiagonal() * ne.information * scale.asDiagonal();
+      const Eigen::LLT<InformationMatrix> llt(R);
+      if (llt.info() != Eigen::Success) return;
+      const ParameterVector step = scale.asDiagonal() * llt.solve(scale.asDiagonal() * ne.gradient);
+      if (!step.allFinite()) return;
+      theta += step;
+      if (relative_step(step, theta) < settings_.relative_step_tolerance) {
+        out.chained = {theta(kParamH), theta(kParamZ), theta(kParamA), theta(kParamP), theta(kParamAm), theta(kParamPm)};
+        out.chained_ok = theta.allFinite() && std::fabs(theta(kParamAm)) >= kMinAbsDfmPoisson;
+        return;
+      }
+    }
+    out.unconverged = true;
+  }
+
+ private:
+  /// The largest step relative to its parameter; a parameter near zero is measured against a
+  /// floor instead (10⁻³ of the field's magnitude for the µT ones, 10⁻³ for a and a_m).
+  static double relative_step(const ParameterVector& step, const ParameterVector& theta) {
+    const double field_floor_uT = 1e-3 * std::hypot(theta(kParamH), theta(kParamZ));
+    double largest = 0;
+    for (int p = 0; p < kParameterCount; ++p) {
+      const bool poisson = p == kParamA || p == kParamAm;
+      const double reference = std::max(std::fabs(theta(p)), poisson ? 1e-3 : field_floor_uT);
+      largest = std::max(largest, std::fabs(step(p)) / reference);
+    }
+    return largest;
+  }
+
+  LinearisedModel model_;
+  ErrorSigmas sigmas_;
+  std::unique_ptr<Estimator> start_;
+  JointSettings settings_;
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const NominalPlan& plan,
+                                                const JointSettings& settings) {
+  const char* name = to_string(EstimatorKind::Joint);
+  // The noise-free design of joint is the whole linearised model: refused when the plan cannot
+  // identify θ (METHOD.md §3's rule, applied to all stages at once).
+  const LinearisedModel model(scenario, plan);
+  NormalEquations ne;
+  model.normal_equations(parameters_of(scenario.truth), ErrorSigmas::of(scenario.errors), nullptr, ne);
+  const std::string why = unidentifiable_combination(ne.information);
+  if (!why.empty()) throw DegeneratePlanError(name, 0, why);
+  std::unique_ptr<Estimator> start;
+  try {
+    start = make_estimator(EstimatorKind::Refined, scenario, plan);
+  } catch (const DegeneratePlanError& e) {
+    throw DegeneratePlanError(name, e.stage(), "it starts from refined, which is degenerate here: " + e.reason());
+  }
+  return std::make_unique<JointEstimator>(scenario, plan, std::move(start), settings);
+}
+
+}  // namespace compensim

@@ -1,0 +1,308 @@
+// The accuracy limit and the joint estimator (METHOD.md §7): derivatives against finite
+// differences, the structured normal equations against a dense C⁻¹, the bound against the
+// specification's independent check values, and joint against the bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "compensim/accuracy_limit.h"
+#include "compensim/errors.h"
+#include "compensim/estimator.h"
+#include "compensim/joint_estimator.h"
+#include "compensim/monte_carlo.h"
+#include "compensim/units.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+namespace {
+
+Scenario gaussian(Scenario s) {
+  s.errors.distribution = ErrorDistribution::Gaussian;
+  return s;
+}
+
+/// A moving carrier with short stages, so that dense checks stay small.
+Scenario short_ship() {
+  Scenario s = fixtures::preset("large-object-paper");
+  s.plan.stage3 = {-10, 10, 2, 90};
+  return s;
+}
+
+Scenario rolling_ship() {
+  Scenario s = short_ship();
+  s.plan.motion.profile = MotionProfile::Roll;
+  s.plan.stage1.object_angle_deg = 12;
+  return s;
+}
+
+struct Dense {
+  Eigen::MatrixXd F;
+  Eigen::VectorXd gradient;
+};
+
+/// The normal equations the slow, obvious way: C = σ_T² I + G_ε Σ G_εᵀ inverted densely.
+Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector& theta, const ErrorSigmas& sigmas,
+                             const Eigen::VectorXd& residual) {
+  const Eigen::MatrixXd J = model.jacobian_theta(theta), G = model.jacobian_nuisance(theta);
+  const Eigen::VectorXd s = model.nuisance_sigmas(sigmas);
+  const double var_T = std::pow(std::max(sigmas.magnetometer_uT, kMagnetometerSigmaFloor_uT), 2);
+  const Eigen::MatrixXd C = var_T * Eigen::MatrixXd::Identity(J.rows(), J.rows()) +
+                            G * s.array().square().matrix().asDiagonal() * G.transpose();
+  const Eigen::MatrixXd Cinv = C.inverse();
+  return {J.transpose() * Cinv * J, J.transpose() * Cinv * residual};
+}
+
+class ModelCase : public ::testing::TestWithParam<const char*> {
+ protected:
+  Scenario scenario() const {
+    const std::string name = GetParam();
+    if (name == "short-ship") return short_ship();
+    if (name == "rolling-ship") return rolling_ship();
+    return fixtures::preset(name);
+  }
+};
+
+TEST_P(ModelCase, AnalyticDerivativesMatchCentralDifferences) {
+  const Scenario s = scenario();
+  const NominalPlan plan(s);
+  const LinearisedModel model(s, plan);
+  const ParameterVector theta = parameters_of(s.truth);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
+  const Eigen::MatrixXd J = model.jacobian_theta(theta);
+  for (int p = 0; p < kParameterCount; ++p) {
+    const double h = 1e-6 * std::max(1.0, std::fabs(theta(p)));
+    ParameterVector up = theta, down = theta;
+    up(p) += h;
+    down(p) -= h;
+    const Eigen::VectorXd fd = (model.outputs(up, zero) - model.outputs(down, zero)) / (2 * h);
+    EXPECT_LT((fd - J.col(p)).cwiseAbs().maxCoeff(), 1e-7) << parameter_name(p);
+  }
+  const Eigen::MatrixXd G = model.jacobian_nuisance(theta);
+  for (Eigen::Index nu = 0; nu < G.cols(); ++nu) {
+    const double h = 1e-6;
+    Eigen::VectorXd up = zero, down = zero;
+    up(nu) += h;
+    down(nu) -= h;
+    const Eigen::VectorXd fd = (model.outputs(theta, up) - model.outputs(theta, down)) / (2 * h);
+    EXPECT_LT((fd - G.col(nu)).cwiseAbs().maxCoeff(), 1e-6) << model.nuisance_names()[static_cast<std::size_t>(nu)];
+  }
+}
+
+TEST_P(ModelCase, StructuredNormalEquationsEqualTheDenseOnes) {
+  const Scenario s = scenario();
+  const Simulator sim(s);
+  const LinearisedModel model(s, sim.plan());
+  // Away from the truth, so that the weights' dependence on θ is exercised too.
+  ParameterVector theta = parameters_of(s.truth);
+  theta(kParamH) *= 1.01;
+  theta(kParamA) += 0.003;
+  TrialReadings r;
+  sim.simulate(3, r);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(model.output_count()));
+  Eigen::Index k = 0;
+  for (const auto* stage : {&r.stage1_uT, &r.stage2_off_uT, &r.stage2_on_uT, &r.stage3_uT})
+    for (double v : *stage) y(k++) = v;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
+  const Eigen::VectorXd residual = y - model.outputs(theta, zero);
+
+  const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
+  NormalEquations ne;
+  model.normal_equations(theta, sigmas, &r, ne);
+  const Dense dense = dense_normal_equations(model, theta, sigmas, residual);
+  for (int i = 0; i < kParameterCount; ++i) {
+    EXPECT_NEAR(ne.gradient(i), dense.gradient(i), 1e-7 * dense.gradient.cwiseAbs().maxCoeff()) << i;
+    for (int j = 0; j < kParameterCount; ++j)
+      EXPECT_NEAR(ne.information(i, j), dense.F(i, j), 1e-8 * dense.F.cwiseAbs().maxCoeff()) << i << "," << j;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Plans, ModelCase,
+                         ::testing::Values("small-object-paper", "small-object-conclusion", "short-ship",
+                                           "rolling-ship"));
+
+TEST(AccuracyBound, GaussianSmallObjectPaperMatchesTheSpecificationsCheckValues) {
+  // METHOD.md §7: independent check values for the gaussian variant of small-object-paper.
+  const AccuracyBound b = accuracy_bound(gaussian(fixtures::preset("small-object-paper")));
+  ASSERT_TRUE(b.valid()) << b.unidentifiable;
+  EXPECT_STREQ(b.kind(), "gaussian");
+  const std::pair<const char*, double> expected[] = {{"H", 0.895}, {"Z", 0.484}, {"a", 5.09},     {"P", 0.718},
+                                                     {"a_m", 0.378}, {"P_m", 0.134}, {"field", 0.570}};
+  for (const auto& [quantity, pct] : expected) EXPECT_NEAR(b.rel_pct(quantity), pct, 0.005 * pct) << quantity;
+}
+
+TEST(AccuracyBound, UniformErrorsGiveTheGaussianEquivalentBoundOfSigmaHalfWidthOverRoot3) {
+  const Scenario uniform = fixtures::preset("small-object-paper");
+  const AccuracyBound b = accuracy_bound(uniform);
+  EXPECT_STREQ(b.kind(), "gaussian-equivalent");
+  // The bound is linear in the σ's jointly: uniform half-widths w give σ = w/√3, so the bound
+  // equals the gaussian bound of the preset scaled by 1/√3.
+  const AccuracyBound g = accuracy_bound(gaussian(uniform));
+  for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"})
+    EXPECT_NEAR(b.rel_pct(q), g.rel_pct(q) / std::sqrt(3.0), 1e-9 * g.rel_pct(q)) << q;
+  // The figures of the accuracy-limit issue for the uniform preset: H 0.52 %, a 2.9 %, P 0.41 %.
+  EXPECT_NEAR(b.rel_pct("H"), 0.52, 0.01);
+  EXPECT_NEAR(b.rel_pct("a"), 2.9, 0.05);
+  EXPECT_NEAR(b.rel_pct("P"), 0.41, 0.01);
+}
+
+TEST(AccuracyBound, HalvingEveryErrorHalvesTheBound) {
+  Scenario s = gaussian(fixtures::preset("large-object-paper"));
+  const AccuracyBound full = accuracy_bound(s);
+  s.errors.magnetometer_uT /= 2;
+  s.errors.dfm_angle_rad /= 2;
+  s.errors.gyro_deg /= 2;
+  const AccuracyBound half = accuracy_bound(s);
+  for (int p = 0; p < kParameterCount; ++p)
+    EXPECT_NEAR(half.parameter[p].sd, full.parameter[p].sd / 2, 1e-9 * full.parameter[p].sd) << parameter_name(p);
+}
+
+TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
+  // With ΔA = ΔG = 0, C = σ_T² I and the bound is σ_T sqrt(diag (JᵀJ)⁻¹): computed here by QR.
+  Scenario s = gaussian(fixtures::preset("small-object-paper"));
+  s.errors.dfm_angle_rad = s.errors.gyro_deg = 0;
+  const NominalPlan plan(s);
+  const LinearisedModel model(s, plan);
+  const Eigen::MatrixXd J = model.jacobian_theta(parameters_of(s.truth));
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::MatrixXd Rinv =
+      qr.matrixQR().topRows(kParameterCount).triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(6, 6));
+  const Eigen::MatrixXd covariance = Rinv * Rinv.transpose() * s.errors.magnetometer_uT * s.errors.magnetometer_uT;
+  const AccuracyBound b = accuracy_bound(s);
+  for (int p = 0; p < kParameterCount; ++p)
+    EXPECT_NEAR(b.parameter[p].sd, std::sqrt(covariance(p, p)), 1e-9 * std::sqrt(covariance(p, p))) << p;
+}
+
+TEST(AccuracyBound, AnUnidentifiablePlanIsNamed) {
+  // One stage-3 attitude, the stages-1/2 one (30°): the carrier is then seen at one attitude
+  // only, where a and P enter every reading as (1+a)(H cos 30° + Z sin 30°) + P, so only that
+  // combination is known. (A stage-3 attitude other than 30° would separate them: joint uses
+  // stages 1-2's attitude too, which the sequential estimators ignore.)
+  Scenario s = fixtures::preset("small-object-paper");
+  s.plan.stage3 = {30, 30, 60, 90};
+  const AccuracyBound b = accuracy_bound(s);
+  ASSERT_FALSE(b.valid());
+  EXPECT_NE(b.unidentifiable.find("a and P"), std::string::npos) << b.unidentifiable;
+  EXPECT_TRUE(std::isnan(b.rel_pct("H")));
+  // joint refuses the plan, naming itself and the combination.
+  try {
+    const NominalPlan plan(s);
+    make_estimator(EstimatorKind::Joint, s, plan);
+    FAIL() << "joint accepted an unidentifiable plan";
+  } catch (const DegeneratePlanError& e) {
+    EXPECT_EQ(e.estimator(), "joint");
+    EXPECT_NE(std::string(e.what()).find("a and P"), std::string::npos) << e.what();
+  }
+}
+
+// ---- the joint estimator ----
+
+TrialEstimate joint_once(const Scenario& s, std::uint64_t trial = 0) {
+  const Simulator sim(s);
+  const auto joint = make_estimator(EstimatorKind::Joint, s, sim.plan());
+  TrialReadings r;
+  sim.simulate(trial, r);
+  TrialEstimate e;
+  joint->estimate(r, e);
+  return e;
+}
+
+TEST(JointEstimator, RecoversTheTruthFromNoiseFreeReadings) {
+  for (const char* name : {"ideal"}) {
+    const Scenario s = fixtures::preset(name);
+    const TrialEstimate e = joint_once(s);
+    ASSERT_TRUE(e.chained_ok) << name;
+    const Quantities& q = e.chained;
+    const Truth& t = s.truth;
+    for (auto [estimate, truth] : {std::pair{q.H_uT, t.H_uT}, {q.Z_uT, t.Z_uT}, {q.a, t.a}, {q.P_uT, t.P_uT},
+                                   {q.a_m, t.a_m}, {q.P_m_uT, t.P_m_uT}})
+      EXPECT_LT(fixtures::relative_error(estimate, truth), 1e-10) << name;
+  }
+  // A moving carrier: its stage-1 attitude changes, which refined only models to first order;
+  // joint models it exactly, so it recovers the truth where refined does not.
+  Scenario ship = fixtures::preset("large-object-paper");
+  ship.errors.magnetometer_uT = ship.errors.dfm_angle_rad = ship.errors.gyro_deg = 0;
+  const TrialEstimate e = joint_once(ship);
+  ASSERT_TRUE(e.chained_ok);
+  EXPECT_LT(fixtures::relative_error(e.chained.H_uT, ship.truth.H_uT), 1e-10);
+  EXPECT_LT(fixtures::relative_error(e.chained.a, ship.truth.a), 1e-10);
+}
+
+TEST(JointEstimator, HasNoIsolatedStagesAndIsListedByTheRegistry) {
+  const Scenario s = fixtures::preset("small-object-paper");
+  const NominalPlan plan(s);
+  EXPECT_FALSE(make_estimator(EstimatorKind::Joint, s, plan)->has_isolated_stages());
+  EXPECT_EQ(estimator_from_string("joint"), EstimatorKind::Joint);
+  const auto all = all_estimators();
+  EXPECT_NE(std::find(all.begin(), all.end(), EstimatorKind::Joint), all.end());
+  EXPECT_FALSE(estimator_info(EstimatorKind::Joint).has_isolated_stages);
+  EXPECT_TRUE(estimator_info(EstimatorKind::Joint).iterative);
+}
+
+/// RMS of joint over `trials` against the bound, per quantity: within 1.1× (METHOD.md §7).
+void expect_joint_reaches_the_bound(Scenario s, std::uint64_t trials) {
+  s.errors.distribution = ErrorDistribution::Gaussian;
+  s.trials = trials;
+  const StudyResult r = run_study(s, {EstimatorKind::Joint});
+  ASSERT_TRUE(r.bound.valid());
+  const EstimatorResult& joint = r.estimators.front();
+  EXPECT_EQ(joint.failed_trials, 0u);
+  const ChainedStats& c = joint.chained;
+  const std::pair<const char*, double> rms[] = {
+      {"H", c.H.rel_rms_pct},     {"Z", c.Z.rel_rms_pct},     {"a", c.a.rel_rms_pct},        {"P", c.P.rel_rms_pct},
+      {"a_m", c.a_m.rel_rms_pct}, {"P_m", c.P_m.rel_rms_pct}, {"field", c.field.rel_rms_pct}};
+  for (const auto& [q, pct] : rms) {
+    EXPECT_LT(pct, 1.1 * r.bound.rel_pct(q)) << s.name << " " << q << ": joint " << pct << " %, bound "
+                                              << r.bound.rel_pct(q) << " %";
+    // And no estimator beats the bound by more than the Monte Carlo noise of 20 000 trials.
+    EXPECT_GT(pct, 0.95 * r.bound.rel_pct(q)) << s.name << " " << q;
+  }
+}
+
+TEST(JointEstimator, ComesWithin1point1OfTheBoundOnAStillCarrier) {
+  expect_joint_reaches_the_bound(fixtures::preset("small-object-paper"), 20000);
+}
+
+TEST(JointEstimator, ComesWithin1point1OfTheBoundOnAMovingCarrier) {
+  expect_joint_reaches_the_bound(fixtures::preset("large-object-paper"), 20000);
+}
+
+TEST(JointEstimator, ATrialThatDoesNotConvergeIsMarkedFailed) {
+  // From a noisy start, two Gauss–Newton steps cannot reach a relative step of 1e-10: with an
+  // iteration limit of 2, every trial must end unconverged and not ok; with the default, none.
+  const Scenario s = fixtures::preset("small-object-paper");
+  const Simulator sim(s);
+  JointSettings two_steps;
+  two_steps.max_iterations = 2;
+  const auto limited = make_joint_estimator(s, sim.plan(), two_steps);
+  const auto normal = make_joint_estimator(s, sim.plan());
+  TrialReadings r;
+  TrialEstimate e;
+  for (std::uint64_t trial = 0; trial < 20; ++trial) {
+    sim.simulate(trial, r);
+    limited->estimate(r, e);
+    EXPECT_TRUE(e.unconverged) << trial;
+    EXPECT_FALSE(e.chained_ok) << trial;
+    normal->estimate(r, e);
+    EXPECT_FALSE(e.unconverged) << trial;
+    EXPECT_TRUE(e.chained_ok) << trial;
+  }
+}
+
+TEST(JointEstimator, ResultsDoNotDependOnTheThreadCount) {
+  Scenario s = fixtures::preset("large-object-paper");
+  s.trials = 3 * kChunkTrials + 17;
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const StudyResult a = run_study(s, {EstimatorKind::Joint}, one), b = run_study(s, {EstimatorKind::Joint}, two);
+  const ChainedStats &x = a.estimators[0].chained, &y = b.estimators[0].chained;
+  EXPECT_EQ(x.H.rel_rms_pct, y.H.rel_rms_pct);
+  EXPECT_EQ(x.a.mean, y.a.mean);
+  EXPECT_EQ(x.P_m.std, y.P_m.std);
+  EXPECT_EQ(x.field.rel_rms_pct, y.field.rel_rms_pct);
+}
+
+}  // namespace
