@@ -1,8 +1,9 @@
-// Throughput of the Monte Carlo engine (issue: performance). Figures in README.md come from
+// Throughput of the Monte Carlo engine. Figures in README.md come from
 //   build/bin/compensim-bench --benchmark_min_time=1
 // items_per_second = trials per second.
 #include <benchmark/benchmark.h>
 
+#include "compensim/accuracy_limit.h"
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
 #include "compensim/sweep.h"
@@ -35,6 +36,22 @@ void BM_LargeObjectPaper_AllEstimators(benchmark::State& state) {
   run(state, "large-object-paper", all_estimators());
 }
 
+void BM_SmallObjectPaper_JointEstimator(benchmark::State& state) {
+  run(state, "small-object-paper", {EstimatorKind::Joint});
+}
+void BM_LargeObjectPaper_PaperEstimator(benchmark::State& state) {
+  run(state, "large-object-paper", {EstimatorKind::Paper});
+}
+void BM_LargeObjectPaper_JointEstimator(benchmark::State& state) {
+  run(state, "large-object-paper", {EstimatorKind::Joint});
+}
+
+void BM_AccuracyBound(benchmark::State& state, const char* name) {
+  const Scenario s = preset(name, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(accuracy_bound(s));
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_Sweep20x20_10kTrials(benchmark::State& state) {
   const Scenario s = preset("small-object-paper", 10000);
   SweepSpec spec{{"errors.magnetometer_uT", {}}, SweepAxis{"errors.gyro_deg", {}}};
@@ -59,10 +76,10 @@ void BM_SimulateOneTrial(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_PaperEstimateOneTrial(benchmark::State& state) {
-  const Scenario s = preset("small-object-paper", 1);
+void BM_EstimateOneTrial(benchmark::State& state, const char* name, EstimatorKind kind) {
+  const Scenario s = preset(name, 1);
   const Simulator sim(s);
-  const auto estimator = make_estimator(EstimatorKind::Paper, s, sim.plan());
+  const auto estimator = make_estimator(kind, s, sim.plan());
   TrialReadings r;
   sim.simulate(0, r);
   TrialEstimate e;
@@ -78,8 +95,15 @@ void BM_PaperEstimateOneTrial(benchmark::State& state) {
 BENCHMARK(BM_SmallObjectPaper_PaperEstimator)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmallObjectPaper_AllEstimators)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LargeObjectPaper_AllEstimators)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallObjectPaper_JointEstimator)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LargeObjectPaper_PaperEstimator)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LargeObjectPaper_JointEstimator)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_AccuracyBound, small_object_paper, "small-object-paper");
+BENCHMARK_CAPTURE(BM_AccuracyBound, large_object_paper, "large-object-paper");
 BENCHMARK(BM_Sweep20x20_10kTrials)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimulateOneTrial);
-BENCHMARK(BM_PaperEstimateOneTrial);
+BENCHMARK_CAPTURE(BM_EstimateOneTrial, small_paper, "small-object-paper", EstimatorKind::Paper);
+BENCHMARK_CAPTURE(BM_EstimateOneTrial, small_joint, "small-object-paper", EstimatorKind::Joint);
+BENCHMARK_CAPTURE(BM_EstimateOneTrial, large_joint, "large-object-paper", EstimatorKind::Joint);
 
 BENCHMARK_MAIN();

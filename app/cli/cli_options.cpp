@@ -35,7 +35,7 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   std::vector<EstimatorKind> kinds;
   for (const std::string& name : split(text, ',')) {
     const auto kind = estimator_from_string(name);
-    if (!kind) throw InputError("--estimator: unknown estimator '" + name + "'; use paper, paper-pm, refined or all");
+    if (!kind) throw InputError("--estimator: unknown estimator '" + name + "'; use " + estimator_names() + " or all");
     for (EstimatorKind k : kinds)
       if (k == *kind) throw InputError("--estimator: '" + name + "' is named twice");
     kinds.push_back(*kind);
@@ -63,8 +63,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     return o;
   }
   if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
-      o.command != "report")
-    throw InputError("unknown command '" + o.command + "'; commands: presets, preset, run, sweep, report (see --help)");
+      o.command != "report" && o.command != "bound")
+    throw InputError("unknown command '" + o.command +
+                     "'; commands: presets, preset, run, sweep, report, bound (see --help)");
 
   std::size_t i = 1;
   const auto value_of = [&](const std::string& option) -> std::string {
@@ -170,13 +171,15 @@ std::string usage() {
                 [--param2 PATH (--values2 ... | --range2 ...)] [options]
   compensim-cli report SCENARIO --out DIR [--param ... as sweep] [--figure-size WxH] [options]
                                               headless figures, report.html, results.json/.csv
+  compensim-cli bound SCENARIO [--set ...] [--json FILE|-]
+                                              the accuracy limit (Cramer-Rao bound) of the plan
 
 SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
 options:
   --trials N          override the scenario's trial count
   --seed S            override the seed
   --threads K         worker threads (default: all cores); results never depend on K
-  --estimator E       paper | paper-pm | refined | all, or a comma list (default all)
+  --estimator E       paper | paper-pm | refined | joint | all, or a comma list (default all)
   --set PATH=VALUE    override a scenario field, e.g. --set errors.magnetometer_uT=0.001
   --json FILE|-       machine-readable result (- = stdout, and nothing else goes there)
   --csv FILE          flat table: one row per (sweep point, estimator, view, quantity)

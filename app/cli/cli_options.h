@@ -14,7 +14,7 @@
 namespace compensim::cli {
 
 struct CliOptions {
-  std::string command;   ///< presets | preset | run | sweep | report
+  std::string command;   ///< presets | preset | run | sweep | report | bound
   std::string scenario;  ///< preset name or scenario file path
   std::optional<std::uint64_t> trials, seed;
   unsigned threads = 0;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
@@ -56,6 +57,20 @@ int run(const CliOptions& o, std::ostream& out) {
   return 0;
 }
 
+int bound(const CliOptions& o, std::ostream& out) {
+  const Scenario scenario = resolve_scenario(o);
+  const AccuracyBound b = accuracy_bound(scenario);
+  // CLI.md: an unidentifiable plan exits 2, naming the combination.
+  if (!b.valid()) throw InputError("unidentifiable plan: " + b.unidentifiable);
+  emit_json(o,
+            nlohmann::ordered_json{{"schema", "compensim.bound/1"},
+                                   {"scenario", scenario_document(scenario)},
+                                   {"bound", bound_document(b)}},
+            out);
+  if (human_output(o)) print_bound(out, scenario, b);
+  return 0;
+}
+
 int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
   SweepSpec spec{*o.param, o.param2};
@@ -94,6 +109,7 @@ int run_command(const CliOptions& o, std::ostream& out) {
   if (o.command == "preset") return preset(o, out);
   if (o.command == "run") return run(o, out);
   if (o.command == "sweep") return sweep(o, out);
+  if (o.command == "bound") return bound(o, out);
   if (o.command == "report") throw std::runtime_error("report is run by compensim-report");
   throw InputError("unknown command '" + o.command + "'");
 }

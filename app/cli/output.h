@@ -16,5 +16,7 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// Human-readable tables for the terminal.
 void print_run_summary(std::ostream& out, const StudyResult& result);
 void print_sweep_summary(std::ostream& out, const SweepResult& result);
+/// `bound`: the accuracy limit of every quantity (docs/accuracy-limit.md).
+void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBound& bound);
 
 }  // namespace compensim::cli

@@ -70,14 +70,29 @@ struct Sums {
   SharedMatrix UU = SharedMatrix::Zero();            // Ũᵀ C_L⁻¹ Ũ
 
   /// One output whose nuisances no other output in its block shares: C_L's entry is a scalar.
-  void add_single(const Row& row, double residual, double variance, const SharedVector& u) {
+  /// Its shared part has at most two entries, (slot_g, u_g) and (slot_a, u_a); slot −1 = none.
+  void add_single(const Row& row, double residual, double variance, int slot_g, double u_g, int slot_a,
+                  double u_a) {
     const double w = 1.0 / variance;
-    JJ.noalias() += (w * row.d_theta) * row.d_theta.transpose();
-    Jr += (w * residual) * row.d_theta;
-    rr += w * residual * residual;
-    UJ.noalias() += (w * u) * row.d_theta.transpose();
-    Ur += (w * residual) * u;
-    UU.noalias() += (w * u) * u.transpose();
+    const ParameterVector wJ = w * row.d_theta;
+    JJ.template selfadjointView<Eigen::Lower>().rankUpdate(row.d_theta, w);  // upper filled in finish()
+    const double wr = w * residual;
+    Jr += residual * wJ;
+    rr += wr * residual;
+    if (slot_g >= 0) {
+      UJ.row(slot_g) += u_g * wJ.transpose();
+      Ur(slot_g) += u_g * wr;
+      UU(slot_g, slot_g) += w * u_g * u_g;
+    }
+    if (slot_a >= 0) {
+      UJ.row(slot_a) += u_a * wJ.transpose();
+      Ur(slot_a) += u_a * wr;
+      UU(slot_a, slot_a) += w * u_a * u_a;
+      if (slot_g >= 0) {
+        UU(slot_g, slot_a) += w * u_g * u_a;
+        UU(slot_a, slot_g) += w * u_g * u_a;
+      }
+    }
   }
 
   /// A stage-2 off/on pair: C_L's block is 2 × 2.
@@ -92,7 +107,8 @@ struct Sums {
     const ParameterVector wJ_on = inverse(1, 0) * off.d_theta + inverse(1, 1) * on.d_theta;
     const double wr_off = inverse(0, 0) * r_off + inverse(0, 1) * r_on;
     const double wr_on = inverse(1, 0) * r_off + inverse(1, 1) * r_on;
-    JJ.noalias() += off.d_theta * wJ_off.transpose() + on.d_theta * wJ_on.transpose();
+    // Symmetric in total; only its lower triangle is kept (finish() mirrors it).
+    JJ.template triangularView<Eigen::Lower>() += off.d_theta * wJ_off.transpose() + on.d_theta * wJ_on.transpose();
     Jr += wr_off * off.d_theta + wr_on * on.d_theta;
     rr += r_off * wr_off + r_on * wr_on;
     UJ.noalias() += u_off * wJ_off.transpose() + u_on * wJ_on.transpose();
@@ -108,7 +124,8 @@ struct Sums {
     const Eigen::LLT<SharedMatrix> llt(M);
     const SharedByParameter MUJ = llt.solve(UJ);
     const SharedVector MUr = llt.solve(Ur);
-    out.information = JJ - UJ.transpose() * MUJ;
+    InformationMatrix full = JJ.template selfadjointView<Eigen::Lower>();
+    out.information = full - UJ.transpose() * MUJ;
     out.information = 0.5 * (out.information + out.information.transpose()).eval();
     out.gradient = Jr - UJ.transpose() * MUr;
     out.weighted_residual = rr - Ur.dot(MUr);
@@ -226,7 +243,8 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
   };
   const auto single = [&](const Output& o, const double* y) {
     const Row row = evaluate(o, t);
-    sums.add_single(row, y ? *y - row.f : 0.0, local_variance(o, row), shared_part(o, row));
+    sums.add_single(row, y ? *y - row.f : 0.0, local_variance(o, row), o.gyro_shared, sigmas.gyro_rad * row.d_gyro,
+                    o.dfm_shared, sigmas.dfm_angle_rad * row.d_dfm);
   };
 
   for (std::size_t i = 0; i < stage1_count_; ++i)

@@ -37,15 +37,26 @@ void for_each_quantity(const EstimatorResult& r, Visit&& visit) {
       if (const QuantityStats* q = quantity_stats(r, view, name)) visit(to_string(view), name.c_str(), *q);
 }
 
-json estimator(const EstimatorResult& r) {
+/// CLI.md: bound.rel_pct / rel_rms_pct, ≤ 1 for an unbiased estimator under Gaussian errors.
+double efficiency(const AccuracyBound& bound, const std::string& quantity, double rel_rms_pct) {
+  return bound.rel_pct(quantity) / rel_rms_pct;
+}
+
+json estimator(const EstimatorResult& r, const AccuracyBound& bound) {
   if (!r.degenerate.empty()) return json{{"degenerate", r.degenerate}};
   json out{{"failed_trials", r.failed_trials}};
+  if (estimator_info(r.kind).iterative) out["unconverged_trials"] = r.unconverged_trials;
   json chained = json::object(), isolated = json::object();
   for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
-    if (std::string(view) == "chained") chained[name] = quantity(q);
-    else isolated[view][name] = quantity(q);
+    if (std::string(view) != "chained") {
+      isolated[view][name] = quantity(q);
+      return;
+    }
+    chained[name] = quantity(q);
+    if (bound.valid()) chained[name]["efficiency"] = number(efficiency(bound, name, q.rel_rms_pct));
   });
   chained["field"] = field(r.chained.field);
+  if (bound.valid()) chained["field"]["efficiency"] = number(efficiency(bound, "field", r.chained.field.rel_rms_pct));
   out["chained"] = chained;
   if (r.has_isolated) {
     out["isolated"] = isolated;
@@ -58,7 +69,7 @@ json estimator(const EstimatorResult& r) {
 
 json estimators(const StudyResult& result) {
   json out = json::object();
-  for (const auto& r : result.estimators) out[to_string(r.kind)] = estimator(r);
+  for (const auto& r : result.estimators) out[to_string(r.kind)] = estimator(r, result.bound);
   return out;
 }
 
@@ -76,29 +87,49 @@ std::string csv_text(const std::string& text) {
   return quoted + "\"";
 }
 
+// The bound's columns come last, so that readers of the earlier columns by position still work.
 const char* kCsvHeader =
-    "value,value2,estimator,view,quantity,true,mean,bias,std,rel_rms_pct,ci95_low_pct,ci95_high_pct,n,degenerate\n";
+    "value,value2,estimator,view,quantity,true,mean,bias,std,rel_rms_pct,ci95_low_pct,ci95_high_pct,n,degenerate,"
+    "bound_rel_pct,efficiency\n";
+
+/// The bound's two columns of a chained row: ",bound_rel_pct,efficiency".
+std::string bound_columns(const AccuracyBound& bound, const std::string& quantity, double rel_rms_pct) {
+  if (!bound.valid()) return ",,";
+  return "," + csv_number(bound.rel_pct(quantity)) + "," + csv_number(efficiency(bound, quantity, rel_rms_pct));
+}
 
 void write_rows(std::ostream& out, const std::string& value, const std::string& value2,
                 const StudyResult& result) {
   for (const auto& r : result.estimators) {
     const std::string prefix = value + "," + value2 + "," + to_string(r.kind) + ",";
     if (!r.degenerate.empty()) {
-      out << prefix << ",,,,,,,,,," << csv_text(r.degenerate) << "\n";
+      out << prefix << ",,,,,,,,,," << csv_text(r.degenerate) << ",,\n";
       continue;
     }
     for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
+      const bool chained = std::string(view) == "chained";
       out << prefix << view << "," << name << "," << csv_number(q.truth) << "," << csv_number(q.mean) << ","
           << csv_number(q.bias) << "," << csv_number(q.std) << "," << csv_number(q.rel_rms_pct) << ","
-          << csv_number(q.ci95_low_pct) << "," << csv_number(q.ci95_high_pct) << "," << q.count << ",\n";
+          << csv_number(q.ci95_low_pct) << "," << csv_number(q.ci95_high_pct) << "," << q.count << ","
+          << (chained ? bound_columns(result.bound, name, q.rel_rms_pct) : std::string(",,")) << "\n";
     });
     const FieldStats& f = r.chained.field;
     out << prefix << "chained,field,,,,," << csv_number(f.rel_rms_pct) << "," << csv_number(f.ci95_low_pct)
-        << "," << csv_number(f.ci95_high_pct) << "," << f.count << ",\n";
+        << "," << csv_number(f.ci95_high_pct) << "," << f.count << ","
+        << bound_columns(result.bound, "field", f.rel_rms_pct) << "\n";
   }
 }
 
 }  // namespace
+
+json bound_document(const AccuracyBound& bound) {
+  if (!bound.valid()) return json{{"unidentifiable", bound.unidentifiable}};
+  json out{{"kind", bound.kind()}};
+  for (int p = 0; p < kParameterCount; ++p)
+    out[parameter_name(p)] = json{{"sd", number(bound.parameter[p].sd)}, {"rel_pct", number(bound.parameter[p].rel_pct)}};
+  out["field"] = json{{"rel_pct", number(bound.field_rel_pct)}};
+  return out;
+}
 
 json run_document(const StudyResult& result) {
   json out{{"schema", "compensim.run/1"},
@@ -112,6 +143,7 @@ json run_document(const StudyResult& result) {
     out["trials_requested"] = result.scenario.trials;
   }
   out["estimators"] = estimators(result);
+  out["bound"] = bound_document(result.bound);
   return out;
 }
 
@@ -129,7 +161,10 @@ json sweep_document(const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
     if (!p.degenerate.empty()) point["degenerate"] = p.degenerate;
-    else point["estimators"] = estimators(p.result);
+    else {
+      point["estimators"] = estimators(p.result);
+      point["bound"] = bound_document(p.result.bound);
+    }
     if (p.result.cancelled) point["cancelled"] = true;
     points.push_back(std::move(point));
   }
@@ -147,7 +182,7 @@ void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
     if (!p.degenerate.empty()) {
-      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << "\n";
+      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
       continue;
     }
     write_rows(out, v1, v2, p.result);

@@ -49,4 +49,27 @@ if python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["points"]; assert
 else
   echo "FAIL sweep-degenerate"; failures=$((failures + 1))
 fi
+# The accuracy limit: `bound` prints it and writes compensim.bound/1; an unidentifiable plan
+# (one carrier attitude in all stages) exits 2 naming the combination; run/sweep JSON carry it.
+check unidentifiable 2 "unidentifiable plan: the plan cannot tell apart a and P" -- \
+  bound ideal --set plan.stage3.j_from_deg=30 --set plan.stage3.j_to_deg=30
+check joint-estimator 0 "" -- run small-object-paper --trials 200 --quiet --estimator joint
+"$cli" bound small-object-paper --set errors.distribution=gaussian --json - >"$work/bound.json" 2>/dev/null
+"$cli" run small-object-paper --trials 2000 --quiet --json - >"$work/run-bound.json" 2>/dev/null
+"$cli" sweep small-object-paper --param errors.gyro_deg --values 0.1,0.5 --trials 500 --quiet --json "$work/sweep-bound.json" >/dev/null 2>&1
+if python3 - "$work/bound.json" "$work/run-bound.json" "$work/sweep-bound.json" <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))
+assert b["schema"] == "compensim.bound/1" and b["bound"]["kind"] == "gaussian"
+assert abs(b["bound"]["H"]["rel_pct"] - 0.895) < 0.005 and abs(b["bound"]["field"]["rel_pct"] - 0.570) < 0.003
+r = json.load(open(sys.argv[2]))
+assert r["bound"]["kind"] == "gaussian-equivalent"
+for name, e in r["estimators"].items():
+    for q, v in e["chained"].items():
+        assert abs(v["efficiency"] - r["bound"][q]["rel_pct"] / v["rel_rms_pct"]) < 1e-12 * v["efficiency"], (name, q)
+assert "unconverged_trials" in r["estimators"]["joint"] and "unconverged_trials" not in r["estimators"]["paper"]
+s = json.load(open(sys.argv[3]))
+assert s["points"][1]["bound"]["H"]["rel_pct"] > s["points"][0]["bound"]["H"]["rel_pct"]
+PY
+then echo "ok   bound-json"; else echo "FAIL bound-json"; failures=$((failures + 1)); fi
 exit $((failures > 0))

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <sstream>
 
 #include "compensim/result_io.h"
@@ -32,6 +34,26 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
   }
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["chained"]["Z"]["true"].get<double>(), 46);
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["isolated"]["stage1"]["Z1"]["true"].get<double>(), 0.05 * 46);
+  // CLI.md "Beyond the paper": the bound beside the estimators, efficiency per chained quantity.
+  const auto& bound = doc["bound"];
+  EXPECT_EQ(bound["kind"], "gaussian-equivalent");
+  for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m"}) {
+    EXPECT_GT(bound[q]["sd"].get<double>(), 0) << q;
+    EXPECT_DOUBLE_EQ(bound[q]["rel_pct"].get<double>(),
+                     100 * bound[q]["sd"].get<double>() / std::fabs(doc["estimators"]["paper"]["chained"][q]["true"].get<double>()));
+    const auto& joint = doc["estimators"]["joint"]["chained"][q];
+    EXPECT_DOUBLE_EQ(joint["efficiency"].get<double>(), bound[q]["rel_pct"].get<double>() / joint["rel_rms_pct"].get<double>());
+  }
+  EXPECT_TRUE(doc["estimators"]["joint"]["isolated"].is_null());
+  EXPECT_EQ(doc["estimators"]["joint"]["unconverged_trials"], 0);
+}
+
+TEST(ResultIo, AnUnidentifiableBoundIsWrittenAsItsReason) {
+  AccuracyBound b;
+  b.unidentifiable = "the plan cannot tell apart a and P";
+  const auto doc = bound_document(b);
+  EXPECT_EQ(doc.size(), 1u);
+  EXPECT_EQ(doc["unidentifiable"], "the plan cannot tell apart a and P");
 }
 
 TEST(ResultIo, CsvHasOneRowPerEstimatorViewAndQuantity) {
@@ -47,7 +69,10 @@ TEST(ResultIo, CsvHasOneRowPerEstimatorViewAndQuantity) {
   int rows = 0;
   while (std::getline(lines, line)) {
     ++rows;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 15) << line;
+    // Chained rows carry the bound and the efficiency; isolated rows leave them empty.
+    const bool chained = line.find(",chained,") != std::string::npos;
+    EXPECT_EQ(line.substr(line.size() - 2) == ",,", !chained) << line;
   }
   // Per staged estimator (paper, paper-pm, refined): chained 6 + isolated 8 + field; joint has
   // no isolated stages: chained 6 + field.

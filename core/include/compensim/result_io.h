@@ -14,6 +14,9 @@ namespace compensim {
 /// The scenario document of METHOD.md §6, every key written, in schema order.
 nlohmann::ordered_json scenario_document(const Scenario& scenario);
 
+/// CLI.md "bound": {"kind", per quantity {"sd", "rel_pct"}, "field": {"rel_pct"}}, or
+/// {"unidentifiable": why}.
+nlohmann::ordered_json bound_document(const AccuracyBound& bound);
 nlohmann::ordered_json run_document(const StudyResult& result);
 nlohmann::ordered_json sweep_document(const SweepResult& result);
 
