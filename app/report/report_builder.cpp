@@ -17,6 +17,7 @@
 #include "headless_vtk.h"
 #include "output.h"
 #include "param_labels.h"
+#include "plot_style.h"
 #include "progress_reporter.h"
 #include "surface_scene.h"
 
@@ -66,13 +67,30 @@ std::string join(const std::vector<double>& values) {
   return out.str();
 }
 
+/// What the broad pale curves of a line figure are.
+std::string bound_caption(const SweepResult& sweep) {
+  const bool uniform = sweep.base.errors.distribution == ErrorDistribution::Uniform;
+  return std::string("Broad pale curves: the accuracy limit (Cram&eacute;r&ndash;Rao bound") +
+         (uniform ? ", Gaussian-equivalent for these uniform errors" : "") +
+         ") of any unbiased estimator at each point";
+}
+
+/// The range of the field's accuracy limit over a 2-D sweep's grid, for a surface's caption.
+std::string bound_range(const SweepResult& sweep) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& p : sweep.points) {
+    const double b = p.result.bound.rel_pct("field");
+    if (std::isfinite(b)) lo = std::min(lo, b), hi = std::max(hi, b);
+  }
+  if (!(lo <= hi)) return "The accuracy limit is undefined on this grid (unidentifiable plans)";
+  return "The accuracy limit of |(H, Z)| over this grid (Cram&eacute;r&ndash;Rao bound) runs from " + number(lo) +
+         " % to " + number(hi) + " %";
+}
+
 std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
   std::string out;
-  for (EstimatorKind k : kinds) {
-    const char* style = k == EstimatorKind::Paper ? "solid line, circles"
-                        : k == EstimatorKind::PaperPm ? "dashed line, squares" : "dotted line, triangles";
-    out += (out.empty() ? "" : "; ") + std::string(to_string(k)) + " (" + style + ")";
-  }
+  for (EstimatorKind k : kinds)
+    out += (out.empty() ? "" : "; ") + std::string(to_string(k)) + " (" + widgets::estimatorStyleDescription(k) + ")";
   return out;
 }
 
@@ -153,7 +171,8 @@ class ReportWriter {
     std::string caption = "Relative RMS error (log scale) of H, Z, a and P, whole method (chained), against " +
                           html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
                           std::to_string(sweep.base.trials) + " trials per point, seed " + std::to_string(sweep.base.seed) +
-                          "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals.";
+                          "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals. " +
+                          bound_caption(sweep) + ".";
     if (sweep.spec.second)
       caption += " Slice at " + html_escape(fieldLabel(sweep.spec.second->path).name.toStdString()) + " = " +
                  number(sweep.spec.second->values[0]) + ".";
@@ -175,7 +194,8 @@ class ReportWriter {
       figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " + std::string(to_string(kind)) +
                                    ", over " + html_escape(titles.x) + " × " + html_escape(titles.y) + ". " +
                                    std::to_string(sweep.base.trials) + " trials per point, seed " +
-                                   std::to_string(sweep.base.seed) + ". Holes: degenerate plans."});
+                                   std::to_string(sweep.base.seed) + ". Holes: degenerate plans. " + bound_range(sweep) +
+                                   "."});
     }
     return figures;
   }
@@ -247,6 +267,27 @@ std::string result_tables(const StudyResult& r) {
   return html;
 }
 
+/// "How close each estimator comes to the limit": per chained quantity, the bound and each
+/// estimator's RMS as a multiple of it (1 = reaches it).
+std::string limit_table(const StudyResult& r) {
+  if (!r.bound.valid()) return "<p>No accuracy limit: " + html_escape(r.bound.unidentifiable) + ".</p>\n";
+  const auto& quantities = view_quantities(ResultView::Chained);
+  std::string html = "<table><tr><th></th>";
+  for (const std::string& q : quantities) html += "<th>" + html_escape(widgets::quantityLabel(q).toStdString()) + "</th>";
+  html += "</tr>\n<tr><td>limit (" + std::string(r.bound.kind()) + "), %</td>";
+  for (const std::string& q : quantities) html += "<td>" + number(r.bound.rel_pct(q)) + "</td>";
+  html += "</tr>\n";
+  for (const auto& e : r.estimators) {
+    html += "<tr><td>" + std::string(to_string(e.kind)) + ": RMS / limit</td>";
+    for (const std::string& q : quantities) {
+      const auto summary = error_summary(e, ResultView::Chained, q);
+      html += "<td>" + (summary ? number(summary->rel_rms_pct / r.bound.rel_pct(q), 3) + "&times;" : "&ndash;") + "</td>";
+    }
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 std::string sweep_table(const SweepResult& sweep) {
   const auto label = fieldLabel(sweep.spec.first.path);
   std::string html = "<table><tr><th>" + html_escape(label.withUnit().toStdString()) + "</th>";
@@ -269,6 +310,14 @@ std::string sweep_table(const SweepResult& sweep) {
         html += "<td>" + number(error_summary(e, ResultView::Chained, q)->rel_rms_pct) + "</td>";
       html += "</tr>\n";
     }
+    html += "<tr>" + lead + "<td><em>limit</em></td>";
+    if (!p.result.bound.valid()) {
+      html += "<td colspan=\"7\">unidentifiable: " + html_escape(p.result.bound.unidentifiable) + "</td></tr>\n";
+      continue;
+    }
+    for (const char* q : {"H", "Z", "field", "a", "P", "a_m", "P_m"})
+      html += "<td><em>" + number(p.result.bound.rel_pct(q)) + "</em></td>";
+    html += "</tr>\n";
   }
   return html + "</table>\n";
 }
@@ -321,7 +370,13 @@ void write_report(const cli::CliOptions& o) {
     write_run_csv(csv, run);
     writer.write_text("results.csv", csv.str());
     body += "<h2>Result of the scenario</h2>\n<p>" + std::to_string(run.trials_done) + " trials, seed " +
-            std::to_string(s.seed) + ".</p>\n" + result_tables(run);
+            std::to_string(s.seed) + ".</p>\n<h3>How close each estimator comes to the limit</h3>\n<p>The limit is "
+            "the Cram&eacute;r&ndash;Rao bound: the smallest RMS error any unbiased estimator can reach with these "
+            "instruments and this plan" +
+            std::string(run.bound.gaussian_equivalent ? " (for these uniform errors, the bound of Gaussian errors "
+                                                        "of the same &sigma;, so it is a reference, not a strict limit)"
+                                                      : "") +
+            ".</p>\n" + limit_table(run) + result_tables(run);
     const auto sweeps = default_sweeps(s);
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
       const SweepResult sweep = writer.run(sweeps[i], i, sweeps.size());

@@ -342,6 +342,13 @@ std::string unidentifiable_combination(const InformationMatrix& F) {
   return why.str();
 }
 
+bool is_bounded_quantity(const std::string& quantity) {
+  if (quantity == "field") return true;
+  for (int p = 0; p < kParameterCount; ++p)
+    if (quantity == parameter_name(p)) return true;
+  return false;
+}
+
 double AccuracyBound::rel_pct(const std::string& quantity) const {
   if (!valid()) return std::numeric_limits<double>::quiet_NaN();
   if (quantity == "field") return field_rel_pct;

@@ -89,6 +89,8 @@ void ErrorPlot::removeSweepItems() {
     delete c.interval;
   }
   curves_.clear();
+  for (auto& b : bound_curves_) delete b.second;
+  bound_curves_.clear();
   for (auto* m : markers_) delete m;
   markers_.clear();
 }
@@ -120,6 +122,23 @@ void ErrorPlot::showEmptyState(bool empty) {
 void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                          std::size_t points_ready, std::size_t value2_index) {
   removeSweepItems();
+  // The accuracy limit first, so that it lies under the estimators' curves.
+  if (bound_visible_)
+    for (const BoundSeries& b : bound_series(sweep, quantities, points_ready, value2_index)) {
+      QVector<QPointF> points;
+      for (const auto& [x, pct] : b.points)
+        if (!log_scale_ || pct > 0) points.append({x, pct});
+      const QString title = view == ResultView::Chained ? tr("%1 — limit (Cramér–Rao bound)")
+                                                        : tr("%1 — limit of the whole method");
+      auto* curve = new QwtPlotCurve(title.arg(quantityLabel(b.quantity)));
+      curve->setPen(boundPen(b.quantity));
+      curve->setRenderHint(QwtPlotItem::RenderAntialiased);
+      curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
+      curve->setSamples(points);
+      curve->setZ(curve->z() - 1);
+      curve->attach(this);
+      bound_curves_.emplace_back(b.quantity, curve);
+    }
   const std::vector<Series> all = sweep_series(sweep, view, quantities, points_ready, value2_index);
   std::set<double> degenerate;
   for (const Series& s : all) {
@@ -293,6 +312,16 @@ QVector<QPointF> ErrorPlot::intervalBounds(EstimatorKind estimator, const std::s
       }
   return out;
 }
+
+QVector<QPointF> ErrorPlot::boundPoints(const std::string& quantity) const {
+  QVector<QPointF> out;
+  for (const auto& [q, curve] : bound_curves_)
+    if (q == quantity)
+      for (size_t i = 0; i < curve->dataSize(); ++i) out.append(curve->sample(static_cast<int>(i)));
+  return out;
+}
+
+void ErrorPlot::setBoundVisible(bool on) { bound_visible_ = on; }
 
 QVector<double> ErrorPlot::degenerateMarkers() const {
   QVector<double> out;

@@ -55,6 +55,12 @@ class ErrorPlot : public QwtPlot {
   QVector<QPointF> intervalBounds(EstimatorKind estimator, const std::string& quantity) const;
   /// x of every degenerate marker.
   QVector<double> degenerateMarkers() const;
+  /// The accuracy limit's curve of `quantity` as plotted (empty when it has none or is hidden).
+  QVector<QPointF> boundPoints(const std::string& quantity) const;
+
+  /// Whether the accuracy limit is drawn, a broad pale curve per quantity (on by default).
+  void setBoundVisible(bool on);
+  bool boundVisible() const { return bound_visible_; }
 
   /// What the picker shows at canvas pixel `canvas_pos`: the nearest visible point within
   /// kPickRadius_px — its curve, the swept value with its unit, the RMS error and its 95 % CI —
@@ -80,6 +86,8 @@ class ErrorPlot : public QwtPlot {
   void showEmptyState(bool empty);
 
   std::vector<CurveItems> curves_;
+  std::vector<std::pair<std::string, QwtPlotCurve*>> bound_curves_;
+  bool bound_visible_ = true;
   std::vector<QwtPlotMarker*> markers_;
   FieldLabel x_label_;
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included

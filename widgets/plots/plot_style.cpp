@@ -20,6 +20,7 @@ Qt::PenStyle estimatorPenStyle(EstimatorKind kind) {
     case EstimatorKind::Paper: return Qt::SolidLine;
     case EstimatorKind::PaperPm: return Qt::DashLine;
     case EstimatorKind::Refined: return Qt::DotLine;
+    case EstimatorKind::Joint: return Qt::DashDotLine;
   }
   return Qt::SolidLine;
 }
@@ -29,8 +30,25 @@ int estimatorSymbolStyle(EstimatorKind kind) {
     case EstimatorKind::Paper: return QwtSymbol::Ellipse;
     case EstimatorKind::PaperPm: return QwtSymbol::Rect;
     case EstimatorKind::Refined: return QwtSymbol::Triangle;
+    case EstimatorKind::Joint: return QwtSymbol::Diamond;
   }
   return QwtSymbol::Ellipse;
+}
+
+QPen boundPen(const std::string& quantity) {
+  QColor colour = quantityColor(quantity);
+  colour.setAlpha(90);
+  return QPen(colour, 5.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+}
+
+const char* estimatorStyleDescription(EstimatorKind kind) {
+  switch (kind) {
+    case EstimatorKind::Paper: return "solid line, circles";
+    case EstimatorKind::PaperPm: return "dashed line, squares";
+    case EstimatorKind::Refined: return "dotted line, triangles";
+    case EstimatorKind::Joint: return "dash-dot line, diamonds";
+  }
+  return "";
 }
 
 }  // namespace compensim::widgets

@@ -15,5 +15,9 @@ QColor quantityColor(const std::string& quantity);
 Qt::PenStyle estimatorPenStyle(EstimatorKind kind);
 /// QwtSymbol::Style value for the estimator's marker (int keeps Qwt out of this header).
 int estimatorSymbolStyle(EstimatorKind kind);
+/// The accuracy limit's curve: a broad pale band in the quantity's colour, under the estimators.
+QPen boundPen(const std::string& quantity);
+/// The estimator's style in words, for figure captions ("solid line, circles").
+const char* estimatorStyleDescription(EstimatorKind kind);
 
 }  // namespace compensim::widgets

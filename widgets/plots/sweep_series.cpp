@@ -33,4 +33,24 @@ std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, cons
   return series;
 }
 
+bool has_bound(const std::string& quantity) { return is_bounded_quantity(quantity); }
+
+std::vector<BoundSeries> bound_series(const SweepResult& sweep, const std::vector<std::string>& quantities,
+                                      std::size_t points_ready, std::size_t value2_index) {
+  std::vector<BoundSeries> series;
+  for (const std::string& q : quantities)
+    if (has_bound(q)) series.push_back({q, {}});
+  const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
+  const std::size_t ready = std::min(points_ready, sweep.points.size());
+  for (std::size_t i = 0; i < ready; ++i) {
+    if (i % inner != value2_index) continue;
+    const SweepPoint& p = sweep.points[i];
+    for (BoundSeries& s : series) {
+      const double limit = p.result.bound.rel_pct(s.quantity);
+      if (std::isfinite(limit)) s.points.emplace_back(p.value, limit);
+    }
+  }
+  return series;
+}
+
 }  // namespace compensim::widgets

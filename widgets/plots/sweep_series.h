@@ -30,4 +30,18 @@ struct Series {
 std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                                  std::size_t points_ready, std::size_t value2_index = 0);
 
+/// The accuracy limit of one quantity against the swept value (docs/accuracy-limit.md).
+struct BoundSeries {
+  std::string quantity;
+  std::vector<std::pair<double, double>> points;  ///< (swept value, bound %), where identifiable
+};
+
+/// Whether the bound exists for `quantity`: the unknowns of the model and the field, in any
+/// view (in an isolated view it is the limit of the whole method, for reference).
+bool has_bound(const std::string& quantity);
+
+/// One bound series per quantity that has one, over the same points as sweep_series.
+std::vector<BoundSeries> bound_series(const SweepResult& sweep, const std::vector<std::string>& quantities,
+                                      std::size_t points_ready, std::size_t value2_index = 0);
+
 }  // namespace compensim::widgets

@@ -117,6 +117,9 @@ struct AccuracyBound {
   double rel_pct(const std::string& quantity) const;
 };
 
+/// Whether `quantity` (a schema name) has a bound: the six unknowns and "field".
+bool is_bounded_quantity(const std::string& quantity);
+
 /// The bound at the scenario's truth and instrument errors.
 AccuracyBound accuracy_bound(const Scenario& scenario);
 /// The same with the plan already expanded and other error σ (the error budget's one-source runs).
