@@ -223,10 +223,29 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
 
 std::vector<std::string> LinearisedModel::nuisance_names() const { return nuisance_names_; }
 
+double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
+                                       const ErrorSigmas& sigmas) {
+  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1).
+  const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
+  const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
+  const double angle_effect_uT =
+      sigmas.gyro_rad * (1 + a + a_m) * earth_uT +
+      sigmas.dfm_angle_rad * (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm)));
+  return std::max({sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT, kMagnetometerSigmaFloor_uT});
+}
+
+InformationMatrix LinearisedModel::design_information(const ParameterVector& theta) const {
+  ErrorSigmas unit;
+  unit.magnetometer_uT = 1.0;
+  NormalEquations ne;
+  normal_equations(theta, unit, nullptr, ne);
+  return ne.information;
+}
+
 void LinearisedModel::normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                                        const TrialReadings* readings, NormalEquations& out) const {
   const ModelPoint t = model_point(theta, reference_field_uT_);
-  const double sigma_T = std::max(sigmas.magnetometer_uT, kMagnetometerSigmaFloor_uT);
+  const double sigma_T = weighting_magnetometer_sigma_uT(theta, reference_field_uT_, sigmas);
   const double var_T = sigma_T * sigma_T, var_G = sigmas.gyro_rad * sigmas.gyro_rad,
                var_A = sigmas.dfm_angle_rad * sigmas.dfm_angle_rad;
   Sums sums;
@@ -367,10 +386,11 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   AccuracyBound bound;
   bound.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform;
   const ParameterVector theta = parameters_of(scenario.truth);
+  // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
+  bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
+  if (!bound.valid()) return bound;
   NormalEquations ne;
   model.normal_equations(theta, sigmas, nullptr, ne);
-  bound.unidentifiable = unidentifiable_combination(ne.information);
-  if (!bound.valid()) return bound;
   // METHOD.md §7: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.
   const ParameterVector scale = ne.information.diagonal().cwiseSqrt().cwiseInverse();
   const InformationMatrix R = scale.asDiagonal() * ne.information * scale.asDiagonal();

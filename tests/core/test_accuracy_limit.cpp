@@ -48,7 +48,7 @@ Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector
                              const Eigen::VectorXd& residual) {
   const Eigen::MatrixXd J = model.jacobian_theta(theta), G = model.jacobian_nuisance(theta);
   const Eigen::VectorXd s = model.nuisance_sigmas(sigmas);
-  const double var_T = std::pow(std::max(sigmas.magnetometer_uT, kMagnetometerSigmaFloor_uT), 2);
+  const double var_T = std::pow(weighting_magnetometer_sigma_uT(theta, model.reference_field_uT(), sigmas), 2);
   const Eigen::MatrixXd C = var_T * Eigen::MatrixXd::Identity(J.rows(), J.rows()) +
                             G * s.array().square().matrix().asDiagonal() * G.transpose();
   const Eigen::MatrixXd Cinv = C.inverse();
@@ -173,6 +173,26 @@ TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
   const AccuracyBound b = accuracy_bound(s);
   for (int p = 0; p < kParameterCount; ++p)
     EXPECT_NEAR(b.parameter[p].sd, std::sqrt(covariance(p, p)), 1e-9 * std::sqrt(covariance(p, p))) << p;
+}
+
+TEST(AccuracyBound, EachSourceAloneGivesABoundNoLargerThanAllTogether) {
+  // Adding an error source only adds to C, so F⁻¹ grows in the PSD order: every one-source
+  // bound lies below the full one. A noise-free magnetometer must not make the plan look
+  // unidentifiable (identifiability is the design's, not the weights').
+  const Scenario full = gaussian(fixtures::preset("small-object-paper"));
+  const AccuracyBound all = accuracy_bound(full);
+  for (int source = 0; source < 3; ++source) {
+    Scenario s = full;
+    if (source != 0) s.errors.magnetometer_uT = 0;
+    if (source != 1) s.errors.dfm_angle_rad = 0;
+    if (source != 2) s.errors.gyro_deg = 0;
+    const AccuracyBound one = accuracy_bound(s);
+    ASSERT_TRUE(one.valid()) << source << ": " << one.unidentifiable;
+    for (int p = 0; p < kParameterCount; ++p) {
+      EXPECT_TRUE(std::isfinite(one.parameter[p].sd)) << source << " " << parameter_name(p);
+      EXPECT_LE(one.parameter[p].sd, all.parameter[p].sd) << source << " " << parameter_name(p);
+    }
+  }
 }
 
 TEST(AccuracyBound, AnUnidentifiablePlanIsNamed) {

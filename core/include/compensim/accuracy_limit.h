@@ -34,9 +34,15 @@ struct ErrorSigmas {
   static ErrorSigmas of(const InstrumentErrors& errors);
 };
 
-/// Below this σ of ΔT the weighting takes this one, so that C stays invertible for a noise-free
-/// magnetometer. It is 10⁻⁶ of the smallest error of any preset: a bound moves by less than that.
+/// The σ of ΔT that the weighting uses: the instrument's, but at least kRelativeMagnetometerFloor
+/// of the angle errors' typical effect on an output (and at least kMagnetometerSigmaFloor_uT),
+/// so that C stays invertible and well-conditioned when the magnetometer is noise-free (an
+/// error budget's one-source runs). A floor that small adds at most 10⁻⁸ of the angle errors'
+/// part to a bound, in quadrature (docs/accuracy-limit.md).
 inline constexpr double kMagnetometerSigmaFloor_uT = 1e-9;
+inline constexpr double kRelativeMagnetometerFloor = 1e-4;
+double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
+                                       const ErrorSigmas& sigmas);
 
 /// The weighted normal equations at one θ: F = Gθᵀ C⁻¹ Gθ, Gθᵀ C⁻¹ r and rᵀ C⁻¹ r, where
 /// r = y − f(θ, 0) (zero when no readings are given).
@@ -59,6 +65,10 @@ class LinearisedModel {
   /// With `readings`, the residual terms are filled too.
   void normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                         const TrialReadings* readings, NormalEquations& out) const;
+  /// Jᵀ J at θ: the noise-free design's information, whose singularity means the plan cannot
+  /// identify θ at all, whatever the instrument errors.
+  InformationMatrix design_information(const ParameterVector& theta) const;
+  double reference_field_uT() const { return reference_field_uT_; }
 
   // Dense forms, for tests and diagnostics. Outputs in the order stage 1, stage-2 off,
   // stage-2 on, stage 3; the nuisances in the order of nuisance_names().

@@ -83,9 +83,7 @@ std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const 
   // The noise-free design of joint is the whole linearised model: refused when the plan cannot
   // identify θ (METHOD.md §3's rule, applied to all stages at once).
   const LinearisedModel model(scenario, plan);
-  NormalEquations ne;
-  model.normal_equations(parameters_of(scenario.truth), ErrorSigmas::of(scenario.errors), nullptr, ne);
-  const std::string why = unidentifiable_combination(ne.information);
+  const std::string why = unidentifiable_combination(model.design_information(parameters_of(scenario.truth)));
   if (!why.empty()) throw DegeneratePlanError(name, 0, why);
   std::unique_ptr<Estimator> start;
   try {
