@@ -14,6 +14,7 @@ RunBar::RunBar(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::RunB
   connect(ui_->run, &QPushButton::clicked, this, &RunBar::runRequested);
   connect(ui_->sweep, &QPushButton::clicked, this, &RunBar::sweepRequested);
   connect(ui_->cancel, &QPushButton::clicked, this, &RunBar::cancelRequested);
+  ui_->status->setMinimumHeight(kReservedMessageLines * ui_->status->fontMetrics().lineSpacing());
   retranslate();
 }
 
@@ -40,14 +41,41 @@ void RunBar::setBusy(bool busy) {
 }
 
 void RunBar::showProgress(quint64 done, quint64 total, double elapsed_s) {
-  const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
   const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
-  const double left_s = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  phase_ = Phase::Running;
+  done_ = done;
+  total_ = total;
+  left_s_ = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  showPhase();
+}
+
+void RunBar::showEnded(quint64 done, quint64 total, bool cancelled) {
+  phase_ = cancelled ? Phase::Cancelled : Phase::Finished;
+  done_ = done;
+  total_ = total;
+  showPhase();
+}
+
+void RunBar::showIdle() {
+  phase_ = Phase::Idle;
+  done_ = total_ = 0;
+  showPhase();
+}
+
+void RunBar::showPhase() {
+  QString text;
+  switch (phase_) {
+    case Phase::Idle: text = tr("idle"); break;
+    case Phase::Running: text = tr("%1 / %2 trials, %3 s left").arg(done_).arg(total_).arg(left_s_, 0, 'f', 1); break;
+    case Phase::Finished: text = tr("%1 / %2 trials, done").arg(done_).arg(total_); break;
+    case Phase::Cancelled: text = tr("%1 / %2 trials, cancelled").arg(done_).arg(total_); break;
+  }
+  const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
   // QProgressBar::setValue repaints at once, outside the event loop's coalescing, and with an
   // OpenGL widget in the window every paint recomposes the whole window (10–20 ms with software
   // OpenGL). Updates held off, the new text and value arrive as one ordinary update.
   ui_->progress->setUpdatesEnabled(false);
-  ui_->progress->setFormat(tr("%1 / %2 trials, %3 s left").arg(done).arg(total).arg(left_s, 0, 'f', 1));
+  ui_->progress->setFormat(text);
   ui_->progress->setValue(static_cast<int>(1000 * fraction));
   ui_->progress->setUpdatesEnabled(true);  // schedules the one update
 }
@@ -56,7 +84,7 @@ void RunBar::showMessage(const QString& message) { ui_->status->setText(message)
 
 void RunBar::retranslate() {
   ui_->retranslateUi(this);
-  if (ui_->progress->value() == 0) ui_->progress->setFormat(tr("idle"));
+  showPhase();  // the progress text follows the language too
 }
 
 void RunBar::changeEvent(QEvent* event) {

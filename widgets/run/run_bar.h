@@ -1,6 +1,7 @@
-// Run / Sweep / Cancel, the progress bar with trials done and time left, and a line that
-// explains in words why the buttons are disabled (an invalid field, a degenerate plan).
-// The layout is run_bar.ui (Qt Designer); this class gives it its behaviour.
+// Run / Sweep / Cancel, the progress bar with trials done and time left (and, once a
+// computation has ended, whether it finished or was cancelled), and above them a line that
+// explains in words why the buttons are disabled (an invalid field, a degenerate plan). The
+// layout is run_bar.ui (Qt Designer); this class gives it its behaviour.
 #pragma once
 
 #include <memory>
@@ -31,6 +32,10 @@ class RunBar : public QWidget {
   void setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not);
   void setBusy(bool busy);
   void showProgress(quint64 done, quint64 total, double elapsed_s);
+  /// A computation ended after `done` of `total` trials, finished or cancelled.
+  void showEnded(quint64 done, quint64 total, bool cancelled);
+  /// Nothing has run, or the last start failed.
+  void showIdle();
   void showMessage(const QString& message);
 
  signals:
@@ -43,8 +48,19 @@ class RunBar : public QWidget {
 
  private:
   void retranslate();
+  /// The progress bar's text and value for the state below, in the current language.
+  void showPhase();
+
+  /// Lines of text the message above the buttons may take before the bar grows (one line per
+  /// degenerate estimator is common): the buttons sit at the bottom and never move, and the
+  /// usual messages come and go without resizing the tabs above either.
+  static constexpr int kReservedMessageLines = 2;
+
   std::unique_ptr<Ui::RunBar> ui_;
   bool busy_ = false, run_allowed_ = true, sweep_allowed_ = true;
+  enum class Phase { Idle, Running, Finished, Cancelled } phase_ = Phase::Idle;
+  quint64 done_ = 0, total_ = 0;
+  double left_s_ = 0;
 };
 
 }  // namespace compensim::widgets
