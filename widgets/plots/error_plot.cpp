@@ -91,6 +91,8 @@ void ErrorPlot::removeSweepItems() {
   curves_.clear();
   for (auto* m : markers_) delete m;
   markers_.clear();
+  for (auto* m : not_computed_markers_) delete m;
+  not_computed_markers_.clear();
 }
 
 void ErrorPlot::setEmptyText(const QString& text) {
@@ -160,18 +162,11 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
     for (const Series& s : all)
       for (const SeriesPoint& p : s.points) any_number = any_number || p.x == x;
     if (any_number) continue;
-    auto* marker = new QwtPlotMarker;
-    marker->setLineStyle(QwtPlotMarker::VLine);
-    marker->setLinePen(QPen(QColor(150, 150, 150), 1.0, Qt::DashLine));
-    marker->setXValue(x);
-    QwtText label(tr("degenerate"));
-    label.setColor(QColor(110, 110, 110));
-    marker->setLabel(label);
-    marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-    marker->setLabelOrientation(Qt::Vertical);
-    marker->attach(this);
-    markers_.push_back(marker);
+    markers_.push_back(addMarker(x, tr("degenerate"), Qt::DashLine));
   }
+  // The points a cancelled sweep did not finish are the same for every series.
+  if (!all.empty())
+    for (double x : all.front().not_computed_x) not_computed_markers_.push_back(addMarker(x, tr("not computed"), Qt::DotLine));
   // The x range covers every swept value, degenerate ones included, so their markers show.
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
   x_range_.reset();
@@ -190,6 +185,20 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
   setTitle(QwtText(title));
   showEmptyState(false);
   updateAxes();
+}
+
+QwtPlotMarker* ErrorPlot::addMarker(double x, const QString& text, Qt::PenStyle style) {
+  auto* marker = new QwtPlotMarker;
+  marker->setLineStyle(QwtPlotMarker::VLine);
+  marker->setLinePen(QPen(QColor(150, 150, 150), 1.0, style));
+  marker->setXValue(x);
+  QwtText label(text);
+  label.setColor(QColor(110, 110, 110));
+  marker->setLabel(label);
+  marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+  marker->setLabelOrientation(Qt::Vertical);
+  marker->attach(this);
+  return marker;
 }
 
 void ErrorPlot::setLogScale(bool on) {
@@ -297,6 +306,12 @@ QVector<QPointF> ErrorPlot::intervalBounds(EstimatorKind estimator, const std::s
 QVector<double> ErrorPlot::degenerateMarkers() const {
   QVector<double> out;
   for (const auto* m : markers_) out.append(m->xValue());
+  return out;
+}
+
+QVector<double> ErrorPlot::notComputedMarkers() const {
+  QVector<double> out;
+  for (const auto* m : not_computed_markers_) out.append(m->xValue());
   return out;
 }
 

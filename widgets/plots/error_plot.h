@@ -1,6 +1,7 @@
 // The paper's "error against step size" plot: relative RMS error (%) against a swept scenario
 // field, one curve per quantity × estimator, 95 % intervals as error bars, degenerate points
-// marked by a vertical line instead of a number. The same class draws on screen (with zoom,
+// marked by a vertical line instead of a number, and so are the points a cancelled sweep never
+// finished ("not computed", dotted). The same class draws on screen (with zoom,
 // pan, picker and legend toggles) and into PNG/SVG/PDF files through QwtPlotRenderer.
 #pragma once
 
@@ -55,6 +56,8 @@ class ErrorPlot : public QwtPlot {
   QVector<QPointF> intervalBounds(EstimatorKind estimator, const std::string& quantity) const;
   /// x of every degenerate marker.
   QVector<double> degenerateMarkers() const;
+  /// x of every "not computed" marker (points a cancelled sweep did not finish).
+  QVector<double> notComputedMarkers() const;
 
   /// What the picker shows at canvas pixel `canvas_pos`: the nearest visible point within
   /// kPickRadius_px — its curve, the swept value with its unit, the RMS error and its 95 % CI —
@@ -80,7 +83,10 @@ class ErrorPlot : public QwtPlot {
   void showEmptyState(bool empty);
 
   std::vector<CurveItems> curves_;
-  std::vector<QwtPlotMarker*> markers_;
+  QwtPlotMarker* addMarker(double x, const QString& label, Qt::PenStyle style);
+
+  std::vector<QwtPlotMarker*> markers_;               ///< degenerate points
+  std::vector<QwtPlotMarker*> not_computed_markers_;  ///< points a cancelled sweep did not finish
   FieldLabel x_label_;
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;

@@ -22,6 +22,7 @@
 #include <vtkTextProperty.h>
 
 #include "nice_range.h"
+#include "sweep_series.h"
 
 namespace compensim::widgets {
 namespace {
@@ -110,10 +111,13 @@ std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estim
   const auto& xs = sweep.spec.first.values;
   const auto& ys = sweep.spec.second->values;
   std::vector<double> z(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < std::min(sweep.points.size(), z.size()); ++i)
+  for (std::size_t i = 0; i < std::min(sweep.points.size(), z.size()); ++i) {
+    const PointState state = point_state(sweep.points[i]);
+    if (state == PointState::Partial || state == PointState::NotComputed) continue;  // a hole: no result of the plan
     for (const auto& r : sweep.points[i].result.estimators)
       if (r.kind == estimator)
         if (auto e = error_summary(r, view, quantity)) z[i] = e->rel_rms_pct;
+  }
   return build(xs, ys, z, titles);
 }
 

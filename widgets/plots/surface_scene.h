@@ -31,7 +31,8 @@ class SurfaceScene {
   SurfaceScene();
 
   /// Builds the surface of `quantity` in `view` for `estimator` over a 2-D sweep. Grid cells
-  /// with a degenerate or failed corner are left out (a hole, not a number). Returns the
+  /// with a degenerate, failed or uncomputed corner (a cancelled sweep) are left out (a hole,
+  /// not a number). Returns the
   /// number of grid points with a finite error (0: nothing to show).
   std::size_t setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
                        const std::string& quantity, const SurfaceTitles& titles);

@@ -4,6 +4,13 @@
 
 namespace compensim::widgets {
 
+PointState point_state(const SweepPoint& point) {
+  // A plan degenerate for every estimator runs no trials, cancelled or not: it is known anyway.
+  if (!point.degenerate.empty()) return PointState::Degenerate;
+  if (!point.result.cancelled) return PointState::Computed;
+  return point.result.trials_done > 0 ? PointState::Partial : PointState::NotComputed;
+}
+
 std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                                  std::size_t points_ready, std::size_t value2_index) {
   std::vector<Series> series;
@@ -16,12 +23,17 @@ std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, cons
       break;
     }
   for (EstimatorKind kind : kinds)
-    for (const std::string& q : quantities) series.push_back({kind, q, {}, {}});
+    for (const std::string& q : quantities) series.push_back({kind, q, {}, {}, {}});
 
   const std::size_t ready = std::min(points_ready, sweep.points.size());
   for (std::size_t i = 0; i < ready; ++i) {
     if (i % inner != value2_index) continue;
     const SweepPoint& p = sweep.points[i];
+    const PointState state = point_state(p);
+    if (state == PointState::Partial || state == PointState::NotComputed) {
+      for (Series& s : series) s.not_computed_x.push_back(p.value);
+      continue;
+    }
     for (Series& s : series) {
       std::optional<ErrorSummary> e;
       for (const auto& r : p.result.estimators)
