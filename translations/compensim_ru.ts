@@ -200,18 +200,6 @@
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <source>Run finished: %1 trials in %2 s%3</source>
-        <translation>Расчёт завершён: %1 испытаний за %2 с%3</translation>
-    </message>
-    <message>
-        <source> (cancelled)</source>
-        <translation> (отменено)</translation>
-    </message>
-    <message>
-        <source>Sweep finished: %1 points in %2 s%3</source>
-        <translation>Развёртка завершена: %1 точек за %2 с%3</translation>
-    </message>
-    <message>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -374,6 +362,10 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 %3 = %4
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
+    <message>
+        <source>not computed</source>
+        <translation>не вычислено</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
@@ -440,21 +432,64 @@ study, and the error of each quantity appears here against that parameter.</sour
 задайте его значения, напр. 15, 30, 45, 60, 75, и нажмите «Развёртка»: для каждого значения
 выполняется исследование Монте-Карло, и здесь появляется погрешность каждой величины в зависимости от параметра.</translation>
     </message>
+    <message>
+        <source>The latest computation is a single run: its numbers are in the Results table.
+
+Press Sweep to plot the error against a parameter here.</source>
+        <translation>Последнее вычисление — одиночный расчёт: его числа в «Таблице результатов».
+
+Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ResultModel</name>
+    <message>
+        <source>Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s</source>
+        <translation>Расчёт %1 отменён: %2 из %3 испытаний, зерно %4, %5 с</translation>
+    </message>
+    <message>
+        <source>Run of %1: %2 trials, seed %3, %4 s</source>
+        <translation>Расчёт %1: %2 испытаний, зерно %3, %4 с</translation>
+    </message>
+    <message>
+        <source>Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5</source>
+        <translation>Развёртка %1 идёт: %2 из %3 точек, по %4 испытаний, зерно %5</translation>
+    </message>
+    <message>
+        <source>Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s</source>
+        <translation>Развёртка %1 отменена: вычислено %2 из %3 точек, по %4 испытаний, зерно %5, %6 с</translation>
+    </message>
+    <message>
+        <source>Sweep of %1: %2 points, %3 trials each, seed %4, %5 s</source>
+        <translation>Развёртка %1: %2 точек, по %3 испытаний, зерно %4, %5 с</translation>
+    </message>
+    <message>
+        <source>No results yet: press Run or Sweep.</source>
+        <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
+    </message>
+    <message>
+        <source>Results of %1 — the scenario has changed since; run again.</source>
+        <translation>Результаты для %1 — с тех пор сценарий изменился; запустите расчёт снова.</translation>
+    </message>
+    <message>
+        <source>Run cancelled: %1 of %2 trials in %3 s</source>
+        <translation>Расчёт отменён: %1 из %2 испытаний за %3 с</translation>
+    </message>
+    <message>
+        <source>Run finished: %1 trials in %2 s</source>
+        <translation>Расчёт завершён: %1 испытаний за %2 с</translation>
+    </message>
+    <message>
+        <source>Sweep cancelled: %1 of %2 points computed in %3 s</source>
+        <translation>Развёртка отменена: вычислено %1 из %2 точек за %3 с</translation>
+    </message>
+    <message>
+        <source>Sweep finished: %1 points in %2 s</source>
+        <translation>Развёртка завершена: %1 точек за %2 с</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
-    <message>
-        <source>%1: %2 trials, seed %3, %4 s</source>
-        <translation>%1: %2 испытаний, зерно %3, %4 с</translation>
-    </message>
-    <message>
-        <source> (cancelled)</source>
-        <translation> (отменено)</translation>
-    </message>
-    <message>
-        <source>Sweep: %1 of %2 points</source>
-        <translation>Развёртка: %1 из %2 точек</translation>
-    </message>
     <message>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
@@ -504,16 +539,24 @@ study, and the error of each quantity appears here against that parameter.</sour
         <translation>Копировать таблицу</translation>
     </message>
     <message>
-        <source>No results yet: press Run or Sweep.</source>
-        <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
-    </message>
-    <message>
         <source>The sweep point whose results the table shows</source>
         <translation>Точка развёртки, результаты которой показывает таблица</translation>
     </message>
     <message>
         <source>Copy the table to the clipboard, tab-separated, with full precision</source>
         <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
+    </message>
+    <message>
+        <source>%1 (not computed)</source>
+        <translation>%1 (не вычислено)</translation>
+    </message>
+    <message>
+        <source>%1 (cancelled after %2 of %3 trials)</source>
+        <translation>%1 (отменено после %2 из %3 испытаний)</translation>
+    </message>
+    <message>
+        <source>not computed: the sweep was cancelled before this point ran</source>
+        <translation>не вычислено: развёртка отменена раньше, чем дошла до этой точки</translation>
     </message>
 </context>
 <context>
@@ -545,6 +588,14 @@ study, and the error of each quantity appears here against that parameter.</sour
     <message>
         <source>idle</source>
         <translation>ожидание</translation>
+    </message>
+    <message>
+        <source>%1 / %2 trials, done</source>
+        <translation>%1 / %2 испытаний, завершено</translation>
+    </message>
+    <message>
+        <source>%1 / %2 trials, cancelled</source>
+        <translation>%1 / %2 испытаний, отменено</translation>
     </message>
 </context>
 <context>

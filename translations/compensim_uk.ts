@@ -200,18 +200,6 @@
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <source>Run finished: %1 trials in %2 s%3</source>
-        <translation>Розрахунок завершено: %1 випробувань за %2 с%3</translation>
-    </message>
-    <message>
-        <source> (cancelled)</source>
-        <translation> (скасовано)</translation>
-    </message>
-    <message>
-        <source>Sweep finished: %1 points in %2 s%3</source>
-        <translation>Розгортку завершено: %1 точок за %2 с%3</translation>
-    </message>
-    <message>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -374,6 +362,10 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 %3 = %4
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
+    <message>
+        <source>not computed</source>
+        <translation>не обчислено</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
@@ -440,21 +432,64 @@ study, and the error of each quantity appears here against that parameter.</sour
 задайте його значення, напр. 15, 30, 45, 60, 75, і натисніть «Розгортка»: для кожного значення
 виконується дослідження Монте-Карло, і тут з'являється похибка кожної величини залежно від параметра.</translation>
     </message>
+    <message>
+        <source>The latest computation is a single run: its numbers are in the Results table.
+
+Press Sweep to plot the error against a parameter here.</source>
+        <translation>Останнє обчислення — одиничний розрахунок: його числа в «Таблиці результатів».
+
+Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ResultModel</name>
+    <message>
+        <source>Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s</source>
+        <translation>Розрахунок %1 скасовано: %2 з %3 випробувань, зерно %4, %5 с</translation>
+    </message>
+    <message>
+        <source>Run of %1: %2 trials, seed %3, %4 s</source>
+        <translation>Розрахунок %1: %2 випробувань, зерно %3, %4 с</translation>
+    </message>
+    <message>
+        <source>Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5</source>
+        <translation>Розгортка %1 триває: %2 з %3 точок, по %4 випробувань, зерно %5</translation>
+    </message>
+    <message>
+        <source>Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s</source>
+        <translation>Розгортку %1 скасовано: обчислено %2 з %3 точок, по %4 випробувань, зерно %5, %6 с</translation>
+    </message>
+    <message>
+        <source>Sweep of %1: %2 points, %3 trials each, seed %4, %5 s</source>
+        <translation>Розгортка %1: %2 точок, по %3 випробувань, зерно %4, %5 с</translation>
+    </message>
+    <message>
+        <source>No results yet: press Run or Sweep.</source>
+        <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
+    </message>
+    <message>
+        <source>Results of %1 — the scenario has changed since; run again.</source>
+        <translation>Результати для %1 — відтоді сценарій змінився; запустіть розрахунок знову.</translation>
+    </message>
+    <message>
+        <source>Run cancelled: %1 of %2 trials in %3 s</source>
+        <translation>Розрахунок скасовано: %1 з %2 випробувань за %3 с</translation>
+    </message>
+    <message>
+        <source>Run finished: %1 trials in %2 s</source>
+        <translation>Розрахунок завершено: %1 випробувань за %2 с</translation>
+    </message>
+    <message>
+        <source>Sweep cancelled: %1 of %2 points computed in %3 s</source>
+        <translation>Розгортку скасовано: обчислено %1 з %2 точок за %3 с</translation>
+    </message>
+    <message>
+        <source>Sweep finished: %1 points in %2 s</source>
+        <translation>Розгортку завершено: %1 точок за %2 с</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
-    <message>
-        <source>%1: %2 trials, seed %3, %4 s</source>
-        <translation>%1: %2 випробувань, зерно %3, %4 с</translation>
-    </message>
-    <message>
-        <source> (cancelled)</source>
-        <translation> (скасовано)</translation>
-    </message>
-    <message>
-        <source>Sweep: %1 of %2 points</source>
-        <translation>Розгортка: %1 з %2 точок</translation>
-    </message>
     <message>
         <source>degenerate plan: %1</source>
         <translation>вироджений план: %1</translation>
@@ -504,16 +539,24 @@ study, and the error of each quantity appears here against that parameter.</sour
         <translation>Копіювати таблицю</translation>
     </message>
     <message>
-        <source>No results yet: press Run or Sweep.</source>
-        <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
-    </message>
-    <message>
         <source>The sweep point whose results the table shows</source>
         <translation>Точка розгортки, результати якої показує таблиця</translation>
     </message>
     <message>
         <source>Copy the table to the clipboard, tab-separated, with full precision</source>
         <translation>Копіювати таблицю в буфер обміну, з табуляціями, з повною точністю</translation>
+    </message>
+    <message>
+        <source>%1 (not computed)</source>
+        <translation>%1 (не обчислено)</translation>
+    </message>
+    <message>
+        <source>%1 (cancelled after %2 of %3 trials)</source>
+        <translation>%1 (скасовано після %2 з %3 випробувань)</translation>
+    </message>
+    <message>
+        <source>not computed: the sweep was cancelled before this point ran</source>
+        <translation>не обчислено: розгортку скасовано раніше, ніж дійшло до цієї точки</translation>
     </message>
 </context>
 <context>
@@ -545,6 +588,14 @@ study, and the error of each quantity appears here against that parameter.</sour
     <message>
         <source>idle</source>
         <translation>очікування</translation>
+    </message>
+    <message>
+        <source>%1 / %2 trials, done</source>
+        <translation>%1 / %2 випробувань, завершено</translation>
+    </message>
+    <message>
+        <source>%1 / %2 trials, cancelled</source>
+        <translation>%1 / %2 випробувань, скасовано</translation>
     </message>
 </context>
 <context>

@@ -22,9 +22,12 @@ vtk_module_autoinit(TARGETS compensim_plots MODULES VTK::RenderingOpenGL2 VTK::R
 add_library(compensim_widgets STATIC
   common/column_scroll_area.cpp
   common/event_loop_probe.cpp
+  common/redraw_when_shown.cpp
   plots/opengl_renderer.cpp
   plots/plot_panel.cpp
   plots/surface_panel.cpp
+  results/result_caption.cpp
+  results/result_model.cpp
   results/results_panel.cpp
   results/results_panel.ui
   run/background_priority.cpp

@@ -1,6 +1,5 @@
 #include "main_window.h"
 
-#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -27,6 +26,7 @@
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "plot_panel.h"
+#include "result_model.h"
 #include "results_panel.h"
 #include "run_bar.h"
 #include "run_controller.h"
@@ -65,11 +65,12 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       model_(new widgets::ScenarioModel(this)),
       controller_(new widgets::RunController(this)),
+      result_model_(new widgets::ResultModel(this)),
       monte_carlo_(new widgets::MonteCarloPanel(model_)),
       sweep_panel_(new widgets::SweepPanel),
-      plot_(new widgets::PlotPanel),
-      surface_(new widgets::SurfacePanel),
-      results_(new widgets::ResultsPanel),
+      plot_(new widgets::PlotPanel(result_model_)),
+      surface_(new widgets::SurfacePanel(result_model_)),
+      results_(new widgets::ResultsPanel(result_model_)),
       run_bar_(new widgets::RunBar),
       tabs_(new QTabWidget) {
   // Left: the scenario, one panel per feature, scrolling as one column.
@@ -97,59 +98,49 @@ MainWindow::MainWindow(QWidget* parent)
   splitter->addWidget(right);
   splitter->setStretchFactor(1, 1);
   setCentralWidget(splitter);
+  statusBar();  // made now, not with the first message, which would shrink the window's content
   setAcceptDrops(true);
   buildMenus();
 
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(model_, &widgets::ScenarioModel::scenarioReplaced, this, &MainWindow::updateTitle);  // New drops the file name
+  connect(model_, &widgets::ScenarioModel::scenarioChanged, result_model_, &widgets::ResultModel::scenarioEdited);
   connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
   connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
   connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
   connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
   connect(run_bar_, &widgets::RunBar::cancelRequested, controller_, &widgets::RunController::cancel);
-  connect(controller_, &widgets::RunController::started, this, [this] { run_bar_->setBusy(true); });
+  connect(controller_, &widgets::RunController::started, this, [this] {
+    result_model_->computationStarted();
+    run_bar_->setBusy(true);
+    showStatus({});  // the last computation's "finished" is not this one's
+  });
   connect(controller_, &widgets::RunController::progress, run_bar_, &widgets::RunBar::showProgress);
   connect(controller_, &widgets::RunController::runFinished, this, [this](const StudyResult& r) {
-    last_run_ = r;
-    sweep_is_latest_ = false;
-    results_->showStudy(r);
+    result_model_->setRun(r);
     tabs_->setCurrentWidget(results_);
-    statusBar()->showMessage(tr("Run finished: %1 trials in %2 s%3").arg(r.trials_done).arg(r.elapsed_s, 0, 'f', 2)
-                                 .arg(r.cancelled ? tr(" (cancelled)") : QString()));
+    showEnded(r.cancelled);
   });
   connect(controller_, &widgets::RunController::sweepStarted, this, [this](const SweepResult& frame) {
-    sweep_ = frame;
-    sweep_ready_ = 0;
+    result_model_->beginSweep(frame);
     tabs_->setCurrentWidget(frame.spec.second ? static_cast<QWidget*>(surface_) : plot_);
   });
-  connect(controller_, &widgets::RunController::sweepPointReady, this, [this](int index, const SweepPoint& point) {
-    if (!sweep_) return;
-    sweep_->points[static_cast<std::size_t>(index)] = point;
-    sweep_ready_ = static_cast<std::size_t>(index) + 1;  // points arrive in order
-    if (!sweep_redraw_.isActive()) sweep_redraw_.start();
-  });
+  connect(controller_, &widgets::RunController::sweepPointReady, result_model_, &widgets::ResultModel::addSweepPoint);
   connect(controller_, &widgets::RunController::sweepFinished, this, [this](const SweepResult& result) {
-    sweep_ = result;
-    sweep_is_latest_ = true;
-    sweep_ready_ = result.points.size();
-    sweep_redraw_.stop();
-    showSweepProgress();
-    statusBar()->showMessage(tr("Sweep finished: %1 points in %2 s%3").arg(result.points.size()).arg(result.elapsed_s, 0, 'f', 2)
-                                 .arg(result.cancelled ? tr(" (cancelled)") : QString()));
+    result_model_->finishSweep(result);
+    showEnded(result.cancelled);
   });
   connect(controller_, &widgets::RunController::failed, this, [this](const QString& message) {
+    run_bar_->showIdle();
     run_bar_->showMessage(message);
-    statusBar()->showMessage(message);
+    showStatus([message] { return message; });  // the core's message: English by contract
   });
   connect(controller_, &widgets::RunController::idle, this, [this] {
     run_bar_->setBusy(false);
     updateAllowed();
   });
-  connect(tabs_, &QTabWidget::currentChanged, this, [this] { refreshTab(tabs_->currentWidget()); });
-  sweep_redraw_.setSingleShot(true);
-  sweep_redraw_.setInterval(100);
-  connect(&sweep_redraw_, &QTimer::timeout, this, &MainWindow::showSweepProgress);
 
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
@@ -225,6 +216,7 @@ void MainWindow::retranslate() {
   tabs_->setTabText(0, tr("Error vs parameter"));
   tabs_->setTabText(1, tr("3-D surface"));
   tabs_->setTabText(2, tr("Results table"));
+  if (status_message_) statusBar()->showMessage(status_message_());
   updateTitle();
   updateAllowed();
 }
@@ -277,26 +269,19 @@ void MainWindow::startSweep() {
   controller_->startSweep(model_->scenario(), *spec, monte_carlo_->estimators(), monte_carlo_->threads());
 }
 
-void MainWindow::showSweepProgress() {
-  if (!sweep_) return;
-  // Only the visible tab redraws now; the others catch up when shown (a surface render costs
-  // tens of ms with software OpenGL, and the event loop must not stall for all three at once).
-  stale_tabs_ = {plot_, surface_, results_};
-  refreshTab(tabs_->currentWidget());
+void MainWindow::showEnded(bool cancelled) {
+  run_bar_->showEnded(result_model_->trialsDone(), result_model_->trialsRequested(), cancelled);
+  showStatus([this] { return result_model_->endedMessage(); });
 }
 
-void MainWindow::refreshTab(QWidget* tab) {
-  const auto stale = std::find(stale_tabs_.begin(), stale_tabs_.end(), tab);
-  if (!sweep_ || stale == stale_tabs_.end()) return;
-  stale_tabs_.erase(stale);
-  if (tab == plot_) plot_->showSweep(*sweep_, sweep_ready_);
-  else if (tab == surface_) surface_->showSweep(*sweep_, sweep_ready_);
-  else if (tab == results_) results_->showSweep(*sweep_, sweep_ready_);
+void MainWindow::showStatus(std::function<QString()> message) {
+  status_message_ = std::move(message);
+  if (status_message_) statusBar()->showMessage(status_message_());
+  else statusBar()->clearMessage();
 }
 
 void MainWindow::loadPreset(const QString& name) {
   if (auto preset = find_preset(name.toStdString())) model_->setScenario(*preset);
-  updateTitle();
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -309,7 +294,6 @@ bool MainWindow::openFile(const QString& path) {
     return false;
   }
   rememberRecent(path);
-  updateTitle();
   return true;
 }
 
@@ -346,7 +330,7 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::exportResults(bool json) {
-  if (!last_run_ && !sweep_) {
+  if (result_model_->kind() == widgets::ResultModel::Kind::None) {
     QMessageBox::information(this, tr("Export results"), tr("No results yet: press Run or Sweep."));
     return;
   }
@@ -357,12 +341,13 @@ void MainWindow::exportResults(bool json) {
 }
 
 bool MainWindow::exportResultsTo(const QString& path, bool json) {
-  const bool sweep = sweep_is_latest_ && sweep_;
-  if (!sweep && !last_run_) return false;
+  const auto run = result_model_->run();
+  const auto sweep = result_model_->sweep();
+  if (!run && !sweep) return false;
   std::ostringstream text;
-  if (json) text << (sweep ? sweep_document(*sweep_) : run_document(*last_run_)).dump(2) << "\n";
-  else if (sweep) write_sweep_csv(text, *sweep_);
-  else write_run_csv(text, *last_run_);
+  if (json) text << (sweep ? sweep_document(*sweep) : run_document(*run)).dump(2) << "\n";
+  else if (sweep) write_sweep_csv(text, *sweep);
+  else write_run_csv(text, *run);
   std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
   out << text.str();
   return static_cast<bool>(out);

@@ -3,14 +3,9 @@
 // scenario files, presets, export and language. Logic lives in the panels and the core.
 #pragma once
 
-#include <optional>
-#include <vector>
+#include <functional>
 
 #include <QMainWindow>
-#include <QTimer>
-
-#include "compensim/monte_carlo.h"
-#include "compensim/sweep.h"
 
 class QMenu;
 class QTabWidget;
@@ -19,6 +14,7 @@ namespace compensim::widgets {
 class ColumnScrollArea;
 class MonteCarloPanel;
 class PlotPanel;
+class ResultModel;
 class ResultsPanel;
 class RunBar;
 class RunController;
@@ -38,6 +34,8 @@ class MainWindow : public QMainWindow {
 
   widgets::ScenarioModel* model() const { return model_; }
   widgets::RunController* controller() const { return controller_; }
+  /// The latest computation, which every result panel shows.
+  widgets::ResultModel* results() const { return result_model_; }
   widgets::MonteCarloPanel* monteCarloPanel() const { return monte_carlo_; }
   widgets::SweepPanel* sweepPanel() const { return sweep_panel_; }
   widgets::PlotPanel* plotPanel() const { return plot_; }
@@ -52,12 +50,9 @@ class MainWindow : public QMainWindow {
   bool openFile(const QString& path);
   bool saveTo(const QString& path);
   void setLanguage(const QString& code);  ///< "en", "uk" or "ru"
-  /// Writes the latest results (a sweep if one ran last, else the run) in the CLI's JSON
-  /// schema or CSV table; false if there are none or the file cannot be written.
+  /// Writes the latest results (the run or the sweep on screen) in the CLI's JSON schema or
+  /// CSV table; false if there are none or the file cannot be written.
   bool exportResultsTo(const QString& path, bool json);
-
-  const std::optional<StudyResult>& lastRun() const { return last_run_; }
-  const std::optional<SweepResult>& lastSweep() const { return sweep_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -72,17 +67,19 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void startRun();
   void startSweep();
-  void showSweepProgress();
-  void refreshTab(QWidget* tab);  ///< brings a stale result tab up to the latest sweep points
+  /// A computation ended (finished or cancelled): the run bar and the status bar say how.
+  void showEnded(bool cancelled);
+  /// Shows `message` in the status bar now and again, in the new language, after a switch.
+  void showStatus(std::function<QString()> message);
   bool maybeSave();
   bool saveAs();
   void exportResults(bool json);
-  bool sweep_is_latest_ = false;  ///< which of last_run_ / sweep_ finished last
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
 
   widgets::ScenarioModel* model_;
   widgets::RunController* controller_;
+  widgets::ResultModel* result_model_;
   widgets::MonteCarloPanel* monte_carlo_;
   widgets::SweepPanel* sweep_panel_;
   widgets::PlotPanel* plot_;
@@ -96,11 +93,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QMenu* language_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
-  std::optional<StudyResult> last_run_;
-  std::optional<SweepResult> sweep_;
-  std::size_t sweep_ready_ = 0;
-  QTimer sweep_redraw_;  ///< coalesces redraws while points stream in
-  std::vector<QWidget*> stale_tabs_;  ///< result tabs not yet showing the latest sweep points
+  std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };
 
 }  // namespace compensim::gui

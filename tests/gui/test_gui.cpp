@@ -39,12 +39,14 @@
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "event_loop_probe.h"
+#include "gui_test_helpers.h"
 #include "gui_test_main.h"
 #include "main_window.h"
 #include "nice_range.h"
 #include "opengl_renderer.h"
 #include "error_plot.h"
 #include "plot_panel.h"
+#include "result_model.h"
 #include "results_panel.h"
 #include "run_bar.h"
 #include "run_controller.h"
@@ -53,34 +55,7 @@
 
 using namespace compensim;
 using namespace compensim::gui;
-
-namespace {
-
-/// Types into a scenario field as a user would.
-void type_into(MainWindow& w, const char* path, const QString& text) {
-  auto* edit = w.findChild<QLineEdit*>(QString::fromLatin1(path));
-  ASSERT_NE(edit, nullptr) << path;
-  edit->selectAll();
-  QTest::keyClick(edit, Qt::Key_Backspace);
-  QTest::keyClicks(edit, text);
-}
-
-bool wait_idle(MainWindow& w, int timeout_ms = 60000) {
-  if (!w.controller()->isRunning()) return true;
-  QSignalSpy idle(w.controller(), &widgets::RunController::idle);
-  return idle.wait(timeout_ms);
-}
-
-/// The table cell (column) of one estimator × view × quantity row, as the exact double.
-double table_value(const QTableWidget* table, const QString& estimator, const QString& view, const QString& quantity, int column) {
-  for (int r = 0; r < table->rowCount(); ++r)
-    if (table->item(r, 0)->text() == estimator && table->item(r, 1) && table->item(r, 1)->text() == view &&
-        table->item(r, 2) && table->item(r, 2)->text() == quantity)
-      return table->item(r, column)->data(Qt::UserRole).value<double>();
-  return std::nan("");
-}
-
-}  // namespace
+using namespace compensim::gui::testing;
 
 TEST(Gui, RunShowsTheCoresNumbersForTheSameSeed) {
   MainWindow w;
@@ -213,10 +188,10 @@ TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {
   ASSERT_TRUE(idle.wait(10000));
   const double cancel_ms = cancel_to_idle.nsecsElapsed() / 1e6;
   probe.stop();
-  ASSERT_TRUE(w.lastRun().has_value());
-  EXPECT_TRUE(w.lastRun()->cancelled);
-  EXPECT_LT(w.lastRun()->trials_done, 500000000u);
-  EXPECT_GT(w.lastRun()->trials_done, 0u);
+  ASSERT_TRUE(w.results()->run());
+  EXPECT_TRUE(w.results()->run()->cancelled);
+  EXPECT_LT(w.results()->run()->trials_done, 500000000u);
+  EXPECT_GT(w.results()->run()->trials_done, 0u);
   EXPECT_TRUE(w.runBar()->runButton()->isEnabled());
   // Figures for the README (measured, not asserted: wall-clock limits make flaky tests).
   std::printf("[probe] cancel to idle: %.1f ms; longest event-loop gap during the run: %.1f ms\n", cancel_ms,

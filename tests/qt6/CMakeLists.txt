@@ -21,9 +21,12 @@ add_subdirectory(${ROOT}/core core)
 add_library(qt_only_widgets STATIC
   ${ROOT}/widgets/common/column_scroll_area.cpp
   ${ROOT}/widgets/common/event_loop_probe.cpp
+  ${ROOT}/widgets/common/redraw_when_shown.cpp
   ${ROOT}/widgets/plots/opengl_renderer.cpp
   ${ROOT}/widgets/plots/param_labels.cpp
   ${ROOT}/widgets/plots/sweep_series.cpp
+  ${ROOT}/widgets/results/result_caption.cpp
+  ${ROOT}/widgets/results/result_model.cpp
   ${ROOT}/widgets/results/results_panel.cpp
   ${ROOT}/widgets/results/results_panel.ui
   ${ROOT}/widgets/run/background_priority.cpp

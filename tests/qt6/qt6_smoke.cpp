@@ -12,6 +12,7 @@
 
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
+#include "result_model.h"
 #include "results_panel.h"
 #include "run_bar.h"
 #include "run_controller.h"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   column->addWidget(new widgets::MonteCarloPanel(&model));
   column->addWidget(new widgets::SweepPanel);
   column->addWidget(new widgets::RunBar);
-  auto* results = new widgets::ResultsPanel;
+  widgets::ResultModel latest;
+  auto* results = new widgets::ResultsPanel(&latest);
   column->addWidget(results);
   window.show();
 
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
   std::optional<StudyResult> shown;
   QObject::connect(&controller, &widgets::RunController::runFinished, [&](const StudyResult& r) {
     shown = r;
-    results->showStudy(r);
+    latest.setRun(r);
   });
   QEventLoop wait;
   QObject::connect(&controller, &widgets::RunController::idle, &wait, &QEventLoop::quit);

@@ -13,11 +13,15 @@
 #include <QVBoxLayout>
 
 #include "param_labels.h"
+#include "redraw_when_shown.h"
+#include "result_caption.h"
+#include "result_model.h"
 
 namespace compensim::widgets {
 
-PlotPanel::PlotPanel(QWidget* parent)
-    : QWidget(parent), plot_(new ErrorPlot), view_(new QComboBox), slice_(new QComboBox), log_(new QCheckBox),
+PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
+    : QWidget(parent), results_(results), caption_(new ResultCaption),
+      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })), plot_(new ErrorPlot), view_(new QComboBox), slice_(new QComboBox), log_(new QCheckBox),
       save_(new QPushButton), quantity_row_(new QHBoxLayout) {
   auto* column = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
@@ -27,8 +31,10 @@ PlotPanel::PlotPanel(QWidget* parent)
   controls->addWidget(slice_);
   controls->addWidget(log_);
   controls->addWidget(save_);
+  column->addWidget(caption_);
   column->addLayout(controls);
   column->addWidget(plot_, 1);
+  caption_->setModel(results_);
   plot_->enableInteraction();
   plot_->setObjectName(QStringLiteral("error-plot"));
   view_->setObjectName(QStringLiteral("plot-view"));
@@ -51,6 +57,7 @@ PlotPanel::PlotPanel(QWidget* parent)
                                                       tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
     if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save plot"), tr("Cannot write %1").arg(path));
   });
+  connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
 }
 
@@ -69,17 +76,15 @@ void PlotPanel::rebuildQuantityBoxes() {
   }
 }
 
-void PlotPanel::showSweep(const SweepResult& sweep, std::size_t ready) {
-  const bool new_sweep = !sweep_ || sweep_->spec.first.path != sweep.spec.first.path ||
-                         (sweep_->spec.second.has_value() != sweep.spec.second.has_value());
-  sweep_ = sweep;
-  ready_ = ready;
-  if (new_sweep) {
+void PlotPanel::showLatest() {
+  const auto sweep = results_->sweep();
+  if (sweep && shown_serial_ != results_->serial()) {
+    shown_serial_ = results_->serial();
     fillSliceLabels();
     const QSignalBlocker block(slice_);
     slice_->setCurrentIndex(0);  // a new sweep starts at the first slice
-    slice_->setVisible(sweep.spec.second.has_value());
   }
+  slice_->setVisible(sweep && sweep->spec.second);
   redraw();
 }
 
@@ -87,19 +92,36 @@ void PlotPanel::fillSliceLabels() {
   const QSignalBlocker block(slice_);
   const int keep = slice_->currentIndex();
   slice_->clear();
-  if (!sweep_ || !sweep_->spec.second) return;
-  const FieldLabel y = fieldLabel(sweep_->spec.second->path);
-  for (double v : sweep_->spec.second->values) slice_->addItem(y.withValue(QString::number(v)));
+  const auto sweep = results_->sweep();
+  if (!sweep || !sweep->spec.second) return;
+  const FieldLabel y = fieldLabel(sweep->spec.second->path);
+  for (double v : sweep->spec.second->values) slice_->addItem(y.withValue(QString::number(v)));
   slice_->setCurrentIndex(std::clamp(keep, 0, slice_->count() - 1));
 }
 
 void PlotPanel::redraw() {
-  if (!sweep_) return;
+  const auto sweep = results_->sweep();
+  if (!sweep) {  // no computation yet, or the latest is a run: nothing of it to plot
+    plot_->setEmptyText(results_->kind() == ResultModel::Kind::Run ? runText() : hintText());
+    plot_->clearSweep();
+    return;
+  }
   std::vector<std::string> quantities;
   for (const auto& [q, box] : quantity_boxes_)
     if (box->isChecked()) quantities.push_back(q);
-  plot_->setSweep(*sweep_, static_cast<ResultView>(view_->currentData().toInt()), quantities, ready_,
+  plot_->setSweep(*sweep, static_cast<ResultView>(view_->currentData().toInt()), quantities, results_->pointsArrived(),
                   static_cast<std::size_t>(std::max(0, slice_->currentIndex())));
+}
+
+QString PlotPanel::hintText() const {
+  return tr("No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
+            "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
+            "study, and the error of each quantity appears here against that parameter.");
+}
+
+QString PlotPanel::runText() const {
+  return tr("The latest computation is a single run: its numbers are in the Results table.\n\n"
+            "Press Sweep to plot the error against a parameter here.");
 }
 
 bool PlotPanel::saveTo(const QString& path) const { return plot_->exportTo(path, plot_->size().expandedTo({900, 560})); }
@@ -108,9 +130,6 @@ void PlotPanel::retranslate() {
   for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
   log_->setText(tr("log y"));
   save_->setText(tr("Save plot…"));
-  plot_->setEmptyText(tr("No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
-                         "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
-                         "study, and the error of each quantity appears here against that parameter."));
   fillSliceLabels();
   redraw();
 }

@@ -1,8 +1,9 @@
 // The error-against-parameter plot with its controls: chained or per-stage view, which
-// quantities, log or linear y, the slice of a 2-D sweep, and Save as PNG/SVG/PDF.
+// quantities, log or linear y, the slice of a 2-D sweep, and Save as PNG/SVG/PDF. It plots the
+// latest computation of a ResultModel when that is a sweep, and says what it is either way.
 #pragma once
 
-#include <optional>
+#include <cstdint>
 #include <vector>
 
 #include <QWidget>
@@ -17,13 +18,15 @@ class QPushButton;
 
 namespace compensim::widgets {
 
+class RedrawWhenShown;
+class ResultCaption;
+class ResultModel;
+
 class PlotPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit PlotPanel(QWidget* parent = nullptr);
-  /// Shows a sweep whose first `ready` points have arrived (call again as more arrive).
-  void showSweep(const SweepResult& sweep, std::size_t ready);
+  explicit PlotPanel(const ResultModel* results, QWidget* parent = nullptr);
   ErrorPlot* plot() const { return plot_; }
   QComboBox* viewBox() const { return view_; }
   QCheckBox* logBox() const { return log_; }
@@ -37,8 +40,17 @@ class PlotPanel : public QWidget {
   void rebuildQuantityBoxes();
   /// The second parameter's values in the slice selector, in the current language.
   void fillSliceLabels();
+  /// Follows the model: a new sweep resets the slice selector; anything but a sweep clears the plot.
+  void showLatest();
   void redraw();
   void retranslate();
+  QString hintText() const;  ///< before the first computation: how to make a sweep
+  QString runText() const;   ///< when the latest computation is a run
+
+  const ResultModel* results_;
+  ResultCaption* caption_;
+  RedrawWhenShown* redraw_;
+  std::uint64_t shown_serial_ = 0;  ///< the sweep the slice selector lists
 
   ErrorPlot* plot_;
   QComboBox* view_;
@@ -47,8 +59,6 @@ class PlotPanel : public QWidget {
   QPushButton* save_;
   QHBoxLayout* quantity_row_;
   std::vector<std::pair<std::string, QCheckBox*>> quantity_boxes_;
-  std::optional<SweepResult> sweep_;
-  std::size_t ready_ = 0;
 };
 
 }  // namespace compensim::widgets

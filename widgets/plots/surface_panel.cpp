@@ -18,17 +18,23 @@
 
 #include "opengl_renderer.h"
 #include "param_labels.h"
+#include "redraw_when_shown.h"
+#include "result_caption.h"
+#include "result_model.h"
 
 namespace compensim::widgets {
 
-SurfacePanel::SurfacePanel(QWidget* parent)
-    : QWidget(parent), column_(new QVBoxLayout(this)), estimator_(new QComboBox), quantity_(new QComboBox),
+SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
+    : QWidget(parent), results_(results), caption_(new ResultCaption),
+      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })), column_(new QVBoxLayout(this)), estimator_(new QComboBox), quantity_(new QComboBox),
       save_(new QPushButton), hint_(new QLabel) {
   auto* controls = new QHBoxLayout;
   controls->addWidget(estimator_);
   controls->addWidget(quantity_);
   controls->addStretch(1);
   controls->addWidget(save_);
+  column_->addWidget(caption_);
+  caption_->setModel(results_);
   column_->addLayout(controls);
   hint_->setAlignment(Qt::AlignCenter);
   hint_->setWordWrap(true);
@@ -44,6 +50,7 @@ SurfacePanel::SurfacePanel(QWidget* parent)
     const QString path = QFileDialog::getSaveFileName(this, tr("Save 3-D view"), QString(), tr("PNG image (*.png)"));
     if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save 3-D view"), tr("Cannot write %1").arg(path));
   });
+  connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
 }
 
@@ -56,12 +63,18 @@ void SurfacePanel::createView() {
   if (isSoftwareRenderer(defaultOpenGLRenderer())) window->SetMultiSamples(0);  // see opengl_renderer.h
   view_->setRenderWindow(window);
   view_->renderWindow()->AddRenderer(scene_.renderer());
-  column_->replaceWidget(hint_, view_);
-  hint_->hide();
+  column_->addWidget(view_, 1);
+  showHint(false);
+}
+
+void SurfacePanel::showHint(bool hint) {
+  hint_->setVisible(hint);
+  if (view_) view_->setVisible(!hint);
 }
 
 void SurfacePanel::prepareView(const SweepSpec& spec) {
   createView();
+  showHint(false);
   scene_.setFlatGrid(spec, titles(spec));
   view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
   // The window's first composition with an OpenGL widget in it is slow too (≈ 0.2 s with
@@ -78,23 +91,28 @@ SurfaceTitles SurfacePanel::titles(const SweepSpec& spec) const {
           (quantityLabel(q) + tr(" error, %")).toStdString()};
 }
 
-void SurfacePanel::showSweep(const SweepResult& sweep, std::size_t ready) {
-  sweep_ = sweep;
-  ready_ = ready;
-  if (!sweep.spec.second) return;
+void SurfacePanel::showLatest() {
+  const auto sweep = results_->sweep();
+  if (!sweep || !sweep->spec.second) {  // a run, a 1-D sweep or nothing: no surface of it
+    pending_render_.stop();
+    showHint(true);
+    return;
+  }
   createView();
+  showHint(false);
   // Always through the timer, even for the last point: the render then runs as a timer event of
   // its own, not chained behind the queued events it arrived with (the event loop breathes).
-  const bool complete = ready >= sweep.points.size();
+  const bool complete = results_->pointsArrived() >= sweep->points.size();
   const qint64 wait_ms = complete || !since_render_.isValid() ? 0 : kStreamingRenderInterval_ms - since_render_.elapsed();
   if (complete || !pending_render_.isActive()) pending_render_.start(static_cast<int>(std::max<qint64>(0, wait_ms)));
 }
 
 void SurfacePanel::redraw() {
-  if (!sweep_ || !sweep_->spec.second || !view_) return;
+  const auto sweep = results_->sweep();
+  if (!sweep || !sweep->spec.second || !view_) return;
   since_render_.start();
-  SweepResult shown = *sweep_;
-  shown.points.resize(std::min(ready_, shown.points.size()));  // only what has arrived
+  SweepResult shown = *sweep;
+  shown.points.resize(std::min(results_->pointsArrived(), shown.points.size()));  // only what has arrived
   const std::string q = quantity_->currentData().toString().toStdString();
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
                       titles(shown.spec)) == 0)
@@ -117,7 +135,7 @@ void SurfacePanel::retranslate() {
   hint_->setText(tr("Run a sweep with a second parameter to see the error surface here."));
   estimator_->setToolTip(tr("Estimator"));
   quantity_->setToolTip(tr("Quantity"));
-  if (sweep_) redraw();  // the axis titles follow the language
+  redraw();  // the axis titles follow the language
 }
 
 void SurfacePanel::changeEvent(QEvent* event) {

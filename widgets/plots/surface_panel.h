@@ -1,10 +1,12 @@
 // The 3-D error surface of a two-parameter sweep in a QVTKOpenGLNativeWidget (rotate: left
 // drag, zoom: wheel), with the estimator and quantity to show, and Save as PNG. The VTK widget
-// is created on first use, so windows that never show a surface never need OpenGL.
+// is created on first use, so windows that never show a surface never need OpenGL. It shows the
+// latest computation of a ResultModel when that is a two-parameter sweep, and says what it is
+// either way.
 #pragma once
 
+#include <cstdint>
 #include <memory>
-#include <optional>
 
 #include <QElapsedTimer>
 #include <QTimer>
@@ -21,13 +23,16 @@ class QVTKOpenGLNativeWidget;
 
 namespace compensim::widgets {
 
+class RedrawWhenShown;
+class ResultCaption;
+class ResultModel;
+
 class SurfacePanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit SurfacePanel(QWidget* parent = nullptr);
+  explicit SurfacePanel(const ResultModel* results, QWidget* parent = nullptr);
   ~SurfacePanel() override;
-  void showSweep(const SweepResult& sweep, std::size_t ready);
   bool saveTo(const QString& path);
   /// Creates the VTK view and paints it once now. OpenGL's first initialisation is slow under
   /// software rendering (≈ 0.5 s with llvmpipe), so the window calls this when a two-parameter
@@ -39,8 +44,12 @@ class SurfacePanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  /// Follows the model: schedules a render of a 2-D sweep, or shows the hint for anything else.
+  void showLatest();
   void redraw();
   void retranslate();
+  /// The hint instead of the 3-D view (no two-parameter sweep to show), or the view.
+  void showHint(bool hint);
   void createView();
   SurfaceTitles titles(const SweepSpec& spec) const;
 
@@ -48,6 +57,9 @@ class SurfacePanel : public QWidget {
   /// kStreamingRenderInterval_ms; the last point renders at the next turn of the event loop.
   static constexpr int kStreamingRenderInterval_ms = 400;
 
+  const ResultModel* results_;
+  ResultCaption* caption_;
+  RedrawWhenShown* redraw_;
   QVBoxLayout* column_;
   QComboBox* estimator_;
   QComboBox* quantity_;
@@ -55,8 +67,6 @@ class SurfacePanel : public QWidget {
   QLabel* hint_;
   QVTKOpenGLNativeWidget* view_ = nullptr;
   SurfaceScene scene_;
-  std::optional<SweepResult> sweep_;
-  std::size_t ready_ = 0;
   QTimer pending_render_;
   QElapsedTimer since_render_;
 };

@@ -12,6 +12,9 @@
 
 #include "compensim/result_views.h"
 #include "param_labels.h"
+#include "redraw_when_shown.h"
+#include "result_model.h"
+#include "sweep_series.h"
 #include "ui_results_panel.h"
 
 namespace compensim::widgets {
@@ -34,56 +37,78 @@ QTableWidgetItem* text_cell(const QString& text) {
 
 }  // namespace
 
-ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::ResultsPanel>()) {
+ResultsPanel::ResultsPanel(const ResultModel* results, QWidget* parent)
+    : QWidget(parent), ui_(std::make_unique<Ui::ResultsPanel>()), results_(results),
+      redraw_(new RedrawWhenShown(this, [this] { redraw(); })) {
   ui_->setupUi(this);
   ui_->table->setObjectName(QStringLiteral("results-table"));
+  ui_->caption->setModel(results_);
   connect(ui_->copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(tableText()); });
   connect(ui_->point, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &ResultsPanel::showPoint);
-  retranslate();
+  connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
+  redraw();
 }
 
 ResultsPanel::~ResultsPanel() = default;
 
 QTableWidget* ResultsPanel::table() const { return ui_->table; }
 
-void ResultsPanel::showStudy(const StudyResult& result) {
-  study_ = result;
-  sweep_.reset();
-  ui_->point->setVisible(false);
-  ui_->caption->setText(tr("%1: %2 trials, seed %3, %4 s").arg(QString::fromStdString(result.scenario.name)).arg(result.trials_done)
-                            .arg(result.scenario.seed).arg(result.elapsed_s, 0, 'f', 2) +
-                        (result.cancelled ? tr(" (cancelled)") : QString()));
-  fill(result);
-}
-
-void ResultsPanel::showSweep(const SweepResult& sweep, std::size_t ready) {
+void ResultsPanel::redraw() {
   QComboBox* point = ui_->point;
-  const int keep = point->currentIndex();
-  study_.reset();
-  sweep_ = sweep;
-  ready_ = ready;
+  const auto sweep = results_->sweep();
+  point->setVisible(static_cast<bool>(sweep));
+  if (results_->run()) fill(*results_->run());
+  if (!sweep) {
+    if (!results_->run()) ui_->table->setRowCount(0);
+    return;
+  }
+  // While the same sweep streams in, the point the user picked stays picked; a new one starts
+  // at its first point.
+  const bool same_sweep = shown_serial_ == results_->serial();
+  shown_serial_ = results_->serial();
+  const int keep = same_sweep ? point->currentIndex() : 0;
   const QSignalBlocker block(point);
   point->clear();
-  const FieldLabel x = fieldLabel(sweep.spec.first.path);
-  for (std::size_t i = 0; i < std::min(ready, sweep.points.size()); ++i) {
-    const SweepPoint& p = sweep.points[i];
+  const FieldLabel x = fieldLabel(sweep->spec.first.path);
+  for (std::size_t i = 0; i < std::min(results_->pointsArrived(), sweep->points.size()); ++i) {
+    const SweepPoint& p = sweep->points[i];
     QString label = x.withValue(QString::number(p.value));
-    if (p.value2) label += QStringLiteral(", ") + fieldLabel(sweep.spec.second->path).withValue(QString::number(*p.value2));
+    if (p.value2) label += QStringLiteral(", ") + fieldLabel(sweep->spec.second->path).withValue(QString::number(*p.value2));
+    switch (point_state(p)) {
+      case PointState::NotComputed: label = tr("%1 (not computed)").arg(label); break;
+      case PointState::Partial:
+        label = tr("%1 (cancelled after %2 of %3 trials)").arg(label).arg(p.result.trials_done).arg(p.result.scenario.trials);
+        break;
+      case PointState::Computed:
+      case PointState::Degenerate: break;
+    }
     point->addItem(label);
   }
-  point->setVisible(true);
-  ui_->caption->setText(tr("Sweep: %1 of %2 points").arg(std::min(ready, sweep.points.size())).arg(sweep.points.size()));
   const int index = keep >= 0 && keep < point->count() ? keep : point->count() - 1;
   point->setCurrentIndex(index);
   showPoint(index);
 }
 
 void ResultsPanel::showPoint(int index) {
-  if (sweep_ && index >= 0 && static_cast<std::size_t>(index) < sweep_->points.size())
-    fill(sweep_->points[static_cast<std::size_t>(index)].result);
+  const auto sweep = results_->sweep();
+  if (!sweep || index < 0 || static_cast<std::size_t>(index) >= std::min(results_->pointsArrived(), sweep->points.size())) {
+    ui_->table->setRowCount(0);
+    return;
+  }
+  const SweepPoint& p = sweep->points[static_cast<std::size_t>(index)];
+  if (point_state(p) == PointState::NotComputed) fillNote(tr("not computed: the sweep was cancelled before this point ran"));
+  else fill(p.result);
+}
+
+void ResultsPanel::fillNote(const QString& note) {
+  ui_->table->clearSpans();
+  ui_->table->setRowCount(1);
+  ui_->table->setItem(0, 0, text_cell(note));
+  ui_->table->setSpan(0, 0, 1, ui_->table->columnCount());
 }
 
 void ResultsPanel::fill(const StudyResult& result) {
+  ui_->table->clearSpans();
   ui_->table->setRowCount(0);
   for (const EstimatorResult& e : result.estimators) {
     if (!e.degenerate.empty()) {
@@ -135,20 +160,12 @@ QString ResultsPanel::tableText() const {
   return text;
 }
 
-void ResultsPanel::retranslate() {
-  ui_->retranslateUi(this);  // headers, button, tool tips
-  if (sweep_) {
-    const SweepResult shown = *sweep_;
-    showSweep(shown, ready_);
-  } else if (study_) {
-    const StudyResult shown = *study_;
-    showStudy(shown);
-  }
-  else ui_->caption->setText(tr("No results yet: press Run or Sweep."));
-}
-
 void ResultsPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
+  // Headers, button and tool tips; what is shown is built from translated labels: rebuilt too.
+  if (event->type() == QEvent::LanguageChange) {
+    ui_->retranslateUi(this);
+    redraw();
+  }
   QWidget::changeEvent(event);
 }
 

@@ -1,15 +1,15 @@
 // Every quantity × estimator of one study: true, mean, bias, std, relative RMS % and its 95 %
-// interval, chained and per stage; copy to the clipboard as tab-separated text. For a sweep,
-// a selector picks the point shown. The layout is results_panel.ui (Qt Designer).
+// interval, chained and per stage; copy to the clipboard as tab-separated text. It shows the
+// latest computation of a ResultModel: a run, or a sweep whose point a selector picks. The
+// layout is results_panel.ui (Qt Designer).
 #pragma once
 
+#include <cstdint>
 #include <memory>
-#include <optional>
 
 #include <QWidget>
 
 #include "compensim/monte_carlo.h"
-#include "compensim/sweep.h"
 
 class QTableWidget;
 
@@ -17,16 +17,15 @@ namespace compensim::widgets {
 namespace Ui {
 class ResultsPanel;
 }
+class RedrawWhenShown;
+class ResultModel;
 
 class ResultsPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit ResultsPanel(QWidget* parent = nullptr);
+  explicit ResultsPanel(const ResultModel* results, QWidget* parent = nullptr);
   ~ResultsPanel() override;
-  void showStudy(const StudyResult& result);
-  /// A sweep: the point selector lists its points; `ready` of them have arrived.
-  void showSweep(const SweepResult& sweep, std::size_t ready);
   QTableWidget* table() const;
   /// The table as tab-separated text (what Copy puts on the clipboard).
   QString tableText() const;
@@ -35,15 +34,17 @@ class ResultsPanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  /// Rebuilds the point selector and the table from the model.
+  void redraw();
   void fill(const StudyResult& result);
   void showPoint(int index);
-  /// Everything shown is built from translated labels: a language change rebuilds it.
-  void retranslate();
+  /// A row across the table in place of numbers (a point a cancelled sweep never reached).
+  void fillNote(const QString& note);
 
   std::unique_ptr<Ui::ResultsPanel> ui_;
-  std::optional<StudyResult> study_;  ///< what is shown: a study, or a sweep's points
-  std::optional<SweepResult> sweep_;
-  std::size_t ready_ = 0;
+  const ResultModel* results_;
+  RedrawWhenShown* redraw_;
+  std::uint64_t shown_serial_ = 0;  ///< the computation the point selector lists
 };
 
 }  // namespace compensim::widgets

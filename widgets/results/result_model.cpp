@@ -1,0 +1,170 @@
+#include "result_model.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "sweep_series.h"
+
+namespace compensim::widgets {
+namespace {
+
+QString seconds(double s) { return QString::number(s, 'f', 2); }
+
+/// A scenario number as the sweep ran it: the base value, or "lo … hi" when an axis sweeps it
+/// (trials or seed can be swept like any other numeric field).
+QString as_swept(const SweepResult& sweep, const std::string& path, const QString& base_value) {
+  for (const SweepAxis* axis : {&sweep.spec.first, sweep.spec.second ? &*sweep.spec.second : nullptr})
+    if (axis && axis->path == path && !axis->values.empty()) {
+      const auto [lo, hi] = std::minmax_element(axis->values.begin(), axis->values.end());
+      return QString::number(*lo, 'g', 12) + QStringLiteral(" … ") + QString::number(*hi, 'g', 12);
+    }
+  return base_value;
+}
+
+}  // namespace
+
+ResultModel::ResultModel(QObject* parent) : QObject(parent) {
+  point_coalescing_.setSingleShot(true);
+  point_coalescing_.setInterval(kPointCoalescing_ms);
+  connect(&point_coalescing_, &QTimer::timeout, this, &ResultModel::changed);
+}
+
+void ResultModel::computationStarted() { edits_at_start_ = edits_; }
+
+void ResultModel::startComputation(Kind kind) {
+  kind_ = kind;
+  ++serial_;
+  stale_ = edits_ != edits_at_start_;  // edited while it ran: stale on arrival
+  point_coalescing_.stop();
+}
+
+void ResultModel::setRun(const StudyResult& result) {
+  run_ = std::make_shared<const StudyResult>(result);
+  sweep_.reset();
+  points_arrived_ = 0;
+  startComputation(Kind::Run);
+  emit changed();
+}
+
+void ResultModel::beginSweep(const SweepResult& frame) {
+  run_.reset();
+  sweep_ = std::make_shared<SweepResult>(frame);
+  points_arrived_ = 0;
+  sweep_finished_ = false;
+  startComputation(Kind::Sweep);
+  emit changed();
+}
+
+void ResultModel::addSweepPoint(int index, const SweepPoint& point) {
+  if (!sweep_ || sweep_finished_ || index < 0 || static_cast<std::size_t>(index) >= sweep_->points.size()) return;
+  sweep_->points[static_cast<std::size_t>(index)] = point;
+  points_arrived_ = std::max(points_arrived_, static_cast<std::size_t>(index) + 1);  // they arrive in order
+  if (!point_coalescing_.isActive()) point_coalescing_.start();
+}
+
+void ResultModel::finishSweep(const SweepResult& result) {
+  if (!sweep_) sweep_ = std::make_shared<SweepResult>();
+  *sweep_ = result;  // the same object: observers see more of the same sweep, not a new one
+  points_arrived_ = result.points.size();
+  sweep_finished_ = true;
+  stale_ = edits_ != edits_at_start_;
+  point_coalescing_.stop();
+  emit changed();
+}
+
+void ResultModel::scenarioEdited() {
+  ++edits_;
+  if (kind_ == Kind::None || stale_) return;
+  stale_ = true;
+  emit changed();
+}
+
+std::size_t ResultModel::pointsComputed() const {
+  if (!sweep_) return 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < std::min(points_arrived_, sweep_->points.size()); ++i) {
+    const PointState state = point_state(sweep_->points[i]);
+    n += state == PointState::Computed || state == PointState::Degenerate;
+  }
+  return n;
+}
+
+std::uint64_t ResultModel::trialsDone() const {
+  if (run_) return run_->trials_done;
+  if (!sweep_) return 0;
+  return std::accumulate(sweep_->points.begin(), sweep_->points.end(), std::uint64_t{0},
+                         [](std::uint64_t sum, const SweepPoint& p) { return sum + p.result.trials_done; });
+}
+
+std::uint64_t ResultModel::trialsRequested() const {
+  if (run_) return run_->scenario.trials;
+  if (!sweep_) return 0;
+  std::uint64_t sum = 0;
+  for (const SweepPoint& p : sweep_->points)
+    if (p.degenerate.empty()) sum += p.result.scenario.trials;  // a degenerate point runs none
+  return sum;
+}
+
+QString ResultModel::caption() const {
+  if (kind_ == Kind::Run) {
+    const StudyResult& r = *run_;
+    const QString name = QString::fromStdString(r.scenario.name);
+    if (r.cancelled)
+      return tr("Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s")
+          .arg(name)
+          .arg(r.trials_done)
+          .arg(r.scenario.trials)
+          .arg(r.scenario.seed)
+          .arg(seconds(r.elapsed_s));
+    return tr("Run of %1: %2 trials, seed %3, %4 s").arg(name).arg(r.trials_done).arg(r.scenario.seed).arg(seconds(r.elapsed_s));
+  }
+  if (kind_ == Kind::Sweep) {
+    const SweepResult& s = *sweep_;
+    const QString name = QString::fromStdString(s.base.name);
+    const QString trials = as_swept(s, "trials", QString::number(s.base.trials));
+    const QString seed = as_swept(s, "seed", QString::number(s.base.seed));
+    const auto total = static_cast<qulonglong>(s.points.size());
+    if (!sweep_finished_)
+      return tr("Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5")
+          .arg(name)
+          .arg(static_cast<qulonglong>(points_arrived_))
+          .arg(total)
+          .arg(trials, seed);
+    if (s.cancelled)
+      return tr("Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s")
+          .arg(name)
+          .arg(static_cast<qulonglong>(pointsComputed()))
+          .arg(total)
+          .arg(trials, seed, seconds(s.elapsed_s));
+    return tr("Sweep of %1: %2 points, %3 trials each, seed %4, %5 s").arg(name).arg(total).arg(trials, seed, seconds(s.elapsed_s));
+  }
+  return tr("No results yet: press Run or Sweep.");
+}
+
+QString ResultModel::staleNote() const {
+  if (!stale_ || kind_ == Kind::None) return {};
+  const std::string& name = kind_ == Kind::Run ? run_->scenario.name : sweep_->base.name;
+  return tr("Results of %1 — the scenario has changed since; run again.").arg(QString::fromStdString(name));
+}
+
+QString ResultModel::endedMessage() const {
+  if (kind_ == Kind::Run) {
+    const StudyResult& r = *run_;
+    if (r.cancelled)
+      return tr("Run cancelled: %1 of %2 trials in %3 s").arg(r.trials_done).arg(r.scenario.trials).arg(seconds(r.elapsed_s));
+    return tr("Run finished: %1 trials in %2 s").arg(r.trials_done).arg(seconds(r.elapsed_s));
+  }
+  if (kind_ == Kind::Sweep) {
+    const SweepResult& s = *sweep_;
+    const auto total = static_cast<qulonglong>(s.points.size());
+    if (s.cancelled)
+      return tr("Sweep cancelled: %1 of %2 points computed in %3 s")
+          .arg(static_cast<qulonglong>(pointsComputed()))
+          .arg(total)
+          .arg(seconds(s.elapsed_s));
+    return tr("Sweep finished: %1 points in %2 s").arg(total).arg(seconds(s.elapsed_s));
+  }
+  return {};
+}
+
+}  // namespace compensim::widgets
