@@ -25,6 +25,7 @@
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "param_labels.h"
 #include "plot_panel.h"
 #include "result_model.h"
 #include "results_panel.h"
@@ -195,6 +196,9 @@ void MainWindow::buildMenus() {
     connect(action, &QAction::triggered, this, [this, code = code] { setLanguage(code); });
   }
   help_menu_ = menuBar()->addMenu(QString());
+  connect(add_action(help_menu_, QT_TR_NOOP("The &accuracy limit…")), &QAction::triggered, this, [this] {
+    QMessageBox::information(this, tr("The accuracy limit"), widgets::boundExplanation());
+  });
   connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About compensim"),
                        tr("compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's "

@@ -77,6 +77,34 @@ QString quantityUnit(const std::string& q) {
   return std::string(quantity_unit(q)) == "uT" ? QStringLiteral("µT") : QString();
 }
 
+QString boundExplanation() {
+  return QCoreApplication::translate(
+      "compensim::FieldLabels",
+      "The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach "
+      "with these instruments and this measurement plan. It is computed from the model itself, not by Monte "
+      "Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all "
+      "the information in the readings.\n\nWith gaussian errors it is a true lower bound. With uniform errors "
+      "it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: "
+      "an estimator may then come slightly below it.\n\nIn an isolated stage view the curve is the limit of "
+      "the whole method, for reference: a stage fed the truth of the stages before it may go below it.");
+}
+
+QString estimatorSummary(EstimatorKind kind) {
+  switch (kind) {
+    case EstimatorKind::Paper: return QCoreApplication::translate("compensim::FieldLabels", "The paper's three-stage algorithm, literally");
+    case EstimatorKind::PaperPm:
+      return QCoreApplication::translate("compensim::FieldLabels", "The paper's variant: Pₘ from the 0° and 180° outputs");
+    case EstimatorKind::Refined:
+      return QCoreApplication::translate("compensim::FieldLabels", "Same readings, better algebra, stage by stage");
+    case EstimatorKind::Joint:
+      return QCoreApplication::translate(
+          "compensim::FieldLabels",
+          "All readings of all stages at once, with the angle errors' correlations taken into account; it reaches "
+          "the accuracy limit. No isolated stage results.");
+  }
+  return {};
+}
+
 QString viewLabel(ResultView view) {
   switch (view) {
     case ResultView::Chained: return QCoreApplication::translate("compensim::FieldLabels", "chained (whole method)");

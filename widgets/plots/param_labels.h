@@ -33,4 +33,11 @@ QString quantityUnit(const std::string& quantity);
 /// "chained (whole method)", "stage 1 isolated", …
 QString viewLabel(ResultView view);
 
+/// What the accuracy limit means and when it is only Gaussian-equivalent (docs/accuracy-limit.md),
+/// for tooltips and the Help menu.
+QString boundExplanation();
+
+/// One sentence on what an estimator does, for its tooltip.
+QString estimatorSummary(EstimatorKind kind);
+
 }  // namespace compensim::widgets

@@ -22,13 +22,14 @@ namespace compensim::widgets {
 PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
     : QWidget(parent), results_(results), caption_(new ResultCaption),
       redraw_(new RedrawWhenShown(this, [this] { showLatest(); })), plot_(new ErrorPlot), view_(new QComboBox), slice_(new QComboBox), log_(new QCheckBox),
-      save_(new QPushButton), quantity_row_(new QHBoxLayout) {
+      limit_(new QCheckBox), save_(new QPushButton), quantity_row_(new QHBoxLayout) {
   auto* column = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
   controls->addWidget(view_);
   controls->addLayout(quantity_row_);
   controls->addStretch(1);
   controls->addWidget(slice_);
+  controls->addWidget(limit_);
   controls->addWidget(log_);
   controls->addWidget(save_);
   column->addWidget(caption_);
@@ -41,6 +42,12 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   for (ResultView v : all_views()) view_->addItem(QString(), static_cast<int>(v));
   slice_->setVisible(false);
   log_->setChecked(true);
+  limit_->setObjectName(QStringLiteral("plot-show-limit"));
+  limit_->setChecked(plot_->boundVisible());
+  connect(limit_, &QCheckBox::toggled, this, [this](bool on) {
+    plot_->setBoundVisible(on);
+    redraw();
+  });
   plot_->setLogScale(true);
   rebuildQuantityBoxes();
   connect(view_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
@@ -129,6 +136,8 @@ bool PlotPanel::saveTo(const QString& path) const { return plot_->exportTo(path,
 void PlotPanel::retranslate() {
   for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
   log_->setText(tr("log y"));
+  limit_->setText(tr("limit"));
+  limit_->setToolTip(boundExplanation());
   save_->setText(tr("Save plot…"));
   fillSliceLabels();
   redraw();

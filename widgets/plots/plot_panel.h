@@ -30,6 +30,8 @@ class PlotPanel : public QWidget {
   ErrorPlot* plot() const { return plot_; }
   QComboBox* viewBox() const { return view_; }
   QCheckBox* logBox() const { return log_; }
+  /// Shows or hides the accuracy limit's curves.
+  QCheckBox* limitBox() const { return limit_; }
   /// Save the plot to `path` (PNG/SVG/PDF by suffix); false on error.
   bool saveTo(const QString& path) const;
 
@@ -56,6 +58,7 @@ class PlotPanel : public QWidget {
   QComboBox* view_;
   QComboBox* slice_;
   QCheckBox* log_;
+  QCheckBox* limit_;
   QPushButton* save_;
   QHBoxLayout* quantity_row_;
   std::vector<std::pair<std::string, QCheckBox*>> quantity_boxes_;

@@ -42,6 +42,7 @@ ResultsPanel::ResultsPanel(const ResultModel* results, QWidget* parent)
       redraw_(new RedrawWhenShown(this, [this] { redraw(); })) {
   ui_->setupUi(this);
   ui_->table->setObjectName(QStringLiteral("results-table"));
+  retranslateTips();
   ui_->caption->setModel(results_);
   connect(ui_->copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(tableText()); });
   connect(ui_->point, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &ResultsPanel::showPoint);
@@ -116,7 +117,7 @@ void ResultsPanel::fill(const StudyResult& result) {
       ui_->table->insertRow(row);
       ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
       ui_->table->setItem(row, 1, text_cell(tr("degenerate plan: %1").arg(QString::fromStdString(e.degenerate))));
-      ui_->table->setSpan(row, 1, 1, 9);
+      ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
       continue;
     }
     for (ResultView view : all_views())
@@ -138,9 +139,18 @@ void ResultsPanel::fill(const StudyResult& result) {
         ui_->table->setItem(row, 7, number_cell(summary->rel_rms_pct, 4));
         ui_->table->setItem(row, 8, number_cell(summary->ci95_low_pct, 4));
         ui_->table->setItem(row, 9, number_cell(summary->ci95_high_pct, 4));
+        // The accuracy limit belongs to the whole method's quantities (docs/accuracy-limit.md).
+        const double limit = view == ResultView::Chained ? result.bound.rel_pct(q) : nan;
+        ui_->table->setItem(row, 10, number_cell(limit, 4));
+        ui_->table->setItem(row, 11, number_cell(limit / summary->rel_rms_pct, 3));
       }
   }
   ui_->table->resizeColumnsToContents();
+}
+
+void ResultsPanel::retranslateTips() {
+  for (int column : {kLimitColumn, kEfficiencyColumn})
+    if (QTableWidgetItem* header = ui_->table->horizontalHeaderItem(column)) header->setToolTip(boundExplanation());
 }
 
 QString ResultsPanel::tableText() const {
@@ -164,6 +174,7 @@ void ResultsPanel::changeEvent(QEvent* event) {
   // Headers, button and tool tips; what is shown is built from translated labels: rebuilt too.
   if (event->type() == QEvent::LanguageChange) {
     ui_->retranslateUi(this);
+    retranslateTips();
     redraw();
   }
   QWidget::changeEvent(event);

@@ -29,6 +29,8 @@ class ResultsPanel : public QWidget {
   QTableWidget* table() const;
   /// The table as tab-separated text (what Copy puts on the clipboard).
   QString tableText() const;
+  /// The accuracy limit (%) and the efficiency (limit / RMS) of the chained rows.
+  static constexpr int kLimitColumn = 10, kEfficiencyColumn = 11;
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -40,6 +42,7 @@ class ResultsPanel : public QWidget {
   void showPoint(int index);
   /// A row across the table in place of numbers (a point a cancelled sweep never reached).
   void fillNote(const QString& note);
+  void retranslateTips();
 
   std::unique_ptr<Ui::ResultsPanel> ui_;
   const ResultModel* results_;

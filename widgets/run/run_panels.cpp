@@ -66,9 +66,7 @@ void MonteCarloPanel::retranslate() {
   threads_->setToolTip(tr("Results never depend on the thread count."));
   estimators_label_->setText(tr("Estimators"));
   for (const auto& [kind, box] : boxes_)
-    box->setToolTip(kind == EstimatorKind::Paper     ? tr("The paper's three-stage algorithm, literally")
-                    : kind == EstimatorKind::PaperPm ? tr("The paper's variant: Pₘ from the 0° and 180° outputs")
-                                                     : tr("Same readings, better algebra (METHOD.md §3)"));
+    box->setToolTip(estimatorSummary(kind));
 }
 
 void MonteCarloPanel::changeEvent(QEvent* event) {

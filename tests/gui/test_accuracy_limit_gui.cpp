@@ -1,0 +1,114 @@
+// The accuracy limit in the window: joint is chosen like the other estimators, the results
+// table carries the limit and the efficiency of the core's own bound, the error plot draws the
+// limit under the estimators' curves and hides it on request, and Help explains it.
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTest>
+
+#include "compensim/accuracy_limit.h"
+#include "compensim/presets.h"
+#include "error_plot.h"
+#include "gui_test_helpers.h"
+#include "main_window.h"
+#include "param_labels.h"
+#include "plot_panel.h"
+#include "results_panel.h"
+#include "run_bar.h"
+#include "run_panels.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+const QString kChained = QStringLiteral("chained (whole method)");
+
+TEST(AccuracyLimitGui, JointIsChosenLikeTheOthersAndTheTableShowsTheLimitAndEfficiency) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("4000"));
+  QCheckBox* joint = w.monteCarloPanel()->estimatorBox(EstimatorKind::Joint);
+  ASSERT_NE(joint, nullptr);
+  EXPECT_TRUE(joint->isChecked());
+  EXPECT_FALSE(joint->toolTip().isEmpty());
+  // Only paper and joint.
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::PaperPm)->setChecked(false);
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::Refined)->setChecked(false);
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 4000;
+  const StudyResult core = run_study(s, {EstimatorKind::Paper, EstimatorKind::Joint});
+  const AccuracyBound bound = accuracy_bound(s);
+  const QTableWidget* table = w.resultsPanel()->table();
+  const int limit = widgets::ResultsPanel::kLimitColumn, efficiency = widgets::ResultsPanel::kEfficiencyColumn;
+  EXPECT_EQ(table_value(table, "joint", kChained, "H, µT", 7), core.estimators[1].chained.H.rel_rms_pct);
+  EXPECT_EQ(table_value(table, "joint", kChained, "H, µT", limit), bound.rel_pct("H"));
+  EXPECT_EQ(table_value(table, "paper", kChained, "a", limit), bound.rel_pct("a"));
+  EXPECT_EQ(table_value(table, "paper", kChained, "a", efficiency), bound.rel_pct("a") / core.estimators[0].chained.a.rel_rms_pct);
+  EXPECT_EQ(table_value(table, "joint", kChained, "|(H, Z)|", limit), bound.field_rel_pct);
+  // Isolated rows have no limit of their own.
+  EXPECT_TRUE(std::isnan(table_value(table, "paper", "stage 3 isolated", "a", limit)));
+  // joint has no isolated rows at all.
+  EXPECT_TRUE(std::isnan(table_value(table, "joint", "stage 3 isolated", "a", 7)));
+  EXPECT_EQ(table->horizontalHeaderItem(limit)->toolTip(), widgets::boundExplanation());
+}
+
+TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHidesItOnRequest) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("3000"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60, 90"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+
+  Scenario s = *find_preset("small-object-paper");
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  const auto limit = plot->boundPoints("H");
+  // The bound exists at every value, 90° included: the plan is degenerate for the stage-wise
+  // estimators there, not unidentifiable.
+  ASSERT_EQ(limit.size(), 4);
+  const double steps[] = {30, 45, 60, 90};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(limit[i].x(), steps[i]);
+    EXPECT_EQ(limit[i].y(), accuracy_bound(with_number(s, "plan.stage1.alpha_step_deg", steps[i])).rel_pct("H"));
+  }
+  // Under every estimator's curve: paper sits above it, joint on it (within Monte Carlo noise).
+  const auto paper = plot->curvePoints(EstimatorKind::Paper, "H");
+  const auto joint = plot->curvePoints(EstimatorKind::Joint, "H");
+  ASSERT_EQ(paper.size(), 3);
+  ASSERT_EQ(joint.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GT(paper[i].y(), 1.5 * limit[i].y());
+    EXPECT_NEAR(joint[i].y(), limit[i].y(), 0.1 * limit[i].y());
+  }
+  // The checkbox hides and shows it again.
+  QCheckBox* box = w.plotPanel()->limitBox();
+  EXPECT_TRUE(box->isChecked());
+  box->click();
+  EXPECT_TRUE(plot->boundPoints("H").isEmpty());
+  EXPECT_EQ(plot->curvePoints(EstimatorKind::Paper, "H").size(), 3);
+  box->click();
+  EXPECT_EQ(plot->boundPoints("H").size(), 4);
+  // In an isolated view it stays, for the quantities that have a limit (stage 3: a, P).
+  w.plotPanel()->viewBox()->setCurrentIndex(3);
+  EXPECT_EQ(plot->boundPoints("a").size(), 4);
+}
+
+TEST(AccuracyLimitGui, HelpExplainsTheLimit) {
+  MainWindow w;
+  bool found = false;
+  for (QAction* action : w.findChildren<QAction*>())
+    found = found || action->text().contains(QStringLiteral("accuracy limit"));
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(widgets::boundExplanation().contains(QStringLiteral("gaussian")));
+  EXPECT_TRUE(w.plotPanel()->limitBox()->toolTip().contains(QStringLiteral("Cramér–Rao")));
+}
+
+}  // namespace
