@@ -75,7 +75,7 @@ struct Sums {
                   double u_a) {
     const double w = 1.0 / variance;
     const ParameterVector wJ = w * row.d_theta;
-    JJ.template selfadjointView<Eigen::Lower>().rankUpdate(row.d_theta, w);  // upper filled in finish()
+    add_lower(wJ, row.d_theta);
     const double wr = w * residual;
     Jr += residual * wJ;
     rr += wr * residual;
@@ -107,8 +107,8 @@ struct Sums {
     const ParameterVector wJ_on = inverse(1, 0) * off.d_theta + inverse(1, 1) * on.d_theta;
     const double wr_off = inverse(0, 0) * r_off + inverse(0, 1) * r_on;
     const double wr_on = inverse(1, 0) * r_off + inverse(1, 1) * r_on;
-    // Symmetric in total; only its lower triangle is kept (finish() mirrors it).
-    JJ.template triangularView<Eigen::Lower>() += off.d_theta * wJ_off.transpose() + on.d_theta * wJ_on.transpose();
+    add_lower(wJ_off, off.d_theta);
+    add_lower(wJ_on, on.d_theta);
     Jr += wr_off * off.d_theta + wr_on * on.d_theta;
     rr += r_off * wr_off + r_on * wr_on;
     UJ.noalias() += u_off * wJ_off.transpose() + u_on * wJ_on.transpose();
@@ -118,14 +118,22 @@ struct Sums {
     UU.noalias() += u_off * wu_off.transpose() + u_on * wu_on.transpose();
   }
 
+  /// JJ's lower triangle += x yᵀ's: the sum is symmetric, so half of it is enough (finish()
+  /// mirrors it), and plain loops beat Eigen's generic symmetric update at this size.
+  void add_lower(const ParameterVector& x, const ParameterVector& y) {
+    for (int j = 0; j < kParameterCount; ++j)
+      for (int i = j; i < kParameterCount; ++i) JJ(i, j) += x(i) * y(j);
+  }
+
   void finish(NormalEquations& out) const {
     // Woodbury: subtract the shared nuisances' part through the small SPD matrix I + Ũᵀ C_L⁻¹ Ũ.
-    const SharedMatrix M = SharedMatrix::Identity() + UU;
-    const Eigen::LLT<SharedMatrix> llt(M);
-    const SharedByParameter MUJ = llt.solve(UJ);
-    const SharedVector MUr = llt.solve(Ur);
-    InformationMatrix full = JJ.template selfadjointView<Eigen::Lower>();
-    out.information = full - UJ.transpose() * MUJ;
+    // M's eigenvalues are ≥ 1 (identity plus a PSD term), so its explicit inverse is accurate,
+    // and for a 3 × 3 matrix far cheaper than a factorisation with matrix right-hand sides.
+    const SharedMatrix M_inverse = (SharedMatrix::Identity() + UU).inverse();
+    const SharedByParameter MUJ = M_inverse * UJ;
+    const SharedVector MUr = M_inverse * Ur;
+    out.information = JJ.template selfadjointView<Eigen::Lower>();
+    out.information -= UJ.transpose() * MUJ;
     out.information = 0.5 * (out.information + out.information.transpose()).eval();
     out.gradient = Jr - UJ.transpose() * MUr;
     out.weighted_residual = rr - Ur.dot(MUr);
