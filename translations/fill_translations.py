@@ -7,6 +7,22 @@ import xml.etree.ElementTree as ET
 
 # source text -> (Ukrainian, Russian)
 T = {
+    # accuracy limit and the joint estimator
+    '%1 — limit (Cramér–Rao bound)': ('%1 — межа (межа Крамера–Рао)', '%1 — предел (граница Крамера–Рао)'),
+    '%1 — limit of the whole method': ('%1 — межа всього методу', '%1 — предел всего метода'),
+    'limit': ('межа', 'предел'),
+    'limit, %': ('межа, %', 'предел, %'),
+    'efficiency': ('ефективність', 'эффективность'),
+    'The &accuracy limit…': ('&Межа точності…', '&Предел точности…'),
+    'The accuracy limit': ('Межа точності', 'Предел точности'),
+    'Same readings, better algebra, stage by stage': ('Ті самі виміри, краща алгебра, етап за етапом',
+                                                      'Те же измерения, лучшая алгебра, этап за этапом'),
+    'All readings of all stages at once, with the angle errors\' correlations taken into account; it reaches the accuracy limit. No isolated stage results.': (
+        'Усі виміри всіх етапів разом, з урахуванням кореляцій кутових похибок; досягає межі точності. Без окремих результатів етапів.',
+        'Все измерения всех этапов сразу, с учётом корреляций угловых погрешностей; достигает предела точности. Без отдельных результатов этапов.'),
+    'The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.\n\nWith gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.\n\nIn an isolated stage view the curve is the limit of the whole method, for reference: a stage fed the truth of the stages before it may go below it.': (
+        'Межа точності (межа Крамера–Рао) — найменша СКП, якої може досягти будь-яка незміщена оцінка з цими приладами й цим планом вимірювань. Її обчислено з самої моделі, а не методом Монте-Карло, тож довірчого інтервалу вона не має. Ефективність = межа / СКП: 1 означає, що оцінка використовує всю інформацію вимірів.\n\nДля гаусових похибок це справжня нижня межа. Для рівномірних — межа гаусових похибок з тим самим σ (півширина/√3), орієнтир, а не строга межа: оцінка може опинитися трохи нижче.\n\nУ поданні окремого етапу крива — межа всього методу, для порівняння: етап, якому дано істинні значення попередніх етапів, може опуститися нижче.',
+        'Предел точности (граница Крамера–Рао) — наименьшая СКП, которой может достичь любая несмещённая оценка с этими приборами и этим планом измерений. Он вычислен из самой модели, а не методом Монте-Карло, поэтому доверительного интервала не имеет. Эффективность = предел / СКП: 1 означает, что оценка использует всю информацию измерений.\n\nДля гауссовых погрешностей это настоящая нижняя граница. Для равномерных — граница гауссовых погрешностей с тем же σ (полуширина/√3), ориентир, а не строгий предел: оценка может оказаться чуть ниже.\n\nВ представлении отдельного этапа кривая — предел всего метода, для сравнения: этап, которому даны истинные значения предыдущих этапов, может опуститься ниже.'),
     'small object (UAV), still carrier': ('малий об\'єкт (БПЛА), нерухомий носій', 'малый объект (БПЛА), неподвижный носитель'),
     'large object (ship), moving carrier': ('великий об\'єкт (судно), рухомий носій', 'большой объект (судно), подвижный носитель'),
     'ramp: j = j0 + ωt': ('лінійний: j = j0 + ωt', 'линейный: j = j0 + ωt'),
