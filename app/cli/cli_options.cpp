@@ -1,5 +1,6 @@
 #include "cli_options.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -74,8 +75,10 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   };
   std::optional<std::string> param_path, param2_path;
   std::optional<std::vector<double>> values1, values2;
+  std::vector<std::string> given;  // the options named, for the per-command checks below
   for (; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a.size() > 2 && a.compare(0, 2, "--") == 0) given.push_back(a);
     if (a == "--trials") o.trials = parse_whole(a, value_of(a), 1);
     else if (a == "--seed") o.seed = parse_whole(a, value_of(a), 0);
     else if (a == "--threads") o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
@@ -113,6 +116,10 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     return o;
   }
   if (o.scenario.empty()) throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
+  if (o.command == "bound")  // the limit comes from the model: no trials, no estimators, no table
+    for (const char* option : {"--csv", "--trials", "--seed", "--threads", "--estimator", "--figure-size"})
+      if (std::find(given.begin(), given.end(), option) != given.end())
+        throw InputError(std::string(option) + " does not apply to bound, which runs no Monte Carlo");
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
   if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");

@@ -6,9 +6,11 @@
 #include <fstream>
 #include <iomanip>
 #include <stdexcept>
+#include <cmath>
 #include <sstream>
 #include <unistd.h>
 
+#include "compensim/result_io.h"
 #include "compensim/result_views.h"
 
 namespace compensim::cli {
@@ -24,7 +26,10 @@ struct Row {
 void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const std::string& quantity, double rms_pct) {
   if (!bound.valid()) return;
   const double limit = bound.rel_pct(quantity);
-  out << std::setw(11) << std::setprecision(4) << limit << std::setw(8) << std::setprecision(3) << limit / rms_pct;
+  const double efficiency = limit / rms_pct;
+  out << " " << std::setw(10) << std::setprecision(4) << limit << " " << std::setw(7);
+  if (std::isfinite(efficiency)) out << std::fixed << std::setprecision(3) << efficiency << std::defaultfloat;
+  else out << "-";
 }
 
 void print_estimator(std::ostream& out, const EstimatorResult& r, const AccuracyBound& bound) {
@@ -36,6 +41,9 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
   out << "  (failed trials: " << r.failed_trials;
   if (estimator_info(r.kind).iterative) out << ", of them not converged: " << r.unconverged_trials;
   out << ")\n";
+  if (r.failed_trials > 0 && bound.valid())
+    out << "  note: the statistics are over the trials that did not fail; an efficiency above 1 can come from "
+           "leaving the failed ones out\n";
   out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
       << std::setw(15) << "mean" << std::setw(13) << "bias" << std::setw(13) << "std" << std::setw(12)
       << "rel RMS %" << std::left << std::setw(22) << "   95 % CI of RMS %" << std::right;
@@ -86,6 +94,7 @@ void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
   out << kBoundExplanation << "; " << bound.kind()
       << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)" : "")
       << "\n";
+  if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
 }
 
 }  // namespace
@@ -121,6 +130,7 @@ void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBoun
   out << scenario.name << ": accuracy limit, " << bound.kind()
       << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)" : "")
       << "\nthe smallest RMS error any unbiased estimator can reach with these instruments and this plan\n";
+  if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
   out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true" << std::setw(15)
       << "sd" << std::setw(12) << "bound %" << "\n";
   const ParameterVector truth = parameters_of(scenario.truth);
@@ -154,9 +164,9 @@ void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {
     if (!p.degenerate.empty()) {
       lead();
       out << "degenerate: " << p.degenerate << "\n";
-      continue;
     }
     for (const auto& e : p.result.estimators) {
+      if (!p.degenerate.empty()) break;
       lead();
       out << std::setw(10) << to_string(e.kind) << std::right;
       if (!e.degenerate.empty()) {

@@ -246,7 +246,10 @@ std::string result_tables(const StudyResult& r) {
       html += "<p>Degenerate plan: " + html_escape(e.degenerate) + "</p>\n";
       continue;
     }
-    html += "<p>Failed trials (ill-conditioned or a<sub>m</sub> &asymp; 0, not averaged): " + std::to_string(e.failed_trials) +
+    html += "<p>Failed trials (ill-conditioned, a<sub>m</sub> &asymp; 0" +
+            std::string(estimator_info(e.kind).iterative ? ", or not converged" : "") +
+            "; not averaged): " + std::to_string(e.failed_trials) +
+            (estimator_info(e.kind).iterative ? ", of them not converged: " + std::to_string(e.unconverged_trials) : "") +
             "</p>\n<table><tr><th>view</th><th>quantity</th><th>true</th><th>mean</th><th>bias</th><th>std</th>"
             "<th>rel. RMS, %</th><th>95 % CI, %</th></tr>\n";
     for (ResultView view : all_views())
@@ -268,9 +271,11 @@ std::string result_tables(const StudyResult& r) {
 }
 
 /// "How close each estimator comes to the limit": per chained quantity, the bound and each
-/// estimator's RMS as a multiple of it (1 = reaches it).
+/// estimator's efficiency, limit / RMS (1 = reaches it), as the CLI and the GUI give it.
 std::string limit_table(const StudyResult& r) {
   if (!r.bound.valid()) return "<p>No accuracy limit: " + html_escape(r.bound.unidentifiable) + ".</p>\n";
+  std::string warning;
+  if (r.bound.linearisation_doubtful()) warning = "<p><strong>Warning:</strong> " + html_escape(linearisation_warning()) + ".</p>\n";
   const auto& quantities = view_quantities(ResultView::Chained);
   std::string html = "<table><tr><th></th>";
   for (const std::string& q : quantities) html += "<th>" + html_escape(widgets::quantityLabel(q).toStdString()) + "</th>";
@@ -278,14 +283,18 @@ std::string limit_table(const StudyResult& r) {
   for (const std::string& q : quantities) html += "<td>" + number(r.bound.rel_pct(q)) + "</td>";
   html += "</tr>\n";
   for (const auto& e : r.estimators) {
-    html += "<tr><td>" + std::string(to_string(e.kind)) + ": RMS / limit</td>";
+    html += "<tr><td>" + std::string(to_string(e.kind)) + ": efficiency</td>";
     for (const std::string& q : quantities) {
       const auto summary = error_summary(e, ResultView::Chained, q);
-      html += "<td>" + (summary ? number(summary->rel_rms_pct / r.bound.rel_pct(q), 3) + "&times;" : "&ndash;") + "</td>";
+      char cell[32] = "&ndash;";
+      if (summary && std::isfinite(r.bound.rel_pct(q) / summary->rel_rms_pct))
+        std::snprintf(cell, sizeof cell, "%.3f", r.bound.rel_pct(q) / summary->rel_rms_pct);
+      html += std::string("<td>") + cell + "</td>";
     }
     html += "</tr>\n";
   }
-  return html + "</table>\n";
+  return warning + html + "</table>\n<p>Efficiency = limit / RMS error; 1 means the estimator uses all the "
+                           "information in the readings.</p>\n";
 }
 
 std::string sweep_table(const SweepResult& sweep) {
@@ -296,11 +305,10 @@ std::string sweep_table(const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     std::string lead = "<td>" + number(p.value, 6) + "</td>";
     if (p.value2) lead += "<td>" + number(*p.value2, 6) + "</td>";
-    if (!p.degenerate.empty()) {
+    if (!p.degenerate.empty())
       html += "<tr>" + lead + "<td colspan=\"8\">degenerate: " + html_escape(p.degenerate) + "</td></tr>\n";
-      continue;
-    }
     for (const auto& e : p.result.estimators) {
+      if (!p.degenerate.empty()) break;
       html += "<tr>" + lead + "<td>" + to_string(e.kind) + "</td>";
       if (!e.degenerate.empty()) {
         html += "<td colspan=\"7\">degenerate: " + html_escape(e.degenerate) + "</td></tr>\n";

@@ -239,8 +239,23 @@ double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double refe
   const double angle_effect_uT =
       sigmas.gyro_rad * (1 + a + a_m) * earth_uT +
       sigmas.dfm_angle_rad * (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm)));
-  return std::max({sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT, kMagnetometerSigmaFloor_uT});
+  const double sigma_uT = std::max(sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT);
+  return sigma_uT > 0 ? sigma_uT : 1.0;
 }
+
+namespace {
+
+/// The size of the angle errors' second-order effect on an output, µT: half the second
+/// derivatives of METHOD.md §1's model in j and α (bounded by the model's coefficients) times σ².
+double second_order_angle_effect_uT(const ParameterVector& theta, double reference_field_uT, const ErrorSigmas& s) {
+  const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
+  const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
+  return 0.5 * (s.gyro_rad * s.gyro_rad * (1 + a + a_m) * earth_uT +
+                s.dfm_angle_rad * s.dfm_angle_rad *
+                    (4 * a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))));
+}
+
+}  // namespace
 
 InformationMatrix LinearisedModel::design_information(const ParameterVector& theta) const {
   ErrorSigmas unit;
@@ -361,7 +376,9 @@ std::string unidentifiable_combination(const InformationMatrix& F) {
   const ParameterVector null = eigen.eigenvectors().col(0);
   std::vector<const char*> involved;
   for (int p = 0; p < kParameterCount; ++p)
-    if (std::fabs(null(p)) > 0.1 * null.cwiseAbs().maxCoeff()) involved.push_back(parameter_name(p));
+    // A low threshold: an unknown whose column is large (aₘ's, say) has a small entry even when
+    // its relative change in the combination is as large as the others'.
+    if (std::fabs(null(p)) > 0.01 * null.cwiseAbs().maxCoeff()) involved.push_back(parameter_name(p));
   why << "the plan cannot tell apart ";
   for (std::size_t k = 0; k < involved.size(); ++k)
     why << (k == 0 ? "" : k + 1 == involved.size() ? " and " : ", ") << involved[k];
@@ -394,9 +411,18 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   AccuracyBound bound;
   bound.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform;
   const ParameterVector theta = parameters_of(scenario.truth);
+  const double second_order_uT = second_order_angle_effect_uT(theta, scenario.reference_field_uT, sigmas);
+  bound.linearisation_ratio = second_order_uT == 0 ? 0.0
+                              : sigmas.magnetometer_uT > 0 ? second_order_uT / sigmas.magnetometer_uT
+                                                           : std::numeric_limits<double>::infinity();
   // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
   bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
   if (!bound.valid()) return bound;
+  if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0) {
+    for (int p = 0; p < kParameterCount; ++p) bound.parameter[p].rel_pct = theta(p) != 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    bound.field_rel_pct = 0;  // no error at all: the readings give θ exactly
+    return bound;
+  }
   NormalEquations ne;
   model.normal_equations(theta, sigmas, nullptr, ne);
   // METHOD.md §7: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.

@@ -98,6 +98,21 @@ std::string bound_columns(const AccuracyBound& bound, const std::string& quantit
   return "," + csv_number(bound.rel_pct(quantity)) + "," + csv_number(efficiency(bound, quantity, rel_rms_pct));
 }
 
+/// The limit's own rows, estimator "bound": one per chained quantity, bound_rel_pct filled (and
+/// the reason in `degenerate` where the plan is unidentifiable).
+void write_bound_rows(std::ostream& out, const std::string& value, const std::string& value2, const StudyResult& result) {
+  const AccuracyBound& b = result.bound;
+  const ParameterVector truth = parameters_of(result.scenario.truth);
+  for (const std::string& q : view_quantities(ResultView::Chained)) {
+    std::string true_value;
+    for (int p = 0; p < kParameterCount; ++p)
+      if (q == parameter_name(p)) true_value = csv_number(truth(p));
+    out << value << "," << value2 << ",bound,chained," << q << "," << true_value << ",,,,,,,,"
+        << (b.valid() ? std::string() : csv_text("unidentifiable: " + b.unidentifiable)) << ","
+        << (b.valid() ? csv_number(b.rel_pct(q)) : std::string()) << ",\n";
+  }
+}
+
 void write_rows(std::ostream& out, const std::string& value, const std::string& value2,
                 const StudyResult& result) {
   for (const auto& r : result.estimators) {
@@ -122,9 +137,16 @@ void write_rows(std::ostream& out, const std::string& value, const std::string& 
 
 }  // namespace
 
+std::string linearisation_warning() {
+  return "the angle errors' second-order effect exceeds the magnetometer's sigma: the linearised limit may "
+         "not be reached by any estimator, and is not a strict floor here (docs/accuracy-limit.md)";
+}
+
 json bound_document(const AccuracyBound& bound) {
   if (!bound.valid()) return json{{"unidentifiable", bound.unidentifiable}};
   json out{{"kind", bound.kind()}};
+  out["linearisation_ratio"] = number(bound.linearisation_ratio);
+  if (bound.linearisation_doubtful()) out["warning"] = linearisation_warning();
   for (int p = 0; p < kParameterCount; ++p)
     out[parameter_name(p)] = json{{"sd", number(bound.parameter[p].sd)}, {"rel_pct", number(bound.parameter[p].rel_pct)}};
   out["field"] = json{{"rel_pct", number(bound.field_rel_pct)}};
@@ -161,10 +183,9 @@ json sweep_document(const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
     if (!p.degenerate.empty()) point["degenerate"] = p.degenerate;
-    else {
-      point["estimators"] = estimators(p.result);
-      point["bound"] = bound_document(p.result.bound);
-    }
+    else point["estimators"] = estimators(p.result);
+    // The limit exists where the stage-wise estimators are degenerate too (docs/accuracy-limit.md).
+    point["bound"] = bound_document(p.result.bound);
     if (p.result.cancelled) point["cancelled"] = true;
     points.push_back(std::move(point));
   }
@@ -175,17 +196,16 @@ json sweep_document(const SweepResult& sweep) {
 void write_run_csv(std::ostream& out, const StudyResult& result) {
   out << kCsvHeader;
   write_rows(out, "", "", result);
+  write_bound_rows(out, "", "", result);
 }
 
 void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
   out << kCsvHeader;
   for (const auto& p : sweep.points) {
     const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
-    if (!p.degenerate.empty()) {
-      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
-      continue;
-    }
-    write_rows(out, v1, v2, p.result);
+    if (!p.degenerate.empty()) out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
+    else write_rows(out, v1, v2, p.result);
+    write_bound_rows(out, v1, v2, p.result);
   }
 }
 

@@ -195,6 +195,53 @@ TEST(AccuracyBound, EachSourceAloneGivesABoundNoLargerThanAllTogether) {
   }
 }
 
+TEST(AccuracyBound, NoErrorAtAllGivesALimitOfZero) {
+  const AccuracyBound b = accuracy_bound(fixtures::preset("ideal"));
+  ASSERT_TRUE(b.valid());
+  for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"}) EXPECT_EQ(b.rel_pct(q), 0.0) << q;
+  EXPECT_FALSE(b.linearisation_doubtful());
+}
+
+TEST(AccuracyBound, ATinyMagnetometerErrorIsWeightedAsItIs) {
+  // Only ΔT, of 1e-9 µT: the bound is the ordinary least-squares one for that σ, exactly
+  // linear in it (no floor may lift it, or an estimator would beat the "limit").
+  Scenario s = gaussian(fixtures::preset("small-object-paper"));
+  s.errors.dfm_angle_rad = s.errors.gyro_deg = 0;
+  s.errors.magnetometer_uT = 1e-9;
+  const AccuracyBound tiny = accuracy_bound(s);
+  s.errors.magnetometer_uT = 1e-3;
+  const AccuracyBound ordinary = accuracy_bound(s);
+  for (int p = 0; p < kParameterCount; ++p)
+    EXPECT_NEAR(tiny.parameter[p].sd, ordinary.parameter[p].sd * 1e-6, 1e-9 * ordinary.parameter[p].sd) << p;
+}
+
+TEST(AccuracyBound, SaysWhenTheLinearisationIsInDoubt) {
+  // The angle errors' second-order effect against the magnetometer's σ: small for the presets,
+  // infinite for a noise-free magnetometer with angle errors, large for a 0.03 rad DFM angle error.
+  const Scenario preset = gaussian(fixtures::preset("small-object-paper"));
+  EXPECT_FALSE(accuracy_bound(preset).linearisation_doubtful()) << accuracy_bound(preset).linearisation_ratio;
+  Scenario quiet_magnetometer = preset;
+  quiet_magnetometer.errors.magnetometer_uT = 0;
+  EXPECT_TRUE(std::isinf(accuracy_bound(quiet_magnetometer).linearisation_ratio));
+  Scenario coarse_dfm = preset;
+  coarse_dfm.errors.dfm_angle_rad = 0.03;
+  // 0.5 · 0.03² · (4·0.05·50.2 + 1.05·20 + 2) µT against 0.005 µT (gyro part added).
+  const double expected = 0.5 * (std::pow(deg_to_rad(0.5), 2) * 1.15 * std::hypot(20.0, 46.0) +
+                                 0.03 * 0.03 * (4 * 0.05 * std::hypot(20.0, 46.0) + 1.05 * 20 + 2)) / 0.005;
+  EXPECT_NEAR(accuracy_bound(coarse_dfm).linearisation_ratio, expected, 1e-12 * expected);
+  EXPECT_TRUE(accuracy_bound(coarse_dfm).linearisation_doubtful());
+}
+
+TEST(AccuracyBound, AnUnidentifiableScaleNamesEveryUnknownInIt) {
+  // Stage 2 at α = 90°, 270° only: cos α = 0, so the reference source tells nothing, and H, Z,
+  // (1+a) and a_m can all grow by one factor unseen (a_m H, a_m Z and (1+a) H, Z fixed).
+  Scenario s = fixtures::preset("small-object-paper");
+  s.plan.stage2 = {90, 270, 180};
+  const AccuracyBound b = accuracy_bound(s);
+  ASSERT_FALSE(b.valid());
+  EXPECT_NE(b.unidentifiable.find("H, Z, a and a_m"), std::string::npos) << b.unidentifiable;
+}
+
 TEST(AccuracyBound, AnUnidentifiablePlanIsNamed) {
   // One stage-3 attitude, the stages-1/2 one (30°): the carrier is then seen at one attitude
   // only, where a and P enter every reading as (1+a)(H cos 30° + Z sin 30°) + P, so only that

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "compensim/result_io.h"
+#include "compensim/sweep.h"
 #include "test_helpers.h"
 
 using namespace compensim;
@@ -48,6 +49,22 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
   EXPECT_EQ(doc["estimators"]["joint"]["unconverged_trials"], 0);
 }
 
+TEST(ResultIo, TheLimitIsWrittenAtSweepPointsDegenerateForEveryEstimator) {
+  // A stage-1 step of 90° is degenerate for every stage-wise estimator, yet θ is identifiable:
+  // the point keeps its bound in the JSON and its "bound" rows in the CSV.
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 200;
+  const SweepResult sweep = run_sweep(s, {{"plan.stage1.alpha_step_deg", {60, 90}}, {}},
+                                      {EstimatorKind::Paper, EstimatorKind::Refined});
+  const auto doc = sweep_document(sweep);
+  ASSERT_TRUE(doc["points"][1].contains("degenerate"));
+  EXPECT_DOUBLE_EQ(doc["points"][1]["bound"]["H"]["rel_pct"].get<double>(),
+                   accuracy_bound(with_number(s, "plan.stage1.alpha_step_deg", 90)).rel_pct("H"));
+  std::ostringstream csv;
+  write_sweep_csv(csv, sweep);
+  EXPECT_NE(csv.str().find("\n90,,bound,chained,H,20,,,,,,,,,"), std::string::npos) << csv.str();
+}
+
 TEST(ResultIo, AnUnidentifiableBoundIsWrittenAsItsReason) {
   AccuracyBound b;
   b.unidentifiable = "the plan cannot tell apart a and P";
@@ -76,7 +93,7 @@ TEST(ResultIo, CsvHasOneRowPerEstimatorViewAndQuantity) {
   }
   // Per staged estimator (paper, paper-pm, refined): chained 6 + isolated 8 + field; joint has
   // no isolated stages: chained 6 + field.
-  EXPECT_EQ(rows, 3 * (6 + 8 + 1) + (6 + 1));
+  EXPECT_EQ(rows, 3 * (6 + 8 + 1) + (6 + 1) + 7);  // and the limit's own 7 rows, estimator "bound"
 }
 
 TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {

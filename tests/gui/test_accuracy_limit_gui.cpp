@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
+#include <qwt_scale_map.h>
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/presets.h"
@@ -58,6 +59,9 @@ TEST(AccuracyLimitGui, JointIsChosenLikeTheOthersAndTheTableShowsTheLimitAndEffi
   // joint has no isolated rows at all.
   EXPECT_TRUE(std::isnan(table_value(table, "joint", "stage 3 isolated", "a", 7)));
   EXPECT_EQ(table->horizontalHeaderItem(limit)->toolTip(), widgets::boundExplanation());
+  // The limit's own rows.
+  EXPECT_EQ(table_value(table, "limit", kChained, "P, µT", limit), bound.rel_pct("P"));
+  EXPECT_EQ(table_value(table, "limit", kChained, "P, µT", 3), 5.0);
 }
 
 TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHidesItOnRequest) {
@@ -96,9 +100,40 @@ TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHides
   EXPECT_EQ(plot->curvePoints(EstimatorKind::Paper, "H").size(), 3);
   box->click();
   EXPECT_EQ(plot->boundPoints("H").size(), 4);
-  // In an isolated view it stays, for the quantities that have a limit (stage 3: a, P).
+  // An isolated stage is fed the truth, so the whole method's limit bounds nothing there: not
+  // drawn; and joint, which has no stages, has no isolated curve (nor legend entry).
   w.plotPanel()->viewBox()->setCurrentIndex(3);
-  EXPECT_EQ(plot->boundPoints("a").size(), 4);
+  EXPECT_TRUE(plot->boundPoints("a").isEmpty());
+  EXPECT_TRUE(plot->curvePoints(EstimatorKind::Joint, "a").isEmpty());
+  EXPECT_EQ(plot->curvePoints(EstimatorKind::Paper, "a").size(), 3);
+  // The picker reads the limit's curve: near its 90° point, where no estimator has a value.
+  w.plotPanel()->viewBox()->setCurrentIndex(0);
+  const QPoint at_90(static_cast<int>(plot->canvasMap(QwtPlot::xBottom).transform(90)),
+                     static_cast<int>(plot->canvasMap(QwtPlot::yLeft).transform(limit[3].y())));
+  EXPECT_TRUE(plot->pointDescription(at_90).contains(QStringLiteral("limit"))) << plot->pointDescription(at_90).toStdString();
+}
+
+TEST(AccuracyLimitGui, FailedTrialsAreSaidInTheTable) {
+  // Gyro errors of 10° make some of joint's trials stop unconverged: the table says how many.
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("2000"));
+  type_into(w, "errors.gyro_deg", QStringLiteral("10"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 2000;
+  s.errors.gyro_deg = 10;
+  const StudyResult core = run_study(s, {EstimatorKind::Joint});
+  ASSERT_GT(core.estimators[0].unconverged_trials, 0u);
+  const QTableWidget* table = w.resultsPanel()->table();
+  bool said = false;
+  for (int r = 0; r < table->rowCount(); ++r)
+    if (table->item(r, 0)->text() == QStringLiteral("joint") && table->item(r, 1))
+      said = said || table->item(r, 1)->text().startsWith(QStringLiteral("%1 of 2000 trials failed (%2 did not converge)")
+                                                              .arg(core.estimators[0].failed_trials)
+                                                              .arg(core.estimators[0].unconverged_trials));
+  EXPECT_TRUE(said);
 }
 
 TEST(AccuracyLimitGui, HelpExplainsTheLimit) {

@@ -124,15 +124,15 @@ void ErrorPlot::showEmptyState(bool empty) {
 void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
                          std::size_t points_ready, std::size_t value2_index) {
   removeSweepItems();
-  // The accuracy limit first, so that it lies under the estimators' curves.
-  if (bound_visible_)
+  // The accuracy limit first, so that it lies under the estimators' curves. It is the limit of
+  // the whole method: an isolated stage is fed the truth of the stages before it, so the limit
+  // bounds nothing there and is not drawn (docs/accuracy-limit.md).
+  if (bound_visible_ && view == ResultView::Chained)
     for (const BoundSeries& b : bound_series(sweep, quantities, points_ready, value2_index)) {
       QVector<QPointF> points;
       for (const auto& [x, pct] : b.points)
         if (!log_scale_ || pct > 0) points.append({x, pct});
-      const QString title = view == ResultView::Chained ? tr("%1 — limit (Cramér–Rao bound)")
-                                                        : tr("%1 — limit of the whole method");
-      auto* curve = new QwtPlotCurve(title.arg(quantityLabel(b.quantity)));
+      auto* curve = new QwtPlotCurve(tr("%1 — limit (Cramér–Rao bound)").arg(quantityLabel(b.quantity)));
       curve->setPen(boundPen(b.quantity));
       curve->setRenderHint(QwtPlotItem::RenderAntialiased);
       curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
@@ -283,6 +283,27 @@ QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
       nearest = &c;
       index = i;
     }
+  }
+  // The limit's curves are read too, when no estimator's point is nearer.
+  const QwtPlotCurve* nearest_bound = nullptr;
+  std::string bound_quantity;
+  int bound_index = -1;
+  if (!nearest)
+    for (const auto& [quantity, curve] : bound_curves_) {
+      if (!curve->isVisible()) continue;
+      double distance_px = 0;
+      const int i = curve->closestPoint(canvas_pos, &distance_px);
+      if (i >= 0 && distance_px <= best_px) {
+        best_px = distance_px;
+        nearest_bound = curve;
+        bound_quantity = quantity;
+        bound_index = i;
+      }
+    }
+  if (nearest_bound) {
+    const QPointF p = nearest_bound->sample(bound_index);
+    return tr("%1 — limit (Cramér–Rao bound)\n%2 = %3\nlimit %4 %")
+        .arg(quantityLabel(bound_quantity), x_label_.name, x_label_.valueText(number(p.x())), number(p.y()));
   }
   if (!nearest) {
     const double x = canvasMap(QwtPlot::xBottom).invTransform(canvas_pos.x());

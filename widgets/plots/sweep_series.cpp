@@ -22,8 +22,11 @@ std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, cons
       for (const auto& e : p.result.estimators) kinds.push_back(e.kind);
       break;
     }
-  for (EstimatorKind kind : kinds)
+  for (EstimatorKind kind : kinds) {
+    // An estimator without stages (joint) has no isolated view: no series, no legend entry.
+    if (view != ResultView::Chained && !estimator_info(kind).has_isolated_stages) continue;
     for (const std::string& q : quantities) series.push_back({kind, q, {}, {}, {}});
+  }
 
   const std::size_t ready = std::min(points_ready, sweep.points.size());
   for (std::size_t i = 0; i < ready; ++i) {

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 
+#include "compensim/accuracy_limit.h"
 #include "compensim/result_views.h"
 #include "param_labels.h"
 #include "redraw_when_shown.h"
@@ -120,6 +121,24 @@ void ResultsPanel::fill(const StudyResult& result) {
       ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
       continue;
     }
+    if (e.failed_trials > 0) {  // left out of the statistics: said, never hidden
+      const int row = ui_->table->rowCount();
+      ui_->table->insertRow(row);
+      ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
+      const QString note =
+          estimator_info(e.kind).iterative
+              ? tr("%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an "
+                   "efficiency above 1 can come from leaving them out")
+                    .arg(e.failed_trials)
+                    .arg(result.trials_done)
+                    .arg(e.unconverged_trials)
+              : tr("%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come "
+                   "from leaving them out")
+                    .arg(e.failed_trials)
+                    .arg(result.trials_done);
+      ui_->table->setItem(row, 1, text_cell(note));
+      ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
+    }
     for (ResultView view : all_views())
       for (const std::string& q : view_quantities(view)) {
         const auto summary = error_summary(e, view, q);
@@ -145,7 +164,33 @@ void ResultsPanel::fill(const StudyResult& result) {
         ui_->table->setItem(row, 11, number_cell(limit / summary->rel_rms_pct, 3));
       }
   }
+  fillLimitRows(result);
   ui_->table->resizeColumnsToContents();
+}
+
+void ResultsPanel::fillLimitRows(const StudyResult& result) {
+  // The limit's own rows: it exists even where every estimator is degenerate.
+  const int first = ui_->table->rowCount();
+  if (!result.bound.valid()) {
+    ui_->table->insertRow(first);
+    ui_->table->setItem(first, 0, text_cell(tr("limit")));
+    ui_->table->setItem(first, 1, text_cell(tr("none: %1").arg(QString::fromStdString(result.bound.unidentifiable))));
+    ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
+    return;
+  }
+  const ParameterVector truth = parameters_of(result.scenario.truth);
+  for (const std::string& q : view_quantities(ResultView::Chained)) {
+    const int row = ui_->table->rowCount();
+    ui_->table->insertRow(row);
+    const QString unit = quantityUnit(q);
+    ui_->table->setItem(row, 0, text_cell(tr("limit")));
+    ui_->table->setItem(row, 1, text_cell(viewLabel(ResultView::Chained)));
+    ui_->table->setItem(row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
+    for (int p = 0; p < kParameterCount; ++p)
+      if (q == parameter_name(p)) ui_->table->setItem(row, 3, number_cell(truth(p), 8));
+    ui_->table->setItem(row, kLimitColumn, number_cell(result.bound.rel_pct(q), 4));
+    ui_->table->item(row, kLimitColumn)->setToolTip(boundExplanation());
+  }
 }
 
 void ResultsPanel::retranslateTips() {

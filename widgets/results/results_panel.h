@@ -43,6 +43,8 @@ class ResultsPanel : public QWidget {
   /// A row across the table in place of numbers (a point a cancelled sweep never reached).
   void fillNote(const QString& note);
   void retranslateTips();
+  /// Rows of the accuracy limit itself, after the estimators'.
+  void fillLimitRows(const StudyResult& result);
 
   std::unique_ptr<Ui::ResultsPanel> ui_;
   const ResultModel* results_;

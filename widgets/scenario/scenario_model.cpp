@@ -72,7 +72,8 @@ std::vector<std::pair<EstimatorKind, QString>> ScenarioModel::degeneracies(const
     try {
       make_estimator(kind, scenario_, plan);
     } catch (const DegeneratePlanError& e) {
-      out.emplace_back(kind, tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
+      out.emplace_back(kind, e.stage() == 0 ? tr("all stages: %1").arg(QString::fromStdString(e.reason()))
+                                            : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
     }
   }
   return out;

@@ -35,11 +35,10 @@ struct ErrorSigmas {
 };
 
 /// The σ of ΔT that the weighting uses: the instrument's, but at least kRelativeMagnetometerFloor
-/// of the angle errors' typical effect on an output (and at least kMagnetometerSigmaFloor_uT),
-/// so that C stays invertible and well-conditioned when the magnetometer is noise-free (an
-/// error budget's one-source runs). A floor that small adds at most 10⁻⁸ of the angle errors'
-/// part to a bound, in quadrature (docs/accuracy-limit.md).
-inline constexpr double kMagnetometerSigmaFloor_uT = 1e-9;
+/// of the angle errors' typical effect on an output, so that C stays invertible and
+/// well-conditioned when the magnetometer is noise-free (an error budget's one-source runs). A
+/// floor that small adds at most 10⁻⁸ of the angle errors' part to a bound, in quadrature
+/// (docs/accuracy-limit.md). With no error at all, any weighting gives the same estimate: 1 µT.
 inline constexpr double kRelativeMagnetometerFloor = 1e-4;
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas);
@@ -117,6 +116,12 @@ struct AccuracyBound {
   std::string unidentifiable;
   /// True for uniform errors: the bound of Gaussian errors with the same σ, not a strict limit.
   bool gaussian_equivalent = false;
+  /// The angle errors' second-order effect on an output over the magnetometer's σ (∞ for a
+  /// noise-free magnetometer with angle errors). Above kLinearisationLimit the linearised
+  /// bound may be missed by every estimator and is no longer a strict floor.
+  double linearisation_ratio = 0;
+  static constexpr double kLinearisationLimit = 1.0;
+  bool linearisation_doubtful() const { return linearisation_ratio > kLinearisationLimit; }
   QuantityBound parameter[kParameterCount];
   double field_rel_pct = 0;  ///< 100 · sqrt(var H + var Z) / sqrt(H² + Z²)
 

@@ -17,6 +17,8 @@ nlohmann::ordered_json scenario_document(const Scenario& scenario);
 /// CLI.md "bound": {"kind", per quantity {"sd", "rel_pct"}, "field": {"rel_pct"}}, or
 /// {"unidentifiable": why}.
 nlohmann::ordered_json bound_document(const AccuracyBound& bound);
+/// The sentence every output gives when AccuracyBound::linearisation_doubtful().
+std::string linearisation_warning();
 nlohmann::ordered_json run_document(const StudyResult& result);
 nlohmann::ordered_json sweep_document(const SweepResult& result);
 
