@@ -1,5 +1,5 @@
 # The Qt-free core: model, simulator, estimators, Monte Carlo engine, scenario and result I/O.
-# Depends on Eigen and nlohmann-json only, so its tests need no GUI library.
+# Depends on Eigen, nlohmann-json and NLopt (privately) only, so its tests need no GUI library.
 add_library(compensim_core STATIC
   src/accuracy_limit.cpp
   src/angle_grid.cpp
@@ -7,6 +7,10 @@ add_library(compensim_core STATIC
   src/least_squares.cpp
   src/monte_carlo.cpp
   src/nominal_plan.cpp
+  src/plan_search.cpp
+  src/plan_search/plan_objective.cpp
+  src/plan_search/plan_refiner.cpp
+  src/plan_search/plan_space.cpp
   src/presets.cpp
   src/result_io.cpp
   src/result_views.cpp
@@ -25,3 +29,5 @@ target_include_directories(compensim_core PUBLIC include PRIVATE src)
 target_link_libraries(compensim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(compensim_core PUBLIC Threads::Threads)
+# NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first.
+target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})

@@ -1,6 +1,7 @@
 add_library(compensim_cli_lib STATIC
   cli_options.cpp
   commands.cpp
+  optimize_command.cpp
   output.cpp
   progress_reporter.cpp
 )

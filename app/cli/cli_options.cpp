@@ -43,6 +43,30 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   return kinds;
 }
 
+double parse_seconds(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) || !(value > 0))
+    throw InputError(option + ": must be a number of seconds > 0, got '" + text + "'");
+  return value;
+}
+
+/// optimize's options (CLI.md, METHOD.md §9); report --optimize takes the budget too.
+void check_optimize_options(const CliOptions& o) {
+  const bool optimize = o.command == "optimize", report = o.command == "report";
+  if (o.report_optimize && !report) throw InputError("--optimize belongs to report");
+  const bool budget_allowed = optimize || (report && o.report_optimize);
+  if (!budget_allowed && (o.readings || o.duration_s))
+    throw InputError(std::string(o.readings ? "--readings" : "--duration") + " belongs to optimize (and report --optimize)");
+  if (o.readings && o.duration_s) throw InputError("optimize: give one budget, --readings N or --duration S, not both");
+  if (optimize && !o.readings && !o.duration_s) throw InputError("optimize: a budget is required, --readings N or --duration S");
+  if (o.objective != "bound" && o.objective != "mc")
+    throw InputError("--objective: must be bound or mc, got '" + o.objective + "'");
+  if (optimize && o.estimators_given && o.estimators.size() != 1)
+    throw InputError("--estimator: optimize takes one estimator, got " + std::to_string(o.estimators.size()));
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
@@ -63,9 +87,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     return o;
   }
   if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
-      o.command != "report" && o.command != "bound")
+      o.command != "report" && o.command != "bound" && o.command != "optimize")
     throw InputError("unknown command '" + o.command +
-                     "'; commands: presets, preset, run, sweep, report, bound (see --help)");
+                     "'; commands: presets, preset, run, sweep, report, bound, optimize (see --help)");
 
   std::size_t i = 1;
   const auto value_of = [&](const std::string& option) -> std::string {
@@ -79,7 +103,13 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     if (a == "--trials") o.trials = parse_whole(a, value_of(a), 1);
     else if (a == "--seed") o.seed = parse_whole(a, value_of(a), 0);
     else if (a == "--threads") o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
-    else if (a == "--estimator") o.estimators = parse_estimators(value_of(a));
+    else if (a == "--estimator") o.estimators = parse_estimators(value_of(a)), o.estimators_given = true;
+    else if (a == "--readings") o.readings = parse_whole(a, value_of(a), 1);
+    else if (a == "--duration") o.duration_s = parse_seconds(a, value_of(a));
+    else if (a == "--objective") o.objective = value_of(a);
+    else if (a == "--quantity") o.quantity = value_of(a);
+    else if (a == "--top") o.top = parse_whole(a, value_of(a), 1);
+    else if (a == "--optimize") o.report_optimize = true;
     else if (a == "--set") {
       const std::string assignment = value_of(a);
       const auto eq = assignment.find('=');
@@ -116,6 +146,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
   if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
+  check_optimize_options(o);
   const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
   if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
     if (!param_path) throw InputError(o.command + ": --param PATH is required");
@@ -173,6 +204,11 @@ std::string usage() {
                                               headless figures, report.html, results.json/.csv
   compensim-cli bound SCENARIO [--set ...] [--json FILE|-]
                                               the accuracy limit (Cramer-Rao bound) of the plan
+  compensim-cli optimize SCENARIO --readings N | --duration S [--objective bound|mc]
+                [--quantity H|Z|a|P|a_m|P_m|field] [--estimator E] [--top K] [options]
+                                              the best plans under a budget (default: bound,
+                                              field, joint, top 10); report --optimize adds
+                                              a best-plans table to the report
 
 SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
 options:

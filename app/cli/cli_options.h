@@ -14,11 +14,12 @@
 namespace compensim::cli {
 
 struct CliOptions {
-  std::string command;   ///< presets | preset | run | sweep | report | bound
+  std::string command;   ///< presets | preset | run | sweep | report | bound | optimize
   std::string scenario;  ///< preset name or scenario file path
   std::optional<std::uint64_t> trials, seed;
   unsigned threads = 0;
   std::vector<EstimatorKind> estimators = all_estimators();
+  bool estimators_given = false;
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set PATH=VALUE, in order
   std::optional<std::string> json_path, csv_path;              ///< "-" = stdout (json only)
   bool quiet = false;
@@ -27,6 +28,12 @@ struct CliOptions {
   // report
   std::optional<std::string> out_dir;
   int figure_width_px = 1000, figure_height_px = 620;
+  bool report_optimize = false;  ///< report --optimize: a best-plans table (METHOD.md §9)
+  // optimize (METHOD.md §9; CLI.md): the budget, and what is minimised
+  std::optional<std::size_t> readings;
+  std::optional<double> duration_s;
+  std::string objective = "bound", quantity = "field";
+  std::size_t top = 10;
 };
 
 /// Parses argv[1..]; throws InputError.

@@ -8,6 +8,7 @@
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "optimize_command.h"
 #include "output.h"
 #include "progress_reporter.h"
 
@@ -110,6 +111,7 @@ int run_command(const CliOptions& o, std::ostream& out) {
   if (o.command == "run") return run(o, out);
   if (o.command == "sweep") return sweep(o, out);
   if (o.command == "bound") return bound(o, out);
+  if (o.command == "optimize") return optimize_command(o, out);
   if (o.command == "report") throw std::runtime_error("report is run by compensim-report");
   throw InputError("unknown command '" + o.command + "'");
 }

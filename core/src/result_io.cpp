@@ -189,4 +189,50 @@ void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
   }
 }
 
+nlohmann::ordered_json plan_document(const Scenario& scenario, const Plan& plan) {
+  Scenario s = scenario;
+  s.plan = plan;
+  return scenario_document(s)["plan"];
+}
+
+nlohmann::ordered_json optimize_document(const PlanSearchResult& r) {
+  // NaN (a plan not re-checked, e.g. after a cancel) is written as null by number().
+  json budget = r.spec.budget.readings ? json{{"readings", *r.spec.budget.readings}}
+                                       : json{{"duration_s", *r.spec.budget.duration_s}};
+  json best = json::array();
+  for (const RankedPlan& p : r.best)
+    best.push_back({{"rank", p.rank},
+                    {"plan", plan_document(r.scenario, p.plan)},
+                    {"objective_pct", number(p.objective_pct)},
+                    {"readings", p.readings},
+                    {"duration_s", p.duration_s},
+                    {"mc_check_pct", number(p.mc_check_pct)},
+                    {"short", p.short_form}});
+  const OwnPlanStanding& own = r.own_plan;
+  json paper{{"rank", own.rank ? json(own.rank) : json(nullptr)},
+             {"objective_pct", number(own.objective_pct)},
+             {"readings", own.readings},
+             {"duration_s", own.duration_s},
+             {"mc_check_pct", number(own.mc_check_pct)},
+             {"within_budget", own.within_budget},
+             {"among", r.candidates_ranked + 1},  // the candidates and the own plan itself
+             {"short", plan_short_form(r.scenario)}};
+  if (!own.unusable.empty()) paper["unusable"] = own.unusable;
+  json doc{{"schema", "compensim.optimize/1"},
+           {"scenario", scenario_document(r.scenario)},
+           {"objective", to_string(r.spec.objective)},
+           {"quantity", r.spec.quantity},
+           {"estimator", to_string(r.spec.estimator)},
+           {"budget", budget},
+           {"evaluated", r.evaluated},
+           {"elapsed_s", r.elapsed_s},
+           {"best", best},
+           {"paper_plan", paper},
+           {"objective_calls", r.objective_calls},
+           {"skipped_degenerate", r.skipped_degenerate},
+           {"skipped_unidentifiable", r.skipped_unidentifiable}};
+  if (r.cancelled) doc["cancelled"] = true;
+  return doc;
+}
+
 }  // namespace compensim

@@ -9,6 +9,7 @@ add_executable(compensim_core_tests
   test_sweep.cpp
   test_result_io.cpp
   test_cli_options.cpp
+  test_plan_search.cpp
 )
 target_link_libraries(compensim_core_tests PRIVATE compensim::core compensim_cli_lib GTest::gtest_main)
 target_compile_definitions(compensim_core_tests PRIVATE COMPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

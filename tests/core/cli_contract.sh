@@ -72,4 +72,26 @@ s = json.load(open(sys.argv[3]))
 assert s["points"][1]["bound"]["H"]["rel_pct"] > s["points"][0]["bound"]["H"]["rel_pct"]
 PY
 then echo "ok   bound-json"; else echo "FAIL bound-json"; failures=$((failures + 1)); fi
+# Best plan (METHOD.md §9): bad budgets exit 2 with one line; --json - is compensim.optimize/1
+# and nothing else; every plan keeps the budget, ranks are 1..K in order, the paper's plan ranked.
+check optimize-two-budgets 2 "give one budget" -- optimize small-object-paper --readings 40 --duration 10
+check optimize-no-budget 2 "a budget is required" -- optimize small-object-paper
+check optimize-too-few 2 "--readings 6: too small for any plan" -- optimize small-object-paper --readings 6
+check optimize-duration-still 2 "--duration: applies to a ship" -- optimize small-object-paper --duration 30
+check optimize-bad-quantity 2 "--quantity: unknown quantity 'Q'" -- optimize small-object-paper --readings 20 --quantity Q
+"$cli" optimize small-object-paper --readings 20 --top 4 --trials 300 --quiet --json - >"$work/opt.json" 2>"$work/opt.err"
+"$cli" optimize small-object-paper --readings 20 --top 4 --trials 300 --quiet >"$work/opt.txt" 2>/dev/null
+if python3 - "$work/opt.json" <<'PY' && [ ! -s "$work/opt.err" ] && grep -q "the scenario's own plan: rank" "$work/opt.txt"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["schema"] == "compensim.optimize/1" and d["objective"] == "bound" and d["quantity"] == "field"
+assert d["estimator"] == "joint" and d["budget"] == {"readings": 20} and d["evaluated"] > 0
+assert [b["rank"] for b in d["best"]] == [1, 2, 3, 4]
+assert all(b["readings"] <= 20 and set(b["plan"]) == {"stage1", "stage2", "stage3", "motion"} for b in d["best"])
+assert all(a["objective_pct"] <= b["objective_pct"] for a, b in zip(d["best"], d["best"][1:]))
+assert all(b["mc_check_pct"] > 0 for b in d["best"])
+p = d["paper_plan"]
+assert p["readings"] == 20 and p["rank"] > 1 and p["objective_pct"] > d["best"][0]["objective_pct"]
+PY
+then echo "ok   optimize-json"; else echo "FAIL optimize-json"; cat "$work/opt.err"; failures=$((failures + 1)); fi
 exit $((failures > 0))

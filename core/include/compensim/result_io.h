@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compensim/monte_carlo.h"
+#include "compensim/plan_search.h"
 #include "compensim/sweep.h"
 
 namespace compensim {
@@ -19,6 +20,11 @@ nlohmann::ordered_json scenario_document(const Scenario& scenario);
 nlohmann::ordered_json bound_document(const AccuracyBound& bound);
 nlohmann::ordered_json run_document(const StudyResult& result);
 nlohmann::ordered_json sweep_document(const SweepResult& result);
+/// CLI.md "optimize --json", schema "compensim.optimize/1" (METHOD.md §9), extended compatibly
+/// with the skipped counts, "cancelled" and the own plan's short form and budget fit.
+nlohmann::ordered_json optimize_document(const PlanSearchResult& result);
+/// The "plan" object of the scenario document for a plan of `scenario`'s object.
+nlohmann::ordered_json plan_document(const Scenario& scenario, const Plan& plan);
 
 void write_run_csv(std::ostream& out, const StudyResult& result);
 void write_sweep_csv(std::ostream& out, const SweepResult& result);

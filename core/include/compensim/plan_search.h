@@ -1,0 +1,120 @@
+// The best-plan search (METHOD.md §9): the measurement plan with the smallest error of one
+// quantity under a reading budget (a still carrier) or a total duration (a ship).
+//
+// How it searches (METHOD.md §9 leaves the strategy open; README "Best plan"):
+//  1. The discrete part of a plan — which grids close the circle, with which steps (divisors of
+//     360), and on a ship how many stage-3 attitudes — is enumerated exhaustively within the
+//     budget (PlanSpace). Each structure is screened by the bound at a few carrier angles.
+//     Structures degenerate for the estimator, or unidentifiable, are skipped and counted.
+//  2. The best structures' continuous angles (carrier angle j, DFM park angle; on a ship also
+//     the stage-3 range and the DFM rate ratio) are optimised with NLopt's derivative-free
+//     BOBYQA from a few starts (PlanRefiner), on the bound: it is smooth and costs microseconds.
+//  3. With the Monte Carlo objective, the best plans by the bound are screened by a short Monte
+//     Carlo and the best of those re-run with the full trial count; every candidate uses the
+//     scenario's seed (common random numbers). The reported plans are re-checked by Monte Carlo
+//     for the chosen estimator either way.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compensim/estimator.h"
+#include "compensim/scenario.h"
+
+namespace compensim {
+
+enum class SearchObjective { Bound, MonteCarlo };
+const char* to_string(SearchObjective objective);
+
+/// Exactly one of the two is set (METHOD.md §9).
+struct SearchBudget {
+  std::optional<std::size_t> readings;  ///< n1 + 2·n2 + n3 ≤ readings
+  std::optional<double> duration_s;     ///< a ship's plan_duration_s ≤ duration_s
+};
+
+struct PlanSearchSpec {
+  SearchBudget budget;
+  SearchObjective objective = SearchObjective::Bound;
+  std::string quantity = "field";  ///< "H", "Z", "a", "P", "a_m", "P_m" or "field"
+  EstimatorKind estimator = EstimatorKind::Joint;
+  std::size_t top = 10;  ///< how many plans to report
+  /// Largest plan considered, in outputs, whatever the budget: it bounds a ship's search,
+  /// whose duration budget does not limit the reading count.
+  std::size_t max_readings = 400;
+};
+
+/// Magnetometer outputs of a plan: n1 + 2·n2 + n3 (stage 2 reads every position twice).
+std::size_t plan_readings(const Scenario& scenario);
+/// How long a plan takes, s. A still carrier's readings take no time in METHOD.md §2's model,
+/// so 0. A ship: the last stage-2 reading time of §2 plus the stage-3 attitude span turned at
+/// the carrier rate ω (§2 times stage 3 by its attitudes only; without this convention a ship's
+/// stage 3 would cost nothing and the search would always take the whole circle).
+double plan_duration_s(const Scenario& scenario);
+/// One line per plan, e.g. "α 0..360/60, j 30° | α 0..360/180 | j 0..360/60, park 90°".
+std::string plan_short_form(const Scenario& scenario);
+
+/// One plan of the ranking.
+struct RankedPlan {
+  std::size_t rank = 0;       ///< 1 = best
+  Plan plan;
+  double objective_pct = 0;   ///< the objective's relative error, %
+  std::size_t readings = 0;
+  double duration_s = 0;
+  double mc_check_pct = 0;    ///< Monte Carlo RMS of the quantity for the estimator (NaN: not run)
+  std::string short_form;
+};
+
+/// Where the scenario's own plan (the paper's, for the presets) stands among the candidates.
+struct OwnPlanStanding {
+  std::size_t rank = 0;   ///< 1 + candidates strictly better; 0 when it could not be scored
+  double objective_pct = 0;
+  std::size_t readings = 0;
+  double duration_s = 0;
+  bool within_budget = false;
+  double mc_check_pct = 0;
+  std::string unusable;  ///< why it could not be scored (degenerate or unidentifiable), or ""
+};
+
+struct SearchProgress {
+  const char* phase = "";  ///< "screen", "refine", "monte-carlo"
+  std::size_t done = 0, total = 0;
+  double best_pct = 0;     ///< the best objective so far (NaN before the first)
+};
+
+struct SearchOptions {
+  unsigned threads = 0;  ///< Monte Carlo worker threads; 0 = all cores. Results never depend on it.
+  /// Called between candidates, from the calling thread.
+  std::function<void(const SearchProgress&)> on_progress;
+  /// Called whenever the ranking's top changes, with the current top (ranked, no MC check yet).
+  std::function<void(const std::vector<RankedPlan>&)> on_top;
+  /// Checked between candidates and inside NLopt: set it to stop early with what was found.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct PlanSearchResult {
+  Scenario scenario;
+  PlanSearchSpec spec;
+  std::vector<RankedPlan> best;
+  OwnPlanStanding own_plan;
+  std::size_t evaluated = 0;               ///< candidate plans scored (each structure, each refined optimum)
+  std::size_t objective_calls = 0;         ///< every evaluation of the objective, NLopt's included
+  std::size_t skipped_degenerate = 0;      ///< structures degenerate for the estimator
+  std::size_t skipped_unidentifiable = 0;  ///< structures whose bound is singular
+  std::size_t candidates_ranked = 0;       ///< candidates scored by the objective, the own plan ranked among them
+  double elapsed_s = 0;
+  bool cancelled = false;
+};
+
+/// Checks the spec against the scenario before any work: a budget given exactly once, a
+/// duration only for a ship, a known quantity, top ≥ 1. Throws InputError.
+void validate_search(const Scenario& scenario, const PlanSearchSpec& spec);
+
+/// Runs the search. Throws InputError when no identifiable, non-degenerate plan fits the budget.
+PlanSearchResult search_best_plan(const Scenario& scenario, const PlanSearchSpec& spec,
+                                  const SearchOptions& options = {});
+
+}  // namespace compensim
