@@ -23,6 +23,8 @@ add_library(compensim_widgets STATIC
   common/column_scroll_area.cpp
   common/event_loop_probe.cpp
   common/redraw_when_shown.cpp
+  optimize/optimize_controller.cpp
+  optimize/optimize_panel.cpp
   plots/opengl_renderer.cpp
   plots/plot_panel.cpp
   plots/surface_panel.cpp
@@ -39,7 +41,7 @@ add_library(compensim_widgets STATIC
   scenario/scenario_model.cpp
   scenario/scenario_panels.cpp
 )
-target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/plots
+target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/optimize ${CMAKE_CURRENT_SOURCE_DIR}/plots
                            ${CMAKE_CURRENT_SOURCE_DIR}/results ${CMAKE_CURRENT_SOURCE_DIR}/run ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(compensim_widgets PUBLIC compensim_plots VTK::GUISupportQt VTK::InteractionStyle)
 set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)

@@ -25,6 +25,7 @@
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "optimize_panel.h"
 #include "param_labels.h"
 #include "plot_panel.h"
 #include "result_model.h"
@@ -102,6 +103,10 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar();  // made now, not with the first message, which would shrink the window's content
   setAcceptDrops(true);
   buildMenus();
+  // The best-plan search (METHOD.md §9), a dock of its own, with Edit → Undo/Redo for its plans.
+  auto* optimize = new widgets::OptimizePanel(model_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, optimize);
+  menuBar()->insertMenu(language_menu_->menuAction(), optimize->makeEditMenu(this));
 
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);

@@ -1,0 +1,126 @@
+// The Optimise panel (METHOD.md §9): a bound search streams its best plans into the table from
+// the worker thread, Cancel stops it, and "Use this plan" loads the plan into the scenario
+// panels, undoably.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+
+#include "compensim/accuracy_limit.h"
+#include "compensim/presets.h"
+#include "gui_test_helpers.h"
+#include "main_window.h"
+#include "optimize_controller.h"
+#include "optimize_panel.h"
+#include "scenario_model.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+widgets::OptimizePanel* panel_of(MainWindow& w) { return w.findChild<widgets::OptimizePanel*>(); }
+
+bool wait_search(widgets::OptimizePanel* p, int timeout_ms = 60000) {
+  if (!p->controller()->isRunning()) return true;
+  QSignalSpy idle(p->controller(), &widgets::OptimizeController::idle);
+  return idle.wait(timeout_ms);
+}
+
+TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("300"));
+  auto* p = panel_of(w);
+  ASSERT_NE(p, nullptr);
+  p->budgetBox()->setValue(20);
+  QSignalSpy tops(p->controller(), &widgets::OptimizeController::topChanged);
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  EXPECT_TRUE(p->controller()->isRunning());
+  EXPECT_FALSE(p->searchButton()->isEnabled());
+  ASSERT_TRUE(wait_search(p));
+  // Streamed: the ranking reached the table more than once (the screen, refinements, the end).
+  EXPECT_GE(tops.count(), 3);
+  const QTableWidget* table = p->table();
+  ASSERT_EQ(table->rowCount(), 10);
+  // The table is the core's own search, to the last bit.
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 300;
+  PlanSearchSpec spec;
+  spec.budget.readings = 20;
+  const PlanSearchResult core = search_best_plan(s, spec);
+  for (int row = 0; row < table->rowCount(); ++row) {
+    EXPECT_EQ(table->item(row, widgets::OptimizePanel::kObjective)->data(Qt::UserRole).toDouble(),
+              core.best[static_cast<std::size_t>(row)].objective_pct);
+    EXPECT_EQ(table->item(row, widgets::OptimizePanel::kPlan)->text().toStdString(),
+              core.best[static_cast<std::size_t>(row)].short_form);
+  }
+  EXPECT_TRUE(p->searchButton()->isEnabled());
+}
+
+TEST(OptimizeGui, CancelStopsTheSearch) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  auto* p = panel_of(w);
+  p->budgetBox()->setValue(80);  // a search of several seconds
+  QSignalSpy finished(p->controller(), &widgets::OptimizeController::finished);
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  QTest::qWait(100);
+  ASSERT_TRUE(p->controller()->isRunning());
+  EXPECT_TRUE(p->cancelButton()->isEnabled());
+  QElapsedTimer timer;
+  timer.start();
+  QTest::mouseClick(p->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_search(p, 5000));
+  EXPECT_LT(timer.elapsed(), 2000);
+  ASSERT_EQ(finished.count(), 1);
+  EXPECT_TRUE(finished.front().front().toBool());
+  ASSERT_NE(p->controller()->result(), nullptr);
+  EXPECT_TRUE(p->controller()->result()->cancelled);
+}
+
+TEST(OptimizeGui, UseThisPlanChangesThePlanFieldsAndUndoRestoresThem) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  auto* p = panel_of(w);
+  p->budgetBox()->setValue(20);
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_search(p));
+  EXPECT_FALSE(p->useButton()->isEnabled());  // nothing selected yet
+  p->table()->selectRow(0);
+  ASSERT_TRUE(p->useButton()->isEnabled());
+  const Plan chosen = p->controller()->top().front().plan;
+  const Scenario before = w.model()->scenario();
+  auto* step = w.findChild<QLineEdit*>(QStringLiteral("plan.stage3.j_step_deg"));
+  auto* angle = w.findChild<QLineEdit*>(QStringLiteral("plan.stage1.object_angle_deg"));
+  ASSERT_NE(step, nullptr);
+  ASSERT_NE(angle, nullptr);
+  const QString step_before = step->text(), angle_before = angle->text();
+
+  QTest::mouseClick(p->useButton(), Qt::LeftButton);
+  const Scenario& after = w.model()->scenario();
+  EXPECT_EQ(after.plan.stage1.object_angle_deg, chosen.stage1.object_angle_deg);
+  EXPECT_EQ(after.plan.stage3.j_step_deg, chosen.stage3.j_step_deg);
+  EXPECT_EQ(after.plan.stage3.dfm_park_deg, chosen.stage3.dfm_park_deg);
+  EXPECT_EQ(after.trials, 200u);  // only the plan changes
+  EXPECT_NE(angle->text(), angle_before);  // the panels show it
+  EXPECT_EQ(accuracy_bound(after).field_rel_pct, p->controller()->top().front().objective_pct);
+  EXPECT_TRUE(w.model()->isModified());
+
+  ASSERT_TRUE(p->undoStack()->canUndo());
+  p->undoStack()->undo();
+  EXPECT_EQ(w.model()->scenario().plan.stage1.object_angle_deg, before.plan.stage1.object_angle_deg);
+  EXPECT_EQ(w.model()->scenario().plan.stage3.j_step_deg, before.plan.stage3.j_step_deg);
+  EXPECT_EQ(step->text(), step_before);
+  EXPECT_EQ(angle->text(), angle_before);
+  p->undoStack()->redo();
+  EXPECT_EQ(w.model()->scenario().plan.stage1.object_angle_deg, chosen.stage1.object_angle_deg);
+}
+
+}  // namespace

@@ -1,0 +1,53 @@
+// Runs the best-plan search (METHOD.md §9) on a worker thread and streams its ranking to the
+// GUI thread: the Optimise panel's controller. Independent of the run controller, so a search
+// and a Monte Carlo run never wait for each other's thread.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "compensim/plan_search.h"
+
+namespace compensim::widgets {
+
+class OptimizeController : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit OptimizeController(QObject* parent = nullptr);
+  ~OptimizeController() override;  ///< cancels and joins a running search
+
+  bool isRunning() const { return running_; }
+  /// Starts a search of `scenario`'s plan; ignored while one runs.
+  void start(const Scenario& scenario, const PlanSearchSpec& spec);
+  void cancel();
+
+  /// The current ranking (streamed while the search runs, final after finished()).
+  const std::vector<RankedPlan>& top() const { return top_; }
+  /// The finished search, or null before the first one ends.
+  const PlanSearchResult* result() const { return result_.get(); }
+
+ signals:
+  void started();
+  void topChanged();
+  void progress(const QString& phase, int done, int total);
+  void finished(bool cancelled);
+  void failed(const QString& message);  ///< the core's message (English by contract)
+  void idle();
+
+ private:
+  void join();
+
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  bool running_ = false;
+  std::vector<RankedPlan> top_;
+  std::unique_ptr<PlanSearchResult> result_;
+};
+
+}  // namespace compensim::widgets

@@ -1,0 +1,232 @@
+#include "optimize_panel.h"
+
+#include <cmath>
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "compensim/estimator.h"
+#include "optimize_controller.h"
+#include "scenario_model.h"
+
+namespace compensim::widgets {
+namespace {
+
+/// One "Use this plan": the scenario before and after, so undo restores exactly what was there
+/// (the whole scenario, not only the plan: nothing else changes, and this cannot drift).
+class UsePlanCommand : public QUndoCommand {
+ public:
+  UsePlanCommand(ScenarioModel* model, const Plan& plan, const QString& text)
+      : QUndoCommand(text), model_(model), before_(model->scenario()), after_(model->scenario()),
+        was_modified_(model->isModified()) {
+    after_.plan = plan;
+  }
+  void redo() override { apply(after_, true); }
+  void undo() override { apply(before_, was_modified_); }
+
+ private:
+  void apply(const Scenario& scenario, bool modified) {
+    const QString path = model_->filePath();
+    model_->setScenario(scenario, path);
+    model_->setModified(modified);
+  }
+  ScenarioModel* model_;
+  Scenario before_, after_;
+  bool was_modified_;
+};
+
+const char* const kQuantities[] = {"field", "H", "Z", "a", "P", "a_m", "P_m"};
+
+QTableWidgetItem* number_item(double value, int precision) {
+  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision) : QStringLiteral("–"));
+  item->setData(Qt::UserRole, value);
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+}  // namespace
+
+OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
+    : QDockWidget(parent), model_(model), controller_(new OptimizeController(this)), undo_(new QUndoStack(this)),
+      budget_kind_(new QComboBox), objective_(new QComboBox), quantity_(new QComboBox), estimator_(new QComboBox),
+      budget_(new QDoubleSpinBox), search_(new QPushButton), cancel_(new QPushButton), use_(new QPushButton),
+      progress_(new QProgressBar), table_(new QTableWidget(0, kColumnCount)), budget_label_(new QLabel),
+      objective_label_(new QLabel), quantity_label_(new QLabel), estimator_label_(new QLabel), status_(new QLabel) {
+  setObjectName(QStringLiteral("optimize_panel"));
+  budget_kind_->addItems({QString(), QString()});
+  objective_->addItems({QString(), QString()});
+  for (const char* q : kQuantities) quantity_->addItem(QString::fromLatin1(q), QString::fromLatin1(q));
+  for (const EstimatorInfo& info : estimator_registry())
+    estimator_->addItem(QString::fromLatin1(info.name), static_cast<int>(info.kind));
+  estimator_->setCurrentIndex(estimator_->findData(static_cast<int>(EstimatorKind::Joint)));
+  budget_->setDecimals(1);
+  budget_->setRange(1, 100000);
+  budget_->setValue(40);
+
+  auto* body = new QWidget;
+  auto* column = new QVBoxLayout(body);
+  auto* form = new QFormLayout;
+  auto* budget_row = new QHBoxLayout;
+  budget_row->addWidget(budget_kind_);
+  budget_row->addWidget(budget_, 1);
+  form->addRow(budget_label_, budget_row);
+  form->addRow(objective_label_, objective_);
+  form->addRow(quantity_label_, quantity_);
+  form->addRow(estimator_label_, estimator_);
+  column->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(search_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(progress_, 1);
+  column->addLayout(buttons);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setStretchLastSection(true);
+  column->addWidget(table_, 1);
+  status_->setWordWrap(true);
+  column->addWidget(status_);
+  column->addWidget(use_);
+  setWidget(body);
+
+  connect(search_, &QPushButton::clicked, this, &OptimizePanel::startSearch);
+  connect(cancel_, &QPushButton::clicked, controller_, &OptimizeController::cancel);
+  connect(use_, &QPushButton::clicked, this, &OptimizePanel::useSelectedPlan);
+  connect(table_, &QTableWidget::itemSelectionChanged, this, &OptimizePanel::updateAllowed);
+  connect(controller_, &OptimizeController::topChanged, this, &OptimizePanel::fillTable);
+  connect(controller_, &OptimizeController::started, this, [this] {
+    status_->clear();
+    updateAllowed();
+  });
+  connect(controller_, &OptimizeController::progress, this, [this](const QString&, int done, int total) {
+    progress_->setRange(0, std::max(total, 1));
+    progress_->setValue(done);
+  });
+  connect(controller_, &OptimizeController::finished, this, [this] { retranslate(); });
+  connect(controller_, &OptimizeController::failed, this, [this](const QString& message) { status_->setText(message); });
+  connect(controller_, &OptimizeController::idle, this, &OptimizePanel::updateAllowed);
+  connect(budget_kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int kind) {
+    budget_->setValue(kind == 0 ? 40 : 60);
+  });
+  retranslate();
+  updateAllowed();
+}
+
+QMenu* OptimizePanel::makeEditMenu(QWidget* menu_parent) {
+  edit_menu_ = new QMenu(menu_parent);
+  undo_action_ = undo_->createUndoAction(edit_menu_);
+  redo_action_ = undo_->createRedoAction(edit_menu_);
+  undo_action_->setShortcut(QKeySequence::Undo);
+  redo_action_->setShortcut(QKeySequence::Redo);
+  edit_menu_->addAction(undo_action_);
+  edit_menu_->addAction(redo_action_);
+  retranslate();
+  return edit_menu_;
+}
+
+void OptimizePanel::retranslate() {
+  setWindowTitle(tr("Best plan"));
+  budget_kind_->setItemText(0, tr("readings at most"));
+  budget_kind_->setItemText(1, tr("duration at most, s (ship)"));
+  objective_->setItemText(0, tr("accuracy limit (fast)"));
+  objective_->setItemText(1, tr("Monte Carlo RMS"));
+  quantity_->setItemText(0, tr("field |(H, Z)|"));
+  budget_label_->setText(tr("Budget:"));
+  objective_label_->setText(tr("Objective:"));
+  quantity_label_->setText(tr("Quantity:"));
+  estimator_label_->setText(tr("Estimator:"));
+  search_->setText(tr("Search"));
+  cancel_->setText(tr("Cancel"));
+  use_->setText(tr("Use this plan"));
+  table_->setHorizontalHeaderLabels({tr("rank"), tr("objective, %"), tr("readings"), tr("duration, s"),
+                                     tr("Monte Carlo check, %"), tr("plan")});
+  if (edit_menu_) {
+    edit_menu_->setTitle(tr("&Edit"));
+    undo_action_->setText(tr("&Undo"));
+    redo_action_->setText(tr("&Redo"));
+  }
+  if (const PlanSearchResult* r = controller_->result()) {
+    const OwnPlanStanding& own = r->own_plan;
+    QString text = own.rank ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.")
+                                  .arg(own.rank)
+                                  .arg(r->candidates_ranked + 1)
+                                  .arg(own.objective_pct, 0, 'g', 4)
+                                  .arg(own.readings)
+                            : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
+    text += QLatin1Char(' ') + tr("%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.")
+                                   .arg(r->evaluated)
+                                   .arg(r->skipped_degenerate)
+                                   .arg(r->skipped_unidentifiable)
+                                   .arg(r->elapsed_s, 0, 'f', 2);
+    if (r->cancelled) text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
+    status_->setText(text);
+  }
+}
+
+void OptimizePanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QDockWidget::changeEvent(event);
+}
+
+void OptimizePanel::startSearch() {
+  PlanSearchSpec spec;
+  if (budget_kind_->currentIndex() == 0) spec.budget.readings = static_cast<std::size_t>(std::lround(budget_->value()));
+  else spec.budget.duration_s = budget_->value();
+  spec.objective = objective_->currentIndex() == 0 ? SearchObjective::Bound : SearchObjective::MonteCarlo;
+  spec.quantity = quantity_->currentData().toString().toStdString();
+  spec.estimator = static_cast<EstimatorKind>(estimator_->currentData().toInt());
+  try {
+    validate_search(model_->scenario(), spec);
+  } catch (const std::exception& e) {
+    status_->setText(QString::fromStdString(e.what()));  // the core's message: English by contract
+    return;
+  }
+  controller_->start(model_->scenario(), spec);
+}
+
+void OptimizePanel::fillTable() {
+  const auto& top = controller_->top();
+  table_->setRowCount(static_cast<int>(top.size()));
+  for (int row = 0; row < static_cast<int>(top.size()); ++row) {
+    const RankedPlan& p = top[static_cast<std::size_t>(row)];
+    table_->setItem(row, kRank, number_item(static_cast<double>(p.rank), 6));
+    table_->setItem(row, kObjective, number_item(p.objective_pct, 4));
+    table_->setItem(row, kReadings, number_item(static_cast<double>(p.readings), 6));
+    table_->setItem(row, kDuration, number_item(p.duration_s, 4));
+    table_->setItem(row, kMonteCarlo, number_item(p.mc_check_pct, 4));
+    table_->setItem(row, kPlan, new QTableWidgetItem(QString::fromStdString(p.short_form)));
+  }
+  updateAllowed();
+}
+
+void OptimizePanel::useSelectedPlan() {
+  const auto rows = table_->selectionModel()->selectedRows();
+  if (rows.isEmpty()) return;
+  const auto& top = controller_->top();
+  const auto row = static_cast<std::size_t>(rows.front().row());
+  if (row >= top.size()) return;
+  undo_->push(new UsePlanCommand(model_, top[row].plan, tr("Use plan %1").arg(top[row].rank)));
+}
+
+void OptimizePanel::updateAllowed() {
+  const bool running = controller_->isRunning();
+  search_->setEnabled(!running);
+  cancel_->setEnabled(running);
+  use_->setEnabled(!running && !table_->selectionModel()->selectedRows().isEmpty());
+}
+
+}  // namespace compensim::widgets

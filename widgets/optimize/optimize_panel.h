@@ -1,0 +1,69 @@
+// The Optimise panel (METHOD.md §9): the budget, the objective, the quantity and the estimator;
+// the best plans as the search finds them; progress and cancel; and "Use this plan", which
+// loads the selected plan into the scenario through the ScenarioModel, undoably.
+#pragma once
+
+#include <QDockWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QUndoStack;
+
+namespace compensim::widgets {
+
+class OptimizeController;
+class ScenarioModel;
+
+class OptimizePanel : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  explicit OptimizePanel(ScenarioModel* model, QWidget* parent = nullptr);
+
+  /// Adds Edit → Undo / Redo (the plans loaded with "Use this plan") to the window's menu bar.
+  QMenu* makeEditMenu(QWidget* menu_parent);
+
+  OptimizeController* controller() const { return controller_; }
+  QUndoStack* undoStack() const { return undo_; }
+  QTableWidget* table() const { return table_; }
+  QComboBox* budgetKindBox() const { return budget_kind_; }
+  QDoubleSpinBox* budgetBox() const { return budget_; }
+  QComboBox* objectiveBox() const { return objective_; }
+  QComboBox* quantityBox() const { return quantity_; }
+  QComboBox* estimatorBox() const { return estimator_; }
+  QPushButton* searchButton() const { return search_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QPushButton* useButton() const { return use_; }
+
+  /// Columns of the table; the objective and MC cells hold the exact double as Qt::UserRole.
+  enum Column { kRank, kObjective, kReadings, kDuration, kMonteCarlo, kPlan, kColumnCount };
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  void startSearch();
+  void fillTable();
+  void useSelectedPlan();
+  void updateAllowed();
+
+  ScenarioModel* model_;
+  OptimizeController* controller_;
+  QUndoStack* undo_;
+  QComboBox *budget_kind_, *objective_, *quantity_, *estimator_;
+  QDoubleSpinBox* budget_;
+  QPushButton *search_, *cancel_, *use_;
+  QProgressBar* progress_;
+  QTableWidget* table_;
+  QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
+  QMenu* edit_menu_ = nullptr;
+  QAction *undo_action_ = nullptr, *redo_action_ = nullptr;
+};
+
+}  // namespace compensim::widgets
