@@ -15,6 +15,7 @@
 #include "compensim/result_views.h"
 #include "error_plot.h"
 #include "headless_vtk.h"
+#include "optimize_command.h"
 #include "output.h"
 #include "param_labels.h"
 #include "plot_style.h"
@@ -343,6 +344,44 @@ std::string page(const std::string& title, const std::string& body) {
          body + "</body></html>\n";
 }
 
+/// report --optimize: the best plans under the scenario's own budget (or --readings/--duration),
+/// by the bound (METHOD.md §9), against the scenario's own plan.
+std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std::string& json_text) {
+  cli::CliOptions bound_options = o;
+  bound_options.objective = "bound";  // the report's table is the fast search; mc is the CLI's
+  const PlanSearchSpec spec = cli::search_spec(bound_options, s);
+  const PlanSearchResult r = search_best_plan(s, spec);
+  json_text = optimize_document(r).dump(2) + "\n";
+  const std::string budget = spec.budget.readings ? std::to_string(*spec.budget.readings) + " readings"
+                                                  : number(*spec.budget.duration_s) + " s";
+  std::string html = "<h2>Best plans</h2>\n<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) +
+                     " within " + budget + " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
+                     html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
+                     std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
+                     " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +
+                     std::to_string(r.skipped_unidentifiable) +
+                     " unidentifiable structures skipped. Data: <a href=\"best-plans.json\">best-plans.json</a>.</p>\n"
+                     "<table><tr><th>rank</th><th>bound %</th><th>Monte Carlo %</th><th>readings</th><th>duration, s</th>"
+                     "<th>plan</th></tr>\n";
+  const auto row = [&](const std::string& rank, double bound_pct, double mc_pct, std::size_t readings, double duration_s,
+                       const std::string& plan, bool own) {
+    html += std::string(own ? "<tr class=\"own\">" : "<tr>") + "<td>" + rank + "</td><td>" + number(bound_pct) +
+            "</td><td>" + number(mc_pct) + "</td><td>" + std::to_string(readings) + "</td><td>" + number(duration_s) +
+            "</td><td>" + html_escape(plan) + "</td></tr>\n";
+  };
+  for (const RankedPlan& p : r.best)
+    row(std::to_string(p.rank), p.objective_pct, p.mc_check_pct, p.readings, p.duration_s, p.short_form, false);
+  const OwnPlanStanding& own = r.own_plan;
+  row(own.rank ? std::to_string(own.rank) + " (own plan)" : "own plan", own.objective_pct, own.mc_check_pct,
+      own.readings, own.duration_s, plan_short_form(s), true);
+  html += "</table>\n";
+  if (!r.best.empty() && std::isfinite(own.objective_pct))
+    html += "<p>The best plan's bound is " + number(own.objective_pct / r.best.front().objective_pct, 3) +
+            "&times; smaller than the scenario's own plan's (rank " + std::to_string(own.rank) + " of " +
+            std::to_string(r.candidates_ranked + 1) + ").</p>\n";
+  return html;
+}
+
 }  // namespace
 
 void write_report(const cli::CliOptions& o) {
@@ -394,6 +433,11 @@ void write_report(const cli::CliOptions& o) {
         body += figure_html(writer.line_figure(sweep, sweeps[i].id)) + sweep_table(sweep);
       }
     }
+  }
+  if (o.report_optimize) {
+    std::string json_text;
+    body += best_plans_section(o, s, json_text);
+    writer.write_text("best-plans.json", json_text);
   }
   writer.write_text("report.html", page("compensim report — " + s.name, body));
   if (!o.quiet) std::fprintf(stderr, "report: wrote %s/report.html\n", o.out_dir->c_str());

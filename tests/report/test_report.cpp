@@ -133,3 +133,24 @@ TEST(ReportOptions, UnwritableFolderIsAClearError) {
   EXPECT_EQ(run("report ideal --trials 10 --quiet", err), 2);  // --out missing
   EXPECT_NE(read(err.string() + ".err").find("--out DIR is required"), std::string::npos);
 }
+
+// report --optimize: a best-plans table by the bound against the scenario's own plan, under
+// the own plan's budget (20 readings for small-object-paper), and its JSON beside it.
+TEST(ReportOptions, OptimizeAddsABestPlansTable) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-optimize";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("report small-object-paper --out " + dir.string() +
+                " --trials 300 --quiet --optimize --top 3 --param plan.stage1.alpha_step_deg --values 60"),
+            0);
+  const auto doc = nlohmann::json::parse(read(dir / "best-plans.json"));
+  EXPECT_EQ(doc["schema"], "compensim.optimize/1");
+  EXPECT_EQ(doc["objective"], "bound");
+  EXPECT_EQ(doc["budget"]["readings"], 20);
+  ASSERT_EQ(doc["best"].size(), 3u);
+  EXPECT_LT(doc["best"][0]["objective_pct"].get<double>(), doc["paper_plan"]["objective_pct"].get<double>());
+  const std::string html = read(dir / "report.html");
+  EXPECT_NE(html.find("<h2>Best plans</h2>"), std::string::npos);
+  EXPECT_NE(html.find("(own plan)"), std::string::npos);
+  EXPECT_EQ(run("report small-object-paper --out " + dir.string() + " --readings 20"), 2);  // --readings needs --optimize
+  fs::remove_all(dir);
+}
