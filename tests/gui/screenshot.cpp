@@ -74,7 +74,10 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.model()->setField("trials", QStringLiteral("20000"));
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
   sweep_and_save(w, QStringLiteral("main-window-sweep.png"), [&w] { hover_point(w, "a", 45); });
-  // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in.
+  // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in. The
+  // stage-wise estimators only: that is the load the README's responsiveness figures were
+  // measured under, and joint's iterations would make the sweep some thirty times longer.
+  w.monteCarloPanel()->estimatorBox(compensim::EstimatorKind::Joint)->setChecked(false);
   w.model()->setField("trials", QStringLiteral("200000"));
   w.sweepPanel()->secondEnabled()->setChecked(true);
   w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));

@@ -141,7 +141,8 @@ TEST(ResultState, RunAfterASweepIsWhatEveryPanelShows) {
 TEST(ResultState, CancelledSweepShowsUncomputedPointsAsNotComputed) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));
-  type_into(w, "trials", QStringLiteral("3000000"));  // ≈ 0.5 s a point: the cancel lands mid-sweep
+  // ≈ 0.5 s a point with all four estimators (joint is most of it): the cancel lands mid-sweep.
+  type_into(w, "trials", QStringLiteral("150000"));
   sweep_values(w, QStringLiteral("15, 20, 30, 36, 45, 60"));
   QSignalSpy first_point(w.controller(), &widgets::RunController::sweepPointReady);
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
@@ -159,7 +160,7 @@ TEST(ResultState, CancelledSweepShowsUncomputedPointsAsNotComputed) {
   ASSERT_LT(computed, 6) << "the cancel came too late to leave a point uncomputed";
 
   const QString caption = caption_of(w.resultsPanel());
-  EXPECT_TRUE(caption.startsWith(QStringLiteral("Sweep of small-object-paper, cancelled: %1 of 6 points computed, 3000000 trials each")
+  EXPECT_TRUE(caption.startsWith(QStringLiteral("Sweep of small-object-paper, cancelled: %1 of 6 points computed, 150000 trials each")
                                      .arg(computed)))
       << caption.toStdString();
   EXPECT_EQ(caption_of(w.plotPanel()), caption);
