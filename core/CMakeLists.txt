@@ -3,6 +3,8 @@
 add_library(compensim_core STATIC
   src/accuracy_limit.cpp
   src/angle_grid.cpp
+  src/budget_io.cpp
+  src/error_budget.cpp
   src/errors.cpp
   src/least_squares.cpp
   src/monte_carlo.cpp

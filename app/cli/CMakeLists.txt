@@ -1,4 +1,5 @@
 add_library(compensim_cli_lib STATIC
+  budget_output.cpp
   cli_options.cpp
   commands.cpp
   output.cpp

@@ -63,9 +63,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     return o;
   }
   if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
-      o.command != "report" && o.command != "bound")
+      o.command != "report" && o.command != "bound" && o.command != "budget")
     throw InputError("unknown command '" + o.command +
-                     "'; commands: presets, preset, run, sweep, report, bound (see --help)");
+                     "'; commands: presets, preset, run, sweep, report, bound, budget (see --help)");
 
   std::size_t i = 1;
   const auto value_of = [&](const std::string& option) -> std::string {
@@ -89,6 +89,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     else if (a == "--csv") o.csv_path = value_of(a);
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--out") o.out_dir = value_of(a);
+    else if (a == "--budget") o.budget = true;
     else if (a == "--figure-size") {
       const std::string size = value_of(a);
       const auto x = size.find('x');
@@ -116,6 +117,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
   if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
+  if (o.command != "report" && o.budget) throw InputError("--budget belongs to report (the command is budget)");
   const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
   if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
     if (!param_path) throw InputError(o.command + ": --param PATH is required");
@@ -169,10 +171,11 @@ std::string usage() {
   compensim-cli run SCENARIO [options]        one Monte Carlo study
   compensim-cli sweep SCENARIO --param PATH (--values v1,v2,... | --range from:to:step)
                 [--param2 PATH (--values2 ... | --range2 ...)] [options]
-  compensim-cli report SCENARIO --out DIR [--param ... as sweep] [--figure-size WxH] [options]
+  compensim-cli report SCENARIO --out DIR [--param ... as sweep] [--budget] [--figure-size WxH] [options]
                                               headless figures, report.html, results.json/.csv
   compensim-cli bound SCENARIO [--set ...] [--json FILE|-]
                                               the accuracy limit (Cramer-Rao bound) of the plan
+  compensim-cli budget SCENARIO [options]     error budget: each error source alone, beside the full run
 
 SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
 options:

@@ -14,7 +14,7 @@
 namespace compensim::cli {
 
 struct CliOptions {
-  std::string command;   ///< presets | preset | run | sweep | report | bound
+  std::string command;   ///< presets | preset | run | sweep | report | bound | budget
   std::string scenario;  ///< preset name or scenario file path
   std::optional<std::uint64_t> trials, seed;
   unsigned threads = 0;
@@ -26,6 +26,7 @@ struct CliOptions {
   std::optional<SweepAxis> param, param2;
   // report
   std::optional<std::string> out_dir;
+  bool budget = false;  ///< --budget: add the error budget's figure and table (METHOD.md §8)
   int figure_width_px = 1000, figure_height_px = 620;
 };
 

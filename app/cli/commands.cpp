@@ -4,7 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "budget_output.h"
 #include "compensim/accuracy_limit.h"
+#include "compensim/budget_io.h"
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
@@ -71,6 +73,20 @@ int bound(const CliOptions& o, std::ostream& out) {
   return 0;
 }
 
+int budget(const CliOptions& o, std::ostream& out) {
+  if (o.csv_path) throw InputError("--csv: budget writes --json only");
+  const Scenario scenario = resolve_scenario(o);
+  ProgressReporter progress("budget " + scenario.name, o.quiet);
+  RunOptions options;
+  options.threads = o.threads;
+  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const ErrorBudget result = run_error_budget(scenario, o.estimators, options);
+  progress.finish();
+  emit_json(o, budget_document(result), out);
+  if (human_output(o)) print_budget(out, result);
+  return 0;
+}
+
 int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
   SweepSpec spec{*o.param, o.param2};
@@ -110,6 +126,7 @@ int run_command(const CliOptions& o, std::ostream& out) {
   if (o.command == "run") return run(o, out);
   if (o.command == "sweep") return sweep(o, out);
   if (o.command == "bound") return bound(o, out);
+  if (o.command == "budget") return budget(o, out);
   if (o.command == "report") throw std::runtime_error("report is run by compensim-report");
   throw InputError("unknown command '" + o.command + "'");
 }

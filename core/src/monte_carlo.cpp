@@ -146,13 +146,17 @@ StudyResult finalize(const StudyRun& run, unsigned threads, bool cancelled) {
 
 PreparedStudy::PreparedStudy(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                              bool refuse_degenerate)
+    : PreparedStudy(scenario, scenario, kinds, refuse_degenerate) {}
+
+PreparedStudy::PreparedStudy(const Scenario& scenario, const Scenario& estimated_for,
+                             const std::vector<EstimatorKind>& kinds, bool refuse_degenerate)
     : simulator_(scenario),
       kinds_(kinds),
       // Once per scenario, never per trial (METHOD.md §7).
       bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()), ErrorSigmas::of(scenario.errors))) {
   for (EstimatorKind kind : kinds) {
     try {
-      estimators_.push_back(make_estimator(kind, scenario, simulator_.plan()));
+      estimators_.push_back(make_estimator(kind, estimated_for, simulator_.plan()));
       degenerate_.emplace_back();
     } catch (const DegeneratePlanError& e) {
       if (refuse_degenerate) throw;

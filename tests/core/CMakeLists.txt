@@ -1,5 +1,6 @@
 add_executable(compensim_core_tests
   test_accuracy_limit.cpp
+  test_error_budget.cpp
   test_angle_grid.cpp
   test_scenario.cpp
   test_simulator.cpp

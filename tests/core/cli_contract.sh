@@ -72,4 +72,35 @@ s = json.load(open(sys.argv[3]))
 assert s["points"][1]["bound"]["H"]["rel_pct"] > s["points"][0]["bound"]["H"]["rel_pct"]
 PY
 then echo "ok   bound-json"; else echo "FAIL bound-json"; failures=$((failures + 1)); fi
+# The error budget (METHOD.md §8): compensim.budget/1 on stdout alone; motion only on a ship,
+# with no bound term; rejected input exits 2 with one line.
+check budget-degenerate 2 "degenerate plan: stage 1, estimator paper" -- budget ideal --set plan.stage1.alpha_step_deg=90
+check budget-csv 2 "--csv: budget writes --json only" -- budget ideal --csv "$work/b.csv"
+check budget-bad-option 2 "unknown option '--frobnicate'" -- budget ideal --frobnicate
+check budget-option-elsewhere 2 "--budget belongs to report" -- run ideal --budget
+"$cli" budget small-object-paper --trials 1000 --quiet --json - >"$work/budget-small.json" 2>/dev/null
+"$cli" budget large-object-paper --trials 1000 --quiet --estimator paper,joint --json "$work/budget-large.json" >"$work/budget-large.txt" 2>/dev/null
+if python3 - "$work/budget-small.json" "$work/budget-large.json" "$work/budget-large.txt" <<'PY'
+import json, math, sys
+small, large = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+text = open(sys.argv[3]).read()
+for d in (small, large):
+    assert d["schema"] == "compensim.budget/1" and d["trials"] == 1000 and d["seed"] == 1
+    for name, e in d["estimators"].items():
+        for q in ("H", "Z", "a", "P", "a_m", "P_m", "field"):
+            v = e[q]
+            parts = [s["rel_rms_pct"] for s in v["by_source"].values()]
+            assert list(v["by_source"]) == d["sources"], (name, q)
+            assert abs(math.sqrt(sum(p * p for p in parts)) - v["quadrature_pct"]) <= 1e-12 * v["quadrature_pct"]
+            assert abs(sum(s["share"] for s in v["by_source"].values()) - 1) < 1e-12
+            assert abs(v["difference_pct"] - (v["quadrature_pct"] - v["full_pct"])) < 1e-12
+    for q in ("H", "field"):
+        assert set(d["bound"][q]["by_source"]) == {"magnetometer", "dfm_angle", "gyro"}
+assert small["sources"] == ["magnetometer", "dfm_angle", "gyro"] and "no_bound_term" not in small["bound"]
+assert large["sources"] == ["magnetometer", "dfm_angle", "gyro", "motion"] and "motion" in large["bound"]["no_bound_term"]
+assert "stage1" in small["estimators"]["paper"]["isolated"] and "isolated" not in small["estimators"]["joint"]
+assert "run_rel_rms_pct" in large["estimators"]["paper"]["H"]["by_source"]["gyro"]
+assert "large-object-paper: error budget, 1000 trials per source" in text and "motion has no bound term" in text
+PY
+then echo "ok   budget-json"; else echo "FAIL budget-json"; failures=$((failures + 1)); fi
 exit $((failures > 0))

@@ -60,6 +60,12 @@ class PreparedStudy {
   /// With `refuse_degenerate`, a plan degenerate for any estimator throws DegeneratePlanError
   /// (METHOD.md §3: refused before any trial); otherwise that estimator is marked and skipped.
   PreparedStudy(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, bool refuse_degenerate);
+  /// Readings simulated from `simulated`, estimators prepared for `estimated_for` (same truth
+  /// and plan, other instrument errors): an error budget's one-source runs keep the full
+  /// scenario's estimators, so an estimator that weights by the errors (joint) is the same
+  /// estimator in every run (METHOD.md §8).
+  PreparedStudy(const Scenario& simulated, const Scenario& estimated_for, const std::vector<EstimatorKind>& kinds,
+                bool refuse_degenerate);
 
   const Simulator& simulator() const { return simulator_; }
   const std::vector<EstimatorKind>& kinds() const { return kinds_; }

@@ -1,0 +1,12 @@
+// `budget`'s text output (METHOD.md §8): a table per estimator, then the bound's budget.
+#pragma once
+
+#include <ostream>
+
+#include "compensim/error_budget.h"
+
+namespace compensim::cli {
+
+void print_budget(std::ostream& out, const ErrorBudget& budget);
+
+}  // namespace compensim::cli

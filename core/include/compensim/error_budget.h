@@ -1,0 +1,92 @@
+// The error budget (METHOD.md §8): which error source dominates, per estimator and quantity.
+// Each source is run alone — the same Monte Carlo, same seed and trials, every other source
+// zero — beside the full run, all on one shared pool; the bound's budget is the same F with
+// only that source's term in C.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compensim/accuracy_limit.h"
+#include "compensim/estimator.h"
+#include "compensim/monte_carlo.h"
+#include "compensim/result_views.h"
+#include "compensim/scenario.h"
+
+namespace compensim {
+
+/// METHOD.md §8's sources, in the schema's order.
+enum class ErrorSource { Magnetometer, DfmAngle, Gyro, Motion };
+
+/// "magnetometer", "dfm_angle", "gyro", "motion": as compensim.budget/1 spells them.
+const char* to_string(ErrorSource source);
+
+/// The sources a scenario has: the three instruments, and `motion` for a large object only
+/// (a still carrier has no model error from motion, METHOD.md §8).
+std::vector<ErrorSource> budget_sources(const Scenario& scenario);
+
+/// The scenario with only `source` on: every other instrument error zero; `motion` has all of
+/// them zero (what is left is the estimator's model error from the carrier's motion).
+Scenario with_only_source(const Scenario& scenario, ErrorSource source);
+
+/// The bound has a term for every instrument, none for `motion` (it assumes the exact model).
+inline bool source_has_bound_term(ErrorSource source) { return source != ErrorSource::Motion; }
+
+/// One quantity's budget. Vectors are index-aligned with ErrorBudget::sources.
+struct BudgetLine {
+  std::string quantity;           ///< schema name ("H" … "field", or an isolated stage's)
+  double full_pct = 0;            ///< the full run's relative RMS (or the full bound), %
+  std::vector<double> source_pct;  ///< each source's part, %; NaN where a source has none
+  /// On a moving carrier, each instrument's one-source run as measured, %: its estimator's
+  /// motion model error is in it too (it cannot be switched off), and source_pct removes it.
+  std::vector<double> run_pct;
+  std::vector<double> share;      ///< source_pct² / Σ source_pct²; NaN when the sum is 0
+  double quadrature_pct = 0;      ///< sqrt(Σ source_pct²)
+  double difference_pct() const { return quadrature_pct - full_pct; }
+};
+
+/// One view's quantities (chained, or one stage isolated).
+struct BudgetView {
+  ResultView view;
+  std::vector<BudgetLine> lines;
+};
+
+struct EstimatorBudget {
+  EstimatorKind kind;
+  std::vector<BudgetView> views;  ///< chained first, then the isolated stages it has
+  std::uint64_t full_failed_trials = 0;
+  std::vector<std::uint64_t> source_failed_trials;  ///< per source
+  const BudgetView* view(ResultView v) const;
+  const BudgetLine* line(ResultView v, const std::string& quantity) const;
+};
+
+struct BoundBudget {
+  std::string unidentifiable;  ///< non-empty: no bound, and no budget of it
+  bool gaussian_equivalent = false;
+  std::vector<BudgetLine> lines;  ///< chained quantities; motion's entries NaN (no bound term)
+  const BudgetLine* line(const std::string& quantity) const;
+};
+
+struct ErrorBudget {
+  Scenario scenario;  ///< the full run's, fully resolved
+  std::vector<ErrorSource> sources;
+  std::uint64_t trials_done = 0;  ///< of the full run; == scenario.trials unless cancelled
+  unsigned threads = 1;
+  double elapsed_s = 0;
+  bool cancelled = false;  ///< some study stopped early: the budget is incomplete
+  std::vector<EstimatorBudget> estimators;
+  BoundBudget bound;
+  const EstimatorBudget* estimator(EstimatorKind kind) const;
+};
+
+/// The bound's budget alone (no trial runs): the full bound and each instrument's one-source
+/// bound, METHOD.md §8.
+BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource>& sources);
+
+/// Runs the full study and one study per source over one pool, with progress and cancel.
+/// Throws DegeneratePlanError when the plan is degenerate for any estimator (METHOD.md §3).
+ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
+                             const RunOptions& options = {});
+
+}  // namespace compensim
