@@ -1,6 +1,7 @@
 # Plot classes shared by the desktop application and the headless report: one drawing path
 # for screen and file. Qt Widgets + Qwt for 2-D, VTK for the 3-D surface.
 add_library(compensim_plots STATIC
+  plots/budget_chart.cpp
   plots/error_plot.cpp
   plots/nice_range.cpp
   plots/param_labels.cpp
@@ -20,6 +21,8 @@ vtk_module_autoinit(TARGETS compensim_plots MODULES VTK::RenderingOpenGL2 VTK::R
 
 # The desktop application's feature panels (a panel and its model side by side per folder).
 add_library(compensim_widgets STATIC
+  budget/budget_controller.cpp
+  budget/budget_panel.cpp
   common/column_scroll_area.cpp
   common/event_loop_probe.cpp
   common/redraw_when_shown.cpp
@@ -39,7 +42,7 @@ add_library(compensim_widgets STATIC
   scenario/scenario_model.cpp
   scenario/scenario_panels.cpp
 )
-target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/plots
+target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/budget ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/plots
                            ${CMAKE_CURRENT_SOURCE_DIR}/results ${CMAKE_CURRENT_SOURCE_DIR}/run ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(compensim_widgets PUBLIC compensim_plots VTK::GUISupportQt VTK::InteractionStyle)
 set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)

@@ -21,6 +21,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "budget_panel.h"
 #include "column_scroll_area.h"
 #include "compensim/errors.h"
 #include "compensim/presets.h"
@@ -89,6 +90,8 @@ MainWindow::MainWindow(QWidget* parent)
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
   tabs_->addTab(results_, QString());
+  budget_ = new widgets::BudgetPanel(model_, monte_carlo_);
+  tabs_->addTab(budget_, QString());
   auto* right = new QWidget;
   auto* right_column = new QVBoxLayout(right);
   right_column->setContentsMargins(0, 0, 0, 0);
@@ -220,6 +223,7 @@ void MainWindow::retranslate() {
   tabs_->setTabText(0, tr("Error vs parameter"));
   tabs_->setTabText(1, tr("3-D surface"));
   tabs_->setTabText(2, tr("Results table"));
+  tabs_->setTabText(tabs_->indexOf(budget_), widgets::BudgetPanel::title());
   if (status_message_) statusBar()->showMessage(status_message_());
   updateTitle();
   updateAllowed();

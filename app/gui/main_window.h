@@ -11,6 +11,7 @@ class QMenu;
 class QTabWidget;
 
 namespace compensim::widgets {
+class BudgetPanel;
 class ColumnScrollArea;
 class MonteCarloPanel;
 class PlotPanel;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   widgets::RunBar* runBar() const { return run_bar_; }
   widgets::ColumnScrollArea* scenarioColumn() const { return scenario_column_; }
   QTabWidget* tabs() const { return tabs_; }
+  widgets::BudgetPanel* budgetPanel() const { return budget_; }
 
   void loadPreset(const QString& name);
   /// Opens a scenario file; on error shows it and returns false.
@@ -88,6 +90,7 @@ class MainWindow : public QMainWindow {
   widgets::RunBar* run_bar_;
   widgets::ColumnScrollArea* scenario_column_ = nullptr;
   QTabWidget* tabs_;
+  widgets::BudgetPanel* budget_;
   QMenu* file_menu_ = nullptr;
   QMenu* presets_menu_ = nullptr;
   QMenu* recent_menu_ = nullptr;

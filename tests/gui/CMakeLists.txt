@@ -1,4 +1,4 @@
-add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accuracy_limit_gui.cpp)
+add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accuracy_limit_gui.cpp test_budget_gui.cpp)
 target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
 add_dependencies(compensim_gui_tests compensim_translations)
 vtk_module_autoinit(TARGETS compensim_gui_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)

@@ -1,0 +1,47 @@
+// Runs an error budget (METHOD.md §8) on a worker thread, never on the GUI thread, at the
+// lower priority of background work. Signals arrive on the GUI thread (queued). cancel()
+// stops the engine between chunks of trials.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "compensim/error_budget.h"
+
+namespace compensim::widgets {
+
+class BudgetController : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit BudgetController(QObject* parent = nullptr);
+  ~BudgetController() override;
+
+  bool isRunning() const { return running_; }
+  /// A degenerate plan or any other failure arrives as failed().
+  void start(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads);
+  void cancel();
+
+ signals:
+  void started();
+  void progress(quint64 trials_done, quint64 trials_total, double elapsed_s);
+  void finished(const compensim::ErrorBudget& budget);
+  void failed(const QString& message);
+  /// After every budget, finished, cancelled or failed: the controller can start again.
+  void idle();
+
+ private:
+  /// Progress repaints the panel: twenty updates a second read as continuous.
+  static constexpr std::chrono::milliseconds kProgressInterval{50};
+
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  bool running_ = false;
+};
+
+}  // namespace compensim::widgets

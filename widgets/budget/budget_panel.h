@@ -1,0 +1,88 @@
+// The "Budget" tab (METHOD.md §8): runs the error budget of the scenario on screen — each
+// source alone, beside the full run — and shows one estimator's budget, or the bound's, as a
+// stacked bar per quantity. Its caption says which computation it shows and, like the other
+// result panels, when the scenario has changed since (stale).
+#pragma once
+
+#include <optional>
+
+#include <QWidget>
+
+#include "budget_chart.h"
+#include "compensim/error_budget.h"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+
+namespace compensim::widgets {
+
+class BudgetController;
+class MonteCarloPanel;
+class ScenarioModel;
+
+class BudgetPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// The scenario comes from `model`; the estimators and threads from `monte_carlo`.
+  BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWidget* parent = nullptr);
+
+  /// The tab's title, in the current language.
+  static QString title();
+
+  void startBudget();
+  void cancelBudget();
+
+  BudgetController* controller() const { return controller_; }
+  BudgetChart* chart() const { return chart_; }
+  QComboBox* estimatorCombo() const { return estimator_; }
+  QRadioButton* monteCarloButton() const { return monte_carlo_button_; }
+  QRadioButton* boundButton() const { return bound_button_; }
+  QPushButton* runButton() const { return run_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QLabel* caption() const { return caption_; }
+  /// The budget on screen, if any.
+  const std::optional<ErrorBudget>& budget() const { return budget_; }
+  bool isStale() const { return stale_; }
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  void updateAllowed();
+  void showBudget();
+  void refreshCaption();
+  void scenarioEdited();
+  void finished(const ErrorBudget& budget);
+
+  ScenarioModel* model_;
+  MonteCarloPanel* monte_carlo_;
+  BudgetController* controller_;
+  BudgetChart* chart_;
+  QComboBox* estimator_;
+  QRadioButton* monte_carlo_button_;
+  QRadioButton* bound_button_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* estimator_label_;
+  QLabel* show_label_;
+  QLabel* caption_;
+  QLabel* legend_note_;
+
+  std::optional<ErrorBudget> budget_;
+  /// What the caption says when no budget is shown: nothing yet, cancelled or failed.
+  enum class Ended { Nothing, Cancelled, Failed } ended_ = Ended::Nothing;
+  QString failure_;
+  std::uint64_t cancelled_done_ = 0, cancelled_total_ = 0;
+  QString cancelled_name_;
+  /// Scenario edits so far and at the start of the budget running or shown (as ResultModel).
+  std::uint64_t edits_ = 0, edits_at_start_ = 0;
+  bool stale_ = false;
+};
+
+}  // namespace compensim::widgets
