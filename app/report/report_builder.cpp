@@ -5,11 +5,15 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <QImage>
 #include <QString>
 
+#include "budget_chart.h"
+#include "compensim/budget_io.h"
+#include "compensim/error_budget.h"
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
@@ -151,6 +155,32 @@ class ReportWriter {
     SweepResult r = run_sweep(scenario_, study.spec, o_.estimators, run_options(progress));
     progress.finish();
     return r;
+  }
+
+  ErrorBudget run_budget() {
+    cli::ProgressReporter progress("report: budget " + scenario_.name, o_.quiet);
+    ErrorBudget b = run_error_budget(scenario_, o_.estimators, run_options(progress));
+    progress.finish();
+    return b;
+  }
+
+  /// The budget chart (the GUI's Budget tab) of one estimator, or of the bound, as PNG.
+  Figure budget_figure(const ErrorBudget& budget, std::optional<EstimatorKind> estimator) {
+    widgets::BudgetChart chart;
+    chart.setBudget(budget, estimator.value_or(EstimatorKind::Paper),
+                    estimator ? widgets::BudgetBasis::MonteCarlo : widgets::BudgetBasis::Bound);
+    chart.resize(o_.figure_width_px, o_.figure_height_px);
+    chart.replot();
+    const std::string file = "fig-budget-" + std::string(estimator ? to_string(*estimator) : "bound") + ".png";
+    save_atomically(file, [&](const std::string& path) {
+      return chart.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px});
+    });
+    const std::string what = estimator ? "relative RMS error (Monte Carlo) of estimator " + std::string(to_string(*estimator))
+                                       : std::string("accuracy limit (bound)");
+    return {file, "Error budget, " + what + ", by source (METHOD.md &sect;8), chained quantities. " +
+                      std::to_string(budget.trials_done) + " trials per source, seed " + std::to_string(budget.scenario.seed) +
+                      ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
+                      (estimator ? "the full run with every source on." : "the full bound with every source in C.")};
   }
 
   /// The line figure of a 1-D sweep (or the first slice of a 2-D one).
@@ -322,6 +352,22 @@ std::string sweep_table(const SweepResult& sweep) {
   return html + "</table>\n";
 }
 
+/// One budget table (METHOD.md §8): quantity, full, each source's part and share, quadrature, difference.
+std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& lines, bool bound) {
+  std::string html = "<table><tr><th>quantity</th><th>" + std::string(bound ? "bound" : "full run") + " %</th>";
+  for (ErrorSource s : b.sources)
+    if (!bound || source_has_bound_term(s)) html += "<th>" + std::string(to_string(s)) + " % (share)</th>";
+  html += "<th>quadrature %</th><th>difference</th></tr>\n";
+  for (const BudgetLine& line : lines) {
+    html += "<tr><td>" + html_escape(line.quantity) + "</td><td>" + number(line.full_pct) + "</td>";
+    for (std::size_t s = 0; s < b.sources.size(); ++s)
+      if (!bound || source_has_bound_term(b.sources[s]))
+        html += "<td>" + number(line.source_pct[s]) + " (" + number(100 * line.share[s], 3) + " %)</td>";
+    html += "<td>" + number(line.quadrature_pct) + "</td><td>" + number(line.difference_pct(), 3) + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 std::string figure_html(const Figure& f) {
   return "<figure><img src=\"" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption + "</figcaption></figure>\n";
 }
@@ -393,6 +439,31 @@ void write_report(const cli::CliOptions& o) {
       } else {
         body += figure_html(writer.line_figure(sweep, sweeps[i].id)) + sweep_table(sweep);
       }
+    }
+  }
+  if (o.budget) {  // report --budget: the error budget's figures and tables (METHOD.md §8)
+    const ErrorBudget budget = writer.run_budget();
+    writer.write_text("budget.json", budget_document(budget).dump(2) + "\n");
+    body += "<h2>Error budget</h2>\n<p>Each error source alone &mdash; the same Monte Carlo, same seed and trials, "
+            "every other source zero &mdash; beside the full run. Share = rms<sub>s</sub>&sup2; / &Sigma; "
+            "rms<sub>s</sub>&sup2;; quadrature = sqrt(&Sigma; rms<sub>s</sub>&sup2;); difference = quadrature "
+            "&minus; full. Data: <a href=\"budget.json\">budget.json</a>.";
+    if (s.object == ObjectKind::Large)
+      body += " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it is "
+              "in every one-source run, so each instrument's part has the motion run removed in quadrature. Motion "
+              "has no bound term: " + std::string(kMotionHasNoBoundTerm) + ".";
+    body += "</p>\n";
+    for (const EstimatorBudget& e : budget.estimators) {
+      body += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" + figure_html(writer.budget_figure(budget, e.kind));
+      for (const BudgetView& v : e.views)
+        body += (v.view == ResultView::Chained ? std::string() : "<p>" + std::string(to_string(v.view)) + " isolated</p>\n") +
+                budget_table(budget, v.lines, false);
+    }
+    body += "<h3>Bound</h3>\n";
+    if (!budget.bound.unidentifiable.empty()) {
+      body += "<p>No bound: the plan is unidentifiable (" + html_escape(budget.bound.unidentifiable) + ").</p>\n";
+    } else {
+      body += figure_html(writer.budget_figure(budget, std::nullopt)) + budget_table(budget, budget.bound.lines, true);
     }
   }
   writer.write_text("report.html", page("compensim report — " + s.name, body));
