@@ -133,3 +133,38 @@ TEST(ReportOptions, UnwritableFolderIsAClearError) {
   EXPECT_EQ(run("report ideal --trials 10 --quiet", err), 2);  // --out missing
   EXPECT_NE(read(err.string() + ".err").find("--out DIR is required"), std::string::npos);
 }
+
+// report --budget (METHOD.md §8): the Budget tab's chart per estimator and for the bound, as
+// sized non-blank PNGs in the page, beside a table, and budget.json equal to `budget --json`.
+TEST(ReportOptions, BudgetAddsTheBudgetFiguresTablesAndDocument) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-budget";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("report large-object-paper --out " + dir.string() +
+                " --trials 500 --quiet --budget --estimator paper,joint --figure-size 800x500"
+                " --param plan.stage1.alpha_step_deg --values 60"),
+            0);
+  const std::string html = read(dir / "report.html");
+  EXPECT_NE(html.find("<h2>Error budget</h2>"), std::string::npos);
+  EXPECT_NE(html.find("Motion has no bound term"), std::string::npos);
+  for (const char* name : {"fig-budget-paper.png", "fig-budget-joint.png", "fig-budget-bound.png"}) {
+    SCOPED_TRACE(name);
+    const QImage image(QString::fromStdString((dir / name).string()));
+    ASSERT_FALSE(image.isNull());
+    EXPECT_EQ(image.width(), 800);
+    EXPECT_EQ(image.height(), 500);
+    EXPECT_GT(pixel_stats(image).luminance_variance, 100.0);
+    EXPECT_NE(html.find("src=\"" + std::string(name) + "\""), std::string::npos);
+  }
+  EXPECT_NE(html.find("<th>motion % (share)</th>"), std::string::npos);
+  const fs::path budget_json = dir.string() + "-budget.json";
+  ASSERT_EQ(run("budget large-object-paper --trials 500 --estimator paper,joint --json - --quiet", budget_json), 0);
+  auto expected = nlohmann::json::parse(read(budget_json)), actual = nlohmann::json::parse(read(dir / "budget.json"));
+  for (auto* doc : {&expected, &actual}) {
+    doc->erase("elapsed_s");
+    doc->erase("threads");
+  }
+  EXPECT_EQ(actual, expected);
+  fs::remove(budget_json);
+  fs::remove(budget_json.string() + ".err");
+  fs::remove_all(dir);
+}
