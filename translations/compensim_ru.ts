@@ -153,6 +153,34 @@
         <source>stage 3 isolated</source>
         <translation>этап 3 отдельно</translation>
     </message>
+    <message>
+        <source>The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.
+
+With gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.
+
+In an isolated stage view the curve is the limit of the whole method, for reference: a stage fed the truth of the stages before it may go below it.</source>
+        <translation>Предел точности (граница Крамера–Рао) — наименьшая СКП, которой может достичь любая несмещённая оценка с этими приборами и этим планом измерений. Он вычислен из самой модели, а не методом Монте-Карло, поэтому доверительного интервала не имеет. Эффективность = предел / СКП: 1 означает, что оценка использует всю информацию измерений.
+
+Для гауссовых погрешностей это настоящая нижняя граница. Для равномерных — граница гауссовых погрешностей с тем же σ (полуширина/√3), ориентир, а не строгий предел: оценка может оказаться чуть ниже.
+
+В представлении отдельного этапа кривая — предел всего метода, для сравнения: этап, которому даны истинные значения предыдущих этапов, может опуститься ниже.</translation>
+    </message>
+    <message>
+        <source>The paper's three-stage algorithm, literally</source>
+        <translation>Трёхэтапный алгоритм статьи, дословно</translation>
+    </message>
+    <message>
+        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
+        <translation>Вариант статьи: Pₘ из измерений при 0° и 180°</translation>
+    </message>
+    <message>
+        <source>Same readings, better algebra, stage by stage</source>
+        <translation>Те же измерения, лучшая алгебра, этап за этапом</translation>
+    </message>
+    <message>
+        <source>All readings of all stages at once, with the angle errors' correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
+        <translation>Все измерения всех этапов сразу, с учётом корреляций угловых погрешностей; достигает предела точности. Без отдельных результатов этапов.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::Panels</name>
@@ -337,6 +365,120 @@
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
+    <message>
+        <source>The &amp;accuracy limit…</source>
+        <translation>&amp;Предел точности…</translation>
+    </message>
+    <message>
+        <source>The accuracy limit</source>
+        <translation>Предел точности</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::BudgetChart</name>
+    <message>
+        <source>magnetometer ΔT</source>
+        <translation>магнитометр ΔT</translation>
+    </message>
+    <message>
+        <source>DFM angle ΔA</source>
+        <translation>угол ДФМ ΔA</translation>
+    </message>
+    <message>
+        <source>gyro ΔG</source>
+        <translation>гирогоризонт ΔG</translation>
+    </message>
+    <message>
+        <source>carrier motion (model error)</source>
+        <translation>движение носителя (погрешность модели)</translation>
+    </message>
+    <message>
+        <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
+        <translation>План не позволяет определить неизвестные, поэтому нет границы, которую можно разложить по источникам: %1</translation>
+    </message>
+    <message>
+        <source>This budget has no results for %1: run it with that estimator selected.</source>
+        <translation>В этом бюджете нет результатов для %1: рассчитайте его, выбрав этот оцениватель.</translation>
+    </message>
+    <message>
+        <source>bound, all sources</source>
+        <translation>граница, все источники</translation>
+    </message>
+    <message>
+        <source>full run, all sources</source>
+        <translation>полный расчёт, все источники</translation>
+    </message>
+    <message>
+        <source>bound, relative %</source>
+        <translation>граница, относительная, %</translation>
+    </message>
+    <message>
+        <source>relative RMS error, %</source>
+        <translation>относительная СКП, %</translation>
+    </message>
+    <message>
+        <source>quantity (chained: the whole method)</source>
+        <translation>величина (цепочкой: весь метод)</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::BudgetPanel</name>
+    <message>
+        <source>Budget</source>
+        <translation>Бюджет погрешностей</translation>
+    </message>
+    <message>
+        <source>Budget of %1: %2 trials per source, seed %3, %4 s</source>
+        <translation>Бюджет %1: %2 испытаний на источник, зерно %3, %4 с</translation>
+    </message>
+    <message>
+        <source>Budget of %1 — the scenario has changed since; run the budget again.</source>
+        <translation>Бюджет %1 — сценарий с тех пор изменился; рассчитайте бюджет снова.</translation>
+    </message>
+    <message>
+        <source>Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
+        <translation>Бюджет %1 отменён после %2 из %3 испытаний: неполный бюджет не показан, так как его источники не имели бы общих испытаний.</translation>
+    </message>
+    <message>
+        <source>The budget could not be run: %1</source>
+        <translation>Бюджет не удалось рассчитать: %1</translation>
+    </message>
+    <message>
+        <source>No budget yet: press Run budget to run each error source alone beside the full run.</source>
+        <translation>Бюджета ещё нет: нажмите «Рассчитать бюджет», чтобы запустить каждый источник погрешности отдельно рядом с полным расчётом.</translation>
+    </message>
+    <message>
+        <source>Run budget</source>
+        <translation>Рассчитать бюджет</translation>
+    </message>
+    <message>
+        <source>Runs the Monte Carlo once with all errors and once with each error source alone, with the same seed and trials.</source>
+        <translation>Запускает Монте-Карло один раз со всеми погрешностями и по разу с каждым источником погрешности отдельно, с тем же зерном и числом испытаний.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отменить</translation>
+    </message>
+    <message>
+        <source>Estimator:</source>
+        <translation>Оцениватель:</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Показать:</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Bound</source>
+        <translation>Граница</translation>
+    </message>
+    <message>
+        <source>Each bar stacks the sources' shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator's model error with every instrument error zero; the bound has no term for it.</source>
+        <translation>Каждый столбец складывается из долей источников в погрешности, поэтому его высота — их сумма в квадратуре; чёрная черта — полный расчёт со всеми источниками. На подвижном носителе движение — это погрешность модели оценивателя при нулевых погрешностях всех приборов; в границе для него нет члена.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ErrorPlot</name>
@@ -366,6 +508,18 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
+    <message>
+        <source>%1 — limit (Cramér–Rao bound)</source>
+        <translation>%1 — предел (граница Крамера–Рао)</translation>
+    </message>
+    <message>
+        <source>%1 — limit (Cramér–Rao bound)
+%2 = %3
+limit %4 %</source>
+        <translation>%1 — предел (граница Крамера–Рао)
+%2 = %3
+предел %4 %</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
@@ -385,17 +539,116 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>Estimators</source>
         <translation>Алгоритмы оценивания</translation>
     </message>
+</context>
+<context>
+    <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <source>The paper's three-stage algorithm, literally</source>
-        <translation>Трёхэтапный алгоритм статьи, дословно</translation>
+        <source>Best plan</source>
+        <translation>Лучший план</translation>
     </message>
     <message>
-        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
-        <translation>Вариант статьи: Pₘ из измерений при 0° и 180°</translation>
+        <source>readings at most</source>
+        <translation>отсчётов не более</translation>
     </message>
     <message>
-        <source>Same readings, better algebra (METHOD.md §3)</source>
-        <translation>Те же измерения, лучшая алгебра (METHOD.md §3)</translation>
+        <source>duration at most, s (ship)</source>
+        <translation>длительность не более, с (судно)</translation>
+    </message>
+    <message>
+        <source>accuracy limit (fast)</source>
+        <translation>предел точности (быстро)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo RMS</source>
+        <translation>СКО по Монте-Карло</translation>
+    </message>
+    <message>
+        <source>field |(H, Z)|</source>
+        <translation>поле |(H, Z)|</translation>
+    </message>
+    <message>
+        <source>Budget:</source>
+        <translation>Бюджет:</translation>
+    </message>
+    <message>
+        <source>Objective:</source>
+        <translation>Критерий:</translation>
+    </message>
+    <message>
+        <source>Quantity:</source>
+        <translation>Величина:</translation>
+    </message>
+    <message>
+        <source>Estimator:</source>
+        <translation>Оцениватель:</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Искать</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отменить</translation>
+    </message>
+    <message>
+        <source>Use this plan</source>
+        <translation>Применить этот план</translation>
+    </message>
+    <message>
+        <source>rank</source>
+        <translation>место</translation>
+    </message>
+    <message>
+        <source>objective, %</source>
+        <translation>критерий, %</translation>
+    </message>
+    <message>
+        <source>readings</source>
+        <translation>отсчёты</translation>
+    </message>
+    <message>
+        <source>duration, s</source>
+        <translation>длительность, с</translation>
+    </message>
+    <message>
+        <source>Monte Carlo check, %</source>
+        <translation>проверка Монте-Карло, %</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>план</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Правка</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Отменить</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторить</translation>
+    </message>
+    <message>
+        <source>The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.</source>
+        <translation>Собственный план сценария занимает %1-е место из %2, критерий %3 %, отсчётов: %4.</translation>
+    </message>
+    <message>
+        <source>The scenario's own plan could not be scored: %1</source>
+        <translation>Собственный план сценария не удалось оценить: %1</translation>
+    </message>
+    <message>
+        <source>%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.</source>
+        <translation>Оценено кандидатов: %1; пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</translation>
+    </message>
+    <message>
+        <source>The search was cancelled: these are the best plans found so far.</source>
+        <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
+    </message>
+    <message>
+        <source>Use plan %1</source>
+        <translation>Применение плана %1</translation>
     </message>
 </context>
 <context>
@@ -439,6 +692,10 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Последнее вычисление — одиночный расчёт: его числа в «Таблице результатов».
 
 Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>предел</translation>
     </message>
 </context>
 <context>
@@ -558,6 +815,30 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>not computed: the sweep was cancelled before this point ran</source>
         <translation>не вычислено: развёртка отменена раньше, чем дошла до этой точки</translation>
     </message>
+    <message>
+        <source>limit, %</source>
+        <translation>предел, %</translation>
+    </message>
+    <message>
+        <source>efficiency</source>
+        <translation>эффективность</translation>
+    </message>
+    <message>
+        <source>%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>%1 из %2 испытаний не удались (%3 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</translation>
+    </message>
+    <message>
+        <source>%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>%1 из %2 испытаний не удались и не входят в статистику; эффективность выше 1 может быть следствием этого</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>предел</translation>
+    </message>
+    <message>
+        <source>none: %1</source>
+        <translation>нет: %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::RunBar</name>
@@ -603,6 +884,10 @@ Press Sweep to plot the error against a parameter here.</source>
     <message>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
+    </message>
+    <message>
+        <source>all stages: %1</source>
+        <translation>все этапы: %1</translation>
     </message>
 </context>
 <context>

@@ -153,6 +153,34 @@
         <source>stage 3 isolated</source>
         <translation>етап 3 окремо</translation>
     </message>
+    <message>
+        <source>The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.
+
+With gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.
+
+In an isolated stage view the curve is the limit of the whole method, for reference: a stage fed the truth of the stages before it may go below it.</source>
+        <translation>Межа точності (межа Крамера–Рао) — найменша СКП, якої може досягти будь-яка незміщена оцінка з цими приладами й цим планом вимірювань. Її обчислено з самої моделі, а не методом Монте-Карло, тож довірчого інтервалу вона не має. Ефективність = межа / СКП: 1 означає, що оцінка використовує всю інформацію вимірів.
+
+Для гаусових похибок це справжня нижня межа. Для рівномірних — межа гаусових похибок з тим самим σ (півширина/√3), орієнтир, а не строга межа: оцінка може опинитися трохи нижче.
+
+У поданні окремого етапу крива — межа всього методу, для порівняння: етап, якому дано істинні значення попередніх етапів, може опуститися нижче.</translation>
+    </message>
+    <message>
+        <source>The paper's three-stage algorithm, literally</source>
+        <translation>Триетапний алгоритм статті, дослівно</translation>
+    </message>
+    <message>
+        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
+        <translation>Варіант статті: Pₘ з вимірів при 0° і 180°</translation>
+    </message>
+    <message>
+        <source>Same readings, better algebra, stage by stage</source>
+        <translation>Ті самі виміри, краща алгебра, етап за етапом</translation>
+    </message>
+    <message>
+        <source>All readings of all stages at once, with the angle errors' correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
+        <translation>Усі виміри всіх етапів разом, з урахуванням кореляцій кутових похибок; досягає межі точності. Без окремих результатів етапів.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::Panels</name>
@@ -337,6 +365,120 @@
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
+    <message>
+        <source>The &amp;accuracy limit…</source>
+        <translation>&amp;Межа точності…</translation>
+    </message>
+    <message>
+        <source>The accuracy limit</source>
+        <translation>Межа точності</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::BudgetChart</name>
+    <message>
+        <source>magnetometer ΔT</source>
+        <translation>магнітометр ΔT</translation>
+    </message>
+    <message>
+        <source>DFM angle ΔA</source>
+        <translation>кут ДФМ ΔA</translation>
+    </message>
+    <message>
+        <source>gyro ΔG</source>
+        <translation>гірогоризонт ΔG</translation>
+    </message>
+    <message>
+        <source>carrier motion (model error)</source>
+        <translation>рух носія (похибка моделі)</translation>
+    </message>
+    <message>
+        <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
+        <translation>План не дає змоги визначити невідомі, тож немає межі, яку можна розкласти за джерелами: %1</translation>
+    </message>
+    <message>
+        <source>This budget has no results for %1: run it with that estimator selected.</source>
+        <translation>У цьому бюджеті немає результатів для %1: обчисліть його, вибравши цей оцінювач.</translation>
+    </message>
+    <message>
+        <source>bound, all sources</source>
+        <translation>межа, усі джерела</translation>
+    </message>
+    <message>
+        <source>full run, all sources</source>
+        <translation>повний розрахунок, усі джерела</translation>
+    </message>
+    <message>
+        <source>bound, relative %</source>
+        <translation>межа, відносна, %</translation>
+    </message>
+    <message>
+        <source>relative RMS error, %</source>
+        <translation>відносна СКП, %</translation>
+    </message>
+    <message>
+        <source>quantity (chained: the whole method)</source>
+        <translation>величина (ланцюжком: увесь метод)</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::BudgetPanel</name>
+    <message>
+        <source>Budget</source>
+        <translation>Бюджет похибок</translation>
+    </message>
+    <message>
+        <source>Budget of %1: %2 trials per source, seed %3, %4 s</source>
+        <translation>Бюджет %1: %2 випробувань на джерело, зерно %3, %4 с</translation>
+    </message>
+    <message>
+        <source>Budget of %1 — the scenario has changed since; run the budget again.</source>
+        <translation>Бюджет %1 — сценарій відтоді змінився; обчисліть бюджет знову.</translation>
+    </message>
+    <message>
+        <source>Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
+        <translation>Бюджет %1 скасовано після %2 з %3 випробувань: неповний бюджет не показано, бо його джерела не мали б спільних випробувань.</translation>
+    </message>
+    <message>
+        <source>The budget could not be run: %1</source>
+        <translation>Бюджет не вдалося обчислити: %1</translation>
+    </message>
+    <message>
+        <source>No budget yet: press Run budget to run each error source alone beside the full run.</source>
+        <translation>Бюджету ще немає: натисніть «Обчислити бюджет», щоб запустити кожне джерело похибки окремо поряд із повним розрахунком.</translation>
+    </message>
+    <message>
+        <source>Run budget</source>
+        <translation>Обчислити бюджет</translation>
+    </message>
+    <message>
+        <source>Runs the Monte Carlo once with all errors and once with each error source alone, with the same seed and trials.</source>
+        <translation>Запускає Монте-Карло один раз з усіма похибками і по разу з кожним джерелом похибки окремо, з тим самим зерном і числом випробувань.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Скасувати</translation>
+    </message>
+    <message>
+        <source>Estimator:</source>
+        <translation>Оцінювач:</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Показати:</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Bound</source>
+        <translation>Межа</translation>
+    </message>
+    <message>
+        <source>Each bar stacks the sources' shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator's model error with every instrument error zero; the bound has no term for it.</source>
+        <translation>Кожен стовпчик складається з часток джерел у похибці, тож його висота — їхня сума в квадратурі; чорна риска — повний розрахунок з усіма джерелами. На рухомому носії рух — це похибка моделі оцінювача за нульових похибок усіх приладів; у межі для нього немає члена.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ErrorPlot</name>
@@ -366,6 +508,18 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
+    <message>
+        <source>%1 — limit (Cramér–Rao bound)</source>
+        <translation>%1 — межа (межа Крамера–Рао)</translation>
+    </message>
+    <message>
+        <source>%1 — limit (Cramér–Rao bound)
+%2 = %3
+limit %4 %</source>
+        <translation>%1 — межа (межа Крамера–Рао)
+%2 = %3
+межа %4 %</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
@@ -385,17 +539,116 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <source>Estimators</source>
         <translation>Алгоритми оцінювання</translation>
     </message>
+</context>
+<context>
+    <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <source>The paper's three-stage algorithm, literally</source>
-        <translation>Триетапний алгоритм статті, дослівно</translation>
+        <source>Best plan</source>
+        <translation>Найкращий план</translation>
     </message>
     <message>
-        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
-        <translation>Варіант статті: Pₘ з вимірів при 0° і 180°</translation>
+        <source>readings at most</source>
+        <translation>відліків не більше</translation>
     </message>
     <message>
-        <source>Same readings, better algebra (METHOD.md §3)</source>
-        <translation>Ті самі виміри, краща алгебра (METHOD.md §3)</translation>
+        <source>duration at most, s (ship)</source>
+        <translation>тривалість не більше, с (судно)</translation>
+    </message>
+    <message>
+        <source>accuracy limit (fast)</source>
+        <translation>межа точності (швидко)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo RMS</source>
+        <translation>СКП за Монте-Карло</translation>
+    </message>
+    <message>
+        <source>field |(H, Z)|</source>
+        <translation>поле |(H, Z)|</translation>
+    </message>
+    <message>
+        <source>Budget:</source>
+        <translation>Бюджет:</translation>
+    </message>
+    <message>
+        <source>Objective:</source>
+        <translation>Критерій:</translation>
+    </message>
+    <message>
+        <source>Quantity:</source>
+        <translation>Величина:</translation>
+    </message>
+    <message>
+        <source>Estimator:</source>
+        <translation>Оцінювач:</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Шукати</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Скасувати</translation>
+    </message>
+    <message>
+        <source>Use this plan</source>
+        <translation>Застосувати цей план</translation>
+    </message>
+    <message>
+        <source>rank</source>
+        <translation>місце</translation>
+    </message>
+    <message>
+        <source>objective, %</source>
+        <translation>критерій, %</translation>
+    </message>
+    <message>
+        <source>readings</source>
+        <translation>відліки</translation>
+    </message>
+    <message>
+        <source>duration, s</source>
+        <translation>тривалість, с</translation>
+    </message>
+    <message>
+        <source>Monte Carlo check, %</source>
+        <translation>перевірка Монте-Карло, %</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>план</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Правка</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Скасувати</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторити</translation>
+    </message>
+    <message>
+        <source>The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.</source>
+        <translation>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, відліків: %4.</translation>
+    </message>
+    <message>
+        <source>The scenario's own plan could not be scored: %1</source>
+        <translation>Власний план сценарію не вдалося оцінити: %1</translation>
+    </message>
+    <message>
+        <source>%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.</source>
+        <translation>Оцінено кандидатів: %1; пропущено вироджених: %2, неідентифіковних: %3; %4 с.</translation>
+    </message>
+    <message>
+        <source>The search was cancelled: these are the best plans found so far.</source>
+        <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
+    </message>
+    <message>
+        <source>Use plan %1</source>
+        <translation>Застосування плану %1</translation>
     </message>
 </context>
 <context>
@@ -439,6 +692,10 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Останнє обчислення — одиничний розрахунок: його числа в «Таблиці результатів».
 
 Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>межа</translation>
     </message>
 </context>
 <context>
@@ -558,6 +815,30 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>not computed: the sweep was cancelled before this point ran</source>
         <translation>не обчислено: розгортку скасовано раніше, ніж дійшло до цієї точки</translation>
     </message>
+    <message>
+        <source>limit, %</source>
+        <translation>межа, %</translation>
+    </message>
+    <message>
+        <source>efficiency</source>
+        <translation>ефективність</translation>
+    </message>
+    <message>
+        <source>%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>%1 з %2 випробувань не вдалися (%3 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</translation>
+    </message>
+    <message>
+        <source>%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>%1 з %2 випробувань не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>межа</translation>
+    </message>
+    <message>
+        <source>none: %1</source>
+        <translation>немає: %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::RunBar</name>
@@ -603,6 +884,10 @@ Press Sweep to plot the error against a parameter here.</source>
     <message>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
+    </message>
+    <message>
+        <source>all stages: %1</source>
+        <translation>усі етапи: %1</translation>
     </message>
 </context>
 <context>

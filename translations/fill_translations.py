@@ -7,6 +7,16 @@ import xml.etree.ElementTree as ET
 
 # source text -> (Ukrainian, Russian)
 T = {
+    '%1 — limit (Cramér–Rao bound)\n%2 = %3\nlimit %4 %': ('%1 — межа (межа Крамера–Рао)\n%2 = %3\nмежа %4 %',
+                                                           '%1 — предел (граница Крамера–Рао)\n%2 = %3\nпредел %4 %'),
+    '%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out': (
+        '%1 з %2 випробувань не вдалися (%3 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього',
+        '%1 из %2 испытаний не удались (%3 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого'),
+    '%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out': (
+        '%1 з %2 випробувань не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього',
+        '%1 из %2 испытаний не удались и не входят в статистику; эффективность выше 1 может быть следствием этого'),
+    'none: %1': ('немає: %1', 'нет: %1'),
+    'all stages: %1': ('усі етапи: %1', 'все этапы: %1'),
     # accuracy limit and the joint estimator
     '%1 — limit (Cramér–Rao bound)': ('%1 — межа (межа Крамера–Рао)', '%1 — предел (граница Крамера–Рао)'),
     '%1 — limit of the whole method': ('%1 — межа всього методу', '%1 — предел всего метода'),
