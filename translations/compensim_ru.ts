@@ -373,6 +373,10 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>The accuracy limit</source>
         <translation>Предел точности</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Инструменты</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::BudgetChart</name>

@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 
 # source text -> (Ukrainian, Russian)
 T = {
+    '&Tools': ('&Інструменти', '&Инструменты'),
     '%1 — limit (Cramér–Rao bound)\n%2 = %3\nlimit %4 %': ('%1 — межа (межа Крамера–Рао)\n%2 = %3\nмежа %4 %',
                                                            '%1 — предел (граница Крамера–Рао)\n%2 = %3\nпредел %4 %'),
     '%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out': (

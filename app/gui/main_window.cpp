@@ -107,9 +107,18 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   buildMenus();
   // The best-plan search (METHOD.md §9), a dock of its own, with Edit → Undo/Redo for its plans.
+  // It sits on the right, closed at first, so that the plot keeps the window's height; Tools →
+  // Best plan opens and closes it.
   auto* optimize = new widgets::OptimizePanel(model_, this);
-  addDockWidget(Qt::BottomDockWidgetArea, optimize);
+  addDockWidget(Qt::RightDockWidgetArea, optimize);
+  optimize->hide();
   menuBar()->insertMenu(language_menu_->menuAction(), optimize->makeEditMenu(this));
+  tools_menu_ = new QMenu(this);
+  menuBar()->insertMenu(language_menu_->menuAction(), tools_menu_);
+  QAction* show_optimize = optimize->toggleViewAction();
+  // Its text is the dock's (translated) title, which Qt keeps it in step with.
+  show_optimize->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
+  tools_menu_->addAction(show_optimize);
 
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
@@ -221,6 +230,7 @@ void MainWindow::retranslate() {
   presets_menu_->setTitle(tr("&Presets"));
   language_menu_->setTitle(tr("&Language"));
   help_menu_->setTitle(tr("&Help"));
+  if (tools_menu_) tools_menu_->setTitle(tr("&Tools"));
   for (QAction* action : findChildren<QAction*>()) {
     const QByteArray source = action->property(kSourceText).toByteArray();
     if (!source.isEmpty()) action->setText(tr(source.constData()));

@@ -96,6 +96,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QMenu* language_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
+  QMenu* tools_menu_ = nullptr;
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };
 

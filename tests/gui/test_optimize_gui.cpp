@@ -1,7 +1,10 @@
 // The Optimise panel (METHOD.md §9): a bound search streams its best plans into the table from
 // the worker thread, Cancel stops it, and "Use this plan" loads the plan into the scenario
 // panels, undoably.
+#include <QAction>
 #include <QComboBox>
+#include <QMenu>
+#include <QMenuBar>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
@@ -30,6 +33,26 @@ bool wait_search(widgets::OptimizePanel* p, int timeout_ms = 60000) {
   if (!p->controller()->isRunning()) return true;
   QSignalSpy idle(p->controller(), &widgets::OptimizeController::idle);
   return idle.wait(timeout_ms);
+}
+
+TEST(OptimizeGui, ToolsMenuOpensAndClosesThePanelWhichStartsClosed) {
+  // Closed at first, so that the plot keeps the window's height; Tools → Best plan toggles it.
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  auto* p = panel_of(w);
+  ASSERT_NE(p, nullptr);
+  EXPECT_FALSE(p->isVisible());
+  QAction* toggle = p->toggleViewAction();
+  bool in_menu = false;
+  for (QAction* menu : w.menuBar()->actions())
+    if (menu->menu() && menu->menu()->actions().contains(toggle)) in_menu = menu->text() == QStringLiteral("&Tools");
+  EXPECT_TRUE(in_menu);
+  toggle->trigger();
+  EXPECT_TRUE(p->isVisible());
+  EXPECT_EQ(w.dockWidgetArea(p), Qt::RightDockWidgetArea);
+  toggle->trigger();
+  EXPECT_FALSE(p->isVisible());
 }
 
 TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {
