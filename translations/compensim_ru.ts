@@ -654,6 +654,10 @@ limit %4 %</source>
         <source>Use plan %1</source>
         <translation>Применение плана %1</translation>
     </message>
+    <message>
+        <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
+        <translation>Эти планы найдены для %1 с другими настройками (объект, истинные значения, погрешности или число испытаний): прежде чем применить план, повторите поиск.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::PlotPanel</name>

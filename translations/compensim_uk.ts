@@ -654,6 +654,10 @@ limit %4 %</source>
         <source>Use plan %1</source>
         <translation>Застосування плану %1</translation>
     </message>
+    <message>
+        <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
+        <translation>Ці плани знайдено для %1 з іншими налаштуваннями (об'єкт, істинні значення, похибки чи кількість випробувань): перш ніж застосувати план, повторіть пошук.</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::PlotPanel</name>

@@ -246,12 +246,18 @@ class PlanSearch {
     if (own.unusable.empty()) {
       own.objective_pct = spec_.objective == SearchObjective::Bound ? own_bound.rel_pct(spec_.quantity)
                                                                     : own.mc_check_pct;
-      // "Among all candidates evaluated": those scored by the same objective (with the Monte
-      // Carlo objective, the plans re-run with the full trials).
+      // "Among all candidates evaluated". By the bound: against every structure's best value of
+      // the screening pass, which scores them all alike (the refinement reaches only the best
+      // few, as many as --top asks for, so counting refined values would make the rank depend
+      // on --top). By Monte Carlo: against the plans re-run with the full trials.
       if (!std::isnan(own.objective_pct)) {
         own.rank = 1;  // among the candidates and itself
-        for (const Candidate& c : candidates_)
-          if (!std::isnan(c.value_pct) && c.value_pct < own.objective_pct) ++own.rank;
+        for (const Candidate& c : candidates_) {
+          const double value = spec_.objective == SearchObjective::Bound
+                                   ? (c.screened.empty() ? kNaN : c.screened.front().first)
+                                   : c.value_pct;
+          if (!std::isnan(value) && value < own.objective_pct) ++own.rank;
+        }
       }
     }
     for (std::size_t i = 0; i < top; ++i) {

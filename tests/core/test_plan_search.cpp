@@ -133,6 +133,15 @@ TEST(PlanSearch, ThePapersPlanIsRankedAndEveryPlanKeepsTheBudget) {
   }
 }
 
+TEST(PlanSearch, TheOwnPlansRankDoesNotDependOnHowManyPlansAreAskedFor) {
+  // --top sets how many structures are refined; the own plan's rank must not move with it.
+  const Scenario base = quick("small-object-paper");
+  const PlanSearchResult few = search_best_plan(base, bound_search(20, EstimatorKind::Joint, 3));
+  const PlanSearchResult many = search_best_plan(base, bound_search(20, EstimatorKind::Joint, 20));
+  EXPECT_EQ(few.own_plan.rank, many.own_plan.rank);
+  EXPECT_EQ(few.candidates_ranked, many.candidates_ranked);
+}
+
 TEST(PlanSearch, DegenerateStepsAreSkippedAndCounted) {
   const Scenario base = quick("small-object-paper", 100);
   // The reference: METHOD.md §3 names stage-1 steps 90° and 120° degenerate for paper.

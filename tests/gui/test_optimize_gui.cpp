@@ -6,6 +6,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -53,6 +54,49 @@ TEST(OptimizeGui, ToolsMenuOpensAndClosesThePanelWhichStartsClosed) {
   EXPECT_EQ(w.dockWidgetArea(p), Qt::RightDockWidgetArea);
   toggle->trigger();
   EXPECT_FALSE(p->isVisible());
+}
+
+TEST(OptimizeGui, PlansFoundForAnotherScenarioCannotBeUsed) {
+  // Search on the UAV, then change its errors, or load the ship: the plans shown were found for
+  // other settings, so "Use this plan" is off and the panel says why. Using a plan (which
+  // changes only the plan) keeps them usable.
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  auto* p = panel_of(w);
+  p->budgetBox()->setValue(20);
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_search(p));
+  p->table()->selectRow(0);
+  ASSERT_TRUE(p->useButton()->isEnabled());
+  auto* stale = p->findChild<QLabel*>(QStringLiteral("optimize-stale"));
+  ASSERT_NE(stale, nullptr);
+  EXPECT_TRUE(stale->isHidden());
+  QTest::mouseClick(p->useButton(), Qt::LeftButton);  // the plan changes: still the same settings
+  p->table()->selectRow(1);
+  EXPECT_TRUE(p->useButton()->isEnabled());
+
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.3"));
+  EXPECT_FALSE(p->useButton()->isEnabled());
+  EXPECT_FALSE(stale->isHidden());
+  EXPECT_TRUE(stale->text().startsWith(QStringLiteral("These plans were found for small-object-paper"))) << stale->text().toStdString();
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.5"));
+  EXPECT_TRUE(p->useButton()->isEnabled());  // the same settings again
+
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  p->table()->selectRow(0);
+  EXPECT_FALSE(p->useButton()->isEnabled());
+  EXPECT_FALSE(stale->isHidden());
+}
+
+TEST(OptimizeGui, TheReadingsBudgetIsWhole) {
+  MainWindow w;
+  auto* p = panel_of(w);
+  EXPECT_EQ(p->budgetBox()->decimals(), 0);
+  // A half reading is shown as the whole count the search will use (before: "20.5" shown, 21 searched).
+  p->budgetBox()->setValue(20.5);
+  EXPECT_EQ(p->budgetBox()->value(), 21.0);
+  EXPECT_EQ(p->budgetBox()->text(), QStringLiteral("21"));
 }
 
 TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {

@@ -72,7 +72,7 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
   for (const EstimatorInfo& info : estimator_registry())
     estimator_->addItem(QString::fromLatin1(info.name), static_cast<int>(info.kind));
   estimator_->setCurrentIndex(estimator_->findData(static_cast<int>(EstimatorKind::Joint)));
-  budget_->setDecimals(1);
+  budget_->setDecimals(0);
   budget_->setRange(1, 100000);
   budget_->setValue(40);
 
@@ -100,6 +100,11 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
   column->addWidget(table_, 1);
   status_->setWordWrap(true);
   column->addWidget(status_);
+  stale_ = new QLabel;
+  stale_->setObjectName(QStringLiteral("optimize-stale"));
+  stale_->setWordWrap(true);
+  stale_->setStyleSheet(QStringLiteral("color: #9a5b00;"));  // the result captions' amber
+  column->addWidget(stale_);
   column->addWidget(use_);
   setWidget(body);
 
@@ -117,9 +122,16 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
     progress_->setValue(done);
   });
   connect(controller_, &OptimizeController::finished, this, [this] { retranslate(); });
-  connect(controller_, &OptimizeController::failed, this, [this](const QString& message) { status_->setText(message); });
+  connect(controller_, &OptimizeController::failed, this, [this](const QString& message) {
+    searched_.reset();  // nothing of a failed search to show or use
+    table_->setRowCount(0);
+    status_->setText(message);
+    updateAllowed();
+  });
+  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::updateAllowed);
   connect(controller_, &OptimizeController::idle, this, &OptimizePanel::updateAllowed);
   connect(budget_kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int kind) {
+    budget_->setDecimals(kind == 0 ? 0 : 1);  // a reading count is whole
     budget_->setValue(kind == 0 ? 40 : 60);
   });
   retranslate();
@@ -195,7 +207,19 @@ void OptimizePanel::startSearch() {
     status_->setText(QString::fromStdString(e.what()));  // the core's message: English by contract
     return;
   }
+  searched_ = model_->scenario();
+  table_->setRowCount(0);
   controller_->start(model_->scenario(), spec);
+}
+
+bool OptimizePanel::resultsFitTheScenario() const {
+  // The plans were searched for one carrier, truth, errors and trials: they fit the scenario on
+  // screen while everything but its plan is unchanged ("Use this plan" changes only the plan).
+  if (!searched_) return false;
+  Scenario now = model_->scenario();
+  now.plan = searched_->plan;
+  now.name = searched_->name;
+  return to_json_text(now) == to_json_text(*searched_);
 }
 
 void OptimizePanel::fillTable() {
@@ -224,9 +248,15 @@ void OptimizePanel::useSelectedPlan() {
 
 void OptimizePanel::updateAllowed() {
   const bool running = controller_->isRunning();
+  const bool fits = running || table_->rowCount() == 0 || resultsFitTheScenario();
   search_->setEnabled(!running);
   cancel_->setEnabled(running);
-  use_->setEnabled(!running && !table_->selectionModel()->selectedRows().isEmpty());
+  use_->setEnabled(!running && fits && !table_->selectionModel()->selectedRows().isEmpty());
+  stale_->setVisible(!fits);
+  stale_->setText(fits || !searched_ ? QString()
+                                     : tr("These plans were found for %1 with other settings (object, truth, errors or "
+                                          "trials): search again before using one.")
+                                           .arg(QString::fromStdString(searched_->name)));
 }
 
 }  // namespace compensim::widgets

@@ -3,7 +3,11 @@
 // loads the selected plan into the scenario through the ScenarioModel, undoably.
 #pragma once
 
+#include <optional>
+
 #include <QDockWidget>
+
+#include "compensim/scenario.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -52,6 +56,8 @@ class OptimizePanel : public QDockWidget {
   void fillTable();
   void useSelectedPlan();
   void updateAllowed();
+  /// Whether the plans shown were searched for the scenario on screen, its plan aside.
+  bool resultsFitTheScenario() const;
 
   ScenarioModel* model_;
   OptimizeController* controller_;
@@ -64,6 +70,8 @@ class OptimizePanel : public QDockWidget {
   QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
   QMenu* edit_menu_ = nullptr;
   QAction *undo_action_ = nullptr, *redo_action_ = nullptr;
+  QLabel* stale_ = nullptr;             ///< says when the plans shown belong to other settings
+  std::optional<Scenario> searched_;    ///< the scenario the plans shown were searched for
 };
 
 }  // namespace compensim::widgets
