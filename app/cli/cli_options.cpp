@@ -152,6 +152,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       if (std::find(given.begin(), given.end(), option) != given.end())
         throw InputError(std::string(option) + " does not apply to bound, which runs no Monte Carlo");
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
+  if (o.command == "optimize" && o.csv_path) throw InputError("--csv: optimize writes --json only");
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
   if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
   check_optimize_options(o);

@@ -339,6 +339,10 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
   if (!is_bounded_quantity(spec.quantity))
     throw InputError("--quantity: unknown quantity '" + spec.quantity + "'; use H, Z, a, P, a_m, P_m or field");
   if (spec.top < 1) throw InputError("--top: must be >= 1");
+  // A stated limit, refused before work starts rather than silently capped (docs: README, Best plan).
+  if (spec.budget.readings && *spec.budget.readings > spec.max_readings)
+    throw InputError("--readings: at most " + std::to_string(spec.max_readings) +
+                     " (the search's largest plan), got " + std::to_string(*spec.budget.readings));
   if (spec.max_readings < search::kMinSearchReadings)
     throw InputError("max_readings: must be >= " + std::to_string(search::kMinSearchReadings));
   validate(scenario);

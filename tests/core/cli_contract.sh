@@ -78,6 +78,8 @@ check optimize-two-budgets 2 "give one budget" -- optimize small-object-paper --
 check optimize-no-budget 2 "a budget is required" -- optimize small-object-paper
 check optimize-too-few 2 "--readings 6: too small for any plan" -- optimize small-object-paper --readings 6
 check optimize-duration-still 2 "--duration: applies to a ship" -- optimize small-object-paper --duration 30
+check optimize-csv 2 "--csv: optimize writes --json only" -- optimize small-object-paper --readings 20 --csv "$work/o.csv"
+check optimize-too-many 2 "--readings: at most 400" -- optimize small-object-paper --readings 401
 check optimize-bad-quantity 2 "--quantity: unknown quantity 'Q'" -- optimize small-object-paper --readings 20 --quantity Q
 "$cli" optimize small-object-paper --readings 20 --top 4 --trials 300 --quiet --json - >"$work/opt.json" 2>"$work/opt.err"
 "$cli" optimize small-object-paper --readings 20 --top 4 --trials 300 --quiet >"$work/opt.txt" 2>/dev/null

@@ -121,7 +121,10 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
     progress_->setRange(0, std::max(total, 1));
     progress_->setValue(done);
   });
-  connect(controller_, &OptimizeController::finished, this, [this] { retranslate(); });
+  connect(controller_, &OptimizeController::finished, this, [this] {
+    progress_->setValue(progress_->maximum());  // the last phase's report may come before its end
+    retranslate();
+  });
   connect(controller_, &OptimizeController::failed, this, [this](const QString& message) {
     searched_.reset();  // nothing of a failed search to show or use
     table_->setRowCount(0);

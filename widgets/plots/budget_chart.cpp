@@ -151,8 +151,9 @@ void BudgetChart::redraw() {
   for (std::size_t k = 0; k < sources_.size(); ++k) {
     titles << QwtText(sourceLabel(sources_[k]));
     auto* symbol = new QwtColumnSymbol(QwtColumnSymbol::Box);
-    symbol->setFrameStyle(QwtColumnSymbol::Plain);
-    symbol->setLineWidth(1);
+    // No frame: a framed segment of zero height would still show as a band as thick as a few
+    // per cent, making an absent source look present.
+    symbol->setFrameStyle(QwtColumnSymbol::NoFrame);
     symbol->setPalette(QPalette(sourceColor(sources_[k])));
     bars_->setSymbol(static_cast<int>(k), symbol);
   }
