@@ -32,6 +32,14 @@ void emit_csv(const CliOptions& o, Write&& write) {
   write_file_atomically(*o.csv_path, csv.str());
 }
 
+/// The run options of a command: its threads, and progress to the reporter (stderr).
+RunOptions run_options(const CliOptions& o, ProgressReporter& progress) {
+  RunOptions options;
+  options.threads = o.threads;
+  options.on_progress = [&progress](const Progress& p) { progress.update(p); };
+  return options;
+}
+
 bool human_output(const CliOptions& o) { return !(o.json_path && *o.json_path == "-"); }
 
 int presets(std::ostream& out) {
@@ -49,9 +57,7 @@ int preset(const CliOptions& o, std::ostream& out) {
 int run(const CliOptions& o, std::ostream& out) {
   const Scenario scenario = resolve_scenario(o);
   ProgressReporter progress("run " + scenario.name, o.quiet);
-  RunOptions options;
-  options.threads = o.threads;
-  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const RunOptions options = run_options(o, progress);
   const StudyResult result = run_study(scenario, o.estimators, options);
   progress.finish();
   emit_json(o, run_document(result), out);
@@ -78,9 +84,7 @@ int budget(const CliOptions& o, std::ostream& out) {
   if (o.csv_path) throw InputError("--csv: budget writes --json only");
   const Scenario scenario = resolve_scenario(o);
   ProgressReporter progress("budget " + scenario.name, o.quiet);
-  RunOptions options;
-  options.threads = o.threads;
-  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const RunOptions options = run_options(o, progress);
   const ErrorBudget result = run_error_budget(scenario, o.estimators, options);
   progress.finish();
   emit_json(o, budget_document(result), out);
@@ -92,9 +96,7 @@ int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
   SweepSpec spec{*o.param, o.param2};
   ProgressReporter progress("sweep " + base.name, o.quiet);
-  RunOptions options;
-  options.threads = o.threads;
-  options.on_progress = [&](const Progress& p) { progress.update(p); };
+  const RunOptions options = run_options(o, progress);
   const SweepResult result = run_sweep(base, spec, o.estimators, options);
   progress.finish();
   emit_json(o, sweep_document(result), out);

@@ -5,6 +5,7 @@
 #include <QMetaObject>
 
 #include "background_priority.h"
+#include "run_controller.h"
 
 Q_DECLARE_METATYPE(compensim::ErrorBudget)
 
@@ -25,17 +26,11 @@ void BudgetController::start(const Scenario& scenario, const std::vector<Estimat
   cancel_ = false;
   running_ = true;
   emit started();
-  RunOptions options;
-  options.threads = threads;
-  options.cancel = &cancel_;
-  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
   // Called from the engine's threads, serialised; emitting is thread-safe, delivery queued.
-  options.on_progress = [this, last](const Progress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    if (p.trials_done != p.trials_total && now - *last < kProgressInterval) return;
-    *last = now;
-    emit progress(p.trials_done, p.trials_total, p.elapsed_s);
-  };
+  const RunOptions options = throttledRunOptions(threads, &cancel_, [this](std::uint64_t done, std::uint64_t total,
+                                                                           double elapsed_s) {
+    emit progress(done, total, elapsed_s);
+  });
   worker_ = std::thread([this, scenario, kinds, options] {
     lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
     try {

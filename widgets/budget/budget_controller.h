@@ -36,9 +36,6 @@ class BudgetController : public QObject {
   void idle();
 
  private:
-  /// Progress repaints the panel: twenty updates a second read as continuous.
-  static constexpr std::chrono::milliseconds kProgressInterval{50};
-
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;

@@ -24,19 +24,26 @@ RunController::~RunController() {
   if (worker_.joinable()) worker_.join();
 }
 
-RunOptions RunController::options(unsigned threads) {
+RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel,
+                               std::function<void(std::uint64_t, std::uint64_t, double)> report) {
   RunOptions o;
   o.threads = threads;
-  o.cancel = &cancel_;
-  // Called from a worker thread; emitting is thread-safe and the GUI receives it queued.
+  o.cancel = cancel;
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-  o.on_progress = [this, last](const Progress& p) {
+  o.on_progress = [report = std::move(report), last](const Progress& p) {
     const auto now = std::chrono::steady_clock::now();
-    if (p.trials_done != p.trials_total && now - *last < kProgressInterval) return;
+    if (p.trials_done != p.trials_total && now - *last < kGuiProgressInterval) return;
     *last = now;
-    emit progress(p.trials_done, p.trials_total, p.elapsed_s);
+    report(p.trials_done, p.trials_total, p.elapsed_s);
   };
   return o;
+}
+
+RunOptions RunController::options(unsigned threads) {
+  // Called from a worker thread; emitting is thread-safe and the GUI receives it queued.
+  return throttledRunOptions(threads, &cancel_, [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
+    emit progress(done, total, elapsed_s);
+  });
 }
 
 template <class Work>

@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -48,13 +50,19 @@ class RunController : public QObject {
   void launch(Work work);
   RunOptions options(unsigned threads);
 
-  /// Each progress update repaints the window: with the 3-D view in it, a whole-window
-  /// composition (10–20 ms with software OpenGL). Twenty a second read as continuous.
-  static constexpr std::chrono::milliseconds kProgressInterval{50};
-
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;
 };
+
+/// Each progress update repaints the window: with the 3-D view in it, a whole-window
+/// composition in software OpenGL. Twenty a second read as continuous.
+inline constexpr std::chrono::milliseconds kGuiProgressInterval{50};
+
+/// Run options for a computation on a worker thread: its threads, the cancel flag, and progress
+/// handed to `report` at most once per kGuiProgressInterval (and always at the end), from the
+/// engine's threads (so `report` must only emit queued signals).
+RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel,
+                               std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> report);
 
 }  // namespace compensim::widgets
