@@ -886,6 +886,18 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>%1 / %2 trials, cancelled</source>
         <translation>%1 / %2 испытаний, отменено</translation>
     </message>
+    <message>
+        <source>Run one Monte Carlo study of the scenario (F5 or Ctrl+R)</source>
+        <translation>Одно исследование Монте-Карло сценария (F5 или Ctrl+R)</translation>
+    </message>
+    <message>
+        <source>Run a study at every value of the sweep (Ctrl+Shift+R)</source>
+        <translation>Исследование для каждого значения развёртки (Ctrl+Shift+R)</translation>
+    </message>
+    <message>
+        <source>Stop the computation between chunks of trials (Esc)</source>
+        <translation>Остановить вычисление между порциями испытаний (Esc)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ScenarioModel</name>

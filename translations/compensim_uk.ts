@@ -886,6 +886,18 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>%1 / %2 trials, cancelled</source>
         <translation>%1 / %2 випробувань, скасовано</translation>
     </message>
+    <message>
+        <source>Run one Monte Carlo study of the scenario (F5 or Ctrl+R)</source>
+        <translation>Одне дослідження Монте-Карло сценарію (F5 або Ctrl+R)</translation>
+    </message>
+    <message>
+        <source>Run a study at every value of the sweep (Ctrl+Shift+R)</source>
+        <translation>Дослідження для кожного значення розгортки (Ctrl+Shift+R)</translation>
+    </message>
+    <message>
+        <source>Stop the computation between chunks of trials (Esc)</source>
+        <translation>Зупинити обчислення між порціями випробувань (Esc)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ScenarioModel</name>

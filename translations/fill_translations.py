@@ -7,6 +7,12 @@ import xml.etree.ElementTree as ET
 
 # source text -> (Ukrainian, Russian)
 T = {
+    'Run one Monte Carlo study of the scenario (F5 or Ctrl+R)': ('Одне дослідження Монте-Карло сценарію (F5 або Ctrl+R)',
+                                                                 'Одно исследование Монте-Карло сценария (F5 или Ctrl+R)'),
+    'Run a study at every value of the sweep (Ctrl+Shift+R)': ('Дослідження для кожного значення розгортки (Ctrl+Shift+R)',
+                                                               'Исследование для каждого значения развёртки (Ctrl+Shift+R)'),
+    'Stop the computation between chunks of trials (Esc)': ('Зупинити обчислення між порціями випробувань (Esc)',
+                                                            'Остановить вычисление между порциями испытаний (Esc)'),
     'These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.': (
         'Ці плани знайдено для %1 з іншими налаштуваннями (об\'єкт, істинні значення, похибки чи кількість випробувань): перш ніж застосувати план, повторіть пошук.',
         'Эти планы найдены для %1 с другими настройками (объект, истинные значения, погрешности или число испытаний): прежде чем применить план, повторите поиск.'),

@@ -194,7 +194,10 @@ void MainWindow::buildMenus() {
     if (model_->filePath().isEmpty()) saveAs();
     else saveTo(model_->filePath());
   });
-  connect(add_action(file_menu_, QT_TR_NOOP("Save &As…"), QKeySequence::SaveAs), &QAction::triggered, this, &MainWindow::saveAs);
+  QAction* save_as = add_action(file_menu_, QT_TR_NOOP("Save &As…"));
+  // QKeySequence::SaveAs is empty on some platforms: Ctrl+Shift+S everywhere.
+  save_as->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)});
+  connect(save_as, &QAction::triggered, this, &MainWindow::saveAs);
   file_menu_->addSeparator();
   connect(add_action(file_menu_, QT_TR_NOOP("Export results as &CSV…")), &QAction::triggered, this, [this] { exportResults(false); });
   connect(add_action(file_menu_, QT_TR_NOOP("Export results as &JSON…")), &QAction::triggered, this, [this] { exportResults(true); });

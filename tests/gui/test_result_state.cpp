@@ -3,6 +3,9 @@
 // plot and the surface show the latest computation and say which one it is, uncomputed sweep
 // points are not passed off as degenerate, and the status texts follow the state.
 #include <QAction>
+#include <QScrollBar>
+#include <QWheelEvent>
+#include <QApplication>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QLabel>
@@ -16,6 +19,7 @@
 #include <QTest>
 #include <qwt_plot_marker.h>
 
+#include "column_scroll_area.h"
 #include "compensim/presets.h"
 #include "error_plot.h"
 #include "gui_test_helpers.h"
@@ -305,3 +309,79 @@ TEST(ResultState, StatusTextsFollowTheStateAndTheRunBarStaysPut) {
   EXPECT_TRUE(w.runBar()->statusLabel()->text().isEmpty());
   EXPECT_EQ(w.runBar()->runButton()->mapTo(&w, QPoint(0, 0)), run_at);
 }
+
+namespace {
+
+TEST(Shortcuts, F5AndCtrlRRunCtrlShiftRSweepsEscCancelsCtrlShiftSSavesAs) {
+  MainWindow w;
+  w.show();
+  QApplication::setActiveWindow(&w);
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("2000"));
+  w.setFocus();
+
+  QTest::keyClick(&w, Qt::Key_F5);
+  ASSERT_TRUE(wait_idle(w));
+  ASSERT_EQ(w.results()->kind(), widgets::ResultModel::Kind::Run);
+  EXPECT_EQ(w.results()->run()->trials_done, 2000u);
+
+  sweep_values(w, QStringLiteral("30, 60"));
+  QTest::keyClick(&w, Qt::Key_R, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_TRUE(wait_idle(w));
+  EXPECT_EQ(w.results()->kind(), widgets::ResultModel::Kind::Sweep);
+
+  type_into(w, "trials", QStringLiteral("500000000"));
+  w.setFocus();
+  QSignalSpy progress(w.controller(), &widgets::RunController::progress);
+  QTest::keyClick(&w, Qt::Key_R, Qt::ControlModifier);
+  ASSERT_TRUE(w.controller()->isRunning());
+  ASSERT_TRUE(progress.wait(10000));
+  QTest::keyClick(&w, Qt::Key_Escape);
+  ASSERT_TRUE(wait_idle(w, 10000));
+  EXPECT_TRUE(w.results()->run()->cancelled);
+
+  // A shortcut is off when its button is: no run while the scenario is invalid.
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("0"));
+  w.setFocus();
+  QTest::keyClick(&w, Qt::Key_F5);
+  EXPECT_FALSE(w.controller()->isRunning());
+
+  bool save_as = false;
+  for (QAction* action : w.findChildren<QAction*>())
+    save_as = save_as || (action->text() == QStringLiteral("Save &As…") &&
+                          action->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
+  EXPECT_TRUE(save_as);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Wheel, OverAnUnfocusedFieldItScrollsTheColumnAndLeavesTheValue) {
+  MainWindow w;
+  w.resize(1200, 500);  // short enough for the column to scroll
+  w.show();
+  QApplication::setActiveWindow(&w);
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  auto* distribution = w.findChild<QComboBox*>(QStringLiteral("errors.distribution"));
+  ASSERT_NE(distribution, nullptr);
+  const int before = distribution->currentIndex();
+  QScrollBar* bar = w.scenarioColumn()->verticalScrollBar();
+  ASSERT_GT(bar->maximum(), 0);
+  const int scrolled_before = bar->value();
+  const QPoint centre = distribution->rect().center();
+  QWheelEvent down(centre, distribution->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                   Qt::NoScrollPhase, false);
+  QApplication::sendEvent(distribution, &down);
+  EXPECT_EQ(distribution->currentIndex(), before) << "the wheel changed an unfocused combo box";
+  EXPECT_GT(bar->value(), scrolled_before) << "the column did not scroll";
+  // With the focus, the wheel is the field's.
+  distribution->setFocus();
+  QWheelEvent again(centre, distribution->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(distribution, &again);
+  EXPECT_NE(distribution->currentIndex(), before);
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 // A column of panels that scrolls up and down but never sideways: it stays as wide as its
 // widest row needs (labels, fields and units in full), also after a language switch makes the
-// labels longer.
+// labels longer. The mouse wheel scrolls the column: over a combo box or spin box it changes the
+// value only once that field has the focus (a click or Tab gives it).
 #pragma once
 
 #include <QScrollArea>
@@ -19,6 +20,8 @@ class ColumnScrollArea : public QScrollArea {
 
  private:
   void fitWidth();
+  /// Routes the wheel of every combo box and spin box in the column through eventFilter.
+  void guardWheels();
 };
 
 }  // namespace compensim::widgets

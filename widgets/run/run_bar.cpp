@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QShortcut>
 
 #include "ui_run_bar.h"
 
@@ -14,6 +15,20 @@ RunBar::RunBar(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::RunB
   connect(ui_->run, &QPushButton::clicked, this, &RunBar::runRequested);
   connect(ui_->sweep, &QPushButton::clicked, this, &RunBar::sweepRequested);
   connect(ui_->cancel, &QPushButton::clicked, this, &RunBar::cancelRequested);
+  // Keyboard: F5 or Ctrl+R runs, Ctrl+Shift+R sweeps, Esc cancels, anywhere in the window; a
+  // shortcut does what its button would, so it is off whenever the button is.
+  const auto bind = [this](QPushButton* button, std::initializer_list<QKeySequence> keys) {
+    for (const QKeySequence& key : keys) {
+      auto* shortcut = new QShortcut(key, this);
+      shortcut->setContext(Qt::WindowShortcut);
+      connect(shortcut, &QShortcut::activated, button, [button] {
+        if (button->isEnabled()) button->click();
+      });
+    }
+  };
+  bind(ui_->run, {QKeySequence(Qt::Key_F5), QKeySequence(Qt::CTRL | Qt::Key_R)});
+  bind(ui_->sweep, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R)});
+  bind(ui_->cancel, {QKeySequence(Qt::Key_Escape)});
   ui_->status->setMinimumHeight(kReservedMessageLines * ui_->status->fontMetrics().lineSpacing());
   retranslate();
 }
@@ -84,6 +99,9 @@ void RunBar::showMessage(const QString& message) { ui_->status->setText(message)
 
 void RunBar::retranslate() {
   ui_->retranslateUi(this);
+  ui_->run->setToolTip(tr("Run one Monte Carlo study of the scenario (F5 or Ctrl+R)"));
+  ui_->sweep->setToolTip(tr("Run a study at every value of the sweep (Ctrl+Shift+R)"));
+  ui_->cancel->setToolTip(tr("Stop the computation between chunks of trials (Esc)"));
   showPhase();  // the progress text follows the language too
 }
 
