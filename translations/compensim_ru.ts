@@ -377,6 +377,18 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>&amp;Tools</source>
         <translation>&amp;Инструменты</translation>
     </message>
+    <message>
+        <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
+        <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
+    </message>
+    <message>
+        <source>Scenario saved to %1</source>
+        <translation>Сценарий сохранён в %1</translation>
+    </message>
+    <message>
+        <source>Results written to %1</source>
+        <translation>Результаты записаны в %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::BudgetChart</name>

@@ -377,6 +377,18 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>&amp;Tools</source>
         <translation>&amp;Інструменти</translation>
     </message>
+    <message>
+        <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
+        <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
+    </message>
+    <message>
+        <source>Scenario saved to %1</source>
+        <translation>Сценарій збережено у %1</translation>
+    </message>
+    <message>
+        <source>Results written to %1</source>
+        <translation>Результати записано у %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::BudgetChart</name>

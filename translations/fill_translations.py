@@ -7,6 +7,10 @@ import xml.etree.ElementTree as ET
 
 # source text -> (Ukrainian, Russian)
 T = {
+    'Scenario saved to %1': ('Сценарій збережено у %1', 'Сценарий сохранён в %1'),
+    'Results written to %1': ('Результати записано у %1', 'Результаты записаны в %1'),
+    'Table copied to the clipboard, tab-separated (rows: %1)': ('Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)',
+                                                                'Таблица скопирована в буфер обмена, через табуляцию (строк: %1)'),
     'Run one Monte Carlo study of the scenario (F5 or Ctrl+R)': ('Одне дослідження Монте-Карло сценарію (F5 або Ctrl+R)',
                                                                  'Одно исследование Монте-Карло сценария (F5 или Ctrl+R)'),
     'Run a study at every value of the sweep (Ctrl+Shift+R)': ('Дослідження для кожного значення розгортки (Ctrl+Shift+R)',

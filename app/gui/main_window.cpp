@@ -17,6 +17,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSplitter>
+#include <QDir>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -43,6 +44,8 @@ namespace compensim::gui {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
+/// How long a confirmation (saved, exported, copied) stays in the status bar.
+constexpr int kConfirmationTimeout_ms = 6000;
 
 std::string read_file(const QString& path) {
   std::ifstream in(path.toStdString(), std::ios::binary);
@@ -127,6 +130,11 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &widgets::ScenarioModel::scenarioChanged, result_model_, &widgets::ResultModel::scenarioEdited);
   connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
   connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
+  connect(results_, &widgets::ResultsPanel::tableCopied, this, [this](int rows) {
+    // "rows: N" rather than "N rows": no plural forms to get wrong in Ukrainian and Russian.
+    statusBar()->showMessage(tr("Table copied to the clipboard, tab-separated (rows: %1)").arg(rows),
+                             kConfirmationTimeout_ms);
+  });
   connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
   connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
   connect(run_bar_, &widgets::RunBar::cancelRequested, controller_, &widgets::RunController::cancel);
@@ -335,6 +343,7 @@ bool MainWindow::saveTo(const QString& path) {
   model_->setModified(false);
   rememberRecent(path);
   updateTitle();
+  statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)), kConfirmationTimeout_ms);
   return true;
 }
 
@@ -366,17 +375,23 @@ void MainWindow::exportResults(bool json) {
     QMessageBox::warning(this, tr("Export results"), tr("Cannot write %1").arg(path));
 }
 
-bool MainWindow::exportResultsTo(const QString& path, bool json) {
+bool MainWindow::exportResultsTo(const QString& requested_path, bool json) {
   const auto run = result_model_->run();
   const auto sweep = result_model_->sweep();
   if (!run && !sweep) return false;
+  // A name typed without its extension gets the format's.
+  const QString suffix = json ? QStringLiteral(".json") : QStringLiteral(".csv");
+  const QString path = QFileInfo(requested_path).suffix().isEmpty() ? requested_path + suffix : requested_path;
   std::ostringstream text;
   if (json) text << (sweep ? sweep_document(*sweep) : run_document(*run)).dump(2) << "\n";
   else if (sweep) write_sweep_csv(text, *sweep);
   else write_run_csv(text, *run);
   std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
   out << text.str();
-  return static_cast<bool>(out);
+  out.close();
+  if (!out) return false;
+  statusBar()->showMessage(tr("Results written to %1").arg(QDir::toNativeSeparators(path)), kConfirmationTimeout_ms);
+  return true;
 }
 
 void MainWindow::rememberRecent(const QString& path) {

@@ -3,6 +3,8 @@
 // plot and the surface show the latest computation and say which one it is, uncomputed sweep
 // points are not passed off as degenerate, and the status texts follow the state.
 #include <QAction>
+#include <QDir>
+#include <QFileInfo>
 #include <QScrollBar>
 #include <QWheelEvent>
 #include <QApplication>
@@ -382,6 +384,33 @@ TEST(Wheel, OverAnUnfocusedFieldItScrollsTheColumnAndLeavesTheValue) {
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(distribution, &again);
   EXPECT_NE(distribution->currentIndex(), before);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Confirmations, SaveExportAndCopySayWhatTheyDidAndExportAddsTheExtension) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("500"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  QTemporaryDir dir;
+  // A name without an extension gets the format's.
+  ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("results")), false));
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("results.csv"))));
+  EXPECT_EQ(w.statusBar()->currentMessage(),
+            QStringLiteral("Results written to %1").arg(QDir::toNativeSeparators(dir.filePath(QStringLiteral("results.csv")))));
+  ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("results")), true));
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("results.json"))));
+  ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("scenario.json"))));
+  EXPECT_TRUE(w.statusBar()->currentMessage().startsWith(QStringLiteral("Scenario saved to ")));
+  auto* copy = w.resultsPanel()->findChild<QPushButton*>(QStringLiteral("copy"));
+  ASSERT_NE(copy, nullptr);
+  QTest::mouseClick(copy, Qt::LeftButton);
+  EXPECT_EQ(w.statusBar()->currentMessage(),
+            QStringLiteral("Table copied to the clipboard, tab-separated (rows: %1)").arg(w.resultsPanel()->table()->rowCount()));
 }
 
 }  // namespace

@@ -45,7 +45,10 @@ ResultsPanel::ResultsPanel(const ResultModel* results, QWidget* parent)
   ui_->table->setObjectName(QStringLiteral("results-table"));
   retranslateTips();
   ui_->caption->setModel(results_);
-  connect(ui_->copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(tableText()); });
+  connect(ui_->copy, &QPushButton::clicked, this, [this] {
+    QApplication::clipboard()->setText(tableText());
+    emit tableCopied(ui_->table->rowCount());
+  });
   connect(ui_->point, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &ResultsPanel::showPoint);
   connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   redraw();

@@ -32,6 +32,10 @@ class ResultsPanel : public QWidget {
   /// The accuracy limit (%) and the efficiency (limit / RMS) of the chained rows.
   static constexpr int kLimitColumn = 10, kEfficiencyColumn = 11;
 
+ signals:
+  /// Copy table put `rows` rows on the clipboard.
+  void tableCopied(int rows);
+
  protected:
   void changeEvent(QEvent* event) override;
 
