@@ -15,36 +15,19 @@ BudgetController::BudgetController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<compensim::ErrorBudget>("compensim::ErrorBudget");
 }
 
-BudgetController::~BudgetController() {
-  cancel_ = true;
-  if (worker_.joinable()) worker_.join();
-}
+BudgetController::~BudgetController() { worker_.stop(); }
 
 void BudgetController::start(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads) {
-  if (running_) return;
-  if (worker_.joinable()) worker_.join();  // the previous budget has ended (idle was sent)
-  cancel_ = false;
-  running_ = true;
-  emit started();
-  // Called from the engine's threads, serialised; emitting is thread-safe, delivery queued.
-  const RunOptions options = throttledRunOptions(threads, &cancel_, [this](std::uint64_t done, std::uint64_t total,
-                                                                           double elapsed_s) {
-    emit progress(done, total, elapsed_s);
-  });
-  worker_ = std::thread([this, scenario, kinds, options] {
-    lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
-    try {
-      emit finished(run_error_budget(scenario, kinds, options));
-    } catch (const std::exception& e) {
-      emit failed(QString::fromUtf8(e.what()));
-    }
-    QMetaObject::invokeMethod(this, [this] {
-      running_ = false;
-      emit idle();
-    }, Qt::QueuedConnection);
-  });
+  // Progress is called from the engine's threads, serialised; emitting is thread-safe, delivery queued.
+  const RunOptions options =
+      throttledRunOptions(threads, worker_.cancelFlag(), [this](std::uint64_t done, std::uint64_t total,
+                                                                double elapsed_s) { emit progress(done, total, elapsed_s); });
+  worker_.start(
+      this, [this] { emit started(); },
+      [this, scenario, kinds, options] { emit finished(run_error_budget(scenario, kinds, options)); },
+      [this](const QString& message) { emit failed(message); }, [this] { emit idle(); });
 }
 
-void BudgetController::cancel() { cancel_ = true; }
+void BudgetController::cancel() { worker_.cancel(); }
 
 }  // namespace compensim::widgets

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include <QObject>
+
+#include "background_worker.h"
 #include <QString>
 
 #include "compensim/error_budget.h"
@@ -22,7 +24,7 @@ class BudgetController : public QObject {
   explicit BudgetController(QObject* parent = nullptr);
   ~BudgetController() override;
 
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return worker_.isRunning(); }
   /// A degenerate plan or any other failure arrives as failed().
   void start(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads);
   void cancel();
@@ -36,9 +38,7 @@ class BudgetController : public QObject {
   void idle();
 
  private:
-  std::thread worker_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
+  BackgroundWorker worker_;
 };
 
 }  // namespace compensim::widgets

@@ -19,10 +19,7 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<compensim::SweepPoint>("compensim::SweepPoint");
 }
 
-RunController::~RunController() {
-  cancel_ = true;
-  if (worker_.joinable()) worker_.join();
-}
+RunController::~RunController() { worker_.stop(); }
 
 RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel,
                                std::function<void(std::uint64_t, std::uint64_t, double)> report) {
@@ -41,30 +38,16 @@ RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel
 
 RunOptions RunController::options(unsigned threads) {
   // Called from a worker thread; emitting is thread-safe and the GUI receives it queued.
-  return throttledRunOptions(threads, &cancel_, [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
+  return throttledRunOptions(threads, worker_.cancelFlag(), [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
     emit progress(done, total, elapsed_s);
   });
 }
 
 template <class Work>
 void RunController::launch(Work work) {
-  if (running_) return;
-  if (worker_.joinable()) worker_.join();  // the previous run has ended (idle was sent)
-  cancel_ = false;
-  running_ = true;
-  emit started();
-  worker_ = std::thread([this, work = std::move(work)]() mutable {
-    lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
-    try {
-      work();
-    } catch (const std::exception& e) {
-      emit failed(QString::fromUtf8(e.what()));
-    }
-    QMetaObject::invokeMethod(this, [this] {
-      running_ = false;
-      emit idle();
-    }, Qt::QueuedConnection);
-  });
+  worker_.start(
+      this, [this] { emit started(); }, std::move(work), [this](const QString& message) { emit failed(message); },
+      [this] { emit idle(); });
 }
 
 void RunController::startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads) {
@@ -87,6 +70,6 @@ void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec, 
   });
 }
 
-void RunController::cancel() { cancel_ = true; }
+void RunController::cancel() { worker_.cancel(); }
 
 }  // namespace compensim::widgets

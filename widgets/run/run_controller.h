@@ -13,6 +13,8 @@
 #include <vector>
 
 #include <QObject>
+
+#include "background_worker.h"
 #include <QString>
 
 #include "compensim/monte_carlo.h"
@@ -27,7 +29,7 @@ class RunController : public QObject {
   explicit RunController(QObject* parent = nullptr);
   ~RunController() override;
 
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return worker_.isRunning(); }
   /// One study; a degenerate plan arrives as failed().
   void startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads);
   void startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds, unsigned threads);
@@ -50,9 +52,7 @@ class RunController : public QObject {
   void launch(Work work);
   RunOptions options(unsigned threads);
 
-  std::thread worker_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
+  BackgroundWorker worker_;
 };
 
 /// Each progress update repaints the window: with the 3-D view in it, a whole-window
