@@ -92,12 +92,39 @@ void BM_EstimateOneTrial(benchmark::State& state, const char* name, EstimatorKin
 
 }  // namespace
 
-BENCHMARK(BM_SmallObjectPaper_PaperEstimator)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SmallObjectPaper_AllEstimators)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LargeObjectPaper_AllEstimators)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SmallObjectPaper_JointEstimator)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LargeObjectPaper_PaperEstimator)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LargeObjectPaper_JointEstimator)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallObjectPaper_PaperEstimator)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SmallObjectPaper_AllEstimators)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_LargeObjectPaper_AllEstimators)
+    ->ArgName("threads")
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SmallObjectPaper_JointEstimator)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_LargeObjectPaper_PaperEstimator)
+    ->ArgName("threads")
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_LargeObjectPaper_JointEstimator)
+    ->ArgName("threads")
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_AccuracyBound, small_object_paper, "small-object-paper");
 BENCHMARK_CAPTURE(BM_AccuracyBound, large_object_paper, "large-object-paper");
 BENCHMARK(BM_Sweep20x20_10kTrials)->ArgName("threads")->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -26,29 +26,35 @@ void print_header(std::ostream& out, const std::vector<ErrorSource>& sources, co
                   bool bound) {
   out << "  " << std::left << std::setw(14) << "quantity" << std::right << std::setw(10) << full_label;
   for (ErrorSource s : sources)
-    if (!bound || source_has_bound_term(s)) out << std::setw(26) << (std::string(to_string(s)) + " % (share)");
-  out << std::setw(14) << "quadrature %" << std::setw(13) << "difference" << "\n";
+    if (!bound || source_has_bound_term(s))
+      out << std::setw(26) << (std::string(to_string(s)) + " % (share)");
+  out << std::setw(14) << "quadrature %" << std::setw(13) << "difference"
+      << "\n";
 }
 
 void print_line(std::ostream& out, const std::string& label, const BudgetLine& line,
                 const std::vector<ErrorSource>& sources, bool bound) {
   out << "  " << std::left << std::setw(14) << label << std::right << std::setw(10) << percent(line.full_pct);
   for (std::size_t s = 0; s < sources.size(); ++s)
-    if (!bound || source_has_bound_term(sources[s])) out << std::setw(26) << part(line.source_pct[s], line.share[s]);
-  out << std::setw(14) << percent(line.quadrature_pct) << std::setw(13) << percent(line.difference_pct(), 3) << "\n";
+    if (!bound || source_has_bound_term(sources[s]))
+      out << std::setw(26) << part(line.source_pct[s], line.share[s]);
+  out << std::setw(14) << percent(line.quadrature_pct) << std::setw(13) << percent(line.difference_pct(), 3)
+      << "\n";
 }
 
 }  // namespace
 
 void print_budget(std::ostream& out, const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
-  out << b.scenario.name << ": error budget, " << b.trials_done << " trials per source, seed " << b.scenario.seed
-      << ", " << b.threads << " thread(s), " << std::setprecision(3) << b.elapsed_s << " s"
+  out << b.scenario.name << ": error budget, " << b.trials_done << " trials per source, seed "
+      << b.scenario.seed << ", " << b.threads << " thread(s), " << std::setprecision(3) << b.elapsed_s << " s"
       << (b.cancelled ? " (cancelled: incomplete)" : "")
-      << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source zero);"
+      << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source "
+         "zero);"
          "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full\n";
   if (moving)
-    out << "motion = all instrument errors zero: the estimator's model error from the carrier's motion; it is in"
+    out << "motion = all instrument errors zero: the estimator's model error from the carrier's motion; it "
+           "is in"
            "\nevery one-source run too, so each instrument's part is its run with the motion run removed in"
            "\nquadrature (the runs as measured: run_rel_rms_pct in --json)\n";
   for (const EstimatorBudget& e : b.estimators) {
@@ -59,8 +65,9 @@ void print_budget(std::ostream& out, const ErrorBudget& b) {
     print_header(out, b.sources, "full %", false);
     for (const BudgetView& v : e.views)
       for (const BudgetLine& line : v.lines) {
-        const std::string label =
-            v.view == ResultView::Chained ? line.quantity : std::string(to_string(v.view)) + " " + line.quantity;
+        const std::string label = v.view == ResultView::Chained
+                                      ? line.quantity
+                                      : std::string(to_string(v.view)) + " " + line.quantity;
         print_line(out, label, line, b.sources, false);
       }
   }

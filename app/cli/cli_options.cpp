@@ -17,8 +17,10 @@ std::uint64_t parse_whole(const std::string& option, const std::string& text, st
   char* end = nullptr;
   errno = 0;
   const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE || value < minimum)
-    throw InputError(option + ": must be a whole number >= " + std::to_string(minimum) + ", got '" + text + "'");
+  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE ||
+      value < minimum)
+    throw InputError(option + ": must be a whole number >= " + std::to_string(minimum) + ", got '" + text +
+                     "'");
   return value;
 }
 
@@ -36,7 +38,8 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   std::vector<EstimatorKind> kinds;
   for (const std::string& name : split(text, ',')) {
     const auto kind = estimator_from_string(name);
-    if (!kind) throw InputError("--estimator: unknown estimator '" + name + "'; use " + estimator_names() + " or all");
+    if (!kind)
+      throw InputError("--estimator: unknown estimator '" + name + "'; use " + estimator_names() + " or all");
     for (EstimatorKind k : kinds)
       if (k == *kind) throw InputError("--estimator: '" + name + "' is named twice");
     kinds.push_back(*kind);
@@ -48,7 +51,8 @@ double parse_seconds(const std::string& option, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) || !(value > 0))
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
+      !(value > 0))
     throw InputError(option + ": must be a number of seconds > 0, got '" + text + "'");
   return value;
 }
@@ -59,9 +63,12 @@ void check_optimize_options(const CliOptions& o) {
   if (o.report_optimize && !report) throw InputError("--optimize belongs to report");
   const bool budget_allowed = optimize || (report && o.report_optimize);
   if (!budget_allowed && (o.readings || o.duration_s))
-    throw InputError(std::string(o.readings ? "--readings" : "--duration") + " belongs to optimize (and report --optimize)");
-  if (o.readings && o.duration_s) throw InputError("optimize: give one budget, --readings N or --duration S, not both");
-  if (optimize && !o.readings && !o.duration_s) throw InputError("optimize: a budget is required, --readings N or --duration S");
+    throw InputError(std::string(o.readings ? "--readings" : "--duration") +
+                     " belongs to optimize (and report --optimize)");
+  if (o.readings && o.duration_s)
+    throw InputError("optimize: give one budget, --readings N or --duration S, not both");
+  if (optimize && !o.readings && !o.duration_s)
+    throw InputError("optimize: a budget is required, --readings N or --duration S");
   if (o.objective != "bound" && o.objective != "mc")
     throw InputError("--objective: must be bound or mc, got '" + o.objective + "'");
   if (optimize && o.estimators_given && o.estimators.size() != 1)
@@ -78,7 +85,6 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-
 CliOptions parse_command_line(const std::vector<std::string>& args) {
   CliOptions o;
   if (args.empty()) throw InputError("no command given\n" + usage());
@@ -89,8 +95,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   }
   if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
       o.command != "report" && o.command != "bound" && o.command != "optimize" && o.command != "budget")
-    throw InputError("unknown command '" + o.command +
-                     "'; commands: presets, preset, run, sweep, report, bound, budget, optimize (see --help)");
+    throw InputError(
+        "unknown command '" + o.command +
+        "'; commands: presets, preset, run, sweep, report, bound, budget, optimize (see --help)");
 
   std::size_t i = 1;
   const auto value_of = [&](const std::string& option) -> std::string {
@@ -103,50 +110,77 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   for (; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.size() > 2 && a.compare(0, 2, "--") == 0) given.push_back(a);
-    if (a == "--trials") o.trials = parse_whole(a, value_of(a), 1);
-    else if (a == "--seed") o.seed = parse_whole(a, value_of(a), 0);
-    else if (a == "--threads") o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
-    else if (a == "--estimator") o.estimators = parse_estimators(value_of(a)), o.estimators_given = true;
-    else if (a == "--readings") o.readings = parse_whole(a, value_of(a), 1);
-    else if (a == "--duration") o.duration_s = parse_seconds(a, value_of(a));
-    else if (a == "--objective") o.objective = value_of(a);
-    else if (a == "--quantity") o.quantity = value_of(a);
-    else if (a == "--top") o.top = parse_whole(a, value_of(a), 1);
-    else if (a == "--optimize") o.report_optimize = true;
+    if (a == "--trials")
+      o.trials = parse_whole(a, value_of(a), 1);
+    else if (a == "--seed")
+      o.seed = parse_whole(a, value_of(a), 0);
+    else if (a == "--threads")
+      o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
+    else if (a == "--estimator")
+      o.estimators = parse_estimators(value_of(a)), o.estimators_given = true;
+    else if (a == "--readings")
+      o.readings = parse_whole(a, value_of(a), 1);
+    else if (a == "--duration")
+      o.duration_s = parse_seconds(a, value_of(a));
+    else if (a == "--objective")
+      o.objective = value_of(a);
+    else if (a == "--quantity")
+      o.quantity = value_of(a);
+    else if (a == "--top")
+      o.top = parse_whole(a, value_of(a), 1);
+    else if (a == "--optimize")
+      o.report_optimize = true;
     else if (a == "--set") {
       const std::string assignment = value_of(a);
       const auto eq = assignment.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set: expected PATH=VALUE, got '" + assignment + "'");
+      if (eq == std::string::npos || eq == 0)
+        throw InputError("--set: expected PATH=VALUE, got '" + assignment + "'");
       o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-    } else if (a == "--json") o.json_path = value_of(a);
-    else if (a == "--csv") o.csv_path = value_of(a);
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--out") o.out_dir = value_of(a);
-    else if (a == "--budget") o.budget = true;
+    } else if (a == "--json")
+      o.json_path = value_of(a);
+    else if (a == "--csv")
+      o.csv_path = value_of(a);
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--out")
+      o.out_dir = value_of(a);
+    else if (a == "--budget")
+      o.budget = true;
     else if (a == "--figure-size") {
       const std::string size = value_of(a);
       const auto x = size.find('x');
-      if (x == std::string::npos) throw InputError("--figure-size: expected WIDTHxHEIGHT in pixels, got '" + size + "'");
+      if (x == std::string::npos)
+        throw InputError("--figure-size: expected WIDTHxHEIGHT in pixels, got '" + size + "'");
       o.figure_width_px = static_cast<int>(parse_whole(a, size.substr(0, x), 200));
       o.figure_height_px = static_cast<int>(parse_whole(a, size.substr(x + 1), 150));
-      if (o.figure_width_px > 8000 || o.figure_height_px > 8000) throw InputError("--figure-size: at most 8000x8000");
-    }
-    else if (a == "--param") param_path = value_of(a);
-    else if (a == "--param2") param2_path = value_of(a);
-    else if (a == "--values") values1 = sweep_values_from_list(a, value_of(a));
-    else if (a == "--values2") values2 = sweep_values_from_list(a, value_of(a));
-    else if (a == "--range") values1 = sweep_values_from_range(a, value_of(a));
-    else if (a == "--range2") values2 = sweep_values_from_range(a, value_of(a));
-    else if (!a.empty() && a[0] == '-' && a != "-") throw InputError("unknown option '" + a + "' (see --help)");
-    else if (o.scenario.empty()) o.scenario = a;
-    else throw InputError("unexpected argument '" + a + "'");
+      if (o.figure_width_px > 8000 || o.figure_height_px > 8000)
+        throw InputError("--figure-size: at most 8000x8000");
+    } else if (a == "--param")
+      param_path = value_of(a);
+    else if (a == "--param2")
+      param2_path = value_of(a);
+    else if (a == "--values")
+      values1 = sweep_values_from_list(a, value_of(a));
+    else if (a == "--values2")
+      values2 = sweep_values_from_list(a, value_of(a));
+    else if (a == "--range")
+      values1 = sweep_values_from_range(a, value_of(a));
+    else if (a == "--range2")
+      values2 = sweep_values_from_range(a, value_of(a));
+    else if (!a.empty() && a[0] == '-' && a != "-")
+      throw InputError("unknown option '" + a + "' (see --help)");
+    else if (o.scenario.empty())
+      o.scenario = a;
+    else
+      throw InputError("unexpected argument '" + a + "'");
   }
 
   if (o.command == "presets") {
     if (!o.scenario.empty()) throw InputError("presets: takes no argument");
     return o;
   }
-  if (o.scenario.empty()) throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
+  if (o.scenario.empty())
+    throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
   if (o.command == "bound")  // the limit comes from the model: no trials, no estimators, no table
     for (const char* option : {"--csv", "--trials", "--seed", "--threads", "--estimator", "--figure-size"})
       if (std::find(given.begin(), given.end(), option) != given.end())
@@ -156,7 +190,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
   if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
   check_optimize_options(o);
-  if (o.command != "report" && o.budget) throw InputError("--budget belongs to report (the command is budget)");
+  if (o.command != "report" && o.budget)
+    throw InputError("--budget belongs to report (the command is budget)");
   const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
   if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
     if (!param_path) throw InputError(o.command + ": --param PATH is required");
@@ -183,7 +218,8 @@ Scenario resolve_scenario(const CliOptions& o) {
     if (text.empty()) {
       std::string names;
       for (const auto& p : preset_list()) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError("SCENARIO '" + o.scenario + "': no such preset, and no readable scenario file (presets: " + names + ")");
+      throw InputError("SCENARIO '" + o.scenario +
+                       "': no such preset, and no readable scenario file (presets: " + names + ")");
     }
     try {
       scenario = parse_scenario(text);

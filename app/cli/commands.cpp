@@ -20,8 +20,10 @@ namespace {
 void emit_json(const CliOptions& o, const nlohmann::ordered_json& document, std::ostream& out) {
   if (!o.json_path) return;
   const std::string text = document.dump(2) + "\n";
-  if (*o.json_path == "-") out << text;
-  else write_file_atomically(*o.json_path, text);
+  if (*o.json_path == "-")
+    out << text;
+  else
+    write_file_atomically(*o.json_path, text);
 }
 
 template <class Write>
@@ -40,7 +42,9 @@ RunOptions run_options(const CliOptions& o, ProgressReporter& progress) {
   return options;
 }
 
-bool human_output(const CliOptions& o) { return !(o.json_path && *o.json_path == "-"); }
+bool human_output(const CliOptions& o) {
+  return !(o.json_path && *o.json_path == "-");
+}
 
 int presets(std::ostream& out) {
   for (const auto& p : preset_list()) out << std::left << std::setw(26) << p.name << p.description << "\n";

@@ -1,9 +1,9 @@
 // compensim-cli: the command-line contract of ../shared/docs/CLI.md.
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "cli_options.h"
@@ -21,8 +21,8 @@ namespace {
   const std::string report = dir + "compensim-report";
   argv[0] = const_cast<char*>(report.c_str());
   execv(report.c_str(), argv);
-  std::cerr << "compensim-cli: error: report needs " << report << " (built with the GUI libraries): "
-            << std::strerror(errno) << "\n";
+  std::cerr << "compensim-cli: error: report needs " << report
+            << " (built with the GUI libraries): " << std::strerror(errno) << "\n";
   std::exit(1);
 }
 

@@ -1,10 +1,10 @@
 #include "optimize_command.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
-#include <unistd.h>
 
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
@@ -24,10 +24,14 @@ std::string pct_text(double value_pct) {
 
 PlanSearchSpec search_spec(const CliOptions& o, const Scenario& scenario) {
   PlanSearchSpec spec;
-  if (o.readings) spec.budget.readings = *o.readings;
-  else if (o.duration_s) spec.budget.duration_s = *o.duration_s;
-  else if (scenario.object == ObjectKind::Large) spec.budget.duration_s = plan_duration_s(scenario);
-  else spec.budget.readings = plan_readings(scenario);
+  if (o.readings)
+    spec.budget.readings = *o.readings;
+  else if (o.duration_s)
+    spec.budget.duration_s = *o.duration_s;
+  else if (scenario.object == ObjectKind::Large)
+    spec.budget.duration_s = plan_duration_s(scenario);
+  else
+    spec.budget.readings = plan_readings(scenario);
   spec.objective = o.objective == "mc" ? SearchObjective::MonteCarlo : SearchObjective::Bound;
   spec.quantity = o.quantity;
   if (o.estimators_given) spec.estimator = o.estimators.front();
@@ -37,32 +41,37 @@ PlanSearchSpec search_spec(const CliOptions& o, const Scenario& scenario) {
 }
 
 void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
-  out << "best plans for " << r.scenario.name << ": " << to_string(r.spec.objective) << " of " << r.spec.quantity
-      << ", estimator " << to_string(r.spec.estimator) << ", budget ";
-  if (r.spec.budget.readings) out << *r.spec.budget.readings << " readings";
-  else out << *r.spec.budget.duration_s << " s";
+  out << "best plans for " << r.scenario.name << ": " << to_string(r.spec.objective) << " of "
+      << r.spec.quantity << ", estimator " << to_string(r.spec.estimator) << ", budget ";
+  if (r.spec.budget.readings)
+    out << *r.spec.budget.readings << " readings";
+  else
+    out << *r.spec.budget.duration_s << " s";
   out << (r.cancelled ? " (cancelled)" : "") << "\n";
   out << r.evaluated << " candidates scored, " << r.skipped_degenerate << " degenerate and "
       << r.skipped_unidentifiable << " unidentifiable skipped, " << r.objective_calls << " objective calls, "
       << std::setprecision(3) << r.elapsed_s << " s\n\n";
   out << std::right << std::setw(4) << "rank" << std::setw(12) << "objective %" << std::setw(9) << "readings"
-      << std::setw(12) << "duration s" << std::setw(11) << "MC check %" << "  plan\n";
+      << std::setw(12) << "duration s" << std::setw(11) << "MC check %"
+      << "  plan\n";
   const auto row = [&](const std::string& rank, double objective_pct, std::size_t readings, double duration_s,
                        double mc_pct, const std::string& plan) {
     out << std::setw(4) << rank << std::setw(12) << pct_text(objective_pct) << std::setw(9) << readings
-        << std::setw(12) << std::setprecision(4) << duration_s << std::setw(11) << pct_text(mc_pct) << "  " << plan
-        << "\n";
+        << std::setw(12) << std::setprecision(4) << duration_s << std::setw(11) << pct_text(mc_pct) << "  "
+        << plan << "\n";
   };
   for (const RankedPlan& p : r.best)
     row(std::to_string(p.rank), p.objective_pct, p.readings, p.duration_s, p.mc_check_pct, p.short_form);
   const OwnPlanStanding& own = r.own_plan;
   out << "\nthe scenario's own plan: ";
-  if (!own.unusable.empty()) out << "not scored (" << own.unusable << ")\n";
+  if (!own.unusable.empty())
+    out << "not scored (" << own.unusable << ")\n";
   else
-    out << "rank " << own.rank << " of " << r.candidates_ranked + 1 << " (the candidates and itself), objective " << pct_text(own.objective_pct)
-        << " %, " << own.readings << " readings" << (own.within_budget ? "" : " (over the budget)") << "\n";
-  row(own.rank ? std::to_string(own.rank) : "-", own.objective_pct, own.readings, own.duration_s, own.mc_check_pct,
-      plan_short_form(r.scenario));
+    out << "rank " << own.rank << " of " << r.candidates_ranked + 1
+        << " (the candidates and itself), objective " << pct_text(own.objective_pct) << " %, " << own.readings
+        << " readings" << (own.within_budget ? "" : " (over the budget)") << "\n";
+  row(own.rank ? std::to_string(own.rank) : "-", own.objective_pct, own.readings, own.duration_s,
+      own.mc_check_pct, plan_short_form(r.scenario));
 }
 
 int optimize_command(const CliOptions& o, std::ostream& out) {
@@ -80,19 +89,23 @@ int optimize_command(const CliOptions& o, std::ostream& out) {
     options.on_progress = [&](const SearchProgress& p) {
       const auto now = std::chrono::steady_clock::now();
       if (now - started < std::chrono::milliseconds(500)) return;
-      if (drawn && now - last < (terminal ? std::chrono::milliseconds(200) : std::chrono::milliseconds(2000))) return;
+      if (drawn && now - last < (terminal ? std::chrono::milliseconds(200) : std::chrono::milliseconds(2000)))
+        return;
       last = now;
       drawn = true;
-      std::fprintf(stderr, "%soptimize %s: %s %zu/%zu, best %s %%%s", terminal ? "\r" : "", scenario.name.c_str(),
-                   p.phase, p.done, p.total, pct_text(p.best_pct).c_str(), terminal ? "   " : "\n");
+      std::fprintf(stderr, "%soptimize %s: %s %zu/%zu, best %s %%%s", terminal ? "\r" : "",
+                   scenario.name.c_str(), p.phase, p.done, p.total, pct_text(p.best_pct).c_str(),
+                   terminal ? "   " : "\n");
       std::fflush(stderr);
     };
   const PlanSearchResult result = search_best_plan(scenario, spec, options);
   if (drawn && terminal) std::fprintf(stderr, "\n");
   if (o.json_path) {
     const std::string text = optimize_document(result).dump(2) + "\n";
-    if (*o.json_path == "-") out << text;
-    else write_file_atomically(*o.json_path, text);
+    if (*o.json_path == "-")
+      out << text;
+    else
+      write_file_atomically(*o.json_path, text);
   }
   if (!(o.json_path && *o.json_path == "-")) print_optimize_summary(out, result);
   return 0;

@@ -1,14 +1,14 @@
 #include "output.h"
 
+#include <unistd.h>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
-#include <stdexcept>
-#include <cmath>
 #include <sstream>
-#include <unistd.h>
+#include <stdexcept>
 
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
@@ -23,13 +23,16 @@ struct Row {
 };
 
 /// The bound and efficiency columns of a chained quantity (blank where there is no bound).
-void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const std::string& quantity, double rms_pct) {
+void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const std::string& quantity,
+                         double rms_pct) {
   if (!bound.valid()) return;
   const double limit = bound.rel_pct(quantity);
   const double efficiency = limit / rms_pct;
   out << " " << std::setw(10) << std::setprecision(4) << limit << " " << std::setw(7);
-  if (std::isfinite(efficiency)) out << std::fixed << std::setprecision(3) << efficiency << std::defaultfloat;
-  else out << "-";
+  if (std::isfinite(efficiency))
+    out << std::fixed << std::setprecision(3) << efficiency << std::defaultfloat;
+  else
+    out << "-";
 }
 
 void print_estimator(std::ostream& out, const EstimatorResult& r, const AccuracyBound& bound) {
@@ -42,7 +45,8 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
   if (estimator_info(r.kind).iterative) out << ", of them not converged: " << r.unconverged_trials;
   out << ")\n";
   if (r.failed_trials > 0 && bound.valid())
-    out << "  note: the statistics are over the trials that did not fail; an efficiency above 1 can come from "
+    out << "  note: the statistics are over the trials that did not fail; an efficiency above 1 can come "
+           "from "
            "leaving the failed ones out\n";
   out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
       << std::setw(15) << "mean" << std::setw(13) << "bias" << std::setw(13) << "std" << std::setw(12)
@@ -51,13 +55,20 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
   out << "\n";
   const ChainedStats& c = r.chained;
   const IsolatedStats& s = r.isolated;
-  const Row rows[] = {{"H", "uT", &c.H},           {"Z", "uT", &c.Z},  // chained first: see `chained` below
-                      {"a", "", &c.a},             {"P", "uT", &c.P},
-                      {"a_m", "", &c.a_m},         {"P_m", "uT", &c.P_m},
-                      {"stage1 H1", "uT", &s.stage1_H1}, {"stage1 Z1", "uT", &s.stage1_Z1},
-                      {"stage1 P_m", "uT", &s.stage1_P_m}, {"stage2 a_m", "", &s.stage2_a_m},
-                      {"stage2 H", "uT", &s.stage2_H},   {"stage2 Z", "uT", &s.stage2_Z},
-                      {"stage3 a", "", &s.stage3_a},     {"stage3 P", "uT", &s.stage3_P}};
+  const Row rows[] = {{"H", "uT", &c.H},
+                      {"Z", "uT", &c.Z},  // chained first: see `chained` below
+                      {"a", "", &c.a},
+                      {"P", "uT", &c.P},
+                      {"a_m", "", &c.a_m},
+                      {"P_m", "uT", &c.P_m},
+                      {"stage1 H1", "uT", &s.stage1_H1},
+                      {"stage1 Z1", "uT", &s.stage1_Z1},
+                      {"stage1 P_m", "uT", &s.stage1_P_m},
+                      {"stage2 a_m", "", &s.stage2_a_m},
+                      {"stage2 H", "uT", &s.stage2_H},
+                      {"stage2 Z", "uT", &s.stage2_Z},
+                      {"stage3 a", "", &s.stage3_a},
+                      {"stage3 P", "uT", &s.stage3_P}};
   const auto ci = [](double low, double high) {
     std::ostringstream text;
     text << std::setprecision(4) << "   [" << low << ", " << high << "]";
@@ -83,7 +94,8 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
 }
 
 const char* kBoundExplanation =
-    "bound % = the accuracy limit (Cramer-Rao bound) of any unbiased estimator with these instruments and this "
+    "bound % = the accuracy limit (Cramer-Rao bound) of any unbiased estimator with these instruments and "
+    "this "
     "plan; eff. = bound / RMS (1 = reaches it)";
 
 void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
@@ -92,7 +104,8 @@ void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
     return;
   }
   out << kBoundExplanation << "; " << bound.kind()
-      << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)" : "")
+      << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)"
+                                    : "")
       << "\n";
   if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
 }
@@ -128,11 +141,13 @@ void print_run_summary(std::ostream& out, const StudyResult& r) {
 
 void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBound& bound) {
   out << scenario.name << ": accuracy limit, " << bound.kind()
-      << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)" : "")
+      << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)"
+                                    : "")
       << "\nthe smallest RMS error any unbiased estimator can reach with these instruments and this plan\n";
   if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
-  out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true" << std::setw(15)
-      << "sd" << std::setw(12) << "bound %" << "\n";
+  out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
+      << std::setw(15) << "sd" << std::setw(12) << "bound %"
+      << "\n";
   const ParameterVector truth = parameters_of(scenario.truth);
   for (int p = 0; p < kParameterCount; ++p) {
     const std::string unit = quantity_unit(parameter_name(p));
@@ -141,8 +156,8 @@ void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBoun
         << truth(p) << std::setw(15) << bound.parameter[p].sd << std::setw(12) << std::setprecision(4)
         << bound.parameter[p].rel_pct << "\n";
   }
-  out << "  " << std::left << std::setw(16) << "field |(H,Z)|" << std::right << std::setw(40) << std::setprecision(4)
-      << bound.field_rel_pct << "\n";
+  out << "  " << std::left << std::setw(16) << "field |(H,Z)|" << std::right << std::setw(40)
+      << std::setprecision(4) << bound.field_rel_pct << "\n";
 }
 
 void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {

@@ -1,7 +1,7 @@
 #include "progress_reporter.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace compensim::cli {
 
@@ -20,10 +20,9 @@ void ProgressReporter::update(const Progress& p) {
   const double rate = p.elapsed_s > 0 ? static_cast<double>(p.trials_done) / p.elapsed_s : 0;
   const double left_s = rate > 0 ? static_cast<double>(p.trials_total - p.trials_done) / rate : 0;
   std::fprintf(stderr, "%s%s: %llu/%llu trials (%.0f %%)", terminal_ ? "\r" : "", label_.c_str(),
-               static_cast<unsigned long long>(p.trials_done), static_cast<unsigned long long>(p.trials_total),
-               100.0 * fraction);
-  if (p.studies_total > 1)
-    std::fprintf(stderr, ", point %zu/%zu", p.studies_done, p.studies_total);
+               static_cast<unsigned long long>(p.trials_done),
+               static_cast<unsigned long long>(p.trials_total), 100.0 * fraction);
+  if (p.studies_total > 1) std::fprintf(stderr, ", point %zu/%zu", p.studies_done, p.studies_total);
   std::fprintf(stderr, ", %.3g trials/s, %.1f s left   %s", rate, left_s, terminal_ ? "" : "\n");
   std::fflush(stderr);
   drawn_ = true;

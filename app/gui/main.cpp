@@ -1,8 +1,8 @@
 // compensim: the desktop application (issue: GUI).
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QSettings>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include "main_window.h"
 #include "translations.h"
@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("compensim"));
   QCoreApplication::setApplicationName(QStringLiteral("compensim"));
-  compensim::gui::applyLanguage(QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString());
+  compensim::gui::applyLanguage(
+      QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString());
   compensim::gui::MainWindow window;
   window.show();
   if (argc > 1) window.openFile(QString::fromLocal8Bit(argv[1]));

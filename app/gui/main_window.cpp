@@ -7,6 +7,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -17,7 +18,6 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSplitter>
-#include <QDir>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -126,8 +126,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
-  connect(model_, &widgets::ScenarioModel::scenarioReplaced, this, &MainWindow::updateTitle);  // New drops the file name
-  connect(model_, &widgets::ScenarioModel::scenarioChanged, result_model_, &widgets::ResultModel::scenarioEdited);
+  connect(model_, &widgets::ScenarioModel::scenarioReplaced, this,
+          &MainWindow::updateTitle);  // New drops the file name
+  connect(model_, &widgets::ScenarioModel::scenarioChanged, result_model_,
+          &widgets::ResultModel::scenarioEdited);
   connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
   connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
   connect(results_, &widgets::ResultsPanel::tableCopied, this, [this](int rows) {
@@ -153,7 +155,8 @@ MainWindow::MainWindow(QWidget* parent)
     result_model_->beginSweep(frame);
     tabs_->setCurrentWidget(frame.spec.second ? static_cast<QWidget*>(surface_) : plot_);
   });
-  connect(controller_, &widgets::RunController::sweepPointReady, result_model_, &widgets::ResultModel::addSweepPoint);
+  connect(controller_, &widgets::RunController::sweepPointReady, result_model_,
+          &widgets::ResultModel::addSweepPoint);
   connect(controller_, &widgets::RunController::sweepFinished, this, [this](const SweepResult& result) {
     result_model_->finishSweep(result);
     showEnded(result.cancelled);
@@ -181,13 +184,15 @@ void MainWindow::buildMenus() {
   connect(add_action(file_menu_, QT_TR_NOOP("&New"), QKeySequence::New), &QAction::triggered, this, [this] {
     if (maybeSave()) model_->setScenario(Scenario{});
   });
-  connect(add_action(file_menu_, QT_TR_NOOP("&Open…"), QKeySequence::Open), &QAction::triggered, this, [this] {
-    if (!maybeSave()) return;
-    QSettings settings;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
-                                                      tr("Scenario files (*.json);;All files (*)"));
-    if (!path.isEmpty()) openFile(path);
-  });
+  connect(add_action(file_menu_, QT_TR_NOOP("&Open…"), QKeySequence::Open), &QAction::triggered, this,
+          [this] {
+            if (!maybeSave()) return;
+            QSettings settings;
+            const QString path = QFileDialog::getOpenFileName(
+                this, tr("Open scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
+                tr("Scenario files (*.json);;All files (*)"));
+            if (!path.isEmpty()) openFile(path);
+          });
   recent_menu_ = file_menu_->addMenu(QString());
   presets_menu_ = file_menu_->addMenu(QString());
   for (const PresetInfo& p : preset_list()) {
@@ -199,18 +204,23 @@ void MainWindow::buildMenus() {
   }
   file_menu_->addSeparator();
   connect(add_action(file_menu_, QT_TR_NOOP("&Save"), QKeySequence::Save), &QAction::triggered, this, [this] {
-    if (model_->filePath().isEmpty()) saveAs();
-    else saveTo(model_->filePath());
+    if (model_->filePath().isEmpty())
+      saveAs();
+    else
+      saveTo(model_->filePath());
   });
   QAction* save_as = add_action(file_menu_, QT_TR_NOOP("Save &As…"));
   // QKeySequence::SaveAs is empty on some platforms: Ctrl+Shift+S everywhere.
   save_as->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)});
   connect(save_as, &QAction::triggered, this, &MainWindow::saveAs);
   file_menu_->addSeparator();
-  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &CSV…")), &QAction::triggered, this, [this] { exportResults(false); });
-  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &JSON…")), &QAction::triggered, this, [this] { exportResults(true); });
+  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &CSV…")), &QAction::triggered, this,
+          [this] { exportResults(false); });
+  connect(add_action(file_menu_, QT_TR_NOOP("Export results as &JSON…")), &QAction::triggered, this,
+          [this] { exportResults(true); });
   file_menu_->addSeparator();
-  connect(add_action(file_menu_, QT_TR_NOOP("&Quit"), QKeySequence::Quit), &QAction::triggered, this, &QWidget::close);
+  connect(add_action(file_menu_, QT_TR_NOOP("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
+          &QWidget::close);
 
   language_menu_ = menuBar()->addMenu(QString());
   auto* group = new QActionGroup(this);
@@ -224,13 +234,13 @@ void MainWindow::buildMenus() {
     connect(action, &QAction::triggered, this, [this, code = code] { setLanguage(code); });
   }
   help_menu_ = menuBar()->addMenu(QString());
-  connect(add_action(help_menu_, QT_TR_NOOP("The &accuracy limit…")), &QAction::triggered, this, [this] {
-    QMessageBox::information(this, tr("The accuracy limit"), widgets::boundExplanation());
-  });
+  connect(add_action(help_menu_, QT_TR_NOOP("The &accuracy limit…")), &QAction::triggered, this,
+          [this] { QMessageBox::information(this, tr("The accuracy limit"), widgets::boundExplanation()); });
   connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this, [this] {
-    QMessageBox::about(this, tr("About compensim"),
-                       tr("compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's "
-                          "magnetic field components aboard a moving ferromagnetic carrier (Nelepov & Meleshko, 2015)."));
+    QMessageBox::about(
+        this, tr("About compensim"),
+        tr("compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's "
+           "magnetic field components aboard a moving ferromagnetic carrier (Nelepov & Meleshko, 2015)."));
   });
   rebuildRecentMenu();
 }
@@ -263,7 +273,8 @@ void MainWindow::changeEvent(QEvent* event) {
 void MainWindow::updateTitle() {
   const QString name = model_->filePath().isEmpty() ? QString::fromStdString(model_->scenario().name)
                                                     : QFileInfo(model_->filePath()).fileName();
-  setWindowTitle(name + (model_->isModified() ? QStringLiteral(" *") : QString()) + QStringLiteral(" — compensim"));
+  setWindowTitle(name + (model_->isModified() ? QStringLiteral(" *") : QString()) +
+                 QStringLiteral(" — compensim"));
 }
 
 void MainWindow::updateAllowed() {
@@ -282,9 +293,11 @@ void MainWindow::updateAllowed() {
   QString why;
   const auto degenerate = model_->degeneracies(kinds);
   for (const auto& [kind, reason] : degenerate)
-    why += (why.isEmpty() ? QString() : QStringLiteral("\n")) +
-           tr("Run is off: the plan is degenerate for %1, %2").arg(QString::fromLatin1(to_string(kind)), reason);
-  if (!sweep_ok) why += (why.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Sweep is off: %1").arg(sweep_error);
+    why +=
+        (why.isEmpty() ? QString() : QStringLiteral("\n")) +
+        tr("Run is off: the plan is degenerate for %1, %2").arg(QString::fromLatin1(to_string(kind)), reason);
+  if (!sweep_ok)
+    why += (why.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Sweep is off: %1").arg(sweep_error);
   run_bar_->setAllowed(degenerate.empty(), sweep_ok, why);
 }
 
@@ -310,8 +323,10 @@ void MainWindow::showEnded(bool cancelled) {
 
 void MainWindow::showStatus(std::function<QString()> message) {
   status_message_ = std::move(message);
-  if (status_message_) statusBar()->showMessage(status_message_());
-  else statusBar()->clearMessage();
+  if (status_message_)
+    statusBar()->showMessage(status_message_());
+  else
+    statusBar()->clearMessage();
 }
 
 void MainWindow::loadPreset(const QString& name) {
@@ -324,7 +339,8 @@ bool MainWindow::openFile(const QString& path) {
     if (text.empty()) throw InputError("cannot read the file, or it is empty");
     model_->setScenario(parse_scenario(text), path);
   } catch (const InputError& e) {
-    QMessageBox::warning(this, tr("Open scenario"), tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));
+    QMessageBox::warning(this, tr("Open scenario"),
+                         tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
   rememberRecent(path);
@@ -343,13 +359,15 @@ bool MainWindow::saveTo(const QString& path) {
   model_->setModified(false);
   rememberRecent(path);
   updateTitle();
-  statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)), kConfirmationTimeout_ms);
+  statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)),
+                           kConfirmationTimeout_ms);
   return true;
 }
 
 bool MainWindow::saveAs() {
   QSettings settings;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
+  QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"),
+                                              settings.value(QStringLiteral("lastFolder")).toString(),
                                               tr("Scenario files (*.json)"));
   if (path.isEmpty()) return false;
   if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".json");
@@ -358,9 +376,11 @@ bool MainWindow::saveAs() {
 
 bool MainWindow::maybeSave() {
   if (!model_->isModified()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("The scenario has unsaved changes. Save them?"),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Save) return model_->filePath().isEmpty() ? saveAs() : saveTo(model_->filePath());
+  const auto answer =
+      QMessageBox::question(this, tr("Unsaved changes"), tr("The scenario has unsaved changes. Save them?"),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save)
+    return model_->filePath().isEmpty() ? saveAs() : saveTo(model_->filePath());
   return answer == QMessageBox::Discard;
 }
 
@@ -381,16 +401,21 @@ bool MainWindow::exportResultsTo(const QString& requested_path, bool json) {
   if (!run && !sweep) return false;
   // A name typed without its extension gets the format's.
   const QString suffix = json ? QStringLiteral(".json") : QStringLiteral(".csv");
-  const QString path = QFileInfo(requested_path).suffix().isEmpty() ? requested_path + suffix : requested_path;
+  const QString path =
+      QFileInfo(requested_path).suffix().isEmpty() ? requested_path + suffix : requested_path;
   std::ostringstream text;
-  if (json) text << (sweep ? sweep_document(*sweep) : run_document(*run)).dump(2) << "\n";
-  else if (sweep) write_sweep_csv(text, *sweep);
-  else write_run_csv(text, *run);
+  if (json)
+    text << (sweep ? sweep_document(*sweep) : run_document(*run)).dump(2) << "\n";
+  else if (sweep)
+    write_sweep_csv(text, *sweep);
+  else
+    write_run_csv(text, *run);
   std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
   out << text.str();
   out.close();
   if (!out) return false;
-  statusBar()->showMessage(tr("Results written to %1").arg(QDir::toNativeSeparators(path)), kConfirmationTimeout_ms);
+  statusBar()->showMessage(tr("Results written to %1").arg(QDir::toNativeSeparators(path)),
+                           kConfirmationTimeout_ms);
   return true;
 }
 
@@ -433,7 +458,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   const auto urls = event->mimeData()->urls();
-  if (urls.size() == 1 && urls.front().isLocalFile() && urls.front().toLocalFile().endsWith(QLatin1String(".json")))
+  if (urls.size() == 1 && urls.front().isLocalFile() &&
+      urls.front().toLocalFile().endsWith(QLatin1String(".json")))
     event->acceptProposedAction();
 }
 

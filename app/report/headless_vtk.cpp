@@ -6,10 +6,10 @@
 #include <vector>
 
 #include <GL/osmesa.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkNew.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>

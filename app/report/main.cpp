@@ -1,10 +1,10 @@
 // compensim-report: the headless side of `compensim-cli report` (CLI.md). compensim-cli hands
 // `report` over to this program so that the plain CLI needs no Qt, Qwt or VTK at all.
-#include <cstdlib>
-#include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include <QApplication>
 

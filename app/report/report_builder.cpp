@@ -47,11 +47,20 @@ std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -88,14 +97,15 @@ std::string bound_range(const SweepResult& sweep) {
     if (std::isfinite(b)) lo = std::min(lo, b), hi = std::max(hi, b);
   }
   if (!(lo <= hi)) return "The accuracy limit is undefined on this grid (unidentifiable plans)";
-  return "The accuracy limit of |(H, Z)| over this grid (Cram&eacute;r&ndash;Rao bound) runs from " + number(lo) +
-         " % to " + number(hi) + " %";
+  return "The accuracy limit of |(H, Z)| over this grid (Cram&eacute;r&ndash;Rao bound) runs from " +
+         number(lo) + " % to " + number(hi) + " %";
 }
 
 std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
   std::string out;
   for (EstimatorKind k : kinds)
-    out += (out.empty() ? "" : "; ") + std::string(to_string(k)) + " (" + widgets::estimatorStyleDescription(k) + ")";
+    out += (out.empty() ? "" : "; ") + std::string(to_string(k)) + " (" +
+           widgets::estimatorStyleDescription(k) + ")";
   return out;
 }
 
@@ -104,28 +114,38 @@ std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
 /// paper's choice, plus the stage-1 step × ΔG surface.
 std::vector<SweepStudy> default_sweeps(const Scenario& s) {
   std::vector<SweepStudy> sweeps = {
-      {"stage1-alpha-step", "Stage 1: DFM step", {{"plan.stage1.alpha_step_deg", {10, 15, 20, 30, 36, 40, 45, 60, 72, 90, 120}}, {}}},
-      {"stage2-alpha-step", "Stage 2: DFM step with the reference source", {{"plan.stage2.alpha_step_deg", {30, 45, 60, 90, 120, 180, 360}}, {}}},
+      {"stage1-alpha-step",
+       "Stage 1: DFM step",
+       {{"plan.stage1.alpha_step_deg", {10, 15, 20, 30, 36, 40, 45, 60, 72, 90, 120}}, {}}},
+      {"stage2-alpha-step",
+       "Stage 2: DFM step with the reference source",
+       {{"plan.stage2.alpha_step_deg", {30, 45, 60, 90, 120, 180, 360}}, {}}},
   };
   const double span = s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg;
   std::vector<double> j_steps;
-  for (double fraction : {1.0 / 200, 1.0 / 100, 1.0 / 40, 1.0 / 20, 1.0 / 12, 1.0 / 8, 1.0 / 6, 1.0 / 4, 1.0 / 3})
+  for (double fraction :
+       {1.0 / 200, 1.0 / 100, 1.0 / 40, 1.0 / 20, 1.0 / 12, 1.0 / 8, 1.0 / 6, 1.0 / 4, 1.0 / 3})
     j_steps.push_back(std::round(span * fraction * 1000) / 1000);
-  sweeps.push_back({"stage3-j-step", "Stage 3: carrier attitude step", {{"plan.stage3.j_step_deg", j_steps}, {}}});
+  sweeps.push_back(
+      {"stage3-j-step", "Stage 3: carrier attitude step", {{"plan.stage3.j_step_deg", j_steps}, {}}});
   if (s.object == ObjectKind::Large)
-    sweeps.push_back({"dfm-rate-ratio", "Large object: DFM-to-carrier rate ratio",
+    sweeps.push_back({"dfm-rate-ratio",
+                      "Large object: DFM-to-carrier rate ratio",
                       {{"plan.motion.dfm_to_object_rate_ratio", {10, 20, 50, 100, 200, 500, 1000}}, {}}});
   const double gyro = s.errors.gyro_deg > 0 ? s.errors.gyro_deg : 0.5;
   std::vector<double> gyros;
   for (int k = 1; k <= 10; ++k) gyros.push_back(std::round(gyro * 0.2 * k * 1e6) / 1e6);
-  sweeps.push_back({"surface-stage1-step-gyro", "Stage-1 DFM step × gyro-horizon error",
-                    {{"plan.stage1.alpha_step_deg", {15, 20, 30, 36, 45, 60}}, SweepAxis{"errors.gyro_deg", gyros}}});
+  sweeps.push_back(
+      {"surface-stage1-step-gyro",
+       "Stage-1 DFM step × gyro-horizon error",
+       {{"plan.stage1.alpha_step_deg", {15, 20, 30, 36, 45, 60}}, SweepAxis{"errors.gyro_deg", gyros}}});
   return sweeps;
 }
 
 class ReportWriter {
  public:
-  ReportWriter(const cli::CliOptions& o, Scenario scenario) : o_(o), scenario_(std::move(scenario)), dir_(*o.out_dir) {
+  ReportWriter(const cli::CliOptions& o, Scenario scenario)
+      : o_(o), scenario_(std::move(scenario)), dir_(*o.out_dir) {
     std::error_code error;
     fs::create_directories(dir_, error);
     if (error || !fs::is_directory(dir_))
@@ -151,8 +171,9 @@ class ReportWriter {
   }
 
   SweepResult run(const SweepStudy& study, std::size_t index, std::size_t count) {
-    cli::ProgressReporter progress("report: sweep " + std::to_string(index + 1) + "/" + std::to_string(count) + " " + study.id,
-                                   o_.quiet);
+    cli::ProgressReporter progress(
+        "report: sweep " + std::to_string(index + 1) + "/" + std::to_string(count) + " " + study.id,
+        o_.quiet);
     SweepResult r = run_sweep(scenario_, study.spec, o_.estimators, run_options(progress));
     progress.finish();
     return r;
@@ -172,16 +193,21 @@ class ReportWriter {
                     estimator ? widgets::BudgetBasis::MonteCarlo : widgets::BudgetBasis::Bound);
     chart.resize(o_.figure_width_px, o_.figure_height_px);
     chart.replot();
-    const std::string file = "fig-budget-" + std::string(estimator ? to_string(*estimator) : "bound") + ".png";
+    const std::string file =
+        "fig-budget-" + std::string(estimator ? to_string(*estimator) : "bound") + ".png";
     save_atomically(file, [&](const std::string& path) {
       return chart.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px});
     });
-    const std::string what = estimator ? "relative RMS error (Monte Carlo) of estimator " + std::string(to_string(*estimator))
-                                       : std::string("accuracy limit (bound)");
-    return {file, "Error budget, " + what + ", by source (METHOD.md &sect;8), chained quantities. " +
-                      std::to_string(budget.trials_done) + " trials per source, seed " + std::to_string(budget.scenario.seed) +
-                      ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
-                      (estimator ? "the full run with every source on." : "the full bound with every source in C.")};
+    const std::string what =
+        estimator ? "relative RMS error (Monte Carlo) of estimator " + std::string(to_string(*estimator))
+                  : std::string("accuracy limit (bound)");
+    return {
+        file,
+        "Error budget, " + what + ", by source (METHOD.md &sect;8), chained quantities. " +
+            std::to_string(budget.trials_done) + " trials per source, seed " +
+            std::to_string(budget.scenario.seed) +
+            ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
+            (estimator ? "the full run with every source on." : "the full bound with every source in C.")};
   }
 
   /// The line figure of a 1-D sweep (or the first slice of a 2-D one).
@@ -195,19 +221,23 @@ class ReportWriter {
     plot.resize(o_.figure_width_px, o_.figure_height_px);
     plot.replot();
     const std::string file = "fig-" + id + ".png";
-    save_atomically(file, [&](const std::string& path) { return plot.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px}); });
+    save_atomically(file, [&](const std::string& path) {
+      return plot.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px});
+    });
     std::string degenerate;
     for (const auto& p : sweep.points)
       if (!p.degenerate.empty()) degenerate += (degenerate.empty() ? "" : ", ") + number(p.value);
-    std::string caption = "Relative RMS error (log scale) of H, Z, a and P, whole method (chained), against " +
-                          html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
-                          std::to_string(sweep.base.trials) + " trials per point, seed " + std::to_string(sweep.base.seed) +
-                          "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals. " +
-                          bound_caption(sweep) + ".";
+    std::string caption =
+        "Relative RMS error (log scale) of H, Z, a and P, whole method (chained), against " +
+        html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
+        std::to_string(sweep.base.trials) + " trials per point, seed " + std::to_string(sweep.base.seed) +
+        "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals. " +
+        bound_caption(sweep) + ".";
     if (sweep.spec.second)
       caption += " Slice at " + html_escape(fieldLabel(sweep.spec.second->path).name.toStdString()) + " = " +
                  number(sweep.spec.second->values[0]) + ".";
-    if (!degenerate.empty()) caption += " Degenerate plans (dashed vertical lines, not plotted): " + degenerate + ".";
+    if (!degenerate.empty())
+      caption += " Degenerate plans (dashed vertical lines, not plotted): " + degenerate + ".";
     return {file, caption};
   }
 
@@ -222,11 +252,11 @@ class ReportWriter {
       if (scene.setSweep(sweep, kind, ResultView::Chained, "field", titles) == 0) continue;
       const std::string file = id + "-" + to_string(kind) + ".png";
       render_png_headless(scene.renderer(), o_.figure_width_px, o_.figure_height_px, (dir_ / file).string());
-      figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " + std::string(to_string(kind)) +
-                                   ", over " + html_escape(titles.x) + " × " + html_escape(titles.y) + ". " +
-                                   std::to_string(sweep.base.trials) + " trials per point, seed " +
-                                   std::to_string(sweep.base.seed) + ". Holes: degenerate plans. " + bound_range(sweep) +
-                                   "."});
+      figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " +
+                                   std::string(to_string(kind)) + ", over " + html_escape(titles.x) + " × " +
+                                   html_escape(titles.y) + ". " + std::to_string(sweep.base.trials) +
+                                   " trials per point, seed " + std::to_string(sweep.base.seed) +
+                                   ". Holes: degenerate plans. " + bound_range(sweep) + "."});
     }
     return figures;
   }
@@ -252,7 +282,8 @@ class ReportWriter {
 std::string scenario_table(const Scenario& s) {
   std::string html = "<table><tr><th>field</th><th>value</th><th>unit</th></tr>\n";
   const auto row = [&](const std::string& name, const std::string& value, const std::string& unit) {
-    html += "<tr><td>" + html_escape(name) + "</td><td>" + html_escape(value) + "</td><td>" + html_escape(unit) + "</td></tr>\n";
+    html += "<tr><td>" + html_escape(name) + "</td><td>" + html_escape(value) + "</td><td>" +
+            html_escape(unit) + "</td></tr>\n";
   };
   row("Name", s.name, "");
   row("Object", to_string(s.object), "");
@@ -277,12 +308,14 @@ std::string result_tables(const StudyResult& r) {
       html += "<p>Degenerate plan: " + html_escape(e.degenerate) + "</p>\n";
       continue;
     }
-    html += "<p>Failed trials (ill-conditioned, a<sub>m</sub> &asymp; 0" +
-            std::string(estimator_info(e.kind).iterative ? ", or not converged" : "") +
-            "; not averaged): " + std::to_string(e.failed_trials) +
-            (estimator_info(e.kind).iterative ? ", of them not converged: " + std::to_string(e.unconverged_trials) : "") +
-            "</p>\n<table><tr><th>view</th><th>quantity</th><th>true</th><th>mean</th><th>bias</th><th>std</th>"
-            "<th>rel. RMS, %</th><th>95 % CI, %</th></tr>\n";
+    html +=
+        "<p>Failed trials (ill-conditioned, a<sub>m</sub> &asymp; 0" +
+        std::string(estimator_info(e.kind).iterative ? ", or not converged" : "") +
+        "; not averaged): " + std::to_string(e.failed_trials) +
+        (estimator_info(e.kind).iterative ? ", of them not converged: " + std::to_string(e.unconverged_trials)
+                                          : "") +
+        "</p>\n<table><tr><th>view</th><th>quantity</th><th>true</th><th>mean</th><th>bias</th><th>std</th>"
+        "<th>rel. RMS, %</th><th>95 % CI, %</th></tr>\n";
     for (ResultView view : all_views())
       for (const std::string& q : view_quantities(view)) {
         const auto summary = error_summary(e, view, q);
@@ -290,11 +323,11 @@ std::string result_tables(const StudyResult& r) {
         const QuantityStats* s = quantity_stats(e, view, q);
         const std::string unit = widgets::quantityUnit(q).toStdString();
         html += "<tr><td>" + html_escape(widgets::viewLabel(view).toStdString()) + "</td><td>" +
-                html_escape(widgets::quantityLabel(q).toStdString()) + (unit.empty() ? "" : ", " + unit) + "</td><td>" +
-                (s ? number(s->truth, 6) : "") + "</td><td>" + (s ? number(s->mean, 8) : "") + "</td><td>" +
-                (s ? number(s->bias, 3) : "") + "</td><td>" + (s ? number(s->std, 3) : "") + "</td><td>" +
-                number(summary->rel_rms_pct) + "</td><td>" + number(summary->ci95_low_pct) + " &ndash; " +
-                number(summary->ci95_high_pct) + "</td></tr>\n";
+                html_escape(widgets::quantityLabel(q).toStdString()) + (unit.empty() ? "" : ", " + unit) +
+                "</td><td>" + (s ? number(s->truth, 6) : "") + "</td><td>" + (s ? number(s->mean, 8) : "") +
+                "</td><td>" + (s ? number(s->bias, 3) : "") + "</td><td>" + (s ? number(s->std, 3) : "") +
+                "</td><td>" + number(summary->rel_rms_pct) + "</td><td>" + number(summary->ci95_low_pct) +
+                " &ndash; " + number(summary->ci95_high_pct) + "</td></tr>\n";
       }
     html += "</table>\n";
   }
@@ -306,10 +339,12 @@ std::string result_tables(const StudyResult& r) {
 std::string limit_table(const StudyResult& r) {
   if (!r.bound.valid()) return "<p>No accuracy limit: " + html_escape(r.bound.unidentifiable) + ".</p>\n";
   std::string warning;
-  if (r.bound.linearisation_doubtful()) warning = "<p><strong>Warning:</strong> " + html_escape(linearisation_warning()) + ".</p>\n";
+  if (r.bound.linearisation_doubtful())
+    warning = "<p><strong>Warning:</strong> " + html_escape(linearisation_warning()) + ".</p>\n";
   const auto& quantities = view_quantities(ResultView::Chained);
   std::string html = "<table><tr><th></th>";
-  for (const std::string& q : quantities) html += "<th>" + html_escape(widgets::quantityLabel(q).toStdString()) + "</th>";
+  for (const std::string& q : quantities)
+    html += "<th>" + html_escape(widgets::quantityLabel(q).toStdString()) + "</th>";
   html += "</tr>\n<tr><td>limit (" + std::string(r.bound.kind()) + "), %</td>";
   for (const std::string& q : quantities) html += "<td>" + number(r.bound.rel_pct(q)) + "</td>";
   html += "</tr>\n";
@@ -324,15 +359,19 @@ std::string limit_table(const StudyResult& r) {
     }
     html += "</tr>\n";
   }
-  return warning + html + "</table>\n<p>Efficiency = limit / RMS error; 1 means the estimator uses all the "
-                           "information in the readings.</p>\n";
+  return warning + html +
+         "</table>\n<p>Efficiency = limit / RMS error; 1 means the estimator uses all the "
+         "information in the readings.</p>\n";
 }
 
 std::string sweep_table(const SweepResult& sweep) {
   const auto label = fieldLabel(sweep.spec.first.path);
   std::string html = "<table><tr><th>" + html_escape(label.withUnit().toStdString()) + "</th>";
-  if (sweep.spec.second) html += "<th>" + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) + "</th>";
-  html += "<th>estimator</th><th>H, %</th><th>Z, %</th><th>|(H, Z)|, %</th><th>a, %</th><th>P, %</th><th>a<sub>m</sub>, %</th><th>P<sub>m</sub>, %</th></tr>\n";
+  if (sweep.spec.second)
+    html += "<th>" + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) + "</th>";
+  html +=
+      "<th>estimator</th><th>H, %</th><th>Z, %</th><th>|(H, Z)|, %</th><th>a, %</th><th>P, "
+      "%</th><th>a<sub>m</sub>, %</th><th>P<sub>m</sub>, %</th></tr>\n";
   for (const auto& p : sweep.points) {
     std::string lead = "<td>" + number(p.value, 6) + "</td>";
     if (p.value2) lead += "<td>" + number(*p.value2, 6) + "</td>";
@@ -351,7 +390,8 @@ std::string sweep_table(const SweepResult& sweep) {
     }
     html += "<tr>" + lead + "<td><em>limit</em></td>";
     if (!p.result.bound.valid()) {
-      html += "<td colspan=\"7\">unidentifiable: " + html_escape(p.result.bound.unidentifiable) + "</td></tr>\n";
+      html +=
+          "<td colspan=\"7\">unidentifiable: " + html_escape(p.result.bound.unidentifiable) + "</td></tr>\n";
       continue;
     }
     for (const char* q : {"H", "Z", "field", "a", "P", "a_m", "P_m"})
@@ -363,7 +403,8 @@ std::string sweep_table(const SweepResult& sweep) {
 
 /// One budget table (METHOD.md §8): quantity, full, each source's part and share, quadrature, difference.
 std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& lines, bool bound) {
-  std::string html = "<table><tr><th>quantity</th><th>" + std::string(bound ? "bound" : "full run") + " %</th>";
+  std::string html =
+      "<table><tr><th>quantity</th><th>" + std::string(bound ? "bound" : "full run") + " %</th>";
   for (ErrorSource s : b.sources)
     if (!bound || source_has_bound_term(s)) html += "<th>" + std::string(to_string(s)) + " % (share)</th>";
   html += "<th>quadrature %</th><th>difference</th></tr>\n";
@@ -372,13 +413,15 @@ std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& li
     for (std::size_t s = 0; s < b.sources.size(); ++s)
       if (!bound || source_has_bound_term(b.sources[s]))
         html += "<td>" + number(line.source_pct[s]) + " (" + number(100 * line.share[s], 3) + " %)</td>";
-    html += "<td>" + number(line.quadrature_pct) + "</td><td>" + number(line.difference_pct(), 3) + "</td></tr>\n";
+    html += "<td>" + number(line.quadrature_pct) + "</td><td>" + number(line.difference_pct(), 3) +
+            "</td></tr>\n";
   }
   return html + "</table>\n";
 }
 
 std::string figure_html(const Figure& f) {
-  return "<figure><img src=\"" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption + "</figcaption></figure>\n";
+  return "<figure><img src=\"" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption +
+         "</figcaption></figure>\n";
 }
 
 std::string page(const std::string& title, const std::string& body) {
@@ -387,13 +430,17 @@ std::string page(const std::string& title, const std::string& body) {
   std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
          "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-         "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}"
-         "td:first-child,th:first-child{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}"
+         "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:2px "
+         "8px;text-align:right}"
+         "td:first-child,th:first-child{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px "
+         "solid #ddd}"
          "figcaption{font-size:0.9em;color:#444}</style></head><body>\n<h1>" +
          html_escape(title) + "</h1>\n<p>Generated " + stamp +
          " by compensim. Relative RMS error = 100&middot;sqrt(mean((q&#770; &minus; q)&sup2;))/|q| "
-         "(METHOD.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N isolated</em>: that stage "
-         "fed the truth of the stages before it. Machine-readable: <a href=\"results.json\">results.json</a>, "
+         "(METHOD.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N isolated</em>: "
+         "that stage "
+         "fed the truth of the stages before it. Machine-readable: <a "
+         "href=\"results.json\">results.json</a>, "
          "<a href=\"results.csv\">results.csv</a>.</p>\n" +
          body + "</body></html>\n";
 }
@@ -408,23 +455,25 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
   json_text = optimize_document(r).dump(2) + "\n";
   const std::string budget = spec.budget.readings ? std::to_string(*spec.budget.readings) + " readings"
                                                   : number(*spec.budget.duration_s) + " s";
-  std::string html = "<h2>Best plans</h2>\n<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) +
-                     " within " + budget + " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
-                     html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
-                     std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
-                     " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +
-                     std::to_string(r.skipped_unidentifiable) +
-                     " unidentifiable structures skipped. Data: <a href=\"best-plans.json\">best-plans.json</a>.</p>\n"
-                     "<table><tr><th>rank</th><th>bound %</th><th>Monte Carlo %</th><th>readings</th><th>duration, s</th>"
-                     "<th>plan</th></tr>\n";
-  const auto row = [&](const std::string& rank, double bound_pct, double mc_pct, std::size_t readings, double duration_s,
-                       const std::string& plan, bool own) {
-    html += std::string(own ? "<tr class=\"own\">" : "<tr>") + "<td>" + rank + "</td><td>" + number(bound_pct) +
-            "</td><td>" + number(mc_pct) + "</td><td>" + std::to_string(readings) + "</td><td>" + number(duration_s) +
-            "</td><td>" + html_escape(plan) + "</td></tr>\n";
+  std::string html =
+      "<h2>Best plans</h2>\n<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) +
+      " within " + budget + " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
+      html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
+      std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
+      " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +
+      std::to_string(r.skipped_unidentifiable) +
+      " unidentifiable structures skipped. Data: <a href=\"best-plans.json\">best-plans.json</a>.</p>\n"
+      "<table><tr><th>rank</th><th>bound %</th><th>Monte Carlo %</th><th>readings</th><th>duration, s</th>"
+      "<th>plan</th></tr>\n";
+  const auto row = [&](const std::string& rank, double bound_pct, double mc_pct, std::size_t readings,
+                       double duration_s, const std::string& plan, bool own) {
+    html += std::string(own ? "<tr class=\"own\">" : "<tr>") + "<td>" + rank + "</td><td>" +
+            number(bound_pct) + "</td><td>" + number(mc_pct) + "</td><td>" + std::to_string(readings) +
+            "</td><td>" + number(duration_s) + "</td><td>" + html_escape(plan) + "</td></tr>\n";
   };
   for (const RankedPlan& p : r.best)
-    row(std::to_string(p.rank), p.objective_pct, p.mc_check_pct, p.readings, p.duration_s, p.short_form, false);
+    row(std::to_string(p.rank), p.objective_pct, p.mc_check_pct, p.readings, p.duration_s, p.short_form,
+        false);
   const OwnPlanStanding& own = r.own_plan;
   row(own.rank ? std::to_string(own.rank) + " (own plan)" : "own plan", own.objective_pct, own.mc_check_pct,
       own.readings, own.duration_s, plan_short_form(s), true);
@@ -451,7 +500,9 @@ void write_report(const cli::CliOptions& o) {
     write_sweep_csv(csv, sweep);
     writer.write_text("results.csv", csv.str());
     body += "<h2>Sweep of " + html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) +
-            (sweep.spec.second ? " &times; " + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) : "") +
+            (sweep.spec.second
+                 ? " &times; " + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString())
+                 : "") +
             "</h2>\n";
     if (sweep.spec.second)
       for (const Figure& f : writer.surface_figures(sweep, "surface")) body += figure_html(f);
@@ -463,12 +514,15 @@ void write_report(const cli::CliOptions& o) {
     write_run_csv(csv, run);
     writer.write_text("results.csv", csv.str());
     body += "<h2>Result of the scenario</h2>\n<p>" + std::to_string(run.trials_done) + " trials, seed " +
-            std::to_string(s.seed) + ".</p>\n<h3>How close each estimator comes to the limit</h3>\n<p>The limit is "
-            "the Cram&eacute;r&ndash;Rao bound: the smallest RMS error any unbiased estimator can reach with these "
+            std::to_string(s.seed) +
+            ".</p>\n<h3>How close each estimator comes to the limit</h3>\n<p>The limit is "
+            "the Cram&eacute;r&ndash;Rao bound: the smallest RMS error any unbiased estimator can reach with "
+            "these "
             "instruments and this plan" +
-            std::string(run.bound.gaussian_equivalent ? " (for these uniform errors, the bound of Gaussian errors "
-                                                        "of the same &sigma;, so it is a reference, not a strict limit)"
-                                                      : "") +
+            std::string(run.bound.gaussian_equivalent
+                            ? " (for these uniform errors, the bound of Gaussian errors "
+                              "of the same &sigma;, so it is a reference, not a strict limit)"
+                            : "") +
             ".</p>\n" + limit_table(run) + result_tables(run);
     const auto sweeps = default_sweeps(s);
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
@@ -477,10 +531,11 @@ void write_report(const cli::CliOptions& o) {
       std::ostringstream sweep_csv;
       write_sweep_csv(sweep_csv, sweep);
       writer.write_text("sweep-" + sweeps[i].id + ".csv", sweep_csv.str());
-      body += "<h2>" + html_escape(sweeps[i].title) + "</h2>\n<p>Values: " + join(sweeps[i].spec.first.values) +
+      body += "<h2>" + html_escape(sweeps[i].title) +
+              "</h2>\n<p>Values: " + join(sweeps[i].spec.first.values) +
               (sweeps[i].spec.second ? " &times; " + join(sweeps[i].spec.second->values) : "") +
-              ". Data: <a href=\"sweep-" + sweeps[i].id + ".json\">JSON</a>, <a href=\"sweep-" + sweeps[i].id +
-              ".csv\">CSV</a>.</p>\n";
+              ". Data: <a href=\"sweep-" + sweeps[i].id + ".json\">JSON</a>, <a href=\"sweep-" +
+              sweeps[i].id + ".csv\">CSV</a>.</p>\n";
       if (sweep.spec.second) {
         for (const Figure& f : writer.surface_figures(sweep, sweeps[i].id)) body += figure_html(f);
       } else {
@@ -496,26 +551,36 @@ void write_report(const cli::CliOptions& o) {
   if (o.budget) {  // report --budget: the error budget's figures and tables (METHOD.md §8)
     const ErrorBudget budget = writer.run_budget();
     writer.write_text("budget.json", budget_document(budget).dump(2) + "\n");
-    body += "<h2>Error budget</h2>\n<p>Each error source alone &mdash; the same Monte Carlo, same seed and trials, "
-            "every other source zero &mdash; beside the full run. Share = rms<sub>s</sub>&sup2; / &Sigma; "
-            "rms<sub>s</sub>&sup2;; quadrature = sqrt(&Sigma; rms<sub>s</sub>&sup2;); difference = quadrature "
-            "&minus; full. Data: <a href=\"budget.json\">budget.json</a>.";
+    body +=
+        "<h2>Error budget</h2>\n<p>Each error source alone &mdash; the same Monte Carlo, same seed and "
+        "trials, "
+        "every other source zero &mdash; beside the full run. Share = rms<sub>s</sub>&sup2; / &Sigma; "
+        "rms<sub>s</sub>&sup2;; quadrature = sqrt(&Sigma; rms<sub>s</sub>&sup2;); difference = quadrature "
+        "&minus; full. Data: <a href=\"budget.json\">budget.json</a>.";
     if (s.object == ObjectKind::Large)
-      body += " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it is "
-              "in every one-source run, so each instrument's part has the motion run removed in quadrature. Motion "
-              "has no bound term: " + std::string(kMotionHasNoBoundTerm) + ".";
+      body +=
+          " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it "
+          "is "
+          "in every one-source run, so each instrument's part has the motion run removed in quadrature. "
+          "Motion "
+          "has no bound term: " +
+          std::string(kMotionHasNoBoundTerm) + ".";
     body += "</p>\n";
     for (const EstimatorBudget& e : budget.estimators) {
-      body += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" + figure_html(writer.budget_figure(budget, e.kind));
+      body += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" +
+              figure_html(writer.budget_figure(budget, e.kind));
       for (const BudgetView& v : e.views)
-        body += (v.view == ResultView::Chained ? std::string() : "<p>" + std::string(to_string(v.view)) + " isolated</p>\n") +
+        body += (v.view == ResultView::Chained ? std::string()
+                                               : "<p>" + std::string(to_string(v.view)) + " isolated</p>\n") +
                 budget_table(budget, v.lines, false);
     }
     body += "<h3>Bound</h3>\n";
     if (!budget.bound.unidentifiable.empty()) {
-      body += "<p>No bound: the plan is unidentifiable (" + html_escape(budget.bound.unidentifiable) + ").</p>\n";
+      body +=
+          "<p>No bound: the plan is unidentifiable (" + html_escape(budget.bound.unidentifiable) + ").</p>\n";
     } else {
-      body += figure_html(writer.budget_figure(budget, std::nullopt)) + budget_table(budget, budget.bound.lines, true);
+      body += figure_html(writer.budget_figure(budget, std::nullopt)) +
+              budget_table(budget, budget.bound.lines, true);
     }
   }
   writer.write_text("report.html", page("compensim report — " + s.name, body));

@@ -15,7 +15,8 @@ namespace compensim {
 namespace {
 
 using SharedVector = Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, 1>;
-using SharedMatrix = Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, LinearisedModel::kMaxSharedNuisances>;
+using SharedMatrix =
+    Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, LinearisedModel::kMaxSharedNuisances>;
 using SharedByParameter = Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, kParameterCount>;
 
 /// θ unpacked, with the reference field: what every row of the model needs.
@@ -49,13 +50,14 @@ Row evaluate(const Output& o, const ModelPoint& t) {
       o.cos_alpha;                                                     // ∂/∂P_m
   r.f = (1 + t.a) * earth_j + o.cos_alpha * (t.a_m * earth_sum + (1 + t.a_m) * source_uT + t.P_m) + t.P;
   r.d_gyro = (1 + t.a) * d_earth_j + t.a_m * o.cos_alpha * d_earth_sum;
-  r.d_dfm = -o.sin_alpha * (t.a_m * earth_sum + (1 + t.a_m) * source_uT + t.P_m) + t.a_m * o.cos_alpha * d_earth_sum;
+  r.d_dfm = -o.sin_alpha * (t.a_m * earth_sum + (1 + t.a_m) * source_uT + t.P_m) +
+            t.a_m * o.cos_alpha * d_earth_sum;
   return r;
 }
 
 ModelPoint model_point(const ParameterVector& theta, double reference_field_uT) {
-  return {theta(kParamH), theta(kParamZ), theta(kParamA), theta(kParamP), theta(kParamAm), theta(kParamPm),
-          reference_field_uT};
+  return {theta(kParamH),  theta(kParamZ),  theta(kParamA),    theta(kParamP),
+          theta(kParamAm), theta(kParamPm), reference_field_uT};
 }
 
 /// The sums of the streaming accumulation (docs/accuracy-limit.md, "normal equations in O(m)"):
@@ -177,8 +179,8 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
   const auto add_output = [&](const NominalReading& n, double source, std::uint32_t gyro, std::uint32_t dfm) {
     const double cos_sum = n.cos_j * n.cos_alpha - n.sin_j * n.sin_alpha;
     const double sin_sum = n.sin_j * n.cos_alpha + n.cos_j * n.sin_alpha;
-    outputs_.push_back({n.j_rad, n.alpha_rad, n.cos_j, n.sin_j, n.cos_alpha, n.sin_alpha, cos_sum, sin_sum, source,
-                        gyro, dfm, -1, -1});
+    outputs_.push_back({n.j_rad, n.alpha_rad, n.cos_j, n.sin_j, n.cos_alpha, n.sin_alpha, cos_sum, sin_sum,
+                        source, gyro, dfm, -1, -1});
   };
   // METHOD.md §1: ΔG once per carrier attitude (one per still stage 1-2; per reading instant on
   // a moving carrier, the stage-2 pair sharing its instant; per stage-3 attitude); ΔA once per
@@ -199,7 +201,8 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
   for (std::size_t i = 0; i < stage2_count_; ++i) add_output(plan.stage2()[i], 0.0, gyro2[i], dfm2[i]);
   for (std::size_t i = 0; i < stage2_count_; ++i) add_output(plan.stage2()[i], 1.0, gyro2[i], dfm2[i]);
   std::vector<std::uint32_t> gyro3(stage3_count_);
-  for (std::size_t k = 0; k < stage3_count_; ++k) gyro3[k] = add_nuisance(true, "gyro stage3[" + std::to_string(k) + "]");
+  for (std::size_t k = 0; k < stage3_count_; ++k)
+    gyro3[k] = add_nuisance(true, "gyro stage3[" + std::to_string(k) + "]");
   const std::uint32_t park = add_nuisance(false, "dfm park");
   for (std::size_t k = 0; k < stage3_count_; ++k) add_output(plan.stage3()[k], 0.0, gyro3[k], park);
 
@@ -207,7 +210,8 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
   // or a stage-2 pair); otherwise it is shared and takes a slot of the low-rank term.
   const auto block_of = [&](std::size_t output) {
     if (output < stage1_count_) return output;
-    if (output < stage1_count_ + 2 * stage2_count_) return stage1_count_ + (output - stage1_count_) % stage2_count_;
+    if (output < stage1_count_ + 2 * stage2_count_)
+      return stage1_count_ + (output - stage1_count_) % stage2_count_;
     return output - stage2_count_;
   };
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
@@ -215,21 +219,26 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
   std::vector<bool> shared(nuisance_count(), false);
   for (std::size_t o = 0; o < outputs_.size(); ++o)
     for (std::uint32_t nu : {outputs_[o].gyro, outputs_[o].dfm}) {
-      if (first_block[nu] == kNone) first_block[nu] = block_of(o);
-      else if (first_block[nu] != block_of(o)) shared[nu] = true;
+      if (first_block[nu] == kNone)
+        first_block[nu] = block_of(o);
+      else if (first_block[nu] != block_of(o))
+        shared[nu] = true;
     }
   std::vector<int> slot(nuisance_count(), -1);
   for (std::size_t nu = 0; nu < nuisance_count(); ++nu)
     if (shared[nu]) slot[nu] = shared_count_++;
   // By construction at most a still carrier's two stage ΔG and the park ΔA are shared.
-  if (shared_count_ > kMaxSharedNuisances) throw std::logic_error("LinearisedModel: too many shared nuisances");
+  if (shared_count_ > kMaxSharedNuisances)
+    throw std::logic_error("LinearisedModel: too many shared nuisances");
   for (Output& o : outputs_) {
     o.gyro_shared = slot[o.gyro];
     o.dfm_shared = slot[o.dfm];
   }
 }
 
-std::vector<std::string> LinearisedModel::nuisance_names() const { return nuisance_names_; }
+std::vector<std::string> LinearisedModel::nuisance_names() const {
+  return nuisance_names_;
+}
 
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas) {
@@ -238,7 +247,8 @@ double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double refe
   const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
   const double angle_effect_uT =
       sigmas.gyro_rad * (1 + a + a_m) * earth_uT +
-      sigmas.dfm_angle_rad * (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm)));
+      sigmas.dfm_angle_rad *
+          (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm)));
   const double sigma_uT = std::max(sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT);
   return sigma_uT > 0 ? sigma_uT : 1.0;
 }
@@ -247,12 +257,14 @@ namespace {
 
 /// The size of the angle errors' second-order effect on an output, µT: half the second
 /// derivatives of METHOD.md §1's model in j and α (bounded by the model's coefficients) times σ².
-double second_order_angle_effect_uT(const ParameterVector& theta, double reference_field_uT, const ErrorSigmas& s) {
+double second_order_angle_effect_uT(const ParameterVector& theta, double reference_field_uT,
+                                    const ErrorSigmas& s) {
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
   const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
-  return 0.5 * (s.gyro_rad * s.gyro_rad * (1 + a + a_m) * earth_uT +
-                s.dfm_angle_rad * s.dfm_angle_rad *
-                    (4 * a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))));
+  return 0.5 *
+         (s.gyro_rad * s.gyro_rad * (1 + a + a_m) * earth_uT +
+          s.dfm_angle_rad * s.dfm_angle_rad *
+              (4 * a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))));
 }
 
 }  // namespace
@@ -285,8 +297,8 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
   };
   const auto single = [&](const Output& o, const double* y) {
     const Row row = evaluate(o, t);
-    sums.add_single(row, y ? *y - row.f : 0.0, local_variance(o, row), o.gyro_shared, sigmas.gyro_rad * row.d_gyro,
-                    o.dfm_shared, sigmas.dfm_angle_rad * row.d_dfm);
+    sums.add_single(row, y ? *y - row.f : 0.0, local_variance(o, row), o.gyro_shared,
+                    sigmas.gyro_rad * row.d_gyro, o.dfm_shared, sigmas.dfm_angle_rad * row.d_dfm);
   };
 
   for (std::size_t i = 0; i < stage1_count_; ++i)
@@ -315,14 +327,16 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
   sums.finish(out);
 }
 
-Eigen::VectorXd LinearisedModel::outputs(const ParameterVector& theta, const Eigen::VectorXd& nuisance) const {
-  const Truth truth{theta(kParamH), theta(kParamZ), theta(kParamA), theta(kParamP), theta(kParamAm), theta(kParamPm)};
+Eigen::VectorXd LinearisedModel::outputs(const ParameterVector& theta,
+                                         const Eigen::VectorXd& nuisance) const {
+  const Truth truth{theta(kParamH), theta(kParamZ),  theta(kParamA),
+                    theta(kParamP), theta(kParamAm), theta(kParamPm)};
   Eigen::VectorXd f(static_cast<Eigen::Index>(outputs_.size()));
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
     const Output& out = outputs_[o];
     f(static_cast<Eigen::Index>(o)) =
-        model_output_uT(truth, reference_field_uT_, out.j_rad + nuisance(out.gyro), out.alpha_rad + nuisance(out.dfm),
-                        out.source != 0.0);
+        model_output_uT(truth, reference_field_uT_, out.j_rad + nuisance(out.gyro),
+                        out.alpha_rad + nuisance(out.dfm), out.source != 0.0);
   }
   return f;
 }
@@ -368,11 +382,12 @@ std::string unidentifiable_combination(const InformationMatrix& F) {
   const ParameterVector scale = F.diagonal().cwiseSqrt().cwiseInverse();
   const InformationMatrix R = scale.asDiagonal() * F * scale.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<InformationMatrix> eigen(R);
-  const auto& lambda = eigen.eigenvalues();  // ascending
+  const auto& lambda = eigen.eigenvalues();      // ascending
   constexpr double kSingularEigenvalue = 1e-12;  // κ(R) > 10¹²: a design singular to ~1e-6
   if (lambda(0) > kSingularEigenvalue * lambda(kParameterCount - 1)) return {};
   int rank = 0;
-  for (int k = 0; k < kParameterCount; ++k) rank += lambda(k) > kSingularEigenvalue * lambda(kParameterCount - 1);
+  for (int k = 0; k < kParameterCount; ++k)
+    rank += lambda(k) > kSingularEigenvalue * lambda(kParameterCount - 1);
   const ParameterVector null = eigen.eigenvectors().col(0);
   std::vector<const char*> involved;
   for (int p = 0; p < kParameterCount; ++p)
@@ -382,7 +397,8 @@ std::string unidentifiable_combination(const InformationMatrix& F) {
   why << "the plan cannot tell apart ";
   for (std::size_t k = 0; k < involved.size(); ++k)
     why << (k == 0 ? "" : k + 1 == involved.size() ? " and " : ", ") << involved[k];
-  why << ": one combination of them changes no reading (information rank " << rank << " of " << kParameterCount << ")";
+  why << ": one combination of them changes no reading (information rank " << rank << " of "
+      << kParameterCount << ")";
   return why.str();
 }
 
@@ -407,19 +423,21 @@ AccuracyBound accuracy_bound(const Scenario& scenario) {
   return accuracy_bound(scenario, model, ErrorSigmas::of(scenario.errors));
 }
 
-AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model, const ErrorSigmas& sigmas) {
+AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model,
+                             const ErrorSigmas& sigmas) {
   AccuracyBound bound;
   bound.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform;
   const ParameterVector theta = parameters_of(scenario.truth);
   const double second_order_uT = second_order_angle_effect_uT(theta, scenario.reference_field_uT, sigmas);
-  bound.linearisation_ratio = second_order_uT == 0 ? 0.0
+  bound.linearisation_ratio = second_order_uT == 0         ? 0.0
                               : sigmas.magnetometer_uT > 0 ? second_order_uT / sigmas.magnetometer_uT
                                                            : std::numeric_limits<double>::infinity();
   // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
   bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
   if (!bound.valid()) return bound;
   if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0) {
-    for (int p = 0; p < kParameterCount; ++p) bound.parameter[p].rel_pct = theta(p) != 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    for (int p = 0; p < kParameterCount; ++p)
+      bound.parameter[p].rel_pct = theta(p) != 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     bound.field_rel_pct = 0;  // no error at all: the readings give θ exactly
     return bound;
   }

@@ -10,7 +10,9 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 /// One quantity: full, quadrature, their difference and each source's part. `value_key` is
 /// "rel_rms_pct" for Monte Carlo, "rel_pct" for the bound (as in run and bound documents).
@@ -21,7 +23,8 @@ json line_document(const BudgetLine& line, const std::vector<ErrorSource>& sourc
     if (bound && !source_has_bound_term(sources[s])) continue;
     json entry{{value_key, number(line.source_pct[s])}, {"share", number(line.share[s])}};
     // A moving carrier's one-source run as measured, its motion model error included.
-    if (moving && !bound && sources[s] != ErrorSource::Motion) entry["run_rel_rms_pct"] = number(line.run_pct[s]);
+    if (moving && !bound && sources[s] != ErrorSource::Motion)
+      entry["run_rel_rms_pct"] = number(line.run_pct[s]);
     by_source[to_string(sources[s])] = std::move(entry);
   }
   return json{{"full_pct", number(line.full_pct)},
@@ -36,12 +39,9 @@ json budget_document(const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
   json sources = json::array();
   for (ErrorSource s : b.sources) sources.push_back(to_string(s));
-  json out{{"schema", "compensim.budget/1"},
-           {"scenario", scenario_document(b.scenario)},
-           {"trials", b.trials_done},
-           {"seed", b.scenario.seed},
-           {"threads", b.threads},
-           {"elapsed_s", b.elapsed_s}};
+  json out{{"schema", "compensim.budget/1"}, {"scenario", scenario_document(b.scenario)},
+           {"trials", b.trials_done},        {"seed", b.scenario.seed},
+           {"threads", b.threads},           {"elapsed_s", b.elapsed_s}};
   if (b.cancelled) {
     out["cancelled"] = true;
     out["trials_requested"] = b.scenario.trials;
@@ -54,12 +54,15 @@ json budget_document(const ErrorBudget& b) {
     for (const BudgetView& v : e.views)
       for (const BudgetLine& line : v.lines) {
         json l = line_document(line, b.sources, "rel_rms_pct", moving, false);
-        if (v.view == ResultView::Chained) doc[line.quantity] = std::move(l);
-        else isolated[to_string(v.view)][line.quantity] = std::move(l);
+        if (v.view == ResultView::Chained)
+          doc[line.quantity] = std::move(l);
+        else
+          isolated[to_string(v.view)][line.quantity] = std::move(l);
       }
     if (!isolated.empty()) doc["isolated"] = std::move(isolated);
     json failed{{"full", e.full_failed_trials}};
-    for (std::size_t s = 0; s < b.sources.size(); ++s) failed[to_string(b.sources[s])] = e.source_failed_trials[s];
+    for (std::size_t s = 0; s < b.sources.size(); ++s)
+      failed[to_string(b.sources[s])] = e.source_failed_trials[s];
     doc["failed_trials"] = std::move(failed);
     estimators[to_string(e.kind)] = std::move(doc);
   }

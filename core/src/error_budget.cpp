@@ -13,10 +13,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The scenario's own value of an instrument source (its σ or half-width); 0 means "off".
 double source_value(const InstrumentErrors& e, ErrorSource source) {
   switch (source) {
-    case ErrorSource::Magnetometer: return e.magnetometer_uT;
-    case ErrorSource::DfmAngle: return e.dfm_angle_rad;
-    case ErrorSource::Gyro: return e.gyro_deg;
-    case ErrorSource::Motion: return 1.0;  // the carrier's motion is never off on a large object
+    case ErrorSource::Magnetometer:
+      return e.magnetometer_uT;
+    case ErrorSource::DfmAngle:
+      return e.dfm_angle_rad;
+    case ErrorSource::Gyro:
+      return e.gyro_deg;
+    case ErrorSource::Motion:
+      return 1.0;  // the carrier's motion is never off on a large object
   }
   return 0;
 }
@@ -68,10 +72,14 @@ double summary_pct(const EstimatorResult& r, ResultView view, const std::string&
 
 const char* to_string(ErrorSource source) {
   switch (source) {
-    case ErrorSource::Magnetometer: return "magnetometer";
-    case ErrorSource::DfmAngle: return "dfm_angle";
-    case ErrorSource::Gyro: return "gyro";
-    case ErrorSource::Motion: return "motion";
+    case ErrorSource::Magnetometer:
+      return "magnetometer";
+    case ErrorSource::DfmAngle:
+      return "dfm_angle";
+    case ErrorSource::Gyro:
+      return "gyro";
+    case ErrorSource::Motion:
+      return "motion";
   }
   return "?";
 }
@@ -143,8 +151,10 @@ BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource
   for (const std::string& q : view_quantities(ResultView::Chained)) {
     std::vector<double> pct(sources.size(), kNaN);
     for (std::size_t s = 0; s < sources.size(); ++s)
-      if (has[s]) pct[s] = one[s].rel_pct(q);
-      else if (source_has_bound_term(sources[s])) pct[s] = 0.0;  // a zero-error instrument bounds nothing
+      if (has[s])
+        pct[s] = one[s].rel_pct(q);
+      else if (source_has_bound_term(sources[s]))
+        pct[s] = 0.0;  // a zero-error instrument bounds nothing
     out.lines.push_back(make_line(q, full.rel_pct(q), sources, pct));
   }
   return out;
@@ -165,8 +175,8 @@ ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<Estimat
     // The full scenario's estimators on one source's readings: joint weights by every
     // source's σ, and re-weighted for one source it would be another estimator in each run,
     // whose one-source errors would no longer add up to its own.
-    prepared.push_back(
-        std::make_unique<PreparedStudy>(with_only_source(scenario, budget.sources[s]), scenario, kinds, true));
+    prepared.push_back(std::make_unique<PreparedStudy>(with_only_source(scenario, budget.sources[s]),
+                                                       scenario, kinds, true));
   }
   std::vector<const PreparedStudy*> studies;
   for (const auto& p : prepared) studies.push_back(p.get());
@@ -188,7 +198,9 @@ ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<Estimat
     eb.full_failed_trials = full.estimators[e].failed_trials;
     for (std::size_t s = 0; s < budget.sources.size(); ++s)
       eb.source_failed_trials.push_back(
-          study_of_source[s] < 0 ? 0 : results[static_cast<std::size_t>(study_of_source[s])].estimators[e].failed_trials);
+          study_of_source[s] < 0
+              ? 0
+              : results[static_cast<std::size_t>(study_of_source[s])].estimators[e].failed_trials);
     std::vector<ResultView> views = {ResultView::Chained};
     if (estimator_info(kinds[e]).has_isolated_stages)
       for (ResultView v : {ResultView::Stage1, ResultView::Stage2, ResultView::Stage3}) views.push_back(v);

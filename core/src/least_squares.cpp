@@ -10,8 +10,7 @@ Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design) {
   return qr.solve(Eigen::MatrixXd::Identity(design.rows(), design.rows()));
 }
 
-std::string rank_deficiency(const Eigen::MatrixXd& design,
-                            const std::vector<std::string>& column_names) {
+std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std::string>& column_names) {
   const auto rows = design.rows(), cols = design.cols();
   std::ostringstream why;
   if (rows < cols) {

@@ -15,8 +15,21 @@ namespace {
 // Accumulator slots of one estimator: chained quantities, the field vector error, and the
 // isolated per-stage quantities.
 enum Slot {
-  kH, kZ, kA, kP, kAm, kPm, kField,
-  kS1H1, kS1Z1, kS1Pm, kS2Am, kS2H, kS2Z, kS3A, kS3P,
+  kH,
+  kZ,
+  kA,
+  kP,
+  kAm,
+  kPm,
+  kField,
+  kS1H1,
+  kS1Z1,
+  kS1Pm,
+  kS2Am,
+  kS2H,
+  kS2Z,
+  kS3A,
+  kS3P,
   kSlotCount
 };
 
@@ -153,7 +166,8 @@ PreparedStudy::PreparedStudy(const Scenario& scenario, const Scenario& estimated
     : simulator_(scenario),
       kinds_(kinds),
       // Once per scenario, never per trial (METHOD.md §7).
-      bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()), ErrorSigmas::of(scenario.errors))) {
+      bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()),
+                            ErrorSigmas::of(scenario.errors))) {
   for (EstimatorKind kind : kinds) {
     try {
       estimators_.push_back(make_estimator(kind, estimated_for, simulator_.plan()));
@@ -214,7 +228,8 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
     std::lock_guard<std::mutex> lock(merge_mutex);
     for (auto& run : runs)
       if (run.chunks == 0) run.finished = true;
-    progress.studies_done = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](const StudyRun& r) { return r.finished; }));
+    progress.studies_done = static_cast<std::size_t>(
+        std::count_if(runs.begin(), runs.end(), [](const StudyRun& r) { return r.finished; }));
     emit_ready();
   }
 
@@ -223,7 +238,8 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
     StudyRun& run = runs[s];
     run.pending.emplace(chunk, std::move(stats));
     // Merge in chunk order only: the floating-point sums then never depend on scheduling.
-    for (auto it = run.pending.find(run.next_merge); it != run.pending.end(); it = run.pending.find(run.next_merge)) {
+    for (auto it = run.pending.find(run.next_merge); it != run.pending.end();
+         it = run.pending.find(run.next_merge)) {
       for (std::size_t e = 0; e < run.totals.size(); ++e) run.totals[e].merge(it->second.per_estimator[e]);
       run.trials_merged += it->second.trials;
       progress.trials_done += it->second.trials;
@@ -279,7 +295,8 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
     }
   };
 
-  const unsigned spawned = static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(task_count, 1)));
+  const unsigned spawned =
+      static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(task_count, 1)));
   if (spawned <= 1) {
     worker();
   } else {

@@ -40,7 +40,8 @@ NominalPlan::NominalPlan(const Scenario& s) : moving_carrier_(s.object == Object
       const double t = (a - p.stage1.alpha_from_deg) / dfm_rate_deg_s;
       stage1_.push_back(reading(t, carrier_angle_deg(s, t), a));
     }
-    const double turn_deg = std::fmod(std::fmod(p.stage2.alpha_from_deg - alpha1.back(), 360.0) + 360.0, 360.0);
+    const double turn_deg =
+        std::fmod(std::fmod(p.stage2.alpha_from_deg - alpha1.back(), 360.0) + 360.0, 360.0);
     const double stage2_start_s = stage1_.back().time_s + turn_deg / dfm_rate_deg_s;
     for (double a : alpha2) {
       const double t = stage2_start_s + (a - p.stage2.alpha_from_deg) / dfm_rate_deg_s;

@@ -49,7 +49,7 @@ struct Candidate {
   double bound_pct = kNaN;  ///< the bound of the best plan
   double value_pct = kNaN;  ///< the objective (the bound, or the Monte Carlo RMS)
   double mc_check_pct = kNaN;
-  bool mc_scored = false;   ///< the Monte Carlo mode scored it with the full trials
+  bool mc_scored = false;  ///< the Monte Carlo mode scored it with the full trials
 };
 
 bool better(const Candidate& a, const Candidate& b) {
@@ -68,7 +68,10 @@ std::string format_deg(double value_deg) {
 class PlanSearch {
  public:
   PlanSearch(const Scenario& scenario, const PlanSearchSpec& spec, const SearchOptions& options)
-      : scenario_(scenario), spec_(spec), options_(options), space_(scenario, spec.budget, spec.max_readings),
+      : scenario_(scenario),
+        spec_(spec),
+        options_(options),
+        space_(scenario, spec.budget, spec.max_readings),
         scorer_(spec.estimator, spec.quantity, options.threads, options.cancel) {}
 
   PlanSearchResult run() {
@@ -144,18 +147,21 @@ class PlanSearch {
   /// Phase 2: NLopt on the continuous values of the best structures (METHOD.md §9).
   void refine(PlanSearchResult& result) {
     const std::size_t count = std::min(candidates_.size(), std::max(kMinRefined, 3 * spec_.top));
-    search::PlanRefiner refiner(space_, [this](const Scenario& s) { return bound_objective(s); }, options_.cancel);
+    search::PlanRefiner refiner(
+        space_, [this](const Scenario& s) { return bound_objective(s); }, options_.cancel);
     for (std::size_t i = 0; i < count; ++i) {
       if (cancelled()) break;
       progress("refine", i, count);
       Candidate& c = candidates_[i];
       std::vector<ContinuousPlan> starts;
-      for (std::size_t k = 0; k < std::min(kScreenStarts, c.screened.size()); ++k) starts.push_back(c.screened[k].second);
+      for (std::size_t k = 0; k < std::min(kScreenStarts, c.screened.size()); ++k)
+        starts.push_back(c.screened[k].second);
       starts.push_back(space_.base_continuous(c.structure));
       const auto outcome = refiner.refine(c.structure, starts);
       if (!(outcome.value_pct < c.bound_pct)) continue;
       // The refined angles must keep the plan usable by the estimator (METHOD.md §3).
-      if (!search::degenerate_reason(space_.scenario_of(c.structure, outcome.best), spec_.estimator).empty()) continue;
+      if (!search::degenerate_reason(space_.scenario_of(c.structure, outcome.best), spec_.estimator).empty())
+        continue;
       c.best = outcome.best;
       c.bound_pct = c.value_pct = outcome.value_pct;
       ++result.evaluated;
@@ -169,7 +175,8 @@ class PlanSearch {
   /// Phase 3 (Monte Carlo objective): a short run over the best plans by the bound, then the full
   /// trials on the best of those; one seed for all (common random numbers, METHOD.md §9).
   void monte_carlo(PlanSearchResult& result) {
-    const std::size_t screened = std::min(candidates_.size(), std::max(kMinMonteCarloScreened, 4 * spec_.top));
+    const std::size_t screened =
+        std::min(candidates_.size(), std::max(kMinMonteCarloScreened, 4 * spec_.top));
     const std::uint64_t screen_trials =
         std::min(scenario_.trials, std::max(kMinScreenTrials, scenario_.trials / 10));
     progress("monte-carlo", 0, 2);
@@ -201,7 +208,8 @@ class PlanSearch {
 
   RankedPlan ranked(const Candidate& c, std::size_t rank) const {
     const Scenario s = scenario_of(c);
-    return {rank, s.plan, c.value_pct, plan_readings(s), plan_duration_s(s), c.mc_check_pct, plan_short_form(s)};
+    return {
+        rank, s.plan, c.value_pct, plan_readings(s), plan_duration_s(s), c.mc_check_pct, plan_short_form(s)};
   }
 
   void publish_top() {
@@ -225,7 +233,8 @@ class PlanSearch {
     own.objective_pct = own.mc_check_pct = kNaN;
     own.unusable = search::degenerate_reason(scenario_, spec_.estimator);
     const AccuracyBound own_bound = accuracy_bound(scenario_);
-    if (own.unusable.empty() && !own_bound.valid()) own.unusable = "unidentifiable: " + own_bound.unidentifiable;
+    if (own.unusable.empty() && !own_bound.valid())
+      own.unusable = "unidentifiable: " + own_bound.unidentifiable;
 
     // The Monte Carlo re-check of the reported plans and of the scenario's own plan, together.
     std::vector<Scenario> plans;
@@ -244,8 +253,8 @@ class PlanSearch {
       if (own.unusable.empty() && !cancelled()) own.mc_check_pct = pct.back();
     }
     if (own.unusable.empty()) {
-      own.objective_pct = spec_.objective == SearchObjective::Bound ? own_bound.rel_pct(spec_.quantity)
-                                                                    : own.mc_check_pct;
+      own.objective_pct =
+          spec_.objective == SearchObjective::Bound ? own_bound.rel_pct(spec_.quantity) : own.mc_check_pct;
       // "Among all candidates evaluated". By the bound: against every structure's best value of
       // the screening pass, which scores them all alike (the refinement reaches only the best
       // few, as many as --top asks for, so counting refined values would make the rank depend
@@ -270,12 +279,15 @@ class PlanSearch {
 
   std::string no_plan_message(const PlanSearchResult& r) const {
     std::ostringstream out;
-    if (spec_.budget.readings) out << "--readings " << *spec_.budget.readings;
-    else out << "--duration " << *spec_.budget.duration_s;
+    if (spec_.budget.readings)
+      out << "--readings " << *spec_.budget.readings;
+    else
+      out << "--duration " << *spec_.budget.duration_s;
     if (space_.structures().empty()) {
       out << ": too small for any plan; the search's smallest plan has " << search::kMinSearchReadings
           << " readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)";
-      if (space_.ship() && spec_.budget.duration_s) out << ", or on a ship, too short for any DFM rate ratio up to 1000";
+      if (space_.ship() && spec_.budget.duration_s)
+        out << ", or on a ship, too short for any DFM rate ratio up to 1000";
     } else {
       out << ": no plan within this budget is usable by " << to_string(spec_.estimator) << " ("
           << space_.structures().size() << " plan structures: " << r.skipped_degenerate << " degenerate, "
@@ -311,7 +323,8 @@ double plan_duration_s(const Scenario& s) {
   if (s.object == ObjectKind::Small) return 0.0;
   // METHOD.md §2's reading times for stages 1–2, then stage 3's span at the carrier rate ω.
   const NominalPlan plan(s);
-  return plan.stage2().back().time_s + (s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg) / s.plan.motion.object_rate_deg_s;
+  return plan.stage2().back().time_s +
+         (s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg) / s.plan.motion.object_rate_deg_s;
 }
 
 std::string plan_short_form(const Scenario& s) {
@@ -321,8 +334,8 @@ std::string plan_short_form(const Scenario& s) {
       << format_deg(p.stage1.alpha_step_deg) << " j=" << format_deg(p.stage1.object_angle_deg) << " | a2 "
       << format_deg(p.stage2.alpha_from_deg) << ".." << format_deg(p.stage2.alpha_to_deg) << "/"
       << format_deg(p.stage2.alpha_step_deg) << " | j3 " << format_deg(p.stage3.j_from_deg) << ".."
-      << format_deg(p.stage3.j_to_deg) << "/" << format_deg(p.stage3.j_step_deg) << " park="
-      << format_deg(p.stage3.dfm_park_deg);
+      << format_deg(p.stage3.j_to_deg) << "/" << format_deg(p.stage3.j_step_deg)
+      << " park=" << format_deg(p.stage3.dfm_park_deg);
   if (s.object == ObjectKind::Large) out << " | ratio=" << format_deg(p.motion.dfm_to_object_rate_ratio);
   return out.str();
 }
@@ -332,12 +345,15 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
     throw InputError("optimize: give exactly one budget, --readings N or --duration S");
   if (spec.budget.duration_s) {
     if (scenario.object != ObjectKind::Large)
-      throw InputError("--duration: applies to a ship (object large); a still carrier's readings take no time, use --readings");
+      throw InputError(
+          "--duration: applies to a ship (object large); a still carrier's readings take no time, use "
+          "--readings");
     if (!(*spec.budget.duration_s > 0) || !std::isfinite(*spec.budget.duration_s))
       throw InputError("--duration: must be a finite number of seconds > 0");
   }
   if (!is_bounded_quantity(spec.quantity))
-    throw InputError("--quantity: unknown quantity '" + spec.quantity + "'; use H, Z, a, P, a_m, P_m or field");
+    throw InputError("--quantity: unknown quantity '" + spec.quantity +
+                     "'; use H, Z, a, P, a_m, P_m or field");
   if (spec.top < 1) throw InputError("--top: must be >= 1");
   // A stated limit, refused before work starts rather than silently capped (docs: README, Best plan).
   if (spec.budget.readings && *spec.budget.readings > spec.max_readings)
@@ -348,7 +364,8 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
   validate(scenario);
 }
 
-PlanSearchResult search_best_plan(const Scenario& scenario, const PlanSearchSpec& spec, const SearchOptions& options) {
+PlanSearchResult search_best_plan(const Scenario& scenario, const PlanSearchSpec& spec,
+                                  const SearchOptions& options) {
   validate_search(scenario, spec);
   return PlanSearch(scenario, spec, options).run();
 }

@@ -17,9 +17,9 @@ Scenario large_object(const char* name, double magnetometer_uT) {
   s.name = name;
   s.object = ObjectKind::Large;
   s.errors.magnetometer_uT = magnetometer_uT;
-  s.errors.gyro_deg = 0.1;              // paper §3.2: ΔG = ±0.1°
-  s.plan.stage1.object_angle_deg = 0;   // METHOD.md §5: 0° for the large object
-  s.plan.stage3.j_from_deg = -10;       // paper §3.2: −10..10° step 0.2°
+  s.errors.gyro_deg = 0.1;             // paper §3.2: ΔG = ±0.1°
+  s.plan.stage1.object_angle_deg = 0;  // METHOD.md §5: 0° for the large object
+  s.plan.stage3.j_from_deg = -10;      // paper §3.2: −10..10° step 0.2°
   s.plan.stage3.j_to_deg = 10;
   s.plan.stage3.j_step_deg = 0.2;
   s.plan.motion.profile = MotionProfile::Ramp;  // paper: ω = 1°/s, ratio 100
@@ -42,12 +42,12 @@ std::vector<Preset> presets() {
        small_object("small-object-paper", 0.005)},
       {{"small-object-conclusion", "small object, paper conclusions: dT 0.001 uT, dA 3e-3 rad, dG 0.5 deg"},
        small_object("small-object-conclusion", 0.001)},
-      {{"large-object-paper", "large object (ship), paper section 3.2: ramp 1 deg/s, DFM 100x, dT 0.005 uT, dG 0.1 deg"},
+      {{"large-object-paper",
+        "large object (ship), paper section 3.2: ramp 1 deg/s, DFM 100x, dT 0.005 uT, dG 0.1 deg"},
        large_object("large-object-paper", 0.005)},
       {{"large-object-conclusion", "large object, paper conclusions: dT 0.001 uT, dG 0.1 deg"},
        large_object("large-object-conclusion", 0.001)},
-      {{"ideal", "small object with no instrument errors: every estimator must recover the truth"},
-       ideal},
+      {{"ideal", "small object with no instrument errors: every estimator must recover the truth"}, ideal},
   };
 }
 

@@ -11,7 +11,9 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 json quantity(const QuantityStats& q) {
   return json{{"true", number(q.truth)},
@@ -56,7 +58,8 @@ json estimator(const EstimatorResult& r, const AccuracyBound& bound) {
     if (bound.valid()) chained[name]["efficiency"] = number(efficiency(bound, name, q.rel_rms_pct));
   });
   chained["field"] = field(r.chained.field);
-  if (bound.valid()) chained["field"]["efficiency"] = number(efficiency(bound, "field", r.chained.field.rel_rms_pct));
+  if (bound.valid())
+    chained["field"]["efficiency"] = number(efficiency(bound, "field", r.chained.field.rel_rms_pct));
   out["chained"] = chained;
   if (r.has_isolated) {
     out["isolated"] = isolated;
@@ -89,18 +92,21 @@ std::string csv_text(const std::string& text) {
 
 // The bound's columns come last, so that readers of the earlier columns by position still work.
 const char* kCsvHeader =
-    "value,value2,estimator,view,quantity,true,mean,bias,std,rel_rms_pct,ci95_low_pct,ci95_high_pct,n,degenerate,"
+    "value,value2,estimator,view,quantity,true,mean,bias,std,rel_rms_pct,ci95_low_pct,ci95_high_pct,n,"
+    "degenerate,"
     "bound_rel_pct,efficiency\n";
 
 /// The bound's two columns of a chained row: ",bound_rel_pct,efficiency".
 std::string bound_columns(const AccuracyBound& bound, const std::string& quantity, double rel_rms_pct) {
   if (!bound.valid()) return ",,";
-  return "," + csv_number(bound.rel_pct(quantity)) + "," + csv_number(efficiency(bound, quantity, rel_rms_pct));
+  return "," + csv_number(bound.rel_pct(quantity)) + "," +
+         csv_number(efficiency(bound, quantity, rel_rms_pct));
 }
 
 /// The limit's own rows, estimator "bound": one per chained quantity, bound_rel_pct filled (and
 /// the reason in `degenerate` where the plan is unidentifiable).
-void write_bound_rows(std::ostream& out, const std::string& value, const std::string& value2, const StudyResult& result) {
+void write_bound_rows(std::ostream& out, const std::string& value, const std::string& value2,
+                      const StudyResult& result) {
   const AccuracyBound& b = result.bound;
   const ParameterVector truth = parameters_of(result.scenario.truth);
   for (const std::string& q : view_quantities(ResultView::Chained)) {
@@ -148,18 +154,16 @@ json bound_document(const AccuracyBound& bound) {
   out["linearisation_ratio"] = number(bound.linearisation_ratio);
   if (bound.linearisation_doubtful()) out["warning"] = linearisation_warning();
   for (int p = 0; p < kParameterCount; ++p)
-    out[parameter_name(p)] = json{{"sd", number(bound.parameter[p].sd)}, {"rel_pct", number(bound.parameter[p].rel_pct)}};
+    out[parameter_name(p)] =
+        json{{"sd", number(bound.parameter[p].sd)}, {"rel_pct", number(bound.parameter[p].rel_pct)}};
   out["field"] = json{{"rel_pct", number(bound.field_rel_pct)}};
   return out;
 }
 
 json run_document(const StudyResult& result) {
-  json out{{"schema", "compensim.run/1"},
-           {"scenario", scenario_document(result.scenario)},
-           {"trials", result.trials_done},
-           {"seed", result.scenario.seed},
-           {"threads", result.threads},
-           {"elapsed_s", result.elapsed_s}};
+  json out{{"schema", "compensim.run/1"},  {"scenario", scenario_document(result.scenario)},
+           {"trials", result.trials_done}, {"seed", result.scenario.seed},
+           {"threads", result.threads},    {"elapsed_s", result.elapsed_s}};
   if (result.cancelled) {
     out["cancelled"] = true;
     out["trials_requested"] = result.scenario.trials;
@@ -182,8 +186,10 @@ json sweep_document(const SweepResult& sweep) {
   json points = json::array();
   for (const auto& p : sweep.points) {
     json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
-    if (!p.degenerate.empty()) point["degenerate"] = p.degenerate;
-    else point["estimators"] = estimators(p.result);
+    if (!p.degenerate.empty())
+      point["degenerate"] = p.degenerate;
+    else
+      point["estimators"] = estimators(p.result);
     // The limit exists where the stage-wise estimators are degenerate too (docs/accuracy-limit.md).
     point["bound"] = bound_document(p.result.bound);
     if (p.result.cancelled) point["cancelled"] = true;
@@ -203,8 +209,10 @@ void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
   out << kCsvHeader;
   for (const auto& p : sweep.points) {
     const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
-    if (!p.degenerate.empty()) out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
-    else write_rows(out, v1, v2, p.result);
+    if (!p.degenerate.empty())
+      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
+    else
+      write_rows(out, v1, v2, p.result);
     write_bound_rows(out, v1, v2, p.result);
   }
 }

@@ -4,10 +4,14 @@ namespace compensim {
 
 const char* to_string(ResultView view) {
   switch (view) {
-    case ResultView::Chained: return "chained";
-    case ResultView::Stage1: return "stage1";
-    case ResultView::Stage2: return "stage2";
-    case ResultView::Stage3: return "stage3";
+    case ResultView::Chained:
+      return "chained";
+    case ResultView::Stage1:
+      return "stage1";
+    case ResultView::Stage2:
+      return "stage2";
+    case ResultView::Stage3:
+      return "stage3";
   }
   return "?";
 }
@@ -22,10 +26,14 @@ const std::vector<std::string>& view_quantities(ResultView view) {
   static const std::vector<std::string> stage2 = {"a_m", "H", "Z"};
   static const std::vector<std::string> stage3 = {"a", "P"};
   switch (view) {
-    case ResultView::Chained: return chained;
-    case ResultView::Stage1: return stage1;
-    case ResultView::Stage2: return stage2;
-    case ResultView::Stage3: return stage3;
+    case ResultView::Chained:
+      return chained;
+    case ResultView::Stage1:
+      return stage1;
+    case ResultView::Stage2:
+      return stage2;
+    case ResultView::Stage3:
+      return stage3;
   }
   return chained;
 }

@@ -61,10 +61,9 @@ class ObjectReader {
         out = value->get<std::uint64_t>();
         return;
       }
-      const bool integral_float = value->is_number_float() && std::isfinite(value->get<double>()) &&
-                                  value->get<double>() >= 0 &&
-                                  value->get<double>() == std::floor(value->get<double>()) &&
-                                  value->get<double>() < 1.8e19;
+      const bool integral_float =
+          value->is_number_float() && std::isfinite(value->get<double>()) && value->get<double>() >= 0 &&
+          value->get<double>() == std::floor(value->get<double>()) && value->get<double>() < 1.8e19;
       if (!integral_float) reject(child(key), "must be a whole number >= 0, got " + type_name(*value));
       out = static_cast<std::uint64_t>(value->get<double>());
     }
@@ -212,37 +211,45 @@ Scenario read_scenario(const json& document) {
 
 json write_scenario_document(const Scenario& s) {
   const auto& p = s.plan;
-  return json{
-      {"schema", kScenarioSchema},
-      {"name", s.name},
-      {"object", to_string(s.object)},
-      {"truth",
-       {{"H_uT", s.truth.H_uT}, {"Z_uT", s.truth.Z_uT}, {"a", s.truth.a}, {"P_uT", s.truth.P_uT},
-        {"a_m", s.truth.a_m}, {"P_m_uT", s.truth.P_m_uT}}},
-      {"reference_field_uT", s.reference_field_uT},
-      {"errors",
-       {{"distribution", to_string(s.errors.distribution)},
-        {"magnetometer_uT", s.errors.magnetometer_uT},
-        {"dfm_angle_rad", s.errors.dfm_angle_rad},
-        {"gyro_deg", s.errors.gyro_deg}}},
-      {"plan",
-       {{"stage1",
-         {{"alpha_from_deg", p.stage1.alpha_from_deg}, {"alpha_to_deg", p.stage1.alpha_to_deg},
-          {"alpha_step_deg", p.stage1.alpha_step_deg}, {"object_angle_deg", p.stage1.object_angle_deg}}},
-        {"stage2",
-         {{"alpha_from_deg", p.stage2.alpha_from_deg}, {"alpha_to_deg", p.stage2.alpha_to_deg},
-          {"alpha_step_deg", p.stage2.alpha_step_deg}}},
-        {"stage3",
-         {{"j_from_deg", p.stage3.j_from_deg}, {"j_to_deg", p.stage3.j_to_deg},
-          {"j_step_deg", p.stage3.j_step_deg}, {"dfm_park_deg", p.stage3.dfm_park_deg}}},
-        {"motion",
-         {{"profile", to_string(p.motion.profile)},
-          {"object_rate_deg_s", p.motion.object_rate_deg_s},
-          {"dfm_to_object_rate_ratio", p.motion.dfm_to_object_rate_ratio},
-          {"roll_amplitude_deg", p.motion.roll_amplitude_deg},
-          {"roll_period_s", p.motion.roll_period_s}}}}},
-      {"trials", s.trials},
-      {"seed", s.seed}};
+  return json{{"schema", kScenarioSchema},
+              {"name", s.name},
+              {"object", to_string(s.object)},
+              {"truth",
+               {{"H_uT", s.truth.H_uT},
+                {"Z_uT", s.truth.Z_uT},
+                {"a", s.truth.a},
+                {"P_uT", s.truth.P_uT},
+                {"a_m", s.truth.a_m},
+                {"P_m_uT", s.truth.P_m_uT}}},
+              {"reference_field_uT", s.reference_field_uT},
+              {"errors",
+               {{"distribution", to_string(s.errors.distribution)},
+                {"magnetometer_uT", s.errors.magnetometer_uT},
+                {"dfm_angle_rad", s.errors.dfm_angle_rad},
+                {"gyro_deg", s.errors.gyro_deg}}},
+              {"plan",
+               {{"stage1",
+                 {{"alpha_from_deg", p.stage1.alpha_from_deg},
+                  {"alpha_to_deg", p.stage1.alpha_to_deg},
+                  {"alpha_step_deg", p.stage1.alpha_step_deg},
+                  {"object_angle_deg", p.stage1.object_angle_deg}}},
+                {"stage2",
+                 {{"alpha_from_deg", p.stage2.alpha_from_deg},
+                  {"alpha_to_deg", p.stage2.alpha_to_deg},
+                  {"alpha_step_deg", p.stage2.alpha_step_deg}}},
+                {"stage3",
+                 {{"j_from_deg", p.stage3.j_from_deg},
+                  {"j_to_deg", p.stage3.j_to_deg},
+                  {"j_step_deg", p.stage3.j_step_deg},
+                  {"dfm_park_deg", p.stage3.dfm_park_deg}}},
+                {"motion",
+                 {{"profile", to_string(p.motion.profile)},
+                  {"object_rate_deg_s", p.motion.object_rate_deg_s},
+                  {"dfm_to_object_rate_ratio", p.motion.dfm_to_object_rate_ratio},
+                  {"roll_amplitude_deg", p.motion.roll_amplitude_deg},
+                  {"roll_period_s", p.motion.roll_period_s}}}}},
+              {"trials", s.trials},
+              {"seed", s.seed}};
 }
 
 json parse_json(std::string_view text, const std::string& what) {
@@ -297,8 +304,8 @@ void validate(const Scenario& s) {
   require_finite("plan.stage1.object_angle_deg", p.stage1.object_angle_deg);
   require_grid("plan.stage2", "alpha_from_deg", p.stage2.alpha_from_deg, "alpha_to_deg",
                p.stage2.alpha_to_deg, "alpha_step_deg", p.stage2.alpha_step_deg);
-  require_grid("plan.stage3", "j_from_deg", p.stage3.j_from_deg, "j_to_deg", p.stage3.j_to_deg,
-               "j_step_deg", p.stage3.j_step_deg);
+  require_grid("plan.stage3", "j_from_deg", p.stage3.j_from_deg, "j_to_deg", p.stage3.j_to_deg, "j_step_deg",
+               p.stage3.j_step_deg);
   require_finite("plan.stage3.dfm_park_deg", p.stage3.dfm_park_deg);
   require_positive("plan.motion.object_rate_deg_s", p.motion.object_rate_deg_s);
   require_positive("plan.motion.dfm_to_object_rate_ratio", p.motion.dfm_to_object_rate_ratio);
@@ -355,8 +362,10 @@ std::vector<std::string> numeric_paths() {
   const auto walk = [&paths](const auto& self, const json& node, const std::string& prefix) -> void {
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
-      if (it->is_object()) self(self, *it, path);
-      else if (it->is_number()) paths.push_back(path);
+      if (it->is_object())
+        self(self, *it, path);
+      else if (it->is_number())
+        paths.push_back(path);
     }
   };
   // ordered_json keeps the schema order, which is the order users read the fields in.
@@ -364,10 +373,14 @@ std::vector<std::string> numeric_paths() {
   return paths;
 }
 
-const char* to_string(ObjectKind kind) { return kind == ObjectKind::Small ? "small" : "large"; }
+const char* to_string(ObjectKind kind) {
+  return kind == ObjectKind::Small ? "small" : "large";
+}
 const char* to_string(ErrorDistribution d) {
   return d == ErrorDistribution::Uniform ? "uniform" : "gaussian";
 }
-const char* to_string(MotionProfile p) { return p == MotionProfile::Ramp ? "ramp" : "roll"; }
+const char* to_string(MotionProfile p) {
+  return p == MotionProfile::Ramp ? "ramp" : "roll";
+}
 
 }  // namespace compensim

@@ -13,8 +13,10 @@ namespace {
 template <ErrorDistribution D>
 double draw(TrialRng& rng, double width) {
   // METHOD.md §1: `uniform` — the value is the half-width (±); `gaussian` — it is σ.
-  if constexpr (D == ErrorDistribution::Uniform) return width * rng.symmetric_unit();
-  else return width * rng.standard_normal();
+  if constexpr (D == ErrorDistribution::Uniform)
+    return width * rng.symmetric_unit();
+  else
+    return width * rng.standard_normal();
 }
 
 /// cos and sin of (nominal + deviation) by angle addition.
@@ -38,8 +40,7 @@ double model_output_uT(const Truth& t, double reference_field_uT, double j_rad, 
   return (1 + t.a) * (t.H_uT * std::cos(j_rad) + t.Z_uT * std::sin(j_rad)) +
          t.a_m * std::cos(alpha_rad) *
              (t.H_uT * std::cos(j_rad + alpha_rad) + t.Z_uT * std::sin(j_rad + alpha_rad)) +
-         s * (1 + t.a_m) * reference_field_uT * std::cos(alpha_rad) + t.P_uT +
-         t.P_m_uT * std::cos(alpha_rad);
+         s * (1 + t.a_m) * reference_field_uT * std::cos(alpha_rad) + t.P_uT + t.P_m_uT * std::cos(alpha_rad);
 }
 
 Simulator::Simulator(const Scenario& scenario)
@@ -57,7 +58,8 @@ Simulator::Simulator(const Scenario& scenario)
       // Uniform draws lie in (−width, width): within the series' limit when the width is.
       tiny_dfm_(scenario.errors.distribution == ErrorDistribution::Uniform &&
                 scenario.errors.dfm_angle_rad <= kTinyAngleSeriesLimit_rad),
-      tiny_gyro_(scenario.errors.distribution == ErrorDistribution::Uniform && gyro_rad_ <= kTinyAngleSeriesLimit_rad) {}
+      tiny_gyro_(scenario.errors.distribution == ErrorDistribution::Uniform &&
+                 gyro_rad_ <= kTinyAngleSeriesLimit_rad) {}
 
 void Simulator::simulate(std::uint64_t trial_index, TrialReadings& out, DrawnErrors* record) const {
   if (scenario_.errors.distribution == ErrorDistribution::Uniform)
@@ -86,7 +88,8 @@ inline SinCos deviation_trig(double x_rad) {
     const double x2 = x_rad * x_rad;
     constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040;
     constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320;
-    return {x_rad + x_rad * x2 * (s3 + x2 * (s5 + x2 * s7)), 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)))};
+    return {x_rad + x_rad * x2 * (s3 + x2 * (s5 + x2 * s7)),
+            1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)))};
   } else {
     return small_angle_sincos(x_rad);
   }
@@ -108,26 +111,32 @@ struct Coefficients {
 /// Outputs of readings whose carrier attitude is one (`still_j`) or each its own (`gyro`).
 /// Two loops, not one with a test inside, so that each is branch-free and vectorises.
 template <bool TinyDfm, bool TinyGyro>
-COMPENSIM_VECTOR_CLONES void dfm_stage_outputs(const Coefficients& k, const double* cos_j, const double* sin_j, const double* cos_a,
-                       const double* sin_a, const double* gyro, const Trig* still_j, const double* dfm,
-                       const double* magnetometer, double source_on, double* out, std::size_t n) {
+COMPENSIM_VECTOR_CLONES void dfm_stage_outputs(const Coefficients& k, const double* cos_j,
+                                               const double* sin_j, const double* cos_a, const double* sin_a,
+                                               const double* gyro, const Trig* still_j, const double* dfm,
+                                               const double* magnetometer, double source_on, double* out,
+                                               std::size_t n) {
   if (still_j) {
     const Trig j = *still_j;
     for (std::size_t i = 0; i < n; ++i)
-      out[i] = k.output(j, deviate(cos_a[i], sin_a[i], deviation_trig<TinyDfm>(dfm[i])), source_on, magnetometer[i]);
+      out[i] = k.output(j, deviate(cos_a[i], sin_a[i], deviation_trig<TinyDfm>(dfm[i])), source_on,
+                        magnetometer[i]);
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Trig j = deviate(cos_j[i], sin_j[i], deviation_trig<TinyGyro>(gyro[i]));
-    out[i] = k.output(j, deviate(cos_a[i], sin_a[i], deviation_trig<TinyDfm>(dfm[i])), source_on, magnetometer[i]);
+    out[i] =
+        k.output(j, deviate(cos_a[i], sin_a[i], deviation_trig<TinyDfm>(dfm[i])), source_on, magnetometer[i]);
   }
 }
 
 template <bool TinyGyro>
-COMPENSIM_VECTOR_CLONES void attitude_stage_outputs(const Coefficients& k, const double* cos_j, const double* sin_j, Trig alpha,
-                            const double* gyro, const double* magnetometer, double* out, std::size_t n) {
+COMPENSIM_VECTOR_CLONES void attitude_stage_outputs(const Coefficients& k, const double* cos_j,
+                                                    const double* sin_j, Trig alpha, const double* gyro,
+                                                    const double* magnetometer, double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
-    out[i] = k.output(deviate(cos_j[i], sin_j[i], deviation_trig<TinyGyro>(gyro[i])), alpha, 0.0, magnetometer[i]);
+    out[i] =
+        k.output(deviate(cos_j[i], sin_j[i], deviation_trig<TinyGyro>(gyro[i])), alpha, 0.0, magnetometer[i]);
 }
 
 void size_draws(TrialReadings::Draws& d, std::size_t n) {
@@ -159,11 +168,20 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
   const auto outputs = [&](const StageTrig& t, const double* gyro, const Trig* still_j, double source_on,
                            const double* magnetometer, double* result) {
     const auto n = t.size();
-    const double *cj = t.cos_j.data(), *sj = t.sin_j.data(), *ca = t.cos_alpha.data(), *sa = t.sin_alpha.data();
-    if (tiny_dfm_ && tiny_gyro_) dfm_stage_outputs<true, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer, source_on, result, n);
-    else if (tiny_dfm_) dfm_stage_outputs<true, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer, source_on, result, n);
-    else if (tiny_gyro_) dfm_stage_outputs<false, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer, source_on, result, n);
-    else dfm_stage_outputs<false, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer, source_on, result, n);
+    const double *cj = t.cos_j.data(), *sj = t.sin_j.data(), *ca = t.cos_alpha.data(),
+                 *sa = t.sin_alpha.data();
+    if (tiny_dfm_ && tiny_gyro_)
+      dfm_stage_outputs<true, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
+                                    source_on, result, n);
+    else if (tiny_dfm_)
+      dfm_stage_outputs<true, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
+                                     source_on, result, n);
+    else if (tiny_gyro_)
+      dfm_stage_outputs<false, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
+                                     source_on, result, n);
+    else
+      dfm_stage_outputs<false, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
+                                      source_on, result, n);
   };
 
   // Stage 1: ΔG once per stage for a still carrier, per reading for a moving one; ΔA and ΔT
@@ -178,10 +196,12 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
   }
   // A still carrier's one deviation has one sine and cosine: taken once, not per reading.
   const Trig still_j1 = deviate(stage1_.cos_j[0], stage1_.sin_j[0], small_angle_sincos(still_gyro1));
-  outputs(stage1_, d.gyro_rad.data(), moving ? nullptr : &still_j1, 0.0, d.magnetometer_uT.data(), out.stage1_uT.data());
+  outputs(stage1_, d.gyro_rad.data(), moving ? nullptr : &still_j1, 0.0, d.magnetometer_uT.data(),
+          out.stage1_uT.data());
   if (record) {
     record->stage1.resize(n1);
-    for (std::size_t i = 0; i < n1; ++i) record->stage1[i] = {d.gyro_rad[i], d.dfm_rad[i], d.magnetometer_uT[i]};
+    for (std::size_t i = 0; i < n1; ++i)
+      record->stage1[i] = {d.gyro_rad[i], d.dfm_rad[i], d.magnetometer_uT[i]};
   }
 
   // Stage 2: the off/on pair at one position shares its instant, so its ΔA and ΔG; each
@@ -197,8 +217,10 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
     d.magnetometer_on_uT[i] = draw<D>(rng, e.magnetometer_uT);
   }
   const Trig still_j2 = deviate(stage2_.cos_j[0], stage2_.sin_j[0], small_angle_sincos(still_gyro2));
-  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 0.0, d.magnetometer_uT.data(), out.stage2_off_uT.data());
-  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 1.0, d.magnetometer_on_uT.data(), out.stage2_on_uT.data());
+  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 0.0, d.magnetometer_uT.data(),
+          out.stage2_off_uT.data());
+  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 1.0, d.magnetometer_on_uT.data(),
+          out.stage2_on_uT.data());
   if (record) {
     record->stage2_off.resize(n2);
     record->stage2_on.resize(n2);
@@ -217,8 +239,12 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
     d.magnetometer_uT[k3] = draw<D>(rng, e.magnetometer_uT);
   }
   const Trig alpha = deviate(stage3_.cos_alpha[0], stage3_.sin_alpha[0], small_angle_sincos(park));
-  if (tiny_gyro_) attitude_stage_outputs<true>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(), d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
-  else attitude_stage_outputs<false>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(), d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
+  if (tiny_gyro_)
+    attitude_stage_outputs<true>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
+                                 d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
+  else
+    attitude_stage_outputs<false>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
+                                  d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
   if (record) {
     record->stage3.resize(n3);
     for (std::size_t i = 0; i < n3; ++i) record->stage3[i] = {d.gyro_rad[i], park, d.magnetometer_uT[i]};

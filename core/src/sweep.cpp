@@ -65,7 +65,8 @@ std::vector<double> sweep_values_from_list(const std::string& option, const std:
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text) {
   const auto parts = split(text, ':');
   if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
-  const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]), step = parse_value(option, parts[2]);
+  const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]),
+               step = parse_value(option, parts[2]);
   if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
   if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
   if (grid_size(from, to, step) > kMaxGridPositions)
@@ -75,7 +76,8 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 
 std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec) {
   if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");
-  if (spec.second && spec.second->values.empty()) throw InputError(spec.second->path + ": the sweep has no values");
+  if (spec.second && spec.second->values.empty())
+    throw InputError(spec.second->path + ": the sweep has no values");
   if (spec.second && spec.second->path == spec.first.path)
     throw InputError(spec.second->path + ": the second sweep parameter repeats the first");
   number_at(base, spec.first.path);  // names an unknown or non-numeric path up front
@@ -116,7 +118,8 @@ SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::ve
     if (prepared[i]->all_degenerate()) {
       std::string reasons;
       for (std::size_t e = 0; e < kinds.size(); ++e)
-        reasons += (e ? "; " : "") + std::string(to_string(kinds[e])) + ": " + prepared[i]->degenerate_reasons()[e];
+        reasons +=
+            (e ? "; " : "") + std::string(to_string(kinds[e])) + ": " + prepared[i]->degenerate_reasons()[e];
       point.degenerate = reasons;
     }
     sweep.cancelled = sweep.cancelled || result.cancelled;

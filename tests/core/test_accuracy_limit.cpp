@@ -44,11 +44,12 @@ struct Dense {
 };
 
 /// The normal equations the slow, obvious way: C = σ_T² I + G_ε Σ G_εᵀ inverted densely.
-Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector& theta, const ErrorSigmas& sigmas,
-                             const Eigen::VectorXd& residual) {
+Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector& theta,
+                             const ErrorSigmas& sigmas, const Eigen::VectorXd& residual) {
   const Eigen::MatrixXd J = model.jacobian_theta(theta), G = model.jacobian_nuisance(theta);
   const Eigen::VectorXd s = model.nuisance_sigmas(sigmas);
-  const double var_T = std::pow(weighting_magnetometer_sigma_uT(theta, model.reference_field_uT(), sigmas), 2);
+  const double var_T =
+      std::pow(weighting_magnetometer_sigma_uT(theta, model.reference_field_uT(), sigmas), 2);
   const Eigen::MatrixXd C = var_T * Eigen::MatrixXd::Identity(J.rows(), J.rows()) +
                             G * s.array().square().matrix().asDiagonal() * G.transpose();
   const Eigen::MatrixXd Cinv = C.inverse();
@@ -87,7 +88,8 @@ TEST_P(ModelCase, AnalyticDerivativesMatchCentralDifferences) {
     up(nu) += h;
     down(nu) -= h;
     const Eigen::VectorXd fd = (model.outputs(theta, up) - model.outputs(theta, down)) / (2 * h);
-    EXPECT_LT((fd - G.col(nu)).cwiseAbs().maxCoeff(), 1e-6) << model.nuisance_names()[static_cast<std::size_t>(nu)];
+    EXPECT_LT((fd - G.col(nu)).cwiseAbs().maxCoeff(), 1e-6)
+        << model.nuisance_names()[static_cast<std::size_t>(nu)];
   }
 }
 
@@ -128,8 +130,9 @@ TEST(AccuracyBound, GaussianSmallObjectPaperMatchesTheSpecificationsCheckValues)
   const AccuracyBound b = accuracy_bound(gaussian(fixtures::preset("small-object-paper")));
   ASSERT_TRUE(b.valid()) << b.unidentifiable;
   EXPECT_STREQ(b.kind(), "gaussian");
-  const std::pair<const char*, double> expected[] = {{"H", 0.895}, {"Z", 0.484}, {"a", 5.09},     {"P", 0.718},
-                                                     {"a_m", 0.378}, {"P_m", 0.134}, {"field", 0.570}};
+  const std::pair<const char*, double> expected[] = {{"H", 0.895},    {"Z", 0.484},   {"a", 5.09},
+                                                     {"P", 0.718},    {"a_m", 0.378}, {"P_m", 0.134},
+                                                     {"field", 0.570}};
   for (const auto& [quantity, pct] : expected) EXPECT_NEAR(b.rel_pct(quantity), pct, 0.005 * pct) << quantity;
 }
 
@@ -156,7 +159,8 @@ TEST(AccuracyBound, HalvingEveryErrorHalvesTheBound) {
   s.errors.gyro_deg /= 2;
   const AccuracyBound half = accuracy_bound(s);
   for (int p = 0; p < kParameterCount; ++p)
-    EXPECT_NEAR(half.parameter[p].sd, full.parameter[p].sd / 2, 1e-9 * full.parameter[p].sd) << parameter_name(p);
+    EXPECT_NEAR(half.parameter[p].sd, full.parameter[p].sd / 2, 1e-9 * full.parameter[p].sd)
+        << parameter_name(p);
 }
 
 TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
@@ -167,9 +171,12 @@ TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
   const LinearisedModel model(s, plan);
   const Eigen::MatrixXd J = model.jacobian_theta(parameters_of(s.truth));
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
-  const Eigen::MatrixXd Rinv =
-      qr.matrixQR().topRows(kParameterCount).triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(6, 6));
-  const Eigen::MatrixXd covariance = Rinv * Rinv.transpose() * s.errors.magnetometer_uT * s.errors.magnetometer_uT;
+  const Eigen::MatrixXd Rinv = qr.matrixQR()
+                                   .topRows(kParameterCount)
+                                   .triangularView<Eigen::Upper>()
+                                   .solve(Eigen::MatrixXd::Identity(6, 6));
+  const Eigen::MatrixXd covariance =
+      Rinv * Rinv.transpose() * s.errors.magnetometer_uT * s.errors.magnetometer_uT;
   const AccuracyBound b = accuracy_bound(s);
   for (int p = 0; p < kParameterCount; ++p)
     EXPECT_NEAR(b.parameter[p].sd, std::sqrt(covariance(p, p)), 1e-9 * std::sqrt(covariance(p, p))) << p;
@@ -226,8 +233,10 @@ TEST(AccuracyBound, SaysWhenTheLinearisationIsInDoubt) {
   Scenario coarse_dfm = preset;
   coarse_dfm.errors.dfm_angle_rad = 0.03;
   // 0.5 · 0.03² · (4·0.05·50.2 + 1.05·20 + 2) µT against 0.005 µT (gyro part added).
-  const double expected = 0.5 * (std::pow(deg_to_rad(0.5), 2) * 1.15 * std::hypot(20.0, 46.0) +
-                                 0.03 * 0.03 * (4 * 0.05 * std::hypot(20.0, 46.0) + 1.05 * 20 + 2)) / 0.005;
+  const double expected = 0.5 *
+                          (std::pow(deg_to_rad(0.5), 2) * 1.15 * std::hypot(20.0, 46.0) +
+                           0.03 * 0.03 * (4 * 0.05 * std::hypot(20.0, 46.0) + 1.05 * 20 + 2)) /
+                          0.005;
   EXPECT_NEAR(accuracy_bound(coarse_dfm).linearisation_ratio, expected, 1e-12 * expected);
   EXPECT_TRUE(accuracy_bound(coarse_dfm).linearisation_doubtful());
 }
@@ -283,8 +292,12 @@ TEST(JointEstimator, RecoversTheTruthFromNoiseFreeReadings) {
     ASSERT_TRUE(e.chained_ok) << name;
     const Quantities& q = e.chained;
     const Truth& t = s.truth;
-    for (auto [estimate, truth] : {std::pair{q.H_uT, t.H_uT}, {q.Z_uT, t.Z_uT}, {q.a, t.a}, {q.P_uT, t.P_uT},
-                                   {q.a_m, t.a_m}, {q.P_m_uT, t.P_m_uT}})
+    for (auto [estimate, truth] : {std::pair{q.H_uT, t.H_uT},
+                                   {q.Z_uT, t.Z_uT},
+                                   {q.a, t.a},
+                                   {q.P_uT, t.P_uT},
+                                   {q.a_m, t.a_m},
+                                   {q.P_m_uT, t.P_m_uT}})
       EXPECT_LT(fixtures::relative_error(estimate, truth), 1e-10) << name;
   }
   // A moving carrier: its stage-1 attitude changes, which refined only models to first order;
@@ -317,12 +330,13 @@ void expect_joint_reaches_the_bound(Scenario s, std::uint64_t trials) {
   const EstimatorResult& joint = r.estimators.front();
   EXPECT_EQ(joint.failed_trials, 0u);
   const ChainedStats& c = joint.chained;
-  const std::pair<const char*, double> rms[] = {
-      {"H", c.H.rel_rms_pct},     {"Z", c.Z.rel_rms_pct},     {"a", c.a.rel_rms_pct},        {"P", c.P.rel_rms_pct},
-      {"a_m", c.a_m.rel_rms_pct}, {"P_m", c.P_m.rel_rms_pct}, {"field", c.field.rel_rms_pct}};
+  const std::pair<const char*, double> rms[] = {{"H", c.H.rel_rms_pct},        {"Z", c.Z.rel_rms_pct},
+                                                {"a", c.a.rel_rms_pct},        {"P", c.P.rel_rms_pct},
+                                                {"a_m", c.a_m.rel_rms_pct},    {"P_m", c.P_m.rel_rms_pct},
+                                                {"field", c.field.rel_rms_pct}};
   for (const auto& [q, pct] : rms) {
-    EXPECT_LT(pct, 1.1 * r.bound.rel_pct(q)) << s.name << " " << q << ": joint " << pct << " %, bound "
-                                              << r.bound.rel_pct(q) << " %";
+    EXPECT_LT(pct, 1.1 * r.bound.rel_pct(q))
+        << s.name << " " << q << ": joint " << pct << " %, bound " << r.bound.rel_pct(q) << " %";
     // And no estimator beats the bound by more than the Monte Carlo noise of 20 000 trials.
     EXPECT_GT(pct, 0.95 * r.bound.rel_pct(q)) << s.name << " " << q;
   }
@@ -364,7 +378,8 @@ TEST(JointEstimator, ResultsDoNotDependOnTheThreadCount) {
   RunOptions one, two;
   one.threads = 1;
   two.threads = 2;
-  const StudyResult a = run_study(s, {EstimatorKind::Joint}, one), b = run_study(s, {EstimatorKind::Joint}, two);
+  const StudyResult a = run_study(s, {EstimatorKind::Joint}, one),
+                    b = run_study(s, {EstimatorKind::Joint}, two);
   const ChainedStats &x = a.estimators[0].chained, &y = b.estimators[0].chained;
   EXPECT_EQ(x.H.rel_rms_pct, y.H.rel_rms_pct);
   EXPECT_EQ(x.a.mean, y.a.mean);

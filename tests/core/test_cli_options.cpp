@@ -23,9 +23,10 @@ TEST(CliOptions, RangeIsInclusiveAndValuesAreParsed) {
 }
 
 TEST(CliOptions, FullSweepCommandLine) {
-  const CliOptions o = parse_command_line({"sweep", "small-object-paper", "--param", "plan.stage1.alpha_step_deg", "--values",
-                                           "30,45", "--param2", "errors.gyro_deg", "--range2", "0.1:0.3:0.1", "--estimator",
-                                           "paper,refined", "--threads", "2", "--trials", "100", "--seed", "7", "--quiet"});
+  const CliOptions o =
+      parse_command_line({"sweep", "small-object-paper", "--param", "plan.stage1.alpha_step_deg", "--values",
+                          "30,45", "--param2", "errors.gyro_deg", "--range2", "0.1:0.3:0.1", "--estimator",
+                          "paper,refined", "--threads", "2", "--trials", "100", "--seed", "7", "--quiet"});
   EXPECT_EQ(o.command, "sweep");
   EXPECT_EQ(o.param->values.size(), 2u);
   EXPECT_EQ(o.param2->values.size(), 3u);
@@ -51,13 +52,15 @@ TEST(CliOptions, BadOptionsAreInputErrors) {
 }
 
 TEST(CliOptions, SetOverridesGoThroughValidation) {
-  const CliOptions ok = parse_command_line({"run", "small-object-paper", "--set", "errors.magnetometer_uT=0.001", "--set",
-                                            "plan.stage1.alpha_step_deg=45"});
+  const CliOptions ok =
+      parse_command_line({"run", "small-object-paper", "--set", "errors.magnetometer_uT=0.001", "--set",
+                          "plan.stage1.alpha_step_deg=45"});
   const Scenario s = resolve_scenario(ok);
   EXPECT_DOUBLE_EQ(s.errors.magnetometer_uT, 0.001);
   EXPECT_DOUBLE_EQ(s.plan.stage1.alpha_step_deg, 45);
   try {
-    resolve_scenario(parse_command_line({"run", "small-object-paper", "--set", "plan.stage1.alpha_step_deg=0"}));
+    resolve_scenario(
+        parse_command_line({"run", "small-object-paper", "--set", "plan.stage1.alpha_step_deg=0"}));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--set plan.stage1.alpha_step_deg: must be > 0, got 0");

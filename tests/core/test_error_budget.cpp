@@ -53,7 +53,8 @@ TEST(ErrorBudget, SourcesAddUpInQuadratureToTheFullRunAtSmallErrors) {
   for (const EstimatorBudget& e : b.estimators)
     for (const BudgetLine& line : e.view(ResultView::Chained)->lines) {
       ASSERT_GT(line.full_pct, 0) << to_string(e.kind) << " " << line.quantity;
-      EXPECT_NEAR(line.quadrature_pct / line.full_pct, 1.0, kTolerance) << to_string(e.kind) << " " << line.quantity;
+      EXPECT_NEAR(line.quadrature_pct / line.full_pct, 1.0, kTolerance)
+          << to_string(e.kind) << " " << line.quantity;
       double shares = 0;
       for (double share : line.share) shares += share;
       EXPECT_NEAR(shares, 1.0, 1e-12);
@@ -66,7 +67,8 @@ TEST(ErrorBudget, QuadratureAndFullRunDifferWhenErrorsAreLarge) {
   const ErrorBudget b = run_error_budget(scaled_small_object(10, 4000), {EstimatorKind::Paper});
   const BudgetLine* a = b.estimators[0].line(ResultView::Chained, "a");
   ASSERT_NE(a, nullptr);
-  EXPECT_GT(std::fabs(a->quadrature_pct / a->full_pct - 1.0), 0.03) << a->quadrature_pct << " vs " << a->full_pct;
+  EXPECT_GT(std::fabs(a->quadrature_pct / a->full_pct - 1.0), 0.03)
+      << a->quadrature_pct << " vs " << a->full_pct;
 }
 
 TEST(ErrorBudget, ASourceThatIsOffContributesExactlyZeroAndLeavesTheOthersUnchanged) {
@@ -76,7 +78,8 @@ TEST(ErrorBudget, ASourceThatIsOffContributesExactlyZeroAndLeavesTheOthersUnchan
   no_gyro.errors.gyro_deg = 0;
   const ErrorBudget with = run_error_budget(s, {EstimatorKind::Paper, EstimatorKind::Refined});
   const ErrorBudget without = run_error_budget(no_gyro, {EstimatorKind::Paper, EstimatorKind::Refined});
-  const std::size_t g = index_of(without, ErrorSource::Gyro), m = index_of(without, ErrorSource::Magnetometer);
+  const std::size_t g = index_of(without, ErrorSource::Gyro),
+                    m = index_of(without, ErrorSource::Magnetometer);
   for (std::size_t e = 0; e < without.estimators.size(); ++e)
     for (const BudgetView& v : without.estimators[e].views)
       for (std::size_t q = 0; q < v.lines.size(); ++q) {
@@ -120,11 +123,13 @@ TEST(ErrorBudget, TheMagnetometersBoundIsTheLeastSquaresCovariance) {
       const double expected_pct = 100 * sigma_T * std::sqrt(covariance_per_var(p, p)) / std::fabs(theta(p));
       const BudgetLine* line = b.line(parameter_name(p));
       ASSERT_NE(line, nullptr);
-      EXPECT_NEAR(line->source_pct[0], expected_pct, 1e-7 * expected_pct) << preset << " " << parameter_name(p);
+      EXPECT_NEAR(line->source_pct[0], expected_pct, 1e-7 * expected_pct)
+          << preset << " " << parameter_name(p);
     }
-    const double field_pct = 100 * sigma_T *
-                             std::sqrt(covariance_per_var(kParamH, kParamH) + covariance_per_var(kParamZ, kParamZ)) /
-                             std::hypot(s.truth.H_uT, s.truth.Z_uT);
+    const double field_pct =
+        100 * sigma_T *
+        std::sqrt(covariance_per_var(kParamH, kParamH) + covariance_per_var(kParamZ, kParamZ)) /
+        std::hypot(s.truth.H_uT, s.truth.Z_uT);
     EXPECT_NEAR(b.line("field")->source_pct[0], field_pct, 1e-7 * field_pct) << preset;
   }
 }
@@ -139,7 +144,8 @@ TEST(ErrorBudget, EachOneSourceBoundIsNoLargerThanTheFullBound) {
       for (std::size_t k = 0; k < line.source_pct.size(); ++k) {
         if (!std::isfinite(line.source_pct[k])) continue;  // motion: no bound term
         EXPECT_GT(line.source_pct[k], 0.0) << preset << " " << line.quantity;
-        EXPECT_LE(line.source_pct[k], line.full_pct * (1 + 1e-9)) << preset << " " << line.quantity << " " << k;
+        EXPECT_LE(line.source_pct[k], line.full_pct * (1 + 1e-9))
+            << preset << " " << line.quantity << " " << k;
       }
     }
   }
@@ -149,7 +155,8 @@ TEST(ErrorBudget, MotionIsASourceOnlyOnAMovingCarrierAndHasNoBoundTerm) {
   Scenario still = fixtures::preset("small-object-paper");
   still.trials = 200;
   const ErrorBudget sb = run_error_budget(still, {EstimatorKind::Paper});
-  EXPECT_EQ(sb.sources, (std::vector<ErrorSource>{ErrorSource::Magnetometer, ErrorSource::DfmAngle, ErrorSource::Gyro}));
+  EXPECT_EQ(sb.sources,
+            (std::vector<ErrorSource>{ErrorSource::Magnetometer, ErrorSource::DfmAngle, ErrorSource::Gyro}));
   EXPECT_EQ(sb.estimators[0].view(ResultView::Chained)->lines[0].source_pct.size(), 3u);
   const auto sj = budget_document(sb);
   EXPECT_FALSE(sj["estimators"]["paper"]["H"]["by_source"].contains("motion"));
@@ -170,7 +177,8 @@ TEST(ErrorBudget, MotionIsASourceOnlyOnAMovingCarrierAndHasNoBoundTerm) {
   // Each instrument's part has the motion run removed in quadrature.
   for (std::size_t s = 0; s < lb.sources.size(); ++s) {
     if (s == m) continue;
-    const double expected = std::sqrt(std::max(0.0, H->run_pct[s] * H->run_pct[s] - H->run_pct[m] * H->run_pct[m]));
+    const double expected =
+        std::sqrt(std::max(0.0, H->run_pct[s] * H->run_pct[s] - H->run_pct[m] * H->run_pct[m]));
     EXPECT_DOUBLE_EQ(H->source_pct[s], expected);
   }
   // No number is made up for motion in the bound's budget; the document says why.

@@ -85,7 +85,9 @@ std::string degenerate_reason(EstimatorKind kind, const Scenario& s, int expecte
   return "(accepted)";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -112,8 +114,12 @@ TEST_P(NoiseFree, LargeObjectRecoversEveryQuantity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Estimators, NoiseFree,
-                         ::testing::Values(EstimatorKind::Paper, EstimatorKind::PaperPm, EstimatorKind::Refined),
-                         [](const auto& info) { return std::string(to_string(info.param)) == "paper-pm" ? "paper_pm" : to_string(info.param); });
+                         ::testing::Values(EstimatorKind::Paper, EstimatorKind::PaperPm,
+                                           EstimatorKind::Refined),
+                         [](const auto& info) {
+                           return std::string(to_string(info.param)) == "paper-pm" ? "paper_pm"
+                                                                                   : to_string(info.param);
+                         });
 
 // ---- each stage against a hand-computed case (fixtures::hand_plan) ----------------------
 //
@@ -203,7 +209,8 @@ TEST(PaperPm, ZeroAndHalfTurnOutputsDifferByTwicePm) {
   for (double j_deg : {-75.0, 0.0, 30.0, 140.0}) {
     for (const Truth& t : {Truth{}, Truth{-5, 60, 0.3, -8, 0.2, -1.7}}) {
       const double j = deg_to_rad(j_deg);
-      EXPECT_NEAR(model_output_uT(t, 20, j, 0, false) - model_output_uT(t, 20, j, kPi, false), 2 * t.P_m_uT, 1e-12);
+      EXPECT_NEAR(model_output_uT(t, 20, j, 0, false) - model_output_uT(t, 20, j, kPi, false), 2 * t.P_m_uT,
+                  1e-12);
     }
   }
 }
@@ -300,7 +307,8 @@ TEST(MovingCarrier, PaperDifferencingBiasShrinksWithTheDfmRateRatio) {
   // and over a full 0..360° cycle the difference columns sum to zero (the cycle closes), so
   // that constant is orthogonal to them and drops out of the fit exactly: what remains is
   // second order in the turn per step, ∝ 1/ratio².
-  const double at_100 = motion_bias_of_H(EstimatorKind::Paper, 100), at_1000 = motion_bias_of_H(EstimatorKind::Paper, 1000);
+  const double at_100 = motion_bias_of_H(EstimatorKind::Paper, 100),
+               at_1000 = motion_bias_of_H(EstimatorKind::Paper, 1000);
   EXPECT_GT(at_100, 1e-4);  // a real bias, far above rounding
   EXPECT_NEAR(at_100 / at_1000, 100.0, 20.0);
 }

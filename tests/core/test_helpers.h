@@ -9,7 +9,9 @@
 
 namespace compensim::fixtures {
 
-inline Scenario preset(const std::string& name) { return *find_preset(name); }
+inline Scenario preset(const std::string& name) {
+  return *find_preset(name);
+}
 
 /// |estimate − truth| / |truth|.
 inline double relative_error(double estimate, double truth) {

@@ -53,7 +53,8 @@ TEST(MonteCarlo, IdealRunRecoversTheTruthForEveryEstimator) {
   ASSERT_EQ(r.estimators.size(), estimator_registry().size());
   for (const auto& e : r.estimators) {
     EXPECT_EQ(e.failed_trials, 0u);
-    for (const QuantityStats* q : {&e.chained.H, &e.chained.Z, &e.chained.a, &e.chained.P, &e.chained.a_m, &e.chained.P_m})
+    for (const QuantityStats* q :
+         {&e.chained.H, &e.chained.Z, &e.chained.a, &e.chained.P, &e.chained.a_m, &e.chained.P_m})
       EXPECT_LT(q->rel_rms_pct, 1e-7);  // 1e-9 relative, in percent
     EXPECT_LT(e.chained.field.rel_rms_pct, 1e-7);
     EXPECT_EQ(e.chained.H.count, 50u);
@@ -129,7 +130,7 @@ TEST(MonteCarlo, FailedTrialsAreCountedAndExcluded) {
   EXPECT_GT(e.failed_trials, 0u);
   EXPECT_EQ(e.chained.H.count + e.failed_trials, s.trials);
   EXPECT_EQ(e.isolated.failed_trials[1], e.failed_trials);  // the failures are stage 2's
-  EXPECT_EQ(e.isolated.stage3_a.count, s.trials);            // isolated stage 3 is unaffected
+  EXPECT_EQ(e.isolated.stage3_a.count, s.trials);           // isolated stage 3 is unaffected
 }
 
 TEST(MonteCarlo, ProgressIsMonotonicAndEndsAtTheTotal) {

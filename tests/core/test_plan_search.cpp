@@ -18,7 +18,8 @@ using namespace compensim;
 
 namespace {
 
-PlanSearchSpec bound_search(std::size_t readings, EstimatorKind estimator = EstimatorKind::Joint, std::size_t top = 5) {
+PlanSearchSpec bound_search(std::size_t readings, EstimatorKind estimator = EstimatorKind::Joint,
+                            std::size_t top = 5) {
   PlanSearchSpec spec;
   spec.budget.readings = readings;
   spec.estimator = estimator;
@@ -203,7 +204,8 @@ TEST(PlanSearch, MonteCarloObjectiveRanksByTheFullTrialRms) {
   winner.plan = r.best.front().plan;
   const StudyResult check = run_study(winner, {EstimatorKind::Refined});
   EXPECT_DOUBLE_EQ(check.estimators.front().chained.H.rel_rms_pct, r.best.front().objective_pct);
-  EXPECT_DOUBLE_EQ(r.own_plan.objective_pct, run_study(base, {EstimatorKind::Refined}).estimators.front().chained.H.rel_rms_pct);
+  EXPECT_DOUBLE_EQ(r.own_plan.objective_pct,
+                   run_study(base, {EstimatorKind::Refined}).estimators.front().chained.H.rel_rms_pct);
 }
 
 TEST(PlanSearch, ShipDurationBudget) {
@@ -240,12 +242,17 @@ TEST(PlanSearch, BadSpecsAreInputErrors) {
   quantity.quantity = "X";
   EXPECT_THROW(validate_search(small, quantity), InputError);
   EXPECT_THROW(search_best_plan(small, bound_search(9)), InputError);  // below 4 + 2·2 + 2
-  EXPECT_THROW(cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--duration", "9"}), InputError);
+  EXPECT_THROW(
+      cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--duration", "9"}),
+      InputError);
   EXPECT_THROW(cli::parse_command_line({"optimize", "small-object-paper"}), InputError);
   EXPECT_THROW(cli::parse_command_line({"run", "small-object-paper", "--readings", "40"}), InputError);
-  EXPECT_THROW(cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--objective", "x"}), InputError);
-  const cli::CliOptions o = cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--objective",
-                                                     "mc", "--quantity", "H", "--estimator", "paper", "--top", "3"});
+  EXPECT_THROW(
+      cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--objective", "x"}),
+      InputError);
+  const cli::CliOptions o =
+      cli::parse_command_line({"optimize", "small-object-paper", "--readings", "40", "--objective", "mc",
+                               "--quantity", "H", "--estimator", "paper", "--top", "3"});
   EXPECT_EQ(*o.readings, 40u);
   EXPECT_EQ(o.objective, "mc");
   EXPECT_EQ(o.top, 3u);

@@ -24,14 +24,16 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
     EXPECT_EQ(e["failed_trials"], 0);
     for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m"}) {
       const auto& stats = e["chained"][q];
-      for (const char* key : {"true", "mean", "bias", "std", "rel_rms_pct"}) EXPECT_TRUE(stats[key].is_number()) << q << key;
+      for (const char* key : {"true", "mean", "bias", "std", "rel_rms_pct"})
+        EXPECT_TRUE(stats[key].is_number()) << q << key;
       ASSERT_EQ(stats["ci95_pct"].size(), 2u);
       EXPECT_LE(stats["ci95_pct"][0].get<double>(), stats["rel_rms_pct"].get<double>());
     }
     EXPECT_TRUE(e["chained"]["field"]["rel_rms_pct"].is_number());
     for (const auto& [stage, quantities] : std::vector<std::pair<const char*, std::vector<const char*>>>{
              {"stage1", {"H1", "Z1", "P_m"}}, {"stage2", {"a_m", "H", "Z"}}, {"stage3", {"a", "P"}}})
-      for (const char* q : quantities) EXPECT_TRUE(e["isolated"][stage][q]["rel_rms_pct"].is_number()) << stage << q;
+      for (const char* q : quantities)
+        EXPECT_TRUE(e["isolated"][stage][q]["rel_rms_pct"].is_number()) << stage << q;
   }
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["chained"]["Z"]["true"].get<double>(), 46);
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["isolated"]["stage1"]["Z1"]["true"].get<double>(), 0.05 * 46);
@@ -41,9 +43,11 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
   for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m"}) {
     EXPECT_GT(bound[q]["sd"].get<double>(), 0) << q;
     EXPECT_DOUBLE_EQ(bound[q]["rel_pct"].get<double>(),
-                     100 * bound[q]["sd"].get<double>() / std::fabs(doc["estimators"]["paper"]["chained"][q]["true"].get<double>()));
+                     100 * bound[q]["sd"].get<double>() /
+                         std::fabs(doc["estimators"]["paper"]["chained"][q]["true"].get<double>()));
     const auto& joint = doc["estimators"]["joint"]["chained"][q];
-    EXPECT_DOUBLE_EQ(joint["efficiency"].get<double>(), bound[q]["rel_pct"].get<double>() / joint["rel_rms_pct"].get<double>());
+    EXPECT_DOUBLE_EQ(joint["efficiency"].get<double>(),
+                     bound[q]["rel_pct"].get<double>() / joint["rel_rms_pct"].get<double>());
   }
   EXPECT_TRUE(doc["estimators"]["joint"]["isolated"].is_null());
   EXPECT_EQ(doc["estimators"]["joint"]["unconverged_trials"], 0);
@@ -103,6 +107,7 @@ TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {
   const SweepResult r = run_sweep(s, {{"plan.stage1.alpha_step_deg", {120}}, {}}, {EstimatorKind::Paper});
   std::ostringstream csv;
   write_sweep_csv(csv, r);
-  EXPECT_NE(csv.str().find("120,,,,,,,,,,,,,\"paper: stage 1: the columns a_m*H"), std::string::npos) << csv.str();
+  EXPECT_NE(csv.str().find("120,,,,,,,,,,,,,\"paper: stage 1: the columns a_m*H"), std::string::npos)
+      << csv.str();
   EXPECT_EQ(csv.str().back(), '\n');
 }

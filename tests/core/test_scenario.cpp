@@ -50,7 +50,8 @@ TEST(Scenario, EveryPresetRoundTripsAndMatchesItsShippedFile) {
   for (const auto& info : preset_list()) {
     SCOPED_TRACE(info.name);
     const Scenario built_in = fixtures::preset(info.name);
-    const std::string file = read(std::string(COMPENSIM_SOURCE_DIR) + "/resources/scenarios/" + info.name + ".json");
+    const std::string file =
+        read(std::string(COMPENSIM_SOURCE_DIR) + "/resources/scenarios/" + info.name + ".json");
     ASSERT_FALSE(file.empty());
     EXPECT_EQ(to_json_text(parse_scenario(file)), to_json_text(built_in));
   }
@@ -109,7 +110,8 @@ INSTANTIATE_TEST_SUITE_P(
         Rule{"plan.stage1.alpha_step_deg", "0", "plan.stage1.alpha_step_deg: must be > 0, got 0"},
         Rule{"plan.stage2.alpha_step_deg", "-5", "plan.stage2.alpha_step_deg: must be > 0, got -5"},
         Rule{"plan.stage3.j_step_deg", "0", "plan.stage3.j_step_deg: must be > 0, got 0"},
-        Rule{"plan.stage1.alpha_from_deg", "400", "plan.stage1.alpha_from_deg: must be <= alpha_to_deg (360), got 400"},
+        Rule{"plan.stage1.alpha_from_deg", "400",
+             "plan.stage1.alpha_from_deg: must be <= alpha_to_deg (360), got 400"},
         Rule{"plan.stage3.j_from_deg", "361", "plan.stage3.j_from_deg: must be <= j_to_deg (360), got 361"},
         Rule{"plan.stage1.alpha_step_deg", "0.001",
              "plan.stage1.alpha_step_deg: gives 360001 positions; at most 100000 are allowed"},
@@ -124,10 +126,12 @@ INSTANTIATE_TEST_SUITE_P(
         Rule{"truth.a_m", "0", "truth.a_m: must be != 0 (stage 2 divides by it, paper eq. (8)), got 0"},
         Rule{"reference_field_uT", "0", "reference_field_uT: must be > 0, got 0"},
         Rule{"plan.motion.object_rate_deg_s", "0", "plan.motion.object_rate_deg_s: must be > 0, got 0"},
-        Rule{"plan.motion.dfm_to_object_rate_ratio", "-1", "plan.motion.dfm_to_object_rate_ratio: must be > 0, got -1"},
+        Rule{"plan.motion.dfm_to_object_rate_ratio", "-1",
+             "plan.motion.dfm_to_object_rate_ratio: must be > 0, got -1"},
         Rule{"plan.motion.roll_amplitude_deg", "-2", "plan.motion.roll_amplitude_deg: must be >= 0, got -2"},
         Rule{"plan.motion.roll_period_s", "0", "plan.motion.roll_period_s: must be > 0, got 0"},
-        Rule{"plan.motion.profile", "\"sine\"", "plan.motion.profile: must be one of \"ramp\", \"roll\", got string \"sine\""},
+        Rule{"plan.motion.profile", "\"sine\"",
+             "plan.motion.profile: must be one of \"ramp\", \"roll\", got string \"sine\""},
         Rule{"trials", "0", "trials: must be >= 1, got 0"},
         Rule{"trials", "2.5", "trials: must be a whole number >= 0, got number 2.5"},
         Rule{"seed", "-1", "seed: must be a whole number >= 0, got number -1"},
@@ -146,10 +150,11 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Scenario, UnknownKeysAreRejectedWithTheirPath) {
   EXPECT_EQ(message_of([] { parse_scenario(R"({"schema": "compensim.scenario/1", "colour": 1})"); }),
             "colour: unknown key");
-  EXPECT_EQ(message_of([] {
-              parse_scenario(R"({"schema": "compensim.scenario/1", "plan": {"stage1": {"alpha_stp_deg": 1}}})");
-            }),
-            "plan.stage1.alpha_stp_deg: unknown key");
+  EXPECT_EQ(
+      message_of([] {
+        parse_scenario(R"({"schema": "compensim.scenario/1", "plan": {"stage1": {"alpha_stp_deg": 1}}})");
+      }),
+      "plan.stage1.alpha_stp_deg: unknown key");
 }
 
 TEST(Scenario, SchemaIsRequired) {
@@ -171,7 +176,9 @@ TEST(Scenario, OverridesApplyNumbersAndBareWords) {
 
 TEST(Scenario, NumericPathsListEveryNumberAndNothingElse) {
   const auto paths = numeric_paths();
-  const auto has = [&](const std::string& p) { return std::find(paths.begin(), paths.end(), p) != paths.end(); };
+  const auto has = [&](const std::string& p) {
+    return std::find(paths.begin(), paths.end(), p) != paths.end();
+  };
   EXPECT_TRUE(has("plan.stage1.alpha_step_deg"));
   EXPECT_TRUE(has("errors.gyro_deg"));
   EXPECT_TRUE(has("plan.motion.dfm_to_object_rate_ratio"));

@@ -44,13 +44,17 @@ TEST(Simulator, NoiseFreeOutputsEqualTheModelAtNominalAngles) {
   ASSERT_EQ(r.stage2_on_uT.size(), 3u);
   ASSERT_EQ(r.stage3_uT.size(), 7u);
   for (std::size_t i = 0; i < r.stage1_uT.size(); ++i)
-    EXPECT_NEAR(r.stage1_uT[i], model_output_uT(s.truth, 20, p.stage1()[i].j_rad, p.stage1()[i].alpha_rad, false), 1e-12);
+    EXPECT_NEAR(r.stage1_uT[i],
+                model_output_uT(s.truth, 20, p.stage1()[i].j_rad, p.stage1()[i].alpha_rad, false), 1e-12);
   for (std::size_t i = 0; i < r.stage2_on_uT.size(); ++i) {
-    EXPECT_NEAR(r.stage2_off_uT[i], model_output_uT(s.truth, 20, p.stage2()[i].j_rad, p.stage2()[i].alpha_rad, false), 1e-12);
-    EXPECT_NEAR(r.stage2_on_uT[i], model_output_uT(s.truth, 20, p.stage2()[i].j_rad, p.stage2()[i].alpha_rad, true), 1e-12);
+    EXPECT_NEAR(r.stage2_off_uT[i],
+                model_output_uT(s.truth, 20, p.stage2()[i].j_rad, p.stage2()[i].alpha_rad, false), 1e-12);
+    EXPECT_NEAR(r.stage2_on_uT[i],
+                model_output_uT(s.truth, 20, p.stage2()[i].j_rad, p.stage2()[i].alpha_rad, true), 1e-12);
   }
   for (std::size_t k = 0; k < r.stage3_uT.size(); ++k)
-    EXPECT_NEAR(r.stage3_uT[k], model_output_uT(s.truth, 20, p.stage3()[k].j_rad, deg_to_rad(90), false), 1e-12);
+    EXPECT_NEAR(r.stage3_uT[k], model_output_uT(s.truth, 20, p.stage3()[k].j_rad, deg_to_rad(90), false),
+                1e-12);
 }
 
 namespace {
@@ -63,15 +67,20 @@ void expect_outputs_follow_recorded_errors(const Scenario& s) {
   sim.simulate(42, r, &e);
   const auto& p = sim.plan();
   const auto expect = [&](double out, const NominalReading& n, const OutputErrors& d, bool on) {
-    EXPECT_NEAR(out, model_output_uT(s.truth, s.reference_field_uT, n.j_rad + d.gyro_rad, n.alpha_rad + d.dfm_rad, on) +
-                         d.magnetometer_uT, 1e-11);
+    EXPECT_NEAR(
+        out,
+        model_output_uT(s.truth, s.reference_field_uT, n.j_rad + d.gyro_rad, n.alpha_rad + d.dfm_rad, on) +
+            d.magnetometer_uT,
+        1e-11);
   };
-  for (std::size_t i = 0; i < r.stage1_uT.size(); ++i) expect(r.stage1_uT[i], p.stage1()[i], e.stage1[i], false);
+  for (std::size_t i = 0; i < r.stage1_uT.size(); ++i)
+    expect(r.stage1_uT[i], p.stage1()[i], e.stage1[i], false);
   for (std::size_t i = 0; i < r.stage2_on_uT.size(); ++i) {
     expect(r.stage2_off_uT[i], p.stage2()[i], e.stage2_off[i], false);
     expect(r.stage2_on_uT[i], p.stage2()[i], e.stage2_on[i], true);
   }
-  for (std::size_t k = 0; k < r.stage3_uT.size(); ++k) expect(r.stage3_uT[k], p.stage3()[k], e.stage3[k], false);
+  for (std::size_t k = 0; k < r.stage3_uT.size(); ++k)
+    expect(r.stage3_uT[k], p.stage3()[k], e.stage3[k], false);
 }
 
 }  // namespace
@@ -103,10 +112,10 @@ TEST(Simulator, StillCarrierDrawsOneGyroErrorPerStageAndOnePerStage3Attitude) {
     stage3_gyro.insert(d.gyro_rad);
     stage3_dfm.insert(d.dfm_rad);
   }
-  EXPECT_EQ(stage1_gyro.size(), 1u);                // one attitude in stage 1
-  EXPECT_EQ(stage1_dfm.size(), e.stage1.size());    // ΔA per DFM position
-  EXPECT_EQ(stage3_gyro.size(), e.stage3.size());   // ΔG per attitude
-  EXPECT_EQ(stage3_dfm.size(), 1u);                 // DFM parked once
+  EXPECT_EQ(stage1_gyro.size(), 1u);               // one attitude in stage 1
+  EXPECT_EQ(stage1_dfm.size(), e.stage1.size());   // ΔA per DFM position
+  EXPECT_EQ(stage3_gyro.size(), e.stage3.size());  // ΔG per attitude
+  EXPECT_EQ(stage3_dfm.size(), 1u);                // DFM parked once
   for (const auto& d : e.stage2_on) EXPECT_EQ(d.gyro_rad, e.stage2_on[0].gyro_rad);
   EXPECT_NE(e.stage2_on[0].gyro_rad, e.stage1[0].gyro_rad);  // a new draw for stage 2's attitude
 }

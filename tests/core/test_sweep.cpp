@@ -16,8 +16,8 @@ Scenario quick(const char* name, std::uint64_t trials = 2000) {
 }  // namespace
 
 TEST(Sweep, StepNinetyIsKeptAndMarkedDegenerate) {
-  const SweepResult r = run_sweep(quick("small-object-paper"), {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}},
-                                  all_estimators());
+  const SweepResult r = run_sweep(quick("small-object-paper"),
+                                  {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}}, all_estimators());
   ASSERT_EQ(r.points.size(), 4u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_TRUE(r.points[i].degenerate.empty());
@@ -34,7 +34,8 @@ TEST(Sweep, StepNinetyIsKeptAndMarkedDegenerate) {
 
 TEST(Sweep, AnEstimatorDegenerateAtOnePointIsMarkedAlone) {
   // Step 75: no 180° position, so only paper-pm is degenerate.
-  const SweepResult r = run_sweep(quick("small-object-paper"), {{"plan.stage1.alpha_step_deg", {75}}, {}}, all_estimators());
+  const SweepResult r =
+      run_sweep(quick("small-object-paper"), {{"plan.stage1.alpha_step_deg", {75}}, {}}, all_estimators());
   EXPECT_TRUE(r.points[0].degenerate.empty());
   EXPECT_TRUE(r.points[0].result.estimators[0].degenerate.empty());
   EXPECT_NE(r.points[0].result.estimators[1].degenerate.find("180"), std::string::npos);
@@ -55,17 +56,20 @@ TEST(Sweep, PointEqualsTheSameRunAlone) {
 
 TEST(Sweep, TwoParametersRunEveryPairFirstAxisOuter) {
   std::vector<std::pair<double, double>> order;
-  const SweepResult r = run_sweep(quick("small-object-paper", 500),
-                                  {{"plan.stage1.alpha_step_deg", {45, 60}}, SweepAxis{"errors.gyro_deg", {0.1, 0.2, 0.3}}},
-                                  {EstimatorKind::Paper}, {},
-                                  [&](std::size_t, const SweepPoint& p) { order.emplace_back(p.value, *p.value2); });
+  const SweepResult r =
+      run_sweep(quick("small-object-paper", 500),
+                {{"plan.stage1.alpha_step_deg", {45, 60}}, SweepAxis{"errors.gyro_deg", {0.1, 0.2, 0.3}}},
+                {EstimatorKind::Paper}, {},
+                [&](std::size_t, const SweepPoint& p) { order.emplace_back(p.value, *p.value2); });
   ASSERT_EQ(r.points.size(), 6u);
-  const std::vector<std::pair<double, double>> expected = {{45, 0.1}, {45, 0.2}, {45, 0.3}, {60, 0.1}, {60, 0.2}, {60, 0.3}};
+  const std::vector<std::pair<double, double>> expected = {{45, 0.1}, {45, 0.2}, {45, 0.3},
+                                                           {60, 0.1}, {60, 0.2}, {60, 0.3}};
   EXPECT_EQ(order, expected);
   EXPECT_DOUBLE_EQ(r.points[4].result.scenario.errors.gyro_deg, 0.2);
   EXPECT_DOUBLE_EQ(r.points[4].result.scenario.plan.stage1.alpha_step_deg, 60);
   // More gyro error, more error in a: monotone along the second axis at this trial count.
-  EXPECT_LT(r.points[3].result.estimators[0].chained.a.rel_rms_pct, r.points[5].result.estimators[0].chained.a.rel_rms_pct);
+  EXPECT_LT(r.points[3].result.estimators[0].chained.a.rel_rms_pct,
+            r.points[5].result.estimators[0].chained.a.rel_rms_pct);
 }
 
 TEST(Sweep, InvalidPointsAndPathsAreRejectedBeforeAnyTrial) {
@@ -74,10 +78,12 @@ TEST(Sweep, InvalidPointsAndPathsAreRejectedBeforeAnyTrial) {
     run_sweep(base, {{"plan.stage1.alpha_step_deg", {30, 0}}, {}}, all_estimators());
     FAIL() << "accepted a zero step";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "sweep point plan.stage1.alpha_step_deg=0: plan.stage1.alpha_step_deg: must be > 0, got 0");
+    EXPECT_STREQ(e.what(),
+                 "sweep point plan.stage1.alpha_step_deg=0: plan.stage1.alpha_step_deg: must be > 0, got 0");
   }
   EXPECT_THROW(run_sweep(base, {{"object", {1}}, {}}, all_estimators()), InputError);
   EXPECT_THROW(run_sweep(base, {{"plan.stage1.no_such", {1}}, {}}, all_estimators()), InputError);
-  EXPECT_THROW(run_sweep(base, {{"errors.gyro_deg", {0.1}}, SweepAxis{"errors.gyro_deg", {0.2}}}, all_estimators()),
-               InputError);
+  EXPECT_THROW(
+      run_sweep(base, {{"errors.gyro_deg", {0.1}}, SweepAxis{"errors.gyro_deg", {0.2}}}, all_estimators()),
+      InputError);
 }

@@ -31,8 +31,8 @@ inline bool wait_idle(MainWindow& w, int timeout_ms = 60000) {
 }
 
 /// The table cell (column) of one estimator × view × quantity row, as the exact double.
-inline double table_value(const QTableWidget* table, const QString& estimator, const QString& view, const QString& quantity,
-                          int column) {
+inline double table_value(const QTableWidget* table, const QString& estimator, const QString& view,
+                          const QString& quantity, int column) {
   for (int r = 0; r < table->rowCount(); ++r)
     if (table->item(r, 0)->text() == estimator && table->item(r, 1) && table->item(r, 1)->text() == view &&
         table->item(r, 2) && table->item(r, 2)->text() == quantity)

@@ -3,28 +3,28 @@
 // error surface. Saves build/artifacts/main-window-sweep.png and main-window-surface.png.
 #include <functional>
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QCheckBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTabWidget>
-#include <QSet>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
+#include "error_plot.h"
 #include "event_loop_probe.h"
 #include "gui_test_main.h"
-#include "error_plot.h"
 #include "main_window.h"
-#include "plot_panel.h"
 #include "opengl_renderer.h"
+#include "plot_panel.h"
 #include "run_bar.h"
 #include "run_controller.h"
 #include "run_panels.h"
-#include "surface_panel.h"
 #include "scenario_model.h"
+#include "surface_panel.h"
 
 using namespace compensim::gui;
 
@@ -50,11 +50,13 @@ void sweep_and_save(MainWindow& w, const QString& file, const std::function<void
   QElapsedTimer click;
   click.start();
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
-  std::printf("[probe] %s: the Sweep click returned after %.1f ms\n", qPrintable(file), click.nsecsElapsed() / 1e6);
+  std::printf("[probe] %s: the Sweep click returned after %.1f ms\n", qPrintable(file),
+              click.nsecsElapsed() / 1e6);
   probe.start();
   ASSERT_TRUE(idle.wait(120000));
   probe.stop();
-  std::printf("[probe] %s: longest event-loop gap during the sweep %.1f ms\n", qPrintable(file), probe.longestGapMs());
+  std::printf("[probe] %s: longest event-loop gap during the sweep %.1f ms\n", qPrintable(file),
+              probe.longestGapMs());
   QTest::qWait(500);  // let the last redraw land
   if (before_grab) before_grab();
   QDir().mkpath(QStringLiteral(COMPENSIM_ARTIFACTS));
@@ -72,7 +74,8 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   w.loadPreset(QStringLiteral("small-object-paper"));
   w.model()->setField("trials", QStringLiteral("20000"));
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))
+      ->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
   sweep_and_save(w, QStringLiteral("main-window-sweep.png"), [&w] { hover_point(w, "a", 45); });
   // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in. The
   // stage-wise estimators only: that is the load the README's responsiveness figures were
@@ -80,7 +83,8 @@ TEST(Screenshot, MainWindowAfterSweeps) {
   w.monteCarloPanel()->estimatorBox(compensim::EstimatorKind::Joint)->setChecked(false);
   w.model()->setField("trials", QStringLiteral("200000"));
   w.sweepPanel()->secondEnabled()->setChecked(true);
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))
+      ->setText(QStringLiteral("0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8"));
   sweep_and_save(w, QStringLiteral("main-window-surface.png"));
   // The last frame reached the screen: updates are back on, and the view shows a coloured surface.
   auto* view = w.surfacePanel()->findChild<QVTKOpenGLNativeWidget*>();

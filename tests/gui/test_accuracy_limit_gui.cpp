@@ -1,6 +1,7 @@
 // The accuracy limit in the window: joint is chosen like the other estimators, the results
 // table carries the limit and the efficiency of the core's own bound, the error plot draws the
 // limit under the estimators' curves and hides it on request, and Help explains it.
+#include <qwt_scale_map.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -8,7 +9,6 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
-#include <qwt_scale_map.h>
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/presets.h"
@@ -48,11 +48,13 @@ TEST(AccuracyLimitGui, JointIsChosenLikeTheOthersAndTheTableShowsTheLimitAndEffi
   const StudyResult core = run_study(s, {EstimatorKind::Paper, EstimatorKind::Joint});
   const AccuracyBound bound = accuracy_bound(s);
   const QTableWidget* table = w.resultsPanel()->table();
-  const int limit = widgets::ResultsPanel::kLimitColumn, efficiency = widgets::ResultsPanel::kEfficiencyColumn;
+  const int limit = widgets::ResultsPanel::kLimitColumn,
+            efficiency = widgets::ResultsPanel::kEfficiencyColumn;
   EXPECT_EQ(table_value(table, "joint", kChained, "H, µT", 7), core.estimators[1].chained.H.rel_rms_pct);
   EXPECT_EQ(table_value(table, "joint", kChained, "H, µT", limit), bound.rel_pct("H"));
   EXPECT_EQ(table_value(table, "paper", kChained, "a", limit), bound.rel_pct("a"));
-  EXPECT_EQ(table_value(table, "paper", kChained, "a", efficiency), bound.rel_pct("a") / core.estimators[0].chained.a.rel_rms_pct);
+  EXPECT_EQ(table_value(table, "paper", kChained, "a", efficiency),
+            bound.rel_pct("a") / core.estimators[0].chained.a.rel_rms_pct);
   EXPECT_EQ(table_value(table, "joint", kChained, "|(H, Z)|", limit), bound.field_rel_pct);
   // Isolated rows have no limit of their own.
   EXPECT_TRUE(std::isnan(table_value(table, "paper", "stage 3 isolated", "a", limit)));
@@ -81,7 +83,8 @@ TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHides
   const double steps[] = {30, 45, 60, 90};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(limit[i].x(), steps[i]);
-    EXPECT_EQ(limit[i].y(), accuracy_bound(with_number(s, "plan.stage1.alpha_step_deg", steps[i])).rel_pct("H"));
+    EXPECT_EQ(limit[i].y(),
+              accuracy_bound(with_number(s, "plan.stage1.alpha_step_deg", steps[i])).rel_pct("H"));
   }
   // Under every estimator's curve: paper sits above it, joint on it (within Monte Carlo noise).
   const auto paper = plot->curvePoints(EstimatorKind::Paper, "H");
@@ -110,7 +113,8 @@ TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHides
   w.plotPanel()->viewBox()->setCurrentIndex(0);
   const QPoint at_90(static_cast<int>(plot->canvasMap(QwtPlot::xBottom).transform(90)),
                      static_cast<int>(plot->canvasMap(QwtPlot::yLeft).transform(limit[3].y())));
-  EXPECT_TRUE(plot->pointDescription(at_90).contains(QStringLiteral("limit"))) << plot->pointDescription(at_90).toStdString();
+  EXPECT_TRUE(plot->pointDescription(at_90).contains(QStringLiteral("limit")))
+      << plot->pointDescription(at_90).toStdString();
 }
 
 TEST(AccuracyLimitGui, FailedTrialsAreSaidInTheTable) {
@@ -130,9 +134,10 @@ TEST(AccuracyLimitGui, FailedTrialsAreSaidInTheTable) {
   bool said = false;
   for (int r = 0; r < table->rowCount(); ++r)
     if (table->item(r, 0)->text() == QStringLiteral("joint") && table->item(r, 1))
-      said = said || table->item(r, 1)->text().startsWith(QStringLiteral("%1 of 2000 trials failed (%2 did not converge)")
-                                                              .arg(core.estimators[0].failed_trials)
-                                                              .arg(core.estimators[0].unconverged_trials));
+      said = said || table->item(r, 1)->text().startsWith(
+                         QStringLiteral("%1 of 2000 trials failed (%2 did not converge)")
+                             .arg(core.estimators[0].failed_trials)
+                             .arg(core.estimators[0].unconverged_trials));
   EXPECT_TRUE(said);
 }
 

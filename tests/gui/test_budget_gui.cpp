@@ -64,7 +64,8 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
   Scenario s = *find_preset("large-object-paper");
   s.trials = 3000;
   const ErrorBudget core = run_error_budget(s, {EstimatorKind::Paper, EstimatorKind::Joint});
-  EXPECT_TRUE(panel->caption()->text().startsWith(QStringLiteral("Budget of large-object-paper: 3000 trials per source, seed 1, ")))
+  EXPECT_TRUE(panel->caption()->text().startsWith(
+      QStringLiteral("Budget of large-object-paper: 3000 trials per source, seed 1, ")))
       << panel->caption()->text().toStdString();
 
   for (EstimatorKind kind : {EstimatorKind::Paper, EstimatorKind::Joint}) {
@@ -80,7 +81,8 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
       double height = 0;
       for (int s_index = 0; s_index < 4; ++s_index) {
         const double expected = line.share[static_cast<std::size_t>(s_index)] * line.quadrature_pct;
-        EXPECT_DOUBLE_EQ(chart->segments()[q][s_index], std::isfinite(expected) ? expected : 0.0) << line.quantity;
+        EXPECT_DOUBLE_EQ(chart->segments()[q][s_index], std::isfinite(expected) ? expected : 0.0)
+            << line.quantity;
         height += chart->segments()[q][s_index];
       }
       EXPECT_NEAR(height, line.quadrature_pct, 1e-12 * (1 + line.quadrature_pct)) << line.quantity;
@@ -126,7 +128,8 @@ TEST(BudgetTab, ACancelledBudgetIsNotShownAndSaysSo) {
   ASSERT_TRUE(wait_budget_idle(panel, 30000));
   EXPECT_FALSE(panel->budget().has_value());
   EXPECT_TRUE(panel->chart()->quantities().isEmpty());
-  EXPECT_TRUE(panel->caption()->text().startsWith(QStringLiteral("Budget of large-object-paper cancelled after ")))
+  EXPECT_TRUE(
+      panel->caption()->text().startsWith(QStringLiteral("Budget of large-object-paper cancelled after ")))
       << panel->caption()->text().toStdString();
   EXPECT_TRUE(panel->runButton()->isEnabled());
   EXPECT_FALSE(panel->cancelButton()->isEnabled());
@@ -144,7 +147,8 @@ TEST(BudgetTab, AScenarioEditMarksTheBudgetStale) {
   const QVector<double> before = panel->chart()->fullValues();
   type_into(w, "trials", QStringLiteral("1200"));
   EXPECT_TRUE(panel->isStale());
-  EXPECT_TRUE(panel->caption()->text().startsWith(QStringLiteral("Budget of large-object-paper: 1000 trials per source")));
+  EXPECT_TRUE(panel->caption()->text().startsWith(
+      QStringLiteral("Budget of large-object-paper: 1000 trials per source")));
   EXPECT_TRUE(panel->caption()->text().contains(
       QStringLiteral("Budget of large-object-paper — the scenario has changed since; run the budget again.")))
       << panel->caption()->text().toStdString();
@@ -153,5 +157,6 @@ TEST(BudgetTab, AScenarioEditMarksTheBudgetStale) {
   panel->startBudget();
   ASSERT_TRUE(wait_budget_idle(panel));
   EXPECT_FALSE(panel->isStale());
-  EXPECT_TRUE(panel->caption()->text().startsWith(QStringLiteral("Budget of large-object-paper: 1200 trials per source")));
+  EXPECT_TRUE(panel->caption()->text().startsWith(
+      QStringLiteral("Budget of large-object-paper: 1200 trials per source")));
 }

@@ -12,25 +12,25 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
-#include <QMimeData>
-#include <QSettings>
-#include <QUrl>
-#include <QComboBox>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 #include <nlohmann/json.hpp>
 
@@ -38,13 +38,13 @@
 #include "column_scroll_area.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "error_plot.h"
 #include "event_loop_probe.h"
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
 #include "main_window.h"
 #include "nice_range.h"
 #include "opengl_renderer.h"
-#include "error_plot.h"
 #include "plot_panel.h"
 #include "result_model.h"
 #include "results_panel.h"
@@ -73,9 +73,12 @@ TEST(Gui, RunShowsTheCoresNumbersForTheSameSeed) {
   EXPECT_EQ(table_value(table, "paper", chained, "H, µT", 7), core.estimators[0].chained.H.rel_rms_pct);
   EXPECT_EQ(table_value(table, "paper", chained, "H, µT", 4), core.estimators[0].chained.H.mean);
   EXPECT_EQ(table_value(table, "refined", chained, "a", 7), core.estimators[2].chained.a.rel_rms_pct);
-  EXPECT_EQ(table_value(table, "paper-pm", "stage 2 isolated", "aₘ", 8), core.estimators[1].isolated.stage2_a_m.ci95_low_pct);
-  EXPECT_EQ(table_value(table, "paper", chained, "|(H, Z)|", 7), core.estimators[0].chained.field.rel_rms_pct);
-  EXPECT_TRUE(w.resultsPanel()->tableText().contains(QString::number(core.estimators[0].chained.H.rel_rms_pct, 'g', 17)));
+  EXPECT_EQ(table_value(table, "paper-pm", "stage 2 isolated", "aₘ", 8),
+            core.estimators[1].isolated.stage2_a_m.ci95_low_pct);
+  EXPECT_EQ(table_value(table, "paper", chained, "|(H, Z)|", 7),
+            core.estimators[0].chained.field.rel_rms_pct);
+  EXPECT_TRUE(w.resultsPanel()->tableText().contains(
+      QString::number(core.estimators[0].chained.H.rel_rms_pct, 'g', 17)));
 }
 
 TEST(Gui, SweepValuesAreReadBackAsTheyAreTyped) {
@@ -99,7 +102,8 @@ TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
   auto* values = w.findChild<QLineEdit*>(QStringLiteral("sweep-values"));
   values->setText(QStringLiteral("30, 45, 60, 90"));
   std::vector<int> order;
-  QObject::connect(w.controller(), &widgets::RunController::sweepPointReady, [&](int i, const SweepPoint&) { order.push_back(i); });
+  QObject::connect(w.controller(), &widgets::RunController::sweepPointReady,
+                   [&](int i, const SweepPoint&) { order.push_back(i); });
   ASSERT_TRUE(w.runBar()->sweepButton()->isEnabled());
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
@@ -107,12 +111,14 @@ TEST(Gui, SweepCurvesEqualTheCoresSweepAndArriveInOrder) {
 
   Scenario s = *find_preset("small-object-paper");
   s.trials = 3000;
-  const SweepResult core = run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}}, all_estimators());
+  const SweepResult core =
+      run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60, 90}}, {}}, all_estimators());
   const auto curve = w.plotPanel()->plot()->curvePoints(EstimatorKind::Refined, "H");
   ASSERT_EQ(curve.size(), 3);  // 90° is degenerate: marked, not plotted
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(curve[i].x(), core.points[static_cast<std::size_t>(i)].value);
-    EXPECT_EQ(curve[i].y(), core.points[static_cast<std::size_t>(i)].result.estimators[2].chained.H.rel_rms_pct);
+    EXPECT_EQ(curve[i].y(),
+              core.points[static_cast<std::size_t>(i)].result.estimators[2].chained.H.rel_rms_pct);
   }
   const auto bars = w.plotPanel()->plot()->intervalBounds(EstimatorKind::Paper, "a");
   ASSERT_EQ(bars.size(), 3);
@@ -139,7 +145,8 @@ TEST(Plot, BeforeTheFirstSweepAHintShowsNotArbitraryAxes) {
 TEST(Plot, PickerShowsTheNearestPointsValuesWithUnits) {
   Scenario s = *find_preset("small-object-paper");
   s.trials = 3000;
-  const SweepResult sweep = run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60}}, {}}, {EstimatorKind::Paper});
+  const SweepResult sweep =
+      run_sweep(s, {{"plan.stage1.alpha_step_deg", {30, 45, 60}}, {}}, {EstimatorKind::Paper});
   widgets::ErrorPlot plot;
   plot.resize(900, 600);
   plot.show();
@@ -202,7 +209,8 @@ TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {
 /// The nice value of every thread of this process (/proc/self/task/TID/stat, field 19).
 std::map<long, int> thread_nice_values() {
   std::map<long, int> nice;
-  for (const QString& tid : QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+  for (const QString& tid :
+       QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
     QFile stat(QStringLiteral("/proc/self/task/%1/stat").arg(tid));
     if (!stat.open(QIODevice::ReadOnly)) continue;  // the thread has ended
     const QByteArray line = stat.readAll();
@@ -246,14 +254,13 @@ TEST(NiceRange, RoundStepsHoldTheDataWithinTenIntervals) {
   struct Case {
     double lo, hi, want_lo, want_hi, want_step;
   };
-  for (const Case& c : {Case{0.32, 0.94, 0.3, 1.0, 0.1},       // the README's surface
-                        Case{1.2, 8.7, 1, 9, 1},
-                        Case{0.00123, 0.00456, 0.001, 0.005, 0.0005},
-                        Case{3, 97, 0, 100, 10},
-                        Case{-2.5, 7.5, -4, 8, 2},             // 1 per step would need 11 intervals
-                        Case{0.3, 0.9, 0.3, 0.9, 0.1},         // already round: kept
-                        Case{5, 5, 4.5, 5.5, 0.5},             // one value: ± a tenth
-                        Case{0, 0, -1, 1, 1}}) {
+  for (const Case& c :
+       {Case{0.32, 0.94, 0.3, 1.0, 0.1},  // the README's surface
+        Case{1.2, 8.7, 1, 9, 1}, Case{0.00123, 0.00456, 0.001, 0.005, 0.0005}, Case{3, 97, 0, 100, 10},
+        Case{-2.5, 7.5, -4, 8, 2},      // 1 per step would need 11 intervals
+        Case{0.3, 0.9, 0.3, 0.9, 0.1},  // already round: kept
+        Case{5, 5, 4.5, 5.5, 0.5},      // one value: ± a tenth
+        Case{0, 0, -1, 1, 1}}) {
     const widgets::NiceRange r = widgets::nice_range(c.lo, c.hi);
     EXPECT_NEAR(r.lo, c.want_lo, 1e-12) << c.lo << " … " << c.hi;
     EXPECT_NEAR(r.hi, c.want_hi, 1e-12) << c.lo << " … " << c.hi;
@@ -273,11 +280,12 @@ TEST(NiceRange, RoundStepsHoldTheDataWithinTenIntervals) {
 
 TEST(OpenGl, SoftwareRenderersAreToldFromGpus) {
   // GL_RENDERER strings as Mesa, NVIDIA, AMD, Intel and Windows report them.
-  for (const char* cpu : {"llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Mesa X11 swrast", "Software Rasterizer",
-                          "GDI Generic", "Microsoft Basic Render Driver"})
+  for (const char* cpu : {"llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Mesa X11 swrast",
+                          "Software Rasterizer", "GDI Generic", "Microsoft Basic Render Driver"})
     EXPECT_TRUE(widgets::isSoftwareRenderer(QString::fromLatin1(cpu))) << cpu;
-  for (const char* gpu : {"NVIDIA GeForce RTX 3060/PCIe/SSE2", "AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)",
-                          "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "Apple M1", ""})
+  for (const char* gpu :
+       {"NVIDIA GeForce RTX 3060/PCIe/SSE2", "AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)",
+        "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "Apple M1", ""})
     EXPECT_FALSE(widgets::isSoftwareRenderer(QString::fromLatin1(gpu))) << gpu;
 }
 
@@ -311,7 +319,8 @@ TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
   type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("0"));
   EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
   EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
-  EXPECT_EQ(w.model()->fieldError("plan.stage1.alpha_step_deg"), QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"));
+  EXPECT_EQ(w.model()->fieldError("plan.stage1.alpha_step_deg"),
+            QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"));
   bool shown = false;
   for (auto* label : w.findChildren<QLabel*>())
     shown = shown || (label->isVisibleTo(&w) && label->text() == QStringLiteral("must be > 0, got 0"));
@@ -398,7 +407,10 @@ TEST(Gui, DroppingAScenarioFileOpensItAndRemembersIt) {
   QCoreApplication::sendEvent(&w, &drop);
   EXPECT_EQ(w.model()->scenario().name, "dropped");
   EXPECT_EQ(w.model()->scenario().object, ObjectKind::Large);
-  EXPECT_TRUE(QSettings().value(QStringLiteral("recentFiles")).toStringList().contains(QFileInfo(path).absoluteFilePath()));
+  EXPECT_TRUE(QSettings()
+                  .value(QStringLiteral("recentFiles"))
+                  .toStringList()
+                  .contains(QFileInfo(path).absoluteFilePath()));
   // A file that is not a scenario is refused at the door.
   QMimeData text;
   text.setUrls({QUrl::fromLocalFile(dir.filePath(QStringLiteral("notes.txt")))});
@@ -444,7 +456,8 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
   EXPECT_TRUE(has_action(second, QStringLiteral("&Зберегти")));
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустити"));
   EXPECT_EQ(w.sweepPanel()->title(), QStringLiteral("Розгортка"));
-  EXPECT_EQ(w.resultsPanel()->table()->item(0, 1)->text(), QStringLiteral("ланцюжок (весь метод)"));  // shown before the switch
+  EXPECT_EQ(w.resultsPanel()->table()->item(0, 1)->text(),
+            QStringLiteral("ланцюжок (весь метод)"));  // shown before the switch
   switch_to("ru");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Запустить"));
   EXPECT_EQ(w.resultsPanel()->table()->horizontalHeaderItem(0)->text(), QStringLiteral("алгоритм"));

@@ -3,11 +3,11 @@
 // panels, undoably.
 #include <QAction>
 #include <QComboBox>
-#include <QMenu>
-#include <QMenuBar>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -28,7 +28,9 @@ using namespace compensim::gui::testing;
 
 namespace {
 
-widgets::OptimizePanel* panel_of(MainWindow& w) { return w.findChild<widgets::OptimizePanel*>(); }
+widgets::OptimizePanel* panel_of(MainWindow& w) {
+  return w.findChild<widgets::OptimizePanel*>();
+}
 
 bool wait_search(widgets::OptimizePanel* p, int timeout_ms = 60000) {
   if (!p->controller()->isRunning()) return true;
@@ -47,7 +49,8 @@ TEST(OptimizeGui, ToolsMenuOpensAndClosesThePanelWhichStartsClosed) {
   QAction* toggle = p->toggleViewAction();
   bool in_menu = false;
   for (QAction* menu : w.menuBar()->actions())
-    if (menu->menu() && menu->menu()->actions().contains(toggle)) in_menu = menu->text() == QStringLiteral("&Tools");
+    if (menu->menu() && menu->menu()->actions().contains(toggle))
+      in_menu = menu->text() == QStringLiteral("&Tools");
   EXPECT_TRUE(in_menu);
   toggle->trigger();
   EXPECT_TRUE(p->isVisible());
@@ -79,7 +82,8 @@ TEST(OptimizeGui, PlansFoundForAnotherScenarioCannotBeUsed) {
   type_into(w, "errors.gyro_deg", QStringLiteral("0.3"));
   EXPECT_FALSE(p->useButton()->isEnabled());
   EXPECT_FALSE(stale->isHidden());
-  EXPECT_TRUE(stale->text().startsWith(QStringLiteral("These plans were found for small-object-paper"))) << stale->text().toStdString();
+  EXPECT_TRUE(stale->text().startsWith(QStringLiteral("These plans were found for small-object-paper")))
+      << stale->text().toStdString();
   type_into(w, "errors.gyro_deg", QStringLiteral("0.5"));
   EXPECT_TRUE(p->useButton()->isEnabled());  // the same settings again
 
@@ -175,7 +179,7 @@ TEST(OptimizeGui, UseThisPlanChangesThePlanFieldsAndUndoRestoresThem) {
   EXPECT_EQ(after.plan.stage1.object_angle_deg, chosen.stage1.object_angle_deg);
   EXPECT_EQ(after.plan.stage3.j_step_deg, chosen.stage3.j_step_deg);
   EXPECT_EQ(after.plan.stage3.dfm_park_deg, chosen.stage3.dfm_park_deg);
-  EXPECT_EQ(after.trials, 200u);  // only the plan changes
+  EXPECT_EQ(after.trials, 200u);           // only the plan changes
   EXPECT_NE(angle->text(), angle_before);  // the panels show it
   EXPECT_EQ(accuracy_bound(after).field_rel_pct, p->controller()->top().front().objective_pct);
   EXPECT_TRUE(w.model()->isModified());

@@ -2,24 +2,24 @@
 // change (run, sweep, cancel, New, Open, a preset, an edit, a language switch) the table, the
 // plot and the surface show the latest computation and say which one it is, uncomputed sweep
 // points are not passed off as degenerate, and the status texts follow the state.
+#include <qwt_plot_marker.h>
 #include <QAction>
-#include <QDir>
-#include <QFileInfo>
-#include <QScrollBar>
-#include <QWheelEvent>
 #include <QApplication>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
-#include <qwt_plot_marker.h>
+#include <QWheelEvent>
 
 #include "column_scroll_area.h"
 #include "compensim/presets.h"
@@ -107,9 +107,11 @@ TEST(ResultState, RunAfterASweepIsWhatEveryPanelShows) {
   const StudyResult core = run_study(large, all_estimators());
   const auto check_table_shows_the_run = [&](const char* when) {
     const QString caption = caption_of(w.resultsPanel());
-    EXPECT_TRUE(caption.startsWith(QStringLiteral("Run of large-object-paper: 3000 trials, seed 1, "))) << when << ": "
-                                                                                                        << caption.toStdString();
-    EXPECT_FALSE(w.resultsPanel()->findChild<QComboBox*>(QStringLiteral("point"))->isVisibleTo(w.resultsPanel())) << when;
+    EXPECT_TRUE(caption.startsWith(QStringLiteral("Run of large-object-paper: 3000 trials, seed 1, ")))
+        << when << ": " << caption.toStdString();
+    EXPECT_FALSE(
+        w.resultsPanel()->findChild<QComboBox*>(QStringLiteral("point"))->isVisibleTo(w.resultsPanel()))
+        << when;
     EXPECT_EQ(table_value(w.resultsPanel()->table(), "paper", "chained (whole method)", "H, µT", 7),
               core.estimators[0].chained.H.rel_rms_pct)
         << when;
@@ -123,7 +125,8 @@ TEST(ResultState, RunAfterASweepIsWhatEveryPanelShows) {
   EXPECT_TRUE(w.plotPanel()->plot()->curvePoints(EstimatorKind::Paper, "H").isEmpty());
   EXPECT_TRUE(caption_of(w.plotPanel()).startsWith(QStringLiteral("Run of large-object-paper: 3000 trials")))
       << caption_of(w.plotPanel()).toStdString();
-  EXPECT_TRUE(caption_of(w.surfacePanel()).startsWith(QStringLiteral("Run of large-object-paper: 3000 trials")))
+  EXPECT_TRUE(
+      caption_of(w.surfacePanel()).startsWith(QStringLiteral("Run of large-object-paper: 3000 trials")))
       << caption_of(w.surfacePanel()).toStdString();
 
   // A run cancelled right after a sweep: the table shows the cancelled run.
@@ -135,9 +138,10 @@ TEST(ResultState, RunAfterASweepIsWhatEveryPanelShows) {
   ASSERT_TRUE(w.results()->run());
   const StudyResult& cancelled = *w.results()->run();
   EXPECT_TRUE(cancelled.cancelled);
-  EXPECT_TRUE(caption_of(w.resultsPanel())
-                  .startsWith(QStringLiteral("Run of small-object-paper, cancelled: %1 of 500000000 trials, seed 1, ")
-                                  .arg(cancelled.trials_done)))
+  EXPECT_TRUE(
+      caption_of(w.resultsPanel())
+          .startsWith(QStringLiteral("Run of small-object-paper, cancelled: %1 of 500000000 trials, seed 1, ")
+                          .arg(cancelled.trials_done)))
       << caption_of(w.resultsPanel()).toStdString();
   EXPECT_EQ(table_value(w.resultsPanel()->table(), "paper", "chained (whole method)", "H, µT", 7),
             cancelled.estimators[0].chained.H.rel_rms_pct);
@@ -166,8 +170,9 @@ TEST(ResultState, CancelledSweepShowsUncomputedPointsAsNotComputed) {
   ASSERT_LT(computed, 6) << "the cancel came too late to leave a point uncomputed";
 
   const QString caption = caption_of(w.resultsPanel());
-  EXPECT_TRUE(caption.startsWith(QStringLiteral("Sweep of small-object-paper, cancelled: %1 of 6 points computed, 150000 trials each")
-                                     .arg(computed)))
+  EXPECT_TRUE(caption.startsWith(
+      QStringLiteral("Sweep of small-object-paper, cancelled: %1 of 6 points computed, 150000 trials each")
+          .arg(computed)))
       << caption.toStdString();
   EXPECT_EQ(caption_of(w.plotPanel()), caption);
 
@@ -186,7 +191,8 @@ TEST(ResultState, CancelledSweepShowsUncomputedPointsAsNotComputed) {
   point->setCurrentIndex(5);
   const QTableWidget* table = w.resultsPanel()->table();
   ASSERT_EQ(table->rowCount(), 1);
-  EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("not computed: the sweep was cancelled before this point ran"));
+  EXPECT_EQ(table->item(0, 0)->text(),
+            QStringLiteral("not computed: the sweep was cancelled before this point ran"));
   for (int r = 0; r < table->rowCount(); ++r)
     for (int c = 0; c < table->columnCount(); ++c)
       if (table->item(r, c)) {
@@ -206,15 +212,17 @@ TEST(ResultState, NewOpenPresetAndEditsMarkTheResultsStale) {
   ASSERT_TRUE(w.saveTo(path));
   const QString stale = QStringLiteral("Results of mine — the scenario has changed since; run again.");
   const auto stale_everywhere = [&](const QString& note, const char* when) {
-    for (const QWidget* panel : {static_cast<const QWidget*>(w.resultsPanel()), static_cast<const QWidget*>(w.plotPanel()),
-                                 static_cast<const QWidget*>(w.surfacePanel())})
+    for (const QWidget* panel :
+         {static_cast<const QWidget*>(w.resultsPanel()), static_cast<const QWidget*>(w.plotPanel()),
+          static_cast<const QWidget*>(w.surfacePanel())})
       EXPECT_TRUE(caption_of(panel).contains(note)) << when << ": " << caption_of(panel).toStdString();
   };
   const auto fresh_everywhere = [&](const char* when) {
-    for (const QWidget* panel : {static_cast<const QWidget*>(w.resultsPanel()), static_cast<const QWidget*>(w.plotPanel()),
-                                 static_cast<const QWidget*>(w.surfacePanel())})
-      EXPECT_FALSE(caption_of(panel).contains(QStringLiteral("has changed since"))) << when << ": "
-                                                                                    << caption_of(panel).toStdString();
+    for (const QWidget* panel :
+         {static_cast<const QWidget*>(w.resultsPanel()), static_cast<const QWidget*>(w.plotPanel()),
+          static_cast<const QWidget*>(w.surfacePanel())})
+      EXPECT_FALSE(caption_of(panel).contains(QStringLiteral("has changed since")))
+          << when << ": " << caption_of(panel).toStdString();
   };
   w.model()->setField("name", QStringLiteral("\"mine\""));
   type_into(w, "trials", QStringLiteral("2000"));
@@ -223,7 +231,8 @@ TEST(ResultState, NewOpenPresetAndEditsMarkTheResultsStale) {
 
   type_into(w, "trials", QStringLiteral("2500"));  // an edit
   stale_everywhere(stale, "after an edit");
-  EXPECT_TRUE(caption_of(w.resultsPanel()).startsWith(QStringLiteral("Run of mine: 2000 trials")));  // still says what it is
+  EXPECT_TRUE(caption_of(w.resultsPanel())
+                  .startsWith(QStringLiteral("Run of mine: 2000 trials")));  // still says what it is
   click_and_wait(w, w.runBar()->runButton());
   fresh_everywhere("after running again");
 
@@ -233,7 +242,8 @@ TEST(ResultState, NewOpenPresetAndEditsMarkTheResultsStale) {
   fresh_everywhere("after running the preset");
 
   ASSERT_TRUE(w.openFile(path));  // Open
-  stale_everywhere(QStringLiteral("Results of ideal — the scenario has changed since; run again."), "after Open");
+  stale_everywhere(QStringLiteral("Results of ideal — the scenario has changed since; run again."),
+                   "after Open");
   EXPECT_TRUE(w.windowTitle().startsWith(QStringLiteral("mine.json — ")));
   type_into(w, "trials", QStringLiteral("2000"));
   ASSERT_TRUE(w.saveTo(path));
@@ -241,7 +251,9 @@ TEST(ResultState, NewOpenPresetAndEditsMarkTheResultsStale) {
   fresh_everywhere("after running the opened file");
 
   trigger_menu_action(w, QStringLiteral("&New"));  // New
-  stale_everywhere(QStringLiteral("Results of small-object-paper — the scenario has changed since; run again."), "after New");
+  stale_everywhere(
+      QStringLiteral("Results of small-object-paper — the scenario has changed since; run again."),
+      "after New");
   EXPECT_EQ(w.windowTitle(), QStringLiteral("custom — compensim")) << "the old file name stays in the title";
 
   // An edit while a run is under way: the result arrives stale.
@@ -250,7 +262,8 @@ TEST(ResultState, NewOpenPresetAndEditsMarkTheResultsStale) {
   ASSERT_TRUE(w.controller()->isRunning());
   w.model()->setField("seed", QStringLiteral("7"));
   ASSERT_TRUE(wait_idle(w));
-  stale_everywhere(QStringLiteral("Results of custom — the scenario has changed since; run again."), "after an edit mid-run");
+  stale_everywhere(QStringLiteral("Results of custom — the scenario has changed since; run again."),
+                   "after an edit mid-run");
 }
 
 // Defect 4: status texts that outlive their state, and a run bar that jumps.
@@ -266,9 +279,11 @@ TEST(ResultState, StatusTextsFollowTheStateAndTheRunBarStaysPut) {
   // After Cancel, no time left is promised.
   run_and_cancel(w);
   const StudyResult& cancelled = *w.results()->run();
-  EXPECT_EQ(progress->format(), QStringLiteral("%1 / 500000000 trials, cancelled").arg(cancelled.trials_done));
-  EXPECT_EQ(w.statusBar()->currentMessage(),
-            QStringLiteral("Run cancelled: %1 of 500000000 trials in %2 s").arg(cancelled.trials_done).arg(cancelled.elapsed_s, 0, 'f', 2));
+  EXPECT_EQ(progress->format(),
+            QStringLiteral("%1 / 500000000 trials, cancelled").arg(cancelled.trials_done));
+  EXPECT_EQ(w.statusBar()->currentMessage(), QStringLiteral("Run cancelled: %1 of 500000000 trials in %2 s")
+                                                 .arg(cancelled.trials_done)
+                                                 .arg(cancelled.elapsed_s, 0, 'f', 2));
   EXPECT_EQ(w.runBar()->runButton()->mapTo(&w, QPoint(0, 0)), run_at) << "a status message moved the run bar";
 
   // A new sweep does not keep the last sweep's "finished".
@@ -276,11 +291,13 @@ TEST(ResultState, StatusTextsFollowTheStateAndTheRunBarStaysPut) {
   sweep_values(w, QStringLiteral("30, 60"));
   click_and_wait(w, w.runBar()->sweepButton());
   EXPECT_TRUE(w.statusBar()->currentMessage().startsWith(QStringLiteral("Sweep finished: 2 points in ")));
-  EXPECT_TRUE(progress->format().endsWith(QStringLiteral(" trials, done"))) << progress->format().toStdString();
+  EXPECT_TRUE(progress->format().endsWith(QStringLiteral(" trials, done")))
+      << progress->format().toStdString();
   type_into(w, "trials", QStringLiteral("3000000"));
   QSignalSpy started(w.controller(), &widgets::RunController::started);
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
-  EXPECT_FALSE(w.statusBar()->currentMessage().contains(QStringLiteral("finished"))) << w.statusBar()->currentMessage().toStdString();
+  EXPECT_FALSE(w.statusBar()->currentMessage().contains(QStringLiteral("finished")))
+      << w.statusBar()->currentMessage().toStdString();
   QTest::mouseClick(w.runBar()->cancelButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
 
@@ -291,7 +308,8 @@ TEST(ResultState, StatusTextsFollowTheStateAndTheRunBarStaysPut) {
   EXPECT_EQ(progress->format(), QStringLiteral("250 / 1000 випробувань, залишилось 1.5 с"));
   EXPECT_TRUE(w.statusBar()->currentMessage().startsWith(QStringLiteral("Розгортку скасовано: ")))
       << w.statusBar()->currentMessage().toStdString();
-  EXPECT_TRUE(caption_of(w.resultsPanel()).startsWith(QStringLiteral("Розгортку small-object-paper скасовано: ")))
+  EXPECT_TRUE(
+      caption_of(w.resultsPanel()).startsWith(QStringLiteral("Розгортку small-object-paper скасовано: ")))
       << caption_of(w.resultsPanel()).toStdString();
   w.setLanguage(QStringLiteral("en"));
   QCoreApplication::processEvents();
@@ -373,8 +391,8 @@ TEST(Wheel, OverAnUnfocusedFieldItScrollsTheColumnAndLeavesTheValue) {
   ASSERT_GT(bar->maximum(), 0);
   const int scrolled_before = bar->value();
   const QPoint centre = distribution->rect().center();
-  QWheelEvent down(centre, distribution->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
-                   Qt::NoScrollPhase, false);
+  QWheelEvent down(centre, distribution->mapToGlobal(centre), QPoint(), QPoint(0, -120), Qt::NoButton,
+                   Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(distribution, &down);
   EXPECT_EQ(distribution->currentIndex(), before) << "the wheel changed an unfocused combo box";
   EXPECT_GT(bar->value(), scrolled_before) << "the column did not scroll";
@@ -401,7 +419,8 @@ TEST(Confirmations, SaveExportAndCopySayWhatTheyDidAndExportAddsTheExtension) {
   ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("results")), false));
   EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("results.csv"))));
   EXPECT_EQ(w.statusBar()->currentMessage(),
-            QStringLiteral("Results written to %1").arg(QDir::toNativeSeparators(dir.filePath(QStringLiteral("results.csv")))));
+            QStringLiteral("Results written to %1")
+                .arg(QDir::toNativeSeparators(dir.filePath(QStringLiteral("results.csv")))));
   ASSERT_TRUE(w.exportResultsTo(dir.filePath(QStringLiteral("results")), true));
   EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("results.json"))));
   ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("scenario.json"))));
@@ -410,7 +429,8 @@ TEST(Confirmations, SaveExportAndCopySayWhatTheyDidAndExportAddsTheExtension) {
   ASSERT_NE(copy, nullptr);
   QTest::mouseClick(copy, Qt::LeftButton);
   EXPECT_EQ(w.statusBar()->currentMessage(),
-            QStringLiteral("Table copied to the clipboard, tab-separated (rows: %1)").arg(w.resultsPanel()->table()->rowCount()));
+            QStringLiteral("Table copied to the clipboard, tab-separated (rows: %1)")
+                .arg(w.resultsPanel()->table()->rowCount()));
 }
 
 }  // namespace

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   window.show();
 
   model.setField("plan.stage1.alpha_step_deg", QStringLiteral("0"));
-  if (model.fieldError("plan.stage1.alpha_step_deg") != QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"))
+  if (model.fieldError("plan.stage1.alpha_step_deg") !=
+      QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"))
     return fail("the core's validation message did not reach the model");
   model.setField("plan.stage1.alpha_step_deg", QStringLiteral("60"));
   model.setField("trials", QStringLiteral("2000"));
@@ -70,10 +71,12 @@ int main(int argc, char** argv) {
   wait.exec();
   if (!shown) return fail("the run did not finish");
   const StudyResult core = run_study(model.scenario(), all_estimators());
-  if (shown->trials_done != 2000 || shown->estimators[0].chained.H.rel_rms_pct != core.estimators[0].chained.H.rel_rms_pct)
+  if (shown->trials_done != 2000 ||
+      shown->estimators[0].chained.H.rel_rms_pct != core.estimators[0].chained.H.rel_rms_pct)
     return fail("the worker's result differs from the core's");
   if (!results->tableText().contains(QString::number(core.estimators[0].chained.H.rel_rms_pct, 'g', 17)))
     return fail("the results table does not show the core's number");
-  std::printf("qt6_smoke: panels, validation, worker thread and results table work under Qt %s\n", qVersion());
+  std::printf("qt6_smoke: panels, validation, worker thread and results table work under Qt %s\n",
+              qVersion());
   return 0;
 }

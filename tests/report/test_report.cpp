@@ -27,8 +27,8 @@ std::string read(const fs::path& path) {
 }
 
 int run(const std::string& args, const fs::path& stdout_file = "/dev/null") {
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " > " + stdout_file.string() + " 2>" +
-                              (stdout_file.string() + ".err");
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " > " +
+                              stdout_file.string() + " 2>" + (stdout_file.string() + ".err");
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -67,13 +67,17 @@ class Report : public ::testing::TestWithParam<const char*> {
 
 TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
   const std::string preset = GetParam();
-  ASSERT_EQ(run("report " + preset + " --out " + dir_.string() + " --trials 2000 --figure-size 900x560 --quiet"), 0)
+  ASSERT_EQ(
+      run("report " + preset + " --out " + dir_.string() + " --trials 2000 --figure-size 900x560 --quiet"), 0)
       << read(dir_.string() + ".err");
-  for (const char* name : {"report.html", "results.json", "results.csv"}) EXPECT_TRUE(fs::exists(dir_ / name)) << name;
+  for (const char* name : {"report.html", "results.json", "results.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / name)) << name;
 
-  std::vector<std::string> line_figures = {"fig-stage1-alpha-step.png", "fig-stage2-alpha-step.png", "fig-stage3-j-step.png"};
+  std::vector<std::string> line_figures = {"fig-stage1-alpha-step.png", "fig-stage2-alpha-step.png",
+                                           "fig-stage3-j-step.png"};
   if (preset.rfind("large", 0) == 0) line_figures.push_back("fig-dfm-rate-ratio.png");
-  const std::vector<std::string> surfaces = {"surface-stage1-step-gyro-paper.png", "surface-stage1-step-gyro-paper-pm.png",
+  const std::vector<std::string> surfaces = {"surface-stage1-step-gyro-paper.png",
+                                             "surface-stage1-step-gyro-paper-pm.png",
                                              "surface-stage1-step-gyro-refined.png"};
   const std::string html = read(dir_ / "report.html");
   for (const auto& names : {line_figures, surfaces})
@@ -88,7 +92,9 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
     }
   for (const std::string& name : surfaces) {
     // The coloured surface covers a good part of the frame, not just axes and text.
-    EXPECT_GT(pixel_stats(QImage(QString::fromStdString((dir_ / name).string()))).non_background_fraction, 0.12) << name;
+    EXPECT_GT(pixel_stats(QImage(QString::fromStdString((dir_ / name).string()))).non_background_fraction,
+              0.12)
+        << name;
   }
   EXPECT_NE(html.find("2000 trials per point, seed 1"), std::string::npos);
   EXPECT_NE(html.find("estimators paper (solid line, circles)"), std::string::npos);
@@ -97,7 +103,8 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
   // results.json is the run document of `run --json` for the same seed (timing aside).
   const fs::path run_json = dir_.string() + "-run.json";
   ASSERT_EQ(run("run " + preset + " --trials 2000 --json - --quiet", run_json), 0);
-  auto expected = nlohmann::json::parse(read(run_json)), actual = nlohmann::json::parse(read(dir_ / "results.json"));
+  auto expected = nlohmann::json::parse(read(run_json)),
+       actual = nlohmann::json::parse(read(dir_ / "results.json"));
   for (auto* doc : {&expected, &actual}) {
     doc->erase("elapsed_s");
     doc->erase("threads");
@@ -108,13 +115,16 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, Report, ::testing::Values("small-object-paper", "large-object-paper"),
-                         [](const auto& info) { return std::string(info.param) == "small-object-paper" ? "small" : "large"; });
+                         [](const auto& info) {
+                           return std::string(info.param) == "small-object-paper" ? "small" : "large";
+                         });
 
 TEST(ReportOptions, ASweepReplacesTheDefaultStudies) {
   const fs::path dir = fs::temp_directory_path() / "compensim-report-test-sweep";
   fs::remove_all(dir);
   ASSERT_EQ(run("report small-object-paper --out " + dir.string() +
-                " --trials 500 --quiet --param plan.stage1.alpha_step_deg --values 30,60,90 --param2 errors.gyro_deg --values2 0.2,0.4"),
+                " --trials 500 --quiet --param plan.stage1.alpha_step_deg --values 30,60,90 --param2 "
+                "errors.gyro_deg --values2 0.2,0.4"),
             0);
   const auto doc = nlohmann::json::parse(read(dir / "results.json"));
   EXPECT_EQ(doc["schema"], "compensim.sweep/1");
@@ -129,7 +139,9 @@ TEST(ReportOptions, ASweepReplacesTheDefaultStudies) {
 TEST(ReportOptions, UnwritableFolderIsAClearError) {
   const fs::path err = fs::temp_directory_path() / "compensim-report-unwritable";
   EXPECT_EQ(run("report ideal --out /proc/compensim-cannot-be-here --trials 10 --quiet", err), 1);
-  EXPECT_NE(read(err.string() + ".err").find("cannot create the report folder /proc/compensim-cannot-be-here"), std::string::npos);
+  EXPECT_NE(
+      read(err.string() + ".err").find("cannot create the report folder /proc/compensim-cannot-be-here"),
+      std::string::npos);
   EXPECT_EQ(run("report ideal --trials 10 --quiet", err), 2);  // --out missing
   EXPECT_NE(read(err.string() + ".err").find("--out DIR is required"), std::string::npos);
 }
@@ -151,7 +163,8 @@ TEST(ReportOptions, OptimizeAddsABestPlansTable) {
   const std::string html = read(dir / "report.html");
   EXPECT_NE(html.find("<h2>Best plans</h2>"), std::string::npos);
   EXPECT_NE(html.find("(own plan)"), std::string::npos);
-  EXPECT_EQ(run("report small-object-paper --out " + dir.string() + " --readings 20"), 2);  // --readings needs --optimize
+  EXPECT_EQ(run("report small-object-paper --out " + dir.string() + " --readings 20"),
+            2);  // --readings needs --optimize
   fs::remove_all(dir);
 }
 
@@ -178,8 +191,10 @@ TEST(ReportOptions, BudgetAddsTheBudgetFiguresTablesAndDocument) {
   }
   EXPECT_NE(html.find("<th>motion % (share)</th>"), std::string::npos);
   const fs::path budget_json = dir.string() + "-budget.json";
-  ASSERT_EQ(run("budget large-object-paper --trials 500 --estimator paper,joint --json - --quiet", budget_json), 0);
-  auto expected = nlohmann::json::parse(read(budget_json)), actual = nlohmann::json::parse(read(dir / "budget.json"));
+  ASSERT_EQ(
+      run("budget large-object-paper --trials 500 --estimator paper,joint --json - --quiet", budget_json), 0);
+  auto expected = nlohmann::json::parse(read(budget_json)),
+       actual = nlohmann::json::parse(read(dir / "budget.json"));
   for (auto* doc : {&expected, &actual}) {
     doc->erase("elapsed_s");
     doc->erase("threads");

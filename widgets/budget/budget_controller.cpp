@@ -15,19 +15,25 @@ BudgetController::BudgetController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<compensim::ErrorBudget>("compensim::ErrorBudget");
 }
 
-BudgetController::~BudgetController() { worker_.stop(); }
+BudgetController::~BudgetController() {
+  worker_.stop();
+}
 
-void BudgetController::start(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads) {
+void BudgetController::start(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
+                             unsigned threads) {
   // Progress is called from the engine's threads, serialised; emitting is thread-safe, delivery queued.
-  const RunOptions options =
-      throttledRunOptions(threads, worker_.cancelFlag(), [this](std::uint64_t done, std::uint64_t total,
-                                                                double elapsed_s) { emit progress(done, total, elapsed_s); });
+  const RunOptions options = throttledRunOptions(
+      threads, worker_.cancelFlag(), [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
+        emit progress(done, total, elapsed_s);
+      });
   worker_.start(
       this, [this] { emit started(); },
       [this, scenario, kinds, options] { emit finished(run_error_budget(scenario, kinds, options)); },
       [this](const QString& message) { emit failed(message); }, [this] { emit idle(); });
 }
 
-void BudgetController::cancel() { worker_.cancel(); }
+void BudgetController::cancel() {
+  worker_.cancel();
+}
 
 }  // namespace compensim::widgets

@@ -10,8 +10,8 @@
 
 #include <QObject>
 
-#include "background_worker.h"
 #include <QString>
+#include "background_worker.h"
 
 #include "compensim/error_budget.h"
 

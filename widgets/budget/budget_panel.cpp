@@ -17,7 +17,9 @@
 namespace compensim::widgets {
 namespace {
 
-QString seconds(double s) { return QString::number(s, 'f', 2); }
+QString seconds(double s) {
+  return QString::number(s, 'f', 2);
+}
 
 }  // namespace
 
@@ -97,7 +99,9 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
   updateAllowed();
 }
 
-QString BudgetPanel::title() { return tr("Budget"); }
+QString BudgetPanel::title() {
+  return tr("Budget");
+}
 
 void BudgetPanel::startBudget() {
   if (controller_->isRunning() || model_->hasErrors()) return;
@@ -106,7 +110,9 @@ void BudgetPanel::startBudget() {
   controller_->start(model_->scenario(), kinds, monte_carlo_->threads());
 }
 
-void BudgetPanel::cancelBudget() { controller_->cancel(); }
+void BudgetPanel::cancelBudget() {
+  controller_->cancel();
+}
 
 void BudgetPanel::finished(const ErrorBudget& budget) {
   if (budget.cancelled) {
@@ -160,7 +166,8 @@ void BudgetPanel::refreshCaption() {
                .arg(seconds(budget_->elapsed_s));
     if (stale_) note = tr("Budget of %1 — the scenario has changed since; run the budget again.").arg(name);
   } else if (ended_ == Ended::Cancelled) {
-    text = tr("Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its sources "
+    text = tr("Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its "
+              "sources "
               "would not share the same trials.")
                .arg(cancelled_name_)
                .arg(cancelled_done_)
@@ -172,9 +179,10 @@ void BudgetPanel::refreshCaption() {
   }
   caption_->setText(note.isEmpty() ? text : text + QLatin1Char('\n') + note);
   // As the other result captions: stale numbers turn the label amber.
-  caption_->setStyleSheet(note.isEmpty() ? QString()
-                                         : QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px "
-                                                          "solid #e0c36a; padding: 2px 4px; }"));
+  caption_->setStyleSheet(note.isEmpty()
+                              ? QString()
+                              : QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px "
+                                               "solid #e0c36a; padding: 2px 4px; }"));
 }
 
 void BudgetPanel::updateAllowed() {
@@ -185,16 +193,18 @@ void BudgetPanel::updateAllowed() {
 
 void BudgetPanel::retranslate() {
   run_->setText(tr("Run budget"));
-  run_->setToolTip(tr("Runs the Monte Carlo once with all errors and once with each error source alone, with the "
-                      "same seed and trials."));
+  run_->setToolTip(
+      tr("Runs the Monte Carlo once with all errors and once with each error source alone, with the "
+         "same seed and trials."));
   cancel_->setText(tr("Cancel"));
   estimator_label_->setText(tr("Estimator:"));
   show_label_->setText(tr("Show:"));
   monte_carlo_button_->setText(tr("Monte Carlo"));
   bound_button_->setText(tr("Bound"));
-  legend_note_->setText(tr("Each bar stacks the sources' shares of the error, so its height is their quadrature sum; "
-                           "the black tick is the full run with every source on. On a moving carrier, motion is the "
-                           "estimator's model error with every instrument error zero; the bound has no term for it."));
+  legend_note_->setText(
+      tr("Each bar stacks the sources' shares of the error, so its height is their quadrature sum; "
+         "the black tick is the full run with every source on. On a moving carrier, motion is the "
+         "estimator's model error with every instrument error zero; the bound has no term for it."));
   refreshCaption();
 }
 

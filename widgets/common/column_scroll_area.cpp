@@ -21,7 +21,7 @@ void ColumnScrollArea::guardWheels() {
   for (QWidget* field : widget()->findChildren<QWidget*>())
     if (qobject_cast<QComboBox*>(field) || qobject_cast<QAbstractSpinBox*>(field)) {
       field->setFocusPolicy(Qt::StrongFocus);  // no focus from the wheel itself
-      field->installEventFilter(this);          // installed once, however often this runs
+      field->installEventFilter(this);         // installed once, however often this runs
     }
 }
 
@@ -33,7 +33,8 @@ bool ColumnScrollArea::eventFilter(QObject* watched, QEvent* event) {
   }
   // A wheel over a field without focus scrolls the column instead of changing the value.
   // (The area watches its scroll bars too: only the fields are meant here.)
-  if (event->type() == QEvent::Wheel && (qobject_cast<QComboBox*>(watched) || qobject_cast<QAbstractSpinBox*>(watched))) {
+  if (event->type() == QEvent::Wheel &&
+      (qobject_cast<QComboBox*>(watched) || qobject_cast<QAbstractSpinBox*>(watched))) {
     auto* field = static_cast<QWidget*>(watched);
     if (!field->hasFocus()) {
       QCoreApplication::sendEvent(verticalScrollBar(), event);
@@ -45,7 +46,8 @@ bool ColumnScrollArea::eventFilter(QObject* watched, QEvent* event) {
 
 void ColumnScrollArea::fitWidth() {
   // The vertical scroll bar is counted always: the width does not jump when it appears.
-  setMinimumWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth());
+  setMinimumWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +
+                  2 * frameWidth());
 }
 
 }  // namespace compensim::widgets

@@ -21,6 +21,8 @@ void EventLoopProbe::start() {
   timer_.start();
 }
 
-void EventLoopProbe::stop() { timer_.stop(); }
+void EventLoopProbe::stop() {
+  timer_.stop();
+}
 
 }  // namespace compensim::widgets

@@ -24,7 +24,8 @@ void RedrawWhenShown::request() {
 bool RedrawWhenShown::eventFilter(QObject* watched, QEvent* event) {
   // ShowToParent comes whenever the tab widget shows the page, also in a window not yet shown;
   // Show when the page (or its window) appears on screen.
-  if (watched == panel_ && pending_ && (event->type() == QEvent::ShowToParent || event->type() == QEvent::Show)) {
+  if (watched == panel_ && pending_ &&
+      (event->type() == QEvent::ShowToParent || event->type() == QEvent::Show)) {
     pending_ = false;
     redraw_();
   }

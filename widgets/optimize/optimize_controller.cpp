@@ -18,7 +18,9 @@ void OptimizeController::join() {
   if (worker_.joinable()) worker_.join();
 }
 
-void OptimizeController::cancel() { cancel_ = true; }
+void OptimizeController::cancel() {
+  cancel_ = true;
+}
 
 void OptimizeController::start(const Scenario& scenario, const PlanSearchSpec& spec) {
   if (running_) return;

@@ -30,7 +30,10 @@ namespace {
 class UsePlanCommand : public QUndoCommand {
  public:
   UsePlanCommand(ScenarioModel* model, const Plan& plan, const QString& text)
-      : QUndoCommand(text), model_(model), before_(model->scenario()), after_(model->scenario()),
+      : QUndoCommand(text),
+        model_(model),
+        before_(model->scenario()),
+        after_(model->scenario()),
         was_modified_(model->isModified()) {
     after_.plan = plan;
   }
@@ -51,7 +54,8 @@ class UsePlanCommand : public QUndoCommand {
 const char* const kQuantities[] = {"field", "H", "Z", "a", "P", "a_m", "P_m"};
 
 QTableWidgetItem* number_item(double value, int precision) {
-  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision) : QStringLiteral("–"));
+  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision)
+                                                         : QStringLiteral("–"));
   item->setData(Qt::UserRole, value);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
@@ -60,11 +64,25 @@ QTableWidgetItem* number_item(double value, int precision) {
 }  // namespace
 
 OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
-    : QDockWidget(parent), model_(model), controller_(new OptimizeController(this)), undo_(new QUndoStack(this)),
-      budget_kind_(new QComboBox), objective_(new QComboBox), quantity_(new QComboBox), estimator_(new QComboBox),
-      budget_(new QDoubleSpinBox), search_(new QPushButton), cancel_(new QPushButton), use_(new QPushButton),
-      progress_(new QProgressBar), table_(new QTableWidget(0, kColumnCount)), budget_label_(new QLabel),
-      objective_label_(new QLabel), quantity_label_(new QLabel), estimator_label_(new QLabel), status_(new QLabel) {
+    : QDockWidget(parent),
+      model_(model),
+      controller_(new OptimizeController(this)),
+      undo_(new QUndoStack(this)),
+      budget_kind_(new QComboBox),
+      objective_(new QComboBox),
+      quantity_(new QComboBox),
+      estimator_(new QComboBox),
+      budget_(new QDoubleSpinBox),
+      search_(new QPushButton),
+      cancel_(new QPushButton),
+      use_(new QPushButton),
+      progress_(new QProgressBar),
+      table_(new QTableWidget(0, kColumnCount)),
+      budget_label_(new QLabel),
+      objective_label_(new QLabel),
+      quantity_label_(new QLabel),
+      estimator_label_(new QLabel),
+      status_(new QLabel) {
   setObjectName(QStringLiteral("optimize_panel"));
   budget_kind_->addItems({QString(), QString()});
   objective_->addItems({QString(), QString()});
@@ -176,18 +194,21 @@ void OptimizePanel::retranslate() {
   }
   if (const PlanSearchResult* r = controller_->result()) {
     const OwnPlanStanding& own = r->own_plan;
-    QString text = own.rank ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.")
-                                  .arg(own.rank)
-                                  .arg(r->candidates_ranked + 1)
-                                  .arg(own.objective_pct, 0, 'g', 4)
-                                  .arg(own.readings)
-                            : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
+    QString text =
+        own.rank
+            ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.")
+                  .arg(own.rank)
+                  .arg(r->candidates_ranked + 1)
+                  .arg(own.objective_pct, 0, 'g', 4)
+                  .arg(own.readings)
+            : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
     text += QLatin1Char(' ') + tr("%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.")
                                    .arg(r->evaluated)
                                    .arg(r->skipped_degenerate)
                                    .arg(r->skipped_unidentifiable)
                                    .arg(r->elapsed_s, 0, 'f', 2);
-    if (r->cancelled) text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
+    if (r->cancelled)
+      text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);
   }
 }
@@ -199,8 +220,10 @@ void OptimizePanel::changeEvent(QEvent* event) {
 
 void OptimizePanel::startSearch() {
   PlanSearchSpec spec;
-  if (budget_kind_->currentIndex() == 0) spec.budget.readings = static_cast<std::size_t>(std::lround(budget_->value()));
-  else spec.budget.duration_s = budget_->value();
+  if (budget_kind_->currentIndex() == 0)
+    spec.budget.readings = static_cast<std::size_t>(std::lround(budget_->value()));
+  else
+    spec.budget.duration_s = budget_->value();
   spec.objective = objective_->currentIndex() == 0 ? SearchObjective::Bound : SearchObjective::MonteCarlo;
   spec.quantity = quantity_->currentData().toString().toStdString();
   spec.estimator = static_cast<EstimatorKind>(estimator_->currentData().toInt());
@@ -256,10 +279,11 @@ void OptimizePanel::updateAllowed() {
   cancel_->setEnabled(running);
   use_->setEnabled(!running && fits && !table_->selectionModel()->selectedRows().isEmpty());
   stale_->setVisible(!fits);
-  stale_->setText(fits || !searched_ ? QString()
-                                     : tr("These plans were found for %1 with other settings (object, truth, errors or "
-                                          "trials): search again before using one.")
-                                           .arg(QString::fromStdString(searched_->name)));
+  stale_->setText(fits || !searched_
+                      ? QString()
+                      : tr("These plans were found for %1 with other settings (object, truth, errors or "
+                           "trials): search again before using one.")
+                            .arg(QString::fromStdString(searched_->name)));
 }
 
 }  // namespace compensim::widgets

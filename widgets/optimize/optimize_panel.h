@@ -70,8 +70,8 @@ class OptimizePanel : public QDockWidget {
   QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
   QMenu* edit_menu_ = nullptr;
   QAction *undo_action_ = nullptr, *redo_action_ = nullptr;
-  QLabel* stale_ = nullptr;             ///< says when the plans shown belong to other settings
-  std::optional<Scenario> searched_;    ///< the scenario the plans shown were searched for
+  QLabel* stale_ = nullptr;           ///< says when the plans shown belong to other settings
+  std::optional<Scenario> searched_;  ///< the scenario the plans shown were searched for
 };
 
 }  // namespace compensim::widgets

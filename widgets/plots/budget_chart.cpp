@@ -2,9 +2,6 @@
 
 #include <cmath>
 
-#include <QEvent>
-#include <QImage>
-#include <QPainter>
 #include <qwt_column_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_plot_curve.h>
@@ -15,6 +12,9 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_draw.h>
 #include <qwt_symbol.h>
+#include <QEvent>
+#include <QImage>
+#include <QPainter>
 
 namespace compensim::widgets {
 namespace {
@@ -36,10 +36,14 @@ class QuantityScaleDraw : public QwtScaleDraw {
 /// One colour per source, the same on screen and in the report.
 QColor sourceColor(ErrorSource source) {
   switch (source) {
-    case ErrorSource::Magnetometer: return QColor(0x1f, 0x77, 0xb4);
-    case ErrorSource::DfmAngle: return QColor(0xff, 0x7f, 0x0e);
-    case ErrorSource::Gyro: return QColor(0x2c, 0xa0, 0x2c);
-    case ErrorSource::Motion: return QColor(0x94, 0x67, 0xbd);
+    case ErrorSource::Magnetometer:
+      return QColor(0x1f, 0x77, 0xb4);
+    case ErrorSource::DfmAngle:
+      return QColor(0xff, 0x7f, 0x0e);
+    case ErrorSource::Gyro:
+      return QColor(0x2c, 0xa0, 0x2c);
+    case ErrorSource::Motion:
+      return QColor(0x94, 0x67, 0xbd);
   }
   return Qt::gray;
 }
@@ -47,7 +51,10 @@ QColor sourceColor(ErrorSource source) {
 }  // namespace
 
 BudgetChart::BudgetChart(QWidget* parent)
-    : QwtPlot(parent), bars_(new QwtPlotMultiBarChart), full_markers_(new QwtPlotCurve), note_(new QwtPlotTextLabel) {
+    : QwtPlot(parent),
+      bars_(new QwtPlotMultiBarChart),
+      full_markers_(new QwtPlotCurve),
+      note_(new QwtPlotTextLabel) {
   setCanvasBackground(Qt::white);
   insertLegend(new QwtLegend, QwtPlot::RightLegend);
   auto* grid = new QwtPlotGrid;
@@ -71,10 +78,14 @@ BudgetChart::BudgetChart(QWidget* parent)
 
 QString BudgetChart::sourceLabel(ErrorSource source) {
   switch (source) {
-    case ErrorSource::Magnetometer: return tr("magnetometer ΔT");
-    case ErrorSource::DfmAngle: return tr("DFM angle ΔA");
-    case ErrorSource::Gyro: return tr("gyro ΔG");
-    case ErrorSource::Motion: return tr("carrier motion (model error)");
+    case ErrorSource::Magnetometer:
+      return tr("magnetometer ΔT");
+    case ErrorSource::DfmAngle:
+      return tr("DFM angle ΔA");
+    case ErrorSource::Gyro:
+      return tr("gyro ΔG");
+    case ErrorSource::Motion:
+      return tr("carrier motion (model error)");
   }
   return {};
 }
@@ -108,7 +119,8 @@ void BudgetChart::redraw() {
       if (!budget_->bound.unidentifiable.empty())
         note = tr("The plan is unidentifiable, so there is no bound to split by source: %1")
                    .arg(QString::fromStdString(budget_->bound.unidentifiable));
-      else lines = &budget_->bound.lines;
+      else
+        lines = &budget_->bound.lines;
     } else if (const EstimatorBudget* e = budget_->estimator(estimator_)) {
       if (const BudgetView* v = e->view(ResultView::Chained)) lines = &v->lines;
     } else {
@@ -159,7 +171,8 @@ void BudgetChart::redraw() {
   }
   bars_->setBarTitles(titles);
   bars_->legendChanged();  // Qwt does not refresh the legend for new bar titles by itself
-  full_markers_->setTitle(basis_ == BudgetBasis::Bound ? tr("bound, all sources") : tr("full run, all sources"));
+  full_markers_->setTitle(basis_ == BudgetBasis::Bound ? tr("bound, all sources")
+                                                       : tr("full run, all sources"));
   full_markers_->setVisible(lines != nullptr);
 
   QwtText text(note);
@@ -168,11 +181,12 @@ void BudgetChart::redraw() {
   setAxisScaleDraw(QwtPlot::xBottom, new QuantityScaleDraw(quantities_));
   QList<double> ticks;
   for (int i = 0; i < quantities_.size(); ++i) ticks << i;
-  setAxisScaleDiv(QwtPlot::xBottom, QwtScaleDiv(-0.5, std::max(0.5, quantities_.size() - 0.5), QList<double>(),
-                                                QList<double>(), ticks));
+  setAxisScaleDiv(QwtPlot::xBottom, QwtScaleDiv(-0.5, std::max(0.5, quantities_.size() - 0.5),
+                                                QList<double>(), QList<double>(), ticks));
   setAxisAutoScale(QwtPlot::yLeft, true);
   updateAxes();
-  setAxisTitle(QwtPlot::yLeft, basis_ == BudgetBasis::Bound ? tr("bound, relative %") : tr("relative RMS error, %"));
+  setAxisTitle(QwtPlot::yLeft,
+               basis_ == BudgetBasis::Bound ? tr("bound, relative %") : tr("relative RMS error, %"));
   setAxisTitle(QwtPlot::xBottom, tr("quantity (chained: the whole method)"));
   replot();
 }

@@ -7,11 +7,11 @@
 #include <memory>
 #include <optional>
 
+#include <qwt_plot.h>
 #include <QSize>
 #include <QString>
 #include <QStringList>
 #include <QVector>
-#include <qwt_plot.h>
 
 #include "compensim/error_budget.h"
 

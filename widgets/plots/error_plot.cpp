@@ -4,14 +4,10 @@
 #include <cmath>
 #include <set>
 
-#include <QEvent>
-#include <QFileInfo>
-#include <QImage>
-#include <QPainter>
-#include <QStringList>
 #include <qwt_interval_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
+#include <qwt_picker_machine.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
@@ -22,9 +18,13 @@
 #include <qwt_plot_renderer.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
-#include <qwt_picker_machine.h>
 #include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
+#include <QEvent>
+#include <QFileInfo>
+#include <QImage>
+#include <QPainter>
+#include <QStringList>
 
 #include "param_labels.h"
 #include "plot_style.h"
@@ -36,7 +36,8 @@ namespace {
 class PointPicker : public QwtPlotPicker {
  public:
   explicit PointPicker(ErrorPlot* plot)
-      : QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::CrossRubberBand, QwtPicker::AlwaysOn, plot->canvas()),
+      : QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::CrossRubberBand, QwtPicker::AlwaysOn,
+                      plot->canvas()),
         plot_(plot) {
     setStateMachine(new QwtPickerTrackerMachine);
     setTrackerPen(QPen(Qt::black));
@@ -54,7 +55,9 @@ class PointPicker : public QwtPlotPicker {
   const ErrorPlot* plot_;
 };
 
-QString number(double v) { return QString::number(v, 'g', 4); }
+QString number(double v) {
+  return QString::number(v, 'g', 4);
+}
 
 }  // namespace
 
@@ -121,8 +124,9 @@ void ErrorPlot::showEmptyState(bool empty) {
   if (picker_) picker_->setEnabled(!empty);  // no crosshair over the hint
 }
 
-void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
-                         std::size_t points_ready, std::size_t value2_index) {
+void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view,
+                         const std::vector<std::string>& quantities, std::size_t points_ready,
+                         std::size_t value2_index) {
   removeSweepItems();
   // The accuracy limit first, so that it lies under the estimators' curves. It is the limit of
   // the whole method: an isolated stage is fed the truth of the stages before it, so the limit
@@ -154,10 +158,11 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
     // A point degenerate for every estimator is marked once for all.
     for (double x : s.degenerate_x) degenerate.insert(x);
     const QColor colour = quantityColor(s.quantity);
-    auto* curve = new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
+    auto* curve =
+        new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
     curve->setPen(QPen(colour, 1.6, estimatorPenStyle(s.estimator)));
-    curve->setSymbol(new QwtSymbol(static_cast<QwtSymbol::Style>(estimatorSymbolStyle(s.estimator)), QBrush(colour),
-                                   QPen(colour), QSize(7, 7)));
+    curve->setSymbol(new QwtSymbol(static_cast<QwtSymbol::Style>(estimatorSymbolStyle(s.estimator)),
+                                   QBrush(colour), QPen(colour), QSize(7, 7)));
     curve->setRenderHint(QwtPlotItem::RenderAntialiased);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol);
@@ -185,13 +190,15 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view, const std::v
   }
   // The points a cancelled sweep did not finish are the same for every series.
   if (!all.empty())
-    for (double x : all.front().not_computed_x) not_computed_markers_.push_back(addMarker(x, tr("not computed"), Qt::DotLine));
+    for (double x : all.front().not_computed_x)
+      not_computed_markers_.push_back(addMarker(x, tr("not computed"), Qt::DotLine));
   // The x range covers every swept value, degenerate ones included, so their markers show.
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
   x_range_.reset();
   for (std::size_t i = 0; i < std::min(points_ready, sweep.points.size()); i += inner) {
     const double x = sweep.points[i].value;
-    x_range_ = x_range_ ? std::make_pair(std::min(x_range_->first, x), std::max(x_range_->second, x)) : std::make_pair(x, x);
+    x_range_ = x_range_ ? std::make_pair(std::min(x_range_->first, x), std::max(x_range_->second, x))
+                        : std::make_pair(x, x);
   }
   x_label_ = fieldLabel(sweep.spec.first.path);
   const FieldLabel& x = x_label_;
@@ -222,23 +229,29 @@ QwtPlotMarker* ErrorPlot::addMarker(double x, const QString& text, Qt::PenStyle 
 
 void ErrorPlot::setLogScale(bool on) {
   log_scale_ = on;
-  if (on) setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
-  else setAxisScaleEngine(QwtPlot::yLeft, new QwtLinearScaleEngine);
+  if (on)
+    setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
+  else
+    setAxisScaleEngine(QwtPlot::yLeft, new QwtLinearScaleEngine);
   updateAxes();
 }
 
 void ErrorPlot::setLogX(bool on) {
   log_x_ = on;
-  if (on) setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
-  else setAxisScaleEngine(QwtPlot::xBottom, new QwtLinearScaleEngine);
+  if (on)
+    setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
+  else
+    setAxisScaleEngine(QwtPlot::xBottom, new QwtLinearScaleEngine);
   updateAxes();
 }
 
 void ErrorPlot::updateAxes() {
   if (x_range_ && x_range_->second > x_range_->first && !(log_x_ && x_range_->first <= 0)) {
     const double lo = x_range_->first, hi = x_range_->second;
-    if (log_x_) setAxisScale(QwtPlot::xBottom, lo / 1.15, hi * 1.15);
-    else setAxisScale(QwtPlot::xBottom, lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo));
+    if (log_x_)
+      setAxisScale(QwtPlot::xBottom, lo / 1.15, hi * 1.15);
+    else
+      setAxisScale(QwtPlot::xBottom, lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo));
   } else {
     setAxisAutoScale(QwtPlot::xBottom);
   }
@@ -317,7 +330,8 @@ QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
   for (const auto& c : curves_)
     if (c.curve->isVisible() && c.quantity == nearest->quantity)
       for (size_t i = 0; i < c.curve->dataSize(); ++i)
-        if (c.curve->sample(static_cast<int>(i)) == p) estimators << QString::fromLatin1(to_string(c.estimator));
+        if (c.curve->sample(static_cast<int>(i)) == p)
+          estimators << QString::fromLatin1(to_string(c.estimator));
   return tr("%1 — %2\n%3 = %4\nRMS error %5 % (95 % CI %6…%7 %)")
       .arg(quantityLabel(nearest->quantity), estimators.join(QStringLiteral(", ")), x_label_.name,
            x_label_.valueText(number(p.x())), number(p.y()), number(ci.interval.minValue()),
@@ -351,7 +365,9 @@ QVector<QPointF> ErrorPlot::boundPoints(const std::string& quantity) const {
   return out;
 }
 
-void ErrorPlot::setBoundVisible(bool on) { bound_visible_ = on; }
+void ErrorPlot::setBoundVisible(bool on) {
+  bound_visible_ = on;
+}
 
 QVector<double> ErrorPlot::degenerateMarkers() const {
   QVector<double> out;
@@ -373,7 +389,8 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
   if (suffix == QLatin1String("svg") || suffix == QLatin1String("pdf")) {
     const double dpi = 96.0;  // size_px at 96 dpi, in millimetres
     renderer.renderDocument(const_cast<ErrorPlot*>(this), path, suffix,
-                            QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi), static_cast<int>(dpi));
+                            QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
+                            static_cast<int>(dpi));
     return QFileInfo::exists(path);
   }
   QImage image(size_px, QImage::Format_ARGB32);

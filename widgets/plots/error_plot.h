@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <qwt_plot.h>
 #include <QPointF>
 #include <QVector>
-#include <qwt_plot.h>
 
 #include "compensim/sweep.h"
 #include "param_labels.h"

@@ -31,9 +31,13 @@ Step nice_step_at_least(double x) {
 
 }  // namespace
 
-int NiceRange::intervals() const { return static_cast<int>(std::lround((hi - lo) / step)); }
+int NiceRange::intervals() const {
+  return static_cast<int>(std::lround((hi - lo) / step));
+}
 
-int NiceRange::decimals() const { return std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))); }
+int NiceRange::decimals() const {
+  return std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+}
 
 NiceRange nice_range(double lo, double hi, int max_intervals) {
   if (!(hi > lo)) {
@@ -43,7 +47,8 @@ NiceRange nice_range(double lo, double hi, int max_intervals) {
   }
   // Steps from span / max_intervals upwards: whole-step rounding can add one interval at each
   // end, so take the next step when it does not fit.
-  for (Step step = nice_step_at_least((hi - lo) / max_intervals);; step = nice_step_at_least(step.times(1.5))) {
+  for (Step step = nice_step_at_least((hi - lo) / max_intervals);;
+       step = nice_step_at_least(step.times(1.5))) {
     // A tolerance of 1e-9 steps keeps 0.3 / 0.1 = 2.9999999999999996 from becoming 2 steps.
     const double k_lo = std::floor(lo / step.times(1) + 1e-9);
     const double k_hi = std::ceil(hi / step.times(1) - 1e-9);

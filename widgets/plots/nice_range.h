@@ -6,10 +6,10 @@
 namespace compensim::widgets {
 
 struct NiceRange {
-  double lo, hi;  ///< lo ≤ every value ≤ hi (to 1e-9 of a step), both whole multiples of step
-  double step;    ///< 1, 2 or 5 × 10ⁿ
+  double lo, hi;          ///< lo ≤ every value ≤ hi (to 1e-9 of a step), both whole multiples of step
+  double step;            ///< 1, 2 or 5 × 10ⁿ
   int intervals() const;  ///< (hi − lo) / step, rounded
-  int decimals() const;   ///< decimals that print every multiple of step exactly: 0.1 → 1, 0.0005 → 4, 20 → 0
+  int decimals() const;  ///< decimals that print every multiple of step exactly: 0.1 → 1, 0.0005 → 4, 20 → 0
 };
 
 /// The smallest range of whole steps holding [lo, hi], with the step the smallest of 1, 2, 5 × 10ⁿ

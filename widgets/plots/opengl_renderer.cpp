@@ -19,9 +19,9 @@ QString defaultOpenGLRenderer() {
 }
 
 bool isSoftwareRenderer(const QString& renderer) {
-  static const QStringList kSoftware = {QStringLiteral("llvmpipe"), QStringLiteral("softpipe"), QStringLiteral("swrast"),
-                                        QStringLiteral("Software Rasterizer"), QStringLiteral("GDI Generic"),
-                                        QStringLiteral("Basic Render Driver")};
+  static const QStringList kSoftware = {QStringLiteral("llvmpipe"),    QStringLiteral("softpipe"),
+                                        QStringLiteral("swrast"),      QStringLiteral("Software Rasterizer"),
+                                        QStringLiteral("GDI Generic"), QStringLiteral("Basic Render Driver")};
   for (const QString& s : kSoftware)
     if (renderer.contains(s, Qt::CaseInsensitive)) return true;
   return false;

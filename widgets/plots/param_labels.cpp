@@ -5,7 +5,9 @@
 namespace compensim::widgets {
 namespace {
 
-QString translated(const char* text) { return QCoreApplication::translate("compensim::FieldLabels", text); }
+QString translated(const char* text) {
+  return QCoreApplication::translate("compensim::FieldLabels", text);
+}
 
 QString unitFromSuffix(const std::string& path) {
   const auto ends = [&](const char* suffix) {
@@ -50,7 +52,8 @@ FieldLabel fieldLabel(const std::string& path) {
       {"plan.stage3.j_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j step")},
       {"plan.stage3.dfm_park_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM park angle")},
       {"plan.motion.object_rate_deg_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier rate ω")},
-      {"plan.motion.dfm_to_object_rate_ratio", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM-to-carrier rate ratio")},
+      {"plan.motion.dfm_to_object_rate_ratio",
+       QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM-to-carrier rate ratio")},
       {"plan.motion.roll_amplitude_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll amplitude")},
       {"plan.motion.roll_period_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll period")},
       {"trials", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials")},
@@ -82,35 +85,46 @@ QString boundExplanation() {
       "compensim::FieldLabels",
       "The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach "
       "with these instruments and this measurement plan. It is computed from the model itself, not by Monte "
-      "Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all "
-      "the information in the readings.\n\nWith gaussian errors it is a true lower bound. With uniform errors "
-      "it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: "
+      "Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses "
+      "all "
+      "the information in the readings.\n\nWith gaussian errors it is a true lower bound. With uniform "
+      "errors "
+      "it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict "
+      "limit: "
       "an estimator may then come slightly below it.\n\nIn an isolated stage view the curve is the limit of "
       "the whole method, for reference: a stage fed the truth of the stages before it may go below it.");
 }
 
 QString estimatorSummary(EstimatorKind kind) {
   switch (kind) {
-    case EstimatorKind::Paper: return QCoreApplication::translate("compensim::FieldLabels", "The paper's three-stage algorithm, literally");
+    case EstimatorKind::Paper:
+      return QCoreApplication::translate("compensim::FieldLabels",
+                                         "The paper's three-stage algorithm, literally");
     case EstimatorKind::PaperPm:
-      return QCoreApplication::translate("compensim::FieldLabels", "The paper's variant: Pₘ from the 0° and 180° outputs");
+      return QCoreApplication::translate("compensim::FieldLabels",
+                                         "The paper's variant: Pₘ from the 0° and 180° outputs");
     case EstimatorKind::Refined:
-      return QCoreApplication::translate("compensim::FieldLabels", "Same readings, better algebra, stage by stage");
+      return QCoreApplication::translate("compensim::FieldLabels",
+                                         "Same readings, better algebra, stage by stage");
     case EstimatorKind::Joint:
-      return QCoreApplication::translate(
-          "compensim::FieldLabels",
-          "All readings of all stages at once, with the angle errors' correlations taken into account; it reaches "
-          "the accuracy limit. No isolated stage results.");
+      return QCoreApplication::translate("compensim::FieldLabels",
+                                         "All readings of all stages at once, with the angle errors' "
+                                         "correlations taken into account; it reaches "
+                                         "the accuracy limit. No isolated stage results.");
   }
   return {};
 }
 
 QString viewLabel(ResultView view) {
   switch (view) {
-    case ResultView::Chained: return QCoreApplication::translate("compensim::FieldLabels", "chained (whole method)");
-    case ResultView::Stage1: return QCoreApplication::translate("compensim::FieldLabels", "stage 1 isolated");
-    case ResultView::Stage2: return QCoreApplication::translate("compensim::FieldLabels", "stage 2 isolated");
-    case ResultView::Stage3: return QCoreApplication::translate("compensim::FieldLabels", "stage 3 isolated");
+    case ResultView::Chained:
+      return QCoreApplication::translate("compensim::FieldLabels", "chained (whole method)");
+    case ResultView::Stage1:
+      return QCoreApplication::translate("compensim::FieldLabels", "stage 1 isolated");
+    case ResultView::Stage2:
+      return QCoreApplication::translate("compensim::FieldLabels", "stage 2 isolated");
+    case ResultView::Stage3:
+      return QCoreApplication::translate("compensim::FieldLabels", "stage 3 isolated");
   }
   return {};
 }

@@ -15,7 +15,9 @@ struct FieldLabel {
   QString unit;  ///< e.g. "°"; empty for a dimensionless field
   QString withUnit() const { return unit.isEmpty() ? name : name + QStringLiteral(", ") + unit; }
   /// `value` followed by the unit, e.g. "45 °"; the value alone for a dimensionless field.
-  QString valueText(const QString& value) const { return unit.isEmpty() ? value : value + QLatin1Char(' ') + unit; }
+  QString valueText(const QString& value) const {
+    return unit.isEmpty() ? value : value + QLatin1Char(' ') + unit;
+  }
   /// e.g. "Stage-1 α step = 45 °".
   QString withValue(const QString& value) const { return name + QStringLiteral(" = ") + valueText(value); }
 };

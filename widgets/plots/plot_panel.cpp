@@ -20,9 +20,17 @@
 namespace compensim::widgets {
 
 PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
-    : QWidget(parent), results_(results), caption_(new ResultCaption),
-      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })), plot_(new ErrorPlot), view_(new QComboBox), slice_(new QComboBox), log_(new QCheckBox),
-      limit_(new QCheckBox), save_(new QPushButton), quantity_row_(new QHBoxLayout) {
+    : QWidget(parent),
+      results_(results),
+      caption_(new ResultCaption),
+      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })),
+      plot_(new ErrorPlot),
+      view_(new QComboBox),
+      slice_(new QComboBox),
+      log_(new QCheckBox),
+      limit_(new QCheckBox),
+      save_(new QPushButton),
+      quantity_row_(new QHBoxLayout) {
   auto* column = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
   controls->addWidget(view_);
@@ -60,9 +68,10 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
     redraw();
   });
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save plot"), QString(),
-                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
-    if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save plot"), tr("Cannot write %1").arg(path));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save plot"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (!path.isEmpty() && !saveTo(path))
+      QMessageBox::warning(this, tr("Save plot"), tr("Cannot write %1").arg(path));
   });
   connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
@@ -116,25 +125,30 @@ void PlotPanel::redraw() {
   std::vector<std::string> quantities;
   for (const auto& [q, box] : quantity_boxes_)
     if (box->isChecked()) quantities.push_back(q);
-  plot_->setSweep(*sweep, static_cast<ResultView>(view_->currentData().toInt()), quantities, results_->pointsArrived(),
-                  static_cast<std::size_t>(std::max(0, slice_->currentIndex())));
+  plot_->setSweep(*sweep, static_cast<ResultView>(view_->currentData().toInt()), quantities,
+                  results_->pointsArrived(), static_cast<std::size_t>(std::max(0, slice_->currentIndex())));
 }
 
 QString PlotPanel::hintText() const {
-  return tr("No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
-            "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
-            "study, and the error of each quantity appears here against that parameter.");
+  return tr(
+      "No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
+      "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
+      "study, and the error of each quantity appears here against that parameter.");
 }
 
 QString PlotPanel::runText() const {
-  return tr("The latest computation is a single run: its numbers are in the Results table.\n\n"
-            "Press Sweep to plot the error against a parameter here.");
+  return tr(
+      "The latest computation is a single run: its numbers are in the Results table.\n\n"
+      "Press Sweep to plot the error against a parameter here.");
 }
 
-bool PlotPanel::saveTo(const QString& path) const { return plot_->exportTo(path, plot_->size().expandedTo({900, 560})); }
+bool PlotPanel::saveTo(const QString& path) const {
+  return plot_->exportTo(path, plot_->size().expandedTo({900, 560}));
+}
 
 void PlotPanel::retranslate() {
-  for (int i = 0; i < view_->count(); ++i) view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
+  for (int i = 0; i < view_->count(); ++i)
+    view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
   log_->setText(tr("log y"));
   limit_->setText(tr("limit"));
   limit_->setToolTip(boundExplanation());

@@ -17,20 +17,28 @@ QColor quantityColor(const std::string& q) {
 
 Qt::PenStyle estimatorPenStyle(EstimatorKind kind) {
   switch (kind) {
-    case EstimatorKind::Paper: return Qt::SolidLine;
-    case EstimatorKind::PaperPm: return Qt::DashLine;
-    case EstimatorKind::Refined: return Qt::DotLine;
-    case EstimatorKind::Joint: return Qt::DashDotLine;
+    case EstimatorKind::Paper:
+      return Qt::SolidLine;
+    case EstimatorKind::PaperPm:
+      return Qt::DashLine;
+    case EstimatorKind::Refined:
+      return Qt::DotLine;
+    case EstimatorKind::Joint:
+      return Qt::DashDotLine;
   }
   return Qt::SolidLine;
 }
 
 int estimatorSymbolStyle(EstimatorKind kind) {
   switch (kind) {
-    case EstimatorKind::Paper: return QwtSymbol::Ellipse;
-    case EstimatorKind::PaperPm: return QwtSymbol::Rect;
-    case EstimatorKind::Refined: return QwtSymbol::Triangle;
-    case EstimatorKind::Joint: return QwtSymbol::Diamond;
+    case EstimatorKind::Paper:
+      return QwtSymbol::Ellipse;
+    case EstimatorKind::PaperPm:
+      return QwtSymbol::Rect;
+    case EstimatorKind::Refined:
+      return QwtSymbol::Triangle;
+    case EstimatorKind::Joint:
+      return QwtSymbol::Diamond;
   }
   return QwtSymbol::Ellipse;
 }
@@ -43,10 +51,14 @@ QPen boundPen(const std::string& quantity) {
 
 const char* estimatorStyleDescription(EstimatorKind kind) {
   switch (kind) {
-    case EstimatorKind::Paper: return "solid line, circles";
-    case EstimatorKind::PaperPm: return "dashed line, squares";
-    case EstimatorKind::Refined: return "dotted line, triangles";
-    case EstimatorKind::Joint: return "dash-dot line, diamonds";
+    case EstimatorKind::Paper:
+      return "solid line, circles";
+    case EstimatorKind::PaperPm:
+      return "dashed line, squares";
+    case EstimatorKind::Refined:
+      return "dotted line, triangles";
+    case EstimatorKind::Joint:
+      return "dash-dot line, diamonds";
   }
   return "";
 }

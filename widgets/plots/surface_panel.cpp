@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QEvent>
@@ -11,10 +15,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkNew.h>
-#include <vtkRenderer.h>
 
 #include "opengl_renderer.h"
 #include "param_labels.h"
@@ -25,9 +25,15 @@
 namespace compensim::widgets {
 
 SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
-    : QWidget(parent), results_(results), caption_(new ResultCaption),
-      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })), column_(new QVBoxLayout(this)), estimator_(new QComboBox), quantity_(new QComboBox),
-      save_(new QPushButton), hint_(new QLabel) {
+    : QWidget(parent),
+      results_(results),
+      caption_(new ResultCaption),
+      redraw_(new RedrawWhenShown(this, [this] { showLatest(); })),
+      column_(new QVBoxLayout(this)),
+      estimator_(new QComboBox),
+      quantity_(new QComboBox),
+      save_(new QPushButton),
+      hint_(new QLabel) {
   auto* controls = new QHBoxLayout;
   controls->addWidget(estimator_);
   controls->addWidget(quantity_);
@@ -39,16 +45,20 @@ SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
   hint_->setAlignment(Qt::AlignCenter);
   hint_->setWordWrap(true);
   column_->addWidget(hint_, 1);
-  for (EstimatorKind k : all_estimators()) estimator_->addItem(QString::fromLatin1(to_string(k)), static_cast<int>(k));
-  for (const std::string& q : view_quantities(ResultView::Chained)) quantity_->addItem(quantityLabel(q), QString::fromStdString(q));
+  for (EstimatorKind k : all_estimators())
+    estimator_->addItem(QString::fromLatin1(to_string(k)), static_cast<int>(k));
+  for (const std::string& q : view_quantities(ResultView::Chained))
+    quantity_->addItem(quantityLabel(q), QString::fromStdString(q));
   quantity_->setCurrentIndex(quantity_->findData(QStringLiteral("field")));
   pending_render_.setSingleShot(true);
   connect(&pending_render_, &QTimer::timeout, this, &SurfacePanel::redraw);
   connect(estimator_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
   connect(quantity_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save 3-D view"), QString(), tr("PNG image (*.png)"));
-    if (!path.isEmpty() && !saveTo(path)) QMessageBox::warning(this, tr("Save 3-D view"), tr("Cannot write %1").arg(path));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save 3-D view"), QString(), tr("PNG image (*.png)"));
+    if (!path.isEmpty() && !saveTo(path))
+      QMessageBox::warning(this, tr("Save 3-D view"), tr("Cannot write %1").arg(path));
   });
   connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
@@ -103,8 +113,10 @@ void SurfacePanel::showLatest() {
   // Always through the timer, even for the last point: the render then runs as a timer event of
   // its own, not chained behind the queued events it arrived with (the event loop breathes).
   const bool complete = results_->pointsArrived() >= sweep->points.size();
-  const qint64 wait_ms = complete || !since_render_.isValid() ? 0 : kStreamingRenderInterval_ms - since_render_.elapsed();
-  if (complete || !pending_render_.isActive()) pending_render_.start(static_cast<int>(std::max<qint64>(0, wait_ms)));
+  const qint64 wait_ms =
+      complete || !since_render_.isValid() ? 0 : kStreamingRenderInterval_ms - since_render_.elapsed();
+  if (complete || !pending_render_.isActive())
+    pending_render_.start(static_cast<int>(std::max<qint64>(0, wait_ms)));
 }
 
 void SurfacePanel::redraw() {
@@ -114,8 +126,8 @@ void SurfacePanel::redraw() {
   SweepResult shown = *sweep;
   shown.points.resize(std::min(results_->pointsArrived(), shown.points.size()));  // only what has arrived
   const std::string q = quantity_->currentData().toString().toStdString();
-  if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()), ResultView::Chained, q,
-                      titles(shown.spec)) == 0)
+  if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()),
+                      ResultView::Chained, q, titles(shown.spec)) == 0)
     scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
   // Render now, compose a moment later: with updates held off, the frame waits for a 0 ms
   // timer, so the event loop handles input (and anything due) between the two. Each takes

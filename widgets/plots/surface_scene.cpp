@@ -27,7 +27,9 @@
 namespace compensim::widgets {
 namespace {
 
-double normalise(double v, double lo, double hi) { return hi > lo ? (v - lo) / (hi - lo) : 0.5; }
+double normalise(double v, double lo, double hi) {
+  return hi > lo ? (v - lo) / (hi - lo) : 0.5;
+}
 
 /// VTK's embedded fonts are Latin-only: α, Δ and ° need a system font (fonts-dejavu-core).
 void use_unicode_font(vtkTextProperty* text) {
@@ -80,8 +82,9 @@ SurfaceScene::SurfaceScene()
   axes_->SetXLabelFormat("%-#6.3g");
   axes_->SetYLabelFormat("%-#6.3g");
   axes_->SetZLabelFormat("%-#6.3g");
-  for (auto* p : {axes_->GetXAxesLinesProperty(), axes_->GetYAxesLinesProperty(), axes_->GetZAxesLinesProperty(),
-                  axes_->GetXAxesGridlinesProperty(), axes_->GetYAxesGridlinesProperty(), axes_->GetZAxesGridlinesProperty()})
+  for (auto* p : {axes_->GetXAxesLinesProperty(), axes_->GetYAxesLinesProperty(),
+                  axes_->GetZAxesLinesProperty(), axes_->GetXAxesGridlinesProperty(),
+                  axes_->GetYAxesGridlinesProperty(), axes_->GetZAxesGridlinesProperty()})
     p->SetColor(0.45, 0.45, 0.45);
 
   bar_->SetLookupTable(lut_);
@@ -101,7 +104,8 @@ SurfaceScene::SurfaceScene()
   renderer_->AddActor(actor_);
   renderer_->AddActor(axes_);
   renderer_->AddActor2D(bar_);
-  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+  for (vtkProp* prop :
+       {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
     prop->SetVisibility(false);
 }
 
@@ -113,7 +117,8 @@ std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estim
   std::vector<double> z(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < std::min(sweep.points.size(), z.size()); ++i) {
     const PointState state = point_state(sweep.points[i]);
-    if (state == PointState::Partial || state == PointState::NotComputed) continue;  // a hole: no result of the plan
+    if (state == PointState::Partial || state == PointState::NotComputed)
+      continue;  // a hole: no result of the plan
     for (const auto& r : sweep.points[i].result.estimators)
       if (r.kind == estimator)
         if (auto e = error_summary(r, view, quantity)) z[i] = e->rel_rms_pct;
@@ -123,12 +128,12 @@ std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estim
 
 void SurfaceScene::setFlatGrid(const SweepSpec& spec, const SurfaceTitles& titles) {
   if (!spec.second) return;
-  build(spec.first.values, spec.second->values, std::vector<double>(spec.first.values.size() * spec.second->values.size(), 0.0),
-        titles);
+  build(spec.first.values, spec.second->values,
+        std::vector<double>(spec.first.values.size() * spec.second->values.size(), 0.0), titles);
 }
 
-std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
-                                const SurfaceTitles& titles) {
+std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys,
+                                const std::vector<double>& z, const SurfaceTitles& titles) {
   const std::size_t nx = xs.size(), ny = ys.size();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   std::size_t finite = 0;
@@ -138,7 +143,8 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
       z_hi = std::max(z_hi, v);
       ++finite;
     }
-  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+  for (vtkProp* prop :
+       {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
     prop->SetVisibility(finite > 0);
   if (finite == 0) return 0;
   const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
@@ -162,8 +168,8 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   const auto id = [ny](std::size_t i, std::size_t j) { return static_cast<vtkIdType>(i * ny + j); };
   for (std::size_t i = 0; i + 1 < nx; ++i)
     for (std::size_t j = 0; j + 1 < ny; ++j) {
-      if (!(std::isfinite(z[i * ny + j]) && std::isfinite(z[(i + 1) * ny + j]) && std::isfinite(z[i * ny + j + 1]) &&
-            std::isfinite(z[(i + 1) * ny + j + 1])))
+      if (!(std::isfinite(z[i * ny + j]) && std::isfinite(z[(i + 1) * ny + j]) &&
+            std::isfinite(z[i * ny + j + 1]) && std::isfinite(z[(i + 1) * ny + j + 1])))
         continue;  // a degenerate or failed corner: a hole, not a number
       const vtkIdType quad[4] = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
       cells->InsertNextCell(4, quad);
@@ -198,7 +204,11 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   return finite;
 }
 
-vtkRenderer* SurfaceScene::renderer() const { return renderer_; }
-vtkPolyData* SurfaceScene::surface() const { return surface_; }
+vtkRenderer* SurfaceScene::renderer() const {
+  return renderer_;
+}
+vtkPolyData* SurfaceScene::surface() const {
+  return surface_;
+}
 
 }  // namespace compensim::widgets

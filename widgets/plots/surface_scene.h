@@ -47,8 +47,8 @@ class SurfaceScene {
 
  private:
   /// Builds the scene over xs × ys with z[i·ny + j] (NaN: no value); false when none is finite.
-  std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& z,
-                    const SurfaceTitles& titles);
+  std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys,
+                    const std::vector<double>& z, const SurfaceTitles& titles);
 
   // Created once and updated in place: re-creating the axes and the scalar bar would lay out
   // and rasterise their text again at every redraw, and reset the user's camera.

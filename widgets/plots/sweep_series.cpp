@@ -11,8 +11,9 @@ PointState point_state(const SweepPoint& point) {
   return point.result.trials_done > 0 ? PointState::Partial : PointState::NotComputed;
 }
 
-std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
-                                 std::size_t points_ready, std::size_t value2_index) {
+std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view,
+                                 const std::vector<std::string>& quantities, std::size_t points_ready,
+                                 std::size_t value2_index) {
   std::vector<Series> series;
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
   // The estimator list is the same at every point; take it from the first point that ran.
@@ -41,14 +42,18 @@ std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, cons
       std::optional<ErrorSummary> e;
       for (const auto& r : p.result.estimators)
         if (r.kind == s.estimator) e = error_summary(r, view, s.quantity);
-      if (e && std::isfinite(e->rel_rms_pct)) s.points.push_back({p.value, e->rel_rms_pct, e->ci95_low_pct, e->ci95_high_pct});
-      else s.degenerate_x.push_back(p.value);
+      if (e && std::isfinite(e->rel_rms_pct))
+        s.points.push_back({p.value, e->rel_rms_pct, e->ci95_low_pct, e->ci95_high_pct});
+      else
+        s.degenerate_x.push_back(p.value);
     }
   }
   return series;
 }
 
-bool has_bound(const std::string& quantity) { return is_bounded_quantity(quantity); }
+bool has_bound(const std::string& quantity) {
+  return is_bounded_quantity(quantity);
+}
 
 std::vector<BoundSeries> bound_series(const SweepResult& sweep, const std::vector<std::string>& quantities,
                                       std::size_t points_ready, std::size_t value2_index) {

@@ -30,8 +30,8 @@ struct SeriesPoint {
 struct Series {
   EstimatorKind estimator;
   std::string quantity;
-  std::vector<SeriesPoint> points;  ///< in sweep order
-  std::vector<double> degenerate_x;  ///< swept values where this estimator's plan was degenerate
+  std::vector<SeriesPoint> points;     ///< in sweep order
+  std::vector<double> degenerate_x;    ///< swept values where this estimator's plan was degenerate
   std::vector<double> not_computed_x;  ///< swept values a cancelled sweep did not finish
 };
 
@@ -40,8 +40,9 @@ struct Series {
 /// `value2_index`-th of the second axis. Points with no finite error (degenerate, or every
 /// trial failed) are listed in degenerate_x instead of being plotted as numbers; points a
 /// cancelled sweep did not finish (PointState::Partial, NotComputed) in not_computed_x.
-std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view, const std::vector<std::string>& quantities,
-                                 std::size_t points_ready, std::size_t value2_index = 0);
+std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view,
+                                 const std::vector<std::string>& quantities, std::size_t points_ready,
+                                 std::size_t value2_index = 0);
 
 /// The accuracy limit of one quantity against the swept value (docs/accuracy-limit.md).
 struct BoundSeries {

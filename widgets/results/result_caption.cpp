@@ -24,9 +24,11 @@ void ResultCaption::refresh() {
   const QString note = model_->staleNote();
   setText(note.isEmpty() ? model_->caption() : model_->caption() + QLatin1Char('\n') + note);
   // Stale numbers must not pass for current ones at a glance: the label turns amber.
-  setStyleSheet(note.isEmpty() ? QString()
-                               : QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px solid #e0c36a; "
-                                                "padding: 2px 4px; }"));
+  setStyleSheet(
+      note.isEmpty()
+          ? QString()
+          : QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px solid #e0c36a; "
+                           "padding: 2px 4px; }"));
 }
 
 void ResultCaption::changeEvent(QEvent* event) {

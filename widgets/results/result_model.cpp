@@ -8,7 +8,9 @@
 namespace compensim::widgets {
 namespace {
 
-QString seconds(double s) { return QString::number(s, 'f', 2); }
+QString seconds(double s) {
+  return QString::number(s, 'f', 2);
+}
 
 /// A scenario number as the sweep ran it: the base value, or "lo … hi" when an axis sweeps it
 /// (trials or seed can be swept like any other numeric field).
@@ -29,7 +31,9 @@ ResultModel::ResultModel(QObject* parent) : QObject(parent) {
   connect(&point_coalescing_, &QTimer::timeout, this, &ResultModel::changed);
 }
 
-void ResultModel::computationStarted() { edits_at_start_ = edits_; }
+void ResultModel::computationStarted() {
+  edits_at_start_ = edits_;
+}
 
 void ResultModel::startComputation(Kind kind) {
   kind_ = kind;
@@ -56,7 +60,8 @@ void ResultModel::beginSweep(const SweepResult& frame) {
 }
 
 void ResultModel::addSweepPoint(int index, const SweepPoint& point) {
-  if (!sweep_ || sweep_finished_ || index < 0 || static_cast<std::size_t>(index) >= sweep_->points.size()) return;
+  if (!sweep_ || sweep_finished_ || index < 0 || static_cast<std::size_t>(index) >= sweep_->points.size())
+    return;
   sweep_->points[static_cast<std::size_t>(index)] = point;
   points_arrived_ = std::max(points_arrived_, static_cast<std::size_t>(index) + 1);  // they arrive in order
   if (!point_coalescing_.isActive()) point_coalescing_.start();
@@ -116,7 +121,11 @@ QString ResultModel::caption() const {
           .arg(r.scenario.trials)
           .arg(r.scenario.seed)
           .arg(seconds(r.elapsed_s));
-    return tr("Run of %1: %2 trials, seed %3, %4 s").arg(name).arg(r.trials_done).arg(r.scenario.seed).arg(seconds(r.elapsed_s));
+    return tr("Run of %1: %2 trials, seed %3, %4 s")
+        .arg(name)
+        .arg(r.trials_done)
+        .arg(r.scenario.seed)
+        .arg(seconds(r.elapsed_s));
   }
   if (kind_ == Kind::Sweep) {
     const SweepResult& s = *sweep_;
@@ -136,7 +145,10 @@ QString ResultModel::caption() const {
           .arg(static_cast<qulonglong>(pointsComputed()))
           .arg(total)
           .arg(trials, seed, seconds(s.elapsed_s));
-    return tr("Sweep of %1: %2 points, %3 trials each, seed %4, %5 s").arg(name).arg(total).arg(trials, seed, seconds(s.elapsed_s));
+    return tr("Sweep of %1: %2 points, %3 trials each, seed %4, %5 s")
+        .arg(name)
+        .arg(total)
+        .arg(trials, seed, seconds(s.elapsed_s));
   }
   return tr("No results yet: press Run or Sweep.");
 }
@@ -151,7 +163,10 @@ QString ResultModel::endedMessage() const {
   if (kind_ == Kind::Run) {
     const StudyResult& r = *run_;
     if (r.cancelled)
-      return tr("Run cancelled: %1 of %2 trials in %3 s").arg(r.trials_done).arg(r.scenario.trials).arg(seconds(r.elapsed_s));
+      return tr("Run cancelled: %1 of %2 trials in %3 s")
+          .arg(r.trials_done)
+          .arg(r.scenario.trials)
+          .arg(seconds(r.elapsed_s));
     return tr("Run finished: %1 trials in %2 s").arg(r.trials_done).arg(seconds(r.elapsed_s));
   }
   if (kind_ == Kind::Sweep) {

@@ -23,7 +23,8 @@ namespace {
 
 /// A cell showing `value` rounded, holding the exact double under Qt::UserRole (tests, copy).
 QTableWidgetItem* number_cell(double value, int precision) {
-  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision) : QStringLiteral("–"));
+  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision)
+                                                         : QStringLiteral("–"));
   item->setData(Qt::UserRole, value);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   item->setFlags(item->flags() & ~Qt::ItemIsEditable);
@@ -39,7 +40,9 @@ QTableWidgetItem* text_cell(const QString& text) {
 }  // namespace
 
 ResultsPanel::ResultsPanel(const ResultModel* results, QWidget* parent)
-    : QWidget(parent), ui_(std::make_unique<Ui::ResultsPanel>()), results_(results),
+    : QWidget(parent),
+      ui_(std::make_unique<Ui::ResultsPanel>()),
+      results_(results),
       redraw_(new RedrawWhenShown(this, [this] { redraw(); })) {
   ui_->setupUi(this);
   ui_->table->setObjectName(QStringLiteral("results-table"));
@@ -56,7 +59,9 @@ ResultsPanel::ResultsPanel(const ResultModel* results, QWidget* parent)
 
 ResultsPanel::~ResultsPanel() = default;
 
-QTableWidget* ResultsPanel::table() const { return ui_->table; }
+QTableWidget* ResultsPanel::table() const {
+  return ui_->table;
+}
 
 void ResultsPanel::redraw() {
   QComboBox* point = ui_->point;
@@ -78,14 +83,22 @@ void ResultsPanel::redraw() {
   for (std::size_t i = 0; i < std::min(results_->pointsArrived(), sweep->points.size()); ++i) {
     const SweepPoint& p = sweep->points[i];
     QString label = x.withValue(QString::number(p.value));
-    if (p.value2) label += QStringLiteral(", ") + fieldLabel(sweep->spec.second->path).withValue(QString::number(*p.value2));
+    if (p.value2)
+      label +=
+          QStringLiteral(", ") + fieldLabel(sweep->spec.second->path).withValue(QString::number(*p.value2));
     switch (point_state(p)) {
-      case PointState::NotComputed: label = tr("%1 (not computed)").arg(label); break;
+      case PointState::NotComputed:
+        label = tr("%1 (not computed)").arg(label);
+        break;
       case PointState::Partial:
-        label = tr("%1 (cancelled after %2 of %3 trials)").arg(label).arg(p.result.trials_done).arg(p.result.scenario.trials);
+        label = tr("%1 (cancelled after %2 of %3 trials)")
+                    .arg(label)
+                    .arg(p.result.trials_done)
+                    .arg(p.result.scenario.trials);
         break;
       case PointState::Computed:
-      case PointState::Degenerate: break;
+      case PointState::Degenerate:
+        break;
     }
     point->addItem(label);
   }
@@ -96,13 +109,16 @@ void ResultsPanel::redraw() {
 
 void ResultsPanel::showPoint(int index) {
   const auto sweep = results_->sweep();
-  if (!sweep || index < 0 || static_cast<std::size_t>(index) >= std::min(results_->pointsArrived(), sweep->points.size())) {
+  if (!sweep || index < 0 ||
+      static_cast<std::size_t>(index) >= std::min(results_->pointsArrived(), sweep->points.size())) {
     ui_->table->setRowCount(0);
     return;
   }
   const SweepPoint& p = sweep->points[static_cast<std::size_t>(index)];
-  if (point_state(p) == PointState::NotComputed) fillNote(tr("not computed: the sweep was cancelled before this point ran"));
-  else fill(p.result);
+  if (point_state(p) == PointState::NotComputed)
+    fillNote(tr("not computed: the sweep was cancelled before this point ran"));
+  else
+    fill(p.result);
 }
 
 void ResultsPanel::fillNote(const QString& note) {
@@ -120,7 +136,8 @@ void ResultsPanel::fill(const StudyResult& result) {
       const int row = ui_->table->rowCount();
       ui_->table->insertRow(row);
       ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
-      ui_->table->setItem(row, 1, text_cell(tr("degenerate plan: %1").arg(QString::fromStdString(e.degenerate))));
+      ui_->table->setItem(row, 1,
+                          text_cell(tr("degenerate plan: %1").arg(QString::fromStdString(e.degenerate))));
       ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
       continue;
     }
@@ -135,7 +152,8 @@ void ResultsPanel::fill(const StudyResult& result) {
                     .arg(e.failed_trials)
                     .arg(result.trials_done)
                     .arg(e.unconverged_trials)
-              : tr("%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come "
+              : tr("%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can "
+                   "come "
                    "from leaving them out")
                     .arg(e.failed_trials)
                     .arg(result.trials_done);
@@ -152,7 +170,8 @@ void ResultsPanel::fill(const StudyResult& result) {
         const QString unit = quantityUnit(q);
         ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
         ui_->table->setItem(row, 1, text_cell(viewLabel(view)));
-        ui_->table->setItem(row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
+        ui_->table->setItem(
+            row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
         const double nan = std::nan("");
         ui_->table->setItem(row, 3, number_cell(s ? s->truth : nan, 8));
         ui_->table->setItem(row, 4, number_cell(s ? s->mean : nan, 8));
@@ -177,7 +196,8 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
   if (!result.bound.valid()) {
     ui_->table->insertRow(first);
     ui_->table->setItem(first, 0, text_cell(tr("limit")));
-    ui_->table->setItem(first, 1, text_cell(tr("none: %1").arg(QString::fromStdString(result.bound.unidentifiable))));
+    ui_->table->setItem(first, 1,
+                        text_cell(tr("none: %1").arg(QString::fromStdString(result.bound.unidentifiable))));
     ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
     return;
   }
@@ -188,7 +208,8 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
     const QString unit = quantityUnit(q);
     ui_->table->setItem(row, 0, text_cell(tr("limit")));
     ui_->table->setItem(row, 1, text_cell(viewLabel(ResultView::Chained)));
-    ui_->table->setItem(row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
+    ui_->table->setItem(
+        row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
     for (int p = 0; p < kParameterCount; ++p)
       if (q == parameter_name(p)) ui_->table->setItem(row, 3, number_cell(truth(p), 8));
     ui_->table->setItem(row, kLimitColumn, number_cell(result.bound.rel_pct(q), 4));
@@ -198,7 +219,8 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
 
 void ResultsPanel::retranslateTips() {
   for (int column : {kLimitColumn, kEfficiencyColumn})
-    if (QTableWidgetItem* header = ui_->table->horizontalHeaderItem(column)) header->setToolTip(boundExplanation());
+    if (QTableWidgetItem* header = ui_->table->horizontalHeaderItem(column))
+      header->setToolTip(boundExplanation());
 }
 
 QString ResultsPanel::tableText() const {
@@ -210,7 +232,10 @@ QString ResultsPanel::tableText() const {
     for (int c = 0; c < ui_->table->columnCount(); ++c) {
       const QTableWidgetItem* item = ui_->table->item(r, c);
       QString cell;
-      if (item) cell = item->data(Qt::UserRole).isValid() ? QString::number(item->data(Qt::UserRole).value<double>(), 'g', 17) : item->text();
+      if (item)
+        cell = item->data(Qt::UserRole).isValid()
+                   ? QString::number(item->data(Qt::UserRole).value<double>(), 'g', 17)
+                   : item->text();
       text += (c ? QStringLiteral("\t") : QString()) + cell;
     }
     text += QLatin1Char('\n');

@@ -42,19 +42,22 @@ class BackgroundWorker {
     cancel_ = false;
     running_ = true;
     started();
-    thread_ = std::thread([this, owner, work = std::move(work), failed = std::move(failed),
-                           idle = std::move(idle)]() mutable {
-      lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
-      try {
-        work();
-      } catch (const std::exception& e) {
-        failed(QString::fromUtf8(e.what()));
-      }
-      QMetaObject::invokeMethod(owner, [this, idle = std::move(idle)] {
-        running_ = false;
-        idle();
-      }, Qt::QueuedConnection);
-    });
+    thread_ = std::thread(
+        [this, owner, work = std::move(work), failed = std::move(failed), idle = std::move(idle)]() mutable {
+          lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
+          try {
+            work();
+          } catch (const std::exception& e) {
+            failed(QString::fromUtf8(e.what()));
+          }
+          QMetaObject::invokeMethod(
+              owner,
+              [this, idle = std::move(idle)] {
+                running_ = false;
+                idle();
+              },
+              Qt::QueuedConnection);
+        });
     return true;
   }
 

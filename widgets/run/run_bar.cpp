@@ -35,10 +35,18 @@ RunBar::RunBar(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::RunB
 
 RunBar::~RunBar() = default;
 
-QPushButton* RunBar::runButton() const { return ui_->run; }
-QPushButton* RunBar::sweepButton() const { return ui_->sweep; }
-QPushButton* RunBar::cancelButton() const { return ui_->cancel; }
-QLabel* RunBar::statusLabel() const { return ui_->status; }
+QPushButton* RunBar::runButton() const {
+  return ui_->run;
+}
+QPushButton* RunBar::sweepButton() const {
+  return ui_->sweep;
+}
+QPushButton* RunBar::cancelButton() const {
+  return ui_->cancel;
+}
+QLabel* RunBar::statusLabel() const {
+  return ui_->status;
+}
 
 void RunBar::setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not) {
   run_allowed_ = run_allowed;
@@ -80,10 +88,18 @@ void RunBar::showIdle() {
 void RunBar::showPhase() {
   QString text;
   switch (phase_) {
-    case Phase::Idle: text = tr("idle"); break;
-    case Phase::Running: text = tr("%1 / %2 trials, %3 s left").arg(done_).arg(total_).arg(left_s_, 0, 'f', 1); break;
-    case Phase::Finished: text = tr("%1 / %2 trials, done").arg(done_).arg(total_); break;
-    case Phase::Cancelled: text = tr("%1 / %2 trials, cancelled").arg(done_).arg(total_); break;
+    case Phase::Idle:
+      text = tr("idle");
+      break;
+    case Phase::Running:
+      text = tr("%1 / %2 trials, %3 s left").arg(done_).arg(total_).arg(left_s_, 0, 'f', 1);
+      break;
+    case Phase::Finished:
+      text = tr("%1 / %2 trials, done").arg(done_).arg(total_);
+      break;
+    case Phase::Cancelled:
+      text = tr("%1 / %2 trials, cancelled").arg(done_).arg(total_);
+      break;
   }
   const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
   // QProgressBar::setValue repaints at once, outside the event loop's coalescing, and with an
@@ -95,7 +111,9 @@ void RunBar::showPhase() {
   ui_->progress->setUpdatesEnabled(true);  // schedules the one update
 }
 
-void RunBar::showMessage(const QString& message) { ui_->status->setText(message); }
+void RunBar::showMessage(const QString& message) {
+  ui_->status->setText(message);
+}
 
 void RunBar::retranslate() {
   ui_->retranslateUi(this);

@@ -19,7 +19,9 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<compensim::SweepPoint>("compensim::SweepPoint");
 }
 
-RunController::~RunController() { worker_.stop(); }
+RunController::~RunController() {
+  worker_.stop();
+}
 
 RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel,
                                std::function<void(std::uint64_t, std::uint64_t, double)> report) {
@@ -38,24 +40,26 @@ RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel
 
 RunOptions RunController::options(unsigned threads) {
   // Called from a worker thread; emitting is thread-safe and the GUI receives it queued.
-  return throttledRunOptions(threads, worker_.cancelFlag(), [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
-    emit progress(done, total, elapsed_s);
-  });
+  return throttledRunOptions(threads, worker_.cancelFlag(),
+                             [this](std::uint64_t done, std::uint64_t total, double elapsed_s) {
+                               emit progress(done, total, elapsed_s);
+                             });
 }
 
 template <class Work>
 void RunController::launch(Work work) {
   worker_.start(
-      this, [this] { emit started(); }, std::move(work), [this](const QString& message) { emit failed(message); },
-      [this] { emit idle(); });
+      this, [this] { emit started(); }, std::move(work),
+      [this](const QString& message) { emit failed(message); }, [this] { emit idle(); });
 }
 
-void RunController::startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads) {
+void RunController::startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
+                             unsigned threads) {
   launch([this, scenario, kinds, o = options(threads)] { emit runFinished(run_study(scenario, kinds, o)); });
 }
 
-void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
-                               unsigned threads) {
+void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec,
+                               const std::vector<EstimatorKind>& kinds, unsigned threads) {
   launch([this, scenario, spec, kinds, o = options(threads)] {
     SweepResult frame;
     frame.spec = spec;
@@ -63,13 +67,15 @@ void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec, 
     frame.threads = resolve_thread_count(o.threads);
     frame.points.resize(sweep_scenarios(scenario, spec).size());  // validates every point first
     emit sweepStarted(frame);
-    const SweepResult result = run_sweep(scenario, spec, kinds, o, [this](std::size_t i, const SweepPoint& p) {
-      emit sweepPointReady(static_cast<int>(i), p);
-    });
+    const SweepResult result = run_sweep(
+        scenario, spec, kinds, o,
+        [this](std::size_t i, const SweepPoint& p) { emit sweepPointReady(static_cast<int>(i), p); });
     emit sweepFinished(result);
   });
 }
 
-void RunController::cancel() { worker_.cancel(); }
+void RunController::cancel() {
+  worker_.cancel();
+}
 
 }  // namespace compensim::widgets

@@ -14,8 +14,8 @@
 
 #include <QObject>
 
-#include "background_worker.h"
 #include <QString>
+#include "background_worker.h"
 
 #include "compensim/monte_carlo.h"
 #include "compensim/sweep.h"
@@ -32,7 +32,8 @@ class RunController : public QObject {
   bool isRunning() const { return worker_.isRunning(); }
   /// One study; a degenerate plan arrives as failed().
   void startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, unsigned threads);
-  void startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds, unsigned threads);
+  void startSweep(const Scenario& scenario, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
+                  unsigned threads);
   void cancel();
 
  signals:
@@ -62,7 +63,8 @@ inline constexpr std::chrono::milliseconds kGuiProgressInterval{50};
 /// Run options for a computation on a worker thread: its threads, the cancel flag, and progress
 /// handed to `report` at most once per kGuiProgressInterval (and always at the end), from the
 /// engine's threads (so `report` must only emit queued signals).
-RunOptions throttledRunOptions(unsigned threads, const std::atomic<bool>* cancel,
-                               std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> report);
+RunOptions throttledRunOptions(
+    unsigned threads, const std::atomic<bool>* cancel,
+    std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> report);
 
 }  // namespace compensim::widgets

@@ -52,7 +52,9 @@ std::vector<EstimatorKind> MonteCarloPanel::estimators() const {
   return kinds;
 }
 
-unsigned MonteCarloPanel::threads() const { return static_cast<unsigned>(threads_->value()); }
+unsigned MonteCarloPanel::threads() const {
+  return static_cast<unsigned>(threads_->value());
+}
 
 QCheckBox* MonteCarloPanel::estimatorBox(EstimatorKind kind) const {
   for (const auto& [k, box] : boxes_)
@@ -65,8 +67,7 @@ void MonteCarloPanel::retranslate() {
   threads_->setSpecialValueText(tr("all cores (%1)").arg(QThread::idealThreadCount()));
   threads_->setToolTip(tr("Results never depend on the thread count."));
   estimators_label_->setText(tr("Estimators"));
-  for (const auto& [kind, box] : boxes_)
-    box->setToolTip(estimatorSummary(kind));
+  for (const auto& [kind, box] : boxes_) box->setToolTip(estimatorSummary(kind));
 }
 
 void MonteCarloPanel::changeEvent(QEvent* event) {
@@ -75,7 +76,10 @@ void MonteCarloPanel::changeEvent(QEvent* event) {
 }
 
 SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
-    : QWidget(parent), field_(new QComboBox), mode_(new QComboBox), values_(new QLineEdit(default_values)),
+    : QWidget(parent),
+      field_(new QComboBox),
+      mode_(new QComboBox),
+      values_(new QLineEdit(default_values)),
       summary_(new QLabel) {
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(0, 0, 0, 0);
@@ -96,7 +100,9 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   connect(this, &SweepAxisEditor::changed, this, &SweepAxisEditor::updateSummary);
 }
 
-QString SweepAxisEditor::summary() const { return summary_->text(); }
+QString SweepAxisEditor::summary() const {
+  return summary_->text();
+}
 
 void SweepAxisEditor::updateSummary() {
   const auto parsed = axis(nullptr);
@@ -132,7 +138,8 @@ std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
   const std::string path = field_->currentData().toString().toStdString();
   try {
     const std::string text = values_->text().toStdString();
-    return SweepAxis{path, mode_->currentIndex() == 0 ? sweep_values_from_list(path, text) : sweep_values_from_range(path, text)};
+    return SweepAxis{path, mode_->currentIndex() == 0 ? sweep_values_from_list(path, text)
+                                                      : sweep_values_from_range(path, text)};
   } catch (const InputError& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return std::nullopt;
@@ -165,7 +172,8 @@ SweepPanel::SweepPanel(QWidget* parent)
   second_->fieldBox()->setCurrentIndex(second_->fieldBox()->findData(QStringLiteral("errors.gyro_deg")));
   second_->setEnabled(false);
   connect(use_second_, &QCheckBox::toggled, second_, &QWidget::setEnabled);
-  for (auto* editor : {first_, second_}) connect(editor, &SweepAxisEditor::changed, this, &SweepPanel::changed);
+  for (auto* editor : {first_, second_})
+    connect(editor, &SweepAxisEditor::changed, this, &SweepPanel::changed);
   connect(use_second_, &QCheckBox::toggled, this, &SweepPanel::changed);
   connect(this, &SweepPanel::changed, this, [this] {
     QString why;
@@ -196,8 +204,9 @@ std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
 
 void SweepPanel::retranslate() {
   setTitle(tr("Sweep"));
-  help_->setText(tr("Error against a plan or instrument parameter, as in the paper: every value runs the whole "
-                    "Monte Carlo study. A second parameter gives a surface."));
+  help_->setText(
+      tr("Error against a plan or instrument parameter, as in the paper: every value runs the whole "
+         "Monte Carlo study. A second parameter gives a surface."));
   use_second_->setText(tr("Second parameter (surface)"));
   first_->retranslate();
   second_->retranslate();

@@ -13,7 +13,12 @@
 namespace compensim::widgets {
 
 NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* parent)
-    : QWidget(parent), model_(model), path_(std::move(path)), edit_(new QLineEdit), unit_(new QLabel), error_(new QLabel) {
+    : QWidget(parent),
+      model_(model),
+      path_(std::move(path)),
+      edit_(new QLineEdit),
+      unit_(new QLabel),
+      error_(new QLabel) {
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(1);
@@ -30,7 +35,8 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   edit_->setObjectName(QString::fromStdString(path_));
   edit_->setToolTip(QString::fromStdString(path_));
   refresh();
-  connect(edit_, &QLineEdit::textEdited, this, [this](const QString& text) { model_->setField(path_, text); });
+  connect(edit_, &QLineEdit::textEdited, this,
+          [this](const QString& text) { model_->setField(path_, text); });
   connect(model_, &ScenarioModel::scenarioReplaced, this, &NumberEditor::refresh);
   connect(model_, &ScenarioModel::fieldErrorChanged, this, [this](const QString& p) {
     if (p.toStdString() == path_) showError();
@@ -52,16 +58,21 @@ void NumberEditor::showError() {
   edit_->setStyleSheet(message.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00020;"));
 }
 
-ChoiceEditor::ChoiceEditor(ScenarioModel* model, std::string path, std::vector<std::pair<std::string, const char*>> options,
-                           QWidget* parent)
-    : QWidget(parent), model_(model), path_(std::move(path)), options_(std::move(options)), combo_(new QComboBox) {
+ChoiceEditor::ChoiceEditor(ScenarioModel* model, std::string path,
+                           std::vector<std::pair<std::string, const char*>> options, QWidget* parent)
+    : QWidget(parent),
+      model_(model),
+      path_(std::move(path)),
+      options_(std::move(options)),
+      combo_(new QComboBox) {
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(0, 0, 0, 0);
   row->addWidget(combo_);
   combo_->setObjectName(QString::fromStdString(path_));
   retranslate();
   connect(combo_, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
-    if (index >= 0) model_->setField(path_, QString::fromStdString(options_[static_cast<std::size_t>(index)].first));
+    if (index >= 0)
+      model_->setField(path_, QString::fromStdString(options_[static_cast<std::size_t>(index)].first));
   });
   connect(model_, &ScenarioModel::scenarioReplaced, this, &ChoiceEditor::refresh);
 }
@@ -75,7 +86,8 @@ void ChoiceEditor::refresh() {
 void ChoiceEditor::retranslate() {
   const QSignalBlocker block(combo_);
   combo_->clear();
-  for (const auto& [value, label] : options_) combo_->addItem(QCoreApplication::translate("compensim::Choices", label));
+  for (const auto& [value, label] : options_)
+    combo_->addItem(QCoreApplication::translate("compensim::Choices", label));
   refresh();
 }
 

@@ -42,8 +42,8 @@ class ChoiceEditor : public QWidget {
 
  public:
   /// `options`: (schema value, untranslated label); labels are translated at display.
-  ChoiceEditor(ScenarioModel* model, std::string path, std::vector<std::pair<std::string, const char*>> options,
-               QWidget* parent = nullptr);
+  ChoiceEditor(ScenarioModel* model, std::string path,
+               std::vector<std::pair<std::string, const char*>> options, QWidget* parent = nullptr);
   QComboBox* comboBox() const { return combo_; }
 
  protected:

@@ -65,15 +65,17 @@ void ScenarioModel::setModified(bool modified) {
   emit modifiedChanged(modified);
 }
 
-std::vector<std::pair<EstimatorKind, QString>> ScenarioModel::degeneracies(const std::vector<EstimatorKind>& kinds) const {
+std::vector<std::pair<EstimatorKind, QString>> ScenarioModel::degeneracies(
+    const std::vector<EstimatorKind>& kinds) const {
   std::vector<std::pair<EstimatorKind, QString>> out;
   const NominalPlan plan(scenario_);
   for (EstimatorKind kind : kinds) {
     try {
       make_estimator(kind, scenario_, plan);
     } catch (const DegeneratePlanError& e) {
-      out.emplace_back(kind, e.stage() == 0 ? tr("all stages: %1").arg(QString::fromStdString(e.reason()))
-                                            : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
+      out.emplace_back(kind, e.stage() == 0
+                                 ? tr("all stages: %1").arg(QString::fromStdString(e.reason()))
+                                 : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
     }
   }
   return out;

@@ -46,8 +46,8 @@ class ScenarioModel : public QObject {
   std::vector<std::pair<EstimatorKind, QString>> degeneracies(const std::vector<EstimatorKind>& kinds) const;
 
  signals:
-  void scenarioChanged();    ///< a valid change, or a new scenario
-  void scenarioReplaced();   ///< New/Open/preset: editors re-read their text
+  void scenarioChanged();   ///< a valid change, or a new scenario
+  void scenarioReplaced();  ///< New/Open/preset: editors re-read their text
   void fieldErrorChanged(const QString& path);
   void modifiedChanged(bool modified);
 

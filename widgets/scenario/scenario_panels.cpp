@@ -38,7 +38,8 @@ void ScenarioPanel::addChoice(const std::string& path, const char* label_text,
   retranslate();
 }
 
-void ScenarioPanel::setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible) {
+void ScenarioPanel::setRowsVisibleWhen(std::vector<std::string> paths,
+                                       std::function<bool(const Scenario&)> visible) {
   conditional_ = std::move(paths);
   visible_ = std::move(visible);
   updateVisibility();
@@ -68,15 +69,16 @@ void ScenarioPanel::changeEvent(QEvent* event) {
 
 ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Object"), parent);
-  panel->addChoice("object", QT_TRANSLATE_NOOP("compensim::Panels", "Carrier"),
-                   {{"small", QT_TRANSLATE_NOOP("compensim::Choices", "small object (UAV), still carrier")},
-                    {"large", QT_TRANSLATE_NOOP("compensim::Choices", "large object (ship), moving carrier")}});
+  panel->addChoice(
+      "object", QT_TRANSLATE_NOOP("compensim::Panels", "Carrier"),
+      {{"small", QT_TRANSLATE_NOOP("compensim::Choices", "small object (UAV), still carrier")},
+       {"large", QT_TRANSLATE_NOOP("compensim::Choices", "large object (ship), moving carrier")}});
   panel->addChoice("plan.motion.profile", QT_TRANSLATE_NOOP("compensim::Panels", "Motion profile"),
                    {{"ramp", QT_TRANSLATE_NOOP("compensim::Choices", "ramp: j = j0 + ωt")},
                     {"roll", QT_TRANSLATE_NOOP("compensim::Choices", "roll: j = j0 + A sin(2πt/T)")}});
   const std::vector<std::string> motion = {"plan.motion.profile", "plan.motion.object_rate_deg_s",
-                                           "plan.motion.dfm_to_object_rate_ratio", "plan.motion.roll_amplitude_deg",
-                                           "plan.motion.roll_period_s"};
+                                           "plan.motion.dfm_to_object_rate_ratio",
+                                           "plan.motion.roll_amplitude_deg", "plan.motion.roll_period_s"};
   for (std::size_t i = 1; i < motion.size(); ++i) panel->addNumber(motion[i]);
   panel->setRowsVisibleWhen(motion, [](const Scenario& s) { return s.object == ObjectKind::Large; });
   return panel;
@@ -84,7 +86,8 @@ ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent) {
 
 ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Truth"), parent);
-  for (const char* path : {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT", "reference_field_uT"})
+  for (const char* path : {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
+                           "reference_field_uT"})
     panel->addNumber(path);
   return panel;
 }
@@ -94,20 +97,26 @@ ScenarioPanel* makeErrorsPanel(ScenarioModel* model, QWidget* parent) {
   panel->addChoice("errors.distribution", QT_TRANSLATE_NOOP("compensim::Panels", "Distribution"),
                    {{"uniform", QT_TRANSLATE_NOOP("compensim::Choices", "uniform (value = ± half-width)")},
                     {"gaussian", QT_TRANSLATE_NOOP("compensim::Choices", "gaussian (value = σ)")}});
-  for (const char* path : {"errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"}) panel->addNumber(path);
+  for (const char* path : {"errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"})
+    panel->addNumber(path);
   return panel;
 }
 
 std::vector<ScenarioPanel*> makePlanPanels(ScenarioModel* model, QWidget* parent) {
-  auto* stage1 = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 1: DFM turns, no source"), parent);
-  for (const char* path : {"plan.stage1.alpha_from_deg", "plan.stage1.alpha_to_deg", "plan.stage1.alpha_step_deg",
-                           "plan.stage1.object_angle_deg"})
+  auto* stage1 = new ScenarioPanel(
+      model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 1: DFM turns, no source"), parent);
+  for (const char* path : {"plan.stage1.alpha_from_deg", "plan.stage1.alpha_to_deg",
+                           "plan.stage1.alpha_step_deg", "plan.stage1.object_angle_deg"})
     stage1->addNumber(path);
-  auto* stage2 = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 2: source off and on"), parent);
-  for (const char* path : {"plan.stage2.alpha_from_deg", "plan.stage2.alpha_to_deg", "plan.stage2.alpha_step_deg"})
+  auto* stage2 = new ScenarioPanel(
+      model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 2: source off and on"), parent);
+  for (const char* path :
+       {"plan.stage2.alpha_from_deg", "plan.stage2.alpha_to_deg", "plan.stage2.alpha_step_deg"})
     stage2->addNumber(path);
-  auto* stage3 = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 3: carrier turns, DFM parked"), parent);
-  for (const char* path : {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg", "plan.stage3.dfm_park_deg"})
+  auto* stage3 = new ScenarioPanel(
+      model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 3: carrier turns, DFM parked"), parent);
+  for (const char* path : {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg",
+                           "plan.stage3.dfm_park_deg"})
     stage3->addNumber(path);
   return {stage1, stage2, stage3};
 }

@@ -24,7 +24,8 @@ class ScenarioPanel : public QGroupBox {
   ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent = nullptr);
 
   void addNumber(const std::string& path);
-  void addChoice(const std::string& path, const char* label, std::vector<std::pair<std::string, const char*>> options);
+  void addChoice(const std::string& path, const char* label,
+                 std::vector<std::pair<std::string, const char*>> options);
   /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object).
   void setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible);
 

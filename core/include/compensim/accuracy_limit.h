@@ -138,7 +138,8 @@ bool is_bounded_quantity(const std::string& quantity);
 /// The bound at the scenario's truth and instrument errors.
 AccuracyBound accuracy_bound(const Scenario& scenario);
 /// The same with the plan already expanded and other error σ (the error budget's one-source runs).
-AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model, const ErrorSigmas& sigmas);
+AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model,
+                             const ErrorSigmas& sigmas);
 
 /// Why F is singular (names the combination of θ no plan reading can tell apart), or "".
 std::string unidentifiable_combination(const InformationMatrix& information);

@@ -31,18 +31,20 @@ std::vector<ErrorSource> budget_sources(const Scenario& scenario);
 Scenario with_only_source(const Scenario& scenario, ErrorSource source);
 
 /// The bound has a term for every instrument, none for `motion` (it assumes the exact model).
-inline bool source_has_bound_term(ErrorSource source) { return source != ErrorSource::Motion; }
+inline bool source_has_bound_term(ErrorSource source) {
+  return source != ErrorSource::Motion;
+}
 
 /// One quantity's budget. Vectors are index-aligned with ErrorBudget::sources.
 struct BudgetLine {
-  std::string quantity;           ///< schema name ("H" … "field", or an isolated stage's)
-  double full_pct = 0;            ///< the full run's relative RMS (or the full bound), %
+  std::string quantity;            ///< schema name ("H" … "field", or an isolated stage's)
+  double full_pct = 0;             ///< the full run's relative RMS (or the full bound), %
   std::vector<double> source_pct;  ///< each source's part, %; NaN where a source has none
   /// On a moving carrier, each instrument's one-source run as measured, %: its estimator's
   /// motion model error is in it too (it cannot be switched off), and source_pct removes it.
   std::vector<double> run_pct;
-  std::vector<double> share;      ///< source_pct² / Σ source_pct²; NaN when the sum is 0
-  double quadrature_pct = 0;      ///< sqrt(Σ source_pct²)
+  std::vector<double> share;  ///< source_pct² / Σ source_pct²; NaN when the sum is 0
+  double quadrature_pct = 0;  ///< sqrt(Σ source_pct²)
   double difference_pct() const { return quadrature_pct - full_pct; }
 };
 

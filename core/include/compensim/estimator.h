@@ -42,7 +42,7 @@ struct Quantities {
 /// One trial's result. `chained` is the whole method (stage k uses stages < k's estimates);
 /// the isolated results feed stage k the truth of stages < k, so each stage's own error shows.
 struct TrialEstimate {
-  bool chained_ok = false;  ///< false: some stage was ill-conditioned or a_m ≈ 0 (not averaged)
+  bool chained_ok = false;   ///< false: some stage was ill-conditioned or a_m ≈ 0 (not averaged)
   bool unconverged = false;  ///< an iterative estimator stopped before converging (then !chained_ok)
   Quantities chained{};
 

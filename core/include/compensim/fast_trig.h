@@ -26,15 +26,15 @@ inline SinCos small_angle_sincos(double x_rad) {
   if (std::fabs(x_rad) <= kTinyAngleSeriesLimit_rad) {
     constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040;
     constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320;
-    return {x_rad + x_rad * x2 * (s3 + x2 * (s5 + x2 * s7)), 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)))};
+    return {x_rad + x_rad * x2 * (s3 + x2 * (s5 + x2 * s7)),
+            1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)))};
   }
   if (std::fabs(x_rad) > kSmallAngleSeriesLimit_rad) return {std::sin(x_rad), std::cos(x_rad)};
   // Taylor coefficients ±1/n!, evaluated by Horner in x²: sin through x^15, cos through x^16.
-  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880,
-                   s11 = -1.0 / 39916800, s13 = 1.0 / 6227020800, s15 = -1.0 / 1307674368000;
-  constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320,
-                   c10 = -1.0 / 3628800, c12 = 1.0 / 479001600, c14 = -1.0 / 87178291200,
-                   c16 = 1.0 / 20922789888000;
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800,
+                   s13 = 1.0 / 6227020800, s15 = -1.0 / 1307674368000;
+  constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800,
+                   c12 = 1.0 / 479001600, c14 = -1.0 / 87178291200, c16 = 1.0 / 20922789888000;
   const double s =
       x_rad + x_rad * x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * (s11 + x2 * (s13 + x2 * s15))))));
   const double c =

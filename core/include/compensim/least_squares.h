@@ -20,7 +20,6 @@ Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design);
 
 /// Why a design is unusable, or an empty string when it has full column rank.
 /// `column_names` label A's columns in the message.
-std::string rank_deficiency(const Eigen::MatrixXd& design,
-                            const std::vector<std::string>& column_names);
+std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std::string>& column_names);
 
 }  // namespace compensim

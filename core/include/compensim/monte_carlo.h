@@ -36,8 +36,8 @@ struct IsolatedStats {
 
 struct EstimatorResult {
   EstimatorKind kind;
-  std::string degenerate;          ///< non-empty: the plan is degenerate for it; no statistics
-  std::uint64_t failed_trials = 0;  ///< chained failures (ill-conditioned, a_m ≈ 0, or unconverged)
+  std::string degenerate;                ///< non-empty: the plan is degenerate for it; no statistics
+  std::uint64_t failed_trials = 0;       ///< chained failures (ill-conditioned, a_m ≈ 0, or unconverged)
   std::uint64_t unconverged_trials = 0;  ///< of those, an iterative estimator's non-converged trials
   ChainedStats chained;
   bool has_isolated = false;
@@ -45,8 +45,8 @@ struct EstimatorResult {
 };
 
 struct StudyResult {
-  Scenario scenario;               ///< fully resolved
-  std::uint64_t trials_done = 0;   ///< == scenario.trials unless cancelled
+  Scenario scenario;              ///< fully resolved
+  std::uint64_t trials_done = 0;  ///< == scenario.trials unless cancelled
   unsigned threads = 1;
   double elapsed_s = 0;
   bool cancelled = false;
@@ -64,8 +64,8 @@ class PreparedStudy {
   /// and plan, other instrument errors): an error budget's one-source runs keep the full
   /// scenario's estimators, so an estimator that weights by the errors (joint) is the same
   /// estimator in every run (METHOD.md §8).
-  PreparedStudy(const Scenario& simulated, const Scenario& estimated_for, const std::vector<EstimatorKind>& kinds,
-                bool refuse_degenerate);
+  PreparedStudy(const Scenario& simulated, const Scenario& estimated_for,
+                const std::vector<EstimatorKind>& kinds, bool refuse_degenerate);
 
   const Simulator& simulator() const { return simulator_; }
   const std::vector<EstimatorKind>& kinds() const { return kinds_; }

@@ -59,18 +59,18 @@ std::string plan_short_form(const Scenario& scenario);
 
 /// One plan of the ranking.
 struct RankedPlan {
-  std::size_t rank = 0;       ///< 1 = best
+  std::size_t rank = 0;  ///< 1 = best
   Plan plan;
-  double objective_pct = 0;   ///< the objective's relative error, %
+  double objective_pct = 0;  ///< the objective's relative error, %
   std::size_t readings = 0;
   double duration_s = 0;
-  double mc_check_pct = 0;    ///< Monte Carlo RMS of the quantity for the estimator (NaN: not run)
+  double mc_check_pct = 0;  ///< Monte Carlo RMS of the quantity for the estimator (NaN: not run)
   std::string short_form;
 };
 
 /// Where the scenario's own plan (the paper's, for the presets) stands among the candidates.
 struct OwnPlanStanding {
-  std::size_t rank = 0;   ///< 1 + candidates strictly better; 0 when it could not be scored
+  std::size_t rank = 0;  ///< 1 + candidates strictly better; 0 when it could not be scored
   double objective_pct = 0;
   std::size_t readings = 0;
   double duration_s = 0;
@@ -82,7 +82,7 @@ struct OwnPlanStanding {
 struct SearchProgress {
   const char* phase = "";  ///< "screen", "refine", "monte-carlo"
   std::size_t done = 0, total = 0;
-  double best_pct = 0;     ///< the best objective so far (NaN before the first)
+  double best_pct = 0;  ///< the best objective so far (NaN before the first)
 };
 
 struct SearchOptions {
@@ -104,7 +104,7 @@ struct PlanSearchResult {
   std::size_t objective_calls = 0;         ///< every evaluation of the objective, NLopt's included
   std::size_t skipped_degenerate = 0;      ///< structures degenerate for the estimator
   std::size_t skipped_unidentifiable = 0;  ///< structures whose bound is singular
-  std::size_t candidates_ranked = 0;       ///< candidates scored by the objective, the own plan ranked among them
+  std::size_t candidates_ranked = 0;  ///< candidates scored by the objective, the own plan ranked among them
   double elapsed_s = 0;
   bool cancelled = false;
 };

@@ -25,13 +25,15 @@ const char* quantity_unit(const std::string& quantity);
 
 /// Full statistics of a quantity; nullptr for "field" (a vector error, see error_summary), for
 /// an unknown name, and for the isolated views of an estimator without stages.
-const QuantityStats* quantity_stats(const EstimatorResult& result, ResultView view, const std::string& quantity);
+const QuantityStats* quantity_stats(const EstimatorResult& result, ResultView view,
+                                    const std::string& quantity);
 
 /// What every quantity has, "field" included: relative RMS % and its 95 % interval.
 struct ErrorSummary {
   double rel_rms_pct, ci95_low_pct, ci95_high_pct;
   std::uint64_t count;
 };
-std::optional<ErrorSummary> error_summary(const EstimatorResult& result, ResultView view, const std::string& quantity);
+std::optional<ErrorSummary> error_summary(const EstimatorResult& result, ResultView view,
+                                          const std::string& quantity);
 
 }  // namespace compensim

@@ -42,9 +42,7 @@ class TrialRng {
   }
 
   /// Uniform on the open interval (−1, 1), symmetric about 0.
-  double symmetric_unit() {
-    return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-52 - 1.0;
-  }
+  double symmetric_unit() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-52 - 1.0; }
 
   /// Uniform on (0, 1).
   double open_unit() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }

@@ -10,9 +10,9 @@
 
 namespace compensim {
 
-enum class ObjectKind { Small, Large };          ///< small UAV (still carrier) / large ship (moving)
+enum class ObjectKind { Small, Large };              ///< small UAV (still carrier) / large ship (moving)
 enum class ErrorDistribution { Uniform, Gaussian };  ///< uniform: value = half-width; gaussian: σ
-enum class MotionProfile { Ramp, Roll };         ///< METHOD.md §2, large object only
+enum class MotionProfile { Ramp, Roll };             ///< METHOD.md §2, large object only
 
 /// Unknown truth of the model (METHOD.md §1). Defaults: METHOD.md §5 mid-latitude values.
 struct Truth {
@@ -45,10 +45,10 @@ struct Stage3Plan {  ///< DFM parked; carrier through the attitude grid
 };
 struct Motion {  ///< large object only (METHOD.md §2)
   MotionProfile profile = MotionProfile::Ramp;
-  double object_rate_deg_s = 1;         ///< ω, carrier angular rate, °/s
+  double object_rate_deg_s = 1;           ///< ω, carrier angular rate, °/s
   double dfm_to_object_rate_ratio = 100;  ///< Ω/ω, DFM rate over carrier rate
-  double roll_amplitude_deg = 10;       ///< A of the roll profile, °
-  double roll_period_s = 12;            ///< period of the roll profile, s
+  double roll_amplitude_deg = 10;         ///< A of the roll profile, °
+  double roll_period_s = 12;              ///< period of the roll profile, s
 };
 struct Plan {
   Stage1Plan stage1;

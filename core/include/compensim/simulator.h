@@ -38,8 +38,8 @@ struct DrawnErrors {
 /// METHOD.md §1 (paper eqs. 2, 5, 10, 13 corrected): the magnetometer output at true carrier
 /// angle j and true DFM angle α, with the reference source off (false) or on (true); no ΔT.
 /// Plain trig: the reference the fast path is tested against.
-double model_output_uT(const Truth& truth, double reference_field_uT, double j_rad,
-                       double alpha_rad, bool source_on);
+double model_output_uT(const Truth& truth, double reference_field_uT, double j_rad, double alpha_rad,
+                       bool source_on);
 
 class Simulator {
  public:

@@ -37,12 +37,12 @@ class PowerSums {
 
 /// A quantity's summary (METHOD.md §4): q̂ over the successful trials against the truth q.
 struct QuantityStats {
-  std::uint64_t count = 0;  ///< trials averaged (failed ones excluded)
-  double truth = 0;         ///< q
-  double mean = 0;          ///< mean of q̂
-  double bias = 0;          ///< mean − q
-  double std = 0;           ///< sample standard deviation of q̂ (n − 1)
-  double rel_rms_pct = 0;   ///< 100 · sqrt(mean((q̂ − q)²)) / |q|; NaN when q = 0
+  std::uint64_t count = 0;                     ///< trials averaged (failed ones excluded)
+  double truth = 0;                            ///< q
+  double mean = 0;                             ///< mean of q̂
+  double bias = 0;                             ///< mean − q
+  double std = 0;                              ///< sample standard deviation of q̂ (n − 1)
+  double rel_rms_pct = 0;                      ///< 100 · sqrt(mean((q̂ − q)²)) / |q|; NaN when q = 0
   double ci95_low_pct = 0, ci95_high_pct = 0;  ///< 95 % interval of rel_rms_pct
 };
 

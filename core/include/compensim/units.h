@@ -6,7 +6,11 @@ namespace compensim {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-constexpr double deg_to_rad(double angle_deg) { return angle_deg * (kPi / 180.0); }
-constexpr double rad_to_deg(double angle_rad) { return angle_rad * (180.0 / kPi); }
+constexpr double deg_to_rad(double angle_deg) {
+  return angle_deg * (kPi / 180.0);
+}
+constexpr double rad_to_deg(double angle_rad) {
+  return angle_rad * (180.0 / kPi);
+}
 
 }  // namespace compensim

@@ -17,7 +17,9 @@ class JointEstimator final : public Estimator {
  public:
   JointEstimator(const Scenario& scenario, const NominalPlan& plan, std::unique_ptr<Estimator> start,
                  const JointSettings& settings)
-      : model_(scenario, plan), sigmas_(ErrorSigmas::of(scenario.errors)), start_(std::move(start)),
+      : model_(scenario, plan),
+        sigmas_(ErrorSigmas::of(scenario.errors)),
+        start_(std::move(start)),
         settings_(settings) {}
 
   EstimatorKind kind() const override { return EstimatorKind::Joint; }
@@ -47,7 +49,8 @@ class JointEstimator final : public Estimator {
       if (!step.allFinite()) return;
       theta += step;
       if (relative_step(step, theta) < settings_.relative_step_tolerance) {
-        out.chained = {theta(kParamH), theta(kParamZ), theta(kParamA), theta(kParamP), theta(kParamAm), theta(kParamPm)};
+        out.chained = {theta(kParamH), theta(kParamZ),  theta(kParamA),
+                       theta(kParamP), theta(kParamAm), theta(kParamPm)};
         out.chained_ok = theta.allFinite() && std::fabs(theta(kParamAm)) >= kMinAbsDfmPoisson;
         return;
       }
@@ -89,7 +92,8 @@ std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const 
   try {
     start = make_estimator(EstimatorKind::Refined, scenario, plan);
   } catch (const DegeneratePlanError& e) {
-    throw DegeneratePlanError(name, e.stage(), "it starts from refined, which is degenerate here: " + e.reason());
+    throw DegeneratePlanError(name, e.stage(),
+                              "it starts from refined, which is degenerate here: " + e.reason());
   }
   return std::make_unique<JointEstimator>(scenario, plan, std::move(start), settings);
 }

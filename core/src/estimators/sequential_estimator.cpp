@@ -15,7 +15,10 @@ class SequentialEstimator final : public Estimator {
  public:
   SequentialEstimator(EstimatorKind kind, const Truth& truth, stages::Stage1Operator stage1,
                       stages::Stage2Weights stage2, Stage3 stage3)
-      : kind_(kind), truth_(truth), stage1_(std::move(stage1)), stage2_(std::move(stage2)),
+      : kind_(kind),
+        truth_(truth),
+        stage1_(std::move(stage1)),
+        stage2_(std::move(stage2)),
         stage3_(std::move(stage3)) {}
 
   EstimatorKind kind() const override { return kind_; }
@@ -53,8 +56,7 @@ class SequentialEstimator final : public Estimator {
     q.P_m_uT = x1(2);
     q.H_uT = x1(0) / a_m;
     q.Z_uT = x1(1) / a_m;
-    out.chained_ok = out.stage1_ok && a_m_ok &&
-                     stage3_.solve(stage3_sums, q.H_uT, q.Z_uT, q.a, q.P_uT);
+    out.chained_ok = out.stage1_ok && a_m_ok && stage3_.solve(stage3_sums, q.H_uT, q.Z_uT, q.a, q.P_uT);
   }
 
  private:
@@ -74,7 +76,8 @@ const std::vector<EstimatorInfo>& estimator_registry() {
       {EstimatorKind::PaperPm, "paper-pm", true, false,
        "the paper's variant: P_m from the 0 deg and 180 deg outputs, then as paper"},
       {EstimatorKind::Refined, "refined", true, false,
-       "the same readings with better algebra: raw outputs with an intercept, a slope for a_m, two unknowns in stage 3"},
+       "the same readings with better algebra: raw outputs with an intercept, a slope for a_m, two unknowns "
+       "in stage 3"},
       {EstimatorKind::Joint, "joint", false, true,
        "all readings of all stages at once: iteratively reweighted GLS with the angle errors marginalised, "
        "started from refined"},
@@ -88,7 +91,9 @@ const EstimatorInfo& estimator_info(EstimatorKind kind) {
   throw std::logic_error("estimator missing from the registry");
 }
 
-const char* to_string(EstimatorKind kind) { return estimator_info(kind).name; }
+const char* to_string(EstimatorKind kind) {
+  return estimator_info(kind).name;
+}
 
 std::optional<EstimatorKind> estimator_from_string(std::string_view name) {
   for (const EstimatorInfo& info : estimator_registry())
@@ -104,7 +109,8 @@ std::vector<EstimatorKind> all_estimators() {
 
 std::string estimator_names() {
   std::string names;
-  for (const EstimatorInfo& info : estimator_registry()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  for (const EstimatorInfo& info : estimator_registry())
+    names += (names.empty() ? "" : ", ") + std::string(info.name);
   return names;
 }
 

@@ -47,7 +47,8 @@ Eigen::MatrixXd difference_design(const NominalPlan& plan) {
 
 /// D with (D T)_i = T_{i+1} − T_i, so that an operator on differences becomes one on outputs.
 Eigen::MatrixXd difference_matrix(std::size_t outputs) {
-  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(outputs - 1), static_cast<Eigen::Index>(outputs));
+  Eigen::MatrixXd D =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(outputs - 1), static_cast<Eigen::Index>(outputs));
   for (Eigen::Index i = 0; i + 1 < static_cast<Eigen::Index>(outputs); ++i) {
     D(i, i) = -1.0;
     D(i, i + 1) = 1.0;
@@ -113,7 +114,8 @@ Stage1Operator refined_stage1(const NominalPlan& plan, const char* estimator) {
   const bool with_drift = plan.moving_carrier() && drifts;
   std::vector<std::string> names = {"intercept [own field]"};
   if (with_drift) names.push_back("drift [j - j_1]");
-  names.insert(names.end(), {"a_m*H [cos(j+alpha) cos alpha]", "a_m*Z [sin(j+alpha) cos alpha]", "P_m [cos alpha]"});
+  names.insert(names.end(),
+               {"a_m*H [cos(j+alpha) cos alpha]", "a_m*Z [sin(j+alpha) cos alpha]", "P_m [cos alpha]"});
   const auto columns = static_cast<Eigen::Index>(names.size());
   require_positions(plan, static_cast<std::size_t>(columns), estimator);
 

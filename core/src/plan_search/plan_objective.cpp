@@ -46,7 +46,8 @@ MonteCarloScorer::MonteCarloScorer(EstimatorKind estimator, std::string quantity
                                    const std::atomic<bool>* cancel)
     : estimator_(estimator), quantity_(std::move(quantity)), threads_(threads), cancel_(cancel) {}
 
-std::vector<double> MonteCarloScorer::rms_pct(const std::vector<Scenario>& plans, std::uint64_t trials) const {
+std::vector<double> MonteCarloScorer::rms_pct(const std::vector<Scenario>& plans,
+                                              std::uint64_t trials) const {
   std::vector<double> out(plans.size(), kNaN);
   std::vector<std::unique_ptr<PreparedStudy>> prepared;
   std::vector<std::size_t> index;

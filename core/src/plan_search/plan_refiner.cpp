@@ -31,8 +31,8 @@ double nlopt_objective(const std::vector<double>& x, std::vector<double>& /*grad
   const ContinuousPlan plan = c.space->from_vector(*c.structure, x);
   const Scenario scenario = c.space->scenario_of(*c.structure, plan);
   ++c.outcome->calls;
-  const double value = c.space->within_budget(scenario) ? (*c.objective)(scenario)
-                                                        : std::numeric_limits<double>::quiet_NaN();
+  const double value =
+      c.space->within_budget(scenario) ? (*c.objective)(scenario) : std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(value)) return kUnusablePenalty;
   if (!(value >= c.outcome->value_pct)) {  // also true while value_pct is still NaN
     c.outcome->value_pct = value;

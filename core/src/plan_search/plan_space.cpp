@@ -70,7 +70,8 @@ double PlanSpace::largest_span_deg(const PlanStructure& s, double ratio) const {
   return std::clamp((*budget_.duration_s - stage12_s) * omega_deg_s, 0.0, 360.0);
 }
 
-std::optional<std::pair<std::vector<double>, std::vector<double>>> PlanSpace::bounds(const PlanStructure& s) const {
+std::optional<std::pair<std::vector<double>, std::vector<double>>> PlanSpace::bounds(
+    const PlanStructure& s) const {
   // Angles are periodic: one full turn of each is enough room for a local optimiser.
   if (!ship_) return std::make_pair(std::vector<double>{-180, 0}, std::vector<double>{180, 180});
   const double ratio_lo = smallest_ratio(s);
@@ -111,8 +112,9 @@ ContinuousPlan PlanSpace::base_continuous(const PlanStructure& s) const {
   if (ship_) {
     c.stage3_from_deg = std::clamp(std::remainder(p.stage3.j_from_deg, 360.0), -180.0, 180.0);
     c.rate_ratio = std::clamp(p.motion.dfm_to_object_rate_ratio, smallest_ratio(s), kMaxRateRatio);
-    c.stage3_span_deg = std::clamp(p.stage3.j_to_deg - p.stage3.j_from_deg, 0.02 * largest_span_deg(s, c.rate_ratio),
-                                   largest_span_deg(s, c.rate_ratio));
+    c.stage3_span_deg =
+        std::clamp(p.stage3.j_to_deg - p.stage3.j_from_deg, 0.02 * largest_span_deg(s, c.rate_ratio),
+                   largest_span_deg(s, c.rate_ratio));
   }
   return c;
 }
