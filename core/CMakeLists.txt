@@ -16,6 +16,7 @@ add_library(compensim_core STATIC
   src/presets.cpp
   src/result_io.cpp
   src/result_views.cpp
+  src/limits.cpp
   src/scenario.cpp
   src/simulator.cpp
   src/statistics.cpp

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "compensim/limits.h"
+
 namespace compensim {
 
 enum class ObjectKind { Small, Large };              ///< small UAV (still carrier) / large ship (moving)
@@ -69,8 +71,6 @@ struct Scenario {
 };
 
 inline constexpr const char* kScenarioSchema = "compensim.scenario/1";
-/// Largest grid accepted, per stage: beyond it a plan is a typing error, not a study.
-inline constexpr std::size_t kMaxGridPositions = 100000;
 
 /// Parses and validates a scenario document. Keys missing from the document take the defaults
 /// above (the carrier angle defaults to 30° for a small object, 0° for a large one, METHOD.md §5).

@@ -1,0 +1,26 @@
+#pragma once
+// Every input limit compensim states, in one table (docs/limits.md). Each limit is checked
+// before work starts; the validation, the CLI's --help and the docs all read the value from here.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace compensim {
+
+/// Largest grid accepted, per stage and per sweep axis: beyond it a plan is a typing error, not a
+/// study.
+inline constexpr std::size_t kMaxGridPositions = 100000;
+
+/// One stated limit, for the documentation and --help.
+struct LimitInfo {
+  const char* name;   ///< what is limited, e.g. "grid positions per stage"
+  double value;       ///< the largest (or, for minima, smallest) value accepted
+  const char* unit;   ///< unit of `value`, "" for a count
+  const char* where;  ///< the input it applies to, e.g. "plan.stageN, --range"
+};
+
+/// The table of limits, in the order docs/limits.md lists them.
+const std::vector<LimitInfo>& limit_table();
+
+}  // namespace compensim
