@@ -1,28 +1,35 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="ru_RU">
 <context>
     <name>compensim::Choices</name>
     <message>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+74"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>large object (ship), moving carrier</source>
         <translation>большой объект (судно), подвижный носитель</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>roll: j = j0 + A sin(2πt/T)</source>
         <translation>качка: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
+        <location line="+20"/>
         <source>uniform (value = ± half-width)</source>
         <translation>равномерное (значение = ± полуширина)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>gaussian (value = σ)</source>
         <translation>гауссово (значение = σ)</translation>
     </message>
@@ -30,130 +37,162 @@
 <context>
     <name>compensim::FieldLabels</name>
     <message>
+        <location filename="../widgets/plots/param_labels.cpp" line="+33"/>
         <source>Earth field H</source>
         <translation>МПЗ, составляющая H</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Earth field Z</source>
         <translation>МПЗ, составляющая Z</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона объекта a</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier hard iron P</source>
         <translation>Твёрдое железо объекта P</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM Poisson parameter aₘ</source>
         <translation>Параметр Пуассона ДФМ aₘ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM hard iron Pₘ</source>
         <translation>Твёрдое железо ДФМ Pₘ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Reference field Xₛ</source>
         <translation>Эталонное поле Xₛ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Magnetometer error ΔT</source>
         <translation>Погрешность магнитометра ΔT</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM angle error ΔA</source>
         <translation>Погрешность угла ДФМ ΔA</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Gyro-horizon error ΔG</source>
         <translation>Погрешность гирогоризонта ΔG</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α from</source>
         <translation>Этап 1: α от</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α to</source>
         <translation>Этап 1: α до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α step</source>
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α from</source>
         <translation>Этап 2: α от</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α to</source>
         <translation>Этап 2: α до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α step</source>
         <translation>Этап 2: шаг α</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j from</source>
         <translation>Этап 3: j от</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j to</source>
         <translation>Этап 3: j до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j step</source>
         <translation>Этап 3: шаг j</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM park angle</source>
         <translation>Угол стоянки ДФМ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier rate ω</source>
         <translation>Скорость объекта ω</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>DFM-to-carrier rate ratio</source>
         <translation>Отношение скоростей ДФМ и объекта</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Roll amplitude</source>
         <translation>Амплитуда качки</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Roll period</source>
         <translation>Период качки</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Trials</source>
         <translation>Число испытаний</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
     <message>
+        <location line="+61"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 1 isolated</source>
         <translation>этап 1 отдельно</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 2 isolated</source>
         <translation>этап 2 отдельно</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 3 isolated</source>
         <translation>этап 3 отдельно</translation>
     </message>
     <message>
+        <location line="-43"/>
         <source>The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.
 
 With gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.
@@ -166,61 +205,75 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 В представлении отдельного этапа кривая — предел всего метода, для сравнения: этап, которому даны истинные значения предыдущих этапов, может опуститься ниже.</translation>
     </message>
     <message>
-        <source>The paper's three-stage algorithm, literally</source>
+        <location line="+17"/>
+        <source>The paper&apos;s three-stage algorithm, literally</source>
         <translation>Трёхэтапный алгоритм статьи, дословно</translation>
     </message>
     <message>
-        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
+        <location line="+3"/>
+        <source>The paper&apos;s variant: Pₘ from the 0° and 180° outputs</source>
         <translation>Вариант статьи: Pₘ из измерений при 0° и 180°</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Same readings, better algebra, stage by stage</source>
         <translation>Те же измерения, лучшая алгебра, этап за этапом</translation>
     </message>
     <message>
-        <source>All readings of all stages at once, with the angle errors' correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
+        <location line="+3"/>
+        <source>All readings of all stages at once, with the angle errors&apos; correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
         <translation>Все измерения всех этапов сразу, с учётом корреляций угловых погрешностей; достигает предела точности. Без отдельных результатов этапов.</translation>
     </message>
 </context>
 <context>
     <name>compensim::Panels</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+23"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-28"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
     <message>
+        <location line="+12"/>
         <source>Truth</source>
         <translation>Истинные значения</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Instrument errors</source>
         <translation>Погрешности измерителей</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Distribution</source>
         <translation>Распределение</translation>
     </message>
     <message>
+        <location line="+10"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, этап 1: ДФМ вращается, без источника</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Plan, stage 2: source off and on</source>
         <translation>План, этап 2: источник выключен и включён</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Plan, stage 3: carrier turns, DFM parked</source>
         <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
     </message>
@@ -228,164 +281,209 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
+        <location filename="../app/gui/main_window.cpp" line="+184"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <location line="+150"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
+        <location line="-149"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Export results as &amp;CSV…</source>
         <translation>Экспорт результатов в &amp;CSV…</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Export results as &amp;JSON…</source>
         <translation>Экспорт результатов в &amp;JSON…</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
+        <location line="+17"/>
         <source>&amp;About compensim</source>
         <translation>&amp;О compensim</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>About compensim</source>
         <translation>О compensim</translation>
     </message>
     <message>
-        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
+        <location line="+1"/>
+        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov&apos;s method of finding the Earth&apos;s magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
         <translation>compensim: исследование точности методом Монте-Карло для метода В. А. Бледнова определения компонент магнитного поля Земли на движущемся ферромагнитном носителе (Нелепов и Мелешко, 2015).</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Недавние файлы</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Presets</source>
         <translation>&amp;Шаблоны</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Error vs parameter</source>
         <translation>Погрешность от параметра</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>3-D surface</source>
         <translation>3-D поверхность</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Results table</source>
         <translation>Таблица результатов</translation>
     </message>
     <message>
+        <location line="+23"/>
         <source>Fix the marked fields first: %1</source>
         <translation>Сначала исправьте отмеченные поля: %1</translation>
     </message>
     <message>
+        <location line="+4"/>
         <source>Choose at least one estimator.</source>
         <translation>Выберите хотя бы один алгоритм оценивания.</translation>
     </message>
     <message>
+        <location line="+10"/>
         <source>Run is off: the plan is degenerate for %1, %2</source>
         <translation>Расчёт недоступен: план вырожден для %1, %2</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Sweep is off: %1</source>
         <translation>Развёртка недоступна: %1</translation>
     </message>
     <message>
+        <location line="+43"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не является корректным сценарием:
 %2</translation>
     </message>
     <message>
+        <location line="+12"/>
+        <location line="+14"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
     </message>
     <message>
+        <location line="-14"/>
+        <location line="+40"/>
         <source>Cannot write %1</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
+        <location line="-24"/>
         <source>Scenario files (*.json)</source>
         <translation>Файлы сценариев (*.json)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Unsaved changes</source>
         <translation>Несохранённые изменения</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>The scenario has unsaved changes. Save them?</source>
         <translation>В сценарии есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <location line="+3"/>
+        <location line="+3"/>
         <source>Export results</source>
         <translation>Экспорт результатов</translation>
     </message>
     <message>
+        <location line="-6"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
     </message>
     <message>
+        <location line="+4"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
+        <location line="-156"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>The accuracy limit</source>
         <translation>Предел точности</translation>
     </message>
     <message>
+        <location line="+16"/>
         <source>&amp;Tools</source>
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
+        <location line="-117"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
+        <location line="+225"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарий сохранён в %1</translation>
     </message>
     <message>
+        <location line="+55"/>
         <source>Results written to %1</source>
         <translation>Результаты записаны в %1</translation>
     </message>
@@ -393,46 +491,57 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+82"/>
         <source>magnetometer ΔT</source>
         <translation>магнитометр ΔT</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>DFM angle ΔA</source>
         <translation>угол ДФМ ΔA</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>gyro ΔG</source>
         <translation>гирогоризонт ΔG</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>carrier motion (model error)</source>
         <translation>движение носителя (погрешность модели)</translation>
     </message>
     <message>
+        <location line="+32"/>
         <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
         <translation>План не позволяет определить неизвестные, поэтому нет границы, которую можно разложить по источникам: %1</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>This budget has no results for %1: run it with that estimator selected.</source>
         <translation>В этом бюджете нет результатов для %1: рассчитайте его, выбрав этот оцениватель.</translation>
     </message>
     <message>
+        <location line="+47"/>
         <source>bound, all sources</source>
         <translation>граница, все источники</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>full run, all sources</source>
         <translation>полный расчёт, все источники</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>bound, relative %</source>
         <translation>граница, относительная, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>relative RMS error, %</source>
         <translation>относительная СКП, %</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>quantity (chained: the whole method)</source>
         <translation>величина (цепочкой: весь метод)</translation>
     </message>
@@ -440,79 +549,106 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+98"/>
         <source>Budget</source>
         <translation>Бюджет погрешностей</translation>
     </message>
     <message>
-        <source>Budget of %1: %2 trials per source, seed %3, %4 s</source>
-        <translation>Бюджет %1: %2 испытаний на источник, зерно %3, %4 с</translation>
-    </message>
-    <message>
+        <location line="+63"/>
         <source>Budget of %1 — the scenario has changed since; run the budget again.</source>
         <translation>Бюджет %1 — сценарий с тех пор изменился; рассчитайте бюджет снова.</translation>
     </message>
-    <message>
-        <source>Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
-        <translation>Бюджет %1 отменён после %2 из %3 испытаний: неполный бюджет не показан, так как его источники не имели бы общих испытаний.</translation>
+    <message numerus="yes">
+        <location line="-4"/>
+        <source>Budget of %1: %n trials per source, seed %2, %3 s</source>
+        <translation>
+            <numerusform>Бюджет %1: %n испытание на источник, зерно %2, %3 с</numerusform>
+            <numerusform>Бюджет %1: %n испытания на источник, зерно %2, %3 с</numerusform>
+            <numerusform>Бюджет %1: %n испытаний на источник, зерно %2, %3 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Budget of %1 cancelled after %2 of %n trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
+        <translation>
+            <numerusform>Бюджет %1 отменён после %2 из %n испытания: неполный бюджет не показан, так как его источники не имели бы общих испытаний.</numerusform>
+            <numerusform>Бюджет %1 отменён после %2 из %n испытаний: неполный бюджет не показан, так как его источники не имели бы общих испытаний.</numerusform>
+            <numerusform>Бюджет %1 отменён после %2 из %n испытаний: неполный бюджет не показан, так как его источники не имели бы общих испытаний.</numerusform>
+        </translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>The budget could not be run: %1</source>
         <translation>Бюджет не удалось рассчитать: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>No budget yet: press Run budget to run each error source alone beside the full run.</source>
         <translation>Бюджета ещё нет: нажмите «Рассчитать бюджет», чтобы запустить каждый источник погрешности отдельно рядом с полным расчётом.</translation>
     </message>
     <message>
+        <location line="+17"/>
         <source>Run budget</source>
         <translation>Рассчитать бюджет</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Runs the Monte Carlo once with all errors and once with each error source alone, with the same seed and trials.</source>
         <translation>Запускает Монте-Карло один раз со всеми погрешностями и по разу с каждым источником погрешности отдельно, с тем же зерном и числом испытаний.</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cancel</source>
         <translation>Отменить</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator:</source>
         <translation>Оцениватель:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Show:</source>
         <translation>Показать:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Bound</source>
         <translation>Граница</translation>
     </message>
     <message>
-        <source>Each bar stacks the sources' shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator's model error with every instrument error zero; the bound has no term for it.</source>
+        <location line="+2"/>
+        <source>Each bar stacks the sources&apos; shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator&apos;s model error with every instrument error zero; the bound has no term for it.</source>
         <translation>Каждый столбец складывается из долей источников в погрешности, поэтому его высота — их сумма в квадратуре; чёрная черта — полный расчёт со всеми источниками. На подвижном носителе движение — это погрешность модели оценивателя при нулевых погрешностях всех приборов; в границе для него нет члена.</translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
+        <location filename="../widgets/plots/error_plot.cpp" line="+74"/>
+        <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
+        <location line="+111"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
     <message>
+        <location line="+135"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
 погрешность %3 %</translation>
     </message>
     <message>
+        <location line="+11"/>
         <source>%1 — %2
 %3 = %4
 RMS error %5 % (95 % CI %6…%7 %)</source>
@@ -521,14 +657,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
+        <location line="-141"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
+        <location line="-55"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — предел (граница Крамера–Рао)</translation>
     </message>
     <message>
+        <location line="+179"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -540,18 +679,22 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+43"/>
         <source>Worker threads</source>
         <translation>Рабочие потоки</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>all cores (%1)</source>
         <translation>все ядра (%1)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Results never depend on the thread count.</source>
         <translation>Результаты не зависят от числа потоков.</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimators</source>
         <translation>Алгоритмы оценивания</translation>
     </message>
@@ -559,114 +702,150 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+176"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>readings at most</source>
         <translation>отсчётов не более</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>duration at most, s (ship)</source>
         <translation>длительность не более, с (судно)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>accuracy limit (fast)</source>
         <translation>предел точности (быстро)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo RMS</source>
         <translation>СКО по Монте-Карло</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>field |(H, Z)|</source>
         <translation>поле |(H, Z)|</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Budget:</source>
         <translation>Бюджет:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Objective:</source>
         <translation>Критерий:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Quantity:</source>
         <translation>Величина:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator:</source>
         <translation>Оцениватель:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Search</source>
         <translation>Искать</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Cancel</source>
         <translation>Отменить</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Use this plan</source>
         <translation>Применить этот план</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>rank</source>
         <translation>место</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>objective, %</source>
         <translation>критерий, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>readings</source>
         <translation>отсчёты</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>duration, s</source>
         <translation>длительность, с</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo check, %</source>
         <translation>проверка Монте-Карло, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>plan</source>
         <translation>план</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
-    <message>
-        <source>The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.</source>
-        <translation>Собственный план сценария занимает %1-е место из %2, критерий %3 %, отсчётов: %4.</translation>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
+        <translation>
+            <numerusform>Собственный план сценария занимает %1-е место из %2, критерий %3 %, %n отсчёт.</numerusform>
+            <numerusform>Собственный план сценария занимает %1-е место из %2, критерий %3 %, %n отсчёта.</numerusform>
+            <numerusform>Собственный план сценария занимает %1-е место из %2, критерий %3 %, %n отсчётов.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</source>
+        <translation>
+            <numerusform>Оценён %n кандидат; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
+            <numerusform>Оценено %n кандидата; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
+            <numerusform>Оценено %n кандидатов; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
+        </translation>
     </message>
     <message>
-        <source>The scenario's own plan could not be scored: %1</source>
+        <location line="-2"/>
+        <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Собственный план сценария не удалось оценить: %1</translation>
     </message>
     <message>
-        <source>%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.</source>
-        <translation>Оценено кандидатов: %1; пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</translation>
-    </message>
-    <message>
+        <location line="+8"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
     </message>
     <message>
+        <location line="+61"/>
         <source>Use plan %1</source>
         <translation>Применение плана %1</translation>
     </message>
     <message>
+        <location line="+12"/>
         <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
         <translation>Эти планы найдены для %1 с другими настройками (объект, истинные значения, погрешности или число испытаний): прежде чем применить план, повторите поиск.</translation>
     </message>
@@ -674,26 +853,33 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+72"/>
+        <location line="+2"/>
         <source>Save plot</source>
         <translation>Сохранить график</translation>
     </message>
     <message>
+        <location line="-2"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cannot write %1</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
+        <location line="+78"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Save plot…</source>
         <translation>Сохранить график…</translation>
     </message>
     <message>
+        <location line="-22"/>
         <source>No sweep yet.
 
 In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
@@ -706,6 +892,7 @@ study, and the error of each quantity appears here against that parameter.</sour
 выполняется исследование Монте-Карло, и здесь появляется погрешность каждой величины в зависимости от параметра.</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>The latest computation is a single run: its numbers are in the Results table.
 
 Press Sweep to plot the error against a parameter here.</source>
@@ -714,148 +901,232 @@ Press Sweep to plot the error against a parameter here.</source>
 Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ResultModel</name>
-    <message>
-        <source>Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s</source>
-        <translation>Расчёт %1 отменён: %2 из %3 испытаний, зерно %4, %5 с</translation>
+    <message numerus="yes">
+        <location filename="../widgets/results/result_model.cpp" line="+115"/>
+        <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
+        <translation>
+            <numerusform>Расчёт %1 отменён: %2 из %n испытания, зерно %3, %4 с</numerusform>
+            <numerusform>Расчёт %1 отменён: %2 из %n испытаний, зерно %3, %4 с</numerusform>
+            <numerusform>Расчёт %1 отменён: %2 из %n испытаний, зерно %3, %4 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Run of %1: %n trials, seed %2, %3 s</source>
+        <translation>
+            <numerusform>Расчёт %1: %n испытание, зерно %2, %3 с</numerusform>
+            <numerusform>Расчёт %1: %n испытания, зерно %2, %3 с</numerusform>
+            <numerusform>Расчёт %1: %n испытаний, зерно %2, %3 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+12"/>
+        <source>Sweep of %1, running: %2 of %n points, trials per point: %3, seed %4</source>
+        <translation>
+            <numerusform>Развёртка %1 идёт: %2 из %n точки, испытаний на точку: %3, зерно %4</numerusform>
+            <numerusform>Развёртка %1 идёт: %2 из %n точек, испытаний на точку: %3, зерно %4</numerusform>
+            <numerusform>Развёртка %1 идёт: %2 из %n точек, испытаний на точку: %3, зерно %4</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Sweep of %1, cancelled: %2 of %n points computed, trials per point: %3, seed %4, %5 s</source>
+        <translation>
+            <numerusform>Развёртка %1 отменена: вычислено %2 из %n точки, испытаний на точку: %3, зерно %4, %5 с</numerusform>
+            <numerusform>Развёртка %1 отменена: вычислено %2 из %n точек, испытаний на точку: %3, зерно %4, %5 с</numerusform>
+            <numerusform>Развёртка %1 отменена: вычислено %2 из %n точек, испытаний на точку: %3, зерно %4, %5 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Sweep of %1: %n points, trials per point: %2, seed %3, %4 s</source>
+        <translation>
+            <numerusform>Развёртка %1: %n точка, испытаний на точку: %2, зерно %3, %4 с</numerusform>
+            <numerusform>Развёртка %1: %n точки, испытаний на точку: %2, зерно %3, %4 с</numerusform>
+            <numerusform>Развёртка %1: %n точек, испытаний на точку: %2, зерно %3, %4 с</numerusform>
+        </translation>
     </message>
     <message>
-        <source>Run of %1: %2 trials, seed %3, %4 s</source>
-        <translation>Расчёт %1: %2 испытаний, зерно %3, %4 с</translation>
-    </message>
-    <message>
-        <source>Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5</source>
-        <translation>Развёртка %1 идёт: %2 из %3 точек, по %4 испытаний, зерно %5</translation>
-    </message>
-    <message>
-        <source>Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s</source>
-        <translation>Развёртка %1 отменена: вычислено %2 из %3 точек, по %4 испытаний, зерно %5, %6 с</translation>
-    </message>
-    <message>
-        <source>Sweep of %1: %2 points, %3 trials each, seed %4, %5 s</source>
-        <translation>Развёртка %1: %2 точек, по %3 испытаний, зерно %4, %5 с</translation>
-    </message>
-    <message>
+        <location line="+4"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Results of %1 — the scenario has changed since; run again.</source>
         <translation>Результаты для %1 — с тех пор сценарий изменился; запустите расчёт снова.</translation>
     </message>
-    <message>
-        <source>Run cancelled: %1 of %2 trials in %3 s</source>
-        <translation>Расчёт отменён: %1 из %2 испытаний за %3 с</translation>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>Run cancelled: %1 of %n trials in %2 s</source>
+        <translation>
+            <numerusform>Расчёт отменён: %1 из %n испытания за %2 с</numerusform>
+            <numerusform>Расчёт отменён: %1 из %n испытаний за %2 с</numerusform>
+            <numerusform>Расчёт отменён: %1 из %n испытаний за %2 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Run finished: %1 trials in %2 s</source>
-        <translation>Расчёт завершён: %1 испытаний за %2 с</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Run finished: %n trials in %1 s</source>
+        <translation>
+            <numerusform>Расчёт завершён: %n испытание за %1 с</numerusform>
+            <numerusform>Расчёт завершён: %n испытания за %1 с</numerusform>
+            <numerusform>Расчёт завершён: %n испытаний за %1 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Sweep cancelled: %1 of %2 points computed in %3 s</source>
-        <translation>Развёртка отменена: вычислено %1 из %2 точек за %3 с</translation>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>Sweep cancelled: %1 of %n points computed in %2 s</source>
+        <translation>
+            <numerusform>Развёртка отменена: вычислено %1 из %n точки за %2 с</numerusform>
+            <numerusform>Развёртка отменена: вычислено %1 из %n точек за %2 с</numerusform>
+            <numerusform>Развёртка отменена: вычислено %1 из %n точек за %2 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Sweep finished: %1 points in %2 s</source>
-        <translation>Развёртка завершена: %1 точек за %2 с</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Sweep finished: %n points in %1 s</source>
+        <translation>
+            <numerusform>Развёртка завершена: %n точка за %1 с</numerusform>
+            <numerusform>Развёртка завершена: %n точки за %1 с</numerusform>
+            <numerusform>Развёртка завершена: %n точек за %1 с</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
+        <location filename="../widgets/results/results_panel.cpp" line="+140"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.ui" line="+46"/>
         <source>estimator</source>
         <translation>алгоритм</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>view</source>
         <translation>вид</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>quantity</source>
         <translation>величина</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>true</source>
         <translation>истинное</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>mean</source>
         <translation>среднее</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>bias</source>
         <translation>смещение</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>std</source>
         <translation>СКО</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>rel. RMS, %</source>
         <translation>отн. СКП, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>95 % CI low, %</source>
         <translation>95 % ДИ, нижняя, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>95 % CI high, %</source>
         <translation>95 % ДИ, верхняя, %</translation>
     </message>
     <message>
+        <location line="-64"/>
         <source>Copy table</source>
         <translation>Копировать таблицу</translation>
     </message>
     <message>
+        <location line="-10"/>
         <source>The sweep point whose results the table shows</source>
         <translation>Точка развёртки, результаты которой показывает таблица</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>Copy the table to the clipboard, tab-separated, with full precision</source>
         <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не вычислено)</translation>
     </message>
     <message>
-        <source>%1 (cancelled after %2 of %3 trials)</source>
-        <translation>%1 (отменено после %2 из %3 испытаний)</translation>
-    </message>
-    <message>
+        <location line="+27"/>
         <source>not computed: the sweep was cancelled before this point ran</source>
         <translation>не вычислено: развёртка отменена раньше, чем дошла до этой точки</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.ui" line="+72"/>
         <source>limit, %</source>
         <translation>предел, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>efficiency</source>
         <translation>эффективность</translation>
     </message>
-    <message>
-        <source>%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
-        <translation>%1 из %2 испытаний не удались (%3 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</translation>
+    <message numerus="yes">
+        <location filename="../widgets/results/results_panel.cpp" line="-24"/>
+        <source>%1 (cancelled after %2 of %n trials)</source>
+        <translation>
+            <numerusform>%1 (отменено после %2 из %n испытания)</numerusform>
+            <numerusform>%1 (отменено после %2 из %n испытаний)</numerusform>
+            <numerusform>%1 (отменено после %2 из %n испытаний)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+55"/>
+        <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>
+            <numerusform>%1 из %n испытания не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+            <numerusform>%1 из %n испытаний не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+            <numerusform>%1 из %n испытаний не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%1 of %n trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>
+            <numerusform>%1 из %n испытания не удались и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+            <numerusform>%1 из %n испытаний не удались и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+            <numerusform>%1 из %n испытаний не удались и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
+        </translation>
     </message>
     <message>
-        <source>%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
-        <translation>%1 из %2 испытаний не удались и не входят в статистику; эффективность выше 1 может быть следствием этого</translation>
-    </message>
-    <message>
+        <location line="+42"/>
+        <location line="+11"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
     <message>
+        <location line="-9"/>
         <source>none: %1</source>
         <translation>нет: %1</translation>
     </message>
@@ -863,50 +1134,74 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::RunBar</name>
     <message>
-        <source>%1 / %2 trials, %3 s left</source>
-        <translation>%1 / %2 испытаний, осталось %3 с</translation>
-    </message>
-    <message>
+        <location filename="../widgets/run/run_bar.ui" line="+24"/>
         <source>Run</source>
         <translation>Запустить</translation>
     </message>
     <message>
+        <location line="-3"/>
         <source>One Monte Carlo study of the scenario</source>
         <translation>Одно исследование сценария методом Монте-Карло</translation>
     </message>
     <message>
+        <location line="+16"/>
         <source>Sweep</source>
         <translation>Развёртка</translation>
     </message>
     <message>
+        <location line="-3"/>
         <source>A study at every value of the sweep parameter(s)</source>
         <translation>Исследование для каждого значения параметра(ов) развёртки</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>Cancel</source>
         <translation>Отменить</translation>
     </message>
     <message>
+        <location filename="../widgets/run/run_bar.cpp" line="+93"/>
         <source>idle</source>
         <translation>ожидание</translation>
     </message>
-    <message>
-        <source>%1 / %2 trials, done</source>
-        <translation>%1 / %2 испытаний, завершено</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, %2 s left</source>
+        <translation>
+            <numerusform>%1 / %n испытания, осталось %2 с</numerusform>
+            <numerusform>%1 / %n испытаний, осталось %2 с</numerusform>
+            <numerusform>%1 / %n испытаний, осталось %2 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, done</source>
+        <translation>
+            <numerusform>%1 / %n испытания, завершено</numerusform>
+            <numerusform>%1 / %n испытаний, завершено</numerusform>
+            <numerusform>%1 / %n испытаний, завершено</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, cancelled</source>
+        <translation>
+            <numerusform>%1 / %n испытания, отменено</numerusform>
+            <numerusform>%1 / %n испытаний, отменено</numerusform>
+            <numerusform>%1 / %n испытаний, отменено</numerusform>
+        </translation>
     </message>
     <message>
-        <source>%1 / %2 trials, cancelled</source>
-        <translation>%1 / %2 испытаний, отменено</translation>
-    </message>
-    <message>
+        <location line="+19"/>
         <source>Run one Monte Carlo study of the scenario (F5 or Ctrl+R)</source>
         <translation>Одно исследование Монте-Карло сценария (F5 или Ctrl+R)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Run a study at every value of the sweep (Ctrl+Shift+R)</source>
         <translation>Исследование для каждого значения развёртки (Ctrl+Shift+R)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stop the computation between chunks of trials (Esc)</source>
         <translation>Остановить вычисление между порциями испытаний (Esc)</translation>
     </message>
@@ -914,10 +1209,12 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+78"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>
     <message>
+        <location line="-1"/>
         <source>all stages: %1</source>
         <translation>все этапы: %1</translation>
     </message>
@@ -925,34 +1222,43 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+59"/>
+        <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>
     </message>
     <message>
+        <location line="-2"/>
         <source>PNG image (*.png)</source>
         <translation>Изображение PNG (*.png)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cannot write %1</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
-        <source> error, %</source>
-        <translation>, погрешность, %</translation>
+        <location line="+40"/>
+        <source>%1 error, %</source>
+        <translation>%1, погрешность, %</translation>
     </message>
     <message>
+        <location line="+45"/>
         <source>Save 3-D view…</source>
         <translation>Сохранить 3-D вид…</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Run a sweep with a second parameter to see the error surface here.</source>
         <translation>Запустите развёртку со вторым параметром, чтобы увидеть здесь поверхность погрешности.</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator</source>
         <translation>Алгоритм</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
@@ -960,26 +1266,32 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
         <source>values v1, v2, …</source>
         <translation>значения v1, v2, …</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>range from:to:step</source>
         <translation>диапазон от:до:шаг</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>e.g. 15, 30, 45, 60</source>
         <translation>напр. 15, 30, 45, 60</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>e.g. 15:75:15</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
+        <location line="-17"/>
         <source>one value: %1</source>
         <translation>одно значение: %1</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>values: %1 (%2 … %3)</source>
         <translation>значений: %1 (%2 … %3)</translation>
     </message>
@@ -987,18 +1299,22 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
+        <location line="+81"/>
         <source>The second parameter repeats the first.</source>
         <translation>Второй параметр повторяет первый.</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Sweep</source>
         <translation>Развёртка</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Error against a plan or instrument parameter, as in the paper: every value runs the whole Monte Carlo study. A second parameter gives a surface.</source>
         <translation>Погрешность в зависимости от параметра плана или измерителя, как в статье: для каждого значения выполняется полное исследование Монте-Карло. Второй параметр даёт поверхность.</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Second parameter (surface)</source>
         <translation>Второй параметр (поверхность)</translation>
     </message>

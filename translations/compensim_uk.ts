@@ -1,28 +1,35 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="uk_UA">
 <context>
     <name>compensim::Choices</name>
     <message>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+74"/>
         <source>small object (UAV), still carrier</source>
-        <translation>малий об'єкт (БПЛА), нерухомий носій</translation>
+        <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>large object (ship), moving carrier</source>
-        <translation>великий об'єкт (судно), рухомий носій</translation>
+        <translation>великий об&apos;єкт (судно), рухомий носій</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>лінійний: j = j0 + ωt</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>roll: j = j0 + A sin(2πt/T)</source>
         <translation>хитавиця: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
+        <location line="+20"/>
         <source>uniform (value = ± half-width)</source>
         <translation>рівномірний (значення = ± півширина)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>gaussian (value = σ)</source>
         <translation>гаусів (значення = σ)</translation>
     </message>
@@ -30,130 +37,162 @@
 <context>
     <name>compensim::FieldLabels</name>
     <message>
+        <location filename="../widgets/plots/param_labels.cpp" line="+33"/>
         <source>Earth field H</source>
         <translation>МПЗ, складова H</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Earth field Z</source>
         <translation>МПЗ, складова Z</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier Poisson parameter a</source>
-        <translation>Параметр Пуассона об'єкта a</translation>
+        <translation>Параметр Пуассона об&apos;єкта a</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier hard iron P</source>
-        <translation>Магнітотверде залізо об'єкта P</translation>
+        <translation>Магнітотверде залізо об&apos;єкта P</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM Poisson parameter aₘ</source>
         <translation>Параметр Пуассона ДФМ aₘ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM hard iron Pₘ</source>
         <translation>Магнітотверде залізо ДФМ Pₘ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Reference field Xₛ</source>
         <translation>Еталонне поле Xₛ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Magnetometer error ΔT</source>
         <translation>Похибка магнітометра ΔT</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM angle error ΔA</source>
         <translation>Похибка кута ДФМ ΔA</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Gyro-horizon error ΔG</source>
         <translation>Похибка гірогоризонту ΔG</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α from</source>
         <translation>Етап 1: α від</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α to</source>
         <translation>Етап 1: α до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-1 α step</source>
         <translation>Етап 1: крок α</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier angle j</source>
-        <translation>Кут об'єкта j</translation>
+        <translation>Кут об&apos;єкта j</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α from</source>
         <translation>Етап 2: α від</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α to</source>
         <translation>Етап 2: α до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-2 α step</source>
         <translation>Етап 2: крок α</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j from</source>
         <translation>Етап 3: j від</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j to</source>
         <translation>Етап 3: j до</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stage-3 j step</source>
         <translation>Етап 3: крок j</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>DFM park angle</source>
         <translation>Кут стоянки ДФМ</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Carrier rate ω</source>
-        <translation>Швидкість об'єкта ω</translation>
+        <translation>Швидкість об&apos;єкта ω</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>DFM-to-carrier rate ratio</source>
-        <translation>Відношення швидкостей ДФМ і об'єкта</translation>
+        <translation>Відношення швидкостей ДФМ і об&apos;єкта</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Roll amplitude</source>
         <translation>Амплітуда хитавиці</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Roll period</source>
         <translation>Період хитавиці</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Trials</source>
         <translation>Кількість випробувань</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
     <message>
+        <location line="+61"/>
         <source>chained (whole method)</source>
         <translation>ланцюжок (весь метод)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 1 isolated</source>
         <translation>етап 1 окремо</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 2 isolated</source>
         <translation>етап 2 окремо</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>stage 3 isolated</source>
         <translation>етап 3 окремо</translation>
     </message>
     <message>
+        <location line="-43"/>
         <source>The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.
 
 With gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.
@@ -166,226 +205,285 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 У поданні окремого етапу крива — межа всього методу, для порівняння: етап, якому дано істинні значення попередніх етапів, може опуститися нижче.</translation>
     </message>
     <message>
-        <source>The paper's three-stage algorithm, literally</source>
+        <location line="+17"/>
+        <source>The paper&apos;s three-stage algorithm, literally</source>
         <translation>Триетапний алгоритм статті, дослівно</translation>
     </message>
     <message>
-        <source>The paper's variant: Pₘ from the 0° and 180° outputs</source>
+        <location line="+3"/>
+        <source>The paper&apos;s variant: Pₘ from the 0° and 180° outputs</source>
         <translation>Варіант статті: Pₘ з вимірів при 0° і 180°</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Same readings, better algebra, stage by stage</source>
         <translation>Ті самі виміри, краща алгебра, етап за етапом</translation>
     </message>
     <message>
-        <source>All readings of all stages at once, with the angle errors' correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
+        <location line="+3"/>
+        <source>All readings of all stages at once, with the angle errors&apos; correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
         <translation>Усі виміри всіх етапів разом, з урахуванням кореляцій кутових похибок; досягає межі точності. Без окремих результатів етапів.</translation>
     </message>
 </context>
 <context>
     <name>compensim::Panels</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+23"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-28"/>
         <source>Object</source>
-        <translation>Об'єкт</translation>
+        <translation>Об&apos;єкт</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Carrier</source>
         <translation>Носій</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Motion profile</source>
         <translation>Закон руху</translation>
     </message>
     <message>
+        <location line="+12"/>
         <source>Truth</source>
         <translation>Істинні значення</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Instrument errors</source>
         <translation>Похибки вимірювачів</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Distribution</source>
         <translation>Розподіл</translation>
     </message>
     <message>
+        <location line="+10"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, етап 1: ДФМ обертається, без джерела</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Plan, stage 2: source off and on</source>
         <translation>План, етап 2: джерело вимкнене і ввімкнене</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Plan, stage 3: carrier turns, DFM parked</source>
-        <translation>План, етап 3: об'єкт повертається, ДФМ зупинена</translation>
+        <translation>План, етап 3: об&apos;єкт повертається, ДФМ зупинена</translation>
     </message>
 </context>
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
+        <location filename="../app/gui/main_window.cpp" line="+184"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>&amp;Open…</source>
         <translation>&amp;Відкрити…</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <location line="+150"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
+        <location line="-149"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>&amp;Save</source>
         <translation>&amp;Зберегти</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Save &amp;As…</source>
         <translation>Зберегти &amp;як…</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Export results as &amp;CSV…</source>
         <translation>Експорт результатів у &amp;CSV…</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Export results as &amp;JSON…</source>
         <translation>Експорт результатів у &amp;JSON…</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>&amp;Quit</source>
         <translation>&amp;Вихід</translation>
     </message>
     <message>
+        <location line="+17"/>
         <source>&amp;About compensim</source>
         <translation>&amp;Про compensim</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>About compensim</source>
         <translation>Про compensim</translation>
     </message>
     <message>
-        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
-        <translation>compensim: дослідження точності методом Монте-Карло для методу В. А. Бледнова визначення компонентів магнітного поля Землі на рухомому феромагнітному об'єкті (Нелепов і Мелешко, 2015).</translation>
+        <location line="+1"/>
+        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov&apos;s method of finding the Earth&apos;s magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
+        <translation>compensim: дослідження точності методом Монте-Карло для методу В. А. Бледнова визначення компонентів магнітного поля Землі на рухомому феромагнітному об&apos;єкті (Нелепов і Мелешко, 2015).</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Останні файли</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Presets</source>
         <translation>&amp;Шаблони</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Error vs parameter</source>
         <translation>Похибка від параметра</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>3-D surface</source>
         <translation>3-D поверхня</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Results table</source>
         <translation>Таблиця результатів</translation>
     </message>
     <message>
+        <location line="+23"/>
         <source>Fix the marked fields first: %1</source>
         <translation>Спершу виправте позначені поля: %1</translation>
     </message>
     <message>
+        <location line="+4"/>
         <source>Choose at least one estimator.</source>
         <translation>Оберіть хоча б один алгоритм оцінювання.</translation>
     </message>
     <message>
+        <location line="+10"/>
         <source>Run is off: the plan is degenerate for %1, %2</source>
         <translation>Розрахунок недоступний: план вироджений для %1, %2</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Sweep is off: %1</source>
         <translation>Розгортка недоступна: %1</translation>
     </message>
     <message>
+        <location line="+43"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не є коректним сценарієм:
 %2</translation>
     </message>
     <message>
+        <location line="+12"/>
+        <location line="+14"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
     </message>
     <message>
+        <location line="-14"/>
+        <location line="+40"/>
         <source>Cannot write %1</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
+        <location line="-24"/>
         <source>Scenario files (*.json)</source>
         <translation>Файли сценаріїв (*.json)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Unsaved changes</source>
         <translation>Незбережені зміни</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>The scenario has unsaved changes. Save them?</source>
         <translation>Сценарій має незбережені зміни. Зберегти їх?</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <location line="+3"/>
+        <location line="+3"/>
         <source>Export results</source>
         <translation>Експорт результатів</translation>
     </message>
     <message>
+        <location line="-6"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
     </message>
     <message>
+        <location line="+4"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
+        <location line="-156"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>The accuracy limit</source>
         <translation>Межа точності</translation>
     </message>
     <message>
+        <location line="+16"/>
         <source>&amp;Tools</source>
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
+        <location line="-117"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
+        <location line="+225"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарій збережено у %1</translation>
     </message>
     <message>
+        <location line="+55"/>
         <source>Results written to %1</source>
         <translation>Результати записано у %1</translation>
     </message>
@@ -393,46 +491,57 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+82"/>
         <source>magnetometer ΔT</source>
         <translation>магнітометр ΔT</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>DFM angle ΔA</source>
         <translation>кут ДФМ ΔA</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>gyro ΔG</source>
         <translation>гірогоризонт ΔG</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>carrier motion (model error)</source>
         <translation>рух носія (похибка моделі)</translation>
     </message>
     <message>
+        <location line="+32"/>
         <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
         <translation>План не дає змоги визначити невідомі, тож немає межі, яку можна розкласти за джерелами: %1</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>This budget has no results for %1: run it with that estimator selected.</source>
         <translation>У цьому бюджеті немає результатів для %1: обчисліть його, вибравши цей оцінювач.</translation>
     </message>
     <message>
+        <location line="+47"/>
         <source>bound, all sources</source>
         <translation>межа, усі джерела</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>full run, all sources</source>
         <translation>повний розрахунок, усі джерела</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>bound, relative %</source>
         <translation>межа, відносна, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>relative RMS error, %</source>
         <translation>відносна СКП, %</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>quantity (chained: the whole method)</source>
         <translation>величина (ланцюжком: увесь метод)</translation>
     </message>
@@ -440,79 +549,106 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+98"/>
         <source>Budget</source>
         <translation>Бюджет похибок</translation>
     </message>
     <message>
-        <source>Budget of %1: %2 trials per source, seed %3, %4 s</source>
-        <translation>Бюджет %1: %2 випробувань на джерело, зерно %3, %4 с</translation>
-    </message>
-    <message>
+        <location line="+63"/>
         <source>Budget of %1 — the scenario has changed since; run the budget again.</source>
         <translation>Бюджет %1 — сценарій відтоді змінився; обчисліть бюджет знову.</translation>
     </message>
-    <message>
-        <source>Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
-        <translation>Бюджет %1 скасовано після %2 з %3 випробувань: неповний бюджет не показано, бо його джерела не мали б спільних випробувань.</translation>
+    <message numerus="yes">
+        <location line="-4"/>
+        <source>Budget of %1: %n trials per source, seed %2, %3 s</source>
+        <translation>
+            <numerusform>Бюджет %1: %n випробування на джерело, зерно %2, %3 с</numerusform>
+            <numerusform>Бюджет %1: %n випробування на джерело, зерно %2, %3 с</numerusform>
+            <numerusform>Бюджет %1: %n випробувань на джерело, зерно %2, %3 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Budget of %1 cancelled after %2 of %n trials: an incomplete budget is not shown, since its sources would not share the same trials.</source>
+        <translation>
+            <numerusform>Бюджет %1 скасовано після %2 з %n випробування: неповний бюджет не показано, бо його джерела не мали б спільних випробувань.</numerusform>
+            <numerusform>Бюджет %1 скасовано після %2 з %n випробувань: неповний бюджет не показано, бо його джерела не мали б спільних випробувань.</numerusform>
+            <numerusform>Бюджет %1 скасовано після %2 з %n випробувань: неповний бюджет не показано, бо його джерела не мали б спільних випробувань.</numerusform>
+        </translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>The budget could not be run: %1</source>
         <translation>Бюджет не вдалося обчислити: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>No budget yet: press Run budget to run each error source alone beside the full run.</source>
         <translation>Бюджету ще немає: натисніть «Обчислити бюджет», щоб запустити кожне джерело похибки окремо поряд із повним розрахунком.</translation>
     </message>
     <message>
+        <location line="+17"/>
         <source>Run budget</source>
         <translation>Обчислити бюджет</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Runs the Monte Carlo once with all errors and once with each error source alone, with the same seed and trials.</source>
         <translation>Запускає Монте-Карло один раз з усіма похибками і по разу з кожним джерелом похибки окремо, з тим самим зерном і числом випробувань.</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cancel</source>
         <translation>Скасувати</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator:</source>
         <translation>Оцінювач:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Show:</source>
         <translation>Показати:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Bound</source>
         <translation>Межа</translation>
     </message>
     <message>
-        <source>Each bar stacks the sources' shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator's model error with every instrument error zero; the bound has no term for it.</source>
+        <location line="+2"/>
+        <source>Each bar stacks the sources&apos; shares of the error, so its height is their quadrature sum; the black tick is the full run with every source on. On a moving carrier, motion is the estimator&apos;s model error with every instrument error zero; the bound has no term for it.</source>
         <translation>Кожен стовпчик складається з часток джерел у похибці, тож його висота — їхня сума в квадратурі; чорна риска — повний розрахунок з усіма джерелами. На рухомому носії рух — це похибка моделі оцінювача за нульових похибок усіх приладів; у межі для нього немає члена.</translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
+        <location filename="../widgets/plots/error_plot.cpp" line="+74"/>
+        <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
+        <location line="+111"/>
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
     <message>
+        <location line="+135"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
 похибка %3 %</translation>
     </message>
     <message>
+        <location line="+11"/>
         <source>%1 — %2
 %3 = %4
 RMS error %5 % (95 % CI %6…%7 %)</source>
@@ -521,14 +657,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
+        <location line="-141"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
+        <location line="-55"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
+        <location line="+179"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -540,18 +679,22 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+43"/>
         <source>Worker threads</source>
         <translation>Робочі потоки</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>all cores (%1)</source>
         <translation>усі ядра (%1)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Results never depend on the thread count.</source>
         <translation>Результати не залежать від кількості потоків.</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimators</source>
         <translation>Алгоритми оцінювання</translation>
     </message>
@@ -559,141 +702,184 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+176"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>readings at most</source>
         <translation>відліків не більше</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>duration at most, s (ship)</source>
         <translation>тривалість не більше, с (судно)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>accuracy limit (fast)</source>
         <translation>межа точності (швидко)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo RMS</source>
         <translation>СКП за Монте-Карло</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>field |(H, Z)|</source>
         <translation>поле |(H, Z)|</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Budget:</source>
         <translation>Бюджет:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Objective:</source>
         <translation>Критерій:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Quantity:</source>
         <translation>Величина:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator:</source>
         <translation>Оцінювач:</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Search</source>
         <translation>Шукати</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Cancel</source>
         <translation>Скасувати</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Use this plan</source>
         <translation>Застосувати цей план</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>rank</source>
         <translation>місце</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>objective, %</source>
         <translation>критерій, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>readings</source>
         <translation>відліки</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>duration, s</source>
         <translation>тривалість, с</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Monte Carlo check, %</source>
         <translation>перевірка Монте-Карло, %</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>plan</source>
         <translation>план</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
-    <message>
-        <source>The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.</source>
-        <translation>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, відліків: %4.</translation>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
+        <translation>
+            <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відлік.</numerusform>
+            <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відліки.</numerusform>
+            <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відліків.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</source>
+        <translation>
+            <numerusform>Оцінено %n кандидат; пропущено вироджених: %1, неідентифіковних: %2; %3 с.</numerusform>
+            <numerusform>Оцінено %n кандидати; пропущено вироджених: %1, неідентифіковних: %2; %3 с.</numerusform>
+            <numerusform>Оцінено %n кандидатів; пропущено вироджених: %1, неідентифіковних: %2; %3 с.</numerusform>
+        </translation>
     </message>
     <message>
-        <source>The scenario's own plan could not be scored: %1</source>
+        <location line="-2"/>
+        <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Власний план сценарію не вдалося оцінити: %1</translation>
     </message>
     <message>
-        <source>%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.</source>
-        <translation>Оцінено кандидатів: %1; пропущено вироджених: %2, неідентифіковних: %3; %4 с.</translation>
-    </message>
-    <message>
+        <location line="+8"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
     </message>
     <message>
+        <location line="+61"/>
         <source>Use plan %1</source>
         <translation>Застосування плану %1</translation>
     </message>
     <message>
+        <location line="+12"/>
         <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
-        <translation>Ці плани знайдено для %1 з іншими налаштуваннями (об'єкт, істинні значення, похибки чи кількість випробувань): перш ніж застосувати план, повторіть пошук.</translation>
+        <translation>Ці плани знайдено для %1 з іншими налаштуваннями (об&apos;єкт, істинні значення, похибки чи кількість випробувань): перш ніж застосувати план, повторіть пошук.</translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+72"/>
+        <location line="+2"/>
         <source>Save plot</source>
         <translation>Зберегти графік</translation>
     </message>
     <message>
+        <location line="-2"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cannot write %1</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
+        <location line="+78"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Save plot…</source>
         <translation>Зберегти графік…</translation>
     </message>
     <message>
+        <location line="-22"/>
         <source>No sweep yet.
 
 In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
@@ -703,9 +889,10 @@ study, and the error of each quantity appears here against that parameter.</sour
 
 У панелі «Розгортка» (ліворуч унизу) виберіть параметр, скажімо крок α етапу 1,
 задайте його значення, напр. 15, 30, 45, 60, 75, і натисніть «Розгортка»: для кожного значення
-виконується дослідження Монте-Карло, і тут з'являється похибка кожної величини залежно від параметра.</translation>
+виконується дослідження Монте-Карло, і тут з&apos;являється похибка кожної величини залежно від параметра.</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>The latest computation is a single run: its numbers are in the Results table.
 
 Press Sweep to plot the error against a parameter here.</source>
@@ -714,148 +901,232 @@ Press Sweep to plot the error against a parameter here.</source>
 Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ResultModel</name>
-    <message>
-        <source>Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s</source>
-        <translation>Розрахунок %1 скасовано: %2 з %3 випробувань, зерно %4, %5 с</translation>
+    <message numerus="yes">
+        <location filename="../widgets/results/result_model.cpp" line="+115"/>
+        <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
+        <translation>
+            <numerusform>Розрахунок %1 скасовано: %2 з %n випробування, зерно %3, %4 с</numerusform>
+            <numerusform>Розрахунок %1 скасовано: %2 з %n випробувань, зерно %3, %4 с</numerusform>
+            <numerusform>Розрахунок %1 скасовано: %2 з %n випробувань, зерно %3, %4 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Run of %1: %n trials, seed %2, %3 s</source>
+        <translation>
+            <numerusform>Розрахунок %1: %n випробування, зерно %2, %3 с</numerusform>
+            <numerusform>Розрахунок %1: %n випробування, зерно %2, %3 с</numerusform>
+            <numerusform>Розрахунок %1: %n випробувань, зерно %2, %3 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+12"/>
+        <source>Sweep of %1, running: %2 of %n points, trials per point: %3, seed %4</source>
+        <translation>
+            <numerusform>Розгортка %1 триває: %2 з %n точки, випробувань на точку: %3, зерно %4</numerusform>
+            <numerusform>Розгортка %1 триває: %2 з %n точок, випробувань на точку: %3, зерно %4</numerusform>
+            <numerusform>Розгортка %1 триває: %2 з %n точок, випробувань на точку: %3, зерно %4</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Sweep of %1, cancelled: %2 of %n points computed, trials per point: %3, seed %4, %5 s</source>
+        <translation>
+            <numerusform>Розгортку %1 скасовано: обчислено %2 з %n точки, випробувань на точку: %3, зерно %4, %5 с</numerusform>
+            <numerusform>Розгортку %1 скасовано: обчислено %2 з %n точок, випробувань на точку: %3, зерно %4, %5 с</numerusform>
+            <numerusform>Розгортку %1 скасовано: обчислено %2 з %n точок, випробувань на точку: %3, зерно %4, %5 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Sweep of %1: %n points, trials per point: %2, seed %3, %4 s</source>
+        <translation>
+            <numerusform>Розгортка %1: %n точка, випробувань на точку: %2, зерно %3, %4 с</numerusform>
+            <numerusform>Розгортка %1: %n точки, випробувань на точку: %2, зерно %3, %4 с</numerusform>
+            <numerusform>Розгортка %1: %n точок, випробувань на точку: %2, зерно %3, %4 с</numerusform>
+        </translation>
     </message>
     <message>
-        <source>Run of %1: %2 trials, seed %3, %4 s</source>
-        <translation>Розрахунок %1: %2 випробувань, зерно %3, %4 с</translation>
-    </message>
-    <message>
-        <source>Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5</source>
-        <translation>Розгортка %1 триває: %2 з %3 точок, по %4 випробувань, зерно %5</translation>
-    </message>
-    <message>
-        <source>Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s</source>
-        <translation>Розгортку %1 скасовано: обчислено %2 з %3 точок, по %4 випробувань, зерно %5, %6 с</translation>
-    </message>
-    <message>
-        <source>Sweep of %1: %2 points, %3 trials each, seed %4, %5 s</source>
-        <translation>Розгортка %1: %2 точок, по %3 випробувань, зерно %4, %5 с</translation>
-    </message>
-    <message>
+        <location line="+4"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
     </message>
     <message>
+        <location line="+6"/>
         <source>Results of %1 — the scenario has changed since; run again.</source>
         <translation>Результати для %1 — відтоді сценарій змінився; запустіть розрахунок знову.</translation>
     </message>
-    <message>
-        <source>Run cancelled: %1 of %2 trials in %3 s</source>
-        <translation>Розрахунок скасовано: %1 з %2 випробувань за %3 с</translation>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>Run cancelled: %1 of %n trials in %2 s</source>
+        <translation>
+            <numerusform>Розрахунок скасовано: %1 з %n випробування за %2 с</numerusform>
+            <numerusform>Розрахунок скасовано: %1 з %n випробувань за %2 с</numerusform>
+            <numerusform>Розрахунок скасовано: %1 з %n випробувань за %2 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Run finished: %1 trials in %2 s</source>
-        <translation>Розрахунок завершено: %1 випробувань за %2 с</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Run finished: %n trials in %1 s</source>
+        <translation>
+            <numerusform>Розрахунок завершено: %n випробування за %1 с</numerusform>
+            <numerusform>Розрахунок завершено: %n випробування за %1 с</numerusform>
+            <numerusform>Розрахунок завершено: %n випробувань за %1 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Sweep cancelled: %1 of %2 points computed in %3 s</source>
-        <translation>Розгортку скасовано: обчислено %1 з %2 точок за %3 с</translation>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>Sweep cancelled: %1 of %n points computed in %2 s</source>
+        <translation>
+            <numerusform>Розгортку скасовано: обчислено %1 з %n точки за %2 с</numerusform>
+            <numerusform>Розгортку скасовано: обчислено %1 з %n точок за %2 с</numerusform>
+            <numerusform>Розгортку скасовано: обчислено %1 з %n точок за %2 с</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>Sweep finished: %1 points in %2 s</source>
-        <translation>Розгортку завершено: %1 точок за %2 с</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Sweep finished: %n points in %1 s</source>
+        <translation>
+            <numerusform>Розгортку завершено: %n точка за %1 с</numerusform>
+            <numerusform>Розгортку завершено: %n точки за %1 с</numerusform>
+            <numerusform>Розгортку завершено: %n точок за %1 с</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
+        <location filename="../widgets/results/results_panel.cpp" line="+140"/>
         <source>degenerate plan: %1</source>
         <translation>вироджений план: %1</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.ui" line="+46"/>
         <source>estimator</source>
         <translation>алгоритм</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>view</source>
         <translation>вигляд</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>quantity</source>
         <translation>величина</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>true</source>
         <translation>істинне</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>bias</source>
         <translation>зсув</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>std</source>
         <translation>СКВ</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>rel. RMS, %</source>
         <translation>відн. СКП, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>95 % CI low, %</source>
         <translation>95 % ДІ, нижня, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>95 % CI high, %</source>
         <translation>95 % ДІ, верхня, %</translation>
     </message>
     <message>
+        <location line="-64"/>
         <source>Copy table</source>
         <translation>Копіювати таблицю</translation>
     </message>
     <message>
+        <location line="-10"/>
         <source>The sweep point whose results the table shows</source>
         <translation>Точка розгортки, результати якої показує таблиця</translation>
     </message>
     <message>
+        <location line="+7"/>
         <source>Copy the table to the clipboard, tab-separated, with full precision</source>
         <translation>Копіювати таблицю в буфер обміну, з табуляціями, з повною точністю</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не обчислено)</translation>
     </message>
     <message>
-        <source>%1 (cancelled after %2 of %3 trials)</source>
-        <translation>%1 (скасовано після %2 з %3 випробувань)</translation>
-    </message>
-    <message>
+        <location line="+27"/>
         <source>not computed: the sweep was cancelled before this point ran</source>
         <translation>не обчислено: розгортку скасовано раніше, ніж дійшло до цієї точки</translation>
     </message>
     <message>
+        <location filename="../widgets/results/results_panel.ui" line="+72"/>
         <source>limit, %</source>
         <translation>межа, %</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>efficiency</source>
         <translation>ефективність</translation>
     </message>
-    <message>
-        <source>%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
-        <translation>%1 з %2 випробувань не вдалися (%3 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</translation>
+    <message numerus="yes">
+        <location filename="../widgets/results/results_panel.cpp" line="-24"/>
+        <source>%1 (cancelled after %2 of %n trials)</source>
+        <translation>
+            <numerusform>%1 (скасовано після %2 з %n випробування)</numerusform>
+            <numerusform>%1 (скасовано після %2 з %n випробувань)</numerusform>
+            <numerusform>%1 (скасовано після %2 з %n випробувань)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+55"/>
+        <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>
+            <numerusform>%1 з %n випробування не вдалися (%2 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+            <numerusform>%1 з %n випробувань не вдалися (%2 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+            <numerusform>%1 з %n випробувань не вдалися (%2 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%1 of %n trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
+        <translation>
+            <numerusform>%1 з %n випробування не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+            <numerusform>%1 з %n випробувань не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+            <numerusform>%1 з %n випробувань не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
+        </translation>
     </message>
     <message>
-        <source>%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
-        <translation>%1 з %2 випробувань не вдалися й не входять до статистики; ефективність понад 1 може бути наслідком цього</translation>
-    </message>
-    <message>
+        <location line="+42"/>
+        <location line="+11"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>
     <message>
+        <location line="-9"/>
         <source>none: %1</source>
         <translation>немає: %1</translation>
     </message>
@@ -863,50 +1134,74 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::RunBar</name>
     <message>
-        <source>%1 / %2 trials, %3 s left</source>
-        <translation>%1 / %2 випробувань, залишилось %3 с</translation>
-    </message>
-    <message>
+        <location filename="../widgets/run/run_bar.ui" line="+24"/>
         <source>Run</source>
         <translation>Запустити</translation>
     </message>
     <message>
+        <location line="-3"/>
         <source>One Monte Carlo study of the scenario</source>
         <translation>Одне дослідження сценарію методом Монте-Карло</translation>
     </message>
     <message>
+        <location line="+16"/>
         <source>Sweep</source>
         <translation>Розгортка</translation>
     </message>
     <message>
+        <location line="-3"/>
         <source>A study at every value of the sweep parameter(s)</source>
         <translation>Дослідження для кожного значення параметра(ів) розгортки</translation>
     </message>
     <message>
+        <location line="+13"/>
         <source>Cancel</source>
         <translation>Скасувати</translation>
     </message>
     <message>
+        <location filename="../widgets/run/run_bar.cpp" line="+93"/>
         <source>idle</source>
         <translation>очікування</translation>
     </message>
-    <message>
-        <source>%1 / %2 trials, done</source>
-        <translation>%1 / %2 випробувань, завершено</translation>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, %2 s left</source>
+        <translation>
+            <numerusform>%1 / %n випробування, залишилось %2 с</numerusform>
+            <numerusform>%1 / %n випробувань, залишилось %2 с</numerusform>
+            <numerusform>%1 / %n випробувань, залишилось %2 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, done</source>
+        <translation>
+            <numerusform>%1 / %n випробування, завершено</numerusform>
+            <numerusform>%1 / %n випробувань, завершено</numerusform>
+            <numerusform>%1 / %n випробувань, завершено</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 / %n trials, cancelled</source>
+        <translation>
+            <numerusform>%1 / %n випробування, скасовано</numerusform>
+            <numerusform>%1 / %n випробувань, скасовано</numerusform>
+            <numerusform>%1 / %n випробувань, скасовано</numerusform>
+        </translation>
     </message>
     <message>
-        <source>%1 / %2 trials, cancelled</source>
-        <translation>%1 / %2 випробувань, скасовано</translation>
-    </message>
-    <message>
+        <location line="+19"/>
         <source>Run one Monte Carlo study of the scenario (F5 or Ctrl+R)</source>
         <translation>Одне дослідження Монте-Карло сценарію (F5 або Ctrl+R)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Run a study at every value of the sweep (Ctrl+Shift+R)</source>
         <translation>Дослідження для кожного значення розгортки (Ctrl+Shift+R)</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Stop the computation between chunks of trials (Esc)</source>
         <translation>Зупинити обчислення між порціями випробувань (Esc)</translation>
     </message>
@@ -914,10 +1209,12 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+78"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>
     <message>
+        <location line="-1"/>
         <source>all stages: %1</source>
         <translation>усі етапи: %1</translation>
     </message>
@@ -925,34 +1222,43 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+59"/>
+        <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Зберегти 3-D вигляд</translation>
     </message>
     <message>
+        <location line="-2"/>
         <source>PNG image (*.png)</source>
         <translation>Зображення PNG (*.png)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Cannot write %1</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <source> error, %</source>
-        <translation>, похибка, %</translation>
+        <location line="+40"/>
+        <source>%1 error, %</source>
+        <translation>%1, похибка, %</translation>
     </message>
     <message>
+        <location line="+45"/>
         <source>Save 3-D view…</source>
         <translation>Зберегти 3-D вигляд…</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Run a sweep with a second parameter to see the error surface here.</source>
         <translation>Запустіть розгортку з другим параметром, щоб побачити тут поверхню похибки.</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Estimator</source>
         <translation>Алгоритм</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
@@ -960,26 +1266,32 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
+        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
         <source>values v1, v2, …</source>
         <translation>значення v1, v2, …</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>range from:to:step</source>
         <translation>діапазон від:до:крок</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>e.g. 15, 30, 45, 60</source>
         <translation>напр. 15, 30, 45, 60</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>e.g. 15:75:15</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
+        <location line="-17"/>
         <source>one value: %1</source>
         <translation>одне значення: %1</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>values: %1 (%2 … %3)</source>
         <translation>значень: %1 (%2 … %3)</translation>
     </message>
@@ -987,18 +1299,22 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
+        <location line="+81"/>
         <source>The second parameter repeats the first.</source>
         <translation>Другий параметр повторює перший.</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Sweep</source>
         <translation>Розгортка</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Error against a plan or instrument parameter, as in the paper: every value runs the whole Monte Carlo study. A second parameter gives a surface.</source>
         <translation>Похибка залежно від параметра плану чи вимірювача, як у статті: для кожного значення виконується повне дослідження Монте-Карло. Другий параметр дає поверхню.</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Second parameter (surface)</source>
         <translation>Другий параметр (поверхня)</translation>
     </message>

@@ -8,9 +8,23 @@ add_executable(compensim main.cpp)
 target_link_libraries(compensim PRIVATE compensim_gui_lib)
 vtk_module_autoinit(TARGETS compensim MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 
-# Ukrainian and Russian (the papers' languages), compiled by lrelease into bin/translations/.
-set(COMPENSIM_TS_FILES ${PROJECT_SOURCE_DIR}/translations/compensim_uk.ts ${PROJECT_SOURCE_DIR}/translations/compensim_ru.ts)
+# Ukrainian and Russian (the papers' languages), and English's plural forms, compiled by lrelease
+# into bin/translations/. The .ts files are the source of truth, edited in Qt Linguist
+# (docs/translations.md); `cmake --build build --target compensim_lupdate` refreshes them from
+# the sources, keeping every translation and the source locations.
+set(COMPENSIM_TS_FILES ${PROJECT_SOURCE_DIR}/translations/compensim_uk.ts ${PROJECT_SOURCE_DIR}/translations/compensim_ru.ts
+                       ${PROJECT_SOURCE_DIR}/translations/compensim_en.ts)
 set_source_files_properties(${COMPENSIM_TS_FILES} PROPERTIES OUTPUT_LOCATION ${CMAKE_BINARY_DIR}/bin/translations)
 qt_add_translation(COMPENSIM_QM_FILES ${COMPENSIM_TS_FILES})
 add_custom_target(compensim_translations ALL DEPENDS ${COMPENSIM_QM_FILES})
 add_dependencies(compensim compensim_translations)
+
+set(COMPENSIM_TR_SOURCES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/app/gui)
+add_custom_target(compensim_lupdate
+  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -locations relative ${COMPENSIM_TR_SOURCES}
+          -ts ${PROJECT_SOURCE_DIR}/translations/compensim_uk.ts ${PROJECT_SOURCE_DIR}/translations/compensim_ru.ts
+  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -pluralonly -locations relative ${COMPENSIM_TR_SOURCES}
+          -ts ${PROJECT_SOURCE_DIR}/translations/compensim_en.ts
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Refreshing translations/*.ts from the sources (then translate the unfinished ones in Qt Linguist)"
+  VERBATIM)

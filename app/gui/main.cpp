@@ -1,4 +1,4 @@
-// compensim: the desktop application (issue: GUI).
+// compensim: the desktop application (docs/gui.md).
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QSettings>

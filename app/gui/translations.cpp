@@ -19,10 +19,12 @@ bool applyLanguage(const QString& code) {
     QCoreApplication::removeTranslator(installed.get());
     installed.reset();
   }
-  if (code == QLatin1String("en")) return true;
   auto translator = std::make_unique<QTranslator>();
   const QString folder = QCoreApplication::applicationDirPath() + QStringLiteral("/translations");
-  if (!translator->load(QStringLiteral("compensim_") + code, folder)) return false;
+  if (!translator->load(QStringLiteral("compensim_") + code, folder))
+    // English is the source language: without its file only the plural forms ("1 trial") are
+    // lost, so the switch still succeeds (docs/translations.md).
+    return code == QLatin1String("en");
   QCoreApplication::installTranslator(translator.get());
   installed = std::move(translator);
   return true;

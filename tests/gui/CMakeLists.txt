@@ -21,3 +21,10 @@ set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)
 add_test(NAME link.gui_without_osmesa COMMAND sh -c "! ldd \"$1\" | grep -qi osmesa" sh $<TARGET_FILE:compensim>)
 add_test(NAME link.cli_without_qt_or_vtk COMMAND sh -c "! ldd \"$1\" | grep -qiE 'libQt|libvtk'" sh $<TARGET_FILE:compensim-cli>)
 add_test(NAME link.report_with_osmesa COMMAND sh -c "ldd \"$1\" | grep -qi osmesa" sh $<TARGET_FILE:compensim-report>)
+
+# The translations are complete: no unfinished message, every plural with its language's forms
+# (docs/translations.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME gui.translations_complete
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.py
+                 $<TARGET_FILE:Qt${QT_VERSION_MAJOR}::lupdate> ${PROJECT_SOURCE_DIR})

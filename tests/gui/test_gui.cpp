@@ -43,6 +43,7 @@
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
 #include "main_window.h"
+#include "translations.h"
 #include "nice_range.h"
 #include "opengl_renderer.h"
 #include "plot_panel.h"
@@ -465,6 +466,30 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
   EXPECT_EQ(w.tabs()->tabText(2), QStringLiteral("Таблица результатов"));
   switch_to("en");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+}
+
+// Plural forms come from the .ts files (docs/translations.md): Ukrainian and Russian choose among
+// three by the last digits (1, 21 → one; 2–4, 22 → few; 5–20, 11–14 → many), English between two.
+TEST(Gui, CountsTakeTheLanguagesPluralForms) {
+  const auto finished = [](int trials) {
+    return QCoreApplication::translate("compensim::widgets::ResultModel", "Run finished: %n trials in %1 s",
+                                       nullptr, trials)
+        .arg(QStringLiteral("0.50"));
+  };
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("en")));
+  EXPECT_EQ(finished(1), QStringLiteral("Run finished: 1 trial in 0.50 s"));
+  EXPECT_EQ(finished(2), QStringLiteral("Run finished: 2 trials in 0.50 s"));
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("uk")));
+  EXPECT_EQ(finished(1), QStringLiteral("Розрахунок завершено: 1 випробування за 0.50 с"));
+  EXPECT_EQ(finished(3), QStringLiteral("Розрахунок завершено: 3 випробування за 0.50 с"));
+  EXPECT_EQ(finished(12), QStringLiteral("Розрахунок завершено: 12 випробувань за 0.50 с"));
+  EXPECT_EQ(finished(21), QStringLiteral("Розрахунок завершено: 21 випробування за 0.50 с"));
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("ru")));
+  EXPECT_EQ(finished(1), QStringLiteral("Расчёт завершён: 1 испытание за 0.50 с"));
+  EXPECT_EQ(finished(4), QStringLiteral("Расчёт завершён: 4 испытания за 0.50 с"));
+  EXPECT_EQ(finished(11), QStringLiteral("Расчёт завершён: 11 испытаний за 0.50 с"));
+  EXPECT_EQ(finished(10000), QStringLiteral("Расчёт завершён: 10000 испытаний за 0.50 с"));
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("en")));
 }
 
 COMPENSIM_GUI_TEST_MAIN

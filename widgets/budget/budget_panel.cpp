@@ -11,17 +11,12 @@
 #include <QVBoxLayout>
 
 #include "budget_controller.h"
+#include "count_text.h"
 #include "run_panels.h"
 #include "scenario_model.h"
 
 namespace compensim::widgets {
-namespace {
-
-QString seconds(double s) {
-  return QString::number(s, 'f', 2);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWidget* parent)
     : QWidget(parent),
@@ -159,19 +154,17 @@ void BudgetPanel::refreshCaption() {
   QString text, note;
   if (budget_) {
     const QString name = QString::fromStdString(budget_->scenario.name);
-    text = tr("Budget of %1: %2 trials per source, seed %3, %4 s")
+    text = tr("Budget of %1: %n trials per source, seed %2, %3 s", nullptr, pluralCount(budget_->trials_done))
                .arg(name)
-               .arg(budget_->trials_done)
                .arg(budget_->scenario.seed)
-               .arg(seconds(budget_->elapsed_s));
+               .arg(secondsText(budget_->elapsed_s));
     if (stale_) note = tr("Budget of %1 — the scenario has changed since; run the budget again.").arg(name);
   } else if (ended_ == Ended::Cancelled) {
-    text = tr("Budget of %1 cancelled after %2 of %3 trials: an incomplete budget is not shown, since its "
-              "sources "
-              "would not share the same trials.")
+    text = tr("Budget of %1 cancelled after %2 of %n trials: an incomplete budget is not shown, since its "
+              "sources would not share the same trials.",
+              nullptr, pluralCount(cancelled_total_))
                .arg(cancelled_name_)
-               .arg(cancelled_done_)
-               .arg(cancelled_total_);
+               .arg(cancelled_done_);
   } else if (ended_ == Ended::Failed) {
     text = tr("The budget could not be run: %1").arg(failure_);
   } else {

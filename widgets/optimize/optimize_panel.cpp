@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include "compensim/estimator.h"
+#include "count_text.h"
 #include "optimize_controller.h"
 #include "scenario_model.h"
 
@@ -196,17 +197,18 @@ void OptimizePanel::retranslate() {
     const OwnPlanStanding& own = r->own_plan;
     QString text =
         own.rank
-            ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %4 readings.")
+            ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %n readings.", nullptr,
+                 pluralCount(own.readings))
                   .arg(own.rank)
                   .arg(r->candidates_ranked + 1)
                   .arg(own.objective_pct, 0, 'g', 4)
-                  .arg(own.readings)
             : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
-    text += QLatin1Char(' ') + tr("%1 candidates scored, %2 degenerate and %3 unidentifiable skipped, %4 s.")
-                                   .arg(r->evaluated)
-                                   .arg(r->skipped_degenerate)
-                                   .arg(r->skipped_unidentifiable)
-                                   .arg(r->elapsed_s, 0, 'f', 2);
+    text +=
+        QLatin1Char(' ') + tr("%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.",
+                              nullptr, pluralCount(r->evaluated))
+                               .arg(r->skipped_degenerate)
+                               .arg(r->skipped_unidentifiable)
+                               .arg(r->elapsed_s, 0, 'f', 2);
     if (r->cancelled)
       text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);

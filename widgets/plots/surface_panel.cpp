@@ -98,7 +98,7 @@ SurfaceTitles SurfacePanel::titles(const SweepSpec& spec) const {
   const std::string q = quantity_->currentData().toString().toStdString();
   return {fieldLabel(spec.first.path).withUnit().toStdString(),
           spec.second ? fieldLabel(spec.second->path).withUnit().toStdString() : std::string(),
-          (quantityLabel(q) + tr(" error, %")).toStdString()};
+          tr("%1 error, %").arg(quantityLabel(q)).toStdString()};
 }
 
 void SurfacePanel::showLatest() {

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <numeric>
 
+#include "count_text.h"
 #include "sweep_series.h"
 
 namespace compensim::widgets {
 namespace {
-
-QString seconds(double s) {
-  return QString::number(s, 'f', 2);
-}
 
 /// A scenario number as the sweep ran it: the base value, or "lo … hi" when an axis sweeps it
 /// (trials or seed can be swept like any other numeric field).
@@ -115,17 +112,16 @@ QString ResultModel::caption() const {
     const StudyResult& r = *run_;
     const QString name = QString::fromStdString(r.scenario.name);
     if (r.cancelled)
-      return tr("Run of %1, cancelled: %2 of %3 trials, seed %4, %5 s")
+      return tr("Run of %1, cancelled: %2 of %n trials, seed %3, %4 s", nullptr,
+                pluralCount(r.scenario.trials))
           .arg(name)
           .arg(r.trials_done)
-          .arg(r.scenario.trials)
           .arg(r.scenario.seed)
-          .arg(seconds(r.elapsed_s));
-    return tr("Run of %1: %2 trials, seed %3, %4 s")
+          .arg(secondsText(r.elapsed_s));
+    return tr("Run of %1: %n trials, seed %2, %3 s", nullptr, pluralCount(r.trials_done))
         .arg(name)
-        .arg(r.trials_done)
         .arg(r.scenario.seed)
-        .arg(seconds(r.elapsed_s));
+        .arg(secondsText(r.elapsed_s));
   }
   if (kind_ == Kind::Sweep) {
     const SweepResult& s = *sweep_;
@@ -134,21 +130,20 @@ QString ResultModel::caption() const {
     const QString seed = as_swept(s, "seed", QString::number(s.base.seed));
     const auto total = static_cast<qulonglong>(s.points.size());
     if (!sweep_finished_)
-      return tr("Sweep of %1, running: %2 of %3 points, %4 trials each, seed %5")
+      return tr("Sweep of %1, running: %2 of %n points, trials per point: %3, seed %4", nullptr,
+                pluralCount(total))
           .arg(name)
           .arg(static_cast<qulonglong>(points_arrived_))
-          .arg(total)
           .arg(trials, seed);
     if (s.cancelled)
-      return tr("Sweep of %1, cancelled: %2 of %3 points computed, %4 trials each, seed %5, %6 s")
+      return tr("Sweep of %1, cancelled: %2 of %n points computed, trials per point: %3, seed %4, %5 s",
+                nullptr, pluralCount(total))
           .arg(name)
           .arg(static_cast<qulonglong>(pointsComputed()))
-          .arg(total)
-          .arg(trials, seed, seconds(s.elapsed_s));
-    return tr("Sweep of %1: %2 points, %3 trials each, seed %4, %5 s")
+          .arg(trials, seed, secondsText(s.elapsed_s));
+    return tr("Sweep of %1: %n points, trials per point: %2, seed %3, %4 s", nullptr, pluralCount(total))
         .arg(name)
-        .arg(total)
-        .arg(trials, seed, seconds(s.elapsed_s));
+        .arg(trials, seed, secondsText(s.elapsed_s));
   }
   return tr("No results yet: press Run or Sweep.");
 }
@@ -163,21 +158,20 @@ QString ResultModel::endedMessage() const {
   if (kind_ == Kind::Run) {
     const StudyResult& r = *run_;
     if (r.cancelled)
-      return tr("Run cancelled: %1 of %2 trials in %3 s")
+      return tr("Run cancelled: %1 of %n trials in %2 s", nullptr, pluralCount(r.scenario.trials))
           .arg(r.trials_done)
-          .arg(r.scenario.trials)
-          .arg(seconds(r.elapsed_s));
-    return tr("Run finished: %1 trials in %2 s").arg(r.trials_done).arg(seconds(r.elapsed_s));
+          .arg(secondsText(r.elapsed_s));
+    return tr("Run finished: %n trials in %1 s", nullptr, pluralCount(r.trials_done))
+        .arg(secondsText(r.elapsed_s));
   }
   if (kind_ == Kind::Sweep) {
     const SweepResult& s = *sweep_;
     const auto total = static_cast<qulonglong>(s.points.size());
     if (s.cancelled)
-      return tr("Sweep cancelled: %1 of %2 points computed in %3 s")
+      return tr("Sweep cancelled: %1 of %n points computed in %2 s", nullptr, pluralCount(total))
           .arg(static_cast<qulonglong>(pointsComputed()))
-          .arg(total)
-          .arg(seconds(s.elapsed_s));
-    return tr("Sweep finished: %1 points in %2 s").arg(total).arg(seconds(s.elapsed_s));
+          .arg(secondsText(s.elapsed_s));
+    return tr("Sweep finished: %n points in %1 s", nullptr, pluralCount(total)).arg(secondsText(s.elapsed_s));
   }
   return {};
 }

@@ -12,6 +12,7 @@
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/result_views.h"
+#include "count_text.h"
 #include "param_labels.h"
 #include "redraw_when_shown.h"
 #include "result_model.h"
@@ -91,10 +92,9 @@ void ResultsPanel::redraw() {
         label = tr("%1 (not computed)").arg(label);
         break;
       case PointState::Partial:
-        label = tr("%1 (cancelled after %2 of %3 trials)")
+        label = tr("%1 (cancelled after %2 of %n trials)", nullptr, pluralCount(p.result.scenario.trials))
                     .arg(label)
-                    .arg(p.result.trials_done)
-                    .arg(p.result.scenario.trials);
+                    .arg(p.result.trials_done);
         break;
       case PointState::Computed:
       case PointState::Degenerate:
@@ -147,16 +147,15 @@ void ResultsPanel::fill(const StudyResult& result) {
       ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
       const QString note =
           estimator_info(e.kind).iterative
-              ? tr("%1 of %2 trials failed (%3 did not converge) and are left out of the statistics; an "
-                   "efficiency above 1 can come from leaving them out")
+              ? tr("%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an "
+                   "efficiency above 1 can come from leaving them out",
+                   nullptr, pluralCount(result.trials_done))
                     .arg(e.failed_trials)
-                    .arg(result.trials_done)
                     .arg(e.unconverged_trials)
-              : tr("%1 of %2 trials failed and are left out of the statistics; an efficiency above 1 can "
-                   "come "
-                   "from leaving them out")
-                    .arg(e.failed_trials)
-                    .arg(result.trials_done);
+              : tr("%1 of %n trials failed and are left out of the statistics; an efficiency above 1 can "
+                   "come from leaving them out",
+                   nullptr, pluralCount(result.trials_done))
+                    .arg(e.failed_trials);
       ui_->table->setItem(row, 1, text_cell(note));
       ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
     }

@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QShortcut>
 
+#include "count_text.h"
 #include "ui_run_bar.h"
 
 namespace compensim::widgets {
@@ -92,13 +93,13 @@ void RunBar::showPhase() {
       text = tr("idle");
       break;
     case Phase::Running:
-      text = tr("%1 / %2 trials, %3 s left").arg(done_).arg(total_).arg(left_s_, 0, 'f', 1);
+      text = tr("%1 / %n trials, %2 s left", nullptr, pluralCount(total_)).arg(done_).arg(left_s_, 0, 'f', 1);
       break;
     case Phase::Finished:
-      text = tr("%1 / %2 trials, done").arg(done_).arg(total_);
+      text = tr("%1 / %n trials, done", nullptr, pluralCount(total_)).arg(done_);
       break;
     case Phase::Cancelled:
-      text = tr("%1 / %2 trials, cancelled").arg(done_).arg(total_);
+      text = tr("%1 / %n trials, cancelled", nullptr, pluralCount(total_)).arg(done_);
       break;
   }
   const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
