@@ -27,6 +27,7 @@
 #include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "gui_timing.h"
 #include "optimize_panel.h"
 #include "param_labels.h"
 #include "plot_panel.h"
@@ -44,8 +45,6 @@ namespace compensim::gui {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
-/// How long a confirmation (saved, exported, copied) stays in the status bar.
-constexpr int kConfirmationTimeout_ms = 6000;
 
 std::string read_file(const QString& path) {
   std::ifstream in(path.toStdString(), std::ios::binary);
@@ -135,7 +134,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(results_, &widgets::ResultsPanel::tableCopied, this, [this](int rows) {
     // "rows: N" rather than "N rows": no plural forms to get wrong in Ukrainian and Russian.
     statusBar()->showMessage(tr("Table copied to the clipboard, tab-separated (rows: %1)").arg(rows),
-                             kConfirmationTimeout_ms);
+                             widgets::kConfirmationTimeout_ms);
   });
   connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
   connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
@@ -360,7 +359,7 @@ bool MainWindow::saveTo(const QString& path) {
   rememberRecent(path);
   updateTitle();
   statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)),
-                           kConfirmationTimeout_ms);
+                           widgets::kConfirmationTimeout_ms);
   return true;
 }
 
@@ -415,7 +414,7 @@ bool MainWindow::exportResultsTo(const QString& requested_path, bool json) {
   out.close();
   if (!out) return false;
   statusBar()->showMessage(tr("Results written to %1").arg(QDir::toNativeSeparators(path)),
-                           kConfirmationTimeout_ms);
+                           widgets::kConfirmationTimeout_ms);
   return true;
 }
 

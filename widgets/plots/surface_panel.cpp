@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "gui_timing.h"
 #include "opengl_renderer.h"
 #include "param_labels.h"
 #include "redraw_when_shown.h"

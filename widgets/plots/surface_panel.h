@@ -53,10 +53,6 @@ class SurfacePanel : public QWidget {
   void createView();
   SurfaceTitles titles(const SweepSpec& spec) const;
 
-  /// Renders cost tens of ms with software OpenGL: while points stream in, at most one per
-  /// kStreamingRenderInterval_ms; the last point renders at the next turn of the event loop.
-  static constexpr int kStreamingRenderInterval_ms = 400;
-
   const ResultModel* results_;
   ResultCaption* caption_;
   RedrawWhenShown* redraw_;

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "count_text.h"
+#include "gui_timing.h"
 #include "sweep_series.h"
 
 namespace compensim::widgets {

@@ -62,10 +62,6 @@ class ResultModel : public QObject {
   void startComputation(Kind kind);
   std::size_t pointsComputed() const;
 
-  /// Points arrive as fast as they finish (hundreds a second for small studies) and every
-  /// observer redraws on changed(): arrivals are coalesced into one changed() per interval.
-  static constexpr int kPointCoalescing_ms = 100;
-
   Kind kind_ = Kind::None;
   std::shared_ptr<const StudyResult> run_;
   std::shared_ptr<SweepResult> sweep_;  ///< the only writer is this model

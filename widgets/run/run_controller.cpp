@@ -6,6 +6,7 @@
 
 #include "background_priority.h"
 #include "compensim/errors.h"
+#include "gui_timing.h"
 
 Q_DECLARE_METATYPE(compensim::StudyResult)
 Q_DECLARE_METATYPE(compensim::SweepResult)

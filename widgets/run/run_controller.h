@@ -56,10 +56,6 @@ class RunController : public QObject {
   BackgroundWorker worker_;
 };
 
-/// Each progress update repaints the window: with the 3-D view in it, a whole-window
-/// composition in software OpenGL. Twenty a second read as continuous.
-inline constexpr std::chrono::milliseconds kGuiProgressInterval{50};
-
 /// Run options for a computation on a worker thread: its threads, the cancel flag, and progress
 /// handed to `report` at most once per kGuiProgressInterval (and always at the end), from the
 /// engine's threads (so `report` must only emit queued signals).
