@@ -50,6 +50,8 @@ if(COMPENSIM_BUILD_GUI)
 endif()
 add_subdirectory(app)
 
+include(Install)
+
 if(COMPENSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

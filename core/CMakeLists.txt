@@ -34,3 +34,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(compensim_core PUBLIC Threads::Threads)
 # NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first.
 target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})
+
+# compensim/version.h, from project(VERSION …): the GUI's About and the CLI read it.
+configure_file(include/compensim/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/compensim/version.h @ONLY)
+target_include_directories(compensim_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)

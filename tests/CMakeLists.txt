@@ -4,6 +4,7 @@ add_subdirectory(core)
 if(COMPENSIM_BUILD_GUI)
   add_subdirectory(report)
   add_subdirectory(gui)
+  add_subdirectory(package)
 endif()
 
 # The Qt-only half of the GUI built and run against Qt 6 in a build of its own (tests/qt6);

@@ -42,7 +42,7 @@
 <context>
     <name>compensim::widgets::ResultModel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/result_model.cpp" line="+115"/>
+        <location filename="../widgets/results/result_model.cpp" line="+116"/>
         <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
         <translation>
             <numerusform>Run of %1, cancelled: %2 of %n trial, seed %3, %4 s</numerusform>

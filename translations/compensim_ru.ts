@@ -279,6 +279,19 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
 </context>
 <context>
+    <name>compensim::gui::Help</name>
+    <message>
+        <location filename="../app/gui/user_guide.cpp" line="+32"/>
+        <source>&lt;p&gt;&lt;b&gt;compensim %1&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Monte Carlo accuracy studies of V. A. Blednov&apos;s method of finding the Earth&apos;s magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp;amp; Meleshko, 2015): the paper&apos;s algorithm, better estimators, the accuracy limit, error budgets and the best-plan search.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Qwt %3 and VTK %4.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;compensim %1&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Исследования Монте-Карло точности метода В. А. Бледнова определения составляющих магнитного поля Земли на подвижном ферромагнитном носителе (Нелепов и Мелешко, 2015): алгоритм статьи, лучшие оценки, предел точности, бюджет погрешностей и поиск лучшего плана.&lt;/p&gt;&lt;p&gt;Собрано с Qt %2, Qwt %3 и VTK %4.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>compensim — user guide</source>
+        <translation>compensim — руководство пользователя</translation>
+    </message>
+</context>
+<context>
     <name>compensim::gui::MainWindow</name>
     <message>
         <location filename="../app/gui/main_window.cpp" line="+184"/>
@@ -292,12 +305,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+5"/>
-        <location line="+150"/>
+        <location line="+148"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-147"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -328,21 +341,21 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+17"/>
+        <source>&amp;User guide</source>
+        <translation>&amp;Руководство пользователя</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;About compensim</source>
         <translation>&amp;О compensim</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>About compensim</source>
         <translation>О compensim</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>compensim: Monte Carlo accuracy studies of V. A. Blednov&apos;s method of finding the Earth&apos;s magnetic field components aboard a moving ferromagnetic carrier (Nelepov &amp; Meleshko, 2015).</source>
-        <translation>compensim: исследование точности методом Монте-Карло для метода В. А. Бледнова определения компонент магнитного поля Земли на движущемся ферромагнитном носителе (Нелепов и Мелешко, 2015).</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
@@ -458,7 +471,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-154"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -468,17 +481,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Предел точности</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+14"/>
         <source>&amp;Tools</source>
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-115"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+225"/>
+        <location line="+223"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарий сохранён в %1</translation>
     </message>
@@ -909,7 +922,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultModel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/result_model.cpp" line="+115"/>
+        <location filename="../widgets/results/result_model.cpp" line="+116"/>
         <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
         <translation>
             <numerusform>Расчёт %1 отменён: %2 из %n испытания, зерно %3, %4 с</numerusform>
@@ -1222,7 +1235,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+59"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+60"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>

@@ -1,8 +1,9 @@
 # The desktop application. It links Qt, Qwt and VTK's Qt widget — never OSMesa.
-add_library(compensim_gui_lib STATIC main_window.cpp translations.cpp)
+add_library(compensim_gui_lib STATIC main_window.cpp translations.cpp user_guide.cpp
+            ${PROJECT_SOURCE_DIR}/resources/guide/guide.qrc)
 target_include_directories(compensim_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(compensim_gui_lib PUBLIC compensim_widgets)
-set_target_properties(compensim_gui_lib PROPERTIES AUTOMOC ON)
+set_target_properties(compensim_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 
 add_executable(compensim main.cpp)
 target_link_libraries(compensim PRIVATE compensim_gui_lib)

@@ -40,6 +40,7 @@
 #include "scenario_panels.h"
 #include "surface_panel.h"
 #include "translations.h"
+#include "user_guide.h"
 
 namespace compensim::gui {
 namespace {
@@ -235,12 +236,10 @@ void MainWindow::buildMenus() {
   help_menu_ = menuBar()->addMenu(QString());
   connect(add_action(help_menu_, QT_TR_NOOP("The &accuracy limit…")), &QAction::triggered, this,
           [this] { QMessageBox::information(this, tr("The accuracy limit"), widgets::boundExplanation()); });
-  connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this, [this] {
-    QMessageBox::about(
-        this, tr("About compensim"),
-        tr("compensim: Monte Carlo accuracy studies of V. A. Blednov's method of finding the Earth's "
-           "magnetic field components aboard a moving ferromagnetic carrier (Nelepov & Meleshko, 2015)."));
-  });
+  connect(add_action(help_menu_, QT_TR_NOOP("&User guide"), QKeySequence::HelpContents), &QAction::triggered,
+          this, [this] { showUserGuide(this, QSettings().value(QStringLiteral("language")).toString()); });
+  connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this,
+          [this] { QMessageBox::about(this, tr("About compensim"), aboutText()); });
   rebuildRecentMenu();
 }
 

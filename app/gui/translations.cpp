@@ -20,8 +20,11 @@ bool applyLanguage(const QString& code) {
     installed.reset();
   }
   auto translator = std::make_unique<QTranslator>();
-  const QString folder = QCoreApplication::applicationDirPath() + QStringLiteral("/translations");
-  if (!translator->load(QStringLiteral("compensim_") + code, folder))
+  // Beside the binary in the build tree, under share/ once installed (docs/install.md).
+  const QString dir = QCoreApplication::applicationDirPath();
+  const QString name = QStringLiteral("compensim_") + code;
+  if (!translator->load(name, dir + QStringLiteral("/translations")) &&
+      !translator->load(name, dir + QStringLiteral("/../share/compensim/translations")))
     // English is the source language: without its file only the plural forms ("1 trial") are
     // lost, so the switch still succeeds (docs/translations.md).
     return code == QLatin1String("en");

@@ -2,6 +2,8 @@ add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accur
                                    test_budget_gui.cpp)
 target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
 add_dependencies(compensim_gui_tests compensim_translations)
+# The version the About box must name, from project(VERSION …) independently of version.h.
+target_compile_definitions(compensim_gui_tests PRIVATE COMPENSIM_EXPECTED_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS compensim_gui_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 gtest_discover_tests(compensim_gui_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

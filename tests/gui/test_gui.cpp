@@ -30,6 +30,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBrowser>
 #include <QUrl>
 
 #include <nlohmann/json.hpp>
@@ -43,7 +44,6 @@
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
 #include "main_window.h"
-#include "translations.h"
 #include "nice_range.h"
 #include "opengl_renderer.h"
 #include "plot_panel.h"
@@ -53,6 +53,8 @@
 #include "run_controller.h"
 #include "run_panels.h"
 #include "scenario_model.h"
+#include "translations.h"
+#include "user_guide.h"
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -490,6 +492,32 @@ TEST(Gui, CountsTakeTheLanguagesPluralForms) {
   EXPECT_EQ(finished(11), QStringLiteral("Расчёт завершён: 11 испытаний за 0.50 с"));
   EXPECT_EQ(finished(10000), QStringLiteral("Расчёт завершён: 10000 испытаний за 0.50 с"));
   ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("en")));
+}
+
+// Help: About names the version CMake's project() declares, and the guide opens in the
+// window's language, falling back to English.
+TEST(Gui, AboutNamesTheVersionAndTheGuideFollowsTheLanguage) {
+  EXPECT_TRUE(compensim::gui::aboutText().contains(QStringLiteral("compensim " COMPENSIM_EXPECTED_VERSION)));
+  EXPECT_TRUE(compensim::gui::userGuideMarkdown(QStringLiteral("en"))
+                  .startsWith(QStringLiteral("# compensim — a short guide")));
+  EXPECT_TRUE(
+      compensim::gui::userGuideMarkdown(QStringLiteral("uk")).contains(QStringLiteral("Перше дослідження")));
+  EXPECT_TRUE(compensim::gui::userGuideMarkdown(QStringLiteral("ru"))
+                  .contains(QStringLiteral("Первое исследование")));
+  EXPECT_EQ(compensim::gui::userGuideMarkdown(QStringLiteral("de")),
+            compensim::gui::userGuideMarkdown(QStringLiteral("en")));
+  MainWindow w;
+  w.show();
+  QAction* guide = nullptr;
+  for (QAction* action : w.findChildren<QAction*>())
+    if (action->text() == QStringLiteral("&User guide")) guide = action;
+  ASSERT_NE(guide, nullptr);
+  EXPECT_EQ(guide->shortcut(), QKeySequence(QKeySequence::HelpContents));
+  guide->trigger();
+  auto* text = w.findChild<QTextBrowser*>(QStringLiteral("userGuideText"));  // the guide is the window's child
+  ASSERT_NE(text, nullptr);
+  EXPECT_TRUE(text->toPlainText().contains(QStringLiteral("A first study")));
+  text->window()->close();
 }
 
 COMPENSIM_GUI_TEST_MAIN
