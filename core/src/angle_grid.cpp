@@ -1,13 +1,20 @@
 #include "compensim/angle_grid.h"
 
 #include <cmath>
+#include <limits>
 
 namespace compensim {
 
 // METHOD.md §2: inclusive within 1e-9 of a step.
 std::size_t grid_size(double from, double to, double step) {
-  const double steps = (to - from) / step;
-  return static_cast<std::size_t>(std::floor(steps + 1e-9)) + 1;
+  const double steps = std::floor((to - from) / step + 1e-9);
+  // A count that no size_t holds (1e300 steps, an infinite span, a NaN) saturates instead of
+  // being converted: the conversion would be undefined, and callers refuse anything above
+  // kMaxGridPositions (docs/limits.md) long before the saturated value.
+  constexpr double kBeyond = 9007199254740992.0;  // 2^53: every count below it is exact
+  if (!(steps >= 0)) return steps < 0 ? 0 : std::numeric_limits<std::size_t>::max();
+  if (steps >= kBeyond) return std::numeric_limits<std::size_t>::max();
+  return static_cast<std::size_t>(steps) + 1;
 }
 
 std::vector<double> grid_values(double from, double to, double step) {

@@ -6,6 +6,12 @@ const std::vector<LimitInfo>& limit_table() {
   static const std::vector<LimitInfo> table = {
       {"grid positions per stage or sweep axis", static_cast<double>(kMaxGridPositions), "",
        "plan.stage1/2/3 grids, --range, --values"},
+      // The command line's limits (docs/limits.md).
+      {"trials per study", static_cast<double>(kMaxTrials), "", "trials, --trials"},
+      {"worker threads", static_cast<double>(kMaxThreads), "", "--threads (the default is capped too)"},
+      {"figure width", static_cast<double>(kMaxFigureWidthPx), "px", "report --figure-size"},
+      {"figure height", static_cast<double>(kMaxFigureHeightPx), "px", "report --figure-size"},
+      {"figure pixels (width x height)", static_cast<double>(kMaxFigurePixels), "px", "report --figure-size"},
   };
   return table;
 }

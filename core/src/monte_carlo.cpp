@@ -5,9 +5,12 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include "compensim/errors.h"
+#include "compensim/limits.h"
 
 namespace compensim {
 namespace {
@@ -185,8 +188,22 @@ bool PreparedStudy::all_degenerate() const {
 }
 
 unsigned resolve_thread_count(unsigned requested) {
+  // docs/limits.md: the pool never exceeds kMaxThreads, the default (all cores) included.
+  if (requested > kMaxThreads)
+    throw InputError("threads: at most " + std::to_string(kMaxThreads) + ", got " +
+                     std::to_string(requested));
   if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
+  return std::min(kMaxThreads, std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::uint64_t chunk_count(std::uint64_t trials) {
+  // Not (trials + kChunkTrials - 1) / kChunkTrials: that sum wraps to 0 chunks near 2^64.
+  return trials / kChunkTrials + (trials % kChunkTrials != 0 ? 1 : 0);
+}
+
+void check_trial_count(std::uint64_t trials) {
+  if (trials > kMaxTrials)
+    throw InputError("trials: at most " + std::to_string(kMaxTrials) + ", got " + std::to_string(trials));
 }
 
 void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOptions& options,
@@ -204,8 +221,9 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
   for (std::size_t s = 0; s < studies.size(); ++s) {
     StudyRun& run = runs[s];
     run.study = studies[s];
+    check_trial_count(studies[s]->simulator().scenario().trials);  // before any work starts
     const std::uint64_t trials = studies[s]->all_degenerate() ? 0 : studies[s]->simulator().scenario().trials;
-    run.chunks = (trials + kChunkTrials - 1) / kChunkTrials;
+    run.chunks = chunk_count(trials);
     run.totals.resize(studies[s]->kinds().size());
     first_task[s + 1] = first_task[s] + run.chunks;
     progress.trials_total += trials;
@@ -301,7 +319,20 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
     worker();
   } else {
     std::vector<std::thread> pool;
-    for (unsigned t = 0; t < spawned; ++t) pool.emplace_back(worker);
+    pool.reserve(spawned);
+    for (unsigned t = 0; t < spawned; ++t) {
+      try {
+        pool.emplace_back(worker);
+      } catch (const std::system_error& e) {
+        // The system refused a thread (memory, process limits): stop the ones started, join
+        // them, and fail with a message instead of destroying joinable threads (which aborts).
+        next_task.store(task_count);
+        for (auto& thread : pool) thread.join();
+        throw std::runtime_error("cannot start worker thread " + std::to_string(t + 1) + " of " +
+                                 std::to_string(spawned) + " (" + e.code().message() +
+                                 "); use fewer threads");
+      }
+    }
     for (auto& thread : pool) thread.join();
   }
   if (failure) std::rethrow_exception(failure);

@@ -8,6 +8,8 @@
 
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
+#include "compensim/limits.h"
+#include "compensim/text.h"
 
 namespace compensim {
 namespace {
@@ -39,26 +41,16 @@ double parse_value(const std::string& option, const std::string& text) {
   return value;
 }
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t at = text.find(separator, start);
-    std::string part = text.substr(start, at == std::string::npos ? std::string::npos : at - start);
-    // Spaces around values are allowed ("30, 45"), not inside them.
-    part.erase(0, part.find_first_not_of(' '));
-    part.erase(part.find_last_not_of(' ') + 1);
-    parts.push_back(part);
-    if (at == std::string::npos) return parts;
-    start = at + 1;
-  }
-}
-
 }  // namespace
 
 std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text) {
+  const std::vector<std::string> parts = split(text, ',');
+  // docs/limits.md: a list is a sweep axis like a range, with the same most positions.
+  if (parts.size() > kMaxGridPositions)
+    throw InputError(option + ": " + std::to_string(parts.size()) + " values; at most " +
+                     std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
   std::vector<double> values;
-  for (const std::string& part : split(text, ',')) values.push_back(parse_value(option, part));
+  for (const std::string& part : parts) values.push_back(parse_value(option, part));
   return values;
 }
 
@@ -69,8 +61,11 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
                step = parse_value(option, parts[2]);
   if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
   if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
+  // grid_size saturates instead of wrapping, so 0:1e300:1 is refused here, not converted
+  // (docs/limits.md).
   if (grid_size(from, to, step) > kMaxGridPositions)
-    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) + " values");
+    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) +
+                     " values (docs/limits.md)");
   return grid_values(from, to, step);
 }
 

@@ -12,6 +12,22 @@ namespace compensim {
 /// study.
 inline constexpr std::size_t kMaxGridPositions = 100000;
 
+// --- the command line's limits (docs/limits.md, docs/cli.md) --------------------------------
+
+/// Most trials of one study: about an hour of a 2-core machine for the paper's presets; more is a
+/// typing error (an extra digit), not a study.
+inline constexpr std::uint64_t kMaxTrials = 1000000000;
+
+/// Most worker threads of the Monte Carlo pool (--threads, and the default of all cores): each
+/// thread reserves a stack, and beyond this many the machine runs out before the work speeds up.
+inline constexpr unsigned kMaxThreads = 1024;
+
+/// Largest report figure, per side and in pixels (--figure-size): a figure's raster and the
+/// renderers' buffers grow with its pixel count.
+inline constexpr int kMaxFigureWidthPx = 8000;
+inline constexpr int kMaxFigureHeightPx = 8000;
+inline constexpr std::uint64_t kMaxFigurePixels = 4000000;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"

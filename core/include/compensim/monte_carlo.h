@@ -106,6 +106,15 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
 StudyResult run_study(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options = {});
 
+/// The pool's size: `requested`, or all cores for 0, capped at kMaxThreads (docs/limits.md);
+/// throws InputError for more than kMaxThreads.
 unsigned resolve_thread_count(unsigned requested);
+
+/// Chunks of kChunkTrials for `trials`, the last one partial; exact up to 2^64 - 1.
+std::uint64_t chunk_count(std::uint64_t trials);
+
+/// Throws InputError("trials: at most …") above kMaxTrials (docs/limits.md); run_studies checks
+/// every study with it before any trial runs.
+void check_trial_count(std::uint64_t trials);
 
 }  // namespace compensim
