@@ -1,13 +1,10 @@
 add_library(compensim_cli_lib STATIC
   budget_output.cpp
-  cli_options.cpp
   commands.cpp
   optimize_command.cpp
-  output.cpp
-  progress_reporter.cpp
 )
 target_include_directories(compensim_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(compensim_cli_lib PUBLIC compensim::core)
+target_link_libraries(compensim_cli_lib PUBLIC compensim_app_common)
 
 add_executable(compensim-cli main.cpp)
 target_link_libraries(compensim-cli PRIVATE compensim_cli_lib)

@@ -111,18 +111,6 @@ int sweep(const CliOptions& o, std::ostream& out) {
 
 }  // namespace
 
-int exit_status_of(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    std::cerr << "compensim-cli: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "compensim-cli: error: " << e.what() << "\n";
-    return 1;
-  }
-}
-
 int run_command(const CliOptions& o, std::ostream& out) {
   if (o.command == "help") {
     out << usage();

@@ -5,13 +5,10 @@
 #include <ostream>
 
 #include "cli_options.h"
+#include "exit_status.h"  // exit_status_of, shared with the report
 
 namespace compensim::cli {
 
 int run_command(const CliOptions& options, std::ostream& out);
-
-/// Runs `body` and maps what it throws to CLI.md's exit status: InputError → 2 with one line
-/// on stderr, any other exception → 1; otherwise body's own status.
-int exit_status_of(const std::function<int()>& body);
 
 }  // namespace compensim::cli

@@ -1,4 +1,4 @@
-// compensim-cli: the command-line contract of ../shared/docs/CLI.md.
+// compensim-cli: the command-line contract of docs/cli.md.
 #include <unistd.h>
 #include <cerrno>
 #include <cstring>
@@ -31,6 +31,8 @@ namespace {
 int main(int argc, char** argv) {
   using namespace compensim;
   if (argc > 1 && std::string(argv[1]) == "report") hand_over_report(argv);
+  // exit_status_of also flushes and checks stdout and stderr: output to a full device exits 1
+  // (docs/cli.md).
   return cli::exit_status_of([&] {
     const std::vector<std::string> args(argv + 1, argv + argc);
     return cli::run_command(cli::parse_command_line(args), std::cout);

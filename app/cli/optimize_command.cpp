@@ -9,6 +9,7 @@
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
 #include "output.h"
+#include "search_options.h"
 
 namespace compensim::cli {
 namespace {
@@ -21,24 +22,6 @@ std::string pct_text(double value_pct) {
 }
 
 }  // namespace
-
-PlanSearchSpec search_spec(const CliOptions& o, const Scenario& scenario) {
-  PlanSearchSpec spec;
-  if (o.readings)
-    spec.budget.readings = *o.readings;
-  else if (o.duration_s)
-    spec.budget.duration_s = *o.duration_s;
-  else if (scenario.object == ObjectKind::Large)
-    spec.budget.duration_s = plan_duration_s(scenario);
-  else
-    spec.budget.readings = plan_readings(scenario);
-  spec.objective = o.objective == "mc" ? SearchObjective::MonteCarlo : SearchObjective::Bound;
-  spec.quantity = o.quantity;
-  if (o.estimators_given) spec.estimator = o.estimators.front();
-  spec.top = o.top;
-  validate_search(scenario, spec);
-  return spec;
-}
 
 void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
   out << "best plans for " << r.scenario.name << ": " << to_string(r.spec.objective) << " of "

@@ -5,12 +5,9 @@
 
 #include "cli_options.h"
 #include "compensim/plan_search.h"
+#include "search_options.h"  // search_spec, shared with the report
 
 namespace compensim::cli {
-
-/// The search the options ask for; `report --optimize` without a budget takes the scenario's own
-/// plan's (its readings on a still carrier, its duration on a ship). Throws InputError.
-PlanSearchSpec search_spec(const CliOptions& options, const Scenario& scenario);
 
 int optimize_command(const CliOptions& options, std::ostream& out);
 

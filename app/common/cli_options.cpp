@@ -1,36 +1,103 @@
 #include "cli_options.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "compensim/errors.h"
+#include "compensim/limits.h"
+#include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
+#include "compensim/text.h"
 
 namespace compensim::cli {
 namespace {
 
-std::uint64_t parse_whole(const std::string& option, const std::string& text, std::uint64_t minimum) {
-  char* end = nullptr;
+constexpr std::uint64_t kAnyWhole = std::numeric_limits<std::uint64_t>::max();
+// docs/limits.md: the smallest figure that still has room for its axes.
+constexpr std::uint64_t kMinFigureWidthPx = 200, kMinFigureHeightPx = 150;
+
+const char* const kCommands[] = {"presets", "preset", "run",    "sweep",
+                                 "report",  "bound",  "budget", "optimize"};
+
+/// Text echoed in a message, cut short: a 100 MB value is named, not repeated.
+std::string shown(const std::string& text) {
+  constexpr std::size_t kShown = 40;
+  return text.size() <= kShown ? text : text.substr(0, kShown) + "...";
+}
+
+/// Why `text` is not a whole number in [minimum, maximum], or "" with `*value` set. Decimal
+/// digits only (no sign, no base prefix, no spaces), and a number past 2^64 - 1 is above every
+/// maximum rather than wrapped (docs/limits.md).
+std::string whole_number_problem(const std::string& text, std::uint64_t minimum, std::uint64_t maximum,
+                                 std::uint64_t* value = nullptr) {
+  const std::string rule =
+      "must be a whole number >= " + std::to_string(minimum) + ", got '" + shown(text) + "'";
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return rule;
   errno = 0;
-  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE ||
-      value < minimum)
-    throw InputError(option + ": must be a whole number >= " + std::to_string(minimum) + ", got '" + text +
-                     "'");
+  const unsigned long long parsed = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || parsed > maximum)
+    return "at most " + std::to_string(maximum) + ", got " + shown(text);
+  if (parsed < minimum) return rule;
+  if (value) *value = parsed;
+  return "";
+}
+
+std::uint64_t parse_whole(const std::string& option, const std::string& text, std::uint64_t minimum,
+                          std::uint64_t maximum) {
+  std::uint64_t value = 0;
+  const std::string problem = whole_number_problem(text, minimum, maximum, &value);
+  if (!problem.empty()) throw InputError(option + ": " + problem);
   return value;
 }
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, separator)) parts.push_back(part);
-  if (!text.empty() && text.back() == separator) parts.emplace_back();
-  return parts;
+std::string seconds_problem(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
+      !(value > 0))
+    return "must be a number of seconds > 0, got '" + shown(text) + "'";
+  return "";
+}
+
+/// WIDTHxHEIGHT within docs/limits.md: each side, and their product.
+std::string figure_size_problem(const std::string& text, int* width_px = nullptr, int* height_px = nullptr) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return "expected WIDTHxHEIGHT in pixels, got '" + shown(text) + "'";
+  std::uint64_t width = 0, height = 0;
+  std::string problem = whole_number_problem(text.substr(0, x), kMinFigureWidthPx,
+                                             static_cast<std::uint64_t>(kMaxFigureWidthPx), &width);
+  if (problem.empty())
+    problem = whole_number_problem(text.substr(x + 1), kMinFigureHeightPx,
+                                   static_cast<std::uint64_t>(kMaxFigureHeightPx), &height);
+  if (!problem.empty()) return problem;
+  if (width * height > kMaxFigurePixels)  // both at most 8000: the product cannot wrap
+    return "at most " + std::to_string(kMaxFigurePixels) + " pixels, got " + std::to_string(width) + "x" +
+           std::to_string(height) + " = " + std::to_string(width * height);
+  if (width_px) *width_px = static_cast<int>(width);
+  if (height_px) *height_px = static_cast<int>(height);
+  return "";
+}
+
+std::string assignment_problem(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "expected PATH=VALUE, got '" + shown(text) + "'";
+  return "";
+}
+
+CLI::Validator whole_number(std::uint64_t minimum, std::uint64_t maximum) {
+  return CLI::Validator([=](std::string& text) { return whole_number_problem(text, minimum, maximum); }, "",
+                        "whole number");
 }
 
 std::vector<EstimatorKind> parse_estimators(const std::string& text) {
@@ -39,7 +106,8 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   for (const std::string& name : split(text, ',')) {
     const auto kind = estimator_from_string(name);
     if (!kind)
-      throw InputError("--estimator: unknown estimator '" + name + "'; use " + estimator_names() + " or all");
+      throw InputError("--estimator: unknown estimator '" + shown(name) + "'; use " + estimator_names() +
+                       " or all");
     for (EstimatorKind k : kinds)
       if (k == *kind) throw InputError("--estimator: '" + name + "' is named twice");
     kinds.push_back(*kind);
@@ -47,17 +115,7 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   return kinds;
 }
 
-double parse_seconds(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
-      !(value > 0))
-    throw InputError(option + ": must be a number of seconds > 0, got '" + text + "'");
-  return value;
-}
-
-/// optimize's options (CLI.md, METHOD.md §9); report --optimize takes the budget too.
+/// optimize's options (docs/cli.md, METHOD.md §9); report --optimize takes the budget too.
 void check_optimize_options(const CliOptions& o) {
   const bool optimize = o.command == "optimize", report = o.command == "report";
   if (o.report_optimize && !report) throw InputError("--optimize belongs to report");
@@ -70,7 +128,7 @@ void check_optimize_options(const CliOptions& o) {
   if (optimize && !o.readings && !o.duration_s)
     throw InputError("optimize: a budget is required, --readings N or --duration S");
   if (o.objective != "bound" && o.objective != "mc")
-    throw InputError("--objective: must be bound or mc, got '" + o.objective + "'");
+    throw InputError("--objective: must be bound or mc, got '" + shown(o.objective) + "'");
   if (optimize && o.estimators_given && o.estimators.size() != 1)
     throw InputError("--estimator: optimize takes one estimator, got " + std::to_string(o.estimators.size()));
 }
@@ -83,6 +141,91 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+/// The command line as CLI11 reads it: text per option, converted and cross-checked after.
+struct RawOptions {
+  std::string scenario, trials, seed, threads, estimator, readings, duration, objective, quantity, top;
+  std::vector<std::string> sets;
+  std::string json, csv, out, figure_size, param, param2, values, values2, range, range2;
+  bool quiet = false, budget = false, optimize = false;
+};
+
+/// The options of the study commands (docs/cli.md), each with its rule. Every study command
+/// declares all of them, so that one given to the wrong command is refused by name below.
+void add_study_options(CLI::App& sub, RawOptions& r) {
+  const auto text = [&](const char* name, std::string& into, const char* type, const std::string& what) {
+    return sub.add_option(name, into, what)->type_name(type)->take_last();
+  };
+  text("--trials", r.trials, "N", "the trial count, 1.." + std::to_string(kMaxTrials))
+      ->check(whole_number(1, kMaxTrials));
+  text("--seed", r.seed, "S", "the seed, 0.." + std::to_string(kAnyWhole))->check(whole_number(0, kAnyWhole));
+  text(
+      "--threads", r.threads, "K",
+      "worker threads, 1.." + std::to_string(kMaxThreads) + " (default all cores); results never depend on K")
+      ->check(whole_number(1, kMaxThreads));
+  text("--estimator", r.estimator, "E",
+       "paper | paper-pm | refined | joint | all, or a comma list (default all)");
+  sub.add_option("--set", r.sets,
+                 "override a scenario field, e.g. --set errors.magnetometer_uT=0.001 (repeatable)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false)
+      ->take_all()
+      ->check(CLI::Validator(assignment_problem, "", "PATH=VALUE"));
+  text("--json", r.json, "FILE|-", "machine-readable result (- = stdout, and nothing else goes there)");
+  text("--csv", r.csv, "FILE", "flat table: one row per (sweep point, estimator, view, quantity)");
+  sub.add_flag("--quiet", r.quiet, "no progress on stderr");
+  text("--param", r.param, "PATH", "sweep: the scenario field to vary");
+  text("--values", r.values, "v1,v2,...", "sweep: its values, at most " + std::to_string(kMaxGridPositions));
+  text("--range", r.range, "from:to:step",
+       "sweep: an inclusive range, at most " + std::to_string(kMaxGridPositions) + " values");
+  text("--param2", r.param2, "PATH", "sweep: a second field (every pair runs)");
+  text("--values2", r.values2, "v1,v2,...", "sweep: the second field's values");
+  text("--range2", r.range2, "from:to:step", "sweep: the second field's range");
+  text("--out", r.out, "DIR", "report: the output directory");
+  sub.add_flag("--budget", r.budget, "report: add the error budget's figures and tables");
+  text("--figure-size", r.figure_size, "WxH",
+       "report: figure size in pixels, width " + std::to_string(kMinFigureWidthPx) + ".." +
+           std::to_string(kMaxFigureWidthPx) + ", height " + std::to_string(kMinFigureHeightPx) + ".." +
+           std::to_string(kMaxFigureHeightPx) + ", at most " + std::to_string(kMaxFigurePixels) +
+           " pixels (default 1000x620)")
+      ->check(CLI::Validator([](std::string& t) { return figure_size_problem(t); }, "", "WxH"));
+  sub.add_flag("--optimize", r.optimize, "report: add a best-plans table");
+  text("--readings", r.readings, "N", "optimize: the budget in readings")->check(whole_number(1, kAnyWhole));
+  text("--duration", r.duration, "S", "optimize: the budget in seconds (a ship)")
+      ->check(CLI::Validator(seconds_problem, "", "seconds"));
+  text("--objective", r.objective, "bound|mc", "optimize: what is minimised (default bound)");
+  text("--quantity", r.quantity, "Q", "optimize: H | Z | a | P | a_m | P_m | field (default field)");
+  text("--top", r.top, "K", "optimize: how many plans (default 10)")->check(whole_number(1, kAnyWhole));
+}
+
+/// Builds the parser: one subcommand per command of docs/cli.md.
+std::map<std::string, CLI::App*> build_parser(CLI::App& app, RawOptions& r) {
+  std::map<std::string, CLI::App*> subs;
+  app.set_help_flag();
+  for (const char* name : kCommands) {
+    CLI::App* sub = app.add_subcommand(name);
+    sub->set_help_flag("--help,-h");
+    sub->allow_extras();  // named below, as the contract words it
+    if (std::string(name) == "preset") sub->add_option("NAME", r.scenario)->take_last();
+    if (std::string(name) != "presets" && std::string(name) != "preset") {
+      sub->add_option("SCENARIO", r.scenario, "a preset name or a scenario file");
+      add_study_options(*sub, r);
+    }
+    subs[name] = sub;
+  }
+  return subs;
+}
+
+/// A CLI11 rejection in the contract's words: "OPTION: what is wrong".
+std::string parse_error_text(const CLI::ParseError& e) {
+  const std::string what = e.what();
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const auto colon = what.find(':');
+    if (what.compare(0, 2, "--") == 0 && colon != std::string::npos)
+      return what.substr(0, colon) + ": missing value";
+  }
+  return what;
+}
+
 }  // namespace
 
 CliOptions parse_command_line(const std::vector<std::string>& args) {
@@ -93,97 +236,73 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     o.command = "help";
     return o;
   }
-  if (o.command != "presets" && o.command != "preset" && o.command != "run" && o.command != "sweep" &&
-      o.command != "report" && o.command != "bound" && o.command != "optimize" && o.command != "budget")
+  if (std::find(std::begin(kCommands), std::end(kCommands), o.command) == std::end(kCommands))
     throw InputError(
-        "unknown command '" + o.command +
+        "unknown command '" + shown(o.command) +
         "'; commands: presets, preset, run, sweep, report, bound, budget, optimize (see --help)");
 
-  std::size_t i = 1;
-  const auto value_of = [&](const std::string& option) -> std::string {
-    if (i + 1 >= args.size()) throw InputError(option + ": missing value");
-    return args[++i];
+  CLI::App app("compensim-cli");
+  RawOptions r;
+  const auto subs = build_parser(app, r);
+  CLI::App& sub = *subs.at(o.command);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 reads the vector from its back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    o.command = "help";
+    return o;
+  } catch (const CLI::ParseError& e) {
+    throw InputError(parse_error_text(e));
+  }
+  for (const std::string& extra : sub.remaining()) {
+    if (extra.size() > 1 && extra[0] == '-')
+      throw InputError("unknown option '" + shown(extra) + "' (see --help)");
+    if (o.command == "presets") throw InputError("presets: takes no argument");
+    throw InputError("unexpected argument '" + shown(extra) + "'");
+  }
+  const auto given = [&](const char* option) {
+    const CLI::Option* opt = sub.get_option_no_throw(option);
+    return opt && opt->count() > 0;
   };
+  o.scenario = r.scenario;
+  if (o.command == "presets") return o;
+
+  // Converted by the same rules their validators checked (docs/limits.md).
+  if (given("--trials")) o.trials = parse_whole("--trials", r.trials, 1, kMaxTrials);
+  if (given("--seed")) o.seed = parse_whole("--seed", r.seed, 0, kAnyWhole);
+  if (given("--threads"))
+    o.threads = static_cast<unsigned>(parse_whole("--threads", r.threads, 1, kMaxThreads));
+  if (given("--estimator")) o.estimators = parse_estimators(r.estimator), o.estimators_given = true;
+  if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kAnyWhole);
+  if (given("--duration")) o.duration_s = std::strtod(r.duration.c_str(), nullptr);
+  if (given("--objective")) o.objective = r.objective;
+  if (given("--quantity")) o.quantity = r.quantity;
+  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kAnyWhole);
+  if (given("--figure-size")) figure_size_problem(r.figure_size, &o.figure_width_px, &o.figure_height_px);
+  for (const std::string& assignment : r.sets) {
+    const auto eq = assignment.find('=');
+    o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  if (given("--json")) o.json_path = r.json;
+  if (given("--csv")) o.csv_path = r.csv;
+  if (given("--out")) o.out_dir = r.out;
+  o.quiet = r.quiet;
+  o.budget = r.budget;
+  o.report_optimize = r.optimize;
   std::optional<std::string> param_path, param2_path;
   std::optional<std::vector<double>> values1, values2;
-  std::vector<std::string> given;  // the options named, for the per-command checks below
-  for (; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0) given.push_back(a);
-    if (a == "--trials")
-      o.trials = parse_whole(a, value_of(a), 1);
-    else if (a == "--seed")
-      o.seed = parse_whole(a, value_of(a), 0);
-    else if (a == "--threads")
-      o.threads = static_cast<unsigned>(parse_whole(a, value_of(a), 1));
-    else if (a == "--estimator")
-      o.estimators = parse_estimators(value_of(a)), o.estimators_given = true;
-    else if (a == "--readings")
-      o.readings = parse_whole(a, value_of(a), 1);
-    else if (a == "--duration")
-      o.duration_s = parse_seconds(a, value_of(a));
-    else if (a == "--objective")
-      o.objective = value_of(a);
-    else if (a == "--quantity")
-      o.quantity = value_of(a);
-    else if (a == "--top")
-      o.top = parse_whole(a, value_of(a), 1);
-    else if (a == "--optimize")
-      o.report_optimize = true;
-    else if (a == "--set") {
-      const std::string assignment = value_of(a);
-      const auto eq = assignment.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("--set: expected PATH=VALUE, got '" + assignment + "'");
-      o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-    } else if (a == "--json")
-      o.json_path = value_of(a);
-    else if (a == "--csv")
-      o.csv_path = value_of(a);
-    else if (a == "--quiet")
-      o.quiet = true;
-    else if (a == "--out")
-      o.out_dir = value_of(a);
-    else if (a == "--budget")
-      o.budget = true;
-    else if (a == "--figure-size") {
-      const std::string size = value_of(a);
-      const auto x = size.find('x');
-      if (x == std::string::npos)
-        throw InputError("--figure-size: expected WIDTHxHEIGHT in pixels, got '" + size + "'");
-      o.figure_width_px = static_cast<int>(parse_whole(a, size.substr(0, x), 200));
-      o.figure_height_px = static_cast<int>(parse_whole(a, size.substr(x + 1), 150));
-      if (o.figure_width_px > 8000 || o.figure_height_px > 8000)
-        throw InputError("--figure-size: at most 8000x8000");
-    } else if (a == "--param")
-      param_path = value_of(a);
-    else if (a == "--param2")
-      param2_path = value_of(a);
-    else if (a == "--values")
-      values1 = sweep_values_from_list(a, value_of(a));
-    else if (a == "--values2")
-      values2 = sweep_values_from_list(a, value_of(a));
-    else if (a == "--range")
-      values1 = sweep_values_from_range(a, value_of(a));
-    else if (a == "--range2")
-      values2 = sweep_values_from_range(a, value_of(a));
-    else if (!a.empty() && a[0] == '-' && a != "-")
-      throw InputError("unknown option '" + a + "' (see --help)");
-    else if (o.scenario.empty())
-      o.scenario = a;
-    else
-      throw InputError("unexpected argument '" + a + "'");
-  }
+  if (given("--param")) param_path = r.param;
+  if (given("--param2")) param2_path = r.param2;
+  if (given("--values")) values1 = sweep_values_from_list("--values", r.values);
+  if (given("--range")) values1 = sweep_values_from_range("--range", r.range);
+  if (given("--values2")) values2 = sweep_values_from_list("--values2", r.values2);
+  if (given("--range2")) values2 = sweep_values_from_range("--range2", r.range2);
 
-  if (o.command == "presets") {
-    if (!o.scenario.empty()) throw InputError("presets: takes no argument");
-    return o;
-  }
   if (o.scenario.empty())
     throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
   if (o.command == "bound")  // the limit comes from the model: no trials, no estimators, no table
     for (const char* option : {"--csv", "--trials", "--seed", "--threads", "--estimator", "--figure-size"})
-      if (std::find(given.begin(), given.end(), option) != given.end())
+      if (given(option))
         throw InputError(std::string(option) + " does not apply to bound, which runs no Monte Carlo");
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
   if (o.command == "optimize" && o.csv_path) throw InputError("--csv: optimize writes --json only");
@@ -218,7 +337,7 @@ Scenario resolve_scenario(const CliOptions& o) {
     if (text.empty()) {
       std::string names;
       for (const auto& p : preset_list()) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError("SCENARIO '" + o.scenario +
+      throw InputError("SCENARIO '" + shown(o.scenario) +
                        "': no such preset, and no readable scenario file (presets: " + names + ")");
     }
     try {
@@ -236,11 +355,25 @@ Scenario resolve_scenario(const CliOptions& o) {
   }
   if (o.trials) scenario.trials = *o.trials;
   if (o.seed) scenario.seed = *o.seed;
+  check_trial_count(scenario.trials);  // a file's or --set's count, before any work (docs/limits.md)
   return scenario;
 }
 
+namespace {
+
+std::string limit_value_text(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::fabs(value) < 9.2e18)
+    std::snprintf(text, sizeof text, "%lld", static_cast<long long>(value));
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
 std::string usage() {
-  return R"(usage:
+  std::string text = R"(usage:
   compensim-cli presets                       list built-in presets, one line each
   compensim-cli preset NAME                   print that preset's scenario JSON
   compensim-cli run SCENARIO [options]        one Monte Carlo study
@@ -258,17 +391,30 @@ std::string usage() {
                                               a best-plans table to the report
 
 SCENARIO is a preset name or a scenario JSON file (schema compensim.scenario/1).
-options:
-  --trials N          override the scenario's trial count
-  --seed S            override the seed
-  --threads K         worker threads (default: all cores); results never depend on K
-  --estimator E       paper | paper-pm | refined | joint | all, or a comma list (default all)
-  --set PATH=VALUE    override a scenario field, e.g. --set errors.magnetometer_uT=0.001
-  --json FILE|-       machine-readable result (- = stdout, and nothing else goes there)
-  --csv FILE          flat table: one row per (sweep point, estimator, view, quantity)
-  --quiet             no progress on stderr
-exit status: 0 success; 2 rejected input; 1 anything else.
+options (each command refuses those it would ignore):
 )";
+  // The options as the parser declares them, so the help never drifts from what is accepted.
+  CLI::App app("compensim-cli");
+  RawOptions r;
+  const auto subs = build_parser(app, r);
+  for (const CLI::Option* option : subs.at("run")->get_options()) {
+    if (option->get_positional() || option->get_name().empty() || option->get_name() == "--help") continue;
+    std::string left = option->get_name();
+    if (option->get_type_size() > 0) left += " " + option->get_type_name();
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-26s %s\n", left.c_str(), option->get_description().c_str());
+    text += line;
+  }
+  text += "limits (docs/limits.md):\n";
+  for (const LimitInfo& limit : limit_table()) {
+    const std::string value =
+        limit_value_text(limit.value) + (*limit.unit ? std::string(" ") + limit.unit : "");
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-40s %-14s %s\n", limit.name, value.c_str(), limit.where);
+    text += line;
+  }
+  text += "exit status: 0 success; 2 rejected input; 1 anything else.\n";
+  return text;
 }
 
 }  // namespace compensim::cli

@@ -1,5 +1,6 @@
-// compensim-cli's command line (CLI.md), parsed into plain values. Every rejection is an
-// InputError naming the option, so the CLI exits 2 with one clear line.
+// compensim-cli's command line (docs/cli.md), parsed with CLI11 into plain values; shared by the
+// CLI and the report (compensim_app_common). Every rejection is an InputError naming the
+// option, so the program exits 2 with one clear line; numbers beyond docs/limits.md are refused.
 #pragma once
 
 #include <optional>
@@ -37,12 +38,15 @@ struct CliOptions {
   std::size_t top = 10;
 };
 
-/// Parses argv[1..]; throws InputError.
+/// Parses argv[1..]; throws InputError. `--help`, `-h` and `help` (also after a command) give
+/// the command "help".
 CliOptions parse_command_line(const std::vector<std::string>& args);
 
 /// The scenario named on the command line with --set, --trials and --seed applied and validated.
 Scenario resolve_scenario(const CliOptions& options);
 
+/// The --help text: the commands, every option as the parser declares it, and the limits of
+/// limit_table() (docs/limits.md).
 std::string usage();
 
 }  // namespace compensim::cli

@@ -9,7 +9,7 @@
 #include <QApplication>
 
 #include "cli_options.h"
-#include "commands.h"
+#include "exit_status.h"
 #include "report_builder.h"
 
 int main(int argc, char** argv) {

@@ -19,3 +19,8 @@ gtest_discover_tests(compensim_core_tests DISCOVERY_TIMEOUT 60)
 # The CLI contract (exit codes, stdout purity), run against the real binary.
 add_test(NAME cli.contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:compensim-cli>)
+
+# The stated limits (docs/limits.md) at the limit and past it, a failed thread start, and
+# writes to a full device, against the real binary.
+add_test(NAME cli.limits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_limits.sh $<TARGET_FILE:compensim-cli>)

@@ -1,10 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <limits>
 #include <sstream>
 
 #include "cli_options.h"
 #include "commands.h"
+#include "compensim/angle_grid.h"
 #include "compensim/errors.h"
+#include "compensim/limits.h"
+#include "compensim/monte_carlo.h"
+#include "compensim/text.h"
 
 using namespace compensim;
 using namespace compensim::cli;
@@ -74,4 +82,153 @@ TEST(CliCommands, PresetPrintsAParsableScenario) {
   std::ostringstream list;
   run_command(parse_command_line({"presets"}), list);
   EXPECT_NE(list.str().find("small-object-conclusion"), std::string::npos);
+}
+
+// --- docs/limits.md: every stated limit at the limit and one past it -------------------------
+
+namespace {
+
+std::string rejection_of(const std::vector<std::string>& args) {
+  try {
+    parse_command_line(args);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CliLimits, TrialsUpToOneBillion) {
+  // docs/limits.md: 10^9 trials per study.
+  EXPECT_EQ(*parse_command_line({"run", "ideal", "--trials", "1000000000"}).trials, 1000000000u);
+  EXPECT_EQ(rejection_of({"run", "ideal", "--trials", "1000000001"}),
+            "--trials: at most 1000000000, got 1000000001");
+  // 2^64 - 1 and 2^64: refused, never wrapped to 0 or to the largest count.
+  EXPECT_EQ(rejection_of({"run", "ideal", "--trials", "18446744073709551615"}),
+            "--trials: at most 1000000000, got 18446744073709551615");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--trials", "18446744073709551616"}),
+            "--trials: at most 1000000000, got 18446744073709551616");
+  EXPECT_NO_THROW(check_trial_count(1000000000));
+  EXPECT_THROW(check_trial_count(1000000001), InputError);
+  // A scenario's own count is held to the same limit.
+  EXPECT_THROW(resolve_scenario(parse_command_line({"run", "ideal", "--set", "trials=1000000001"})),
+               InputError);
+  EXPECT_EQ(resolve_scenario(parse_command_line({"run", "ideal", "--set", "trials=1000000000"})).trials,
+            1000000000u);
+}
+
+TEST(CliLimits, ChunksAreCountedWithoutWrapping) {
+  // 4096 trials a chunk (monte_carlo.h); (2^64 - 1) / 4096 = 2^52 - 1 remainder 4095, so 2^52.
+  EXPECT_EQ(chunk_count(0), 0u);
+  EXPECT_EQ(chunk_count(4096), 1u);
+  EXPECT_EQ(chunk_count(4097), 2u);
+  EXPECT_EQ(chunk_count(1000000000), 244141u);  // 10^9 / 4096 = 244140.625
+  EXPECT_EQ(chunk_count(18446744073709551615ull), 4503599627370496ull);
+}
+
+TEST(CliLimits, ThreadsUpTo1024WithoutWrapping) {
+  EXPECT_EQ(parse_command_line({"run", "ideal", "--threads", "1024"}).threads, 1024u);
+  EXPECT_EQ(rejection_of({"run", "ideal", "--threads", "1025"}), "--threads: at most 1024, got 1025");
+  // 2^32 and 2^32 + 1 once became the default and 1 thread.
+  EXPECT_EQ(rejection_of({"run", "ideal", "--threads", "4294967296"}),
+            "--threads: at most 1024, got 4294967296");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--threads", "4294967297"}),
+            "--threads: at most 1024, got 4294967297");
+  EXPECT_EQ(resolve_thread_count(1024), 1024u);
+  EXPECT_THROW(resolve_thread_count(1025), InputError);
+  EXPECT_LE(resolve_thread_count(0), 1024u);
+  EXPECT_GE(resolve_thread_count(0), 1u);
+}
+
+TEST(CliLimits, SweepAxesUpTo100000Values) {
+  // 0:99999:1 is 0, 1, ..., 99999: 100000 values; 0:100000:1 is one more.
+  EXPECT_EQ(sweep_values_from_range("--range", "0:99999:1").size(), 100000u);
+  EXPECT_THROW(sweep_values_from_range("--range", "0:100000:1"), InputError);
+  // 10^300 steps: counted without an undefined double -> size_t conversion, and refused.
+  EXPECT_THROW(sweep_values_from_range("--range", "0:1e300:1"), InputError);
+  EXPECT_THROW(sweep_values_from_range("--range", "-1e308:1e308:1e-300"), InputError);
+  EXPECT_EQ(grid_size(0, 1e300, 1), std::numeric_limits<std::size_t>::max());
+  std::string list = "0";
+  for (int i = 1; i < 100000; ++i) list += "," + std::to_string(i);
+  EXPECT_EQ(sweep_values_from_list("--values", list).size(), 100000u);
+  EXPECT_THROW(sweep_values_from_list("--values", list + ",100000"), InputError);
+  EXPECT_THROW(parse_command_line({"sweep", "ideal", "--param", "errors.gyro_deg", "--range", "0:1e300:1"}),
+               InputError);
+}
+
+TEST(CliLimits, FigureSizeUpTo8000ASideAnd4MegapixelsWithoutWrapping) {
+  const auto report = [](const std::string& size) {
+    return std::vector<std::string>{"report", "ideal", "--out", "dir", "--figure-size", size};
+  };
+  const CliOptions square = parse_command_line(report("2000x2000"));  // 4 000 000 pixels: the limit
+  EXPECT_EQ(square.figure_width_px, 2000);
+  EXPECT_EQ(square.figure_height_px, 2000);
+  EXPECT_EQ(rejection_of(report("2000x2001")),
+            "--figure-size: at most 4000000 pixels, got 2000x2001 = 4002000");
+  EXPECT_EQ(parse_command_line(report("8000x500")).figure_width_px, 8000);
+  EXPECT_EQ(parse_command_line(report("200x8000")).figure_height_px, 8000);
+  EXPECT_EQ(rejection_of(report("8001x150")), "--figure-size: at most 8000, got 8001");
+  EXPECT_EQ(rejection_of(report("200x8001")), "--figure-size: at most 8000, got 8001");
+  EXPECT_EQ(rejection_of(report("4294967295x300")), "--figure-size: at most 8000, got 4294967295");
+  EXPECT_EQ(rejection_of(report("8000x8000")),
+            "--figure-size: at most 4000000 pixels, got 8000x8000 = 64000000");
+  EXPECT_EQ(rejection_of(report("199x150")), "--figure-size: must be a whole number >= 200, got '199'");
+}
+
+TEST(CliLimits, WholeNumbersAreDecimalDigitsOnly) {
+  // strtoull would take a sign, spaces or a base prefix; docs/limits.md: digits only.
+  EXPECT_THROW(parse_command_line({"run", "ideal", "--seed", "0x10"}), InputError);
+  EXPECT_THROW(parse_command_line({"run", "ideal", "--seed", "+5"}), InputError);
+  EXPECT_THROW(parse_command_line({"run", "ideal", "--seed", " 5"}), InputError);
+  EXPECT_EQ(*parse_command_line({"run", "ideal", "--seed", "18446744073709551615"}).seed,
+            18446744073709551615ull);
+}
+
+TEST(CliLimits, DocsAndHelpListEveryLimitWithItsValue) {
+  std::ifstream in(std::string(COMPENSIM_SOURCE_DIR) + "/docs/limits.md");
+  ASSERT_TRUE(in) << "docs/limits.md is missing";
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string help = usage();
+  ASSERT_FALSE(limit_table().empty());
+  for (const LimitInfo& limit : limit_table()) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.0f", limit.value);
+    // The docs' table row: "| name | value | unit | where |".
+    const std::string row = std::string("| ") + limit.name + " | " + value + " |";
+    EXPECT_NE(docs.find(row), std::string::npos) << "docs/limits.md lacks the row " << row;
+    // --help: the name and the value on one line.
+    bool listed = false;
+    std::istringstream lines(help);
+    for (std::string line; std::getline(lines, line);)
+      listed =
+          listed || (line.find(limit.name) != std::string::npos && line.find(value) != std::string::npos);
+    EXPECT_TRUE(listed) << "--help lacks the limit " << limit.name << " = " << value;
+  }
+}
+
+TEST(CliOptions, OneSplitRuleForListsAndEstimators) {
+  // compensim/text.h: empty parts kept, spaces around a part dropped.
+  EXPECT_EQ(split("30,,60", ','), (std::vector<std::string>{"30", "", "60"}));
+  EXPECT_EQ(split(" a , b ", ','), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(split("a,", ','), (std::vector<std::string>{"a", ""}));
+  EXPECT_EQ(split("", ','), (std::vector<std::string>{""}));
+  EXPECT_EQ(parse_command_line({"run", "ideal", "--estimator", "paper, refined"}).estimators,
+            (std::vector<EstimatorKind>{EstimatorKind::Paper, EstimatorKind::Refined}));
+  EXPECT_THROW(parse_command_line({"run", "ideal", "--estimator", "paper,"}), InputError);
+  EXPECT_THROW(parse_command_line({"run", "ideal", "--estimator", ""}), InputError);
+}
+
+TEST(CliOptions, OptionsAParserMustKeep) {
+  // Repeated options: the last one counts; --set repeats; a missing value is named.
+  const CliOptions o = parse_command_line({"run", "ideal", "--trials", "5", "--trials", "7", "--set",
+                                           "seed=3", "--set", "errors.gyro_deg=0.1", "--quiet", "--quiet"});
+  EXPECT_EQ(*o.trials, 7u);
+  ASSERT_EQ(o.overrides.size(), 2u);
+  EXPECT_EQ(o.overrides[1].first, "errors.gyro_deg");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--trials"}), "--trials: missing value");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--frobnicate"}), "unknown option '--frobnicate' (see --help)");
+  EXPECT_EQ(rejection_of({"presets", "x"}), "presets: takes no argument");
+  EXPECT_EQ(parse_command_line({"run", "--help"}).command, "help");
+  EXPECT_EQ(parse_command_line({"--help"}).command, "help");
 }

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# docs/limits.md against the real binary: each stated limit at the limit and one past it, whole
+# numbers that would wrap, a thread that cannot be started, and output to a full device
+# (docs/cli.md: exit 0 success, 2 rejected input with one stderr line, 1 anything else).
+set -u
+cli=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+check() {  # check NAME EXPECTED_STATUS STDERR_PATTERN -- ARGS...
+  local name=$1 expected=$2 pattern=$3
+  shift 4
+  "$cli" "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  if [ "$status" != "$expected" ]; then
+    echo "FAIL $name: exit $status, expected $expected"; head -c 2000 "$work/err"; failures=$((failures + 1)); return
+  fi
+  if [ -n "$pattern" ] && ! grep -qF -- "$pattern" "$work/err"; then
+    echo "FAIL $name: stderr lacks '$pattern':"; head -c 2000 "$work/err"; failures=$((failures + 1)); return
+  fi
+  if [ "$expected" = 2 ] && [ "$(wc -l <"$work/err")" != 1 ]; then
+    echo "FAIL $name: rejected input must give exactly one stderr line"; cat "$work/err"; failures=$((failures + 1)); return
+  fi
+  echo "ok   $name"
+}
+
+# Trials: 10^9 at most. At the limit the count passes its check and the run stops at the next
+# one, the degenerate plan (so no 10^9 trials run); one past it is refused by name.
+degenerate="--set plan.stage1.alpha_step_deg=90"
+check trials-at-limit 2 "degenerate plan: stage 1" -- run ideal --trials 1000000000 $degenerate
+check trials-past-limit 2 "--trials: at most 1000000000, got 1000000001" -- run ideal --trials 1000000001
+# 2^64 - 1 trials once wrapped to 0 chunks and exited 0 with "trials": 0; 2^64 does not fit at all.
+check trials-2e64-minus-1 2 "--trials: at most 1000000000" -- run ideal --trials 18446744073709551615 --quiet
+check trials-2e64 2 "--trials: at most 1000000000" -- run ideal --trials 18446744073709551616 --quiet
+echo '{"schema": "compensim.scenario/1", "trials": 1000000001}' >"$work/many.json"
+check trials-file-past-limit 2 "trials: at most 1000000000, got 1000000001" -- run "$work/many.json" --quiet
+echo '{"schema": "compensim.scenario/1", "trials": 1000000000, "plan": {"stage1": {"alpha_step_deg": 90}}}' >"$work/limit.json"
+check trials-file-at-limit 2 "degenerate plan: stage 1" -- run "$work/limit.json" --quiet
+
+# Threads: 1024 at most; 2^32 and 2^32 + 1 once wrapped to the default and to 1.
+"$cli" run ideal --trials 10 --threads 1024 --quiet --json - >"$work/threads.json" 2>"$work/err"
+if [ $? = 0 ] && python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["threads"] == 1024' "$work/threads.json"; then
+  echo "ok   threads-at-limit"
+else
+  echo "FAIL threads-at-limit"; cat "$work/err"; failures=$((failures + 1))
+fi
+check threads-past-limit 2 "--threads: at most 1024, got 1025" -- run ideal --trials 10 --threads 1025
+check threads-2e32 2 "--threads: at most 1024, got 4294967296" -- run ideal --trials 10 --threads 4294967296
+check threads-2e32-plus-1 2 "--threads: at most 1024, got 4294967297" -- run ideal --trials 10 --threads 4294967297
+
+# A thread the system refuses: 1000 stacks of 8 MiB do not fit in 400 MB of address space. The
+# started threads are stopped and joined, and the run exits 1 with a message (not abort's 134).
+(ulimit -s 8192 && ulimit -v 400000 && exec "$cli" run ideal --trials 5000000 --threads 1000 --quiet) \
+  >/dev/null 2>"$work/err"
+status=$?
+if [ "$status" = 1 ] && grep -q "cannot start worker thread .* of 1000" "$work/err"; then
+  echo "ok   thread-start-failure"
+else
+  echo "FAIL thread-start-failure: exit $status"; cat "$work/err"; failures=$((failures + 1))
+fi
+
+# Sweep ranges: at most 100000 values (the at-limit range is checked by test_cli_options, as
+# 100000 sweep points would run 100000 studies). 1e300 steps is counted without a conversion.
+check range-past-limit 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:100000:1
+check range-1e300 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:1e300:1 --trials 10
+
+# Every write is checked, stdout included: to a full device each command exits 1 with a message.
+full_check() {  # full_check NAME -- ARGS...
+  local name=$1
+  shift 2
+  "$cli" "$@" >/dev/full 2>"$work/err"
+  local status=$?
+  if [ "$status" = 1 ] && grep -qF "cannot write to standard output" "$work/err"; then
+    echo "ok   $name"
+  else
+    echo "FAIL $name: exit $status to /dev/full"; cat "$work/err"; failures=$((failures + 1))
+  fi
+}
+full_check full-run -- run ideal --trials 10 --quiet
+full_check full-run-json -- run ideal --trials 10 --quiet --json -
+full_check full-sweep -- sweep ideal --param errors.gyro_deg --values 0.1,0.2 --trials 10 --quiet
+full_check full-presets -- presets
+full_check full-preset -- preset ideal
+full_check full-help -- --help
+full_check full-bound -- bound ideal
+full_check full-budget -- budget ideal --trials 10 --quiet
+full_check full-optimize -- optimize small-object-paper --readings 20 --top 2 --trials 100 --quiet
+exit $((failures > 0))
