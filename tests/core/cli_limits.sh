@@ -64,6 +64,15 @@ fi
 check range-past-limit 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:100000:1
 check range-1e300 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:1e300:1 --trials 10
 
+# Figure size (report, where compensim-report is built beside the CLI): at most 8000 a side and
+# 4000000 pixels; 4294967295 once wrapped. The at-limit sizes are checked by test_cli_options.
+if [ -x "$(dirname "$cli")/compensim-report" ]; then
+  check figure-side-wraps 2 "--figure-size: at most 8000, got 4294967295" -- \
+    report ideal --out "$work/r" --figure-size 4294967295x300
+  check figure-pixels 2 "--figure-size: at most 4000000 pixels, got 8000x8000 = 64000000" -- \
+    report ideal --out "$work/r" --figure-size 8000x8000
+fi
+
 # Every write is checked, stdout included: to a full device each command exits 1 with a message.
 full_check() {  # full_check NAME -- ARGS...
   local name=$1
