@@ -50,13 +50,19 @@ check threads-2e32-plus-1 2 "--threads: at most 1024, got 4294967297" -- run ide
 
 # A thread the system refuses: 1000 stacks of 8 MiB do not fit in 400 MB of address space. The
 # started threads are stopped and joined, and the run exits 1 with a message (not abort's 134).
-(ulimit -s 8192 && ulimit -v 400000 && exec "$cli" run ideal --trials 5000000 --threads 1000 --quiet) \
-  >/dev/null 2>"$work/err"
-status=$?
-if [ "$status" = 1 ] && grep -q "cannot start worker thread .* of 1000" "$work/err"; then
-  echo "ok   thread-start-failure"
+# A sanitizer build reserves terabytes of address space and cannot run under the limit at all:
+# there the check is skipped, as the plain --help run shows.
+if ! (ulimit -v 400000 && exec "$cli" --help) >/dev/null 2>&1; then
+  echo "skip thread-start-failure: the binary does not run under ulimit -v (a sanitizer build)"
 else
-  echo "FAIL thread-start-failure: exit $status"; cat "$work/err"; failures=$((failures + 1))
+  (ulimit -s 8192 && ulimit -v 400000 && exec "$cli" run ideal --trials 5000000 --threads 1000 --quiet) \
+    >/dev/null 2>"$work/err"
+  status=$?
+  if [ "$status" = 1 ] && grep -q "cannot start worker thread .* of 1000" "$work/err"; then
+    echo "ok   thread-start-failure"
+  else
+    echo "FAIL thread-start-failure: exit $status"; cat "$work/err"; failures=$((failures + 1))
+  fi
 fi
 
 # Sweep ranges: at most 100000 values (the at-limit range is checked by test_cli_options, as
