@@ -6,6 +6,7 @@ add_library(compensim_core STATIC
   src/budget_io.cpp
   src/error_budget.cpp
   src/errors.cpp
+  src/file_io.cpp
   src/least_squares.cpp
   src/monte_carlo.cpp
   src/nominal_plan.cpp
@@ -21,6 +22,7 @@ add_library(compensim_core STATIC
   src/simulator.cpp
   src/statistics.cpp
   src/sweep.cpp
+  src/time_left.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp

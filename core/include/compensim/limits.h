@@ -12,6 +12,13 @@ namespace compensim {
 /// study.
 inline constexpr std::size_t kMaxGridPositions = 100000;
 
+/// Largest scenario file read: a scenario is a few kilobytes, so anything bigger is not one
+/// (docs/cli.md, "Input and output files").
+inline constexpr std::size_t kMaxScenarioFileBytes = 4u << 20;
+/// Largest sweep accepted without --allow-large: points × trials × readings per trial, the
+/// count of simulated readings (docs/cli.md, "Sweeps").
+inline constexpr double kMaxSweepReadings = 1e11;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"
