@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "compensim/result_views.h"
@@ -173,30 +174,91 @@ json run_document(const StudyResult& result) {
   return out;
 }
 
-json sweep_document(const SweepResult& sweep) {
-  json out{{"schema", "compensim.sweep/1"},
-           {"param", sweep.spec.first.path},
-           {"param2", sweep.spec.second ? json(sweep.spec.second->path) : json(nullptr)},
-           {"trials", sweep.base.trials},
-           {"seed", sweep.base.seed},
-           {"threads", sweep.threads},
-           {"elapsed_s", sweep.elapsed_s},
-           {"scenario", scenario_document(sweep.base)}};
-  if (sweep.cancelled) out["cancelled"] = true;
-  json points = json::array();
-  for (const auto& p : sweep.points) {
-    json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
-    if (!p.degenerate.empty())
-      point["degenerate"] = p.degenerate;
-    else
-      point["estimators"] = estimators(p.result);
-    // The limit exists where the stage-wise estimators are degenerate too (docs/accuracy-limit.md).
-    point["bound"] = bound_document(p.result.bound);
-    if (p.result.cancelled) point["cancelled"] = true;
-    points.push_back(std::move(point));
+namespace {
+
+/// The sweep document without its points and tail: what is known before the first point.
+json sweep_head(const SweepSpec& spec, const Scenario& base, unsigned threads) {
+  return json{{"schema", "compensim.sweep/1"},
+              {"param", spec.first.path},
+              {"param2", spec.second ? json(spec.second->path) : json(nullptr)},
+              {"trials", base.trials},
+              {"seed", base.seed},
+              {"threads", threads},
+              {"scenario", scenario_document(base)}};
+}
+
+json sweep_point(const SweepPoint& p) {
+  json point{{"value", p.value}, {"value2", p.value2 ? json(*p.value2) : json(nullptr)}};
+  if (!p.degenerate.empty())
+    point["degenerate"] = p.degenerate;
+  else
+    point["estimators"] = estimators(p.result);
+  // The limit exists where the stage-wise estimators are degenerate too (docs/accuracy-limit.md).
+  point["bound"] = bound_document(p.result.bound);
+  if (p.result.cancelled) point["cancelled"] = true;
+  return point;
+}
+
+/// `value` dumped at `depth` levels of two-space indentation, as dump(2) writes it nested.
+std::string dump_nested(const json& value, int depth) {
+  const std::string text = value.dump(2);
+  const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (char c : text) {
+    out += c;
+    if (c == '\n') out += indent;
   }
-  out["points"] = std::move(points);
   return out;
+}
+
+}  // namespace
+
+// elapsed_s and cancelled come after the points: a streamed sweep knows them only at the end
+// (docs/cli.md, "Sweeps"); JSON readers go by key, not position.
+json sweep_document(const SweepResult& sweep) {
+  json out = sweep_head(sweep.spec, sweep.base, sweep.threads);
+  json points = json::array();
+  for (const auto& p : sweep.points) points.push_back(sweep_point(p));
+  out["points"] = std::move(points);
+  out["elapsed_s"] = sweep.elapsed_s;
+  if (sweep.cancelled) out["cancelled"] = true;
+  return out;
+}
+
+SweepJsonWriter::SweepJsonWriter(TextSink sink, const SweepSpec& spec, const Scenario& base, unsigned threads)
+    : sink_(std::move(sink)) {
+  std::string head = sweep_head(spec, base, threads).dump(2);
+  head.pop_back();  // the closing brace; the head's last line ends with the scenario's "}"
+  while (!head.empty() && head.back() == '\n') head.pop_back();
+  sink_(head + ",\n  \"points\": [");
+}
+
+void SweepJsonWriter::add(const SweepPoint& point) {
+  sink_((first_ ? "\n    " : ",\n    ") + dump_nested(sweep_point(point), 2));
+  first_ = false;
+}
+
+void SweepJsonWriter::finish(double elapsed_s, bool cancelled) {
+  std::string tail = first_ ? "]" : "\n  ]";
+  tail += ",\n  \"elapsed_s\": " + json(elapsed_s).dump();
+  if (cancelled) tail += ",\n  \"cancelled\": true";
+  sink_(tail + "\n}\n");
+}
+
+SweepCsvWriter::SweepCsvWriter(TextSink sink) : sink_(std::move(sink)) {
+  sink_(kCsvHeader);
+}
+
+void SweepCsvWriter::add(const SweepPoint& p) {
+  std::ostringstream out;
+  const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
+  if (!p.degenerate.empty())
+    out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
+  else
+    write_rows(out, v1, v2, p.result);
+  write_bound_rows(out, v1, v2, p.result);
+  sink_(out.str());
 }
 
 void write_run_csv(std::ostream& out, const StudyResult& result) {
@@ -206,15 +268,8 @@ void write_run_csv(std::ostream& out, const StudyResult& result) {
 }
 
 void write_sweep_csv(std::ostream& out, const SweepResult& sweep) {
-  out << kCsvHeader;
-  for (const auto& p : sweep.points) {
-    const std::string v1 = csv_number(p.value), v2 = p.value2 ? csv_number(*p.value2) : "";
-    if (!p.degenerate.empty())
-      out << v1 << "," << v2 << ",,,,,,,,,,,," << csv_text(p.degenerate) << ",,\n";
-    else
-      write_rows(out, v1, v2, p.result);
-    write_bound_rows(out, v1, v2, p.result);
-  }
+  SweepCsvWriter writer([&out](std::string_view text) { out << text; });
+  for (const auto& p : sweep.points) writer.add(p);
 }
 
 nlohmann::ordered_json plan_document(const Scenario& scenario, const Plan& plan) {

@@ -1,5 +1,6 @@
 #include "compensim/sweep.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,8 @@
 
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
+#include "compensim/limits.h"
+#include "compensim/plan_search.h"
 
 namespace compensim {
 namespace {
@@ -95,7 +98,7 @@ std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spe
 
 SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options,
-                      const std::function<void(std::size_t, const SweepPoint&)>& on_point) {
+                      const std::function<void(std::size_t, const SweepPoint&)>& on_point, SweepPoints keep) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Scenario> scenarios = sweep_scenarios(base, spec);
   std::vector<std::unique_ptr<PreparedStudy>> prepared;
@@ -109,10 +112,10 @@ SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::ve
   sweep.spec = spec;
   sweep.base = base;
   sweep.threads = resolve_thread_count(options.threads);
-  sweep.points.resize(scenarios.size());
+  if (keep == SweepPoints::Keep) sweep.points.resize(scenarios.size());
   const std::size_t inner = spec.second ? spec.second->values.size() : 1;
   run_studies(studies, options, [&](std::size_t i, StudyResult&& result) {
-    SweepPoint& point = sweep.points[i];
+    SweepPoint point;
     point.value = spec.first.values[i / inner];
     if (spec.second) point.value2 = spec.second->values[i % inner];
     if (prepared[i]->all_degenerate()) {
@@ -125,9 +128,66 @@ SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::ve
     sweep.cancelled = sweep.cancelled || result.cancelled;
     point.result = std::move(result);
     if (on_point) on_point(i, point);
+    if (keep == SweepPoints::Keep) sweep.points[i] = std::move(point);
   });
   sweep.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sweep;
+}
+
+namespace {
+
+/// Readings per trial of `base` with `path` set to each of `values`; a value the scenario refuses
+/// counts as the base's (sweep_scenarios names it later, with its point).
+std::vector<double> axis_readings(const Scenario& base, const SweepAxis& axis) {
+  std::vector<double> readings;
+  readings.reserve(axis.values.size());
+  const double base_readings = static_cast<double>(plan_readings(base));
+  for (double v : axis.values) {
+    try {
+      readings.push_back(static_cast<double>(plan_readings(with_number(base, axis.path, v))));
+    } catch (const InputError&) {
+      readings.push_back(base_readings);
+    }
+  }
+  return readings;
+}
+
+}  // namespace
+
+double sweep_readings(const Scenario& base, const SweepSpec& spec) {
+  const std::vector<double> first = axis_readings(base, spec.first);
+  const double trials = static_cast<double>(base.trials);
+  double total = 0;
+  if (!spec.second) {
+    for (double r : first) total += trials * r;
+    return total;
+  }
+  // Σ_i Σ_j max(a_i, b_j) over sorted b with prefix sums: O((n1 + n2) log n2), as a 2-D sweep
+  // may have 10^10 points.
+  std::vector<double> second = axis_readings(base, *spec.second);
+  std::sort(second.begin(), second.end());
+  std::vector<double> prefix(second.size() + 1, 0.0);
+  for (std::size_t j = 0; j < second.size(); ++j) prefix[j + 1] = prefix[j] + second[j];
+  for (double a : first) {
+    const std::size_t below =
+        static_cast<std::size_t>(std::upper_bound(second.begin(), second.end(), a) - second.begin());
+    total += trials * (a * static_cast<double>(below) + (prefix.back() - prefix[below]));
+  }
+  return total;
+}
+
+void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_large) {
+  if (allow_large) return;
+  const double readings = sweep_readings(base, spec);
+  if (!(readings > kMaxSweepReadings)) return;
+  const double points = static_cast<double>(spec.first.values.size()) *
+                        static_cast<double>(spec.second ? spec.second->values.size() : 1);
+  std::ostringstream text;
+  text.precision(3);
+  text << "sweep too large: " << points << " points x " << base.trials << " trials take " << readings
+       << " simulated readings, over the limit of " << kMaxSweepReadings
+       << "; use fewer points or trials, or --allow-large to run it anyway";
+  throw InputError(text.str());
 }
 
 }  // namespace compensim

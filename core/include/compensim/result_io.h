@@ -2,7 +2,9 @@
 // and the flat CSV table (one row per sweep point × estimator × view × quantity).
 #pragma once
 
+#include <functional>
 #include <ostream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -30,5 +32,33 @@ nlohmann::ordered_json plan_document(const Scenario& scenario, const Plan& plan)
 
 void write_run_csv(std::ostream& out, const StudyResult& result);
 void write_sweep_csv(std::ostream& out, const SweepResult& result);
+
+/// Where a streaming writer sends its text, in order (a file, stdout, a string).
+using TextSink = std::function<void(std::string_view)>;
+
+/// compensim.sweep/1 written point by point (docs/cli.md, "Sweeps"): the head at construction,
+/// each point's text as soon as add() gets it, the tail (elapsed_s, cancelled) by finish(). It
+/// holds no point, so a sweep's memory does not grow with its JSON. The text equals
+/// sweep_document(result).dump(2) + "\n" of the same sweep.
+class SweepJsonWriter {
+ public:
+  SweepJsonWriter(TextSink sink, const SweepSpec& spec, const Scenario& base, unsigned threads);
+  void add(const SweepPoint& point);
+  void finish(double elapsed_s, bool cancelled);
+
+ private:
+  TextSink sink_;
+  bool first_ = true;
+};
+
+/// The sweep CSV, streamed the same way: the header at construction, a point's rows per add().
+class SweepCsvWriter {
+ public:
+  explicit SweepCsvWriter(TextSink sink);
+  void add(const SweepPoint& point);
+
+ private:
+  TextSink sink_;
+};
 
 }  // namespace compensim

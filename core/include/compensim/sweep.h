@@ -47,10 +47,24 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 /// throws InputError naming the point and the rule.
 std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec);
 
+/// Whether run_sweep keeps every point in SweepResult::points, or only hands each to `on_point`
+/// (a streamed output: the CLI writes each point as it finishes, docs/cli.md "Sweeps").
+enum class SweepPoints { Keep, Stream };
+
 /// Runs every point on one shared thread pool; `on_point` receives points in order as they
 /// complete (the GUI streams them in).
 SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options = {},
-                      const std::function<void(std::size_t, const SweepPoint&)>& on_point = {});
+                      const std::function<void(std::size_t, const SweepPoint&)>& on_point = {},
+                      SweepPoints keep = SweepPoints::Keep);
+
+/// The simulated readings a sweep takes: Σ over its points of trials × readings per trial. Each
+/// point's readings come from each axis alone (the larger of the two for a 2-D sweep), so the
+/// count is known before any point scenario is built.
+double sweep_readings(const Scenario& base, const SweepSpec& spec);
+
+/// Refuses (InputError) a sweep over kMaxSweepReadings unless `allow_large`, saying its size,
+/// the limit and the override (docs/cli.md, "Sweeps"). Call it before run_sweep.
+void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_large);
 
 }  // namespace compensim

@@ -1,0 +1,121 @@
+// Streamed sweep output (docs/cli.md, "Sweeps"): each point is written as it finishes, the
+// result holds no points, and the streamed text is the sweep document itself. Also the sweep
+// size limit.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "compensim/errors.h"
+#include "compensim/limits.h"
+#include "compensim/plan_search.h"
+#include "compensim/result_io.h"
+#include "compensim/sweep.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+namespace {
+
+Scenario quick(std::uint64_t trials = 300) {
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = trials;
+  return s;
+}
+
+}  // namespace
+
+TEST(SweepStream, TheStreamedJsonIsTheSweepDocument) {
+  const SweepSpec spec{{"plan.stage1.alpha_step_deg", {45, 90}}, SweepAxis{"errors.gyro_deg", {0.1, 0.3}}};
+  const SweepResult kept = run_sweep(quick(), spec, all_estimators());
+  std::string streamed;
+  SweepJsonWriter writer([&](std::string_view text) { streamed += text; }, spec, kept.base, kept.threads);
+  for (const SweepPoint& p : kept.points) writer.add(p);
+  writer.finish(kept.elapsed_s, kept.cancelled);
+  EXPECT_EQ(streamed, sweep_document(kept).dump(2) + "\n");
+  EXPECT_EQ(nlohmann::ordered_json::parse(streamed)["points"].size(), 4u);
+}
+
+TEST(SweepStream, AnEmptySweepIsStillADocument) {
+  SweepResult empty;
+  empty.spec = {{"errors.gyro_deg", {}}, {}};
+  empty.base = quick();
+  std::string streamed;
+  SweepJsonWriter writer([&](std::string_view text) { streamed += text; }, empty.spec, empty.base, 1);
+  writer.finish(0.5, true);
+  empty.elapsed_s = 0.5;
+  empty.cancelled = true;
+  EXPECT_EQ(streamed, sweep_document(empty).dump(2) + "\n");
+}
+
+TEST(SweepStream, EachPointIsWrittenAsItFinishesAndNoneIsKept) {
+  const Scenario base = quick();
+  const SweepSpec spec{{"errors.gyro_deg", {0.1, 0.2, 0.3, 0.4}}, {}};
+  std::size_t json_bytes = 0, csv_rows = 0;
+  std::vector<std::size_t> bytes_after_point;
+  SweepJsonWriter json([&](std::string_view text) { json_bytes += text.size(); }, spec, base, 1);
+  SweepCsvWriter csv([&](std::string_view text) {
+    for (char c : text) csv_rows += c == '\n';
+  });
+  const std::size_t head_bytes = json_bytes;
+  const SweepResult r = run_sweep(
+      base, spec, {EstimatorKind::Paper}, {},
+      [&](std::size_t, const SweepPoint& p) {
+        json.add(p);
+        csv.add(p);
+        bytes_after_point.push_back(json_bytes);
+      },
+      SweepPoints::Stream);
+  EXPECT_TRUE(r.points.empty()) << "a streamed sweep holds no point";
+  ASSERT_EQ(bytes_after_point.size(), 4u);
+  // Every point's text reached the sink when the point finished, not at the end.
+  EXPECT_GT(bytes_after_point[0], head_bytes);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_GT(bytes_after_point[i], bytes_after_point[i - 1]);
+  // CSV: the header, then per point 14 stage-wise rows + field for paper, and 7 bound rows.
+  std::ostringstream one;
+  write_run_csv(one, run_study(with_number(base, "errors.gyro_deg", 0.1), {EstimatorKind::Paper}));
+  const std::size_t rows_per_point =
+      static_cast<std::size_t>(std::count(one.str().begin(), one.str().end(), '\n')) - 1;
+  EXPECT_EQ(csv_rows, 1 + 4 * rows_per_point);
+}
+
+TEST(SweepSize, CountsPointsTrialsAndReadings) {
+  const Scenario base = quick(1000);
+  const std::size_t readings = plan_readings(base);
+  // The gyro error does not change the plan: 3 points x 1000 trials x readings.
+  EXPECT_DOUBLE_EQ(sweep_readings(base, {{"errors.gyro_deg", {0.1, 0.2, 0.3}}, {}}),
+                   3.0 * 1000 * static_cast<double>(readings));
+  // A finer stage-1 step means more readings at that point.
+  const double coarse =
+      static_cast<double>(plan_readings(with_number(base, "plan.stage1.alpha_step_deg", 90)));
+  const double fine = static_cast<double>(plan_readings(with_number(base, "plan.stage1.alpha_step_deg", 10)));
+  EXPECT_DOUBLE_EQ(sweep_readings(base, {{"plan.stage1.alpha_step_deg", {90, 10}}, {}}),
+                   1000 * (coarse + fine));
+  // 2-D: each pair takes the larger of its two axes' counts.
+  EXPECT_DOUBLE_EQ(
+      sweep_readings(base,
+                     {{"plan.stage1.alpha_step_deg", {90, 10}}, SweepAxis{"errors.gyro_deg", {0.1, 0.2}}}),
+      1000 * 2 *
+          (std::max(coarse, static_cast<double>(readings)) + std::max(fine, static_cast<double>(readings))));
+}
+
+TEST(SweepSize, IsRefusedOverTheLimitUnlessAllowed) {
+  Scenario base = quick();
+  const double readings = static_cast<double>(plan_readings(base));
+  const SweepSpec spec{{"errors.gyro_deg", {0.1, 0.2}}, {}};
+  // Exactly at the limit passes; one trial more is refused.
+  base.trials = static_cast<std::uint64_t>(kMaxSweepReadings / (2 * readings));
+  const bool exact = base.trials * 2 * readings == kMaxSweepReadings;
+  if (exact) EXPECT_NO_THROW(check_sweep_size(base, spec, false));
+  base.trials += 1;
+  try {
+    check_sweep_size(base, spec, false);
+    FAIL() << "accepted a sweep over the limit";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sweep too large: 2 points x " + std::to_string(base.trials) + " trials"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("--allow-large"), std::string::npos);
+  }
+  EXPECT_NO_THROW(check_sweep_size(base, spec, true));
+}
