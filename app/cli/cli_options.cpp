@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
+#include "compensim/limits.h"
 #include "compensim/presets.h"
 
 namespace compensim::cli {
@@ -75,12 +77,15 @@ void check_optimize_options(const CliOptions& o) {
     throw InputError("--estimator: optimize takes one estimator, got " + std::to_string(o.estimators.size()));
 }
 
+/// A scenario file, through the shared reader (docs/cli.md, "Input and output files"); "" when
+/// nothing is at `path`, so the name is reported as an unknown preset.
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return read_text_file(path, kMaxScenarioFileBytes);
+  } catch (const FileError& e) {
+    if (e.reason() == FileError::Reason::Missing) return {};
+    throw InputError(std::string("SCENARIO ") + e.what());
+  }
 }
 
 }  // namespace
@@ -142,6 +147,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       o.csv_path = value_of(a);
     else if (a == "--quiet")
       o.quiet = true;
+    else if (a == "--allow-large")
+      o.allow_large = true;
     else if (a == "--out")
       o.out_dir = value_of(a);
     else if (a == "--budget")
@@ -218,8 +225,8 @@ Scenario resolve_scenario(const CliOptions& o) {
     if (text.empty()) {
       std::string names;
       for (const auto& p : preset_list()) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError("SCENARIO '" + o.scenario +
-                       "': no such preset, and no readable scenario file (presets: " + names + ")");
+      throw InputError("SCENARIO " + quote_for_message(o.scenario) +
+                       ": no such preset, and no readable scenario file (presets: " + names + ")");
     }
     try {
       scenario = parse_scenario(text);
@@ -267,6 +274,7 @@ options:
   --json FILE|-       machine-readable result (- = stdout, and nothing else goes there)
   --csv FILE          flat table: one row per (sweep point, estimator, view, quantity)
   --quiet             no progress on stderr
+  --allow-large       run a sweep over the size limit (points x trials x readings, docs/cli.md)
 exit status: 0 success; 2 rejected input; 1 anything else.
 )";
 }

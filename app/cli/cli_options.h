@@ -25,6 +25,7 @@ struct CliOptions {
   bool quiet = false;
   // sweep (and report, where a sweep replaces the default studies)
   std::optional<SweepAxis> param, param2;
+  bool allow_large = false;  ///< --allow-large: a sweep over kMaxSweepReadings runs anyway
   // report
   std::optional<std::string> out_dir;
   bool budget = false;  ///< --budget: add the error budget's figure and table (METHOD.md §8)

@@ -2,12 +2,14 @@
 
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "budget_output.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/budget_io.h"
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "optimize_command.h"
@@ -23,7 +25,7 @@ void emit_json(const CliOptions& o, const nlohmann::ordered_json& document, std:
   if (*o.json_path == "-")
     out << text;
   else
-    write_file_atomically(*o.json_path, text);
+    write_file(*o.json_path, text);
 }
 
 template <class Write>
@@ -31,7 +33,14 @@ void emit_csv(const CliOptions& o, Write&& write) {
   if (!o.csv_path) return;
   std::ostringstream csv;
   write(csv);
-  write_file_atomically(*o.csv_path, csv.str());
+  write_file(*o.csv_path, csv.str());
+}
+
+/// docs/cli.md, "Input and output files": an output that cannot be written fails before the
+/// study, not after it.
+void check_outputs(const CliOptions& o) {
+  if (o.json_path && *o.json_path != "-") check_writable(*o.json_path);
+  if (o.csv_path) check_writable(*o.csv_path);
 }
 
 /// The run options of a command: its threads, and progress to the reporter (stderr).
@@ -96,16 +105,46 @@ int budget(const CliOptions& o, std::ostream& out) {
   return 0;
 }
 
+/// A sweep's outputs are written point by point as each finishes (docs/cli.md, "Sweeps"), so
+/// its memory does not grow with the JSON; files are renamed into place once complete.
 int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
   SweepSpec spec{*o.param, o.param2};
+  check_sweep_size(base, spec, o.allow_large);
+  std::optional<OutputFile> json_file, csv_file;
+  std::optional<SweepJsonWriter> json;
+  std::optional<SweepCsvWriter> csv;
+  if (o.json_path && *o.json_path == "-") {
+    json.emplace([&out](std::string_view text) { out << text; }, spec, base, resolve_thread_count(o.threads));
+  } else if (o.json_path) {
+    json_file.emplace(*o.json_path);
+    json.emplace([&](std::string_view text) { json_file->write(text); }, spec, base,
+                 resolve_thread_count(o.threads));
+  }
+  if (o.csv_path) {
+    csv_file.emplace(*o.csv_path);
+    csv.emplace([&](std::string_view text) { csv_file->write(text); });
+  }
+  std::optional<SweepTable> table;
   ProgressReporter progress("sweep " + base.name, o.quiet);
+  if (human_output(o)) table.emplace(out, base, spec);
   const RunOptions options = run_options(o, progress);
-  const SweepResult result = run_sweep(base, spec, o.estimators, options);
+  const SweepResult result = run_sweep(
+      base, spec, o.estimators, options,
+      [&](std::size_t, const SweepPoint& point) {
+        if (json) json->add(point);
+        if (csv) csv->add(point);
+        if (table) {
+          progress.clear_line();
+          table->add(point);
+        }
+      },
+      SweepPoints::Stream);
   progress.finish();
-  emit_json(o, sweep_document(result), out);
-  emit_csv(o, [&](std::ostream& csv) { write_sweep_csv(csv, result); });
-  if (human_output(o)) print_sweep_summary(out, result);
+  if (json) json->finish(result.elapsed_s, result.cancelled);
+  if (json_file) json_file->commit();
+  if (csv_file) csv_file->commit();
+  if (table) table->finish(result.elapsed_s);
   return 0;
 }
 
@@ -129,6 +168,7 @@ int run_command(const CliOptions& o, std::ostream& out) {
     return 0;
   }
   if (o.command == "presets") return presets(out);
+  check_outputs(o);
   if (o.command == "preset") return preset(o, out);
   if (o.command == "run") return run(o, out);
   if (o.command == "sweep") return sweep(o, out);

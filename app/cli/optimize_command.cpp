@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
 #include "compensim/result_io.h"
 #include "output.h"
 
@@ -105,7 +106,7 @@ int optimize_command(const CliOptions& o, std::ostream& out) {
     if (*o.json_path == "-")
       out << text;
     else
-      write_file_atomically(*o.json_path, text);
+      write_file(*o.json_path, text);
   }
   if (!(o.json_path && *o.json_path == "-")) print_optimize_summary(out, result);
   return 0;

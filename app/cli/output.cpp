@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -112,25 +111,6 @@ void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
-  }
-}
-
 void print_run_summary(std::ostream& out, const StudyResult& r) {
   out << r.scenario.name << ": " << r.trials_done << " trials, seed " << r.scenario.seed << ", " << r.threads
       << " thread(s), " << std::setprecision(3) << r.elapsed_s << " s" << (r.cancelled ? " (cancelled)" : "")
@@ -161,50 +141,65 @@ void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBoun
 }
 
 void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {
-  out << sweep.base.name << ": sweep of " << sweep.spec.first.path
-      << (sweep.spec.second ? " x " + sweep.spec.second->path : std::string()) << ", " << sweep.base.trials
-      << " trials per point, seed " << sweep.base.seed << ", " << std::setprecision(3) << sweep.elapsed_s
-      << " s\nrelative RMS error, % (chained); bound = the accuracy limit of any unbiased estimator\n";
+  SweepTable table(out, sweep.base, sweep.spec);
+  for (const auto& p : sweep.points) table.add(p);
+  table.finish(sweep.elapsed_s);
+}
+
+SweepTable::SweepTable(std::ostream& out, const Scenario& base, const SweepSpec& spec) : out_(out) {
+  out << base.name << ": sweep of " << spec.first.path
+      << (spec.second ? " x " + spec.second->path : std::string()) << ", " << base.trials
+      << " trials per point, seed " << base.seed
+      << "\nrelative RMS error, % (chained); bound = the accuracy limit of any unbiased estimator\n";
   const auto column_name = [](const std::string& path) { return path.substr(path.rfind('.') + 1) + " "; };
-  out << std::left << std::setw(12) << column_name(sweep.spec.first.path);
-  if (sweep.spec.second) out << std::setw(12) << column_name(sweep.spec.second->path);
+  out << std::left << std::setw(12) << column_name(spec.first.path);
+  if (spec.second) out << std::setw(12) << column_name(spec.second->path);
   out << std::setw(10) << "estimator" << std::right;
   for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"}) out << std::setw(11) << q;
   out << "\n";
-  for (const auto& p : sweep.points) {
-    const auto lead = [&] {
-      out << std::left << std::setprecision(6) << std::setw(12) << p.value;
-      if (p.value2) out << std::setw(12) << *p.value2;
-    };
-    if (!p.degenerate.empty()) {
-      lead();
-      out << "degenerate: " << p.degenerate << "\n";
-    }
-    for (const auto& e : p.result.estimators) {
-      if (!p.degenerate.empty()) break;
-      lead();
-      out << std::setw(10) << to_string(e.kind) << std::right;
-      if (!e.degenerate.empty()) {
-        out << "  degenerate: " << e.degenerate << "\n";
-        continue;
-      }
-      const ChainedStats& c = e.chained;
-      for (double v : {c.H.rel_rms_pct, c.Z.rel_rms_pct, c.a.rel_rms_pct, c.P.rel_rms_pct, c.a_m.rel_rms_pct,
-                       c.P_m.rel_rms_pct, c.field.rel_rms_pct})
-        out << std::setw(11) << std::setprecision(4) << v;
-      out << "\n";
-    }
-    const AccuracyBound& b = p.result.bound;
+  out.flush();
+}
+
+void SweepTable::add(const SweepPoint& p) {
+  std::ostream& out = out_;
+  ++points_;
+  const auto lead = [&] {
+    out << std::left << std::setprecision(6) << std::setw(12) << p.value;
+    if (p.value2) out << std::setw(12) << *p.value2;
+  };
+  if (!p.degenerate.empty()) {
     lead();
-    out << std::setw(10) << "bound" << std::right;
-    if (!b.valid()) {
-      out << "  unidentifiable: " << b.unidentifiable << "\n";
+    out << "degenerate: " << p.degenerate << "\n";
+  }
+  for (const auto& e : p.result.estimators) {
+    if (!p.degenerate.empty()) break;
+    lead();
+    out << std::setw(10) << to_string(e.kind) << std::right;
+    if (!e.degenerate.empty()) {
+      out << "  degenerate: " << e.degenerate << "\n";
       continue;
     }
+    const ChainedStats& c = e.chained;
+    for (double v : {c.H.rel_rms_pct, c.Z.rel_rms_pct, c.a.rel_rms_pct, c.P.rel_rms_pct, c.a_m.rel_rms_pct,
+                     c.P_m.rel_rms_pct, c.field.rel_rms_pct})
+      out << std::setw(11) << std::setprecision(4) << v;
+    out << "\n";
+  }
+  const AccuracyBound& b = p.result.bound;
+  lead();
+  out << std::setw(10) << "bound" << std::right;
+  if (!b.valid()) {
+    out << "  unidentifiable: " << b.unidentifiable << "\n";
+  } else {
     for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"})
       out << std::setw(11) << std::setprecision(4) << b.rel_pct(q);
     out << "\n";
   }
+  out.flush();
+}
+
+void SweepTable::finish(double elapsed_s) {
+  out_ << points_ << " point(s) in " << std::setprecision(3) << elapsed_s << " s\n";
 }
 
 }  // namespace compensim::cli

@@ -1,4 +1,4 @@
-// Writing results: atomically to files (write, then rename), or to stdout.
+// Human-readable results for the terminal; files are written by compensim/file_io.h.
 #pragma once
 
 #include <ostream>
@@ -9,13 +9,22 @@
 
 namespace compensim::cli {
 
-/// Writes `content` to `path` through a temporary file in the same folder and a rename, so a
-/// reader never sees half a file. Throws std::runtime_error naming the path on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
-
 /// Human-readable tables for the terminal.
 void print_run_summary(std::ostream& out, const StudyResult& result);
 void print_sweep_summary(std::ostream& out, const SweepResult& result);
+
+/// The sweep's table printed point by point as the points finish (docs/cli.md, "Sweeps"): the
+/// heading at construction, a point's rows per add(), the elapsed time by finish().
+class SweepTable {
+ public:
+  SweepTable(std::ostream& out, const Scenario& base, const SweepSpec& spec);
+  void add(const SweepPoint& point);
+  void finish(double elapsed_s);
+
+ private:
+  std::ostream& out_;
+  std::size_t points_ = 0;
+};
 /// `bound`: the accuracy limit of every quantity (docs/accuracy-limit.md).
 void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBound& bound);
 

@@ -3,6 +3,8 @@
 #include <unistd.h>
 #include <cstdio>
 
+#include "compensim/time_left.h"
+
 namespace compensim::cli {
 
 ProgressReporter::ProgressReporter(std::string label, bool quiet)
@@ -10,6 +12,7 @@ ProgressReporter::ProgressReporter(std::string label, bool quiet)
 
 void ProgressReporter::update(const Progress& p) {
   if (quiet_ || p.trials_total == 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(2000);
   const bool done = p.trials_done == p.trials_total;
@@ -18,7 +21,7 @@ void ProgressReporter::update(const Progress& p) {
   last_ = now;
   const double fraction = static_cast<double>(p.trials_done) / static_cast<double>(p.trials_total);
   const double rate = p.elapsed_s > 0 ? static_cast<double>(p.trials_done) / p.elapsed_s : 0;
-  const double left_s = rate > 0 ? static_cast<double>(p.trials_total - p.trials_done) / rate : 0;
+  const double left_s = seconds_left(p.trials_done, p.trials_total, p.elapsed_s);
   std::fprintf(stderr, "%s%s: %llu/%llu trials (%.0f %%)", terminal_ ? "\r" : "", label_.c_str(),
                static_cast<unsigned long long>(p.trials_done),
                static_cast<unsigned long long>(p.trials_total), 100.0 * fraction);
@@ -28,7 +31,15 @@ void ProgressReporter::update(const Progress& p) {
   drawn_ = true;
 }
 
+void ProgressReporter::clear_line() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (quiet_ || !drawn_ || !terminal_) return;
+  std::fputs("\r\033[K", stderr);
+  drawn_ = false;
+}
+
 void ProgressReporter::finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
   if (!quiet_ && drawn_ && terminal_) std::fputc('\n', stderr);
   drawn_ = false;
 }

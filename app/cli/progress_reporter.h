@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <mutex>
 #include <string>
 
 #include "compensim/monte_carlo.h"
@@ -16,11 +17,14 @@ class ProgressReporter {
   void update(const Progress& progress);
   /// Ends the progress line.
   void finish();
+  /// Erases a progress line drawn on the terminal, before other output; the next update redraws it.
+  void clear_line();
 
  private:
   std::string label_;
   bool quiet_, terminal_, drawn_ = false;
   std::chrono::steady_clock::time_point last_{};
+  std::mutex mutex_;  ///< update() and clear_line() come from different threads
 };
 
 }  // namespace compensim::cli

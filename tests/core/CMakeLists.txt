@@ -11,6 +11,8 @@ add_executable(compensim_core_tests
   test_result_io.cpp
   test_cli_options.cpp
   test_plan_search.cpp
+  test_file_io.cpp
+  test_sweep_stream.cpp
 )
 target_link_libraries(compensim_core_tests PRIVATE compensim::core compensim_cli_lib GTest::gtest_main)
 target_compile_definitions(compensim_core_tests PRIVATE COMPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -19,3 +21,8 @@ gtest_discover_tests(compensim_core_tests DISCOVERY_TIMEOUT 60)
 # The CLI contract (exit codes, stdout purity), run against the real binary.
 add_test(NAME cli.contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:compensim-cli>)
+
+# Output and input files of the CLI (docs/cli.md, "Input and output files"): atomic replacement,
+# devices, FIFOs and symlinks written in place, refusals before the study, bounded sweeps.
+add_test(NAME cli.files
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_files.sh $<TARGET_FILE:compensim-cli>)
