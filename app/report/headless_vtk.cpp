@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "compensim/file_io.h"
+
 #include <GL/osmesa.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -12,7 +14,9 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
+#include <string_view>
 
 namespace compensim::report {
 namespace {
@@ -51,16 +55,22 @@ void render_png_headless(vtkRenderer* renderer, int width, int height, const std
     capture->SetInput(window);
     capture->ReadFrontBufferOff();
     capture->Update();
-    const std::string temporary = path + ".tmp.png";
     vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(temporary.c_str());
+    writer->WriteToMemoryOn();  // the bytes go through the shared writer (docs/cli.md, "The report")
     writer->SetInputConnection(capture->GetOutputPort());
     writer->Write();
     window->RemoveRenderer(renderer);
-    if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0) {
-      std::remove(temporary.c_str());
+    vtkUnsignedCharArray* png = writer->GetResult();
+    if (writer->GetErrorCode() != 0 || !png || png->GetNumberOfValues() == 0) {
       OSMesaDestroyContext(context);
-      throw std::runtime_error("cannot write " + path);
+      throw std::runtime_error("cannot write " + path + ": the PNG could not be encoded");
+    }
+    try {
+      write_file(path, std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)),
+                                        static_cast<std::size_t>(png->GetNumberOfValues())));
+    } catch (...) {
+      OSMesaDestroyContext(context);
+      throw;
     }
   }
   OSMesaDestroyContext(context);

@@ -9,8 +9,8 @@ class vtkRenderer;
 
 namespace compensim::report {
 
-/// Renders `renderer` at width × height pixels into a PNG at `path` (written to a temporary
-/// name, then renamed). Throws std::runtime_error with the reason on failure.
+/// Renders `renderer` at width × height pixels into a PNG at `path` (through write_file, so
+/// atomically). Throws std::runtime_error with the reason on failure.
 void render_png_headless(vtkRenderer* renderer, int width, int height, const std::string& path);
 
 }  // namespace compensim::report

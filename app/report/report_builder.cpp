@@ -1,10 +1,16 @@
 #include "report_builder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -15,6 +21,7 @@
 #include "compensim/budget_io.h"
 #include "compensim/error_budget.h"
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
 #include "error_plot.h"
@@ -142,18 +149,126 @@ std::vector<SweepStudy> default_sweeps(const Scenario& s) {
   return sweeps;
 }
 
-class ReportWriter {
+/// The report's folder (docs/cli.md, "The report"): the report is built in a temporary folder
+/// next to DIR and moved into place whole by commit(), so DIR holds one complete report or none,
+/// never a mix of two runs or half of one. A lock on DIR.lock (flock) keeps a second report
+/// from writing the same DIR at the same time; it is refused with a message instead.
+class ReportFolder {
  public:
-  ReportWriter(const cli::CliOptions& o, Scenario scenario)
-      : o_(o), scenario_(std::move(scenario)), dir_(*o.out_dir) {
+  explicit ReportFolder(const fs::path& requested) {
+    fs::path target = requested;
+    while (target.has_relative_path() && !target.has_filename()) target = target.parent_path();  // "DIR/"
     std::error_code error;
-    fs::create_directories(dir_, error);
-    if (error || !fs::is_directory(dir_))
-      throw std::runtime_error("cannot create the report folder " + dir_.string() + ": " + error.message());
+    // Absolute, with "." and ".." and symlinks resolved: a symlinked DIR stays a link, its
+    // target folder is what gets replaced.
+    target_ = fs::weakly_canonical(fs::absolute(target, error), error);
+    if (error) target_ = fs::absolute(target).lexically_normal();
+    const fs::path parent = target_.parent_path();
+    const std::string cannot = "cannot create the report folder " + requested.string() + ": ";
+    fs::create_directories(parent, error);
+    if (!fs::is_directory(parent, error))
+      throw std::runtime_error(cannot + parent.string() + " is not a folder");
+    lock_path_ = target_.string() + ".lock";
+    lock_fd_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0) fail(cannot + "cannot create its lock file " + lock_path_, errno);
+    if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int e = errno;
+      if (e == EWOULDBLOCK)
+        throw std::runtime_error("the report folder " + target_.string() +
+                                 " is being written by another report (it holds " + lock_path_ +
+                                 "); wait for it to end, or choose another --out");
+      fail(cannot + "cannot lock " + lock_path_, e);
+    }
+    if (fs::exists(target_, error) && !fs::is_directory(target_, error))
+      throw std::runtime_error("cannot write the report into " + target_.string() + ": it is not a folder");
+    if (fs::is_directory(target_, error) && !fs::is_empty(target_, error) &&
+        !fs::exists(target_ / "report.html"))
+      throw std::runtime_error("cannot write the report into " + target_.string() +
+                               ": the folder holds files that are not a compensim report (no report.html); "
+                               "choose a new or empty folder");
+    remove_leftovers();
+    std::string pattern = (parent / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
+    if (!mkdtemp(pattern.data())) fail(cannot + "cannot create a temporary folder beside it", errno);
+    stage_ = pattern;
+    chmod(stage_.c_str(), 0777 & ~current_umask());  // mkdtemp makes 0700; a report folder is shared
   }
 
+  ~ReportFolder() {
+    std::error_code error;
+    if (!stage_.empty()) fs::remove_all(stage_, error);
+    if (lock_fd_ >= 0) close(lock_fd_);  // releases the lock
+  }
+
+  /// Where the report's files are written until commit().
+  const fs::path& path() const { return stage_; }
+  const fs::path& target() const { return target_; }
+
+  /// Moves the finished report into place: an empty or missing DIR is replaced by one rename; a
+  /// previous report is swapped with the new one in one step (renameat2 RENAME_EXCHANGE), or,
+  /// where the file system cannot, moved aside first; the old report is then removed.
+  void commit() {
+    std::error_code error;
+    const bool previous = fs::is_directory(target_, error) && !fs::is_empty(target_, error);
+    if (!previous) {
+      if (fs::is_directory(target_, error)) rmdir(target_.c_str());
+      if (rename(stage_.c_str(), target_.c_str()) != 0)
+        fail("cannot move the report into " + target_.string(), errno);
+      stage_.clear();
+      return;
+    }
+    if (renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      fs::remove_all(stage_, error);  // it now holds the previous report
+      stage_.clear();
+      return;
+    }
+    std::string aside =
+        (target_.parent_path() / ("." + target_.filename().string() + ".old-XXXXXX")).string();
+    if (!mkdtemp(aside.data())) fail("cannot move the previous report aside", errno);
+    const fs::path old = fs::path(aside) / "report";
+    if (rename(target_.c_str(), old.c_str()) != 0) fail("cannot move the previous report aside", errno);
+    if (rename(stage_.c_str(), target_.c_str()) != 0) {
+      const int e = errno;
+      rename(old.c_str(), target_.c_str());
+      fail("cannot move the report into " + target_.string(), e);
+    }
+    stage_.clear();
+    fs::remove_all(aside, error);
+  }
+
+ private:
+  [[noreturn]] static void fail(const std::string& what, int error) {
+    throw std::runtime_error(what + ": " + std::strerror(error));
+  }
+
+  static mode_t current_umask() {
+    const mode_t mask = umask(022);
+    umask(mask);
+    return mask;
+  }
+
+  /// Temporary folders of reports killed before their commit; safe to remove under the lock.
+  void remove_leftovers() {
+    std::error_code error;
+    const std::string stem = "." + target_.filename().string() + ".";
+    for (const auto& entry : fs::directory_iterator(target_.parent_path(), error)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(stem + "tmp-", 0) == 0 || name.rfind(stem + "old-", 0) == 0)
+        fs::remove_all(entry.path(), error);
+    }
+  }
+
+  fs::path target_, stage_;
+  std::string lock_path_;
+  int lock_fd_ = -1;
+};
+
+class ReportWriter {
+ public:
+  ReportWriter(const cli::CliOptions& o, Scenario scenario, const fs::path& dir)
+      : o_(o), scenario_(std::move(scenario)), dir_(dir) {}
+
   void write_text(const std::string& name, const std::string& content) {
-    cli::write_file_atomically((dir_ / name).string(), content);
+    write_file((dir_ / name).string(), content);
   }
 
   RunOptions run_options(cli::ProgressReporter& progress) const {
@@ -261,13 +376,11 @@ class ReportWriter {
     return figures;
   }
 
+  /// A figure saved by `save(path)` (which writes through write_file); false from it is an error.
   template <class Save>
   void save_atomically(const std::string& name, Save&& save) {
-    const fs::path final_path = dir_ / name, temporary = dir_ / (name + ".tmp.png");
-    if (!save(temporary.string())) throw std::runtime_error("cannot write " + final_path.string());
-    std::error_code error;
-    fs::rename(temporary, final_path, error);
-    if (error) throw std::runtime_error("cannot write " + final_path.string() + ": " + error.message());
+    const fs::path final_path = dir_ / name;
+    if (!save(final_path.string())) throw std::runtime_error("cannot write " + final_path.string());
   }
 
   const Scenario& scenario() const { return scenario_; }
@@ -488,7 +601,15 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
 }  // namespace
 
 void write_report(const cli::CliOptions& o) {
-  ReportWriter writer(o, cli::resolve_scenario(o));
+  const Scenario scenario = cli::resolve_scenario(o);
+  // Every sweep's size is checked before any work (docs/cli.md, "Sweeps").
+  if (o.param)
+    check_sweep_size(scenario, {*o.param, o.param2}, o.allow_large);
+  else
+    for (const SweepStudy& study : default_sweeps(scenario))
+      check_sweep_size(scenario, study.spec, o.allow_large);
+  ReportFolder folder(*o.out_dir);
+  ReportWriter writer(o, scenario, folder.path());
   const Scenario& s = writer.scenario();
   std::string body = "<h2>Scenario</h2>\n" + scenario_table(s);
 
@@ -584,6 +705,7 @@ void write_report(const cli::CliOptions& o) {
     }
   }
   writer.write_text("report.html", page("compensim report — " + s.name, body));
+  folder.commit();
   if (!o.quiet) std::fprintf(stderr, "report: wrote %s/report.html\n", o.out_dir->c_str());
 }
 

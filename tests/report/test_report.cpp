@@ -3,11 +3,16 @@
 // results.json equal to `run --json` for the same seed.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <QColor>
 #include <QImage>
@@ -203,4 +208,115 @@ TEST(ReportOptions, BudgetAddsTheBudgetFiguresTablesAndDocument) {
   fs::remove(budget_json);
   fs::remove(budget_json.string() + ".err");
   fs::remove_all(dir);
+}
+
+namespace {
+
+/// The files a report names: its figures (img src) and data (href), all inside the folder.
+std::vector<std::string> referenced_files(const std::string& html) {
+  std::vector<std::string> files;
+  for (const std::string attribute : {"src=\"", "href=\""})
+    for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
+      const std::size_t begin = at + attribute.size();
+      files.push_back(html.substr(begin, html.find('"', begin) - begin));
+    }
+  return files;
+}
+
+/// A report folder is whole: report.html, every file it names, and one run's seed in all of its
+/// JSON documents and in its text. Returns that seed.
+std::uint64_t whole_report_seed(const fs::path& dir) {
+  const std::string html = read(dir / "report.html");
+  EXPECT_FALSE(html.empty()) << "no report.html in " << dir;
+  for (const std::string& file : referenced_files(html)) EXPECT_TRUE(fs::exists(dir / file)) << file;
+  const auto seed = nlohmann::json::parse(read(dir / "results.json"))["seed"].get<std::uint64_t>();
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a temporary file is left: " << name;
+    if (entry.path().extension() == ".json" && name != "best-plans.json") {
+      EXPECT_EQ(nlohmann::json::parse(read(entry.path()))["seed"].get<std::uint64_t>(), seed) << name;
+    }
+  }
+  EXPECT_NE(html.find(" trials, seed " + std::to_string(seed) + "."), std::string::npos);
+  return seed;
+}
+
+std::string report_args(const fs::path& dir, int seed) {
+  return "report small-object-paper --out " + dir.string() + " --trials 300 --seed " + std::to_string(seed) +
+         " --figure-size 320x200 --quiet";
+}
+
+int exit_status(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+// docs/cli.md, "The report": two reports into one --out never mix. The second either waits its
+// turn (it started after the first ended) or is refused with a message; what is left is one
+// report, whole.
+TEST(ReportFolder, TwoConcurrentReportsIntoOneFolderNeverMix) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-concurrent";
+  fs::remove_all(dir);
+  const std::string err1 = dir.string() + "-1.err", err2 = dir.string() + "-2.err";
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY sh -c '" + kCli + " " + report_args(dir, 1) +
+                              " 2>" + err1 + " & a=$!; " + kCli + " " + report_args(dir, 2) + " 2>" + err2 +
+                              "; b=$?; wait $a; a=$?; exit $((a * 10 + b))'";
+  const int both = exit_status(std::system(command.c_str()));
+  const int first = both / 10, second = both % 10;
+  EXPECT_TRUE(first == 0 || second == 0) << read(err1) << read(err2);
+  for (const auto& [status, err] : {std::pair{first, err1}, std::pair{second, err2}})
+    if (status != 0) {
+      EXPECT_EQ(status, 1);
+      EXPECT_NE(read(err).find("is being written by another report"), std::string::npos) << read(err);
+    }
+  whole_report_seed(dir);
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".lock");
+  fs::remove(err1);
+  fs::remove(err2);
+}
+
+// A report killed midway (kill -9) leaves the previous report whole, not a mix of the two.
+TEST(ReportFolder, AKilledReportLeavesThePreviousReportWhole) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-killed";
+  fs::remove_all(dir);
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(report_args(dir, 1)), 0);
+  const auto duration = std::chrono::steady_clock::now() - start;
+  ASSERT_EQ(whole_report_seed(dir), 1u);
+  const fs::path pid_file = dir.string() + ".pid";
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + report_args(dir, 2) +
+                              " >/dev/null 2>&1 & echo $! > " + pid_file.string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::this_thread::sleep_for(duration / 2);  // midway through the same work
+  const pid_t pid = static_cast<pid_t>(std::stol(read(pid_file)));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  for (int i = 0; i < 100 && kill(pid, 0) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(whole_report_seed(dir), 1u) << "the killed report must not have replaced any file";
+  // The next report replaces the previous one whole, and clears what the killed one left.
+  ASSERT_EQ(run(report_args(dir, 3)), 0);
+  EXPECT_EQ(whole_report_seed(dir), 3u);
+  for (const auto& entry : fs::directory_iterator(dir.parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("." + dir.filename().string() + ".tmp", 0), 0u)
+        << entry.path();
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".lock");
+  fs::remove(pid_file);
+}
+
+// A folder that holds other files is not replaced by a report (it would delete them).
+TEST(ReportFolder, AFolderOfOtherFilesIsNotReplaced) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-foreign";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "thesis.tex") << "keep";
+  EXPECT_EQ(run(report_args(dir, 1), dir.string() + ".out"), 1);
+  EXPECT_NE(read(dir.string() + ".out.err").find("not a compensim report"), std::string::npos);
+  EXPECT_EQ(read(dir / "thesis.tex"), "keep");
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".lock");
+  fs::remove(dir.string() + ".out");
+  fs::remove(dir.string() + ".out.err");
 }
