@@ -112,26 +112,28 @@ int sweep(const CliOptions& o, std::ostream& out) {
   SweepSpec spec{*o.param, o.param2};
   check_sweep_size(base, spec, o.allow_large);
   std::optional<OutputFile> json_file, csv_file;
+  if (o.json_path && *o.json_path != "-") json_file.emplace(*o.json_path);
+  if (o.csv_path) csv_file.emplace(*o.csv_path);
+  // Started at the first point: a sweep refused while its points are checked has written
+  // nothing to stdout (docs/cli.md: with --json -, stdout holds one JSON document or nothing).
   std::optional<SweepJsonWriter> json;
   std::optional<SweepCsvWriter> csv;
-  if (o.json_path && *o.json_path == "-") {
-    json.emplace([&out](std::string_view text) { out << text; }, spec, base, resolve_thread_count(o.threads));
-  } else if (o.json_path) {
-    json_file.emplace(*o.json_path);
-    json.emplace([&](std::string_view text) { json_file->write(text); }, spec, base,
-                 resolve_thread_count(o.threads));
-  }
-  if (o.csv_path) {
-    csv_file.emplace(*o.csv_path);
-    csv.emplace([&](std::string_view text) { csv_file->write(text); });
-  }
   std::optional<SweepTable> table;
+  const auto start = [&] {
+    if (o.json_path && !json) {
+      TextSink sink = [&out](std::string_view text) { out << text; };
+      if (json_file) sink = [&](std::string_view text) { json_file->write(text); };
+      json.emplace(std::move(sink), spec, base, resolve_thread_count(o.threads));
+    }
+    if (csv_file && !csv) csv.emplace([&](std::string_view text) { csv_file->write(text); });
+    if (human_output(o) && !table) table.emplace(out, base, spec);
+  };
   ProgressReporter progress("sweep " + base.name, o.quiet);
-  if (human_output(o)) table.emplace(out, base, spec);
   const RunOptions options = run_options(o, progress);
   const SweepResult result = run_sweep(
       base, spec, o.estimators, options,
       [&](std::size_t, const SweepPoint& point) {
+        start();
         if (json) json->add(point);
         if (csv) csv->add(point);
         if (table) {
@@ -141,6 +143,7 @@ int sweep(const CliOptions& o, std::ostream& out) {
       },
       SweepPoints::Stream);
   progress.finish();
+  start();
   if (json) json->finish(result.elapsed_s, result.cancelled);
   if (json_file) json_file->commit();
   if (csv_file) csv_file->commit();

@@ -210,7 +210,10 @@ assert d["schema"] == "compensim.sweep/1" and [p["value"] for p in d["points"]] 
 assert "degenerate" in d["points"][2] and d["elapsed_s"] >= 0
 rows = open(sys.argv[2]).read().splitlines()
 assert rows[0].startswith("value,value2,estimator") and any(r.startswith("90,,bound,") for r in rows)
-' "$work/s.json" "$work/s.csv" && grep -q "^3 point(s) in" "$work/s.txt"; then
+' "$work/s.json" "$work/s.csv" && grep -q "^3 point(s) in" "$work/s.txt" &&
+  # A sweep refused at a point has written nothing to stdout: streaming starts at the first point.
+  { "$cli" sweep ideal --param plan.stage1.alpha_step_deg --values 30,0 --quiet --json - >"$work/refused.out" 2>/dev/null
+    [ $? = 2 ] && [ ! -s "$work/refused.out" ]; }; then
   ok sweep-streamed
 else
   fail sweep-streamed

@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -232,9 +234,9 @@ TEST(QuoteForMessage, KeepsValidUtf8) {
 }
 
 TEST(QuoteForMessage, CutsLongTextAndSaysItsLength) {
-  const std::string huge(100'000'000, 'x');
+  const std::string huge(10'000'000, 'x');
   const std::string quoted = quote_for_message(huge, 10);
-  EXPECT_EQ(quoted, "\"xxxxxxxxxx…\" (100000000 bytes)");
+  EXPECT_EQ(quoted, "\"xxxxxxxxxx…\" (10000000 bytes)");
 }
 
 TEST(SecondsLeft, IsTheRestAtTheAverageRate) {

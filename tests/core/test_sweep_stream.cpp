@@ -3,6 +3,8 @@
 // size limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "compensim/errors.h"
@@ -70,11 +72,12 @@ TEST(SweepStream, EachPointIsWrittenAsItFinishesAndNoneIsKept) {
   // Every point's text reached the sink when the point finished, not at the end.
   EXPECT_GT(bytes_after_point[0], head_bytes);
   for (std::size_t i = 1; i < 4; ++i) EXPECT_GT(bytes_after_point[i], bytes_after_point[i - 1]);
-  // CSV: the header, then per point 14 stage-wise rows + field for paper, and 7 bound rows.
+  // CSV: one header, then per point the rows a run of that point alone has (its header aside).
   std::ostringstream one;
   write_run_csv(one, run_study(with_number(base, "errors.gyro_deg", 0.1), {EstimatorKind::Paper}));
+  const std::string one_csv = one.str();
   const std::size_t rows_per_point =
-      static_cast<std::size_t>(std::count(one.str().begin(), one.str().end(), '\n')) - 1;
+      static_cast<std::size_t>(std::count(one_csv.begin(), one_csv.end(), '\n')) - 1;
   EXPECT_EQ(csv_rows, 1 + 4 * rows_per_point);
 }
 
@@ -102,10 +105,9 @@ TEST(SweepSize, IsRefusedOverTheLimitUnlessAllowed) {
   Scenario base = quick();
   const double readings = static_cast<double>(plan_readings(base));
   const SweepSpec spec{{"errors.gyro_deg", {0.1, 0.2}}, {}};
-  // Exactly at the limit passes; one trial more is refused.
-  base.trials = static_cast<std::uint64_t>(kMaxSweepReadings / (2 * readings));
-  const bool exact = base.trials * 2 * readings == kMaxSweepReadings;
-  if (exact) EXPECT_NO_THROW(check_sweep_size(base, spec, false));
+  // The most trials within the limit pass; one trial more is refused.
+  base.trials = static_cast<std::uint64_t>(std::floor(kMaxSweepReadings / (2 * readings)));
+  EXPECT_NO_THROW(check_sweep_size(base, spec, false));
   base.trials += 1;
   try {
     check_sweep_size(base, spec, false);
