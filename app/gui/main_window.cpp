@@ -1,6 +1,5 @@
 #include "main_window.h"
 
-#include <fstream>
 #include <sstream>
 
 #include <QAction>
@@ -10,6 +9,7 @@
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -25,6 +25,8 @@
 #include "budget_panel.h"
 #include "column_scroll_area.h"
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
+#include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "optimize_panel.h"
@@ -46,14 +48,6 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 /// How long a confirmation (saved, exported, copied) stays in the status bar.
 constexpr int kConfirmationTimeout_ms = 6000;
-
-std::string read_file(const QString& path) {
-  std::ifstream in(path.toStdString(), std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// The action's untranslated text is kept on the action itself, for retranslate().
 constexpr const char* kSourceText = "compensimSourceText";
@@ -334,9 +328,16 @@ void MainWindow::loadPreset(const QString& name) {
 }
 
 bool MainWindow::openFile(const QString& path) {
-  const std::string text = read_file(path);
+  std::string text;
   try {
-    if (text.empty()) throw InputError("cannot read the file, or it is empty");
+    // The CLI's reader and limit (docs/cli.md, "Input and output files"): regular files only.
+    text = read_text_file(QFile::encodeName(path).toStdString(), kMaxScenarioFileBytes);
+  } catch (const FileError& e) {
+    QMessageBox::warning(this, tr("Open scenario"),
+                         tr("Cannot open %1:\n%2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  try {
     model_->setScenario(parse_scenario(text), path);
   } catch (const InputError& e) {
     QMessageBox::warning(this, tr("Open scenario"),
@@ -348,11 +349,12 @@ bool MainWindow::openFile(const QString& path) {
 }
 
 bool MainWindow::saveTo(const QString& path) {
-  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
-  out << to_json_text(model_->scenario()) << "\n";
-  out.close();
-  if (!out) {
-    QMessageBox::warning(this, tr("Save scenario"), tr("Cannot write %1").arg(path));
+  try {
+    // Atomic for a regular file, in place for a symlink's target (docs/cli.md, "Input and output files").
+    write_file(QFile::encodeName(path).toStdString(), to_json_text(model_->scenario()) + "\n");
+  } catch (const FileError& e) {
+    QMessageBox::warning(this, tr("Save scenario"),
+                         tr("Cannot save the scenario:\n%1").arg(QString::fromUtf8(e.what())));
     return false;
   }
   model_->setFilePath(path);
@@ -392,12 +394,14 @@ void MainWindow::exportResults(bool json) {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export results"), QString(),
                                                     json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
   if (!path.isEmpty() && !exportResultsTo(path, json))
-    QMessageBox::warning(this, tr("Export results"), tr("Cannot write %1").arg(path));
+    QMessageBox::warning(this, tr("Export results"),
+                         tr("Cannot export the results:\n%1").arg(last_write_error_));
 }
 
 bool MainWindow::exportResultsTo(const QString& requested_path, bool json) {
   const auto run = result_model_->run();
   const auto sweep = result_model_->sweep();
+  last_write_error_ = tr("No results yet: press Run or Sweep.");
   if (!run && !sweep) return false;
   // A name typed without its extension gets the format's.
   const QString suffix = json ? QStringLiteral(".json") : QStringLiteral(".csv");
@@ -410,10 +414,12 @@ bool MainWindow::exportResultsTo(const QString& requested_path, bool json) {
     write_sweep_csv(text, *sweep);
   else
     write_run_csv(text, *run);
-  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
-  out << text.str();
-  out.close();
-  if (!out) return false;
+  try {
+    write_file(QFile::encodeName(path).toStdString(), text.str());
+  } catch (const FileError& e) {
+    last_write_error_ = QString::fromUtf8(e.what());
+    return false;
+  }
   statusBar()->showMessage(tr("Results written to %1").arg(QDir::toNativeSeparators(path)),
                            kConfirmationTimeout_ms);
   return true;

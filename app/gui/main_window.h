@@ -97,6 +97,7 @@ class MainWindow : public QMainWindow {
   QMenu* language_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
   QMenu* tools_menu_ = nullptr;
+  QString last_write_error_;                 ///< why the latest exportResultsTo() failed, for its message box
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };
 

@@ -387,6 +387,38 @@ TEST(Gui, ExportWritesTheCliSchemas) {
   EXPECT_EQ(nlohmann::json::parse(sweep.readAll().toStdString())["schema"], "compensim.sweep/1");
 }
 
+// The GUI writes through the CLI's writer (docs/cli.md, "Input and output files"): a read-only
+// file is refused and kept, also for root; a symlink is written through and stays a link.
+TEST(Gui, ExportKeepsAReadOnlyFileAndWritesThroughASymlink) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.loadPreset(QStringLiteral("ideal"));
+  type_into(w, "trials", QStringLiteral("100"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  const QString read_only = dir.filePath(QStringLiteral("kept.json"));
+  {
+    QFile file(read_only);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("keep");
+  }
+  QFile::setPermissions(read_only, QFileDevice::ReadOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther);
+  EXPECT_FALSE(w.exportResultsTo(read_only, true));
+  QFile kept(read_only);
+  ASSERT_TRUE(kept.open(QIODevice::ReadOnly));
+  EXPECT_EQ(kept.readAll(), QByteArray("keep"));
+  const QString target = dir.filePath(QStringLiteral("target.csv")),
+                link = dir.filePath(QStringLiteral("link.csv"));
+  ASSERT_TRUE(QFile::link(QStringLiteral("target.csv"), link));
+  ASSERT_TRUE(w.exportResultsTo(link, false));
+  EXPECT_TRUE(QFileInfo(link).isSymLink());
+  QFile written(target);
+  ASSERT_TRUE(written.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(written.readLine().startsWith("value,value2,estimator"));
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::System).size(),
+            3);  // no temporary left
+}
+
 TEST(Gui, DroppingAScenarioFileOpensItAndRemembersIt) {
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("dropped.json"));

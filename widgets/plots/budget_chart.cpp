@@ -16,6 +16,8 @@
 #include <QImage>
 #include <QPainter>
 
+#include "write_bytes.h"
+
 namespace compensim::widgets {
 namespace {
 
@@ -201,7 +203,7 @@ bool BudgetChart::exportTo(const QString& path, QSize size_px) const {
     QPainter painter(&image);
     renderer.render(const_cast<BudgetChart*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
   }
-  return image.save(path, "PNG");
+  return writeBytes(path, pngBytes(image));
 }
 
 void BudgetChart::changeEvent(QEvent* event) {

@@ -20,14 +20,18 @@
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
+#include <QBuffer>
 #include <QEvent>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
 #include <QStringList>
+#include <QTemporaryDir>
 
 #include "param_labels.h"
 #include "plot_style.h"
+#include "write_bytes.h"
 
 namespace compensim::widgets {
 namespace {
@@ -387,11 +391,18 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
   const QString suffix = QFileInfo(path).suffix().toLower();
   if (suffix == QLatin1String("svg") || suffix == QLatin1String("pdf")) {
+    // Qwt renders documents to a file name only: render into a private folder, then write the
+    // bytes through the shared writer like every other save.
+    QTemporaryDir scratch;
+    if (!scratch.isValid()) return false;
+    const QString rendered = scratch.filePath(QStringLiteral("plot.") + suffix);
     const double dpi = 96.0;  // size_px at 96 dpi, in millimetres
-    renderer.renderDocument(const_cast<ErrorPlot*>(this), path, suffix,
+    renderer.renderDocument(const_cast<ErrorPlot*>(this), rendered, suffix,
                             QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
                             static_cast<int>(dpi));
-    return QFileInfo::exists(path);
+    QFile file(rendered);
+    if (!file.open(QIODevice::ReadOnly)) return false;
+    return writeBytes(path, file.readAll());
   }
   QImage image(size_px, QImage::Format_ARGB32);
   image.fill(Qt::white);
@@ -399,7 +410,7 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
     QPainter painter(&image);
     renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
   }
-  return image.save(path, "PNG");
+  return writeBytes(path, pngBytes(image));
 }
 
 }  // namespace compensim::widgets

@@ -21,6 +21,7 @@
 #include "redraw_when_shown.h"
 #include "result_caption.h"
 #include "result_model.h"
+#include "write_bytes.h"
 
 namespace compensim::widgets {
 
@@ -139,7 +140,7 @@ void SurfacePanel::redraw() {
 
 bool SurfacePanel::saveTo(const QString& path) {
   if (!view_) return false;
-  return view_->grabFramebuffer().save(path, "PNG");
+  return writeBytes(path, pngBytes(view_->grabFramebuffer()));
 }
 
 void SurfacePanel::retranslate() {

@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QShortcut>
 
+#include "compensim/time_left.h"
 #include "ui_run_bar.h"
 
 namespace compensim::widgets {
@@ -64,11 +65,10 @@ void RunBar::setBusy(bool busy) {
 }
 
 void RunBar::showProgress(quint64 done, quint64 total, double elapsed_s) {
-  const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
   phase_ = Phase::Running;
   done_ = done;
   total_ = total;
-  left_s_ = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  left_s_ = seconds_left(done, total, elapsed_s);
   showPhase();
 }
 
