@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
 #include "compensim/limits.h"
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
@@ -133,12 +134,15 @@ void check_optimize_options(const CliOptions& o) {
     throw InputError("--estimator: optimize takes one estimator, got " + std::to_string(o.estimators.size()));
 }
 
+/// A scenario file, through the shared reader (docs/cli.md, "Input and output files"); "" when
+/// nothing is at `path`, so the name is reported as an unknown preset.
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return read_text_file(path, kMaxScenarioFileBytes);
+  } catch (const FileError& e) {
+    if (e.reason() == FileError::Reason::Missing) return {};
+    throw InputError(std::string("SCENARIO ") + e.what());
+  }
 }
 
 /// The command line as CLI11 reads it: text per option, converted and cross-checked after.
@@ -146,7 +150,7 @@ struct RawOptions {
   std::string scenario, trials, seed, threads, estimator, readings, duration, objective, quantity, top;
   std::vector<std::string> sets;
   std::string json, csv, out, figure_size, param, param2, values, values2, range, range2;
-  bool quiet = false, budget = false, optimize = false;
+  bool quiet = false, budget = false, optimize = false, allow_large = false;
 };
 
 /// The options of the study commands (docs/cli.md), each with its rule. Every study command
@@ -173,6 +177,8 @@ void add_study_options(CLI::App& sub, RawOptions& r) {
   text("--json", r.json, "FILE|-", "machine-readable result (- = stdout, and nothing else goes there)");
   text("--csv", r.csv, "FILE", "flat table: one row per (sweep point, estimator, view, quantity)");
   sub.add_flag("--quiet", r.quiet, "no progress on stderr");
+  sub.add_flag("--allow-large", r.allow_large,
+               "run a sweep over the size limit (points x trials x readings, docs/limits.md)");
   text("--param", r.param, "PATH", "sweep: the scenario field to vary");
   text("--values", r.values, "v1,v2,...", "sweep: its values, at most " + std::to_string(kMaxGridPositions));
   text("--range", r.range, "from:to:step",
@@ -287,6 +293,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (given("--csv")) o.csv_path = r.csv;
   if (given("--out")) o.out_dir = r.out;
   o.quiet = r.quiet;
+  o.allow_large = r.allow_large;
   o.budget = r.budget;
   o.report_optimize = r.optimize;
   std::optional<std::string> param_path, param2_path;
@@ -337,8 +344,8 @@ Scenario resolve_scenario(const CliOptions& o) {
     if (text.empty()) {
       std::string names;
       for (const auto& p : preset_list()) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError("SCENARIO '" + shown(o.scenario) +
-                       "': no such preset, and no readable scenario file (presets: " + names + ")");
+      throw InputError("SCENARIO " + quote_for_message(o.scenario) +
+                       ": no such preset, and no readable scenario file (presets: " + names + ")");
     }
     try {
       scenario = parse_scenario(text);

@@ -12,6 +12,10 @@ const std::vector<LimitInfo>& limit_table() {
       {"figure width", static_cast<double>(kMaxFigureWidthPx), "px", "report --figure-size"},
       {"figure height", static_cast<double>(kMaxFigureHeightPx), "px", "report --figure-size"},
       {"figure pixels (width x height)", static_cast<double>(kMaxFigurePixels), "px", "report --figure-size"},
+      {"scenario file size", static_cast<double>(kMaxScenarioFileBytes), "bytes",
+       "SCENARIO files (CLI, GUI)"},
+      {"sweep size: points x trials x readings per trial", kMaxSweepReadings, "readings",
+       "sweep, report --param (override: --allow-large)"},
   };
   return table;
 }
