@@ -1,6 +1,9 @@
-// Scenario JSON reading, writing and validation (METHOD.md §6).
+// Scenario JSON reading, writing and validation (METHOD.md §6), all derived from the table of
+// fields in scenario_fields.cpp (docs/scenario.md).
 #include "compensim/scenario.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -11,6 +14,7 @@
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
+#include "compensim/scenario_fields.h"
 
 namespace compensim {
 namespace {
@@ -24,15 +28,247 @@ std::string format_number(double value) {
   return out.str();
 }
 
+/// Values are echoed in messages escaped (never raw bytes) and cut to a readable length.
+std::string quoted(const json& value) {
+  constexpr std::size_t kShown = 60;
+  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (text.size() > kShown) text = text.substr(0, kShown) + "…";
+  return text;
+}
+
 std::string type_name(const json& value) {
-  if (value.is_number()) return "number " + value.dump();
-  if (value.is_string()) return "string " + value.dump();
+  if (value.is_number()) return "number " + quoted(value);
+  if (value.is_string()) return "string " + quoted(value);
   return std::string(value.type_name());
 }
 
 [[noreturn]] void reject(const std::string& path, const std::string& rule) {
   throw InputError(path + ": " + rule);
 }
+
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string display(const std::string& path) {
+  return path.empty() ? "(document)" : path;
+}
+
+// --- UTF-8 ---------------------------------------------------------------------------------
+
+/// Index of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+std::size_t invalid_utf8_at(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char b = byte(i);
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
+    if (b < 0x80)
+      length = 1;
+    else if (b >= 0xC2 && b <= 0xDF)
+      length = 2;
+    else if (b >= 0xE0 && b <= 0xEF)
+      length = 3, low = b == 0xE0 ? 0xA0 : 0x80, high = b == 0xED ? 0x9F : 0xBF;
+    else if (b >= 0xF0 && b <= 0xF4)
+      length = 4, low = b == 0xF0 ? 0x90 : 0x80, high = b == 0xF4 ? 0x8F : 0xBF;
+    else
+      return i;
+    if (i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      const unsigned char c = byte(i + k);
+      if (k == 1 ? (c < low || c > high) : (c < 0x80 || c > 0xBF)) return i;
+    }
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
+// --- JSON text to a document ---------------------------------------------------------------
+
+/// Builds the document from nlohmann's SAX events, so that a duplicate key is refused (the
+/// DOM parser keeps the last one) and an error can name the key path it happened under.
+class DocumentBuilder {
+ public:
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
+
+  /// `base`: the path the parsed text stands at (an override's path; empty for a file).
+  explicit DocumentBuilder(std::string base) : base_(std::move(base)) {}
+
+  bool null() { return scalar(nullptr); }
+  bool boolean(bool value) { return scalar(value); }
+  bool number_integer(number_integer_t value) { return scalar(value); }
+  bool number_unsigned(number_unsigned_t value) { return scalar(value); }
+  bool number_float(number_float_t value, const string_t&) { return scalar(value); }
+  bool string(string_t& value) { return scalar(std::move(value)); }
+  bool binary(binary_t& value) { return scalar(json::binary(value)); }
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(string_t& key) {
+    Frame& frame = stack_.back();
+    if (frame.node->contains(key)) {
+      duplicate_ = child_path(frame.path, key);
+      return false;
+    }
+    frame.key = key;
+    frame.has_key = true;
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& token, const json::exception& error) {
+    error_position_ = position;
+    error_token_ = token;
+    error_id_ = error.id;
+    error_text_ = error.what();
+    error_path_ = location();
+    return false;
+  }
+
+  json& document() { return root_; }
+  const std::string& duplicate() const { return duplicate_; }
+  std::size_t error_position() const { return error_position_; }
+  const std::string& error_token() const { return error_token_; }
+  int error_id() const { return error_id_; }
+  const std::string& error_text() const { return error_text_; }
+  const std::string& error_path() const { return error_path_; }
+
+ private:
+  struct Frame {
+    json* node;
+    std::string path;
+    std::string key;
+    bool has_key = false;
+  };
+
+  /// The path of the value being read: the open object's last key, if its value is pending.
+  std::string location() const {
+    if (stack_.empty()) return base_;
+    const Frame& frame = stack_.back();
+    return frame.has_key ? child_path(frame.path, frame.key) : frame.path;
+  }
+
+  json* place(json value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Frame& frame = stack_.back();
+    if (frame.node->is_array()) {
+      frame.node->push_back(std::move(value));
+      return &frame.node->back();
+    }
+    return &((*frame.node)[frame.key] = std::move(value));
+  }
+  bool scalar(json value) {
+    place(std::move(value));
+    if (!stack_.empty()) stack_.back().has_key = false;
+    return true;
+  }
+  // A container's pointer stays valid while it is open: its parent gains no other child then.
+  bool open(json value) {
+    const std::string path = location();
+    stack_.push_back({place(std::move(value)), path, {}, false});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    if (!stack_.empty()) stack_.back().has_key = false;
+    return true;
+  }
+
+  std::string base_;
+  json root_;
+  std::vector<Frame> stack_;
+  std::string duplicate_;
+  std::size_t error_position_ = 0;
+  std::string error_token_;
+  int error_id_ = 0;
+  std::string error_text_;
+  std::string error_path_;
+};
+
+/// What the parser met, in our words, from the kind of error it reports.
+std::string found_text(const std::string& library) {
+  const auto has = [&](const char* part) { return library.find(part) != std::string::npos; };
+  if (has("unexpected end of input")) return "the end of the text";
+  if (has("control character"))
+    return "a control character inside a string (write it as an escape, e.g. \\n)";
+  if (has("missing closing quote")) return "a string without its closing quote";
+  if (has("\\u") || has("surrogate")) return "an invalid \\u escape";
+  if (has("after backslash")) return "an unknown escape after a backslash";
+  if (has("invalid number")) return "a malformed number";
+  if (has("invalid literal")) return "an unknown word (the only words are true, false and null)";
+  if (has("unexpected string literal")) return "a string";
+  if (has("unexpected number literal")) return "a number";
+  if (has("unexpected true literal") || has("unexpected false literal") || has("unexpected null literal"))
+    return "a literal";
+  for (const char* token : {"'{'", "'}'", "'['", "']'", "':'", "','"})
+    if (has((std::string("unexpected ") + token).c_str())) return token;
+  return "an unexpected character";
+}
+
+/// What the parser expected there, in our words; empty when the text itself is malformed (a
+/// string or number cut wrong) rather than a token out of place.
+std::string expected_text(const std::string& library) {
+  const std::size_t at = library.rfind("; expected ");
+  if (at == std::string::npos && library.find("unexpected ") == std::string::npos) return {};
+  const std::string expected = at == std::string::npos ? std::string() : library.substr(at + 11);
+  if (expected == "end of input") return "the end of the document";
+  if (expected == "':'") return "':' after the key";
+  if (expected == "string literal") return "a key in double quotes";
+  if (expected == "'}'") return "',' or '}'";
+  if (expected == "']'") return "',' or ']'";
+  if (library.find("while parsing object key") != std::string::npos) return "a key in double quotes";
+  if (library.find("while parsing object separator") != std::string::npos) return "':' after the key";
+  if (library.find("while parsing object") != std::string::npos) return "',' or '}'";
+  if (library.find("while parsing array") != std::string::npos) return "',' or ']'";
+  return "a value (a number, a string, true, false, null, an object or an array)";
+}
+
+/// Parses JSON text standing at `base` (empty for a whole file). nlohmann's own messages never
+/// reach the user: a syntax error becomes "WHAT: not valid JSON at line L, column C: found …;
+/// expected …", invalid UTF-8 and numbers beyond double range name the key path, and a repeated
+/// key is refused with its path (METHOD.md §6). With `syntax_errors_throw` false, a syntax error
+/// returns false instead (an override's value may be a bare word).
+bool parse_document(std::string_view text, const std::string& what, const std::string& base, json& document,
+                    bool syntax_errors_throw = true) {
+  DocumentBuilder builder(base);
+  if (json::sax_parse(text.begin(), text.end(), &builder)) {
+    document = std::move(builder.document());
+    return true;
+  }
+  if (!builder.duplicate().empty()) reject(builder.duplicate(), "duplicate key");
+  const std::string where = display(builder.error_path());
+  if (builder.error_id() == 406) reject(where, "must be a finite number, got " + builder.error_token());
+  const auto line_column = [&](std::size_t at) {
+    std::size_t line = 1, line_begin = 0;
+    for (std::size_t i = 0; i < at && i < text.size(); ++i)
+      if (text[i] == '\n') ++line, line_begin = i + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
+  };
+  // The position counts the bytes read, up to the last byte of the token that is out of place
+  // (the end of the text counts as one byte); the message points at that byte.
+  const std::size_t read = builder.error_position();
+  const std::size_t at = read > 0 ? read - 1 : 0;
+  const std::size_t bad_utf8 = invalid_utf8_at(text);
+  if (bad_utf8 != std::string_view::npos && bad_utf8 < read)
+    reject(where, "not valid UTF-8 text (" + line_column(bad_utf8) + ")");
+  const std::string place = line_column(at);
+  if (!syntax_errors_throw) return false;
+  const std::string& library = builder.error_text();
+  const std::string expected = expected_text(library);
+  throw InputError(what + ": not valid JSON at " + place +
+                   (builder.error_path().empty() ? "" : " (in " + builder.error_path() + ")") + ": found " +
+                   found_text(library) + (expected.empty() ? "" : "; expected " + expected));
+}
+
+// --- reading -------------------------------------------------------------------------------
 
 /// Reads one JSON object, remembering which keys were read so that any other key is rejected.
 class ObjectReader {
@@ -41,223 +277,161 @@ class ObjectReader {
     if (!object_.is_object()) reject(display(path_), "must be an object, got " + type_name(object_));
   }
 
-  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const json* find(const std::string& key) {
     read_.insert(key);
     auto it = object_.find(key);
     return it == object_.end() ? nullptr : &*it;
   }
 
-  void number(const std::string& key, double& out) {
-    if (const json* value = find(key)) {
-      if (!value->is_number()) reject(child(key), "must be a number, got " + type_name(*value));
-      out = value->get<double>();
-    }
-  }
-
-  void whole(const std::string& key, std::uint64_t& out) {
-    if (const json* value = find(key)) {
-      if (value->is_number_unsigned()) {
-        out = value->get<std::uint64_t>();
-        return;
-      }
-      const bool integral_float =
-          value->is_number_float() && std::isfinite(value->get<double>()) && value->get<double>() >= 0 &&
-          value->get<double>() == std::floor(value->get<double>()) && value->get<double>() < 1.8e19;
-      if (!integral_float) reject(child(key), "must be a whole number >= 0, got " + type_name(*value));
-      out = static_cast<std::uint64_t>(value->get<double>());
-    }
-  }
-
-  std::string text(const std::string& key, const std::string& fallback) {
-    const json* value = find(key);
-    if (!value) return fallback;
-    if (!value->is_string()) reject(child(key), "must be a string, got " + type_name(*value));
-    return value->get<std::string>();
-  }
-
-  template <typename Enum>
-  void choice(const std::string& key, Enum& out,
-              std::initializer_list<std::pair<const char*, Enum>> options) {
-    const json* value = find(key);
-    if (!value) return;
-    std::string allowed;
-    for (const auto& [name, e] : options) {
-      if (value->is_string() && value->get<std::string>() == name) {
-        out = e;
-        return;
-      }
-      allowed += (allowed.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-    }
-    reject(child(key), "must be one of " + allowed + ", got " + type_name(*value));
-  }
-
   /// Rejects every key that was not read.
   void finish() const {
     for (auto it = object_.begin(); it != object_.end(); ++it)
-      if (!read_.count(it.key())) reject(child(it.key()), "unknown key");
+      if (!read_.count(it.key())) reject(child_path(path_, it.key()), "unknown key");
   }
 
  private:
-  static std::string display(const std::string& path) { return path.empty() ? "(document)" : path; }
   const json& object_;
   std::string path_;
   std::set<std::string> read_;
 };
 
-// --- validation rules (METHOD.md §6) -------------------------------------------------------
+/// Stores one field's JSON value in the scenario, or rejects a value of the wrong type.
+void read_field(const ScenarioField& f, const json& value, Scenario& s) {
+  const std::string path = f.path;
+  switch (f.type) {
+    case FieldType::Number:
+      if (!value.is_number()) reject(path, "must be a number, got " + type_name(value));
+      f.number(s) = value.get<double>();
+      return;
+    case FieldType::Whole: {
+      if (value.is_number_unsigned()) {
+        f.whole(s) = value.get<std::uint64_t>();
+        return;
+      }
+      const bool integral_float =
+          value.is_number_float() && std::isfinite(value.get<double>()) && value.get<double>() >= 0 &&
+          value.get<double>() == std::floor(value.get<double>()) && value.get<double>() < 1.8e19;
+      if (!integral_float) reject(path, "must be a whole number >= 0, got " + type_name(value));
+      f.whole(s) = static_cast<std::uint64_t>(value.get<double>());
+      return;
+    }
+    case FieldType::Text:
+      if (!value.is_string()) reject(path, "must be a string, got " + type_name(value));
+      f.text(s) = value.get<std::string>();
+      return;
+    case FieldType::Choice: {
+      std::string allowed;
+      for (std::size_t i = 0; i < f.choices.size(); ++i) {
+        if (value.is_string() && value.get<std::string>() == f.choices[i].value) {
+          f.choice_set(s, static_cast<int>(i));
+          return;
+        }
+        allowed += (allowed.empty() ? "\"" : ", \"") + std::string(f.choices[i].value) + "\"";
+      }
+      reject(path, "must be one of " + allowed + ", got " + type_name(value));
+    }
+  }
+}
 
-void require_finite(const std::string& path, double value) {
-  if (!std::isfinite(value)) reject(path, "must be a finite number, got " + format_number(value));
-}
-void require_positive(const std::string& path, double value) {
-  require_finite(path, value);
-  if (!(value > 0)) reject(path, "must be > 0, got " + format_number(value));
-}
-void require_non_negative(const std::string& path, double value) {
-  require_finite(path, value);
-  if (value < 0) reject(path, "must be >= 0, got " + format_number(value));
-}
-void require_grid(const std::string& path, const std::string& from_key, double from,
-                  const std::string& to_key, double to, const std::string& step_key, double step) {
-  require_finite(path + "." + from_key, from);
-  require_finite(path + "." + to_key, to);
-  require_positive(path + "." + step_key, step);
-  if (from > to)
-    reject(path + "." + from_key,
-           "must be <= " + to_key + " (" + format_number(to) + "), got " + format_number(from));
-  const double positions = std::floor((to - from) / step + 1e-9) + 1;
-  if (positions > static_cast<double>(kMaxGridPositions))
-    reject(path + "." + step_key, "gives " + format_number(positions) + " positions; at most " +
-                                      std::to_string(kMaxGridPositions) + " are allowed");
+/// The document's objects as a tree of the table's rows, in table order: each object lists its
+/// fields and its sub-objects where they first appear.
+struct ObjectNode {
+  std::string path;
+  struct Child {
+    std::string key;
+    const ScenarioField* field;  ///< null: the sub-object `objects[object]`
+    std::size_t object;
+  };
+  std::vector<Child> children;
+  std::vector<ObjectNode> objects;
+};
+
+const ObjectNode& document_tree() {
+  static const ObjectNode root = [] {
+    ObjectNode tree;
+    for (const ScenarioField& f : scenario_fields()) {
+      ObjectNode* node = &tree;
+      const std::string path = f.path;
+      std::size_t start = 0;
+      for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', start)) {
+        const std::string key = path.substr(start, dot - start);
+        auto it = std::find_if(node->children.begin(), node->children.end(),
+                               [&](const ObjectNode::Child& c) { return !c.field && c.key == key; });
+        if (it == node->children.end()) {
+          node->objects.push_back({path.substr(0, dot), {}, {}});
+          node->children.push_back({key, nullptr, node->objects.size() - 1});
+          it = node->children.end() - 1;
+        }
+        node = &node->objects[it->object];
+        start = dot + 1;
+      }
+      node->children.push_back({path.substr(start), &f, 0});
+    }
+    return tree;
+  }();
+  return root;
 }
 
-// --- JSON reading --------------------------------------------------------------------------
+void read_object(const json& object, const ObjectNode& node, Scenario& s, std::set<std::string>& present) {
+  ObjectReader reader(object, node.path);
+  if (node.path.empty()) {
+    const json* schema = reader.find("schema");
+    if (!schema) reject("schema", "missing; must be \"" + std::string(kScenarioSchema) + "\"");
+    if (!schema->is_string() || schema->get<std::string>() != kScenarioSchema)
+      reject("schema", "must be \"" + std::string(kScenarioSchema) + "\", got " + type_name(*schema));
+  }
+  for (const ObjectNode::Child& child : node.children) {
+    const json* value = reader.find(child.key);
+    if (!value) continue;
+    if (child.field) {
+      read_field(*child.field, *value, s);
+      present.insert(child.field->path);
+    } else {
+      read_object(*value, node.objects[child.object], s, present);
+    }
+  }
+  reader.finish();
+}
 
 Scenario read_scenario(const json& document) {
   Scenario s;
-  ObjectReader root(document, "");
-  const json* schema = root.find("schema");
-  if (!schema) reject("schema", "missing; must be \"" + std::string(kScenarioSchema) + "\"");
-  if (!schema->is_string() || schema->get<std::string>() != kScenarioSchema)
-    reject("schema", "must be \"" + std::string(kScenarioSchema) + "\", got " + type_name(*schema));
-  s.name = root.text("name", s.name);
-  root.choice("object", s.object, {{"small", ObjectKind::Small}, {"large", ObjectKind::Large}});
-  // METHOD.md §5: the stage-1 carrier angle defaults to 30° for a small object, 0° for a large.
-  s.plan.stage1.object_angle_deg = s.object == ObjectKind::Small ? 30.0 : 0.0;
-
-  if (const json* truth = root.find("truth")) {
-    ObjectReader r(*truth, "truth");
-    r.number("H_uT", s.truth.H_uT);
-    r.number("Z_uT", s.truth.Z_uT);
-    r.number("a", s.truth.a);
-    r.number("P_uT", s.truth.P_uT);
-    r.number("a_m", s.truth.a_m);
-    r.number("P_m_uT", s.truth.P_m_uT);
-    r.finish();
-  }
-  root.number("reference_field_uT", s.reference_field_uT);
-  if (const json* errors = root.find("errors")) {
-    ObjectReader r(*errors, "errors");
-    r.choice("distribution", s.errors.distribution,
-             {{"uniform", ErrorDistribution::Uniform}, {"gaussian", ErrorDistribution::Gaussian}});
-    r.number("magnetometer_uT", s.errors.magnetometer_uT);
-    r.number("dfm_angle_rad", s.errors.dfm_angle_rad);
-    r.number("gyro_deg", s.errors.gyro_deg);
-    r.finish();
-  }
-  if (const json* plan = root.find("plan")) {
-    ObjectReader r(*plan, "plan");
-    if (const json* stage1 = r.find("stage1")) {
-      ObjectReader q(*stage1, "plan.stage1");
-      q.number("alpha_from_deg", s.plan.stage1.alpha_from_deg);
-      q.number("alpha_to_deg", s.plan.stage1.alpha_to_deg);
-      q.number("alpha_step_deg", s.plan.stage1.alpha_step_deg);
-      q.number("object_angle_deg", s.plan.stage1.object_angle_deg);
-      q.finish();
-    }
-    if (const json* stage2 = r.find("stage2")) {
-      ObjectReader q(*stage2, "plan.stage2");
-      q.number("alpha_from_deg", s.plan.stage2.alpha_from_deg);
-      q.number("alpha_to_deg", s.plan.stage2.alpha_to_deg);
-      q.number("alpha_step_deg", s.plan.stage2.alpha_step_deg);
-      q.finish();
-    }
-    if (const json* stage3 = r.find("stage3")) {
-      ObjectReader q(*stage3, "plan.stage3");
-      q.number("j_from_deg", s.plan.stage3.j_from_deg);
-      q.number("j_to_deg", s.plan.stage3.j_to_deg);
-      q.number("j_step_deg", s.plan.stage3.j_step_deg);
-      q.number("dfm_park_deg", s.plan.stage3.dfm_park_deg);
-      q.finish();
-    }
-    if (const json* motion = r.find("motion")) {
-      ObjectReader q(*motion, "plan.motion");
-      q.choice("profile", s.plan.motion.profile,
-               {{"ramp", MotionProfile::Ramp}, {"roll", MotionProfile::Roll}});
-      q.number("object_rate_deg_s", s.plan.motion.object_rate_deg_s);
-      q.number("dfm_to_object_rate_ratio", s.plan.motion.dfm_to_object_rate_ratio);
-      q.number("roll_amplitude_deg", s.plan.motion.roll_amplitude_deg);
-      q.number("roll_period_s", s.plan.motion.roll_period_s);
-      q.finish();
-    }
-    r.finish();
-  }
-  root.whole("trials", s.trials);
-  root.whole("seed", s.seed);
-  root.finish();
+  std::set<std::string> present;
+  read_object(document, document_tree(), s, present);
+  for (const ScenarioField& f : scenario_fields())
+    if (f.default_from && !present.count(f.path)) f.number(s) = f.default_from(s);
   return s;
 }
 
-json write_scenario_document(const Scenario& s) {
-  const auto& p = s.plan;
-  return json{{"schema", kScenarioSchema},
-              {"name", s.name},
-              {"object", to_string(s.object)},
-              {"truth",
-               {{"H_uT", s.truth.H_uT},
-                {"Z_uT", s.truth.Z_uT},
-                {"a", s.truth.a},
-                {"P_uT", s.truth.P_uT},
-                {"a_m", s.truth.a_m},
-                {"P_m_uT", s.truth.P_m_uT}}},
-              {"reference_field_uT", s.reference_field_uT},
-              {"errors",
-               {{"distribution", to_string(s.errors.distribution)},
-                {"magnetometer_uT", s.errors.magnetometer_uT},
-                {"dfm_angle_rad", s.errors.dfm_angle_rad},
-                {"gyro_deg", s.errors.gyro_deg}}},
-              {"plan",
-               {{"stage1",
-                 {{"alpha_from_deg", p.stage1.alpha_from_deg},
-                  {"alpha_to_deg", p.stage1.alpha_to_deg},
-                  {"alpha_step_deg", p.stage1.alpha_step_deg},
-                  {"object_angle_deg", p.stage1.object_angle_deg}}},
-                {"stage2",
-                 {{"alpha_from_deg", p.stage2.alpha_from_deg},
-                  {"alpha_to_deg", p.stage2.alpha_to_deg},
-                  {"alpha_step_deg", p.stage2.alpha_step_deg}}},
-                {"stage3",
-                 {{"j_from_deg", p.stage3.j_from_deg},
-                  {"j_to_deg", p.stage3.j_to_deg},
-                  {"j_step_deg", p.stage3.j_step_deg},
-                  {"dfm_park_deg", p.stage3.dfm_park_deg}}},
-                {"motion",
-                 {{"profile", to_string(p.motion.profile)},
-                  {"object_rate_deg_s", p.motion.object_rate_deg_s},
-                  {"dfm_to_object_rate_ratio", p.motion.dfm_to_object_rate_ratio},
-                  {"roll_amplitude_deg", p.motion.roll_amplitude_deg},
-                  {"roll_period_s", p.motion.roll_period_s}}}}},
-              {"trials", s.trials},
-              {"seed", s.seed}};
+// --- writing -------------------------------------------------------------------------------
+
+json field_value(const ScenarioField& f, const Scenario& scenario) {
+  auto& s = const_cast<Scenario&>(scenario);  // the accessors only read here
+  switch (f.type) {
+    case FieldType::Number:
+      return f.number(s);
+    case FieldType::Whole:
+      return f.whole(s);
+    case FieldType::Text:
+      return f.text(s);
+    case FieldType::Choice:
+      return f.choices[static_cast<std::size_t>(f.choice_get(s))].value;
+  }
+  return nullptr;
 }
 
-json parse_json(std::string_view text, const std::string& what) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {  // syntax errors and numbers beyond double range
-    throw InputError(what + ": not valid JSON (" + e.what() + ")");
+json write_scenario_document(const Scenario& s) {
+  json document{{"schema", kScenarioSchema}};
+  for (const ScenarioField& f : scenario_fields()) {
+    json* node = &document;
+    const std::string path = f.path;
+    std::size_t start = 0;
+    for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', start)) {
+      node = &(*node)[path.substr(start, dot - start)];  // ordered_json: created in table order
+      start = dot + 1;
+    }
+    (*node)[path.substr(start)] = field_value(f, s);
   }
+  return document;
 }
 
 /// The JSON node at a dotted path of the fully written scenario; InputError if there is none.
@@ -276,6 +450,158 @@ json& node_at(json& document, std::string_view path) {
   return *node;
 }
 
+const ScenarioField& numeric_field(std::string_view path) {
+  if (const ScenarioField* f = find_field(path); f && f->numeric()) return *f;
+  if (path == "schema" || find_field(path) || is_object_path(path))
+    reject(std::string(path), "is not a numeric field");
+  return field_at(path);  // throws, naming the first unknown part of the path
+}
+
+// --- validation (METHOD.md §6) -------------------------------------------------------------
+
+void require_finite(const std::string& path, double value) {
+  if (!std::isfinite(value)) reject(path, "must be a finite number, got " + format_number(value));
+}
+/// Positive and normal: a subnormal divisor would overflow what is derived from it.
+void require_positive(const std::string& path, double value, double minimum = DBL_MIN,
+                      const char* why = "smaller numbers are subnormal") {
+  require_finite(path, value);
+  if (!(value > 0)) reject(path, "must be > 0, got " + format_number(value));
+  if (value < minimum)
+    reject(path, "must be >= " + format_number(minimum) + " (" + why + "), got " + format_number(value));
+}
+void require_non_negative(const std::string& path, double value) {
+  require_finite(path, value);
+  if (value < 0) reject(path, "must be >= 0, got " + format_number(value));
+}
+
+/// The row of `rule` in the same object as `f` (the grid's from, to and step).
+const ScenarioField& sibling(const ScenarioField& f, FieldRule rule) {
+  const std::string parent(f.path, std::string_view(f.path).rfind('.'));
+  for (const ScenarioField& g : scenario_fields())
+    if (g.rule == rule && std::string_view(g.path).rfind('.') == parent.size() &&
+        std::string_view(g.path).substr(0, parent.size()) == parent)
+      return g;
+  throw std::logic_error(std::string("scenario_fields: no grid partner for ") + f.path);
+}
+
+std::string last_key(const ScenarioField& f) {
+  const std::string path = f.path;
+  return path.substr(path.rfind('.') + 1);
+}
+
+/// The inclusive grid (METHOD.md §2) of a step row: from <= to, and not too many positions.
+void require_grid(const ScenarioField& step_field, const Scenario& s) {
+  const ScenarioField& from_field = sibling(step_field, FieldRule::GridFrom);
+  const ScenarioField& to_field = sibling(step_field, FieldRule::GridTo);
+  const double from = from_field.number_value(s), to = to_field.number_value(s),
+               step = step_field.number_value(s);
+  if (from > to)
+    reject(from_field.path,
+           "must be <= " + last_key(to_field) + " (" + format_number(to) + "), got " + format_number(from));
+  const double positions = std::floor((to - from) / step + 1e-9) + 1;
+  if (!(positions <= static_cast<double>(kMaxGridPositions)))
+    reject(step_field.path, "gives " + format_number(positions) + " positions; at most " +
+                                std::to_string(kMaxGridPositions) + " are allowed");
+}
+
+void validate_field(const ScenarioField& f, const Scenario& s) {
+  const std::string path = f.path;
+  switch (f.rule) {
+    case FieldRule::None:
+      return;
+    case FieldRule::Finite:
+    case FieldRule::GridFrom:
+    case FieldRule::GridTo:
+      return require_finite(path, f.number_value(s));
+    case FieldRule::Positive:
+      return require_positive(path, f.number_value(s));
+    case FieldRule::Rate:
+      return require_positive(path, f.number_value(s), kMinRate_deg_s, "the smallest rate accepted");
+    case FieldRule::NonNegative:
+      return require_non_negative(path, f.number_value(s));
+    case FieldRule::GridStep:
+      require_positive(path, f.number_value(s));
+      return require_grid(f, s);
+    case FieldRule::NonEmpty:
+      if (f.text(const_cast<Scenario&>(s)).empty()) reject(path, "must not be empty");
+      return;
+    case FieldRule::Count: {
+      const std::uint64_t n = f.whole(const_cast<Scenario&>(s));
+      if (n < f.count_min)
+        reject(path, "must be >= " + std::to_string(f.count_min) + ", got " + std::to_string(n));
+      if (n > f.count_max)
+        reject(path, "must be <= " + std::to_string(f.count_max) + ", got " + std::to_string(n));
+      return;
+    }
+  }
+}
+
+/// Paper eq. (8): H = H1/a_m, so the method cannot separate the product when a_m = 0, and a
+/// subnormal a_m overflows the quotient.
+void check_truth(const Scenario& s) {
+  const auto& t = s.truth;
+  if (t.a_m == 0) reject("truth.a_m", "must be != 0 (stage 2 divides by it, paper eq. (8)), got 0");
+  if (std::fabs(t.a_m) < DBL_MIN)
+    reject("truth.a_m", "must be at least " + format_number(DBL_MIN) +
+                            " in size (stage 2 divides by it, paper eq. (8)), got " + format_number(t.a_m));
+  if (t.H_uT == 0 && t.Z_uT == 0) reject("truth.H_uT", "H and Z must not both be 0");
+}
+
+/// The quantities the motion derives from the fields (METHOD.md §2, as NominalPlan computes
+/// them): the DFM rate, the reading times and the carrier angle must all be finite numbers.
+void check_motion(const Scenario& s) {
+  const auto& p = s.plan;
+  const auto& m = p.motion;
+  const double dfm_rate_deg_s = m.dfm_to_object_rate_ratio * m.object_rate_deg_s;
+  if (!(std::isfinite(dfm_rate_deg_s) && dfm_rate_deg_s >= kMinRate_deg_s))
+    reject("plan.motion.dfm_to_object_rate_ratio",
+           "gives a DFM rate (ratio × object_rate_deg_s) of " + format_number(dfm_rate_deg_s) +
+               " °/s; it must be finite and at least " + format_number(kMinRate_deg_s) + " °/s");
+  if (s.object != ObjectKind::Large) return;  // a still carrier reads everything at t = 0
+  const double stage1_last_deg =
+      p.stage1.alpha_from_deg +
+      static_cast<double>(grid_size(p.stage1.alpha_from_deg, p.stage1.alpha_to_deg, p.stage1.alpha_step_deg) -
+                          1) *
+          p.stage1.alpha_step_deg;
+  const double stage1_end_s = (stage1_last_deg - p.stage1.alpha_from_deg) / dfm_rate_deg_s;
+  if (!std::isfinite(stage1_end_s))
+    reject("plan.stage1.alpha_to_deg",
+           "the stage-1 turn at the DFM rate of " + format_number(dfm_rate_deg_s) +
+               " °/s ends at t = " + format_number(stage1_end_s) + " s; it must be finite");
+  // The DFM turns on from stage 1's last angle to stage 2's first (mod 360°), then through stage 2.
+  const double turn_deg =
+      std::fmod(std::fmod(p.stage2.alpha_from_deg - stage1_last_deg, 360.0) + 360.0, 360.0);
+  const double stage2_span_deg =
+      static_cast<double>(grid_size(p.stage2.alpha_from_deg, p.stage2.alpha_to_deg, p.stage2.alpha_step_deg) -
+                          1) *
+      p.stage2.alpha_step_deg;
+  const double stage2_end_s = stage1_end_s + (turn_deg + stage2_span_deg) / dfm_rate_deg_s;
+  if (!std::isfinite(stage2_end_s))
+    reject("plan.stage2.alpha_to_deg",
+           "the stage-2 turn at the DFM rate of " + format_number(dfm_rate_deg_s) +
+               " °/s ends at t = " + format_number(stage2_end_s) + " s; it must be finite");
+  if (m.profile == MotionProfile::Ramp) {
+    const double angle_deg = p.stage1.object_angle_deg + m.object_rate_deg_s * stage2_end_s;
+    if (!std::isfinite(angle_deg))
+      reject("plan.motion.object_rate_deg_s",
+             "turns the carrier to " + format_number(angle_deg) + "° by the last reading; it must be finite");
+  } else {
+    const double phase_rad = 2.0 * 3.14159265358979323846 * stage2_end_s / m.roll_period_s;
+    if (!std::isfinite(phase_rad))
+      reject("plan.motion.roll_period_s", "gives a roll phase of " + format_number(phase_rad) +
+                                              " rad at the last reading; it must be finite");
+  }
+}
+
+/// Checks that combine fields, each run after the row it follows in the table.
+struct ScenarioCheck {
+  const char* after;
+  void (*check)(const Scenario&);
+};
+const ScenarioCheck kChecks[] = {{"truth.P_m_uT", &check_truth},
+                                 {"plan.motion.roll_period_s", &check_motion}};
+
 }  // namespace
 
 nlohmann::ordered_json scenario_document(const Scenario& scenario) {
@@ -283,39 +609,17 @@ nlohmann::ordered_json scenario_document(const Scenario& scenario) {
 }
 
 void validate(const Scenario& s) {
-  if (s.name.empty()) reject("name", "must not be empty");
-  const auto& t = s.truth;
-  require_finite("truth.H_uT", t.H_uT);
-  require_finite("truth.Z_uT", t.Z_uT);
-  require_finite("truth.a", t.a);
-  require_finite("truth.P_uT", t.P_uT);
-  require_finite("truth.a_m", t.a_m);
-  require_finite("truth.P_m_uT", t.P_m_uT);
-  // Paper eq. (8): H = H1/a_m — the method cannot separate the product when a_m = 0.
-  if (t.a_m == 0) reject("truth.a_m", "must be != 0 (stage 2 divides by it, paper eq. (8)), got 0");
-  if (t.H_uT == 0 && t.Z_uT == 0) reject("truth.H_uT", "H and Z must not both be 0");
-  require_positive("reference_field_uT", s.reference_field_uT);
-  require_non_negative("errors.magnetometer_uT", s.errors.magnetometer_uT);
-  require_non_negative("errors.dfm_angle_rad", s.errors.dfm_angle_rad);
-  require_non_negative("errors.gyro_deg", s.errors.gyro_deg);
-  const auto& p = s.plan;
-  require_grid("plan.stage1", "alpha_from_deg", p.stage1.alpha_from_deg, "alpha_to_deg",
-               p.stage1.alpha_to_deg, "alpha_step_deg", p.stage1.alpha_step_deg);
-  require_finite("plan.stage1.object_angle_deg", p.stage1.object_angle_deg);
-  require_grid("plan.stage2", "alpha_from_deg", p.stage2.alpha_from_deg, "alpha_to_deg",
-               p.stage2.alpha_to_deg, "alpha_step_deg", p.stage2.alpha_step_deg);
-  require_grid("plan.stage3", "j_from_deg", p.stage3.j_from_deg, "j_to_deg", p.stage3.j_to_deg, "j_step_deg",
-               p.stage3.j_step_deg);
-  require_finite("plan.stage3.dfm_park_deg", p.stage3.dfm_park_deg);
-  require_positive("plan.motion.object_rate_deg_s", p.motion.object_rate_deg_s);
-  require_positive("plan.motion.dfm_to_object_rate_ratio", p.motion.dfm_to_object_rate_ratio);
-  require_non_negative("plan.motion.roll_amplitude_deg", p.motion.roll_amplitude_deg);
-  require_positive("plan.motion.roll_period_s", p.motion.roll_period_s);
-  if (s.trials < 1) reject("trials", "must be >= 1, got 0");
+  for (const ScenarioField& f : scenario_fields()) {
+    validate_field(f, s);
+    for (const ScenarioCheck& c : kChecks)
+      if (std::string_view(c.after) == f.path) c.check(s);
+  }
 }
 
 Scenario parse_scenario(std::string_view json_text) {
-  Scenario s = read_scenario(parse_json(json_text, "scenario"));
+  json document;
+  parse_document(json_text, "scenario", "", document);
+  Scenario s = read_scenario(document);
   validate(s);
   return s;
 }
@@ -325,15 +629,13 @@ std::string to_json_text(const Scenario& scenario, int indent) {
 }
 
 Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value) {
+  const std::string key(path);
+  if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
+    reject(key, "the value is not valid UTF-8 text (byte " + std::to_string(bad + 1) + ")");
   json document = write_scenario_document(scenario);
   json parsed;
-  try {
-    parsed = json::parse(value.begin(), value.end());
-  } catch (const json::parse_error&) {
+  if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
     parsed = std::string(value);  // a bare word, e.g. --set object=large
-  } catch (const json::out_of_range&) {
-    reject(std::string(path), "must be a finite number, got " + std::string(value));
-  }
   node_at(document, path) = parsed;
   Scenario s = read_scenario(document);
   validate(s);
@@ -341,35 +643,21 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
 }
 
 Scenario with_number(const Scenario& scenario, std::string_view path, double value) {
-  json document = write_scenario_document(scenario);
-  json& node = node_at(document, path);
-  if (!node.is_number()) reject(std::string(path), "is not a numeric field");
-  node = value;
-  Scenario s = read_scenario(document);
+  const ScenarioField& f = numeric_field(path);
+  Scenario s = scenario;
+  read_field(f, json(value), s);  // the same rules as a number read from a file
   validate(s);
   return s;
 }
 
 double number_at(const Scenario& scenario, std::string_view path) {
-  json document = write_scenario_document(scenario);
-  const json& node = node_at(document, path);
-  if (!node.is_number()) reject(std::string(path), "is not a numeric field");
-  return node.get<double>();
+  return numeric_field(path).number_value(scenario);
 }
 
 std::vector<std::string> numeric_paths() {
   std::vector<std::string> paths;
-  const auto walk = [&paths](const auto& self, const json& node, const std::string& prefix) -> void {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
-      if (it->is_object())
-        self(self, *it, path);
-      else if (it->is_number())
-        paths.push_back(path);
-    }
-  };
-  // ordered_json keeps the schema order, which is the order users read the fields in.
-  walk(walk, write_scenario_document(Scenario{}), "");
+  for (const ScenarioField& f : scenario_fields())
+    if (f.numeric()) paths.push_back(f.path);
   return paths;
 }
 

@@ -3,6 +3,7 @@ add_executable(compensim_core_tests
   test_error_budget.cpp
   test_angle_grid.cpp
   test_scenario.cpp
+  test_scenario_fields.cpp
   test_simulator.cpp
   test_estimators.cpp
   test_statistics.cpp

@@ -186,3 +186,153 @@ TEST(Scenario, NumericPathsListEveryNumberAndNothingElse) {
   EXPECT_FALSE(has("errors.distribution"));
   for (const auto& p : paths) EXPECT_NO_THROW(number_at(Scenario{}, p)) << p;
 }
+
+// --- input that must be refused with the key named (METHOD.md §6) ---------------------------
+
+namespace {
+
+/// "line L, column C" of the byte at `at`, counted independently of the parser.
+std::string line_column(const std::string& text, std::size_t at) {
+  std::size_t line = 1, line_begin = 0;
+  for (std::size_t i = 0; i < at; ++i)
+    if (text[i] == '\n') ++line, line_begin = i + 1;
+  return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
+
+}  // namespace
+
+TEST(ScenarioInput, InvalidUtf8InAnOverrideIsAnInputErrorNamingTheKey) {
+  const Scenario base = fixtures::preset("small-object-paper");
+  for (const char* path : {"name", "truth.H_uT", "object"}) {
+    SCOPED_TRACE(path);
+    std::string message;
+    try {
+      with_override(base, path, "x\xff\xfe");
+      message = "(no error)";
+    } catch (const InputError& e) {
+      message = e.what();
+    } catch (const std::exception& e) {
+      message = std::string("not an InputError: ") + e.what();
+    }
+    EXPECT_TRUE(starts_with(message, std::string(path) + ": ")) << message;
+    EXPECT_NE(message.find("UTF-8"), std::string::npos) << message;
+  }
+  // A sequence cut short at the end of the value is as invalid as a stray byte.
+  EXPECT_NE(message_of([&] { with_override(base, "name", "caf\xc3"); }).find("name: "), std::string::npos);
+}
+
+TEST(ScenarioInput, InvalidUtf8InAFileNamesTheKeyAndWhere) {
+  const std::string text = "{\"schema\": \"compensim.scenario/1\",\n \"name\": \"x\xff\"}";
+  const std::string message = message_of([&] { parse_scenario(text); });
+  EXPECT_TRUE(starts_with(message, "name: ")) << message;
+  EXPECT_NE(message.find("UTF-8"), std::string::npos) << message;
+  EXPECT_NE(message.find(line_column(text, text.find('\xff'))), std::string::npos) << message;
+}
+
+TEST(ScenarioInput, SyntaxErrorsAreOurOwnWordsWithLineAndColumn) {
+  struct Case {
+    std::string text;
+    std::size_t bad_at;    ///< last byte of the token out of place (the end of the text: its size)
+    const char* expected;  ///< what belongs there
+  };
+  const std::string head = "{\"schema\": \"compensim.scenario/1\",\n \"truth\": {\"H_uT\"";
+  const std::vector<Case> cases = {
+      {head + " 20}}", head.size() + 2, "':'"},
+      {head + ": 20,}}", head.size() + 5, "a key in double quotes"},
+      {head + ": 20", head.size() + 4, "',' or '}'"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const std::string message = message_of([&] { parse_scenario(c.text); });
+    EXPECT_EQ(message.find("json.exception"), std::string::npos) << message;
+    EXPECT_NE(message.find("not valid JSON"), std::string::npos) << message;
+    EXPECT_NE(message.find(line_column(c.text, c.bad_at)), std::string::npos) << message;
+    EXPECT_NE(message.find(std::string("expected ") + c.expected), std::string::npos) << message;
+  }
+}
+
+TEST(ScenarioInput, ANumberBeyondDoubleRangeInAFileNamesItsKey) {
+  EXPECT_EQ(
+      message_of([] { parse_scenario(R"({"schema": "compensim.scenario/1", "truth": {"H_uT": 1e999}})"); }),
+      "truth.H_uT: must be a finite number, got 1e999");
+}
+
+TEST(ScenarioInput, DuplicateKeysAreRejectedWithTheirPath) {
+  EXPECT_EQ(message_of([] {
+              parse_scenario(R"({"schema": "compensim.scenario/1",
+                                 "plan": {"stage1": {"alpha_step_deg": 30, "alpha_step_deg": 45}}})");
+            }),
+            "plan.stage1.alpha_step_deg: duplicate key");
+  EXPECT_EQ(message_of([] {
+              parse_scenario(R"({"schema": "compensim.scenario/1", "schema": "compensim.scenario/1"})");
+            }),
+            "schema: duplicate key");
+  // The same key in two different objects is not a duplicate.
+  EXPECT_NO_THROW(parse_scenario(R"({"schema": "compensim.scenario/1",
+      "plan": {"stage1": {"alpha_step_deg": 30}, "stage2": {"alpha_step_deg": 90}}})"));
+  const Scenario base = fixtures::preset("small-object-paper");
+  EXPECT_EQ(
+      message_of([&] { with_override(base, "plan.stage1", R"({"alpha_to_deg": 1, "alpha_to_deg": 2})"); }),
+      "plan.stage1.alpha_to_deg: duplicate key");
+}
+
+TEST(ScenarioInput, SubnormalAndTooSlowRatesAreOutOfRange) {
+  const Scenario ship = fixtures::preset("large-object-paper");
+  const std::string rate = "plan.motion.object_rate_deg_s";
+  for (const char* value : {"1e-320", "1e-300", "9e-7"}) {
+    SCOPED_TRACE(value);
+    const std::string message = message_of([&] { with_override(ship, rate, value); });
+    EXPECT_TRUE(starts_with(message, rate + ": must be >= ")) << message;
+    EXPECT_EQ(message.find("finite"), std::string::npos) << message;  // out of range, not "not finite"
+  }
+  // At the stated limit the carrier rate is accepted, and so is the DFM rate 100× above it.
+  std::ostringstream at_limit;
+  at_limit.precision(17);
+  at_limit << kMinRate_deg_s;
+  EXPECT_NO_THROW(with_override(ship, rate, at_limit.str()));
+  // The DFM rate is derived: ratio × carrier rate must reach the limit as well.
+  const Scenario slow = with_number(ship, rate, kMinRate_deg_s);
+  EXPECT_NO_THROW(with_number(slow, "plan.motion.dfm_to_object_rate_ratio", 1.0));
+  EXPECT_TRUE(starts_with(message_of([&] { with_number(slow, "plan.motion.dfm_to_object_rate_ratio", 0.5); }),
+                          "plan.motion.dfm_to_object_rate_ratio: "));
+  EXPECT_TRUE(
+      starts_with(message_of([&] { with_number(ship, "plan.motion.dfm_to_object_rate_ratio", 1e-300); }),
+                  "plan.motion.dfm_to_object_rate_ratio: "));
+}
+
+TEST(ScenarioInput, SubnormalDivisorsAreOutOfRange) {
+  const Scenario base = fixtures::preset("small-object-paper");
+  for (const char* path :
+       {"plan.motion.roll_period_s", "plan.stage1.alpha_step_deg", "reference_field_uT", "truth.a_m"}) {
+    SCOPED_TRACE(path);
+    const std::string message = message_of([&] { with_override(base, path, "1e-320"); });
+    EXPECT_TRUE(starts_with(message, std::string(path) + ": must be ")) << message;
+    EXPECT_EQ(message.find("finite"), std::string::npos) << message;
+  }
+}
+
+TEST(ScenarioInput, DerivedReadingTimesAndAnglesMustBeFinite) {
+  Scenario ship = fixtures::preset("large-object-paper");
+  // METHOD.md §2: stage-1 reading times are (α − α_from)/Ω; a span of 1e308° at the slowest
+  // DFM rate accepted ends after 1e314 s, beyond double range.
+  ship = with_number(ship, "plan.motion.object_rate_deg_s", kMinRate_deg_s);
+  ship = with_number(ship, "plan.motion.dfm_to_object_rate_ratio", 1.0);
+  Scenario wide = ship;
+  wide.plan.stage1 = {0, 1e308, 1e304, 0};  // 10001 positions, within the grid limit
+  EXPECT_TRUE(starts_with(message_of([&] { validate(wide); }), "plan.stage1.alpha_to_deg: "))
+      << message_of([&] { validate(wide); });
+  // A still carrier reads everything at t = 0: the same grid is no error there.
+  wide.object = ObjectKind::Small;
+  EXPECT_NO_THROW(validate(wide));
+  // The roll phase 2πt/T at the last reading passes double range for T = 1e-307 s: with the paper's
+  // plan at 100°/s, stage 1 turns 360° in 3.6 s, stage 2 starts where it ended and turns 360° more,
+  // so t = 7.2 s and 2π·7.2/1e-307 > 1.8e308.
+  Scenario roll = with_override(fixtures::preset("large-object-paper"), "plan.motion.profile", "roll");
+  EXPECT_TRUE(starts_with(message_of([&] { with_number(roll, "plan.motion.roll_period_s", 1e-307); }),
+                          "plan.motion.roll_period_s: "));
+  EXPECT_NO_THROW(with_number(roll, "plan.motion.roll_period_s", 1e-3));
+}

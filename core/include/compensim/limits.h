@@ -12,6 +12,12 @@ namespace compensim {
 /// study.
 inline constexpr std::size_t kMaxGridPositions = 100000;
 
+/// Smallest angular rate accepted, for the carrier (plan.motion.object_rate_deg_s) and for the
+/// DFM rate derived from it (× plan.motion.dfm_to_object_rate_ratio): the reading times are
+/// angles divided by these rates (METHOD.md §2), and a slower rate, one turn in about 11.4
+/// years, is a typing error rather than a plan. It also keeps subnormal rates out.
+inline constexpr double kMinRate_deg_s = 1e-6;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"

@@ -1,0 +1,98 @@
+// The table of scenario fields (docs/scenario.md): one row per field of the scenario document,
+// with its JSON path, the member it is stored in, its validation rule, unit, label and group.
+// Reading, writing and validating scenarios, --set and sweeps, and the GUI's labels, panels
+// and sweep list are all derived from it, so adding a field is one row.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compensim/scenario.h"
+
+namespace compensim {
+
+/// How a field's value is held in the document and the struct.
+enum class FieldType {
+  Number,  ///< a double
+  Whole,   ///< a whole number >= 0 (std::uint64_t)
+  Text,    ///< a string
+  Choice,  ///< one of a fixed list of strings, stored as an enum
+};
+
+/// The validation rule of one field (METHOD.md §6).
+enum class FieldRule {
+  None,         ///< any value of the type
+  Finite,       ///< a finite number
+  Positive,     ///< finite and > 0; subnormal values are out of range
+  NonNegative,  ///< finite and >= 0
+  Rate,         ///< Positive, and at least kMinRate_deg_s (limits.h)
+  GridFrom,     ///< first value of the inclusive grid of its object (finite, <= GridTo)
+  GridTo,       ///< last value of that grid (finite)
+  GridStep,     ///< step of that grid (Positive; at most kMaxGridPositions positions)
+  NonEmpty,     ///< a string that is not empty
+  Count,        ///< a whole number within [count_min, count_max]
+};
+
+/// Where the GUI shows a field: the scenario panels are built from these groups, in table order.
+enum class FieldGroup { Document, Object, Truth, Errors, Stage1, Stage2, Stage3, Motion, Run };
+
+/// An English label and the translation context the GUI translates it in (Qt's lupdate finds
+/// the pair in core/src/scenario_fields.cpp).
+struct FieldText {
+  const char* context;
+  const char* text;
+};
+
+/// One option of a Choice field: its schema string and its English label.
+struct FieldChoice {
+  const char* value;
+  FieldText label;
+};
+
+struct ScenarioField {
+  const char* path;  ///< dotted JSON path, e.g. "plan.stage1.alpha_step_deg"
+  FieldType type;
+  FieldRule rule;
+  const char* unit;  ///< display unit, UTF-8 ("µT", "°", "°/s", "rad", "s", "×"); "" if none
+  FieldText label;   ///< e.g. {"compensim::FieldLabels", "Stage-1 α step"}
+  FieldGroup group;
+  bool sweepable;  ///< offered in the GUI's sweep list (every Number or Whole field sweeps on the CLI)
+  // Access to the member; exactly the one matching `type` is set.
+  double& (*number)(Scenario&) = nullptr;
+  std::uint64_t& (*whole)(Scenario&) = nullptr;
+  std::string& (*text)(Scenario&) = nullptr;
+  int (*choice_get)(const Scenario&) = nullptr;  ///< index into `choices`
+  void (*choice_set)(Scenario&, int) = nullptr;
+  std::vector<FieldChoice> choices = {};
+  std::uint64_t count_min = 0, count_max = UINT64_MAX;  ///< FieldRule::Count
+  /// For a Number whose default depends on a field read before it (the stage-1 carrier angle
+  /// on the object, METHOD.md §5): the default when the document leaves the field out.
+  double (*default_from)(const Scenario&) = nullptr;
+
+  bool numeric() const { return type == FieldType::Number || type == FieldType::Whole; }
+  double number_value(const Scenario& s) const;  ///< Number or Whole, as a double
+};
+
+/// Every field, in the document's key order (the order the writer writes and users read).
+const std::vector<ScenarioField>& scenario_fields();
+
+/// The field at `path`, or null.
+const ScenarioField* find_field(std::string_view path);
+
+/// Whether `path` names an object of the document, such as "plan" or "plan.stage1".
+bool is_object_path(std::string_view path);
+
+/// The field at `path`; InputError "<first unknown prefix>: unknown key" if there is none, or
+/// "<path>: is not a field" for an object such as "plan.stage1".
+const ScenarioField& field_at(std::string_view path);
+
+/// The value of the field at `path` as text: a string or choice as it is, a number with 12
+/// significant digits, a whole number in full. InputError for an unknown path.
+std::string text_at(const Scenario& scenario, std::string_view path);
+
+/// Paths of the fields with `sweepable` set, in table order.
+std::vector<std::string> sweepable_paths();
+
+}  // namespace compensim

@@ -1,0 +1,254 @@
+// The table of scenario fields (docs/scenario.md). The rows are in the document's key order
+// (METHOD.md §6): the writer writes them in this order and the reader reads them in it.
+#include "compensim/scenario_fields.h"
+
+#include <set>
+#include <sstream>
+
+#include "compensim/errors.h"
+
+// The labels are English source texts that the GUI translates in the context given. Spelling
+// them with Qt's marker lets lupdate find them here, although the core does not use Qt.
+#ifdef QT_TRANSLATE_NOOP
+#undef QT_TRANSLATE_NOOP
+#endif
+#define QT_TRANSLATE_NOOP(context, text) \
+  FieldText {                            \
+    context, text                        \
+  }
+
+namespace compensim {
+namespace {
+
+// A member reached through a chain of pointers to members, e.g. &Scenario::plan, &Plan::stage1,
+// &Stage1Plan::alpha_step_deg; each instantiation is one plain function for the table.
+template <typename T, auto... Members>
+T& member(Scenario& s) {
+  return (s.*....*Members);
+}
+template <auto... Members>
+int enum_get(const Scenario& s) {
+  return static_cast<int>((s.*....*Members));
+}
+template <auto... Members>
+void enum_set(Scenario& s, int index) {
+  auto& value = (s.*....*Members);
+  value = static_cast<std::decay_t<decltype(value)>>(index);
+}
+
+ScenarioField row(const char* path, FieldType type, FieldRule rule, const char* unit, FieldText label,
+                  FieldGroup group, bool sweepable) {
+  return ScenarioField{path, type, rule, unit, label, group, sweepable};
+}
+
+template <auto... Members>
+ScenarioField number(const char* path, FieldRule rule, const char* unit, FieldText label, FieldGroup group) {
+  ScenarioField f = row(path, FieldType::Number, rule, unit, label, group, /*sweepable=*/true);
+  f.number = &member<double, Members...>;
+  return f;
+}
+
+template <auto... Members>
+ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint64_t minimum) {
+  ScenarioField f = row(path, FieldType::Whole, rule, "", label, FieldGroup::Run, /*sweepable=*/false);
+  f.whole = &member<std::uint64_t, Members...>;
+  f.count_min = minimum;
+  return f;
+}
+
+// The enum's values are 0, 1, … in the order of `choices`.
+template <auto... Members>
+ScenarioField choice(const char* path, FieldText label, FieldGroup group, std::vector<FieldChoice> choices) {
+  ScenarioField f = row(path, FieldType::Choice, FieldRule::None, "", label, group, /*sweepable=*/false);
+  f.choice_get = &enum_get<Members...>;
+  f.choice_set = &enum_set<Members...>;
+  f.choices = std::move(choices);
+  return f;
+}
+
+// METHOD.md §5: the stage-1 carrier angle defaults to 30° for a small object, 0° for a large.
+double default_object_angle_deg(const Scenario& s) {
+  return s.object == ObjectKind::Small ? 30.0 : 0.0;
+}
+
+std::vector<ScenarioField> make_table() {
+  using S = Scenario;
+  using G = FieldGroup;
+  using R = FieldRule;
+  ScenarioField name = row("name", FieldType::Text, R::NonEmpty, "", {nullptr, nullptr}, G::Document, false);
+  name.text = &member<std::string, &S::name>;
+  ScenarioField object_angle = number<&S::plan, &Plan::stage1, &Stage1Plan::object_angle_deg>(
+      "plan.stage1.object_angle_deg", R::Finite, "°",
+      QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier angle j"), G::Stage1);
+  object_angle.default_from = &default_object_angle_deg;
+  return {
+      name,
+      choice<&S::object>(
+          "object", QT_TRANSLATE_NOOP("compensim::Panels", "Carrier"), G::Object,
+          {{"small", QT_TRANSLATE_NOOP("compensim::Choices", "small object (UAV), still carrier")},
+           {"large", QT_TRANSLATE_NOOP("compensim::Choices", "large object (ship), moving carrier")}}),
+      number<&S::truth, &Truth::H_uT>("truth.H_uT", R::Finite, "µT",
+                                      QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field H"), G::Truth),
+      number<&S::truth, &Truth::Z_uT>("truth.Z_uT", R::Finite, "µT",
+                                      QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field Z"), G::Truth),
+      number<&S::truth, &Truth::a>("truth.a", R::Finite, "",
+                                   QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier Poisson parameter a"),
+                                   G::Truth),
+      number<&S::truth, &Truth::P_uT>("truth.P_uT", R::Finite, "µT",
+                                      QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier hard iron P"),
+                                      G::Truth),
+      number<&S::truth, &Truth::a_m>("truth.a_m", R::Finite, "",
+                                     QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM Poisson parameter aₘ"),
+                                     G::Truth),
+      number<&S::truth, &Truth::P_m_uT>("truth.P_m_uT", R::Finite, "µT",
+                                        QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM hard iron Pₘ"),
+                                        G::Truth),
+      number<&S::reference_field_uT>("reference_field_uT", R::Positive, "µT",
+                                     QT_TRANSLATE_NOOP("compensim::FieldLabels", "Reference field Xₛ"),
+                                     G::Truth),
+      choice<&S::errors, &InstrumentErrors::distribution>(
+          "errors.distribution", QT_TRANSLATE_NOOP("compensim::Panels", "Distribution"), G::Errors,
+          {{"uniform", QT_TRANSLATE_NOOP("compensim::Choices", "uniform (value = ± half-width)")},
+           {"gaussian", QT_TRANSLATE_NOOP("compensim::Choices", "gaussian (value = σ)")}}),
+      number<&S::errors, &InstrumentErrors::magnetometer_uT>(
+          "errors.magnetometer_uT", R::NonNegative, "µT",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer error ΔT"), G::Errors),
+      number<&S::errors, &InstrumentErrors::dfm_angle_rad>(
+          "errors.dfm_angle_rad", R::NonNegative, "rad",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM angle error ΔA"), G::Errors),
+      number<&S::errors, &InstrumentErrors::gyro_deg>(
+          "errors.gyro_deg", R::NonNegative, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon error ΔG"), G::Errors),
+      number<&S::plan, &Plan::stage1, &Stage1Plan::alpha_from_deg>(
+          "plan.stage1.alpha_from_deg", R::GridFrom, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α from"), G::Stage1),
+      number<&S::plan, &Plan::stage1, &Stage1Plan::alpha_to_deg>(
+          "plan.stage1.alpha_to_deg", R::GridTo, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α to"), G::Stage1),
+      number<&S::plan, &Plan::stage1, &Stage1Plan::alpha_step_deg>(
+          "plan.stage1.alpha_step_deg", R::GridStep, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α step"), G::Stage1),
+      object_angle,
+      number<&S::plan, &Plan::stage2, &Stage2Plan::alpha_from_deg>(
+          "plan.stage2.alpha_from_deg", R::GridFrom, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α from"), G::Stage2),
+      number<&S::plan, &Plan::stage2, &Stage2Plan::alpha_to_deg>(
+          "plan.stage2.alpha_to_deg", R::GridTo, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α to"), G::Stage2),
+      number<&S::plan, &Plan::stage2, &Stage2Plan::alpha_step_deg>(
+          "plan.stage2.alpha_step_deg", R::GridStep, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α step"), G::Stage2),
+      number<&S::plan, &Plan::stage3, &Stage3Plan::j_from_deg>(
+          "plan.stage3.j_from_deg", R::GridFrom, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j from"), G::Stage3),
+      number<&S::plan, &Plan::stage3, &Stage3Plan::j_to_deg>(
+          "plan.stage3.j_to_deg", R::GridTo, "°", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j to"),
+          G::Stage3),
+      number<&S::plan, &Plan::stage3, &Stage3Plan::j_step_deg>(
+          "plan.stage3.j_step_deg", R::GridStep, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j step"), G::Stage3),
+      number<&S::plan, &Plan::stage3, &Stage3Plan::dfm_park_deg>(
+          "plan.stage3.dfm_park_deg", R::Finite, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM park angle"), G::Stage3),
+      choice<&S::plan, &Plan::motion, &Motion::profile>(
+          "plan.motion.profile", QT_TRANSLATE_NOOP("compensim::Panels", "Motion profile"), G::Motion,
+          {{"ramp", QT_TRANSLATE_NOOP("compensim::Choices", "ramp: j = j0 + ωt")},
+           {"roll", QT_TRANSLATE_NOOP("compensim::Choices", "roll: j = j0 + A sin(2πt/T)")}}),
+      number<&S::plan, &Plan::motion, &Motion::object_rate_deg_s>(
+          "plan.motion.object_rate_deg_s", R::Rate, "°/s",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier rate ω"), G::Motion),
+      number<&S::plan, &Plan::motion, &Motion::dfm_to_object_rate_ratio>(
+          "plan.motion.dfm_to_object_rate_ratio", R::Positive, "×",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM-to-carrier rate ratio"), G::Motion),
+      number<&S::plan, &Plan::motion, &Motion::roll_amplitude_deg>(
+          "plan.motion.roll_amplitude_deg", R::NonNegative, "°",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll amplitude"), G::Motion),
+      number<&S::plan, &Plan::motion, &Motion::roll_period_s>(
+          "plan.motion.roll_period_s", R::Positive, "s",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll period"), G::Motion),
+      whole<&S::trials>("trials", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials"), 1),
+      whole<&S::seed>("seed", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Seed"), 0),
+  };
+}
+
+/// Every proper prefix of a field path ("plan", "plan.stage1", …): the document's objects.
+const std::set<std::string, std::less<>>& object_paths() {
+  static const std::set<std::string, std::less<>> objects = [] {
+    std::set<std::string, std::less<>> out;
+    for (const ScenarioField& f : scenario_fields()) {
+      const std::string path = f.path;
+      for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', dot + 1))
+        out.insert(path.substr(0, dot));
+    }
+    return out;
+  }();
+  return objects;
+}
+
+}  // namespace
+
+double ScenarioField::number_value(const Scenario& s) const {
+  auto& scenario = const_cast<Scenario&>(s);  // the accessors only read here
+  return type == FieldType::Number ? number(scenario) : static_cast<double>(whole(scenario));
+}
+
+const std::vector<ScenarioField>& scenario_fields() {
+  static const std::vector<ScenarioField> table = make_table();
+  return table;
+}
+
+const ScenarioField* find_field(std::string_view path) {
+  for (const ScenarioField& f : scenario_fields())
+    if (path == f.path) return &f;
+  return nullptr;
+}
+
+bool is_object_path(std::string_view path) {
+  return object_paths().count(path) > 0;
+}
+
+const ScenarioField& field_at(std::string_view path) {
+  if (const ScenarioField* f = find_field(path)) return *f;
+  // Name the first part of the path that the document does not have, as a reader would.
+  const auto is_leaf = [](std::string_view p) { return p == "schema" || find_field(p) != nullptr; };
+  const auto unknown = [](std::string_view p) { return InputError(std::string(p) + ": unknown key"); };
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = std::min(path.find('.', start), path.size());
+    const std::string_view prefix = path.substr(0, dot);
+    if (!is_leaf(prefix) && !is_object_path(prefix)) throw unknown(prefix);
+    if (dot == path.size()) throw InputError(std::string(path) + ": is not a field");
+    if (is_leaf(prefix)) throw unknown(path.substr(0, std::min(path.find('.', dot + 1), path.size())));
+    start = dot + 1;
+  }
+}
+
+std::string text_at(const Scenario& scenario, std::string_view path) {
+  if (path == "schema") return kScenarioSchema;
+  const ScenarioField& f = field_at(path);
+  auto& s = const_cast<Scenario&>(scenario);  // the accessors only read here
+  switch (f.type) {
+    case FieldType::Number: {
+      std::ostringstream out;
+      out.precision(12);
+      out << f.number(s);
+      return out.str();
+    }
+    case FieldType::Whole:
+      return std::to_string(f.whole(s));
+    case FieldType::Text:
+      return f.text(s);
+    case FieldType::Choice:
+      return f.choices[static_cast<std::size_t>(f.choice_get(s))].value;
+  }
+  return {};
+}
+
+std::vector<std::string> sweepable_paths() {
+  std::vector<std::string> paths;
+  for (const ScenarioField& f : scenario_fields())
+    if (f.sweepable) paths.push_back(f.path);
+  return paths;
+}
+
+}  // namespace compensim

@@ -1,0 +1,191 @@
+// The table of scenario fields (docs/scenario.md): every row reaches its own member, the
+// document and the table agree, and the derived lookups are safe for unknown paths.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "compensim/errors.h"
+#include "compensim/scenario.h"
+#include "compensim/scenario_fields.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+
+namespace {
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+/// Leaf paths of a written scenario, walked with nlohmann directly (not through the table).
+void leaves(const nlohmann::ordered_json& node, const std::string& prefix, std::vector<std::string>& out) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object())
+      leaves(*it, path, out);
+    else
+      out.push_back(path);
+  }
+}
+
+const nlohmann::ordered_json& at_path(const nlohmann::ordered_json& document, const std::string& path) {
+  return document.at(
+      nlohmann::ordered_json::json_pointer("/" + std::regex_replace(path, std::regex("\\."), "/")));
+}
+
+}  // namespace
+
+TEST(ScenarioFields, TheTableListsEveryKeyOfTheDocumentOnce) {
+  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  std::vector<std::string> keys;
+  leaves(document, "", keys);
+  std::set<std::string> table;
+  for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(table.insert(f.path).second) << f.path;
+  std::set<std::string> written(keys.begin(), keys.end());
+  written.erase("schema");  // a constant, not a field
+  EXPECT_EQ(table, written);
+}
+
+TEST(ScenarioFields, EveryNumericRowReachesItsOwnMember) {
+  // Give each numeric field a different value through its row; the written document must show
+  // each value at that row's path, so no two rows share a member and none writes elsewhere.
+  Scenario s;
+  double value = 1000;
+  std::vector<std::pair<std::string, double>> given;
+  for (const ScenarioField& f : scenario_fields()) {
+    if (f.type == FieldType::Number) f.number(s) = value;
+    if (f.type == FieldType::Whole) f.whole(s) = static_cast<std::uint64_t>(value);
+    if (f.numeric()) given.emplace_back(f.path, value);
+    value += 1;
+  }
+  const auto document = nlohmann::ordered_json::parse(to_json_text(s));
+  for (const auto& [path, v] : given) {
+    EXPECT_DOUBLE_EQ(at_path(document, path).get<double>(), v) << path;
+    EXPECT_DOUBLE_EQ(number_at(s, path), v) << path;
+  }
+  // Spot checks against the struct, named by hand.
+  EXPECT_EQ(find_field("plan.stage1.alpha_step_deg")->number(s), s.plan.stage1.alpha_step_deg);
+  EXPECT_EQ(&find_field("plan.motion.roll_period_s")->number(s), &s.plan.motion.roll_period_s);
+  EXPECT_EQ(&find_field("truth.a_m")->number(s), &s.truth.a_m);
+  EXPECT_EQ(&find_field("seed")->whole(s), &s.seed);
+  EXPECT_EQ(&find_field("name")->text(s), &s.name);
+}
+
+TEST(ScenarioFields, ChoicesMapToTheirEnumsBothWays) {
+  Scenario s;
+  const ScenarioField& object = *find_field("object");
+  object.choice_set(s, 1);
+  EXPECT_EQ(s.object, ObjectKind::Large);
+  EXPECT_STREQ(object.choices[static_cast<std::size_t>(object.choice_get(s))].value, to_string(s.object));
+  const ScenarioField& profile = *find_field("plan.motion.profile");
+  s.plan.motion.profile = MotionProfile::Roll;
+  EXPECT_STREQ(profile.choices[static_cast<std::size_t>(profile.choice_get(s))].value, "roll");
+  const ScenarioField& distribution = *find_field("errors.distribution");
+  distribution.choice_set(s, 1);
+  EXPECT_EQ(s.errors.distribution, ErrorDistribution::Gaussian);
+}
+
+TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
+  // The schema spells each unit in its key (METHOD.md §6): _uT, _deg, _deg_s, _rad, _s.
+  const auto ends = [](const std::string& path, const std::string& suffix) {
+    return path.size() > suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (const ScenarioField& f : scenario_fields()) {
+    const std::string path = f.path, unit = f.unit;
+    SCOPED_TRACE(path);
+    if (ends(path, "_deg_s"))
+      EXPECT_EQ(unit, "°/s");
+    else if (ends(path, "_deg"))
+      EXPECT_EQ(unit, "°");
+    else if (ends(path, "_uT"))
+      EXPECT_EQ(unit, "µT");
+    else if (ends(path, "_rad"))
+      EXPECT_EQ(unit, "rad");
+    else if (ends(path, "_s"))
+      EXPECT_EQ(unit, "s");
+    else if (ends(path, "_ratio"))
+      EXPECT_EQ(unit, "×");
+    else
+      EXPECT_EQ(unit, "");
+    if (f.type == FieldType::Number) {
+      EXPECT_TRUE(f.label.text && *f.label.text);
+    }
+  }
+}
+
+TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
+  // Each rule, checked on every row that carries it, against the values METHOD.md §6 refuses.
+  const Scenario base = fixtures::preset("large-object-paper");
+  for (const ScenarioField& f : scenario_fields()) {
+    if (f.type != FieldType::Number) continue;
+    const std::string path = f.path;
+    SCOPED_TRACE(path);
+    const std::string prefix = path + ": ";
+    EXPECT_EQ(message_of([&] { with_override(base, path, "1e999"); }),
+              prefix + "must be a finite number, got 1e999");
+    if (f.rule == FieldRule::Positive || f.rule == FieldRule::Rate || f.rule == FieldRule::GridStep) {
+      EXPECT_EQ(message_of([&] { with_number(base, path, 0); }), prefix + "must be > 0, got 0");
+      EXPECT_EQ(message_of([&] { with_number(base, path, 1e-320); }).rfind(prefix + "must be >= ", 0), 0u);
+    }
+    if (f.rule == FieldRule::NonNegative) {
+      EXPECT_EQ(message_of([&] { with_number(base, path, -1); }), prefix + "must be >= 0, got -1");
+      EXPECT_NO_THROW(with_number(base, path, 0));
+    }
+  }
+}
+
+TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {
+  Scenario s = fixtures::preset("large-object-paper");
+  s.truth.P_m_uT = -1.25;
+  s.seed = 123456789012345ull;
+  EXPECT_EQ(text_at(s, "truth.P_m_uT"), "-1.25");
+  EXPECT_EQ(text_at(s, "plan.stage3.j_step_deg"), "0.2");
+  EXPECT_EQ(text_at(s, "seed"), "123456789012345");
+  EXPECT_EQ(text_at(s, "object"), "large");
+  EXPECT_EQ(text_at(s, "name"), "large-object-paper");
+  EXPECT_EQ(text_at(s, "schema"), kScenarioSchema);
+  EXPECT_EQ(message_of([&] { text_at(s, "plan.stage9.alpha_step_deg"); }), "plan.stage9: unknown key");
+  EXPECT_EQ(message_of([&] { text_at(s, "truth.H_uT.x"); }), "truth.H_uT.x: unknown key");
+  EXPECT_EQ(message_of([&] { text_at(s, "plan.stage1"); }), "plan.stage1: is not a field");
+  EXPECT_EQ(message_of([&] { text_at(s, ""); }), ": unknown key");
+}
+
+TEST(ScenarioFields, NumericAndSweepablePathsComeFromTheTable) {
+  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  std::vector<std::string> keys, numbers;
+  leaves(document, "", keys);
+  for (const auto& k : keys)
+    if (at_path(document, k).is_number()) numbers.push_back(k);
+  EXPECT_EQ(numeric_paths(), numbers);
+  // The GUI sweeps the model and the plan, not the run settings (trials, seed).
+  std::vector<std::string> sweepable;
+  for (const auto& k : numbers)
+    if (k != "trials" && k != "seed") sweepable.push_back(k);
+  EXPECT_EQ(sweepable_paths(), sweepable);
+}
+
+TEST(ScenarioFields, WithNumberMatchesAnOverrideWrittenAsText) {
+  const Scenario base = fixtures::preset("large-object-paper");
+  for (const std::string& path : numeric_paths()) {
+    SCOPED_TRACE(path);
+    const double value = number_at(base, path) + 1;
+    std::ostringstream text;
+    text.precision(17);
+    text << value;
+    EXPECT_EQ(to_json_text(with_number(base, path, value)),
+              to_json_text(with_override(base, path, text.str())));
+  }
+  EXPECT_EQ(message_of([&] { with_number(base, "plan", 1); }), "plan: is not a numeric field");
+  EXPECT_EQ(message_of([&] { with_number(base, "schema", 1); }), "schema: is not a numeric field");
+  EXPECT_EQ(message_of([&] { with_number(base, "plan.stage9.x", 1); }), "plan.stage9: unknown key");
+}
