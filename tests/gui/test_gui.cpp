@@ -19,6 +19,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
@@ -38,8 +39,10 @@
 #include "column_scroll_area.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "compensim/scenario_fields.h"
 #include "error_plot.h"
 #include "event_loop_probe.h"
+#include "field_editors.h"
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
 #include "main_window.h"
@@ -52,6 +55,7 @@
 #include "run_controller.h"
 #include "run_panels.h"
 #include "scenario_model.h"
+#include "scenario_panels.h"
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -465,6 +469,75 @@ TEST(Gui, LanguageSwitchChangesVisibleLabels) {
   EXPECT_EQ(w.tabs()->tabText(2), QStringLiteral("Таблица результатов"));
   switch_to("en");
   EXPECT_EQ(w.runBar()->runButton()->text(), QStringLiteral("Run"));
+}
+
+TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  // The rows of each panel, titled by its English source text, as the panels listed them by hand.
+  const std::map<std::string, std::vector<std::string>> rows = {
+      {"Object",
+       {"object", "plan.motion.profile", "plan.motion.object_rate_deg_s",
+        "plan.motion.dfm_to_object_rate_ratio", "plan.motion.roll_amplitude_deg",
+        "plan.motion.roll_period_s"}},
+      {"Truth",
+       {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
+        "reference_field_uT"}},
+      {"Instrument errors",
+       {"errors.distribution", "errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"}},
+      {"Plan, stage 1: DFM turns, no source",
+       {"plan.stage1.alpha_from_deg", "plan.stage1.alpha_to_deg", "plan.stage1.alpha_step_deg",
+        "plan.stage1.object_angle_deg"}},
+      {"Plan, stage 2: source off and on",
+       {"plan.stage2.alpha_from_deg", "plan.stage2.alpha_to_deg", "plan.stage2.alpha_step_deg"}},
+      {"Plan, stage 3: carrier turns, DFM parked",
+       {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg",
+        "plan.stage3.dfm_park_deg"}},
+  };
+  std::size_t panels = 0;
+  for (auto* panel : w.findChildren<widgets::ScenarioPanel*>()) {
+    const auto expected = rows.find(panel->title().toStdString());
+    if (expected == rows.end()) continue;  // the Monte Carlo panel holds the run settings
+    ++panels;
+    auto* form = qobject_cast<QFormLayout*>(panel->layout());
+    ASSERT_TRUE(form);
+    std::vector<std::string> shown;
+    for (int row = 0; row < form->rowCount(); ++row) {
+      QWidget* editor = form->itemAt(row, QFormLayout::FieldRole)->widget();
+      auto* label = qobject_cast<QLabel*>(form->itemAt(row, QFormLayout::LabelRole)->widget());
+      ASSERT_TRUE(editor && label);
+      std::string path;
+      if (auto* number = qobject_cast<widgets::NumberEditor*>(editor)) {
+        path = number->path();
+        // The value shown is the scenario's own, as text.
+        EXPECT_EQ(number->lineEdit()->text().toStdString(), text_at(w.model()->scenario(), path));
+      } else if (auto* choice = qobject_cast<widgets::ChoiceEditor*>(editor)) {
+        path = choice->comboBox()->objectName().toStdString();
+      }
+      shown.push_back(path);
+      const ScenarioField* field = find_field(path);
+      ASSERT_TRUE(field) << path;
+      EXPECT_EQ(label->text(), QString::fromUtf8(field->label.text)) << path;
+    }
+    EXPECT_EQ(shown, expected->second) << panel->title().toStdString();
+  }
+  EXPECT_EQ(panels, rows.size());
+  // METHOD.md §5: the large-object plan's stage-3 step and rate ratio, as the user reads them.
+  EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.stage3.j_step_deg"))->text(), QStringLiteral("0.2"));
+  EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.motion.dfm_to_object_rate_ratio"))->text(),
+            QStringLiteral("100"));
+}
+
+TEST(Gui, SweepListOffersEveryNumberButTheRunSettings) {
+  MainWindow w;
+  auto* list = w.findChild<QComboBox*>(QStringLiteral("sweep-param"));
+  ASSERT_TRUE(list);
+  std::vector<std::string> offered;
+  for (int i = 0; i < list->count(); ++i) offered.push_back(list->itemData(i).toString().toStdString());
+  std::vector<std::string> expected;
+  for (const std::string& path : numeric_paths())
+    if (path != "trials" && path != "seed") expected.push_back(path);
+  EXPECT_EQ(offered, expected);
 }
 
 COMPENSIM_GUI_TEST_MAIN

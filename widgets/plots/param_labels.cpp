@@ -2,12 +2,10 @@
 
 #include <QCoreApplication>
 
+#include "compensim/scenario_fields.h"
+
 namespace compensim::widgets {
 namespace {
-
-QString translated(const char* text) {
-  return QCoreApplication::translate("compensim::FieldLabels", text);
-}
 
 QString unitFromSuffix(const std::string& path) {
   const auto ends = [&](const char* suffix) {
@@ -25,46 +23,11 @@ QString unitFromSuffix(const std::string& path) {
 }  // namespace
 
 FieldLabel fieldLabel(const std::string& path) {
-  struct Known {
-    const char* path;
-    const char* name;
-  };
-  static const Known known[] = {
-      {"truth.H_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field H")},
-      {"truth.Z_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field Z")},
-      {"truth.a", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier Poisson parameter a")},
-      {"truth.P_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier hard iron P")},
-      {"truth.a_m", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM Poisson parameter aₘ")},
-      {"truth.P_m_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM hard iron Pₘ")},
-      {"reference_field_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Reference field Xₛ")},
-      {"errors.magnetometer_uT", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer error ΔT")},
-      {"errors.dfm_angle_rad", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM angle error ΔA")},
-      {"errors.gyro_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon error ΔG")},
-      {"plan.stage1.alpha_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α from")},
-      {"plan.stage1.alpha_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α to")},
-      {"plan.stage1.alpha_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α step")},
-      {"plan.stage1.object_angle_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier angle j")},
-      {"plan.stage2.alpha_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α from")},
-      {"plan.stage2.alpha_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α to")},
-      {"plan.stage2.alpha_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-2 α step")},
-      {"plan.stage3.j_from_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j from")},
-      {"plan.stage3.j_to_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j to")},
-      {"plan.stage3.j_step_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-3 j step")},
-      {"plan.stage3.dfm_park_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM park angle")},
-      {"plan.motion.object_rate_deg_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier rate ω")},
-      {"plan.motion.dfm_to_object_rate_ratio",
-       QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM-to-carrier rate ratio")},
-      {"plan.motion.roll_amplitude_deg", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll amplitude")},
-      {"plan.motion.roll_period_s", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll period")},
-      {"trials", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials")},
-      {"seed", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Seed")},
-  };
-  QString unit = unitFromSuffix(path);
-  if (path == "errors.dfm_angle_rad") unit = QStringLiteral("rad");
-  if (path == "plan.motion.dfm_to_object_rate_ratio") unit = QStringLiteral("×");
-  for (const Known& k : known)
-    if (path == k.path) return {translated(k.name), unit};
-  return {QString::fromStdString(path), unit};
+  // The table of scenario fields holds each label and unit (docs/scenario.md).
+  if (const ScenarioField* field = find_field(path); field && field->label.text)
+    return {QCoreApplication::translate(field->label.context, field->label.text),
+            QString::fromUtf8(field->unit)};
+  return {QString::fromStdString(path), unitFromSuffix(path)};
 }
 
 QString quantityLabel(const std::string& q) {

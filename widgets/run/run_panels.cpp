@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "compensim/errors.h"
+#include "compensim/scenario_fields.h"
 #include "param_labels.h"
 
 namespace compensim::widgets {
@@ -91,8 +92,7 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   column->addLayout(row);
   summary_->setStyleSheet(QStringLiteral("color: #555555; font-size: 90%;"));
   column->addWidget(summary_);
-  for (const std::string& path : numeric_paths())
-    if (path != "seed" && path != "trials") field_->addItem(QString(), QString::fromStdString(path));
+  for (const std::string& path : sweepable_paths()) field_->addItem(QString(), QString::fromStdString(path));
   retranslate();
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);

@@ -2,7 +2,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/nominal_plan.h"
-#include "compensim/result_io.h"
+#include "compensim/scenario_fields.h"
 
 namespace compensim::widgets {
 
@@ -35,17 +35,11 @@ void ScenarioModel::setField(const std::string& path, const QString& text) {
 
 QString ScenarioModel::fieldText(const std::string& path) const {
   if (auto it = errors_.find(path); it != errors_.end()) return it->second.first;
-  const auto document = scenario_document(scenario_);
-  const nlohmann::ordered_json* node = &document;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t dot = std::min(path.find('.', start), path.size());
-    node = &(*node)[path.substr(start, dot - start)];
-    start = dot + 1;
+  try {
+    return QString::fromStdString(text_at(scenario_, path));
+  } catch (const InputError&) {
+    return {};  // the editors' paths come from the table of fields, so this is a programming slip
   }
-  if (node->is_string()) return QString::fromStdString(node->get<std::string>());
-  if (node->is_number_float()) return QString::number(node->get<double>(), 'g', 12);
-  return QString::fromStdString(node->dump());
 }
 
 QString ScenarioModel::fieldError(const std::string& path) const {

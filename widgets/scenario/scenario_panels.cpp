@@ -1,5 +1,7 @@
 #include "scenario_panels.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QEvent>
@@ -7,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 
+#include "compensim/scenario_fields.h"
 #include "field_editors.h"
 #include "param_labels.h"
 
@@ -67,57 +70,52 @@ void ScenarioPanel::changeEvent(QEvent* event) {
   QGroupBox::changeEvent(event);
 }
 
+void ScenarioPanel::addFields(std::initializer_list<FieldGroup> groups) {
+  for (const ScenarioField& field : scenario_fields()) {
+    if (std::find(groups.begin(), groups.end(), field.group) == groups.end()) continue;
+    if (field.type == FieldType::Choice) {
+      std::vector<std::pair<std::string, const char*>> options;
+      for (const FieldChoice& c : field.choices) options.emplace_back(c.value, c.label.text);
+      addChoice(field.path, field.label.text, std::move(options));
+    } else {
+      addNumber(field.path);
+    }
+  }
+}
+
+// Each panel shows the table's fields of its groups, in table order (docs/scenario.md).
 ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Object"), parent);
-  panel->addChoice(
-      "object", QT_TRANSLATE_NOOP("compensim::Panels", "Carrier"),
-      {{"small", QT_TRANSLATE_NOOP("compensim::Choices", "small object (UAV), still carrier")},
-       {"large", QT_TRANSLATE_NOOP("compensim::Choices", "large object (ship), moving carrier")}});
-  panel->addChoice("plan.motion.profile", QT_TRANSLATE_NOOP("compensim::Panels", "Motion profile"),
-                   {{"ramp", QT_TRANSLATE_NOOP("compensim::Choices", "ramp: j = j0 + ωt")},
-                    {"roll", QT_TRANSLATE_NOOP("compensim::Choices", "roll: j = j0 + A sin(2πt/T)")}});
-  const std::vector<std::string> motion = {"plan.motion.profile", "plan.motion.object_rate_deg_s",
-                                           "plan.motion.dfm_to_object_rate_ratio",
-                                           "plan.motion.roll_amplitude_deg", "plan.motion.roll_period_s"};
-  for (std::size_t i = 1; i < motion.size(); ++i) panel->addNumber(motion[i]);
+  panel->addFields({FieldGroup::Object, FieldGroup::Motion});
+  std::vector<std::string> motion;
+  for (const ScenarioField& field : scenario_fields())
+    if (field.group == FieldGroup::Motion) motion.push_back(field.path);
   panel->setRowsVisibleWhen(motion, [](const Scenario& s) { return s.object == ObjectKind::Large; });
   return panel;
 }
 
 ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Truth"), parent);
-  for (const char* path : {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
-                           "reference_field_uT"})
-    panel->addNumber(path);
+  panel->addFields({FieldGroup::Truth});
   return panel;
 }
 
 ScenarioPanel* makeErrorsPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Instrument errors"), parent);
-  panel->addChoice("errors.distribution", QT_TRANSLATE_NOOP("compensim::Panels", "Distribution"),
-                   {{"uniform", QT_TRANSLATE_NOOP("compensim::Choices", "uniform (value = ± half-width)")},
-                    {"gaussian", QT_TRANSLATE_NOOP("compensim::Choices", "gaussian (value = σ)")}});
-  for (const char* path : {"errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"})
-    panel->addNumber(path);
+  panel->addFields({FieldGroup::Errors});
   return panel;
 }
 
 std::vector<ScenarioPanel*> makePlanPanels(ScenarioModel* model, QWidget* parent) {
   auto* stage1 = new ScenarioPanel(
       model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 1: DFM turns, no source"), parent);
-  for (const char* path : {"plan.stage1.alpha_from_deg", "plan.stage1.alpha_to_deg",
-                           "plan.stage1.alpha_step_deg", "plan.stage1.object_angle_deg"})
-    stage1->addNumber(path);
+  stage1->addFields({FieldGroup::Stage1});
   auto* stage2 = new ScenarioPanel(
       model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 2: source off and on"), parent);
-  for (const char* path :
-       {"plan.stage2.alpha_from_deg", "plan.stage2.alpha_to_deg", "plan.stage2.alpha_step_deg"})
-    stage2->addNumber(path);
+  stage2->addFields({FieldGroup::Stage2});
   auto* stage3 = new ScenarioPanel(
       model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 3: carrier turns, DFM parked"), parent);
-  for (const char* path : {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg",
-                           "plan.stage3.dfm_park_deg"})
-    stage3->addNumber(path);
+  stage3->addFields({FieldGroup::Stage3});
   return {stage1, stage2, stage3};
 }
 

@@ -1,14 +1,18 @@
-// The scenario's feature panels (issue: Object, Truth, Instrument errors, Plan). Each is a
-// titled form of editors bound to scenario paths; labels and units come from fieldLabel, so
-// they are the same words as in the plots and the report.
+// The scenario's feature panels (Object, Truth, Instrument errors, Plan). Each is a titled form
+// of editors bound to scenario paths, built from the table of scenario fields by group
+// (docs/scenario.md); labels and units come from fieldLabel, so they are the same words as in
+// the plots and the report.
 #pragma once
 
+#include <functional>
+#include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <QGroupBox>
 
+#include "compensim/scenario_fields.h"
 #include "scenario_model.h"
 
 class QFormLayout;
@@ -24,6 +28,8 @@ class ScenarioPanel : public QGroupBox {
   ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent = nullptr);
 
   void addNumber(const std::string& path);
+  /// One editor per field of the table in these groups, in table order: a choice or a number.
+  void addFields(std::initializer_list<FieldGroup> groups);
   void addChoice(const std::string& path, const char* label,
                  std::vector<std::pair<std::string, const char*>> options);
   /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object).
