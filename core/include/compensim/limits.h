@@ -33,6 +33,11 @@ inline constexpr std::size_t kMaxScenarioFileBytes = 4u << 20;
 /// Largest sweep accepted without --allow-large: points × trials × readings per trial, the
 /// count of simulated readings (docs/cli.md, "Sweeps").
 inline constexpr double kMaxSweepReadings = 1e11;
+/// Smallest angular rate accepted, for the carrier (plan.motion.object_rate_deg_s) and for the
+/// DFM rate derived from it (× plan.motion.dfm_to_object_rate_ratio): the reading times are
+/// angles divided by these rates (METHOD.md §2), and a slower rate, one turn in about 11.4
+/// years, is a typing error rather than a plan. It also keeps subnormal rates out.
+inline constexpr double kMinRate_deg_s = 1e-6;
 
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
