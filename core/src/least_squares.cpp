@@ -6,8 +6,38 @@
 namespace compensim {
 
 Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design) {
+  const Eigen::Index rows = design.rows(), cols = design.cols();
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
-  return qr.solve(Eigen::MatrixXd::Identity(design.rows(), design.rows()));
+  const Eigen::Index rank = qr.nonzeroPivots();
+  Eigen::MatrixXd pinv = Eigen::MatrixXd::Zero(cols, rows);
+  if (rank == 0) return pinv;
+  // A P = Q R, so A⁺ = P R₁⁻¹ Q₁ᵀ with Q₁ the first `rank` columns of Q (thin Q) and R₁ the
+  // leading triangle. Q₁ comes from applying the reflectors to an m × rank identity: storage and
+  // work are m·k, where solving against an m × m identity cost m² (METHOD.md §3: QR, never AᵀA).
+  Eigen::MatrixXd thin_q = Eigen::MatrixXd::Identity(rows, rank);
+  thin_q.applyOnTheLeft(qr.householderQ().setLength(rank));
+  const Eigen::MatrixXd solved =
+      qr.matrixQR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solve(thin_q.transpose());
+  // Row r of the unknowns in pivoted order is unknown P(r); unknowns beyond the rank stay 0, as
+  // ColPivHouseholderQR::solve leaves them.
+  for (Eigen::Index r = 0; r < rank; ++r) pinv.row(qr.colsPermutation().indices()(r)) = solved.row(r);
+  return pinv;
+}
+
+Eigen::MatrixXd times_forward_difference(const Eigen::MatrixXd& on_differences) {
+  const Eigen::Index differences = on_differences.cols();
+  Eigen::MatrixXd on_outputs(on_differences.rows(), differences + 1);
+  // (G D)_{:,j} = G_{:,j−1} − G_{:,j}: D has −1 on its diagonal and +1 above it, so each column
+  // of the product has at most two terms and the product costs k·m instead of k·m².
+  for (Eigen::Index j = 0; j <= differences; ++j) {
+    if (j == 0)
+      on_outputs.col(j) = -on_differences.col(j);
+    else if (j == differences)
+      on_outputs.col(j) = on_differences.col(j - 1);
+    else
+      on_outputs.col(j) = on_differences.col(j - 1) - on_differences.col(j);
+  }
+  return on_outputs;
 }
 
 std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std::string>& column_names) {

@@ -16,7 +16,12 @@ inline constexpr double kDegenerateSingularRatio = 1e-9;
 /// The least-squares solution operator of a full-column-rank design A (m × k): the k × m
 /// matrix A⁺ with x = A⁺ b minimising |A x − b|. Computed once by column-pivoting Householder
 /// QR (never by forming AᵀA), so that every trial's solve is one matrix–vector product.
+/// Time and memory are linear in m: a thin Q and a triangular solve, no m × m intermediate.
 Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design);
+
+/// G·D for G (k × (m−1)) and the forward difference D ((m−1) × m, (D T)_i = T_{i+1} − T_i):
+/// an operator on consecutive differences turned into one on the m outputs, without forming D.
+Eigen::MatrixXd times_forward_difference(const Eigen::MatrixXd& on_differences);
 
 /// Why a design is unusable, or an empty string when it has full column rank.
 /// `column_names` label A's columns in the message.

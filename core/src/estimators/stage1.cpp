@@ -45,15 +45,12 @@ Eigen::MatrixXd difference_design(const NominalPlan& plan) {
   return A;
 }
 
-/// D with (D T)_i = T_{i+1} − T_i, so that an operator on differences becomes one on outputs.
-Eigen::MatrixXd difference_matrix(std::size_t outputs) {
-  Eigen::MatrixXd D =
-      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(outputs - 1), static_cast<Eigen::Index>(outputs));
-  for (Eigen::Index i = 0; i + 1 < static_cast<Eigen::Index>(outputs); ++i) {
-    D(i, i) = -1.0;
-    D(i, i + 1) = 1.0;
-  }
-  return D;
+/// Column j of D, (D T)_i = T_{i+1} − T_i, as a dense vector of the m − 1 differences.
+Eigen::VectorXd difference_column(std::size_t outputs, Eigen::Index j) {
+  Eigen::VectorXd column = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(outputs - 1));
+  if (j < column.size()) column(j) = -1.0;
+  if (j > 0) column(j - 1) = 1.0;
+  return column;
 }
 
 void require_full_rank(const Eigen::MatrixXd& design, const std::vector<std::string>& names,
@@ -79,7 +76,7 @@ Stage1Operator paper_stage1(const NominalPlan& plan, const char* estimator) {
   const Eigen::MatrixXd A = difference_design(plan);
   require_full_rank(A, kDifferenceColumns, estimator);
   // X = (AᵀA)⁻¹AᵀB by QR (§3.1), with B = D·T folded into the operator.
-  return least_squares_operator(A) * difference_matrix(plan.stage1().size());
+  return times_forward_difference(least_squares_operator(A));
 }
 
 Stage1Operator paper_pm_stage1(const NominalPlan& plan, const char* estimator) {
@@ -97,10 +94,13 @@ Stage1Operator paper_pm_stage1(const NominalPlan& plan, const char* estimator) {
   Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(n);
   e(at_0) += 0.5;
   e(at_180) -= 0.5;
-  // Then [H1, Z1] = A2⁺ (D T − P_m Δcos α̂) = A2⁺ (D − Δcos α̂ eᵀ) T.
-  const Eigen::MatrixXd reduced = difference_matrix(plan.stage1().size()) - A.col(2) * e;
+  // Then [H1, Z1] = A2⁺ (D T − P_m Δcos α̂) = A2⁺ (D − Δcos α̂ eᵀ) T. D − Δcos α̂ eᵀ equals D
+  // except in the two columns where e is non-zero, so only those two take a full product.
+  const Eigen::MatrixXd pinv = least_squares_operator(A2);
   Stage1Operator G(3, n);
-  G.topRows(2) = least_squares_operator(A2) * reduced;
+  G.topRows(2) = times_forward_difference(pinv);
+  for (const Eigen::Index j : {static_cast<Eigen::Index>(at_0), static_cast<Eigen::Index>(at_180)})
+    G.col(j).head(2) = pinv * (difference_column(plan.stage1().size(), j) - A.col(2) * e(j));
   G.row(2) = e;
   return G;
 }
