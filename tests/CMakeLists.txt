@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(fuzz)
 if(COMPENSIM_BUILD_GUI)
   add_subdirectory(report)
   add_subdirectory(gui)
