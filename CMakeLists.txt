@@ -23,6 +23,23 @@ find_package(NLopt REQUIRED)  # the best-plan search's continuous optimiser (MET
 
 add_compile_options(-Wall -Wextra)
 
+# The sanitizer build (README, "Sanitizers and fuzzing"): ASan + UBSan over everything built, any
+# finding fatal. COMPENSIM_LIBFUZZER (clang only) adds libFuzzer's coverage instrumentation so
+# that tests/fuzz builds fuzzers instead of corpus replayers.
+option(COMPENSIM_SANITIZE "Build with -fsanitize=address,undefined, every finding fatal" OFF)
+option(COMPENSIM_LIBFUZZER "Build tests/fuzz as libFuzzer targets (clang; with COMPENSIM_SANITIZE)" OFF)
+if(COMPENSIM_SANITIZE)
+  set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${sanitize_flags})
+  add_link_options(${sanitize_flags})
+endif()
+if(COMPENSIM_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COMPENSIM_LIBFUZZER needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(COMPENSIM_BUILD_GUI)
   # Debian's VTK 9.1 configuration fails on VTK::mpi unless MPI is found first.
   find_package(MPI REQUIRED COMPONENTS C CXX)
