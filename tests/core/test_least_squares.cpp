@@ -38,16 +38,29 @@ double peak_rss_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-/// small-object-paper with `positions` stage-1 positions one degree apart (0°, 1°, …), so the
-/// grid holds α = 0° and 180° for paper-pm.
-Scenario stage1_with_positions(std::size_t positions) {
+/// small-object-paper with `positions` positions one degree apart (0°, 1°, …) in `stage`'s grid;
+/// for stage 1 the grid then holds α = 0° and 180°, as paper-pm needs.
+Scenario with_positions(int stage, std::size_t positions) {
   Scenario s = fixtures::preset("small-object-paper");
-  s.plan.stage1.alpha_from_deg = 0;
-  s.plan.stage1.alpha_step_deg = 1;
-  s.plan.stage1.alpha_to_deg = static_cast<double>(positions - 1);
+  const double last_deg = static_cast<double>(positions - 1);
+  if (stage == 1) s.plan.stage1 = {0, last_deg, 1, s.plan.stage1.object_angle_deg};
+  if (stage == 2) s.plan.stage2 = {0, last_deg, 1};
+  if (stage == 3) s.plan.stage3 = {0, last_deg, 1, s.plan.stage3.dfm_park_deg};
   s.trials = 64;
   return s;
 }
+
+std::size_t positions_of(const NominalPlan& plan, int stage) {
+  return stage == 1 ? plan.stage1().size() : stage == 2 ? plan.stage2().size() : plan.stage3().size();
+}
+
+const char* step_key(int stage) {
+  return stage == 1   ? "plan.stage1.alpha_step_deg"
+         : stage == 2 ? "plan.stage2.alpha_step_deg"
+                      : "plan.stage3.j_step_deg";
+}
+
+class GridPositionLimit : public ::testing::TestWithParam<int> {};
 
 }  // namespace
 
@@ -74,12 +87,13 @@ TEST(LeastSquaresOperator, ForwardDifferenceEqualsTheDenseProduct) {
   EXPECT_EQ(times_forward_difference(G), G * D);
 }
 
-TEST(GridPositionLimit, AStageOneGridAtTheLimitRunsInLinearMemory) {
-  const Scenario s = stage1_with_positions(kMaxGridPositions);
+TEST_P(GridPositionLimit, AGridAtTheLimitRunsInLinearMemory) {
+  const int stage = GetParam();
+  const Scenario s = with_positions(stage, kMaxGridPositions);
   ASSERT_NO_THROW(validate(s));
-  ASSERT_EQ(NominalPlan(s).stage1().size(), kMaxGridPositions);
-  // The operators are 3 × m and the readings m per trial, so the run needs a few tens of MiB;
-  // an m × m intermediate (80 GB at the limit) cannot fit under this bound.
+  ASSERT_EQ(positions_of(NominalPlan(s), stage), kMaxGridPositions);
+  // The operators are k × m and the readings m per trial, so the run needs some tens of MiB; an
+  // m × m intermediate (80 GB at the limit) cannot fit under this bound.
   RunOptions options;
   options.threads = 2;
   const double before_mib = peak_rss_mib();
@@ -94,13 +108,19 @@ TEST(GridPositionLimit, AStageOneGridAtTheLimitRunsInLinearMemory) {
   }
 }
 
-TEST(GridPositionLimit, AStageOneGridOnePastTheLimitIsRefused) {
-  const Scenario s = stage1_with_positions(kMaxGridPositions + 1);
+TEST_P(GridPositionLimit, AGridOnePastTheLimitIsRefused) {
+  const int stage = GetParam();
+  const Scenario s = with_positions(stage, kMaxGridPositions + 1);
   try {
     validate(s);
-    FAIL() << "a grid of " << kMaxGridPositions + 1 << " positions was accepted";
+    FAIL() << "a stage-" << stage << " grid of " << kMaxGridPositions + 1 << " positions was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("plan.stage1.alpha_step_deg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(step_key(stage)), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(std::to_string(kMaxGridPositions)), std::string::npos) << e.what();
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Stages, GridPositionLimit, ::testing::Values(1, 2, 3),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "Stage" + std::to_string(info.param);
+                         });
