@@ -48,7 +48,7 @@ sanitizer_checks() {
   symbolizer=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
   # qt6.qt_only_half builds the GUI's Qt half in a build of its own: not a sanitizer check.
   (cd "$root/build-asan" &&
-    ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
+    env ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ${symbolizer:+ASAN_SYMBOLIZER_PATH=$symbolizer} \
     ctest --output-on-failure -j "$(nproc)" -E '^qt6[.]')
   echo "sanitizer checks: $((SECONDS - start)) s" >&2
