@@ -6,6 +6,7 @@ add_executable(compensim_core_tests
   test_scenario_fields.cpp
   test_simulator.cpp
   test_estimators.cpp
+  test_least_squares.cpp
   test_statistics.cpp
   test_monte_carlo.cpp
   test_sweep.cpp
