@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+74"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+88"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>большой объект (судно), подвижный носитель</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+66"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
@@ -24,7 +24,7 @@
         <translation>качка: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="-45"/>
         <source>uniform (value = ± half-width)</source>
         <translation>равномерное (значение = ± полуширина)</translation>
     </message>
@@ -37,127 +37,127 @@
 <context>
     <name>compensim::FieldLabels</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+33"/>
+        <location line="-21"/>
         <source>Earth field H</source>
         <translation>МПЗ, составляющая H</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Earth field Z</source>
         <translation>МПЗ, составляющая Z</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона объекта a</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Carrier hard iron P</source>
         <translation>Твёрдое железо объекта P</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM Poisson parameter aₘ</source>
         <translation>Параметр Пуассона ДФМ aₘ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM hard iron Pₘ</source>
         <translation>Твёрдое железо ДФМ Pₘ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Reference field Xₛ</source>
         <translation>Эталонное поле Xₛ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>Magnetometer error ΔT</source>
         <translation>Погрешность магнитометра ΔT</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM angle error ΔA</source>
         <translation>Погрешность угла ДФМ ΔA</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Gyro-horizon error ΔG</source>
         <translation>Погрешность гирогоризонта ΔG</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α from</source>
         <translation>Этап 1: α от</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α to</source>
         <translation>Этап 1: α до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α step</source>
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-48"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+52"/>
         <source>Stage-2 α from</source>
         <translation>Этап 2: α от</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-2 α to</source>
         <translation>Этап 2: α до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-2 α step</source>
         <translation>Этап 2: шаг α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-3 j from</source>
         <translation>Этап 3: j от</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage-3 j to</source>
         <translation>Этап 3: j до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Stage-3 j step</source>
         <translation>Этап 3: шаг j</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM park angle</source>
         <translation>Угол стоянки ДФМ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Carrier rate ω</source>
         <translation>Скорость объекта ω</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>DFM-to-carrier rate ratio</source>
         <translation>Отношение скоростей ДФМ и объекта</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Roll amplitude</source>
         <translation>Амплитуда качки</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Roll period</source>
         <translation>Период качки</translation>
     </message>
@@ -172,7 +172,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+84"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
@@ -228,52 +228,52 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Panels</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+23"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+24"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="-28"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+88"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-83"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+67"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+10"/>
         <source>Truth</source>
         <translation>Истинные значения</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Instrument errors</source>
         <translation>Погрешности измерителей</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-44"/>
         <source>Distribution</source>
         <translation>Распределение</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+7"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, этап 1: ДФМ вращается, без источника</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>Plan, stage 2: source off and on</source>
         <translation>План, этап 2: источник выключен и включён</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>Plan, stage 3: carrier turns, DFM parked</source>
         <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
     </message>
@@ -294,7 +294,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+184"/>
+        <location filename="../app/gui/main_window.cpp" line="+178"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -306,11 +306,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+5"/>
         <location line="+148"/>
+        <location line="+7"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-147"/>
+        <location line="-154"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -416,6 +417,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+43"/>
+        <source>Cannot open %1:
+%2</source>
+        <translation>Не удалось открыть %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не является корректным сценарием:
@@ -423,18 +431,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+12"/>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
     </message>
     <message>
-        <location line="-14"/>
-        <location line="+40"/>
-        <source>Cannot write %1</source>
-        <translation>Не удаётся записать %1</translation>
-    </message>
-    <message>
-        <location line="-24"/>
+        <location line="+2"/>
         <source>Scenario files (*.json)</source>
         <translation>Файлы сценариев (*.json)</translation>
     </message>
@@ -457,11 +459,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="-6"/>
+        <location line="+13"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатов пока нет: нажмите «Запустить» или «Развёртка».</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-9"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
@@ -471,7 +474,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="-162"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -491,12 +494,26 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+223"/>
+        <location line="+224"/>
+        <source>Cannot save the scenario:
+%1</source>
+        <translation>Не удалось сохранить сценарий:
+%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарий сохранён в %1</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+34"/>
+        <source>Cannot export the results:
+%1</source>
+        <translation>Не удалось экспортировать результаты:
+%1</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>Results written to %1</source>
         <translation>Результаты записаны в %1</translation>
     </message>
@@ -504,7 +521,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+82"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+84"/>
         <source>magnetometer ΔT</source>
         <translation>магнитометр ΔT</translation>
     </message>
@@ -643,7 +660,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+74"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+78"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
@@ -1222,7 +1239,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+78"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+72"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>
@@ -1235,7 +1252,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+60"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+61"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>
@@ -1279,7 +1296,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+60"/>
         <source>values v1, v2, …</source>
         <translation>значения v1, v2, …</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+74"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+88"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>великий об&apos;єкт (судно), рухомий носій</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+66"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>лінійний: j = j0 + ωt</translation>
     </message>
@@ -24,7 +24,7 @@
         <translation>хитавиця: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="-45"/>
         <source>uniform (value = ± half-width)</source>
         <translation>рівномірний (значення = ± півширина)</translation>
     </message>
@@ -37,127 +37,127 @@
 <context>
     <name>compensim::FieldLabels</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+33"/>
+        <location line="-21"/>
         <source>Earth field H</source>
         <translation>МПЗ, складова H</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Earth field Z</source>
         <translation>МПЗ, складова Z</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона об&apos;єкта a</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Carrier hard iron P</source>
         <translation>Магнітотверде залізо об&apos;єкта P</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM Poisson parameter aₘ</source>
         <translation>Параметр Пуассона ДФМ aₘ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM hard iron Pₘ</source>
         <translation>Магнітотверде залізо ДФМ Pₘ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Reference field Xₛ</source>
         <translation>Еталонне поле Xₛ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>Magnetometer error ΔT</source>
         <translation>Похибка магнітометра ΔT</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM angle error ΔA</source>
         <translation>Похибка кута ДФМ ΔA</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Gyro-horizon error ΔG</source>
         <translation>Похибка гірогоризонту ΔG</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α from</source>
         <translation>Етап 1: α від</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α to</source>
         <translation>Етап 1: α до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-1 α step</source>
         <translation>Етап 1: крок α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-48"/>
         <source>Carrier angle j</source>
         <translation>Кут об&apos;єкта j</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+52"/>
         <source>Stage-2 α from</source>
         <translation>Етап 2: α від</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-2 α to</source>
         <translation>Етап 2: α до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-2 α step</source>
         <translation>Етап 2: крок α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Stage-3 j from</source>
         <translation>Етап 3: j від</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage-3 j to</source>
         <translation>Етап 3: j до</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Stage-3 j step</source>
         <translation>Етап 3: крок j</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>DFM park angle</source>
         <translation>Кут стоянки ДФМ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Carrier rate ω</source>
         <translation>Швидкість об&apos;єкта ω</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>DFM-to-carrier rate ratio</source>
         <translation>Відношення швидкостей ДФМ і об&apos;єкта</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Roll amplitude</source>
         <translation>Амплітуда хитавиці</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Roll period</source>
         <translation>Період хитавиці</translation>
     </message>
@@ -172,7 +172,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+84"/>
         <source>chained (whole method)</source>
         <translation>ланцюжок (весь метод)</translation>
     </message>
@@ -228,52 +228,52 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Panels</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+23"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+24"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="-28"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+88"/>
         <source>Object</source>
         <translation>Об&apos;єкт</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-83"/>
         <source>Carrier</source>
         <translation>Носій</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+67"/>
         <source>Motion profile</source>
         <translation>Закон руху</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+10"/>
         <source>Truth</source>
         <translation>Істинні значення</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Instrument errors</source>
         <translation>Похибки вимірювачів</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-44"/>
         <source>Distribution</source>
         <translation>Розподіл</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+7"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, етап 1: ДФМ обертається, без джерела</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>Plan, stage 2: source off and on</source>
         <translation>План, етап 2: джерело вимкнене і ввімкнене</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>Plan, stage 3: carrier turns, DFM parked</source>
         <translation>План, етап 3: об&apos;єкт повертається, ДФМ зупинена</translation>
     </message>
@@ -294,7 +294,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+184"/>
+        <location filename="../app/gui/main_window.cpp" line="+178"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -306,11 +306,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+5"/>
         <location line="+148"/>
+        <location line="+7"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-147"/>
+        <location line="-154"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -416,6 +417,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+43"/>
+        <source>Cannot open %1:
+%2</source>
+        <translation>Не вдалося відкрити %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не є коректним сценарієм:
@@ -423,18 +431,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+12"/>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
     </message>
     <message>
-        <location line="-14"/>
-        <location line="+40"/>
-        <source>Cannot write %1</source>
-        <translation>Не вдається записати %1</translation>
-    </message>
-    <message>
-        <location line="-24"/>
+        <location line="+2"/>
         <source>Scenario files (*.json)</source>
         <translation>Файли сценаріїв (*.json)</translation>
     </message>
@@ -457,11 +459,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="-6"/>
+        <location line="+13"/>
         <source>No results yet: press Run or Sweep.</source>
         <translation>Результатів ще немає: натисніть «Запустити» або «Розгортка».</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-9"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
@@ -471,7 +474,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="-162"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -491,12 +494,26 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+223"/>
+        <location line="+224"/>
+        <source>Cannot save the scenario:
+%1</source>
+        <translation>Не вдалося зберегти сценарій:
+%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарій збережено у %1</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+34"/>
+        <source>Cannot export the results:
+%1</source>
+        <translation>Не вдалося експортувати результати:
+%1</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>Results written to %1</source>
         <translation>Результати записано у %1</translation>
     </message>
@@ -504,7 +521,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+82"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+84"/>
         <source>magnetometer ΔT</source>
         <translation>магнітометр ΔT</translation>
     </message>
@@ -643,7 +660,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+74"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+78"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
@@ -1222,7 +1239,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+78"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+72"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>
@@ -1235,7 +1252,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+60"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+61"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Зберегти 3-D вигляд</translation>
@@ -1279,7 +1296,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+60"/>
         <source>values v1, v2, …</source>
         <translation>значення v1, v2, …</translation>
     </message>

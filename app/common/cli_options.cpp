@@ -366,19 +366,6 @@ Scenario resolve_scenario(const CliOptions& o) {
   return scenario;
 }
 
-namespace {
-
-std::string limit_value_text(double value) {
-  char text[32];
-  if (value == std::floor(value) && std::fabs(value) < 9.2e18)
-    std::snprintf(text, sizeof text, "%lld", static_cast<long long>(value));
-  else
-    std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
-
 std::string usage() {
   std::string text = R"(usage:
   compensim-cli presets                       list built-in presets, one line each

@@ -1,6 +1,18 @@
 #include "compensim/limits.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace compensim {
+
+std::string limit_value_text(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::fabs(value) < 9.2e18)
+    std::snprintf(text, sizeof text, "%lld", static_cast<long long>(value));
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 const std::vector<LimitInfo>& limit_table() {
   static const std::vector<LimitInfo> table = {

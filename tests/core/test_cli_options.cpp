@@ -192,8 +192,7 @@ TEST(CliLimits, DocsAndHelpListEveryLimitWithItsValue) {
   const std::string help = usage();
   ASSERT_FALSE(limit_table().empty());
   for (const LimitInfo& limit : limit_table()) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.0f", limit.value);
+    const std::string value = limit_value_text(limit.value);
     // The docs' table row: "| name | value | unit | where |".
     const std::string row = std::string("| ") + limit.name + " | " + value + " |";
     EXPECT_NE(docs.find(row), std::string::npos) << "docs/limits.md lacks the row " << row;

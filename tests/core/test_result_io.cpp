@@ -49,7 +49,10 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
     EXPECT_DOUBLE_EQ(joint["efficiency"].get<double>(),
                      bound[q]["rel_pct"].get<double>() / joint["rel_rms_pct"].get<double>());
   }
-  EXPECT_TRUE(doc["estimators"]["joint"]["isolated"].is_null());
+  // No isolated views for joint: the key is absent or null (contains(), since const operator[]
+  // on a missing key is undefined behaviour in nlohmann::json).
+  const auto& joint_doc = doc["estimators"]["joint"];
+  EXPECT_TRUE(!joint_doc.contains("isolated") || joint_doc["isolated"].is_null());
   EXPECT_EQ(doc["estimators"]["joint"]["unconverged_trials"], 0);
 }
 

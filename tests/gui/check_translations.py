@@ -10,7 +10,8 @@ FORMS = {'uk': 3, 'ru': 3, 'en': 2}
 
 def main():
     lupdate, root = sys.argv[1], pathlib.Path(sys.argv[2])
-    sources = [str(root / 'widgets'), str(root / 'app' / 'gui')]
+    # The same sources as the compensim_lupdate target (app/gui/CMakeLists.txt).
+    sources = [str(root / 'widgets'), str(root / 'app' / 'gui'), str(root / 'core' / 'src' / 'scenario_fields.cpp')]
     problems = []
     with tempfile.TemporaryDirectory() as tmp:
         for lang, forms in FORMS.items():
@@ -19,6 +20,14 @@ def main():
             extra = ['-pluralonly'] if lang == 'en' else []
             subprocess.run([lupdate, '-no-obsolete', '-locations', 'none', *extra, *sources, '-ts', str(copy)],
                            check=True, stdout=subprocess.DEVNULL)
+            committed = {(c.findtext('name'), m.findtext('source'))
+                         for c in ET.parse(root / 'translations' / copy.name).getroot().iter('context')
+                         for m in c.iter('message')}
+            refreshed = {(c.findtext('name'), m.findtext('source'))
+                         for c in ET.parse(copy).getroot().iter('context') for m in c.iter('message')}
+            for context, source in sorted(committed - refreshed, key=str):
+                problems.append(f'{lang}: in the .ts but no longer in the sources (run compensim_lupdate): '
+                                f'{context}: {source!r}')
             messages = list(ET.parse(copy).getroot().iter('message'))
             if lang != 'en' and not messages:
                 problems.append(f'{lang}: no messages at all')

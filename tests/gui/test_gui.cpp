@@ -554,6 +554,8 @@ TEST(Gui, AboutNamesTheVersionAndTheGuideFollowsTheLanguage) {
   ASSERT_NE(text, nullptr);
   EXPECT_TRUE(text->toPlainText().contains(QStringLiteral("A first study")));
   text->window()->close();
+}
+
 TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
   MainWindow w;
   w.loadPreset(QStringLiteral("large-object-paper"));

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace compensim {
@@ -46,6 +47,9 @@ struct LimitInfo {
   const char* unit;   ///< unit of `value`, "" for a count
   const char* where;  ///< the input it applies to, e.g. "plan.stageN, --range"
 };
+
+/// A limit's value as docs/limits.md and --help write it: whole numbers in full, others in %g.
+std::string limit_value_text(double value);
 
 /// The table of limits, in the order docs/limits.md lists them.
 const std::vector<LimitInfo>& limit_table();
