@@ -1,6 +1,7 @@
 #include "output.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -151,9 +152,16 @@ SweepTable::SweepTable(std::ostream& out, const Scenario& base, const SweepSpec&
       << (spec.second ? " x " + spec.second->path : std::string()) << ", " << base.trials
       << " trials per point, seed " << base.seed
       << "\nrelative RMS error, % (chained); bound = the accuracy limit of any unbiased estimator\n";
-  const auto column_name = [](const std::string& path) { return path.substr(path.rfind('.') + 1) + " "; };
-  out << std::left << std::setw(12) << column_name(spec.first.path);
-  if (spec.second) out << std::setw(12) << column_name(spec.second->path);
+  const auto column_name = [](const std::string& path) { return path.substr(path.rfind('.') + 1); };
+  const auto width_for = [](const std::string& name) {
+    return std::max(12, static_cast<int>(name.size()) + 1);
+  };
+  first_width_ = width_for(column_name(spec.first.path));
+  out << std::left << std::setw(first_width_) << column_name(spec.first.path);
+  if (spec.second) {
+    second_width_ = width_for(column_name(spec.second->path));
+    out << std::setw(second_width_) << column_name(spec.second->path);
+  }
   out << std::setw(10) << "estimator" << std::right;
   for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"}) out << std::setw(11) << q;
   out << "\n";
@@ -164,8 +172,8 @@ void SweepTable::add(const SweepPoint& p) {
   std::ostream& out = out_;
   ++points_;
   const auto lead = [&] {
-    out << std::left << std::setprecision(6) << std::setw(12) << p.value;
-    if (p.value2) out << std::setw(12) << *p.value2;
+    out << std::left << std::setprecision(6) << std::setw(first_width_) << p.value;
+    if (p.value2) out << std::setw(second_width_) << *p.value2;
   };
   if (!p.degenerate.empty()) {
     lead();

@@ -116,9 +116,9 @@ std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
   return out;
 }
 
-/// The paper's plan studies (issue: "error vs stage-1 α step, stage-2 α step, stage-3 j step,
-/// and for a large object vs the DFM-to-carrier rate ratio"), each over values that span the
-/// paper's choice, plus the stage-1 step × ΔG surface.
+/// The paper's plan studies (error against the stage-1 α step, the stage-2 α step, the stage-3
+/// j step, and for a large object against the DFM-to-carrier rate ratio), each over values
+/// that span the paper's choice, plus the stage-1 step × ΔG surface.
 std::vector<SweepStudy> default_sweeps(const Scenario& s) {
   std::vector<SweepStudy> sweeps = {
       {"stage1-alpha-step",

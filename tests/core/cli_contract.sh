@@ -127,4 +127,19 @@ assert "run_rel_rms_pct" in large["estimators"]["paper"]["H"]["by_source"]["gyro
 assert "large-object-paper: error budget, 1000 trials per source" in text and "motion has no bound term" in text
 PY
 then echo "ok   budget-json"; else echo "FAIL budget-json"; failures=$((failures + 1)); fi
+# The sweep's text table: two long parameter names stay apart, and each value starts under its
+# name (docs/cli.md, "Results").
+"$cli" sweep ideal --param plan.stage1.alpha_step_deg --values 30,60 --param2 errors.gyro_deg --values2 0.1,0.2 \
+  --trials 50 --quiet >"$work/sweep-table.txt" 2>&1
+if python3 - "$work/sweep-table.txt" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+header = next(l for l in lines if l.startswith("alpha_step_deg"))
+row = next(l for l in lines if l.startswith("30 "))
+assert header.split()[:3] == ["alpha_step_deg", "gyro_deg", "estimator"], header
+second = header.index("gyro_deg")
+assert row[second - 1] == " " and row[second:].startswith("0.1"), (header, row)
+assert row[header.index("estimator"):].startswith("paper"), (header, row)
+PY
+then echo "ok   sweep-table-columns"; else echo "FAIL sweep-table-columns"; failures=$((failures + 1)); fi
 exit $((failures > 0))

@@ -145,7 +145,8 @@ TEST(AccuracyBound, UniformErrorsGiveTheGaussianEquivalentBoundOfSigmaHalfWidthO
   const AccuracyBound g = accuracy_bound(gaussian(uniform));
   for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"})
     EXPECT_NEAR(b.rel_pct(q), g.rel_pct(q) / std::sqrt(3.0), 1e-9 * g.rel_pct(q)) << q;
-  // The figures of the accuracy-limit issue for the uniform preset: H 0.52 %, a 2.9 %, P 0.41 %.
+  // Independent figures for the uniform preset, from a reviewer's own dense computation of the
+  // bound: H 0.52 %, a 2.9 %, P 0.41 %.
   EXPECT_NEAR(b.rel_pct("H"), 0.52, 0.01);
   EXPECT_NEAR(b.rel_pct("a"), 2.9, 0.05);
   EXPECT_NEAR(b.rel_pct("P"), 0.41, 0.01);

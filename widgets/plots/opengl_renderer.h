@@ -1,6 +1,6 @@
 // Which OpenGL the 3-D view gets. Multisampling (4× by default in VTK) is almost free on a GPU
-// but triples the cost of each frame on a CPU rasteriser (measured with llvmpipe under Xvfb:
-// the widget's paint 40 ms with 4× MSAA, 13–16 ms without), so the view turns it off there.
+// but multiplies the cost of each frame on a CPU rasteriser such as llvmpipe, so the view turns
+// it off there.
 #pragma once
 
 #include <QString>

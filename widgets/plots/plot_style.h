@@ -1,5 +1,5 @@
 // One visual language for screen and file: a colour per quantity, a line style and marker
-// per estimator (the issue: "estimators told apart by style").
+// per estimator, so that estimators are told apart by style in colour and in grey.
 #pragma once
 
 #include <string>

@@ -89,8 +89,8 @@ void SurfacePanel::prepareView(const SweepSpec& spec) {
   showHint(false);
   scene_.setFlatGrid(spec, titles(spec));
   view_->grabFramebuffer();  // initialises OpenGL and renders once, synchronously
-  // The window's first composition with an OpenGL widget in it is slow too (≈ 0.2 s with
-  // llvmpipe): the pending layout and paint are handled now and repaint() composes at once, so
+  // The window's first composition with an OpenGL widget in it is slow too under software
+  // OpenGL: the pending layout and paint are handled now and repaint() composes at once, so
   // it happens before the run starts, not in the middle of it.
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   window()->repaint();
@@ -132,8 +132,8 @@ void SurfacePanel::redraw() {
                       ResultView::Chained, q, titles(shown.spec)) == 0)
     scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
   // Render now, compose a moment later: with updates held off, the frame waits for a 0 ms
-  // timer, so the event loop handles input (and anything due) between the two. Each takes
-  // 15–20 ms under software OpenGL; chained they made the longest stall of a 2-D sweep.
+  // timer, so the event loop handles input (and anything due) between the two. Each is costly
+  // under software OpenGL; chained they made the longest stall of a 2-D sweep.
   view_->setUpdatesEnabled(false);
   view_->renderWindow()->Render();
   QTimer::singleShot(0, view_, [view = view_] { view->setUpdatesEnabled(true); });  // schedules the paint

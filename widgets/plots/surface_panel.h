@@ -35,7 +35,7 @@ class SurfacePanel : public QWidget {
   ~SurfacePanel() override;
   bool saveTo(const QString& path);
   /// Creates the VTK view and paints it once now. OpenGL's first initialisation is slow under
-  /// software rendering (≈ 0.5 s with llvmpipe), so the window calls this when a two-parameter
+  /// software rendering, so the window calls this when a two-parameter
   /// sweep is started — before the run, not in the middle of it — drawing the sweep's grid
   /// flat so that the surface's shaders and fonts are ready too. The panel must be visible.
   void prepareView(const SweepSpec& spec);

@@ -151,7 +151,7 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   const auto [y_lo, y_hi] = std::minmax_element(ys.begin(), ys.end());
   // A round, steady z range: round tick and colour-bar labels, and while points stream in the
   // labels change only when a value crosses a step. Relabelling (FreeType text into textures)
-  // costs more than the rest of a render under software OpenGL: 12–20 ms against 5.
+  // costs more than the rest of a render under software OpenGL (docs/gui.md, "Timing").
   const NiceRange z_range = nice_range(z_lo, z_hi);
 
   auto points = vtkSmartPointer<vtkPoints>::New();

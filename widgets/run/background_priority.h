@@ -1,7 +1,7 @@
 // Simulation threads yield to the GUI thread. On a machine without a GPU, OpenGL (the 3-D
 // surface, and Qt composing a window that holds an OpenGL widget) runs on the CPU cores that
-// the Monte Carlo workers keep busy; at equal priority a 20 ms composition then takes 60–100 ms
-// and the window stalls. Workers at a lower priority take all the CPU the GUI leaves idle, so
+// the Monte Carlo workers keep busy; at equal priority a composition then takes several times
+// longer and the window stalls. Workers at a lower priority take all the CPU the GUI leaves idle, so
 // a run is not slower when nobody touches the window.
 #pragma once
 

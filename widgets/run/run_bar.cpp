@@ -6,8 +6,8 @@
 #include <QPushButton>
 #include <QShortcut>
 
-#include "count_text.h"
 #include "compensim/time_left.h"
+#include "count_text.h"
 #include "ui_run_bar.h"
 
 namespace compensim::widgets {
@@ -104,8 +104,8 @@ void RunBar::showPhase() {
   }
   const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
   // QProgressBar::setValue repaints at once, outside the event loop's coalescing, and with an
-  // OpenGL widget in the window every paint recomposes the whole window (10–20 ms with software
-  // OpenGL). Updates held off, the new text and value arrive as one ordinary update.
+  // OpenGL widget in the window every paint recomposes the whole window, which is costly with
+  // software OpenGL. Updates held off, the new text and value arrive as one ordinary update.
   ui_->progress->setUpdatesEnabled(false);
   ui_->progress->setFormat(text);
   ui_->progress->setValue(static_cast<int>(1000 * fraction));

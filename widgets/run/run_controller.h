@@ -1,7 +1,7 @@
 // Runs studies and sweeps on a worker thread, never on the GUI thread, and at a lower priority
 // than it (background_priority.h) so the window stays responsive. Signals arrive on the
 // GUI thread (queued): progress at most every 50 ms, sweep points one by one in order, then the
-// whole result. cancel() stops the engine between chunks of trials (≈ 1–10 ms of work).
+// whole result. cancel() stops the engine between chunks of trials (kChunkTrials each).
 #pragma once
 
 #include <atomic>

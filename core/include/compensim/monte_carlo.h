@@ -93,7 +93,7 @@ struct RunOptions {
   unsigned threads = 0;  ///< worker threads; 0 = all cores. Results never depend on it.
   /// Called after each merged chunk, serialised, from whichever thread merged it: keep it short.
   std::function<void(const Progress&)> on_progress;
-  /// Checked between chunks (a chunk is ~1 ms of work): set it to stop early.
+  /// Checked between chunks (a chunk is kChunkTrials trials): set it to stop early.
   const std::atomic<bool>* cancel = nullptr;
 };
 
