@@ -2,6 +2,7 @@ add_library(compensim_cli_lib STATIC
   budget_output.cpp
   commands.cpp
   optimize_command.cpp
+  output.cpp
 )
 target_include_directories(compensim_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(compensim_cli_lib PUBLIC compensim_app_common)

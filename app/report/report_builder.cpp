@@ -26,11 +26,10 @@
 #include "compensim/result_views.h"
 #include "error_plot.h"
 #include "headless_vtk.h"
-#include "optimize_command.h"
-#include "output.h"
 #include "param_labels.h"
 #include "plot_style.h"
 #include "progress_reporter.h"
+#include "search_options.h"
 #include "surface_scene.h"
 
 namespace compensim::report {
