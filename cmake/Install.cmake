@@ -11,6 +11,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/ DESTINATION ${COMPE
         FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(COMPENSIM_BUILD_GUI)
   install(TARGETS compensim compensim-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -34,10 +35,13 @@ endif()
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME compensim)
 set(CPACK_PACKAGE_VENDOR "compensim")
-set(CPACK_PACKAGE_CONTACT "compensim developers <compensim@localhost>")
+set(CPACK_PACKAGE_CONTACT "compensim developers <maintainers@compensim.invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# CPack writes the summary as the first line itself: the rest is the long description.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "${PROJECT_DESCRIPTION}\n Monte Carlo studies, the accuracy limit, error budgets and best-plan search\n for Blednov's method of finding the Earth's field aboard a ferromagnetic carrier.")
+    "Monte Carlo studies, the accuracy limit, error budgets and best-plan search\n for Blednov's method of finding the Earth's field aboard a ferromagnetic carrier.")
+# Qt's own dialog texts in Ukrainian and Russian (app/gui/translations.cpp).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS qttranslations5-l10n)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -341,17 +341,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>&amp;User guide</source>
-        <translation>&amp;Руководство пользователя</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;About compensim</source>
-        <translation>&amp;О compensim</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+20"/>
         <source>About compensim</source>
         <translation>О compensim</translation>
     </message>
@@ -494,7 +484,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+224"/>
+        <location line="+102"/>
+        <source>&amp;User guide…</source>
+        <translation>&amp;Руководство пользователя…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;About compensim…</source>
+        <translation>&amp;О программе compensim…</translation>
+    </message>
+    <message>
+        <location line="+120"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -629,7 +629,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+2"/>
         <source>Cancel</source>
-        <translation>Отменить</translation>
+        <translation>Остановить</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -789,7 +789,7 @@ limit %4 %</source>
     <message>
         <location line="+1"/>
         <source>Cancel</source>
-        <translation>Отменить</translation>
+        <translation>Остановить</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1186,7 +1186,7 @@ Press Sweep to plot the error against a parameter here.</source>
     <message>
         <location line="+13"/>
         <source>Cancel</source>
-        <translation>Отменить</translation>
+        <translation>Остановить</translation>
     </message>
     <message>
         <location filename="../widgets/run/run_bar.cpp" line="+93"/>
@@ -1197,8 +1197,8 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+3"/>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
+            <numerusform>%1 / %n испытание, осталось %2 с</numerusform>
             <numerusform>%1 / %n испытания, осталось %2 с</numerusform>
-            <numerusform>%1 / %n испытаний, осталось %2 с</numerusform>
             <numerusform>%1 / %n испытаний, осталось %2 с</numerusform>
         </translation>
     </message>
@@ -1206,8 +1206,8 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+3"/>
         <source>%1 / %n trials, done</source>
         <translation>
+            <numerusform>%1 / %n испытание, завершено</numerusform>
             <numerusform>%1 / %n испытания, завершено</numerusform>
-            <numerusform>%1 / %n испытаний, завершено</numerusform>
             <numerusform>%1 / %n испытаний, завершено</numerusform>
         </translation>
     </message>
@@ -1215,8 +1215,8 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+3"/>
         <source>%1 / %n trials, cancelled</source>
         <translation>
+            <numerusform>%1 / %n испытание, отменено</numerusform>
             <numerusform>%1 / %n испытания, отменено</numerusform>
-            <numerusform>%1 / %n испытаний, отменено</numerusform>
             <numerusform>%1 / %n испытаний, отменено</numerusform>
         </translation>
     </message>

@@ -341,17 +341,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Вихід</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>&amp;User guide</source>
-        <translation>&amp;Посібник користувача</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;About compensim</source>
-        <translation>&amp;Про compensim</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+20"/>
         <source>About compensim</source>
         <translation>Про compensim</translation>
     </message>
@@ -494,7 +484,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+224"/>
+        <location line="+102"/>
+        <source>&amp;User guide…</source>
+        <translation>&amp;Посібник користувача…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;About compensim…</source>
+        <translation>&amp;Про compensim…</translation>
+    </message>
+    <message>
+        <location line="+120"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -629,7 +629,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+2"/>
         <source>Cancel</source>
-        <translation>Скасувати</translation>
+        <translation>Зупинити</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -789,7 +789,7 @@ limit %4 %</source>
     <message>
         <location line="+1"/>
         <source>Cancel</source>
-        <translation>Скасувати</translation>
+        <translation>Зупинити</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1186,7 +1186,7 @@ Press Sweep to plot the error against a parameter here.</source>
     <message>
         <location line="+13"/>
         <source>Cancel</source>
-        <translation>Скасувати</translation>
+        <translation>Зупинити</translation>
     </message>
     <message>
         <location filename="../widgets/run/run_bar.cpp" line="+93"/>
@@ -1198,7 +1198,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
             <numerusform>%1 / %n випробування, залишилось %2 с</numerusform>
-            <numerusform>%1 / %n випробувань, залишилось %2 с</numerusform>
+            <numerusform>%1 / %n випробування, залишилось %2 с</numerusform>
             <numerusform>%1 / %n випробувань, залишилось %2 с</numerusform>
         </translation>
     </message>
@@ -1207,7 +1207,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>%1 / %n trials, done</source>
         <translation>
             <numerusform>%1 / %n випробування, завершено</numerusform>
-            <numerusform>%1 / %n випробувань, завершено</numerusform>
+            <numerusform>%1 / %n випробування, завершено</numerusform>
             <numerusform>%1 / %n випробувань, завершено</numerusform>
         </translation>
     </message>
@@ -1216,7 +1216,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <source>%1 / %n trials, cancelled</source>
         <translation>
             <numerusform>%1 / %n випробування, скасовано</numerusform>
-            <numerusform>%1 / %n випробувань, скасовано</numerusform>
+            <numerusform>%1 / %n випробування, скасовано</numerusform>
             <numerusform>%1 / %n випробувань, скасовано</numerusform>
         </translation>
     </message>

@@ -27,7 +27,7 @@ void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const st
                          double rms_pct) {
   if (!bound.valid()) return;
   const double limit = bound.rel_pct(quantity);
-  const double efficiency = limit / rms_pct;
+  const double efficiency = compensim::efficiency(limit, rms_pct);
   out << " " << std::setw(10) << std::setprecision(4) << limit << " " << std::setw(7);
   if (std::isfinite(efficiency))
     out << std::fixed << std::setprecision(3) << efficiency << std::defaultfloat;

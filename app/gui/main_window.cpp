@@ -12,10 +12,12 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -166,7 +168,15 @@ MainWindow::MainWindow(QWidget* parent)
   });
 
   QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
+  if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
+    // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+      const QRect available = screen->availableGeometry();
+      const QSize size(available.width() * 4 / 5, available.height() * 17 / 20);
+      resize(size.expandedTo(minimumSizeHint()).boundedTo(available.size()));
+      move(available.center() - rect().center());
+    }
+  }
   loadPreset(QStringLiteral("small-object-paper"));
   retranslate();
 }
@@ -230,9 +240,9 @@ void MainWindow::buildMenus() {
   help_menu_ = menuBar()->addMenu(QString());
   connect(add_action(help_menu_, QT_TR_NOOP("The &accuracy limit…")), &QAction::triggered, this,
           [this] { QMessageBox::information(this, tr("The accuracy limit"), widgets::boundExplanation()); });
-  connect(add_action(help_menu_, QT_TR_NOOP("&User guide"), QKeySequence::HelpContents), &QAction::triggered,
+  connect(add_action(help_menu_, QT_TR_NOOP("&User guide…"), QKeySequence::HelpContents), &QAction::triggered,
           this, [this] { showUserGuide(this, QSettings().value(QStringLiteral("language")).toString()); });
-  connect(add_action(help_menu_, QT_TR_NOOP("&About compensim")), &QAction::triggered, this,
+  connect(add_action(help_menu_, QT_TR_NOOP("&About compensim…")), &QAction::triggered, this,
           [this] { QMessageBox::about(this, tr("About compensim"), aboutText()); });
   rebuildRecentMenu();
 }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include <QCoreApplication>
+#include <QLibraryInfo>
 #include <QTranslator>
 
 namespace compensim::gui {
@@ -13,11 +14,32 @@ std::vector<std::pair<QString, QString>> availableLanguages() {
           {QStringLiteral("ru"), QStringLiteral("Русский")}};
 }
 
+namespace {
+
+/// Qt's own translations (the standard buttons, the file dialog), from Debian's
+/// qttranslations5-l10n; absent, those texts stay English and the switch still succeeds.
+QString qtTranslationsDir() {
+#if QT_VERSION >= QT_VERSION_CHECK(6, 0, 0)
+  return QLibraryInfo::path(QLibraryInfo::TranslationsPath);
+#else
+  return QLibraryInfo::location(QLibraryInfo::TranslationsPath);
+#endif
+}
+
+}  // namespace
+
 bool applyLanguage(const QString& code) {
-  static std::unique_ptr<QTranslator> installed;
-  if (installed) {
-    QCoreApplication::removeTranslator(installed.get());
-    installed.reset();
+  static std::unique_ptr<QTranslator> installed, qt_installed;
+  for (auto* old : {&installed, &qt_installed})
+    if (*old) {
+      QCoreApplication::removeTranslator(old->get());
+      old->reset();
+    }
+  auto qt_translator = std::make_unique<QTranslator>();
+  if (code != QLatin1String("en") &&
+      qt_translator->load(QStringLiteral("qtbase_") + code, qtTranslationsDir())) {
+    QCoreApplication::installTranslator(qt_translator.get());
+    qt_installed = std::move(qt_translator);
   }
   auto translator = std::make_unique<QTranslator>();
   // Beside the binary in the build tree, under share/ once installed (docs/install.md).

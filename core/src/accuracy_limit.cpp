@@ -402,6 +402,11 @@ std::string unidentifiable_combination(const InformationMatrix& F) {
   return why.str();
 }
 
+double efficiency(double limit_rel_pct, double rms_rel_pct) {
+  if (!(limit_rel_pct > 0) || !std::isfinite(limit_rel_pct)) return std::numeric_limits<double>::quiet_NaN();
+  return limit_rel_pct / rms_rel_pct;
+}
+
 bool is_bounded_quantity(const std::string& quantity) {
   if (quantity == "field") return true;
   for (int p = 0; p < kParameterCount; ++p)

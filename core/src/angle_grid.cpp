@@ -6,8 +6,12 @@
 namespace compensim {
 
 // METHOD.md §2: inclusive within 1e-9 of a step.
+double grid_positions(double from, double to, double step) {
+  return std::floor((to - from) / step + 1e-9) + 1;
+}
+
 std::size_t grid_size(double from, double to, double step) {
-  const double steps = std::floor((to - from) / step + 1e-9);
+  const double steps = grid_positions(from, to, step) - 1;
   // A count that no size_t holds (1e300 steps, an infinite span, a NaN) saturates instead of
   // being converted: the conversion would be undefined, and callers refuse anything above
   // kMaxGridPositions (docs/limits.md) long before the saturated value.

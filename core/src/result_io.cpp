@@ -42,7 +42,7 @@ void for_each_quantity(const EstimatorResult& r, Visit&& visit) {
 
 /// CLI.md: bound.rel_pct / rel_rms_pct, ≤ 1 for an unbiased estimator under Gaussian errors.
 double efficiency(const AccuracyBound& bound, const std::string& quantity, double rel_rms_pct) {
-  return bound.rel_pct(quantity) / rel_rms_pct;
+  return compensim::efficiency(bound.rel_pct(quantity), rel_rms_pct);
 }
 
 json estimator(const EstimatorResult& r, const AccuracyBound& bound) {

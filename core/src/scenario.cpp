@@ -499,7 +499,7 @@ void require_grid(const ScenarioField& step_field, const Scenario& s) {
   if (from > to)
     reject(from_field.path,
            "must be <= " + last_key(to_field) + " (" + format_number(to) + "), got " + format_number(from));
-  const double positions = std::floor((to - from) / step + 1e-9) + 1;
+  const double positions = grid_positions(from, to, step);
   if (!(positions <= static_cast<double>(kMaxGridPositions)))
     reject(step_field.path, "gives " + format_number(positions) + " positions; at most " +
                                 std::to_string(kMaxGridPositions) + " are allowed");

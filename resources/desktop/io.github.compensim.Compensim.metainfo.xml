@@ -5,6 +5,8 @@
   <project_license>LicenseRef-proprietary</project_license>
   <name>compensim</name>
   <summary>Accuracy studies of magnetic compensation methods</summary>
+  <summary xml:lang="uk">Дослідження точності методів магнітної компенсації</summary>
+  <summary xml:lang="ru">Исследования точности методов магнитной компенсации</summary>
   <description>
     <p>
       compensim tells navigation-instrument engineers how accurately a method can compensate a
@@ -23,6 +25,7 @@
   <provides>
     <binary>compensim</binary>
     <binary>compensim-cli</binary>
+    <binary>compensim-report</binary>
   </provides>
   <categories>
     <category>Science</category>

@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -20,11 +21,13 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -56,9 +59,9 @@
 #include "run_controller.h"
 #include "run_panels.h"
 #include "scenario_model.h"
+#include "scenario_panels.h"
 #include "translations.h"
 #include "user_guide.h"
-#include "scenario_panels.h"
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -530,6 +533,33 @@ TEST(Gui, CountsTakeTheLanguagesPluralForms) {
   ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("en")));
 }
 
+// First start (no saved geometry): the window takes most of the screen, not the layouts'
+// minimum (docs/gui.md); a saved geometry wins afterwards.
+TEST(Gui, FirstStartOpensAtMostOfTheScreen) {
+  QSettings().remove(QStringLiteral("geometry"));
+  const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+  MainWindow w;
+  EXPECT_GE(w.width(), std::min(available.width() * 3 / 4, w.minimumSizeHint().width()));
+  EXPECT_LE(w.width(), available.width());
+  EXPECT_LE(w.height(), available.height());
+  EXPECT_GE(w.height(), std::min(available.height() * 3 / 4, available.height()));
+}
+
+// Qt's own texts (standard buttons, the file dialog) follow the language too, from Qt's
+// translations where Debian's qttranslations5-l10n provides them (docs/translations.md).
+TEST(Gui, QtsOwnButtonsFollowTheLanguage) {
+  if (!QFileInfo::exists(QStringLiteral("/usr/share/qt5/translations/qtbase_uk.qm")) &&
+      !QFileInfo::exists(QStringLiteral("/usr/share/qt6/translations/qtbase_uk.qm")))
+    GTEST_SKIP() << "qttranslations5-l10n is not installed";
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("uk")));
+  const QString close_uk = QDialogButtonBox(QDialogButtonBox::Close).button(QDialogButtonBox::Close)->text();
+  ASSERT_TRUE(compensim::gui::applyLanguage(QStringLiteral("en")));
+  const QString close_en = QDialogButtonBox(QDialogButtonBox::Close).button(QDialogButtonBox::Close)->text();
+  EXPECT_FALSE(close_uk.isEmpty());
+  EXPECT_NE(close_uk, close_en) << close_uk.toStdString();
+  EXPECT_TRUE(close_en.contains(QStringLiteral("Close")));
+}
+
 // Help: About names the version CMake's project() declares, and the guide opens in the
 // window's language, falling back to English.
 TEST(Gui, AboutNamesTheVersionAndTheGuideFollowsTheLanguage) {
@@ -546,11 +576,12 @@ TEST(Gui, AboutNamesTheVersionAndTheGuideFollowsTheLanguage) {
   w.show();
   QAction* guide = nullptr;
   for (QAction* action : w.findChildren<QAction*>())
-    if (action->text() == QStringLiteral("&User guide")) guide = action;
+    if (action->text() == QStringLiteral("&User guide…")) guide = action;
   ASSERT_NE(guide, nullptr);
   EXPECT_EQ(guide->shortcut(), QKeySequence(QKeySequence::HelpContents));
   guide->trigger();
-  auto* text = w.findChild<QTextBrowser*>(QStringLiteral("userGuideText"));  // the guide is the window's child
+  auto* text =
+      w.findChild<QTextBrowser*>(QStringLiteral("userGuideText"));  // the guide is the window's child
   ASSERT_NE(text, nullptr);
   EXPECT_TRUE(text->toPlainText().contains(QStringLiteral("A first study")));
   text->window()->close();

@@ -15,6 +15,7 @@ deb=$(ls "$work"/out/compensim_*_amd64.deb 2>/dev/null | head -1)
 [ -n "$deb" ] || fail "no .deb was built"
 
 depends=$(dpkg-deb -f "$deb" Depends)
+grep -q qttranslations5-l10n <<<"$(dpkg-deb -f "$deb" Recommends)" || fail "Recommends lacks qttranslations5-l10n"
 for lib in libqt5widgets5 libqwt-qt5 libvtk9.1-qt libnlopt; do
   grep -q "$lib" <<<"$depends" || fail "Depends lacks $lib: $depends"
 done
@@ -29,7 +30,7 @@ for f in usr/bin/compensim usr/bin/compensim-cli usr/bin/compensim-report \
          usr/share/applications/$id.desktop usr/share/icons/hicolor/scalable/apps/$id.svg \
          usr/share/metainfo/$id.metainfo.xml usr/share/compensim/translations/compensim_uk.qm \
          usr/share/compensim/translations/compensim_ru.qm usr/share/compensim/scenarios/ideal.json \
-         usr/share/doc/compensim/README.md; do
+         usr/share/doc/compensim/README.md usr/share/doc/compensim/copyright; do
   [ -s "$root/$f" ] || fail "the package lacks $f"
 done
 if command -v appstreamcli >/dev/null; then

@@ -182,7 +182,7 @@ void ResultsPanel::fill(const StudyResult& result) {
         // The accuracy limit belongs to the whole method's quantities (docs/accuracy-limit.md).
         const double limit = view == ResultView::Chained ? result.bound.rel_pct(q) : nan;
         ui_->table->setItem(row, 10, number_cell(limit, 4));
-        ui_->table->setItem(row, 11, number_cell(limit / summary->rel_rms_pct, 3));
+        ui_->table->setItem(row, 11, number_cell(efficiency(limit, summary->rel_rms_pct), 3));
       }
   }
   fillLimitRows(result);

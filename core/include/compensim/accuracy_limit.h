@@ -132,6 +132,11 @@ struct AccuracyBound {
   double rel_pct(const std::string& quantity) const;
 };
 
+/// Efficiency = limit / RMS error (docs/accuracy-limit.md): 1 when an estimator uses all the
+/// information in the readings. NaN where it means nothing: no limit, or a zero limit (a plan
+/// with no error at all, where every estimator's error is rounding).
+double efficiency(double limit_rel_pct, double rms_rel_pct);
+
 /// Whether `quantity` (a schema name) has a bound: the six unknowns and "field".
 bool is_bounded_quantity(const std::string& quantity);
 
