@@ -19,7 +19,6 @@ option(COMPENSIM_BUILD_GUI "Build the Qt/Qwt/VTK parts: plots, the desktop appli
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(NLopt REQUIRED)  # the best-plan search's continuous optimiser (METHOD.md §9)
 
 add_compile_options(-Wall -Wextra)
 

@@ -35,7 +35,10 @@ target_include_directories(compensim_core PUBLIC include PRIVATE src)
 target_link_libraries(compensim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(compensim_core PUBLIC Threads::Threads)
-# NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first.
+# NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first: the
+# best-plan search's optimiser (METHOD.md §9). Found here, so that every project that adds core
+# (tests/qt6 too) links it.
+find_package(NLopt REQUIRED)
 target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})
 
 # compensim/version.h, from project(VERSION …): the GUI's About and the CLI read it.

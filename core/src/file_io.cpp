@@ -260,6 +260,35 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
 
 }  // namespace
 
+std::string printable_message(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  std::size_t i = 0, chars = 0;
+  for (; i < text.size() && chars < max_chars; ++chars) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x80) {
+      if (const std::size_t n = utf8_length(text, i)) {
+        out.append(text.substr(i, n));
+        i += n;
+        continue;
+      }
+    }
+    ++i;
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c >= 0x7F) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", c);
+      out += escaped;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (i < text.size()) out += "… (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
 std::string quote_for_message(std::string_view text, std::size_t max_chars) {
   std::string out = "\"";
   std::size_t i = 0, chars = 0;

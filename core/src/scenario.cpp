@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
@@ -113,7 +114,9 @@ class DocumentBuilder {
   bool end_array() { return close(); }
   bool key(string_t& key) {
     Frame& frame = stack_.back();
-    if (frame.node->contains(key)) {
+    // The document keeps keys in order in a vector (ordered_json), whose own lookup is linear:
+    // a hash set of the keys read keeps a large object's parse linear (docs/limits.md).
+    if (!frame.keys.insert(key).second) {
       duplicate_ = child_path(frame.path, key);
       return false;
     }
@@ -144,6 +147,7 @@ class DocumentBuilder {
     std::string path;
     std::string key;
     bool has_key = false;
+    std::unordered_set<std::string> keys;
   };
 
   /// The path of the value being read: the open object's last key, if its value is pending.
@@ -163,7 +167,10 @@ class DocumentBuilder {
       frame.node->push_back(std::move(value));
       return &frame.node->back();
     }
-    return &((*frame.node)[frame.key] = std::move(value));
+    // The key is new (key() checked it): append without the vector map's linear search.
+    auto& entries = static_cast<json::object_t::Container&>(frame.node->get_ref<json::object_t&>());
+    entries.emplace_back(frame.key, std::move(value));
+    return &entries.back().second;
   }
   bool scalar(json value) {
     place(std::move(value));
@@ -173,7 +180,7 @@ class DocumentBuilder {
   // A container's pointer stays valid while it is open: its parent gains no other child then.
   bool open(json value) {
     const std::string path = location();
-    stack_.push_back({place(std::move(value)), path, {}, false});
+    stack_.push_back({place(std::move(value)), path, {}, false, {}});
     return true;
   }
   bool close() {

@@ -127,6 +127,15 @@ assert "run_rel_rms_pct" in large["estimators"]["paper"]["H"]["by_source"]["gyro
 assert "large-object-paper: error budget, 1000 trials per source" in text and "motion has no bound term" in text
 PY
 then echo "ok   budget-json"; else echo "FAIL budget-json"; failures=$((failures + 1)); fi
+# Control characters and bytes that are not UTF-8 never reach the terminal raw, and a rejection
+# stays one line (docs/cli.md): here in an option's value and in a long --set value.
+check escaped-option 2 '\x1B[31mX\n2' -- run ideal --threads $'1\x1b[31mX\n2'
+if grep -q $'\x1b' "$work/err"; then echo "FAIL escaped-option: a raw ESC reached stderr"; failures=$((failures + 1)); fi
+check escaped-bytes 2 '\xFF' -- run ideal --estimator $'\xff\xfe'
+long=$(head -c 100000 /dev/zero | tr '\0' '9')
+check long-value 2 "bytes)" -- run ideal --set "trials=$long"
+if [ "$(wc -c <"$work/err")" -gt 4000 ]; then echo "FAIL long-value: $(wc -c <"$work/err") bytes of stderr"; failures=$((failures + 1)); fi
+
 # The sweep's text table: two long parameter names stay apart, and each value starts under its
 # name (docs/cli.md, "Results").
 "$cli" sweep ideal --param plan.stage1.alpha_step_deg --values 30,60 --param2 errors.gyro_deg --values2 0.1,0.2 \

@@ -245,3 +245,13 @@ TEST(SecondsLeft, IsTheRestAtTheAverageRate) {
   EXPECT_EQ(seconds_left(100, 100, 5.0), 0.0);
   EXPECT_EQ(seconds_left(10, 100, 0.0), 0.0);
 }
+
+// docs/cli.md: a message is one printable line, whatever the input put into it.
+TEST(PrintableMessage, EscapesControlsAndForeignBytesAndCutsLongText) {
+  using compensim::printable_message;
+  EXPECT_EQ(printable_message("a\x1b[31mb\nc\td"), "a\\x1B[31mb\\nc\\td");
+  EXPECT_EQ(printable_message("\xff\xfe ok"), "\\xFF\\xFE ok");
+  EXPECT_EQ(printable_message("Поле µT"), "Поле µT");  // valid UTF-8 is kept
+  EXPECT_EQ(printable_message(std::string(10, 'x'), 4), "xxxx… (10 bytes)");
+  EXPECT_EQ(printable_message("xxxx", 4), "xxxx");
+}

@@ -69,4 +69,9 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes);
 /// the original with "…" and the full length, so a message never echoes megabytes or raw bytes.
 std::string quote_for_message(std::string_view text, std::size_t max_chars = 60);
 
+/// A whole message made safe for a terminal (docs/cli.md): control characters (a newline too)
+/// and bytes that are not UTF-8 escaped as \n, \t, \xNN, so that it stays one line and cannot
+/// drive the terminal; cut after `max_chars` characters with "…" and its full length.
+std::string printable_message(std::string_view text, std::size_t max_chars = 1000);
+
 }  // namespace compensim
