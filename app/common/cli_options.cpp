@@ -291,6 +291,10 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   }
   if (given("--json")) o.json_path = r.json;
   if (given("--csv")) o.csv_path = r.csv;
+  // Two outputs into one file would leave only the one written last (docs/cli.md).
+  if (o.json_path && o.csv_path && *o.json_path == *o.csv_path)
+    throw InputError("--csv: the same file as --json (" + quote_for_message(*o.csv_path) +
+                     "); give two files");
   if (given("--out")) o.out_dir = r.out;
   o.quiet = r.quiet;
   o.allow_large = r.allow_large;
@@ -300,6 +304,10 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   std::optional<std::vector<double>> values1, values2;
   if (given("--param")) param_path = r.param;
   if (given("--param2")) param2_path = r.param2;
+  // --values and --range are alternatives: with both, one would be dropped without a word.
+  if (given("--values") && given("--range")) throw InputError("--range: give --values or --range, not both");
+  if (given("--values2") && given("--range2"))
+    throw InputError("--range2: give --values2 or --range2, not both");
   if (given("--values")) values1 = sweep_values_from_list("--values", r.values);
   if (given("--range")) values1 = sweep_values_from_range("--range", r.range);
   if (given("--values2")) values2 = sweep_values_from_list("--values2", r.values2);

@@ -25,6 +25,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] != "report") args.insert(args.begin(), "report");
     const cli::CliOptions options = cli::parse_command_line(args);
+    if (options.command == "help") {  // `report --help` (docs/cli.md): the usage, not a study
+      std::cout << cli::usage();
+      return 0;
+    }
     int qt_argc = 1;
     QApplication app(qt_argc, argv);
     report::write_report(options);

@@ -136,6 +136,16 @@ long=$(head -c 100000 /dev/zero | tr '\0' '9')
 check long-value 2 "bytes)" -- run ideal --set "trials=$long"
 if [ "$(wc -c <"$work/err")" -gt 4000 ]; then echo "FAIL long-value: $(wc -c <"$work/err") bytes of stderr"; failures=$((failures + 1)); fi
 
+# Inputs that would silently lose something are refused (docs/cli.md): two outputs into one
+# file, and both --values and --range.
+check same-output-file 2 "--csv: the same file as --json" -- run ideal --trials 10 --json "$work/same" --csv "$work/same"
+check values-and-range 2 "--range: give --values or --range, not both" -- sweep ideal --trials 10 --param plan.stage1.object_angle_deg --values 7 --range 0:1:1
+# `report --help` prints the usage, like every other command (when the report is built).
+if [ -x "$(dirname "$cli")/compensim-report" ]; then
+  if "$cli" report --help >"$work/out" 2>"$work/err" && grep -q "^usage:" "$work/out"; then echo "ok   report-help"
+  else echo "FAIL report-help: $(cat "$work/err")"; failures=$((failures + 1)); fi
+fi
+
 # The sweep's text table: two long parameter names stay apart, and each value starts under its
 # name (docs/cli.md, "Results").
 "$cli" sweep ideal --param plan.stage1.alpha_step_deg --values 30,60 --param2 errors.gyro_deg --values2 0.1,0.2 \
