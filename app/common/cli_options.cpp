@@ -1,5 +1,7 @@
 #include "cli_options.h"
 
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
@@ -143,6 +145,11 @@ std::string read_file(const std::string& path) {
     if (e.reason() == FileError::Reason::Missing) return {};
     throw InputError(std::string("SCENARIO ") + e.what());
   }
+}
+
+bool is_device_or_fifo(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode));
 }
 
 /// The command line as CLI11 reads it: text per option, converted and cross-checked after.
@@ -291,8 +298,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   }
   if (given("--json")) o.json_path = r.json;
   if (given("--csv")) o.csv_path = r.csv;
-  // Two outputs into one file would leave only the one written last (docs/cli.md).
-  if (o.json_path && o.csv_path && *o.json_path == *o.csv_path)
+  // Two outputs into one file would leave only the one written last (docs/cli.md); a device or
+  // a FIFO takes both in turn.
+  if (o.json_path && o.csv_path && *o.json_path == *o.csv_path && !is_device_or_fifo(*o.csv_path))
     throw InputError("--csv: the same file as --json (" + quote_for_message(*o.csv_path) +
                      "); give two files");
   if (given("--out")) o.out_dir = r.out;

@@ -28,6 +28,8 @@ const std::vector<LimitInfo>& limit_table() {
        "SCENARIO files (CLI, GUI)"},
       {"sweep size: points x trials x readings per trial", kMaxSweepReadings, "readings",
        "sweep, report --param (override: --allow-large)"},
+      {"largest magnitude of a scenario number, in its unit", kMaxNumberMagnitude, "",
+       "every number field (µT, deg, s, rad, ratio)"},
       {"smallest carrier rate, and DFM rate (ratio x carrier rate)", kMinRate_deg_s, "deg/s",
        "plan.motion.object_rate_deg_s, plan.motion.dfm_to_object_rate_ratio"},
   };

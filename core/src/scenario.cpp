@@ -514,6 +514,14 @@ void require_grid(const ScenarioField& step_field, const Scenario& s) {
 
 void validate_field(const ScenarioField& f, const Scenario& s) {
   const std::string path = f.path;
+  // No number of the model is meaningful beyond this size in its unit (µT, °, s, rad, a ratio),
+  // and squares of larger ones overflow inside the maths (docs/limits.md).
+  if (f.type == FieldType::Number) {
+    const double value = f.number_value(s);
+    if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
+      reject(path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
+  }
   switch (f.rule) {
     case FieldRule::None:
       return;

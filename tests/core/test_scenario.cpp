@@ -325,9 +325,13 @@ TEST(ScenarioInput, DerivedReadingTimesAndAnglesMustBeFinite) {
   wide.plan.stage1 = {0, 1e308, 1e304, 0};  // 10001 positions, within the grid limit
   EXPECT_TRUE(starts_with(message_of([&] { validate(wide); }), "plan.stage1.alpha_to_deg: "))
       << message_of([&] { validate(wide); });
-  // A still carrier reads everything at t = 0: the same grid is no error there.
+  // Such a span is refused on any carrier now, by the largest magnitude of a number
+  // (docs/limits.md); within it, the slowest rate gives finite times (1e6° / 1e-6 °/s = 1e12 s).
   wide.object = ObjectKind::Small;
-  EXPECT_NO_THROW(validate(wide));
+  EXPECT_TRUE(starts_with(message_of([&] { validate(wide); }), "plan.stage1.alpha_to_deg: must be within"));
+  Scenario slow = ship;
+  slow.plan.stage1 = {0, 1e6, 1e3, 0};
+  EXPECT_NO_THROW(validate(slow));
   // The roll phase 2πt/T at the last reading passes double range for T = 1e-307 s: with the paper's
   // plan at 100°/s, stage 1 turns 360° in 3.6 s, stage 2 starts where it ended and turns 360° more,
   // so t = 7.2 s and 2π·7.2/1e-307 > 1.8e308.
@@ -335,4 +339,21 @@ TEST(ScenarioInput, DerivedReadingTimesAndAnglesMustBeFinite) {
   EXPECT_TRUE(starts_with(message_of([&] { with_number(roll, "plan.motion.roll_period_s", 1e-307); }),
                           "plan.motion.roll_period_s: "));
   EXPECT_NO_THROW(with_number(roll, "plan.motion.roll_period_s", 1e-3));
+}
+
+// docs/limits.md: every number of a scenario lies within ±kMaxNumberMagnitude of its unit; at the
+// limit it is accepted, one step past it refused naming the field (before, 1e154 µT reached the
+// maths and came out as NaN with exit 0).
+TEST(ScenarioInput, EveryNumberHasALargestMagnitude) {
+  const Scenario base = fixtures::preset("ideal");
+  EXPECT_EQ(with_override(base, "errors.magnetometer_uT", "1e6").errors.magnetometer_uT, 1e6);
+  EXPECT_EQ(with_override(base, "truth.P_uT", "-1e6").truth.P_uT, -1e6);
+  EXPECT_EQ(message_of([&] { with_override(base, "errors.magnetometer_uT", "1.000001e6"); }),
+            "errors.magnetometer_uT: must be within ±1000000 µT (docs/limits.md), got 1000001");
+  EXPECT_EQ(message_of([&] { with_override(base, "truth.P_uT", "-1e308"); }),
+            "truth.P_uT: must be within ±1000000 µT (docs/limits.md), got -1e+308");
+  EXPECT_NE(message_of([&] {
+              with_override(base, "plan.motion.roll_period_s", "1e154");
+            }).find("plan.motion.roll_period_s: must be within ±1000000 s"),
+            std::string::npos);
 }

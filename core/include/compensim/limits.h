@@ -40,6 +40,11 @@ inline constexpr double kMaxSweepReadings = 1e11;
 /// years, is a typing error rather than a plan. It also keeps subnormal rates out.
 inline constexpr double kMinRate_deg_s = 1e-6;
 
+/// Largest magnitude of any number of a scenario, in its own unit (µT, °, s, rad, a ratio): a
+/// field of a tesla, a million degrees or eleven days is a typing error, and the squares of much
+/// larger values overflow in the accuracy limit's algebra.
+inline constexpr double kMaxNumberMagnitude = 1e6;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"
