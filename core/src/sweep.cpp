@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -9,9 +10,10 @@
 
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
 #include "compensim/limits.h"
-#include "compensim/text.h"
 #include "compensim/plan_search.h"
+#include "compensim/text.h"
 
 namespace compensim {
 namespace {
@@ -38,8 +40,14 @@ double parse_value(const std::string& option, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": '" + text + "' is not a finite number");
+  const bool whole_text = !text.empty() && end == text.c_str() + text.size();
+  // strtod's ERANGE covers both ends: a subnormal or underflowing value is finite but too small
+  // to compute with, and says so (docs/limits.md), rather than "not a finite number".
+  if (whole_text && errno == ERANGE && std::fabs(value) < DBL_MIN)
+    throw InputError(option + ": " + quote_for_message(text) +
+                     " is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
+  if (!whole_text || errno == ERANGE || !std::isfinite(value))
+    throw InputError(option + ": " + quote_for_message(text) + " is not a finite number");
   return value;
 }
 

@@ -87,3 +87,22 @@ TEST(Sweep, InvalidPointsAndPathsAreRejectedBeforeAnyTrial) {
       run_sweep(base, {{"errors.gyro_deg", {0.1}}, SweepAxis{"errors.gyro_deg", {0.2}}}, all_estimators()),
       InputError);
 }
+
+// docs/limits.md: a subnormal value is finite but too small, and said so; text that is no number
+// is "not a finite number", quoted and escaped.
+TEST(SweepValues, ASubnormalValueIsTooSmallNotNonFinite) {
+  const auto message = [](const std::string& text) {
+    try {
+      compensim::sweep_values_from_list("--values", text);
+    } catch (const compensim::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(
+      message("1e-310"),
+      "--values: \"1e-310\" is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
+  EXPECT_EQ(message("abc"), "--values: \"abc\" is not a finite number");
+  EXPECT_EQ(message("1e999"), "--values: \"1e999\" is not a finite number");
+  EXPECT_EQ(message("1e-300"), "(accepted)");
+}
