@@ -110,12 +110,18 @@ else
   fail sweep-unwritable-fails-first
 fi
 
+# A memory cap for the checks below, where a regression would fill the memory; a sanitizer
+# build reserves terabytes of shadow address space and cannot start under one, so there the
+# timeouts alone bound the checks.
+memory_cap_kb=4000000
+(ulimit -v "$memory_cap_kb"; exec "$cli" presets) >/dev/null 2>&1 || memory_cap_kb=unlimited
+
 # Scenario files: regular files only, never blocking, a distinct message per reason (exit 2).
 check_input() {  # check_input NAME PATTERN SCENARIO
   local name=$1 pattern=$2
   # ulimit -v: a reader of /dev/zero would otherwise fill the memory until the timeout.
   (
-    ulimit -v 4000000
+    ulimit -v "$memory_cap_kb"
     exec timeout 10 "$cli" run "$3" --trials 10 --quiet
   ) >/dev/null 2>"$work/err"
   local status=$?
@@ -171,7 +177,7 @@ fi
 start=$(date +%s%N)
 # ulimit -v: a sweep that builds its points would otherwise take the machine's memory.
 (
-  ulimit -v 4000000
+  ulimit -v "$memory_cap_kb"
   exec timeout 60 "$cli" sweep ideal --param errors.gyro_deg --range 0.0001:1:0.0001 \
     --param2 errors.magnetometer_uT --range2 0.0001:1:0.0001 --trials 1000 --quiet --threads 1
 ) >/dev/null 2>"$work/err"
