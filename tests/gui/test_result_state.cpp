@@ -171,7 +171,8 @@ TEST(ResultState, CancelledSweepShowsUncomputedPointsAsNotComputed) {
 
   const QString caption = caption_of(w.resultsPanel());
   EXPECT_TRUE(caption.startsWith(
-      QStringLiteral("Sweep of small-object-paper, cancelled: %1 of 6 points computed, trials per point: 150000")
+      QStringLiteral(
+          "Sweep of small-object-paper, cancelled: %1 of 6 points computed, trials per point: 150000")
           .arg(computed)))
       << caption.toStdString();
   EXPECT_EQ(caption_of(w.plotPanel()), caption);
