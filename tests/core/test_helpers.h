@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <string>
 
+#include "compensim/errors.h"
 #include "compensim/presets.h"
 #include "compensim/scenario.h"
 
@@ -29,6 +31,16 @@ inline Scenario hand_plan() {
   s.plan.stage2 = {0, 180, 180};
   s.plan.stage3 = {0, 270, 90, 90};
   return s;
+}
+
+/// The InputError message `f` throws, or "(no error)".
+inline std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace compensim::fixtures

@@ -9,17 +9,9 @@
 #include "test_helpers.h"
 
 using namespace compensim;
+using compensim::fixtures::message_of;
 
 namespace {
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 std::string read(const std::string& path) {
   std::ifstream in(path);

@@ -14,17 +14,9 @@
 #include "test_helpers.h"
 
 using namespace compensim;
+using compensim::fixtures::message_of;
 
 namespace {
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 /// Leaf paths of a written scenario, walked with nlohmann directly (not through the table).
 void leaves(const nlohmann::ordered_json& node, const std::string& prefix, std::vector<std::string>& out) {
