@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -127,7 +129,7 @@ EstimatorResult summarize(EstimatorKind kind, const Estimator& estimator, const 
 
 /// A study while it runs: its ordered merge state.
 struct StudyRun {
-  const PreparedStudy* study = nullptr;
+  std::shared_ptr<const PreparedStudy> study;  // released once the study's result is out
   std::uint64_t chunks = 0, next_merge = 0, trials_merged = 0;
   std::map<std::uint64_t, ChunkStats> pending;  // finished out of order; at most ~threads entries
   std::vector<EstimatorMoments> totals;
@@ -206,7 +208,30 @@ void check_trial_count(std::uint64_t trials) {
     throw InputError("trials: at most " + std::to_string(kMaxTrials) + ", got " + std::to_string(trials));
 }
 
+namespace {
+
+/// The studies of a vector the caller owns and has prepared.
+class PreparedStudies final : public StudySource {
+ public:
+  explicit PreparedStudies(const std::vector<const PreparedStudy*>& studies) : studies_(studies) {}
+  std::size_t size() const override { return studies_.size(); }
+  std::uint64_t trials(std::size_t i) const override { return studies_[i]->simulator().scenario().trials; }
+  std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const override {
+    return {studies_[i], [](const PreparedStudy*) {}};  // not owned
+  }
+
+ private:
+  const std::vector<const PreparedStudy*>& studies_;
+};
+
+}  // namespace
+
 void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOptions& options,
+                 const std::function<void(std::size_t, StudyResult&&)>& on_done) {
+  run_studies(PreparedStudies(studies), options, on_done);
+}
+
+void run_studies(const StudySource& source, const RunOptions& options,
                  const std::function<void(std::size_t, StudyResult&&)>& on_done) {
   const unsigned threads = resolve_thread_count(options.threads);
   const auto start = std::chrono::steady_clock::now();
@@ -214,46 +239,80 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
 
-  std::vector<StudyRun> runs(studies.size());
-  std::vector<std::uint64_t> first_task(studies.size() + 1, 0);  // prefix sums of chunk counts
+  const std::size_t study_count = source.size();
   Progress progress;
-  progress.studies_total = studies.size();
-  for (std::size_t s = 0; s < studies.size(); ++s) {
-    StudyRun& run = runs[s];
-    run.study = studies[s];
-    check_trial_count(studies[s]->simulator().scenario().trials);  // before any work starts
-    const std::uint64_t trials = studies[s]->all_degenerate() ? 0 : studies[s]->simulator().scenario().trials;
-    run.chunks = chunk_count(trials);
-    run.totals.resize(studies[s]->kinds().size());
-    first_task[s + 1] = first_task[s] + run.chunks;
+  progress.studies_total = study_count;
+  std::uint64_t most_chunks = 0;  // sizes the pool; a degenerate study's chunks never run
+  for (std::size_t s = 0; s < study_count; ++s) {
+    const std::uint64_t trials = source.trials(s);
+    check_trial_count(trials);  // before any work starts
     progress.trials_total += trials;
+    most_chunks = std::min<std::uint64_t>(most_chunks + chunk_count(trials), threads);
   }
-  const std::uint64_t task_count = first_task.back();
 
-  std::mutex merge_mutex;
-  std::size_t next_emit = 0;
-  std::atomic<std::uint64_t> next_task{0};
+  // docs/limits.md, "Sweeps": studies are prepared when their first chunk is due and released
+  // once their result is out, and no more than `window` are held at once, so memory does not
+  // grow with the number of studies (a sweep's points). Emission is in study order; the window
+  // only makes a worker wait while the oldest study is still being computed by another.
+  const std::size_t window = 4 * static_cast<std::size_t>(threads) + 4;
+  std::mutex mutex;  // guards everything below
+  std::condition_variable window_moved;
+  std::deque<StudyRun> runs;  // studies next_emit, next_emit + 1, … (prepared, not yet emitted)
+  std::size_t next_emit = 0, next_prepare = 0;
+  bool stop = false;
   std::exception_ptr failure;
 
-  // Under merge_mutex: emit finished studies in order.
+  // Under the mutex: emit finished studies in order and release them.
   const auto emit_ready = [&] {
-    while (next_emit < runs.size() && runs[next_emit].finished) {
-      on_done(next_emit, finalize(runs[next_emit], threads, false));
+    bool moved = false;
+    while (!runs.empty() && runs.front().finished) {
+      on_done(next_emit, finalize(runs.front(), threads, false));
+      runs.pop_front();
       ++next_emit;
+      moved = true;
+    }
+    if (moved) window_moved.notify_all();
+  };
+
+  struct Task {
+    StudyRun* run;
+    std::uint64_t chunk;
+  };
+  std::uint64_t next_chunk = 0;  // of runs.back(), the study being dispatched
+  // Under the mutex: the next chunk to compute, preparing studies as they are reached; false
+  // when there is nothing left (or the run stopped).
+  const auto next_task = [&](std::unique_lock<std::mutex>& lock, Task& task) {
+    for (;;) {
+      if (stop || (options.cancel && options.cancel->load(std::memory_order_relaxed))) return false;
+      if (!runs.empty() && next_chunk < runs.back().chunks) {
+        task = {&runs.back(), next_chunk++};
+        return true;
+      }
+      if (next_prepare == study_count) return false;
+      if (next_prepare - next_emit >= window) {
+        window_moved.wait(lock);
+        continue;
+      }
+      StudyRun run;
+      run.study = source.prepare(next_prepare);
+      const PreparedStudy& study = *run.study;
+      const std::uint64_t trials = study.simulator().scenario().trials;
+      run.chunks = study.all_degenerate() ? 0 : chunk_count(trials);
+      run.totals.resize(study.kinds().size());
+      ++next_prepare;
+      next_chunk = 0;
+      if (run.chunks == 0) {  // all estimators degenerate: nothing to run, known at once
+        run.finished = true;
+        run.elapsed_s = seconds_since_start();
+        progress.trials_done += trials;
+        ++progress.studies_done;
+      }
+      runs.push_back(std::move(run));
+      if (runs.back().finished) emit_ready();
     }
   };
-  {  // Studies with nothing to run (all estimators degenerate) are finished from the start.
-    std::lock_guard<std::mutex> lock(merge_mutex);
-    for (auto& run : runs)
-      if (run.chunks == 0) run.finished = true;
-    progress.studies_done = static_cast<std::size_t>(
-        std::count_if(runs.begin(), runs.end(), [](const StudyRun& r) { return r.finished; }));
-    emit_ready();
-  }
 
-  const auto merge = [&](std::size_t s, std::uint64_t chunk, ChunkStats&& stats) {
-    std::lock_guard<std::mutex> lock(merge_mutex);
-    StudyRun& run = runs[s];
+  const auto merge = [&](StudyRun& run, std::uint64_t chunk, ChunkStats&& stats) {
     run.pending.emplace(chunk, std::move(stats));
     // Merge in chunk order only: the floating-point sums then never depend on scheduling.
     for (auto it = run.pending.find(run.next_merge); it != run.pending.end();
@@ -274,24 +333,24 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
       options.on_progress(progress);
     }
     emit_ready();
+    window_moved.notify_all();  // a waiting worker rechecks cancel and the window
   };
 
   const auto worker = [&] {
     TrialReadings readings;
     TrialEstimate estimate;
+    std::unique_lock<std::mutex> lock(mutex);
     try {
-      for (;;) {
-        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
-        const std::uint64_t task = next_task.fetch_add(1);
-        if (task >= task_count) return;
-        const std::size_t s = static_cast<std::size_t>(
-            std::upper_bound(first_task.begin(), first_task.end(), task) - first_task.begin() - 1);
-        const std::uint64_t chunk = task - first_task[s];
-        const PreparedStudy& study = *studies[s];
+      Task task{};
+      while (next_task(lock, task)) {
+        // A deque keeps its elements in place when it grows or shrinks at the ends, and a run
+        // is popped only once finished, which needs this chunk: `task.run` stays valid.
+        StudyRun& run = *task.run;
+        lock.unlock();
+        const PreparedStudy& study = *run.study;
         const Scenario& scenario = study.simulator().scenario();
-        const std::uint64_t begin = chunk * kChunkTrials;
+        const std::uint64_t begin = task.chunk * kChunkTrials;
         const std::uint64_t end = std::min(scenario.trials, begin + kChunkTrials);
-
         ChunkStats stats;
         stats.trials = end - begin;
         stats.per_estimator.resize(study.kinds().size());
@@ -304,17 +363,18 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
             accumulate(estimate, scenario.truth, stats.per_estimator[e]);
           }
         }
-        merge(s, chunk, std::move(stats));
+        lock.lock();
+        merge(run, task.chunk, std::move(stats));
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lock(merge_mutex);
+      if (!lock.owns_lock()) lock.lock();
       if (!failure) failure = std::current_exception();
-      next_task.store(task_count);  // stop the others
+      stop = true;  // stop the others
+      window_moved.notify_all();
     }
   };
 
-  const unsigned spawned =
-      static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(task_count, 1)));
+  const unsigned spawned = static_cast<unsigned>(std::max<std::uint64_t>(most_chunks, 1));
   if (spawned <= 1) {
     worker();
   } else {
@@ -326,7 +386,11 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
       } catch (const std::system_error& e) {
         // The system refused a thread (memory, process limits): stop the ones started, join
         // them, and fail with a message instead of destroying joinable threads (which aborts).
-        next_task.store(task_count);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          stop = true;
+          window_moved.notify_all();
+        }
         for (auto& thread : pool) thread.join();
         throw std::runtime_error("cannot start worker thread " + std::to_string(t + 1) + " of " +
                                  std::to_string(spawned) + " (" + e.code().message() +
@@ -337,10 +401,20 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
   }
   if (failure) std::rethrow_exception(failure);
 
-  // Cancelled: what was merged in order stands, marked as cancelled; the rest is reported empty.
-  for (std::size_t s = next_emit; s < runs.size(); ++s) {
-    if (!runs[s].finished) runs[s].elapsed_s = seconds_since_start();
-    on_done(s, finalize(runs[s], threads, !runs[s].finished));
+  // Cancelled: what was merged in order stands, marked as cancelled; the rest is reported empty
+  // (prepared now, so that a point degenerate for every estimator is still named as such).
+  for (std::size_t s = next_emit; s < study_count; ++s) {
+    StudyRun run;
+    if (!runs.empty()) {
+      run = std::move(runs.front());
+      runs.pop_front();
+    } else {
+      run.study = source.prepare(s);
+      run.totals.resize(run.study->kinds().size());
+      run.finished = run.study->all_degenerate();
+    }
+    if (!run.finished) run.elapsed_s = seconds_since_start();
+    on_done(s, finalize(run, threads, !run.finished));
   }
 }
 

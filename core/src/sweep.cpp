@@ -46,8 +46,11 @@ double parse_value(const std::string& option, const std::string& text) {
   if (whole_text && errno == ERANGE && std::fabs(value) < DBL_MIN)
     throw InputError(option + ": " + quote_for_message(text) +
                      " is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
-  if (!whole_text || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": " + quote_for_message(text) + " is not a finite number");
+  // Decimal numbers only, as a scenario file writes them (docs/limits.md): strtod's hexadecimal
+  // ("0x10"), leading spaces, "inf" and "nan" are not sweep values.
+  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (!whole_text || !decimal || errno == ERANGE || !std::isfinite(value))
+    throw InputError(option + ": " + quote_for_message(text) + " is not a finite decimal number");
   return value;
 }
 
@@ -79,52 +82,87 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
   return grid_values(from, to, step);
 }
 
-std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec) {
+bool second_axis_repeats_first(const SweepSpec& spec) {
+  return spec.second && spec.second->path == spec.first.path;
+}
+
+std::size_t sweep_point_count(const SweepSpec& spec) {
+  return spec.first.values.size() * (spec.second ? spec.second->values.size() : 1);
+}
+
+Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::size_t index) {
+  const std::size_t inner = spec.second ? spec.second->values.size() : 1;
+  const double v1 = spec.first.values[index / inner];
+  if (!spec.second) return point_scenario(base, spec, v1, nullptr);
+  return point_scenario(base, spec, v1, &spec.second->values[index % inner]);
+}
+
+std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec) {
   if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");
   if (spec.second && spec.second->values.empty())
     throw InputError(spec.second->path + ": the sweep has no values");
-  if (spec.second && spec.second->path == spec.first.path)
+  if (second_axis_repeats_first(spec))
     throw InputError(spec.second->path + ": the second sweep parameter repeats the first");
   number_at(base, spec.first.path);  // names an unknown or non-numeric path up front
   if (spec.second) number_at(base, spec.second->path);
-  std::vector<Scenario> scenarios;
-  for (double v1 : spec.first.values) {
-    if (!spec.second) {
-      scenarios.push_back(point_scenario(base, spec, v1, nullptr));
-      continue;
-    }
-    for (double v2 : spec.second->values) scenarios.push_back(point_scenario(base, spec, v1, &v2));
-  }
-  return scenarios;
+  // Every point is built and checked, none kept: a sweep's memory does not grow with its points.
+  const std::size_t count = sweep_point_count(spec);
+  for (std::size_t i = 0; i < count; ++i) sweep_point_scenario(base, spec, i);
+  return count;
 }
+
+namespace {
+
+/// A sweep's points as studies, each built when run_studies reaches it (docs/limits.md, "Sweeps").
+class SweepStudies final : public StudySource {
+ public:
+  SweepStudies(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds)
+      : base_(base), spec_(spec), kinds_(kinds), trials_vary_(axis_is_trials(spec)) {}
+  std::size_t size() const override { return sweep_point_count(spec_); }
+  std::uint64_t trials(std::size_t i) const override {
+    return trials_vary_ ? sweep_point_scenario(base_, spec_, i).trials : base_.trials;
+  }
+  std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const override {
+    return std::make_shared<const PreparedStudy>(sweep_point_scenario(base_, spec_, i), kinds_,
+                                                 /*refuse_degenerate=*/false);
+  }
+
+ private:
+  static bool axis_is_trials(const SweepSpec& spec) {
+    return spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
+  }
+  const Scenario& base_;
+  const SweepSpec& spec_;
+  const std::vector<EstimatorKind>& kinds_;
+  bool trials_vary_;
+};
+
+}  // namespace
 
 SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options,
                       const std::function<void(std::size_t, const SweepPoint&)>& on_point, SweepPoints keep) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<Scenario> scenarios = sweep_scenarios(base, spec);
-  std::vector<std::unique_ptr<PreparedStudy>> prepared;
-  std::vector<const PreparedStudy*> studies;
-  for (const Scenario& s : scenarios) {
-    prepared.push_back(std::make_unique<PreparedStudy>(s, kinds, /*refuse_degenerate=*/false));
-    studies.push_back(prepared.back().get());
-  }
+  const std::size_t count = check_sweep_points(base, spec);
 
   SweepResult sweep;
   sweep.spec = spec;
   sweep.base = base;
   sweep.threads = resolve_thread_count(options.threads);
-  if (keep == SweepPoints::Keep) sweep.points.resize(scenarios.size());
+  if (keep == SweepPoints::Keep) sweep.points.resize(count);
   const std::size_t inner = spec.second ? spec.second->values.size() : 1;
-  run_studies(studies, options, [&](std::size_t i, StudyResult&& result) {
+  run_studies(SweepStudies(base, spec, kinds), options, [&](std::size_t i, StudyResult&& result) {
     SweepPoint point;
     point.value = spec.first.values[i / inner];
     if (spec.second) point.value2 = spec.second->values[i % inner];
-    if (prepared[i]->all_degenerate()) {
+    // A point's estimators are all degenerate exactly when each carries a reason.
+    const bool all_degenerate = std::all_of(result.estimators.begin(), result.estimators.end(),
+                                            [](const EstimatorResult& e) { return !e.degenerate.empty(); });
+    if (all_degenerate && !result.estimators.empty()) {
       std::string reasons;
-      for (std::size_t e = 0; e < kinds.size(); ++e)
-        reasons +=
-            (e ? "; " : "") + std::string(to_string(kinds[e])) + ": " + prepared[i]->degenerate_reasons()[e];
+      for (std::size_t e = 0; e < result.estimators.size(); ++e)
+        reasons += (e ? "; " : "") + std::string(to_string(result.estimators[e].kind)) + ": " +
+                   result.estimators[e].degenerate;
       point.degenerate = reasons;
     }
     sweep.cancelled = sweep.cancelled || result.cancelled;

@@ -66,7 +66,7 @@ void RunController::startSweep(const Scenario& scenario, const SweepSpec& spec,
     frame.spec = spec;
     frame.base = scenario;
     frame.threads = resolve_thread_count(o.threads);
-    frame.points.resize(sweep_scenarios(scenario, spec).size());  // validates every point first
+    frame.points.resize(check_sweep_points(scenario, spec));  // validates every point first
     emit sweepStarted(frame);
     const SweepResult result = run_sweep(
         scenario, spec, kinds, o,

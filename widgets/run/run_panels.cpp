@@ -194,12 +194,13 @@ std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
   }
   const auto second = second_->axis(error);
   if (!second) return std::nullopt;
-  if (second->path == first->path) {
+  SweepSpec spec{*first, *second};
+  if (second_axis_repeats_first(spec)) {
     if (error) *error = tr("The second parameter repeats the first.");
     return std::nullopt;
   }
   if (error) error->clear();
-  return SweepSpec{*first, *second};
+  return spec;
 }
 
 void SweepPanel::retranslate() {

@@ -97,9 +97,25 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+/// Studies made on demand: run_studies prepares each one when its first chunk is due and releases
+/// it once its result is out, so the memory of a long sweep does not grow with its points
+/// (docs/limits.md, "Sweeps"). The calls come one at a time, from any worker thread.
+class StudySource {
+ public:
+  virtual ~StudySource() = default;
+  virtual std::size_t size() const = 0;
+  /// Study i's trial count, without preparing it (progress and the trial limit need all of them
+  /// before any work starts).
+  virtual std::uint64_t trials(std::size_t i) const = 0;
+  virtual std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const = 0;
+};
+
 /// Runs the studies over one shared pool (chunks of all studies interleave, so no core idles
 /// while one study ends). `on_done(i, result)` is called in study order, serialised.
 void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOptions& options,
+                 const std::function<void(std::size_t, StudyResult&&)>& on_done);
+/// The same over studies made on demand; at most a few per thread are held at once.
+void run_studies(const StudySource& source, const RunOptions& options,
                  const std::function<void(std::size_t, StudyResult&&)>& on_done);
 
 /// One study; throws DegeneratePlanError for a degenerate plan (METHOD.md §3).

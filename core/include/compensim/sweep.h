@@ -43,9 +43,18 @@ struct SweepResult {
 std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text);
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text);
 
-/// Checks the axes (numeric paths, values valid for the scenario) before any trial runs;
-/// throws InputError naming the point and the rule.
-std::vector<Scenario> sweep_scenarios(const Scenario& base, const SweepSpec& spec);
+/// The rule for two axes: the second may not sweep the field the first does.
+bool second_axis_repeats_first(const SweepSpec& spec);
+
+/// Points of the sweep: the first axis's values times the second's.
+std::size_t sweep_point_count(const SweepSpec& spec);
+
+/// The scenario of point `index` (first axis outer, second inner); InputError naming the point.
+Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::size_t index);
+
+/// Checks the axes (numeric paths, every point's values valid for the scenario) before any trial
+/// runs, keeping no point; returns the point count. Throws InputError naming the point and rule.
+std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec);
 
 /// Whether run_sweep keeps every point in SweepResult::points, or only hands each to `on_point`
 /// (a streamed output: the CLI writes each point as it finishes, docs/cli.md "Sweeps").
