@@ -538,9 +538,19 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     case FieldRule::GridStep:
       require_positive(path, f.number_value(s));
       return require_grid(f, s);
-    case FieldRule::NonEmpty:
-      if (f.text(const_cast<Scenario&>(s)).empty()) reject(path, "must not be empty");
+    case FieldRule::NonEmpty: {
+      // A name is printed into tables, titles and file headers: one line of text, of a size
+      // a title can show (docs/limits.md).
+      const std::string& text = f.text(const_cast<Scenario&>(s));
+      if (text.empty()) reject(path, "must not be empty");
+      if (text.size() > kMaxTextBytes)
+        reject(path,
+               "at most " + std::to_string(kMaxTextBytes) + " bytes, got " + std::to_string(text.size()));
+      for (const char c : text)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          reject(path, "must be one line of text, without control characters, got " + quoted(json(text)));
       return;
+    }
     case FieldRule::Count: {
       const std::uint64_t n = f.whole(const_cast<Scenario&>(s));
       if (n < f.count_min)
@@ -644,14 +654,22 @@ std::string to_json_text(const Scenario& scenario, int indent) {
 }
 
 Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value) {
-  const std::string key(path);
-  if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
-    reject(key, "the value is not valid UTF-8 text (byte " + std::to_string(bad + 1) + ")");
+  return with_overrides(scenario, {{std::string(path), std::string(value)}});
+}
+
+Scenario with_overrides(const Scenario& scenario,
+                        const std::vector<std::pair<std::string, std::string>>& sets) {
   json document = write_scenario_document(scenario);
-  json parsed;
-  if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
-    parsed = std::string(value);  // a bare word, e.g. --set object=large
-  node_at(document, path) = parsed;
+  for (const auto& [key, value] : sets) {
+    if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
+      reject(key, "the value is not valid UTF-8 text (byte " + std::to_string(bad + 1) + ")");
+    json parsed;
+    if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
+      parsed = value;  // a bare word, e.g. --set object=large
+    node_at(document, key) = parsed;
+  }
+  // Checked once, all changes made: rules that tie fields together (a grid's from <= to) see
+  // the scenario the user asked for, whatever the order of the changes (docs/cli.md).
   Scenario s = read_scenario(document);
   validate(s);
   return s;
@@ -659,6 +677,12 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
 
 Scenario with_number(const Scenario& scenario, std::string_view path, double value) {
   const ScenarioField& f = numeric_field(path);
+  // docs/limits.md: a double past 2^53 is no longer every whole number, so such a swept value
+  // would be a rounded one, not the one typed.
+  if (f.type == FieldType::Whole && std::fabs(value) > kMaxSweptWholeNumber)
+    reject(f.path, "a swept whole number must be at most 2^53 = " + limit_value_text(kMaxSweptWholeNumber) +
+                       " to be exact, got " + format_number(value) +
+                       "; set a larger one with --set or --seed");
   Scenario s = scenario;
   read_field(f, json(value), s);  // the same rules as a number read from a file
   validate(s);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "compensim/errors.h"
+#include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/scenario.h"
 #include "test_helpers.h"
@@ -348,4 +349,21 @@ TEST(ScenarioInput, EveryNumberHasALargestMagnitude) {
               with_override(base, "plan.motion.roll_period_s", "1e154");
             }).find("plan.motion.roll_period_s: must be within ±1000000 s"),
             std::string::npos);
+}
+
+// docs/limits.md: the name heads tables and titles: one line, at most kMaxTextBytes bytes.
+TEST(ScenarioInput, TheNameIsOneLineOfBoundedLength) {
+  const Scenario base = fixtures::preset("ideal");
+  EXPECT_EQ(with_override(base, "name", "\"" + std::string(kMaxTextBytes, 'n') + "\"").name.size(),
+            kMaxTextBytes);
+  EXPECT_EQ(with_override(base, "name", "\"Odesa — µT test\"").name, "Odesa — µT test");
+  for (const std::string& bad : {std::string("\"a\\nb\""), std::string("\"a\\u001b[31mred\""),
+                                 "\"" + std::string(kMaxTextBytes + 1, 'n') + "\""}) {
+    try {
+      with_override(base, "name", bad);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("name: ", 0), 0u) << e.what();
+    }
+  }
 }

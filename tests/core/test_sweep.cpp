@@ -102,7 +102,23 @@ TEST(SweepValues, ASubnormalValueIsTooSmallNotNonFinite) {
   EXPECT_EQ(
       message("1e-310"),
       "--values: \"1e-310\" is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
-  EXPECT_EQ(message("abc"), "--values: \"abc\" is not a finite number");
-  EXPECT_EQ(message("1e999"), "--values: \"1e999\" is not a finite number");
+  EXPECT_EQ(message("abc"), "--values: \"abc\" is not a finite decimal number");
+  EXPECT_EQ(message("1e999"), "--values: \"1e999\" is not a finite decimal number");
   EXPECT_EQ(message("1e-300"), "(accepted)");
+}
+
+// docs/limits.md: sweep values are decimal numbers, as --set and scenario files take them.
+TEST(SweepValues, OnlyDecimalNumbersAreValues) {
+  for (const char* text : {"0x10", "1_000", "inf", "nan", "1e"})
+    EXPECT_THROW(compensim::sweep_values_from_list("--values", text), compensim::InputError) << text;
+  EXPECT_EQ(compensim::sweep_values_from_list("--values", "-2.5,+3,1E2,.5"),
+            (std::vector<double>{-2.5, 3, 100, 0.5}));
+}
+
+// docs/limits.md: a swept whole number is exact up to 2^53 and refused past it, rather than
+// rounded (2^53 + 1 is not a double).
+TEST(SweepValues, ASweptSeedIsExactOrRefused) {
+  const compensim::Scenario base = compensim::fixtures::preset("ideal");
+  EXPECT_EQ(compensim::with_number(base, "seed", 9007199254740992.0).seed, 9007199254740992ull);
+  EXPECT_THROW(compensim::with_number(base, "seed", 18014398509481984.0), compensim::InputError);
 }

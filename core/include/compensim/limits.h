@@ -45,6 +45,14 @@ inline constexpr double kMinRate_deg_s = 1e-6;
 /// larger values overflow in the accuracy limit's algebra.
 inline constexpr double kMaxNumberMagnitude = 1e6;
 
+/// Largest value a sweep gives a whole-number field (trials, seed): sweep values are doubles,
+/// which hold every whole number up to 2^53 exactly and round the ones above it. A larger seed
+/// is set exactly with --seed or --set instead.
+inline constexpr double kMaxSweptWholeNumber = 9007199254740992.0;  // 2^53
+
+/// Longest text field (the scenario's name), in bytes of UTF-8: it heads tables and titles.
+inline constexpr std::size_t kMaxTextBytes = 200;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"

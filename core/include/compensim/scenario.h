@@ -87,6 +87,11 @@ std::string to_json_text(const Scenario& scenario, int indent = 2);
 /// bare word taken as a string) and validates the result. Throws InputError.
 Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value);
 
+/// Applies every `path=value` of `sets` in order (a path given twice: the last wins), then
+/// validates once, so that the result does not depend on the order of related changes.
+Scenario with_overrides(const Scenario& scenario,
+                        const std::vector<std::pair<std::string, std::string>>& sets);
+
 /// Same, with a number (used by sweeps).
 Scenario with_number(const Scenario& scenario, std::string_view path, double value);
 

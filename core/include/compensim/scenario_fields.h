@@ -31,7 +31,7 @@ enum class FieldRule {
   GridFrom,     ///< first value of the inclusive grid of its object (finite, <= GridTo)
   GridTo,       ///< last value of that grid (finite)
   GridStep,     ///< step of that grid (Positive; at most kMaxGridPositions positions)
-  NonEmpty,     ///< a string that is not empty
+  NonEmpty,     ///< one line of text: not empty, no control characters, at most kMaxTextBytes
   Count,        ///< a whole number within [count_min, count_max]
 };
 
