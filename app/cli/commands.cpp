@@ -15,32 +15,21 @@
 #include "optimize_command.h"
 #include "output.h"
 #include "progress_reporter.h"
+#include "result_outputs.h"
 
 namespace compensim::cli {
 namespace {
 
-void emit_json(const CliOptions& o, const nlohmann::ordered_json& document, std::ostream& out) {
-  if (!o.json_path) return;
-  const std::string text = document.dump(2) + "\n";
-  if (*o.json_path == "-")
-    out << text;
-  else
-    write_file(*o.json_path, text);
+void emit_json_document(const CliOptions& o, const nlohmann::ordered_json& document, std::ostream& out) {
+  if (o.json_path) emit_json(o, document.dump(2) + "\n", out);
 }
 
 template <class Write>
-void emit_csv(const CliOptions& o, Write&& write) {
+void emit_csv_table(const CliOptions& o, Write&& write) {
   if (!o.csv_path) return;
   std::ostringstream csv;
   write(csv);
-  write_file(*o.csv_path, csv.str());
-}
-
-/// docs/cli.md, "Input and output files": an output that cannot be written fails before the
-/// study, not after it.
-void check_outputs(const CliOptions& o) {
-  if (o.json_path && *o.json_path != "-") check_writable(*o.json_path);
-  if (o.csv_path) check_writable(*o.csv_path);
+  emit_csv(o, csv.str());
 }
 
 /// The run options of a command: its threads, and progress to the reporter (stderr).
@@ -73,8 +62,8 @@ int run(const CliOptions& o, std::ostream& out) {
   const RunOptions options = run_options(o, progress);
   const StudyResult result = run_study(scenario, o.estimators, options);
   progress.finish();
-  emit_json(o, run_document(result), out);
-  emit_csv(o, [&](std::ostream& csv) { write_run_csv(csv, result); });
+  emit_json_document(o, run_document(result), out);
+  emit_csv_table(o, [&](std::ostream& csv) { write_run_csv(csv, result); });
   if (human_output(o)) print_run_summary(out, result);
   return 0;
 }
@@ -84,23 +73,22 @@ int bound(const CliOptions& o, std::ostream& out) {
   const AccuracyBound b = accuracy_bound(scenario);
   // CLI.md: an unidentifiable plan exits 2, naming the combination.
   if (!b.valid()) throw InputError("unidentifiable plan: " + b.unidentifiable);
-  emit_json(o,
-            nlohmann::ordered_json{{"schema", "compensim.bound/1"},
-                                   {"scenario", scenario_document(scenario)},
-                                   {"bound", bound_document(b)}},
-            out);
+  emit_json_document(o,
+                     nlohmann::ordered_json{{"schema", "compensim.bound/1"},
+                                            {"scenario", scenario_document(scenario)},
+                                            {"bound", bound_document(b)}},
+                     out);
   if (human_output(o)) print_bound(out, scenario, b);
   return 0;
 }
 
 int budget(const CliOptions& o, std::ostream& out) {
-  if (o.csv_path) throw InputError("--csv: budget writes --json only");
   const Scenario scenario = resolve_scenario(o);
   ProgressReporter progress("budget " + scenario.name, o.quiet);
   const RunOptions options = run_options(o, progress);
   const ErrorBudget result = run_error_budget(scenario, o.estimators, options);
   progress.finish();
-  emit_json(o, budget_document(result), out);
+  emit_json_document(o, budget_document(result), out);
   if (human_output(o)) print_budget(out, result);
   return 0;
 }

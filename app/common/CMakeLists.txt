@@ -1,5 +1,6 @@
 # What compensim-cli and compensim-report share (docs/cli.md): the command line's options and
-# their parsing, the exit status, progress on stderr and the best-plan search spec. Result files
+# their parsing, the exit status, progress on stderr, the --json/--csv outputs and the best-plan
+# search spec. Result files
 # are written by the core (compensim/file_io.h, compensim/result_io.h). The report links this
 # library, never compensim_cli_lib, and includes nothing from app/cli.
 find_package(CLI11 2.1 CONFIG REQUIRED)  # header-only; Debian libcli11-dev
@@ -8,6 +9,7 @@ add_library(compensim_app_common STATIC
   cli_options.cpp
   exit_status.cpp
   progress_reporter.cpp
+  result_outputs.cpp
   search_options.cpp
 )
 target_include_directories(compensim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -32,10 +32,55 @@ constexpr std::uint64_t kMinFigureWidthPx = 200, kMinFigureHeightPx = 150;
 const char* const kCommands[] = {"presets", "preset", "run",    "sweep",
                                  "report",  "bound",  "budget", "optimize"};
 
-/// Text echoed in a message, cut short: a 100 MB value is named, not repeated.
+/// Which commands take an option (docs/cli.md). Every study command declares every option, so
+/// that one given to a command that would ignore it is refused with `refusal`, in which
+/// "{option}" and "{command}" are replaced.
+struct OptionScope {
+  const char* option;
+  std::vector<std::string> commands;
+  const char* refusal;
+};
+
+const std::vector<OptionScope>& option_scopes() {
+  static const std::vector<OptionScope> scopes = [] {
+    const std::vector<std::string> monte_carlo = {"run", "sweep", "report", "budget", "optimize"};
+    const std::vector<std::string> sweeps = {"sweep", "report"};
+    const char* const no_monte_carlo = "{option} does not apply to {command}, which runs no Monte Carlo";
+    const char* const sweep_only = "{command}: --param/--values/--range belong to sweep and report";
+    return std::vector<OptionScope>{
+        {"--trials", monte_carlo, no_monte_carlo},
+        {"--seed", monte_carlo, no_monte_carlo},
+        {"--threads", monte_carlo, no_monte_carlo},
+        {"--estimator", monte_carlo, no_monte_carlo},
+        {"--csv", {"run", "sweep", "report"}, "--csv: {command} writes --json only"},
+        {"--allow-large", sweeps, "--allow-large belongs to sweep and report (the sweep size limit)"},
+        {"--param", sweeps, sweep_only},
+        {"--values", sweeps, sweep_only},
+        {"--range", sweeps, sweep_only},
+        {"--param2", sweeps, sweep_only},
+        {"--values2", sweeps, sweep_only},
+        {"--range2", sweeps, sweep_only},
+        {"--out", {"report"}, "--out belongs to report"},
+        {"--budget", {"report"}, "--budget belongs to report (the command is budget)"},
+        {"--figure-size", {"report"}, "--figure-size belongs to report"},
+        {"--optimize", {"report"}, "--optimize belongs to report"},
+        // report --optimize searches by the bound: the Monte Carlo objective is optimize's own.
+        {"--objective", {"optimize"}, "--objective belongs to optimize (report --optimize uses the bound)"},
+    };
+  }();
+  return scopes;
+}
+
+std::string replaced(std::string text, const std::string& name, const std::string& value) {
+  for (auto at = text.find(name); at != std::string::npos; at = text.find(name, at + value.size()))
+    text.replace(at, name.size(), value);
+  return text;
+}
+
+/// Text echoed in a message: quoted, escaped and cut short, so a 100 MB value is named, not
+/// repeated (the shared rule of file_io.h).
 std::string shown(const std::string& text) {
-  constexpr std::size_t kShown = 40;
-  return text.size() <= kShown ? text : text.substr(0, kShown) + "...";
+  return quote_for_message(text);
 }
 
 /// Why `text` is not a whole number in [minimum, maximum], or "" with `*value` set. Decimal
@@ -43,13 +88,13 @@ std::string shown(const std::string& text) {
 /// maximum rather than wrapped (docs/limits.md).
 std::string whole_number_problem(const std::string& text, std::uint64_t minimum, std::uint64_t maximum,
                                  std::uint64_t* value = nullptr) {
-  const std::string rule =
-      "must be a whole number >= " + std::to_string(minimum) + ", got '" + shown(text) + "'";
+  const std::string rule = "must be a whole number >= " + std::to_string(minimum) + ", got " + shown(text);
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return rule;
   errno = 0;
   const unsigned long long parsed = std::strtoull(text.c_str(), nullptr, 10);
   if (errno == ERANGE || parsed > maximum)
-    return "at most " + std::to_string(maximum) + ", got " + shown(text);
+    return "at most " + std::to_string(maximum) + ", got " +
+           (text.size() <= 40 ? text : shown(text));  // digits
   if (parsed < minimum) return rule;
   if (value) *value = parsed;
   return "";
@@ -69,14 +114,14 @@ std::string seconds_problem(const std::string& text) {
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
       !(value > 0))
-    return "must be a number of seconds > 0, got '" + shown(text) + "'";
+    return "must be a number of seconds > 0, got " + shown(text);
   return "";
 }
 
 /// WIDTHxHEIGHT within docs/limits.md: each side, and their product.
 std::string figure_size_problem(const std::string& text, int* width_px = nullptr, int* height_px = nullptr) {
   const auto x = text.find('x');
-  if (x == std::string::npos) return "expected WIDTHxHEIGHT in pixels, got '" + shown(text) + "'";
+  if (x == std::string::npos) return "expected WIDTHxHEIGHT in pixels, got " + shown(text);
   std::uint64_t width = 0, height = 0;
   std::string problem = whole_number_problem(text.substr(0, x), kMinFigureWidthPx,
                                              static_cast<std::uint64_t>(kMaxFigureWidthPx), &width);
@@ -94,7 +139,7 @@ std::string figure_size_problem(const std::string& text, int* width_px = nullptr
 
 std::string assignment_problem(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) return "expected PATH=VALUE, got '" + shown(text) + "'";
+  if (eq == std::string::npos || eq == 0) return "expected PATH=VALUE, got " + shown(text);
   return "";
 }
 
@@ -109,7 +154,7 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   for (const std::string& name : split(text, ',')) {
     const auto kind = estimator_from_string(name);
     if (!kind)
-      throw InputError("--estimator: unknown estimator '" + shown(name) + "'; use " + estimator_names() +
+      throw InputError("--estimator: unknown estimator " + shown(name) + "; use " + estimator_names() +
                        " or all");
     for (EstimatorKind k : kinds)
       if (k == *kind) throw InputError("--estimator: '" + name + "' is named twice");
@@ -121,17 +166,19 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
 /// optimize's options (docs/cli.md, METHOD.md §9); report --optimize takes the budget too.
 void check_optimize_options(const CliOptions& o) {
   const bool optimize = o.command == "optimize", report = o.command == "report";
-  if (o.report_optimize && !report) throw InputError("--optimize belongs to report");
-  const bool budget_allowed = optimize || (report && o.report_optimize);
-  if (!budget_allowed && (o.readings || o.duration_s))
-    throw InputError(std::string(o.readings ? "--readings" : "--duration") +
+  const bool search_allowed = optimize || (report && o.report_optimize);
+  if (!search_allowed && (o.readings || o.duration_s || o.quantity_given || o.top_given))
+    throw InputError(std::string(o.readings         ? "--readings"
+                                 : o.duration_s     ? "--duration"
+                                 : o.quantity_given ? "--quantity"
+                                                    : "--top") +
                      " belongs to optimize (and report --optimize)");
   if (o.readings && o.duration_s)
     throw InputError("optimize: give one budget, --readings N or --duration S, not both");
   if (optimize && !o.readings && !o.duration_s)
     throw InputError("optimize: a budget is required, --readings N or --duration S");
   if (o.objective != "bound" && o.objective != "mc")
-    throw InputError("--objective: must be bound or mc, got '" + shown(o.objective) + "'");
+    throw InputError("--objective: must be bound or mc, got " + shown(o.objective));
   if (optimize && o.estimators_given && o.estimators.size() != 1)
     throw InputError("--estimator: optimize takes one estimator, got " + std::to_string(o.estimators.size()));
 }
@@ -250,9 +297,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     return o;
   }
   if (std::find(std::begin(kCommands), std::end(kCommands), o.command) == std::end(kCommands))
-    throw InputError(
-        "unknown command '" + shown(o.command) +
-        "'; commands: presets, preset, run, sweep, report, bound, budget, optimize (see --help)");
+    throw InputError("unknown command " + shown(o.command) +
+                     "; commands: presets, preset, run, sweep, report, bound, budget, optimize (see --help)");
 
   CLI::App app("compensim-cli");
   RawOptions r;
@@ -269,9 +315,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   }
   for (const std::string& extra : sub.remaining()) {
     if (extra.size() > 1 && extra[0] == '-')
-      throw InputError("unknown option '" + shown(extra) + "' (see --help)");
+      throw InputError("unknown option " + shown(extra) + " (see --help)");
     if (o.command == "presets") throw InputError("presets: takes no argument");
-    throw InputError("unexpected argument '" + shown(extra) + "'");
+    throw InputError("unexpected argument " + shown(extra));
   }
   const auto given = [&](const char* option) {
     const CLI::Option* opt = sub.get_option_no_throw(option);
@@ -289,8 +335,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kAnyWhole);
   if (given("--duration")) o.duration_s = std::strtod(r.duration.c_str(), nullptr);
   if (given("--objective")) o.objective = r.objective;
-  if (given("--quantity")) o.quantity = r.quantity;
-  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kAnyWhole);
+  if (given("--quantity")) o.quantity = r.quantity, o.quantity_given = true;
+  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kAnyWhole), o.top_given = true;
   if (given("--figure-size")) figure_size_problem(r.figure_size, &o.figure_width_px, &o.figure_height_px);
   for (const std::string& assignment : r.sets) {
     const auto eq = assignment.find('=');
@@ -323,17 +369,16 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
 
   if (o.scenario.empty())
     throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
-  if (o.command == "bound")  // the limit comes from the model: no trials, no estimators, no table
-    for (const char* option : {"--csv", "--trials", "--seed", "--threads", "--estimator", "--figure-size"})
-      if (given(option))
-        throw InputError(std::string(option) + " does not apply to bound, which runs no Monte Carlo");
+  // An option the command would ignore is refused, by name (docs/cli.md).
+  for (const OptionScope& scope : option_scopes())
+    if (given(scope.option) &&
+        std::find(scope.commands.begin(), scope.commands.end(), o.command) == scope.commands.end())
+      throw InputError(replaced(replaced(scope.refusal, "{option}", scope.option), "{command}", o.command));
+  for (const auto& [option, path] : {std::pair{"--json", &r.json}, {"--csv", &r.csv}, {"--out", &r.out}})
+    if (given(option) && path->empty()) throw InputError(std::string(option) + ": needs a path, got \"\"");
   if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
-  if (o.command == "optimize" && o.csv_path) throw InputError("--csv: optimize writes --json only");
   if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
-  if (o.command != "report" && o.out_dir) throw InputError("--out belongs to report");
   check_optimize_options(o);
-  if (o.command != "report" && o.budget)
-    throw InputError("--budget belongs to report (the command is budget)");
   const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
   if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
     if (!param_path) throw InputError(o.command + ": --param PATH is required");
@@ -345,8 +390,6 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     } else if (values2) {
       throw InputError("sweep: --values2/--range2 given without --param2");
     }
-  } else if (!optional_sweep && (param_path || param2_path || values1 || values2)) {
-    throw InputError(o.command + ": --param/--values/--range belong to sweep and report");
   }
   return o;
 }
@@ -369,13 +412,11 @@ Scenario resolve_scenario(const CliOptions& o) {
       throw InputError(o.scenario + ": " + e.what());
     }
   }
-  for (const auto& [path, value] : o.overrides) {
-    try {
-      scenario = with_override(scenario, path, value);
+  if (!o.overrides.empty()) try {
+      scenario = with_overrides(scenario, o.overrides);
     } catch (const InputError& e) {
       throw InputError(std::string("--set ") + e.what());
     }
-  }
   if (o.trials) scenario.trials = *o.trials;
   if (o.seed) scenario.seed = *o.seed;
   check_trial_count(scenario.trials);  // a file's or --set's count, before any work (docs/limits.md)

@@ -37,6 +37,7 @@ struct CliOptions {
   std::optional<double> duration_s;
   std::string objective = "bound", quantity = "field";
   std::size_t top = 10;
+  bool quantity_given = false, top_given = false;  ///< --quantity, --top on the command line
 };
 
 /// Parses argv[1..]; throws InputError. `--help`, `-h` and `help` (also after a command) give

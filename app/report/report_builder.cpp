@@ -11,6 +11,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -29,6 +30,7 @@
 #include "param_labels.h"
 #include "plot_style.h"
 #include "progress_reporter.h"
+#include "result_outputs.h"
 #include "search_options.h"
 #include "surface_scene.h"
 
@@ -168,16 +170,29 @@ class ReportFolder {
     if (!fs::is_directory(parent, error))
       throw std::runtime_error(cannot + parent.string() + " is not a folder");
     lock_path_ = target_.string() + ".lock";
-    lock_fd_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lock_fd_ < 0) fail(cannot + "cannot create its lock file " + lock_path_, errno);
-    if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-      const int e = errno;
-      if (e == EWOULDBLOCK)
-        throw std::runtime_error("the report folder " + target_.string() +
-                                 " is being written by another report (it holds " + lock_path_ +
-                                 "); wait for it to end, or choose another --out");
-      fail(cannot + "cannot lock " + lock_path_, e);
+    lock(cannot);
+    try {
+      prepare_stage(cannot, parent);
+    } catch (...) {
+      release_lock();  // a refused report leaves no lock file behind
+      throw;
     }
+  }
+
+  ~ReportFolder() {
+    std::error_code error;
+    if (!stage_.empty()) fs::remove_all(stage_, error);
+    release_lock();
+  }
+
+  /// Where the report's files are written until commit().
+  const fs::path& path() const { return stage_; }
+  const fs::path& target() const { return target_; }
+
+ private:
+  /// Checks the target, clears what a killed report left and creates the temporary folder.
+  void prepare_stage(const std::string& cannot, const fs::path& parent) {
+    std::error_code error;
     if (fs::exists(target_, error) && !fs::is_directory(target_, error))
       throw std::runtime_error("cannot write the report into " + target_.string() + ": it is not a folder");
     if (fs::is_directory(target_, error) && !fs::is_empty(target_, error) &&
@@ -192,16 +207,42 @@ class ReportFolder {
     chmod(stage_.c_str(), 0777 & ~current_umask());  // mkdtemp makes 0700; a report folder is shared
   }
 
-  ~ReportFolder() {
-    std::error_code error;
-    if (!stage_.empty()) fs::remove_all(stage_, error);
-    if (lock_fd_ >= 0) close(lock_fd_);  // releases the lock
+  void release_lock() {
+    if (lock_fd_ < 0) return;
+    unlink(lock_path_.c_str());  // while still held: see lock()
+    close(lock_fd_);             // releases the lock
+    lock_fd_ = -1;
   }
 
-  /// Where the report's files are written until commit().
-  const fs::path& path() const { return stage_; }
-  const fs::path& target() const { return target_; }
+  /// Takes DIR.lock, or refuses a second writer. The lock file exists only while a report runs:
+  /// its holder removes it before releasing it. A writer that opened the file just before that
+  /// removal then locks a file no longer at the path, so it checks that the path still names the
+  /// file it locked, and tries again if not.
+  void lock(const std::string& cannot) {
+    for (;;) {
+      lock_fd_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (lock_fd_ < 0) fail(cannot + "cannot create its lock file " + lock_path_, errno);
+      if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+        const int e = errno;
+        close(lock_fd_);
+        lock_fd_ = -1;
+        if (e == EWOULDBLOCK)
+          throw std::runtime_error("the report folder " + target_.string() +
+                                   " is being written by another report (it holds " + lock_path_ +
+                                   "); wait for it to end, or choose another --out");
+        fail(cannot + "cannot lock " + lock_path_, e);
+      }
+      struct stat held {
+      }, named{};
+      if (fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 &&
+          held.st_dev == named.st_dev && held.st_ino == named.st_ino)
+        return;
+      close(lock_fd_);
+      lock_fd_ = -1;
+    }
+  }
 
+ public:
   /// Moves the finished report into place: an empty or missing DIR is replaced by one rename; a
   /// previous report is swapped with the new one in one step (renameat2 RENAME_EXCHANGE), or,
   /// where the file system cannot, moved aside first; the old report is then removed.
@@ -607,18 +648,20 @@ void write_report(const cli::CliOptions& o) {
   else
     for (const SweepStudy& study : default_sweeps(scenario))
       check_sweep_size(scenario, study.spec, o.allow_large);
+  cli::check_outputs(o);  // --json and --csv take results.json and results.csv too (docs/cli.md)
   ReportFolder folder(*o.out_dir);
   ReportWriter writer(o, scenario, folder.path());
   const Scenario& s = writer.scenario();
   std::string body = "<h2>Scenario</h2>\n" + scenario_table(s);
+  std::string results_json, results_csv;
 
   if (o.param) {  // the sweep the user asked for replaces the default studies
     const SweepStudy study{"sweep", "Sweep", {*o.param, o.param2}};
     const SweepResult sweep = writer.run(study, 0, 1);
-    writer.write_text("results.json", sweep_document(sweep).dump(2) + "\n");
+    results_json = sweep_document(sweep).dump(2) + "\n";
     std::ostringstream csv;
     write_sweep_csv(csv, sweep);
-    writer.write_text("results.csv", csv.str());
+    results_csv = csv.str();
     body += "<h2>Sweep of " + html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) +
             (sweep.spec.second
                  ? " &times; " + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString())
@@ -629,10 +672,10 @@ void write_report(const cli::CliOptions& o) {
     body += figure_html(writer.line_figure(sweep, "sweep")) + sweep_table(sweep);
   } else {
     const StudyResult run = writer.run_scenario();
-    writer.write_text("results.json", run_document(run).dump(2) + "\n");
+    results_json = run_document(run).dump(2) + "\n";
     std::ostringstream csv;
     write_run_csv(csv, run);
-    writer.write_text("results.csv", csv.str());
+    results_csv = csv.str();
     body += "<h2>Result of the scenario</h2>\n<p>" + std::to_string(run.trials_done) + " trials, seed " +
             std::to_string(s.seed) +
             ".</p>\n<h3>How close each estimator comes to the limit</h3>\n<p>The limit is "
@@ -703,8 +746,12 @@ void write_report(const cli::CliOptions& o) {
               budget_table(budget, budget.bound.lines, true);
     }
   }
+  writer.write_text("results.json", results_json);
+  writer.write_text("results.csv", results_csv);
   writer.write_text("report.html", page("compensim report — " + s.name, body));
   folder.commit();
+  cli::emit_json(o, results_json, std::cout);
+  cli::emit_csv(o, results_csv);
   if (!o.quiet) std::fprintf(stderr, "report: wrote %s/report.html\n", o.out_dir->c_str());
 }
 

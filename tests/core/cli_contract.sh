@@ -25,10 +25,10 @@ check() {  # check NAME EXPECTED_STATUS STDERR_PATTERN -- ARGS...
 
 check zero-step 2 "plan.stage1.alpha_step_deg: must be > 0, got 0" -- run ideal --set plan.stage1.alpha_step_deg=0
 check degenerate 2 "degenerate plan: stage 1, estimator paper" -- run ideal --set plan.stage1.alpha_step_deg=90
-check unknown-option 2 "unknown option '--frobnicate'" -- run ideal --frobnicate
+check unknown-option 2 'unknown option "--frobnicate"' -- run ideal --frobnicate
 check unknown-preset 2 "no such preset" -- run no-such-thing
 check unknown-key 2 "plan.stage1.colour: unknown key" -- run ideal --set plan.stage1.colour=1
-check bad-estimator 2 "unknown estimator 'best'" -- run ideal --estimator best
+check bad-estimator 2 'unknown estimator "best"' -- run ideal --estimator best
 echo '{"schema": "compensim.scenario/1", "errors": {"gyro_deg": -1}}' >"$work/bad.json"
 check bad-file 2 "errors.gyro_deg: must be >= 0, got -1" -- run "$work/bad.json"
 check unwritable 1 "cannot write" -- run ideal --trials 10 --quiet --json /nonexistent-dir/x.json
@@ -100,7 +100,7 @@ then echo "ok   optimize-json"; else echo "FAIL optimize-json"; cat "$work/opt.e
 # with no bound term; rejected input exits 2 with one line.
 check budget-degenerate 2 "degenerate plan: stage 1, estimator paper" -- budget ideal --set plan.stage1.alpha_step_deg=90
 check budget-csv 2 "--csv: budget writes --json only" -- budget ideal --csv "$work/b.csv"
-check budget-bad-option 2 "unknown option '--frobnicate'" -- budget ideal --frobnicate
+check budget-bad-option 2 'unknown option "--frobnicate"' -- budget ideal --frobnicate
 check budget-option-elsewhere 2 "--budget belongs to report" -- run ideal --budget
 "$cli" budget small-object-paper --trials 1000 --quiet --json - >"$work/budget-small.json" 2>/dev/null
 "$cli" budget large-object-paper --trials 1000 --quiet --estimator paper,joint --json "$work/budget-large.json" >"$work/budget-large.txt" 2>/dev/null

@@ -75,6 +75,22 @@ TEST(CliOptions, SetOverridesGoThroughValidation) {
   }
 }
 
+// docs/cli.md: the --set changes are applied together and then checked, so two that move a
+// grid together pass in either order (each alone would put from after to).
+TEST(CliOptions, SetOverridesAreCheckedTogether) {
+  for (const auto& order :
+       {std::vector<std::string>{"plan.stage1.alpha_from_deg=400", "plan.stage1.alpha_to_deg=760"},
+        std::vector<std::string>{"plan.stage1.alpha_to_deg=760", "plan.stage1.alpha_from_deg=400"}}) {
+    const Scenario s = resolve_scenario(
+        parse_command_line({"run", "small-object-paper", "--set", order[0], "--set", order[1]}));
+    EXPECT_DOUBLE_EQ(s.plan.stage1.alpha_from_deg, 400);
+    EXPECT_DOUBLE_EQ(s.plan.stage1.alpha_to_deg, 760);
+  }
+  EXPECT_THROW(resolve_scenario(parse_command_line(
+                   {"run", "small-object-paper", "--set", "plan.stage1.alpha_from_deg=400"})),
+               InputError);
+}
+
 TEST(CliCommands, PresetPrintsAParsableScenario) {
   std::ostringstream out;
   EXPECT_EQ(run_command(parse_command_line({"preset", "large-object-paper"}), out), 0);
@@ -173,7 +189,7 @@ TEST(CliLimits, FigureSizeUpTo8000ASideAnd4MegapixelsWithoutWrapping) {
   EXPECT_EQ(rejection_of(report("4294967295x300")), "--figure-size: at most 8000, got 4294967295");
   EXPECT_EQ(rejection_of(report("8000x8000")),
             "--figure-size: at most 4000000 pixels, got 8000x8000 = 64000000");
-  EXPECT_EQ(rejection_of(report("199x150")), "--figure-size: must be a whole number >= 200, got '199'");
+  EXPECT_EQ(rejection_of(report("199x150")), "--figure-size: must be a whole number >= 200, got \"199\"");
 }
 
 TEST(CliLimits, WholeNumbersAreDecimalDigitsOnly) {
@@ -226,8 +242,43 @@ TEST(CliOptions, OptionsAParserMustKeep) {
   ASSERT_EQ(o.overrides.size(), 2u);
   EXPECT_EQ(o.overrides[1].first, "errors.gyro_deg");
   EXPECT_EQ(rejection_of({"run", "ideal", "--trials"}), "--trials: missing value");
-  EXPECT_EQ(rejection_of({"run", "ideal", "--frobnicate"}), "unknown option '--frobnicate' (see --help)");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--frobnicate"}), "unknown option \"--frobnicate\" (see --help)");
   EXPECT_EQ(rejection_of({"presets", "x"}), "presets: takes no argument");
   EXPECT_EQ(parse_command_line({"run", "--help"}).command, "help");
   EXPECT_EQ(parse_command_line({"--help"}).command, "help");
+}
+
+// docs/cli.md: "each command refuses those it would ignore", by name.
+TEST(CliOptions, AnOptionACommandWouldIgnoreIsRefused) {
+  EXPECT_EQ(rejection_of({"run", "ideal", "--top", "3"}),
+            "--top belongs to optimize (and report --optimize)");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--quantity", "H"}),
+            "--quantity belongs to optimize (and report --optimize)");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--objective", "mc"}),
+            "--objective belongs to optimize (report --optimize uses the bound)");
+  EXPECT_EQ(rejection_of({"report", "ideal", "--out", "x", "--optimize", "--objective", "mc"}),
+            "--objective belongs to optimize (report --optimize uses the bound)");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--allow-large"}),
+            "--allow-large belongs to sweep and report (the sweep size limit)");
+  EXPECT_EQ(rejection_of({"bound", "ideal", "--allow-large"}),
+            "--allow-large belongs to sweep and report (the sweep size limit)");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--figure-size", "300x200"}), "--figure-size belongs to report");
+  EXPECT_EQ(rejection_of({"bound", "ideal", "--trials", "5"}),
+            "--trials does not apply to bound, which runs no Monte Carlo");
+  EXPECT_EQ(rejection_of({"budget", "ideal", "--csv", "b.csv"}), "--csv: budget writes --json only");
+  EXPECT_EQ(rejection_of({"bound", "ideal", "--param", "seed"}),
+            "bound: --param/--values/--range belong to sweep and report");
+  // What each command does take still parses.
+  EXPECT_NO_THROW(
+      parse_command_line({"report", "ideal", "--out", "x", "--optimize", "--top", "3", "--quantity", "H"}));
+  EXPECT_NO_THROW(
+      parse_command_line({"optimize", "ideal", "--readings", "20", "--objective", "mc", "--top", "2"}));
+  EXPECT_NO_THROW(parse_command_line({"report", "ideal", "--out", "x", "--json", "-", "--csv", "r.csv"}));
+}
+
+// An empty path is a rejected input (exit 2), not a failure to write (exit 1).
+TEST(CliOptions, AnEmptyOutputPathIsRefused) {
+  EXPECT_EQ(rejection_of({"run", "ideal", "--json", ""}), "--json: needs a path, got \"\"");
+  EXPECT_EQ(rejection_of({"run", "ideal", "--csv", ""}), "--csv: needs a path, got \"\"");
+  EXPECT_EQ(rejection_of({"report", "ideal", "--out", ""}), "--out: needs a path, got \"\"");
 }

@@ -141,6 +141,28 @@ TEST(ReportOptions, ASweepReplacesTheDefaultStudies) {
   fs::remove_all(dir);
 }
 
+// docs/cli.md: report takes --json and --csv like run and sweep, and writes results.json and
+// results.csv to them too, once the report is in place.
+TEST(ReportOptions, JsonAndCsvGetTheResultsFiles) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-outputs";
+  const fs::path json = dir.string() + ".json", csv = dir.string() + ".csv", out = dir.string() + ".stdout";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("report ideal --out " + dir.string() + " --trials 100 --quiet --figure-size 320x200 --json " +
+                    json.string() + " --csv " + csv.string(),
+                out),
+            0);
+  EXPECT_EQ(read(json), read(dir / "results.json"));
+  EXPECT_EQ(read(csv), read(dir / "results.csv"));
+  EXPECT_EQ(read(out), "");
+  ASSERT_EQ(
+      run("report ideal --out " + dir.string() + " --trials 100 --quiet --figure-size 320x200 --json -", out),
+      0);
+  EXPECT_EQ(read(out), read(dir / "results.json"));
+  EXPECT_EQ(nlohmann::json::parse(read(out))["schema"], "compensim.run/1");
+  for (const fs::path& p : {json, csv, out, fs::path(out.string() + ".err")}) fs::remove(p);
+  fs::remove_all(dir);
+}
+
 TEST(ReportOptions, UnwritableFolderIsAClearError) {
   const fs::path err = fs::temp_directory_path() / "compensim-report-unwritable";
   EXPECT_EQ(run("report ideal --out /proc/compensim-cannot-be-here --trials 10 --quiet", err), 1);
@@ -271,8 +293,8 @@ TEST(ReportFolder, TwoConcurrentReportsIntoOneFolderNeverMix) {
       EXPECT_NE(read(err).find("is being written by another report"), std::string::npos) << read(err);
     }
   whole_report_seed(dir);
+  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "the lock file is removed when the report ends";
   fs::remove_all(dir);
-  fs::remove(dir.string() + ".lock");
   fs::remove(err1);
   fs::remove(err2);
 }
@@ -315,8 +337,8 @@ TEST(ReportFolder, AFolderOfOtherFilesIsNotReplaced) {
   EXPECT_EQ(run(report_args(dir, 1), dir.string() + ".out"), 1);
   EXPECT_NE(read(dir.string() + ".out.err").find("not a compensim report"), std::string::npos);
   EXPECT_EQ(read(dir / "thesis.tex"), "keep");
+  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "a refused report leaves no lock file";
   fs::remove_all(dir);
-  fs::remove(dir.string() + ".lock");
   fs::remove(dir.string() + ".out");
   fs::remove(dir.string() + ".out.err");
 }

@@ -1,0 +1,21 @@
+// The --json and --csv outputs of a command (docs/cli.md, "Input and output files"), shared by
+// compensim-cli and compensim-report: checked before the work starts, written after it.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "cli_options.h"
+
+namespace compensim::cli {
+
+/// An output that cannot be written fails before the study, not after it.
+void check_outputs(const CliOptions& options);
+
+/// The JSON document's text to --json: `out` for "-", else the file (atomically when regular).
+void emit_json(const CliOptions& options, const std::string& text, std::ostream& out);
+
+/// The CSV table's text to --csv.
+void emit_csv(const CliOptions& options, const std::string& text);
+
+}  // namespace compensim::cli
