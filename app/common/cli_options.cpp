@@ -115,6 +115,8 @@ std::string seconds_problem(const std::string& text) {
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
       !(value > 0))
     return "must be a number of seconds > 0, got " + shown(text);
+  if (value > kMaxNumberMagnitude)
+    return "at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " + shown(text);
   return "";
 }
 
@@ -249,12 +251,16 @@ void add_study_options(CLI::App& sub, RawOptions& r) {
            " pixels (default 1000x620)")
       ->check(CLI::Validator([](std::string& t) { return figure_size_problem(t); }, "", "WxH"));
   sub.add_flag("--optimize", r.optimize, "report: add a best-plans table");
-  text("--readings", r.readings, "N", "optimize: the budget in readings")->check(whole_number(1, kAnyWhole));
-  text("--duration", r.duration, "S", "optimize: the budget in seconds (a ship)")
+  text("--readings", r.readings, "N",
+       "optimize: the budget in readings, 1.." + std::to_string(kMaxSearchReadings))
+      ->check(whole_number(1, kMaxSearchReadings));
+  text("--duration", r.duration, "S",
+       "optimize: the budget in seconds (a ship), > 0, at most " + limit_value_text(kMaxNumberMagnitude))
       ->check(CLI::Validator(seconds_problem, "", "seconds"));
   text("--objective", r.objective, "bound|mc", "optimize: what is minimised (default bound)");
   text("--quantity", r.quantity, "Q", "optimize: H | Z | a | P | a_m | P_m | field (default field)");
-  text("--top", r.top, "K", "optimize: how many plans (default 10)")->check(whole_number(1, kAnyWhole));
+  text("--top", r.top, "K", "optimize: how many plans, 1.." + std::to_string(kMaxTopPlans) + " (default 10)")
+      ->check(whole_number(1, kMaxTopPlans));
 }
 
 /// Builds the parser: one subcommand per command of docs/cli.md.
@@ -332,11 +338,11 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (given("--threads"))
     o.threads = static_cast<unsigned>(parse_whole("--threads", r.threads, 1, kMaxThreads));
   if (given("--estimator")) o.estimators = parse_estimators(r.estimator), o.estimators_given = true;
-  if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kAnyWhole);
+  if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kMaxSearchReadings);
   if (given("--duration")) o.duration_s = std::strtod(r.duration.c_str(), nullptr);
   if (given("--objective")) o.objective = r.objective;
   if (given("--quantity")) o.quantity = r.quantity, o.quantity_given = true;
-  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kAnyWhole), o.top_given = true;
+  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kMaxTopPlans), o.top_given = true;
   if (given("--figure-size")) figure_size_problem(r.figure_size, &o.figure_width_px, &o.figure_height_px);
   for (const std::string& assignment : r.sets) {
     const auto eq = assignment.find('=');

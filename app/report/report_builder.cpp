@@ -193,6 +193,12 @@ class ReportFolder {
   /// Checks the target, clears what a killed report left and creates the temporary folder.
   void prepare_stage(const std::string& cannot, const fs::path& parent) {
     std::error_code error;
+    // A link still here after weakly_canonical points nowhere; it would fail the final rename,
+    // after the whole study.
+    if (fs::is_symlink(target_, error))
+      throw std::runtime_error(cannot + target_.string() + " is a symbolic link to " +
+                               fs::read_symlink(target_, error).string() +
+                               ", which does not exist; create that folder or choose another --out");
     if (fs::exists(target_, error) && !fs::is_directory(target_, error))
       throw std::runtime_error("cannot write the report into " + target_.string() + ": it is not a folder");
     if (fs::is_directory(target_, error) && !fs::is_empty(target_, error) &&

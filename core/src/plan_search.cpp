@@ -355,6 +355,9 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
     throw InputError("--quantity: unknown quantity '" + spec.quantity +
                      "'; use H, Z, a, P, a_m, P_m or field");
   if (spec.top < 1) throw InputError("--top: must be >= 1");
+  if (spec.budget.duration_s && *spec.budget.duration_s > kMaxNumberMagnitude)
+    throw InputError("--duration: at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " +
+                     std::to_string(*spec.budget.duration_s));
   // A stated limit, refused before work starts rather than silently capped (docs: README, Best plan).
   if (spec.budget.readings && *spec.budget.readings > spec.max_readings)
     throw InputError("--readings: at most " + std::to_string(spec.max_readings) +

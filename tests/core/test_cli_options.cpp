@@ -282,3 +282,21 @@ TEST(CliOptions, AnEmptyOutputPathIsRefused) {
   EXPECT_EQ(rejection_of({"run", "ideal", "--csv", ""}), "--csv: needs a path, got \"\"");
   EXPECT_EQ(rejection_of({"report", "ideal", "--out", ""}), "--out: needs a path, got \"\"");
 }
+
+// docs/limits.md, best-plan search: each limit at its value and one past it.
+TEST(CliLimits, TheSearchsBudgetsAndTopAreBounded) {
+  const auto optimize = [](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"optimize", "large-object-paper"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  EXPECT_EQ(rejection_of(optimize({"--readings", std::to_string(kMaxSearchReadings)})), "");
+  EXPECT_EQ(rejection_of(optimize({"--readings", std::to_string(kMaxSearchReadings + 1)})),
+            "--readings: at most 400, got 401");
+  EXPECT_EQ(rejection_of(optimize({"--readings", "20", "--top", std::to_string(kMaxTopPlans)})), "");
+  EXPECT_EQ(rejection_of(optimize({"--readings", "20", "--top", std::to_string(kMaxTopPlans + 1)})),
+            "--top: at most 100, got 101");
+  EXPECT_EQ(rejection_of(optimize({"--duration", "1000000"})), "");
+  EXPECT_EQ(rejection_of(optimize({"--duration", "1000000.5"})),
+            "--duration: at most 1000000 s, got \"1000000.5\"");
+}

@@ -163,6 +163,24 @@ TEST(ReportOptions, JsonAndCsvGetTheResultsFiles) {
   fs::remove_all(dir);
 }
 
+// A --out that is a dangling symbolic link is refused before the study, not after it.
+TEST(ReportOptions, ADanglingLinkIsRefusedBeforeTheStudy) {
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-dangling";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  fs::create_symlink(base / "missing" / "sub", base / "link");
+  const fs::path err = base / "out";
+  // 10^8 trials: a refusal after the study would not end within the test's timeout.
+  EXPECT_EQ(run("report small-object-paper --out " + (base / "link").string() +
+                    " --trials 100000000 --allow-large --quiet",
+                err),
+            1);
+  EXPECT_NE(read(err.string() + ".err").find("which does not exist"), std::string::npos)
+      << read(err.string() + ".err");
+  EXPECT_FALSE(fs::exists(base / "link.lock"));
+  fs::remove_all(base);
+}
+
 TEST(ReportOptions, UnwritableFolderIsAClearError) {
   const fs::path err = fs::temp_directory_path() / "compensim-report-unwritable";
   EXPECT_EQ(run("report ideal --out /proc/compensim-cannot-be-here --trials 10 --quiet", err), 1);

@@ -53,6 +53,12 @@ inline constexpr double kMaxSweptWholeNumber = 9007199254740992.0;  // 2^53
 /// Longest text field (the scenario's name), in bytes of UTF-8: it heads tables and titles.
 inline constexpr std::size_t kMaxTextBytes = 200;
 
+/// The best-plan search (docs/cli.md, optimize): its largest plan in magnetometer outputs, which
+/// is the largest --readings budget, and the most plans it reports, each re-checked by a Monte
+/// Carlo study of the scenario's trials.
+inline constexpr std::size_t kMaxSearchReadings = 400;
+inline constexpr std::size_t kMaxTopPlans = 100;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"

@@ -44,7 +44,7 @@ struct PlanSearchSpec {
   std::size_t top = 10;  ///< how many plans to report
   /// Largest plan considered, in outputs, whatever the budget: it bounds a ship's search,
   /// whose duration budget does not limit the reading count.
-  std::size_t max_readings = 400;
+  std::size_t max_readings = kMaxSearchReadings;
 };
 
 /// Magnetometer outputs of a plan: n1 + 2·n2 + n3 (stage 2 reads every position twice).
