@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "compensim/errors.h"
@@ -120,4 +122,63 @@ TEST(SweepSize, IsRefusedOverTheLimitUnlessAllowed) {
     EXPECT_NE(what.find("--allow-large"), std::string::npos);
   }
   EXPECT_NO_THROW(check_sweep_size(base, spec, true));
+}
+
+namespace {
+
+/// Studies that count how many of them are alive at once.
+class CountingStudies final : public StudySource {
+ public:
+  CountingStudies(std::size_t count, std::uint64_t trials) : count_(count) { scenario_ = quick(trials); }
+  std::size_t size() const override { return count_; }
+  std::uint64_t trials(std::size_t) const override { return scenario_.trials; }
+  std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const override {
+    Scenario s = scenario_;
+    s.seed = i + 1;
+    const std::size_t now = ++alive_;
+    most_alive_ = std::max(most_alive_, now);
+    ++prepared_;
+    return std::shared_ptr<const PreparedStudy>(new PreparedStudy(s, {EstimatorKind::Paper}, false),
+                                                [this](const PreparedStudy* p) {
+                                                  --alive_;
+                                                  delete p;
+                                                });
+  }
+  std::size_t most_alive() const { return most_alive_; }
+  std::size_t prepared() const { return prepared_; }
+
+ private:
+  std::size_t count_;
+  Scenario scenario_;
+  // prepare() is called under run_studies' lock; the deleter may run on any worker.
+  mutable std::atomic<std::size_t> alive_{0};
+  mutable std::size_t most_alive_ = 0, prepared_ = 0;
+};
+
+}  // namespace
+
+// docs/limits.md, "Sweeps": the studies of a long run are prepared when reached and released
+// once emitted, so at most 4 per thread + 4 are held, whatever their number; the results come
+// in order and equal those of the studies run one by one.
+TEST(SweepStream, AtMostAFewStudiesAreHeldAtOnce) {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    const CountingStudies source(200, 50);
+    RunOptions options;
+    options.threads = threads;
+    std::vector<std::size_t> order;
+    std::vector<double> h_rms;
+    run_studies(source, options, [&](std::size_t i, StudyResult&& r) {
+      order.push_back(i);
+      h_rms.push_back(r.estimators[0].chained.H.rel_rms_pct);
+    });
+    EXPECT_EQ(source.prepared(), 200u);
+    EXPECT_LE(source.most_alive(), 4u * threads + 4u) << threads << " threads";
+    ASSERT_EQ(order.size(), 200u);
+    for (std::size_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], i);
+    for (std::size_t i : {std::size_t{0}, std::size_t{77}, std::size_t{199}}) {
+      Scenario s = quick(50);
+      s.seed = i + 1;
+      EXPECT_EQ(h_rms[i], run_study(s, {EstimatorKind::Paper}).estimators[0].chained.H.rel_rms_pct) << i;
+    }
+  }
 }
