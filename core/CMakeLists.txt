@@ -1,9 +1,11 @@
 # The Qt-free core: model, simulator, estimators, Monte Carlo engine, scenario and result I/O.
-# Depends on Eigen, nlohmann-json and NLopt (privately) only, so its tests need no GUI library.
+# Depends on Eigen, nlohmann-json, NLopt and GeographicLib (both privately) only, so its tests need
+# no GUI library.
 add_library(compensim_core STATIC
   src/accuracy_limit.cpp
   src/angle_grid.cpp
   src/budget_io.cpp
+  src/earth_field.cpp
   src/error_budget.cpp
   src/errors.cpp
   src/file_io.cpp
@@ -44,3 +46,15 @@ target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})
 # compensim/version.h, from project(VERSION …): the GUI's About and the CLI read it.
 configure_file(include/compensim/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/compensim/version.h @ONLY)
 target_include_directories(compensim_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)
+
+# GeographicLib's MagneticModel evaluates the shipped Earth-field model (docs/earth-field.md).
+# Debian's libgeographiclib-dev installs a pkg-config file but no CMake package configuration,
+# so the library and its headers are found directly.
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/MagneticModel.hpp REQUIRED)
+target_include_directories(compensim_core SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(compensim_core PRIVATE ${GEOGRAPHICLIB_LIBRARY})
+# The last place the model files are looked for: the source tree's own copy, for binaries run
+# from the build tree (docs/earth-field.md, "Where the model files are found").
+get_filename_component(COMPENSIM_SOURCE_MAGNETIC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../resources/magnetic ABSOLUTE)
+target_compile_definitions(compensim_core PRIVATE COMPENSIM_SOURCE_MAGNETIC_DIR="${COMPENSIM_SOURCE_MAGNETIC_DIR}")

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "binary_dir.h"
 #include "cli_options.h"
 #include "commands.h"
 
@@ -14,11 +15,7 @@ namespace {
 /// `report` needs Qt, Qwt and VTK; the plain CLI needs none of them, so it hands the command
 /// line over to compensim-report, built next to it.
 [[noreturn]] void hand_over_report(char** argv) {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  std::string dir = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv[0]);
-  dir = dir.substr(0, dir.rfind('/') + 1);
-  const std::string report = dir + "compensim-report";
+  const std::string report = compensim::cli::binary_dir(argv[0]) + "/compensim-report";
   argv[0] = const_cast<char*>(report.c_str());
   execv(report.c_str(), argv);
   std::cerr << "compensim-cli: error: report needs " << report
@@ -31,6 +28,7 @@ namespace {
 int main(int argc, char** argv) {
   using namespace compensim;
   if (argc > 1 && std::string(argv[1]) == "report") hand_over_report(argv);
+  cli::register_binary_dir(argv[0]);  // an installed Earth-field model lies beside it
   // exit_status_of also flushes and checks stdout and stderr: output to a full device exits 1
   // (docs/cli.md).
   return cli::exit_status_of([&] {

@@ -8,6 +8,7 @@
 
 #include <QApplication>
 
+#include "binary_dir.h"
 #include "cli_options.h"
 #include "exit_status.h"
 #include "report_builder.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     mkdir(runtime.c_str(), 0700);
     qputenv("XDG_RUNTIME_DIR", runtime.c_str());
   }
+  cli::register_binary_dir(argv[0]);  // an installed Earth-field model lies beside it
   return cli::exit_status_of([&] {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] != "report") args.insert(args.begin(), "report");

@@ -32,6 +32,19 @@ const std::vector<LimitInfo>& limit_table() {
        "every number field (µT, deg, s, rad, ratio)"},
       {"smallest carrier rate, and DFM rate (ratio x carrier rate)", kMinRate_deg_s, "deg/s",
        "plan.motion.object_rate_deg_s, plan.motion.dfm_to_object_rate_ratio"},
+      // The Earth-field model's ranges (docs/earth-field.md).
+      {"smallest latitude", kMinLatitude_deg, "deg", "truth.earth_field.lat_deg"},
+      {"largest latitude", kMaxLatitude_deg, "deg", "truth.earth_field.lat_deg"},
+      {"smallest longitude", kMinLongitude_deg, "deg", "truth.earth_field.lon_deg"},
+      {"largest longitude", kMaxLongitude_deg, "deg", "truth.earth_field.lon_deg"},
+      {"lowest height above the WGS84 ellipsoid", kMinEarthFieldHeight_m, "m", "truth.earth_field.height_m"},
+      {"highest height above the WGS84 ellipsoid", kMaxEarthFieldHeight_m, "m", "truth.earth_field.height_m"},
+      {"earliest date, as a decimal year (2025-01-01)", kEarthFieldFirstYear, "year",
+       "truth.earth_field.date"},
+      {"end of the model's validity, exclusive (2030-01-01)", kEarthFieldEndYear, "year",
+       "truth.earth_field.date"},
+      {"largest difference of a given H or Z from the model's", kEarthFieldAgreement_uT, "uT",
+       "truth.H_uT, truth.Z_uT beside truth.earth_field"},
   };
   return table;
 }

@@ -2,6 +2,7 @@ add_executable(compensim_core_tests
   test_accuracy_limit.cpp
   test_error_budget.cpp
   test_angle_grid.cpp
+  test_earth_field.cpp
   test_scenario.cpp
   test_scenario_fields.cpp
   test_simulator.cpp
@@ -17,7 +18,10 @@ add_executable(compensim_core_tests
   test_sweep_stream.cpp
 )
 target_link_libraries(compensim_core_tests PRIVATE compensim::core compensim_cli_lib GTest::gtest_main)
-target_compile_definitions(compensim_core_tests PRIVATE COMPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Python runs tests/core/wmm_reference.py, the independent evaluation of the Earth-field model.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+target_compile_definitions(compensim_core_tests PRIVATE COMPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                        COMPENSIM_PYTHON="${Python3_EXECUTABLE}")
 gtest_discover_tests(compensim_core_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI contract (exit codes, stdout purity), run against the real binary.
@@ -32,3 +36,8 @@ add_test(NAME cli.limits
 # devices, FIFOs and symlinks written in place, refusals before the study, bounded sweeps.
 add_test(NAME cli.files
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_files.sh $<TARGET_FILE:compensim-cli>)
+
+# The shipped model files are scripts/convert_wmm_cof.py's output, byte for byte
+# (resources/magnetic/README.md).
+add_test(NAME data.wmm_conversion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wmm_conversion.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,14 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A data file the program ships cannot be found or read (the Earth-field model,
+/// docs/earth-field.md): a fault of the installation, not of the input, so the CLI exits 1.
+/// The message names the file and what is wrong with it, never a library's own text.
+class DataFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// "stage 2", or "all stages" for 0 (an estimator that solves every stage at once).
 std::string stage_label(int stage);
 

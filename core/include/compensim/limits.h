@@ -45,6 +45,28 @@ inline constexpr double kMinRate_deg_s = 1e-6;
 /// larger values overflow in the accuracy limit's algebra.
 inline constexpr double kMaxNumberMagnitude = 1e6;
 
+// --- the Earth-field model (truth.earth_field, docs/earth-field.md) -------------------------
+// The WMM2025 technical report (NOAA/NCEI and BGS) states where the model holds; the shipped
+// model file states the same values (MinTime, MaxTime, MinHeight, MaxHeight) and is refused at
+// load time if it does not (earth_field.cpp).
+
+/// Latitude, geodetic, degrees north: the poles are the ends.
+inline constexpr double kMinLatitude_deg = -90;
+inline constexpr double kMaxLatitude_deg = 90;
+/// Longitude, degrees east: −180..180 and 0..360 are both common, so either is accepted.
+inline constexpr double kMinLongitude_deg = -180;
+inline constexpr double kMaxLongitude_deg = 360;
+/// Height above the WGS84 ellipsoid: WMM2025 holds from 1 km below it to 850 km above.
+inline constexpr double kMinEarthFieldHeight_m = -1000;
+inline constexpr double kMaxEarthFieldHeight_m = 850000;
+/// WMM2025's validity window in decimal years, first ≤ t < end: 2025-01-01 to 2029-12-31.
+inline constexpr double kEarthFieldFirstYear = 2025.0;
+inline constexpr double kEarthFieldEndYear = 2030.0;
+/// How far a document's own truth.H_uT and truth.Z_uT may lie from the values truth.earth_field
+/// gives when both are written: 1 nT, a document rounded to three decimals in µT, and about a
+/// hundredth of the model's own uncertainty (133 nT in H, 141 nT in Z: the WMM2025 report).
+inline constexpr double kEarthFieldAgreement_uT = 0.001;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"
