@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compensim/angle_grid.h"
+#include "compensim/earth_field.h"
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
@@ -379,6 +380,21 @@ const ObjectNode& document_tree() {
   return root;
 }
 
+/// docs/scenario.md, "Optional objects": one that is given has every one of its keys.
+void require_whole(const OptionalObject& object, Scenario& s, const std::set<std::string>& present) {
+  std::string keys;
+  std::vector<std::string> missing;
+  for (const ScenarioField& f : scenario_fields()) {
+    if (optional_object_of(f.path) != &object) continue;
+    const std::string key = std::string(f.path).substr(std::string_view(object.path).size() + 1);
+    keys += (keys.empty() ? "" : ", ") + key;
+    if (!present.count(f.path)) missing.push_back(f.path);
+  }
+  if (!missing.empty())
+    reject(missing.front(), "missing; " + std::string(object.path) + " is given whole, with " + keys);
+  object.given(s) = true;
+}
+
 void read_object(const json& object, const ObjectNode& node, Scenario& s, std::set<std::string>& present) {
   ObjectReader reader(object, node.path);
   if (node.path.empty()) {
@@ -393,11 +409,38 @@ void read_object(const json& object, const ObjectNode& node, Scenario& s, std::s
     if (child.field) {
       read_field(*child.field, *value, s);
       present.insert(child.field->path);
-    } else {
-      read_object(*value, node.objects[child.object], s, present);
+      continue;
     }
+    const ObjectNode& object = node.objects[child.object];
+    const OptionalObject* optional = optional_object_of(object.path);
+    if (optional && optional->path != object.path) optional = nullptr;  // inside one, not one
+    if (optional && value->is_null()) continue;                         // left out, as if absent
+    read_object(*value, object, s, present);
+    if (optional) require_whole(*optional, s, present);
   }
   reader.finish();
+}
+
+void validate_field(const ScenarioField& f, const Scenario& s);
+void require_agreement(const OptionalObject& object, const ScenarioField& field, double given,
+                       double computed);
+
+/// Computes what every given optional object resolves (docs/scenario.md, "Optional objects"),
+/// once its own fields are valid. A value the document gave itself (`given_in_document`) must
+/// agree with the computed one; the computed one is kept either way.
+void resolve_objects(Scenario& s, const std::set<std::string>& given_in_document) {
+  for (const OptionalObject& object : optional_objects()) {
+    if (!object.given(s)) continue;
+    for (const ScenarioField& f : scenario_fields())
+      if (optional_object_of(f.path) == &object) validate_field(f, s);
+    Scenario computed = s;
+    object.resolve(computed);
+    for (const char* path : object.resolves) {
+      const ScenarioField& f = *find_field(path);
+      if (given_in_document.count(path)) require_agreement(object, f, f.number(s), f.number(computed));
+      f.number(s) = f.number(computed);
+    }
+  }
 }
 
 Scenario read_scenario(const json& document) {
@@ -406,6 +449,7 @@ Scenario read_scenario(const json& document) {
   read_object(document, document_tree(), s, present);
   for (const ScenarioField& f : scenario_fields())
     if (f.default_from && !present.count(f.path)) f.number(s) = f.default_from(s);
+  resolve_objects(s, present);
   return s;
 }
 
@@ -429,6 +473,7 @@ json field_value(const ScenarioField& f, const Scenario& scenario) {
 json write_scenario_document(const Scenario& s) {
   json document{{"schema", kScenarioSchema}};
   for (const ScenarioField& f : scenario_fields()) {
+    if (!field_present(s, f)) continue;  // an optional object left out is not written
     json* node = &document;
     const std::string path = f.path;
     std::size_t start = 0;
@@ -457,6 +502,22 @@ json& node_at(json& document, std::string_view path) {
   return *node;
 }
 
+/// --set and sweeps may not change a field that a given optional object computes.
+void refuse_resolved_change(const Scenario& s, const std::string& path) {
+  const OptionalObject* object = resolving_object(path);
+  if (!object || !object->given(const_cast<Scenario&>(s))) return;
+  reject(path, std::string("is computed from ") + object->path + " while the scenario gives it; to set " +
+                   path + " yourself, leave " + object->path + " out first (--set " + object->path +
+                   "=null)");
+}
+
+/// A field inside an optional object can be changed only while the object is given.
+void require_given_unless_whole(const OptionalObject& object, const Scenario& s, const std::string& path) {
+  if (path == object.path || object.given(const_cast<Scenario&>(s))) return;
+  reject(path, std::string("the scenario has no ") + object.path + "; give it whole first (--set " +
+                   object.path + "={…}, docs/scenario.md)");
+}
+
 const ScenarioField& numeric_field(std::string_view path) {
   if (const ScenarioField* f = find_field(path); f && f->numeric()) return *f;
   if (path == "schema" || find_field(path) || is_object_path(path))
@@ -480,6 +541,23 @@ void require_positive(const std::string& path, double value, double minimum = DB
 void require_non_negative(const std::string& path, double value) {
   require_finite(path, value);
   if (value < 0) reject(path, "must be >= 0, got " + format_number(value));
+}
+
+/// docs/earth-field.md: a calendar date, strictly YYYY-MM-DD, whose decimal year lies in the
+/// model's validity window kEarthFieldFirstYear ≤ t < kEarthFieldEndYear (limits.h).
+void require_model_date(const std::string& path, const std::string& date) {
+  static_assert(kEarthFieldFirstYear == static_cast<int>(kEarthFieldFirstYear) &&
+                    kEarthFieldEndYear == static_cast<int>(kEarthFieldEndYear),
+                "the window's first and last days below assume whole years");
+  if (const std::string problem = calendar_date_problem(date); !problem.empty())
+    reject(path, problem + ", got " + quoted(json(date)));
+  const double year = decimal_year(date);
+  if (!(year >= kEarthFieldFirstYear && year < kEarthFieldEndYear))
+    reject(path, "must lie in WMM2025's validity, " + std::to_string(static_cast<int>(kEarthFieldFirstYear)) +
+                     "-01-01 to " + std::to_string(static_cast<int>(kEarthFieldEndYear) - 1) +
+                     "-12-31 (decimal year " + format_number(kEarthFieldFirstYear) + " <= t < " +
+                     format_number(kEarthFieldEndYear) + ", docs/earth-field.md), got " + date +
+                     " (t = " + format_number(year) + ")");
 }
 
 /// The row of `rule` in the same object as `f` (the grid's from, to and step).
@@ -549,7 +627,28 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
         reject(path, "must be <= " + std::to_string(f.count_max) + ", got " + std::to_string(n));
       return;
     }
+    case FieldRule::Range: {
+      const double value = f.number_value(s);
+      require_finite(path, value);
+      if (!(value >= f.range_min && value <= f.range_max))
+        reject(path, "must be within " + format_number(f.range_min) + " … " + format_number(f.range_max) +
+                         " " + f.unit + " (docs/limits.md), got " + format_number(value));
+      return;
+    }
+    case FieldRule::ModelDate:
+      return require_model_date(path, f.text(const_cast<Scenario&>(s)));
   }
+}
+
+/// How far a value given beside its optional object may lie from what the object resolves to.
+void require_agreement(const OptionalObject& object, const ScenarioField& field, double given,
+                       double computed) {
+  if (std::fabs(given - computed) <= object.agreement) return;
+  reject(field.path, format_number(given) + " " + field.unit + " differs from the " +
+                         format_number(computed) + " " + field.unit + " that " + object.path +
+                         " gives by more than " + format_number(object.agreement) + " " + field.unit +
+                         "; leave " + field.path + " out (it is computed), or leave " + object.path +
+                         " out to give it yourself");
 }
 
 /// Paper eq. (8): H = H1/a_m, so the method cannot separate the product when a_m = 0, and a
@@ -625,10 +724,28 @@ nlohmann::ordered_json scenario_document(const Scenario& scenario) {
 
 void validate(const Scenario& s) {
   for (const ScenarioField& f : scenario_fields()) {
+    if (!field_present(s, f)) continue;  // an optional object left out
     validate_field(f, s);
     for (const ScenarioCheck& c : kChecks)
       if (std::string_view(c.after) == f.path) c.check(s);
   }
+  // What a given optional object resolves must be what it resolves to (a scenario built in code
+  // may have changed the object and not the fields).
+  for (const OptionalObject& object : optional_objects()) {
+    if (!object.given(const_cast<Scenario&>(s))) continue;
+    Scenario computed = s;
+    object.resolve(computed);
+    for (const char* path : object.resolves) {
+      const ScenarioField& f = *find_field(path);
+      require_agreement(object, f, f.number_value(s), f.number_value(computed));
+    }
+  }
+}
+
+Scenario resolved(const Scenario& scenario) {
+  Scenario s = scenario;
+  resolve_objects(s, {});
+  return s;
 }
 
 Scenario parse_scenario(std::string_view json_text) {
@@ -647,11 +764,36 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
   const std::string key(path);
   if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
     reject(key, "the value is not valid UTF-8 text (byte " + std::to_string(bad + 1) + ")");
+  refuse_resolved_change(scenario, key);
   json document = write_scenario_document(scenario);
   json parsed;
   if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
     parsed = std::string(value);  // a bare word, e.g. --set object=large
-  node_at(document, path) = parsed;
+  if (const OptionalObject* object = optional_object_of(key)) {
+    require_given_unless_whole(*object, scenario, key);
+    const bool left_out = key == object->path && parsed.is_null();
+    if (key != object->path) {
+      node_at(document, path) = parsed;
+    } else {  // the whole object, which the document may not hold yet; null leaves it out
+      const std::string object_path = object->path;
+      json& parent = node_at(document, object_path.substr(0, object_path.rfind('.')));
+      const std::string last = object_path.substr(object_path.rfind('.') + 1);
+      if (left_out)
+        parent.erase(last);
+      else
+        parent[last] = parsed;
+    }
+    // Computed again from the new value. Left out, the object leaves its last values behind as
+    // given ones (docs/scenario.md, "Optional objects").
+    if (!left_out)
+      for (const char* resolved_path : object->resolves) {
+        const std::string resolved_key = resolved_path;
+        node_at(document, resolved_key.substr(0, resolved_key.rfind('.')))
+            .erase(resolved_key.substr(resolved_key.rfind('.') + 1));
+      }
+  } else {
+    node_at(document, path) = parsed;
+  }
   Scenario s = read_scenario(document);
   validate(s);
   return s;
@@ -659,8 +801,12 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
 
 Scenario with_number(const Scenario& scenario, std::string_view path, double value) {
   const ScenarioField& f = numeric_field(path);
+  refuse_resolved_change(scenario, f.path);
+  if (const OptionalObject* object = optional_object_of(f.path))
+    require_given_unless_whole(*object, scenario, f.path);
   Scenario s = scenario;
   read_field(f, json(value), s);  // the same rules as a number read from a file
+  resolve_objects(s, {});
   validate(s);
   return s;
 }

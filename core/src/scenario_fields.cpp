@@ -5,7 +5,9 @@
 #include <set>
 #include <sstream>
 
+#include "compensim/earth_field.h"
 #include "compensim/errors.h"
+#include "compensim/limits.h"
 
 // The labels are English source texts that the GUI translates in the context given. Spelling
 // them with Qt's marker lets lupdate find them here, although the core does not use Qt.
@@ -66,6 +68,25 @@ ScenarioField choice(const char* path, FieldText label, FieldGroup group, std::v
   return f;
 }
 
+// A number that must lie within [minimum, maximum] of limits.h.
+template <auto... Members>
+ScenarioField ranged(const char* path, const char* unit, FieldText label, double minimum, double maximum) {
+  ScenarioField f = number<Members...>(path, FieldRule::Range, unit, label, FieldGroup::Truth);
+  f.range_min = minimum;
+  f.range_max = maximum;
+  return f;
+}
+
+// docs/earth-field.md: H and Z are the shipped model's at the place and date given.
+void resolve_earth_field(Scenario& s) {
+  const EarthFieldPlace& place = s.earth_field;
+  const EarthFieldModel& model = shipped_earth_field_model();  // WMM2025, the only model shipped
+  const EarthFieldComponents field =
+      model.at(place.lat_deg, place.lon_deg, place.height_m, decimal_year(place.date));
+  s.truth.H_uT = field.H_uT;
+  s.truth.Z_uT = field.Z_uT;
+}
+
 // METHOD.md §5: the stage-1 carrier angle defaults to 30° for a small object, 0° for a large.
 double default_object_angle_deg(const Scenario& s) {
   return s.object == ObjectKind::Small ? 30.0 : 0.0;
@@ -81,6 +102,9 @@ std::vector<ScenarioField> make_table() {
       "plan.stage1.object_angle_deg", R::Finite, "°",
       QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier angle j"), G::Stage1);
   object_angle.default_from = &default_object_angle_deg;
+  ScenarioField date = row("truth.earth_field.date", FieldType::Text, R::ModelDate, "",
+                           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Date (YYYY-MM-DD)"), G::Truth, false);
+  date.text = &member<std::string, &S::earth_field, &EarthFieldPlace::date>;
   return {
       name,
       choice<&S::object>(
@@ -91,6 +115,22 @@ std::vector<ScenarioField> make_table() {
                                       QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field H"), G::Truth),
       number<&S::truth, &Truth::Z_uT>("truth.Z_uT", R::Finite, "µT",
                                       QT_TRANSLATE_NOOP("compensim::FieldLabels", "Earth field Z"), G::Truth),
+      // truth.earth_field, an optional object (optional_objects() below, docs/earth-field.md).
+      choice<&S::earth_field, &EarthFieldPlace::model>(
+          "truth.earth_field.model", QT_TRANSLATE_NOOP("compensim::Panels", "Earth-field model"), G::Truth,
+          {{"WMM2025",
+            QT_TRANSLATE_NOOP("compensim::Choices", "WMM2025, the World Magnetic Model (NOAA, BGS)")}}),
+      ranged<&S::earth_field, &EarthFieldPlace::lat_deg>(
+          "truth.earth_field.lat_deg", "°", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Latitude"),
+          kMinLatitude_deg, kMaxLatitude_deg),
+      ranged<&S::earth_field, &EarthFieldPlace::lon_deg>(
+          "truth.earth_field.lon_deg", "°", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Longitude (east)"),
+          kMinLongitude_deg, kMaxLongitude_deg),
+      ranged<&S::earth_field, &EarthFieldPlace::height_m>(
+          "truth.earth_field.height_m", "m",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Height above the WGS84 ellipsoid"),
+          kMinEarthFieldHeight_m, kMaxEarthFieldHeight_m),
+      date,
       number<&S::truth, &Truth::a>("truth.a", R::Finite, "",
                                    QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier Poisson parameter a"),
                                    G::Truth),
@@ -195,6 +235,39 @@ double ScenarioField::number_value(const Scenario& s) const {
 const std::vector<ScenarioField>& scenario_fields() {
   static const std::vector<ScenarioField> table = make_table();
   return table;
+}
+
+const std::vector<OptionalObject>& optional_objects() {
+  static const std::vector<OptionalObject> objects = {
+      {"truth.earth_field",
+       &member<bool, &Scenario::earth_field, &EarthFieldPlace::given>,
+       {"truth.H_uT", "truth.Z_uT"},
+       kEarthFieldAgreement_uT,
+       &resolve_earth_field},
+  };
+  return objects;
+}
+
+const OptionalObject* optional_object_of(std::string_view path) {
+  for (const OptionalObject& o : optional_objects()) {
+    const std::string_view object = o.path;
+    if (path == object || (path.size() > object.size() && path.substr(0, object.size()) == object &&
+                           path[object.size()] == '.'))
+      return &o;
+  }
+  return nullptr;
+}
+
+const OptionalObject* resolving_object(std::string_view path) {
+  for (const OptionalObject& o : optional_objects())
+    for (const char* resolved : o.resolves)
+      if (path == resolved) return &o;
+  return nullptr;
+}
+
+bool field_present(const Scenario& scenario, const ScenarioField& field) {
+  const OptionalObject* object = optional_object_of(field.path);
+  return !object || object->given(const_cast<Scenario&>(scenario));  // the accessor only reads here
 }
 
 const ScenarioField* find_field(std::string_view path) {

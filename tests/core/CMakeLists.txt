@@ -4,6 +4,7 @@ add_executable(compensim_core_tests
   test_angle_grid.cpp
   test_earth_field.cpp
   test_scenario.cpp
+  test_scenario_earth_field.cpp
   test_scenario_fields.cpp
   test_simulator.cpp
   test_estimators.cpp
@@ -41,3 +42,7 @@ add_test(NAME cli.files
 # (resources/magnetic/README.md).
 add_test(NAME data.wmm_conversion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wmm_conversion.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+# truth.earth_field through the real binary (docs/earth-field.md): resolved H and Z in the
+# output, read back, re-resolved by --set and sweeps, refusals, a missing or damaged model.
+add_test(NAME cli.earth_field
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_earth_field.sh $<TARGET_FILE:compensim-cli> ${PROJECT_SOURCE_DIR})

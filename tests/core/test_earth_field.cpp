@@ -16,8 +16,11 @@
 #include "compensim/earth_field.h"
 #include "compensim/errors.h"
 #include "compensim/limits.h"
+#include "test_helpers.h"
 
 using namespace compensim;
+using compensim::fixtures::ModelDirVariable;
+using compensim::fixtures::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,37 +41,6 @@ std::string data_error_of(F&& f) {
   }
   return "(no error)";
 }
-
-/// A scratch folder, removed at the end of the test.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    char pattern[] = "/tmp/compensim-wmm-XXXXXX";
-    path = mkdtemp(pattern);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-};
-
-/// Sets or clears COMPENSIM_MAGNETIC_DIR for one test and puts back what was there.
-struct ModelDirVariable {
-  std::string old;
-  bool had;
-  explicit ModelDirVariable(const char* value) {
-    const char* current = std::getenv("COMPENSIM_MAGNETIC_DIR");
-    had = current != nullptr;
-    if (had) old = current;
-    if (value)
-      setenv("COMPENSIM_MAGNETIC_DIR", value, 1);
-    else
-      unsetenv("COMPENSIM_MAGNETIC_DIR");
-  }
-  ~ModelDirVariable() {
-    if (had)
-      setenv("COMPENSIM_MAGNETIC_DIR", old.c_str(), 1);
-    else
-      unsetenv("COMPENSIM_MAGNETIC_DIR");
-  }
-};
 
 const EarthFieldModel& source_model() {
   static const EarthFieldModel model(kSourceModelDir, kShippedModelName);

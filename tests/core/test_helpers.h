@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -42,5 +44,42 @@ inline std::string message_of(const std::function<void()>& f) {
   }
   return "(no error)";
 }
+
+/// A scratch folder under /tmp, removed with everything in it at the end of the scope.
+struct ScratchDir {
+  std::filesystem::path path;
+  ScratchDir() {
+    char pattern[] = "/tmp/compensim-test-XXXXXX";
+    path = mkdtemp(pattern);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path); }
+};
+
+/// Sets (or, with null, clears) COMPENSIM_MAGNETIC_DIR, the Earth-field model's folder
+/// (docs/earth-field.md), for one scope, and puts back what was there, whatever is thrown.
+class ModelDirVariable {
+ public:
+  explicit ModelDirVariable(const char* value) {
+    const char* current = std::getenv("COMPENSIM_MAGNETIC_DIR");
+    had_ = current != nullptr;
+    if (had_) old_ = current;
+    if (value)
+      setenv("COMPENSIM_MAGNETIC_DIR", value, 1);
+    else
+      unsetenv("COMPENSIM_MAGNETIC_DIR");
+  }
+  ~ModelDirVariable() {
+    if (had_)
+      setenv("COMPENSIM_MAGNETIC_DIR", old_.c_str(), 1);
+    else
+      unsetenv("COMPENSIM_MAGNETIC_DIR");
+  }
+  ModelDirVariable(const ModelDirVariable&) = delete;
+  ModelDirVariable& operator=(const ModelDirVariable&) = delete;
+
+ private:
+  std::string old_;
+  bool had_ = false;
+};
 
 }  // namespace compensim::fixtures

@@ -2,6 +2,7 @@
 // document and the table agree, and the derived lookups are safe for unknown paths.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -34,10 +35,18 @@ const nlohmann::ordered_json& at_path(const nlohmann::ordered_json& document, co
       nlohmann::ordered_json::json_pointer("/" + std::regex_replace(path, std::regex("\\."), "/")));
 }
 
+/// A scenario that gives every optional object (docs/scenario.md, "Optional objects"), so that
+/// its written document holds every row of the table. Written, not resolved: no model is read.
+Scenario with_every_object() {
+  Scenario s;
+  for (const OptionalObject& o : optional_objects()) o.given(s) = true;
+  return s;
+}
+
 }  // namespace
 
 TEST(ScenarioFields, TheTableListsEveryKeyOfTheDocumentOnce) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object()));
   std::vector<std::string> keys;
   leaves(document, "", keys);
   std::set<std::string> table;
@@ -45,12 +54,16 @@ TEST(ScenarioFields, TheTableListsEveryKeyOfTheDocumentOnce) {
   std::set<std::string> written(keys.begin(), keys.end());
   written.erase("schema");  // a constant, not a field
   EXPECT_EQ(table, written);
+  // An optional object the scenario leaves out is not written at all.
+  const auto plain = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  for (const OptionalObject& o : optional_objects())
+    EXPECT_THROW(at_path(plain, o.path), nlohmann::json::exception) << o.path;
 }
 
 TEST(ScenarioFields, EveryNumericRowReachesItsOwnMember) {
   // Give each numeric field a different value through its row; the written document must show
   // each value at that row's path, so no two rows share a member and none writes elsewhere.
-  Scenario s;
+  Scenario s = with_every_object();
   double value = 1000;
   std::vector<std::pair<std::string, double>> given;
   for (const ScenarioField& f : scenario_fields()) {
@@ -107,6 +120,8 @@ TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
       EXPECT_EQ(unit, "s");
     else if (ends(path, "_ratio"))
       EXPECT_EQ(unit, "×");
+    else if (ends(path, "_m") && path != "truth.a_m")  // a_m: the DFM's a, not metres
+      EXPECT_EQ(unit, "m");
     else
       EXPECT_EQ(unit, "");
     if (f.type == FieldType::Number) {
@@ -118,6 +133,15 @@ TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
 TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
   // Each rule, checked on every row that carries it, against the values METHOD.md §6 refuses.
   const Scenario base = fixtures::preset("large-object-paper");
+  const Scenario with_place = with_override(
+      base, "truth.earth_field",
+      R"({"model": "WMM2025", "lat_deg": 46.49, "lon_deg": 30.74, "height_m": 0, "date": "2026-05-14"})");
+  const auto format = [](double value) {  // as the messages write numbers: 12 significant digits
+    std::ostringstream out;
+    out.precision(12);
+    out << value;
+    return out.str();
+  };
   for (const ScenarioField& f : scenario_fields()) {
     if (f.type != FieldType::Number) continue;
     const std::string path = f.path;
@@ -132,6 +156,18 @@ TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
     if (f.rule == FieldRule::NonNegative) {
       EXPECT_EQ(message_of([&] { with_number(base, path, -1); }), prefix + "must be >= 0, got -1");
       EXPECT_NO_THROW(with_number(base, path, 0));
+    }
+    if (f.rule == FieldRule::Range) {
+      // Each end accepted, and the next double past it refused (docs/limits.md).
+      const Scenario& start = optional_object_of(path) ? with_place : base;
+      const std::string range = "must be within " + format(f.range_min) + " … " + format(f.range_max) + " " +
+                                f.unit + " (docs/limits.md), got ";
+      EXPECT_NO_THROW(with_number(start, path, f.range_min));
+      EXPECT_NO_THROW(with_number(start, path, f.range_max));
+      const double below = std::nextafter(f.range_min, -INFINITY),
+                   above = std::nextafter(f.range_max, INFINITY);
+      EXPECT_EQ(message_of([&] { with_number(start, path, below); }), prefix + range + format(below));
+      EXPECT_EQ(message_of([&] { with_number(start, path, above); }), prefix + range + format(above));
     }
   }
 }
@@ -153,7 +189,7 @@ TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {
 }
 
 TEST(ScenarioFields, NumericAndSweepablePathsComeFromTheTable) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object()));
   std::vector<std::string> keys, numbers;
   leaves(document, "", keys);
   for (const auto& k : keys)
@@ -168,14 +204,20 @@ TEST(ScenarioFields, NumericAndSweepablePathsComeFromTheTable) {
 
 TEST(ScenarioFields, WithNumberMatchesAnOverrideWrittenAsText) {
   const Scenario base = fixtures::preset("large-object-paper");
+  // A field inside an optional object changes only while the object is given; a field that an
+  // object resolves, only while it is not (docs/scenario.md, "Optional objects").
+  const Scenario with_place = with_override(
+      base, "truth.earth_field",
+      R"({"model": "WMM2025", "lat_deg": 46.49, "lon_deg": 30.74, "height_m": 0, "date": "2026-05-14"})");
   for (const std::string& path : numeric_paths()) {
     SCOPED_TRACE(path);
-    const double value = number_at(base, path) + 1;
+    const Scenario& start = optional_object_of(path) ? with_place : base;
+    const double value = number_at(start, path) + 1;
     std::ostringstream text;
     text.precision(17);
     text << value;
-    EXPECT_EQ(to_json_text(with_number(base, path, value)),
-              to_json_text(with_override(base, path, text.str())));
+    EXPECT_EQ(to_json_text(with_number(start, path, value)),
+              to_json_text(with_override(start, path, text.str())));
   }
   EXPECT_EQ(message_of([&] { with_number(base, "plan", 1); }), "plan: is not a numeric field");
   EXPECT_EQ(message_of([&] { with_number(base, "schema", 1); }), "schema: is not a numeric field");

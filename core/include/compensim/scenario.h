@@ -59,10 +59,24 @@ struct Plan {
   Motion motion;
 };
 
+enum class EarthFieldModelKind { WMM2025 };  ///< the Earth-field models shipped (docs/earth-field.md)
+
+/// `truth.earth_field`, optional: the place and date whose field, from the model, is the
+/// truth's H and Z (docs/earth-field.md). The document gives it whole or not at all.
+struct EarthFieldPlace {
+  bool given = false;  ///< the document has it; then truth.H_uT and truth.Z_uT are resolved from it
+  EarthFieldModelKind model = EarthFieldModelKind::WMM2025;
+  double lat_deg = 0;               ///< geodetic latitude, degrees north
+  double lon_deg = 0;               ///< longitude, degrees east
+  double height_m = 0;              ///< height above the WGS84 ellipsoid, m
+  std::string date = "2026-01-01";  ///< calendar date, strictly YYYY-MM-DD, taken at 00:00
+};
+
 struct Scenario {
   std::string name = "custom";
   ObjectKind object = ObjectKind::Small;
   Truth truth;
+  EarthFieldPlace earth_field;     ///< at truth.earth_field in the document
   double reference_field_uT = 20;  ///< X_s, the known field the source applies to the DFM, µT
   InstrumentErrors errors;
   Plan plan;
@@ -77,8 +91,14 @@ inline constexpr const char* kScenarioSchema = "compensim.scenario/1";
 /// Throws InputError naming the key path and the rule.
 Scenario parse_scenario(std::string_view json_text);
 
-/// Validates a scenario built in code; throws InputError as parse_scenario does.
+/// Validates a scenario built in code; throws InputError as parse_scenario does. With
+/// truth.earth_field given, truth.H_uT and truth.Z_uT must be what it resolves to (resolved()).
 void validate(const Scenario& scenario);
+
+/// The scenario with every field that an optional object resolves computed from it: with
+/// truth.earth_field given, H_uT and Z_uT from the model (docs/earth-field.md). Throws
+/// InputError for invalid inputs of the object, DataFileError when the model cannot be read.
+Scenario resolved(const Scenario& scenario);
 
 /// The fully resolved scenario as a JSON document (every key written), pretty-printed.
 std::string to_json_text(const Scenario& scenario, int indent = 2);

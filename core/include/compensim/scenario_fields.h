@@ -33,6 +33,8 @@ enum class FieldRule {
   GridStep,     ///< step of that grid (Positive; at most kMaxGridPositions positions)
   NonEmpty,     ///< a string that is not empty
   Count,        ///< a whole number within [count_min, count_max]
+  Range,        ///< a finite number within [range_min, range_max] (limits.h)
+  ModelDate,    ///< a calendar date YYYY-MM-DD inside the Earth-field model's validity (limits.h)
 };
 
 /// Where the GUI shows a field: the scenario panels are built from these groups, in table order.
@@ -67,6 +69,7 @@ struct ScenarioField {
   void (*choice_set)(Scenario&, int) = nullptr;
   std::vector<FieldChoice> choices = {};
   std::uint64_t count_min = 0, count_max = UINT64_MAX;  ///< FieldRule::Count
+  double range_min = 0, range_max = 0;                  ///< FieldRule::Range, in `unit`
   /// For a Number whose default depends on a field read before it (the stage-1 carrier angle
   /// on the object, METHOD.md §5): the default when the document leaves the field out.
   double (*default_from)(const Scenario&) = nullptr;
@@ -77,6 +80,32 @@ struct ScenarioField {
 
 /// Every field, in the document's key order (the order the writer writes and users read).
 const std::vector<ScenarioField>& scenario_fields();
+
+/// An object of the document that is given whole or left out (docs/scenario.md, "Optional
+/// objects"), e.g. truth.earth_field. Left out, its rows are not read, written or validated;
+/// given, every one of its rows is required, and the fields it resolves are computed from it:
+/// a document may repeat them only as computed (within `agreement`), and --set and sweeps
+/// refuse to change them.
+struct OptionalObject {
+  const char* path;  ///< "truth.earth_field"
+  bool& (*given)(Scenario&);
+  std::vector<const char*> resolves;  ///< numeric fields computed from it, e.g. "truth.H_uT"
+  double agreement;                   ///< largest |given − computed| of those fields, their unit (limits.h)
+  void (*resolve)(Scenario&);         ///< computes `resolves` from the object's valid fields
+};
+
+/// Every optional object of the document.
+const std::vector<OptionalObject>& optional_objects();
+
+/// The optional object at `path` or holding it ("truth.earth_field.lat_deg"), or null.
+const OptionalObject* optional_object_of(std::string_view path);
+
+/// The optional object that resolves the field at `path` ("truth.H_uT"), or null.
+const OptionalObject* resolving_object(std::string_view path);
+
+/// Whether `field` is in the document of `scenario`: false only for a row of an optional
+/// object that the scenario leaves out.
+bool field_present(const Scenario& scenario, const ScenarioField& field);
 
 /// The field at `path`, or null.
 const ScenarioField* find_field(std::string_view path);
