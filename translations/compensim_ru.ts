@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+88"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+112"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -14,7 +14,12 @@
         <translation>большой объект (судно), подвижный носитель</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+9"/>
+        <source>WMM2025, the World Magnetic Model (NOAA, BGS)</source>
+        <translation>WMM2025, Мировая магнитная модель (NOAA, BGS)</translation>
+    </message>
+    <message>
+        <location line="+73"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
@@ -33,11 +38,21 @@
         <source>gaussian (value = σ)</source>
         <translation>гауссово (значение = σ)</translation>
     </message>
+    <message>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+89"/>
+        <source>H and Z given</source>
+        <translation>H и Z заданы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from WMM2025 at a place and date</source>
+        <translation>из WMM2025 для места и даты</translation>
+    </message>
 </context>
 <context>
     <name>compensim::FieldLabels</name>
     <message>
-        <location line="-21"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-37"/>
         <source>Earth field H</source>
         <translation>МПЗ, составляющая H</translation>
     </message>
@@ -47,7 +62,7 @@
         <translation>МПЗ, составляющая Z</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+18"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона объекта a</translation>
     </message>
@@ -102,12 +117,32 @@
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
-        <location line="-48"/>
+        <location line="-67"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+3"/>
+        <source>Date (YYYY-MM-DD)</source>
+        <translation>Дата (ГГГГ-ММ-ДД)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Latitude</source>
+        <translation>Широта</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longitude (east)</source>
+        <translation>Долгота (восточная)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Height above the WGS84 ellipsoid</source>
+        <translation>Высота над эллипсоидом WGS84</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>Stage-2 α from</source>
         <translation>Этап 2: α от</translation>
     </message>
@@ -233,17 +268,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+88"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+100"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-83"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-99"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+9"/>
+        <source>Earth-field model</source>
+        <translation>Модель поля Земли</translation>
+    </message>
+    <message>
+        <location line="+74"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
@@ -253,7 +293,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Истинные значения</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+17"/>
+        <source>Earth field H, Z</source>
+        <translation>Поле Земли H, Z</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Place</source>
+        <translation>Место</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>H, Z from the model</source>
+        <translation>H, Z по модели</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Instrument errors</source>
         <translation>Погрешности измерителей</translation>
     </message>
@@ -277,6 +332,54 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>Plan, stage 3: carrier turns, DFM parked</source>
         <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
     </message>
+    <message>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+72"/>
+        <source>H = %1 µT, Z = %2 µT</source>
+        <translation>H = %1 мкТл, Z = %2 мкТл</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Computed from the model at the place and date above (WMM2025, Z down positive); they change with the place and the date.</source>
+        <translation>Вычислены по модели для места и даты выше (WMM2025, Z положительна вниз); меняются вместе с местом и датой.</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::Places</name>
+    <message>
+        <location line="-24"/>
+        <source>custom latitude/longitude</source>
+        <translation>свои широта и долгота</translation>
+    </message>
+    <message>
+        <location filename="../widgets/scenario/earth_field_places.cpp" line="+9"/>
+        <source>Odesa, port</source>
+        <translation>Одесса, порт</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chornomorsk, port</source>
+        <translation>Черноморск, порт</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mykolaiv, port</source>
+        <translation>Николаев, порт</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Kyiv-Boryspil airport (KBP)</source>
+        <translation>Аэропорт Киев-Борисполь (KBP)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Kyiv-Zhuliany airport (IEV)</source>
+        <translation>Аэропорт Киев-Жуляны (IEV)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lviv airport (LWO)</source>
+        <translation>Аэропорт Львов (LWO)</translation>
+    </message>
 </context>
 <context>
     <name>compensim::gui::Help</name>
@@ -294,7 +397,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+178"/>
+        <location filename="../app/gui/main_window.cpp" line="+188"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -307,11 +410,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+5"/>
         <location line="+148"/>
         <location line="+7"/>
+        <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="-158"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -407,20 +511,21 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+43"/>
+        <location line="+11"/>
         <source>Cannot open %1:
 %2</source>
         <translation>Не удалось открыть %1:
 %2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-4"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не является корректным сценарием:
 %2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <location line="+15"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
@@ -464,7 +569,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-162"/>
+        <location line="-166"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -479,12 +584,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-123"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+110"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -494,7 +599,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+120"/>
+        <location line="+124"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -1239,7 +1344,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+72"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+80"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>

@@ -40,6 +40,8 @@ add_library(compensim_widgets STATIC
   run/run_bar.ui
   run/run_controller.cpp
   run/run_panels.cpp
+  scenario/earth_field_editors.cpp
+  scenario/earth_field_places.cpp
   scenario/field_editors.cpp
   scenario/scenario_model.cpp
   scenario/scenario_panels.cpp

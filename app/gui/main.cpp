@@ -4,6 +4,7 @@
 #include <QSettings>
 #include <QSurfaceFormat>
 
+#include "compensim/earth_field.h"
 #include "main_window.h"
 #include "translations.h"
 
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("compensim"));
   QCoreApplication::setApplicationName(QStringLiteral("compensim"));
+  // An installed Earth-field model lies beside the binary (docs/earth-field.md).
+  compensim::set_binary_dir(QCoreApplication::applicationDirPath().toStdString());
   compensim::gui::applyLanguage(
       QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString());
   compensim::gui::MainWindow window;

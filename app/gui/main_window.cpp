@@ -351,6 +351,10 @@ bool MainWindow::openFile(const QString& path) {
     QMessageBox::warning(this, tr("Open scenario"),
                          tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));
     return false;
+  } catch (const DataFileError& e) {  // its truth.earth_field needs the model (docs/earth-field.md)
+    QMessageBox::warning(this, tr("Open scenario"),
+                         tr("Cannot open %1:\n%2").arg(path, QString::fromUtf8(e.what())));
+    return false;
   }
   rememberRecent(path);
   return true;

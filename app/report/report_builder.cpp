@@ -24,6 +24,7 @@
 #include "compensim/file_io.h"
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
+#include "compensim/scenario_fields.h"
 #include "error_plot.h"
 #include "headless_vtk.h"
 #include "param_labels.h"
@@ -401,8 +402,14 @@ std::string scenario_table(const Scenario& s) {
   row("Object", to_string(s.object), "");
   row("Error distribution", to_string(s.errors.distribution), "");
   if (s.object == ObjectKind::Large) row("Motion profile", to_string(s.plan.motion.profile), "");
+  // An optional object's rows only where the scenario gives it (docs/scenario.md); its model and
+  // date are words, not numbers.
+  for (const ScenarioField& f : scenario_fields())
+    if (optional_object_of(f.path) && field_present(s, f) && !f.numeric())
+      row(fieldLabel(f.path).name.toStdString() + "  (" + f.path + ")", text_at(s, f.path), "");
   for (const std::string& path : numeric_paths()) {
     if (s.object == ObjectKind::Small && path.rfind("plan.motion.", 0) == 0) continue;
+    if (!field_present(s, *find_field(path))) continue;
     const auto label = fieldLabel(path);
     std::ostringstream value;
     value.precision(10);

@@ -596,9 +596,11 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
        {"object", "plan.motion.profile", "plan.motion.object_rate_deg_s",
         "plan.motion.dfm_to_object_rate_ratio", "plan.motion.roll_amplitude_deg",
         "plan.motion.roll_period_s"}},
+      // "#own": a row of the panel's own, the earth field's source, place and model values.
       {"Truth",
-       {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
-        "reference_field_uT"}},
+       {"#own", "truth.H_uT", "truth.Z_uT", "#own", "truth.earth_field.model", "truth.earth_field.lat_deg",
+        "truth.earth_field.lon_deg", "truth.earth_field.height_m", "truth.earth_field.date", "#own",
+        "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT", "reference_field_uT"}},
       {"Instrument errors",
        {"errors.distribution", "errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"}},
       {"Plan, stage 1: DFM turns, no source",
@@ -629,6 +631,9 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
         EXPECT_EQ(number->lineEdit()->text().toStdString(), text_at(w.model()->scenario(), path));
       } else if (auto* choice = qobject_cast<widgets::ChoiceEditor*>(editor)) {
         path = choice->comboBox()->objectName().toStdString();
+      } else {
+        shown.push_back("#own");
+        continue;
       }
       shown.push_back(path);
       const ScenarioField* field = find_field(path);

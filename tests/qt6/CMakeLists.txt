@@ -34,6 +34,8 @@ add_library(qt_only_widgets STATIC
   ${ROOT}/widgets/run/run_bar.ui
   ${ROOT}/widgets/run/run_controller.cpp
   ${ROOT}/widgets/run/run_panels.cpp
+  ${ROOT}/widgets/scenario/earth_field_editors.cpp
+  ${ROOT}/widgets/scenario/earth_field_places.cpp
   ${ROOT}/widgets/scenario/field_editors.cpp
   ${ROOT}/widgets/scenario/scenario_model.cpp
   ${ROOT}/widgets/scenario/scenario_panels.cpp

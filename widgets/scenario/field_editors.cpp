@@ -38,6 +38,9 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   connect(edit_, &QLineEdit::textEdited, this,
           [this](const QString& text) { model_->setField(path_, text); });
   connect(model_, &ScenarioModel::scenarioReplaced, this, &NumberEditor::refresh);
+  connect(model_, &ScenarioModel::valueChanged, this, [this](const QString& p) {
+    if (p.toStdString() == path_) refresh();
+  });
   connect(model_, &ScenarioModel::fieldErrorChanged, this, [this](const QString& p) {
     if (p.toStdString() == path_) showError();
   });
@@ -75,6 +78,9 @@ ChoiceEditor::ChoiceEditor(ScenarioModel* model, std::string path,
       model_->setField(path_, QString::fromStdString(options_[static_cast<std::size_t>(index)].first));
   });
   connect(model_, &ScenarioModel::scenarioReplaced, this, &ChoiceEditor::refresh);
+  connect(model_, &ScenarioModel::valueChanged, this, [this](const QString& p) {
+    if (p.toStdString() == path_) refresh();
+  });
 }
 
 void ChoiceEditor::refresh() {

@@ -21,14 +21,22 @@ void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_pa
 
 void ScenarioModel::setField(const std::string& path, const QString& text) {
   const bool had_error = errors_.erase(path) > 0;
+  const Scenario before = scenario_;
+  const auto refuse = [&](const char* message) {
+    errors_[path] = {text, QString::fromUtf8(message)};
+    emit fieldErrorChanged(QString::fromStdString(path));
+  };
   try {
     scenario_ = with_override(scenario_, path, text.trimmed().toStdString());
   } catch (const InputError& e) {
-    errors_[path] = {text, QString::fromUtf8(e.what())};
-    emit fieldErrorChanged(QString::fromStdString(path));
-    return;
+    return refuse(e.what());
+  } catch (const DataFileError& e) {  // the Earth-field model cannot be read (docs/earth-field.md)
+    return refuse(e.what());
   }
   if (had_error) emit fieldErrorChanged(QString::fromStdString(path));
+  for (const ScenarioField& field : scenario_fields())
+    if (field.path != path && text_at(before, field.path) != text_at(scenario_, field.path))
+      emit valueChanged(QString::fromUtf8(field.path));
   setModified(true);
   emit scenarioChanged();
 }

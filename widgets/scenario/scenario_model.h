@@ -27,7 +27,8 @@ class ScenarioModel : public QObject {
   /// Replaces the whole scenario (New, Open, a preset): field errors cleared, not modified.
   void setScenario(const Scenario& scenario, const QString& file_path = {});
 
-  /// Applies the text a user typed into the field at `path` (a JSON value, or a bare word).
+  /// Applies the text a user typed into the field at `path` (a JSON value, or a bare word), or
+  /// the JSON of a whole object (truth.earth_field: a place chosen, or null to leave it out).
   void setField(const std::string& path, const QString& text);
   /// The pending text of an invalid field, else the scenario's value as text.
   QString fieldText(const std::string& path) const;
@@ -48,6 +49,9 @@ class ScenarioModel : public QObject {
  signals:
   void scenarioChanged();   ///< a valid change, or a new scenario
   void scenarioReplaced();  ///< New/Open/preset: editors re-read their text
+  /// The value of the field at `path` changed through a change of another path (a place
+  /// chosen moves latitude and longitude, and the model's H and Z follow): its editor re-reads.
+  void valueChanged(const QString& path);
   void fieldErrorChanged(const QString& path);
   void modifiedChanged(bool modified);
 

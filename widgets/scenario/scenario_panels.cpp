@@ -10,6 +10,7 @@
 #include <QLineEdit>
 
 #include "compensim/scenario_fields.h"
+#include "earth_field_editors.h"
 #include "field_editors.h"
 #include "param_labels.h"
 
@@ -41,21 +42,32 @@ void ScenarioPanel::addChoice(const std::string& path, const char* label_text,
   retranslate();
 }
 
+void ScenarioPanel::insertRow(const std::string& before, std::string key, const char* label_text,
+                              QWidget* editor) {
+  const auto at =
+      std::find_if(rows_.begin(), rows_.end(), [&](const Row& row) { return row.path == before; });
+  auto* label = new QLabel;
+  label->setBuddy(editor);
+  form_->insertRow(static_cast<int>(at - rows_.begin()), label, editor);
+  rows_.insert(at, {std::move(key), label_text, label, editor});
+  retranslate();
+}
+
 void ScenarioPanel::setRowsVisibleWhen(std::vector<std::string> paths,
                                        std::function<bool(const Scenario&)> visible) {
-  conditional_ = std::move(paths);
-  visible_ = std::move(visible);
+  visibility_.push_back({std::move(paths), std::move(visible)});
   updateVisibility();
 }
 
 void ScenarioPanel::updateVisibility() {
-  if (!visible_) return;
-  const bool on = visible_(model_->scenario());
-  for (const Row& row : rows_)
-    if (std::find(conditional_.begin(), conditional_.end(), row.path) != conditional_.end()) {
-      row.label_widget->setVisible(on);
-      row.editor->setVisible(on);
-    }
+  for (const VisibilityRule& rule : visibility_) {
+    const bool on = rule.visible(model_->scenario());
+    for (const Row& row : rows_)
+      if (std::find(rule.paths.begin(), rule.paths.end(), row.path) != rule.paths.end()) {
+        row.label_widget->setVisible(on);
+        row.editor->setVisible(on);
+      }
+  }
 }
 
 void ScenarioPanel::retranslate() {
@@ -97,6 +109,33 @@ ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent) {
 ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent) {
   auto* panel = new ScenarioPanel(model, QT_TRANSLATE_NOOP("compensim::Panels", "Truth"), parent);
   panel->addFields({FieldGroup::Truth});
+  // docs/earth-field.md: H and Z given, or the model's at a place and date. The optional
+  // object's own rows (model, latitude, longitude, height, date) come from the table above.
+  const OptionalObject& earth_field = *optional_object_of("truth.earth_field");
+  std::vector<std::string> place_rows = {"#earth-field-place", "#earth-field-resolved"}, given_rows;
+  std::string first_place_row, after_place_rows;
+  for (const ScenarioField& field : scenario_fields()) {
+    if (optional_object_of(field.path) == &earth_field) {
+      if (first_place_row.empty()) first_place_row = field.path;
+      place_rows.push_back(field.path);
+    } else if (!first_place_row.empty() && after_place_rows.empty() && field.group == FieldGroup::Truth) {
+      after_place_rows = field.path;
+    }
+  }
+  for (const char* resolved : earth_field.resolves) given_rows.emplace_back(resolved);
+  panel->insertRow(given_rows.front(), "#earth-field-source",
+                   QT_TRANSLATE_NOOP("compensim::Panels", "Earth field H, Z"),
+                   new EarthFieldSourceEditor(model));
+  panel->insertRow(first_place_row, "#earth-field-place", QT_TRANSLATE_NOOP("compensim::Panels", "Place"),
+                   new EarthFieldPlaceEditor(model));
+  panel->insertRow(after_place_rows, "#earth-field-resolved",
+                   QT_TRANSLATE_NOOP("compensim::Panels", "H, Z from the model"),
+                   new ResolvedFieldLabel(model));
+  const auto given = [&earth_field](const Scenario& s) {
+    return earth_field.given(const_cast<Scenario&>(s));
+  };
+  panel->setRowsVisibleWhen(place_rows, given);
+  panel->setRowsVisibleWhen(given_rows, [given](const Scenario& s) { return !given(s); });
   return panel;
 }
 

@@ -32,7 +32,11 @@ class ScenarioPanel : public QGroupBox {
   void addFields(std::initializer_list<FieldGroup> groups);
   void addChoice(const std::string& path, const char* label,
                  std::vector<std::pair<std::string, const char*>> options);
-  /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object).
+  /// A row of the panel's own (not a field of the table), inserted before the row of the field
+  /// `before`; `key` names it in setRowsVisibleWhen, `label` is untranslated.
+  void insertRow(const std::string& before, std::string key, const char* label, QWidget* editor);
+  /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object);
+  /// each call adds one such rule for its rows.
   void setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible);
 
  protected:
@@ -40,10 +44,14 @@ class ScenarioPanel : public QGroupBox {
 
  private:
   struct Row {
-    std::string path;
+    std::string path;   ///< the field's path, or the key of a row of the panel's own
     const char* label;  ///< untranslated; null: the field's own label
     QLabel* label_widget;
     QWidget* editor;
+  };
+  struct VisibilityRule {
+    std::vector<std::string> paths;
+    std::function<bool(const Scenario&)> visible;
   };
   void retranslate();
   void updateVisibility();
@@ -52,11 +60,12 @@ class ScenarioPanel : public QGroupBox {
   const char* title_;
   QFormLayout* form_;
   std::vector<Row> rows_;
-  std::vector<std::string> conditional_;
-  std::function<bool(const Scenario&)> visible_;
+  std::vector<VisibilityRule> visibility_;
 };
 
 ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent = nullptr);
+/// The truth's fields, and the choice between H and Z given and H and Z from the Earth-field
+/// model at a place and date (truth.earth_field, docs/earth-field.md).
 ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent = nullptr);
 ScenarioPanel* makeErrorsPanel(ScenarioModel* model, QWidget* parent = nullptr);
 /// Stage 1, 2 and 3 of the measurement plan, one panel each.
