@@ -1,5 +1,5 @@
 # Installing compensim like a desktop program (docs/install.md): binaries, translations, the
-# example scenarios, the documentation, a .desktop entry, an icon and AppStream metainfo; and
+# example scenarios, the Earth-field model, the documentation, a .desktop entry, an icon and AppStream metainfo; and
 # CPack's .deb of all that. Kept here, apart from the targets, so the install layout is one list.
 include(GNUInstallDirs)
 
@@ -9,6 +9,11 @@ set(COMPENSIM_DATADIR ${CMAKE_INSTALL_DATADIR}/compensim)
 install(TARGETS compensim-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/ DESTINATION ${COMPENSIM_DATADIR}/scenarios
         FILES_MATCHING PATTERN "*.json")
+# The Earth-field model in GeographicLib's format and its public-domain notice: every program
+# looks for it in ../share/compensim/magnetic beside its binary (docs/earth-field.md).
+install(FILES ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm.cof
+              ${PROJECT_SOURCE_DIR}/resources/magnetic/README.md
+        DESTINATION ${COMPENSIM_DATADIR}/magnetic)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})

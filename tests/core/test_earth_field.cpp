@@ -50,9 +50,9 @@ const EarthFieldModel& source_model() {
 }  // namespace
 
 TEST(EarthField, MatchesNoaasPublishedWmm2025TestValues) {
-  // NOAA/NCEI's WMM2025_TEST_VALUES.txt (distributed with WMM2025COF.zip, and the test-value
-  // table of the WMM2025 report): date, height above WGS84 (km), geodetic latitude, longitude,
-  // then H and Z in nT, rounded there to 0.1 nT.
+  // NOAA/NCEI's WMM2025_TEST_VALUES.txt, published with the coefficients (WMM2025COF.zip,
+  // https://www.ncei.noaa.gov/products/world-magnetic-model): date, height above WGS84 (km),
+  // geodetic latitude, longitude, then H and Z in nT, rounded there to 0.1 nT.
   struct Published {
     double year, height_km, lat_deg, lon_deg, H_nT, Z_nT;
   };
