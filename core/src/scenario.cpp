@@ -426,9 +426,14 @@ json field_value(const ScenarioField& f, const Scenario& scenario) {
   return nullptr;
 }
 
-json write_scenario_document(const Scenario& s) {
+json write_scenario_document(const Scenario& s, WrittenKeys keys) {
+  static const Scenario defaults;
   json document{{"schema", kScenarioSchema}};
   for (const ScenarioField& f : scenario_fields()) {
+    // docs/scenario.md: a newer key at its default is left out, as the scenarios before it were.
+    if (keys == WrittenKeys::OmitDefaults && f.omitted_at_default &&
+        field_value(f, s) == field_value(f, defaults))
+      continue;
     json* node = &document;
     const std::string path = f.path;
     std::size_t start = 0;
@@ -521,6 +526,9 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
       reject(path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
                        " (docs/limits.md), got " + format_number(value));
+    if (value > f.number_max)
+      reject(path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
   }
   switch (f.rule) {
     case FieldRule::None:
@@ -530,6 +538,7 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     case FieldRule::GridTo:
       return require_finite(path, f.number_value(s));
     case FieldRule::Positive:
+      if (f.number_min > 0) return require_positive(path, f.number_value(s), f.number_min, "docs/limits.md");
       return require_positive(path, f.number_value(s));
     case FieldRule::Rate:
       return require_positive(path, f.number_value(s), kMinRate_deg_s, "the smallest rate accepted");
@@ -620,7 +629,7 @@ const ScenarioCheck kChecks[] = {{"truth.P_m_uT", &check_truth},
 }  // namespace
 
 nlohmann::ordered_json scenario_document(const Scenario& scenario) {
-  return write_scenario_document(scenario);
+  return write_scenario_document(scenario, WrittenKeys::OmitDefaults);
 }
 
 void validate(const Scenario& s) {
@@ -639,15 +648,15 @@ Scenario parse_scenario(std::string_view json_text) {
   return s;
 }
 
-std::string to_json_text(const Scenario& scenario, int indent) {
-  return write_scenario_document(scenario).dump(indent);
+std::string to_json_text(const Scenario& scenario, int indent, WrittenKeys keys) {
+  return write_scenario_document(scenario, keys).dump(indent);
 }
 
 Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value) {
   const std::string key(path);
   if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
     reject(key, "the value is not valid UTF-8 text (byte " + std::to_string(bad + 1) + ")");
-  json document = write_scenario_document(scenario);
+  json document = write_scenario_document(scenario, WrittenKeys::All);  // every path can be set
   json parsed;
   if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
     parsed = std::string(value);  // a bare word, e.g. --set object=large

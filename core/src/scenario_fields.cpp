@@ -56,6 +56,17 @@ ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint
   return f;
 }
 
+/// A key beyond the paper's schema, with its stated limits (docs/limits.md): left out of a
+/// written document while at its default (docs/scenario.md).
+[[maybe_unused]] ScenarioField newer_key(ScenarioField f,
+                                         double maximum = std::numeric_limits<double>::infinity(),
+                                         double minimum = 0) {
+  f.omitted_at_default = true;
+  f.number_max = maximum;
+  f.number_min = minimum;
+  return f;
+}
+
 // The enum's values are 0, 1, … in the order of `choices`.
 template <auto... Members>
 ScenarioField choice(const char* path, FieldText label, FieldGroup group, std::vector<FieldChoice> choices) {

@@ -32,3 +32,7 @@ add_test(NAME cli.limits
 # devices, FIFOs and symlinks written in place, refusals before the study, bounded sweeps.
 add_test(NAME cli.files
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_files.sh $<TARGET_FILE:compensim-cli>)
+# Every preset's run, bound and budget as the program gave them before the error processes
+# existed (docs/error-processes.md: off, they change nothing).
+add_test(NAME cli.old_results
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/old_results.sh $<TARGET_FILE:compensim-cli>)

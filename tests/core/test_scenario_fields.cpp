@@ -2,6 +2,7 @@
 // document and the table agree, and the derived lookups are safe for unknown paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -37,7 +38,7 @@ const nlohmann::ordered_json& at_path(const nlohmann::ordered_json& document, co
 }  // namespace
 
 TEST(ScenarioFields, TheTableListsEveryKeyOfTheDocumentOnce) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}, 2, WrittenKeys::All));
   std::vector<std::string> keys;
   leaves(document, "", keys);
   std::set<std::string> table;
@@ -153,7 +154,7 @@ TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {
 }
 
 TEST(ScenarioFields, NumericAndSweepablePathsComeFromTheTable) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(Scenario{}, 2, WrittenKeys::All));
   std::vector<std::string> keys, numbers;
   leaves(document, "", keys);
   for (const auto& k : keys)
@@ -170,7 +171,7 @@ TEST(ScenarioFields, WithNumberMatchesAnOverrideWrittenAsText) {
   const Scenario base = fixtures::preset("large-object-paper");
   for (const std::string& path : numeric_paths()) {
     SCOPED_TRACE(path);
-    const double value = number_at(base, path) + 1;
+    const double value = std::min(number_at(base, path) + 1, find_field(path)->number_max);
     std::ostringstream text;
     text.precision(17);
     text << value;

@@ -80,8 +80,14 @@ Scenario parse_scenario(std::string_view json_text);
 /// Validates a scenario built in code; throws InputError as parse_scenario does.
 void validate(const Scenario& scenario);
 
-/// The fully resolved scenario as a JSON document (every key written), pretty-printed.
-std::string to_json_text(const Scenario& scenario, int indent = 2);
+/// Which keys a written scenario holds: every key, or every key but those whose row is
+/// `omitted_at_default` and that hold their default (docs/scenario.md), so that a scenario
+/// without the newer keys is written, and its results are, exactly as before they existed.
+enum class WrittenKeys { OmitDefaults, All };
+
+/// The fully resolved scenario as a JSON document, pretty-printed.
+std::string to_json_text(const Scenario& scenario, int indent = 2,
+                         WrittenKeys keys = WrittenKeys::OmitDefaults);
 
 /// Applies `path=value` (dotted path, e.g. "plan.stage1.alpha_step_deg"; value is JSON, or a
 /// bare word taken as a string) and validates the result. Throws InputError.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -70,6 +71,14 @@ struct ScenarioField {
   /// For a Number whose default depends on a field read before it (the stage-1 carrier angle
   /// on the object, METHOD.md §5): the default when the document leaves the field out.
   double (*default_from)(const Scenario&) = nullptr;
+  /// A key the paper's schema did not have: the writer leaves it out while it holds its
+  /// default, so that an older scenario is written, and its results are, byte for byte as
+  /// before the key existed (docs/scenario.md).
+  bool omitted_at_default = false;
+  /// A Number's stated limits beyond its rule (docs/limits.md): the smallest value a Positive
+  /// field accepts (0: the rule's own) and the largest value any Number accepts.
+  double number_min = 0;
+  double number_max = std::numeric_limits<double>::infinity();
 
   bool numeric() const { return type == FieldType::Number || type == FieldType::Whole; }
   double number_value(const Scenario& s) const;  ///< Number or Whole, as a double
