@@ -32,6 +32,7 @@ const std::vector<LimitInfo>& limit_table() {
        "every number field (µT, deg, s, rad, ratio)"},
       {"smallest carrier rate, and DFM rate (ratio x carrier rate)", kMinRate_deg_s, "deg/s",
        "plan.motion.object_rate_deg_s, plan.motion.dfm_to_object_rate_ratio"},
+      {"largest magnetometer bias", kMaxMagnetometerBias_uT, "uT", "errors.magnetometer_bias_uT"},
   };
   return table;
 }

@@ -58,9 +58,8 @@ ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint
 
 /// A key beyond the paper's schema, with its stated limits (docs/limits.md): left out of a
 /// written document while at its default (docs/scenario.md).
-[[maybe_unused]] ScenarioField newer_key(ScenarioField f,
-                                         double maximum = std::numeric_limits<double>::infinity(),
-                                         double minimum = 0) {
+ScenarioField newer_key(ScenarioField f, double maximum = std::numeric_limits<double>::infinity(),
+                        double minimum = 0) {
   f.omitted_at_default = true;
   f.number_max = maximum;
   f.number_min = minimum;
@@ -130,6 +129,10 @@ std::vector<ScenarioField> make_table() {
       number<&S::errors, &InstrumentErrors::gyro_deg>(
           "errors.gyro_deg", R::NonNegative, "°",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon error ΔG"), G::Errors),
+      newer_key(number<&S::errors, &InstrumentErrors::magnetometer_bias_uT>(
+                    "errors.magnetometer_bias_uT", R::NonNegative, "µT",
+                    QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer bias"), G::Errors),
+                kMaxMagnetometerBias_uT),
       number<&S::plan, &Plan::stage1, &Stage1Plan::alpha_from_deg>(
           "plan.stage1.alpha_from_deg", R::GridFrom, "°",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α from"), G::Stage1),

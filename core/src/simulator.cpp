@@ -158,7 +158,16 @@ Simulator::StageTrig::StageTrig(const std::vector<NominalReading>& readings) {
 template <ErrorDistribution D>
 void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, DrawnErrors* record) const {
   const auto& e = scenario_.errors;
-  const Coefficients k{k_H_, k_Z_, m_H_, m_Z_, source_uT_, scenario_.truth.P_uT, scenario_.truth.P_m_uT};
+  Coefficients k{k_H_, k_Z_, m_H_, m_Z_, source_uT_, scenario_.truth.P_uT, scenario_.truth.P_m_uT};
+  // docs/model.md: a constant magnetometer bias per trial, added to every output, from a stream
+  // of its own (stream 0 keeps the white draws as they were).
+  double magnetometer_bias_uT = 0;
+  if (e.magnetometer_bias_uT > 0) {
+    TrialRng bias_rng(scenario_.seed, trial_index, /*stream=*/3);
+    magnetometer_bias_uT = draw<D>(bias_rng, e.magnetometer_bias_uT);
+    k.P += magnetometer_bias_uT;
+  }
+  if (record) record->magnetometer_bias_uT = magnetometer_bias_uT;
   TrialRng rng(scenario_.seed, trial_index);
   const bool moving = plan_.moving_carrier();
   TrialReadings::Draws& d = out.draws;

@@ -5,6 +5,7 @@ add_executable(compensim_core_tests
   test_scenario.cpp
   test_scenario_fields.cpp
   test_simulator.cpp
+  test_error_processes.cpp
   test_estimators.cpp
   test_least_squares.cpp
   test_statistics.cpp

@@ -45,6 +45,9 @@ inline constexpr double kMinRate_deg_s = 1e-6;
 /// larger values overflow in the accuracy limit's algebra.
 inline constexpr double kMaxNumberMagnitude = 1e6;
 
+/// Largest magnetometer bias: 20 times the Earth's field is a broken instrument, not a bias.
+inline constexpr double kMaxMagnetometerBias_uT = 1000;
+
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {
   const char* name;   ///< what is limited, e.g. "grid positions per stage"

@@ -22,10 +22,19 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
 /// xoshiro256+ (Blackman & Vigna 2018) seeded per trial; the upper 53 bits feed doubles.
 class TrialRng {
  public:
-  TrialRng(std::uint64_t seed, std::uint64_t trial) {
+  /// `stream` 0 is the trial's white instrument errors (METHOD.md §1); an error process draws
+  /// from a stream of its own (docs/model.md), so that switching it on leaves every other draw
+  /// of the trial as it was (common random numbers).
+  TrialRng(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream = 0) {
     // Mix the seed first so that (seed, trial) and (seed+1, trial-1) give unrelated streams.
     std::uint64_t key = seed;
     std::uint64_t mixed = splitmix64(key) ^ (trial * 0xD1B54A32D192ED03ull);
+    if (stream != 0) {
+      // Domain separation: a stream's own 64-bit key, mixed by SplitMix64, so that no (trial,
+      // stream) pair of a study meets another's state.
+      std::uint64_t stream_key = stream * 0x8CB92BA72F3D8DD7ull;
+      mixed ^= splitmix64(stream_key);
+    }
     for (auto& word : s_) word = splitmix64(mixed);
   }
 

@@ -29,9 +29,10 @@ struct Truth {
 /// Instrument errors (METHOD.md §1): a half-width for `uniform`, a σ for `gaussian`.
 struct InstrumentErrors {
   ErrorDistribution distribution = ErrorDistribution::Uniform;
-  double magnetometer_uT = 0.005;  ///< ΔT, µT, drawn per magnetometer output
-  double dfm_angle_rad = 3e-3;     ///< ΔA, rad, drawn per DFM position
-  double gyro_deg = 0.5;           ///< ΔG, degrees, drawn per carrier attitude
+  double magnetometer_uT = 0.005;   ///< ΔT, µT, drawn per magnetometer output
+  double dfm_angle_rad = 3e-3;      ///< ΔA, rad, drawn per DFM position
+  double gyro_deg = 0.5;            ///< ΔG, degrees, drawn per carrier attitude
+  double magnetometer_bias_uT = 0;  ///< a constant magnetometer error per trial, µT (off: 0)
 };
 
 struct Stage1Plan {  ///< DFM turns through a grid while the carrier holds object_angle_deg

@@ -33,6 +33,7 @@ struct OutputErrors {
 };
 struct DrawnErrors {
   std::vector<OutputErrors> stage1, stage2_off, stage2_on, stage3;
+  double magnetometer_bias_uT = 0;  ///< the trial's constant magnetometer bias, in every output
 };
 
 /// METHOD.md §1 (paper eqs. 2, 5, 10, 13 corrected): the magnetometer output at true carrier
