@@ -31,8 +31,16 @@ const std::vector<LimitInfo>& limit_table() {
       {"largest magnitude of a scenario number, in its unit", kMaxNumberMagnitude, "",
        "every number field (µT, deg, s, rad, ratio)"},
       {"smallest carrier rate, and DFM rate (ratio x carrier rate)", kMinRate_deg_s, "deg/s",
-       "plan.motion.object_rate_deg_s, plan.motion.dfm_to_object_rate_ratio"},
+       "plan.motion.object_rate_deg_s, plan.motion.dfm_to_object_rate_ratio, plan.timing.dfm_rate_deg_s, "
+       "plan.timing.carrier_turn_rate_deg_s"},
+      // The error processes (docs/error-processes.md).
+      {"largest gyro bias and Gauss-Markov sigma", kMaxGyroProcess_deg, "deg",
+       "errors.gyro_bias_deg, errors.gyro_markov_sigma_deg"},
+      {"smallest Gauss-Markov correlation time", kMinMarkovTau_s, "s", "errors.gyro_markov_tau_s"},
+      {"largest Gauss-Markov correlation time", kMaxMarkovTau_s, "s", "errors.gyro_markov_tau_s"},
       {"largest magnetometer bias", kMaxMagnetometerBias_uT, "uT", "errors.magnetometer_bias_uT"},
+      {"largest magnetometer scale-factor error", kMaxMagnetometerScale, "", "errors.magnetometer_scale"},
+      {"finest DFM angle encoder", static_cast<double>(kMaxEncoderBits), "bits", "errors.dfm_encoder_bits"},
   };
   return table;
 }

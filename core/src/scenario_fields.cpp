@@ -56,8 +56,19 @@ ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint
   return f;
 }
 
+/// A whole number of the model (not a run setting): shown in `group`, swept like a number.
+template <auto... Members>
+ScenarioField count(const char* path, FieldText label, FieldGroup group, std::uint64_t minimum,
+                    std::uint64_t maximum, const char* unit) {
+  ScenarioField f = row(path, FieldType::Whole, FieldRule::Count, unit, label, group, /*sweepable=*/true);
+  f.whole = &member<std::uint64_t, Members...>;
+  f.count_min = minimum;
+  f.count_max = maximum;
+  return f;
+}
+
 /// A key beyond the paper's schema, with its stated limits (docs/limits.md): left out of a
-/// written document while at its default (docs/scenario.md).
+/// written document while at its default.
 ScenarioField newer_key(ScenarioField f, double maximum = std::numeric_limits<double>::infinity(),
                         double minimum = 0) {
   f.omitted_at_default = true;
@@ -129,10 +140,31 @@ std::vector<ScenarioField> make_table() {
       number<&S::errors, &InstrumentErrors::gyro_deg>(
           "errors.gyro_deg", R::NonNegative, "°",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon error ΔG"), G::Errors),
+      // The error processes (docs/error-processes.md).
+      newer_key(number<&S::errors, &InstrumentErrors::gyro_bias_deg>(
+                    "errors.gyro_bias_deg", R::NonNegative, "°",
+                    QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro-horizon bias"), G::Errors),
+                kMaxGyroProcess_deg),
+      newer_key(number<&S::errors, &InstrumentErrors::gyro_markov_sigma_deg>(
+                    "errors.gyro_markov_sigma_deg", R::NonNegative, "°",
+                    QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro Gauss–Markov σ"), G::Errors),
+                kMaxGyroProcess_deg),
+      newer_key(number<&S::errors, &InstrumentErrors::gyro_markov_tau_s>(
+                    "errors.gyro_markov_tau_s", R::Positive, "s",
+                    QT_TRANSLATE_NOOP("compensim::FieldLabels", "Gyro correlation time τ"), G::Errors),
+                kMaxMarkovTau_s, kMinMarkovTau_s),
       newer_key(number<&S::errors, &InstrumentErrors::magnetometer_bias_uT>(
                     "errors.magnetometer_bias_uT", R::NonNegative, "µT",
                     QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer bias"), G::Errors),
                 kMaxMagnetometerBias_uT),
+      newer_key(
+          number<&S::errors, &InstrumentErrors::magnetometer_scale>(
+              "errors.magnetometer_scale", R::NonNegative, "",
+              QT_TRANSLATE_NOOP("compensim::FieldLabels", "Magnetometer scale-factor error"), G::Errors),
+          kMaxMagnetometerScale),
+      newer_key(count<&S::errors, &InstrumentErrors::dfm_encoder_bits>(
+          "errors.dfm_encoder_bits", QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM encoder resolution"),
+          G::Errors, 0, kMaxEncoderBits, "bits")),
       number<&S::plan, &Plan::stage1, &Stage1Plan::alpha_from_deg>(
           "plan.stage1.alpha_from_deg", R::GridFrom, "°",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Stage-1 α from"), G::Stage1),
@@ -180,6 +212,16 @@ std::vector<ScenarioField> make_table() {
       number<&S::plan, &Plan::motion, &Motion::roll_period_s>(
           "plan.motion.roll_period_s", R::Positive, "s",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Roll period"), G::Motion),
+      // A still carrier's reading times (docs/error-processes.md#reading-times).
+      newer_key(number<&S::plan, &Plan::timing, &Timing::dfm_rate_deg_s>(
+          "plan.timing.dfm_rate_deg_s", R::Rate, "°/s",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "DFM turn rate"), G::Timing)),
+      newer_key(number<&S::plan, &Plan::timing, &Timing::carrier_turn_rate_deg_s>(
+          "plan.timing.carrier_turn_rate_deg_s", R::Rate, "°/s",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Carrier turn rate"), G::Timing)),
+      newer_key(number<&S::plan, &Plan::timing, &Timing::settle_s>(
+          "plan.timing.settle_s", R::NonNegative, "s",
+          QT_TRANSLATE_NOOP("compensim::FieldLabels", "Settle time before a reading"), G::Timing)),
       whole<&S::trials>("trials", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials"), 1),
       whole<&S::seed>("seed", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Seed"), 0),
   };

@@ -54,12 +54,39 @@ Simulator::Simulator(const Scenario& scenario)
       gyro_rad_(deg_to_rad(scenario.errors.gyro_deg)),
       stage1_(plan_.stage1()),
       stage2_(plan_.stage2()),
-      stage3_(plan_.stage3()),
-      // Uniform draws lie in (−width, width): within the series' limit when the width is.
-      tiny_dfm_(scenario.errors.distribution == ErrorDistribution::Uniform &&
-                scenario.errors.dfm_angle_rad <= kTinyAngleSeriesLimit_rad),
-      tiny_gyro_(scenario.errors.distribution == ErrorDistribution::Uniform &&
-                 gyro_rad_ <= kTinyAngleSeriesLimit_rad) {}
+      stage3_(plan_.stage3()) {
+  const InstrumentErrors& e = scenario.errors;
+  Processes& p = processes_;
+  p.gyro_bias_rad = deg_to_rad(e.gyro_bias_deg);
+  p.markov_sigma_rad = deg_to_rad(e.gyro_markov_sigma_deg);
+  if (p.markov()) {
+    // docs/error-processes.md: x_k = e^{−Δt/τ} x_{k−1} + σ √(1 − e^{−2Δt/τ}) w_k, stationary σ.
+    const auto& instants = plan_.instants_s();
+    for (std::size_t k = 1; k < instants.size(); ++k) {
+      const double lag = (instants[k] - instants[k - 1]) / e.gyro_markov_tau_s;
+      p.markov_decay.push_back(std::exp(-lag));
+      p.markov_step_rad.push_back(p.markov_sigma_rad * std::sqrt(-std::expm1(-2 * lag)));
+    }
+  }
+  p.magnetometer_bias_uT = e.magnetometer_bias_uT;
+  p.magnetometer_scale = e.magnetometer_scale;
+  if (e.dfm_encoder_bits > 0) {
+    // docs/error-processes.md: q = 2π/2^bits; the DFM stops where its encoder reads the code
+    // nearest the nominal angle, Q(α̂) = q·round(α̂/q), anywhere within that code's ±q/2.
+    p.quantum_rad = 2 * kPi / std::ldexp(1.0, static_cast<int>(e.dfm_encoder_bits));
+    const auto offset = [&](double alpha_rad) {
+      return p.quantum_rad * std::round(alpha_rad / p.quantum_rad) - alpha_rad;
+    };
+    for (const auto* stage : {&plan_.stage1(), &plan_.stage2()})
+      for (const NominalReading& r : *stage) p.quantisation_offset_rad.push_back(offset(r.alpha_rad));
+    p.quantisation_offset_rad.push_back(offset(plan_.stage3().front().alpha_rad));
+  }
+  // Uniform draws lie in (−width, width), so a sum of them within the sum of the widths; the
+  // encoder's part, |Q(α̂) − α̂ + u|, is below q. The Gauss–Markov term is Gaussian: unbounded.
+  const bool uniform = e.distribution == ErrorDistribution::Uniform;
+  tiny_dfm_ = uniform && e.dfm_angle_rad + p.quantum_rad <= kTinyAngleSeriesLimit_rad;
+  tiny_gyro_ = uniform && !p.markov() && gyro_rad_ + p.gyro_bias_rad <= kTinyAngleSeriesLimit_rad;
+}
 
 void Simulator::simulate(std::uint64_t trial_index, TrialReadings& out, DrawnErrors* record) const {
   if (scenario_.errors.distribution == ErrorDistribution::Uniform)
@@ -139,6 +166,23 @@ COMPENSIM_VECTOR_CLONES void attitude_stage_outputs(const Coefficients& k, const
         k.output(deviate(cos_j[i], sin_j[i], deviation_trig<TinyGyro>(gyro[i])), alpha, 0.0, magnetometer[i]);
 }
 
+/// One DFM stage's outputs, through the loop variant its deviations allow (METHOD.md §1).
+void stage_outputs(const Coefficients& k, bool tiny_dfm, bool tiny_gyro, const Simulator::StageTrig& t,
+                   const double* gyro, const Trig* still_j, const double* dfm, double source_on,
+                   const double* magnetometer, double* result) {
+  const auto n = t.size();
+  const double *cj = t.cos_j.data(), *sj = t.sin_j.data(), *ca = t.cos_alpha.data(), *sa = t.sin_alpha.data();
+  if (tiny_dfm && tiny_gyro)
+    dfm_stage_outputs<true, true>(k, cj, sj, ca, sa, gyro, still_j, dfm, magnetometer, source_on, result, n);
+  else if (tiny_dfm)
+    dfm_stage_outputs<true, false>(k, cj, sj, ca, sa, gyro, still_j, dfm, magnetometer, source_on, result, n);
+  else if (tiny_gyro)
+    dfm_stage_outputs<false, true>(k, cj, sj, ca, sa, gyro, still_j, dfm, magnetometer, source_on, result, n);
+  else
+    dfm_stage_outputs<false, false>(k, cj, sj, ca, sa, gyro, still_j, dfm, magnetometer, source_on, result,
+                                    n);
+}
+
 void size_draws(TrialReadings::Draws& d, std::size_t n) {
   for (auto* v : {&d.gyro_rad, &d.dfm_rad, &d.magnetometer_uT, &d.magnetometer_on_uT})
     if (v->size() < n) v->resize(n);  // grows to the largest stage once, then never again
@@ -155,108 +199,222 @@ Simulator::StageTrig::StageTrig(const std::vector<NominalReading>& readings) {
   }
 }
 
+namespace {
+/// Process streams of a trial (docs/error-processes.md): one each, beside stream 0's white errors.
+enum ProcessStream : std::uint64_t {
+  kGyroBiasStream = 1,
+  kGyroMarkovStream,
+  kMagnetometerBiasStream,
+  kMagnetometerScaleStream,
+  kQuantisationStream,
+};
+}  // namespace
+
+struct Simulator::Trial {
+  TrialRng rng;  // the white errors of METHOD.md §1, in their fixed order
+  std::uint64_t index;
+  Coefficients k{};  // with this trial's magnetometer scale and bias
+  double gyro_bias_rad = 0, magnetometer_bias_uT = 0, magnetometer_scale = 0;
+  TrialReadings::Draws& d;
+  DrawnErrors* record;
+};
+
 template <ErrorDistribution D>
 void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, DrawnErrors* record) const {
-  const auto& e = scenario_.errors;
-  Coefficients k{k_H_, k_Z_, m_H_, m_Z_, source_uT_, scenario_.truth.P_uT, scenario_.truth.P_m_uT};
-  // docs/model.md: a constant magnetometer bias per trial, added to every output, from a stream
-  // of its own (stream 0 keeps the white draws as they were).
-  double magnetometer_bias_uT = 0;
-  if (e.magnetometer_bias_uT > 0) {
-    TrialRng bias_rng(scenario_.seed, trial_index, /*stream=*/3);
-    magnetometer_bias_uT = draw<D>(bias_rng, e.magnetometer_bias_uT);
-    k.P += magnetometer_bias_uT;
+  Trial trial{TrialRng(scenario_.seed, trial_index), trial_index, {}, 0, 0, 0, out.draws, record};
+  size_draws(trial.d, std::max({stage1_.size(), stage2_.size(), stage3_.size()}));
+  draw_processes<D>(trial);
+  // METHOD.md §1's coefficients; the scale-factor error multiplies the whole true field and the
+  // bias adds to it (docs/error-processes.md): output = (1+s)·T + b + ΔT.
+  trial.k = {k_H_, k_Z_, m_H_, m_Z_, source_uT_, scenario_.truth.P_uT, scenario_.truth.P_m_uT};
+  if (trial.magnetometer_scale != 0 || trial.magnetometer_bias_uT != 0) {
+    Coefficients& k = trial.k;
+    const double gain = 1 + trial.magnetometer_scale;
+    for (double* c : {&k.k_H, &k.k_Z, &k.m_H, &k.m_Z, &k.source, &k.P, &k.P_m}) *c *= gain;
+    k.P += trial.magnetometer_bias_uT;
   }
-  if (record) record->magnetometer_bias_uT = magnetometer_bias_uT;
-  TrialRng rng(scenario_.seed, trial_index);
-  const bool moving = plan_.moving_carrier();
-  TrialReadings::Draws& d = out.draws;
-  size_draws(d, std::max({stage1_.size(), stage2_.size(), stage3_.size()}));
-  // The outputs below are computed from arrays of draws; the draws themselves keep the
-  // per-reading order (ΔG, ΔA, ΔT …), so a trial's stream, and its results, stay as specified.
-  const auto outputs = [&](const StageTrig& t, const double* gyro, const Trig* still_j, double source_on,
-                           const double* magnetometer, double* result) {
-    const auto n = t.size();
-    const double *cj = t.cos_j.data(), *sj = t.sin_j.data(), *ca = t.cos_alpha.data(),
-                 *sa = t.sin_alpha.data();
-    if (tiny_dfm_ && tiny_gyro_)
-      dfm_stage_outputs<true, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
-                                    source_on, result, n);
-    else if (tiny_dfm_)
-      dfm_stage_outputs<true, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
-                                     source_on, result, n);
-    else if (tiny_gyro_)
-      dfm_stage_outputs<false, true>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
-                                     source_on, result, n);
-    else
-      dfm_stage_outputs<false, false>(k, cj, sj, ca, sa, gyro, still_j, d.dfm_rad.data(), magnetometer,
-                                      source_on, result, n);
-  };
+  simulate_stage1<D>(trial, out);
+  simulate_stage2<D>(trial, out);
+  simulate_stage3<D>(trial, out);
+}
 
-  // Stage 1: ΔG once per stage for a still carrier, per reading for a moving one; ΔA and ΔT
-  // per position (METHOD.md §1).
+template <ErrorDistribution D>
+void Simulator::draw_processes(Trial& t) const {
+  const Processes& p = processes_;
+  // Each process draws from its own stream, so that switching one on changes no other draw.
+  if (p.gyro_bias_rad > 0) {
+    TrialRng rng(scenario_.seed, t.index, kGyroBiasStream);
+    t.gyro_bias_rad = draw<D>(rng, p.gyro_bias_rad);
+  }
+  if (p.magnetometer_bias_uT > 0) {
+    TrialRng rng(scenario_.seed, t.index, kMagnetometerBiasStream);
+    t.magnetometer_bias_uT = draw<D>(rng, p.magnetometer_bias_uT);
+  }
+  if (p.magnetometer_scale > 0) {
+    TrialRng rng(scenario_.seed, t.index, kMagnetometerScaleStream);
+    t.magnetometer_scale = draw<D>(rng, p.magnetometer_scale);
+  }
+  std::vector<double>& markov = t.d.markov_rad;
+  if (p.markov()) {
+    // A Gauss–Markov process is Gaussian whatever the scenario's distribution: x₀ ~ N(0, σ²),
+    // then one step per instant (docs/error-processes.md).
+    TrialRng rng(scenario_.seed, t.index, kGyroMarkovStream);
+    resize_like(markov, plan_.instants_s().size());
+    markov[0] = p.markov_sigma_rad * rng.standard_normal();
+    for (std::size_t k = 1; k < markov.size(); ++k)
+      markov[k] = p.markov_decay[k - 1] * markov[k - 1] + p.markov_step_rad[k - 1] * rng.standard_normal();
+  }
+  std::vector<double>& quantisation = t.d.quantisation_rad;
+  if (p.quantum_rad > 0) {
+    // u ~ U(−q/2, q/2) per DFM position: stage 1's, stage 2's (an off/on pair shares it), the park.
+    TrialRng rng(scenario_.seed, t.index, kQuantisationStream);
+    resize_like(quantisation, p.quantisation_offset_rad.size());
+    for (std::size_t i = 0; i < quantisation.size(); ++i)
+      quantisation[i] = p.quantisation_offset_rad[i] + 0.5 * p.quantum_rad * rng.symmetric_unit();
+  }
+  if (t.record) {
+    t.record->gyro_bias_rad = t.gyro_bias_rad;
+    t.record->magnetometer_bias_uT = t.magnetometer_bias_uT;
+    t.record->magnetometer_scale = t.magnetometer_scale;
+    if (p.markov())
+      t.record->gyro_markov_rad = markov;
+    else
+      t.record->gyro_markov_rad.assign(plan_.instants_s().size(), 0.0);
+  }
+}
+
+void Simulator::add_gyro_processes(const Trial& t, const std::vector<NominalReading>& readings,
+                                   double* gyro_rad) const {
+  // docs/error-processes.md: a reading's ΔG = its attitude's white draw + bias + GM(t_reading).
+  if (t.gyro_bias_rad != 0)
+    for (std::size_t i = 0; i < readings.size(); ++i) gyro_rad[i] += t.gyro_bias_rad;
+  if (processes_.markov())
+    for (std::size_t i = 0; i < readings.size(); ++i) gyro_rad[i] += t.d.markov_rad[readings[i].instant];
+}
+
+namespace {
+
+/// Stores one stage's errors: the white draws first (before the processes are added), then
+/// the totals and the processes' parts.
+void record_white(std::vector<OutputErrors>& record, const double* gyro, const double* dfm,
+                  const double* magnetometer, std::size_t n) {
+  record.resize(n);
+  for (std::size_t i = 0; i < n; ++i) record[i] = {0, 0, magnetometer[i], gyro[i], 0, dfm[i], 0};
+}
+void record_totals(std::vector<OutputErrors>& record, const double* gyro, const double* dfm,
+                   const std::vector<NominalReading>& readings,
+                   const std::vector<double>& markov_per_instant) {
+  for (std::size_t i = 0; i < record.size(); ++i) {
+    OutputErrors& r = record[i];
+    r.gyro_rad = gyro[i];
+    r.dfm_rad = dfm[i];
+    r.gyro_markov_rad = markov_per_instant[readings[i].instant];
+    r.dfm_quantisation_rad = dfm[i] - r.dfm_white_rad;
+  }
+}
+
+}  // namespace
+
+template <ErrorDistribution D>
+void Simulator::simulate_stage1(Trial& t, TrialReadings& out) const {
+  // ΔG once per stage for a still carrier, per reading for a moving one; ΔA and ΔT per
+  // position (METHOD.md §1).
+  const auto& e = scenario_.errors;
+  const bool moving = plan_.moving_carrier();
+  TrialReadings::Draws& d = t.d;
   const std::size_t n1 = stage1_.size();
   resize_like(out.stage1_uT, n1);
-  const double still_gyro1 = moving ? 0.0 : draw<D>(rng, gyro_rad_);
+  double still_gyro1 = moving ? 0.0 : draw<D>(t.rng, gyro_rad_);
   for (std::size_t i = 0; i < n1; ++i) {
-    d.gyro_rad[i] = moving ? draw<D>(rng, gyro_rad_) : still_gyro1;
-    d.dfm_rad[i] = draw<D>(rng, e.dfm_angle_rad);
-    d.magnetometer_uT[i] = draw<D>(rng, e.magnetometer_uT);
+    d.gyro_rad[i] = moving ? draw<D>(t.rng, gyro_rad_) : still_gyro1;
+    d.dfm_rad[i] = draw<D>(t.rng, e.dfm_angle_rad);
+    d.magnetometer_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
   }
-  // A still carrier's one deviation has one sine and cosine: taken once, not per reading.
+  if (t.record)
+    record_white(t.record->stage1, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n1);
+  add_gyro_processes(t, plan_.stage1(), d.gyro_rad.data());
+  if (processes_.quantum_rad > 0)
+    for (std::size_t i = 0; i < n1; ++i) d.dfm_rad[i] += d.quantisation_rad[i];
+  // A still carrier's one deviation has one sine and cosine: taken once, not per reading; the
+  // Gauss–Markov term makes it one per reading.
+  still_gyro1 += t.gyro_bias_rad;
+  const bool one_attitude = !moving && !processes_.markov();
   const Trig still_j1 = deviate(stage1_.cos_j[0], stage1_.sin_j[0], small_angle_sincos(still_gyro1));
-  outputs(stage1_, d.gyro_rad.data(), moving ? nullptr : &still_j1, 0.0, d.magnetometer_uT.data(),
-          out.stage1_uT.data());
-  if (record) {
-    record->stage1.resize(n1);
-    for (std::size_t i = 0; i < n1; ++i)
-      record->stage1[i] = {d.gyro_rad[i], d.dfm_rad[i], d.magnetometer_uT[i]};
-  }
+  stage_outputs(t.k, tiny_dfm_, tiny_gyro_, stage1_, d.gyro_rad.data(), one_attitude ? &still_j1 : nullptr,
+                d.dfm_rad.data(), 0.0, d.magnetometer_uT.data(), out.stage1_uT.data());
+  if (t.record)
+    record_totals(t.record->stage1, d.gyro_rad.data(), d.dfm_rad.data(), plan_.stage1(),
+                  t.record->gyro_markov_rad);
+}
 
-  // Stage 2: the off/on pair at one position shares its instant, so its ΔA and ΔG; each
-  // output has its own ΔT.
-  const std::size_t n2 = stage2_.size();
+template <ErrorDistribution D>
+void Simulator::simulate_stage2(Trial& t, TrialReadings& out) const {
+  // The off/on pair at one position shares its instant, so its ΔA and ΔG; each output has its
+  // own ΔT.
+  const auto& e = scenario_.errors;
+  const bool moving = plan_.moving_carrier();
+  TrialReadings::Draws& d = t.d;
+  const std::size_t n1 = stage1_.size(), n2 = stage2_.size();
   resize_like(out.stage2_off_uT, n2);
   resize_like(out.stage2_on_uT, n2);
-  const double still_gyro2 = moving ? 0.0 : draw<D>(rng, gyro_rad_);
+  double still_gyro2 = moving ? 0.0 : draw<D>(t.rng, gyro_rad_);
   for (std::size_t i = 0; i < n2; ++i) {
-    d.gyro_rad[i] = moving ? draw<D>(rng, gyro_rad_) : still_gyro2;
-    d.dfm_rad[i] = draw<D>(rng, e.dfm_angle_rad);
-    d.magnetometer_uT[i] = draw<D>(rng, e.magnetometer_uT);
-    d.magnetometer_on_uT[i] = draw<D>(rng, e.magnetometer_uT);
+    d.gyro_rad[i] = moving ? draw<D>(t.rng, gyro_rad_) : still_gyro2;
+    d.dfm_rad[i] = draw<D>(t.rng, e.dfm_angle_rad);
+    d.magnetometer_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
+    d.magnetometer_on_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
   }
+  if (t.record) {
+    record_white(t.record->stage2_off, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n2);
+    record_white(t.record->stage2_on, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_on_uT.data(), n2);
+  }
+  add_gyro_processes(t, plan_.stage2(), d.gyro_rad.data());
+  if (processes_.quantum_rad > 0)
+    for (std::size_t i = 0; i < n2; ++i) d.dfm_rad[i] += d.quantisation_rad[n1 + i];
+  still_gyro2 += t.gyro_bias_rad;
+  const bool one_attitude = !moving && !processes_.markov();
   const Trig still_j2 = deviate(stage2_.cos_j[0], stage2_.sin_j[0], small_angle_sincos(still_gyro2));
-  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 0.0, d.magnetometer_uT.data(),
-          out.stage2_off_uT.data());
-  outputs(stage2_, d.gyro_rad.data(), moving ? nullptr : &still_j2, 1.0, d.magnetometer_on_uT.data(),
-          out.stage2_on_uT.data());
-  if (record) {
-    record->stage2_off.resize(n2);
-    record->stage2_on.resize(n2);
-    for (std::size_t i = 0; i < n2; ++i) {
-      record->stage2_off[i] = {d.gyro_rad[i], d.dfm_rad[i], d.magnetometer_uT[i]};
-      record->stage2_on[i] = {d.gyro_rad[i], d.dfm_rad[i], d.magnetometer_on_uT[i]};
-    }
+  stage_outputs(t.k, tiny_dfm_, tiny_gyro_, stage2_, d.gyro_rad.data(), one_attitude ? &still_j2 : nullptr,
+                d.dfm_rad.data(), 0.0, d.magnetometer_uT.data(), out.stage2_off_uT.data());
+  stage_outputs(t.k, tiny_dfm_, tiny_gyro_, stage2_, d.gyro_rad.data(), one_attitude ? &still_j2 : nullptr,
+                d.dfm_rad.data(), 1.0, d.magnetometer_on_uT.data(), out.stage2_on_uT.data());
+  if (t.record) {
+    record_totals(t.record->stage2_off, d.gyro_rad.data(), d.dfm_rad.data(), plan_.stage2(),
+                  t.record->gyro_markov_rad);
+    record_totals(t.record->stage2_on, d.gyro_rad.data(), d.dfm_rad.data(), plan_.stage2(),
+                  t.record->gyro_markov_rad);
   }
+}
 
-  // Stage 3: the DFM is parked once (one ΔA); one ΔG per attitude.
+template <ErrorDistribution D>
+void Simulator::simulate_stage3(Trial& t, TrialReadings& out) const {
+  // The DFM is parked once (one ΔA); one ΔG per attitude.
+  const auto& e = scenario_.errors;
+  TrialReadings::Draws& d = t.d;
   const std::size_t n3 = stage3_.size();
   resize_like(out.stage3_uT, n3);
-  const double park = draw<D>(rng, e.dfm_angle_rad);
+  const double park_white = draw<D>(t.rng, e.dfm_angle_rad);
   for (std::size_t k3 = 0; k3 < n3; ++k3) {
-    d.gyro_rad[k3] = draw<D>(rng, gyro_rad_);
-    d.magnetometer_uT[k3] = draw<D>(rng, e.magnetometer_uT);
+    d.gyro_rad[k3] = draw<D>(t.rng, gyro_rad_);
+    d.magnetometer_uT[k3] = draw<D>(t.rng, e.magnetometer_uT);
   }
+  if (t.record) {
+    for (std::size_t k3 = 0; k3 < n3; ++k3) d.dfm_rad[k3] = park_white;
+    record_white(t.record->stage3, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n3);
+  }
+  add_gyro_processes(t, plan_.stage3(), d.gyro_rad.data());
+  const double park = processes_.quantum_rad > 0 ? park_white + d.quantisation_rad.back() : park_white;
   const Trig alpha = deviate(stage3_.cos_alpha[0], stage3_.sin_alpha[0], small_angle_sincos(park));
   if (tiny_gyro_)
-    attitude_stage_outputs<true>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
+    attitude_stage_outputs<true>(t.k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
                                  d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
   else
-    attitude_stage_outputs<false>(k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
+    attitude_stage_outputs<false>(t.k, stage3_.cos_j.data(), stage3_.sin_j.data(), alpha, d.gyro_rad.data(),
                                   d.magnetometer_uT.data(), out.stage3_uT.data(), n3);
-  if (record) {
-    record->stage3.resize(n3);
-    for (std::size_t i = 0; i < n3; ++i) record->stage3[i] = {d.gyro_rad[i], park, d.magnetometer_uT[i]};
+  if (t.record) {
+    for (std::size_t k3 = 0; k3 < n3; ++k3) d.dfm_rad[k3] = park;
+    record_totals(t.record->stage3, d.gyro_rad.data(), d.dfm_rad.data(), plan_.stage3(),
+                  t.record->gyro_markov_rad);
   }
 }
 

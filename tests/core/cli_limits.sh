@@ -70,6 +70,22 @@ fi
 check range-past-limit 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:100000:1
 check range-1e300 2 "--range: more than 100000 values" -- sweep ideal --param errors.gyro_deg --range 0:1e300:1 --trials 10
 
+# The error processes' limits (docs/error-processes.md), at each limit and past it.
+check gyro-bias-at-limit 0 "" -- bound small-object-paper --set errors.gyro_bias_deg=180
+check gyro-bias-past-limit 2 "errors.gyro_bias_deg: must be <= 180" -- bound small-object-paper --set errors.gyro_bias_deg=180.5
+check markov-sigma-past-limit 2 "errors.gyro_markov_sigma_deg: must be <= 180" -- bound small-object-paper --set errors.gyro_markov_sigma_deg=181
+check markov-tau-at-limits 0 "" -- bound small-object-paper --set errors.gyro_markov_sigma_deg=0.1 --set errors.gyro_markov_tau_s=0.001
+check markov-tau-at-upper-limit 0 "" -- bound small-object-paper --set errors.gyro_markov_sigma_deg=0.1 --set errors.gyro_markov_tau_s=1000000
+check markov-tau-past-limit 2 "errors.gyro_markov_tau_s: must be >= 0.001" -- bound small-object-paper --set errors.gyro_markov_tau_s=0.0009
+check markov-tau-past-upper-limit 2 "errors.gyro_markov_tau_s: must be within" -- bound small-object-paper --set errors.gyro_markov_tau_s=1000001
+check magnetometer-bias-at-limit 0 "" -- bound small-object-paper --set errors.magnetometer_bias_uT=1000
+check magnetometer-bias-past-limit 2 "errors.magnetometer_bias_uT: must be <= 1000" -- bound small-object-paper --set errors.magnetometer_bias_uT=1000.5
+check scale-at-limit 0 "" -- bound small-object-paper --set errors.magnetometer_scale=0.5
+check scale-past-limit 2 "errors.magnetometer_scale: must be <= 0.5" -- bound small-object-paper --set errors.magnetometer_scale=0.51
+check encoder-at-limit 0 "" -- bound small-object-paper --set errors.dfm_encoder_bits=32
+check encoder-past-limit 2 "errors.dfm_encoder_bits: must be <= 32, got 33" -- bound small-object-paper --set errors.dfm_encoder_bits=33
+check timing-rate-past-limit 2 "plan.timing.dfm_rate_deg_s: must be >= 1e-06" -- bound small-object-paper --set plan.timing.dfm_rate_deg_s=9e-7
+
 # Figure size (report, where compensim-report is built beside the CLI): at most 8000 a side and
 # 4000000 pixels; 4294967295 once wrapped. The at-limit sizes are checked by test_cli_options.
 if [ -x "$(dirname "$cli")/compensim-report" ]; then

@@ -108,6 +108,8 @@ TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
       EXPECT_EQ(unit, "s");
     else if (ends(path, "_ratio"))
       EXPECT_EQ(unit, "×");
+    else if (ends(path, "_bits"))
+      EXPECT_EQ(unit, "bits");
     else
       EXPECT_EQ(unit, "");
     if (f.type == FieldType::Number) {
@@ -135,6 +137,34 @@ TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
       EXPECT_NO_THROW(with_number(base, path, 0));
     }
   }
+}
+
+TEST(ScenarioFields, ANewerKeyIsWrittenOnlyAwayFromItsDefault) {
+  // docs/scenario.md: the rows marked omitted_at_default are the keys beyond the paper's schema
+  // (the error processes and a still carrier's timing); every other key is always written.
+  std::set<std::string> omitted;
+  for (const ScenarioField& f : scenario_fields())
+    if (f.omitted_at_default) omitted.insert(f.path);
+  EXPECT_EQ(omitted, (std::set<std::string>{"errors.gyro_bias_deg", "errors.gyro_markov_sigma_deg",
+                                            "errors.gyro_markov_tau_s", "errors.magnetometer_bias_uT",
+                                            "errors.magnetometer_scale", "errors.dfm_encoder_bits",
+                                            "plan.timing.dfm_rate_deg_s",
+                                            "plan.timing.carrier_turn_rate_deg_s", "plan.timing.settle_s"}));
+  const Scenario base = fixtures::preset("small-object-paper");
+  std::vector<std::string> written;
+  leaves(nlohmann::ordered_json::parse(to_json_text(base)), "", written);
+  for (const std::string& path : omitted)
+    EXPECT_EQ(std::count(written.begin(), written.end(), path), 0) << path;
+  EXPECT_EQ(std::count(written.begin(), written.end(), "plan.motion.roll_period_s"), 1);
+  // Away from its default a newer key is written, and reads back; the others stay left out.
+  const Scenario biased = with_override(base, "errors.gyro_bias_deg", "0.25");
+  const auto document = nlohmann::ordered_json::parse(to_json_text(biased));
+  EXPECT_EQ(document["errors"]["gyro_bias_deg"], 0.25);
+  EXPECT_FALSE(document["errors"].contains("gyro_markov_tau_s"));
+  EXPECT_FALSE(document["plan"].contains("timing"));
+  EXPECT_EQ(to_json_text(parse_scenario(to_json_text(biased))), to_json_text(biased));
+  // A key at its default may still be given, and is read as usual.
+  EXPECT_EQ(to_json_text(with_override(base, "plan.timing.settle_s", "1")), to_json_text(base));
 }
 
 TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {

@@ -45,8 +45,24 @@ inline constexpr double kMinRate_deg_s = 1e-6;
 /// larger values overflow in the accuracy limit's algebra.
 inline constexpr double kMaxNumberMagnitude = 1e6;
 
+// --- the error processes (docs/error-processes.md) ------------------------------------------
+
+/// Largest gyro-horizon bias and Gauss–Markov σ: beyond a half-turn an angle error is another
+/// attitude, not an error of one.
+inline constexpr double kMaxGyroProcess_deg = 180;
+/// The Gauss–Markov correlation time's range. Below a millisecond the term is white at any
+/// reading spacing a plan has (use errors.gyro_deg); above 10⁶ s (11.6 days) it is a bias over
+/// any plan (use errors.gyro_bias_deg), and its correlation e^{−Δt/τ} is 1 to within the
+/// precision the accuracy limit's algebra needs.
+inline constexpr double kMinMarkovTau_s = 1e-3;
+inline constexpr double kMaxMarkovTau_s = 1e6;
 /// Largest magnetometer bias: 20 times the Earth's field is a broken instrument, not a bias.
 inline constexpr double kMaxMagnetometerBias_uT = 1000;
+/// Largest magnetometer scale-factor error: ±50 % of the reading. The accuracy limit linearises
+/// in it, and an error that large is a wrong range setting, not a scale factor.
+inline constexpr double kMaxMagnetometerScale = 0.5;
+/// Finest DFM angle encoder: 2³² codes a turn (1.5e-9 rad), far below any angle sensor's error.
+inline constexpr std::uint64_t kMaxEncoderBits = 32;
 
 /// One stated limit, for the documentation and --help.
 struct LimitInfo {

@@ -22,9 +22,9 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
 /// xoshiro256+ (Blackman & Vigna 2018) seeded per trial; the upper 53 bits feed doubles.
 class TrialRng {
  public:
-  /// `stream` 0 is the trial's white instrument errors (METHOD.md §1); an error process draws
-  /// from a stream of its own (docs/model.md), so that switching it on leaves every other draw
-  /// of the trial as it was (common random numbers).
+  /// `stream` 0 is the trial's white instrument errors (METHOD.md §1); the error processes draw
+  /// from streams of their own (docs/error-processes.md), so that switching one on leaves every
+  /// other draw of the trial as it was (common random numbers).
   TrialRng(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream = 0) {
     // Mix the seed first so that (seed, trial) and (seed+1, trial-1) give unrelated streams.
     std::uint64_t key = seed;

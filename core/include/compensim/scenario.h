@@ -29,10 +29,17 @@ struct Truth {
 /// Instrument errors (METHOD.md §1): a half-width for `uniform`, a σ for `gaussian`.
 struct InstrumentErrors {
   ErrorDistribution distribution = ErrorDistribution::Uniform;
-  double magnetometer_uT = 0.005;   ///< ΔT, µT, drawn per magnetometer output
-  double dfm_angle_rad = 3e-3;      ///< ΔA, rad, drawn per DFM position
-  double gyro_deg = 0.5;            ///< ΔG, degrees, drawn per carrier attitude
-  double magnetometer_bias_uT = 0;  ///< a constant magnetometer error per trial, µT (off: 0)
+  double magnetometer_uT = 0.005;  ///< ΔT, µT, drawn per magnetometer output
+  double dfm_angle_rad = 3e-3;     ///< ΔA, rad, drawn per DFM position
+  double gyro_deg = 0.5;           ///< ΔG, degrees, drawn per carrier attitude
+  // The error processes beyond the paper (docs/error-processes.md), all off by default. The
+  // constants per trial are drawn with `distribution` (a half-width or a σ, as above).
+  double gyro_bias_deg = 0;            ///< a constant gyro-horizon error per trial, degrees
+  double gyro_markov_sigma_deg = 0;    ///< first-order Gauss–Markov gyro term: stationary σ, degrees
+  double gyro_markov_tau_s = 100;      ///< its correlation time τ, s
+  double magnetometer_bias_uT = 0;     ///< a constant magnetometer error per trial, µT
+  double magnetometer_scale = 0;       ///< scale-factor error s per trial: output = (1+s)·T + …
+  std::uint64_t dfm_encoder_bits = 0;  ///< DFM angle encoder resolution 2π/2^bits; 0 = none
 };
 
 struct Stage1Plan {  ///< DFM turns through a grid while the carrier holds object_angle_deg
@@ -53,11 +60,19 @@ struct Motion {  ///< large object only (METHOD.md §2)
   double roll_amplitude_deg = 10;         ///< A of the roll profile, °
   double roll_period_s = 12;              ///< period of the roll profile, s
 };
+/// How long a still carrier's plan takes (docs/error-processes.md#reading-times): the reading
+/// times a time-correlated error is evaluated at. Small object only; a ship's come from `motion`.
+struct Timing {
+  double dfm_rate_deg_s = 20;           ///< the DFM's turn rate in stages 1-2 and to its park angle
+  double carrier_turn_rate_deg_s = 10;  ///< the carrier's turn rate to and between stage-3 attitudes
+  double settle_s = 1;                  ///< the wait after every turn, before the reading
+};
 struct Plan {
   Stage1Plan stage1;
   Stage2Plan stage2;
   Stage3Plan stage3;
   Motion motion;
+  Timing timing;
 };
 
 struct Scenario {

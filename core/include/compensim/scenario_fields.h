@@ -37,7 +37,7 @@ enum class FieldRule {
 };
 
 /// Where the GUI shows a field: the scenario panels are built from these groups, in table order.
-enum class FieldGroup { Document, Object, Truth, Errors, Stage1, Stage2, Stage3, Motion, Run };
+enum class FieldGroup { Document, Object, Truth, Errors, Stage1, Stage2, Stage3, Motion, Timing, Run };
 
 /// An English label and the translation context the GUI translates it in (Qt's lupdate finds
 /// the pair in core/src/scenario_fields.cpp).
@@ -71,9 +71,9 @@ struct ScenarioField {
   /// For a Number whose default depends on a field read before it (the stage-1 carrier angle
   /// on the object, METHOD.md §5): the default when the document leaves the field out.
   double (*default_from)(const Scenario&) = nullptr;
-  /// A key the paper's schema did not have: the writer leaves it out while it holds its
-  /// default, so that an older scenario is written, and its results are, byte for byte as
-  /// before the key existed (docs/scenario.md).
+  /// A key the paper's schema did not have (docs/error-processes.md): the writer leaves it out
+  /// while it holds its default, so that an older scenario is written, and its results are,
+  /// byte for byte as before the key existed (docs/scenario.md).
   bool omitted_at_default = false;
   /// A Number's stated limits beyond its rule (docs/limits.md): the smallest value a Positive
   /// field accepts (0: the rule's own) and the largest value any Number accepts.
