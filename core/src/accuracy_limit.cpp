@@ -14,11 +14,6 @@
 namespace compensim {
 namespace {
 
-using SharedVector = Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, 1>;
-using SharedMatrix =
-    Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, LinearisedModel::kMaxSharedNuisances>;
-using SharedByParameter = Eigen::Matrix<double, LinearisedModel::kMaxSharedNuisances, kParameterCount>;
-
 /// θ unpacked, with the reference field: what every row of the model needs.
 struct ModelPoint {
   double H, Z, a, P, a_m, P_m, X_s;
@@ -60,10 +55,24 @@ ModelPoint model_point(const ParameterVector& theta, double reference_field_uT) 
           theta(kParamAm), theta(kParamPm), reference_field_uT};
 }
 
+/// The inverse of a stage-2 pair's 2 × 2 covariance block.
+Eigen::Matrix2d inverse_2x2(const Eigen::Matrix2d& covariance) {
+  const double det = covariance(0, 0) * covariance(1, 1) - covariance(0, 1) * covariance(1, 0);
+  Eigen::Matrix2d inverse;
+  inverse << covariance(1, 1), -covariance(0, 1), -covariance(1, 0), covariance(0, 0);
+  inverse /= det;
+  return inverse;
+}
+
 /// The sums of the streaming accumulation (docs/accuracy-limit.md, "normal equations in O(m)"):
-/// with C = C_L + Ũ Ũᵀ (C_L block-diagonal, Ũ the σ-scaled shared columns),
+/// with C = C_L + Ũ Ũᵀ (C_L block-diagonal, Ũ the σ-scaled shared columns, N at most),
 /// C⁻¹ = C_L⁻¹ − C_L⁻¹ Ũ (I + Ũᵀ C_L⁻¹ Ũ)⁻¹ Ũᵀ C_L⁻¹.
+template <int N>
 struct Sums {
+  using SharedVector = Eigen::Matrix<double, N, 1>;
+  using SharedMatrix = Eigen::Matrix<double, N, N>;
+  using SharedByParameter = Eigen::Matrix<double, N, kParameterCount>;
+
   InformationMatrix JJ = InformationMatrix::Zero();  // Jᵀ C_L⁻¹ J
   ParameterVector Jr = ParameterVector::Zero();      // Jᵀ C_L⁻¹ r
   double rr = 0;                                     // rᵀ C_L⁻¹ r
@@ -97,13 +106,22 @@ struct Sums {
     }
   }
 
-  /// A stage-2 off/on pair: C_L's block is 2 × 2.
-  void add_pair(const Row& off, const Row& on, double r_off, double r_on, const Eigen::Matrix2d& covariance,
+  /// One output as add_single, its shared part a dense vector (the processes' path).
+  void add_single(const Row& row, double residual, double variance, const SharedVector& u) {
+    const double w = 1.0 / variance;
+    const ParameterVector wJ = w * row.d_theta;
+    add_lower(wJ, row.d_theta);
+    const double wr = w * residual;
+    Jr += residual * wJ;
+    rr += wr * residual;
+    UJ.noalias() += u * wJ.transpose();
+    Ur += wr * u;
+    UU.noalias() += (w * u) * u.transpose();
+  }
+
+  /// A stage-2 off/on pair: C_L's block is 2 × 2, `inverse` its inverse.
+  void add_pair(const Row& off, const Row& on, double r_off, double r_on, const Eigen::Matrix2d& inverse,
                 const SharedVector& u_off, const SharedVector& u_on) {
-    const double det = covariance(0, 0) * covariance(1, 1) - covariance(0, 1) * covariance(1, 0);
-    Eigen::Matrix2d inverse;
-    inverse << covariance(1, 1), -covariance(0, 1), -covariance(1, 0), covariance(0, 0);
-    inverse /= det;
     // Weighted combinations of the two rows: K [J_off; J_on], K [r_off; r_on], K [u_off; u_on].
     const ParameterVector wJ_off = inverse(0, 0) * off.d_theta + inverse(0, 1) * on.d_theta;
     const ParameterVector wJ_on = inverse(1, 0) * off.d_theta + inverse(1, 1) * on.d_theta;
@@ -140,6 +158,113 @@ struct Sums {
     out.gradient = Jr - UJ.transpose() * MUr;
     out.weighted_residual = rr - Ur.dot(MUr);
   }
+  /// Subtracts `s`, the Gauss–Markov part G_Mᵀ C_L⁻¹ [J r Ũ] T⁻¹ (…) eliminated below, from the
+  /// sums: they become those of C_L + G_M Σ_M G_Mᵀ, to which the Woodbury step then applies.
+  template <class Block>
+  void subtract(const Block& s) {
+    constexpr int p = kParameterCount;
+    JJ -= s.template topLeftCorner<p, p>();  // finish() reads the lower triangle, symmetric here
+    Jr -= s.template block<p, 1>(0, p);
+    rr -= s(p, p);
+    UJ -= s.template block<N, p>(p + 1, 0);
+    Ur -= s.template block<N, 1>(p + 1, p);
+    UU -= s.template block<N, N>(p + 1, p + 1);
+  }
+};
+
+/// The Gauss–Markov gyro term eliminated instant by instant (docs/accuracy-limit.md, "Error
+/// processes"). Its nuisances x₁ … x_n, one per instant, have the covariance σ² e^{−|tᵢ−tⱼ|/τ},
+/// whose inverse Q is tridiagonal (a first-order autoregression). With G_M the outputs' ∂f/∂x
+/// (each output touches its own instant's x only) and D = G_Mᵀ C_L⁻¹ G_M diagonal (a block of
+/// C_L lies within one instant),
+///   (C_L + G_M Σ_M G_Mᵀ)⁻¹ = C_L⁻¹ − C_L⁻¹ G_M T⁻¹ G_Mᵀ C_L⁻¹,   T = Q + D (tridiagonal),
+/// and every product needs Bᵀ T⁻¹ B for B = G_Mᵀ C_L⁻¹ [J r Ũ]. With T = L diag(d) Lᵀ
+/// (L unit lower bidiagonal) that is Σₖ zₖ zₖᵀ / dₖ, z = L⁻¹ B: one forward pass over the
+/// instants in time order, keeping only the last instant's d and z.
+template <int N>
+class MarkovElimination {
+ public:
+  static constexpr int kColumns = kParameterCount + 1 + N;  // J, r, Ũ
+  using Column = Eigen::Matrix<double, kColumns, 1>;
+  using Square = Eigen::Matrix<double, kColumns, kColumns>;
+
+  /// The plan's instants and the process's σ and τ.
+  MarkovElimination(const std::vector<double>& instants_s, double sigma_rad, double tau_s)
+      : instants_s_(instants_s), precision_scale_(1.0 / (sigma_rad * sigma_rad)), tau_s_(tau_s) {}
+
+  /// One output at `instant`, its C_L entry's inverse w: B += g w [J r u], D += w g².
+  void add_single(std::uint32_t instant, double g, double w, const Row& row, double residual,
+                  const typename Sums<N>::SharedVector& u) {
+    advance_to(instant);
+    const double wg = w * g;
+    B_.template head<kParameterCount>() += wg * row.d_theta;
+    B_(kParameterCount) += wg * residual;
+    B_.template tail<N>() += wg * u;
+    D_ += wg * g;
+  }
+  /// A stage-2 pair at `instant`, K its C_L block's inverse.
+  void add_pair(std::uint32_t instant, const Eigen::Matrix2d& K, double g_off, double g_on, const Row& off,
+                const Row& on, double r_off, double r_on, const typename Sums<N>::SharedVector& u_off,
+                const typename Sums<N>::SharedVector& u_on) {
+    advance_to(instant);
+    const Eigen::Vector2d g(g_off, g_on);
+    const Eigen::Vector2d Kg = K * g;
+    B_.template head<kParameterCount>() += Kg(0) * off.d_theta + Kg(1) * on.d_theta;
+    B_(kParameterCount) += Kg(0) * r_off + Kg(1) * r_on;
+    B_.template tail<N>() += Kg(0) * u_off + Kg(1) * u_on;
+    D_ += g.dot(Kg);
+  }
+  /// Σₖ zₖ zₖᵀ / dₖ over every instant (call once, after the last output).
+  const Square& finish() {
+    for (; current_ < instants_s_.size(); ++current_) eliminate();
+    return S_;
+  }
+
+ private:
+  /// The exact AR(1) precision in units of 1/σ², from ρ = e^{−Δt/τ}: ρ²/(1−ρ²) = 1/expm1(2Δt/τ)
+  /// and ρ/(1−ρ²) = 1/(2 sinh(Δt/τ)), without the cancellation of 1 − ρ² for Δt ≪ τ.
+  double tail_weight(std::size_t k) const {  // ρₖ²/(1−ρₖ²) of the step k → k+1
+    return 1.0 / std::expm1(2 * (instants_s_[k + 1] - instants_s_[k]) / tau_s_);
+  }
+  double coupling(std::size_t k) const {  // −ρₖ/(1−ρₖ²)
+    return -0.5 / std::sinh((instants_s_[k + 1] - instants_s_[k]) / tau_s_);
+  }
+  /// Q_kk: 1/(1−ρ_{k−1}²) (1 for the first) + ρ_k²/(1−ρ_k²) (0 for the last).
+  double diagonal(std::size_t k) const {
+    const std::size_t n = instants_s_.size();
+    return (k == 0 ? 1.0 : 1.0 + tail_weight(k - 1)) + (k + 1 < n ? tail_weight(k) : 0.0);
+  }
+
+  void advance_to(std::uint32_t instant) {
+    while (instant > current_) {  // the outputs come in time order
+      eliminate();
+      ++current_;
+    }
+  }
+  /// One step of the L D Lᵀ factorisation of T, for the current instant k.
+  void eliminate() {
+    const std::size_t k = current_;
+    const double a = precision_scale_ * diagonal(k) + D_;
+    if (k == 0) {
+      d_ = a;
+      z_ = B_;
+    } else {
+      const double b = precision_scale_ * coupling(k - 1);  // T_{k−1,k}
+      const double l = b / d_;
+      d_ = a - l * b;
+      z_ = B_ - l * z_;
+    }
+    S_.noalias() += (z_ / d_) * z_.transpose();
+    B_.setZero();
+    D_ = 0;
+  }
+
+  const std::vector<double>& instants_s_;
+  double precision_scale_, tau_s_;
+  std::size_t current_ = 0;  // the instant whose outputs are being added
+  Column B_ = Column::Zero(), z_ = Column::Zero();
+  double D_ = 0, d_ = 0;
+  Square S_ = Square::Zero();
 };
 
 }  // namespace
@@ -162,7 +287,33 @@ ErrorSigmas ErrorSigmas::of(const InstrumentErrors& e) {
   s.magnetometer_uT = scale * e.magnetometer_uT;
   s.dfm_angle_rad = scale * e.dfm_angle_rad;
   s.gyro_rad = scale * deg_to_rad(e.gyro_deg);
+  // docs/error-processes.md: the constants per trial follow the scenario's convention; the
+  // Gauss–Markov term is Gaussian (σ as given); the encoder's u is uniform on ±q/2, σ = q/√12.
+  s.gyro_bias_rad = scale * deg_to_rad(e.gyro_bias_deg);
+  s.gyro_markov_rad = deg_to_rad(e.gyro_markov_sigma_deg);
+  s.gyro_markov_tau_s = e.gyro_markov_tau_s;
+  s.magnetometer_bias_uT = scale * e.magnetometer_bias_uT;
+  s.magnetometer_scale = scale * e.magnetometer_scale;
+  if (e.dfm_encoder_bits > 0)
+    s.dfm_quantisation_rad =
+        2 * kPi / std::ldexp(1.0, static_cast<int>(e.dfm_encoder_bits)) / std::sqrt(12.0);
   return s;
+}
+
+bool ErrorSigmas::has_processes() const {
+  return gyro_bias_rad > 0 || gyro_markov_rad > 0 || magnetometer_bias_uT > 0 || magnetometer_scale > 0 ||
+         dfm_quantisation_rad > 0;
+}
+
+double ErrorSigmas::dfm_position_rad() const {
+  return dfm_quantisation_rad > 0 ? std::hypot(dfm_angle_rad, dfm_quantisation_rad) : dfm_angle_rad;
+}
+
+double ErrorSigmas::gyro_reading_rad() const {
+  return gyro_bias_rad > 0 || gyro_markov_rad > 0
+             ? std::sqrt(gyro_rad * gyro_rad + gyro_bias_rad * gyro_bias_rad +
+                         gyro_markov_rad * gyro_markov_rad)
+             : gyro_rad;
 }
 
 LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& plan)
@@ -171,16 +322,19 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
       stage2_count_(plan.stage2().size()),
       stage3_count_(plan.stage3().size()) {
   const bool moving = plan.moving_carrier();
-  const auto add_nuisance = [&](bool gyro, std::string name) {
-    nuisance_is_gyro_.push_back(gyro);
+  const auto add_kind = [&](Nuisance kind, std::string name) {
+    nuisance_kind_.push_back(kind);
     nuisance_names_.push_back(std::move(name));
-    return static_cast<std::uint32_t>(nuisance_is_gyro_.size() - 1);
+    return static_cast<std::uint32_t>(nuisance_kind_.size() - 1);
+  };
+  const auto add_nuisance = [&](bool gyro, std::string name) {
+    return add_kind(gyro ? Nuisance::Gyro : Nuisance::Dfm, std::move(name));
   };
   const auto add_output = [&](const NominalReading& n, double source, std::uint32_t gyro, std::uint32_t dfm) {
     const double cos_sum = n.cos_j * n.cos_alpha - n.sin_j * n.sin_alpha;
     const double sin_sum = n.sin_j * n.cos_alpha + n.cos_j * n.sin_alpha;
     outputs_.push_back({n.j_rad, n.alpha_rad, n.cos_j, n.sin_j, n.cos_alpha, n.sin_alpha, cos_sum, sin_sum,
-                        source, gyro, dfm, -1, -1});
+                        source, gyro, dfm, -1, -1, n.instant});
   };
   // METHOD.md §1: ΔG once per carrier attitude (one per still stage 1-2; per reading instant on
   // a moving carrier, the stage-2 pair sharing its instant; per stage-3 attitude); ΔA once per
@@ -234,6 +388,28 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
     o.gyro_shared = slot[o.gyro];
     o.dfm_shared = slot[o.dfm];
   }
+
+  // The error processes' nuisances (docs/error-processes.md), in the dense forms whether on or
+  // not: the gyro bias, the magnetometer bias and scale factor, the Gauss–Markov term per instant.
+  gyro_bias_ = add_kind(Nuisance::GyroBias, "gyro bias");
+  magnetometer_bias_ = add_kind(Nuisance::MagnetometerBias, "magnetometer bias");
+  magnetometer_scale_ = add_kind(Nuisance::MagnetometerScale, "magnetometer scale");
+  instants_s_ = plan.instants_s();
+  markov_first_ = static_cast<std::uint32_t>(nuisance_count());
+  for (std::size_t k = 0; k < instants_s_.size(); ++k)
+    add_kind(Nuisance::GyroMarkov, "gyro markov[" + std::to_string(k) + "]");
+  // The Gauss–Markov elimination runs over the outputs in the order normal_equations adds them
+  // (stage 1, the stage-2 pairs, stage 3), which must be time order.
+  std::uint32_t last_instant = 0;
+  const auto in_time_order = [&](std::size_t o) {
+    const bool ok = outputs_[o].instant >= last_instant;
+    last_instant = outputs_[o].instant;
+    return ok;
+  };
+  for (std::size_t o = 0; o < stage1_count_ + stage2_count_; ++o)
+    if (!in_time_order(o)) throw std::logic_error("LinearisedModel: readings out of time order");
+  for (std::size_t o = stage1_count_ + 2 * stage2_count_; o < outputs_.size(); ++o)
+    if (!in_time_order(o)) throw std::logic_error("LinearisedModel: readings out of time order");
 }
 
 std::vector<std::string> LinearisedModel::nuisance_names() const {
@@ -242,13 +418,18 @@ std::vector<std::string> LinearisedModel::nuisance_names() const {
 
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas) {
-  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1).
+  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1), with the
+  // processes' parts (docs/error-processes.md): the magnetometer bias, and the scale factor
+  // times a bound on the output.
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
   const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
+  const double output_uT = (1 + a + a_m) * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) +
+                           std::fabs(theta(kParamP)) + std::fabs(theta(kParamPm));
   const double angle_effect_uT =
-      sigmas.gyro_rad * (1 + a + a_m) * earth_uT +
-      sigmas.dfm_angle_rad *
-          (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm)));
+      sigmas.gyro_reading_rad() * (1 + a + a_m) * earth_uT +
+      sigmas.dfm_position_rad() *
+          (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))) +
+      sigmas.magnetometer_bias_uT + sigmas.magnetometer_scale * output_uT;
   const double sigma_uT = std::max(sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT);
   return sigma_uT > 0 ? sigma_uT : 1.0;
 }
@@ -261,9 +442,11 @@ double second_order_angle_effect_uT(const ParameterVector& theta, double referen
                                     const ErrorSigmas& s) {
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
   const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
+  // The processes' angle errors add to the white ones in each reading (docs/error-processes.md).
+  const double gyro_rad = s.gyro_reading_rad(), dfm_rad = s.dfm_position_rad();
   return 0.5 *
-         (s.gyro_rad * s.gyro_rad * (1 + a + a_m) * earth_uT +
-          s.dfm_angle_rad * s.dfm_angle_rad *
+         (gyro_rad * gyro_rad * (1 + a + a_m) * earth_uT +
+          dfm_rad * dfm_rad *
               (4 * a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))));
 }
 
@@ -279,6 +462,9 @@ InformationMatrix LinearisedModel::design_information(const ParameterVector& the
 
 void LinearisedModel::normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                                        const TrialReadings* readings, NormalEquations& out) const {
+  if (sigmas.has_processes()) return process_normal_equations(theta, sigmas, readings, out);
+  using Sums = compensim::Sums<kMaxSharedNuisances>;
+  using SharedVector = Sums::SharedVector;
   const ModelPoint t = model_point(theta, reference_field_uT_);
   const double sigma_T = weighting_magnetometer_sigma_uT(theta, reference_field_uT_, sigmas);
   const double var_T = sigma_T * sigma_T, var_G = sigmas.gyro_rad * sigmas.gyro_rad,
@@ -319,11 +505,80 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
     }
     const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
     const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
-    sums.add_pair(off, on, r_off, r_on, c, shared_part(o_off, off), shared_part(o_on, on));
+    sums.add_pair(off, on, r_off, r_on, inverse_2x2(c), shared_part(o_off, off), shared_part(o_on, on));
   }
   const std::size_t stage3_first = stage1_count_ + 2 * stage2_count_;
   for (std::size_t k = 0; k < stage3_count_; ++k)
     single(outputs_[stage3_first + k], readings ? &readings->stage3_uT[k] : nullptr);
+  sums.finish(out);
+}
+
+void LinearisedModel::process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
+                                               const TrialReadings* readings, NormalEquations& out) const {
+  // docs/accuracy-limit.md, "Error processes": the shared slots are METHOD.md §7's (at most
+  // three) and then one per process bias; the Gauss–Markov term is eliminated instant by instant.
+  constexpr int N = kMaxSharedNuisances + kProcessColumns;
+  constexpr int kGyroBiasSlot = kMaxSharedNuisances, kMagnetometerBiasSlot = kMaxSharedNuisances + 1,
+                kScaleSlot = kMaxSharedNuisances + 2;
+  using Sums = compensim::Sums<N>;
+  using SharedVector = Sums::SharedVector;
+  const ModelPoint t = model_point(theta, reference_field_uT_);
+  const double sigma_T = weighting_magnetometer_sigma_uT(theta, reference_field_uT_, sigmas);
+  const double sigma_A = sigmas.dfm_position_rad();  // white ΔA and the encoder's u, per position
+  const double var_T = sigma_T * sigma_T, var_G = sigmas.gyro_rad * sigmas.gyro_rad,
+               var_A = sigma_A * sigma_A;
+  const bool markov = sigmas.gyro_markov_rad > 0;
+  Sums sums;
+  MarkovElimination<N> elimination(instants_s_, markov ? sigmas.gyro_markov_rad : 1.0,
+                                   sigmas.gyro_markov_tau_s);
+  const auto shared_part = [&](const Output& o, const Row& row) {
+    SharedVector u = SharedVector::Zero();
+    if (o.gyro_shared >= 0) u(o.gyro_shared) += sigmas.gyro_rad * row.d_gyro;
+    if (o.dfm_shared >= 0) u(o.dfm_shared) += sigma_A * row.d_dfm;
+    u(kGyroBiasSlot) = sigmas.gyro_bias_rad * row.d_gyro;    // ∂f/∂b_G = ∂f/∂j
+    u(kMagnetometerBiasSlot) = sigmas.magnetometer_bias_uT;  // ∂f/∂b_T = 1
+    u(kScaleSlot) = sigmas.magnetometer_scale * row.f;       // ∂f/∂s = f(θ, 0)
+    return u;
+  };
+  const auto local_variance = [&](const Output& o, const Row& row) {
+    return var_T + (o.gyro_shared < 0 ? var_G * row.d_gyro * row.d_gyro : 0.0) +
+           (o.dfm_shared < 0 ? var_A * row.d_dfm * row.d_dfm : 0.0);
+  };
+  const auto single = [&](const Output& o, const double* y) {
+    const Row row = evaluate(o, t);
+    const double residual = y ? *y - row.f : 0.0, variance = local_variance(o, row);
+    const SharedVector u = shared_part(o, row);
+    sums.add_single(row, residual, variance, u);
+    if (markov) elimination.add_single(o.instant, row.d_gyro, 1.0 / variance, row, residual, u);
+  };
+
+  for (std::size_t i = 0; i < stage1_count_; ++i)
+    single(outputs_[i], readings ? &readings->stage1_uT[i] : nullptr);
+  for (std::size_t i = 0; i < stage2_count_; ++i) {
+    const Output& o_off = outputs_[stage1_count_ + i];
+    const Output& o_on = outputs_[stage1_count_ + stage2_count_ + i];
+    const Row off = evaluate(o_off, t), on = evaluate(o_on, t);
+    Eigen::Matrix2d c = var_T * Eigen::Matrix2d::Identity();
+    if (o_off.dfm_shared < 0) {
+      const Eigen::Vector2d d(off.d_dfm, on.d_dfm);
+      c.noalias() += var_A * d * d.transpose();
+    }
+    if (o_off.gyro_shared < 0) {
+      const Eigen::Vector2d g(off.d_gyro, on.d_gyro);
+      c.noalias() += var_G * g * g.transpose();
+    }
+    const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
+    const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
+    const Eigen::Matrix2d K = inverse_2x2(c);
+    const SharedVector u_off = shared_part(o_off, off), u_on = shared_part(o_on, on);
+    sums.add_pair(off, on, r_off, r_on, K, u_off, u_on);
+    if (markov)
+      elimination.add_pair(o_off.instant, K, off.d_gyro, on.d_gyro, off, on, r_off, r_on, u_off, u_on);
+  }
+  const std::size_t stage3_first = stage1_count_ + 2 * stage2_count_;
+  for (std::size_t k = 0; k < stage3_count_; ++k)
+    single(outputs_[stage3_first + k], readings ? &readings->stage3_uT[k] : nullptr);
+  if (markov) sums.subtract(elimination.finish());
   sums.finish(out);
 }
 
@@ -334,9 +589,13 @@ Eigen::VectorXd LinearisedModel::outputs(const ParameterVector& theta,
   Eigen::VectorXd f(static_cast<Eigen::Index>(outputs_.size()));
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
     const Output& out = outputs_[o];
+    // docs/error-processes.md: j = ĵ + ΔG + b_G + x(t), y = (1 + s) T + b_T.
+    const double gyro_rad = nuisance(out.gyro) + nuisance(gyro_bias_) + nuisance(markov_first_ + out.instant);
     f(static_cast<Eigen::Index>(o)) =
-        model_output_uT(truth, reference_field_uT_, out.j_rad + nuisance(out.gyro),
-                        out.alpha_rad + nuisance(out.dfm), out.source != 0.0);
+        (1 + nuisance(magnetometer_scale_)) *
+            model_output_uT(truth, reference_field_uT_, out.j_rad + gyro_rad,
+                            out.alpha_rad + nuisance(out.dfm), out.source != 0.0) +
+        nuisance(magnetometer_bias_);
   }
   return f;
 }
@@ -355,17 +614,50 @@ Eigen::MatrixXd LinearisedModel::jacobian_nuisance(const ParameterVector& theta)
                                             static_cast<Eigen::Index>(nuisance_count()));
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
     const Row row = evaluate(outputs_[o], t);
-    G(static_cast<Eigen::Index>(o), outputs_[o].gyro) += row.d_gyro;
-    G(static_cast<Eigen::Index>(o), outputs_[o].dfm) += row.d_dfm;
+    const auto i = static_cast<Eigen::Index>(o);
+    G(i, outputs_[o].gyro) += row.d_gyro;
+    G(i, outputs_[o].dfm) += row.d_dfm;
+    G(i, gyro_bias_) += row.d_gyro;
+    G(i, magnetometer_bias_) += 1.0;
+    G(i, magnetometer_scale_) += row.f;
+    G(i, markov_first_ + outputs_[o].instant) += row.d_gyro;
   }
   return G;
 }
 
-Eigen::VectorXd LinearisedModel::nuisance_sigmas(const ErrorSigmas& sigmas) const {
-  Eigen::VectorXd s(static_cast<Eigen::Index>(nuisance_count()));
-  for (std::size_t nu = 0; nu < nuisance_count(); ++nu)
-    s(static_cast<Eigen::Index>(nu)) = nuisance_is_gyro_[nu] ? sigmas.gyro_rad : sigmas.dfm_angle_rad;
-  return s;
+Eigen::MatrixXd LinearisedModel::nuisance_covariance(const ErrorSigmas& sigmas) const {
+  const auto q = static_cast<Eigen::Index>(nuisance_count());
+  Eigen::MatrixXd sigma = Eigen::MatrixXd::Zero(q, q);
+  const double dfm_rad = sigmas.dfm_position_rad();
+  for (Eigen::Index nu = 0; nu < q; ++nu) {
+    switch (nuisance_kind_[static_cast<std::size_t>(nu)]) {
+      case Nuisance::Gyro:
+        sigma(nu, nu) = sigmas.gyro_rad * sigmas.gyro_rad;
+        break;
+      case Nuisance::Dfm:
+        sigma(nu, nu) = dfm_rad * dfm_rad;
+        break;
+      case Nuisance::GyroBias:
+        sigma(nu, nu) = sigmas.gyro_bias_rad * sigmas.gyro_bias_rad;
+        break;
+      case Nuisance::MagnetometerBias:
+        sigma(nu, nu) = sigmas.magnetometer_bias_uT * sigmas.magnetometer_bias_uT;
+        break;
+      case Nuisance::MagnetometerScale:
+        sigma(nu, nu) = sigmas.magnetometer_scale * sigmas.magnetometer_scale;
+        break;
+      case Nuisance::GyroMarkov:
+        // docs/error-processes.md: E[x(tᵢ) x(tⱼ)] = σ² e^{−|tᵢ−tⱼ|/τ}.
+        for (std::size_t k = 0; k < instants_s_.size(); ++k)
+          sigma(nu, markov_first_ + static_cast<Eigen::Index>(k)) =
+              sigmas.gyro_markov_rad * sigmas.gyro_markov_rad *
+              std::exp(
+                  -std::fabs(instants_s_[static_cast<std::size_t>(nu - markov_first_)] - instants_s_[k]) /
+                  sigmas.gyro_markov_tau_s);
+        break;
+    }
+  }
+  return sigma;
 }
 
 std::string unidentifiable_combination(const InformationMatrix& F) {
@@ -431,7 +723,9 @@ AccuracyBound accuracy_bound(const Scenario& scenario) {
 AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model,
                              const ErrorSigmas& sigmas) {
   AccuracyBound bound;
-  bound.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform;
+  // The encoder's u is uniform whatever the distribution (docs/error-processes.md).
+  bound.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform ||
+                              (scenario.errors.dfm_encoder_bits > 0 && sigmas.dfm_quantisation_rad > 0);
   const ParameterVector theta = parameters_of(scenario.truth);
   const double second_order_uT = second_order_angle_effect_uT(theta, scenario.reference_field_uT, sigmas);
   bound.linearisation_ratio = second_order_uT == 0         ? 0.0
@@ -440,7 +734,8 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
   bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
   if (!bound.valid()) return bound;
-  if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0) {
+  if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0 &&
+      !sigmas.has_processes()) {
     for (int p = 0; p < kParameterCount; ++p)
       bound.parameter[p].rel_pct = theta(p) != 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     bound.field_rel_pct = 0;  // no error at all: the readings give θ exactly

@@ -38,20 +38,31 @@ Scenario rolling_ship() {
   return s;
 }
 
+/// Every error process on (docs/error-processes.md), at sizes of a realistic instrument.
+Scenario with_processes(Scenario s) {
+  s.errors.gyro_bias_deg = 0.3;
+  s.errors.gyro_markov_sigma_deg = 0.2;
+  s.errors.gyro_markov_tau_s = 20;
+  s.errors.magnetometer_bias_uT = 0.02;
+  s.errors.magnetometer_scale = 0.002;
+  s.errors.dfm_encoder_bits = 8;
+  return s;
+}
+
 struct Dense {
   Eigen::MatrixXd F;
   Eigen::VectorXd gradient;
 };
 
-/// The normal equations the slow, obvious way: C = σ_T² I + G_ε Σ G_εᵀ inverted densely.
+/// The normal equations the slow, obvious way: C = σ_T² I + G_ε Σ_ε G_εᵀ inverted densely, with
+/// the full Σ_ε (the Gauss–Markov block dense).
 Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector& theta,
                              const ErrorSigmas& sigmas, const Eigen::VectorXd& residual) {
   const Eigen::MatrixXd J = model.jacobian_theta(theta), G = model.jacobian_nuisance(theta);
-  const Eigen::VectorXd s = model.nuisance_sigmas(sigmas);
   const double var_T =
       std::pow(weighting_magnetometer_sigma_uT(theta, model.reference_field_uT(), sigmas), 2);
   const Eigen::MatrixXd C = var_T * Eigen::MatrixXd::Identity(J.rows(), J.rows()) +
-                            G * s.array().square().matrix().asDiagonal() * G.transpose();
+                            G * model.nuisance_covariance(sigmas) * G.transpose();
   const Eigen::MatrixXd Cinv = C.inverse();
   return {J.transpose() * Cinv * J, J.transpose() * Cinv * residual};
 }
@@ -62,6 +73,9 @@ class ModelCase : public ::testing::TestWithParam<const char*> {
     const std::string name = GetParam();
     if (name == "short-ship") return short_ship();
     if (name == "rolling-ship") return rolling_ship();
+    if (name == "small-object-processes") return with_processes(fixtures::preset("small-object-paper"));
+    if (name == "short-ship-processes") return with_processes(short_ship());
+    if (name == "rolling-ship-processes") return with_processes(rolling_ship());
     return fixtures::preset(name);
   }
 };
@@ -123,7 +137,8 @@ TEST_P(ModelCase, StructuredNormalEquationsEqualTheDenseOnes) {
 
 INSTANTIATE_TEST_SUITE_P(Plans, ModelCase,
                          ::testing::Values("small-object-paper", "small-object-conclusion", "short-ship",
-                                           "rolling-ship"));
+                                           "rolling-ship", "small-object-processes", "short-ship-processes",
+                                           "rolling-ship-processes"));
 
 TEST(AccuracyBound, GaussianSmallObjectPaperMatchesTheSpecificationsCheckValues) {
   // METHOD.md §7: independent check values for the gaussian variant of small-object-paper.
@@ -181,6 +196,80 @@ TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
   const AccuracyBound b = accuracy_bound(s);
   for (int p = 0; p < kParameterCount; ++p)
     EXPECT_NEAR(b.parameter[p].sd, std::sqrt(covariance(p, p)), 1e-9 * std::sqrt(covariance(p, p))) << p;
+}
+
+// --- the error processes (docs/accuracy-limit.md, "Error processes") -------------------------
+
+TEST(AccuracyBound, TheProcessPathReproducesThePaperPathForAVanishingProcess) {
+  // A gyro bias of 10⁻⁹° sends the bound through the processes' accumulation (dense shared
+  // vectors, six slots, the Gauss–Markov elimination off) instead of METHOD.md §7's: two
+  // implementations of the same algebra, which must agree.
+  for (const char* name : {"small-object-paper", "large-object-paper"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = fixtures::preset(name);
+    Scenario tiny = s;
+    tiny.errors.gyro_bias_deg = 1e-9;
+    ASSERT_TRUE(ErrorSigmas::of(tiny.errors).has_processes());
+    const AccuracyBound a = accuracy_bound(s), b = accuracy_bound(tiny);
+    for (int p = 0; p < kParameterCount; ++p)
+      EXPECT_NEAR(b.parameter[p].sd, a.parameter[p].sd, 1e-9 * a.parameter[p].sd) << parameter_name(p);
+  }
+}
+
+TEST(AccuracyBound, AMagnetometerBiasAddsItsVarianceToPAndChangesNothingElse) {
+  // ∂f/∂b_T = 1 = ∂f/∂P: readings y = Gθ + 1·b + e estimate θ + e_P b, so the bias's prior
+  // variance adds to P's and leaves every other entry of F⁻¹ as it was (an identity of the
+  // linear model, independent of the plan).
+  const Scenario s = gaussian(fixtures::preset("small-object-paper"));
+  Scenario biased = s;
+  biased.errors.magnetometer_bias_uT = 0.03;
+  const AccuracyBound a = accuracy_bound(s), b = accuracy_bound(biased);
+  EXPECT_NEAR(b.parameter[kParamP].sd * b.parameter[kParamP].sd,
+              a.parameter[kParamP].sd * a.parameter[kParamP].sd + 0.03 * 0.03, 1e-9);
+  for (int p : {kParamH, kParamZ, kParamA, kParamAm, kParamPm})
+    EXPECT_NEAR(b.parameter[p].sd, a.parameter[p].sd, 1e-9 * a.parameter[p].sd) << parameter_name(p);
+}
+
+TEST(AccuracyBound, AnEncoderAddsQSquaredOverTwelveToEachPositionsAngleVariance) {
+  // docs/error-processes.md: u ~ U(−q/2, q/2) per DFM position, shared as ΔA is, so the bound
+  // with an encoder equals the bound of a white ΔA of σ √(σ_A² + q²/12). 8 bits: q = 2π/256.
+  Scenario s = gaussian(fixtures::preset("small-object-paper"));
+  s.errors.dfm_encoder_bits = 8;
+  Scenario combined = gaussian(fixtures::preset("small-object-paper"));
+  const double q = 2 * kPi / 256;
+  combined.errors.dfm_angle_rad = std::sqrt(0.003 * 0.003 + q * q / 12);
+  const AccuracyBound a = accuracy_bound(s), b = accuracy_bound(combined);
+  EXPECT_TRUE(a.gaussian_equivalent);  // u is uniform whatever the distribution
+  EXPECT_FALSE(b.gaussian_equivalent);
+  for (int p = 0; p < kParameterCount; ++p)
+    EXPECT_NEAR(a.parameter[p].sd, b.parameter[p].sd, 1e-9 * b.parameter[p].sd) << parameter_name(p);
+}
+
+TEST(AccuracyBound, AGaussMarkovTermTendsToABiasAsItsCorrelationTimeGrows) {
+  // x(t) = x₀ plus a drift whose steps have variance 2σ²Δt/τ: as τ grows the bound tends to that
+  // of a constant gyro bias of the same σ, the difference falling about tenfold per decade of τ
+  // (the drift's information cost is linear in 1/τ). At τ = 10⁶ s, the limit, it is below 1 %.
+  const Scenario s = gaussian(fixtures::preset("small-object-paper"));
+  Scenario bias = s;
+  bias.errors.gyro_bias_deg = 0.5;
+  const AccuracyBound b = accuracy_bound(bias);
+  double previous[kParameterCount];
+  for (double tau_s : {1e4, 1e5, 1e6}) {
+    Scenario markov = s;
+    markov.errors.gyro_markov_sigma_deg = 0.5;
+    markov.errors.gyro_markov_tau_s = tau_s;
+    const AccuracyBound m = accuracy_bound(markov);
+    for (int p = 0; p < kParameterCount; ++p) {
+      const double difference = std::fabs(m.parameter[p].sd / b.parameter[p].sd - 1);
+      if (tau_s > 1e4) {
+        EXPECT_LT(difference, previous[p] / 3) << parameter_name(p) << " τ = " << tau_s;
+      }
+      if (tau_s == 1e6) {
+        EXPECT_LT(difference, 0.01) << parameter_name(p);
+      }
+      previous[p] = difference;
+    }
+  }
 }
 
 TEST(AccuracyBound, EachSourceAloneGivesABoundNoLargerThanAllTogether) {
@@ -349,6 +438,35 @@ TEST(JointEstimator, ComesWithin1point1OfTheBoundOnAStillCarrier) {
 
 TEST(JointEstimator, ComesWithin1point1OfTheBoundOnAMovingCarrier) {
   expect_joint_reaches_the_bound(fixtures::preset("large-object-paper"), 20000);
+}
+
+/// Gaussian error processes (docs/error-processes.md): bias, Gauss–Markov drift, magnetometer
+/// bias and scale factor. Each is a nuisance of the bound that joint marginalises the same way.
+Scenario with_gaussian_processes(Scenario s) {
+  s.errors.gyro_bias_deg = 0.2;
+  s.errors.gyro_markov_sigma_deg = 0.2;
+  s.errors.gyro_markov_tau_s = 20;
+  s.errors.magnetometer_bias_uT = 0.01;
+  s.errors.magnetometer_scale = 0.001;
+  return s;
+}
+
+TEST(JointEstimator, ComesWithin1point1OfTheBoundWithTheProcessesOnAStillCarrier) {
+  expect_joint_reaches_the_bound(with_gaussian_processes(fixtures::preset("small-object-paper")), 20000);
+}
+
+TEST(JointEstimator, ComesWithin1point1OfTheBoundWithTheProcessesOnAMovingCarrier) {
+  expect_joint_reaches_the_bound(with_gaussian_processes(fixtures::preset("large-object-paper")), 20000);
+}
+
+TEST(JointEstimator, ComesWithin1point1OfTheBoundWithAnEncoderOnItsCodes) {
+  // The plan's DFM angles on the encoder's codes (8 bits, q = 1.40625°: 45° = 32 q, 90° = 64 q),
+  // so that Q(α̂) − α̂ = 0 and u is spread alone (docs/error-processes.md); u is uniform, the
+  // other errors gaussian.
+  Scenario s = with_gaussian_processes(fixtures::preset("small-object-paper"));
+  s.plan.stage1.alpha_step_deg = 45;
+  s.errors.dfm_encoder_bits = 8;
+  expect_joint_reaches_the_bound(s, 20000);
 }
 
 TEST(JointEstimator, ATrialThatDoesNotConvergeIsMarkedFailed) {

@@ -31,6 +31,20 @@ struct ErrorSigmas {
   double magnetometer_uT = 0;  ///< σ of ΔT, µT
   double dfm_angle_rad = 0;    ///< σ of ΔA, rad
   double gyro_rad = 0;         ///< σ of ΔG, rad
+  // The error processes (docs/error-processes.md), each 0 when off.
+  double gyro_bias_rad = 0;         ///< σ of the constant gyro bias b_G, rad
+  double gyro_markov_rad = 0;       ///< stationary σ of the Gauss–Markov gyro term, rad
+  double gyro_markov_tau_s = 1;     ///< its correlation time τ, s
+  double magnetometer_bias_uT = 0;  ///< σ of the constant magnetometer bias b_T, µT
+  double magnetometer_scale = 0;    ///< σ of the scale-factor error s
+  double dfm_quantisation_rad = 0;  ///< σ of the encoder's u ~ U(−q/2, q/2): q/√12, rad
+
+  /// Whether any error process is on: the bound then has nuisances beyond METHOD.md §7's.
+  bool has_processes() const;
+  /// σ of a DFM position's angle error, white and encoder together: √(σ_A² + q²/12).
+  double dfm_position_rad() const;
+  /// σ of a reading's gyro error, white, bias and Gauss–Markov together.
+  double gyro_reading_rad() const;
   static ErrorSigmas of(const InstrumentErrors& errors);
 };
 
@@ -52,16 +66,19 @@ struct NormalEquations {
 };
 
 /// Every reading of one plan as a function of θ and of the nuisance vector ε, the ΔG and ΔA
-/// draws of METHOD.md §1, linearised in ε at ε = 0 (docs/accuracy-limit.md). Immutable; the
-/// const calls may run on many threads at once and allocate nothing.
+/// draws of METHOD.md §1 and the error processes' (docs/error-processes.md), linearised in ε at
+/// ε = 0 (docs/accuracy-limit.md). Immutable; the const calls may run on many threads at once
+/// and allocate nothing.
 class LinearisedModel {
  public:
   LinearisedModel(const Scenario& scenario, const NominalPlan& plan);
 
   /// Accumulates the normal equations at θ with C = σ_T² I + G_ε Σ_ε G_εᵀ evaluated at θ
   /// (`sigmas`), in O(m): every reading's own nuisances and the stage-2 off/on pairs are small
-  /// blocks, and the few nuisances shared across a stage are a low-rank term (Woodbury).
-  /// With `readings`, the residual terms are filled too.
+  /// blocks, the few nuisances shared across a stage and the processes' biases are a low-rank
+  /// term (Woodbury), and the Gauss–Markov term, one nuisance per instant with a tridiagonal
+  /// precision, is eliminated instant by instant. With `readings`, the residual terms are
+  /// filled too.
   void normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                         const TrialReadings* readings, NormalEquations& out) const;
   /// Jᵀ J at θ: the noise-free design's information, whose singularity means the plan cannot
@@ -70,19 +87,26 @@ class LinearisedModel {
   double reference_field_uT() const { return reference_field_uT_; }
 
   // Dense forms, for tests and diagnostics. Outputs in the order stage 1, stage-2 off,
-  // stage-2 on, stage 3; the nuisances in the order of nuisance_names().
+  // stage-2 on, stage 3; the nuisances in the order of nuisance_names(): METHOD.md §7's ΔG and
+  // ΔA, then every process's whether it is on or not (gyro bias, magnetometer bias, scale
+  // factor, the Gauss–Markov term at each instant).
   std::size_t output_count() const { return outputs_.size(); }
-  std::size_t nuisance_count() const { return nuisance_is_gyro_.size(); }
+  std::size_t nuisance_count() const { return nuisance_kind_.size(); }
   std::vector<std::string> nuisance_names() const;
-  /// f(θ, ε): the exact model at true angles nominal + ε (no linearisation).
+  /// f(θ, ε): the exact model at true angles nominal + ε (no linearisation), its output
+  /// scaled by (1 + the scale factor) and the magnetometer bias added.
   Eigen::VectorXd outputs(const ParameterVector& theta, const Eigen::VectorXd& nuisance) const;
   Eigen::MatrixXd jacobian_theta(const ParameterVector& theta) const;     ///< ∂f/∂θ at ε = 0
   Eigen::MatrixXd jacobian_nuisance(const ParameterVector& theta) const;  ///< ∂f/∂ε at ε = 0
-  Eigen::VectorXd nuisance_sigmas(const ErrorSigmas& sigmas) const;
+  /// Σ_ε: diagonal but for the Gauss–Markov block σ² e^{−|tᵢ−tⱼ|/τ}.
+  Eigen::MatrixXd nuisance_covariance(const ErrorSigmas& sigmas) const;
 
-  /// At most this many nuisances are shared between readings of different blocks (a still
-  /// carrier's ΔG of stages 1 and 2, the parked DFM's ΔA).
+  /// At most this many of METHOD.md §7's nuisances are shared between readings of different
+  /// blocks (a still carrier's ΔG of stages 1 and 2, the parked DFM's ΔA).
   static constexpr int kMaxSharedNuisances = 3;
+  /// The processes' biases, each shared by every reading: gyro bias, magnetometer bias and
+  /// scale factor (docs/error-processes.md).
+  static constexpr int kProcessColumns = 3;
 
  private:
   /// One output: its nominal angles and their trig, and which nuisances it depends on.
@@ -92,16 +116,24 @@ class LinearisedModel {
     double source;                                                ///< 0 off, 1 on
     std::uint32_t gyro, dfm;                                      ///< indices into ε
     int gyro_shared, dfm_shared;  ///< slot among the shared nuisances, or −1 if local
+    std::uint32_t instant;        ///< the reading's instant (NominalPlan::instants_s())
   };
+  enum class Nuisance : std::uint8_t { Gyro, Dfm, GyroBias, MagnetometerBias, MagnetometerScale, GyroMarkov };
+
+  /// normal_equations with the error processes on (docs/accuracy-limit.md, "Error processes").
+  void process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
+                                const TrialReadings* readings, NormalEquations& out) const;
 
   // Outputs in dense order. The covariance blocks that local nuisances couple are single
   // outputs (stages 1 and 3) and the stage-2 off/on pairs, which share their instant.
   double reference_field_uT_;
   std::size_t stage1_count_ = 0, stage2_count_ = 0, stage3_count_ = 0;
   std::vector<Output> outputs_;
-  std::vector<bool> nuisance_is_gyro_;
+  std::vector<Nuisance> nuisance_kind_;
   std::vector<std::string> nuisance_names_;
   int shared_count_ = 0;
+  std::uint32_t gyro_bias_ = 0, magnetometer_bias_ = 0, magnetometer_scale_ = 0, markov_first_ = 0;
+  std::vector<double> instants_s_;  ///< the plan's distinct reading times, ascending
 };
 
 /// The bound on one quantity: its standard deviation and that relative to |truth|, %.
