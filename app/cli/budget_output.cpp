@@ -1,5 +1,6 @@
 #include "budget_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -22,12 +23,21 @@ std::string part(double pct, double share) {
   return percent(pct) + " (" + (std::isfinite(share) ? percent(100 * share, 3) : std::string("-")) + " %)";
 }
 
+std::string source_heading(ErrorSource source) {
+  return std::string(to_string(source)) + " % (share)";
+}
+
+/// A source's column: 26 characters, or its heading and two spaces if that is longer (the
+/// error processes' names), so that no two headings run together.
+int column_width(ErrorSource source) {
+  return std::max(26, static_cast<int>(source_heading(source).size()) + 2);
+}
+
 void print_header(std::ostream& out, const std::vector<ErrorSource>& sources, const char* full_label,
                   bool bound) {
   out << "  " << std::left << std::setw(14) << "quantity" << std::right << std::setw(10) << full_label;
   for (ErrorSource s : sources)
-    if (!bound || source_has_bound_term(s))
-      out << std::setw(26) << (std::string(to_string(s)) + " % (share)");
+    if (!bound || source_has_bound_term(s)) out << std::setw(column_width(s)) << source_heading(s);
   out << std::setw(14) << "quadrature %" << std::setw(13) << "difference"
       << "\n";
 }
@@ -37,7 +47,7 @@ void print_line(std::ostream& out, const std::string& label, const BudgetLine& l
   out << "  " << std::left << std::setw(14) << label << std::right << std::setw(10) << percent(line.full_pct);
   for (std::size_t s = 0; s < sources.size(); ++s)
     if (!bound || source_has_bound_term(sources[s]))
-      out << std::setw(26) << part(line.source_pct[s], line.share[s]);
+      out << std::setw(column_width(sources[s])) << part(line.source_pct[s], line.share[s]);
   out << std::setw(14) << percent(line.quadrature_pct) << std::setw(13) << percent(line.difference_pct(), 3)
       << "\n";
 }

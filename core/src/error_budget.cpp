@@ -10,7 +10,20 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The scenario's own value of an instrument source (its σ or half-width); 0 means "off".
+/// Every instrument source, in the budget's order (docs/error-processes.md for the processes).
+constexpr ErrorSource kInstrumentSources[] = {
+    ErrorSource::Magnetometer, ErrorSource::MagnetometerBias, ErrorSource::MagnetometerScale,
+    ErrorSource::DfmAngle,     ErrorSource::DfmQuantisation,  ErrorSource::Gyro,
+    ErrorSource::GyroBias,     ErrorSource::GyroMarkov,
+};
+
+/// Whether a source is one of METHOD.md §8's, listed even when its size is 0.
+bool always_listed(ErrorSource source) {
+  return source == ErrorSource::Magnetometer || source == ErrorSource::DfmAngle ||
+         source == ErrorSource::Gyro;
+}
+
+/// The scenario's own value of an instrument source (its σ, half-width or encoder bits); 0 means "off".
 double source_value(const InstrumentErrors& e, ErrorSource source) {
   switch (source) {
     case ErrorSource::Magnetometer:
@@ -21,8 +34,50 @@ double source_value(const InstrumentErrors& e, ErrorSource source) {
       return e.gyro_deg;
     case ErrorSource::Motion:
       return 1.0;  // the carrier's motion is never off on a large object
+    case ErrorSource::MagnetometerBias:
+      return e.magnetometer_bias_uT;
+    case ErrorSource::MagnetometerScale:
+      return e.magnetometer_scale;
+    case ErrorSource::DfmQuantisation:
+      return static_cast<double>(e.dfm_encoder_bits);
+    case ErrorSource::GyroBias:
+      return e.gyro_bias_deg;
+    case ErrorSource::GyroMarkov:
+      return e.gyro_markov_sigma_deg;
   }
   return 0;
+}
+
+/// Switches an instrument source off (its size 0; a Gauss–Markov term keeps its τ).
+void switch_off(InstrumentErrors& e, ErrorSource source) {
+  switch (source) {
+    case ErrorSource::Magnetometer:
+      e.magnetometer_uT = 0;
+      return;
+    case ErrorSource::DfmAngle:
+      e.dfm_angle_rad = 0;
+      return;
+    case ErrorSource::Gyro:
+      e.gyro_deg = 0;
+      return;
+    case ErrorSource::Motion:
+      return;
+    case ErrorSource::MagnetometerBias:
+      e.magnetometer_bias_uT = 0;
+      return;
+    case ErrorSource::MagnetometerScale:
+      e.magnetometer_scale = 0;
+      return;
+    case ErrorSource::DfmQuantisation:
+      e.dfm_encoder_bits = 0;
+      return;
+    case ErrorSource::GyroBias:
+      e.gyro_bias_deg = 0;
+      return;
+    case ErrorSource::GyroMarkov:
+      e.gyro_markov_sigma_deg = 0;
+      return;
+  }
 }
 
 /// Whether the source's one-source study has to run. An instrument whose error is zero
@@ -80,22 +135,32 @@ const char* to_string(ErrorSource source) {
       return "gyro";
     case ErrorSource::Motion:
       return "motion";
+    case ErrorSource::MagnetometerBias:
+      return "magnetometer_bias";
+    case ErrorSource::MagnetometerScale:
+      return "magnetometer_scale";
+    case ErrorSource::DfmQuantisation:
+      return "dfm_quantisation";
+    case ErrorSource::GyroBias:
+      return "gyro_bias";
+    case ErrorSource::GyroMarkov:
+      return "gyro_markov";
   }
   return "?";
 }
 
 std::vector<ErrorSource> budget_sources(const Scenario& scenario) {
-  std::vector<ErrorSource> sources = {ErrorSource::Magnetometer, ErrorSource::DfmAngle, ErrorSource::Gyro};
+  std::vector<ErrorSource> sources;
+  for (ErrorSource s : kInstrumentSources)
+    if (always_listed(s) || source_value(scenario.errors, s) != 0) sources.push_back(s);
   if (scenario.object == ObjectKind::Large) sources.push_back(ErrorSource::Motion);
   return sources;
 }
 
 Scenario with_only_source(const Scenario& scenario, ErrorSource source) {
   Scenario one = scenario;
-  InstrumentErrors& e = one.errors;
-  e.magnetometer_uT = source == ErrorSource::Magnetometer ? scenario.errors.magnetometer_uT : 0.0;
-  e.dfm_angle_rad = source == ErrorSource::DfmAngle ? scenario.errors.dfm_angle_rad : 0.0;
-  e.gyro_deg = source == ErrorSource::Gyro ? scenario.errors.gyro_deg : 0.0;
+  for (ErrorSource s : kInstrumentSources)
+    if (s != source) switch_off(one.errors, s);
   one.name = scenario.name + " (" + to_string(source) + " only)";
   return one;
 }
@@ -127,11 +192,11 @@ const EstimatorBudget* ErrorBudget::estimator(EstimatorKind kind) const {
 
 BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource>& sources) {
   BoundBudget out;
-  out.gaussian_equivalent = scenario.errors.distribution == ErrorDistribution::Uniform;
   const Simulator simulator(scenario);
   const LinearisedModel model(scenario, simulator.plan());
   const ErrorSigmas all = ErrorSigmas::of(scenario.errors);
   const AccuracyBound full = accuracy_bound(scenario, model, all);
+  out.gaussian_equivalent = full.gaussian_equivalent;
   if (!full.valid()) {
     out.unidentifiable = full.unidentifiable;
     return out;
@@ -141,10 +206,8 @@ BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource
   std::vector<bool> has(sources.size(), false);
   for (std::size_t s = 0; s < sources.size(); ++s) {
     if (!source_has_bound_term(sources[s]) || !source_runs(scenario, sources[s])) continue;
-    ErrorSigmas sigmas;
-    if (sources[s] == ErrorSource::Magnetometer) sigmas.magnetometer_uT = all.magnetometer_uT;
-    if (sources[s] == ErrorSource::DfmAngle) sigmas.dfm_angle_rad = all.dfm_angle_rad;
-    if (sources[s] == ErrorSource::Gyro) sigmas.gyro_rad = all.gyro_rad;
+    // The σ of that source alone, the same ErrorSigmas::of gives the full bound.
+    const ErrorSigmas sigmas = ErrorSigmas::of(with_only_source(scenario, sources[s]).errors);
     one[s] = accuracy_bound(scenario, model, sigmas);
     has[s] = true;
   }

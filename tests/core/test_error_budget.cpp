@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include <Eigen/Dense>
 
+#include "budget_output.h"
 #include "compensim/budget_io.h"
 #include "compensim/error_budget.h"
 #include "compensim/monte_carlo.h"
@@ -215,4 +217,88 @@ TEST(ErrorBudget, CancelStopsTheBudgetAndMarksItIncomplete) {
   const ErrorBudget b = run_error_budget(s, {EstimatorKind::Paper}, options);
   EXPECT_TRUE(b.cancelled);
   EXPECT_LT(b.trials_done, s.trials);
+}
+
+// --- the error processes as sources (docs/error-processes.md) --------------------------------
+
+TEST(ErrorBudget, EachProcessThatIsOnIsASourceOfItsOwnAndNoOtherIsListed) {
+  Scenario s = fixtures::preset("large-object-paper");
+  s.errors.gyro_markov_sigma_deg = 0.1;
+  s.errors.magnetometer_bias_uT = 0.01;
+  s.errors.dfm_encoder_bits = 12;
+  EXPECT_EQ(budget_sources(s),
+            (std::vector<ErrorSource>{ErrorSource::Magnetometer, ErrorSource::MagnetometerBias,
+                                      ErrorSource::DfmAngle, ErrorSource::DfmQuantisation, ErrorSource::Gyro,
+                                      ErrorSource::GyroMarkov, ErrorSource::Motion}));
+  // One source alone: every other instrument error and process zero, the Gauss–Markov τ kept.
+  const Scenario markov = with_only_source(s, ErrorSource::GyroMarkov);
+  EXPECT_EQ(markov.errors.gyro_markov_sigma_deg, 0.1);
+  EXPECT_EQ(markov.errors.gyro_markov_tau_s, s.errors.gyro_markov_tau_s);
+  EXPECT_EQ(markov.errors.gyro_deg, 0.0);
+  EXPECT_EQ(markov.errors.magnetometer_bias_uT, 0.0);
+  EXPECT_EQ(markov.errors.dfm_encoder_bits, 0u);
+  const Scenario encoder = with_only_source(s, ErrorSource::DfmQuantisation);
+  EXPECT_EQ(encoder.errors.dfm_encoder_bits, 12u);
+  EXPECT_EQ(encoder.errors.dfm_angle_rad, 0.0);
+  EXPECT_EQ(encoder.errors.gyro_markov_sigma_deg, 0.0);
+  const Scenario motion = with_only_source(s, ErrorSource::Motion);
+  EXPECT_EQ(motion.errors.magnetometer_bias_uT, 0.0);
+  EXPECT_EQ(motion.errors.dfm_encoder_bits, 0u);
+  for (const char* name : {"magnetometer_bias", "dfm_quantisation", "gyro_markov"}) {
+    s.trials = 200;
+    const auto document = budget_document(run_error_budget(s, {EstimatorKind::Paper}));
+    EXPECT_TRUE(document["estimators"]["paper"]["H"]["by_source"].contains(name)) << name;
+    EXPECT_TRUE(document["bound"]["H"]["by_source"].contains(name)) << name;
+    EXPECT_FALSE(document["bound"]["H"]["by_source"].contains("gyro_bias"));
+  }
+}
+
+// As SourcesAddUpInQuadratureToTheFullRunAtSmallErrors, with the four gaussian processes on
+// beside the white errors: eight independent sources whose one-source mean squares add up.
+TEST(ErrorBudget, ProcessesAddUpInQuadratureWithTheWhiteErrors) {
+  Scenario s = scaled_small_object(0.1, 20000);
+  s.errors.gyro_bias_deg = 0.05;
+  s.errors.gyro_markov_sigma_deg = 0.05;
+  s.errors.gyro_markov_tau_s = 20;
+  s.errors.magnetometer_bias_uT = 0.001;
+  s.errors.magnetometer_scale = 2e-4;
+  const ErrorBudget b = run_error_budget(s, {EstimatorKind::Refined, EstimatorKind::Joint});
+  ASSERT_EQ(b.sources.size(), 7u);
+  for (const EstimatorBudget& e : b.estimators)
+    for (const BudgetLine& line : e.view(ResultView::Chained)->lines) {
+      EXPECT_NEAR(line.quadrature_pct / line.full_pct, 1.0, 0.02)
+          << to_string(e.kind) << " " << line.quantity;
+      for (std::size_t k = 0; k < b.sources.size(); ++k)
+        EXPECT_GT(line.source_pct[k], 0.0) << to_string(e.kind) << " " << line.quantity << " " << k;
+    }
+}
+
+TEST(ErrorBudget, TheMagnetometerBiasAloneBoundsPByItsOwnSigma) {
+  // With only the bias on, C is the weighting floor plus σ_b² 11ᵀ: P and b move every reading
+  // alike, so P's bound is σ_b itself (docs/accuracy-limit.md) — 100 · 0.03/√3 / 5 % for a
+  // uniform half-width of 0.03 µT — and the other quantities' only what the weighting floor of
+  // 10⁻⁴ of the bias's effect gives them (below 0.01 %).
+  Scenario s = fixtures::preset("small-object-paper");
+  s.errors.magnetometer_bias_uT = 0.03;
+  const BoundBudget b = bound_budget(s, budget_sources(s));
+  const std::size_t k = 1;
+  ASSERT_EQ(budget_sources(s)[k], ErrorSource::MagnetometerBias);
+  EXPECT_NEAR(b.line("P")->source_pct[k], 100 * 0.03 / std::sqrt(3.0) / 5, 1e-6);
+  for (const char* q : {"H", "Z", "a", "a_m", "P_m"}) EXPECT_LT(b.line(q)->source_pct[k], 1e-2) << q;
+}
+
+TEST(ErrorBudget, TheTextTableKeepsEveryHeadingApart) {
+  // "magnetometer_scale % (share)" is 28 characters, wider than the 26 of a column: the text
+  // table widens such a column so that every heading is set off by spaces.
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 100;
+  s.errors.magnetometer_scale = 0.001;
+  s.errors.gyro_markov_sigma_deg = 0.1;
+  const ErrorBudget b = run_error_budget(s, {EstimatorKind::Paper});
+  std::ostringstream text;
+  cli::print_budget(text, b);
+  for (ErrorSource source : b.sources) {
+    const std::string heading = std::string(" ") + to_string(source) + " % (share)";
+    EXPECT_NE(text.str().find(heading), std::string::npos) << heading;
+  }
 }

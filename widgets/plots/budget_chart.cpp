@@ -46,6 +46,17 @@ QColor sourceColor(ErrorSource source) {
       return QColor(0x2c, 0xa0, 0x2c);
     case ErrorSource::Motion:
       return QColor(0x94, 0x67, 0xbd);
+    // Each error process in a lighter shade of its instrument's colour.
+    case ErrorSource::MagnetometerBias:
+      return QColor(0x17, 0xbe, 0xcf);
+    case ErrorSource::MagnetometerScale:
+      return QColor(0xae, 0xc7, 0xe8);
+    case ErrorSource::DfmQuantisation:
+      return QColor(0xff, 0xbb, 0x78);
+    case ErrorSource::GyroBias:
+      return QColor(0x98, 0xdf, 0x8a);
+    case ErrorSource::GyroMarkov:
+      return QColor(0xbc, 0xbd, 0x22);
   }
   return Qt::gray;
 }
@@ -88,6 +99,16 @@ QString BudgetChart::sourceLabel(ErrorSource source) {
       return tr("gyro ΔG");
     case ErrorSource::Motion:
       return tr("carrier motion (model error)");
+    case ErrorSource::MagnetometerBias:
+      return tr("magnetometer bias");
+    case ErrorSource::MagnetometerScale:
+      return tr("magnetometer scale factor");
+    case ErrorSource::DfmQuantisation:
+      return tr("DFM encoder quantisation");
+    case ErrorSource::GyroBias:
+      return tr("gyro bias");
+    case ErrorSource::GyroMarkov:
+      return tr("gyro Gauss–Markov drift");
   }
   return {};
 }

@@ -16,18 +16,31 @@
 
 namespace compensim {
 
-/// METHOD.md §8's sources, in the schema's order.
-enum class ErrorSource { Magnetometer, DfmAngle, Gyro, Motion };
+/// METHOD.md §8's sources and the error processes' (docs/error-processes.md).
+enum class ErrorSource {
+  Magnetometer,
+  DfmAngle,
+  Gyro,
+  Motion,
+  MagnetometerBias,
+  MagnetometerScale,
+  DfmQuantisation,
+  GyroBias,
+  GyroMarkov,
+};
 
-/// "magnetometer", "dfm_angle", "gyro", "motion": as compensim.budget/1 spells them.
+/// "magnetometer", "dfm_angle", "gyro", "motion", "magnetometer_bias", "magnetometer_scale",
+/// "dfm_quantisation", "gyro_bias", "gyro_markov": as compensim.budget/1 spells them.
 const char* to_string(ErrorSource source);
 
-/// The sources a scenario has: the three instruments, and `motion` for a large object only
+/// The sources a scenario has, in the budget's order: the three white instrument errors, each
+/// followed by its instrument's processes that are on (a process of size 0 is not listed, so a
+/// scenario without them has the budget it always had), and `motion` for a large object only
 /// (a still carrier has no model error from motion, METHOD.md §8).
 std::vector<ErrorSource> budget_sources(const Scenario& scenario);
 
-/// The scenario with only `source` on: every other instrument error zero; `motion` has all of
-/// them zero (what is left is the estimator's model error from the carrier's motion).
+/// The scenario with only `source` on: every other instrument error and process zero; `motion`
+/// has all of them zero (what is left is the estimator's model error from the carrier's motion).
 Scenario with_only_source(const Scenario& scenario, ErrorSource source);
 
 /// The bound has a term for every instrument, none for `motion` (it assumes the exact model).
