@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+88"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+109"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>большой объект (судно), подвижный носитель</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+91"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
@@ -24,7 +24,7 @@
         <translation>качка: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-70"/>
         <source>uniform (value = ± half-width)</source>
         <translation>равномерное (значение = ± полуширина)</translation>
     </message>
@@ -87,7 +87,7 @@
         <translation>Погрешность гирогоризонта ΔG</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+28"/>
         <source>Stage-1 α from</source>
         <translation>Этап 1: α от</translation>
     </message>
@@ -102,12 +102,42 @@
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
-        <location line="-48"/>
+        <location line="-73"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+43"/>
+        <source>Gyro-horizon bias</source>
+        <translation>Смещение гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro Gauss–Markov σ</source>
+        <translation>σ гауссово-марковского дрейфа гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro correlation time τ</source>
+        <translation>Время корреляции дрейфа гирогоризонта τ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Magnetometer bias</source>
+        <translation>Смещение магнитометра</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Magnetometer scale-factor error</source>
+        <translation>Погрешность масштабного коэффициента магнитометра</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>DFM encoder resolution</source>
+        <translation>Разрешение энкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Stage-2 α from</source>
         <translation>Этап 2: α от</translation>
     </message>
@@ -160,6 +190,21 @@
         <location line="+3"/>
         <source>Roll period</source>
         <translation>Период качки</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>DFM turn rate</source>
+        <translation>Скорость поворота ДФМ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Carrier turn rate</source>
+        <translation>Скорость поворота объекта</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Settle time before a reading</source>
+        <translation>Время успокоения перед отсчётом</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -233,17 +278,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+88"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+100"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-83"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-118"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+92"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
@@ -258,7 +303,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Погрешности измерителей</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-44"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-69"/>
         <source>Distribution</source>
         <translation>Распределение</translation>
     </message>
@@ -277,6 +322,11 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>Plan, stage 3: carrier turns, DFM parked</source>
         <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
     </message>
+    <message>
+        <location line="+5"/>
+        <source>Plan, timing: turn rates and settle time</source>
+        <translation>План, время: скорости поворотов и время успокоения</translation>
+    </message>
 </context>
 <context>
     <name>compensim::gui::Help</name>
@@ -294,7 +344,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+178"/>
+        <location filename="../app/gui/main_window.cpp" line="+188"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -479,12 +529,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-123"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+110"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -521,7 +571,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+84"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+95"/>
         <source>magnetometer ΔT</source>
         <translation>магнитометр ΔT</translation>
     </message>
@@ -539,6 +589,31 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+2"/>
         <source>carrier motion (model error)</source>
         <translation>движение носителя (погрешность модели)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer bias</source>
+        <translation>смещение магнитометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer scale factor</source>
+        <translation>масштабный коэффициент магнитометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DFM encoder quantisation</source>
+        <translation>квантование энкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro bias</source>
+        <translation>смещение гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro Gauss–Markov drift</source>
+        <translation>гауссово-марковский дрейф гирогоризонта</translation>
     </message>
     <message>
         <location line="+32"/>

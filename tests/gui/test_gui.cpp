@@ -600,7 +600,9 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
        {"truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
         "reference_field_uT"}},
       {"Instrument errors",
-       {"errors.distribution", "errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg"}},
+       {"errors.distribution", "errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg",
+        "errors.gyro_bias_deg", "errors.gyro_markov_sigma_deg", "errors.gyro_markov_tau_s",
+        "errors.magnetometer_bias_uT", "errors.magnetometer_scale", "errors.dfm_encoder_bits"}},
       {"Plan, stage 1: DFM turns, no source",
        {"plan.stage1.alpha_from_deg", "plan.stage1.alpha_to_deg", "plan.stage1.alpha_step_deg",
         "plan.stage1.object_angle_deg"}},
@@ -609,6 +611,8 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
       {"Plan, stage 3: carrier turns, DFM parked",
        {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg",
         "plan.stage3.dfm_park_deg"}},
+      {"Plan, timing: turn rates and settle time",
+       {"plan.timing.dfm_rate_deg_s", "plan.timing.carrier_turn_rate_deg_s", "plan.timing.settle_s"}},
   };
   std::size_t panels = 0;
   for (auto* panel : w.findChildren<widgets::ScenarioPanel*>()) {
@@ -642,6 +646,43 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.stage3.j_step_deg"))->text(), QStringLiteral("0.2"));
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.motion.dfm_to_object_rate_ratio"))->text(),
             QStringLiteral("100"));
+}
+
+TEST(Gui, TheErrorProcessesAreEditedWithTheirUnitsAndTheTimingShowsForAStillCarrier) {
+  // docs/error-processes.md: the processes in the Instrument errors panel, a still carrier's
+  // timing in a plan panel of its own that a ship (whose times come from its motion) hides.
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  const auto unit_of = [&](const char* path) {
+    auto* edit = w.findChild<QLineEdit*>(QString::fromUtf8(path));
+    EXPECT_TRUE(edit) << path;
+    for (auto* label : edit->parentWidget()->findChildren<QLabel*>())
+      if (!label->text().isEmpty() && label->isVisibleTo(edit->parentWidget())) return label->text();
+    return QString();
+  };
+  EXPECT_EQ(unit_of("errors.gyro_markov_tau_s"), QStringLiteral("s"));
+  EXPECT_EQ(unit_of("errors.magnetometer_bias_uT"), QStringLiteral("µT"));
+  EXPECT_EQ(unit_of("errors.gyro_bias_deg"), QStringLiteral("°"));
+  EXPECT_EQ(unit_of("errors.dfm_encoder_bits"), QStringLiteral("bits"));
+  EXPECT_EQ(unit_of("plan.timing.settle_s"), QStringLiteral("s"));
+  type_into(w, "errors.gyro_markov_sigma_deg", QStringLiteral("0.25"));
+  type_into(w, "errors.dfm_encoder_bits", QStringLiteral("12"));
+  EXPECT_DOUBLE_EQ(w.model()->scenario().errors.gyro_markov_sigma_deg, 0.25);
+  EXPECT_EQ(w.model()->scenario().errors.dfm_encoder_bits, 12u);
+  type_into(w, "errors.magnetometer_scale", QStringLiteral("0.6"));
+  EXPECT_EQ(w.model()->fieldError("errors.magnetometer_scale"),
+            QStringLiteral("errors.magnetometer_scale: must be <= 0.5 (docs/limits.md), got 0.6"));
+  type_into(w, "errors.magnetometer_scale", QStringLiteral("0"));
+
+  widgets::ScenarioPanel* timing = nullptr;
+  for (auto* panel : w.findChildren<widgets::ScenarioPanel*>())
+    if (panel->title() == QStringLiteral("Plan, timing: turn rates and settle time")) timing = panel;
+  ASSERT_TRUE(timing);
+  EXPECT_FALSE(timing->isHidden());
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  EXPECT_TRUE(timing->isHidden());
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  EXPECT_FALSE(timing->isHidden());
 }
 
 TEST(Gui, SweepListOffersEveryNumberButTheRunSettings) {

@@ -51,11 +51,23 @@ void ScenarioPanel::setRowsVisibleWhen(std::vector<std::string> paths,
 void ScenarioPanel::updateVisibility() {
   if (!visible_) return;
   const bool on = visible_(model_->scenario());
+  bool every_row_conditional = true;
   for (const Row& row : rows_)
     if (std::find(conditional_.begin(), conditional_.end(), row.path) != conditional_.end()) {
       row.label_widget->setVisible(on);
       row.editor->setVisible(on);
+    } else {
+      every_row_conditional = false;
     }
+  // A panel of conditional rows only (a still carrier's timing) goes with them, rather than
+  // standing empty. A panel not yet placed in a window is only ever hidden here: showing it
+  // would open it as a window of its own.
+  if (every_row_conditional && !rows_.empty()) {
+    if (!on)
+      hide();
+    else if (parentWidget())
+      show();
+  }
 }
 
 void ScenarioPanel::retranslate() {
@@ -116,7 +128,16 @@ std::vector<ScenarioPanel*> makePlanPanels(ScenarioModel* model, QWidget* parent
   auto* stage3 = new ScenarioPanel(
       model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, stage 3: carrier turns, DFM parked"), parent);
   stage3->addFields({FieldGroup::Stage3});
-  return {stage1, stage2, stage3};
+  // A still carrier's reading times (docs/error-processes.md#reading-times); a ship's come from
+  // its motion.
+  auto* timing = new ScenarioPanel(
+      model, QT_TRANSLATE_NOOP("compensim::Panels", "Plan, timing: turn rates and settle time"), parent);
+  timing->addFields({FieldGroup::Timing});
+  std::vector<std::string> timing_paths;
+  for (const ScenarioField& field : scenario_fields())
+    if (field.group == FieldGroup::Timing) timing_paths.push_back(field.path);
+  timing->setRowsVisibleWhen(timing_paths, [](const Scenario& s) { return s.object == ObjectKind::Small; });
+  return {stage1, stage2, stage3, timing};
 }
 
 }  // namespace compensim::widgets

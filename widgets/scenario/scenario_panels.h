@@ -59,7 +59,7 @@ class ScenarioPanel : public QGroupBox {
 ScenarioPanel* makeObjectPanel(ScenarioModel* model, QWidget* parent = nullptr);
 ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent = nullptr);
 ScenarioPanel* makeErrorsPanel(ScenarioModel* model, QWidget* parent = nullptr);
-/// Stage 1, 2 and 3 of the measurement plan, one panel each.
+/// Stage 1, 2 and 3 of the measurement plan, one panel each, and a still carrier's timing.
 std::vector<ScenarioPanel*> makePlanPanels(ScenarioModel* model, QWidget* parent = nullptr);
 
 }  // namespace compensim::widgets
