@@ -471,10 +471,15 @@ json field_value(const ScenarioField& f, const Scenario& scenario) {
   return nullptr;
 }
 
-json write_scenario_document(const Scenario& s) {
+json write_scenario_document(const Scenario& s, WrittenKeys keys) {
+  static const Scenario defaults;
   json document{{"schema", kScenarioSchema}};
   for (const ScenarioField& f : scenario_fields()) {
     if (!field_present(s, f)) continue;  // an optional object left out is not written
+    // docs/scenario.md: a newer key at its default is left out, as the scenarios before it were.
+    if (keys == WrittenKeys::OmitDefaults && f.omitted_at_default &&
+        field_value(f, s) == field_value(f, defaults))
+      continue;
     json* node = &document;
     const std::string path = f.path;
     std::size_t start = 0;
@@ -600,6 +605,9 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
       reject(path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
                        " (docs/limits.md), got " + format_number(value));
+    if (value > f.number_max)
+      reject(path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
   }
   switch (f.rule) {
     case FieldRule::None:
@@ -609,6 +617,7 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     case FieldRule::GridTo:
       return require_finite(path, f.number_value(s));
     case FieldRule::Positive:
+      if (f.number_min > 0) return require_positive(path, f.number_value(s), f.number_min, "docs/limits.md");
       return require_positive(path, f.number_value(s));
     case FieldRule::Rate:
       return require_positive(path, f.number_value(s), kMinRate_deg_s, "the smallest rate accepted");
@@ -730,7 +739,7 @@ const ScenarioCheck kChecks[] = {{"truth.P_m_uT", &check_truth},
 }  // namespace
 
 nlohmann::ordered_json scenario_document(const Scenario& scenario) {
-  return write_scenario_document(scenario);
+  return write_scenario_document(scenario, WrittenKeys::OmitDefaults);
 }
 
 void validate(const Scenario& s) {
@@ -767,8 +776,8 @@ Scenario parse_scenario(std::string_view json_text) {
   return s;
 }
 
-std::string to_json_text(const Scenario& scenario, int indent) {
-  return write_scenario_document(scenario).dump(indent);
+std::string to_json_text(const Scenario& scenario, int indent, WrittenKeys keys) {
+  return write_scenario_document(scenario, keys).dump(indent);
 }
 
 Scenario with_override(const Scenario& scenario, std::string_view path, std::string_view value) {
@@ -777,7 +786,7 @@ Scenario with_override(const Scenario& scenario, std::string_view path, std::str
 
 Scenario with_overrides(const Scenario& scenario,
                         const std::vector<std::pair<std::string, std::string>>& sets) {
-  json document = write_scenario_document(scenario);
+  json document = write_scenario_document(scenario, WrittenKeys::All);  // every path can be set
   // Whether each optional object is given, as the changes so far leave it (docs/scenario.md,
   // "Optional objects"): a change inside one needs it given, a change of what it resolves needs
   // it left out.

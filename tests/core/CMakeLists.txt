@@ -7,6 +7,7 @@ add_executable(compensim_core_tests
   test_scenario_earth_field.cpp
   test_scenario_fields.cpp
   test_simulator.cpp
+  test_error_processes.cpp
   test_estimators.cpp
   test_least_squares.cpp
   test_statistics.cpp
@@ -46,3 +47,7 @@ add_test(NAME data.wmm_conversion
 # output, read back, re-resolved by --set and sweeps, refusals, a missing or damaged model.
 add_test(NAME cli.earth_field
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_earth_field.sh $<TARGET_FILE:compensim-cli> ${PROJECT_SOURCE_DIR})
+# Every preset's run, bound and budget as the program gave them before the error processes
+# existed (docs/error-processes.md: off, they change nothing).
+add_test(NAME cli.old_results
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/old_results.sh $<TARGET_FILE:compensim-cli>)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -46,7 +47,7 @@ Scenario with_every_object() {
 }  // namespace
 
 TEST(ScenarioFields, TheTableListsEveryKeyOfTheDocumentOnce) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object()));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object(), 2, WrittenKeys::All));
   std::vector<std::string> keys;
   leaves(document, "", keys);
   std::set<std::string> table;
@@ -122,6 +123,8 @@ TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
       EXPECT_EQ(unit, "×");
     else if (ends(path, "_m") && path != "truth.a_m")  // a_m: the DFM's a, not metres
       EXPECT_EQ(unit, "m");
+    else if (ends(path, "_bits"))
+      EXPECT_EQ(unit, "bits");
     else
       EXPECT_EQ(unit, "");
     if (f.type == FieldType::Number) {
@@ -172,6 +175,34 @@ TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
   }
 }
 
+TEST(ScenarioFields, ANewerKeyIsWrittenOnlyAwayFromItsDefault) {
+  // docs/scenario.md: the rows marked omitted_at_default are the keys beyond the paper's schema
+  // (the error processes and a still carrier's timing); every other key is always written.
+  std::set<std::string> omitted;
+  for (const ScenarioField& f : scenario_fields())
+    if (f.omitted_at_default) omitted.insert(f.path);
+  EXPECT_EQ(omitted, (std::set<std::string>{"errors.gyro_bias_deg", "errors.gyro_markov_sigma_deg",
+                                            "errors.gyro_markov_tau_s", "errors.magnetometer_bias_uT",
+                                            "errors.magnetometer_scale", "errors.dfm_encoder_bits",
+                                            "plan.timing.dfm_rate_deg_s",
+                                            "plan.timing.carrier_turn_rate_deg_s", "plan.timing.settle_s"}));
+  const Scenario base = fixtures::preset("small-object-paper");
+  std::vector<std::string> written;
+  leaves(nlohmann::ordered_json::parse(to_json_text(base)), "", written);
+  for (const std::string& path : omitted)
+    EXPECT_EQ(std::count(written.begin(), written.end(), path), 0) << path;
+  EXPECT_EQ(std::count(written.begin(), written.end(), "plan.motion.roll_period_s"), 1);
+  // Away from its default a newer key is written, and reads back; the others stay left out.
+  const Scenario biased = with_override(base, "errors.gyro_bias_deg", "0.25");
+  const auto document = nlohmann::ordered_json::parse(to_json_text(biased));
+  EXPECT_EQ(document["errors"]["gyro_bias_deg"], 0.25);
+  EXPECT_FALSE(document["errors"].contains("gyro_markov_tau_s"));
+  EXPECT_FALSE(document["plan"].contains("timing"));
+  EXPECT_EQ(to_json_text(parse_scenario(to_json_text(biased))), to_json_text(biased));
+  // A key at its default may still be given, and is read as usual.
+  EXPECT_EQ(to_json_text(with_override(base, "plan.timing.settle_s", "1")), to_json_text(base));
+}
+
 TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {
   Scenario s = fixtures::preset("large-object-paper");
   s.truth.P_m_uT = -1.25;
@@ -189,7 +220,7 @@ TEST(ScenarioFields, TextAtGivesEachKindAndRefusesUnknownPaths) {
 }
 
 TEST(ScenarioFields, NumericAndSweepablePathsComeFromTheTable) {
-  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object()));
+  const auto document = nlohmann::ordered_json::parse(to_json_text(with_every_object(), 2, WrittenKeys::All));
   std::vector<std::string> keys, numbers;
   leaves(document, "", keys);
   for (const auto& k : keys)
@@ -212,7 +243,7 @@ TEST(ScenarioFields, WithNumberMatchesAnOverrideWrittenAsText) {
   for (const std::string& path : numeric_paths()) {
     SCOPED_TRACE(path);
     const Scenario& start = optional_object_of(path) ? with_place : base;
-    const double value = number_at(start, path) + 1;
+    const double value = std::min(number_at(start, path) + 1, find_field(path)->number_max);
     std::ostringstream text;
     text.precision(17);
     text << value;
