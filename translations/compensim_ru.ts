@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+112"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+133"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -19,7 +19,7 @@
         <translation>WMM2025, Мировая магнитная модель (NOAA, BGS)</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+98"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
@@ -29,7 +29,7 @@
         <translation>качка: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-70"/>
         <source>uniform (value = ± half-width)</source>
         <translation>равномерное (значение = ± полуширина)</translation>
     </message>
@@ -102,7 +102,7 @@
         <translation>Погрешность гирогоризонта ΔG</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+28"/>
         <source>Stage-1 α from</source>
         <translation>Этап 1: α от</translation>
     </message>
@@ -117,7 +117,7 @@
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-92"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
@@ -142,7 +142,37 @@
         <translation>Высота над эллипсоидом WGS84</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+34"/>
+        <source>Gyro-horizon bias</source>
+        <translation>Смещение гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro Gauss–Markov σ</source>
+        <translation>σ гауссово-марковского дрейфа гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro correlation time τ</source>
+        <translation>Время корреляции дрейфа гирогоризонта τ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Magnetometer bias</source>
+        <translation>Смещение магнитометра</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Magnetometer scale-factor error</source>
+        <translation>Погрешность масштабного коэффициента магнитометра</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>DFM encoder resolution</source>
+        <translation>Разрешение энкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Stage-2 α from</source>
         <translation>Этап 2: α от</translation>
     </message>
@@ -195,6 +225,21 @@
         <location line="+3"/>
         <source>Roll period</source>
         <translation>Период качки</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>DFM turn rate</source>
+        <translation>Скорость поворота ДФМ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Carrier turn rate</source>
+        <translation>Скорость поворота объекта</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Settle time before a reading</source>
+        <translation>Время успокоения перед отсчётом</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -268,12 +313,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+100"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+112"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-99"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-134"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
@@ -283,7 +328,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Модель поля Земли</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+99"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
@@ -313,12 +358,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Погрешности измерителей</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-44"/>
+        <location line="+18"/>
+        <source>Plan, timing: turn rates and settle time</source>
+        <translation>План, время: скорости поворотов и время успокоения</translation>
+    </message>
+    <message>
+        <location filename="../core/src/scenario_fields.cpp" line="-69"/>
         <source>Distribution</source>
         <translation>Распределение</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+7"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-11"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, этап 1: ДФМ вращается, без источника</translation>
     </message>
@@ -626,7 +676,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+84"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+95"/>
         <source>magnetometer ΔT</source>
         <translation>магнитометр ΔT</translation>
     </message>
@@ -644,6 +694,31 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+2"/>
         <source>carrier motion (model error)</source>
         <translation>движение носителя (погрешность модели)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer bias</source>
+        <translation>смещение магнитометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer scale factor</source>
+        <translation>масштабный коэффициент магнитометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DFM encoder quantisation</source>
+        <translation>квантование энкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro bias</source>
+        <translation>смещение гирогоризонта</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro Gauss–Markov drift</source>
+        <translation>гауссово-марковский дрейф гирогоризонта</translation>
     </message>
     <message>
         <location line="+32"/>
@@ -1434,7 +1509,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+81"/>
+        <location line="+82"/>
         <source>The second parameter repeats the first.</source>
         <translation>Второй параметр повторяет первый.</translation>
     </message>

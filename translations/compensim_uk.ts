@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+112"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+133"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -19,7 +19,7 @@
         <translation>WMM2025, Світова магнітна модель (NOAA, BGS)</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+98"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>лінійний: j = j0 + ωt</translation>
     </message>
@@ -29,7 +29,7 @@
         <translation>хитавиця: j = j0 + A sin(2πt/T)</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-70"/>
         <source>uniform (value = ± half-width)</source>
         <translation>рівномірний (значення = ± півширина)</translation>
     </message>
@@ -102,7 +102,7 @@
         <translation>Похибка гірогоризонту ΔG</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+28"/>
         <source>Stage-1 α from</source>
         <translation>Етап 1: α від</translation>
     </message>
@@ -117,7 +117,7 @@
         <translation>Етап 1: крок α</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-92"/>
         <source>Carrier angle j</source>
         <translation>Кут об&apos;єкта j</translation>
     </message>
@@ -142,7 +142,37 @@
         <translation>Висота над еліпсоїдом WGS84</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+34"/>
+        <source>Gyro-horizon bias</source>
+        <translation>Зміщення гірогоризонту</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro Gauss–Markov σ</source>
+        <translation>σ гауссово-марковського дрейфу гірогоризонту</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gyro correlation time τ</source>
+        <translation>Час кореляції дрейфу гірогоризонту τ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Magnetometer bias</source>
+        <translation>Зміщення магнітометра</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Magnetometer scale-factor error</source>
+        <translation>Похибка масштабного коефіцієнта магнітометра</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>DFM encoder resolution</source>
+        <translation>Роздільна здатність енкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Stage-2 α from</source>
         <translation>Етап 2: α від</translation>
     </message>
@@ -195,6 +225,21 @@
         <location line="+3"/>
         <source>Roll period</source>
         <translation>Період хитавиці</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>DFM turn rate</source>
+        <translation>Швидкість повороту ДФМ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Carrier turn rate</source>
+        <translation>Швидкість повороту об&apos;єкта</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Settle time before a reading</source>
+        <translation>Час заспокоєння перед відліком</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -268,12 +313,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+100"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+112"/>
         <source>Object</source>
         <translation>Об&apos;єкт</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-99"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-134"/>
         <source>Carrier</source>
         <translation>Носій</translation>
     </message>
@@ -283,7 +328,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Модель поля Землі</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+99"/>
         <source>Motion profile</source>
         <translation>Закон руху</translation>
     </message>
@@ -313,12 +358,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Похибки вимірювачів</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-44"/>
+        <location line="+18"/>
+        <source>Plan, timing: turn rates and settle time</source>
+        <translation>План, час: швидкості поворотів і час заспокоєння</translation>
+    </message>
+    <message>
+        <location filename="../core/src/scenario_fields.cpp" line="-69"/>
         <source>Distribution</source>
         <translation>Розподіл</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+7"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-11"/>
         <source>Plan, stage 1: DFM turns, no source</source>
         <translation>План, етап 1: ДФМ обертається, без джерела</translation>
     </message>
@@ -626,7 +676,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+84"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+95"/>
         <source>magnetometer ΔT</source>
         <translation>магнітометр ΔT</translation>
     </message>
@@ -644,6 +694,31 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+2"/>
         <source>carrier motion (model error)</source>
         <translation>рух носія (похибка моделі)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer bias</source>
+        <translation>зміщення магнітометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>magnetometer scale factor</source>
+        <translation>масштабний коефіцієнт магнітометра</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DFM encoder quantisation</source>
+        <translation>квантування енкодера ДФМ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro bias</source>
+        <translation>зміщення гірогоризонту</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro Gauss–Markov drift</source>
+        <translation>гауссово-марковський дрейф гірогоризонту</translation>
     </message>
     <message>
         <location line="+32"/>
@@ -1434,7 +1509,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+81"/>
+        <location line="+82"/>
         <source>The second parameter repeats the first.</source>
         <translation>Другий параметр повторює перший.</translation>
     </message>
