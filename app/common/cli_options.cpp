@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -112,9 +113,12 @@ std::string seconds_problem(const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value) ||
-      !(value > 0))
-    return "must be a number of seconds > 0, got " + shown(text);
+  // Decimal, as sweep values and scenario numbers (docs/limits.md): strtod's hexadecimal and
+  // leading spaces are not a duration; a subnormal one is too small to be one.
+  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (text.empty() || !decimal || end != text.c_str() + text.size() || errno == ERANGE ||
+      !std::isfinite(value) || !(value > 0))
+    return "must be a decimal number of seconds > 0, got " + shown(text);
   if (value > kMaxNumberMagnitude)
     return "at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " + shown(text);
   return "";
@@ -199,6 +203,23 @@ std::string read_file(const std::string& path) {
 bool is_device_or_fifo(const std::string& path) {
   struct stat info {};
   return ::stat(path.c_str(), &info) == 0 && (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode));
+}
+
+std::string command_list() {
+  std::string list;
+  for (const char* name : kCommands) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+/// Whether two paths name one file: the same text, the same file through links or "..", or two
+/// hard links of one file.
+bool same_file(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  std::error_code error;
+  if (std::filesystem::equivalent(a, b, error) && !error) return true;
+  const auto canonical_a = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
+  const auto canonical_b = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
+  return !error && canonical_a == canonical_b;
 }
 
 /// The command line as CLI11 reads it: text per option, converted and cross-checked after.
@@ -296,7 +317,7 @@ std::string parse_error_text(const CLI::ParseError& e) {
 
 CliOptions parse_command_line(const std::vector<std::string>& args) {
   CliOptions o;
-  if (args.empty()) throw InputError("no command given\n" + usage());
+  if (args.empty()) throw InputError("no command given; commands: " + command_list() + " (see --help)");
   o.command = args[0];
   if (o.command == "--help" || o.command == "-h" || o.command == "help") {
     o.command = "help";
@@ -352,7 +373,8 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   if (given("--csv")) o.csv_path = r.csv;
   // Two outputs into one file would leave only the one written last (docs/cli.md); a device or
   // a FIFO takes both in turn.
-  if (o.json_path && o.csv_path && *o.json_path == *o.csv_path && !is_device_or_fifo(*o.csv_path))
+  if (o.json_path && o.csv_path && *o.json_path != "-" && same_file(*o.json_path, *o.csv_path) &&
+      !is_device_or_fifo(*o.csv_path))
     throw InputError("--csv: the same file as --json (" + quote_for_message(*o.csv_path) +
                      "); give two files");
   if (given("--out")) o.out_dir = r.out;

@@ -15,12 +15,8 @@ int status_of(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    // One escaped line, whatever the input put into it (docs/cli.md); only our own usage text,
-    // after "no command given", keeps its lines.
-    const std::string what = e.what();
-    const std::size_t usage = what.find("\nusage:");
-    std::cerr << "compensim-cli: " << printable_message(std::string_view(what).substr(0, usage))
-              << (usage == std::string::npos ? std::string() : what.substr(usage)) << "\n";
+    // One escaped line, whatever the input put into it (docs/cli.md).
+    std::cerr << "compensim-cli: " << printable_message(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "compensim-cli: error: " << printable_message(e.what()) << "\n";

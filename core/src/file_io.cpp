@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace compensim {
@@ -185,8 +186,17 @@ void check_writable(const std::string& path) {
   const Target target = plan_write(path, st);
   if (target == Target::InPlace) {
     // A FIFO is not opened here: opening and closing it would give its reader an end of file.
-    if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0 && errno != ENOENT)
-      refuse_write_errno(path, errno);
+    if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) == 0) return;
+    const int error = errno;
+    if (error != ENOENT) refuse_write_errno(path, error);
+    // A symbolic link to nothing yet: the write creates its target, so the target's folder
+    // must exist and be writable now, not after the study (docs/cli.md).
+    std::error_code link_error;
+    std::filesystem::path target = std::filesystem::read_symlink(path, link_error);
+    if (link_error) return;
+    if (target.is_relative()) target = std::filesystem::path(path).parent_path() / target;
+    const std::string folder = target.has_parent_path() ? target.parent_path().string() : ".";
+    if (faccessat(AT_FDCWD, folder.c_str(), W_OK, AT_EACCESS) != 0) refuse_write_errno(path, errno);
     return;
   }
   std::string temporary;

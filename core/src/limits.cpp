@@ -33,7 +33,7 @@ const std::vector<LimitInfo>& limit_table() {
       {"best-plan search: most plans reported", static_cast<double>(kMaxTopPlans), "", "optimize --top"},
       {"best-plan search: longest duration budget", kMaxNumberMagnitude, "s", "optimize --duration"},
       {"longest scenario name", static_cast<double>(kMaxTextBytes), "bytes", "name"},
-      {"largest swept value of a whole-number field (2^53)", kMaxSweptWholeNumber, "",
+      {"largest swept value of a whole-number field (2^53 - 1)", kMaxSweptWholeNumber, "",
        "sweep --values/--range of trials, seed"},
       {"largest magnitude of a scenario number, in its unit", kMaxNumberMagnitude, "",
        "every number field (µT, deg, s, rad, ratio)"},

@@ -634,9 +634,20 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
       if (text.size() > kMaxTextBytes)
         reject(path,
                "at most " + std::to_string(kMaxTextBytes) + " bytes, got " + std::to_string(text.size()));
-      for (const char c : text)
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      // C0 and DEL; C1 (U+0080..U+009F, UTF-8 C2 80..C2 9F, CSI among them); and the bidirectional
+      // overrides and isolates (U+202A..U+202E, U+2066..U+2069), which reorder what a terminal shows.
+      for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto byte = [&](std::size_t k) {
+          return k < text.size() ? static_cast<unsigned char>(text[k]) : 0;
+        };
+        const bool c0 = byte(i) < 0x20 || byte(i) == 0x7f;
+        const bool c1 = byte(i) == 0xc2 && byte(i + 1) >= 0x80 && byte(i + 1) <= 0x9f;
+        const bool bidi =
+            byte(i) == 0xe2 && ((byte(i + 1) == 0x80 && byte(i + 2) >= 0xaa && byte(i + 2) <= 0xae) ||
+                                (byte(i + 1) == 0x81 && byte(i + 2) >= 0xa6 && byte(i + 2) <= 0xa9));
+        if (c0 || c1 || bidi)
           reject(path, "must be one line of text, without control characters, got " + quoted(json(text)));
+      }
       return;
     }
     case FieldRule::Count: {
@@ -769,6 +780,9 @@ Scenario resolved(const Scenario& scenario) {
 }
 
 Scenario parse_scenario(std::string_view json_text) {
+  // JSON text holds no NUL; one would otherwise end what some readers see of the file.
+  if (const std::size_t nul = json_text.find('\0'); nul != std::string_view::npos)
+    reject("scenario", "holds a NUL byte (byte " + std::to_string(nul + 1) + "); a scenario is JSON text");
   json document;
   parse_document(json_text, "scenario", "", document);
   Scenario s = read_scenario(document);
@@ -801,8 +815,13 @@ Scenario with_overrides(const Scenario& scenario,
                       " while the scenario gives it; to set " + key + " yourself, leave " + resolving->path +
                       " out first (--set " + resolving->path + "=null)");
     json parsed;
-    if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false))
-      parsed = value;  // a bare word, e.g. --set object=large
+    if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false)) {
+      // A value that starts as JSON text does ("abc, {…, […) is JSON with a mistake, named as
+      // such; anything else is a bare word, e.g. --set object=large.
+      if (!value.empty() && (value[0] == '"' || value[0] == '{' || value[0] == '['))
+        parse_document(value, key, key, parsed, /*syntax_errors_throw=*/true);
+      parsed = value;
+    }
     const OptionalObject* object = optional_object_of(key);
     if (!object) {
       node_at(document, key) = parsed;
@@ -842,12 +861,12 @@ Scenario with_overrides(const Scenario& scenario,
 
 Scenario with_number(const Scenario& scenario, std::string_view path, double value) {
   const ScenarioField& f = numeric_field(path);
-  // docs/limits.md: a double past 2^53 is no longer every whole number, so such a swept value
+  // docs/limits.md: from 2^53 on a double is no longer every whole number, so such a swept value
   // would be a rounded one, not the one typed.
   if (f.type == FieldType::Whole && std::fabs(value) > kMaxSweptWholeNumber)
-    reject(f.path, "a swept whole number must be at most 2^53 = " + limit_value_text(kMaxSweptWholeNumber) +
-                       " to be exact, got " + format_number(value) +
-                       "; set a larger one with --set or --seed");
+    reject(f.path,
+           "a swept whole number must be at most 2^53 - 1 = " + limit_value_text(kMaxSweptWholeNumber) +
+               " to be exact, got " + format_number(value) + "; set a larger one with --set or --seed");
   refuse_resolved_change(scenario, f.path);
   if (const OptionalObject* object = optional_object_of(f.path))
     require_given_unless_whole(*object, scenario, f.path);

@@ -195,6 +195,24 @@ std::vector<double> axis_readings(const Scenario& base, const SweepAxis& axis) {
 }  // namespace
 
 double sweep_readings(const Scenario& base, const SweepSpec& spec) {
+  // A trials axis sets each point's trials instead of its readings: the total is then the sum
+  // of its values times the other axis's readings per trial (docs/limits.md, "Sweeps").
+  const SweepAxis* trials_axis = spec.first.path == "trials"                    ? &spec.first
+                                 : spec.second && spec.second->path == "trials" ? &*spec.second
+                                                                                : nullptr;
+  if (trials_axis) {
+    double trials_total = 0;
+    for (double t : trials_axis->values) trials_total += t;
+    const SweepAxis* other = !spec.second                 ? nullptr
+                             : trials_axis == &spec.first ? &*spec.second
+                                                          : &spec.first;
+    double readings_total = static_cast<double>(plan_readings(base));
+    if (other) {
+      readings_total = 0;
+      for (double r : axis_readings(base, *other)) readings_total += r;
+    }
+    return trials_total * readings_total;
+  }
   const std::vector<double> first = axis_readings(base, spec.first);
   const double trials = static_cast<double>(base.trials);
   double total = 0;
@@ -224,8 +242,13 @@ void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_la
                         static_cast<double>(spec.second ? spec.second->values.size() : 1);
   std::ostringstream text;
   text.precision(3);
-  text << "sweep too large: " << points << " points x " << base.trials << " trials take " << readings
-       << " simulated readings, over the limit of " << kMaxSweepReadings
+  const bool trials_swept = spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
+  text << "sweep too large: " << points << " points";
+  if (trials_swept)
+    text << " with trials swept";
+  else
+    text << " x " << base.trials << " trials";
+  text << " take " << readings << " simulated readings, over the limit of " << kMaxSweepReadings
        << "; use fewer points or trials, or --allow-large to run it anyway";
   throw InputError(text.str());
 }

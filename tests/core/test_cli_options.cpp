@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -274,6 +275,24 @@ TEST(CliOptions, AnOptionACommandWouldIgnoreIsRefused) {
   EXPECT_NO_THROW(
       parse_command_line({"optimize", "ideal", "--readings", "20", "--objective", "mc", "--top", "2"}));
   EXPECT_NO_THROW(parse_command_line({"report", "ideal", "--out", "x", "--json", "-", "--csv", "r.csv"}));
+}
+
+// --json and --csv into one file through another spelling, a link or ".." are refused too.
+TEST(CliOptions, JsonAndCsvCannotNameOneFileInAnyWay) {
+  const std::string dir = ::testing::TempDir() + "compensim-same-file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/sub");
+  std::ofstream(dir + "/a.json") << "{}";
+  std::filesystem::create_symlink(dir + "/a.json", dir + "/link.json");
+  std::filesystem::create_hard_link(dir + "/a.json", dir + "/hard.json");
+  for (const std::string& csv :
+       {dir + "/./a.json", dir + "/sub/../a.json", dir + "/link.json", dir + "/hard.json"})
+    EXPECT_NE(rejection_of({"run", "ideal", "--json", dir + "/a.json", "--csv", csv})
+                  .find("the same file as --json"),
+              std::string::npos)
+        << csv;
+  EXPECT_EQ(rejection_of({"run", "ideal", "--json", dir + "/a.json", "--csv", dir + "/b.csv"}), "");
+  std::filesystem::remove_all(dir);
 }
 
 // An empty path is a rejected input (exit 2), not a failure to write (exit 1).

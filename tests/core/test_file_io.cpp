@@ -148,6 +148,20 @@ TEST_F(FileIo, AFolderAndAMissingFolderAreRefused) {
       std::string::npos);
 }
 
+// A symlink to a file not yet there is checked at its target's folder, before the study: a
+// missing folder is refused now; an existing one is fine, and the write creates the target.
+TEST_F(FileIo, ADanglingSymlinkIsCheckedAtItsTargetsFolder) {
+  fs::create_symlink(dir_ / "no-such" / "x.json", dir_ / "to-nowhere.json");
+  EXPECT_NE(
+      message_of([&] { check_writable((dir_ / "to-nowhere.json").string()); }).find(std::strerror(ENOENT)),
+      std::string::npos);
+  fs::create_symlink("later.json", dir_ / "to-later.json");
+  check_writable((dir_ / "to-later.json").string());
+  write_file((dir_ / "to-later.json").string(), "{}\n");
+  EXPECT_TRUE(fs::is_symlink(dir_ / "to-later.json"));
+  EXPECT_EQ(slurp(dir_ / "later.json"), "{}\n");
+}
+
 TEST_F(FileIo, AnUncommittedOutputLeavesTheOldFileAndNoTemporary) {
   const fs::path file = dir_ / "out.json";
   put(file, "old");

@@ -358,6 +358,10 @@ TEST(ScenarioInput, TheNameIsOneLineOfBoundedLength) {
             kMaxTextBytes);
   EXPECT_EQ(with_override(base, "name", "\"Odesa — µT test\"").name, "Odesa — µT test");
   for (const std::string& bad : {std::string("\"a\\nb\""), std::string("\"a\\u001b[31mred\""),
+                                 std::string("\"x\xc2\x9b"
+                                             "31mRED\""),
+                                 std::string("\"a\xe2\x80\xae"
+                                             "b\""),
                                  "\"" + std::string(kMaxTextBytes + 1, 'n') + "\""}) {
     try {
       with_override(base, "name", bad);
@@ -366,4 +370,18 @@ TEST(ScenarioInput, TheNameIsOneLineOfBoundedLength) {
       EXPECT_EQ(std::string(e.what()).rfind("name: ", 0), 0u) << e.what();
     }
   }
+}
+
+// A NUL byte is not JSON text, wherever it is; a --set value that starts as JSON does and is
+// not valid JSON is refused as such, not taken as a bare word with its quote.
+TEST(ScenarioInput, NulBytesAndBrokenJsonValuesAreRefused) {
+  const std::string text = to_json_text(fixtures::preset("ideal"));
+  EXPECT_NO_THROW(parse_scenario(text));
+  EXPECT_EQ(
+      message_of([&] { parse_scenario(text + std::string("\0garbage{{{", 11)); }),
+      "scenario: holds a NUL byte (byte " + std::to_string(text.size() + 1) + "); a scenario is JSON text");
+  const Scenario base = fixtures::preset("ideal");
+  EXPECT_THROW(with_override(base, "name", "\"abc"), InputError);
+  EXPECT_THROW(with_override(base, "name", "\"\\ud800\""), InputError);
+  EXPECT_EQ(with_override(base, "object", "large").object, ObjectKind::Large);  // a bare word still
 }

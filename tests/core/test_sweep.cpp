@@ -115,10 +115,12 @@ TEST(SweepValues, OnlyDecimalNumbersAreValues) {
             (std::vector<double>{-2.5, 3, 100, 0.5}));
 }
 
-// docs/limits.md: a swept whole number is exact up to 2^53 and refused past it, rather than
-// rounded (2^53 + 1 is not a double).
+// docs/limits.md: a swept whole number is exact below 2^53 and refused from it on, rather than
+// rounded (a typed 2^53 + 1 reads as 2^53).
 TEST(SweepValues, ASweptSeedIsExactOrRefused) {
   const compensim::Scenario base = compensim::fixtures::preset("ideal");
-  EXPECT_EQ(compensim::with_number(base, "seed", 9007199254740992.0).seed, 9007199254740992ull);
+  EXPECT_EQ(compensim::with_number(base, "seed", 9007199254740991.0).seed, 9007199254740991ull);
+  const auto typed = compensim::sweep_values_from_list("--values", "9007199254740993");
+  EXPECT_THROW(compensim::with_number(base, "seed", typed[0]), compensim::InputError);
   EXPECT_THROW(compensim::with_number(base, "seed", 18014398509481984.0), compensim::InputError);
 }

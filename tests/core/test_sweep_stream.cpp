@@ -103,6 +103,20 @@ TEST(SweepSize, CountsPointsTrialsAndReadings) {
           (std::max(coarse, static_cast<double>(readings)) + std::max(fine, static_cast<double>(readings))));
 }
 
+// A trials axis sets each point's trials: the total is the sum of its values times the readings
+// per trial (of the other axis's points in 2-D), and the limit holds for it as for --trials.
+TEST(SweepSize, ATrialsAxisCountsItsOwnTrials) {
+  const Scenario base = quick(1000);
+  const double readings = static_cast<double>(plan_readings(base));
+  EXPECT_DOUBLE_EQ(sweep_readings(base, {{"trials", {10, 20, 30}}, {}}), 60 * readings);
+  const double fine = static_cast<double>(plan_readings(with_number(base, "plan.stage1.alpha_step_deg", 10)));
+  EXPECT_DOUBLE_EQ(
+      sweep_readings(base, {{"plan.stage1.alpha_step_deg", {60, 10}}, SweepAxis{"trials", {5, 7}}}),
+      12 * (readings + fine));
+  EXPECT_THROW(check_sweep_size(base, {{"trials", std::vector<double>(6, 1e9)}, {}}, false), InputError);
+  EXPECT_NO_THROW(check_sweep_size(base, {{"trials", std::vector<double>(6, 1e9)}, {}}, true));
+}
+
 TEST(SweepSize, IsRefusedOverTheLimitUnlessAllowed) {
   Scenario base = quick();
   const double readings = static_cast<double>(plan_readings(base));

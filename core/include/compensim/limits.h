@@ -46,9 +46,10 @@ inline constexpr double kMinRate_deg_s = 1e-6;
 inline constexpr double kMaxNumberMagnitude = 1e6;
 
 /// Largest value a sweep gives a whole-number field (trials, seed): sweep values are doubles,
-/// which hold every whole number up to 2^53 exactly and round the ones above it. A larger seed
+/// which hold every whole number below 2^53 exactly; a typed value past that reads as 2^53 or more
+/// and is refused, rather than rounded to a neighbour. A larger seed
 /// is set exactly with --seed or --set instead.
-inline constexpr double kMaxSweptWholeNumber = 9007199254740992.0;  // 2^53
+inline constexpr double kMaxSweptWholeNumber = 9007199254740991.0;  // 2^53 - 1
 
 /// Longest text field (the scenario's name), in bytes of UTF-8: it heads tables and titles.
 inline constexpr std::size_t kMaxTextBytes = 200;
