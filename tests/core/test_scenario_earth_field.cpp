@@ -161,11 +161,14 @@ TEST(ScenarioEarthField, ThePlaceIsAddedWholeAndChangedOnlyOnceItIsThere) {
 // same command line, or left out and H set in its place, work as they would one by one.
 TEST(ScenarioEarthField, SeveralSetsFollowThePlaceAsItIsGivenOrLeftOut) {
   const Scenario plain = fixtures::preset("small-object-paper");
-  const Scenario moved = with_overrides(plain, {{"truth.earth_field", kOdesa}, {"truth.earth_field.lat_deg", "60"}});
+  const Scenario moved =
+      with_overrides(plain, {{"truth.earth_field", kOdesa}, {"truth.earth_field.lat_deg", "60"}});
   EXPECT_EQ(moved.truth.H_uT, with_override(odesa(), "truth.earth_field.lat_deg", "60").truth.H_uT);
   const Scenario given = with_overrides(odesa(), {{"truth.earth_field", "null"}, {"truth.H_uT", "21"}});
   EXPECT_EQ(given.truth.H_uT, 21);
-  EXPECT_EQ(message_of([&] { with_overrides(odesa(), {{"truth.H_uT", "21"}, {"truth.earth_field", "null"}}); }),
+  EXPECT_EQ(message_of([&] {
+              with_overrides(odesa(), {{"truth.H_uT", "21"}, {"truth.earth_field", "null"}});
+            }),
             "truth.H_uT: is computed from truth.earth_field while the scenario gives it; to set truth.H_uT "
             "yourself, leave truth.earth_field out first (--set truth.earth_field=null)");
 }

@@ -2,8 +2,8 @@
 // document and the table agree, and the derived lookups are safe for unknown paths.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
