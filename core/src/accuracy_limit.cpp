@@ -450,6 +450,31 @@ double second_order_angle_effect_uT(const ParameterVector& theta, double referen
               (4 * a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))));
 }
 
+/// An output's variance from its own nuisances: σ_T², and its ΔG and ΔA where they are local to
+/// it (docs/accuracy-limit.md); shared ones enter through the Woodbury term instead.
+template <class Output, class Row>
+double local_output_variance(const Output& o, const Row& row, double var_T, double var_G, double var_A) {
+  return var_T + (o.gyro_shared < 0 ? var_G * row.d_gyro * row.d_gyro : 0.0) +
+         (o.dfm_shared < 0 ? var_A * row.d_dfm * row.d_dfm : 0.0);
+}
+
+/// The covariance of a stage-2 off/on pair from its own nuisances: the pair shares its ΔA
+/// always, and its ΔG when that is local (a moving carrier).
+template <class Output, class Row>
+Eigen::Matrix2d pair_covariance(const Output& o_off, const Row& off, const Row& on, double var_T,
+                                double var_G, double var_A) {
+  Eigen::Matrix2d c = var_T * Eigen::Matrix2d::Identity();
+  if (o_off.dfm_shared < 0) {
+    const Eigen::Vector2d d(off.d_dfm, on.d_dfm);
+    c.noalias() += var_A * d * d.transpose();
+  }
+  if (o_off.gyro_shared < 0) {
+    const Eigen::Vector2d g(off.d_gyro, on.d_gyro);
+    c.noalias() += var_G * g * g.transpose();
+  }
+  return c;
+}
+
 }  // namespace
 
 InformationMatrix LinearisedModel::design_information(const ParameterVector& theta) const {
@@ -478,8 +503,7 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
     return u;
   };
   const auto local_variance = [&](const Output& o, const Row& row) {
-    return var_T + (o.gyro_shared < 0 ? var_G * row.d_gyro * row.d_gyro : 0.0) +
-           (o.dfm_shared < 0 ? var_A * row.d_dfm * row.d_dfm : 0.0);
+    return local_output_variance(o, row, var_T, var_G, var_A);
   };
   const auto single = [&](const Output& o, const double* y) {
     const Row row = evaluate(o, t);
@@ -493,16 +517,7 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
     const Output& o_off = outputs_[stage1_count_ + i];
     const Output& o_on = outputs_[stage1_count_ + stage2_count_ + i];
     const Row off = evaluate(o_off, t), on = evaluate(o_on, t);
-    // The pair shares its ΔA always, and its ΔG when that is local (a moving carrier).
-    Eigen::Matrix2d c = var_T * Eigen::Matrix2d::Identity();
-    if (o_off.dfm_shared < 0) {
-      const Eigen::Vector2d d(off.d_dfm, on.d_dfm);
-      c.noalias() += var_A * d * d.transpose();
-    }
-    if (o_off.gyro_shared < 0) {
-      const Eigen::Vector2d g(off.d_gyro, on.d_gyro);
-      c.noalias() += var_G * g * g.transpose();
-    }
+    const Eigen::Matrix2d c = pair_covariance(o_off, off, on, var_T, var_G, var_A);
     const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
     const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
     sums.add_pair(off, on, r_off, r_on, inverse_2x2(c), shared_part(o_off, off), shared_part(o_on, on));
@@ -541,8 +556,7 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     return u;
   };
   const auto local_variance = [&](const Output& o, const Row& row) {
-    return var_T + (o.gyro_shared < 0 ? var_G * row.d_gyro * row.d_gyro : 0.0) +
-           (o.dfm_shared < 0 ? var_A * row.d_dfm * row.d_dfm : 0.0);
+    return local_output_variance(o, row, var_T, var_G, var_A);
   };
   const auto single = [&](const Output& o, const double* y) {
     const Row row = evaluate(o, t);
@@ -558,15 +572,7 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     const Output& o_off = outputs_[stage1_count_ + i];
     const Output& o_on = outputs_[stage1_count_ + stage2_count_ + i];
     const Row off = evaluate(o_off, t), on = evaluate(o_on, t);
-    Eigen::Matrix2d c = var_T * Eigen::Matrix2d::Identity();
-    if (o_off.dfm_shared < 0) {
-      const Eigen::Vector2d d(off.d_dfm, on.d_dfm);
-      c.noalias() += var_A * d * d.transpose();
-    }
-    if (o_off.gyro_shared < 0) {
-      const Eigen::Vector2d g(off.d_gyro, on.d_gyro);
-      c.noalias() += var_G * g * g.transpose();
-    }
+    const Eigen::Matrix2d c = pair_covariance(o_off, off, on, var_T, var_G, var_A);
     const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
     const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
     const Eigen::Matrix2d K = inverse_2x2(c);
