@@ -741,7 +741,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>повний розрахунок, усі джерела</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+8"/>
+        <source>Largest share of the field error: %1 (%2 %)</source>
+        <translation>Найбільша частка похибки поля: %1 (%2 %)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>bound, relative %</source>
         <translation>межа, відносна, %</translation>
     </message>

@@ -23,6 +23,13 @@ std::string part(double pct, double share) {
   return percent(pct) + " (" + (std::isfinite(share) ? percent(100 * share, 3) : std::string("-")) + " %)";
 }
 
+/// "gyro_markov (86 %)": the source with the largest share (METHOD.md §8), or "-" when none.
+std::string dominant_text(const BudgetLine& line, const std::vector<ErrorSource>& sources) {
+  const auto s = line.dominant();
+  if (!s) return "-";
+  return std::string(to_string(sources[*s])) + " (" + percent(100 * line.share[*s], 3) + " %)";
+}
+
 std::string source_heading(ErrorSource source) {
   return std::string(to_string(source)) + " % (share)";
 }
@@ -39,7 +46,7 @@ void print_header(std::ostream& out, const std::vector<ErrorSource>& sources, co
   for (ErrorSource s : sources)
     if (!bound || source_has_bound_term(s)) out << std::setw(column_width(s)) << source_heading(s);
   out << std::setw(14) << "quadrature %" << std::setw(13) << "difference"
-      << "\n";
+      << "  dominant\n";
 }
 
 void print_line(std::ostream& out, const std::string& label, const BudgetLine& line,
@@ -49,7 +56,7 @@ void print_line(std::ostream& out, const std::string& label, const BudgetLine& l
     if (!bound || source_has_bound_term(sources[s]))
       out << std::setw(column_width(sources[s])) << part(line.source_pct[s], line.share[s]);
   out << std::setw(14) << percent(line.quadrature_pct) << std::setw(13) << percent(line.difference_pct(), 3)
-      << "\n";
+      << "  " << dominant_text(line, sources) << "\n";
 }
 
 }  // namespace
@@ -61,7 +68,8 @@ void print_budget(std::ostream& out, const ErrorBudget& b) {
       << (b.cancelled ? " (cancelled: incomplete)" : "")
       << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source "
          "zero);"
-         "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full\n";
+         "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full;"
+         "\ndominant = the source with the largest share\n";
   if (moving)
     out << "motion = all instrument errors zero: the estimator's model error from the carrier's motion; it "
            "is in"

@@ -573,13 +573,18 @@ std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& li
       "<table><tr><th>quantity</th><th>" + std::string(bound ? "bound" : "full run") + " %</th>";
   for (ErrorSource s : b.sources)
     if (!bound || source_has_bound_term(s)) html += "<th>" + std::string(to_string(s)) + " % (share)</th>";
-  html += "<th>quadrature %</th><th>difference</th></tr>\n";
+  html += "<th>quadrature %</th><th>difference</th><th>dominant source</th></tr>\n";
   for (const BudgetLine& line : lines) {
     html += "<tr><td>" + html_escape(line.quantity) + "</td><td>" + number(line.full_pct) + "</td>";
     for (std::size_t s = 0; s < b.sources.size(); ++s)
       if (!bound || source_has_bound_term(b.sources[s]))
         html += "<td>" + number(line.source_pct[s]) + " (" + number(100 * line.share[s], 3) + " %)</td>";
+    const auto dominant = line.dominant();
     html += "<td>" + number(line.quadrature_pct) + "</td><td>" + number(line.difference_pct(), 3) +
+            "</td><td>" +
+            (dominant ? std::string(to_string(b.sources[*dominant])) + " (" +
+                            number(100 * line.share[*dominant], 3) + " %)"
+                      : std::string("&ndash;")) +
             "</td></tr>\n";
   }
   return html + "</table>\n";

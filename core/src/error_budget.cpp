@@ -125,6 +125,13 @@ double summary_pct(const EstimatorResult& r, ResultView view, const std::string&
 
 }  // namespace
 
+std::optional<std::size_t> BudgetLine::dominant() const {
+  std::optional<std::size_t> largest;
+  for (std::size_t s = 0; s < share.size(); ++s)
+    if (std::isfinite(share[s]) && share[s] > 0 && (!largest || share[s] > share[*largest])) largest = s;
+  return largest;
+}
+
 const char* to_string(ErrorSource source) {
   switch (source) {
     case ErrorSource::Magnetometer:

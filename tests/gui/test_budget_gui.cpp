@@ -1,6 +1,7 @@
 // The Budget tab (METHOD.md §8): a budget run from the tab on large-object-paper shows the
 // core's numbers as stacked bars and full-run markers, cancel stops it, a scenario edit marks
-// it stale, and the Monte Carlo / bound toggle switches the values.
+// it stale, and the Monte Carlo / bound toggle switches the values; the title names the dominant
+// source.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
@@ -87,6 +88,15 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
       }
       EXPECT_NEAR(height, line.quadrature_pct, 1e-12 * (1 + line.quadrature_pct)) << line.quantity;
     }
+    // The title names the source with the largest share of the field error, and its share.
+    const BudgetLine* field = core.estimator(kind)->line(ResultView::Chained, "field");
+    ASSERT_TRUE(field && field->dominant());
+    const QString title = chart->title().text();
+    EXPECT_TRUE(title.startsWith(QStringLiteral("Largest share of the field error: ")))
+        << title.toStdString();
+    EXPECT_TRUE(
+        title.endsWith(QStringLiteral(" (%1 %)").arg(100 * field->share[*field->dominant()], 0, 'g', 3)))
+        << title.toStdString();
   }
 }
 

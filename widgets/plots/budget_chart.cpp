@@ -197,6 +197,18 @@ void BudgetChart::redraw() {
   full_markers_->setTitle(basis_ == BudgetBasis::Bound ? tr("bound, all sources")
                                                        : tr("full run, all sources"));
   full_markers_->setVisible(lines != nullptr);
+  // The budget's answer in words (METHOD.md §8): the source with the largest share of the field.
+  QString dominant;
+  if (lines)
+    for (const BudgetLine& line : *lines)
+      if (line.quantity == "field")
+        if (const auto s = line.dominant())
+          dominant = tr("Largest share of the field error: %1 (%2 %)")
+                         .arg(sourceLabel(budget_->sources[*s]))
+                         .arg(100 * line.share[*s], 0, 'g', 3);
+  QwtText title(dominant);
+  title.setFont(axisTitle(QwtPlot::yLeft).font());
+  setTitle(title);
 
   QwtText text(note);
   text.setColor(Qt::darkGray);

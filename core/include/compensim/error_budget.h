@@ -4,7 +4,9 @@
 // only that source's term in C.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,10 @@ struct BudgetLine {
   std::vector<double> share;  ///< source_pct² / Σ source_pct²; NaN when the sum is 0
   double quadrature_pct = 0;  ///< sqrt(Σ source_pct²)
   double difference_pct() const { return quadrature_pct - full_pct; }
+  /// The source with the largest share — the budget's answer to "which error dominates"
+  /// (METHOD.md §8) — as an index into ErrorBudget::sources; nullopt when no share is positive
+  /// (no errors at all, or no bound). Of equal shares, the first in the budget's order.
+  std::optional<std::size_t> dominant() const;
 };
 
 /// One view's quantities (chained, or one stage isolated).
