@@ -1,4 +1,4 @@
-// METHOD.md §5, the presets table.
+// METHOD.md §5, the presets table, and the realistic-instrument presets of docs/instruments.md.
 #include "compensim/presets.h"
 
 namespace compensim {
@@ -28,27 +28,85 @@ Scenario large_object(const char* name, double magnetometer_uT) {
   return s;
 }
 
+// docs/instruments.md: the place and date of the trial, H and Z from the shipped WMM2025.
+Scenario at_place(Scenario s, double lat_deg, double lon_deg, double height_m, const char* date) {
+  s.earth_field.given = true;
+  s.earth_field.lat_deg = lat_deg;
+  s.earth_field.lon_deg = lon_deg;
+  s.earth_field.height_m = height_m;
+  s.earth_field.date = date;
+  return resolved(s);
+}
+
+// docs/instruments.md, "A ship in the Black Sea": the paper's ship plan with a calibrated marine
+// fluxgate, a fibre-optic-gyro attitude reference and a 14-bit DFM encoder, at Odesa port.
+Scenario ship_black_sea_2026() {
+  Scenario s = large_object("ship-black-sea-2026", 0.001);  // fluxgate white noise ±1 nT
+  InstrumentErrors& e = s.errors;
+  e.magnetometer_bias_uT = 0.005;  // residual offset ±5 nT
+  e.magnetometer_scale = 5e-4;     // residual scale-factor error ±0.05 % after calibration
+  e.gyro_deg = 0.01;               // roll noise per reading ±0.01°
+  e.gyro_bias_deg = 0.02;          // mounting and alignment residual ±0.02°
+  e.gyro_markov_sigma_deg = 0.02;  // slow drift of the vertical: σ 0.02°, τ 10 min
+  e.gyro_markov_tau_s = 600;
+  e.dfm_angle_rad = 5e-4;  // DFM drive backlash ±0.03°
+  e.dfm_encoder_bits = 14;
+  return at_place(s, 46.49, 30.74, 0, "2026-06-01");  // Odesa port, sea level
+}
+
+// docs/instruments.md, "A UAV at Kyiv": the paper's small-object plan on a turntable at an
+// airfield, with a magneto-inductive magnetometer, a MEMS attitude reference and a 12-bit
+// DFM encoder.
+Scenario uav_kyiv_2026() {
+  Scenario s = small_object("uav-kyiv-2026", 0.025);  // ±25 nT: σ ≈ 15 nT, uniform
+  InstrumentErrors& e = s.errors;
+  e.magnetometer_bias_uT = 0.05;  // residual offset after the hard-iron calibration ±50 nT
+  e.magnetometer_scale = 1e-3;    // residual scale-factor error ±0.1 %
+  e.gyro_deg = 0.05;              // attitude noise per reading ±0.05°
+  e.gyro_bias_deg = 0.2;          // residual bias ±0.2°
+  e.gyro_markov_sigma_deg = 0.3;  // drift of the MEMS vertical: σ 0.3°, τ 30 s
+  e.gyro_markov_tau_s = 30;
+  e.dfm_angle_rad = 1e-3;  // DFM drive backlash ±0.06°
+  e.dfm_encoder_bits = 12;
+  return at_place(s, 50.402, 30.450, 179, "2026-06-01");  // Kyiv-Zhuliany airfield (IEV)
+}
+
+// Each preset is built only when asked for: the WMM ones read the shipped model, and listing the
+// presets must work without it.
 struct Preset {
   PresetInfo info;
-  Scenario scenario;
+  Scenario (*build)();
 };
 
-std::vector<Preset> presets() {
-  Scenario ideal = small_object("ideal", 0);
-  ideal.errors.dfm_angle_rad = 0;
-  ideal.errors.gyro_deg = 0;
-  return {
+Scenario ideal() {
+  Scenario s = small_object("ideal", 0);
+  s.errors.dfm_angle_rad = 0;
+  s.errors.gyro_deg = 0;
+  return s;
+}
+
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> table = {
       {{"small-object-paper", "small object (UAV), paper section 3.1: dT 0.005 uT, dA 3e-3 rad, dG 0.5 deg"},
-       small_object("small-object-paper", 0.005)},
+       [] { return small_object("small-object-paper", 0.005); }},
       {{"small-object-conclusion", "small object, paper conclusions: dT 0.001 uT, dA 3e-3 rad, dG 0.5 deg"},
-       small_object("small-object-conclusion", 0.001)},
+       [] { return small_object("small-object-conclusion", 0.001); }},
       {{"large-object-paper",
         "large object (ship), paper section 3.2: ramp 1 deg/s, DFM 100x, dT 0.005 uT, dG 0.1 deg"},
-       large_object("large-object-paper", 0.005)},
+       [] { return large_object("large-object-paper", 0.005); }},
       {{"large-object-conclusion", "large object, paper conclusions: dT 0.001 uT, dG 0.1 deg"},
-       large_object("large-object-conclusion", 0.001)},
-      {{"ideal", "small object with no instrument errors: every estimator must recover the truth"}, ideal},
+       [] { return large_object("large-object-conclusion", 0.001); }},
+      {{"ship-black-sea-2026",
+        "ship at Odesa, WMM2025 field of 2026-06-01, marine fluxgate, FOG attitude reference, 14-bit DFM "
+        "encoder"},
+       &ship_black_sea_2026},
+      {{"uav-kyiv-2026",
+        "UAV at Kyiv-Zhuliany, WMM2025 field of 2026-06-01, magneto-inductive magnetometer, MEMS "
+        "attitude, 12-bit DFM encoder"},
+       &uav_kyiv_2026},
+      {{"ideal", "small object with no instrument errors: every estimator must recover the truth"}, &ideal},
   };
+  return table;
 }
 
 }  // namespace
@@ -60,8 +118,8 @@ std::vector<PresetInfo> preset_list() {
 }
 
 std::optional<Scenario> find_preset(std::string_view name) {
-  for (auto& p : presets())
-    if (p.info.name == name) return p.scenario;
+  for (const Preset& p : presets())
+    if (p.info.name == name) return p.build();
   return std::nullopt;
 }
 
