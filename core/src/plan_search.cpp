@@ -320,9 +320,10 @@ std::size_t plan_readings(const Scenario& s) {
 }
 
 double plan_duration_s(const Scenario& s) {
-  if (s.object == ObjectKind::Small) return 0.0;
-  // METHOD.md §2's reading times for stages 1–2, then stage 3's span at the carrier rate ω.
   const NominalPlan plan(s);
+  // docs/error-processes.md#reading-times: a still carrier's plan ends with its last reading.
+  if (s.object == ObjectKind::Small) return plan.stage3().back().time_s;
+  // METHOD.md §2's reading times for stages 1–2, then stage 3's span at the carrier rate ω.
   return plan.stage2().back().time_s +
          (s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg) / s.plan.motion.object_rate_deg_s;
 }
@@ -346,8 +347,8 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
   if (spec.budget.duration_s) {
     if (scenario.object != ObjectKind::Large)
       throw InputError(
-          "--duration: applies to a ship (object large); a still carrier's readings take no time, use "
-          "--readings");
+          "--duration: applies to a ship (object large); a still carrier's plan search budgets its "
+          "readings (METHOD.md §9), use --readings");
     if (!(*spec.budget.duration_s > 0) || !std::isfinite(*spec.budget.duration_s))
       throw InputError("--duration: must be a finite number of seconds > 0");
   }

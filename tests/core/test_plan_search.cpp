@@ -208,6 +208,15 @@ TEST(PlanSearch, MonteCarloObjectiveRanksByTheFullTrialRms) {
                    run_study(base, {EstimatorKind::Refined}).estimators.front().chained.H.rel_rms_pct);
 }
 
+TEST(PlanSearch, AStillCarriersDurationIsItsLastReadingsTime) {
+  // docs/error-processes.md#reading-times by hand for small-object-paper (DFM 20°/s, carrier
+  // 10°/s, 1 s settle): stage 1's seven readings 60° apart at 1, 5, …, 25 s; stage 2 at 26 s (no
+  // turn from 360° to 0°), 36 and 46 s; to stage 3 the DFM turns 90° forward to its park angle
+  // (4.5 s) and the carrier 30° to j = 0° (3 s), then it settles: 54.5 s; then six more attitudes
+  // 60° apart, 7 s each: 96.5 s.
+  EXPECT_NEAR(plan_duration_s(fixtures::preset("small-object-paper")), 96.5, 1e-9);
+}
+
 TEST(PlanSearch, ShipDurationBudget) {
   const Scenario base = quick("large-object-paper", 200);
   // METHOD.md §2 by hand for the paper's plan: stage 2 ends at (360 + 360)/(100·1°/s) = 7.2 s,

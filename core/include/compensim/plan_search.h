@@ -49,10 +49,11 @@ struct PlanSearchSpec {
 
 /// Magnetometer outputs of a plan: n1 + 2·n2 + n3 (stage 2 reads every position twice).
 std::size_t plan_readings(const Scenario& scenario);
-/// How long a plan takes, s. A still carrier's readings take no time in METHOD.md §2's model,
-/// so 0. A ship: the last stage-2 reading time of §2 plus the stage-3 attitude span turned at
-/// the carrier rate ω (§2 times stage 3 by its attitudes only; without this convention a ship's
-/// stage 3 would cost nothing and the search would always take the whole circle).
+/// How long a plan takes, s. A still carrier: its last reading's time on the timeline of
+/// plan.timing (docs/error-processes.md#reading-times); shown, not budgeted (METHOD.md §9
+/// budgets its readings). A ship: the last stage-2 reading time of §2 plus the stage-3 attitude
+/// span turned at the carrier rate ω (§2 times stage 3 by its attitudes only; without this
+/// convention a ship's stage 3 would cost nothing and the search would always take the whole circle).
 double plan_duration_s(const Scenario& scenario);
 /// One line per plan, e.g. "α 0..360/60, j 30° | α 0..360/180 | j 0..360/60, park 90°".
 std::string plan_short_form(const Scenario& scenario);
