@@ -3,25 +3,7 @@
 # for rejected input, nothing but JSON on stdout with --json -.
 set -u
 cli=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME EXPECTED_STATUS STDERR_PATTERN -- ARGS...
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  "$cli" "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  if [ "$status" != "$expected" ]; then
-    echo "FAIL $name: exit $status, expected $expected"; cat "$work/err"; failures=$((failures + 1)); return
-  fi
-  if [ -n "$pattern" ] && ! grep -qF -- "$pattern" "$work/err"; then
-    echo "FAIL $name: stderr lacks '$pattern':"; cat "$work/err"; failures=$((failures + 1)); return
-  fi
-  if [ "$expected" = 2 ] && [ "$(wc -l <"$work/err")" != 1 ]; then
-    echo "FAIL $name: rejected input must give exactly one stderr line"; cat "$work/err"; failures=$((failures + 1)); return
-  fi
-  echo "ok   $name"
-}
+. "$(dirname "$0")/cli_check.sh"
 
 check zero-step 2 "plan.stage1.alpha_step_deg: must be > 0, got 0" -- run ideal --set plan.stage1.alpha_step_deg=0
 check degenerate 2 "degenerate plan: stage 1, estimator paper" -- run ideal --set plan.stage1.alpha_step_deg=90

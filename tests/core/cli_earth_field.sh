@@ -8,20 +8,7 @@
 set -u
 cli=$1
 source_dir=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL $1"; [ -f "$work/err" ] && cat "$work/err"; failures=$((failures + 1)); }
-check() {  # check NAME EXPECTED_STATUS STDERR_PATTERN -- ARGS...  (COMPENSIM_MAGNETIC_DIR as exported)
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  "$cli" "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  if [ "$status" != "$expected" ]; then fail "$name: exit $status, expected $expected"; return; fi
-  if [ -n "$pattern" ] && ! grep -qF -- "$pattern" "$work/err"; then fail "$name: stderr lacks '$pattern'"; return; fi
-  if [ "$expected" != 0 ] && [ "$(wc -l <"$work/err")" != 1 ]; then fail "$name: one stderr line expected"; return; fi
-  echo "ok   $name"
-}
+. "$(dirname "$0")/cli_check.sh"
 # The reference H and Z in µT at "year lat lon height" points, one "H Z" line each.
 reference() { python3 "$source_dir/tests/core/wmm_reference.py" "$source_dir/resources/magnetic/WMM2025.COF" "$@"; }
 year=$(python3 -c 'print(2026 + (31+28+31+30+13) / 365)')  # 2026-05-14 at 00:00 (docs/earth-field.md)

@@ -4,25 +4,7 @@
 # (docs/cli.md: exit 0 success, 2 rejected input with one stderr line, 1 anything else).
 set -u
 cli=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME EXPECTED_STATUS STDERR_PATTERN -- ARGS...
-  local name=$1 expected=$2 pattern=$3
-  shift 4
-  "$cli" "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  if [ "$status" != "$expected" ]; then
-    echo "FAIL $name: exit $status, expected $expected"; head -c 2000 "$work/err"; failures=$((failures + 1)); return
-  fi
-  if [ -n "$pattern" ] && ! grep -qF -- "$pattern" "$work/err"; then
-    echo "FAIL $name: stderr lacks '$pattern':"; head -c 2000 "$work/err"; failures=$((failures + 1)); return
-  fi
-  if [ "$expected" = 2 ] && [ "$(wc -l <"$work/err")" != 1 ]; then
-    echo "FAIL $name: rejected input must give exactly one stderr line"; cat "$work/err"; failures=$((failures + 1)); return
-  fi
-  echo "ok   $name"
-}
+. "$(dirname "$0")/cli_check.sh"
 
 # Trials: 10^9 at most. At the limit the count passes its check and the run stops at the next
 # one, the degenerate plan (so no 10^9 trials run); one past it is refused by name.
