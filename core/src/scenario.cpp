@@ -596,19 +596,59 @@ void require_grid(const ScenarioField& step_field, const Scenario& s) {
                                 std::to_string(kMaxGridPositions) + " are allowed");
 }
 
+/// No number of the model is meaningful beyond this size in its unit (µT, °, s, rad, a ratio),
+/// and squares of larger ones overflow inside the maths (docs/limits.md); some rows have a
+/// smaller maximum of their own.
+void require_number_size(const ScenarioField& f, const Scenario& s) {
+  const double value = f.number_value(s);
+  if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
+    reject(f.path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
+  if (value > f.number_max)
+    reject(f.path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
+}
+
+/// A name is printed into tables, titles and file headers: one line of text, of a size a title
+/// can show (docs/limits.md).
+void require_one_line_name(const std::string& path, const std::string& text) {
+  if (text.empty()) reject(path, "must not be empty");
+  if (text.size() > kMaxTextBytes)
+    reject(path, "at most " + std::to_string(kMaxTextBytes) + " bytes, got " + std::to_string(text.size()));
+  // C0 and DEL; C1 (U+0080..U+009F, UTF-8 C2 80..C2 9F, CSI among them); and the bidirectional
+  // overrides and isolates (U+202A..U+202E, U+2066..U+2069), which reorder what a terminal shows.
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto byte = [&](std::size_t k) {
+      return k < text.size() ? static_cast<unsigned char>(text[k]) : 0;
+    };
+    const bool c0 = byte(i) < 0x20 || byte(i) == 0x7f;
+    const bool c1 = byte(i) == 0xc2 && byte(i + 1) >= 0x80 && byte(i + 1) <= 0x9f;
+    const bool bidi =
+        byte(i) == 0xe2 && ((byte(i + 1) == 0x80 && byte(i + 2) >= 0xaa && byte(i + 2) <= 0xae) ||
+                            (byte(i + 1) == 0x81 && byte(i + 2) >= 0xa6 && byte(i + 2) <= 0xa9));
+    if (c0 || c1 || bidi)
+      reject(path, "must be one line of text, without control characters, got " + quoted(json(text)));
+  }
+}
+
+void require_count(const ScenarioField& f, std::uint64_t n) {
+  if (n < f.count_min)
+    reject(f.path, "must be >= " + std::to_string(f.count_min) + ", got " + std::to_string(n));
+  if (n > f.count_max)
+    reject(f.path, "must be <= " + std::to_string(f.count_max) + ", got " + std::to_string(n));
+}
+
+void require_in_range(const ScenarioField& f, double value) {
+  require_finite(f.path, value);
+  if (!(value >= f.range_min && value <= f.range_max))
+    reject(f.path, "must be within " + format_number(f.range_min) + " … " + format_number(f.range_max) + " " +
+                       f.unit + " (docs/limits.md), got " + format_number(value));
+}
+
+/// The row's rule (scenario_fields.h, FieldRule) applied to its value in `s`.
 void validate_field(const ScenarioField& f, const Scenario& s) {
   const std::string path = f.path;
-  // No number of the model is meaningful beyond this size in its unit (µT, °, s, rad, a ratio),
-  // and squares of larger ones overflow inside the maths (docs/limits.md).
-  if (f.type == FieldType::Number) {
-    const double value = f.number_value(s);
-    if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
-      reject(path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
-                       " (docs/limits.md), got " + format_number(value));
-    if (value > f.number_max)
-      reject(path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
-                       " (docs/limits.md), got " + format_number(value));
-  }
+  if (f.type == FieldType::Number) require_number_size(f, s);
   switch (f.rule) {
     case FieldRule::None:
       return;
@@ -626,46 +666,12 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
     case FieldRule::GridStep:
       require_positive(path, f.number_value(s));
       return require_grid(f, s);
-    case FieldRule::NonEmpty: {
-      // A name is printed into tables, titles and file headers: one line of text, of a size
-      // a title can show (docs/limits.md).
-      const std::string& text = f.text(const_cast<Scenario&>(s));
-      if (text.empty()) reject(path, "must not be empty");
-      if (text.size() > kMaxTextBytes)
-        reject(path,
-               "at most " + std::to_string(kMaxTextBytes) + " bytes, got " + std::to_string(text.size()));
-      // C0 and DEL; C1 (U+0080..U+009F, UTF-8 C2 80..C2 9F, CSI among them); and the bidirectional
-      // overrides and isolates (U+202A..U+202E, U+2066..U+2069), which reorder what a terminal shows.
-      for (std::size_t i = 0; i < text.size(); ++i) {
-        const auto byte = [&](std::size_t k) {
-          return k < text.size() ? static_cast<unsigned char>(text[k]) : 0;
-        };
-        const bool c0 = byte(i) < 0x20 || byte(i) == 0x7f;
-        const bool c1 = byte(i) == 0xc2 && byte(i + 1) >= 0x80 && byte(i + 1) <= 0x9f;
-        const bool bidi =
-            byte(i) == 0xe2 && ((byte(i + 1) == 0x80 && byte(i + 2) >= 0xaa && byte(i + 2) <= 0xae) ||
-                                (byte(i + 1) == 0x81 && byte(i + 2) >= 0xa6 && byte(i + 2) <= 0xa9));
-        if (c0 || c1 || bidi)
-          reject(path, "must be one line of text, without control characters, got " + quoted(json(text)));
-      }
-      return;
-    }
-    case FieldRule::Count: {
-      const std::uint64_t n = f.whole(const_cast<Scenario&>(s));
-      if (n < f.count_min)
-        reject(path, "must be >= " + std::to_string(f.count_min) + ", got " + std::to_string(n));
-      if (n > f.count_max)
-        reject(path, "must be <= " + std::to_string(f.count_max) + ", got " + std::to_string(n));
-      return;
-    }
-    case FieldRule::Range: {
-      const double value = f.number_value(s);
-      require_finite(path, value);
-      if (!(value >= f.range_min && value <= f.range_max))
-        reject(path, "must be within " + format_number(f.range_min) + " … " + format_number(f.range_max) +
-                         " " + f.unit + " (docs/limits.md), got " + format_number(value));
-      return;
-    }
+    case FieldRule::NonEmpty:
+      return require_one_line_name(path, f.text(const_cast<Scenario&>(s)));
+    case FieldRule::Count:
+      return require_count(f, f.whole(const_cast<Scenario&>(s)));
+    case FieldRule::Range:
+      return require_in_range(f, f.number_value(s));
     case FieldRule::ModelDate:
       return require_model_date(path, f.text(const_cast<Scenario&>(s)));
   }
