@@ -15,6 +15,7 @@ add_library(compensim_core STATIC
   src/plan_search/plan_refiner.cpp
   src/plan_search/plan_space.cpp
   src/presets.cpp
+  src/quantities.cpp
   src/result_io.cpp
   src/result_views.cpp
   src/limits.cpp

@@ -16,11 +16,13 @@
 namespace compensim::cli {
 namespace {
 
-struct Row {
-  const char* name;
-  const char* unit;
-  const QuantityStats* stats;
-};
+/// "H [uT]", "stage1 H1 [uT]", "field |(H,Z)|": a quantity's row label in a view.
+std::string row_label(ResultView view, const QuantityInfo& q) {
+  std::string label = view_info(view).isolated() ? std::string(to_string(view)) + " " : std::string();
+  label += q.text_label;
+  if (*q.unit) label += std::string(" [") + q.unit + "]";
+  return label;
+}
 
 /// The bound and efficiency columns of a chained quantity (blank where there is no bound).
 void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const std::string& quantity,
@@ -53,44 +55,33 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
       << "rel RMS %" << std::left << std::setw(22) << "   95 % CI of RMS %" << std::right;
   if (bound.valid()) out << std::setw(11) << "bound %" << std::setw(8) << "eff.";
   out << "\n";
-  const ChainedStats& c = r.chained;
-  const IsolatedStats& s = r.isolated;
-  const Row rows[] = {{"H", "uT", &c.H},
-                      {"Z", "uT", &c.Z},  // chained first: see `chained` below
-                      {"a", "", &c.a},
-                      {"P", "uT", &c.P},
-                      {"a_m", "", &c.a_m},
-                      {"P_m", "uT", &c.P_m},
-                      {"stage1 H1", "uT", &s.stage1_H1},
-                      {"stage1 Z1", "uT", &s.stage1_Z1},
-                      {"stage1 P_m", "uT", &s.stage1_P_m},
-                      {"stage2 a_m", "", &s.stage2_a_m},
-                      {"stage2 H", "uT", &s.stage2_H},
-                      {"stage2 Z", "uT", &s.stage2_Z},
-                      {"stage3 a", "", &s.stage3_a},
-                      {"stage3 P", "uT", &s.stage3_P}};
   const auto ci = [](double low, double high) {
     std::ostringstream text;
     text << std::setprecision(4) << "   [" << low << ", " << high << "]";
     return text.str();
   };
-  for (const Row& row : rows) {
-    const bool chained = std::strncmp(row.name, "stage", 5) != 0;
-    if (!r.has_isolated && !chained) continue;
-    const QuantityStats& q = *row.stats;
-    const std::string label = std::string(row.name) + (*row.unit ? std::string(" [") + row.unit + "]" : "");
-    out << "  " << std::left << std::setw(16) << label << std::right << std::setprecision(6) << std::setw(13)
-        << q.truth << std::setw(15) << q.mean << std::setw(13) << q.bias << std::setw(13) << q.std
-        << std::setw(12) << std::setprecision(4) << q.rel_rms_pct << std::left << std::setw(22)
-        << ci(q.ci95_low_pct, q.ci95_high_pct) << std::right;
-    if (chained) print_bound_columns(out, bound, row.name, q.rel_rms_pct);
-    out << "\n";
-  }
-  out << "  " << std::left << std::setw(16) << "field |(H,Z)|" << std::right << std::setw(66)
-      << std::setprecision(4) << c.field.rel_rms_pct << std::left << std::setw(22)
-      << ci(c.field.ci95_low_pct, c.field.ci95_high_pct) << std::right;
-  print_bound_columns(out, bound, "field", c.field.rel_rms_pct);
-  out << "\n";
+  // Every view's scalar quantities, then the field, whose row has no true, mean, bias or std.
+  for (const ResultViewInfo& view : kResultViews)
+    for (const ViewQuantity* row : quantities_of(view.view)) {
+      const QuantityStats* q = quantity_stats(r, *row);
+      if (!q) continue;
+      out << "  " << std::left << std::setw(16) << row_label(view.view, *row->quantity) << std::right
+          << std::setprecision(6) << std::setw(13) << q->truth << std::setw(15) << q->mean << std::setw(13)
+          << q->bias << std::setw(13) << q->std << std::setw(12) << std::setprecision(4) << q->rel_rms_pct
+          << std::left << std::setw(22) << ci(q->ci95_low_pct, q->ci95_high_pct) << std::right;
+      if (!view.isolated()) print_bound_columns(out, bound, row->quantity->name, q->rel_rms_pct);
+      out << "\n";
+    }
+  for (const ResultViewInfo& view : kResultViews)
+    for (const ViewQuantity* row : quantities_of(view.view)) {
+      const FieldStats* f = field_stats(r, *row);
+      if (!f) continue;
+      out << "  " << std::left << std::setw(16) << row_label(view.view, *row->quantity) << std::right
+          << std::setw(66) << std::setprecision(4) << f->rel_rms_pct << std::left << std::setw(22)
+          << ci(f->ci95_low_pct, f->ci95_high_pct) << std::right;
+      if (!view.isolated()) print_bound_columns(out, bound, row->quantity->name, f->rel_rms_pct);
+      out << "\n";
+    }
 }
 
 const char* kBoundExplanation =
@@ -129,16 +120,15 @@ void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBoun
   out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
       << std::setw(15) << "sd" << std::setw(12) << "bound %"
       << "\n";
+  // The bound is over θ (accuracy_limit.h), then the field.
   const ParameterVector truth = parameters_of(scenario.truth);
-  for (int p = 0; p < kParameterCount; ++p) {
-    const std::string unit = quantity_unit(parameter_name(p));
-    const std::string label = std::string(parameter_name(p)) + (unit.empty() ? "" : " [" + unit + "]");
-    out << "  " << std::left << std::setw(16) << label << std::right << std::setprecision(6) << std::setw(13)
-        << truth(p) << std::setw(15) << bound.parameter[p].sd << std::setw(12) << std::setprecision(4)
-        << bound.parameter[p].rel_pct << "\n";
-  }
-  out << "  " << std::left << std::setw(16) << "field |(H,Z)|" << std::right << std::setw(40)
-      << std::setprecision(4) << bound.field_rel_pct << "\n";
+  for (int p = 0; p < kParameterCount; ++p)
+    out << "  " << std::left << std::setw(16)
+        << row_label(ResultView::Chained, *find_quantity(parameter_name(p))) << std::right
+        << std::setprecision(6) << std::setw(13) << truth(p) << std::setw(15) << bound.parameter[p].sd
+        << std::setw(12) << std::setprecision(4) << bound.parameter[p].rel_pct << "\n";
+  out << "  " << std::left << std::setw(16) << row_label(ResultView::Chained, *find_quantity("field"))
+      << std::right << std::setw(40) << std::setprecision(4) << bound.field_rel_pct << "\n";
 }
 
 void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {
@@ -147,23 +137,47 @@ void print_sweep_summary(std::ostream& out, const SweepResult& sweep) {
   table.finish(sweep.elapsed_s);
 }
 
+namespace {
+
+/// The last `keys` keys of a dotted path: "plan.stage1.alpha_step_deg", 2 → "stage1.alpha_step_deg".
+std::string last_keys(const std::string& path, int keys) {
+  std::size_t start = path.size();
+  for (int k = 0; k < keys && start != std::string::npos && start > 0; ++k)
+    start = path.rfind('.', start - 1);
+  return start == std::string::npos ? path : path.substr(start + 1);
+}
+
+/// The swept fields' headings: each path's last key, or as many keys as tell the two apart
+/// ("stage1.alpha_step_deg" and "stage2.alpha_step_deg").
+std::vector<std::string> parameter_headings(const SweepSpec& spec) {
+  if (!spec.second) return {last_keys(spec.first.path, 1)};
+  int keys = 1;
+  while (last_keys(spec.first.path, keys) == last_keys(spec.second->path, keys) &&
+         last_keys(spec.first.path, keys) != spec.first.path)
+    ++keys;
+  return {last_keys(spec.first.path, keys), last_keys(spec.second->path, keys)};
+}
+
+/// The widest number a parameter column prints (precision 6): "-1.23457e-308".
+constexpr int kWidestValue = 13;
+constexpr int kEstimatorWidth = 10, kQuantityWidth = 11;
+
+}  // namespace
+
 SweepTable::SweepTable(std::ostream& out, const Scenario& base, const SweepSpec& spec) : out_(out) {
   out << base.name << ": sweep of " << spec.first.path
       << (spec.second ? " x " + spec.second->path : std::string()) << ", " << base.trials
       << " trials per point, seed " << base.seed
       << "\nrelative RMS error, % (chained); bound = the accuracy limit of any unbiased estimator\n";
-  const auto column_name = [](const std::string& path) { return path.substr(path.rfind('.') + 1); };
-  const auto width_for = [](const std::string& name) {
-    return std::max(12, static_cast<int>(name.size()) + 1);
-  };
-  first_width_ = width_for(column_name(spec.first.path));
-  out << std::left << std::setw(first_width_) << column_name(spec.first.path);
-  if (spec.second) {
-    second_width_ = width_for(column_name(spec.second->path));
-    out << std::setw(second_width_) << column_name(spec.second->path);
-  }
-  out << std::setw(10) << "estimator" << std::right;
-  for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"}) out << std::setw(11) << q;
+  // Each parameter column is as wide as its heading and its widest value, plus a space, so
+  // that neither two headings nor two values run together.
+  for (const std::string& heading : parameter_headings(spec))
+    parameter_columns_.push_back({heading, std::max(kWidestValue, static_cast<int>(heading.size())) + 1});
+  out << std::left;
+  for (const ParameterColumn& c : parameter_columns_) out << std::setw(c.width) << c.heading;
+  out << std::setw(kEstimatorWidth) << "estimator" << std::right;
+  for (const ViewQuantity* q : quantities_of(ResultView::Chained))
+    out << std::setw(kQuantityWidth) << q->quantity->name;
   out << "\n";
   out.flush();
 }
@@ -171,36 +185,33 @@ SweepTable::SweepTable(std::ostream& out, const Scenario& base, const SweepSpec&
 void SweepTable::add(const SweepPoint& p) {
   std::ostream& out = out_;
   ++points_;
-  const auto lead = [&] {
-    out << std::left << std::setprecision(6) << std::setw(first_width_) << p.value;
-    if (p.value2) out << std::setw(second_width_) << *p.value2;
+  const auto lead = [&](const char* estimator) {
+    out << std::left << std::setprecision(6) << std::setw(parameter_columns_[0].width) << p.value;
+    if (p.value2) out << std::setw(parameter_columns_[1].width) << *p.value2;
+    if (estimator) out << std::setw(kEstimatorWidth) << estimator << std::right;
   };
   if (!p.degenerate.empty()) {
-    lead();
+    lead(nullptr);
     out << "degenerate: " << p.degenerate << "\n";
   }
   for (const auto& e : p.result.estimators) {
     if (!p.degenerate.empty()) break;
-    lead();
-    out << std::setw(10) << to_string(e.kind) << std::right;
+    lead(to_string(e.kind));
     if (!e.degenerate.empty()) {
       out << "  degenerate: " << e.degenerate << "\n";
       continue;
     }
-    const ChainedStats& c = e.chained;
-    for (double v : {c.H.rel_rms_pct, c.Z.rel_rms_pct, c.a.rel_rms_pct, c.P.rel_rms_pct, c.a_m.rel_rms_pct,
-                     c.P_m.rel_rms_pct, c.field.rel_rms_pct})
-      out << std::setw(11) << std::setprecision(4) << v;
+    for (const ViewQuantity* q : quantities_of(ResultView::Chained))
+      out << std::setw(kQuantityWidth) << std::setprecision(4) << error_summary(e, *q)->rel_rms_pct;
     out << "\n";
   }
   const AccuracyBound& b = p.result.bound;
-  lead();
-  out << std::setw(10) << "bound" << std::right;
+  lead("bound");
   if (!b.valid()) {
     out << "  unidentifiable: " << b.unidentifiable << "\n";
   } else {
-    for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m", "field"})
-      out << std::setw(11) << std::setprecision(4) << b.rel_pct(q);
+    for (const ViewQuantity* q : quantities_of(ResultView::Chained))
+      out << std::setw(kQuantityWidth) << std::setprecision(4) << b.rel_pct(q->quantity->name);
     out << "\n";
   }
   out.flush();

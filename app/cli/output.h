@@ -3,6 +3,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "compensim/monte_carlo.h"
 #include "compensim/sweep.h"
@@ -24,9 +25,11 @@ class SweepTable {
  private:
   std::ostream& out_;
   std::size_t points_ = 0;
-  /// Each parameter column is as wide as its name plus a space, at least 12, so that two long
-  /// names never run together and the values stay under their names.
-  int first_width_ = 12, second_width_ = 12;
+  struct ParameterColumn {
+    std::string heading;  ///< the field's last key, or more keys where the two share it
+    int width;
+  };
+  std::vector<ParameterColumn> parameter_columns_;  ///< one per swept field
 };
 /// `bound`: the accuracy limit of every quantity (docs/accuracy-limit.md).
 void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBound& bound);

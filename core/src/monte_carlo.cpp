@@ -11,45 +11,30 @@
 
 #include "compensim/errors.h"
 #include "compensim/limits.h"
+#include "compensim/result_views.h"
 
 namespace compensim {
 namespace {
 
-// Accumulator slots of one estimator: chained quantities, the field vector error, and the
-// isolated per-stage quantities.
-enum Slot {
-  kH,
-  kZ,
-  kA,
-  kP,
-  kAm,
-  kPm,
-  kField,
-  kS1H1,
-  kS1Z1,
-  kS1Pm,
-  kS2Am,
-  kS2H,
-  kS2Z,
-  kS3A,
-  kS3P,
-  kSlotCount
-};
+constexpr std::size_t kViewCount = std::size(kResultViews);
 
+/// The accumulators of one estimator: one per row of kViewQuantities (result_views.h), and the
+/// failed trials per view.
 struct EstimatorSums {
-  PowerSums slot[kSlotCount];
-  std::uint64_t failed = 0, unconverged = 0, failed_stage[3] = {0, 0, 0};
+  PowerSums slot[kViewQuantityCount];
+  std::uint64_t failed[kViewCount] = {};
+  std::uint64_t unconverged = 0;
 };
 
 struct EstimatorMoments {
-  Moments slot[kSlotCount];
-  std::uint64_t failed = 0, unconverged = 0, failed_stage[3] = {0, 0, 0};
+  Moments slot[kViewQuantityCount];
+  std::uint64_t failed[kViewCount] = {};
+  std::uint64_t unconverged = 0;
 
   void merge(const EstimatorSums& sums) {
-    for (int k = 0; k < kSlotCount; ++k) slot[k].merge(sums.slot[k].moments());
-    failed += sums.failed;
+    for (std::size_t k = 0; k < kViewQuantityCount; ++k) slot[k].merge(sums.slot[k].moments());
+    for (std::size_t v = 0; v < kViewCount; ++v) failed[v] += sums.failed[v];
     unconverged += sums.unconverged;
-    for (int s = 0; s < 3; ++s) failed_stage[s] += sums.failed_stage[s];
   }
 };
 
@@ -58,69 +43,54 @@ struct ChunkStats {
   std::vector<EstimatorSums> per_estimator;
 };
 
-/// Adds one trial's errors against the truth (METHOD.md §4).
+/// Adds one trial's errors against the truth (METHOD.md §4): each view's quantities where the
+/// trial gave that view's estimates, else one failed trial of that view. A Scalar quantity adds
+/// q̂ − q, a Vector one the squared norm of its components' errors. The tables are constant
+/// data: unrolled, the loop reads each estimate at a fixed place, as a hand-written one would.
 void accumulate(const TrialEstimate& e, const Truth& t, EstimatorSums& sums) {
-  if (e.chained_ok) {
-    const Quantities& q = e.chained;
-    const double dH = q.H_uT - t.H_uT, dZ = q.Z_uT - t.Z_uT;
-    sums.slot[kH].add(dH);
-    sums.slot[kZ].add(dZ);
-    sums.slot[kA].add(q.a - t.a);
-    sums.slot[kP].add(q.P_uT - t.P_uT);
-    sums.slot[kAm].add(q.a_m - t.a_m);
-    sums.slot[kPm].add(q.P_m_uT - t.P_m_uT);
-    sums.slot[kField].add(dH * dH + dZ * dZ);
-  } else {
-    ++sums.failed;
-    if (e.unconverged) ++sums.unconverged;
+  bool ok[kViewCount];
+  for (std::size_t v = 0; v < kViewCount; ++v) {
+    ok[v] = e.*kResultViews[v].ok;
+    if (ok[v]) continue;
+    ++sums.failed[v];
+    if (!kResultViews[v].isolated() && e.unconverged) ++sums.unconverged;
   }
-  if (e.stage1_ok) {
-    sums.slot[kS1H1].add(e.stage1_H1_uT - t.a_m * t.H_uT);
-    sums.slot[kS1Z1].add(e.stage1_Z1_uT - t.a_m * t.Z_uT);
-    sums.slot[kS1Pm].add(e.stage1_P_m_uT - t.P_m_uT);
-  } else {
-    ++sums.failed_stage[0];
+  double error[kViewQuantityCount];
+#pragma GCC unroll 64
+  for (std::size_t k = 0; k < kViewQuantityCount; ++k) {
+    const ViewQuantity& q = kViewQuantities[k];
+    if (!ok[static_cast<std::size_t>(q.view)]) continue;
+    if (q.quantity->kind == ErrorKind::Vector) {
+      const double d0 = error[component_row(k, 0)], d1 = error[component_row(k, 1)];
+      error[k] = d0 * d0 + d1 * d1;
+    } else {
+      error[k] = q.estimate.of(e) - q.quantity->truth(t);
+    }
+    sums.slot[k].add(error[k]);
   }
-  if (e.stage2_ok) {
-    sums.slot[kS2Am].add(e.stage2_a_m - t.a_m);
-    sums.slot[kS2H].add(e.stage2_H_uT - t.H_uT);
-    sums.slot[kS2Z].add(e.stage2_Z_uT - t.Z_uT);
-  } else {
-    ++sums.failed_stage[1];
-  }
-  if (e.stage3_ok) {
-    sums.slot[kS3A].add(e.stage3_a - t.a);
-    sums.slot[kS3P].add(e.stage3_P_uT - t.P_uT);
-  } else {
-    ++sums.failed_stage[2];
-  }
+}
+
+/// The true value of a Vector quantity's c-th component (the field's H and Z).
+double component_truth(std::size_t row, int c, const Truth& t) {
+  return kViewQuantities[component_row(row, c)].quantity->truth(t);
 }
 
 EstimatorResult summarize(EstimatorKind kind, const Estimator& estimator, const EstimatorMoments& m,
                           const Truth& t) {
   EstimatorResult r;
   r.kind = kind;
-  r.failed_trials = m.failed;
   r.unconverged_trials = m.unconverged;
-  r.chained.H = summarize_errors(m.slot[kH], t.H_uT);
-  r.chained.Z = summarize_errors(m.slot[kZ], t.Z_uT);
-  r.chained.a = summarize_errors(m.slot[kA], t.a);
-  r.chained.P = summarize_errors(m.slot[kP], t.P_uT);
-  r.chained.a_m = summarize_errors(m.slot[kAm], t.a_m);
-  r.chained.P_m = summarize_errors(m.slot[kPm], t.P_m_uT);
-  r.chained.field = summarize_squared_field_errors(m.slot[kField], t.H_uT, t.Z_uT);
   r.has_isolated = estimator.has_isolated_stages();
-  if (r.has_isolated) {
-    IsolatedStats& s = r.isolated;
-    s.stage1_H1 = summarize_errors(m.slot[kS1H1], t.a_m * t.H_uT);
-    s.stage1_Z1 = summarize_errors(m.slot[kS1Z1], t.a_m * t.Z_uT);
-    s.stage1_P_m = summarize_errors(m.slot[kS1Pm], t.P_m_uT);
-    s.stage2_a_m = summarize_errors(m.slot[kS2Am], t.a_m);
-    s.stage2_H = summarize_errors(m.slot[kS2H], t.H_uT);
-    s.stage2_Z = summarize_errors(m.slot[kS2Z], t.Z_uT);
-    s.stage3_a = summarize_errors(m.slot[kS3A], t.a);
-    s.stage3_P = summarize_errors(m.slot[kS3P], t.P_uT);
-    for (int k = 0; k < 3; ++k) s.failed_trials[k] = m.failed_stage[k];
+  for (std::size_t v = 0; v < kViewCount; ++v)
+    if (!kResultViews[v].isolated() || r.has_isolated) kResultViews[v].failed_trials(r) = m.failed[v];
+  for (std::size_t k = 0; k < kViewQuantityCount; ++k) {
+    const ViewQuantity& q = kViewQuantities[k];
+    if (view_info(q.view).isolated() && !r.has_isolated) continue;
+    if (q.quantity->kind == ErrorKind::Vector)
+      q.field_stats(r) =
+          summarize_squared_field_errors(m.slot[k], component_truth(k, 0, t), component_truth(k, 1, t));
+    else
+      q.stats(r) = summarize_errors(m.slot[k], q.quantity->truth(t));
   }
   return r;
 }

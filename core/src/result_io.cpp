@@ -32,12 +32,16 @@ json field(const FieldStats& f) {
               {"n", f.count}};
 }
 
-/// (view, quantity name, stats) in the order of the JSON schema; "field" is written apart.
+/// The views an estimator has, in the order of the schema (result_views.h).
 template <class Visit>
-void for_each_quantity(const EstimatorResult& r, Visit&& visit) {
-  for (ResultView view : all_views())
-    for (const std::string& name : view_quantities(view))
-      if (const QuantityStats* q = quantity_stats(r, view, name)) visit(to_string(view), name.c_str(), *q);
+void for_each_view(const EstimatorResult& r, Visit&& visit) {
+  for (const ResultViewInfo& view : kResultViews)
+    if (!view.isolated() || r.has_isolated) visit(view);
+}
+
+/// Where the accuracy limit applies: the whole method's bounded quantities (docs/accuracy-limit.md).
+bool has_limit(const ResultViewInfo& view, const ViewQuantity& q, const AccuracyBound& bound) {
+  return !view.isolated() && has_bound(*q.quantity) && bound.valid();
 }
 
 /// CLI.md: bound.rel_pct / rel_rms_pct, ≤ 1 for an unbiased estimator under Gaussian errors.
@@ -45,28 +49,30 @@ double efficiency(const AccuracyBound& bound, const std::string& quantity, doubl
   return compensim::efficiency(bound.rel_pct(quantity), rel_rms_pct);
 }
 
+json statistics(const EstimatorResult& r, const ViewQuantity& q) {
+  if (const FieldStats* f = field_stats(r, q)) return field(*f);
+  return quantity(*quantity_stats(r, q));
+}
+
 json estimator(const EstimatorResult& r, const AccuracyBound& bound) {
   if (!r.degenerate.empty()) return json{{"degenerate", r.degenerate}};
   json out{{"failed_trials", r.failed_trials}};
   if (estimator_info(r.kind).iterative) out["unconverged_trials"] = r.unconverged_trials;
-  json chained = json::object(), isolated = json::object();
-  for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
-    if (std::string(view) != "chained") {
-      isolated[view][name] = quantity(q);
-      return;
+  json chained = json::object(), isolated = json::object(), isolated_failed = json::object();
+  for_each_view(r, [&](const ResultViewInfo& view) {
+    json& doc = view.isolated() ? isolated[view.name] : chained;
+    for (const ViewQuantity* q : quantities_of(view.view)) {
+      const std::string name = q->quantity->name;
+      doc[name] = statistics(r, *q);
+      if (has_limit(view, *q, bound))
+        doc[name]["efficiency"] = number(efficiency(bound, name, error_summary(r, *q)->rel_rms_pct));
     }
-    chained[name] = quantity(q);
-    if (bound.valid()) chained[name]["efficiency"] = number(efficiency(bound, name, q.rel_rms_pct));
+    if (view.isolated()) isolated_failed[view.name] = failed_trials(r, view.view);
   });
-  chained["field"] = field(r.chained.field);
-  if (bound.valid())
-    chained["field"]["efficiency"] = number(efficiency(bound, "field", r.chained.field.rel_rms_pct));
   out["chained"] = chained;
   if (r.has_isolated) {
     out["isolated"] = isolated;
-    out["isolated_failed_trials"] = {{"stage1", r.isolated.failed_trials[0]},
-                                     {"stage2", r.isolated.failed_trials[1]},
-                                     {"stage3", r.isolated.failed_trials[2]}};
+    out["isolated_failed_trials"] = isolated_failed;
   }
   return out;
 }
@@ -109,14 +115,13 @@ std::string bound_columns(const AccuracyBound& bound, const std::string& quantit
 void write_bound_rows(std::ostream& out, const std::string& value, const std::string& value2,
                       const StudyResult& result) {
   const AccuracyBound& b = result.bound;
-  const ParameterVector truth = parameters_of(result.scenario.truth);
-  for (const std::string& q : view_quantities(ResultView::Chained)) {
-    std::string true_value;
-    for (int p = 0; p < kParameterCount; ++p)
-      if (q == parameter_name(p)) true_value = csv_number(truth(p));
-    out << value << "," << value2 << ",bound,chained," << q << "," << true_value << ",,,,,,,,"
-        << (b.valid() ? std::string() : csv_text("unidentifiable: " + b.unidentifiable)) << ","
-        << (b.valid() ? csv_number(b.rel_pct(q)) : std::string()) << ",\n";
+  const ResultViewInfo& chained = view_info(ResultView::Chained);
+  for (const ViewQuantity* vq : quantities_of(chained.view)) {
+    const QuantityInfo& q = *vq->quantity;
+    const std::string true_value = q.truth ? csv_number(q.truth(result.scenario.truth)) : std::string();
+    out << value << "," << value2 << ",bound," << chained.name << "," << q.name << "," << true_value
+        << ",,,,,,,," << (b.valid() ? std::string() : csv_text("unidentifiable: " + b.unidentifiable)) << ","
+        << (b.valid() ? csv_number(b.rel_pct(q.name)) : std::string()) << ",\n";
   }
 }
 
@@ -128,17 +133,34 @@ void write_rows(std::ostream& out, const std::string& value, const std::string& 
       out << prefix << ",,,,,,,,,," << csv_text(r.degenerate) << ",,\n";
       continue;
     }
-    for_each_quantity(r, [&](const char* view, const char* name, const QuantityStats& q) {
-      const bool chained = std::string(view) == "chained";
-      out << prefix << view << "," << name << "," << csv_number(q.truth) << "," << csv_number(q.mean) << ","
-          << csv_number(q.bias) << "," << csv_number(q.std) << "," << csv_number(q.rel_rms_pct) << ","
-          << csv_number(q.ci95_low_pct) << "," << csv_number(q.ci95_high_pct) << "," << q.count << ","
-          << (chained ? bound_columns(result.bound, name, q.rel_rms_pct) : std::string(",,")) << "\n";
+    const auto limit_columns = [&](const ResultViewInfo& view, const ViewQuantity& q, double rel_rms_pct) {
+      return has_limit(view, q, result.bound) ? bound_columns(result.bound, q.quantity->name, rel_rms_pct)
+                                              : std::string(",,");
+    };
+    for_each_view(r, [&](const ResultViewInfo& view) {
+      for (const ViewQuantity* row : quantities_of(view.view)) {
+        const ViewQuantity& vq = *row;
+        const QuantityStats* q = quantity_stats(r, vq);
+        if (!q) continue;
+        out << prefix << view.name << "," << vq.quantity->name << "," << csv_number(q->truth) << ","
+            << csv_number(q->mean) << "," << csv_number(q->bias) << "," << csv_number(q->std) << ","
+            << csv_number(q->rel_rms_pct) << "," << csv_number(q->ci95_low_pct) << ","
+            << csv_number(q->ci95_high_pct) << "," << q->count << ","
+            << limit_columns(view, vq, q->rel_rms_pct) << "\n";
+      }
     });
-    const FieldStats& f = r.chained.field;
-    out << prefix << "chained,field,,,,," << csv_number(f.rel_rms_pct) << "," << csv_number(f.ci95_low_pct)
-        << "," << csv_number(f.ci95_high_pct) << "," << f.count << ","
-        << bound_columns(result.bound, "field", f.rel_rms_pct) << "\n";
+    // The field's rows (true, mean, bias and std blank) come after every scalar row, where
+    // readers of the CSV have always found them.
+    for_each_view(r, [&](const ResultViewInfo& view) {
+      for (const ViewQuantity* row : quantities_of(view.view)) {
+        const ViewQuantity& vq = *row;
+        const FieldStats* f = field_stats(r, vq);
+        if (!f) continue;
+        out << prefix << view.name << "," << vq.quantity->name << ",,,,," << csv_number(f->rel_rms_pct) << ","
+            << csv_number(f->ci95_low_pct) << "," << csv_number(f->ci95_high_pct) << "," << f->count << ","
+            << limit_columns(view, vq, f->rel_rms_pct) << "\n";
+      }
+    });
   }
 }
 

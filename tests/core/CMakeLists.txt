@@ -15,6 +15,8 @@ add_executable(compensim_core_tests
   test_plan_search.cpp
   test_file_io.cpp
   test_sweep_stream.cpp
+  test_quantities.cpp
+  test_cli_output.cpp
 )
 target_link_libraries(compensim_core_tests PRIVATE compensim::core compensim_cli_lib GTest::gtest_main)
 target_compile_definitions(compensim_core_tests PRIVATE COMPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

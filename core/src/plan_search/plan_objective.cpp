@@ -7,23 +7,17 @@
 #include "compensim/errors.h"
 #include "compensim/monte_carlo.h"
 #include "compensim/nominal_plan.h"
+#include "compensim/result_views.h"
 
 namespace compensim::search {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The chained statistic METHOD.md §4 defines for `quantity`.
-double chained_rms_pct(const ChainedStats& c, const std::string& quantity) {
-  if (quantity == "field") return c.field.count ? c.field.rel_rms_pct : kNaN;
-  const QuantityStats* q = quantity == "H"     ? &c.H
-                           : quantity == "Z"   ? &c.Z
-                           : quantity == "a"   ? &c.a
-                           : quantity == "P"   ? &c.P
-                           : quantity == "a_m" ? &c.a_m
-                           : quantity == "P_m" ? &c.P_m
-                                               : nullptr;
-  return q && q->count ? q->rel_rms_pct : kNaN;
+/// The chained statistic METHOD.md §4 defines for `quantity`; NaN where no trial gave one.
+double chained_rms_pct(const EstimatorResult& r, const std::string& quantity) {
+  const auto summary = error_summary(r, ResultView::Chained, quantity);
+  return summary && summary->count ? summary->rel_rms_pct : kNaN;
 }
 
 }  // namespace
@@ -67,7 +61,7 @@ std::vector<double> MonteCarloScorer::rms_pct(const std::vector<Scenario>& plans
   options.cancel = cancel_;
   run_studies(studies, options, [&](std::size_t k, StudyResult&& result) {
     if (result.cancelled || result.estimators.empty()) return;
-    out[index[k]] = chained_rms_pct(result.estimators.front().chained, quantity_);
+    out[index[k]] = chained_rms_pct(result.estimators.front(), quantity_);
   });
   return out;
 }
