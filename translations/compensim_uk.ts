@@ -172,7 +172,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+84"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+66"/>
         <source>chained (whole method)</source>
         <translation>ланцюжок (весь метод)</translation>
     </message>
@@ -192,7 +192,7 @@
         <translation>етап 3 окремо</translation>
     </message>
     <message>
-        <location line="-43"/>
+        <location line="-28"/>
         <source>The accuracy limit (Cramér–Rao bound) is the smallest RMS error that any unbiased estimator can reach with these instruments and this measurement plan. It is computed from the model itself, not by Monte Carlo, so it has no confidence interval. Efficiency = limit / RMS error: 1 means the estimator uses all the information in the readings.
 
 With gaussian errors it is a true lower bound. With uniform errors it is the bound of gaussian errors of the same σ (half-width/√3), a reference rather than a strict limit: an estimator may then come slightly below it.
@@ -205,7 +205,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 У поданні окремого етапу крива — межа всього методу, для порівняння: етап, якому дано істинні значення попередніх етапів, може опуститися нижче.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location filename="../core/src/estimators/sequential_estimator.cpp" line="+83"/>
         <source>The paper&apos;s three-stage algorithm, literally</source>
         <translation>Триетапний алгоритм статті, дослівно</translation>
     </message>
@@ -215,12 +215,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Варіант статті: Pₘ з вимірів при 0° і 180°</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Same readings, better algebra, stage by stage</source>
         <translation>Ті самі виміри, краща алгебра, етап за етапом</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>All readings of all stages at once, with the angle errors&apos; correlations taken into account; it reaches the accuracy limit. No isolated stage results.</source>
         <translation>Усі виміри всіх етапів разом, з урахуванням кореляцій кутових похибок; досягає межі точності. Без окремих результатів етапів.</translation>
     </message>
@@ -294,7 +294,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+178"/>
+        <location filename="../app/gui/main_window.cpp" line="+209"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -479,12 +479,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-125"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+112"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -666,12 +666,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+121"/>
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
     <message>
-        <location line="+135"/>
+        <location line="+138"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -687,7 +687,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-141"/>
+        <location line="-144"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
@@ -697,7 +697,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+179"/>
+        <location line="+182"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -709,7 +709,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::MonteCarloPanel</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+43"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+42"/>
         <source>Worker threads</source>
         <translation>Робочі потоки</translation>
     </message>
@@ -732,7 +732,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+176"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+179"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -755,11 +755,6 @@ limit %4 %</source>
         <location line="+1"/>
         <source>Monte Carlo RMS</source>
         <translation>СКП за Монте-Карло</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>field |(H, Z)|</source>
-        <translation>поле |(H, Z)|</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1151,12 +1146,12 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+42"/>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-8"/>
         <source>none: %1</source>
         <translation>немає: %1</translation>
     </message>

@@ -20,9 +20,11 @@ qt_add_translation(COMPENSIM_QM_FILES ${COMPENSIM_TS_FILES})
 add_custom_target(compensim_translations ALL DEPENDS ${COMPENSIM_QM_FILES})
 add_dependencies(compensim compensim_translations)
 
-# The scenario field table's labels are marked in core (QT_TRANSLATE_NOOP) and translated here.
+# The scenario field table's labels and the estimator registry's tooltips are marked in core
+# (QT_TRANSLATE_NOOP) and translated here.
 set(COMPENSIM_TR_SOURCES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/app/gui
-                         ${PROJECT_SOURCE_DIR}/core/src/scenario_fields.cpp)
+                         ${PROJECT_SOURCE_DIR}/core/src/scenario_fields.cpp
+                         ${PROJECT_SOURCE_DIR}/core/src/estimators/sequential_estimator.cpp)
 add_custom_target(compensim_lupdate
   COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -locations relative ${COMPENSIM_TR_SOURCES}
           -ts ${PROJECT_SOURCE_DIR}/translations/compensim_uk.ts ${PROJECT_SOURCE_DIR}/translations/compensim_ru.ts

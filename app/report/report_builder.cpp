@@ -107,6 +107,25 @@ std::string bound_range(const SweepResult& sweep) {
          number(lo) + " % to " + number(hi) + " %";
 }
 
+/// The paper's headline quantities (H, Z, a, P), which the line figures draw.
+std::vector<std::string> headline_quantities() {
+  std::vector<std::string> out;
+  for (const std::string& q : view_quantities(ResultView::Chained))
+    if (find_quantity(q)->headline) out.push_back(q);
+  return out;
+}
+
+/// "H, Z, a and P".
+std::string label_list(const std::vector<std::string>& quantities) {
+  std::string out;
+  for (std::size_t i = 0; i < quantities.size(); ++i)
+    out += (i == 0                       ? ""
+            : i + 1 == quantities.size() ? " and "
+                                         : ", ") +
+           html_escape(widgets::quantityLabel(quantities[i]).toStdString());
+  return out;
+}
+
 std::string estimator_key(const std::vector<EstimatorKind>& kinds) {
   std::string out;
   for (EstimatorKind k : kinds)
@@ -331,7 +350,8 @@ class ReportWriter {
     const auto& xs = sweep.spec.first.values;
     plot.setLogX(*std::min_element(xs.begin(), xs.end()) > 0 &&
                  *std::max_element(xs.begin(), xs.end()) >= 50 * *std::min_element(xs.begin(), xs.end()));
-    plot.setSweep(sweep, ResultView::Chained, {"H", "Z", "a", "P"}, sweep.points.size());
+    const std::vector<std::string> quantities = headline_quantities();
+    plot.setSweep(sweep, ResultView::Chained, quantities, sweep.points.size());
     plot.resize(o_.figure_width_px, o_.figure_height_px);
     plot.replot();
     const std::string file = "fig-" + id + ".png";
@@ -341,12 +361,12 @@ class ReportWriter {
     std::string degenerate;
     for (const auto& p : sweep.points)
       if (!p.degenerate.empty()) degenerate += (degenerate.empty() ? "" : ", ") + number(p.value);
-    std::string caption =
-        "Relative RMS error (log scale) of H, Z, a and P, whole method (chained), against " +
-        html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
-        std::to_string(sweep.base.trials) + " trials per point, seed " + std::to_string(sweep.base.seed) +
-        "; estimators " + estimator_key(o_.estimators) + ". Bars: 95 % confidence intervals. " +
-        bound_caption(sweep) + ".";
+    std::string caption = "Relative RMS error (log scale) of " + label_list(quantities) +
+                          ", whole method (chained), against " +
+                          html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
+                          std::to_string(sweep.base.trials) + " trials per point, seed " +
+                          std::to_string(sweep.base.seed) + "; estimators " + estimator_key(o_.estimators) +
+                          ". Bars: 95 % confidence intervals. " + bound_caption(sweep) + ".";
     if (sweep.spec.second)
       caption += " Slice at " + html_escape(fieldLabel(sweep.spec.second->path).name.toStdString()) + " = " +
                  number(sweep.spec.second->values[0]) + ".";
@@ -360,7 +380,7 @@ class ReportWriter {
     std::vector<Figure> figures;
     const widgets::SurfaceTitles titles{fieldLabel(sweep.spec.first.path).withUnit().toStdString(),
                                         fieldLabel(sweep.spec.second->path).withUnit().toStdString(),
-                                        "|(H, Z)| error, %"};
+                                        widgets::quantityLabel("field").toStdString() + " error, %"};
     for (EstimatorKind kind : o_.estimators) {
       widgets::SurfaceScene scene;
       if (scene.setSweep(sweep, kind, ResultView::Chained, "field", titles) == 0) continue;
@@ -476,38 +496,44 @@ std::string limit_table(const StudyResult& r) {
          "information in the readings.</p>\n";
 }
 
+/// A sweep's table: its columns are the chained view's quantities, in the order of the CLI's
+/// sweep table and of the result schema.
 std::string sweep_table(const SweepResult& sweep) {
+  const std::vector<const ViewQuantity*>& quantities = quantities_of(ResultView::Chained);
+  const std::string span = std::to_string(quantities.size());
   const auto label = fieldLabel(sweep.spec.first.path);
   std::string html = "<table><tr><th>" + html_escape(label.withUnit().toStdString()) + "</th>";
   if (sweep.spec.second)
     html += "<th>" + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString()) + "</th>";
-  html +=
-      "<th>estimator</th><th>H, %</th><th>Z, %</th><th>|(H, Z)|, %</th><th>a, %</th><th>P, "
-      "%</th><th>a<sub>m</sub>, %</th><th>P<sub>m</sub>, %</th></tr>\n";
+  html += "<th>estimator</th>";
+  for (const ViewQuantity* q : quantities)
+    html += "<th>" + html_escape(widgets::quantityLabel(q->quantity->name).toStdString()) + ", %</th>";
+  html += "</tr>\n";
   for (const auto& p : sweep.points) {
     std::string lead = "<td>" + number(p.value, 6) + "</td>";
     if (p.value2) lead += "<td>" + number(*p.value2, 6) + "</td>";
     if (!p.degenerate.empty())
-      html += "<tr>" + lead + "<td colspan=\"8\">degenerate: " + html_escape(p.degenerate) + "</td></tr>\n";
+      html += "<tr>" + lead + "<td colspan=\"" + std::to_string(quantities.size() + 1) +
+              "\">degenerate: " + html_escape(p.degenerate) + "</td></tr>\n";
     for (const auto& e : p.result.estimators) {
       if (!p.degenerate.empty()) break;
       html += "<tr>" + lead + "<td>" + to_string(e.kind) + "</td>";
       if (!e.degenerate.empty()) {
-        html += "<td colspan=\"7\">degenerate: " + html_escape(e.degenerate) + "</td></tr>\n";
+        html += "<td colspan=\"" + span + "\">degenerate: " + html_escape(e.degenerate) + "</td></tr>\n";
         continue;
       }
-      for (const char* q : {"H", "Z", "field", "a", "P", "a_m", "P_m"})
-        html += "<td>" + number(error_summary(e, ResultView::Chained, q)->rel_rms_pct) + "</td>";
+      for (const ViewQuantity* q : quantities)
+        html += "<td>" + number(error_summary(e, *q)->rel_rms_pct) + "</td>";
       html += "</tr>\n";
     }
     html += "<tr>" + lead + "<td><em>limit</em></td>";
     if (!p.result.bound.valid()) {
-      html +=
-          "<td colspan=\"7\">unidentifiable: " + html_escape(p.result.bound.unidentifiable) + "</td></tr>\n";
+      html += "<td colspan=\"" + span + "\">unidentifiable: " + html_escape(p.result.bound.unidentifiable) +
+              "</td></tr>\n";
       continue;
     }
-    for (const char* q : {"H", "Z", "field", "a", "P", "a_m", "P_m"})
-      html += "<td><em>" + number(p.result.bound.rel_pct(q)) + "</em></td>";
+    for (const ViewQuantity* q : quantities)
+      html += "<td><em>" + number(p.result.bound.rel_pct(q->quantity->name)) + "</em></td>";
     html += "</tr>\n";
   }
   return html + "</table>\n";

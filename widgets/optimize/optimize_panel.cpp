@@ -19,8 +19,10 @@
 #include <QVBoxLayout>
 
 #include "compensim/estimator.h"
+#include "compensim/result_views.h"
 #include "count_text.h"
 #include "optimize_controller.h"
+#include "param_labels.h"
 #include "scenario_model.h"
 
 namespace compensim::widgets {
@@ -51,8 +53,6 @@ class UsePlanCommand : public QUndoCommand {
   Scenario before_, after_;
   bool was_modified_;
 };
-
-const char* const kQuantities[] = {"field", "H", "Z", "a", "P", "a_m", "P_m"};
 
 QTableWidgetItem* number_item(double value, int precision) {
   auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision)
@@ -87,7 +87,10 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
   setObjectName(QStringLiteral("optimize_panel"));
   budget_kind_->addItems({QString(), QString()});
   objective_->addItems({QString(), QString()});
-  for (const char* q : kQuantities) quantity_->addItem(QString::fromLatin1(q), QString::fromLatin1(q));
+  // The quantities the accuracy limit has (docs/results.md), the field by default.
+  for (const std::string& q : view_quantities(ResultView::Chained))
+    if (has_bound(*find_quantity(q))) quantity_->addItem(quantityLabel(q), QString::fromStdString(q));
+  quantity_->setCurrentIndex(quantity_->findData(QStringLiteral("field")));
   for (const EstimatorInfo& info : estimator_registry())
     estimator_->addItem(QString::fromLatin1(info.name), static_cast<int>(info.kind));
   estimator_->setCurrentIndex(estimator_->findData(static_cast<int>(EstimatorKind::Joint)));
@@ -178,7 +181,6 @@ void OptimizePanel::retranslate() {
   budget_kind_->setItemText(1, tr("duration at most, s (ship)"));
   objective_->setItemText(0, tr("accuracy limit (fast)"));
   objective_->setItemText(1, tr("Monte Carlo RMS"));
-  quantity_->setItemText(0, tr("field |(H, Z)|"));
   budget_label_->setText(tr("Budget:"));
   objective_label_->setText(tr("Objective:"));
   quantity_label_->setText(tr("Quantity:"));

@@ -31,11 +31,8 @@ FieldLabel fieldLabel(const std::string& path) {
 }
 
 QString quantityLabel(const std::string& q) {
-  if (q == "a_m") return QStringLiteral("aₘ");
-  if (q == "P_m") return QStringLiteral("Pₘ");
-  if (q == "H1") return QStringLiteral("H₁");
-  if (q == "Z1") return QStringLiteral("Z₁");
-  if (q == "field") return QStringLiteral("|(H, Z)|");
+  // The table of quantities holds each display name (docs/results.md).
+  if (const QuantityInfo* info = find_quantity(q)) return QString::fromUtf8(info->label);
   return QString::fromStdString(q);
 }
 
@@ -59,23 +56,8 @@ QString boundExplanation() {
 }
 
 QString estimatorSummary(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::Paper:
-      return QCoreApplication::translate("compensim::FieldLabels",
-                                         "The paper's three-stage algorithm, literally");
-    case EstimatorKind::PaperPm:
-      return QCoreApplication::translate("compensim::FieldLabels",
-                                         "The paper's variant: Pₘ from the 0° and 180° outputs");
-    case EstimatorKind::Refined:
-      return QCoreApplication::translate("compensim::FieldLabels",
-                                         "Same readings, better algebra, stage by stage");
-    case EstimatorKind::Joint:
-      return QCoreApplication::translate("compensim::FieldLabels",
-                                         "All readings of all stages at once, with the angle errors' "
-                                         "correlations taken into account; it reaches "
-                                         "the accuracy limit. No isolated stage results.");
-  }
-  return {};
+  // The registry holds each estimator's tooltip (docs/estimators.md).
+  return QCoreApplication::translate("compensim::FieldLabels", estimator_info(kind).tooltip);
 }
 
 QString viewLabel(ResultView view) {

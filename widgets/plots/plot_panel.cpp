@@ -84,8 +84,8 @@ void PlotPanel::rebuildQuantityBoxes() {
   for (const std::string& q : view_quantities(view)) {
     auto* box = new QCheckBox(quantityLabel(q));
     box->setObjectName(QStringLiteral("plot-quantity-") + QString::fromStdString(q));
-    // By default the paper's headline quantities: field components, Poisson parameter, hard iron.
-    box->setChecked(view != ResultView::Chained || q == "H" || q == "Z" || q == "a" || q == "P");
+    // By default the paper's headline quantities (field components, Poisson parameter, hard iron).
+    box->setChecked(view != ResultView::Chained || find_quantity(q)->headline);
     connect(box, &QCheckBox::toggled, this, &PlotPanel::redraw);
     quantity_row_->addWidget(box);
     quantity_boxes_.emplace_back(q, box);

@@ -1,46 +1,55 @@
 #include "plot_style.h"
 
+#include <iterator>
+
 #include <qwt_symbol.h>
 
+#include "compensim/quantities.h"
+
 namespace compensim::widgets {
+namespace {
+
+// Colour-blind-safe palette (Okabe & Ito), indexed by a quantity's style key
+// (QuantityInfo::colour, compensim/quantities.h); the last entry is the field's.
+const QColor kPalette[] = {QColor(0, 114, 178), QColor(230, 159, 0),   QColor(0, 158, 115),
+                           QColor(213, 94, 0),  QColor(204, 121, 167), QColor(86, 180, 233),
+                           QColor(40, 40, 40)};
+const QColor kUnknownQuantityColour(40, 40, 40);
+
+/// An estimator's line and marker, and the same in words for figure captions.
+struct EstimatorStyle {
+  Qt::PenStyle pen;
+  QwtSymbol::Style symbol;
+  const char* description;
+};
+// Indexed by an estimator's style key (EstimatorInfo::style, compensim/estimator.h).
+const EstimatorStyle kEstimatorStyles[] = {
+    {Qt::SolidLine, QwtSymbol::Ellipse, "solid line, circles"},
+    {Qt::DashLine, QwtSymbol::Rect, "dashed line, squares"},
+    {Qt::DotLine, QwtSymbol::Triangle, "dotted line, triangles"},
+    {Qt::DashDotLine, QwtSymbol::Diamond, "dash-dot line, diamonds"},
+};
+
+const EstimatorStyle& styleOf(EstimatorKind kind) {
+  const auto key = static_cast<std::size_t>(estimator_info(kind).style);
+  return kEstimatorStyles[key % std::size(kEstimatorStyles)];
+}
+
+}  // namespace
 
 QColor quantityColor(const std::string& q) {
-  // Colour-blind-safe palette (Okabe & Ito); a quantity keeps its colour in every view.
-  if (q == "H" || q == "H1") return QColor(0, 114, 178);
-  if (q == "Z" || q == "Z1") return QColor(230, 159, 0);
-  if (q == "a") return QColor(0, 158, 115);
-  if (q == "P") return QColor(213, 94, 0);
-  if (q == "a_m") return QColor(204, 121, 167);
-  if (q == "P_m") return QColor(86, 180, 233);
-  return QColor(40, 40, 40);  // field
+  const QuantityInfo* info = find_quantity(q);
+  if (!info || info->colour < 0 || static_cast<std::size_t>(info->colour) >= std::size(kPalette))
+    return kUnknownQuantityColour;
+  return kPalette[info->colour];
 }
 
 Qt::PenStyle estimatorPenStyle(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::Paper:
-      return Qt::SolidLine;
-    case EstimatorKind::PaperPm:
-      return Qt::DashLine;
-    case EstimatorKind::Refined:
-      return Qt::DotLine;
-    case EstimatorKind::Joint:
-      return Qt::DashDotLine;
-  }
-  return Qt::SolidLine;
+  return styleOf(kind).pen;
 }
 
 int estimatorSymbolStyle(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::Paper:
-      return QwtSymbol::Ellipse;
-    case EstimatorKind::PaperPm:
-      return QwtSymbol::Rect;
-    case EstimatorKind::Refined:
-      return QwtSymbol::Triangle;
-    case EstimatorKind::Joint:
-      return QwtSymbol::Diamond;
-  }
-  return QwtSymbol::Ellipse;
+  return styleOf(kind).symbol;
 }
 
 QPen boundPen(const std::string& quantity) {
@@ -50,17 +59,11 @@ QPen boundPen(const std::string& quantity) {
 }
 
 const char* estimatorStyleDescription(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::Paper:
-      return "solid line, circles";
-    case EstimatorKind::PaperPm:
-      return "dashed line, squares";
-    case EstimatorKind::Refined:
-      return "dotted line, triangles";
-    case EstimatorKind::Joint:
-      return "dash-dot line, diamonds";
-  }
-  return "";
+  return styleOf(kind).description;
+}
+
+std::size_t estimatorStyleCount() {
+  return std::size(kEstimatorStyles);
 }
 
 }  // namespace compensim::widgets

@@ -1,7 +1,10 @@
 // One visual language for screen and file: a colour per quantity, a line style and marker
-// per estimator, so that estimators are told apart by style in colour and in grey.
+// per estimator, so that estimators are told apart by style in colour and in grey. Each is
+// chosen by the style key of the quantity's row (compensim/quantities.h) and of the
+// estimator's registration (compensim/estimator.h).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <QColor>
@@ -17,7 +20,10 @@ Qt::PenStyle estimatorPenStyle(EstimatorKind kind);
 int estimatorSymbolStyle(EstimatorKind kind);
 /// The accuracy limit's curve: a broad pale band in the quantity's colour, under the estimators.
 QPen boundPen(const std::string& quantity);
-/// The estimator's style in words, for figure captions ("solid line, circles").
+/// The estimator's style in words, for figure captions ("solid line, circles"): the words of
+/// the same style row as its pen and marker.
 const char* estimatorStyleDescription(EstimatorKind kind);
+/// How many estimators the styles tell apart before a style repeats.
+std::size_t estimatorStyleCount();
 
 }  // namespace compensim::widgets

@@ -52,7 +52,8 @@ std::vector<Series> sweep_series(const SweepResult& sweep, ResultView view,
 }
 
 bool has_bound(const std::string& quantity) {
-  return is_bounded_quantity(quantity);
+  const QuantityInfo* q = find_quantity(quantity);
+  return q && compensim::has_bound(*q);
 }
 
 std::vector<BoundSeries> bound_series(const SweepResult& sweep, const std::vector<std::string>& quantities,

@@ -200,7 +200,6 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
     ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
     return;
   }
-  const ParameterVector truth = parameters_of(result.scenario.truth);
   for (const std::string& q : view_quantities(ResultView::Chained)) {
     const int row = ui_->table->rowCount();
     ui_->table->insertRow(row);
@@ -209,8 +208,8 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
     ui_->table->setItem(row, 1, text_cell(viewLabel(ResultView::Chained)));
     ui_->table->setItem(
         row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
-    for (int p = 0; p < kParameterCount; ++p)
-      if (q == parameter_name(p)) ui_->table->setItem(row, 3, number_cell(truth(p), 8));
+    if (const QuantityInfo* info = find_quantity(q); info->truth)
+      ui_->table->setItem(row, 3, number_cell(info->truth(result.scenario.truth), 8));
     ui_->table->setItem(row, kLimitColumn, number_cell(result.bound.rel_pct(q), 4));
     ui_->table->item(row, kLimitColumn)->setToolTip(boundExplanation());
   }

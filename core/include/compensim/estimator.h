@@ -24,6 +24,11 @@ struct EstimatorInfo {
   bool has_isolated_stages;  ///< whether per-stage isolated results exist
   bool iterative;            ///< whether trials can fail to converge (counted apart)
   const char* summary;       ///< one English sentence on what it does
+  /// Style key: its line and marker in the plots (widgets/plots/plot_style.cpp), which tell the
+  /// estimators apart in colour and in grey.
+  int style;
+  /// Its tooltip in the GUI: English, translated in the context "compensim::FieldLabels".
+  const char* tooltip;
 };
 const std::vector<EstimatorInfo>& estimator_registry();
 const EstimatorInfo& estimator_info(EstimatorKind kind);

@@ -69,18 +69,32 @@ class SequentialEstimator final : public Estimator {
 
 }  // namespace
 
+// The tooltips are English source texts that the GUI translates; Qt's marker lets lupdate find
+// them here, although the core does not use Qt.
+#ifdef QT_TRANSLATE_NOOP
+#undef QT_TRANSLATE_NOOP
+#endif
+#define QT_TRANSLATE_NOOP(context, text) text
+
 const std::vector<EstimatorInfo>& estimator_registry() {
   // METHOD.md §3 (paper, paper-pm, refined) and §7 (joint).
   static const std::vector<EstimatorInfo> registry = {
-      {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally"},
+      {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally", 0,
+       QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's three-stage algorithm, literally")},
       {EstimatorKind::PaperPm, "paper-pm", true, false,
-       "the paper's variant: P_m from the 0 deg and 180 deg outputs, then as paper"},
+       "the paper's variant: P_m from the 0 deg and 180 deg outputs, then as paper", 1,
+       QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's variant: Pₘ from the 0° and 180° outputs")},
       {EstimatorKind::Refined, "refined", true, false,
        "the same readings with better algebra: raw outputs with an intercept, a slope for a_m, two unknowns "
-       "in stage 3"},
+       "in stage 3",
+       2, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Same readings, better algebra, stage by stage")},
       {EstimatorKind::Joint, "joint", false, true,
        "all readings of all stages at once: iteratively reweighted GLS with the angle errors marginalised, "
-       "started from refined"},
+       "started from refined",
+       3,
+       QT_TRANSLATE_NOOP("compensim::FieldLabels",
+                         "All readings of all stages at once, with the angle errors' correlations taken into "
+                         "account; it reaches the accuracy limit. No isolated stage results.")},
   };
   return registry;
 }

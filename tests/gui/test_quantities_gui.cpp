@@ -1,0 +1,87 @@
+// The GUI's quantities, estimators and run settings from the core's tables (docs/results.md,
+// docs/estimators.md, docs/scenario.md): colours, line styles and their words, tooltips in the
+// chosen language, and the best-plan search's quantities.
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+
+#include <qwt_symbol.h>
+
+#include "compensim/estimator.h"
+#include "compensim/result_views.h"
+#include "gui_test_helpers.h"
+#include "main_window.h"
+#include "optimize_panel.h"
+#include "param_labels.h"
+#include "plot_style.h"
+#include "run_panels.h"
+#include "translations.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+
+TEST(PlotStyle, AQuantityKeepsItsColourAndStageOnesProductsTakeHAndZs) {
+  std::set<QRgb> chained;
+  for (const std::string& q : view_quantities(ResultView::Chained))
+    chained.insert(widgets::quantityColor(q).rgb());
+  EXPECT_EQ(chained.size(), view_quantities(ResultView::Chained).size());  // told apart
+  EXPECT_EQ(widgets::quantityColor("H1"), widgets::quantityColor("H"));
+  EXPECT_EQ(widgets::quantityColor("Z1"), widgets::quantityColor("Z"));
+  EXPECT_EQ(widgets::boundPen("a").color().rgb(), widgets::quantityColor("a").rgb());
+}
+
+TEST(PlotStyle, EstimatorsAreToldApartAndTheCaptionsWordsAreTheirOwnStyle) {
+  // Each line and marker in words, written out here independently of plot_style.cpp.
+  const std::map<Qt::PenStyle, std::string> line = {{Qt::SolidLine, "solid line"},
+                                                    {Qt::DashLine, "dashed line"},
+                                                    {Qt::DotLine, "dotted line"},
+                                                    {Qt::DashDotLine, "dash-dot line"}};
+  const std::map<int, std::string> marker = {{QwtSymbol::Ellipse, "circles"},
+                                             {QwtSymbol::Rect, "squares"},
+                                             {QwtSymbol::Triangle, "triangles"},
+                                             {QwtSymbol::Diamond, "diamonds"}};
+  std::set<std::pair<int, int>> styles;
+  for (const EstimatorInfo& info : estimator_registry()) {
+    SCOPED_TRACE(info.name);
+    const Qt::PenStyle pen = widgets::estimatorPenStyle(info.kind);
+    const int symbol = widgets::estimatorSymbolStyle(info.kind);
+    styles.insert({pen, symbol});
+    ASSERT_TRUE(line.count(pen) && marker.count(symbol));
+    EXPECT_EQ(widgets::estimatorStyleDescription(info.kind), line.at(pen) + ", " + marker.at(symbol));
+  }
+  EXPECT_EQ(styles.size(), estimator_registry().size());
+  EXPECT_GE(widgets::estimatorStyleCount(), estimator_registry().size());
+  EXPECT_STREQ(widgets::estimatorStyleDescription(EstimatorKind::Paper), "solid line, circles");
+}
+
+TEST(Gui, EstimatorTooltipsComeFromTheRegistryInTheChosenLanguage) {
+  MainWindow w;
+  auto* panel = w.monteCarloPanel();
+  for (const EstimatorInfo& info : estimator_registry())
+    EXPECT_EQ(panel->estimatorBox(info.kind)->toolTip(), QString::fromUtf8(info.tooltip)) << info.name;
+  w.setLanguage(QStringLiteral("uk"));
+  QCoreApplication::processEvents();
+  for (const EstimatorInfo& info : estimator_registry()) {
+    const QString shown = panel->estimatorBox(info.kind)->toolTip();
+    EXPECT_FALSE(shown.isEmpty()) << info.name;
+    EXPECT_NE(shown, QString::fromUtf8(info.tooltip)) << info.name;  // translated, not the source text
+  }
+  w.setLanguage(QStringLiteral("en"));
+  QCoreApplication::processEvents();
+}
+
+TEST(Gui, TheBestPlanSearchOffersTheQuantitiesTheLimitHasTheFieldFirstChosen) {
+  MainWindow w;
+  QComboBox* box = w.findChild<widgets::OptimizePanel*>()->quantityBox();
+  std::vector<std::string> offered;
+  for (int i = 0; i < box->count(); ++i) offered.push_back(box->itemData(i).toString().toStdString());
+  EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));  // METHOD.md §7
+  EXPECT_EQ(box->currentData().toString(), QStringLiteral("field"));
+  EXPECT_EQ(box->itemText(box->findData(QStringLiteral("a_m"))), QStringLiteral("aₘ"));
+}
