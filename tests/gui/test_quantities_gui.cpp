@@ -1,6 +1,6 @@
 // The GUI's quantities, estimators and run settings from the core's tables (docs/results.md,
 // docs/estimators.md, docs/scenario.md): colours, line styles and their words, tooltips in the
-// chosen language, and the best-plan search's quantities.
+// chosen language, the best-plan search's quantities and the Monte Carlo panel's rows.
 #include <map>
 #include <set>
 #include <string>
@@ -10,11 +10,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QFormLayout>
+#include <QLabel>
 
 #include <qwt_symbol.h>
 
 #include "compensim/estimator.h"
 #include "compensim/result_views.h"
+#include "compensim/scenario_fields.h"
+#include "field_editors.h"
 #include "gui_test_helpers.h"
 #include "main_window.h"
 #include "optimize_panel.h"
@@ -84,4 +88,24 @@ TEST(Gui, TheBestPlanSearchOffersTheQuantitiesTheLimitHasTheFieldFirstChosen) {
   EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));  // METHOD.md §7
   EXPECT_EQ(box->currentData().toString(), QStringLiteral("field"));
   EXPECT_EQ(box->itemText(box->findData(QStringLiteral("a_m"))), QStringLiteral("aₘ"));
+}
+
+TEST(Gui, TheMonteCarloPanelShowsTheRunFieldsOfTheTable) {
+  MainWindow w;
+  auto* form = qobject_cast<QFormLayout*>(w.monteCarloPanel()->layout());
+  ASSERT_TRUE(form);
+  std::vector<std::string> fields;
+  for (int row = 0; row < form->rowCount(); ++row)
+    if (auto* number =
+            qobject_cast<widgets::NumberEditor*>(form->itemAt(row, QFormLayout::FieldRole)->widget())) {
+      fields.push_back(number->path());
+      const auto* label = qobject_cast<QLabel*>(form->itemAt(row, QFormLayout::LabelRole)->widget());
+      ASSERT_TRUE(label);
+      EXPECT_EQ(label->text(), QString::fromUtf8(find_field(number->path())->label.text));
+    }
+  std::vector<std::string> run;
+  for (const ScenarioField& f : scenario_fields())
+    if (f.group == FieldGroup::Run) run.emplace_back(f.path);
+  EXPECT_EQ(fields, run);
+  EXPECT_EQ(fields, (std::vector<std::string>{"trials", "seed"}));
 }

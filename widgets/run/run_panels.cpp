@@ -25,8 +25,7 @@ MonteCarloPanel::MonteCarloPanel(ScenarioModel* model, QWidget* parent)
       threads_(new QSpinBox),
       threads_label_(new QLabel),
       estimators_label_(new QLabel) {
-  addNumber("trials");
-  addNumber("seed");
+  addFields({FieldGroup::Run});  // trials and seed, from the table of scenario fields
   auto* form = static_cast<QFormLayout*>(layout());
   threads_->setRange(0, 256);
   threads_->setObjectName(QStringLiteral("threads"));

@@ -27,11 +27,8 @@ class ScenarioPanel : public QGroupBox {
   /// `title` is untranslated (translated at display, and again on a language change).
   ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent = nullptr);
 
-  void addNumber(const std::string& path);
   /// One editor per field of the table in these groups, in table order: a choice or a number.
   void addFields(std::initializer_list<FieldGroup> groups);
-  void addChoice(const std::string& path, const char* label,
-                 std::vector<std::pair<std::string, const char*>> options);
   /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object).
   void setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible);
 
@@ -39,6 +36,10 @@ class ScenarioPanel : public QGroupBox {
   void changeEvent(QEvent* event) override;
 
  private:
+  void addNumber(const std::string& path);
+  void addChoice(const std::string& path, const char* label,
+                 std::vector<std::pair<std::string, const char*>> options);
+
   struct Row {
     std::string path;
     const char* label;  ///< untranslated; null: the field's own label
