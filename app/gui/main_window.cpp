@@ -75,7 +75,24 @@ MainWindow::MainWindow(QWidget* parent)
       results_(new widgets::ResultsPanel(result_model_)),
       run_bar_(new widgets::RunBar),
       tabs_(new QTabWidget) {
-  // Left: the scenario, one panel per feature, scrolling as one column.
+  auto* splitter = new QSplitter;
+  splitter->addWidget(buildScenarioColumn());
+  splitter->addWidget(buildResultsSide());
+  splitter->setStretchFactor(1, 1);
+  setCentralWidget(splitter);
+  statusBar();  // made now, not with the first message, which would shrink the window's content
+  setAcceptDrops(true);
+  buildMenus();
+  addOptimizeDock();
+  connectPanels();
+  connectController();
+  restoreWindowGeometry();
+  loadPreset(QStringLiteral("small-object-paper"));
+  retranslate();
+}
+
+QWidget* MainWindow::buildScenarioColumn() {
+  // The scenario, one panel per feature, scrolling as one column.
   auto* form = new QWidget;
   auto* column = new QVBoxLayout(form);
   column->addWidget(widgets::makeObjectPanel(model_));
@@ -86,7 +103,11 @@ MainWindow::MainWindow(QWidget* parent)
   column->addWidget(sweep_panel_);
   column->addStretch(1);
   scenario_column_ = new widgets::ColumnScrollArea(form);
-  // Right: the results, over the run bar.
+  return scenario_column_;
+}
+
+QWidget* MainWindow::buildResultsSide() {
+  // The results, over the run bar.
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
   tabs_->addTab(results_, QString());
@@ -97,14 +118,10 @@ MainWindow::MainWindow(QWidget* parent)
   right_column->setContentsMargins(0, 0, 0, 0);
   right_column->addWidget(tabs_, 1);
   right_column->addWidget(run_bar_);
-  auto* splitter = new QSplitter;
-  splitter->addWidget(scenario_column_);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(1, 1);
-  setCentralWidget(splitter);
-  statusBar();  // made now, not with the first message, which would shrink the window's content
-  setAcceptDrops(true);
-  buildMenus();
+  return right;
+}
+
+void MainWindow::addOptimizeDock() {
   // The best-plan search (METHOD.md §9), a dock of its own, with Edit → Undo/Redo for its plans.
   // It sits on the right, closed at first, so that the plot keeps the window's height; Tools →
   // Best plan opens and closes it.
@@ -118,7 +135,9 @@ MainWindow::MainWindow(QWidget* parent)
   // Its text is the dock's (translated) title, which Qt keeps it in step with.
   show_optimize->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
   tools_menu_->addAction(show_optimize);
+}
 
+void MainWindow::connectPanels() {
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
@@ -136,6 +155,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
   connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
   connect(run_bar_, &widgets::RunBar::cancelRequested, controller_, &widgets::RunController::cancel);
+}
+
+void MainWindow::connectController() {
   connect(controller_, &widgets::RunController::started, this, [this] {
     result_model_->computationStarted();
     run_bar_->setBusy(true);
@@ -166,19 +188,18 @@ MainWindow::MainWindow(QWidget* parent)
     run_bar_->setBusy(false);
     updateAllowed();
   });
+}
 
+void MainWindow::restoreWindowGeometry() {
   QSettings settings;
-  if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
-    // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
-    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
-      const QRect available = screen->availableGeometry();
-      const QSize size(available.width() * 4 / 5, available.height() * 17 / 20);
-      resize(size.expandedTo(minimumSizeHint()).boundedTo(available.size()));
-      move(available.center() - rect().center());
-    }
+  if (restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) return;
+  // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
+  if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+    const QRect available = screen->availableGeometry();
+    const QSize size(available.width() * 4 / 5, available.height() * 17 / 20);
+    resize(size.expandedTo(minimumSizeHint()).boundedTo(available.size()));
+    move(available.center() - rect().center());
   }
-  loadPreset(QStringLiteral("small-object-paper"));
-  retranslate();
 }
 
 MainWindow::~MainWindow() = default;

@@ -63,6 +63,13 @@ class MainWindow : public QMainWindow {
   void changeEvent(QEvent* event) override;
 
  private:
+  // The steps of the constructor: the panels laid out, the menus, the wiring.
+  QWidget* buildScenarioColumn();
+  QWidget* buildResultsSide();
+  void addOptimizeDock();
+  void connectPanels();
+  void connectController();
+  void restoreWindowGeometry();
   void buildMenus();
   void retranslate();
   void updateAllowed();

@@ -136,55 +136,65 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view,
   // the whole method: an isolated stage is fed the truth of the stages before it, so the limit
   // bounds nothing there and is not drawn (docs/accuracy-limit.md).
   if (bound_visible_ && view == ResultView::Chained)
-    for (const BoundSeries& b : bound_series(sweep, quantities, points_ready, value2_index)) {
-      QVector<QPointF> points;
-      for (const auto& [x, pct] : b.points)
-        if (!log_scale_ || pct > 0) points.append({x, pct});
-      auto* curve = new QwtPlotCurve(tr("%1 — limit (Cramér–Rao bound)").arg(quantityLabel(b.quantity)));
-      curve->setPen(boundPen(b.quantity));
-      curve->setRenderHint(QwtPlotItem::RenderAntialiased);
-      curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
-      curve->setSamples(points);
-      curve->setZ(curve->z() - 1);
-      curve->attach(this);
-      bound_curves_.emplace_back(b.quantity, curve);
-    }
+    for (const BoundSeries& b : bound_series(sweep, quantities, points_ready, value2_index)) addBoundCurve(b);
   const std::vector<Series> all = sweep_series(sweep, view, quantities, points_ready, value2_index);
-  std::set<double> degenerate;
-  for (const Series& s : all) {
-    QVector<QPointF> points;
-    QVector<QwtIntervalSample> intervals;
-    for (const SeriesPoint& p : s.points) {
-      if (log_scale_ && !(p.rel_rms_pct > 0)) continue;  // no place for 0 on a log axis
-      points.append({p.x, p.rel_rms_pct});
-      intervals.append(QwtIntervalSample(p.x, p.ci95_low_pct, p.ci95_high_pct));
-    }
-    // A point degenerate for every estimator is marked once for all.
-    for (double x : s.degenerate_x) degenerate.insert(x);
-    const QColor colour = quantityColor(s.quantity);
-    auto* curve =
-        new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
-    curve->setPen(QPen(colour, 1.6, estimatorPenStyle(s.estimator)));
-    curve->setSymbol(new QwtSymbol(static_cast<QwtSymbol::Style>(estimatorSymbolStyle(s.estimator)),
-                                   QBrush(colour), QPen(colour), QSize(7, 7)));
-    curve->setRenderHint(QwtPlotItem::RenderAntialiased);
-    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
-    curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol);
-    curve->setSamples(points);
-    curve->attach(this);
-    auto* interval = new QwtPlotIntervalCurve;
-    interval->setStyle(QwtPlotIntervalCurve::NoCurve);
-    auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
-    bar->setWidth(7);
-    bar->setPen(QPen(colour, 1.0));
-    interval->setSymbol(bar);
-    interval->setItemAttribute(QwtPlotItem::Legend, false);
-    interval->setSamples(intervals);
-    interval->attach(this);
-    curves_.push_back({s.estimator, s.quantity, curve, interval});
+  for (const Series& s : all) addSeriesCurve(s);
+  addPointMarkers(all);
+  showSweptRange(sweep, points_ready);
+  setTitles(sweep, view, value2_index);
+  showEmptyState(false);
+  updateAxes();
+}
+
+void ErrorPlot::addBoundCurve(const BoundSeries& b) {
+  QVector<QPointF> points;
+  for (const auto& [x, pct] : b.points)
+    if (!log_scale_ || pct > 0) points.append({x, pct});
+  auto* curve = new QwtPlotCurve(tr("%1 — limit (Cramér–Rao bound)").arg(quantityLabel(b.quantity)));
+  curve->setPen(boundPen(b.quantity));
+  curve->setRenderHint(QwtPlotItem::RenderAntialiased);
+  curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
+  curve->setSamples(points);
+  curve->setZ(curve->z() - 1);
+  curve->attach(this);
+  bound_curves_.emplace_back(b.quantity, curve);
+}
+
+void ErrorPlot::addSeriesCurve(const Series& s) {
+  QVector<QPointF> points;
+  QVector<QwtIntervalSample> intervals;
+  for (const SeriesPoint& p : s.points) {
+    if (log_scale_ && !(p.rel_rms_pct > 0)) continue;  // no place for 0 on a log axis
+    points.append({p.x, p.rel_rms_pct});
+    intervals.append(QwtIntervalSample(p.x, p.ci95_low_pct, p.ci95_high_pct));
   }
-  // Only points with no estimate from any estimator get a marker; one estimator's gap shows
-  // as a missing point on its own curve.
+  const QColor colour = quantityColor(s.quantity);
+  auto* curve = new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
+  curve->setPen(QPen(colour, 1.6, estimatorPenStyle(s.estimator)));
+  curve->setSymbol(new QwtSymbol(static_cast<QwtSymbol::Style>(estimatorSymbolStyle(s.estimator)),
+                                 QBrush(colour), QPen(colour), QSize(7, 7)));
+  curve->setRenderHint(QwtPlotItem::RenderAntialiased);
+  curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
+  curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol);
+  curve->setSamples(points);
+  curve->attach(this);
+  auto* interval = new QwtPlotIntervalCurve;
+  interval->setStyle(QwtPlotIntervalCurve::NoCurve);
+  auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+  bar->setWidth(7);
+  bar->setPen(QPen(colour, 1.0));
+  interval->setSymbol(bar);
+  interval->setItemAttribute(QwtPlotItem::Legend, false);
+  interval->setSamples(intervals);
+  interval->attach(this);
+  curves_.push_back({s.estimator, s.quantity, curve, interval});
+}
+
+void ErrorPlot::addPointMarkers(const std::vector<Series>& all) {
+  // Only points with no estimate from any estimator get a marker, once for all; one estimator's
+  // gap shows as a missing point on its own curve.
+  std::set<double> degenerate;
+  for (const Series& s : all) degenerate.insert(s.degenerate_x.begin(), s.degenerate_x.end());
   for (double x : degenerate) {
     bool any_number = false;
     for (const Series& s : all)
@@ -196,6 +206,9 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view,
   if (!all.empty())
     for (double x : all.front().not_computed_x)
       not_computed_markers_.push_back(addMarker(x, tr("not computed"), Qt::DotLine));
+}
+
+void ErrorPlot::showSweptRange(const SweepResult& sweep, std::size_t points_ready) {
   // The x range covers every swept value, degenerate ones included, so their markers show.
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
   x_range_.reset();
@@ -204,17 +217,17 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view,
     x_range_ = x_range_ ? std::make_pair(std::min(x_range_->first, x), std::max(x_range_->second, x))
                         : std::make_pair(x, x);
   }
+}
+
+void ErrorPlot::setTitles(const SweepResult& sweep, ResultView view, std::size_t value2_index) {
   x_label_ = fieldLabel(sweep.spec.first.path);
-  const FieldLabel& x = x_label_;
-  setAxisTitle(QwtPlot::xBottom, x.withUnit());
+  setAxisTitle(QwtPlot::xBottom, x_label_.withUnit());
   QString title = viewLabel(view);
   if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
     const FieldLabel y = fieldLabel(sweep.spec.second->path);
     title += QStringLiteral("; ") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
   }
   setTitle(QwtText(title));
-  showEmptyState(false);
-  updateAxes();
 }
 
 QwtPlotMarker* ErrorPlot::addMarker(double x, const QString& text, Qt::PenStyle style) {

@@ -87,6 +87,13 @@ class ErrorPlot : public QwtPlot {
   void updateAxes();
   void removeSweepItems();
   void showEmptyState(bool empty);
+  // The steps of setSweep.
+  void addBoundCurve(const BoundSeries& bound);
+  void addSeriesCurve(const Series& series);
+  /// Markers at the degenerate points and at those a cancelled sweep did not finish.
+  void addPointMarkers(const std::vector<Series>& all);
+  void showSweptRange(const SweepResult& sweep, std::size_t points_ready);
+  void setTitles(const SweepResult& sweep, ResultView view, std::size_t value2_index);
 
   std::vector<CurveItems> curves_;
   QwtPlotMarker* addMarker(double x, const QString& label, Qt::PenStyle style);
