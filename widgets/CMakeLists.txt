@@ -9,7 +9,8 @@ add_library(compensim_plots STATIC
   plots/surface_scene.cpp
   plots/sweep_series.cpp
 )
-target_include_directories(compensim_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plots)
+# One include root for the widgets: "plots/error_plot.h", "scenario/scenario_model.h".
+target_include_directories(compensim_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(compensim_plots PUBLIC compensim::core Qt::Widgets Qt::Svg Qt::PrintSupport Qwt::Qwt
                       VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingAnnotation)
 target_compile_definitions(compensim_plots PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)
@@ -44,8 +45,6 @@ add_library(compensim_widgets STATIC
   scenario/scenario_model.cpp
   scenario/scenario_panels.cpp
 )
-target_include_directories(compensim_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/budget ${CMAKE_CURRENT_SOURCE_DIR}/common ${CMAKE_CURRENT_SOURCE_DIR}/optimize ${CMAKE_CURRENT_SOURCE_DIR}/plots
-                           ${CMAKE_CURRENT_SOURCE_DIR}/results ${CMAKE_CURRENT_SOURCE_DIR}/run ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(compensim_widgets PUBLIC compensim_plots VTK::GUISupportQt VTK::InteractionStyle)
 set_target_properties(compensim_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)
 vtk_module_autoinit(TARGETS compensim_widgets MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)

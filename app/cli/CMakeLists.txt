@@ -4,7 +4,7 @@ add_library(compensim_cli_lib STATIC
   optimize_command.cpp
   output.cpp
 )
-target_include_directories(compensim_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(compensim_cli_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(compensim_cli_lib PUBLIC compensim_app_common)
 
 add_executable(compensim-cli main.cpp)

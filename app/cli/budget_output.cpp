@@ -1,4 +1,4 @@
-#include "budget_output.h"
+#include "cli/budget_output.h"
 
 #include <cmath>
 #include <iomanip>

@@ -1,20 +1,20 @@
-#include "commands.h"
+#include "cli/commands.h"
 
 #include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
-#include "budget_output.h"
+#include "cli/budget_output.h"
+#include "cli/optimize_command.h"
+#include "cli/output.h"
+#include "common/progress_reporter.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/budget_io.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
-#include "optimize_command.h"
-#include "output.h"
-#include "progress_reporter.h"
 
 namespace compensim::cli {
 namespace {

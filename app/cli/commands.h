@@ -4,8 +4,8 @@
 #include <functional>
 #include <ostream>
 
-#include "cli_options.h"
-#include "exit_status.h"  // exit_status_of, shared with the report
+#include "common/cli_options.h"
+#include "common/exit_status.h"  // exit_status_of, shared with the report
 
 namespace compensim::cli {
 

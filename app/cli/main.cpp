@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "cli_options.h"
-#include "commands.h"
+#include "cli/commands.h"
+#include "common/cli_options.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "optimize_command.h"
+#include "cli/optimize_command.h"
 
 #include <unistd.h>
 #include <chrono>
@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <iomanip>
 
+#include "cli/output.h"
+#include "common/search_options.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/result_io.h"
-#include "output.h"
-#include "search_options.h"
 
 namespace compensim::cli {
 namespace {

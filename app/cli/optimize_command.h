@@ -3,9 +3,9 @@
 
 #include <ostream>
 
-#include "cli_options.h"
+#include "common/cli_options.h"
+#include "common/search_options.h"  // search_spec, shared with the report
 #include "compensim/plan_search.h"
-#include "search_options.h"  // search_spec, shared with the report
 
 namespace compensim::cli {
 

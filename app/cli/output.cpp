@@ -1,4 +1,4 @@
-#include "output.h"
+#include "cli/output.h"
 
 #include <unistd.h>
 #include <algorithm>

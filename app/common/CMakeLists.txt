@@ -10,5 +10,6 @@ add_library(compensim_app_common STATIC
   progress_reporter.cpp
   search_options.cpp
 )
-target_include_directories(compensim_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# One include root for the app/ libraries: "common/cli_options.h", "cli/output.h".
+target_include_directories(compensim_app_common PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(compensim_app_common PUBLIC compensim::core PRIVATE CLI11::CLI11)

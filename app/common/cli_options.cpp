@@ -1,4 +1,4 @@
-#include "cli_options.h"
+#include "common/cli_options.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "exit_status.h"
+#include "common/exit_status.h"
 
 #include <cerrno>
 #include <cstdio>

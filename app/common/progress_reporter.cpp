@@ -1,4 +1,4 @@
-#include "progress_reporter.h"
+#include "common/progress_reporter.h"
 
 #include <unistd.h>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "search_options.h"
+#include "common/search_options.h"
 
 namespace compensim::cli {
 

@@ -2,7 +2,7 @@
 // by `optimize` and `report --optimize`.
 #pragma once
 
-#include "cli_options.h"
+#include "common/cli_options.h"
 #include "compensim/plan_search.h"
 
 namespace compensim::cli {

@@ -1,7 +1,7 @@
 # The desktop application. It links Qt, Qwt and VTK's Qt widget — never OSMesa.
 add_library(compensim_gui_lib STATIC main_window.cpp translations.cpp user_guide.cpp
             ${PROJECT_SOURCE_DIR}/resources/guide/guide.qrc)
-target_include_directories(compensim_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(compensim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(compensim_gui_lib PUBLIC compensim_widgets)
 set_target_properties(compensim_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 
@@ -25,11 +25,13 @@ add_dependencies(compensim compensim_translations)
 set(COMPENSIM_TR_SOURCES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/app/gui
                          ${PROJECT_SOURCE_DIR}/core/src/scenario_fields.cpp
                          ${PROJECT_SOURCE_DIR}/core/src/estimators/sequential_estimator.cpp)
+# lupdate reads the classes (and so the contexts) through the includes: the libraries' include roots.
+set(COMPENSIM_TR_INCLUDES -I ${PROJECT_SOURCE_DIR}/widgets -I ${PROJECT_SOURCE_DIR}/app)
 add_custom_target(compensim_lupdate
-  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -locations relative ${COMPENSIM_TR_SOURCES}
+  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -locations relative ${COMPENSIM_TR_INCLUDES} ${COMPENSIM_TR_SOURCES}
           -ts ${PROJECT_SOURCE_DIR}/translations/compensim_uk.ts ${PROJECT_SOURCE_DIR}/translations/compensim_ru.ts
-  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -pluralonly -locations relative ${COMPENSIM_TR_SOURCES}
-          -ts ${PROJECT_SOURCE_DIR}/translations/compensim_en.ts
+  COMMAND Qt${QT_VERSION_MAJOR}::lupdate -no-obsolete -pluralonly -locations relative ${COMPENSIM_TR_INCLUDES}
+          ${COMPENSIM_TR_SOURCES} -ts ${PROJECT_SOURCE_DIR}/translations/compensim_en.ts
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Refreshing translations/*.ts from the sources (then translate the unfinished ones in Qt Linguist)"
   VERBATIM)

@@ -4,8 +4,8 @@
 #include <QSettings>
 #include <QSurfaceFormat>
 
-#include "main_window.h"
-#include "translations.h"
+#include "gui/main_window.h"
+#include "gui/translations.h"
 
 int main(int argc, char** argv) {
   // VTK's Qt widget needs its OpenGL format before the application exists.

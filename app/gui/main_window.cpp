@@ -1,4 +1,4 @@
-#include "main_window.h"
+#include "gui/main_window.h"
 
 #include <sstream>
 
@@ -24,27 +24,27 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include "budget_panel.h"
-#include "column_scroll_area.h"
+#include "budget/budget_panel.h"
+#include "common/column_scroll_area.h"
+#include "common/gui_timing.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
-#include "gui_timing.h"
-#include "optimize_panel.h"
-#include "param_labels.h"
-#include "plot_panel.h"
-#include "result_model.h"
-#include "results_panel.h"
-#include "run_bar.h"
-#include "run_controller.h"
-#include "run_panels.h"
-#include "scenario_model.h"
-#include "scenario_panels.h"
-#include "surface_panel.h"
-#include "translations.h"
-#include "user_guide.h"
+#include "gui/translations.h"
+#include "gui/user_guide.h"
+#include "optimize/optimize_panel.h"
+#include "plots/param_labels.h"
+#include "plots/plot_panel.h"
+#include "plots/surface_panel.h"
+#include "results/result_model.h"
+#include "results/results_panel.h"
+#include "run/run_bar.h"
+#include "run/run_controller.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
+#include "scenario/scenario_panels.h"
 
 namespace compensim::gui {
 namespace {

@@ -1,4 +1,4 @@
-#include "user_guide.h"
+#include "gui/user_guide.h"
 
 #include <qwt_global.h>
 #include <vtkVersion.h>

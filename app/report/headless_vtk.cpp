@@ -1,4 +1,4 @@
-#include "headless_vtk.h"
+#include "report/headless_vtk.h"
 
 #include <cstdio>
 #include <cstring>

@@ -8,9 +8,9 @@
 
 #include <QApplication>
 
-#include "cli_options.h"
-#include "exit_status.h"
-#include "report_builder.h"
+#include "common/cli_options.h"
+#include "common/exit_status.h"
+#include "report/report_builder.h"
 
 int main(int argc, char** argv) {
   using namespace compensim;

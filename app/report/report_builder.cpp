@@ -1,4 +1,4 @@
-#include "report_builder.h"
+#include "report/report_builder.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -17,20 +17,20 @@
 #include <QImage>
 #include <QString>
 
-#include "budget_chart.h"
+#include "common/progress_reporter.h"
+#include "common/search_options.h"
 #include "compensim/budget_io.h"
 #include "compensim/error_budget.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
-#include "error_plot.h"
-#include "headless_vtk.h"
-#include "param_labels.h"
-#include "plot_style.h"
-#include "progress_reporter.h"
-#include "search_options.h"
-#include "surface_scene.h"
+#include "plots/budget_chart.h"
+#include "plots/error_plot.h"
+#include "plots/param_labels.h"
+#include "plots/plot_style.h"
+#include "plots/surface_scene.h"
+#include "report/headless_vtk.h"
 
 namespace compensim::report {
 namespace {

@@ -3,7 +3,7 @@
 // results.csv and one PNG per figure. No display needed.
 #pragma once
 
-#include "cli_options.h"
+#include "common/cli_options.h"
 
 namespace compensim::report {
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "cli_options.h"
-#include "commands.h"
+#include "cli/commands.h"
+#include "common/cli_options.h"
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 #include "compensim/limits.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/output.h"
 #include "compensim/monte_carlo.h"
-#include "output.h"
 #include "test_helpers.h"
 
 using namespace compensim;

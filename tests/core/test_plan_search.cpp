@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cli_options.h"
+#include "common/cli_options.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
 #include "compensim/nominal_plan.h"

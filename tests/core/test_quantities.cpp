@@ -56,6 +56,14 @@ TEST(Quantities, UnitsTruthsAndBoundsAreTheModels) {
   EXPECT_STREQ(find_quantity("field")->components[1], "Z");
 }
 
+TEST(Quantities, TheUnknownsComeFirstInThetasOrder) {
+  // quantities.h lists θ first (METHOD.md §7), so that the bound's entries and the table's rows agree.
+  for (int p = 0; p < kParameterCount; ++p) EXPECT_STREQ(kQuantities[p].name, parameter_name(p)) << p;
+  const ParameterVector theta = parameters_of(fixtures::preset("large-object-paper").truth);
+  for (int p = 0; p < kParameterCount; ++p)
+    EXPECT_EQ(kQuantities[p].truth(fixtures::preset("large-object-paper").truth), theta(p)) << p;
+}
+
 TEST(Quantities, EveryRowReadsItsOwnStatistics) {
   EstimatorResult r;
   r.has_isolated = true;

@@ -2,7 +2,7 @@
 // Input: the arguments after the program name, one per line.
 #include <vector>
 
-#include "cli_options.h"
+#include "common/cli_options.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

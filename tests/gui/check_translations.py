@@ -19,7 +19,9 @@ def main():
             copy = pathlib.Path(tmp) / f'compensim_{lang}.ts'
             shutil.copy(root / 'translations' / copy.name, copy)
             extra = ['-pluralonly'] if lang == 'en' else []
-            subprocess.run([lupdate, '-no-obsolete', '-locations', 'none', *extra, *sources, '-ts', str(copy)],
+            # The include roots, through which lupdate knows the classes (app/gui/CMakeLists.txt).
+            includes = ['-I', str(root / 'widgets'), '-I', str(root / 'app')]
+            subprocess.run([lupdate, '-no-obsolete', '-locations', 'none', *extra, *includes, *sources, '-ts', str(copy)],
                            check=True, stdout=subprocess.DEVNULL)
             committed = {(c.findtext('name'), m.findtext('source'))
                          for c in ET.parse(root / 'translations' / copy.name).getroot().iter('context')

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "main_window.h"
-#include "run_controller.h"
+#include "gui/main_window.h"
+#include "run/run_controller.h"
 
 namespace compensim::gui::testing {
 

@@ -14,17 +14,17 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "error_plot.h"
-#include "event_loop_probe.h"
+#include "common/event_loop_probe.h"
+#include "gui/main_window.h"
 #include "gui_test_main.h"
-#include "main_window.h"
-#include "opengl_renderer.h"
-#include "plot_panel.h"
-#include "run_bar.h"
-#include "run_controller.h"
-#include "run_panels.h"
-#include "scenario_model.h"
-#include "surface_panel.h"
+#include "plots/error_plot.h"
+#include "plots/opengl_renderer.h"
+#include "plots/plot_panel.h"
+#include "plots/surface_panel.h"
+#include "run/run_bar.h"
+#include "run/run_controller.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
 
 using namespace compensim::gui;
 

@@ -12,14 +12,14 @@
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/presets.h"
-#include "error_plot.h"
+#include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "main_window.h"
-#include "param_labels.h"
-#include "plot_panel.h"
-#include "results_panel.h"
-#include "run_bar.h"
-#include "run_panels.h"
+#include "plots/error_plot.h"
+#include "plots/param_labels.h"
+#include "plots/plot_panel.h"
+#include "results/results_panel.h"
+#include "run/run_bar.h"
+#include "run/run_panels.h"
 
 using namespace compensim;
 using namespace compensim::gui;

@@ -10,15 +10,15 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "budget_chart.h"
-#include "budget_controller.h"
-#include "budget_panel.h"
+#include "budget/budget_controller.h"
+#include "budget/budget_panel.h"
 #include "compensim/error_budget.h"
 #include "compensim/presets.h"
+#include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "main_window.h"
-#include "run_panels.h"
-#include "scenario_model.h"
+#include "plots/budget_chart.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
 
 using namespace compensim;
 using namespace compensim::gui;

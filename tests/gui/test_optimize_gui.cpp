@@ -16,11 +16,11 @@
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/presets.h"
+#include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "main_window.h"
-#include "optimize_controller.h"
-#include "optimize_panel.h"
-#include "scenario_model.h"
+#include "optimize/optimize_controller.h"
+#include "optimize/optimize_panel.h"
+#include "scenario/scenario_model.h"
 
 using namespace compensim;
 using namespace compensim::gui;

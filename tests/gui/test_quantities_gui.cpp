@@ -18,14 +18,14 @@
 #include "compensim/estimator.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
-#include "field_editors.h"
+#include "gui/main_window.h"
+#include "gui/translations.h"
 #include "gui_test_helpers.h"
-#include "main_window.h"
-#include "optimize_panel.h"
-#include "param_labels.h"
-#include "plot_style.h"
-#include "run_panels.h"
-#include "translations.h"
+#include "optimize/optimize_panel.h"
+#include "plots/param_labels.h"
+#include "plots/plot_style.h"
+#include "run/run_panels.h"
+#include "scenario/field_editors.h"
 
 using namespace compensim;
 using namespace compensim::gui;

@@ -21,20 +21,20 @@
 #include <QTest>
 #include <QWheelEvent>
 
-#include "column_scroll_area.h"
+#include "common/column_scroll_area.h"
 #include "compensim/presets.h"
-#include "error_plot.h"
+#include "gui/main_window.h"
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
-#include "main_window.h"
-#include "plot_panel.h"
-#include "result_model.h"
-#include "results_panel.h"
-#include "run_bar.h"
-#include "run_controller.h"
-#include "run_panels.h"
-#include "scenario_model.h"
-#include "surface_panel.h"
+#include "plots/error_plot.h"
+#include "plots/plot_panel.h"
+#include "plots/surface_panel.h"
+#include "results/result_model.h"
+#include "results/results_panel.h"
+#include "run/run_bar.h"
+#include "run/run_controller.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
 
 using namespace compensim;
 using namespace compensim::gui;

@@ -39,8 +39,7 @@ add_library(qt_only_widgets STATIC
   ${ROOT}/widgets/scenario/scenario_panels.cpp
   ${ROOT}/app/gui/translations.cpp
 )
-target_include_directories(qt_only_widgets PUBLIC ${ROOT}/widgets/common ${ROOT}/widgets/plots ${ROOT}/widgets/results
-                           ${ROOT}/widgets/run ${ROOT}/widgets/scenario ${ROOT}/app/gui)
+target_include_directories(qt_only_widgets PUBLIC ${ROOT}/widgets ${ROOT}/app)
 target_link_libraries(qt_only_widgets PUBLIC compensim::core Qt6::Widgets)
 # The same rule as the main build: nothing deprecated before Qt 6.0.
 target_compile_definitions(qt_only_widgets PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)

@@ -12,13 +12,13 @@
 
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
-#include "result_model.h"
-#include "results_panel.h"
-#include "run_bar.h"
-#include "run_controller.h"
-#include "run_panels.h"
-#include "scenario_model.h"
-#include "scenario_panels.h"
+#include "results/result_model.h"
+#include "results/results_panel.h"
+#include "run/run_bar.h"
+#include "run/run_controller.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
+#include "scenario/scenario_panels.h"
 
 using namespace compensim;
 

@@ -1,11 +1,11 @@
-#include "budget_controller.h"
+#include "budget/budget_controller.h"
 
 #include <memory>
 
 #include <QMetaObject>
 
-#include "background_priority.h"
-#include "run_controller.h"
+#include "run/background_priority.h"
+#include "run/run_controller.h"
 
 Q_DECLARE_METATYPE(compensim::ErrorBudget)
 

@@ -11,7 +11,7 @@
 #include <QObject>
 
 #include <QString>
-#include "background_worker.h"
+#include "run/background_worker.h"
 
 #include "compensim/error_budget.h"
 

@@ -1,4 +1,4 @@
-#include "budget_panel.h"
+#include "budget/budget_panel.h"
 
 #include <QButtonGroup>
 #include <QComboBox>
@@ -10,10 +10,10 @@
 #include <QRadioButton>
 #include <QVBoxLayout>
 
-#include "budget_controller.h"
-#include "count_text.h"
-#include "run_panels.h"
-#include "scenario_model.h"
+#include "budget/budget_controller.h"
+#include "common/count_text.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
 
 namespace compensim::widgets {
 namespace {}  // namespace

@@ -8,8 +8,8 @@
 
 #include <QWidget>
 
-#include "budget_chart.h"
 #include "compensim/error_budget.h"
+#include "plots/budget_chart.h"
 
 class QComboBox;
 class QLabel;

@@ -1,4 +1,4 @@
-#include "column_scroll_area.h"
+#include "common/column_scroll_area.h"
 
 #include <QAbstractSpinBox>
 #include <QComboBox>

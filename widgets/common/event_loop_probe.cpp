@@ -1,4 +1,4 @@
-#include "event_loop_probe.h"
+#include "common/event_loop_probe.h"
 
 #include <algorithm>
 

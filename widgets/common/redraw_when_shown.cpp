@@ -1,4 +1,4 @@
-#include "redraw_when_shown.h"
+#include "common/redraw_when_shown.h"
 
 #include <QEvent>
 #include <QWidget>

@@ -1,9 +1,9 @@
-#include "optimize_controller.h"
+#include "optimize/optimize_controller.h"
 
 #include <QMetaObject>
 #include <QPointer>
 
-#include "background_priority.h"
+#include "run/background_priority.h"
 
 namespace compensim::widgets {
 

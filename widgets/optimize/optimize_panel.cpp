@@ -1,4 +1,4 @@
-#include "optimize_panel.h"
+#include "optimize/optimize_panel.h"
 
 #include <cmath>
 
@@ -18,12 +18,12 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "common/count_text.h"
 #include "compensim/estimator.h"
 #include "compensim/result_views.h"
-#include "count_text.h"
-#include "optimize_controller.h"
-#include "param_labels.h"
-#include "scenario_model.h"
+#include "optimize/optimize_controller.h"
+#include "plots/param_labels.h"
+#include "scenario/scenario_model.h"
 
 namespace compensim::widgets {
 namespace {

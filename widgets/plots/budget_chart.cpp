@@ -1,4 +1,4 @@
-#include "budget_chart.h"
+#include "plots/budget_chart.h"
 
 #include <cmath>
 
@@ -16,7 +16,7 @@
 #include <QImage>
 #include <QPainter>
 
-#include "write_bytes.h"
+#include "plots/write_bytes.h"
 
 namespace compensim::widgets {
 namespace {

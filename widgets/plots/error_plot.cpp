@@ -1,4 +1,4 @@
-#include "error_plot.h"
+#include "plots/error_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +29,9 @@
 #include <QStringList>
 #include <QTemporaryDir>
 
-#include "param_labels.h"
-#include "plot_style.h"
-#include "write_bytes.h"
+#include "plots/param_labels.h"
+#include "plots/plot_style.h"
+#include "plots/write_bytes.h"
 
 namespace compensim::widgets {
 namespace {

@@ -14,8 +14,8 @@
 #include <QVector>
 
 #include "compensim/sweep.h"
-#include "param_labels.h"
-#include "sweep_series.h"
+#include "plots/param_labels.h"
+#include "plots/sweep_series.h"
 
 class QwtPlotCurve;
 class QwtPlotIntervalCurve;

@@ -1,4 +1,4 @@
-#include "opengl_renderer.h"
+#include "plots/opengl_renderer.h"
 
 #include <QOffscreenSurface>
 #include <QOpenGLContext>

@@ -1,4 +1,4 @@
-#include "param_labels.h"
+#include "plots/param_labels.h"
 
 #include <QCoreApplication>
 

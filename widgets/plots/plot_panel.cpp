@@ -1,4 +1,4 @@
-#include "plot_panel.h"
+#include "plots/plot_panel.h"
 
 #include <algorithm>
 
@@ -12,10 +12,10 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "param_labels.h"
-#include "redraw_when_shown.h"
-#include "result_caption.h"
-#include "result_model.h"
+#include "common/redraw_when_shown.h"
+#include "plots/param_labels.h"
+#include "results/result_caption.h"
+#include "results/result_model.h"
 
 namespace compensim::widgets {
 

@@ -9,7 +9,7 @@
 #include <QWidget>
 
 #include "compensim/sweep.h"
-#include "error_plot.h"
+#include "plots/error_plot.h"
 
 class QCheckBox;
 class QComboBox;

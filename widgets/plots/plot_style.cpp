@@ -1,4 +1,4 @@
-#include "plot_style.h"
+#include "plots/plot_style.h"
 
 #include <iterator>
 

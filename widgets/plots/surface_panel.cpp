@@ -1,4 +1,4 @@
-#include "surface_panel.h"
+#include "plots/surface_panel.h"
 
 #include <algorithm>
 
@@ -16,13 +16,13 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "gui_timing.h"
-#include "opengl_renderer.h"
-#include "param_labels.h"
-#include "redraw_when_shown.h"
-#include "result_caption.h"
-#include "result_model.h"
-#include "write_bytes.h"
+#include "common/gui_timing.h"
+#include "common/redraw_when_shown.h"
+#include "plots/opengl_renderer.h"
+#include "plots/param_labels.h"
+#include "plots/write_bytes.h"
+#include "results/result_caption.h"
+#include "results/result_model.h"
 
 namespace compensim::widgets {
 

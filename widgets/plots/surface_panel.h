@@ -13,7 +13,7 @@
 #include <QWidget>
 
 #include "compensim/sweep.h"
-#include "surface_scene.h"
+#include "plots/surface_scene.h"
 
 class QComboBox;
 class QLabel;

@@ -1,4 +1,4 @@
-#include "surface_scene.h"
+#include "plots/surface_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,8 +21,8 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
-#include "nice_range.h"
-#include "sweep_series.h"
+#include "plots/nice_range.h"
+#include "plots/sweep_series.h"
 
 namespace compensim::widgets {
 namespace {

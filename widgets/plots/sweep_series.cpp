@@ -1,4 +1,4 @@
-#include "sweep_series.h"
+#include "plots/sweep_series.h"
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
-#include "result_caption.h"
+#include "results/result_caption.h"
 
 #include <QEvent>
 
-#include "result_model.h"
+#include "results/result_model.h"
 
 namespace compensim::widgets {
 

@@ -1,11 +1,11 @@
-#include "result_model.h"
+#include "results/result_model.h"
 
 #include <algorithm>
 #include <numeric>
 
-#include "count_text.h"
-#include "gui_timing.h"
-#include "sweep_series.h"
+#include "common/count_text.h"
+#include "common/gui_timing.h"
+#include "plots/sweep_series.h"
 
 namespace compensim::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "results_panel.h"
+#include "results/results_panel.h"
 
 #include <cmath>
 
@@ -10,13 +10,13 @@
 #include <QPushButton>
 #include <QTableWidget>
 
+#include "common/count_text.h"
+#include "common/redraw_when_shown.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/result_views.h"
-#include "count_text.h"
-#include "param_labels.h"
-#include "redraw_when_shown.h"
-#include "result_model.h"
-#include "sweep_series.h"
+#include "plots/param_labels.h"
+#include "plots/sweep_series.h"
+#include "results/result_model.h"
 #include "ui_results_panel.h"
 
 namespace compensim::widgets {

@@ -1,4 +1,4 @@
-#include "background_priority.h"
+#include "run/background_priority.h"
 
 #include <algorithm>
 

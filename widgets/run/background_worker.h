@@ -12,7 +12,7 @@
 #include <QObject>
 #include <QString>
 
-#include "background_priority.h"
+#include "run/background_priority.h"
 
 namespace compensim::widgets {
 

@@ -1,4 +1,4 @@
-#include "run_bar.h"
+#include "run/run_bar.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -6,8 +6,8 @@
 #include <QPushButton>
 #include <QShortcut>
 
+#include "common/count_text.h"
 #include "compensim/time_left.h"
-#include "count_text.h"
 #include "ui_run_bar.h"
 
 namespace compensim::widgets {

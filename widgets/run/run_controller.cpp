@@ -1,12 +1,12 @@
-#include "run_controller.h"
+#include "run/run_controller.h"
 
 #include <chrono>
 
 #include <QMetaObject>
 
-#include "background_priority.h"
+#include "common/gui_timing.h"
 #include "compensim/errors.h"
-#include "gui_timing.h"
+#include "run/background_priority.h"
 
 Q_DECLARE_METATYPE(compensim::StudyResult)
 Q_DECLARE_METATYPE(compensim::SweepResult)

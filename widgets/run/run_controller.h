@@ -15,7 +15,7 @@
 #include <QObject>
 
 #include <QString>
-#include "background_worker.h"
+#include "run/background_worker.h"
 
 #include "compensim/monte_carlo.h"
 #include "compensim/sweep.h"

@@ -1,4 +1,4 @@
-#include "run_panels.h"
+#include "run/run_panels.h"
 
 #include <algorithm>
 
@@ -16,7 +16,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/scenario_fields.h"
-#include "param_labels.h"
+#include "plots/param_labels.h"
 
 namespace compensim::widgets {
 

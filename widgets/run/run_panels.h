@@ -9,7 +9,7 @@
 
 #include "compensim/estimator.h"
 #include "compensim/sweep.h"
-#include "scenario_panels.h"
+#include "scenario/scenario_panels.h"
 
 class QCheckBox;
 class QComboBox;

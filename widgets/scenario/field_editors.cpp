@@ -1,4 +1,4 @@
-#include "field_editors.h"
+#include "scenario/field_editors.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -8,7 +8,7 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
-#include "param_labels.h"
+#include "plots/param_labels.h"
 
 namespace compensim::widgets {
 

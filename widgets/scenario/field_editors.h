@@ -8,7 +8,7 @@
 
 #include <QWidget>
 
-#include "scenario_model.h"
+#include "scenario/scenario_model.h"
 
 class QComboBox;
 class QLabel;

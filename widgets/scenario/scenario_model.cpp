@@ -1,4 +1,4 @@
-#include "scenario_model.h"
+#include "scenario/scenario_model.h"
 
 #include "compensim/errors.h"
 #include "compensim/nominal_plan.h"

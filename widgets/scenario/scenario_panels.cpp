@@ -1,4 +1,4 @@
-#include "scenario_panels.h"
+#include "scenario/scenario_panels.h"
 
 #include <algorithm>
 
@@ -10,8 +10,8 @@
 #include <QLineEdit>
 
 #include "compensim/scenario_fields.h"
-#include "field_editors.h"
-#include "param_labels.h"
+#include "plots/param_labels.h"
+#include "scenario/field_editors.h"
 
 namespace compensim::widgets {
 

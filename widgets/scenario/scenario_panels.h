@@ -13,7 +13,7 @@
 #include <QGroupBox>
 
 #include "compensim/scenario_fields.h"
-#include "scenario_model.h"
+#include "scenario/scenario_model.h"
 
 class QFormLayout;
 class QLabel;
