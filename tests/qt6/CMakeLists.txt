@@ -18,32 +18,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_subdirectory(${ROOT}/core core)
 
-add_library(qt_only_widgets STATIC
-  ${ROOT}/widgets/common/column_scroll_area.cpp
-  ${ROOT}/widgets/common/event_loop_probe.cpp
-  ${ROOT}/widgets/common/redraw_when_shown.cpp
-  ${ROOT}/widgets/plots/opengl_renderer.cpp
-  ${ROOT}/widgets/plots/param_labels.cpp
-  ${ROOT}/widgets/plots/sweep_series.cpp
-  ${ROOT}/widgets/results/result_caption.cpp
-  ${ROOT}/widgets/results/result_model.cpp
-  ${ROOT}/widgets/results/results_panel.cpp
-  ${ROOT}/widgets/results/results_panel.ui
-  ${ROOT}/widgets/run/background_priority.cpp
-  ${ROOT}/widgets/run/run_bar.cpp
-  ${ROOT}/widgets/run/run_bar.ui
-  ${ROOT}/widgets/run/run_controller.cpp
-  ${ROOT}/widgets/run/run_panels.cpp
-  ${ROOT}/widgets/scenario/field_editors.cpp
-  ${ROOT}/widgets/scenario/scenario_model.cpp
-  ${ROOT}/widgets/scenario/scenario_panels.cpp
-  ${ROOT}/app/gui/translations.cpp
-)
-target_include_directories(qt_only_widgets PUBLIC ${ROOT}/widgets ${ROOT}/app)
-target_link_libraries(qt_only_widgets PUBLIC compensim::core Qt6::Widgets)
-# The same rule as the main build: nothing deprecated before Qt 6.0.
-target_compile_definitions(qt_only_widgets PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)
-set_target_properties(qt_only_widgets PROPERTIES AUTOMOC ON AUTOUIC ON)
+# The Qt-only library as the main build defines it (widgets/qt_only.cmake), against Qt 6.
+include(${ROOT}/widgets/qt_only.cmake)
+compensim_add_qt_only_library(qt_only_widgets Qt6::Widgets)
 
-add_executable(qt6_smoke qt6_smoke.cpp)
+# The GUI's translations loader (app/gui), compiled against Qt 6 too.
+add_executable(qt6_smoke qt6_smoke.cpp ${ROOT}/app/gui/translations.cpp)
+target_include_directories(qt6_smoke PRIVATE ${ROOT}/app)
 target_link_libraries(qt6_smoke PRIVATE qt_only_widgets)

@@ -1,0 +1,35 @@
+# The Qt-only half of the widgets: the scenario model and panels, the run controller and run
+# bar, the results table, the labels and the shared pieces — everything of widgets/ that needs
+# Qt Widgets and the core but neither Qwt nor VTK. Defined here once, for the main build
+# (widgets/CMakeLists.txt) and for the Qt 6 check (tests/qt6/CMakeLists.txt), which builds it
+# against Qt 6 where Debian has no Qt 6 Qwt or VTK.
+#   compensim_add_qt_only_library(TARGET QT_WIDGETS_TARGET)
+function(compensim_add_qt_only_library target qt_widgets)
+  set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  add_library(${target} STATIC
+    ${dir}/common/column_scroll_area.cpp
+    ${dir}/common/event_loop_probe.cpp
+    ${dir}/common/redraw_when_shown.cpp
+    ${dir}/plots/opengl_renderer.cpp
+    ${dir}/plots/param_labels.cpp
+    ${dir}/plots/sweep_series.cpp
+    ${dir}/results/result_caption.cpp
+    ${dir}/results/result_model.cpp
+    ${dir}/results/results_panel.cpp
+    ${dir}/results/results_panel.ui
+    ${dir}/run/background_priority.cpp
+    ${dir}/run/run_bar.cpp
+    ${dir}/run/run_bar.ui
+    ${dir}/run/run_controller.cpp
+    ${dir}/run/run_panels.cpp
+    ${dir}/scenario/field_editors.cpp
+    ${dir}/scenario/scenario_model.cpp
+    ${dir}/scenario/scenario_panels.cpp
+  )
+  # One include root: "scenario/scenario_model.h", "plots/param_labels.h".
+  target_include_directories(${target} PUBLIC ${dir})
+  target_link_libraries(${target} PUBLIC compensim::core ${qt_widgets})
+  # Nothing deprecated before Qt 6.0, in either build.
+  target_compile_definitions(${target} PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x060000)
+  set_target_properties(${target} PROPERTIES AUTOMOC ON AUTOUIC ON)
+endfunction()
