@@ -24,6 +24,9 @@ struct EstimatorSums {
   PowerSums slot[kViewQuantityCount];
   std::uint64_t failed[kViewCount] = {};
   std::uint64_t unconverged = 0;
+  /// Each Scalar row's true value: a chunk is one study's, so its first trial fills them once.
+  double truth[kViewQuantityCount] = {};
+  bool truth_known = false;
 };
 
 struct EstimatorMoments {
@@ -48,6 +51,11 @@ struct ChunkStats {
 /// q̂ − q, a Vector one the squared norm of its components' errors. The tables are constant
 /// data: unrolled, the loop reads each estimate at a fixed place, as a hand-written one would.
 void accumulate(const TrialEstimate& e, const Truth& t, EstimatorSums& sums) {
+  if (!sums.truth_known) {
+    for (std::size_t k = 0; k < kViewQuantityCount; ++k)
+      if (const auto truth = kViewQuantities[k].quantity->truth) sums.truth[k] = truth(t);
+    sums.truth_known = true;
+  }
   bool ok[kViewCount];
   for (std::size_t v = 0; v < kViewCount; ++v) {
     ok[v] = e.*kResultViews[v].ok;
@@ -64,7 +72,7 @@ void accumulate(const TrialEstimate& e, const Truth& t, EstimatorSums& sums) {
       const double d0 = error[component_row(k, 0)], d1 = error[component_row(k, 1)];
       error[k] = d0 * d0 + d1 * d1;
     } else {
-      error[k] = q.estimate.of(e) - q.quantity->truth(t);
+      error[k] = q.estimate.of(e) - sums.truth[k];
     }
     sums.slot[k].add(error[k]);
   }
