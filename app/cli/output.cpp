@@ -69,7 +69,8 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
           << std::setprecision(6) << std::setw(13) << q->truth << std::setw(15) << q->mean << std::setw(13)
           << q->bias << std::setw(13) << q->std << std::setw(12) << std::setprecision(4) << q->rel_rms_pct
           << std::left << std::setw(22) << ci(q->ci95_low_pct, q->ci95_high_pct) << std::right;
-      if (!view.isolated()) print_bound_columns(out, bound, row->quantity->name, q->rel_rms_pct);
+      if (!view.isolated() && has_bound(*row->quantity))
+        print_bound_columns(out, bound, row->quantity->name, q->rel_rms_pct);
       out << "\n";
     }
   for (const ResultViewInfo& view : kResultViews)
@@ -79,7 +80,8 @@ void print_estimator(std::ostream& out, const EstimatorResult& r, const Accuracy
       out << "  " << std::left << std::setw(16) << row_label(view.view, *row->quantity) << std::right
           << std::setw(66) << std::setprecision(4) << f->rel_rms_pct << std::left << std::setw(22)
           << ci(f->ci95_low_pct, f->ci95_high_pct) << std::right;
-      if (!view.isolated()) print_bound_columns(out, bound, row->quantity->name, f->rel_rms_pct);
+      if (!view.isolated() && has_bound(*row->quantity))
+        print_bound_columns(out, bound, row->quantity->name, f->rel_rms_pct);
       out << "\n";
     }
 }
@@ -210,8 +212,13 @@ void SweepTable::add(const SweepPoint& p) {
   if (!b.valid()) {
     out << "  unidentifiable: " << b.unidentifiable << "\n";
   } else {
-    for (const ViewQuantity* q : quantities_of(ResultView::Chained))
-      out << std::setw(kQuantityWidth) << std::setprecision(4) << b.rel_pct(q->quantity->name);
+    for (const ViewQuantity* q : quantities_of(ResultView::Chained)) {
+      out << std::setw(kQuantityWidth) << std::setprecision(4);
+      if (has_bound(*q->quantity))
+        out << b.rel_pct(q->quantity->name);
+      else
+        out << "-";
+    }
     out << "\n";
   }
   out.flush();
