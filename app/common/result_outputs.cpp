@@ -1,4 +1,4 @@
-#include "result_outputs.h"
+#include "common/result_outputs.h"
 
 #include "compensim/file_io.h"
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "budget_output.h"
+#include "cli/budget_output.h"
 #include "compensim/budget_io.h"
 #include "compensim/error_budget.h"
 #include "compensim/monte_carlo.h"

@@ -11,14 +11,17 @@ FORMS = {'uk': 3, 'ru': 3, 'en': 2}
 def main():
     lupdate, root = sys.argv[1], pathlib.Path(sys.argv[2])
     # The same sources as the compensim_lupdate target (app/gui/CMakeLists.txt).
-    sources = [str(root / 'widgets'), str(root / 'app' / 'gui'), str(root / 'core' / 'src' / 'scenario_fields.cpp')]
+    sources = [str(root / 'widgets'), str(root / 'app' / 'gui'), str(root / 'core' / 'src' / 'scenario_fields.cpp'),
+               str(root / 'core' / 'src' / 'estimators' / 'sequential_estimator.cpp')]
     problems = []
     with tempfile.TemporaryDirectory() as tmp:
         for lang, forms in FORMS.items():
             copy = pathlib.Path(tmp) / f'compensim_{lang}.ts'
             shutil.copy(root / 'translations' / copy.name, copy)
             extra = ['-pluralonly'] if lang == 'en' else []
-            subprocess.run([lupdate, '-no-obsolete', '-locations', 'none', *extra, *sources, '-ts', str(copy)],
+            # The include roots, through which lupdate knows the classes (app/gui/CMakeLists.txt).
+            includes = ['-I', str(root / 'widgets'), '-I', str(root / 'app')]
+            subprocess.run([lupdate, '-no-obsolete', '-locations', 'none', *extra, *includes, *sources, '-ts', str(copy)],
                            check=True, stdout=subprocess.DEVNULL)
             committed = {(c.findtext('name'), m.findtext('source'))
                          for c in ET.parse(root / 'translations' / copy.name).getroot().iter('context')

@@ -11,12 +11,12 @@
 
 #include "compensim/earth_field.h"
 #include "compensim/scenario_fields.h"
-#include "earth_field_places.h"
-#include "field_editors.h"
+#include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "main_window.h"
-#include "run_bar.h"
-#include "scenario_model.h"
+#include "run/run_bar.h"
+#include "scenario/earth_field_places.h"
+#include "scenario/field_editors.h"
+#include "scenario/scenario_model.h"
 
 using namespace compensim;
 using namespace compensim::gui;

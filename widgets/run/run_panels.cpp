@@ -1,4 +1,4 @@
-#include "run_panels.h"
+#include "run/run_panels.h"
 
 #include <algorithm>
 
@@ -16,7 +16,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/scenario_fields.h"
-#include "param_labels.h"
+#include "plots/param_labels.h"
 
 namespace compensim::widgets {
 
@@ -25,8 +25,7 @@ MonteCarloPanel::MonteCarloPanel(ScenarioModel* model, QWidget* parent)
       threads_(new QSpinBox),
       threads_label_(new QLabel),
       estimators_label_(new QLabel) {
-  addNumber("trials");
-  addNumber("seed");
+  addFields({FieldGroup::Run});  // trials and seed, from the table of scenario fields
   auto* form = static_cast<QFormLayout*>(layout());
   threads_->setRange(0, 256);
   threads_->setObjectName(QStringLiteral("threads"));

@@ -1,4 +1,4 @@
-#include "scenario_panels.h"
+#include "scenario/scenario_panels.h"
 
 #include <algorithm>
 
@@ -10,9 +10,9 @@
 #include <QLineEdit>
 
 #include "compensim/scenario_fields.h"
-#include "earth_field_editors.h"
-#include "field_editors.h"
-#include "param_labels.h"
+#include "plots/param_labels.h"
+#include "scenario/earth_field_editors.h"
+#include "scenario/field_editors.h"
 
 namespace compensim::widgets {
 
