@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "binary_dir.h"
-#include "cli_options.h"
-#include "commands.h"
+#include "cli/commands.h"
+#include "common/binary_dir.h"
+#include "common/cli_options.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "binary_dir.h"
+#include "common/binary_dir.h"
 
 #include <unistd.h>
 

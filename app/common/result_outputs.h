@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "cli_options.h"
+#include "common/cli_options.h"
 
 namespace compensim::cli {
 

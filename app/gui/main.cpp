@@ -5,8 +5,8 @@
 #include <QSurfaceFormat>
 
 #include "compensim/earth_field.h"
-#include "main_window.h"
-#include "translations.h"
+#include "gui/main_window.h"
+#include "gui/translations.h"
 
 int main(int argc, char** argv) {
   // VTK's Qt widget needs its OpenGL format before the application exists.

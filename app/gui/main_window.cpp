@@ -1,4 +1,4 @@
-#include "main_window.h"
+#include "gui/main_window.h"
 
 #include <sstream>
 
@@ -24,27 +24,27 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include "budget_panel.h"
-#include "column_scroll_area.h"
+#include "budget/budget_panel.h"
+#include "common/column_scroll_area.h"
+#include "common/gui_timing.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
-#include "gui_timing.h"
-#include "optimize_panel.h"
-#include "param_labels.h"
-#include "plot_panel.h"
-#include "result_model.h"
-#include "results_panel.h"
-#include "run_bar.h"
-#include "run_controller.h"
-#include "run_panels.h"
-#include "scenario_model.h"
-#include "scenario_panels.h"
-#include "surface_panel.h"
-#include "translations.h"
-#include "user_guide.h"
+#include "gui/translations.h"
+#include "gui/user_guide.h"
+#include "optimize/optimize_panel.h"
+#include "plots/param_labels.h"
+#include "plots/plot_panel.h"
+#include "plots/surface_panel.h"
+#include "results/result_model.h"
+#include "results/results_panel.h"
+#include "run/run_bar.h"
+#include "run/run_controller.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_model.h"
+#include "scenario/scenario_panels.h"
 
 namespace compensim::gui {
 namespace {
@@ -75,7 +75,24 @@ MainWindow::MainWindow(QWidget* parent)
       results_(new widgets::ResultsPanel(result_model_)),
       run_bar_(new widgets::RunBar),
       tabs_(new QTabWidget) {
-  // Left: the scenario, one panel per feature, scrolling as one column.
+  auto* splitter = new QSplitter;
+  splitter->addWidget(buildScenarioColumn());
+  splitter->addWidget(buildResultsSide());
+  splitter->setStretchFactor(1, 1);
+  setCentralWidget(splitter);
+  statusBar();  // made now, not with the first message, which would shrink the window's content
+  setAcceptDrops(true);
+  buildMenus();
+  addOptimizeDock();
+  connectPanels();
+  connectController();
+  restoreWindowGeometry();
+  loadPreset(QStringLiteral("small-object-paper"));
+  retranslate();
+}
+
+QWidget* MainWindow::buildScenarioColumn() {
+  // The scenario, one panel per feature, scrolling as one column.
   auto* form = new QWidget;
   auto* column = new QVBoxLayout(form);
   column->addWidget(widgets::makeObjectPanel(model_));
@@ -86,7 +103,11 @@ MainWindow::MainWindow(QWidget* parent)
   column->addWidget(sweep_panel_);
   column->addStretch(1);
   scenario_column_ = new widgets::ColumnScrollArea(form);
-  // Right: the results, over the run bar.
+  return scenario_column_;
+}
+
+QWidget* MainWindow::buildResultsSide() {
+  // The results, over the run bar.
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
   tabs_->addTab(results_, QString());
@@ -97,14 +118,10 @@ MainWindow::MainWindow(QWidget* parent)
   right_column->setContentsMargins(0, 0, 0, 0);
   right_column->addWidget(tabs_, 1);
   right_column->addWidget(run_bar_);
-  auto* splitter = new QSplitter;
-  splitter->addWidget(scenario_column_);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(1, 1);
-  setCentralWidget(splitter);
-  statusBar();  // made now, not with the first message, which would shrink the window's content
-  setAcceptDrops(true);
-  buildMenus();
+  return right;
+}
+
+void MainWindow::addOptimizeDock() {
   // The best-plan search (METHOD.md §9), a dock of its own, with Edit → Undo/Redo for its plans.
   // It sits on the right, closed at first, so that the plot keeps the window's height; Tools →
   // Best plan opens and closes it.
@@ -118,7 +135,9 @@ MainWindow::MainWindow(QWidget* parent)
   // Its text is the dock's (translated) title, which Qt keeps it in step with.
   show_optimize->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
   tools_menu_->addAction(show_optimize);
+}
 
+void MainWindow::connectPanels() {
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
@@ -136,6 +155,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(run_bar_, &widgets::RunBar::runRequested, this, &MainWindow::startRun);
   connect(run_bar_, &widgets::RunBar::sweepRequested, this, &MainWindow::startSweep);
   connect(run_bar_, &widgets::RunBar::cancelRequested, controller_, &widgets::RunController::cancel);
+}
+
+void MainWindow::connectController() {
   connect(controller_, &widgets::RunController::started, this, [this] {
     result_model_->computationStarted();
     run_bar_->setBusy(true);
@@ -166,19 +188,18 @@ MainWindow::MainWindow(QWidget* parent)
     run_bar_->setBusy(false);
     updateAllowed();
   });
+}
 
+void MainWindow::restoreWindowGeometry() {
   QSettings settings;
-  if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
-    // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
-    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
-      const QRect available = screen->availableGeometry();
-      const QSize size(available.width() * 4 / 5, available.height() * 17 / 20);
-      resize(size.expandedTo(minimumSizeHint()).boundedTo(available.size()));
-      move(available.center() - rect().center());
-    }
+  if (restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) return;
+  // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
+  if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+    const QRect available = screen->availableGeometry();
+    const QSize size(available.width() * 4 / 5, available.height() * 17 / 20);
+    resize(size.expandedTo(minimumSizeHint()).boundedTo(available.size()));
+    move(available.center() - rect().center());
   }
-  loadPreset(QStringLiteral("small-object-paper"));
-  retranslate();
 }
 
 MainWindow::~MainWindow() = default;

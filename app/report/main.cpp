@@ -8,10 +8,10 @@
 
 #include <QApplication>
 
-#include "binary_dir.h"
-#include "cli_options.h"
-#include "exit_status.h"
-#include "report_builder.h"
+#include "common/binary_dir.h"
+#include "common/cli_options.h"
+#include "common/exit_status.h"
+#include "report/report_builder.h"
 
 int main(int argc, char** argv) {
   using namespace compensim;

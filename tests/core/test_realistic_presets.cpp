@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "budget_output.h"
+#include "cli/budget_output.h"
 #include "compensim/earth_field.h"
 #include "compensim/error_budget.h"
 #include "compensim/presets.h"

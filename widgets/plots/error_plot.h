@@ -14,8 +14,8 @@
 #include <QVector>
 
 #include "compensim/sweep.h"
-#include "param_labels.h"
-#include "sweep_series.h"
+#include "plots/param_labels.h"
+#include "plots/sweep_series.h"
 
 class QwtPlotCurve;
 class QwtPlotIntervalCurve;
@@ -87,6 +87,13 @@ class ErrorPlot : public QwtPlot {
   void updateAxes();
   void removeSweepItems();
   void showEmptyState(bool empty);
+  // The steps of setSweep.
+  void addBoundCurve(const BoundSeries& bound);
+  void addSeriesCurve(const Series& series);
+  /// Markers at the degenerate points and at those a cancelled sweep did not finish.
+  void addPointMarkers(const std::vector<Series>& all);
+  void showSweptRange(const SweepResult& sweep, std::size_t points_ready);
+  void setTitles(const SweepResult& sweep, ResultView view, std::size_t value2_index);
 
   std::vector<CurveItems> curves_;
   QwtPlotMarker* addMarker(double x, const QString& label, Qt::PenStyle style);

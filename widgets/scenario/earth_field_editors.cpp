@@ -1,4 +1,4 @@
-#include "earth_field_editors.h"
+#include "scenario/earth_field_editors.h"
 
 #include <cmath>
 
@@ -13,7 +13,7 @@
 #include "compensim/limits.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
-#include "earth_field_places.h"
+#include "scenario/earth_field_places.h"
 
 namespace compensim::widgets {
 namespace {

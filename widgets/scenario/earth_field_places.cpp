@@ -1,4 +1,4 @@
-#include "earth_field_places.h"
+#include "scenario/earth_field_places.h"
 
 #include <QtGlobal>
 

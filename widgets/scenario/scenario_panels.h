@@ -13,7 +13,7 @@
 #include <QGroupBox>
 
 #include "compensim/scenario_fields.h"
-#include "scenario_model.h"
+#include "scenario/scenario_model.h"
 
 class QFormLayout;
 class QLabel;
@@ -27,11 +27,8 @@ class ScenarioPanel : public QGroupBox {
   /// `title` is untranslated (translated at display, and again on a language change).
   ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent = nullptr);
 
-  void addNumber(const std::string& path);
   /// One editor per field of the table in these groups, in table order: a choice or a number.
   void addFields(std::initializer_list<FieldGroup> groups);
-  void addChoice(const std::string& path, const char* label,
-                 std::vector<std::pair<std::string, const char*>> options);
   /// A row of the panel's own (not a field of the table), inserted before the row of the field
   /// `before`; `key` names it in setRowsVisibleWhen, `label` is untranslated.
   void insertRow(const std::string& before, std::string key, const char* label, QWidget* editor);
@@ -43,6 +40,10 @@ class ScenarioPanel : public QGroupBox {
   void changeEvent(QEvent* event) override;
 
  private:
+  void addNumber(const std::string& path);
+  void addChoice(const std::string& path, const char* label,
+                 std::vector<std::pair<std::string, const char*>> options);
+
   struct Row {
     std::string path;   ///< the field's path, or the key of a row of the panel's own
     const char* label;  ///< untranslated; null: the field's own label
