@@ -306,6 +306,175 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
 </context>
 <context>
+    <name>compensim::InputMessages</name>
+    <message>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+24"/>
+        <source>must be a number</source>
+        <translation>должно быть числом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be a finite number</source>
+        <translation>должно быть конечным числом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be greater than 0</source>
+        <translation>должно быть больше 0</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must not be negative</source>
+        <translation>не может быть отрицательным</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be at least %1</source>
+        <translation>должно быть не меньше %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be at least %1 in size: stage 2 divides by it</source>
+        <translation>по модулю должно быть не меньше %1: этап 2 делит на него</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be at most %1 %2</source>
+        <translation>должно быть не больше %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must not exceed %1 (%2)</source>
+        <translation>не может превышать «%1» (%2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must lie within ±%1 %2</source>
+        <translation>должно лежать в пределах ±%1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must lie between %1 and %2 %3</source>
+        <translation>должно лежать между %1 и %2 %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must not be 0: stage 2 divides by it</source>
+        <translation>не может равняться 0: этап 2 делит на него</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be one of %1</source>
+        <translation>должно быть одним из %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be text</source>
+        <translation>должно быть текстом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must not be empty</source>
+        <translation>не может быть пустым</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>may be at most %1 bytes long</source>
+        <translation>может иметь не более %1 байт</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be one line of text, without control characters</source>
+        <translation>должно быть одной строкой текста без управляющих символов</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gives %1 grid positions; at most %2 are allowed</source>
+        <translation>даёт %1 положений сетки; допускается не более %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H and Z must not both be 0</source>
+        <translation>H и Z не могут обе равняться 0</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gives a DFM rate of %1 °/s; it must be finite and at least %2 °/s</source>
+        <translation>даёт скорость ДФМ %1 °/с; она должна быть конечной и не меньше %2 °/с</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>makes the stage-%1 turn at %2 °/s end at t = %3 s; it must end at a finite time</source>
+        <translation>поворот этапа %1 со скоростью %2 °/с заканчивается при t = %3 с; он должен заканчиваться в конечный момент</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>turns the carrier to %1° by the last reading; it must be finite</source>
+        <translation>поворачивает носитель на %1° к последнему отсчёту; угол должен быть конечным</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>gives a roll phase of %1 rad at the last reading; it must be finite</source>
+        <translation>даёт фазу качки %1 рад на последнем отсчёте; она должна быть конечной</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must be a date written YYYY-MM-DD, e.g. %1</source>
+        <translation>должно быть датой в виде ГГГГ-ММ-ДД, напр. %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a date from year 0001 on</source>
+        <translation>должно быть датой начиная с 0001 года</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>has no month %1 (months are 01 to 12)</source>
+        <translation>нет месяца %1 (месяцы от 01 до 12)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is not a calendar date: month %1 of %2 has days 01 to %3</source>
+        <translation>не является календарной датой: в месяце %1 года %2 дни от 01 до %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must lie within WMM2025&apos;s validity, %1 to %2</source>
+        <translation>должно лежать в пределах действия WMM2025, от %1 до %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is computed from the place and date; choose “H and Z given” to type it</source>
+        <translation>вычисляется по месту и дате; чтобы ввести его, выберите «H и Z заданы»</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>must be a whole number of at least %1</source>
+        <translation>должно быть целым числом не меньше %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a whole number from %1 to %2</source>
+        <translation>должно быть целым числом от %1 до %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <location line="+9"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>%1; the field is empty</source>
+        <translation>%1; поле пустое</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; you entered %2</source>
+        <translation>%1; вы ввели %2</translation>
+    </message>
+</context>
+<context>
     <name>compensim::Panels</name>
     <message>
         <location filename="../widgets/run/run_panels.cpp" line="+24"/>
@@ -432,6 +601,59 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
 </context>
 <context>
+    <name>compensim::PlanAdvice</name>
+    <message>
+        <location filename="../widgets/scenario/plan_advice.cpp" line="+23"/>
+        <source>paper-pm reads the DFM at 0° and 180°: start stage 1 at 0° with a step that divides 180°, e.g. 60°.</source>
+        <translation>paper-pm считывает ДФМ при 0° и 180°: начните этап 1 с 0° с шагом, делящим 180°, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stage 1 has too few DFM positions (%1) for its three unknowns: make the α step smaller, e.g. 60° over 0…360°.</source>
+        <translation>На этапе 1 слишком мало положений ДФМ (%1) для трёх неизвестных: уменьшите шаг α, напр. 60° на 0…360°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A stage-1 step of %1 puts the DFM only where H, Z and Pₘ cannot be told apart (steps of 90°, 120° and 180° over a full turn do). Try 60°, 45° or 30°.</source>
+        <translation>Шаг этапа 1 %1 ставит ДФМ лишь туда, где H, Z и Pₘ не различить (так делают шаги 90°, 120° и 180° на полном обороте). Попробуйте 60°, 45° или 30°.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Every stage-2 position has cos α = 0 (90° or 270°), where the reference field&apos;s term vanishes: read the DFM at 0° and 180° instead.</source>
+        <translation>В каждом положении этапа 2 cos α = 0 (90° или 270°), где член опорного поля исчезает: считывайте ДФМ вместо этого при 0° и 180°.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stage 2 needs two DFM positions with different cos α, e.g. 0° and 180°: a step of 180° over 0…360°.</source>
+        <translation>Этапу 2 нужны два положения ДФМ с разными cos α, напр. 0° и 180°: шаг 180° на 0…360°.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Stage 3 needs at least 3 carrier attitudes and has %1: make the j step smaller or the range wider.</source>
+        <translation>Этапу 3 нужны не менее 3 положений носителя, а их %1: уменьшите шаг j или расширьте диапазон.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Every stage-3 attitude has sin j = 0 (0° or 180°), so Z cannot be found: choose a step that reaches attitudes between, e.g. 60°.</source>
+        <translation>В каждом положении этапа 3 sin j = 0 (0° или 180°), поэтому Z не найти: выберите шаг, дающий промежуточные положения, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Every stage-3 attitude has cos j = 0 (±90°), so H cannot be found: choose a step that reaches other attitudes, e.g. 60°.</source>
+        <translation>В каждом положении этапа 3 cos j = 0 (±90°), поэтому H не найти: выберите шаг, дающий другие положения, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The stage-3 attitudes (step %1) cannot separate H, Z, a and P: try 60° over 0…360°, or on a ship a wider range.</source>
+        <translation>Положения этапа 3 (шаг %1) не разделяют H, Z, a и P: попробуйте 60° на 0…360°, а на судне — более широкий диапазон.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The plan as a whole cannot identify every unknown: make the stages&apos; steps smaller.</source>
+        <translation>План в целом не определяет всех неизвестных: уменьшите шаги этапов.</translation>
+    </message>
+</context>
+<context>
     <name>compensim::gui::Help</name>
     <message>
         <location filename="../app/gui/user_guide.cpp" line="+32"/>
@@ -458,14 +680,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+5"/>
-        <location line="+148"/>
+        <location line="+154"/>
         <location line="+7"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-158"/>
+        <location line="-164"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -540,12 +762,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица результатов</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Fix the marked fields first: %1</source>
         <translation>Сначала исправьте отмеченные поля: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Choose at least one estimator.</source>
         <translation>Выберите хотя бы один алгоритм оценивания.</translation>
     </message>
@@ -553,6 +775,11 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+10"/>
         <source>Run is off: the plan is degenerate for %1, %2</source>
         <translation>Расчёт недоступен: план вырожден для %1, %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>What to do: %1</source>
+        <translation>Что делать: %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -619,7 +846,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-166"/>
+        <location line="-172"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -649,7 +876,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+130"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -1419,7 +1646,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+80"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+91"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>

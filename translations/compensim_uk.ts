@@ -306,6 +306,175 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
 </context>
 <context>
+    <name>compensim::InputMessages</name>
+    <message>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+24"/>
+        <source>must be a number</source>
+        <translation>має бути числом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be a finite number</source>
+        <translation>має бути скінченним числом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be greater than 0</source>
+        <translation>має бути більшим за 0</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must not be negative</source>
+        <translation>не може бути від’ємним</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be at least %1</source>
+        <translation>має бути не меншим за %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be at least %1 in size: stage 2 divides by it</source>
+        <translation>за модулем має бути не меншим за %1: етап 2 ділить на нього</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be at most %1 %2</source>
+        <translation>має бути не більшим за %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must not exceed %1 (%2)</source>
+        <translation>не може перевищувати «%1» (%2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must lie within ±%1 %2</source>
+        <translation>має лежати в межах ±%1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must lie between %1 and %2 %3</source>
+        <translation>має лежати між %1 і %2 %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must not be 0: stage 2 divides by it</source>
+        <translation>не може дорівнювати 0: етап 2 ділить на нього</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be one of %1</source>
+        <translation>має бути одним із %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be text</source>
+        <translation>має бути текстом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must not be empty</source>
+        <translation>не може бути порожнім</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>may be at most %1 bytes long</source>
+        <translation>може мати щонайбільше %1 байтів</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be one line of text, without control characters</source>
+        <translation>має бути одним рядком тексту без керівних символів</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gives %1 grid positions; at most %2 are allowed</source>
+        <translation>дає %1 положень сітки; дозволено щонайбільше %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H and Z must not both be 0</source>
+        <translation>H і Z не можуть обидві дорівнювати 0</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gives a DFM rate of %1 °/s; it must be finite and at least %2 °/s</source>
+        <translation>дає швидкість ДФМ %1 °/с; вона має бути скінченною і не меншою за %2 °/с</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>makes the stage-%1 turn at %2 °/s end at t = %3 s; it must end at a finite time</source>
+        <translation>поворот етапу %1 зі швидкістю %2 °/с закінчується при t = %3 с; він має закінчуватися в скінченний момент</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>turns the carrier to %1° by the last reading; it must be finite</source>
+        <translation>повертає носій на %1° до останнього відліку; кут має бути скінченним</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>gives a roll phase of %1 rad at the last reading; it must be finite</source>
+        <translation>дає фазу хитавиці %1 рад на останньому відліку; вона має бути скінченною</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must be a date written YYYY-MM-DD, e.g. %1</source>
+        <translation>має бути датою у вигляді РРРР-ММ-ДД, напр. %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a date from year 0001 on</source>
+        <translation>має бути датою, починаючи з 0001 року</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>has no month %1 (months are 01 to 12)</source>
+        <translation>немає місяця %1 (місяці від 01 до 12)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is not a calendar date: month %1 of %2 has days 01 to %3</source>
+        <translation>не є календарною датою: місяць %1 року %2 має дні від 01 до %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must lie within WMM2025&apos;s validity, %1 to %2</source>
+        <translation>має лежати в межах чинності WMM2025, від %1 до %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is computed from the place and date; choose “H and Z given” to type it</source>
+        <translation>обчислюється з місця і дати; щоб ввести його, оберіть «H і Z задано»</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>must be a whole number of at least %1</source>
+        <translation>має бути цілим числом, не меншим за %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a whole number from %1 to %2</source>
+        <translation>має бути цілим числом від %1 до %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <location line="+9"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>%1; the field is empty</source>
+        <translation>%1; поле порожнє</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; you entered %2</source>
+        <translation>%1; ви ввели %2</translation>
+    </message>
+</context>
+<context>
     <name>compensim::Panels</name>
     <message>
         <location filename="../widgets/run/run_panels.cpp" line="+24"/>
@@ -432,6 +601,59 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
 </context>
 <context>
+    <name>compensim::PlanAdvice</name>
+    <message>
+        <location filename="../widgets/scenario/plan_advice.cpp" line="+23"/>
+        <source>paper-pm reads the DFM at 0° and 180°: start stage 1 at 0° with a step that divides 180°, e.g. 60°.</source>
+        <translation>paper-pm зчитує ДФМ при 0° і 180°: почніть етап 1 з 0° з кроком, що ділить 180°, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stage 1 has too few DFM positions (%1) for its three unknowns: make the α step smaller, e.g. 60° over 0…360°.</source>
+        <translation>На етапі 1 замало положень ДФМ (%1) для трьох невідомих: зменште крок α, напр. 60° на 0…360°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A stage-1 step of %1 puts the DFM only where H, Z and Pₘ cannot be told apart (steps of 90°, 120° and 180° over a full turn do). Try 60°, 45° or 30°.</source>
+        <translation>Крок етапу 1 %1 ставить ДФМ лише туди, де H, Z і Pₘ не розрізнити (так роблять кроки 90°, 120° і 180° на повному оберті). Спробуйте 60°, 45° або 30°.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Every stage-2 position has cos α = 0 (90° or 270°), where the reference field&apos;s term vanishes: read the DFM at 0° and 180° instead.</source>
+        <translation>У кожному положенні етапу 2 cos α = 0 (90° або 270°), де член опорного поля зникає: зчитуйте ДФМ натомість при 0° і 180°.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stage 2 needs two DFM positions with different cos α, e.g. 0° and 180°: a step of 180° over 0…360°.</source>
+        <translation>Етапу 2 потрібні два положення ДФМ з різними cos α, напр. 0° і 180°: крок 180° на 0…360°.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Stage 3 needs at least 3 carrier attitudes and has %1: make the j step smaller or the range wider.</source>
+        <translation>Етапу 3 потрібні щонайменше 3 положення носія, а їх %1: зменште крок j або розширте діапазон.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Every stage-3 attitude has sin j = 0 (0° or 180°), so Z cannot be found: choose a step that reaches attitudes between, e.g. 60°.</source>
+        <translation>У кожному положенні етапу 3 sin j = 0 (0° або 180°), тож Z не знайти: оберіть крок, що дає проміжні положення, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Every stage-3 attitude has cos j = 0 (±90°), so H cannot be found: choose a step that reaches other attitudes, e.g. 60°.</source>
+        <translation>У кожному положенні етапу 3 cos j = 0 (±90°), тож H не знайти: оберіть крок, що дає інші положення, напр. 60°.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The stage-3 attitudes (step %1) cannot separate H, Z, a and P: try 60° over 0…360°, or on a ship a wider range.</source>
+        <translation>Положення етапу 3 (крок %1) не розділяють H, Z, a і P: спробуйте 60° на 0…360°, а на судні — ширший діапазон.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The plan as a whole cannot identify every unknown: make the stages&apos; steps smaller.</source>
+        <translation>План загалом не визначає всіх невідомих: зменште кроки етапів.</translation>
+    </message>
+</context>
+<context>
     <name>compensim::gui::Help</name>
     <message>
         <location filename="../app/gui/user_guide.cpp" line="+32"/>
@@ -458,14 +680,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+5"/>
-        <location line="+148"/>
+        <location line="+154"/>
         <location line="+7"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-158"/>
+        <location line="-164"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -540,12 +762,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблиця результатів</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Fix the marked fields first: %1</source>
         <translation>Спершу виправте позначені поля: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Choose at least one estimator.</source>
         <translation>Оберіть хоча б один алгоритм оцінювання.</translation>
     </message>
@@ -553,6 +775,11 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+10"/>
         <source>Run is off: the plan is degenerate for %1, %2</source>
         <translation>Розрахунок недоступний: план вироджений для %1, %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>What to do: %1</source>
+        <translation>Що робити: %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -619,7 +846,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-166"/>
+        <location line="-172"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -649,7 +876,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Про compensim…</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+130"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1419,7 +1646,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+80"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+91"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>

@@ -25,6 +25,8 @@ function(compensim_add_qt_only_library target qt_widgets)
     ${dir}/scenario/earth_field_editors.cpp
     ${dir}/scenario/earth_field_places.cpp
     ${dir}/scenario/field_editors.cpp
+    ${dir}/scenario/input_messages.cpp
+    ${dir}/scenario/plan_advice.cpp
     ${dir}/scenario/scenario_model.cpp
     ${dir}/scenario/scenario_panels.cpp
   )

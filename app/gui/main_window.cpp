@@ -304,21 +304,27 @@ void MainWindow::updateAllowed() {
   if (controller_->isRunning()) return;
   const auto kinds = monte_carlo_->estimators();
   if (model_->hasErrors()) {
+    model_->checkPlan({});  // an invalid field first: no plan advice beside it
     run_bar_->setAllowed(false, false, tr("Fix the marked fields first: %1").arg(model_->errorSummary()));
     return;
   }
   if (kinds.empty()) {
+    model_->checkPlan({});
     run_bar_->setAllowed(false, false, tr("Choose at least one estimator."));
     return;
   }
   QString sweep_error;
   const bool sweep_ok = sweep_panel_->spec(&sweep_error).has_value();
   QString why;
-  const auto degenerate = model_->degeneracies(kinds);
-  for (const auto& [kind, reason] : degenerate)
-    why +=
-        (why.isEmpty() ? QString() : QStringLiteral("\n")) +
-        tr("Run is off: the plan is degenerate for %1, %2").arg(QString::fromLatin1(to_string(kind)), reason);
+  const auto degenerate = model_->checkPlan(kinds);
+  QStringList advice;
+  for (const auto& d : degenerate) {
+    why += (why.isEmpty() ? QString() : QStringLiteral("\n")) +
+           tr("Run is off: the plan is degenerate for %1, %2")
+               .arg(QString::fromLatin1(to_string(d.kind)), d.reason);
+    if (!advice.contains(d.advice.sentence)) advice << d.advice.sentence;
+  }
+  for (const QString& sentence : advice) why += QStringLiteral("\n") + tr("What to do: %1").arg(sentence);
   if (!sweep_ok)
     why += (why.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Sweep is off: %1").arg(sweep_error);
   run_bar_->setAllowed(degenerate.empty(), sweep_ok, why);

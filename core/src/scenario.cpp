@@ -602,7 +602,7 @@ void require_grid(const ScenarioField& step_field, const Scenario& s) {
 void require_number_size(const ScenarioField& f, const Scenario& s) {
   const double value = f.number_value(s);
   if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
-    reject(f.path, "must be within ±" + format_number(kMaxNumberMagnitude) + " " + f.unit +
+    reject(f.path, "must be within ±" + format_number(kMaxNumberMagnitude) + (*f.unit ? " " : "") + f.unit +
                        " (docs/limits.md), got " + format_number(value));
   if (value > f.number_max)
     reject(f.path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +

@@ -144,7 +144,9 @@ TEST(TruthPanel, ADateOutsideTheModelsValidityShowsTheCoresMessage) {
   auto* editor = qobject_cast<widgets::NumberEditor*>(panel.date->parentWidget());
   ASSERT_TRUE(editor);
   EXPECT_TRUE(editor->errorLabel()->isVisibleTo(&w));
-  EXPECT_TRUE(editor->errorLabel()->text().startsWith(QStringLiteral("must lie in WMM2025's validity")));
+  EXPECT_TRUE(editor->errorLabel()->text().startsWith(
+      QStringLiteral("must lie within WMM2025's validity, 2025-01-01 to 2029-12-31; you entered 2030-01-01")))
+      << editor->errorLabel()->text().toStdString();
   EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
   EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(before));  // the last valid scenario
 

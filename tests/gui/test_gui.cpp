@@ -333,9 +333,11 @@ TEST(Gui, InvalidFieldDisablesRunAndShowsTheCoresMessage) {
             QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"));
   bool shown = false;
   for (auto* label : w.findChildren<QLabel*>())
-    shown = shown || (label->isVisibleTo(&w) && label->text() == QStringLiteral("must be > 0, got 0"));
-  EXPECT_TRUE(shown);
-  EXPECT_TRUE(w.runBar()->statusLabel()->text().contains(QStringLiteral("must be > 0, got 0")));
+    shown = shown || (label->isVisibleTo(&w) &&
+                      label->text() == QStringLiteral("must be greater than 0; you entered 0"));
+  EXPECT_TRUE(shown);  // the core's rule, worded for people (docs/gui.md, "Messages")
+  EXPECT_TRUE(
+      w.runBar()->statusLabel()->text().contains(QStringLiteral("must be greater than 0; you entered 0")));
   EXPECT_DOUBLE_EQ(w.model()->scenario().plan.stage1.alpha_step_deg, 60);  // the last valid value stays
   type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("45"));
   EXPECT_TRUE(w.runBar()->runButton()->isEnabled());

@@ -28,12 +28,10 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   unit_->setMinimumWidth(28);
   row->addWidget(unit_);
   column->addLayout(row);
-  error_->setStyleSheet(QStringLiteral("color: #b00020; font-size: 90%;"));
   error_->setWordWrap(true);
   error_->hide();
   column->addWidget(error_);
   edit_->setObjectName(QString::fromStdString(path_));
-  edit_->setToolTip(QString::fromStdString(path_));
   refresh();
   connect(edit_, &QLineEdit::textEdited, this,
           [this](const QString& text) { model_->setField(path_, text); });
@@ -44,6 +42,7 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   connect(model_, &ScenarioModel::fieldErrorChanged, this, [this](const QString& p) {
     if (p.toStdString() == path_) showError();
   });
+  connect(model_, &ScenarioModel::planMarksChanged, this, &NumberEditor::showError);
 }
 
 void NumberEditor::refresh() {
@@ -51,14 +50,27 @@ void NumberEditor::refresh() {
   showError();
 }
 
+void NumberEditor::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) showError();
+  QWidget::changeEvent(event);
+}
+
 void NumberEditor::showError() {
-  const QString message = model_->fieldError(path_);
-  // The core's message starts with the path; next to the field the path goes without saying.
-  const QString prefix = QString::fromStdString(path_) + QStringLiteral(": ");
-  error_->setText(message.startsWith(prefix) ? message.mid(prefix.size()) : message);
-  error_->setToolTip(message);
-  error_->setVisible(!message.isEmpty());
-  edit_->setStyleSheet(message.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00020;"));
+  edit_->setToolTip(
+      QStringLiteral("%1 (%2)").arg(fieldLabel(path_).withUnit(), QString::fromStdString(path_)));
+  // Next to the field its label goes without saying; the core's message, path first, stays
+  // in the tooltip (docs/gui.md, "Messages").
+  const QString message = model_->fieldMessage(path_);
+  // A valid value in a degenerate plan: the advice, in amber, where the change is to be made.
+  const QString advice = message.isEmpty() ? model_->planMark(path_) : QString();
+  error_->setText(message.isEmpty() ? advice : message);
+  error_->setToolTip(model_->fieldError(path_));
+  error_->setStyleSheet(message.isEmpty() ? QStringLiteral("color: #8a5a00; font-size: 90%;")
+                                          : QStringLiteral("color: #b00020; font-size: 90%;"));
+  error_->setVisible(!error_->text().isEmpty());
+  edit_->setStyleSheet(!message.isEmpty()  ? QStringLiteral("border: 1px solid #b00020;")
+                       : !advice.isEmpty() ? QStringLiteral("border: 1px solid #c88a00;")
+                                           : QString());
 }
 
 ChoiceEditor::ChoiceEditor(ScenarioModel* model, std::string path,

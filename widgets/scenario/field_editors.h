@@ -1,5 +1,6 @@
 // Editors bound to one scenario path: a number with its unit, or a choice. Each shows the
-// core's validation message inline, under the field, as the user types.
+// core's validation message inline, under the field, as the user types, reworded for people in
+// the interface's language (input_messages.h; the core's own text in the tooltip).
 #pragma once
 
 #include <string>
@@ -24,6 +25,9 @@ class NumberEditor : public QWidget {
   const std::string& path() const { return path_; }
   QLineEdit* lineEdit() const { return edit_; }
   QLabel* errorLabel() const { return error_; }
+
+ protected:
+  void changeEvent(QEvent* event) override;
 
  private:
   void refresh();

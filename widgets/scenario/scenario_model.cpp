@@ -3,6 +3,7 @@
 #include "compensim/errors.h"
 #include "compensim/nominal_plan.h"
 #include "compensim/scenario_fields.h"
+#include "scenario/input_messages.h"
 
 namespace compensim::widgets {
 
@@ -26,8 +27,12 @@ void ScenarioModel::setField(const std::string& path, const QString& text) {
     errors_[path] = {text, QString::fromUtf8(message)};
     emit fieldErrorChanged(QString::fromStdString(path));
   };
+  // docs/gui.md, "Messages": a number may be typed with the decimal comma of the interface's
+  // language; the core reads the point.
+  const ScenarioField* field = find_field(path);
+  const QString value = field && field->type == FieldType::Number ? withDecimalPoint(text) : text;
   try {
-    scenario_ = with_override(scenario_, path, text.trimmed().toStdString());
+    scenario_ = with_override(scenario_, path, value.trimmed().toStdString());
   } catch (const InputError& e) {
     return refuse(e.what());
   } catch (const DataFileError& e) {  // the Earth-field model cannot be read (docs/earth-field.md)
@@ -55,9 +60,15 @@ QString ScenarioModel::fieldError(const std::string& path) const {
   return it == errors_.end() ? QString() : it->second.second;
 }
 
+QString ScenarioModel::fieldMessage(const std::string& path) const {
+  auto it = errors_.find(path);
+  return it == errors_.end() ? QString() : fieldRuleForPeople(path, it->second.second, it->second.first);
+}
+
 QString ScenarioModel::errorSummary() const {
   QString summary;
-  for (const auto& [path, error] : errors_) summary += (summary.isEmpty() ? "" : "; ") + error.second;
+  for (const auto& [path, error] : errors_)
+    summary += (summary.isEmpty() ? "" : "; ") + fieldMessageForPeople(path, error.second, error.first);
   return summary;
 }
 
@@ -67,20 +78,32 @@ void ScenarioModel::setModified(bool modified) {
   emit modifiedChanged(modified);
 }
 
-std::vector<std::pair<EstimatorKind, QString>> ScenarioModel::degeneracies(
-    const std::vector<EstimatorKind>& kinds) const {
-  std::vector<std::pair<EstimatorKind, QString>> out;
+std::vector<ScenarioModel::PlanDegeneracy> ScenarioModel::checkPlan(const std::vector<EstimatorKind>& kinds) {
+  std::vector<PlanDegeneracy> out;
+  std::map<std::string, QString> marks;
   const NominalPlan plan(scenario_);
   for (EstimatorKind kind : kinds) {
     try {
       make_estimator(kind, scenario_, plan);
     } catch (const DegeneratePlanError& e) {
-      out.emplace_back(kind, e.stage() == 0
+      const QString reason = e.stage() == 0
                                  ? tr("all stages: %1").arg(QString::fromStdString(e.reason()))
-                                 : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason())));
+                                 : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason()));
+      out.push_back({kind, reason, planAdvice(scenario_, e.stage(), e.reason())});
+      const PlanAdvice& advice = out.back().advice;
+      if (!advice.field.empty() && !marks.count(advice.field)) marks[advice.field] = advice.sentence;
     }
   }
+  if (marks != plan_marks_) {
+    plan_marks_ = std::move(marks);
+    emit planMarksChanged();
+  }
   return out;
+}
+
+QString ScenarioModel::planMark(const std::string& path) const {
+  auto it = plan_marks_.find(path);
+  return it == plan_marks_.end() ? QString() : it->second;
 }
 
 }  // namespace compensim::widgets

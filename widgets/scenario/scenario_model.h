@@ -14,6 +14,7 @@
 
 #include "compensim/estimator.h"
 #include "compensim/scenario.h"
+#include "scenario/plan_advice.h"
 
 namespace compensim::widgets {
 
@@ -34,8 +35,12 @@ class ScenarioModel : public QObject {
   QString fieldText(const std::string& path) const;
   /// The core's message for an invalid field ("plan.stage1.alpha_step_deg: must be > 0, got 0"), or empty.
   QString fieldError(const std::string& path) const;
+  /// The same refusal for people, in the interface's language, with what was typed
+  /// ("must be greater than 0; you entered 0", docs/gui.md "Messages"), or empty.
+  QString fieldMessage(const std::string& path) const;
   bool hasErrors() const { return !errors_.empty(); }
-  /// One line naming every invalid field, for the status line.
+  /// One line naming every invalid field by its label, with its message for people, for the
+  /// status line.
   QString errorSummary() const;
 
   bool isModified() const { return modified_; }
@@ -43,8 +48,17 @@ class ScenarioModel : public QObject {
   QString filePath() const { return file_path_; }
   void setFilePath(const QString& path) { file_path_ = path; }
 
-  /// For each estimator whose noise-free design is rank-deficient for this plan: why, in words.
-  std::vector<std::pair<EstimatorKind, QString>> degeneracies(const std::vector<EstimatorKind>& kinds) const;
+  /// An estimator whose noise-free design is rank-deficient for this plan (METHOD.md §3).
+  struct PlanDegeneracy {
+    EstimatorKind kind;
+    QString reason;     ///< the core's, "stage 1: the columns … are proportional on this grid"
+    PlanAdvice advice;  ///< what to do, and the field to change
+  };
+  /// The estimators of `kinds` the plan is degenerate for, each with why and what to do; the
+  /// fields to change are marked (planMark) until the plan is no longer degenerate.
+  std::vector<PlanDegeneracy> checkPlan(const std::vector<EstimatorKind>& kinds);
+  /// What to do about the degenerate plan, when the field at `path` is the one to change; else empty.
+  QString planMark(const std::string& path) const;
 
  signals:
   void scenarioChanged();   ///< a valid change, or a new scenario
@@ -54,10 +68,12 @@ class ScenarioModel : public QObject {
   void valueChanged(const QString& path);
   void fieldErrorChanged(const QString& path);
   void modifiedChanged(bool modified);
+  void planMarksChanged();  ///< checkPlan marked other fields than before
 
  private:
   Scenario scenario_;
   std::map<std::string, std::pair<QString, QString>> errors_;  ///< path → (pending text, message)
+  std::map<std::string, QString> plan_marks_;                  ///< path → advice, from the last checkPlan
   bool modified_ = false;
   QString file_path_;
 };

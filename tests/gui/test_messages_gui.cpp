@@ -1,0 +1,207 @@
+// Messages for people (docs/gui.md, "Messages"): every refusal a field can give is reworded from
+// the table of the core's rules, in the interface's language, with the field's label and what
+// was typed; whole-number fields read alike for "abc", "-5" and "0"; the decimal comma is
+// accepted; a degenerate plan says what to do and marks the field to change.
+#include <QCoreApplication>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTest>
+
+#include "compensim/presets.h"
+#include "compensim/scenario_fields.h"
+#include "gui/main_window.h"
+#include "gui_test_helpers.h"
+#include "plots/param_labels.h"
+#include "run/run_bar.h"
+#include "scenario/field_editors.h"
+#include "scenario/input_messages.h"
+#include "scenario/scenario_model.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+widgets::NumberEditor* editor_of(MainWindow& w, const char* path) {
+  for (auto* editor : w.findChildren<widgets::NumberEditor*>())
+    if (editor->path() == path) return editor;
+  ADD_FAILURE() << "no editor for " << path;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(Messages, EveryRefusalOfEveryFieldIsRewordedFromTheTable) {
+  // Hostile values into every number, whole number and date of three scenarios (a still
+  // carrier, a ship, and a WMM place); each refusal the core gives must be one the table knows.
+  const char* hostile[] = {"abc", "-5", "0", "-0.5", "1e300", "1e7", "nan", "", "2.5", "-1e-320", "1,5,5"};
+  const char* dates[] = {"abc", "2026-02-30", "2026-13-01", "2031-01-01", "0000-01-01", "2026-1-1"};
+  int refusals = 0;
+  for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
+    for (const ScenarioField& f : scenario_fields()) {
+      if (f.type == FieldType::Choice) continue;
+      const bool date = f.rule == FieldRule::ModelDate;
+      if (f.type == FieldType::Text && !date) continue;
+      if (std::string_view(f.path).rfind("truth.earth_field", 0) == 0 &&
+          std::string_view(preset) != "uav-kyiv-2026")
+        continue;  // a place's fields exist only while it is given
+      for (const char* value : date ? std::vector<const char*>(std::begin(dates), std::end(dates))
+                                    : std::vector<const char*>(std::begin(hostile), std::end(hostile))) {
+        widgets::ScenarioModel model;
+        model.setScenario(*find_preset(preset));
+        model.setField(f.path, QString::fromLatin1(value));
+        const QString error = model.fieldError(f.path);
+        if (error.isEmpty()) continue;
+        ++refusals;
+        EXPECT_TRUE(widgets::isKnownRule(f.path, error))
+            << preset << " " << f.path << " = " << value << ": " << error.toStdString();
+        const QString shown = model.fieldMessage(f.path);
+        EXPECT_FALSE(shown.contains(QString::fromLatin1(f.path))) << shown.toStdString();
+        EXPECT_FALSE(shown.contains(QStringLiteral("docs/limits.md"))) << shown.toStdString();
+      }
+    }
+  }
+  EXPECT_GT(refusals, 100);  // the walk reached the rules
+}
+
+TEST(Messages, WholeNumberFieldsStateTheirRangeForEveryRefusal) {
+  widgets::ScenarioModel model;
+  model.setScenario(*find_preset("small-object-paper"));
+  // The trials row: a whole number of at least 1 (its upper limit, 10^9, is the run's, docs/limits.md).
+  ASSERT_EQ(find_field("trials")->count_min, 1u);
+  const QString range = QStringLiteral("must be a whole number of at least 1");
+  for (const char* typed : {"abc", "-5", "0", "2.5"}) {
+    model.setField("trials", QString::fromLatin1(typed));
+    EXPECT_EQ(model.fieldMessage("trials"),
+              range + QStringLiteral("; you entered ") + QString::fromLatin1(typed));
+  }
+  model.setField("trials", QStringLiteral("500"));
+  EXPECT_TRUE(model.fieldMessage("trials").isEmpty());
+  EXPECT_EQ(model.scenario().trials, 500u);
+}
+
+TEST(Messages, TheDecimalCommaIsAcceptedInNumbers) {
+  widgets::ScenarioModel model;
+  model.setScenario(*find_preset("small-object-paper"));
+  model.setField("errors.magnetometer_uT", QStringLiteral("0,002"));
+  EXPECT_TRUE(model.fieldError("errors.magnetometer_uT").isEmpty());
+  EXPECT_EQ(model.scenario().errors.magnetometer_uT, 0.002);
+  model.setField("plan.stage1.alpha_step_deg", QStringLiteral("22,5"));
+  EXPECT_EQ(model.scenario().plan.stage1.alpha_step_deg, 22.5);
+  // A whole number takes no decimal separator of either kind.
+  model.setField("trials", QStringLiteral("1,000"));
+  EXPECT_FALSE(model.fieldError("trials").isEmpty());
+}
+
+TEST(Messages, FieldsAreNamedByTheirLabelsWithThePathInTheTooltip) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("0"));
+  widgets::NumberEditor* editor = editor_of(w, "plan.stage1.alpha_step_deg");
+  ASSERT_NE(editor, nullptr);
+  EXPECT_EQ(editor->errorLabel()->text(), QStringLiteral("must be greater than 0; you entered 0"));
+  EXPECT_EQ(editor->errorLabel()->toolTip(),
+            QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got 0"));
+  const QString label = widgets::fieldLabel("plan.stage1.alpha_step_deg").name;
+  const QString status = w.runBar()->statusLabel()->text();
+  EXPECT_TRUE(status.contains(label + QStringLiteral(": must be greater than 0; you entered 0")))
+      << status.toStdString();
+  EXPECT_FALSE(status.contains(QStringLiteral("plan.stage1"))) << status.toStdString();
+  EXPECT_TRUE(editor->lineEdit()->toolTip().contains(QStringLiteral("(plan.stage1.alpha_step_deg)")));
+}
+
+TEST(Messages, AreShownInTheInterfacesLanguageAndFollowASwitch) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("-5"));
+  widgets::NumberEditor* editor = editor_of(w, "plan.stage1.alpha_step_deg");
+  ASSERT_NE(editor, nullptr);
+  const QString english = editor->errorLabel()->text();
+  EXPECT_EQ(english, QStringLiteral("must be greater than 0; you entered -5"));
+  for (const char* code : {"uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    QCoreApplication::processEvents();  // LanguageChange reaches the widgets through the event loop
+    const QString shown = editor->errorLabel()->text();
+    EXPECT_NE(shown, english) << code;
+    EXPECT_TRUE(shown.endsWith(QStringLiteral("-5"))) << shown.toStdString();
+    EXPECT_FALSE(shown.contains(QStringLiteral("must"))) << shown.toStdString();
+    EXPECT_FALSE(w.runBar()->statusLabel()->text().contains(QStringLiteral("must"))) << code;
+    // The core's own message, the CLI's English contract, stays in the tooltip.
+    EXPECT_EQ(editor->errorLabel()->toolTip(),
+              QStringLiteral("plan.stage1.alpha_step_deg: must be > 0, got -5"));
+  }
+  w.setLanguage(QStringLiteral("en"));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(editor->errorLabel()->text(), english);
+}
+
+TEST(PlanAdvice, ADegeneratePlanSaysWhatToDoAndMarksTheField) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("90"));
+  EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
+  widgets::NumberEditor* step1 = editor_of(w, "plan.stage1.alpha_step_deg");
+  widgets::NumberEditor* step3 = editor_of(w, "plan.stage3.j_step_deg");
+  ASSERT_TRUE(step1 && step3);
+  EXPECT_TRUE(step1->errorLabel()->isVisibleTo(&w));
+  EXPECT_TRUE(step1->errorLabel()->text().contains(QStringLiteral("Try 60°")))
+      << step1->errorLabel()->text().toStdString();
+  EXPECT_TRUE(step1->errorLabel()->text().contains(QStringLiteral("90°")));
+  EXPECT_FALSE(step3->errorLabel()->isVisibleTo(&w));
+  const QString status = w.runBar()->statusLabel()->text();
+  EXPECT_TRUE(status.contains(QStringLiteral("What to do: A stage-1 step of 90°"))) << status.toStdString();
+  EXPECT_EQ(status.count(QStringLiteral("What to do:")), 1)
+      << status.toStdString();  // once, for all estimators
+
+  // Moving the problem to stage 3 moves the mark; a good plan clears it.
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("60"));
+  type_into(w, "plan.stage3.j_step_deg", QStringLiteral("180"));
+  EXPECT_FALSE(step1->errorLabel()->isVisibleTo(&w));
+  EXPECT_TRUE(step3->errorLabel()->text().contains(QStringLiteral("sin j = 0")))
+      << step3->errorLabel()->text().toStdString();
+  type_into(w, "plan.stage3.j_step_deg", QStringLiteral("60"));
+  EXPECT_FALSE(step3->errorLabel()->isVisibleTo(&w));
+  EXPECT_TRUE(w.runBar()->runButton()->isEnabled());
+}
+
+TEST(PlanAdvice, EachReasonTheCoreGivesHasItsOwnSentence) {
+  struct Case {
+    const char* path;
+    const char* value;
+    const char* marked;
+    const char* words;  // in the sentence
+  };
+  const Case cases[] = {
+      {"plan.stage1.alpha_step_deg", "90", "plan.stage1.alpha_step_deg", "cannot be told apart"},
+      {"plan.stage1.alpha_step_deg", "200", "plan.stage1.alpha_step_deg", "too few DFM positions (2)"},
+      {"plan.stage1.alpha_from_deg", "30", "plan.stage1.alpha_from_deg",
+       "paper-pm reads the DFM at 0° and 180°"},
+      {"plan.stage2.alpha_step_deg", "360", "plan.stage2.alpha_step_deg",
+       "two DFM positions with different cos α"},
+      {"plan.stage3.j_step_deg", "180", "plan.stage3.j_step_deg", "sin j = 0"},
+      {"plan.stage3.j_step_deg", "200", "plan.stage3.j_step_deg", "at least 3 carrier attitudes and has 2"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.path) + " = " + c.value);
+    widgets::ScenarioModel model;
+    model.setScenario(*find_preset("small-object-paper"));
+    model.setField(c.path, QString::fromLatin1(c.value));
+    ASSERT_TRUE(model.fieldError(c.path).isEmpty());
+    const auto found = model.checkPlan(all_estimators());
+    ASSERT_FALSE(found.empty());
+    EXPECT_TRUE(model.planMark(c.marked).contains(QString::fromUtf8(c.words)))
+        << model.planMark(c.marked).toStdString();
+  }
+  // H cos j = 0: three attitudes, 90°, 270° and 450°, all with cos j = 0.
+  widgets::ScenarioModel model;
+  Scenario s = *find_preset("small-object-paper");
+  s.plan.stage3.j_from_deg = 90;
+  s.plan.stage3.j_to_deg = 450;
+  s.plan.stage3.j_step_deg = 180;
+  model.setScenario(s);
+  ASSERT_FALSE(model.checkPlan({EstimatorKind::Paper}).empty());
+  EXPECT_TRUE(model.planMark("plan.stage3.j_step_deg").contains(QStringLiteral("cos j = 0")))
+      << model.planMark("plan.stage3.j_step_deg").toStdString();
+}
