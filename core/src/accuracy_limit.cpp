@@ -419,18 +419,24 @@ std::vector<std::string> LinearisedModel::nuisance_names() const {
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas) {
   // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1), with the
-  // processes' parts (docs/error-processes.md): the magnetometer bias, and the scale factor
-  // times a bound on the output.
+  // local angle errors only: the white ΔG, and ΔA with the encoder's stop. The processes shared
+  // by many outputs (the gyro bias and drift, the magnetometer bias and scale factor,
+  // docs/error-processes.md) enter C through their own columns; as a floor of the white σ_T
+  // they would act as white noise of 10⁻⁴ of their size on every output, which for a large bias
+  // exceeds the magnetometer's own σ_T and degrades every bound. They set the floor only when
+  // nothing local is left (an error budget's one-source runs of a process).
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
   const double a = std::fabs(theta(kParamA)), a_m = std::fabs(theta(kParamAm));
   const double output_uT = (1 + a + a_m) * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) +
                            std::fabs(theta(kParamP)) + std::fabs(theta(kParamPm));
-  const double angle_effect_uT =
-      sigmas.gyro_reading_rad() * (1 + a + a_m) * earth_uT +
-      sigmas.dfm_position_rad() *
-          (a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm))) +
-      sigmas.magnetometer_bias_uT + sigmas.magnetometer_scale * output_uT;
-  const double sigma_uT = std::max(sigmas.magnetometer_uT, kRelativeMagnetometerFloor * angle_effect_uT);
+  const double dfm_effect_uT =
+      a_m * earth_uT + (1 + a_m) * std::fabs(reference_field_uT) + std::fabs(theta(kParamPm));
+  const double gyro_effect_uT = (1 + a + a_m) * earth_uT;
+  double floor_basis_uT = sigmas.gyro_rad * gyro_effect_uT + sigmas.dfm_position_rad() * dfm_effect_uT;
+  if (floor_basis_uT == 0)
+    floor_basis_uT = std::hypot(sigmas.gyro_bias_rad, sigmas.gyro_markov_rad) * gyro_effect_uT +
+                     sigmas.magnetometer_bias_uT + sigmas.magnetometer_scale * output_uT;
+  const double sigma_uT = std::max(sigmas.magnetometer_uT, kRelativeMagnetometerFloor * floor_basis_uT);
   return sigma_uT > 0 ? sigma_uT : 1.0;
 }
 
@@ -550,9 +556,13 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     SharedVector u = SharedVector::Zero();
     if (o.gyro_shared >= 0) u(o.gyro_shared) += sigmas.gyro_rad * row.d_gyro;
     if (o.dfm_shared >= 0) u(o.dfm_shared) += sigma_A * row.d_dfm;
-    u(kGyroBiasSlot) = sigmas.gyro_bias_rad * row.d_gyro;    // ∂f/∂b_G = ∂f/∂j
-    u(kMagnetometerBiasSlot) = sigmas.magnetometer_bias_uT;  // ∂f/∂b_T = 1
-    u(kScaleSlot) = sigmas.magnetometer_scale * row.f;       // ∂f/∂s = f(θ, 0)
+    u(kGyroBiasSlot) = sigmas.gyro_bias_rad * row.d_gyro;  // ∂f/∂b_G = ∂f/∂j
+    // ∂f/∂b_T = 1 is P's own column (METHOD.md §1: P enters every output with coefficient 1),
+    // and a covariance along a column of G_θ changes neither the GLS estimate nor any other
+    // parameter's bound: it only adds σ_b² to P's (accuracy_bound). Kept out of C, it cannot
+    // swamp the information through the Woodbury term (docs/accuracy-limit.md, "Error processes").
+    u(kMagnetometerBiasSlot) = 0;
+    u(kScaleSlot) = sigmas.magnetometer_scale * row.f;  // ∂f/∂s = f(θ, 0)
     return u;
   };
   const auto local_variance = [&](const Output& o, const Row& row) {
@@ -754,8 +764,10 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   const InformationMatrix R = scale.asDiagonal() * ne.information * scale.asDiagonal();
   const InformationMatrix covariance =
       scale.asDiagonal() * R.ldlt().solve(InformationMatrix::Identity()) * scale.asDiagonal();
+  // The magnetometer bias, kept out of C (process_normal_equations), adds its variance to P's.
+  const double var_P_from_bias_uT2 = sigmas.magnetometer_bias_uT * sigmas.magnetometer_bias_uT;
   for (int p = 0; p < kParameterCount; ++p) {
-    bound.parameter[p].sd = std::sqrt(covariance(p, p));
+    bound.parameter[p].sd = std::sqrt(covariance(p, p) + (p == kParamP ? var_P_from_bias_uT2 : 0.0));
     bound.parameter[p].rel_pct = theta(p) != 0 ? 100.0 * bound.parameter[p].sd / std::fabs(theta(p))
                                                : std::numeric_limits<double>::quiet_NaN();
   }

@@ -127,12 +127,53 @@ TEST_P(ModelCase, StructuredNormalEquationsEqualTheDenseOnes) {
   const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
   NormalEquations ne;
   model.normal_equations(theta, sigmas, &r, ne);
-  const Dense dense = dense_normal_equations(model, theta, sigmas, residual);
+  // The magnetometer bias is P's own column and is kept out of the structured C (its part is
+  // checked by the next test): the dense C here leaves it out too.
+  ErrorSigmas without_bias = sigmas;
+  without_bias.magnetometer_bias_uT = 0;
+  const Dense dense = dense_normal_equations(model, theta, without_bias, residual);
   for (int i = 0; i < kParameterCount; ++i) {
     EXPECT_NEAR(ne.gradient(i), dense.gradient(i), 1e-7 * dense.gradient.cwiseAbs().maxCoeff()) << i;
     for (int j = 0; j < kParameterCount; ++j)
       EXPECT_NEAR(ne.information(i, j), dense.F(i, j), 1e-8 * dense.F.cwiseAbs().maxCoeff()) << i << "," << j;
   }
+}
+
+TEST_P(ModelCase, AMagnetometerBiasOnlyAddsItsVarianceToPsAndLeavesTheStepAlone) {
+  // With C = C₀ + σ_b² 1 1ᵀ and 1 = ∂f/∂P (METHOD.md §1), the dense GLS gives
+  //   (Jᵀ C⁻¹ J)⁻¹ = (Jᵀ C₀⁻¹ J)⁻¹ + σ_b² e_P e_Pᵀ   and the same step (Jᵀ C⁻¹ J)⁻¹ Jᵀ C⁻¹ r:
+  // the structured equations without the bias, and the bound with σ_b² added to P's variance.
+  Scenario s = scenario();
+  s.errors.magnetometer_bias_uT = 0.2;  // large against ΔT, yet the dense C stays well conditioned
+  const Simulator sim(s);
+  const LinearisedModel model(s, sim.plan());
+  const ParameterVector theta = parameters_of(s.truth);
+  TrialReadings r;
+  sim.simulate(5, r);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(model.output_count()));
+  Eigen::Index k = 0;
+  for (const auto* stage : {&r.stage1_uT, &r.stage2_off_uT, &r.stage2_on_uT, &r.stage3_uT})
+    for (double v : *stage) y(k++) = v;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
+  const Eigen::VectorXd residual = y - model.outputs(theta, zero);
+  const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
+  const Dense dense = dense_normal_equations(model, theta, sigmas, residual);
+  NormalEquations ne;
+  model.normal_equations(theta, sigmas, &r, ne);
+  const InformationMatrix dense_cov = dense.F.inverse(), structured_cov = ne.information.inverse();
+  const ParameterVector dense_step = dense_cov * dense.gradient,
+                        structured_step = structured_cov * ne.gradient;
+  for (int i = 0; i < kParameterCount; ++i) {
+    EXPECT_NEAR(structured_step(i), dense_step(i), 1e-6 * dense_step.cwiseAbs().maxCoeff()) << i;
+    for (int j = 0; j < kParameterCount; ++j) {
+      const double added = i == kParamP && j == kParamP ? std::pow(sigmas.magnetometer_bias_uT, 2) : 0.0;
+      EXPECT_NEAR(structured_cov(i, j) + added, dense_cov(i, j), 1e-6 * dense_cov.cwiseAbs().maxCoeff())
+          << i << "," << j;
+    }
+  }
+  const AccuracyBound b = accuracy_bound(s);
+  EXPECT_NEAR(b.parameter[kParamP].sd, std::sqrt(dense_cov(kParamP, kParamP)),
+              1e-6 * b.parameter[kParamP].sd);
 }
 
 INSTANTIATE_TEST_SUITE_P(Plans, ModelCase,
