@@ -252,7 +252,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+66"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+76"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
@@ -552,7 +552,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>План, этап 3: объект поворачивается, ДФМ остановлена</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+72"/>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+75"/>
+        <source>H, Z: — (fix the place or date first)</source>
+        <translation>H, Z: — (сначала исправьте место или дату)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>H = %1 µT, Z = %2 µT</source>
         <translation>H = %1 мкТл, Z = %2 мкТл</translation>
     </message>
@@ -565,7 +570,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Places</name>
     <message>
-        <location line="-24"/>
+        <location line="-33"/>
         <source>custom latitude/longitude</source>
         <translation>свои широта и долгота</translation>
     </message>
@@ -651,6 +656,39 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+16"/>
         <source>The plan as a whole cannot identify every unknown: make the stages&apos; steps smaller.</source>
         <translation>План в целом не определяет всех неизвестных: уменьшите шаги этапов.</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::Units</name>
+    <message>
+        <location filename="../widgets/plots/param_labels.cpp" line="-28"/>
+        <source>µT</source>
+        <translation>мкТл</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rad</source>
+        <translation>рад</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°/s</source>
+        <translation>°/с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>bits</source>
+        <translation>бит</translation>
     </message>
 </context>
 <context>
@@ -969,8 +1007,10 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+8"/>
-        <source>Largest share of the field error: %1 (%2 %)</source>
-        <translation>Наибольшая доля погрешности поля: %1 (%2 %)</translation>
+        <source>Largest share of the field error:
+%1 (%2 %)</source>
+        <translation>Наибольшая доля погрешности поля:
+%1 (%2 %)</translation>
     </message>
     <message>
         <location line="+18"/>
@@ -1440,7 +1480,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+140"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+141"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
@@ -1559,13 +1599,29 @@ Press Sweep to plot the error against a parameter here.</source>
     <message>
         <location line="+42"/>
         <location line="+10"/>
+        <location line="+25"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-33"/>
         <source>none: %1</source>
         <translation>нет: %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>the angle errors&apos; second-order effect exceeds the magnetometer&apos;s σ, so no estimator need reach the limit and it is not a strict floor here</source>
+        <translation>эффект второго порядка погрешностей углов превышает σ магнитометра, поэтому ни одна оценка не обязана достигать предела, и здесь он не является строгой нижней границей</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the limit on aₘ is %1 %: H and Z are divided by aₘ, so at errors this large no estimator need reach the limit and it is not a strict floor here</source>
+        <translation>предел для aₘ составляет %1 %: H и Z делятся на aₘ, поэтому при таких больших погрешностях ни одна оценка не обязана достигать предела, и здесь он не является строгой нижней границей</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>in doubt: %1</source>
+        <translation>под сомнением: %1</translation>
     </message>
 </context>
 <context>

@@ -100,7 +100,7 @@ void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
       << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)"
                                     : "")
       << "\n";
-  if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
+  for (const std::string& w : bound_warnings(bound)) out << "warning: " << w << "\n";
 }
 
 }  // namespace
@@ -118,7 +118,7 @@ void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBoun
       << (bound.gaussian_equivalent ? " (uniform errors: the bound of gaussian errors with the same sigma)"
                                     : "")
       << "\nthe smallest RMS error any unbiased estimator can reach with these instruments and this plan\n";
-  if (bound.linearisation_doubtful()) out << "warning: " << linearisation_warning() << "\n";
+  for (const std::string& w : bound_warnings(bound)) out << "warning: " << w << "\n";
   out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
       << std::setw(15) << "sd" << std::setw(12) << "bound %"
       << "\n";

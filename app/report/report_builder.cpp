@@ -525,8 +525,8 @@ std::string result_tables(const StudyResult& r) {
 std::string limit_table(const StudyResult& r) {
   if (!r.bound.valid()) return "<p>No accuracy limit: " + html_escape(r.bound.unidentifiable) + ".</p>\n";
   std::string warning;
-  if (r.bound.linearisation_doubtful())
-    warning = "<p><strong>Warning:</strong> " + html_escape(linearisation_warning()) + ".</p>\n";
+  for (const std::string& w : bound_warnings(r.bound))
+    warning += "<p><strong>Warning:</strong> " + html_escape(w) + ".</p>\n";
   const auto& quantities = view_quantities(ResultView::Chained);
   std::string html = "<table><tr><th></th>";
   for (const std::string& q : quantities)

@@ -722,6 +722,10 @@ bool is_bounded_quantity(const std::string& quantity) {
   return false;
 }
 
+bool AccuracyBound::divisor_doubtful() const {
+  return valid() && parameter[kParamAm].rel_pct > kDivisorLimitPct;
+}
+
 double AccuracyBound::rel_pct(const std::string& quantity) const {
   if (!valid()) return std::numeric_limits<double>::quiet_NaN();
   if (quantity == "field") return field_rel_pct;

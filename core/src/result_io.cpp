@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -166,16 +167,37 @@ void write_rows(std::ostream& out, const std::string& value, const std::string& 
 
 }  // namespace
 
-std::string linearisation_warning() {
-  return "the angle errors' second-order effect exceeds the magnetometer's sigma: the linearised limit may "
-         "not be reached by any estimator, and is not a strict floor here (docs/accuracy-limit.md)";
+namespace {
+std::string percent_text(double pct) {
+  std::ostringstream text;
+  text << std::setprecision(3) << pct;
+  return text.str();
+}
+}  // namespace
+
+std::vector<std::string> bound_warnings(const AccuracyBound& bound) {
+  std::vector<std::string> warnings;
+  if (bound.linearisation_doubtful())
+    warnings.push_back(
+        "the angle errors' second-order effect exceeds the magnetometer's sigma: the linearised limit may "
+        "not be reached by any estimator, and is not a strict floor here (docs/accuracy-limit.md)");
+  if (bound.divisor_doubtful())
+    warnings.push_back(
+        "the limit on a_m is " + percent_text(bound.parameter[kParamAm].rel_pct) +
+        " %: H and Z are divided by a_m (paper eq. (8)), so at errors this large no estimator "
+        "need reach the linearised limit, and it is not a strict floor here (docs/accuracy-limit.md)");
+  return warnings;
 }
 
 json bound_document(const AccuracyBound& bound) {
   if (!bound.valid()) return json{{"unidentifiable", bound.unidentifiable}};
   json out{{"kind", bound.kind()}};
   out["linearisation_ratio"] = number(bound.linearisation_ratio);
-  if (bound.linearisation_doubtful()) out["warning"] = linearisation_warning();
+  if (const auto warnings = bound_warnings(bound); !warnings.empty()) {
+    std::string joined;
+    for (const std::string& w : warnings) joined += (joined.empty() ? "" : "; ") + w;
+    out["warning"] = joined;
+  }
   for (int p = 0; p < kParameterCount; ++p)
     out[parameter_name(p)] =
         json{{"sd", number(bound.parameter[p].sd)}, {"rel_pct", number(bound.parameter[p].rel_pct)}};

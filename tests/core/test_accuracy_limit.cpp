@@ -12,6 +12,7 @@
 #include "compensim/estimator.h"
 #include "compensim/joint_estimator.h"
 #include "compensim/monte_carlo.h"
+#include "compensim/result_io.h"
 #include "compensim/units.h"
 #include "test_helpers.h"
 
@@ -548,3 +549,24 @@ TEST(JointEstimator, ResultsDoNotDependOnTheThreadCount) {
 }
 
 }  // namespace
+
+TEST(AccuracyBound, ALargeScaleFactorPutsTheLimitInDoubtThroughTheDivisorAm) {
+  // docs/accuracy-limit.md: a scale error s reaches a_m as s(1+a_m)/a_m; with 3 % (uniform,
+  // σ_s = 0.03/√3) a_m's limit is about 100·σ_s·21 = 36 %, past the 10 % at which H = H1/a_m is no
+  // longer near-linear. The paper's presets stay far below it.
+  Scenario s = fixtures::preset("uav-kyiv-2026");
+  s.errors.magnetometer_scale = 0.03;
+  const AccuracyBound b = accuracy_bound(s);
+  const double by_hand_pct = 100 * 0.03 / std::sqrt(3.0) * (1 + s.truth.a_m) / s.truth.a_m;
+  EXPECT_NEAR(b.parameter[kParamAm].rel_pct, by_hand_pct, 0.01 * by_hand_pct);
+  EXPECT_TRUE(b.divisor_doubtful());
+  const std::vector<std::string> warnings = bound_warnings(b);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("the limit on a_m is 36.", 0), 0u) << warnings[0];
+  EXPECT_EQ(bound_document(b)["warning"], warnings[0]);
+  for (const char* preset :
+       {"small-object-paper", "large-object-paper", "ship-black-sea-2026", "uav-kyiv-2026"}) {
+    EXPECT_FALSE(accuracy_bound(fixtures::preset(preset)).divisor_doubtful()) << preset;
+    EXPECT_TRUE(bound_warnings(accuracy_bound(fixtures::preset(preset))).empty()) << preset;
+  }
+}

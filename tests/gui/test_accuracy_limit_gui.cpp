@@ -66,6 +66,33 @@ TEST(AccuracyLimitGui, JointIsChosenLikeTheOthersAndTheTableShowsTheLimitAndEffi
   EXPECT_EQ(table_value(table, "limit", kChained, "P, µT", 3), 5.0);
 }
 
+TEST(AccuracyLimitGui, ALimitInDoubtSaysSoInARowOfItsOwn) {
+  // docs/accuracy-limit.md: a 3 % scale factor puts a_m's limit past 10 % (the divisor of H, Z).
+  MainWindow w;
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  type_into(w, "trials", QStringLiteral("300"));
+  type_into(w, "errors.magnetometer_scale", QStringLiteral("0.03"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  Scenario s = *find_preset("uav-kyiv-2026");
+  s.errors.magnetometer_scale = 0.03;
+  const AccuracyBound bound = accuracy_bound(s);
+  ASSERT_TRUE(bound.divisor_doubtful());
+  const QTableWidget* table = w.resultsPanel()->table();
+  const QTableWidgetItem* doubt = table->item(table->rowCount() - 1, 1);
+  ASSERT_NE(doubt, nullptr);
+  EXPECT_TRUE(doubt->text().startsWith(
+      QStringLiteral("in doubt: the limit on aₘ is %1 %").arg(bound.parameter[kParamAm].rel_pct, 0, 'g', 3)))
+      << doubt->text().toStdString();
+  // A plan whose limit is sound has no such row.
+  type_into(w, "errors.magnetometer_scale", QStringLiteral("0.001"));
+  QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  for (int row = 0; row < table->rowCount(); ++row)
+    if (const QTableWidgetItem* item = table->item(row, 1))
+      EXPECT_FALSE(item->text().startsWith(QStringLiteral("in doubt"))) << row;
+}
+
 TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHidesItOnRequest) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));

@@ -92,7 +92,7 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
     const BudgetLine* field = core.estimator(kind)->line(ResultView::Chained, "field");
     ASSERT_TRUE(field && field->dominant());
     const QString title = chart->title().text();
-    EXPECT_TRUE(title.startsWith(QStringLiteral("Largest share of the field error: ")))
+    EXPECT_TRUE(title.startsWith(QStringLiteral("Largest share of the field error:\n")))
         << title.toStdString();
     EXPECT_TRUE(
         title.endsWith(QStringLiteral(" (%1 %)").arg(100 * field->share[*field->dominant()], 0, 'g', 3)))

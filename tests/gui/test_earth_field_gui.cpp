@@ -175,3 +175,31 @@ TEST(TruthPanel, ThePanelsOwnWordsFollowTheLanguage) {
   switch_to("en");
   EXPECT_EQ(panel.source->itemText(1), QStringLiteral("from WMM2025 at a place and date"));
 }
+
+TEST(TruthPanel, AnInvalidPlaceShowsNoHAndZAndUnitsFollowTheLanguage) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  const TruthPanel panel = truth_panel(w);
+  ASSERT_TRUE(panel.resolved && panel.latitude);
+  const QString valid = panel.resolved->text();
+  ASSERT_TRUE(valid.startsWith(QStringLiteral("H = "))) << valid.toStdString();
+  // While the latitude is invalid the scenario keeps its last valid place, whose H and Z belong
+  // to no place on screen.
+  type_into(w, "truth.earth_field.lat_deg", QStringLiteral("91"));
+  EXPECT_FALSE(w.model()->fieldError("truth.earth_field.lat_deg").isEmpty());
+  EXPECT_EQ(panel.resolved->text(), QStringLiteral("H, Z: — (fix the place or date first)"));
+  type_into(w, "truth.earth_field.lat_deg", QStringLiteral("50.402"));
+  EXPECT_EQ(panel.resolved->text(), valid);
+  // The editors' units are in the interface's language.
+  w.setLanguage(QStringLiteral("uk"));
+  QCoreApplication::processEvents();
+  const auto* editor = qobject_cast<widgets::NumberEditor*>(
+      w.findChild<QLineEdit*>(QStringLiteral("errors.magnetometer_uT"))->parentWidget());
+  ASSERT_NE(editor, nullptr);
+  bool ukrainian_unit = false;
+  for (const QLabel* label : editor->findChildren<QLabel*>())
+    ukrainian_unit |= label->text() == QStringLiteral("мкТл");
+  EXPECT_TRUE(ukrainian_unit);
+  w.setLanguage(QStringLiteral("en"));
+  QCoreApplication::processEvents();
+}

@@ -203,7 +203,7 @@ void BudgetChart::redraw() {
     for (const BudgetLine& line : *lines)
       if (line.quantity == "field")
         if (const auto s = line.dominant())
-          dominant = tr("Largest share of the field error: %1 (%2 %)")
+          dominant = tr("Largest share of the field error:\n%1 (%2 %)")
                          .arg(sourceLabel(budget_->sources[*s]))
                          .arg(100 * line.share[*s], 0, 'g', 3);
   QwtText title(dominant);

@@ -20,13 +20,23 @@ QString unitFromSuffix(const std::string& path) {
   return {};
 }
 
+// The units of the table of scenario fields, for lupdate: symbols that Ukrainian and Russian
+// write in their own letters (мкТл, с, рад, м); ° and × stay as they are.
+[[maybe_unused]] const char* const kUnitTexts[] = {
+    QT_TRANSLATE_NOOP("compensim::Units", "µT"),  QT_TRANSLATE_NOOP("compensim::Units", "s"),
+    QT_TRANSLATE_NOOP("compensim::Units", "rad"), QT_TRANSLATE_NOOP("compensim::Units", "°/s"),
+    QT_TRANSLATE_NOOP("compensim::Units", "m"),   QT_TRANSLATE_NOOP("compensim::Units", "bits")};
+
 }  // namespace
+
+QString unitText(const char* unit) {
+  return *unit ? QCoreApplication::translate("compensim::Units", unit) : QString();
+}
 
 FieldLabel fieldLabel(const std::string& path) {
   // The table of scenario fields holds each label and unit (docs/scenario.md).
   if (const ScenarioField* field = find_field(path); field && field->label.text)
-    return {QCoreApplication::translate(field->label.context, field->label.text),
-            QString::fromUtf8(field->unit)};
+    return {QCoreApplication::translate(field->label.context, field->label.text), unitText(field->unit)};
   return {QString::fromStdString(path), unitFromSuffix(path)};
 }
 
@@ -37,7 +47,7 @@ QString quantityLabel(const std::string& q) {
 }
 
 QString quantityUnit(const std::string& q) {
-  return std::string(quantity_unit(q)) == "uT" ? QStringLiteral("µT") : QString();
+  return std::string(quantity_unit(q)) == "uT" ? unitText("µT") : QString();
 }
 
 QString boundExplanation() {

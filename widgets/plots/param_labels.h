@@ -25,6 +25,9 @@ struct FieldLabel {
 /// Label of a numeric scenario field, e.g. "plan.stage1.alpha_step_deg" → {"Stage-1 α step", "°"};
 /// an unknown path falls back to the path itself, its unit read from the suffix.
 FieldLabel fieldLabel(const std::string& path);
+/// A unit of the table of scenario fields ("µT", "s", …) in the interface's language ("мкТл",
+/// "с", …); empty for "".
+QString unitText(const char* unit);
 
 /// Display name of a quantity: "a_m" → "aₘ", "H1" → "H₁", "field" → "|(H, Z)|".
 QString quantityLabel(const std::string& quantity);

@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QColor>
 #include <QComboBox>
 #include <QEvent>
 #include <QLabel>
@@ -213,6 +214,28 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
     ui_->table->setItem(row, kLimitColumn, number_cell(result.bound.rel_pct(q), 4));
     ui_->table->item(row, kLimitColumn)->setToolTip(boundExplanation());
   }
+  // docs/accuracy-limit.md, "When the linearisation is in doubt": said as the CLI and the report
+  // say it, in a row of its own across the table, and the limit's cells marked.
+  QStringList doubts;
+  if (result.bound.linearisation_doubtful())
+    doubts << tr(
+        "the angle errors' second-order effect exceeds the magnetometer's σ, so no estimator need "
+        "reach the limit and it is not a strict floor here");
+  if (result.bound.divisor_doubtful())
+    doubts << tr("the limit on aₘ is %1 %: H and Z are divided by aₘ, so at errors this large no estimator "
+                 "need reach the limit and it is not a strict floor here")
+                  .arg(result.bound.parameter[kParamAm].rel_pct, 0, 'g', 3);
+  if (doubts.isEmpty()) return;
+  for (int row = first; row < ui_->table->rowCount(); ++row)
+    ui_->table->item(row, kLimitColumn)->setBackground(QColor(0xff, 0xf3, 0xcd));
+  const int row = ui_->table->rowCount();
+  ui_->table->insertRow(row);
+  ui_->table->setItem(row, 0, text_cell(tr("limit")));
+  QTableWidgetItem* doubt = text_cell(tr("in doubt: %1").arg(doubts.join(QStringLiteral("; "))));
+  doubt->setBackground(QColor(0xff, 0xf3, 0xcd));
+  doubt->setToolTip(doubt->text());
+  ui_->table->setItem(row, 1, doubt);
+  ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
 }
 
 void ResultsPanel::retranslateTips() {

@@ -154,9 +154,19 @@ ResolvedFieldLabel::ResolvedFieldLabel(ScenarioModel* model, QWidget* parent)
   setTextInteractionFlags(Qt::TextSelectableByMouse);
   refresh();
   connect(model_, &ScenarioModel::scenarioChanged, this, &ResolvedFieldLabel::refresh);
+  connect(model_, &ScenarioModel::fieldErrorChanged, this, &ResolvedFieldLabel::refresh);
 }
 
 void ResolvedFieldLabel::refresh() {
+  // While a field of the place is invalid, the scenario keeps its last valid place: its H and Z
+  // belong to no place on screen, so they are not shown as if they did.
+  for (const ScenarioField& f : scenario_fields())
+    if (std::string_view(f.path).rfind("truth.earth_field.", 0) == 0 &&
+        !model_->fieldError(f.path).isEmpty()) {
+      setText(QCoreApplication::translate("compensim::Panels", "H, Z: — (fix the place or date first)"));
+      setToolTip(QString());
+      return;
+    }
   // Three decimals in µT: 1 nT, the agreement a document's own H and Z are held to (limits.h).
   const Scenario& s = model_->scenario();
   setText(QCoreApplication::translate("compensim::Panels", "H = %1 µT, Z = %2 µT")

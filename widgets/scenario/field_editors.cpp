@@ -51,7 +51,10 @@ void NumberEditor::refresh() {
 }
 
 void NumberEditor::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) showError();
+  if (event->type() == QEvent::LanguageChange) {
+    unit_->setText(fieldLabel(path_).unit);
+    showError();
+  }
   QWidget::changeEvent(event);
 }
 

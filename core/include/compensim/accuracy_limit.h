@@ -154,6 +154,11 @@ struct AccuracyBound {
   double linearisation_ratio = 0;
   static constexpr double kLinearisationLimit = 1.0;
   bool linearisation_doubtful() const { return linearisation_ratio > kLinearisationLimit; }
+  /// H and Z are divided by aₘ (paper eq. (8)): when the bound on aₘ exceeds kDivisorLimitPct,
+  /// the estimates are far from linear in its error and the linearised limit is no floor either
+  /// (a large magnetometer scale factor does this, docs/accuracy-limit.md).
+  static constexpr double kDivisorLimitPct = 10.0;
+  bool divisor_doubtful() const;
   QuantityBound parameter[kParameterCount];
   double field_rel_pct = 0;  ///< 100 · sqrt(var H + var Z) / sqrt(H² + Z²)
 

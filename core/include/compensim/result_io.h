@@ -20,8 +20,9 @@ nlohmann::ordered_json scenario_document(const Scenario& scenario);
 /// CLI.md "bound": {"kind", per quantity {"sd", "rel_pct"}, "field": {"rel_pct"}}, or
 /// {"unidentifiable": why}.
 nlohmann::ordered_json bound_document(const AccuracyBound& bound);
-/// The sentence every output gives when AccuracyBound::linearisation_doubtful().
-std::string linearisation_warning();
+/// The sentences every output gives when the linearised limit is in doubt
+/// (AccuracyBound::linearisation_doubtful, divisor_doubtful; docs/accuracy-limit.md), or none.
+std::vector<std::string> bound_warnings(const AccuracyBound& bound);
 nlohmann::ordered_json run_document(const StudyResult& result);
 nlohmann::ordered_json sweep_document(const SweepResult& result);
 /// CLI.md "optimize --json", schema "compensim.optimize/1" (METHOD.md §9), extended compatibly
