@@ -395,9 +395,7 @@ class ReportWriter {
   Figure line_figure(const SweepResult& sweep, const std::string& id) {
     widgets::ErrorPlot plot;
     plot.setLogScale(true);
-    const auto& xs = sweep.spec.first.values;
-    plot.setLogX(*std::min_element(xs.begin(), xs.end()) > 0 &&
-                 *std::max_element(xs.begin(), xs.end()) >= 50 * *std::min_element(xs.begin(), xs.end()));
+    plot.setLogX(widgets::ErrorPlot::spansDecades(sweep.spec.first.values));
     const std::vector<std::string> quantities = headline_quantities();
     plot.setSweep(sweep, ResultView::Chained, quantities, sweep.points.size());
     plot.resize(o_.figure_width_px, o_.figure_height_px);

@@ -178,4 +178,32 @@ TEST(AccuracyLimitGui, HelpExplainsTheLimit) {
   EXPECT_TRUE(w.plotPanel()->limitBox()->toolTip().contains(QStringLiteral("Cramér–Rao")));
 }
 
+TEST(AccuracyLimitGui, AParameterSweptOverDecadesIsPlottedOnALogAxis) {
+  // The rule the report uses too (ErrorPlot::spansDecades): a gyro correlation time from 0.1 s
+  // to 10⁴ s on a log axis, a step of 30°…90° on a linear one.
+  EXPECT_TRUE(widgets::ErrorPlot::spansDecades({0.1, 1, 100, 10000}));
+  EXPECT_FALSE(widgets::ErrorPlot::spansDecades({30, 45, 60, 90}));
+  EXPECT_FALSE(widgets::ErrorPlot::spansDecades({-1, 100}));
+  MainWindow w;
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  type_into(w, "trials", QStringLiteral("200"));
+  auto* list = w.findChild<QComboBox*>(QStringLiteral("sweep-param"));
+  ASSERT_TRUE(list);
+  const int tau = list->findData(QStringLiteral("errors.gyro_markov_tau_s"));
+  ASSERT_GE(tau, 0);
+  list->setCurrentIndex(tau);
+  emit list->activated(tau);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("0.1, 1, 100, 10000"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  EXPECT_TRUE(w.plotPanel()->plot()->logX());
+  const int step = list->findData(QStringLiteral("plan.stage1.alpha_step_deg"));
+  list->setCurrentIndex(step);
+  emit list->activated(step);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  EXPECT_FALSE(w.plotPanel()->plot()->logX());
+}
+
 }  // namespace

@@ -253,6 +253,12 @@ void ErrorPlot::setLogScale(bool on) {
   updateAxes();
 }
 
+bool ErrorPlot::spansDecades(const std::vector<double>& values) {
+  if (values.empty()) return false;
+  const auto [smallest, largest] = std::minmax_element(values.begin(), values.end());
+  return *smallest > 0 && *largest >= 50 * *smallest;
+}
+
 void ErrorPlot::setLogX(bool on) {
   log_x_ = on;
   if (on)

@@ -46,6 +46,10 @@ class ErrorPlot : public QwtPlot {
   bool logScale() const { return log_scale_; }
   /// A logarithmic x axis, for parameters swept over decades (e.g. the DFM rate ratio).
   void setLogX(bool on);
+  bool logX() const { return log_x_; }
+  /// Whether swept values span decades enough for a logarithmic x axis: all positive, the
+  /// largest at least 50 times the smallest (the window and the report use the same rule).
+  static bool spansDecades(const std::vector<double>& values);
 
   /// Zoom (left drag), pan (middle drag), a picker showing the values under the cursor and
   /// legend entries that toggle their curves: for the interactive window, not for files.

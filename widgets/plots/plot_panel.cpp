@@ -125,6 +125,10 @@ void PlotPanel::redraw() {
   std::vector<std::string> quantities;
   for (const auto& [q, box] : quantity_boxes_)
     if (box->isChecked()) quantities.push_back(q);
+  // A parameter swept over decades (a correlation time, the DFM rate ratio) on a log axis, as
+  // the report draws it.
+  if (const bool log_x = ErrorPlot::spansDecades(sweep->spec.first.values); log_x != plot_->logX())
+    plot_->setLogX(log_x);
   plot_->setSweep(*sweep, static_cast<ResultView>(view_->currentData().toInt()), quantities,
                   results_->pointsArrived(), static_cast<std::size_t>(std::max(0, slice_->currentIndex())));
 }
