@@ -601,11 +601,13 @@ void require_grid(const ScenarioField& step_field, const Scenario& s) {
 /// smaller maximum of their own.
 void require_number_size(const ScenarioField& f, const Scenario& s) {
   const double value = f.number_value(s);
+  // A row's own, smaller maximum first: it is the one a user needs to know (docs/limits.md); a
+  // maximum at or above the general size is that size.
+  if (f.number_max < kMaxNumberMagnitude && value > f.number_max)
+    reject(f.path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
+                       " (docs/limits.md), got " + format_number(value));
   if (std::isfinite(value) && std::fabs(value) > kMaxNumberMagnitude)
     reject(f.path, "must be within ±" + format_number(kMaxNumberMagnitude) + (*f.unit ? " " : "") + f.unit +
-                       " (docs/limits.md), got " + format_number(value));
-  if (value > f.number_max)
-    reject(f.path, "must be <= " + format_number(f.number_max) + (*f.unit ? " " : "") + f.unit +
                        " (docs/limits.md), got " + format_number(value));
 }
 
