@@ -349,6 +349,12 @@ TEST(ScenarioInput, EveryNumberHasALargestMagnitude) {
               with_override(base, "plan.motion.roll_period_s", "1e154");
             }).find("plan.motion.roll_period_s: must be within ±1000000 s"),
             std::string::npos);
+  // A row with a smaller maximum of its own names that one, however large the value; a
+  // dimensionless row has no unit to print.
+  EXPECT_EQ(message_of([&] { with_override(base, "errors.magnetometer_scale", "1e308"); }),
+            "errors.magnetometer_scale: must be <= 0.5 (docs/limits.md), got 1e+308");
+  EXPECT_EQ(message_of([&] { with_override(base, "truth.a", "2e6"); }),
+            "truth.a: must be within ±1000000 (docs/limits.md), got 2000000");
 }
 
 // docs/limits.md: the name heads tables and titles: one line, at most kMaxTextBytes bytes.
