@@ -459,12 +459,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+31"/>
-        <location line="+9"/>
+        <location line="+19"/>
+        <location line="+5"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-21"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
@@ -472,6 +473,11 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+1"/>
         <source>%1; you entered %2</source>
         <translation>%1; ви ввели %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>At %1 = %2 of the sweep: %3</source>
+        <translation>У точці розгортки %1 = %2: %3</translation>
     </message>
 </context>
 <context>
@@ -552,7 +558,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>План, етап 3: об&apos;єкт повертається, ДФМ зупинена</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+75"/>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+76"/>
         <source>H, Z: — (fix the place or date first)</source>
         <translation>H, Z: — (спершу виправте місце або дату)</translation>
     </message>
@@ -570,7 +576,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Places</name>
     <message>
-        <location line="-33"/>
+        <location line="-34"/>
         <source>custom latitude/longitude</source>
         <translation>власні широта й довгота</translation>
     </message>
@@ -707,7 +713,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+209"/>
+        <location filename="../app/gui/main_window.cpp" line="+212"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -899,12 +905,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-127"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+114"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -1123,7 +1129,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>вироджений</translation>
     </message>
     <message>
-        <location line="+138"/>
+        <location line="+144"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1139,7 +1145,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-150"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
@@ -1149,7 +1155,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+182"/>
+        <location line="+188"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1346,7 +1352,7 @@ limit %4 %</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+82"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>

@@ -43,6 +43,7 @@
 #include "run/run_bar.h"
 #include "run/run_controller.h"
 #include "run/run_panels.h"
+#include "scenario/input_messages.h"
 #include "scenario/scenario_model.h"
 #include "scenario/scenario_panels.h"
 
@@ -180,9 +181,11 @@ void MainWindow::connectController() {
     showEnded(result.cancelled);
   });
   connect(controller_, &widgets::RunController::failed, this, [this](const QString& message) {
+    // A refusal naming a field (a swept value the scenario cannot take) in the window's words
+    // (docs/gui.md, "Messages"); anything else is the core's message, English by contract.
     run_bar_->showIdle();
-    run_bar_->showMessage(message);
-    showStatus([message] { return message; });  // the core's message: English by contract
+    run_bar_->showMessage(widgets::refusalForPeople(message));
+    showStatus([message] { return widgets::refusalForPeople(message); });
   });
   connect(controller_, &widgets::RunController::idle, this, [this] {
     run_bar_->setBusy(false);

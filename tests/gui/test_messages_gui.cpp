@@ -2,10 +2,12 @@
 // the table of the core's rules, in the interface's language, with the field's label and what
 // was typed; whole-number fields read alike for "abc", "-5" and "0"; the decimal comma is
 // accepted; a degenerate plan says what to do and marks the field to change.
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QTest>
 
 #include "compensim/presets.h"
@@ -204,4 +206,26 @@ TEST(PlanAdvice, EachReasonTheCoreGivesHasItsOwnSentence) {
   ASSERT_FALSE(model.checkPlan({EstimatorKind::Paper}).empty());
   EXPECT_TRUE(model.planMark("plan.stage3.j_step_deg").contains(QStringLiteral("cos j = 0")))
       << model.planMark("plan.stage3.j_step_deg").toStdString();
+}
+
+TEST(Messages, ASweepOfAFieldThePlaceComputesIsRefusedInTheWindowsWords) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  type_into(w, "trials", QStringLiteral("100"));
+  auto* list = w.findChild<QComboBox*>(QStringLiteral("sweep-param"));
+  ASSERT_TRUE(list);
+  const int h = list->findData(QStringLiteral("truth.H_uT"));
+  ASSERT_GE(h, 0);
+  list->setCurrentIndex(h);
+  emit list->activated(h);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("19, 20"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  const QString status = w.statusBar()->currentMessage();  // the run bar goes back to the plan's state
+  const QString label = widgets::fieldLabel("truth.H_uT").name;
+  EXPECT_EQ(status, QStringLiteral("At %1 = 19 of the sweep: %1: is computed from the place and date; choose "
+                                   "“H and Z given” to type it")
+                        .arg(label))
+      << status.toStdString();
+  EXPECT_FALSE(status.contains(QStringLiteral("--set"))) << status.toStdString();
 }

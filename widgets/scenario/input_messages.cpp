@@ -151,6 +151,21 @@ QString fieldRuleForPeople(const std::string& path, const QString& core_message,
       .arg(text, typed.trimmed());
 }
 
+QString refusalForPeople(const QString& core_message) {
+  // A sweep's refusal names its point first (docs/cli.md): "sweep point PATH=VALUE: …".
+  static const QRegularExpression point(QStringLiteral(R"(^sweep point ([a-zA-Z_0-9.]+)=([^:]+): (.*)$)"));
+  if (const QRegularExpressionMatch m = point.match(core_message);
+      m.hasMatch() && find_field(m.captured(1).toStdString()))
+    return QCoreApplication::translate("compensim::InputMessages", "At %1 = %2 of the sweep: %3")
+        .arg(fieldLabel(m.captured(1).toStdString()).name, m.captured(2), refusalForPeople(m.captured(3)));
+  const int colon = core_message.indexOf(QStringLiteral(": "));
+  if (colon <= 0 || !find_field(core_message.left(colon).toStdString())) return core_message;
+  const Refusal r = refusalOf(core_message.left(colon).toStdString(), core_message);
+  const std::optional<QString> known = reworded(r.subject, r.rule);
+  return QCoreApplication::translate("compensim::InputMessages", "%1: %2")
+      .arg(fieldLabel(r.subject).name, known ? *known : r.rule);
+}
+
 QString fieldMessageForPeople(const std::string& path, const QString& core_message, const QString& typed) {
   return QCoreApplication::translate("compensim::InputMessages", "%1: %2")
       .arg(fieldLabel(path).name, fieldRuleForPeople(path, core_message, typed));

@@ -20,6 +20,11 @@ QString fieldRuleForPeople(const std::string& path, const QString& core_message,
 /// "Stage-1 α step: must be greater than 0; you entered 0": the field's label and its rule.
 QString fieldMessageForPeople(const std::string& path, const QString& core_message, const QString& typed);
 
+/// A refusal of the core that names a field ("truth.H_uT: is computed from …"), as the window
+/// shows it: "Earth field H: is computed from the place and date; …", in the interface's
+/// language. A message that names no field is returned as it is.
+QString refusalForPeople(const QString& core_message);
+
 /// Whether fieldRuleForPeople knows the rule of `core_message` (for the tests that walk every
 /// refusal a field can give).
 bool isKnownRule(const std::string& path, const QString& core_message);
