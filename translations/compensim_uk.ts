@@ -713,25 +713,25 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+212"/>
+        <location filename="../app/gui/main_window.cpp" line="+215"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>&amp;Open…</source>
         <translation>&amp;Відкрити…</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+154"/>
-        <location line="+7"/>
+        <location line="+197"/>
+        <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-164"/>
+        <location line="-208"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -791,7 +791,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Error vs parameter</source>
         <translation>Похибка від параметра</translation>
     </message>
@@ -831,8 +831,48 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Розгортка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+57"/>
+        <source>reset to preset %1</source>
+        <translation>скидання до шаблону %1</translation>
+    </message>
+    <message>
         <location line="+11"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Редагування</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Скасувати: %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Скасувати</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Повторити: %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторити</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reset to preset</source>
+        <translation>Скинути до шаблону</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset to preset %1</source>
+        <translation>Скинути до шаблону %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+12"/>
         <source>Cannot open %1:
 %2</source>
         <translation>Не вдалося відкрити %1:
@@ -890,7 +930,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-172"/>
+        <location line="-216"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -900,17 +940,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Межа точності</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>&amp;Tools</source>
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-130"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+116"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -920,7 +960,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Про compensim…</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+174"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1190,7 +1230,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+179"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+140"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -1279,23 +1319,8 @@ limit %4 %</source>
         <source>plan</source>
         <translation>план</translation>
     </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Edit</source>
-        <translation>&amp;Правка</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;Undo</source>
-        <translation>&amp;Скасувати</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;Redo</source>
-        <translation>&amp;Повторити</translation>
-    </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+5"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відлік.</numerusform>
@@ -1323,7 +1348,7 @@ limit %4 %</source>
         <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+64"/>
         <source>Use plan %1</source>
         <translation>Застосування плану %1</translation>
     </message>
@@ -1706,9 +1731,17 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
 </context>
 <context>
+    <name>compensim::widgets::ScenarioHistory</name>
+    <message>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+76"/>
+        <source>edit %1</source>
+        <translation>зміна «%1»</translation>
+    </message>
+</context>
+<context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+91"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+92"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>

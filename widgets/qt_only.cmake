@@ -27,6 +27,7 @@ function(compensim_add_qt_only_library target qt_widgets)
     ${dir}/scenario/field_editors.cpp
     ${dir}/scenario/input_messages.cpp
     ${dir}/scenario/plan_advice.cpp
+    ${dir}/scenario/scenario_history.cpp
     ${dir}/scenario/scenario_model.cpp
     ${dir}/scenario/scenario_panels.cpp
   )

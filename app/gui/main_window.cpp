@@ -22,6 +22,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "budget/budget_panel.h"
@@ -44,6 +45,7 @@
 #include "run/run_controller.h"
 #include "run/run_panels.h"
 #include "scenario/input_messages.h"
+#include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"
 #include "scenario/scenario_panels.h"
 
@@ -67,6 +69,7 @@ QAction* add_action(QMenu* menu, const char* text, const QKeySequence& shortcut 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       model_(new widgets::ScenarioModel(this)),
+      history_(new widgets::ScenarioHistory(model_, this)),
       controller_(new widgets::RunController(this)),
       result_model_(new widgets::ResultModel(this)),
       monte_carlo_(new widgets::MonteCarloPanel(model_)),
@@ -84,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar();  // made now, not with the first message, which would shrink the window's content
   setAcceptDrops(true);
   buildMenus();
+  buildEditMenu();
   addOptimizeDock();
   connectPanels();
   connectController();
@@ -123,13 +127,12 @@ QWidget* MainWindow::buildResultsSide() {
 }
 
 void MainWindow::addOptimizeDock() {
-  // The best-plan search (METHOD.md §9), a dock of its own, with Edit → Undo/Redo for its plans.
+  // The best-plan search (METHOD.md §9), a dock of its own; a plan it puts in is undoable.
   // It sits on the right, closed at first, so that the plot keeps the window's height; Tools →
   // Best plan opens and closes it.
-  auto* optimize = new widgets::OptimizePanel(model_, this);
+  auto* optimize = new widgets::OptimizePanel(model_, history_, this);
   addDockWidget(Qt::RightDockWidgetArea, optimize);
   optimize->hide();
-  menuBar()->insertMenu(language_menu_->menuAction(), optimize->makeEditMenu(this));
   tools_menu_ = new QMenu(this);
   menuBar()->insertMenu(language_menu_->menuAction(), tools_menu_);
   QAction* show_optimize = optimize->toggleViewAction();
@@ -210,7 +213,9 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildMenus() {
   file_menu_ = menuBar()->addMenu(QString());
   connect(add_action(file_menu_, QT_TR_NOOP("&New"), QKeySequence::New), &QAction::triggered, this, [this] {
-    if (maybeSave()) model_->setScenario(Scenario{});
+    if (!maybeSave()) return;
+    model_->setScenario(Scenario{});
+    startDocument({});
   });
   connect(add_action(file_menu_, QT_TR_NOOP("&Open…"), QKeySequence::Open), &QAction::triggered, this,
           [this] {
@@ -277,6 +282,7 @@ void MainWindow::retranslate() {
   presets_menu_->setTitle(tr("&Presets"));
   language_menu_->setTitle(tr("&Language"));
   help_menu_->setTitle(tr("&Help"));
+  retranslateEditMenu();
   if (tools_menu_) tools_menu_->setTitle(tr("&Tools"));
   for (QAction* action : findChildren<QAction*>()) {
     const QByteArray source = action->property(kSourceText).toByteArray();
@@ -362,7 +368,49 @@ void MainWindow::showStatus(std::function<QString()> message) {
 }
 
 void MainWindow::loadPreset(const QString& name) {
-  if (auto preset = find_preset(name.toStdString())) model_->setScenario(*preset);
+  if (auto preset = find_preset(name.toStdString())) {
+    model_->setScenario(*preset);
+    startDocument(name);
+  }
+}
+
+void MainWindow::startDocument(const QString& preset) {
+  history_->clear();
+  preset_origin_ = preset;
+  retranslateEditMenu();
+}
+
+void MainWindow::buildEditMenu() {
+  // docs/gui.md, "Undo": one history for the fields' edits and the plans the search puts in.
+  edit_menu_ = new QMenu(this);
+  menuBar()->insertMenu(language_menu_->menuAction(), edit_menu_);
+  QUndoStack* stack = history_->stack();
+  undo_action_ = edit_menu_->addAction(QString(), stack, &QUndoStack::undo);
+  undo_action_->setShortcut(QKeySequence::Undo);
+  redo_action_ = edit_menu_->addAction(QString(), stack, &QUndoStack::redo);
+  redo_action_->setShortcut(QKeySequence::Redo);
+  edit_menu_->addSeparator();
+  reset_action_ = edit_menu_->addAction(QString(), this, [this] {
+    if (auto preset = find_preset(preset_origin_.toStdString()))
+      history_->replace(*preset, tr("reset to preset %1").arg(preset_origin_));
+  });
+  for (auto signal : {&QUndoStack::canUndoChanged, &QUndoStack::canRedoChanged})
+    connect(stack, signal, this, &MainWindow::retranslateEditMenu);
+  for (auto signal : {&QUndoStack::undoTextChanged, &QUndoStack::redoTextChanged})
+    connect(stack, signal, this, &MainWindow::retranslateEditMenu);
+}
+
+void MainWindow::retranslateEditMenu() {
+  if (!edit_menu_) return;
+  const QUndoStack* stack = history_->stack();
+  edit_menu_->setTitle(tr("&Edit"));
+  undo_action_->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+  redo_action_->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+  undo_action_->setEnabled(stack->canUndo());
+  redo_action_->setEnabled(stack->canRedo());
+  reset_action_->setText(preset_origin_.isEmpty() ? tr("Reset to preset")
+                                                  : tr("Reset to preset %1").arg(preset_origin_));
+  reset_action_->setEnabled(!preset_origin_.isEmpty());
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -377,6 +425,7 @@ bool MainWindow::openFile(const QString& path) {
   }
   try {
     model_->setScenario(parse_scenario(text), path);
+    startDocument({});
   } catch (const InputError& e) {
     QMessageBox::warning(this, tr("Open scenario"),
                          tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));

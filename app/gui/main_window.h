@@ -7,6 +7,7 @@
 
 #include <QMainWindow>
 
+class QAction;
 class QMenu;
 class QTabWidget;
 
@@ -19,6 +20,7 @@ class ResultModel;
 class ResultsPanel;
 class RunBar;
 class RunController;
+class ScenarioHistory;
 class ScenarioModel;
 class SurfacePanel;
 class SweepPanel;
@@ -34,6 +36,12 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   widgets::ScenarioModel* model() const { return model_; }
+  /// Undo and redo of the scenario's edits (Edit menu, docs/gui.md "Undo").
+  widgets::ScenarioHistory* history() const { return history_; }
+  QAction* undoAction() const { return undo_action_; }
+  QAction* redoAction() const { return redo_action_; }
+  /// Edit → Reset to preset: the preset the scenario on screen was loaded from, undoably.
+  QAction* resetToPresetAction() const { return reset_action_; }
   widgets::RunController* controller() const { return controller_; }
   /// The latest computation, which every result panel shows.
   widgets::ResultModel* results() const { return result_model_; }
@@ -71,6 +79,11 @@ class MainWindow : public QMainWindow {
   void connectController();
   void restoreWindowGeometry();
   void buildMenus();
+  void buildEditMenu();
+  void retranslateEditMenu();
+  /// The scenario on screen is a new document (New, Open, a preset): a fresh history, and the
+  /// preset it came from (empty for none).
+  void startDocument(const QString& preset);
   void retranslate();
   void updateAllowed();
   void updateTitle();
@@ -87,6 +100,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
 
   widgets::ScenarioModel* model_;
+  widgets::ScenarioHistory* history_;
   widgets::RunController* controller_;
   widgets::ResultModel* result_model_;
   widgets::MonteCarloPanel* monte_carlo_;
@@ -104,6 +118,9 @@ class MainWindow : public QMainWindow {
   QMenu* language_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
   QMenu* tools_menu_ = nullptr;
+  QMenu* edit_menu_ = nullptr;
+  QAction *undo_action_ = nullptr, *redo_action_ = nullptr, *reset_action_ = nullptr;
+  QString preset_origin_;                    ///< the preset the scenario on screen was loaded from, or empty
   QString last_write_error_;                 ///< why the latest exportResultsTo() failed, for its message box
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };

@@ -14,8 +14,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
-#include <QUndoCommand>
-#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "common/count_text.h"
@@ -23,36 +21,11 @@
 #include "compensim/result_views.h"
 #include "optimize/optimize_controller.h"
 #include "plots/param_labels.h"
+#include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"
 
 namespace compensim::widgets {
 namespace {
-
-/// One "Use this plan": the scenario before and after, so undo restores exactly what was there
-/// (the whole scenario, not only the plan: nothing else changes, and this cannot drift).
-class UsePlanCommand : public QUndoCommand {
- public:
-  UsePlanCommand(ScenarioModel* model, const Plan& plan, const QString& text)
-      : QUndoCommand(text),
-        model_(model),
-        before_(model->scenario()),
-        after_(model->scenario()),
-        was_modified_(model->isModified()) {
-    after_.plan = plan;
-  }
-  void redo() override { apply(after_, true); }
-  void undo() override { apply(before_, was_modified_); }
-
- private:
-  void apply(const Scenario& scenario, bool modified) {
-    const QString path = model_->filePath();
-    model_->setScenario(scenario, path);
-    model_->setModified(modified);
-  }
-  ScenarioModel* model_;
-  Scenario before_, after_;
-  bool was_modified_;
-};
 
 QTableWidgetItem* number_item(double value, int precision) {
   auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision)
@@ -64,11 +37,11 @@ QTableWidgetItem* number_item(double value, int precision) {
 
 }  // namespace
 
-OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
+OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWidget* parent)
     : QDockWidget(parent),
       model_(model),
+      history_(history),
       controller_(new OptimizeController(this)),
-      undo_(new QUndoStack(this)),
       budget_kind_(new QComboBox),
       objective_(new QComboBox),
       quantity_(new QComboBox),
@@ -163,18 +136,6 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, QWidget* parent)
   updateAllowed();
 }
 
-QMenu* OptimizePanel::makeEditMenu(QWidget* menu_parent) {
-  edit_menu_ = new QMenu(menu_parent);
-  undo_action_ = undo_->createUndoAction(edit_menu_);
-  redo_action_ = undo_->createRedoAction(edit_menu_);
-  undo_action_->setShortcut(QKeySequence::Undo);
-  redo_action_->setShortcut(QKeySequence::Redo);
-  edit_menu_->addAction(undo_action_);
-  edit_menu_->addAction(redo_action_);
-  retranslate();
-  return edit_menu_;
-}
-
 void OptimizePanel::retranslate() {
   setWindowTitle(tr("Best plan"));
   budget_kind_->setItemText(0, tr("readings at most"));
@@ -190,11 +151,6 @@ void OptimizePanel::retranslate() {
   use_->setText(tr("Use this plan"));
   table_->setHorizontalHeaderLabels({tr("rank"), tr("objective, %"), tr("readings"), tr("duration, s"),
                                      tr("Monte Carlo check, %"), tr("plan")});
-  if (edit_menu_) {
-    edit_menu_->setTitle(tr("&Edit"));
-    undo_action_->setText(tr("&Undo"));
-    redo_action_->setText(tr("&Redo"));
-  }
   if (const PlanSearchResult* r = controller_->result()) {
     const OwnPlanStanding& own = r->own_plan;
     QString text =
@@ -273,7 +229,10 @@ void OptimizePanel::useSelectedPlan() {
   const auto& top = controller_->top();
   const auto row = static_cast<std::size_t>(rows.front().row());
   if (row >= top.size()) return;
-  undo_->push(new UsePlanCommand(model_, top[row].plan, tr("Use plan %1").arg(top[row].rank)));
+  // Undoable through the scenario's history (Edit → Undo), with the whole scenario before it.
+  Scenario with_plan = model_->scenario();
+  with_plan.plan = top[row].plan;
+  history_->replace(with_plan, tr("Use plan %1").arg(top[row].rank));
 }
 
 void OptimizePanel::updateAllowed() {

@@ -8,6 +8,7 @@
 #include <QDockWidget>
 
 #include "compensim/scenario.h"
+#include "scenario/scenario_history.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -27,13 +28,11 @@ class OptimizePanel : public QDockWidget {
   Q_OBJECT
 
  public:
-  explicit OptimizePanel(ScenarioModel* model, QWidget* parent = nullptr);
-
-  /// Adds Edit → Undo / Redo (the plans loaded with "Use this plan") to the window's menu bar.
-  QMenu* makeEditMenu(QWidget* menu_parent);
+  /// "Use this plan" puts the plan into `model` through `history`, so Edit → Undo takes it back.
+  OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWidget* parent = nullptr);
 
   OptimizeController* controller() const { return controller_; }
-  QUndoStack* undoStack() const { return undo_; }
+  QUndoStack* undoStack() const { return history_->stack(); }
   QTableWidget* table() const { return table_; }
   QComboBox* budgetKindBox() const { return budget_kind_; }
   QDoubleSpinBox* budgetBox() const { return budget_; }
@@ -60,16 +59,14 @@ class OptimizePanel : public QDockWidget {
   bool resultsFitTheScenario() const;
 
   ScenarioModel* model_;
+  ScenarioHistory* history_;
   OptimizeController* controller_;
-  QUndoStack* undo_;
   QComboBox *budget_kind_, *objective_, *quantity_, *estimator_;
   QDoubleSpinBox* budget_;
   QPushButton *search_, *cancel_, *use_;
   QProgressBar* progress_;
   QTableWidget* table_;
   QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
-  QMenu* edit_menu_ = nullptr;
-  QAction *undo_action_ = nullptr, *redo_action_ = nullptr;
   QLabel* stale_ = nullptr;           ///< says when the plans shown belong to other settings
   std::optional<Scenario> searched_;  ///< the scenario the plans shown were searched for
 };

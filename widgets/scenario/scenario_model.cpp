@@ -42,6 +42,7 @@ void ScenarioModel::setField(const std::string& path, const QString& text) {
   for (const ScenarioField& field : scenario_fields())
     if (field.path != path && text_at(before, field.path) != text_at(scenario_, field.path))
       emit valueChanged(QString::fromUtf8(field.path));
+  emit fieldApplied(QString::fromStdString(path));  // before setModified: the history keeps the flag it had
   setModified(true);
   emit scenarioChanged();
 }

@@ -67,6 +67,9 @@ class ScenarioModel : public QObject {
   /// chosen moves latitude and longitude, and the model's H and Z follow): its editor re-reads.
   void valueChanged(const QString& path);
   void fieldErrorChanged(const QString& path);
+  /// A valid value typed into the field at `path` is now the scenario's (emitted before the
+  /// modified flag is set, and before scenarioChanged).
+  void fieldApplied(const QString& path);
   void modifiedChanged(bool modified);
   void planMarksChanged();  ///< checkPlan marked other fields than before
 

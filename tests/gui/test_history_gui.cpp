@@ -1,0 +1,97 @@
+// Undo and redo of the scenario's edits (docs/gui.md, "Undo"): a run of keystrokes in one field is
+// one step, fields are steps of their own, undoing back to the loaded state shows it unmodified,
+// Edit → Reset to preset is undoable, an invalid value records nothing, and a new document
+// starts a fresh history.
+#include <QAction>
+#include <QLineEdit>
+#include <QTest>
+#include <QUndoStack>
+
+#include "compensim/presets.h"
+#include "gui/main_window.h"
+#include "gui_test_helpers.h"
+#include "scenario/scenario_history.h"
+#include "scenario/scenario_model.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+QString text_of(MainWindow& w, const char* path) {
+  return w.findChild<QLineEdit*>(QString::fromLatin1(path))->text();
+}
+
+}  // namespace
+
+TEST(History, EachFieldsEditIsOneStepAndUndoReturnsToTheLoadedScenario) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  const Scenario loaded = *find_preset("small-object-paper");
+  EXPECT_FALSE(w.undoAction()->isEnabled());
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("45"));  // two keystrokes, one step
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.25"));
+  EXPECT_EQ(w.history()->stack()->count(), 2);
+  EXPECT_TRUE(w.undoAction()->isEnabled());
+  EXPECT_TRUE(w.undoAction()->text().startsWith(QStringLiteral("&Undo edit ")))
+      << w.undoAction()->text().toStdString();
+  EXPECT_TRUE(w.model()->isModified());
+
+  w.undoAction()->trigger();
+  EXPECT_EQ(w.model()->scenario().errors.gyro_deg, loaded.errors.gyro_deg);
+  EXPECT_EQ(text_of(w, "errors.gyro_deg"), QStringLiteral("0.5"));
+  EXPECT_EQ(w.model()->scenario().plan.stage1.alpha_step_deg, 45);
+  w.undoAction()->trigger();
+  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(loaded));
+  EXPECT_EQ(text_of(w, "plan.stage1.alpha_step_deg"), QStringLiteral("60"));
+  EXPECT_FALSE(w.model()->isModified());  // back to what was loaded
+  EXPECT_FALSE(w.undoAction()->isEnabled());
+
+  w.redoAction()->trigger();
+  w.redoAction()->trigger();
+  EXPECT_EQ(w.model()->scenario().plan.stage1.alpha_step_deg, 45);
+  EXPECT_EQ(w.model()->scenario().errors.gyro_deg, 0.25);
+  EXPECT_TRUE(w.model()->isModified());
+}
+
+TEST(History, AnInvalidValueRecordsNothing) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("-"));  // not a number yet
+  EXPECT_EQ(w.history()->stack()->count(), 0);
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("30"));
+  EXPECT_EQ(w.history()->stack()->count(), 1);
+}
+
+TEST(History, ResetToPresetIsUndoable) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  EXPECT_TRUE(w.resetToPresetAction()->isEnabled());
+  EXPECT_EQ(w.resetToPresetAction()->text(), QStringLiteral("Reset to preset large-object-paper"));
+  type_into(w, "errors.magnetometer_uT", QStringLiteral("0.002"));
+  type_into(w, "plan.stage3.j_step_deg", QStringLiteral("0.5"));
+  const Scenario edited = w.model()->scenario();
+  w.resetToPresetAction()->trigger();
+  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(*find_preset("large-object-paper")));
+  EXPECT_EQ(text_of(w, "errors.magnetometer_uT"), QStringLiteral("0.005"));
+  w.undoAction()->trigger();
+  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(edited));
+  EXPECT_EQ(text_of(w, "plan.stage3.j_step_deg"), QStringLiteral("0.5"));
+}
+
+TEST(History, ANewDocumentStartsAFreshHistory) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("30"));
+  ASSERT_TRUE(w.undoAction()->isEnabled());
+  w.model()->setModified(false);  // no save prompt in the test
+  w.loadPreset(QStringLiteral("ideal"));
+  EXPECT_FALSE(w.undoAction()->isEnabled());
+  EXPECT_EQ(w.history()->stack()->count(), 0);
+  EXPECT_EQ(w.resetToPresetAction()->text(), QStringLiteral("Reset to preset ideal"));
+  // An edit after the new document undoes to the new document, not to the old one.
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.1"));
+  w.undoAction()->trigger();
+  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(*find_preset("ideal")));
+}
