@@ -88,9 +88,11 @@ TEST(AccuracyLimitGui, ALimitInDoubtSaysSoInARowOfItsOwn) {
   type_into(w, "errors.magnetometer_scale", QStringLiteral("0.001"));
   QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
-  for (int row = 0; row < table->rowCount(); ++row)
-    if (const QTableWidgetItem* item = table->item(row, 1))
+  for (int row = 0; row < table->rowCount(); ++row) {
+    if (const QTableWidgetItem* item = table->item(row, 1)) {
       EXPECT_FALSE(item->text().startsWith(QStringLiteral("in doubt"))) << row;
+    }
+  }
 }
 
 TEST(AccuracyLimitGui, TheStage1StepSweepDrawsTheLimitUnderTheEstimatorsAndHidesItOnRequest) {
