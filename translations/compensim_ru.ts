@@ -1733,7 +1733,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioHistory</name>
     <message>
-        <location filename="../widgets/scenario/scenario_history.cpp" line="+76"/>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+77"/>
         <source>edit %1</source>
         <translation>изменение «%1»</translation>
     </message>
@@ -1754,7 +1754,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+61"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+66"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>
@@ -1793,6 +1793,16 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+1"/>
         <source>Quantity</source>
         <translation>Величина</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Same scale for every estimator</source>
+        <translation>Одна шкала для всех оценок</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>One colour and height scale over every estimator&apos;s surface, so that switching between estimators compares them</source>
+        <translation>Одна шкала цвета и высоты для поверхностей всех оценок, чтобы переключение между оценками их сравнивало</translation>
     </message>
 </context>
 <context>

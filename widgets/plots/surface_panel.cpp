@@ -6,6 +6,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QEvent>
@@ -34,11 +35,13 @@ SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
       column_(new QVBoxLayout(this)),
       estimator_(new QComboBox),
       quantity_(new QComboBox),
+      shared_scale_(new QCheckBox),
       save_(new QPushButton),
       hint_(new QLabel) {
   auto* controls = new QHBoxLayout;
   controls->addWidget(estimator_);
   controls->addWidget(quantity_);
+  controls->addWidget(shared_scale_);
   controls->addStretch(1);
   controls->addWidget(save_);
   column_->addWidget(caption_);
@@ -56,6 +59,8 @@ SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
   connect(&pending_render_, &QTimer::timeout, this, &SurfacePanel::redraw);
   connect(estimator_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
   connect(quantity_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SurfacePanel::redraw);
+  shared_scale_->setObjectName(QStringLiteral("surface-shared-scale"));
+  connect(shared_scale_, &QCheckBox::toggled, this, &SurfacePanel::redraw);
   connect(save_, &QPushButton::clicked, this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save 3-D view"), QString(), tr("PNG image (*.png)"));
@@ -129,7 +134,7 @@ void SurfacePanel::redraw() {
   shown.points.resize(std::min(results_->pointsArrived(), shown.points.size()));  // only what has arrived
   const std::string q = quantity_->currentData().toString().toStdString();
   if (scene_.setSweep(shown, static_cast<EstimatorKind>(estimator_->currentData().toInt()),
-                      ResultView::Chained, q, titles(shown.spec)) == 0)
+                      ResultView::Chained, q, titles(shown.spec), shared_scale_->isChecked()) == 0)
     scene_.setFlatGrid(shown.spec, titles(shown.spec));  // no value yet: keep the grid in view
   // Render now, compose a moment later: with updates held off, the frame waits for a 0 ms
   // timer, so the event loop handles input (and anything due) between the two. Each is costly
@@ -149,6 +154,10 @@ void SurfacePanel::retranslate() {
   hint_->setText(tr("Run a sweep with a second parameter to see the error surface here."));
   estimator_->setToolTip(tr("Estimator"));
   quantity_->setToolTip(tr("Quantity"));
+  shared_scale_->setText(tr("Same scale for every estimator"));
+  shared_scale_->setToolTip(
+      tr("One colour and height scale over every estimator's surface, so that switching "
+         "between estimators compares them"));
   redraw();  // the axis titles follow the language
 }
 

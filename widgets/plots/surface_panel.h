@@ -15,6 +15,7 @@
 #include "compensim/sweep.h"
 #include "plots/surface_scene.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -34,6 +35,9 @@ class SurfacePanel : public QWidget {
   explicit SurfacePanel(const ResultModel* results, QWidget* parent = nullptr);
   ~SurfacePanel() override;
   bool saveTo(const QString& path);
+  const SurfaceScene& scene() const { return scene_; }  ///< what the view shows (tests)
+  QCheckBox* sharedScaleBox() const { return shared_scale_; }
+  QComboBox* estimatorBox() const { return estimator_; }
   /// Creates the VTK view and paints it once now. OpenGL's first initialisation is slow under
   /// software rendering, so the window calls this when a two-parameter
   /// sweep is started — before the run, not in the middle of it — drawing the sweep's grid
@@ -59,6 +63,7 @@ class SurfacePanel : public QWidget {
   QVBoxLayout* column_;
   QComboBox* estimator_;
   QComboBox* quantity_;
+  QCheckBox* shared_scale_;
   QPushButton* save_;
   QLabel* hint_;
   QVTKOpenGLNativeWidget* view_ = nullptr;

@@ -19,9 +19,11 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "plots/nice_range.h"
+#include "plots/param_labels.h"
 #include "plots/sweep_series.h"
 
 namespace compensim::widgets {
@@ -49,7 +51,8 @@ SurfaceScene::SurfaceScene()
       mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
       actor_(vtkSmartPointer<vtkActor>::New()),
       axes_(vtkSmartPointer<vtkCubeAxesActor>::New()),
-      bar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+      bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      caption_(vtkSmartPointer<vtkTextActor>::New()) {
   renderer_->SetBackground(1, 1, 1);
   lut_->SetHueRange(0.667, 0.0);  // blue (small error) to red (large)
   mapper_->SetInputData(surface_);
@@ -101,17 +104,29 @@ SurfaceScene::SurfaceScene()
   bar_->SetHeight(0.6);
   bar_->SetPosition(0.87, 0.2);
 
+  caption_->GetTextProperty()->SetColor(0, 0, 0);
+  caption_->GetTextProperty()->SetFontSize(15);
+  caption_->GetTextProperty()->BoldOn();
+  use_unicode_font(caption_->GetTextProperty());
+  caption_->GetTextProperty()->SetVerticalJustificationToTop();
+  caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  caption_->SetPosition(0.02, 0.97);
+
   renderer_->AddActor(actor_);
   renderer_->AddActor(axes_);
   renderer_->AddActor2D(bar_);
-  for (vtkProp* prop :
-       {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+  renderer_->AddActor2D(caption_);
+  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_),
+                        static_cast<vtkProp*>(bar_), static_cast<vtkProp*>(caption_)})
     prop->SetVisibility(false);
 }
 
-std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
-                                   const std::string& quantity, const SurfaceTitles& titles) {
-  if (!sweep.spec.second) return build({}, {}, {}, titles);
+namespace {
+
+/// The values of `quantity` in `view` for `estimator` at each grid point of a 2-D sweep, NaN
+/// where there is none (a degenerate, failed or uncomputed point).
+std::vector<double> grid_values(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
+                                const std::string& quantity) {
   const auto& xs = sweep.spec.first.values;
   const auto& ys = sweep.spec.second->values;
   std::vector<double> z(xs.size() * ys.size(), std::numeric_limits<double>::quiet_NaN());
@@ -123,17 +138,53 @@ std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estim
       if (r.kind == estimator)
         if (auto e = error_summary(r, view, quantity)) z[i] = e->rel_rms_pct;
   }
-  return build(xs, ys, z, titles);
+  return z;
+}
+
+}  // namespace
+
+std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
+                                   const std::string& quantity, const SurfaceTitles& titles,
+                                   bool shared_scale) {
+  if (!sweep.spec.second) return build({}, {}, {}, titles);
+  caption_->SetInput((std::string(to_string(estimator)) + " \u2014 " + quantityLabel(quantity).toStdString() +
+                      ", " + viewLabel(view).toStdString())
+                         .c_str());
+  std::vector<double> span;  // every estimator's values: one colour scale for all of them
+  if (shared_scale) {
+    std::vector<EstimatorKind> kinds;
+    for (const SweepPoint& point : sweep.points)
+      for (const auto& r : point.result.estimators)
+        if (std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) kinds.push_back(r.kind);
+    for (EstimatorKind kind : kinds) {
+      const std::vector<double> z = grid_values(sweep, kind, view, quantity);
+      span.insert(span.end(), z.begin(), z.end());
+    }
+  }
+  return build(sweep.spec.first.values, sweep.spec.second->values,
+               grid_values(sweep, estimator, view, quantity), titles, shared_scale ? &span : nullptr);
+}
+
+std::pair<double, double> SurfaceScene::colourRange() const {
+  const double* range = lut_->GetTableRange();
+  return {range[0], range[1]};
+}
+
+std::string SurfaceScene::caption() const {
+  const char* text = caption_->GetInput();
+  return text ? text : "";
 }
 
 void SurfaceScene::setFlatGrid(const SweepSpec& spec, const SurfaceTitles& titles) {
   if (!spec.second) return;
+  caption_->SetInput("");
   build(spec.first.values, spec.second->values,
         std::vector<double>(spec.first.values.size() * spec.second->values.size(), 0.0), titles);
 }
 
 std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys,
-                                const std::vector<double>& z, const SurfaceTitles& titles) {
+                                const std::vector<double>& z, const SurfaceTitles& titles,
+                                const std::vector<double>* z_span) {
   const std::size_t nx = xs.size(), ny = ys.size();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   std::size_t finite = 0;
@@ -143,8 +194,14 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
       z_hi = std::max(z_hi, v);
       ++finite;
     }
-  for (vtkProp* prop :
-       {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_), static_cast<vtkProp*>(bar_)})
+  if (z_span && finite > 0)
+    for (double v : *z_span)
+      if (std::isfinite(v)) {
+        z_lo = std::min(z_lo, v);
+        z_hi = std::max(z_hi, v);
+      }
+  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_),
+                        static_cast<vtkProp*>(bar_), static_cast<vtkProp*>(caption_)})
     prop->SetVisibility(finite > 0);
   if (finite == 0) return 0;
   const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
@@ -189,7 +246,9 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   axes_->SetZAxisRange(z_range.lo, z_range.hi);
   axes_->SetXTitle(titles.x.c_str());
   axes_->SetYTitle(titles.y.c_str());
-  axes_->SetZTitle(titles.z.c_str());
+  // The colour bar beside it carries the z title: on the vertical axis, in VTK's screen-aligned
+  // 2-D mode, the title would sit on the tick labels.
+  axes_->SetZTitle("");
   bar_->SetTitle(titles.z.c_str());
 
   if (!camera_placed_) {  // later redraws keep the user's rotation and zoom

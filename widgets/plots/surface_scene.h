@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -19,6 +20,7 @@ class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkScalarBarActor;
+class vtkTextActor;
 
 namespace compensim::widgets {
 
@@ -34,8 +36,15 @@ class SurfaceScene {
   /// with a degenerate, failed or uncomputed corner (a cancelled sweep) are left out (a hole,
   /// not a number). Returns the
   /// number of grid points with a finite error (0: nothing to show).
+  /// The scene names what it shows in its upper left corner (caption()): the estimator, the
+  /// quantity and the view, on screen and in every image of it. With `shared_scale`, the colour
+  /// and z range span every estimator of the sweep (sharedRange), so that surfaces compare.
   std::size_t setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
-                       const std::string& quantity, const SurfaceTitles& titles);
+                       const std::string& quantity, const SurfaceTitles& titles, bool shared_scale = false);
+  /// "joint — |(H, Z)|, chained (whole method)": what setSweep drew; empty for a flat grid.
+  std::string caption() const;
+  /// The colour scale's range, rel RMS % (rounded outwards to round steps, nice_range.h).
+  std::pair<double, double> colourRange() const;
 
   /// A flat surface over the sweep's grid, titled as the real one will be: the same actors,
   /// shaders and fonts, so that rendering it once warms every cache before data arrives.
@@ -47,8 +56,10 @@ class SurfaceScene {
 
  private:
   /// Builds the scene over xs × ys with z[i·ny + j] (NaN: no value); false when none is finite.
+  /// `z_span`, when given, widens the colour and z range to it (a shared scale).
   std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys,
-                    const std::vector<double>& z, const SurfaceTitles& titles);
+                    const std::vector<double>& z, const SurfaceTitles& titles,
+                    const std::vector<double>* z_span = nullptr);
 
   // Created once and updated in place: re-creating the axes and the scalar bar would lay out
   // and rasterise their text again at every redraw, and reset the user's camera.
@@ -59,6 +70,7 @@ class SurfaceScene {
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkCubeAxesActor> axes_;
   vtkSmartPointer<vtkScalarBarActor> bar_;
+  vtkSmartPointer<vtkTextActor> caption_;
   bool camera_placed_ = false;
 };
 

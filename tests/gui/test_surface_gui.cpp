@@ -1,0 +1,73 @@
+// The 3-D surface names what it shows (issue 13, item 12): the scene's caption gives the
+// estimator, the quantity and the view, on screen and in every image of it; and a shared colour
+// scale spans every estimator, so that switching between them compares them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "compensim/presets.h"
+#include "compensim/result_views.h"
+#include "compensim/sweep.h"
+#include "gui_test_helpers.h"
+#include "plots/param_labels.h"
+#include "plots/surface_scene.h"
+
+using namespace compensim;
+
+namespace {
+
+SweepResult small_surface() {
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 300;
+  SweepSpec spec{{"plan.stage1.alpha_step_deg", {30, 45, 60}}, SweepAxis{"errors.gyro_deg", {0.1, 0.5, 1}}};
+  return run_sweep(s, spec, {EstimatorKind::Paper, EstimatorKind::Joint});
+}
+
+/// The smallest and largest finite value of `kind`'s field error over the sweep's points.
+std::pair<double, double> value_range(const SweepResult& sweep, EstimatorKind kind) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const SweepPoint& p : sweep.points)
+    for (const auto& r : p.result.estimators)
+      if (r.kind == kind)
+        if (auto e = error_summary(r, ResultView::Chained, "field"); e && std::isfinite(e->rel_rms_pct)) {
+          lo = std::min(lo, e->rel_rms_pct);
+          hi = std::max(hi, e->rel_rms_pct);
+        }
+  return {lo, hi};
+}
+
+}  // namespace
+
+TEST(Surface, TheSceneNamesItsEstimatorQuantityAndView) {
+  const SweepResult sweep = small_surface();
+  widgets::SurfaceScene scene;
+  const widgets::SurfaceTitles titles{"x", "y", "z"};
+  ASSERT_GT(scene.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", titles), 0u);
+  const std::string expected = "joint \u2014 " + widgets::quantityLabel("field").toStdString() + ", " +
+                               widgets::viewLabel(ResultView::Chained).toStdString();
+  EXPECT_EQ(scene.caption(), expected);
+  scene.setSweep(sweep, EstimatorKind::Paper, ResultView::Chained, "H", titles);
+  EXPECT_EQ(scene.caption().rfind("paper \u2014 ", 0), 0u) << scene.caption();
+  scene.setFlatGrid(sweep.spec, titles);
+  EXPECT_EQ(scene.caption(), "");
+}
+
+TEST(Surface, ASharedScaleSpansEveryEstimator) {
+  const SweepResult sweep = small_surface();
+  const auto paper = value_range(sweep, EstimatorKind::Paper),
+             joint = value_range(sweep, EstimatorKind::Joint);
+  ASSERT_LT(joint.first, paper.first);  // joint is the more accurate: its surface lies lower
+  widgets::SurfaceScene own, shared;
+  const widgets::SurfaceTitles titles{"x", "y", "z"};
+  own.setSweep(sweep, EstimatorKind::Paper, ResultView::Chained, "field", titles);
+  shared.setSweep(sweep, EstimatorKind::Paper, ResultView::Chained, "field", titles, true);
+  // Each scale covers its values (rounded outwards); only the shared one reaches joint's lowest.
+  EXPECT_LE(own.colourRange().first, paper.first);
+  EXPECT_GT(own.colourRange().first, joint.first);
+  EXPECT_LE(shared.colourRange().first, joint.first);
+  EXPECT_GE(shared.colourRange().second, std::max(paper.second, joint.second));
+  widgets::SurfaceScene shared_joint;
+  shared_joint.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", titles, true);
+  EXPECT_EQ(shared_joint.colourRange(), shared.colourRange());  // the same scale whichever is shown
+}
