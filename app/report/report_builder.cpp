@@ -25,6 +25,7 @@
 #include "compensim/error_budget.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
+#include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
@@ -614,6 +615,144 @@ std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& li
   return html + "</table>\n";
 }
 
+/// The report's chapters: the page puts a table of contents of them after the summary.
+struct Section {
+  std::string id, title, html;
+};
+
+std::string section_html(const Section& section) {
+  return "<section id=\"" + section.id + "\"><h2>" + section.title + "</h2>\n" + section.html +
+         "</section>\n";
+}
+
+/// The contents: one link per section, the appendix's tables under it.
+std::string contents_html(const std::vector<Section>& sections, const std::vector<Section>& tables) {
+  std::string html = "<nav><h2>Contents</h2>\n<ol>";
+  for (const Section& section : sections)
+    html += "<li><a href=\"#" + section.id + "\">" + section.title + "</a></li>";
+  html += "<li><a href=\"#appendix\">Appendix: tables</a><ol>";
+  for (const Section& table : tables)
+    html += "<li><a href=\"#" + table.id + "\">" + table.title + "</a></li>";
+  return html + "</ol></li></ol></nav>\n";
+}
+
+/// The appendix: the detail tables the sections link to, each under its own heading.
+std::string appendix_html(const std::vector<Section>& tables) {
+  std::string html = "<section id=\"appendix\"><h2>Appendix: tables</h2>\n";
+  for (const Section& table : tables)
+    html += "<section id=\"" + table.id + "\"><h3>" + table.title + "</h3>\n" + table.html + "</section>\n";
+  return html + "</section>\n";
+}
+
+/// The quantities the summary answers with: the Earth field first.
+const std::vector<std::string>& summary_quantities() {
+  static const std::vector<std::string> quantities = {"H", "Z", "field", "a", "P"};
+  return quantities;
+}
+
+/// The estimator with the smallest chained field error of `r`, or nullptr when none has one.
+const EstimatorResult* most_accurate(const StudyResult& r) {
+  const EstimatorResult* best = nullptr;
+  double best_pct = std::numeric_limits<double>::infinity();
+  for (const auto& e : r.estimators)
+    if (const auto summary = error_summary(e, ResultView::Chained, "field");
+        summary && std::isfinite(summary->rel_rms_pct) && summary->rel_rms_pct < best_pct) {
+      best = &e;
+      best_pct = summary->rel_rms_pct;
+    }
+  return best;
+}
+
+/// The answer first (docs/cli.md, "The report"): the Earth field's error of the most accurate
+/// estimator and of the paper's method, then the chained relative RMS of H, Z, the field, a
+/// and P per estimator beside the limit and, for the paper's own scenarios, what it reports.
+std::string run_summary(const StudyResult& r) {
+  std::string html;
+  const auto field_pct = [&](const EstimatorResult& e) {
+    const auto summary = error_summary(e, ResultView::Chained, "field");
+    return summary ? summary->rel_rms_pct : std::numeric_limits<double>::quiet_NaN();
+  };
+  if (const EstimatorResult* best = most_accurate(r)) {
+    html += "<p><strong>The Earth field |(H, Z)| is found to " + number(field_pct(*best), 3) +
+            " % (relative RMS) by " + std::string(to_string(best->kind)) + "</strong>";
+    if (r.bound.valid()) html += "; the limit of any estimator is " + number(r.bound.field_rel_pct, 3) + " %";
+    for (const auto& e : r.estimators)
+      if (e.kind == EstimatorKind::Paper && &e != best)
+        html += "; the paper's method gives " + number(field_pct(e), 3) + " %";
+    html +=
+        ". " + std::to_string(r.trials_done) + " trials, seed " + std::to_string(r.scenario.seed) + ".</p>\n";
+  } else {
+    html += "<p><strong>No estimator has a result for this plan</strong> (see the appendix for why).</p>\n";
+  }
+  const std::optional<PaperReport> paper = paper_report_for(r.scenario);
+  html += "<table><tr><th>relative RMS, %</th>";
+  for (const std::string& q : summary_quantities())
+    html += "<th>" + html_escape(widgets::quantityLabel(q).toStdString()) + "</th>";
+  html += "</tr>\n";
+  for (const auto& e : r.estimators) {
+    html += "<tr><td>" + std::string(to_string(e.kind)) + "</td>";
+    for (const std::string& q : summary_quantities()) {
+      const auto summary = error_summary(e, ResultView::Chained, q);
+      html += "<td>" + (summary ? number(summary->rel_rms_pct) : std::string("&ndash;")) + "</td>";
+    }
+    html += "</tr>\n";
+  }
+  if (r.bound.valid()) {
+    html += "<tr><td><em>limit (" + std::string(r.bound.kind()) + ")</em></td>";
+    for (const std::string& q : summary_quantities())
+      html += "<td><em>" + number(r.bound.rel_pct(q)) + "</em></td>";
+    html += "</tr>\n";
+  }
+  if (paper) {
+    // METHOD.md §5: the paper's "Earth-field components" figure, set under H as the README does.
+    html += "<tr><td><em>the paper reports (100 trials)</em></td><td><em>" + number(paper->earth_field_pct) +
+            "</em></td><td></td><td></td><td><em>" + number(paper->a_pct) + "</em></td><td><em>" +
+            number(paper->P_pct) + "</em></td></tr>\n";
+  }
+  html += "</table>\n";
+  if (paper)
+    html +=
+        "<p>The paper's figures are its \"Earth-field components\", Poisson parameter and hard iron, "
+        "from 100 trials; the README (\"What the numbers say\") explains where and why they differ.</p>\n";
+  return html;
+}
+
+/// A sweep's answer first: per estimator, its smallest chained field error and where.
+std::string sweep_summary(const SweepResult& sweep) {
+  std::string html = "<table><tr><th>estimator</th><th>smallest |(H, Z)| error, %</th><th>at</th></tr>\n";
+  std::vector<EstimatorKind> kinds;
+  for (const auto& p : sweep.points)
+    for (const auto& e : p.result.estimators)
+      if (std::find(kinds.begin(), kinds.end(), e.kind) == kinds.end()) kinds.push_back(e.kind);
+  for (EstimatorKind kind : kinds) {
+    double best_pct = std::numeric_limits<double>::infinity();
+    const SweepPoint* best = nullptr;
+    for (const auto& p : sweep.points)
+      for (const auto& e : p.result.estimators)
+        if (e.kind == kind)
+          if (const auto summary = error_summary(e, ResultView::Chained, "field");
+              summary && std::isfinite(summary->rel_rms_pct) && summary->rel_rms_pct < best_pct) {
+            best_pct = summary->rel_rms_pct;
+            best = &p;
+          }
+    html += "<tr><td>" + std::string(to_string(kind)) + "</td>";
+    if (!best) {
+      html += "<td>&ndash;</td><td>no point</td></tr>\n";
+      continue;
+    }
+    std::string at = html_escape(fieldLabel(sweep.spec.first.path)
+                                     .withValue(QString::fromStdString(number(best->value)))
+                                     .toStdString());
+    if (sweep.spec.second)
+      at += ", " + html_escape(fieldLabel(sweep.spec.second->path)
+                                   .withValue(QString::fromStdString(number(best->value2.value_or(0))))
+                                   .toStdString());
+    html += "<td>" + number(best_pct) + "</td><td>" + at + "</td></tr>\n";
+  }
+  return html + "</table>\n<p>" + std::to_string(sweep.base.trials) + " trials per point, seed " +
+         std::to_string(sweep.base.seed) + ".</p>\n";
+}
+
 std::string figure_html(const Figure& f) {
   return "<figure><img src=\"" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption +
          "</figcaption></figure>\n";
@@ -651,8 +790,8 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
   const std::string budget = spec.budget.readings ? std::to_string(*spec.budget.readings) + " readings"
                                                   : number(*spec.budget.duration_s) + " s";
   std::string html =
-      "<h2>Best plans</h2>\n<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) +
-      " within " + budget + " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
+      "<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) + " within " + budget +
+      " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
       html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
       std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
       " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +
@@ -682,6 +821,43 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
 
 }  // namespace
 
+/// report --budget: the error budget's figures and tables (METHOD.md §8), with the dominant source
+/// of the field named first.
+std::string budget_section(ReportWriter& writer, const Scenario& s) {
+  const ErrorBudget budget = writer.run_budget();
+  writer.write_text("budget.json", budget_document(budget).dump(2) + "\n");
+  std::string html =
+      "<p>Each error source alone &mdash; the same Monte Carlo, same seed and trials, every other source "
+      "zero "
+      "&mdash; beside the full run. Share = rms<sub>s</sub>&sup2; / &Sigma; rms<sub>s</sub>&sup2;; "
+      "quadrature = "
+      "sqrt(&Sigma; rms<sub>s</sub>&sup2;); difference = quadrature &minus; full. Data: <a "
+      "href=\"budget.json\">budget.json</a>.";
+  if (s.object == ObjectKind::Large)
+    html +=
+        " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it is "
+        "in "
+        "every one-source run, so each instrument's part has the motion run removed in quadrature. Motion "
+        "has no "
+        "bound term: " +
+        std::string(kMotionHasNoBoundTerm) + ".";
+  html += "</p>\n";
+  for (const EstimatorBudget& e : budget.estimators) {
+    html += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" +
+            figure_html(writer.budget_figure(budget, e.kind));
+    for (const BudgetView& v : e.views)
+      html += (v.view == ResultView::Chained ? std::string()
+                                             : "<p>" + std::string(to_string(v.view)) + " isolated</p>\n") +
+              budget_table(budget, v.lines, false);
+  }
+  html += "<h3>Bound</h3>\n";
+  if (!budget.bound.unidentifiable.empty())
+    return html + "<p>No bound: the plan is unidentifiable (" + html_escape(budget.bound.unidentifiable) +
+           ").</p>\n";
+  return html + figure_html(writer.budget_figure(budget, std::nullopt)) +
+         budget_table(budget, budget.bound.lines, true);
+}
+
 void write_report(const cli::CliOptions& o) {
   const Scenario scenario = cli::resolve_scenario(o);
   // Every sweep's size is checked before any work (docs/cli.md, "Sweeps").
@@ -694,8 +870,14 @@ void write_report(const cli::CliOptions& o) {
   ReportFolder folder(*o.out_dir);
   ReportWriter writer(o, scenario, folder.path());
   const Scenario& s = writer.scenario();
-  std::string body = "<h2>Scenario</h2>\n" + scenario_table(s);
+  // Answer first (docs/cli.md, "The report"): the summary, the contents, the figures' sections,
+  // and the detail tables in an appendix that the sections link to.
+  Section summary{"summary", "Summary", ""};
+  std::vector<Section> sections, tables;
   std::string results_json, results_csv;
+  const auto table_link = [](const std::string& id, const std::string& what) {
+    return "<p>" + what + ": <a href=\"#" + id + "\">in the appendix</a>.</p>\n";
+  };
 
   if (o.param) {  // the sweep the user asked for replaces the default studies
     const SweepStudy study{"sweep", "Sweep", {*o.param, o.param2}};
@@ -704,31 +886,39 @@ void write_report(const cli::CliOptions& o) {
     std::ostringstream csv;
     write_sweep_csv(csv, sweep);
     results_csv = csv.str();
-    body += "<h2>Sweep of " + html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) +
+    summary.html = sweep_summary(sweep);
+    Section section{
+        "sweep",
+        "Sweep of " + html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) +
             (sweep.spec.second
                  ? " &times; " + html_escape(fieldLabel(sweep.spec.second->path).withUnit().toStdString())
-                 : "") +
-            "</h2>\n";
+                 : ""),
+        ""};
     if (sweep.spec.second)
-      for (const Figure& f : writer.surface_figures(sweep, "surface")) body += figure_html(f);
-    body += figure_html(writer.line_figure(sweep, "sweep")) + sweep_table(sweep);
+      for (const Figure& f : writer.surface_figures(sweep, "surface")) section.html += figure_html(f);
+    section.html +=
+        figure_html(writer.line_figure(sweep, "sweep")) + table_link("table-sweep", "Every point's numbers");
+    sections.push_back(section);
+    tables.push_back({"table-sweep", "The sweep's points", sweep_table(sweep)});
   } else {
     const StudyResult run = writer.run_scenario();
     results_json = run_document(run).dump(2) + "\n";
     std::ostringstream csv;
     write_run_csv(csv, run);
     results_csv = csv.str();
-    body += "<h2>Result of the scenario</h2>\n<p>" + std::to_string(run.trials_done) + " trials, seed " +
-            std::to_string(s.seed) +
-            ".</p>\n<h3>How close each estimator comes to the limit</h3>\n<p>The limit is "
-            "the Cram&eacute;r&ndash;Rao bound: the smallest RMS error any unbiased estimator can reach with "
-            "these "
-            "instruments and this plan" +
-            std::string(run.bound.gaussian_equivalent
-                            ? " (for these uniform errors, the bound of Gaussian errors "
-                              "of the same &sigma;, so it is a reference, not a strict limit)"
-                            : "") +
-            ".</p>\n" + limit_table(run) + result_tables(run);
+    summary.html = run_summary(run);
+    sections.push_back({"limit", "How close each estimator comes to the limit",
+                        "<p>The limit is the Cram&eacute;r&ndash;Rao bound: the smallest RMS error any "
+                        "unbiased estimator can "
+                        "reach with these instruments and this plan" +
+                            std::string(run.bound.gaussian_equivalent
+                                            ? " (for these uniform errors, the bound of Gaussian errors "
+                                              "of the same &sigma;, so it is a reference, not a strict limit)"
+                                            : "") +
+                            ".</p>\n" + limit_table(run) +
+                            table_link("table-results", "Every estimator's statistics")});
+    tables.push_back(
+        {"table-results", "The scenario's result, every estimator and view", result_tables(run)});
     const auto sweeps = default_sweeps(s);
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
       const SweepResult sweep = writer.run(sweeps[i], i, sweeps.size());
@@ -736,58 +926,33 @@ void write_report(const cli::CliOptions& o) {
       std::ostringstream sweep_csv;
       write_sweep_csv(sweep_csv, sweep);
       writer.write_text("sweep-" + sweeps[i].id + ".csv", sweep_csv.str());
-      body += "<h2>" + html_escape(sweeps[i].title) +
-              "</h2>\n<p>Values: " + join(sweeps[i].spec.first.values) +
-              (sweeps[i].spec.second ? " &times; " + join(sweeps[i].spec.second->values) : "") +
-              ". Data: <a href=\"sweep-" + sweeps[i].id + ".json\">JSON</a>, <a href=\"sweep-" +
-              sweeps[i].id + ".csv\">CSV</a>.</p>\n";
+      Section section{"sweep-" + sweeps[i].id, html_escape(sweeps[i].title),
+                      "<p>Values: " + join(sweeps[i].spec.first.values) +
+                          (sweeps[i].spec.second ? " &times; " + join(sweeps[i].spec.second->values) : "") +
+                          ". Data: <a href=\"sweep-" + sweeps[i].id + ".json\">JSON</a>, <a href=\"sweep-" +
+                          sweeps[i].id + ".csv\">CSV</a>.</p>\n"};
       if (sweep.spec.second) {
-        for (const Figure& f : writer.surface_figures(sweep, sweeps[i].id)) body += figure_html(f);
+        for (const Figure& f : writer.surface_figures(sweep, sweeps[i].id)) section.html += figure_html(f);
       } else {
-        body += figure_html(writer.line_figure(sweep, sweeps[i].id)) + sweep_table(sweep);
+        section.html += figure_html(writer.line_figure(sweep, sweeps[i].id)) +
+                        table_link("table-" + sweeps[i].id, "Every point's numbers");
+        tables.push_back({"table-" + sweeps[i].id, html_escape(sweeps[i].title), sweep_table(sweep)});
       }
+      sections.push_back(section);
     }
   }
   if (o.report_optimize) {
     std::string json_text;
-    body += best_plans_section(o, s, json_text);
+    sections.push_back({"best-plans", "Best plans", best_plans_section(o, s, json_text)});
     writer.write_text("best-plans.json", json_text);
   }
-  if (o.budget) {  // report --budget: the error budget's figures and tables (METHOD.md §8)
-    const ErrorBudget budget = writer.run_budget();
-    writer.write_text("budget.json", budget_document(budget).dump(2) + "\n");
-    body +=
-        "<h2>Error budget</h2>\n<p>Each error source alone &mdash; the same Monte Carlo, same seed and "
-        "trials, "
-        "every other source zero &mdash; beside the full run. Share = rms<sub>s</sub>&sup2; / &Sigma; "
-        "rms<sub>s</sub>&sup2;; quadrature = sqrt(&Sigma; rms<sub>s</sub>&sup2;); difference = quadrature "
-        "&minus; full. Data: <a href=\"budget.json\">budget.json</a>.";
-    if (s.object == ObjectKind::Large)
-      body +=
-          " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it "
-          "is "
-          "in every one-source run, so each instrument's part has the motion run removed in quadrature. "
-          "Motion "
-          "has no bound term: " +
-          std::string(kMotionHasNoBoundTerm) + ".";
-    body += "</p>\n";
-    for (const EstimatorBudget& e : budget.estimators) {
-      body += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" +
-              figure_html(writer.budget_figure(budget, e.kind));
-      for (const BudgetView& v : e.views)
-        body += (v.view == ResultView::Chained ? std::string()
-                                               : "<p>" + std::string(to_string(v.view)) + " isolated</p>\n") +
-                budget_table(budget, v.lines, false);
-    }
-    body += "<h3>Bound</h3>\n";
-    if (!budget.bound.unidentifiable.empty()) {
-      body +=
-          "<p>No bound: the plan is unidentifiable (" + html_escape(budget.bound.unidentifiable) + ").</p>\n";
-    } else {
-      body += figure_html(writer.budget_figure(budget, std::nullopt)) +
-              budget_table(budget, budget.bound.lines, true);
-    }
-  }
+  if (o.budget) sections.push_back({"budget", "Error budget", budget_section(writer, s)});
+  tables.push_back({"table-scenario", "The scenario", scenario_table(s)});
+  const std::string body = section_html(summary) + contents_html(sections, tables) + [&] {
+    std::string html;
+    for (const Section& section : sections) html += section_html(section);
+    return html;
+  }() + appendix_html(tables);
   writer.write_text("results.json", results_json);
   writer.write_text("results.csv", results_csv);
   writer.write_text("report.html", page("compensim report — " + s.name, body));

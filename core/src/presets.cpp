@@ -87,14 +87,19 @@ Scenario ideal() {
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> table = {
-      {{"small-object-paper", "small object (UAV), paper section 3.1: dT 0.005 uT, dA 3e-3 rad, dG 0.5 deg"},
+      // METHOD.md §5, "What the paper reports": sections 3.1, 3.2 and the conclusions.
+      {{"small-object-paper", "small object (UAV), paper section 3.1: dT 0.005 uT, dA 3e-3 rad, dG 0.5 deg",
+        PaperReport{1.3, 8.2, 0.03}},
        [] { return small_object("small-object-paper", 0.005); }},
-      {{"small-object-conclusion", "small object, paper conclusions: dT 0.001 uT, dA 3e-3 rad, dG 0.5 deg"},
+      {{"small-object-conclusion", "small object, paper conclusions: dT 0.001 uT, dA 3e-3 rad, dG 0.5 deg",
+        PaperReport{0.44, 2.7, 0.007}},
        [] { return small_object("small-object-conclusion", 0.001); }},
       {{"large-object-paper",
-        "large object (ship), paper section 3.2: ramp 1 deg/s, DFM 100x, dT 0.005 uT, dG 0.1 deg"},
+        "large object (ship), paper section 3.2: ramp 1 deg/s, DFM 100x, dT 0.005 uT, dG 0.1 deg",
+        PaperReport{1.02, 7.9, 1.9}},
        [] { return large_object("large-object-paper", 0.005); }},
-      {{"large-object-conclusion", "large object, paper conclusions: dT 0.001 uT, dG 0.1 deg"},
+      {{"large-object-conclusion", "large object, paper conclusions: dT 0.001 uT, dG 0.1 deg",
+        PaperReport{0.5, 4.44, 0.35}},
        [] { return large_object("large-object-conclusion", 0.001); }},
       {{"ship-black-sea-2026",
         "ship at Odesa, WMM2025 field of 2026-06-01, marine fluxgate, FOG attitude reference, 14-bit DFM "
@@ -120,6 +125,17 @@ std::vector<PresetInfo> preset_list() {
 std::optional<Scenario> find_preset(std::string_view name) {
   for (const Preset& p : presets())
     if (p.info.name == name) return p.build();
+  return std::nullopt;
+}
+
+std::optional<PaperReport> paper_report_for(const Scenario& scenario) {
+  for (const Preset& p : presets()) {
+    if (!p.info.paper_report || p.info.name != scenario.name) continue;
+    Scenario shipped = p.build();
+    shipped.trials = scenario.trials;
+    shipped.seed = scenario.seed;
+    if (to_json_text(shipped) == to_json_text(scenario)) return p.info.paper_report;
+  }
   return std::nullopt;
 }
 

@@ -69,6 +69,22 @@ TEST(Scenario, PresetsFollowMethodTable) {
   EXPECT_FALSE(find_preset("no-such-preset"));
 }
 
+TEST(Scenario, ThePapersReportGoesWithItsOwnPresetsAsShippedOnly) {
+  // METHOD.md §5, "What the paper reports".
+  Scenario s = fixtures::preset("small-object-paper");
+  s.trials = 123;  // trials and seed are the run's, not the scenario's physics
+  s.seed = 9;
+  ASSERT_TRUE(paper_report_for(s));
+  EXPECT_EQ(paper_report_for(s)->earth_field_pct, 1.3);
+  EXPECT_EQ(paper_report_for(s)->a_pct, 8.2);
+  EXPECT_EQ(paper_report_for(s)->P_pct, 0.03);
+  EXPECT_EQ(paper_report_for(fixtures::preset("large-object-conclusion"))->a_pct, 4.44);
+  s.errors.gyro_deg = 0.4;  // no longer the paper's scenario
+  EXPECT_FALSE(paper_report_for(s));
+  EXPECT_FALSE(paper_report_for(fixtures::preset("uav-kyiv-2026")));
+  EXPECT_FALSE(paper_report_for(fixtures::preset("ideal")));
+}
+
 TEST(Scenario, MissingKeysTakeDefaultsAndLargeObjectStartsAtZero) {
   const Scenario s = parse_scenario(R"({"schema": "compensim.scenario/1", "object": "large"})");
   EXPECT_DOUBLE_EQ(s.plan.stage1.object_angle_deg, 0);

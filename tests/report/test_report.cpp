@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -117,6 +118,27 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
   EXPECT_EQ(actual, expected);
   fs::remove(run_json);
   fs::remove(run_json.string() + ".err");
+
+  // Answer first: the summary opens the page with the most accurate estimator's field error (the
+  // smallest of results.json's chained field errors), the paper's own figures for its presets, then
+  // the contents; every figure comes before the appendix of tables.
+  EXPECT_LT(html.find("<h2>Summary</h2>"), html.find("<h2>Contents</h2>"));
+  EXPECT_EQ(html.find("<h2>"), html.find("<h2>Summary</h2>"));
+  std::string best_name;
+  double best_pct = INFINITY;
+  for (const auto& [name, estimator] : actual["estimators"].items())
+    if (estimator["chained"]["field"]["rel_rms_pct"].is_number() &&
+        estimator["chained"]["field"]["rel_rms_pct"].get<double>() < best_pct) {
+      best_pct = estimator["chained"]["field"]["rel_rms_pct"].get<double>();
+      best_name = name;
+    }
+  char best_text[32];
+  std::snprintf(best_text, sizeof best_text, "%.3g", best_pct);
+  EXPECT_NE(html.find(std::string("is found to ") + best_text + " % (relative RMS) by " + best_name),
+            std::string::npos)
+      << best_text << " " << best_name;
+  EXPECT_NE(html.find("the paper reports (100 trials)"), std::string::npos);
+  EXPECT_LT(html.rfind("<img "), html.find("<h2>Appendix: tables</h2>"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, Report, ::testing::Values("small-object-paper", "large-object-paper"),
@@ -258,9 +280,20 @@ std::vector<std::string> referenced_files(const std::string& html) {
   for (const std::string attribute : {"src=\"", "href=\""})
     for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
       const std::size_t begin = at + attribute.size();
-      files.push_back(html.substr(begin, html.find('"', begin) - begin));
+      const std::string target = html.substr(begin, html.find('"', begin) - begin);
+      if (target.rfind('#', 0) != 0) files.push_back(target);  // "#id": a place in the page
     }
   return files;
+}
+
+/// The in-page links of a report ("#summary", the contents'): each must name an element's id.
+void expect_in_page_links_resolve(const std::string& html) {
+  const std::string attribute = "href=\"#";
+  for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
+    const std::size_t begin = at + attribute.size();
+    const std::string id = html.substr(begin, html.find('"', begin) - begin);
+    EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << "#" << id;
+  }
 }
 
 /// A report folder is whole: report.html, every file it names, and one run's seed in all of its
@@ -269,6 +302,7 @@ std::uint64_t whole_report_seed(const fs::path& dir) {
   const std::string html = read(dir / "report.html");
   EXPECT_FALSE(html.empty()) << "no report.html in " << dir;
   for (const std::string& file : referenced_files(html)) EXPECT_TRUE(fs::exists(dir / file)) << file;
+  expect_in_page_links_resolve(html);
   const auto seed = nlohmann::json::parse(read(dir / "results.json"))["seed"].get<std::uint64_t>();
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
