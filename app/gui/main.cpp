@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
       QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString());
   compensim::gui::MainWindow window;
   window.show();
-  if (argc > 1) window.openFile(QString::fromLocal8Bit(argv[1]));
+  // A file named on the command line, else the last session's scenario (docs/gui.md, "Session").
+  if (argc > 1)
+    window.openFile(QString::fromLocal8Bit(argv[1]));
+  else
+    window.restoreSession();
   return app.exec();
 }

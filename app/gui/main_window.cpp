@@ -94,6 +94,7 @@ MainWindow::MainWindow(QWidget* parent)
   restoreWindowGeometry();
   loadPreset(QStringLiteral("small-object-paper"));
   retranslate();
+  session_ready_ = true;
 }
 
 QWidget* MainWindow::buildScenarioColumn() {
@@ -378,6 +379,28 @@ void MainWindow::startDocument(const QString& preset) {
   history_->clear();
   preset_origin_ = preset;
   retranslateEditMenu();
+  rememberSession();
+}
+
+void MainWindow::rememberSession() {
+  if (!session_ready_) return;
+  QSettings settings;
+  settings.setValue(QStringLiteral("session/file"), model_->filePath());
+  settings.setValue(QStringLiteral("session/preset"),
+                    model_->filePath().isEmpty() ? preset_origin_ : QString());
+}
+
+bool MainWindow::restoreSession() {
+  QSettings settings;
+  const QString file = settings.value(QStringLiteral("session/file")).toString();
+  const QString preset = settings.value(QStringLiteral("session/preset")).toString();
+  if (!file.isEmpty()) {
+    if (!QFileInfo(file).isFile()) return false;  // moved or deleted since: the default stays
+    return openFile(file);
+  }
+  if (preset.isEmpty() || !find_preset(preset.toStdString())) return false;
+  loadPreset(preset);
+  return true;
 }
 
 void MainWindow::buildEditMenu() {
@@ -451,6 +474,7 @@ bool MainWindow::saveTo(const QString& path) {
   model_->setFilePath(path);
   model_->setModified(false);
   rememberRecent(path);
+  rememberSession();
   updateTitle();
   statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)),
                            widgets::kConfirmationTimeout_ms);

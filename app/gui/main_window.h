@@ -56,6 +56,10 @@ class MainWindow : public QMainWindow {
   widgets::BudgetPanel* budgetPanel() const { return budget_; }
 
   void loadPreset(const QString& name);
+  /// Reopens the last session's scenario: the file it was saved to or opened from, else the
+  /// preset it was loaded from (docs/gui.md, "Session"); false (and the window unchanged) when
+  /// there is none or it cannot be read.
+  bool restoreSession();
   /// Opens a scenario file; on error shows it and returns false.
   bool openFile(const QString& path);
   bool saveTo(const QString& path);
@@ -84,6 +88,8 @@ class MainWindow : public QMainWindow {
   /// The scenario on screen is a new document (New, Open, a preset): a fresh history, and the
   /// preset it came from (empty for none).
   void startDocument(const QString& preset);
+  /// The scenario on screen, for restoreSession: its file, else its preset.
+  void rememberSession();
   void retranslate();
   void updateAllowed();
   void updateTitle();
@@ -121,6 +127,7 @@ class MainWindow : public QMainWindow {
   QMenu* edit_menu_ = nullptr;
   QAction *undo_action_ = nullptr, *redo_action_ = nullptr, *reset_action_ = nullptr;
   QString preset_origin_;                    ///< the preset the scenario on screen was loaded from, or empty
+  bool session_ready_ = false;               ///< false while the constructor loads its default: not a session
   QString last_write_error_;                 ///< why the latest exportResultsTo() failed, for its message box
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };

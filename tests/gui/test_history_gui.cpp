@@ -1,9 +1,11 @@
 // Undo and redo of the scenario's edits (docs/gui.md, "Undo"): a run of keystrokes in one field is
 // one step, fields are steps of their own, undoing back to the loaded state shows it unmodified,
 // Edit → Reset to preset is undoable, an invalid value records nothing, and a new document
-// starts a fresh history.
+// starts a fresh history; the last scenario is reopened on restart.
 #include <QAction>
+#include <QFile>
 #include <QLineEdit>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -94,4 +96,42 @@ TEST(History, ANewDocumentStartsAFreshHistory) {
   type_into(w, "errors.gyro_deg", QStringLiteral("0.1"));
   w.undoAction()->trigger();
   EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(*find_preset("ideal")));
+}
+
+TEST(Session, TheLastScenarioIsReopenedOnRestart) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("mine.json"));
+  {
+    MainWindow w;
+    w.loadPreset(QStringLiteral("large-object-paper"));
+    type_into(w, "errors.gyro_deg", QStringLiteral("0.3"));
+    ASSERT_TRUE(w.saveTo(path));
+  }
+  {
+    MainWindow w;  // a restart: the window opens on its default
+    EXPECT_EQ(w.model()->scenario().name, "small-object-paper");
+    ASSERT_TRUE(w.restoreSession());
+    EXPECT_EQ(w.model()->filePath(), path);
+    EXPECT_EQ(w.model()->scenario().errors.gyro_deg, 0.3);
+    EXPECT_FALSE(w.model()->isModified());
+    // A preset is remembered as a preset.
+    w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  }
+  {
+    MainWindow w;
+    ASSERT_TRUE(w.restoreSession());
+    EXPECT_EQ(w.model()->scenario().name, "uav-kyiv-2026");
+    EXPECT_TRUE(w.model()->filePath().isEmpty());
+    EXPECT_EQ(w.resetToPresetAction()->text(), QStringLiteral("Reset to preset uav-kyiv-2026"));
+    w.model()->setModified(false);
+  }
+  // A file moved away since is not an error: the window keeps its default.
+  {
+    MainWindow w;
+    ASSERT_TRUE(w.openFile(path));
+  }
+  QFile::remove(path);
+  MainWindow w;
+  EXPECT_FALSE(w.restoreSession());
+  EXPECT_EQ(w.model()->scenario().name, "small-object-paper");
 }
