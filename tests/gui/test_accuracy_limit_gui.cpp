@@ -84,6 +84,10 @@ TEST(AccuracyLimitGui, ALimitInDoubtSaysSoInARowOfItsOwn) {
   EXPECT_TRUE(doubt->text().startsWith(
       QStringLiteral("in doubt: the limit on aₘ is %1 %").arg(bound.parameter[kParamAm].rel_pct, 0, 'g', 3)))
       << doubt->text().toStdString();
+  // The sentence spans the row: it does not widen the column it starts in (the numbers stay in
+  // view), and the whole of it is in its tooltip.
+  EXPECT_LT(table->columnWidth(1), table->fontMetrics().horizontalAdvance(doubt->text()) / 2);
+  EXPECT_EQ(doubt->toolTip(), doubt->text());
   // A plan whose limit is sound has no such row.
   type_into(w, "errors.magnetometer_scale", QStringLiteral("0.001"));
   QTest::mouseClick(w.runBar()->runButton(), Qt::LeftButton);

@@ -1,5 +1,6 @@
 #include "results/results_panel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QApplication>
@@ -7,6 +8,7 @@
 #include <QColor>
 #include <QComboBox>
 #include <QEvent>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
@@ -37,6 +39,23 @@ QTableWidgetItem* text_cell(const QString& text) {
   auto* item = new QTableWidgetItem(text);
   item->setFlags(item->flags() & ~Qt::ItemIsEditable);
   return item;
+}
+
+/// Each column as wide as its header and its own cells, not the rows spanning several columns (a
+/// degenerate plan's or a doubtful limit's sentence): those show in the span's width, the whole
+/// sentence in their tooltip, and the numbers need no sideways scrolling (issue 13, item 9).
+void fitColumnsToTheirOwnCells(QTableWidget* table) {
+  for (int row = 0; row < table->rowCount(); ++row)
+    for (int column = 0; column < table->columnCount(); ++column)
+      if (table->columnSpan(row, column) > 1)
+        if (QTableWidgetItem* item = table->item(row, column)) item->setToolTip(item->text());
+  for (int column = 0; column < table->columnCount(); ++column) {
+    int width = table->horizontalHeader()->sectionSizeHint(column);
+    for (int row = 0; row < table->rowCount(); ++row)
+      if (table->columnSpan(row, column) == 1 && table->item(row, column))
+        width = std::max(width, table->sizeHintForIndex(table->model()->index(row, column)).width());
+    table->setColumnWidth(column, width);
+  }
 }
 
 }  // namespace
@@ -187,7 +206,7 @@ void ResultsPanel::fill(const StudyResult& result) {
       }
   }
   fillLimitRows(result);
-  ui_->table->resizeColumnsToContents();
+  fitColumnsToTheirOwnCells(ui_->table);
 }
 
 void ResultsPanel::fillLimitRows(const StudyResult& result) {
