@@ -117,7 +117,7 @@
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/results_panel.cpp" line="+96"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+115"/>
         <source>%1 (cancelled after %2 of %n trials)</source>
         <translation>
             <numerusform>%1 (cancelled after %2 of %n trial)</numerusform>

@@ -713,7 +713,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+215"/>
+        <location filename="../app/gui/main_window.cpp" line="+216"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -724,14 +724,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+5"/>
-        <location line="+197"/>
+        <location line="+219"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-208"/>
+        <location line="-230"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -831,7 +831,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Развёртка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+79"/>
         <source>reset to preset %1</source>
         <translation>сброс к шаблону %1</translation>
     </message>
@@ -887,7 +887,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+16"/>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
     </message>
@@ -930,7 +930,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-239"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -960,14 +960,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+196"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
 %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарий сохранён в %1</translation>
     </message>
@@ -1158,18 +1158,28 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+78"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+79"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+124"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+110"/>
+        <source>Hidden: click to show it again</source>
+        <translation>Скрыто: щёлкните, чтобы показать снова</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Click to hide this curve</source>
+        <translation>Щёлкните, чтобы скрыть эту кривую</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1185,17 +1195,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-150"/>
+        <location line="-161"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="-55"/>
+        <location line="-58"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — предел (граница Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+188"/>
+        <location line="+202"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1511,7 +1521,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+141"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+160"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
@@ -1800,7 +1810,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Одна шкала для всех оценок</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>One colour and height scale over every estimator&apos;s surface, so that switching between estimators compares them</source>
         <translation>Одна шкала цвета и высоты для поверхностей всех оценок, чтобы переключение между оценками их сравнивало</translation>
     </message>

@@ -713,7 +713,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+215"/>
+        <location filename="../app/gui/main_window.cpp" line="+216"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -724,14 +724,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+5"/>
-        <location line="+197"/>
+        <location line="+219"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-208"/>
+        <location line="-230"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -831,7 +831,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Розгортка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+79"/>
         <source>reset to preset %1</source>
         <translation>скидання до шаблону %1</translation>
     </message>
@@ -887,7 +887,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+16"/>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
     </message>
@@ -930,7 +930,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-239"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -960,14 +960,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Про compensim…</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+196"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
 %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарій збережено у %1</translation>
     </message>
@@ -1158,18 +1158,28 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+78"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+79"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+124"/>
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+110"/>
+        <source>Hidden: click to show it again</source>
+        <translation>Приховано: клацніть, щоб показати знову</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Click to hide this curve</source>
+        <translation>Клацніть, щоб приховати цю криву</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1185,17 +1195,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-150"/>
+        <location line="-161"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="-55"/>
+        <location line="-58"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+188"/>
+        <location line="+202"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1511,7 +1521,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+141"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+160"/>
         <source>degenerate plan: %1</source>
         <translation>вироджений план: %1</translation>
     </message>
@@ -1800,7 +1810,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Одна шкала для всіх оцінок</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>One colour and height scale over every estimator&apos;s surface, so that switching between estimators compares them</source>
         <translation>Одна шкала кольору й висоти для поверхонь усіх оцінок, щоб перемикання між оцінками їх порівнювало</translation>
     </message>

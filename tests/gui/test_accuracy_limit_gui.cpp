@@ -1,13 +1,18 @@
 // The accuracy limit in the window: joint is chosen like the other estimators, the results
 // table carries the limit and the efficiency of the core's own bound, the error plot draws the
 // limit under the estimators' curves and hides it on request, and Help explains it.
+#include <qwt_legend_label.h>
+#include <qwt_scale_div.h>
 #include <qwt_scale_map.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "compensim/accuracy_limit.h"
@@ -210,6 +215,59 @@ TEST(AccuracyLimitGui, AParameterSweptOverDecadesIsPlottedOnALogAxis) {
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
   EXPECT_FALSE(w.plotPanel()->plot()->logX());
+}
+
+TEST(AccuracyLimitGui, AHiddenCurvesLegendLooksHiddenAndSvgNamesASansFont) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  const auto labels = plot->findChildren<QwtLegendLabel*>();
+  ASSERT_FALSE(labels.isEmpty());
+  QwtLegendLabel* entry = labels.front();
+  EXPECT_FALSE(entry->font().strikeOut());
+  entry->setChecked(true);
+  emit entry->checked(true);
+  EXPECT_TRUE(entry->font().strikeOut());
+  EXPECT_EQ(entry->palette().color(QPalette::WindowText), QColor(Qt::gray));
+  entry->setChecked(false);
+  emit entry->checked(false);
+  EXPECT_FALSE(entry->font().strikeOut());
+
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("plot.svg"));
+  ASSERT_TRUE(plot->exportTo(path, {800, 500}));
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QString svg = QString::fromUtf8(file.readAll());
+  const QRegularExpression family(QStringLiteral("font-family=\"([^\"]*)\""));
+  int families = 0;
+  for (auto it = family.globalMatch(svg); it.hasNext(); ++families)
+    EXPECT_TRUE(it.next().captured(1).endsWith(QStringLiteral(", sans-serif")));
+  EXPECT_GT(families, 0);
+}
+
+TEST(AccuracyLimitGui, AFewTrialsDoNotStretchTheLogAxisOverDecades) {
+  // With 5 trials a CI can reach down to ~0; on the log axis its bar stops three decades under
+  // its point, so the axis spans a few decades, not a hundred.
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("5"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  ASSERT_TRUE(plot->logScale());
+  plot->replot();
+  double smallest_point = INFINITY;
+  for (EstimatorKind kind : {EstimatorKind::Paper, EstimatorKind::Joint})
+    for (const char* q : {"H", "Z", "a", "P"})
+      for (const QPointF& p : plot->curvePoints(kind, q)) smallest_point = std::min(smallest_point, p.y());
+  ASSERT_TRUE(std::isfinite(smallest_point));
+  EXPECT_GE(plot->axisScaleDiv(QwtPlot::yLeft).lowerBound(), smallest_point * 1e-4);
 }
 
 }  // namespace

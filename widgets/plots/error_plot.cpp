@@ -26,6 +26,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QStringList>
 #include <QTemporaryDir>
 
@@ -166,7 +167,10 @@ void ErrorPlot::addSeriesCurve(const Series& s) {
   for (const SeriesPoint& p : s.points) {
     if (log_scale_ && !(p.rel_rms_pct > 0)) continue;  // no place for 0 on a log axis
     points.append({p.x, p.rel_rms_pct});
-    intervals.append(QwtIntervalSample(p.x, p.ci95_low_pct, p.ci95_high_pct));
+    // On a log axis a CI reaching down to 0 (a handful of trials) would stretch the axis over a
+    // hundred decades: its bar stops three decades under the point, far below any other point.
+    const double low_pct = log_scale_ ? std::max(p.ci95_low_pct, p.rel_rms_pct * 1e-3) : p.ci95_low_pct;
+    intervals.append(QwtIntervalSample(p.x, low_pct, p.ci95_high_pct));
   }
   const QColor colour = quantityColor(s.quantity);
   auto* curve = new QwtPlotCurve(quantityLabel(s.quantity) + QStringLiteral(" — ") + to_string(s.estimator));
@@ -295,12 +299,23 @@ void ErrorPlot::enableInteraction() {
   auto* legend = new QwtLegend;
   legend->setDefaultItemMode(QwtLegendData::Checkable);
   insertLegend(legend, QwtPlot::RightLegend);
-  connect(legend, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
+  connect(legend, &QwtLegend::checked, this, [this, legend](const QVariant& info, bool on, int) {
     QwtPlotItem* item = infoToItem(info);
     if (!item) return;
     item->setVisible(!on);
     for (auto& c : curves_)
       if (c.curve == item) c.interval->setVisible(!on);
+    // A hidden curve's entry looks hidden: struck out and grey, not merely pressed.
+    if (QWidget* entry = legend->legendWidget(info)) {
+      QFont font = entry->font();
+      font.setStrikeOut(on);
+      entry->setFont(font);
+      QPalette colours = entry->palette();
+      colours.setColor(QPalette::WindowText, on ? QColor(Qt::gray) : palette().color(QPalette::WindowText));
+      colours.setColor(QPalette::Text, on ? QColor(Qt::gray) : palette().color(QPalette::Text));
+      entry->setPalette(colours);
+      entry->setToolTip(on ? tr("Hidden: click to show it again") : tr("Click to hide this curve"));
+    }
     replot();
   });
 }
@@ -404,6 +419,11 @@ QVector<double> ErrorPlot::notComputedMarkers() const {
   return out;
 }
 
+QString ErrorPlot::withSansFallback(QString svg) {
+  static const QRegularExpression family(QStringLiteral(R"re(font-family="([^"]*)")re"));
+  return svg.replace(family, QStringLiteral(R"re(font-family="\1, sans-serif")re"));
+}
+
 bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
   QwtPlotRenderer renderer;
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
@@ -421,7 +441,11 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
                             static_cast<int>(dpi));
     QFile file(rendered);
     if (!file.open(QIODevice::ReadOnly)) return false;
-    return writeBytes(path, file.readAll());
+    QByteArray bytes = file.readAll();
+    // An SVG names its fonts only: each family gets the generic sans-serif after it, so that a
+    // viewer without the font shows a sans, not a serif, face.
+    if (suffix == QLatin1String("svg")) bytes = withSansFallback(QString::fromUtf8(bytes)).toUtf8();
+    return writeBytes(path, bytes);
   }
   QImage image(size_px, QImage::Format_ARGB32);
   image.fill(Qt::white);

@@ -46,6 +46,8 @@ class ErrorPlot : public QwtPlot {
   bool logScale() const { return log_scale_; }
   /// A logarithmic x axis, for parameters swept over decades (e.g. the DFM rate ratio).
   void setLogX(bool on);
+  /// `svg` with ", sans-serif" after every font family it names (the SVG export's fonts).
+  static QString withSansFallback(QString svg);
   bool logX() const { return log_x_; }
   /// Whether swept values span decades enough for a logarithmic x axis: all positive, the
   /// largest at least 50 times the smallest (the window and the report use the same rule).
