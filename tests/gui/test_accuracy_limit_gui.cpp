@@ -1,12 +1,14 @@
 // The accuracy limit in the window: joint is chosen like the other estimators, the results
 // table carries the limit and the efficiency of the core's own bound, the error plot draws the
 // limit under the estimators' curves and hides it on request, and Help explains it.
+#include <qwt_legend.h>
 #include <qwt_legend_label.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_map.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFile>
 #include <QLineEdit>
 #include <QPushButton>
@@ -225,9 +227,13 @@ TEST(AccuracyLimitGui, AHiddenCurvesLegendLooksHiddenAndSvgNamesASansFont) {
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
   widgets::ErrorPlot* plot = w.plotPanel()->plot();
-  const auto labels = plot->findChildren<QwtLegendLabel*>();
-  ASSERT_FALSE(labels.isEmpty());
-  QwtLegendLabel* entry = labels.front();
+  QCoreApplication::processEvents();  // the legend's entries are rebuilt after a replot
+  auto* legend = qobject_cast<QwtLegend*>(plot->legend());
+  ASSERT_NE(legend, nullptr);
+  const QwtPlotItemList curves = plot->itemList(QwtPlotItem::Rtti_PlotCurve);
+  ASSERT_FALSE(curves.isEmpty());
+  auto* entry = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot->itemToInfo(curves.back())));
+  ASSERT_NE(entry, nullptr);
   EXPECT_FALSE(entry->font().strikeOut());
   entry->setChecked(true);
   emit entry->checked(true);
