@@ -20,6 +20,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -221,10 +222,8 @@ void MainWindow::buildMenus() {
   connect(add_action(file_menu_, QT_TR_NOOP("&Open…"), QKeySequence::Open), &QAction::triggered, this,
           [this] {
             if (!maybeSave()) return;
-            QSettings settings;
-            const QString path = QFileDialog::getOpenFileName(
-                this, tr("Open scenario"), settings.value(QStringLiteral("lastFolder")).toString(),
-                tr("Scenario files (*.json);;All files (*)"));
+            const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), startFolder(),
+                                                              tr("Scenario files (*.json);;All files (*)"));
             if (!path.isEmpty()) openFile(path);
           });
   recent_menu_ = file_menu_->addMenu(QString());
@@ -390,6 +389,15 @@ void MainWindow::rememberSession() {
                     model_->filePath().isEmpty() ? preset_origin_ : QString());
 }
 
+QString MainWindow::startFolder() const {
+  // The folder of the last file opened or saved; at first the user's documents, not the working
+  // directory, which for a program started from the desktop is "/".
+  const QString last = QSettings().value(QStringLiteral("lastFolder")).toString();
+  if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  return QFileInfo(documents).isDir() ? documents : QDir::homePath();
+}
+
 bool MainWindow::restoreSession() {
   QSettings settings;
   const QString file = settings.value(QStringLiteral("session/file")).toString();
@@ -482,10 +490,8 @@ bool MainWindow::saveTo(const QString& path) {
 }
 
 bool MainWindow::saveAs() {
-  QSettings settings;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"),
-                                              settings.value(QStringLiteral("lastFolder")).toString(),
-                                              tr("Scenario files (*.json)"));
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save scenario"), startFolder(), tr("Scenario files (*.json)"));
   if (path.isEmpty()) return false;
   if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".json");
   return saveTo(path);
@@ -506,7 +512,7 @@ void MainWindow::exportResults(bool json) {
     QMessageBox::information(this, tr("Export results"), tr("No results yet: press Run or Sweep."));
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export results"), QString(),
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export results"), startFolder(),
                                                     json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
   if (!path.isEmpty() && !exportResultsTo(path, json))
     QMessageBox::warning(this, tr("Export results"),

@@ -60,6 +60,9 @@ class MainWindow : public QMainWindow {
   /// preset it was loaded from (docs/gui.md, "Session"); false (and the window unchanged) when
   /// there is none or it cannot be read.
   bool restoreSession();
+  /// Where the Open, Save As and Export dialogs start: the last folder used, else the user's
+  /// documents (or home).
+  QString startFolder() const;
   /// Opens a scenario file; on error shows it and returns false.
   bool openFile(const QString& path);
   bool saveTo(const QString& path);

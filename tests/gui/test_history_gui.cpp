@@ -3,8 +3,12 @@
 // Edit → Reset to preset is undoable, an invalid value records nothing, and a new document
 // starts a fresh history; the last scenario is reopened on restart.
 #include <QAction>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QLineEdit>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -134,4 +138,14 @@ TEST(Session, TheLastScenarioIsReopenedOnRestart) {
   MainWindow w;
   EXPECT_FALSE(w.restoreSession());
   EXPECT_EQ(w.model()->scenario().name, "small-object-paper");
+}
+
+TEST(Session, FileDialogsStartInTheLastFolderElseTheDocumentsNotTheWorkingDirectory) {
+  QSettings().remove(QStringLiteral("lastFolder"));
+  MainWindow w;
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  EXPECT_EQ(w.startFolder(), QFileInfo(documents).isDir() ? documents : QDir::homePath());
+  QTemporaryDir dir;
+  ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("here.json"))));
+  EXPECT_EQ(w.startFolder(), QFileInfo(dir.path()).absoluteFilePath());
 }
