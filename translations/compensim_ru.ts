@@ -713,7 +713,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+216"/>
+        <location filename="../app/gui/main_window.cpp" line="+217"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -723,15 +723,15 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+219"/>
+        <location line="+3"/>
+        <location line="+228"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-239"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -831,7 +831,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Развёртка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+88"/>
         <source>reset to preset %1</source>
         <translation>сброс к шаблону %1</translation>
     </message>
@@ -892,7 +892,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Сохранить сценарий</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>Scenario files (*.json)</source>
         <translation>Файлы сценариев (*.json)</translation>
     </message>
@@ -930,7 +930,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-246"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -945,12 +945,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-130"/>
+        <location line="-128"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+114"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -960,7 +960,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+196"/>
+        <location line="+205"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -972,7 +972,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Сценарий сохранён в %1</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+32"/>
         <source>Cannot export the results:
 %1</source>
         <translation>Не удалось экспортировать результаты:
@@ -1158,18 +1158,28 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+79"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+80"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+126"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+9"/>
+        <source>no %1</source>
+        <translation>нет %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>ill-conditioned: %1</source>
+        <translation>плохо обусловлено: %1</translation>
+    </message>
+    <message>
+        <location line="+112"/>
         <source>Hidden: click to show it again</source>
         <translation>Скрыто: щёлкните, чтобы показать снова</translation>
     </message>
@@ -1200,12 +1210,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="-58"/>
+        <location line="-81"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — предел (граница Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+202"/>
+        <location line="+225"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

@@ -276,4 +276,27 @@ TEST(AccuracyLimitGui, AFewTrialsDoNotStretchTheLogAxisOverDecades) {
   EXPECT_GE(plot->axisScaleDiv(QwtPlot::yLeft).lowerBound(), smallest_point * 1e-4);
 }
 
+TEST(AccuracyLimitGui, AnEstimatorMissingAtAPointAndAnIllConditionedPointAreMarked) {
+  // The ship at a stage-1 step of 75°: paper-pm has no 0°/180° pair (degenerate), paper has a
+  // number but its a is near 900 % (ill-conditioned).
+  MainWindow w;
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  type_into(w, "trials", QStringLiteral("300"));
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::Refined)->setChecked(false);
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::Joint)->setChecked(false);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("60, 75"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  const auto notes = w.plotPanel()->plot()->noteMarkers();
+  bool missing = false, ill = false;
+  for (const auto& [x, text] : notes) {
+    EXPECT_EQ(x, 75) << text.toStdString();
+    missing |= text == QStringLiteral("no paper-pm");
+    ill |= text.startsWith(QStringLiteral("ill-conditioned: paper "));
+  }
+  EXPECT_TRUE(missing);
+  EXPECT_TRUE(ill);
+  EXPECT_TRUE(w.plotPanel()->plot()->degenerateMarkers().isEmpty());  // paper has numbers at 75°
+}
+
 }  // namespace

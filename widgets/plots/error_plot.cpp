@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <qwt_interval_symbol.h>
@@ -103,6 +104,8 @@ void ErrorPlot::removeSweepItems() {
   markers_.clear();
   for (auto* m : not_computed_markers_) delete m;
   not_computed_markers_.clear();
+  for (auto* m : note_markers_) delete m;
+  note_markers_.clear();
 }
 
 void ErrorPlot::setEmptyText(const QString& text) {
@@ -203,9 +206,32 @@ void ErrorPlot::addPointMarkers(const std::vector<Series>& all) {
     bool any_number = false;
     for (const Series& s : all)
       for (const SeriesPoint& p : s.points) any_number = any_number || p.x == x;
-    if (any_number) continue;
-    markers_.push_back(addMarker(x, tr("degenerate"), Qt::DashLine));
+    if (!any_number) {
+      markers_.push_back(addMarker(x, tr("degenerate"), Qt::DashLine));
+      continue;
+    }
+    // Some estimators have a number here and others none: name the ones missing.
+    QStringList missing;
+    for (const Series& s : all)
+      if (std::find(s.degenerate_x.begin(), s.degenerate_x.end(), x) != s.degenerate_x.end() &&
+          !missing.contains(QString::fromLatin1(to_string(s.estimator))))
+        missing << QString::fromLatin1(to_string(s.estimator));
+    note_markers_.push_back(addMarker(x, tr("no %1").arg(missing.join(QStringLiteral(", "))), Qt::DotLine));
   }
+  // Points whose error exceeds 100 %: the estimate is no better than zero there.
+  std::map<double, QStringList> ill;
+  for (const Series& s : all)
+    for (const SeriesPoint& p : s.points)
+      if (p.rel_rms_pct > kIllConditionedPct)
+        ill[p.x] << QStringLiteral("%1 %2 %3 %")
+                        .arg(QString::fromLatin1(to_string(s.estimator)), quantityLabel(s.quantity),
+                             QString::number(p.rel_rms_pct, 'g', 3));
+  for (const auto& [x, what] : ill)
+    note_markers_.push_back(addMarker(x,
+                                      tr("ill-conditioned: %1")
+                                          .arg(what.mid(0, 3).join(QStringLiteral(", ")) +
+                                               (what.size() > 3 ? QStringLiteral(", …") : QString())),
+                                      Qt::DashDotLine));
   // The points a cancelled sweep did not finish are the same for every series.
   if (!all.empty())
     for (double x : all.front().not_computed_x)
@@ -410,6 +436,12 @@ void ErrorPlot::setBoundVisible(bool on) {
 QVector<double> ErrorPlot::degenerateMarkers() const {
   QVector<double> out;
   for (const auto* m : markers_) out.append(m->xValue());
+  return out;
+}
+
+QVector<QPair<double, QString>> ErrorPlot::noteMarkers() const {
+  QVector<QPair<double, QString>> out;
+  for (const auto* m : note_markers_) out.append({m->xValue(), m->label().text()});
   return out;
 }
 

@@ -64,6 +64,11 @@ class ErrorPlot : public QwtPlot {
   QVector<double> degenerateMarkers() const;
   /// x of every "not computed" marker (points a cancelled sweep did not finish).
   QVector<double> notComputedMarkers() const;
+  /// The labels of the markers of points where some estimators have a number and others none
+  /// ("no paper-pm"), and of ill-conditioned points ("ill-conditioned: paper a 900 %"), by x.
+  QVector<QPair<double, QString>> noteMarkers() const;
+  /// A point's error above this is no better than estimating zero: it is marked ill-conditioned.
+  static constexpr double kIllConditionedPct = 100.0;
   /// The accuracy limit's curve of `quantity` as plotted (empty when it has none or is hidden).
   QVector<QPointF> boundPoints(const std::string& quantity) const;
 
@@ -108,6 +113,7 @@ class ErrorPlot : public QwtPlot {
   bool bound_visible_ = true;
   std::vector<QwtPlotMarker*> markers_;               ///< degenerate points
   std::vector<QwtPlotMarker*> not_computed_markers_;  ///< points a cancelled sweep did not finish
+  std::vector<QwtPlotMarker*> note_markers_;          ///< one estimator missing, or ill-conditioned
   FieldLabel x_label_;
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;
