@@ -68,6 +68,17 @@ Dense dense_normal_equations(const LinearisedModel& model, const ParameterVector
   return {J.transpose() * Cinv * J, J.transpose() * Cinv * residual};
 }
 
+/// y − f(θ, 0) of one trial's readings, in the model's output order.
+Eigen::VectorXd residual_of(const LinearisedModel& model, const TrialReadings& r,
+                            const ParameterVector& theta) {
+  Eigen::VectorXd y(static_cast<Eigen::Index>(model.output_count()));
+  Eigen::Index k = 0;
+  for (const auto* stage : {&r.stage1_uT, &r.stage2_off_uT, &r.stage2_on_uT, &r.stage3_uT})
+    for (double v : *stage) y(k++) = v;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
+  return y - model.outputs(theta, zero);
+}
+
 class ModelCase : public ::testing::TestWithParam<const char*> {
  protected:
   Scenario scenario() const {
@@ -118,12 +129,7 @@ TEST_P(ModelCase, StructuredNormalEquationsEqualTheDenseOnes) {
   theta(kParamA) += 0.003;
   TrialReadings r;
   sim.simulate(3, r);
-  Eigen::VectorXd y(static_cast<Eigen::Index>(model.output_count()));
-  Eigen::Index k = 0;
-  for (const auto* stage : {&r.stage1_uT, &r.stage2_off_uT, &r.stage2_on_uT, &r.stage3_uT})
-    for (double v : *stage) y(k++) = v;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
-  const Eigen::VectorXd residual = y - model.outputs(theta, zero);
+  const Eigen::VectorXd residual = residual_of(model, r, theta);
 
   const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
   NormalEquations ne;
@@ -151,12 +157,7 @@ TEST_P(ModelCase, AMagnetometerBiasOnlyAddsItsVarianceToPsAndLeavesTheStepAlone)
   const ParameterVector theta = parameters_of(s.truth);
   TrialReadings r;
   sim.simulate(5, r);
-  Eigen::VectorXd y(static_cast<Eigen::Index>(model.output_count()));
-  Eigen::Index k = 0;
-  for (const auto* stage : {&r.stage1_uT, &r.stage2_off_uT, &r.stage2_on_uT, &r.stage3_uT})
-    for (double v : *stage) y(k++) = v;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.nuisance_count()));
-  const Eigen::VectorXd residual = y - model.outputs(theta, zero);
+  const Eigen::VectorXd residual = residual_of(model, r, theta);
   const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
   const Dense dense = dense_normal_equations(model, theta, sigmas, residual);
   NormalEquations ne;
