@@ -1,7 +1,11 @@
 // Messages for people (docs/gui.md, "Messages"): every refusal a field can give is reworded from
 // the table of the core's rules, in the interface's language, with the field's label and what
 // was typed; whole-number fields read alike for "abc", "-5" and "0"; the decimal comma is
-// accepted; a degenerate plan says what to do and marks the field to change.
+// accepted; a degenerate plan says what to do and marks the field to change; and no label,
+// button or combo box of the window is cut in any of the three languages.
+#include <algorithm>
+
+#include <QAbstractButton>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QLabel>
@@ -228,4 +232,45 @@ TEST(Messages, ASweepOfAFieldThePlaceComputesIsRefusedInTheWindowsWords) {
                         .arg(label))
       << status.toStdString();
   EXPECT_FALSE(status.contains(QStringLiteral("--set"))) << status.toStdString();
+}
+
+TEST(Layout, NoTextIsCutInAnyLanguage) {
+  // Issue 13, item 7: every label, button, check box and combo box of the window, at a common
+  // screen size, is as wide as its text needs, in English, Ukrainian and Russian.
+  MainWindow w;
+  w.resize(1600, 1000);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
+    w.loadPreset(QString::fromLatin1(preset));
+    for (const char* code : {"en", "uk", "ru"}) {
+      w.setLanguage(QString::fromLatin1(code));
+      QTest::qWait(50);
+      for (QWidget* widget : w.findChildren<QWidget*>()) {
+        if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
+        const bool text_widget = qobject_cast<QLabel*>(widget) || qobject_cast<QAbstractButton*>(widget) ||
+                                 qobject_cast<QComboBox*>(widget);
+        if (!text_widget) continue;
+        if (auto* label = qobject_cast<QLabel*>(widget);
+            label && (label->wordWrap() || label->text().isEmpty()))
+          continue;
+        // A combo box needs its current text's width and its arrow, at most its size hint (that of
+        // its longest item, by Qt's own measure); a label or a button its size hint.
+        const auto* combo = qobject_cast<QComboBox*>(widget);
+        const int needed = combo
+                               ? std::min(widget->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
+                                          widget->sizeHint().width())
+                               : widget->sizeHint().width();
+        EXPECT_GE(widget->width(), needed)
+            << widget->width() << " < " << needed << " (hint " << widget->sizeHint().width() << ", min "
+            << widget->minimumSizeHint().width() << ") " << preset << " " << code << ": "
+            << widget->metaObject()->className() << " '" << widget->objectName().toStdString() << "' "
+            << (qobject_cast<QLabel*>(widget) ? qobject_cast<QLabel*>(widget)->text().toStdString()
+                : qobject_cast<QAbstractButton*>(widget)
+                    ? qobject_cast<QAbstractButton*>(widget)->text().toStdString()
+                    : qobject_cast<QComboBox*>(widget)->currentText().toStdString());
+      }
+    }
+  }
+  w.setLanguage(QStringLiteral("en"));
 }

@@ -47,6 +47,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   plot_->enableInteraction();
   plot_->setObjectName(QStringLiteral("error-plot"));
   view_->setObjectName(QStringLiteral("plot-view"));
+  view_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // never cut, in any language
   for (ResultView v : all_views()) view_->addItem(QString(), static_cast<int>(v));
   slice_->setVisible(false);
   log_->setChecked(true);
@@ -153,6 +154,7 @@ bool PlotPanel::saveTo(const QString& path) const {
 void PlotPanel::retranslate() {
   for (int i = 0; i < view_->count(); ++i)
     view_->setItemText(i, viewLabel(static_cast<ResultView>(view_->itemData(i).toInt())));
+  view_->setMinimumWidth(view_->sizeHint().width());  // Qt 5's minimum ignores the items
   log_->setText(tr("log y"));
   limit_->setText(tr("limit"));
   limit_->setToolTip(boundExplanation());

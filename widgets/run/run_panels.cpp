@@ -86,6 +86,7 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   column->setSpacing(3);
   column->addWidget(field_);
   auto* row = new QHBoxLayout;
+  mode_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // never cut, in any language
   row->addWidget(mode_);
   row->addWidget(values_, 1);
   column->addLayout(row);
@@ -128,6 +129,7 @@ void SweepAxisEditor::retranslate() {
   mode_->clear();
   mode_->addItem(tr("values v1, v2, …"));
   mode_->addItem(tr("range from:to:step"));
+  mode_->setMinimumWidth(mode_->sizeHint().width());  // Qt 5's minimum ignores the items
   mode_->setCurrentIndex(mode);
   values_->setPlaceholderText(mode == 0 ? tr("e.g. 15, 30, 45, 60") : tr("e.g. 15:75:15"));
   updateSummary();

@@ -87,6 +87,8 @@ ChoiceEditor::ChoiceEditor(ScenarioModel* model, std::string path,
   row->setContentsMargins(0, 0, 0, 0);
   row->addWidget(combo_);
   combo_->setObjectName(QString::fromStdString(path_));
+  // As wide as its longest choice, in every language: the column grows rather than cut it.
+  combo_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   retranslate();
   connect(combo_, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
     if (index >= 0)
@@ -109,6 +111,8 @@ void ChoiceEditor::retranslate() {
   combo_->clear();
   for (const auto& [value, label] : options_)
     combo_->addItem(QCoreApplication::translate("compensim::Choices", label));
+  // Qt 5's minimum size of a combo box ignores its items: ask for the longest one's width.
+  combo_->setMinimumWidth(combo_->sizeHint().width());
   refresh();
 }
 
