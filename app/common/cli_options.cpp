@@ -315,6 +315,102 @@ std::string parse_error_text(const CLI::ParseError& e) {
 
 }  // namespace
 
+namespace {
+
+bool given_in(const CLI::App& sub, const char* option) {
+  const CLI::Option* opt = sub.get_option_no_throw(option);
+  return opt && opt->count() > 0;
+}
+
+/// The options' values, converted by the same rules their validators checked (docs/limits.md).
+void take_values(const CLI::App& sub, const RawOptions& r, CliOptions& o) {
+  const auto given = [&](const char* option) { return given_in(sub, option); };
+  if (given("--trials")) o.trials = parse_whole("--trials", r.trials, 1, kMaxTrials);
+  if (given("--seed")) o.seed = parse_whole("--seed", r.seed, 0, kAnyWhole);
+  if (given("--threads"))
+    o.threads = static_cast<unsigned>(parse_whole("--threads", r.threads, 1, kMaxThreads));
+  if (given("--estimator")) o.estimators = parse_estimators(r.estimator), o.estimators_given = true;
+  if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kMaxSearchReadings);
+  if (given("--duration")) o.duration_s = std::strtod(r.duration.c_str(), nullptr);
+  if (given("--objective")) o.objective = r.objective;
+  if (given("--quantity")) o.quantity = r.quantity, o.quantity_given = true;
+  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kMaxTopPlans), o.top_given = true;
+  if (given("--figure-size")) figure_size_problem(r.figure_size, &o.figure_width_px, &o.figure_height_px);
+  for (const std::string& assignment : r.sets) {
+    const auto eq = assignment.find('=');
+    o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  if (given("--json")) o.json_path = r.json;
+  if (given("--csv")) o.csv_path = r.csv;
+  // Two outputs into one file would leave only the one written last (docs/cli.md); a device or
+  // a FIFO takes both in turn.
+  if (o.json_path && o.csv_path && *o.json_path != "-" && same_file(*o.json_path, *o.csv_path) &&
+      !is_device_or_fifo(*o.csv_path))
+    throw InputError("--csv: the same file as --json (" + quote_for_message(*o.csv_path) +
+                     "); give two files");
+  if (given("--out")) o.out_dir = r.out;
+  o.quiet = r.quiet;
+  o.allow_large = r.allow_large;
+  o.budget = r.budget;
+  o.report_optimize = r.optimize;
+}
+
+/// --param, --values/--range and their second axis, as given (an axis may lack its values yet).
+struct GivenAxes {
+  std::optional<std::string> path1, path2;
+  std::optional<std::vector<double>> values1, values2;
+};
+
+GivenAxes take_sweep_axes(const CLI::App& sub, const RawOptions& r) {
+  const auto given = [&](const char* option) { return given_in(sub, option); };
+  GivenAxes a;
+  if (given("--param")) a.path1 = r.param;
+  if (given("--param2")) a.path2 = r.param2;
+  // --values and --range are alternatives: with both, one would be dropped without a word.
+  if (given("--values") && given("--range")) throw InputError("--range: give --values or --range, not both");
+  if (given("--values2") && given("--range2"))
+    throw InputError("--range2: give --values2 or --range2, not both");
+  if (given("--values")) a.values1 = sweep_values_from_list("--values", r.values);
+  if (given("--range")) a.values1 = sweep_values_from_range("--range", r.range);
+  if (given("--values2")) a.values2 = sweep_values_from_list("--values2", r.values2);
+  if (given("--range2")) a.values2 = sweep_values_from_range("--range2", r.range2);
+  return a;
+}
+
+/// What the whole command line must be for its command: a SCENARIO, no option the command would
+/// ignore (docs/cli.md), paths that name something, report's --out, optimize's budget.
+void refuse_what_the_command_cannot_take(const CLI::App& sub, const RawOptions& r, const CliOptions& o) {
+  const auto given = [&](const char* option) { return given_in(sub, option); };
+  if (o.scenario.empty())
+    throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
+  for (const OptionScope& scope : option_scopes())
+    if (given(scope.option) &&
+        std::find(scope.commands.begin(), scope.commands.end(), o.command) == scope.commands.end())
+      throw InputError(replaced(replaced(scope.refusal, "{option}", scope.option), "{command}", o.command));
+  for (const auto& [option, path] : {std::pair{"--json", &r.json}, {"--csv", &r.csv}, {"--out", &r.out}})
+    if (given(option) && path->empty()) throw InputError(std::string(option) + ": needs a path, got \"\"");
+  if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
+  if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
+  check_optimize_options(o);
+}
+
+/// The sweep's axes, required by `sweep` and by a `report` that asks for a sweep.
+void set_sweep_axes(const GivenAxes& a, CliOptions& o) {
+  const bool optional_sweep = o.command == "report" && !a.path1 && !a.path2 && !a.values1 && !a.values2;
+  if (o.command != "sweep" && (o.command != "report" || optional_sweep)) return;
+  if (!a.path1) throw InputError(o.command + ": --param PATH is required");
+  if (!a.values1) throw InputError(o.command + ": --values or --range is required for --param");
+  o.param = SweepAxis{*a.path1, *a.values1};
+  if (a.path2) {
+    if (!a.values2) throw InputError("sweep: --values2 or --range2 is required for --param2");
+    o.param2 = SweepAxis{*a.path2, *a.values2};
+  } else if (a.values2) {
+    throw InputError("sweep: --values2/--range2 given without --param2");
+  }
+}
+
+}  // namespace
+
 CliOptions parse_command_line(const std::vector<std::string>& args) {
   CliOptions o;
   if (args.empty()) throw InputError("no command given; commands: " + command_list() + " (see --help)");
@@ -346,79 +442,13 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
     if (o.command == "presets") throw InputError("presets: takes no argument");
     throw InputError("unexpected argument " + shown(extra));
   }
-  const auto given = [&](const char* option) {
-    const CLI::Option* opt = sub.get_option_no_throw(option);
-    return opt && opt->count() > 0;
-  };
   o.scenario = r.scenario;
   if (o.command == "presets") return o;
-
-  // Converted by the same rules their validators checked (docs/limits.md).
-  if (given("--trials")) o.trials = parse_whole("--trials", r.trials, 1, kMaxTrials);
-  if (given("--seed")) o.seed = parse_whole("--seed", r.seed, 0, kAnyWhole);
-  if (given("--threads"))
-    o.threads = static_cast<unsigned>(parse_whole("--threads", r.threads, 1, kMaxThreads));
-  if (given("--estimator")) o.estimators = parse_estimators(r.estimator), o.estimators_given = true;
-  if (given("--readings")) o.readings = parse_whole("--readings", r.readings, 1, kMaxSearchReadings);
-  if (given("--duration")) o.duration_s = std::strtod(r.duration.c_str(), nullptr);
-  if (given("--objective")) o.objective = r.objective;
-  if (given("--quantity")) o.quantity = r.quantity, o.quantity_given = true;
-  if (given("--top")) o.top = parse_whole("--top", r.top, 1, kMaxTopPlans), o.top_given = true;
-  if (given("--figure-size")) figure_size_problem(r.figure_size, &o.figure_width_px, &o.figure_height_px);
-  for (const std::string& assignment : r.sets) {
-    const auto eq = assignment.find('=');
-    o.overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
-  if (given("--json")) o.json_path = r.json;
-  if (given("--csv")) o.csv_path = r.csv;
-  // Two outputs into one file would leave only the one written last (docs/cli.md); a device or
-  // a FIFO takes both in turn.
-  if (o.json_path && o.csv_path && *o.json_path != "-" && same_file(*o.json_path, *o.csv_path) &&
-      !is_device_or_fifo(*o.csv_path))
-    throw InputError("--csv: the same file as --json (" + quote_for_message(*o.csv_path) +
-                     "); give two files");
-  if (given("--out")) o.out_dir = r.out;
-  o.quiet = r.quiet;
-  o.allow_large = r.allow_large;
-  o.budget = r.budget;
-  o.report_optimize = r.optimize;
-  std::optional<std::string> param_path, param2_path;
-  std::optional<std::vector<double>> values1, values2;
-  if (given("--param")) param_path = r.param;
-  if (given("--param2")) param2_path = r.param2;
-  // --values and --range are alternatives: with both, one would be dropped without a word.
-  if (given("--values") && given("--range")) throw InputError("--range: give --values or --range, not both");
-  if (given("--values2") && given("--range2"))
-    throw InputError("--range2: give --values2 or --range2, not both");
-  if (given("--values")) values1 = sweep_values_from_list("--values", r.values);
-  if (given("--range")) values1 = sweep_values_from_range("--range", r.range);
-  if (given("--values2")) values2 = sweep_values_from_list("--values2", r.values2);
-  if (given("--range2")) values2 = sweep_values_from_range("--range2", r.range2);
-
-  if (o.scenario.empty())
-    throw InputError(o.command + ": missing SCENARIO (a preset name or a scenario file)");
-  // An option the command would ignore is refused, by name (docs/cli.md).
-  for (const OptionScope& scope : option_scopes())
-    if (given(scope.option) &&
-        std::find(scope.commands.begin(), scope.commands.end(), o.command) == scope.commands.end())
-      throw InputError(replaced(replaced(scope.refusal, "{option}", scope.option), "{command}", o.command));
-  for (const auto& [option, path] : {std::pair{"--json", &r.json}, {"--csv", &r.csv}, {"--out", &r.out}})
-    if (given(option) && path->empty()) throw InputError(std::string(option) + ": needs a path, got \"\"");
-  if (o.csv_path && *o.csv_path == "-") throw InputError("--csv: needs a file path ('-' is for --json)");
-  if (o.command == "report" && !o.out_dir) throw InputError("report: --out DIR is required");
-  check_optimize_options(o);
-  const bool optional_sweep = o.command == "report" && !param_path && !param2_path && !values1 && !values2;
-  if (o.command == "sweep" || (o.command == "report" && !optional_sweep)) {
-    if (!param_path) throw InputError(o.command + ": --param PATH is required");
-    if (!values1) throw InputError(o.command + ": --values or --range is required for --param");
-    o.param = SweepAxis{*param_path, *values1};
-    if (param2_path) {
-      if (!values2) throw InputError("sweep: --values2 or --range2 is required for --param2");
-      o.param2 = SweepAxis{*param2_path, *values2};
-    } else if (values2) {
-      throw InputError("sweep: --values2/--range2 given without --param2");
-    }
-  }
+  // In this order, so that of two problems the same one is named first as always.
+  take_values(sub, r, o);
+  const GivenAxes axes = take_sweep_axes(sub, r);
+  refuse_what_the_command_cannot_take(sub, r, o);
+  set_sweep_axes(axes, o);
   return o;
 }
 
