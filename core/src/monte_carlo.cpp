@@ -209,115 +209,152 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
   run_studies(PreparedStudies(studies), options, on_done);
 }
 
-void run_studies(const StudySource& source, const RunOptions& options,
-                 const std::function<void(std::size_t, StudyResult&&)>& on_done) {
-  const unsigned threads = resolve_thread_count(options.threads);
-  const auto start = std::chrono::steady_clock::now();
-  const auto seconds_since_start = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+namespace {
 
-  const std::size_t study_count = source.size();
-  Progress progress;
-  progress.studies_total = study_count;
-  std::uint64_t most_chunks = 0;  // sizes the pool; a degenerate study's chunks never run
-  for (std::size_t s = 0; s < study_count; ++s) {
-    const std::uint64_t trials = source.trials(s);
-    check_trial_count(trials);  // before any work starts
-    progress.trials_total += trials;
-    most_chunks = std::min<std::uint64_t>(most_chunks + chunk_count(trials), threads);
+/// One call of run_studies: the studies' chunks handed to a pool of workers, merged in chunk
+/// order, and the results emitted in study order (docs/limits.md, "Sweeps": studies are prepared
+/// when their first chunk is due and released once their result is out, at most `window_` held
+/// at once, so memory does not grow with the number of studies). Everything below the mutex is
+/// guarded by it.
+class StudyScheduler {
+ public:
+  StudyScheduler(const StudySource& source, const RunOptions& options,
+                 const std::function<void(std::size_t, StudyResult&&)>& on_done)
+      : source_(source),
+        options_(options),
+        on_done_(on_done),
+        threads_(resolve_thread_count(options.threads)),
+        start_(std::chrono::steady_clock::now()),
+        study_count_(source.size()),
+        // Emission is in study order; the window only makes a worker wait while the oldest
+        // study is still being computed by another.
+        window_(4 * static_cast<std::size_t>(threads_) + 4) {
+    progress_.studies_total = study_count_;
+    for (std::size_t s = 0; s < study_count_; ++s) {
+      const std::uint64_t trials = source.trials(s);
+      check_trial_count(trials);  // before any work starts
+      progress_.trials_total += trials;
+      most_chunks_ = std::min<std::uint64_t>(most_chunks_ + chunk_count(trials), threads_);
+    }
   }
 
-  // docs/limits.md, "Sweeps": studies are prepared when their first chunk is due and released
-  // once their result is out, and no more than `window` are held at once, so memory does not
-  // grow with the number of studies (a sweep's points). Emission is in study order; the window
-  // only makes a worker wait while the oldest study is still being computed by another.
-  const std::size_t window = 4 * static_cast<std::size_t>(threads) + 4;
-  std::mutex mutex;  // guards everything below
-  std::condition_variable window_moved;
-  std::deque<StudyRun> runs;  // studies next_emit, next_emit + 1, … (prepared, not yet emitted)
-  std::size_t next_emit = 0, next_prepare = 0;
-  bool stop = false;
-  std::exception_ptr failure;
+  void run() {
+    run_pool();
+    if (failure_) std::rethrow_exception(failure_);
+    emit_the_rest();
+  }
 
-  // Under the mutex: emit finished studies in order and release them.
-  const auto emit_ready = [&] {
-    bool moved = false;
-    while (!runs.empty() && runs.front().finished) {
-      on_done(next_emit, finalize(runs.front(), threads, false));
-      runs.pop_front();
-      ++next_emit;
-      moved = true;
-    }
-    if (moved) window_moved.notify_all();
-  };
-
+ private:
   struct Task {
     StudyRun* run;
     std::uint64_t chunk;
   };
-  std::uint64_t next_chunk = 0;  // of runs.back(), the study being dispatched
-  // Under the mutex: the next chunk to compute, preparing studies as they are reached; false
-  // when there is nothing left (or the run stopped).
-  const auto next_task = [&](std::unique_lock<std::mutex>& lock, Task& task) {
+
+  double seconds_since_start() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  /// Under the mutex: emits the finished studies at the front, in order, and releases them.
+  void emit_ready() {
+    bool moved = false;
+    while (!runs_.empty() && runs_.front().finished) {
+      on_done_(next_emit_, finalize(runs_.front(), threads_, false));
+      runs_.pop_front();
+      ++next_emit_;
+      moved = true;
+    }
+    if (moved) window_moved_.notify_all();
+  }
+
+  /// Under the mutex: the next study prepared and queued (a study degenerate for every
+  /// estimator has nothing to run and is finished at once).
+  void prepare_next() {
+    StudyRun run;
+    run.study = source_.prepare(next_prepare_);
+    const PreparedStudy& study = *run.study;
+    const std::uint64_t trials = study.simulator().scenario().trials;
+    run.chunks = study.all_degenerate() ? 0 : chunk_count(trials);
+    run.totals.resize(study.kinds().size());
+    ++next_prepare_;
+    next_chunk_ = 0;
+    if (run.chunks == 0) {
+      run.finished = true;
+      run.elapsed_s = seconds_since_start();
+      progress_.trials_done += trials;
+      ++progress_.studies_done;
+    }
+    runs_.push_back(std::move(run));
+    if (runs_.back().finished) emit_ready();
+  }
+
+  /// Under the mutex: the next chunk to compute, preparing studies as they are reached; false
+  /// when there is nothing left, or the run stopped or was cancelled.
+  bool next_task(std::unique_lock<std::mutex>& lock, Task& task) {
     for (;;) {
-      if (stop || (options.cancel && options.cancel->load(std::memory_order_relaxed))) return false;
-      if (!runs.empty() && next_chunk < runs.back().chunks) {
-        task = {&runs.back(), next_chunk++};
+      if (stop_ || (options_.cancel && options_.cancel->load(std::memory_order_relaxed))) return false;
+      if (!runs_.empty() && next_chunk_ < runs_.back().chunks) {
+        task = {&runs_.back(), next_chunk_++};
         return true;
       }
-      if (next_prepare == study_count) return false;
-      if (next_prepare - next_emit >= window) {
-        window_moved.wait(lock);
+      if (next_prepare_ == study_count_) return false;
+      if (next_prepare_ - next_emit_ >= window_) {
+        window_moved_.wait(lock);
         continue;
       }
-      StudyRun run;
-      run.study = source.prepare(next_prepare);
-      const PreparedStudy& study = *run.study;
-      const std::uint64_t trials = study.simulator().scenario().trials;
-      run.chunks = study.all_degenerate() ? 0 : chunk_count(trials);
-      run.totals.resize(study.kinds().size());
-      ++next_prepare;
-      next_chunk = 0;
-      if (run.chunks == 0) {  // all estimators degenerate: nothing to run, known at once
-        run.finished = true;
-        run.elapsed_s = seconds_since_start();
-        progress.trials_done += trials;
-        ++progress.studies_done;
-      }
-      runs.push_back(std::move(run));
-      if (runs.back().finished) emit_ready();
+      prepare_next();
     }
-  };
+  }
 
-  const auto merge = [&](StudyRun& run, std::uint64_t chunk, ChunkStats&& stats) {
+  /// Under the mutex: a computed chunk, merged in chunk order only, so that the floating-point
+  /// sums never depend on scheduling; then progress, and whatever can be emitted.
+  void merge(StudyRun& run, std::uint64_t chunk, ChunkStats&& stats) {
     run.pending.emplace(chunk, std::move(stats));
-    // Merge in chunk order only: the floating-point sums then never depend on scheduling.
     for (auto it = run.pending.find(run.next_merge); it != run.pending.end();
          it = run.pending.find(run.next_merge)) {
       for (std::size_t e = 0; e < run.totals.size(); ++e) run.totals[e].merge(it->second.per_estimator[e]);
       run.trials_merged += it->second.trials;
-      progress.trials_done += it->second.trials;
+      progress_.trials_done += it->second.trials;
       run.pending.erase(it);
       ++run.next_merge;
     }
     if (run.next_merge == run.chunks && !run.finished) {
       run.finished = true;
       run.elapsed_s = seconds_since_start();
-      ++progress.studies_done;
+      ++progress_.studies_done;
     }
-    if (options.on_progress) {
-      progress.elapsed_s = seconds_since_start();
-      options.on_progress(progress);
+    if (options_.on_progress) {
+      progress_.elapsed_s = seconds_since_start();
+      options_.on_progress(progress_);
     }
     emit_ready();
-    window_moved.notify_all();  // a waiting worker rechecks cancel and the window
-  };
+    window_moved_.notify_all();  // a waiting worker rechecks cancel and the window
+  }
 
-  const auto worker = [&] {
+  /// One chunk's trials of one study, outside the mutex.
+  static ChunkStats compute(const PreparedStudy& study, std::uint64_t chunk, TrialReadings& readings,
+                            TrialEstimate& estimate) {
+    const Scenario& scenario = study.simulator().scenario();
+    const std::uint64_t begin = chunk * kChunkTrials;
+    const std::uint64_t end = std::min(scenario.trials, begin + kChunkTrials);
+    ChunkStats stats;
+    stats.trials = end - begin;
+    stats.per_estimator.resize(study.kinds().size());
+    for (std::uint64_t trial = begin; trial < end; ++trial) {
+      study.simulator().simulate(trial, readings);
+      for (std::size_t e = 0; e < study.estimators().size(); ++e) {
+        const Estimator* estimator = study.estimators()[e].get();
+        if (!estimator) continue;
+        estimator->estimate(readings, estimate);
+        accumulate(estimate, scenario.truth, stats.per_estimator[e]);
+      }
+    }
+    return stats;
+  }
+
+  void work() {
     TrialReadings readings;
     TrialEstimate estimate;
-    std::unique_lock<std::mutex> lock(mutex);
+    std::unique_lock<std::mutex> lock(mutex_);
     try {
       Task task{};
       while (next_task(lock, task)) {
@@ -325,49 +362,35 @@ void run_studies(const StudySource& source, const RunOptions& options,
         // is popped only once finished, which needs this chunk: `task.run` stays valid.
         StudyRun& run = *task.run;
         lock.unlock();
-        const PreparedStudy& study = *run.study;
-        const Scenario& scenario = study.simulator().scenario();
-        const std::uint64_t begin = task.chunk * kChunkTrials;
-        const std::uint64_t end = std::min(scenario.trials, begin + kChunkTrials);
-        ChunkStats stats;
-        stats.trials = end - begin;
-        stats.per_estimator.resize(study.kinds().size());
-        for (std::uint64_t trial = begin; trial < end; ++trial) {
-          study.simulator().simulate(trial, readings);
-          for (std::size_t e = 0; e < study.estimators().size(); ++e) {
-            const Estimator* estimator = study.estimators()[e].get();
-            if (!estimator) continue;
-            estimator->estimate(readings, estimate);
-            accumulate(estimate, scenario.truth, stats.per_estimator[e]);
-          }
-        }
+        ChunkStats stats = compute(*run.study, task.chunk, readings, estimate);
         lock.lock();
         merge(run, task.chunk, std::move(stats));
       }
     } catch (...) {
       if (!lock.owns_lock()) lock.lock();
-      if (!failure) failure = std::current_exception();
-      stop = true;  // stop the others
-      window_moved.notify_all();
+      if (!failure_) failure_ = std::current_exception();
+      stop_ = true;  // stop the others
+      window_moved_.notify_all();
     }
-  };
+  }
 
-  const unsigned spawned = static_cast<unsigned>(std::max<std::uint64_t>(most_chunks, 1));
-  if (spawned <= 1) {
-    worker();
-  } else {
+  /// The workers: this thread alone when one is enough, else a pool that never outnumbers the
+  /// chunks (a degenerate study's chunks never run).
+  void run_pool() {
+    const unsigned spawned = static_cast<unsigned>(std::max<std::uint64_t>(most_chunks_, 1));
+    if (spawned <= 1) return work();
     std::vector<std::thread> pool;
     pool.reserve(spawned);
     for (unsigned t = 0; t < spawned; ++t) {
       try {
-        pool.emplace_back(worker);
+        pool.emplace_back([this] { work(); });
       } catch (const std::system_error& e) {
         // The system refused a thread (memory, process limits): stop the ones started, join
         // them, and fail with a message instead of destroying joinable threads (which aborts).
         {
-          std::lock_guard<std::mutex> lock(mutex);
-          stop = true;
-          window_moved.notify_all();
+          std::lock_guard<std::mutex> lock(mutex_);
+          stop_ = true;
+          window_moved_.notify_all();
         }
         for (auto& thread : pool) thread.join();
         throw std::runtime_error("cannot start worker thread " + std::to_string(t + 1) + " of " +
@@ -377,23 +400,49 @@ void run_studies(const StudySource& source, const RunOptions& options,
     }
     for (auto& thread : pool) thread.join();
   }
-  if (failure) std::rethrow_exception(failure);
 
-  // Cancelled: what was merged in order stands, marked as cancelled; the rest is reported empty
-  // (prepared now, so that a point degenerate for every estimator is still named as such).
-  for (std::size_t s = next_emit; s < study_count; ++s) {
-    StudyRun run;
-    if (!runs.empty()) {
-      run = std::move(runs.front());
-      runs.pop_front();
-    } else {
-      run.study = source.prepare(s);
-      run.totals.resize(run.study->kinds().size());
-      run.finished = run.study->all_degenerate();
+  /// Cancelled: what was merged in order stands, marked as cancelled; the rest is reported empty
+  /// (prepared now, so that a point degenerate for every estimator is still named as such).
+  void emit_the_rest() {
+    for (std::size_t s = next_emit_; s < study_count_; ++s) {
+      StudyRun run;
+      if (!runs_.empty()) {
+        run = std::move(runs_.front());
+        runs_.pop_front();
+      } else {
+        run.study = source_.prepare(s);
+        run.totals.resize(run.study->kinds().size());
+        run.finished = run.study->all_degenerate();
+      }
+      if (!run.finished) run.elapsed_s = seconds_since_start();
+      on_done_(s, finalize(run, threads_, !run.finished));
     }
-    if (!run.finished) run.elapsed_s = seconds_since_start();
-    on_done(s, finalize(run, threads, !run.finished));
   }
+
+  const StudySource& source_;
+  const RunOptions& options_;
+  const std::function<void(std::size_t, StudyResult&&)>& on_done_;
+  const unsigned threads_;
+  const std::chrono::steady_clock::time_point start_;
+  const std::size_t study_count_;
+  const std::size_t window_;
+  std::uint64_t most_chunks_ = 0;  // sizes the pool
+
+  std::mutex mutex_;
+  std::condition_variable window_moved_;
+  Progress progress_;
+  std::deque<StudyRun> runs_;  // studies next_emit_, next_emit_ + 1, … (prepared, not yet emitted)
+  std::size_t next_emit_ = 0, next_prepare_ = 0;
+  std::uint64_t next_chunk_ = 0;  // of runs_.back(), the study being dispatched
+  bool stop_ = false;
+  std::exception_ptr failure_;
+};
+
+}  // namespace
+
+void run_studies(const StudySource& source, const RunOptions& options,
+                 const std::function<void(std::size_t, StudyResult&&)>& on_done) {
+  StudyScheduler(source, options, on_done).run();
 }
 
 StudyResult run_study(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
