@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+133"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+143"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -242,12 +242,12 @@
         <translation>Час заспокоєння перед відліком</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-208"/>
         <source>Trials</source>
         <translation>Кількість випробувань</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+210"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
@@ -448,12 +448,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>обчислюється з місця і дати; щоб ввести його, оберіть «H і Z задано»</translation>
     </message>
     <message>
-        <location line="+38"/>
-        <source>must be a whole number of at least %1</source>
-        <translation>має бути цілим числом, не меншим за %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+37"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
@@ -1381,7 +1376,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+72"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+73"/>
         <location line="+2"/>
         <source>Save plot</source>
         <translation>Зберегти графік</translation>
@@ -1397,7 +1392,7 @@ limit %4 %</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+83"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
@@ -1407,7 +1402,7 @@ limit %4 %</source>
         <translation>Зберегти графік…</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-23"/>
         <source>No sweep yet.
 
 In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
@@ -1429,7 +1424,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>
@@ -1828,7 +1823,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+60"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
         <source>values v1, v2, …</source>
         <translation>значення v1, v2, …</translation>
     </message>
@@ -1838,7 +1833,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>діапазон від:до:крок</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>e.g. 15, 30, 45, 60</source>
         <translation>напр. 15, 30, 45, 60</translation>
     </message>
@@ -1848,7 +1843,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-18"/>
         <source>one value: %1</source>
         <translation>одне значення: %1</translation>
     </message>
@@ -1861,7 +1856,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+82"/>
+        <location line="+83"/>
         <source>The second parameter repeats the first.</source>
         <translation>Другий параметр повторює перший.</translation>
     </message>

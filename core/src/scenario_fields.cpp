@@ -58,6 +58,16 @@ ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint
   return f;
 }
 
+/// docs/limits.md: 1 … kMaxTrials trials, checked with the scenario (a file, --set, the GUI's
+/// field) as --trials checks the option.
+template <auto... Members>
+ScenarioField trials_field() {
+  ScenarioField f =
+      whole<Members...>("trials", FieldRule::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials"), 1);
+  f.count_max = kMaxTrials;
+  return f;
+}
+
 /// A whole number of the model (not a run setting): shown in `group`, swept like a number.
 template <auto... Members>
 ScenarioField count(const char* path, FieldText label, FieldGroup group, std::uint64_t minimum,
@@ -262,7 +272,7 @@ std::vector<ScenarioField> make_table() {
       newer_key(number<&S::plan, &Plan::timing, &Timing::settle_s>(
           "plan.timing.settle_s", R::NonNegative, "s",
           QT_TRANSLATE_NOOP("compensim::FieldLabels", "Settle time before a reading"), G::Timing)),
-      whole<&S::trials>("trials", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Trials"), 1),
+      trials_field<&S::trials>(),
       whole<&S::seed>("seed", R::Count, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Seed"), 0),
   };
 }

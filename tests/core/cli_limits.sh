@@ -15,7 +15,7 @@ check trials-past-limit 2 "--trials: at most 1000000000, got 1000000001" -- run 
 check trials-2e64-minus-1 2 "--trials: at most 1000000000" -- run ideal --trials 18446744073709551615 --quiet
 check trials-2e64 2 "--trials: at most 1000000000" -- run ideal --trials 18446744073709551616 --quiet
 echo '{"schema": "compensim.scenario/1", "trials": 1000000001}' >"$work/many.json"
-check trials-file-past-limit 2 "trials: at most 1000000000, got 1000000001" -- run "$work/many.json" --quiet
+check trials-file-past-limit 2 "trials: must be <= 1000000000, got 1000000001" -- run "$work/many.json" --quiet
 echo '{"schema": "compensim.scenario/1", "trials": 1000000000, "plan": {"stage1": {"alpha_step_deg": 90}}}' >"$work/limit.json"
 check trials-file-at-limit 2 "degenerate plan: stage 1" -- run "$work/limit.json" --quiet
 

@@ -1,4 +1,5 @@
-// Shared set-up for the GUI tests: a QApplication, QSettings kept out of the user's folder.
+// Shared set-up for the GUI tests: a QApplication, QSettings kept out of the user's folder and
+// apart for each test process.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,8 +8,10 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 
 /// Failed comparisons print QStrings as text, not as arrays of UTF-16 code units.
 inline void PrintTo(const QString& text, std::ostream* os) {
@@ -24,6 +27,11 @@ inline void PrintTo(const QString& text, std::ostream* os) {
     QStandardPaths::setTestModeEnabled(true);                                                     \
     QCoreApplication::setOrganizationName(QStringLiteral("compensim-tests"));                     \
     QCoreApplication::setApplicationName(QStringLiteral("compensim-tests"));                      \
+    /* Settings of this process only: CTest runs tests in parallel processes, and one's */       \
+    /* language or session must not reach another's window. */                                    \
+    QTemporaryDir settings_dir;                                                                   \
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_dir.path());       \
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir.path());          \
     ::testing::InitGoogleTest(&argc, argv);                                                       \
     return RUN_ALL_TESTS();                                                                       \
   }

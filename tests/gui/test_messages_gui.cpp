@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTest>
 
+#include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/scenario_fields.h"
 #include "gui/main_window.h"
@@ -75,10 +76,9 @@ TEST(Messages, EveryRefusalOfEveryFieldIsRewordedFromTheTable) {
 TEST(Messages, WholeNumberFieldsStateTheirRangeForEveryRefusal) {
   widgets::ScenarioModel model;
   model.setScenario(*find_preset("small-object-paper"));
-  // The trials row: a whole number of at least 1 (its upper limit, 10^9, is the run's, docs/limits.md).
-  ASSERT_EQ(find_field("trials")->count_min, 1u);
-  const QString range = QStringLiteral("must be a whole number of at least 1");
-  for (const char* typed : {"abc", "-5", "0", "2.5"}) {
+  // docs/limits.md: trials 1 … 10^9; the seed any 64-bit whole number.
+  const QString range = QStringLiteral("must be a whole number from 1 to %1").arg(kMaxTrials);
+  for (const char* typed : {"abc", "-5", "0", "2.5", "2000000000"}) {
     model.setField("trials", QString::fromLatin1(typed));
     EXPECT_EQ(model.fieldMessage("trials"),
               range + QStringLiteral("; you entered ") + QString::fromLatin1(typed));
@@ -86,6 +86,10 @@ TEST(Messages, WholeNumberFieldsStateTheirRangeForEveryRefusal) {
   model.setField("trials", QStringLiteral("500"));
   EXPECT_TRUE(model.fieldMessage("trials").isEmpty());
   EXPECT_EQ(model.scenario().trials, 500u);
+  model.setField("seed", QStringLiteral("18446744073709551616"));
+  EXPECT_EQ(model.fieldMessage("seed"),
+            QStringLiteral(
+                "must be a whole number from 0 to 18446744073709551615; you entered 18446744073709551616"));
 }
 
 TEST(Messages, TheDecimalCommaIsAcceptedInNumbers) {

@@ -109,9 +109,6 @@ QString labelOfKey(const std::string& path, const QString& key) {
 std::optional<QString> wholeNumberRule(const std::string& path) {
   const ScenarioField* f = find_field(path);
   if (!f || f->type != FieldType::Whole) return std::nullopt;
-  if (f->count_max == UINT64_MAX)
-    return QCoreApplication::translate("compensim::InputMessages", "must be a whole number of at least %1")
-        .arg(f->count_min);
   return QCoreApplication::translate("compensim::InputMessages", "must be a whole number from %1 to %2")
       .arg(f->count_min)
       .arg(f->count_max);
