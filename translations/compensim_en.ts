@@ -144,7 +144,7 @@
 <context>
     <name>compensim::widgets::RunBar</name>
     <message numerus="yes">
-        <location filename="../widgets/run/run_bar.cpp" line="+96"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+98"/>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
             <numerusform>%1 / %n trial, %2 s left</numerusform>

@@ -708,7 +708,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+217"/>
+        <location filename="../app/gui/main_window.cpp" line="+221"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -719,14 +719,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+3"/>
-        <location line="+228"/>
+        <location line="+233"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-244"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -811,12 +811,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Выберите хотя бы один алгоритм оценивания.</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Run is off: the plan is degenerate for %1, %2</source>
-        <translation>Расчёт недоступен: план вырожден для %1, %2</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+18"/>
         <source>What to do: %1</source>
         <translation>Что делать: %1</translation>
     </message>
@@ -826,7 +821,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Развёртка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>reset to preset %1</source>
         <translation>сброс к шаблону %1</translation>
     </message>
@@ -925,7 +920,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-246"/>
+        <location line="-251"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -945,7 +940,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="-14"/>
+        <source>3-D view saved to %1</source>
+        <translation>Трёхмерный вид сохранён в %1</translation>
+    </message>
+    <message>
+        <location line="+128"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -955,7 +955,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+205"/>
+        <location line="+60"/>
+        <source>Degenerate for %1, %2</source>
+        <translation>Вырожден для %1, %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Run is off: the plan is degenerate for %1 (the reasons: hover here).</source>
+        <translation>Запуск выключен: план вырожден для %1 (причины — наведите сюда курсор).</translation>
+    </message>
+    <message>
+        <location line="+146"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -1698,7 +1708,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Остановить</translation>
     </message>
     <message>
-        <location filename="../widgets/run/run_bar.cpp" line="+93"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+95"/>
         <source>idle</source>
         <translation>ожидание</translation>
     </message>
@@ -1748,7 +1758,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioHistory</name>
     <message>
-        <location filename="../widgets/scenario/scenario_history.cpp" line="+77"/>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+83"/>
         <source>edit %1</source>
         <translation>изменение «%1»</translation>
     </message>
@@ -1769,7 +1779,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+66"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+67"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>
@@ -1790,7 +1800,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>%1, погрешность, %</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+50"/>
         <source>Save 3-D view…</source>
         <translation>Сохранить 3-D вид…</translation>
     </message>

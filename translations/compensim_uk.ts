@@ -708,7 +708,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+217"/>
+        <location filename="../app/gui/main_window.cpp" line="+221"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -719,14 +719,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+3"/>
-        <location line="+228"/>
+        <location line="+233"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-244"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -811,12 +811,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Оберіть хоча б один алгоритм оцінювання.</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Run is off: the plan is degenerate for %1, %2</source>
-        <translation>Розрахунок недоступний: план вироджений для %1, %2</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+18"/>
         <source>What to do: %1</source>
         <translation>Що робити: %1</translation>
     </message>
@@ -826,7 +821,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Розгортка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>reset to preset %1</source>
         <translation>скидання до шаблону %1</translation>
     </message>
@@ -925,7 +920,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-246"/>
+        <location line="-251"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -945,7 +940,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="-14"/>
+        <source>3-D view saved to %1</source>
+        <translation>Тривимірний вигляд збережено в %1</translation>
+    </message>
+    <message>
+        <location line="+128"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -955,7 +955,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Про compensim…</translation>
     </message>
     <message>
-        <location line="+205"/>
+        <location line="+60"/>
+        <source>Degenerate for %1, %2</source>
+        <translation>Вироджений для %1, %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Run is off: the plan is degenerate for %1 (the reasons: hover here).</source>
+        <translation>Запуск вимкнено: план вироджений для %1 (причини — наведіть сюди курсор).</translation>
+    </message>
+    <message>
+        <location line="+146"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1698,7 +1708,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Зупинити</translation>
     </message>
     <message>
-        <location filename="../widgets/run/run_bar.cpp" line="+93"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+95"/>
         <source>idle</source>
         <translation>очікування</translation>
     </message>
@@ -1748,7 +1758,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioHistory</name>
     <message>
-        <location filename="../widgets/scenario/scenario_history.cpp" line="+77"/>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+83"/>
         <source>edit %1</source>
         <translation>зміна «%1»</translation>
     </message>
@@ -1769,7 +1779,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+66"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+67"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Зберегти 3-D вигляд</translation>
@@ -1790,7 +1800,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>%1, похибка, %</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+50"/>
         <source>Save 3-D view…</source>
         <translation>Зберегти 3-D вигляд…</translation>
     </message>

@@ -144,6 +144,10 @@ void MainWindow::addOptimizeDock() {
 }
 
 void MainWindow::connectPanels() {
+  connect(surface_, &widgets::SurfacePanel::saved, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("3-D view saved to %1").arg(QDir::toNativeSeparators(path)),
+                             widgets::kConfirmationTimeout_ms);
+  });
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
@@ -325,18 +329,22 @@ void MainWindow::updateAllowed() {
   QString sweep_error;
   const bool sweep_ok = sweep_panel_->spec(&sweep_error).has_value();
   QString why;
+  // One line naming the estimators, then what to do; the core's reasons in full in the tooltip,
+  // so that the status line stays short whatever the number of estimators.
   const auto degenerate = model_->checkPlan(kinds);
-  QStringList advice;
+  QStringList names, advice, reasons;
   for (const auto& d : degenerate) {
-    why += (why.isEmpty() ? QString() : QStringLiteral("\n")) +
-           tr("Run is off: the plan is degenerate for %1, %2")
-               .arg(QString::fromLatin1(to_string(d.kind)), d.reason);
+    names << QString::fromLatin1(to_string(d.kind));
+    reasons << tr("Degenerate for %1, %2").arg(QString::fromLatin1(to_string(d.kind)), d.reason);
     if (!advice.contains(d.advice.sentence)) advice << d.advice.sentence;
   }
+  if (!degenerate.empty())
+    why = tr("Run is off: the plan is degenerate for %1 (the reasons: hover here).")
+              .arg(names.join(QStringLiteral(", ")));
   for (const QString& sentence : advice) why += QStringLiteral("\n") + tr("What to do: %1").arg(sentence);
   if (!sweep_ok)
     why += (why.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Sweep is off: %1").arg(sweep_error);
-  run_bar_->setAllowed(degenerate.empty(), sweep_ok, why);
+  run_bar_->setAllowed(degenerate.empty(), sweep_ok, why, reasons.join(QStringLiteral("\n")));
 }
 
 void MainWindow::startRun() {
@@ -422,8 +430,9 @@ void MainWindow::buildEditMenu() {
   redo_action_->setShortcut(QKeySequence::Redo);
   edit_menu_->addSeparator();
   reset_action_ = edit_menu_->addAction(QString(), this, [this] {
+    // The preset itself, unmodified, unless the document has been saved to a file since.
     if (auto preset = find_preset(preset_origin_.toStdString()))
-      history_->replace(*preset, tr("reset to preset %1").arg(preset_origin_));
+      history_->replace(*preset, tr("reset to preset %1").arg(preset_origin_), !model_->filePath().isEmpty());
   });
   for (auto signal : {&QUndoStack::canUndoChanged, &QUndoStack::canRedoChanged})
     connect(stack, signal, this, &MainWindow::retranslateEditMenu);

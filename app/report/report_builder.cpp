@@ -675,7 +675,12 @@ std::string run_summary(const StudyResult& r) {
   if (const EstimatorResult* best = most_accurate(r)) {
     html += "<p><strong>The Earth field |(H, Z)| is found to " + number(field_pct(*best), 3) +
             " % (relative RMS) by " + std::string(to_string(best->kind)) + "</strong>";
-    if (r.bound.valid()) html += "; the limit of any estimator is " + number(r.bound.field_rel_pct, 3) + " %";
+    if (r.bound.valid())
+      html +=
+          "; the limit of any estimator is " + number(r.bound.field_rel_pct, 3) + " %" +
+          (r.bound.gaussian_equivalent ? " (gaussian-equivalent: for these uniform errors a reference, not a "
+                                         "strict floor, docs/accuracy-limit.md)"
+                                       : "");
     for (const auto& e : r.estimators)
       if (e.kind == EstimatorKind::Paper && &e != best)
         html += "; the paper's method gives " + number(field_pct(e), 3) + " %";
@@ -934,10 +939,10 @@ void write_report(const cli::CliOptions& o) {
       if (sweep.spec.second) {
         for (const Figure& f : writer.surface_figures(sweep, sweeps[i].id)) section.html += figure_html(f);
       } else {
-        section.html += figure_html(writer.line_figure(sweep, sweeps[i].id)) +
-                        table_link("table-" + sweeps[i].id, "Every point's numbers");
-        tables.push_back({"table-" + sweeps[i].id, html_escape(sweeps[i].title), sweep_table(sweep)});
+        section.html += figure_html(writer.line_figure(sweep, sweeps[i].id));
       }
+      section.html += table_link("table-" + sweeps[i].id, "Every point's numbers");
+      tables.push_back({"table-" + sweeps[i].id, html_escape(sweeps[i].title), sweep_table(sweep)});
       sections.push_back(section);
     }
   }

@@ -350,9 +350,15 @@ TEST(Gui, DegeneratePlanIsExplainedBeforeRunning) {
   type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("90"));
   EXPECT_FALSE(w.runBar()->runButton()->isEnabled());
   EXPECT_TRUE(w.runBar()->sweepButton()->isEnabled());  // a sweep varies the plan anyway
+  // One short line naming the estimators and what to do; the core's reasons in the tooltip.
   const QString status = w.runBar()->statusLabel()->text();
-  EXPECT_TRUE(status.contains(QStringLiteral("degenerate for paper, stage 1"))) << status.toStdString();
-  EXPECT_TRUE(status.contains(QStringLiteral("proportional"))) << status.toStdString();
+  EXPECT_TRUE(
+      status.startsWith(QStringLiteral("Run is off: the plan is degenerate for paper, paper-pm, refined")))
+      << status.toStdString();
+  EXPECT_LE(status.count(QLatin1Char('\n')), 1) << status.toStdString();
+  const QString reasons = w.runBar()->statusLabel()->toolTip();
+  EXPECT_TRUE(reasons.contains(QStringLiteral("Degenerate for paper, stage 1"))) << reasons.toStdString();
+  EXPECT_TRUE(reasons.contains(QStringLiteral("proportional"))) << reasons.toStdString();
 }
 
 TEST(Gui, SaveThenOpenRoundTrip) {

@@ -149,3 +149,34 @@ TEST(Session, FileDialogsStartInTheLastFolderElseTheDocumentsNotTheWorkingDirect
   ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("here.json"))));
   EXPECT_EQ(w.startFolder(), QFileInfo(dir.path()).absoluteFilePath());
 }
+
+TEST(History, CtrlZInAFieldIsTheScenariosUndoAndANoOpEditIsNoStep) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  // An invalid value, then the old value again: nothing changed, so no step.
+  type_into(w, "plan.stage1.alpha_to_deg", QStringLiteral("m"));
+  type_into(w, "plan.stage1.alpha_to_deg", QStringLiteral("360"));
+  EXPECT_EQ(w.history()->stack()->count(), 0);
+  // Ctrl+Z typed in the field undoes the scenario's last edit, not the line edit's text.
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.2"));
+  auto* field = w.findChild<QLineEdit*>(QStringLiteral("errors.gyro_deg"));
+  field->setFocus();
+  QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w.model()->scenario().errors.gyro_deg, 0.5);
+  EXPECT_EQ(field->text(), QStringLiteral("0.5"));
+  EXPECT_TRUE(w.model()->fieldError("errors.gyro_deg").isEmpty());
+}
+
+TEST(History, ResetToTheLoadedPresetLeavesTheDocumentUnmodified) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.2"));
+  ASSERT_TRUE(w.model()->isModified());
+  w.resetToPresetAction()->trigger();
+  EXPECT_FALSE(w.model()->isModified());
+  EXPECT_FALSE(w.windowTitle().contains(QStringLiteral("*"))) << w.windowTitle().toStdString();
+  w.undoAction()->trigger();
+  EXPECT_TRUE(w.model()->isModified());
+}

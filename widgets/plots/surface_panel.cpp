@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -144,9 +145,14 @@ void SurfacePanel::redraw() {
   QTimer::singleShot(0, view_, [view = view_] { view->setUpdatesEnabled(true); });  // schedules the paint
 }
 
-bool SurfacePanel::saveTo(const QString& path) {
+bool SurfacePanel::saveTo(const QString& requested_path) {
   if (!view_) return false;
-  return writeBytes(path, pngBytes(view_->grabFramebuffer()));
+  // A name typed without its extension gets the format's, as the results' exports do.
+  const QString path =
+      QFileInfo(requested_path).suffix().isEmpty() ? requested_path + QStringLiteral(".png") : requested_path;
+  if (!writeBytes(path, pngBytes(view_->grabFramebuffer()))) return false;
+  emit saved(path);
+  return true;
 }
 
 void SurfacePanel::retranslate() {

@@ -44,6 +44,9 @@ class SurfacePanel : public QWidget {
   /// flat so that the surface's shaders and fonts are ready too. The panel must be visible.
   void prepareView(const SweepSpec& spec);
 
+ signals:
+  void saved(const QString& path);  ///< the view was written to `path` (the window confirms it)
+
  protected:
   void changeEvent(QEvent* event) override;
 

@@ -50,7 +50,9 @@ QLabel* RunBar::statusLabel() const {
   return ui_->status;
 }
 
-void RunBar::setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not) {
+void RunBar::setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not,
+                        const QString& details) {
+  ui_->status->setToolTip(details);
   run_allowed_ = run_allowed;
   sweep_allowed_ = sweep_allowed;
   ui_->run->setEnabled(!busy_ && run_allowed_);

@@ -29,7 +29,8 @@ class RunBar : public QWidget {
   QLabel* statusLabel() const;
 
   /// Whether a run / a sweep may start, and why not (shown under the buttons).
-  void setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not);
+  /// `details`, when given, is the status line's tooltip (the reasons in full, docs/gui.md).
+  void setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not, const QString& details = {});
   void setBusy(bool busy);
   void showProgress(quint64 done, quint64 total, double elapsed_s);
   /// A computation ended after `done` of `total` trials, finished or cancelled.

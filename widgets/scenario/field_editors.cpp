@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QVBoxLayout>
@@ -33,6 +34,9 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   column->addWidget(error_);
   edit_->setObjectName(QString::fromStdString(path_));
   refresh();
+  // Ctrl+Z / Ctrl+Shift+Z in a field are the scenario's Edit → Undo / Redo (docs/gui.md, "Undo"),
+  // not the line edit's own, which would bring back text the history already undid or never had.
+  edit_->installEventFilter(this);
   connect(edit_, &QLineEdit::textEdited, this,
           [this](const QString& text) { model_->setField(path_, text); });
   connect(model_, &ScenarioModel::scenarioReplaced, this, &NumberEditor::refresh);
@@ -48,6 +52,17 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
 void NumberEditor::refresh() {
   edit_->setText(model_->fieldText(path_));
   showError();
+}
+
+bool NumberEditor::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == edit_ && event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
+      event->ignore();  // not the line edit's: the window's shortcut takes it
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void NumberEditor::changeEvent(QEvent* event) {

@@ -14,14 +14,15 @@ namespace {
 class ScenarioCommand : public QUndoCommand {
  public:
   ScenarioCommand(ScenarioModel* model, Scenario before, bool was_modified, Scenario after, QString path,
-                  const QString& text, bool applied)
+                  const QString& text, bool applied, bool modified_after = true)
       : QUndoCommand(text),
         model_(model),
         before_(std::move(before)),
         after_(std::move(after)),
         was_modified_(was_modified),
         path_(std::move(path)),
-        applied_(applied) {}
+        applied_(applied),
+        modified_after_(modified_after) {}
 
   void redo() override {
     // A field's edit is already on screen when it is recorded: its first redo is a no-op.
@@ -29,7 +30,7 @@ class ScenarioCommand : public QUndoCommand {
       applied_ = false;
       return;
     }
-    apply(after_, true);
+    apply(after_, modified_after_);
   }
   void undo() override { apply(before_, was_modified_); }
 
@@ -39,6 +40,8 @@ class ScenarioCommand : public QUndoCommand {
     const auto* next = static_cast<const ScenarioCommand*>(other);
     if (next->path_ != path_) return false;
     after_ = next->after_;
+    // Typed back to where it started ("360" → "3" → "36" → "360"): the step is dropped.
+    if (to_json_text(after_) == to_json_text(before_)) setObsolete(true);
     return true;
   }
 
@@ -53,6 +56,7 @@ class ScenarioCommand : public QUndoCommand {
   bool was_modified_;
   QString path_;  ///< the field edited; empty for a whole scenario put in at once
   bool applied_;
+  bool modified_after_;  ///< false for a reset to the very preset the document was loaded from
 };
 
 }  // namespace
@@ -73,13 +77,15 @@ void ScenarioHistory::recordEdit(const QString& path) {
   const bool was_modified = last_modified_;
   last_ = model_->scenario();
   last_modified_ = model_->isModified();
+  // A value typed back to what it was (after an invalid one, say) changes nothing: no step.
+  if (to_json_text(before) == to_json_text(last_)) return;
   stack_->push(new ScenarioCommand(model_, before, was_modified, last_, path,
                                    tr("edit %1").arg(fieldLabel(path.toStdString()).name), true));
 }
 
-void ScenarioHistory::replace(const Scenario& scenario, const QString& text) {
+void ScenarioHistory::replace(const Scenario& scenario, const QString& text, bool modified_after) {
   stack_->push(new ScenarioCommand(model_, model_->scenario(), model_->isModified(), scenario, QString(),
-                                   text, false));
+                                   text, false, modified_after));
 }
 
 void ScenarioHistory::clear() {

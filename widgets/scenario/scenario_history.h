@@ -22,8 +22,9 @@ class ScenarioHistory : public QObject {
   explicit ScenarioHistory(ScenarioModel* model, QObject* parent = nullptr);
 
   QUndoStack* stack() const { return stack_; }
-  /// Replaces the whole scenario (keeping the file it belongs to) as one undoable command.
-  void replace(const Scenario& scenario, const QString& text);
+  /// Replaces the whole scenario (keeping the file it belongs to) as one undoable command;
+  /// `modified_after` false when the result is the document as loaded (a reset to its preset).
+  void replace(const Scenario& scenario, const QString& text, bool modified_after = true);
   /// Forgets every command: the scenario on screen is a new document.
   void clear();
 
