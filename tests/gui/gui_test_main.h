@@ -27,7 +27,7 @@ inline void PrintTo(const QString& text, std::ostream* os) {
     QStandardPaths::setTestModeEnabled(true);                                                     \
     QCoreApplication::setOrganizationName(QStringLiteral("compensim-tests"));                     \
     QCoreApplication::setApplicationName(QStringLiteral("compensim-tests"));                      \
-    /* Settings of this process only: CTest runs tests in parallel processes, and one's */       \
+    /* Settings of this process only: CTest runs tests in parallel processes, and one's */        \
     /* language or session must not reach another's window. */                                    \
     QTemporaryDir settings_dir;                                                                   \
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_dir.path());       \

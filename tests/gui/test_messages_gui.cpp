@@ -147,7 +147,7 @@ TEST(Messages, AreShownInTheInterfacesLanguageAndFollowASwitch) {
   EXPECT_EQ(editor->errorLabel()->text(), english);
 }
 
-TEST(PlanAdvice, ADegeneratePlanSaysWhatToDoAndMarksTheField) {
+TEST(PlanAdvice, ADegeneratePlanSaysWhatToChangeAndMarksTheField) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));
   type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("90"));

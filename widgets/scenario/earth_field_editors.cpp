@@ -60,13 +60,26 @@ QHBoxLayout* bare_row(QWidget* owner, QWidget* content) {
 
 // --- where H and Z come from ----------------------------------------------------------------
 
-EarthFieldSourceEditor::EarthFieldSourceEditor(ScenarioModel* model, QWidget* parent)
+ModelComboEditor::ModelComboEditor(ScenarioModel* model, const QString& object_name, QWidget* parent)
     : QWidget(parent), model_(model), combo_(new QComboBox) {
   bare_row(this, combo_);
-  combo_->setObjectName(QStringLiteral("earth-field-source"));
+  combo_->setObjectName(object_name);
+}
+
+void ModelComboEditor::start() {
   retranslate();
-  connect(combo_, QOverload<int>::of(&QComboBox::activated), this, &EarthFieldSourceEditor::choose);
-  connect(model_, &ScenarioModel::scenarioChanged, this, &EarthFieldSourceEditor::refresh);
+  connect(combo_, QOverload<int>::of(&QComboBox::activated), this, [this](int index) { choose(index); });
+  connect(model_, &ScenarioModel::scenarioChanged, this, [this] { refresh(); });
+}
+
+void ModelComboEditor::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+EarthFieldSourceEditor::EarthFieldSourceEditor(ScenarioModel* model, QWidget* parent)
+    : ModelComboEditor(model, QStringLiteral("earth-field-source"), parent) {
+  start();
 }
 
 void EarthFieldSourceEditor::choose(int index) {
@@ -91,20 +104,11 @@ void EarthFieldSourceEditor::retranslate() {
   refresh();
 }
 
-void EarthFieldSourceEditor::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
-}
-
 // --- the place list -------------------------------------------------------------------------
 
 EarthFieldPlaceEditor::EarthFieldPlaceEditor(ScenarioModel* model, QWidget* parent)
-    : QWidget(parent), model_(model), combo_(new QComboBox) {
-  bare_row(this, combo_);
-  combo_->setObjectName(QStringLiteral("earth-field-place"));
-  retranslate();
-  connect(combo_, QOverload<int>::of(&QComboBox::activated), this, &EarthFieldPlaceEditor::choose);
-  connect(model_, &ScenarioModel::scenarioChanged, this, &EarthFieldPlaceEditor::refresh);
+    : ModelComboEditor(model, QStringLiteral("earth-field-place"), parent) {
+  start();
 }
 
 void EarthFieldPlaceEditor::choose(int index) {
@@ -139,11 +143,6 @@ void EarthFieldPlaceEditor::retranslate() {
     combo_->addItem(QCoreApplication::translate("compensim::Places", place.name));
   combo_->addItem(QCoreApplication::translate("compensim::Places", "custom latitude/longitude"));
   refresh();
-}
-
-void EarthFieldPlaceEditor::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 // --- the model's H and Z ----------------------------------------------------------------------
