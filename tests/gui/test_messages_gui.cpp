@@ -245,35 +245,46 @@ TEST(Layout, NoTextIsCutInAnyLanguage) {
   w.resize(1600, 1000);
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  // The widgets whose text does not fit, each as "class 'name' text: width < needed".
+  const auto cut_widgets = [&w] {
+    QStringList cut;
+    for (QWidget* widget : w.findChildren<QWidget*>()) {
+      if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
+      const auto* label = qobject_cast<QLabel*>(widget);
+      const auto* button = qobject_cast<QAbstractButton*>(widget);
+      const auto* combo = qobject_cast<QComboBox*>(widget);
+      if (!label && !button && !combo) continue;
+      if (label && (label->wordWrap() || label->text().isEmpty())) continue;
+      // A combo box needs its current text's width and its arrow, at most its size hint (that
+      // of its longest item, by Qt's own measure); a label or a button its size hint.
+      const int needed = combo ? std::min(widget->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
+                                          widget->sizeHint().width())
+                               : widget->sizeHint().width();
+      if (widget->width() < needed)
+        cut << QStringLiteral("%1 '%2' %3: %4 < %5")
+                   .arg(QString::fromLatin1(widget->metaObject()->className()), widget->objectName(),
+                        label    ? label->text()
+                        : button ? button->text()
+                                 : combo->currentText())
+                   .arg(widget->width())
+                   .arg(needed);
+    }
+    return cut;
+  };
   for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
     w.loadPreset(QString::fromLatin1(preset));
     for (const char* code : {"en", "uk", "ru"}) {
       w.setLanguage(QString::fromLatin1(code));
-      QTest::qWait(50);
-      for (QWidget* widget : w.findChildren<QWidget*>()) {
-        if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
-        const bool text_widget = qobject_cast<QLabel*>(widget) || qobject_cast<QAbstractButton*>(widget) ||
-                                 qobject_cast<QComboBox*>(widget);
-        if (!text_widget) continue;
-        if (auto* label = qobject_cast<QLabel*>(widget);
-            label && (label->wordWrap() || label->text().isEmpty()))
-          continue;
-        // A combo box needs its current text's width and its arrow, at most its size hint (that of
-        // its longest item, by Qt's own measure); a label or a button its size hint.
-        const auto* combo = qobject_cast<QComboBox*>(widget);
-        const int needed = combo
-                               ? std::min(widget->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
-                                          widget->sizeHint().width())
-                               : widget->sizeHint().width();
-        EXPECT_GE(widget->width(), needed)
-            << widget->width() << " < " << needed << " (hint " << widget->sizeHint().width() << ", min "
-            << widget->minimumSizeHint().width() << ") " << preset << " " << code << ": "
-            << widget->metaObject()->className() << " '" << widget->objectName().toStdString() << "' "
-            << (qobject_cast<QLabel*>(widget) ? qobject_cast<QLabel*>(widget)->text().toStdString()
-                : qobject_cast<QAbstractButton*>(widget)
-                    ? qobject_cast<QAbstractButton*>(widget)->text().toStdString()
-                    : qobject_cast<QComboBox*>(widget)->currentText().toStdString());
+      // The layouts settle on the new texts through the event loop: wait for them (a loaded
+      // machine may take several passes).
+      QStringList cut;
+      for (int pass = 0; pass < 40; ++pass) {
+        QTest::qWait(25);
+        cut = cut_widgets();
+        if (cut.isEmpty()) break;
       }
+      EXPECT_TRUE(cut.isEmpty()) << preset << " " << code << ": "
+                                 << cut.join(QStringLiteral("; ")).toStdString();
     }
   }
   w.setLanguage(QStringLiteral("en"));
