@@ -3,6 +3,7 @@
 // panels, undoably.
 #include <QAction>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -84,6 +85,13 @@ TEST(OptimizeGui, PlansFoundForAnotherScenarioCannotBeUsed) {
   EXPECT_FALSE(stale->isHidden());
   EXPECT_TRUE(stale->text().startsWith(QStringLiteral("These plans were found for small-object-paper")))
       << stale->text().toStdString();
+  // The note follows a language switch.
+  w.setLanguage(QStringLiteral("ru"));
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(stale->text().startsWith(QStringLiteral("These plans"))) << stale->text().toStdString();
+  EXPECT_TRUE(stale->text().contains(QStringLiteral("small-object-paper")));
+  w.setLanguage(QStringLiteral("en"));
+  QCoreApplication::processEvents();
   type_into(w, "errors.gyro_deg", QStringLiteral("0.5"));
   EXPECT_TRUE(p->useButton()->isEnabled());  // the same settings again
 

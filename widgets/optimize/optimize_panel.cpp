@@ -171,6 +171,7 @@ void OptimizePanel::retranslate() {
       text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);
   }
+  if (stale_) updateAllowed();  // the note on plans of other settings follows the language too
 }
 
 void OptimizePanel::changeEvent(QEvent* event) {
