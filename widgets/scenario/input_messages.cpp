@@ -1,6 +1,8 @@
 #include "scenario/input_messages.h"
 
+#include <iterator>
 #include <optional>
+#include <vector>
 
 #include <QCoreApplication>
 #include <QRegularExpression>
@@ -114,10 +116,21 @@ std::optional<QString> wholeNumberRule(const std::string& path) {
       .arg(f->count_max);
 }
 
+/// kRuleWordings' patterns, compiled once.
+const std::vector<QRegularExpression>& rule_patterns() {
+  static const std::vector<QRegularExpression> patterns = [] {
+    std::vector<QRegularExpression> compiled;
+    for (const RuleWording& w : kRuleWordings)
+      compiled.emplace_back(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern)));
+    return compiled;
+  }();
+  return patterns;
+}
+
 std::optional<QString> reworded(const std::string& path, const QString& rule) {
-  for (const RuleWording& w : kRuleWordings) {
-    const QRegularExpression re(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern)));
-    const QRegularExpressionMatch m = re.match(rule);
+  for (std::size_t k = 0; k < std::size(kRuleWordings); ++k) {
+    const RuleWording& w = kRuleWordings[k];
+    const QRegularExpressionMatch m = rule_patterns()[k].match(rule);
     if (!m.hasMatch()) continue;
     QString text = QCoreApplication::translate("compensim::InputMessages", w.wording);
     for (int i = 1; i <= m.lastCapturedIndex(); ++i)
