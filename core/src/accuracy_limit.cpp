@@ -516,22 +516,26 @@ void LinearisedModel::normal_equations(const ParameterVector& theta, const Error
     sums.add_single(row, y ? *y - row.f : 0.0, local_variance(o, row), o.gyro_shared,
                     sigmas.gyro_rad * row.d_gyro, o.dfm_shared, sigmas.dfm_angle_rad * row.d_dfm);
   };
-
-  for (std::size_t i = 0; i < stage1_count_; ++i)
-    single(outputs_[i], readings ? &readings->stage1_uT[i] : nullptr);
-  for (std::size_t i = 0; i < stage2_count_; ++i) {
-    const Output& o_off = outputs_[stage1_count_ + i];
-    const Output& o_on = outputs_[stage1_count_ + stage2_count_ + i];
+  const auto pair = [&](const Output& o_off, const Output& o_on, const double* y_off, const double* y_on) {
     const Row off = evaluate(o_off, t), on = evaluate(o_on, t);
     const Eigen::Matrix2d c = pair_covariance(o_off, off, on, var_T, var_G, var_A);
-    const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
-    const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
+    const double r_off = y_off ? *y_off - off.f : 0.0, r_on = y_on ? *y_on - on.f : 0.0;
     sums.add_pair(off, on, r_off, r_on, inverse_2x2(c), shared_part(o_off, off), shared_part(o_on, on));
-  }
+  };
+  for_each_block(readings, single, pair);
+  sums.finish(out);
+}
+
+template <class Single, class Pair>
+void LinearisedModel::for_each_block(const TrialReadings* readings, Single&& single, Pair&& pair) const {
+  for (std::size_t i = 0; i < stage1_count_; ++i)
+    single(outputs_[i], readings ? &readings->stage1_uT[i] : nullptr);
+  for (std::size_t i = 0; i < stage2_count_; ++i)
+    pair(outputs_[stage1_count_ + i], outputs_[stage1_count_ + stage2_count_ + i],
+         readings ? &readings->stage2_off_uT[i] : nullptr, readings ? &readings->stage2_on_uT[i] : nullptr);
   const std::size_t stage3_first = stage1_count_ + 2 * stage2_count_;
   for (std::size_t k = 0; k < stage3_count_; ++k)
     single(outputs_[stage3_first + k], readings ? &readings->stage3_uT[k] : nullptr);
-  sums.finish(out);
 }
 
 void LinearisedModel::process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
@@ -576,24 +580,17 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     if (markov) elimination.add_single(o.instant, row.d_gyro, 1.0 / variance, row, residual, u);
   };
 
-  for (std::size_t i = 0; i < stage1_count_; ++i)
-    single(outputs_[i], readings ? &readings->stage1_uT[i] : nullptr);
-  for (std::size_t i = 0; i < stage2_count_; ++i) {
-    const Output& o_off = outputs_[stage1_count_ + i];
-    const Output& o_on = outputs_[stage1_count_ + stage2_count_ + i];
+  const auto pair = [&](const Output& o_off, const Output& o_on, const double* y_off, const double* y_on) {
     const Row off = evaluate(o_off, t), on = evaluate(o_on, t);
     const Eigen::Matrix2d c = pair_covariance(o_off, off, on, var_T, var_G, var_A);
-    const double r_off = readings ? readings->stage2_off_uT[i] - off.f : 0.0;
-    const double r_on = readings ? readings->stage2_on_uT[i] - on.f : 0.0;
+    const double r_off = y_off ? *y_off - off.f : 0.0, r_on = y_on ? *y_on - on.f : 0.0;
     const Eigen::Matrix2d K = inverse_2x2(c);
     const SharedVector u_off = shared_part(o_off, off), u_on = shared_part(o_on, on);
     sums.add_pair(off, on, r_off, r_on, K, u_off, u_on);
     if (markov)
       elimination.add_pair(o_off.instant, K, off.d_gyro, on.d_gyro, off, on, r_off, r_on, u_off, u_on);
-  }
-  const std::size_t stage3_first = stage1_count_ + 2 * stage2_count_;
-  for (std::size_t k = 0; k < stage3_count_; ++k)
-    single(outputs_[stage3_first + k], readings ? &readings->stage3_uT[k] : nullptr);
+  };
+  for_each_block(readings, single, pair);
   if (markov) sums.subtract(elimination.finish());
   sums.finish(out);
 }

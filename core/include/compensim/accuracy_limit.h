@@ -120,6 +120,11 @@ class LinearisedModel {
   };
   enum class Nuisance : std::uint8_t { Gyro, Dfm, GyroBias, MagnetometerBias, MagnetometerScale, GyroMarkov };
 
+  /// The blocks of C_L in the readings' order (docs/accuracy-limit.md): each stage-1 and stage-3
+  /// output alone, `single(output, reading or nullptr)`, and each stage-2 off/on pair,
+  /// `pair(off, on, reading_off, reading_on)`; both normal-equation paths walk them so.
+  template <class Single, class Pair>
+  void for_each_block(const TrialReadings* readings, Single&& single, Pair&& pair) const;
   /// normal_equations with the error processes on (docs/accuracy-limit.md, "Error processes").
   void process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                                 const TrialReadings* readings, NormalEquations& out) const;
