@@ -93,11 +93,18 @@ int budget(const CliOptions& o, std::ostream& out) {
   return 0;
 }
 
+/// The axes the command line gives, else the scenario's stored sweep (docs/cli.md, "Sweeps").
+SweepSpec sweep_to_run(const CliOptions& o, const Scenario& base) {
+  if (o.param) return SweepSpec{*o.param, o.param2};
+  if (auto stored = stored_sweep_spec(base)) return *stored;
+  throw InputError("sweep: --param PATH is required (the scenario stores no sweep set-up)");
+}
+
 /// A sweep's outputs are written point by point as each finishes (docs/cli.md, "Sweeps"), so
 /// its memory does not grow with the JSON; files are renamed into place once complete.
 int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
-  SweepSpec spec{*o.param, o.param2};
+  const SweepSpec spec = sweep_to_run(o, base);
   check_sweep_size(base, spec, o.allow_large);
   std::optional<OutputFile> json_file, csv_file;
   if (o.json_path && *o.json_path != "-") json_file.emplace(*o.json_path);

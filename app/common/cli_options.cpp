@@ -396,8 +396,10 @@ void refuse_what_the_command_cannot_take(const CLI::App& sub, const RawOptions& 
 
 /// The sweep's axes, required by `sweep` and by a `report` that asks for a sweep.
 void set_sweep_axes(const GivenAxes& a, CliOptions& o) {
-  const bool optional_sweep = o.command == "report" && !a.path1 && !a.path2 && !a.values1 && !a.values2;
-  if (o.command != "sweep" && (o.command != "report" || optional_sweep)) return;
+  // Without any axis, report runs its default studies and sweep the scenario's stored sweep
+  // (docs/cli.md, "Sweeps"), which the command itself looks for once it has read the scenario.
+  const bool no_axis = !a.path1 && !a.path2 && !a.values1 && !a.values2;
+  if ((o.command != "sweep" && o.command != "report") || no_axis) return;
   if (!a.path1) throw InputError(o.command + ": --param PATH is required");
   if (!a.values1) throw InputError(o.command + ": --values or --range is required for --param");
   o.param = SweepAxis{*a.path1, *a.values1};

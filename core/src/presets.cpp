@@ -134,7 +134,7 @@ std::optional<PaperReport> paper_report_for(const Scenario& scenario) {
     Scenario shipped = p.build();
     shipped.trials = scenario.trials;
     shipped.seed = scenario.seed;
-    if (to_json_text(shipped) == to_json_text(scenario)) return p.info.paper_report;
+    if (same_study(shipped, scenario)) return p.info.paper_report;
   }
   return std::nullopt;
 }

@@ -18,6 +18,7 @@
 #include "compensim/errors.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
+#include "compensim/sweep.h"
 
 namespace compensim {
 namespace {
@@ -396,6 +397,79 @@ void require_whole(const OptionalObject& object, Scenario& s, const std::set<std
   object.given(s) = true;
 }
 
+// --- the sweep set-up (docs/scenario.md, "The sweep set-up") ------------------------------
+
+/// The keys of the stored sweep, the CLI's option names: one axis each.
+struct StoredAxisKeys {
+  const char* param;
+  const char* values;
+  const char* range;
+};
+constexpr StoredAxisKeys kFirstAxisKeys{"param", "values", "range"};
+constexpr StoredAxisKeys kSecondAxisKeys{"param2", "values2", "range2"};
+
+/// One axis from the `sweep` object, types only; what the values must be, validate() checks.
+StoredSweepAxis read_stored_axis(ObjectReader& reader, const StoredAxisKeys& keys) {
+  StoredSweepAxis axis;
+  const std::string param_path = child_path("sweep", keys.param);
+  const json* param = reader.find(keys.param);
+  if (!param) reject(param_path, "missing; the sweep names the field it varies");
+  if (!param->is_string()) reject(param_path, "must be a string, got " + type_name(*param));
+  axis.param = param->get<std::string>();
+  const json* values = reader.find(keys.values);
+  const json* range = reader.find(keys.range);
+  if (values && range) reject(child_path("sweep", keys.range), std::string("give ") + keys.values + " or " +
+                                                                   keys.range + ", not both");
+  if (!values && !range)
+    reject(param_path, std::string("needs its values: ") + keys.values + " (a list of numbers) or " +
+                           keys.range + " (\"from:to:step\")");
+  if (range) {
+    if (!range->is_string()) reject(child_path("sweep", keys.range), "must be a string \"from:to:step\", got " +
+                                                                   type_name(*range));
+    axis.range = range->get<std::string>();
+    return axis;
+  }
+  const std::string values_path = child_path("sweep", keys.values);
+  if (!values->is_array()) reject(values_path, "must be a list of numbers, got " + type_name(*values));
+  if (values->size() > kMaxGridPositions)
+    reject(values_path, std::to_string(values->size()) + " values; at most " +
+                            std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
+  for (std::size_t i = 0; i < values->size(); ++i) {
+    const json& v = (*values)[i];
+    if (!v.is_number())
+      reject(values_path + "[" + std::to_string(i) + "]", "must be a number, got " + type_name(v));
+    axis.values.push_back(v.get<double>());
+  }
+  return axis;
+}
+
+void read_stored_sweep(const json& object, Scenario& s) {
+  ObjectReader reader(object, "sweep");
+  s.sweep.given = true;
+  s.sweep.first = read_stored_axis(reader, kFirstAxisKeys);
+  for (const char* key : {kSecondAxisKeys.param, kSecondAxisKeys.values, kSecondAxisKeys.range})
+    if (object.contains(key)) {
+      s.sweep.second = read_stored_axis(reader, kSecondAxisKeys);
+      break;
+    }
+  reader.finish();
+}
+
+void write_stored_axis(json& object, const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
+  object[keys.param] = axis.param;
+  if (axis.range.empty())
+    object[keys.values] = axis.values;
+  else
+    object[keys.range] = axis.range;
+}
+
+json stored_sweep_document(const StoredSweep& sweep) {
+  json object = json::object();
+  write_stored_axis(object, sweep.first, kFirstAxisKeys);
+  if (sweep.second) write_stored_axis(object, *sweep.second, kSecondAxisKeys);
+  return object;
+}
+
 void read_object(const json& object, const ObjectNode& node, Scenario& s, std::set<std::string>& present) {
   ObjectReader reader(object, node.path);
   if (node.path.empty()) {
@@ -403,6 +477,7 @@ void read_object(const json& object, const ObjectNode& node, Scenario& s, std::s
     if (!schema) reject("schema", "missing; must be \"" + std::string(kScenarioSchema) + "\"");
     if (!schema->is_string() || schema->get<std::string>() != kScenarioSchema)
       reject("schema", "must be \"" + std::string(kScenarioSchema) + "\", got " + type_name(*schema));
+    if (const json* sweep = reader.find("sweep"); sweep && !sweep->is_null()) read_stored_sweep(*sweep, s);
   }
   for (const ObjectNode::Child& child : node.children) {
     const json* value = reader.find(child.key);
@@ -471,7 +546,11 @@ json field_value(const ScenarioField& f, const Scenario& scenario) {
   return nullptr;
 }
 
-json write_scenario_document(const Scenario& s, WrittenKeys keys) {
+/// Whether a written scenario holds its sweep set-up: a scenario file does, a result's
+/// `scenario` object does not (it describes the study, which the set-up is not part of).
+enum class WrittenSweep { Included, Left };
+
+json write_scenario_document(const Scenario& s, WrittenKeys keys, WrittenSweep sweep = WrittenSweep::Included) {
   static const Scenario defaults;
   json document{{"schema", kScenarioSchema}};
   for (const ScenarioField& f : scenario_fields()) {
@@ -489,6 +568,7 @@ json write_scenario_document(const Scenario& s, WrittenKeys keys) {
     }
     (*node)[path.substr(start)] = field_value(f, s);
   }
+  if (s.sweep.given && sweep == WrittenSweep::Included) document["sweep"] = stored_sweep_document(s.sweep);
   return document;
 }
 
@@ -758,7 +838,11 @@ const ScenarioCheck kChecks[] = {{"truth.P_m_uT", &check_truth},
 }  // namespace
 
 nlohmann::ordered_json scenario_document(const Scenario& scenario) {
-  return write_scenario_document(scenario, WrittenKeys::OmitDefaults);
+  return write_scenario_document(scenario, WrittenKeys::OmitDefaults, WrittenSweep::Left);
+}
+
+bool same_study(const Scenario& a, const Scenario& b) {
+  return scenario_document(a) == scenario_document(b);
 }
 
 void validate(const Scenario& s) {
@@ -779,6 +863,7 @@ void validate(const Scenario& s) {
       require_agreement(object, f, f.number_value(s), f.number_value(computed));
     }
   }
+  stored_sweep_spec(s);  // the sweep set-up's fields and values, last: it follows the document
 }
 
 Scenario resolved(const Scenario& scenario) {

@@ -109,6 +109,24 @@ assert "run_rel_rms_pct" in large["estimators"]["paper"]["H"]["by_source"]["gyro
 assert "large-object-paper: error budget, 1000 trials per source" in text and "motion has no bound term" in text
 PY
 then echo "ok   budget-json"; else echo "FAIL budget-json"; failures=$((failures + 1)); fi
+# The sweep set-up a scenario stores (docs/scenario.md): `sweep` without --param runs it, exactly
+# as the same axes on the command line do; `run` ignores it; without either, sweep refuses.
+"$cli" preset ideal | python3 -c 'import json,sys; d=json.load(sys.stdin); d["sweep"]={"param":"errors.gyro_deg","values":[0.1,0.5],"param2":"plan.stage1.alpha_step_deg","range2":"30:60:30"}; print(json.dumps(d))' >"$work/stored.json"
+"$cli" sweep "$work/stored.json" --trials 300 --quiet --json "$work/stored-sweep.json" >/dev/null 2>&1
+"$cli" sweep ideal --param errors.gyro_deg --values 0.1,0.5 --param2 plan.stage1.alpha_step_deg --range2 30:60:30 \
+  --trials 300 --quiet --json "$work/given-sweep.json" >/dev/null 2>&1
+"$cli" run "$work/stored.json" --trials 300 --quiet --json "$work/stored-run.json" >/dev/null 2>&1
+if python3 - "$work/stored-sweep.json" "$work/given-sweep.json" "$work/stored-run.json" <<'PY'
+import json, sys
+stored, given, run = (json.load(open(p)) for p in sys.argv[1:])
+for d in (stored, given):
+    d.pop("elapsed_s", None); d.pop("threads", None)
+assert stored["param"] == "errors.gyro_deg" and stored["param2"] == "plan.stage1.alpha_step_deg"
+assert [p["estimators"] for p in stored["points"]] == [p["estimators"] for p in given["points"]]
+assert len(stored["points"]) == 4 and "sweep" not in run["scenario"]
+PY
+then echo "ok   stored-sweep"; else echo "FAIL stored-sweep"; failures=$((failures + 1)); fi
+check no-sweep-set-up 2 "sweep: --param PATH is required (the scenario stores no sweep set-up)" -- sweep ideal
 # Control characters and bytes that are not UTF-8 never reach the terminal raw, and a rejection
 # stays one line (docs/cli.md): here in an option's value and in a long --set value.
 check escaped-option 2 '\x1B[31mX\n2' -- run ideal --threads $'1\x1b[31mX\n2'

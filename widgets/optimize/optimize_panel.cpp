@@ -206,7 +206,7 @@ bool OptimizePanel::resultsFitTheScenario() const {
   Scenario now = model_->scenario();
   now.plan = searched_->plan;
   now.name = searched_->name;
-  return to_json_text(now) == to_json_text(*searched_);
+  return same_study(now, *searched_);
 }
 
 void OptimizePanel::fillTable() {

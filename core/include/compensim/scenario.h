@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -88,6 +89,22 @@ struct EarthFieldPlace {
   std::string date = "2026-01-01";  ///< calendar date, strictly YYYY-MM-DD, taken at 00:00
 };
 
+/// One axis of the sweep set-up stored with a scenario (docs/scenario.md, "The sweep set-up"):
+/// a numeric field and its values, given as the CLI's --values or --range would give them.
+struct StoredSweepAxis {
+  std::string param;           ///< dotted path of a numeric scenario field
+  std::vector<double> values;  ///< the values listed, in the field's unit; empty when `range` holds them
+  std::string range;           ///< "from:to:step" as --range takes it; empty when `values` holds them
+};
+
+/// `sweep`, optional: the sweep set-up saved with the scenario, so that a file reopens with the
+/// sweep it was studied with. `run` and every study ignore it; `sweep` without --param runs it.
+struct StoredSweep {
+  bool given = false;
+  StoredSweepAxis first;
+  std::optional<StoredSweepAxis> second;  ///< a surface's second axis
+};
+
 struct Scenario {
   std::string name = "custom";
   ObjectKind object = ObjectKind::Small;
@@ -98,6 +115,7 @@ struct Scenario {
   Plan plan;
   std::uint64_t trials = 10000;
   std::uint64_t seed = 1;
+  StoredSweep sweep;  ///< not part of the study: nothing computed depends on it
 };
 
 inline constexpr const char* kScenarioSchema = "compensim.scenario/1";
@@ -124,6 +142,9 @@ enum class WrittenKeys { OmitDefaults, All };
 /// The fully resolved scenario as a JSON document, pretty-printed.
 std::string to_json_text(const Scenario& scenario, int indent = 2,
                          WrittenKeys keys = WrittenKeys::OmitDefaults);
+
+/// Whether two scenarios describe the same study: equal but for their sweep set-ups.
+bool same_study(const Scenario& a, const Scenario& b);
 
 /// Applies `path=value` (dotted path, e.g. "plan.stage1.alpha_step_deg"; value is JSON, or a
 /// bare word taken as a string) and validates the result. Throws InputError.

@@ -43,6 +43,12 @@ struct SweepResult {
 std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text);
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text);
 
+/// The sweep set-up the scenario stores (docs/scenario.md, "The sweep set-up") as a sweep to
+/// run, or nullopt when it stores none. Throws InputError naming the `sweep` key at fault: a
+/// param that is not a numeric field, a list or range the CLI would refuse, a second axis
+/// repeating the first. Whether the scenario can take each value is checked when it runs.
+std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario);
+
 /// The rule for two axes: the second may not sweep the field the first does.
 bool second_axis_repeats_first(const SweepSpec& spec);
 

@@ -1,0 +1,97 @@
+// The sweep set-up stored with a scenario (docs/scenario.md, "The sweep set-up").
+#include <gtest/gtest.h>
+
+#include <iterator>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "compensim/errors.h"
+#include "compensim/result_io.h"
+#include "compensim/scenario.h"
+#include "compensim/sweep.h"
+#include "test_helpers.h"
+
+using namespace compensim;
+using compensim::fixtures::message_of;
+
+namespace {
+
+/// The ideal preset's document with `sweep` set to the JSON text given.
+std::string with_sweep(const std::string& sweep_json) {
+  auto document = nlohmann::ordered_json::parse(to_json_text(fixtures::preset("ideal")));
+  document["sweep"] = nlohmann::ordered_json::parse(sweep_json);
+  return document.dump();
+}
+
+}  // namespace
+
+TEST(StoredSweep, ARangeAndAListRoundTripAndExpandAsTheCliOptionsWould) {
+  const Scenario s = parse_scenario(with_sweep(
+      R"({"param": "plan.stage1.alpha_step_deg", "range": "15:75:15",
+          "param2": "errors.gyro_deg", "values2": [0.1, 0.5, 1]})"));
+  ASSERT_TRUE(s.sweep.given);
+  EXPECT_EQ(s.sweep.first.range, "15:75:15");
+  const auto spec = stored_sweep_spec(s);
+  ASSERT_TRUE(spec.has_value());
+  // 15, 30, 45, 60, 75: what --range 15:75:15 gives.
+  EXPECT_EQ(spec->first.values, sweep_values_from_range("--range", "15:75:15"));
+  EXPECT_EQ(spec->first.values.size(), 5u);
+  ASSERT_TRUE(spec->second.has_value());
+  EXPECT_EQ(spec->second->path, "errors.gyro_deg");
+  EXPECT_EQ(spec->second->values, (std::vector<double>{0.1, 0.5, 1}));
+  // Written back as given: the range stays a range, the list a list, after every field.
+  const std::string text = to_json_text(s);
+  EXPECT_EQ(to_json_text(parse_scenario(text)), text);
+  const auto written = nlohmann::ordered_json::parse(text);
+  EXPECT_EQ(written.items().begin().key(), "schema");
+  EXPECT_EQ(std::prev(written.end()).key(), "sweep");
+  EXPECT_EQ(written["sweep"]["range"], "15:75:15");
+  EXPECT_FALSE(written["sweep"].contains("values"));
+}
+
+TEST(StoredSweep, IsNotPartOfTheStudyNorOfAResultsScenario) {
+  const Scenario plain = fixtures::preset("ideal");
+  const Scenario stored = parse_scenario(with_sweep(R"({"param": "errors.gyro_deg", "values": [0.5]})"));
+  EXPECT_TRUE(same_study(plain, stored));
+  EXPECT_NE(to_json_text(plain), to_json_text(stored));
+  EXPECT_FALSE(scenario_document(stored).contains("sweep"));
+  EXPECT_FALSE(stored_sweep_spec(plain).has_value());
+  // null is as if the key were absent.
+  EXPECT_FALSE(parse_scenario(with_sweep("null")).sweep.given);
+}
+
+TEST(StoredSweep, EveryMistakeIsRefusedNamingItsKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"param": "nope", "values": [1]})", "sweep.param: must name a numeric scenario field"},
+      {R"({"param": "name", "values": [1]})", "sweep.param: must name a numeric scenario field"},
+      {R"({"param": 3, "values": [1]})", "sweep.param: must be a string"},
+      {R"({"values": [1]})", "sweep.param: missing"},
+      {R"({"param": "trials"})", "sweep.param: needs its values"},
+      {R"({"param": "trials", "values": []})", "sweep.values: must list at least one value"},
+      {R"({"param": "trials", "values": [1, "2"]})", "sweep.values[1]: must be a number"},
+      {R"({"param": "trials", "values": [1], "range": "1:2:1"})", "sweep.range: give values or range"},
+      {R"({"param": "trials", "range": "5:1:1"})", "sweep.range: from (5) must be <= to (1)"},
+      {R"({"param": "trials", "range": [1, 2]})", "sweep.range: must be a string"},
+      {R"({"param": "trials", "values": [1], "colour": 1})", "sweep.colour: unknown key"},
+      {R"({"param": "trials", "values": [1], "values2": [2]})", "sweep.param2: missing"},
+      {R"({"param": "trials", "values": [1], "param2": "trials", "values2": [2]})",
+       "sweep.param2: repeats sweep.param"},
+      {R"([1])", "sweep: must be an object"},
+  };
+  for (const auto& [sweep, expected] : cases) {
+    SCOPED_TRACE(sweep);
+    EXPECT_NE(message_of([&] { parse_scenario(with_sweep(sweep)); }).find(expected), std::string::npos)
+        << message_of([&] { parse_scenario(with_sweep(sweep)); });
+  }
+}
+
+TEST(StoredSweep, ASetUpBuiltInCodeIsValidatedToo) {
+  Scenario s = fixtures::preset("ideal");
+  s.sweep.given = true;
+  s.sweep.first = {"errors.gyro_deg", {0.1, std::numeric_limits<double>::infinity()}, ""};
+  EXPECT_NE(message_of([&] { validate(s); }).find("sweep.values: every value must be a finite number"),
+            std::string::npos);
+  s.sweep.first.values = {0.1};
+  EXPECT_NO_THROW(validate(s));
+}
