@@ -39,7 +39,7 @@
         <translation>гаусів (значення = σ)</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+89"/>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+102"/>
         <source>H and Z given</source>
         <translation>H і Z задані</translation>
     </message>
@@ -308,7 +308,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::InputMessages</name>
     <message>
-        <location filename="../widgets/scenario/input_messages.cpp" line="+24"/>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+26"/>
         <source>must be a number</source>
         <translation>має бути числом</translation>
     </message>
@@ -453,7 +453,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+42"/>
         <location line="+19"/>
         <location line="+5"/>
         <source>%1: %2</source>
@@ -478,12 +478,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Panels</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+24"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+27"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+112"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+175"/>
         <source>Object</source>
         <translation>Об&apos;єкт</translation>
     </message>
@@ -553,7 +553,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>План, етап 3: об&apos;єкт повертається, ДФМ зупинена</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+76"/>
+        <location filename="../widgets/scenario/earth_field_editors.cpp" line="+62"/>
         <source>H, Z: — (fix the place or date first)</source>
         <translation>H, Z: — (спершу виправте місце або дату)</translation>
     </message>
@@ -571,7 +571,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Places</name>
     <message>
-        <location line="-34"/>
+        <location line="-29"/>
         <source>custom latitude/longitude</source>
         <translation>власні широта й довгота</translation>
     </message>
@@ -708,7 +708,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+221"/>
+        <location filename="../app/gui/main_window.cpp" line="+235"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -940,12 +940,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="-14"/>
+        <location line="-27"/>
         <source>3-D view saved to %1</source>
         <translation>Тривимірний вигляд збережено в %1</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+141"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -1373,7 +1373,7 @@ limit %4 %</source>
         <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>Use plan %1</source>
         <translation>Застосування плану %1</translation>
     </message>
@@ -1758,7 +1758,12 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioHistory</name>
     <message>
-        <location filename="../widgets/scenario/scenario_history.cpp" line="+83"/>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+85"/>
+        <source>the sweep set-up</source>
+        <translation>налаштування розгортки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>edit %1</source>
         <translation>зміна «%1»</translation>
     </message>
@@ -1766,7 +1771,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+92"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+119"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>
@@ -1774,6 +1779,14 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="-1"/>
         <source>all stages: %1</source>
         <translation>усі етапи: %1</translation>
+    </message>
+</context>
+<context>
+    <name>compensim::widgets::ScenarioPanel</name>
+    <message>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-82"/>
+        <source>Click to fold or unfold this section</source>
+        <translation>Клацніть, щоб згорнути або розгорнути цей розділ</translation>
     </message>
 </context>
 <context>
@@ -1833,7 +1846,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+61"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+58"/>
         <source>values v1, v2, …</source>
         <translation>значення v1, v2, …</translation>
     </message>
@@ -1853,7 +1866,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="-20"/>
         <source>one value: %1</source>
         <translation>одне значення: %1</translation>
     </message>
@@ -1866,12 +1879,17 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+83"/>
+        <location line="+108"/>
+        <source>%1 × %2 (points: %3)</source>
+        <translation>%1 × %2 (точок: %3)</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>The second parameter repeats the first.</source>
         <translation>Другий параметр повторює перший.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+27"/>
         <source>Sweep</source>
         <translation>Розгортка</translation>
     </message>
@@ -1882,8 +1900,18 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+2"/>
-        <source>Second parameter (surface)</source>
-        <translation>Другий параметр (поверхня)</translation>
+        <source>Parameter</source>
+        <translation>Параметр</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Second (surface)</source>
+        <translation>Другий (поверхня)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A second parameter: every pair of values runs, and the 3-D tab shows the surface.</source>
+        <translation>Другий параметр: обчислюється кожна пара значень, а вкладка 3-D показує поверхню.</translation>
     </message>
 </context>
 </TS>

@@ -107,14 +107,13 @@ QWidget* MainWindow::buildScenarioColumn() {
   column->addWidget(widgets::makeErrorsPanel(model_));
   for (auto* panel : widgets::makePlanPanels(model_)) column->addWidget(panel);
   column->addWidget(monte_carlo_);
-  column->addWidget(sweep_panel_);
   column->addStretch(1);
   scenario_column_ = new widgets::ColumnScrollArea(form);
   return scenario_column_;
 }
 
 QWidget* MainWindow::buildResultsSide() {
-  // The results, over the run bar.
+  // The results, over the sweep set-up and the run bar.
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
   tabs_->addTab(results_, QString());
@@ -124,6 +123,8 @@ QWidget* MainWindow::buildResultsSide() {
   auto* right_column = new QVBoxLayout(right);
   right_column->setContentsMargins(0, 0, 0, 0);
   right_column->addWidget(tabs_, 1);
+  // The sweep's set-up beside the buttons that start it (docs/gui.md, "Layout").
+  right_column->addWidget(sweep_panel_);
   right_column->addWidget(run_bar_);
   return right;
 }
@@ -157,6 +158,19 @@ void MainWindow::connectPanels() {
           &widgets::ResultModel::scenarioEdited);
   connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
   connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
+  // docs/gui.md, "Files": the Sweep panel's set-up is the document's sweep (docs/scenario.md,
+  // "The sweep set-up"). An edit of it is an undoable edit of the document; a document opened
+  // with one shows it, and one without takes the panel's as it is.
+  connect(sweep_panel_, &widgets::SweepPanel::changed, this, [this] {
+    if (const auto stored = sweep_panel_->stored()) model_->setSweep(*stored, true);
+  });
+  connect(model_, &widgets::ScenarioModel::scenarioReplaced, this, [this] {
+    if (model_->scenario().sweep.given)
+      sweep_panel_->setStored(model_->scenario().sweep);
+    else if (const auto stored = sweep_panel_->stored())
+      model_->setSweep(*stored, false);
+  });
+  connect(model_, &widgets::ScenarioModel::sweepChanged, this, &MainWindow::updateAllowed);
   connect(results_, &widgets::ResultsPanel::tableCopied, this, [this](int rows) {
     // "rows: N" rather than "N rows": no plural forms to get wrong in Ukrainian and Russian.
     statusBar()->showMessage(tr("Table copied to the clipboard, tab-separated (rows: %1)").arg(rows),

@@ -626,10 +626,10 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
   };
   std::size_t panels = 0;
   for (auto* panel : w.findChildren<widgets::ScenarioPanel*>()) {
-    const auto expected = rows.find(panel->title().toStdString());
+    const auto expected = rows.find(panel->sectionTitle().toStdString());
     if (expected == rows.end()) continue;  // the Monte Carlo panel holds the run settings
     ++panels;
-    auto* form = qobject_cast<QFormLayout*>(panel->layout());
+    auto* form = panel->form();
     ASSERT_TRUE(form);
     std::vector<std::string> shown;
     for (int row = 0; row < form->rowCount(); ++row) {
@@ -652,7 +652,7 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
       ASSERT_TRUE(field) << path;
       EXPECT_EQ(label->text(), QString::fromUtf8(field->label.text)) << path;
     }
-    EXPECT_EQ(shown, expected->second) << panel->title().toStdString();
+    EXPECT_EQ(shown, expected->second) << panel->sectionTitle().toStdString();
   }
   EXPECT_EQ(panels, rows.size());
   // METHOD.md §5: the large-object plan's stage-3 step and rate ratio, as the user reads them.
@@ -689,7 +689,7 @@ TEST(Gui, TheErrorProcessesAreEditedWithTheirUnitsAndTheTimingShowsForAStillCarr
 
   widgets::ScenarioPanel* timing = nullptr;
   for (auto* panel : w.findChildren<widgets::ScenarioPanel*>())
-    if (panel->title() == QStringLiteral("Plan, timing: turn rates and settle time")) timing = panel;
+    if (panel->sectionTitle() == QStringLiteral("Plan, timing: turn rates and settle time")) timing = panel;
   ASSERT_TRUE(timing);
   EXPECT_FALSE(timing->isHidden());
   w.loadPreset(QStringLiteral("large-object-paper"));

@@ -49,7 +49,7 @@ TEST(History, EachFieldsEditIsOneStepAndUndoReturnsToTheLoadedScenario) {
   EXPECT_EQ(text_of(w, "errors.gyro_deg"), QStringLiteral("0.5"));
   EXPECT_EQ(w.model()->scenario().plan.stage1.alpha_step_deg, 45);
   w.undoAction()->trigger();
-  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(loaded));
+  EXPECT_TRUE(same_study(w.model()->scenario(), loaded));
   EXPECT_EQ(text_of(w, "plan.stage1.alpha_step_deg"), QStringLiteral("60"));
   EXPECT_FALSE(w.model()->isModified());  // back to what was loaded
   EXPECT_FALSE(w.undoAction()->isEnabled());
@@ -79,10 +79,10 @@ TEST(History, ResetToPresetIsUndoable) {
   type_into(w, "plan.stage3.j_step_deg", QStringLiteral("0.5"));
   const Scenario edited = w.model()->scenario();
   w.resetToPresetAction()->trigger();
-  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(*find_preset("large-object-paper")));
+  EXPECT_TRUE(same_study(w.model()->scenario(), *find_preset("large-object-paper")));
   EXPECT_EQ(text_of(w, "errors.magnetometer_uT"), QStringLiteral("0.005"));
   w.undoAction()->trigger();
-  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(edited));
+  EXPECT_TRUE(same_study(w.model()->scenario(), edited));
   EXPECT_EQ(text_of(w, "plan.stage3.j_step_deg"), QStringLiteral("0.5"));
 }
 
@@ -99,7 +99,7 @@ TEST(History, ANewDocumentStartsAFreshHistory) {
   // An edit after the new document undoes to the new document, not to the old one.
   type_into(w, "errors.gyro_deg", QStringLiteral("0.1"));
   w.undoAction()->trigger();
-  EXPECT_EQ(to_json_text(w.model()->scenario()), to_json_text(*find_preset("ideal")));
+  EXPECT_TRUE(same_study(w.model()->scenario(), *find_preset("ideal")));
 }
 
 TEST(Session, TheLastScenarioIsReopenedOnRestart) {

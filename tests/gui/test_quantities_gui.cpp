@@ -92,7 +92,7 @@ TEST(Gui, TheBestPlanSearchOffersTheQuantitiesTheLimitHasTheFieldFirstChosen) {
 
 TEST(Gui, TheMonteCarloPanelShowsTheRunFieldsOfTheTable) {
   MainWindow w;
-  auto* form = qobject_cast<QFormLayout*>(w.monteCarloPanel()->layout());
+  QFormLayout* form = w.monteCarloPanel()->form();
   ASSERT_TRUE(form);
   std::vector<std::string> fields;
   for (int row = 0; row < form->rowCount(); ++row)

@@ -7,9 +7,12 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QAbstractItemView>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QThread>
 #include <QVBoxLayout>
@@ -26,7 +29,7 @@ MonteCarloPanel::MonteCarloPanel(ScenarioModel* model, QWidget* parent)
       threads_label_(new QLabel),
       estimators_label_(new QLabel) {
   addFields({FieldGroup::Run});  // trials and seed, from the table of scenario fields
-  auto* form = static_cast<QFormLayout*>(layout());
+  QFormLayout* form = this->form();
   threads_->setRange(0, 256);
   threads_->setObjectName(QStringLiteral("threads"));
   form->addRow(threads_label_, threads_);
@@ -79,44 +82,39 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
     : QWidget(parent),
       field_(new QComboBox),
       mode_(new QComboBox),
-      values_(new QLineEdit(default_values)),
-      summary_(new QLabel) {
-  auto* column = new QVBoxLayout(this);
-  column->setContentsMargins(0, 0, 0, 0);
-  column->setSpacing(3);
-  column->addWidget(field_);
-  auto* row = new QHBoxLayout;
+      values_(new QLineEdit(default_values)) {
+  // One line: the field, how its values are given, the values and what they expand to, so
+  // that the set-up fits beside the Run bar (docs/gui.md, "Layout").
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(0, 0, 0, 0);
+  // The field's label may be long: the box takes what the line leaves (its text whole at a
+  // common window size), its list opens as wide as the longest label, and its tooltip holds
+  // the current one in full, so that the window still fits a laptop screen.
+  field_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  field_->setMinimumContentsLength(16);
+  row->addWidget(field_, 2);
   mode_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // never cut, in any language
   row->addWidget(mode_);
-  row->addWidget(values_, 1);
-  column->addLayout(row);
-  summary_->setStyleSheet(QStringLiteral("color: #555555; font-size: 90%;"));
-  column->addWidget(summary_);
+  values_->setMinimumWidth(values_->fontMetrics().horizontalAdvance(QStringLiteral("0.1, 0.25, 0.5")));
+  row->addWidget(values_, 2);
   for (const std::string& path : sweepable_paths()) field_->addItem(QString(), QString::fromStdString(path));
   retranslate();
+  connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { field_->setToolTip(field_->currentText()); });
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(values_, &QLineEdit::textChanged, this, &SweepAxisEditor::changed);
-  connect(this, &SweepAxisEditor::changed, this, &SweepAxisEditor::updateSummary);
 }
 
 QString SweepAxisEditor::summary() const {
-  return summary_->text();
-}
-
-void SweepAxisEditor::updateSummary() {
   const auto parsed = axis(nullptr);
-  if (!parsed || parsed->values.empty()) {
-    summary_->clear();
-    return;
-  }
+  if (!parsed || parsed->values.empty()) return {};
   const FieldLabel label = fieldLabel(parsed->path);
   const auto [lo, hi] = std::minmax_element(parsed->values.begin(), parsed->values.end());
-  summary_->setText(parsed->values.size() == 1
-                        ? tr("one value: %1").arg(label.valueText(QString::number(*lo)))
-                        : tr("values: %1 (%2 … %3)")
-                              .arg(QString::number(parsed->values.size()), QString::number(*lo),
-                                   label.valueText(QString::number(*hi))));
+  return parsed->values.size() == 1 ? tr("one value: %1").arg(label.valueText(QString::number(*lo)))
+                                    : tr("values: %1 (%2 … %3)")
+                                          .arg(QString::number(parsed->values.size()), QString::number(*lo),
+                                               label.valueText(QString::number(*hi)));
 }
 
 void SweepAxisEditor::retranslate() {
@@ -124,6 +122,8 @@ void SweepAxisEditor::retranslate() {
     const FieldLabel label = fieldLabel(field_->itemData(i).toString().toStdString());
     field_->setItemText(i, label.withUnit());
   }
+  field_->view()->setMinimumWidth(field_->view()->sizeHintForColumn(0) + 24);
+  field_->setToolTip(field_->currentText());
   const int mode = std::max(0, mode_->currentIndex());
   const QSignalBlocker block(mode_);
   mode_->clear();
@@ -132,7 +132,6 @@ void SweepAxisEditor::retranslate() {
   mode_->setMinimumWidth(mode_->sizeHint().width());  // Qt 5's minimum ignores the items
   mode_->setCurrentIndex(mode);
   values_->setPlaceholderText(mode == 0 ? tr("e.g. 15, 30, 45, 60") : tr("e.g. 15:75:15"));
-  updateSummary();
 }
 
 std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
@@ -147,22 +146,51 @@ std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
   }
 }
 
+std::optional<StoredSweepAxis> SweepAxisEditor::stored() const {
+  const auto parsed = axis(nullptr);
+  if (!parsed) return std::nullopt;
+  StoredSweepAxis out{parsed->path, {}, {}};
+  if (mode_->currentIndex() == 0)
+    out.values = parsed->values;
+  else
+    out.range = values_->text().trimmed().toStdString();
+  return out;
+}
+
+void SweepAxisEditor::setStored(const StoredSweepAxis& axis) {
+  const QString path = QString::fromStdString(axis.param);
+  int index = field_->findData(path);
+  if (index < 0) {  // a numeric field the GUI does not offer to sweep, named by a file
+    field_->addItem(fieldLabel(axis.param).withUnit(), path);
+    index = field_->count() - 1;
+  }
+  field_->setCurrentIndex(index);
+  mode_->setCurrentIndex(axis.range.empty() ? 0 : 1);
+  QStringList values;
+  for (double v : axis.values) values << QString::number(v, 'g', 12);
+  values_->setText(axis.range.empty() ? values.join(QStringLiteral(", ")) : QString::fromStdString(axis.range));
+  retranslate();  // the placeholder follows the mode
+}
+
 SweepPanel::SweepPanel(QWidget* parent)
     : QGroupBox(parent),
       first_(new SweepAxisEditor(QStringLiteral("15, 20, 30, 36, 45, 60, 72"))),
       second_(new SweepAxisEditor(QStringLiteral("0.1, 0.25, 0.5, 0.75, 1"))),
       use_second_(new QCheckBox),
       error_(new QLabel),
-      help_(new QLabel) {
-  auto* column = new QVBoxLayout(this);
-  help_->setWordWrap(true);
-  column->addWidget(help_);
-  column->addWidget(first_);
-  column->addWidget(use_second_);
-  column->addWidget(second_);
-  error_->setStyleSheet(QStringLiteral("color: #b00020; font-size: 90%;"));
+      first_label_(new QLabel) {
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(6, 4, 6, 4);
+  grid->setVerticalSpacing(3);
+  grid->addWidget(first_label_, 0, 0);
+  grid->addWidget(first_, 0, 1);
+  grid->addWidget(use_second_, 1, 0);
+  grid->addWidget(second_, 1, 1);
+  // One line under the axes: what the values expand to and the points they make, or why they
+  // cannot be run.
   error_->setWordWrap(true);
-  column->addWidget(error_);
+  grid->addWidget(error_, 2, 0, 1, 2);
+  grid->setColumnStretch(1, 1);
   first_->fieldBox()->setObjectName(QStringLiteral("sweep-param"));
   first_->valuesEdit()->setObjectName(QStringLiteral("sweep-values"));
   second_->fieldBox()->setObjectName(QStringLiteral("sweep-param2"));
@@ -176,14 +204,30 @@ SweepPanel::SweepPanel(QWidget* parent)
   for (auto* editor : {first_, second_})
     connect(editor, &SweepAxisEditor::changed, this, &SweepPanel::changed);
   connect(use_second_, &QCheckBox::toggled, this, &SweepPanel::changed);
-  connect(this, &SweepPanel::changed, this, [this] {
-    QString why;
-    spec(&why);
-    error_->setText(why);
-    error_->setVisible(!why.isEmpty());
-  });
+  connect(this, &SweepPanel::changed, this, &SweepPanel::showError);
   retranslate();
   emit changed();
+}
+
+void SweepPanel::showError() {
+  QString why;
+  const auto runnable = spec(&why);
+  error_->setStyleSheet(runnable ? QStringLiteral("color: #555555; font-size: 90%;")
+                                 : QStringLiteral("color: #b00020; font-size: 90%;"));
+  if (!runnable) {
+    error_->setText(why);
+    return;
+  }
+  QString readback = first_->summary();
+  if (runnable->second)
+    readback = tr("%1 × %2 (points: %3)")
+                   .arg(readback, second_->summary())
+                   .arg(runnable->first.values.size() * runnable->second->values.size());
+  error_->setText(readback);
+}
+
+QString SweepPanel::readback() const {
+  return error_->text();
 }
 
 std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
@@ -204,14 +248,36 @@ std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
   return spec;
 }
 
+std::optional<StoredSweep> SweepPanel::stored() const {
+  if (!spec(nullptr)) return std::nullopt;
+  StoredSweep out;
+  out.given = true;
+  out.first = *first_->stored();
+  if (use_second_->isChecked()) out.second = second_->stored();
+  return out;
+}
+
+void SweepPanel::setStored(const StoredSweep& sweep) {
+  const QSignalBlocker block(this);
+  for (SweepAxisEditor* editor : {first_, second_}) editor->blockSignals(true);
+  first_->setStored(sweep.first);
+  if (sweep.second) second_->setStored(*sweep.second);
+  use_second_->setChecked(sweep.second.has_value());
+  for (SweepAxisEditor* editor : {first_, second_}) editor->blockSignals(false);
+  showError();
+}
+
 void SweepPanel::retranslate() {
   setTitle(tr("Sweep"));
-  help_->setText(
+  setToolTip(
       tr("Error against a plan or instrument parameter, as in the paper: every value runs the whole "
          "Monte Carlo study. A second parameter gives a surface."));
-  use_second_->setText(tr("Second parameter (surface)"));
+  first_label_->setText(tr("Parameter"));
+  use_second_->setText(tr("Second (surface)"));
+  use_second_->setToolTip(tr("A second parameter: every pair of values runs, and the 3-D tab shows the surface."));
   first_->retranslate();
   second_->retranslate();
+  showError();
 }
 
 void SweepPanel::changeEvent(QEvent* event) {

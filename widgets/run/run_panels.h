@@ -42,8 +42,8 @@ class MonteCarloPanel : public ScenarioPanel {
   std::vector<std::pair<EstimatorKind, QCheckBox*>> boxes_;
 };
 
-/// One sweep axis: the field, on its own row, then how its values are given and the values,
-/// with a read-back of what they expand to ("values: 5 (15 … 75 °)").
+/// One sweep axis on one line: the field, how its values are given, the values, and a
+/// read-back of what they expand to ("values: 5 (15 … 75 °)").
 class SweepAxisEditor : public QWidget {
   Q_OBJECT
 
@@ -54,8 +54,12 @@ class SweepAxisEditor : public QWidget {
   QComboBox* fieldBox() const { return field_; }
   QComboBox* modeBox() const { return mode_; }  ///< 0: a list of values, 1: a from:to:step range
   QLineEdit* valuesEdit() const { return values_; }
-  /// The read-back line under the values (empty while they are invalid).
+  /// What the values expand to, "values: 5 (15 … 75 °)" (empty while they are invalid).
   QString summary() const;
+  /// The axis as a scenario file stores it (docs/scenario.md, "The sweep set-up"), or nullopt
+  /// while the values are invalid; and back, from a file (a field the list lacks is added).
+  std::optional<StoredSweepAxis> stored() const;
+  void setStored(const StoredSweepAxis& axis);
   void retranslate();
 
  signals:
@@ -65,8 +69,6 @@ class SweepAxisEditor : public QWidget {
   QComboBox* field_;
   QComboBox* mode_;
   QLineEdit* values_;
-  QLabel* summary_;
-  void updateSummary();
 };
 
 class SweepPanel : public QGroupBox {
@@ -79,6 +81,12 @@ class SweepPanel : public QGroupBox {
   SweepAxisEditor* first() const { return first_; }
   SweepAxisEditor* second() const { return second_; }
   QCheckBox* secondEnabled() const { return use_second_; }
+  /// The set-up as a scenario file stores it, or nullopt while it is invalid; and back, from a
+  /// file, without emitting changed() (the set-up is the document's, not an edit).
+  std::optional<StoredSweep> stored() const;
+  void setStored(const StoredSweep& sweep);
+  /// The line under the axes: what the values expand to and the points, or why they cannot run.
+  QString readback() const;
 
  signals:
   void changed();
@@ -88,11 +96,12 @@ class SweepPanel : public QGroupBox {
 
  private:
   void retranslate();
+  void showError();
   SweepAxisEditor* first_;
   SweepAxisEditor* second_;
   QCheckBox* use_second_;
   QLabel* error_;
-  QLabel* help_;
+  QLabel* first_label_;
 };
 
 }  // namespace compensim::widgets

@@ -68,6 +68,9 @@ ScenarioHistory::ScenarioHistory(ScenarioModel* model, QObject* parent)
   // Whatever replaced the scenario (a command of this stack, or a new document), it is now the
   // state the next command starts from.
   connect(model_, &ScenarioModel::scenarioReplaced, this, [this] { last_ = model_->scenario(); });
+  // A sweep set-up adopted quietly (a document without one takes the panel's) is part of the
+  // state too, or undoing the next sweep edit would go back to no set-up at all.
+  connect(model_, &ScenarioModel::sweepChanged, this, [this] { last_.sweep = model_->scenario().sweep; });
   connect(model_, &ScenarioModel::modifiedChanged, this,
           [this](bool modified) { last_modified_ = modified; });
 }
@@ -79,8 +82,8 @@ void ScenarioHistory::recordEdit(const QString& path) {
   last_modified_ = model_->isModified();
   // A value typed back to what it was (after an invalid one, say) changes nothing: no step.
   if (to_json_text(before) == to_json_text(last_)) return;
-  stack_->push(new ScenarioCommand(model_, before, was_modified, last_, path,
-                                   tr("edit %1").arg(fieldLabel(path.toStdString()).name), true));
+  const QString what = path == QLatin1String("sweep") ? tr("the sweep set-up") : fieldLabel(path.toStdString()).name;
+  stack_->push(new ScenarioCommand(model_, before, was_modified, last_, path, tr("edit %1").arg(what), true));
 }
 
 void ScenarioHistory::replace(const Scenario& scenario, const QString& text, bool modified_after) {

@@ -9,7 +9,21 @@ namespace compensim::widgets {
 
 ScenarioModel::ScenarioModel(QObject* parent) : QObject(parent) {}
 
+namespace {
+
+bool same_sweep(const StoredSweep& a, const StoredSweep& b) {
+  const auto same_axis = [](const StoredSweepAxis& x, const StoredSweepAxis& y) {
+    return x.param == y.param && x.values == y.values && x.range == y.range;
+  };
+  return a.given == b.given && (!a.given || (same_axis(a.first, b.first) && a.second.has_value() == b.second.has_value() &&
+                                             (!a.second || same_axis(*a.second, *b.second))));
+}
+
+}  // namespace
+
 void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_path) {
+  // Only the sweep set-up differs (an undo of a sweep edit): the results stay current.
+  const bool only_sweep_differs = same_study(scenario_, scenario) && !same_sweep(scenario_.sweep, scenario.sweep);
   scenario_ = scenario;
   file_path_ = file_path;
   const auto had_errors = errors_;
@@ -17,7 +31,20 @@ void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_pa
   for (const auto& [path, error] : had_errors) emit fieldErrorChanged(QString::fromStdString(path));
   setModified(false);
   emit scenarioReplaced();
-  emit scenarioChanged();
+  if (only_sweep_differs)
+    emit sweepChanged();
+  else
+    emit scenarioChanged();
+}
+
+void ScenarioModel::setSweep(const StoredSweep& sweep, bool as_edit) {
+  if (same_sweep(scenario_.sweep, sweep)) return;
+  scenario_.sweep = sweep;
+  if (as_edit) {
+    emit fieldApplied(QStringLiteral("sweep"));
+    setModified(true);
+  }
+  emit sweepChanged();
 }
 
 void ScenarioModel::setField(const std::string& path, const QString& text) {

@@ -31,6 +31,11 @@ class ScenarioModel : public QObject {
   /// Applies the text a user typed into the field at `path` (a JSON value, or a bare word), or
   /// the JSON of a whole object (truth.earth_field: a place chosen, or null to leave it out).
   void setField(const std::string& path, const QString& text);
+  /// The sweep set-up the document stores (docs/scenario.md, "The sweep set-up"). As an edit it
+  /// is undoable and modifies the document ("sweep" is its path for the history); otherwise it
+  /// is adopted quietly (a document without one takes the Sweep panel's). No scenarioChanged:
+  /// no result depends on it.
+  void setSweep(const StoredSweep& sweep, bool as_edit);
   /// The pending text of an invalid field, else the scenario's value as text.
   QString fieldText(const std::string& path) const;
   /// The core's message for an invalid field ("plan.stage1.alpha_step_deg: must be > 0, got 0"), or empty.
@@ -72,6 +77,7 @@ class ScenarioModel : public QObject {
   void fieldApplied(const QString& path);
   void modifiedChanged(bool modified);
   void planMarksChanged();  ///< checkPlan marked other fields than before
+  void sweepChanged();      ///< the stored sweep set-up changed (setSweep, or a whole scenario)
 
  private:
   Scenario scenario_;

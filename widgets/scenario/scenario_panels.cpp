@@ -8,6 +8,9 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSettings>
+#include <QToolButton>
+#include <QVBoxLayout>
 
 #include "compensim/scenario_fields.h"
 #include "plots/param_labels.h"
@@ -16,11 +19,70 @@
 
 namespace compensim::widgets {
 
+namespace {
+
+/// The sections folded in the last session, by their untranslated titles (docs/gui.md, "Layout").
+constexpr const char* kCollapsedKey = "layout/collapsedSections";
+
+}  // namespace
+
 ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent)
-    : QGroupBox(parent), model_(model), title_(title), form_(new QFormLayout(this)) {
+    : QGroupBox(parent),
+      model_(model),
+      title_(title),
+      header_(new QToolButton),
+      body_(new QWidget),
+      form_(new QFormLayout(body_)) {
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 2, 4, 2);
+  column->setSpacing(0);
+  header_->setObjectName(QStringLiteral("section-header"));
+  header_->setCheckable(true);
+  header_->setChecked(true);
+  header_->setAutoRaise(true);
+  header_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  header_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  QFont bold = header_->font();
+  bold.setBold(true);
+  header_->setFont(bold);
+  column->addWidget(header_);
+  column->addWidget(body_);
+  form_->setContentsMargins(6, 4, 0, 4);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  connect(header_, &QToolButton::toggled, this, [this](bool open) {
+    body_->setVisible(open);
+    header_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+    QSettings settings;
+    QStringList collapsed = settings.value(QLatin1String(kCollapsedKey)).toStringList();
+    collapsed.removeAll(QLatin1String(title_));
+    if (!open) collapsed << QLatin1String(title_);
+    settings.setValue(QLatin1String(kCollapsedKey), collapsed);
+  });
+  header_->setArrowType(Qt::DownArrow);
+  if (QSettings().value(QLatin1String(kCollapsedKey)).toStringList().contains(QLatin1String(title_)))
+    setCollapsed(true);
   retranslate();
   connect(model_, &ScenarioModel::scenarioChanged, this, &ScenarioPanel::updateVisibility);
+  // A folded section unfolds when one of its fields needs attention: a refusal or plan advice
+  // hidden in a folded section would leave Run off with nothing to see.
+  const auto unfold_if_marked = [this] {
+    for (const Row& row : rows_)
+      if (!model_->fieldError(row.path).isEmpty() || !model_->planMark(row.path).isEmpty()) setCollapsed(false);
+  };
+  connect(model_, &ScenarioModel::fieldErrorChanged, this, unfold_if_marked);
+  connect(model_, &ScenarioModel::planMarksChanged, this, unfold_if_marked);
+}
+
+QString ScenarioPanel::sectionTitle() const {
+  return header_->text();
+}
+
+void ScenarioPanel::setCollapsed(bool collapsed) {
+  header_->setChecked(!collapsed);
+}
+
+bool ScenarioPanel::isCollapsed() const {
+  return !header_->isChecked();
 }
 
 void ScenarioPanel::addNumber(const std::string& path) {
@@ -83,7 +145,8 @@ void ScenarioPanel::updateVisibility() {
 }
 
 void ScenarioPanel::retranslate() {
-  setTitle(QCoreApplication::translate("compensim::Panels", title_));
+  header_->setText(QCoreApplication::translate("compensim::Panels", title_));
+  header_->setToolTip(tr("Click to fold or unfold this section"));
   for (const Row& row : rows_)
     row.label_widget->setText(row.label ? QCoreApplication::translate("compensim::Panels", row.label)
                                         : fieldLabel(row.path).name);

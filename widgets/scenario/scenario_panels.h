@@ -1,4 +1,5 @@
-// The scenario's feature panels (Object, Truth, Instrument errors, Plan). Each is a titled form
+// The scenario's feature panels (Object, Truth, Instrument errors, Plan). Each is a titled,
+// foldable form
 // of editors bound to scenario paths, built from the table of scenario fields by group
 // (docs/scenario.md); labels and units come from fieldLabel, so they are the same words as in
 // the plots and the report.
@@ -17,6 +18,7 @@
 
 class QFormLayout;
 class QLabel;
+class QToolButton;
 
 namespace compensim::widgets {
 
@@ -35,6 +37,15 @@ class ScenarioPanel : public QGroupBox {
   /// Rows shown only while `visible(scenario)` holds (the motion fields for a large object);
   /// each call adds one such rule for its rows.
   void setRowsVisibleWhen(std::vector<std::string> paths, std::function<bool(const Scenario&)> visible);
+
+  /// The section's title in the interface's language (its header, not QGroupBox's title).
+  QString sectionTitle() const;
+  /// docs/gui.md, "Layout": a section folds to its header, and stays folded in the next session.
+  void setCollapsed(bool collapsed);
+  bool isCollapsed() const;
+  QToolButton* headerButton() const { return header_; }
+  /// The rows' form (labels and editors), inside the foldable body.
+  QFormLayout* form() const { return form_; }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -59,6 +70,8 @@ class ScenarioPanel : public QGroupBox {
 
   ScenarioModel* model_;
   const char* title_;
+  QToolButton* header_;
+  QWidget* body_;
   QFormLayout* form_;
   std::vector<Row> rows_;
   std::vector<VisibilityRule> visibility_;

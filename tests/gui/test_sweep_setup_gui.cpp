@@ -1,0 +1,187 @@
+// The sweep set-up beside the Run bar and in the scenario file, and the foldable scenario
+// sections (docs/gui.md, "Layout" and "Files").
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include "common/column_scroll_area.h"
+#include "compensim/file_io.h"
+#include "compensim/presets.h"
+#include "compensim/sweep.h"
+#include "gui/main_window.h"
+#include "gui_test_helpers.h"
+#include "results/result_model.h"
+#include "run/run_bar.h"
+#include "run/run_panels.h"
+#include "scenario/scenario_history.h"
+#include "scenario/scenario_model.h"
+#include "scenario/scenario_panels.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+/// Sets the sweep up as a user would: the field, the way its values are given, the values.
+void set_axis(widgets::SweepAxisEditor* axis, const char* path, int mode, const QString& values) {
+  axis->fieldBox()->setCurrentIndex(axis->fieldBox()->findData(QString::fromLatin1(path)));
+  axis->modeBox()->setCurrentIndex(mode);
+  axis->valuesEdit()->selectAll();
+  QTest::keyClick(axis->valuesEdit(), Qt::Key_Backspace);
+  QTest::keyClicks(axis->valuesEdit(), values);
+}
+
+widgets::ScenarioPanel* section(MainWindow& w, const QString& title) {
+  for (auto* panel : w.findChildren<widgets::ScenarioPanel*>())
+    if (panel->sectionTitle() == title) return panel;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(SweepSetUp, SitsBesideTheRunBarNotInTheScenarioColumn) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  widgets::SweepPanel* sweep = w.sweepPanel();
+  EXPECT_FALSE(w.scenarioColumn()->isAncestorOf(sweep));
+  EXPECT_TRUE(sweep->isVisible());
+  // Directly above the Run bar, on the same side, and wholly inside the window.
+  const QRect panel = QRect(sweep->mapTo(&w, QPoint(0, 0)), sweep->size());
+  const QRect bar = QRect(w.runBar()->mapTo(&w, QPoint(0, 0)), w.runBar()->size());
+  EXPECT_LE(panel.bottom(), bar.top());
+  EXPECT_LT(bar.top() - panel.bottom(), 20);
+  EXPECT_TRUE(w.rect().contains(panel)) << panel.x() << "," << panel.y() << " " << panel.width() << "x"
+                                        << panel.height();
+}
+
+TEST(SweepSetUp, IsSavedWithTheScenarioAndRestoredOnOpen) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("with-sweep.json"));
+  {
+    MainWindow w;
+    w.loadPreset(QStringLiteral("small-object-paper"));
+    set_axis(w.sweepPanel()->first(), "plan.stage1.alpha_step_deg", 1, QStringLiteral("15:75:15"));
+    w.sweepPanel()->secondEnabled()->setChecked(true);
+    set_axis(w.sweepPanel()->second(), "errors.gyro_deg", 0, QStringLiteral("0.1, 0.5, 1"));
+    EXPECT_TRUE(w.model()->isModified());  // the set-up is part of the document
+    ASSERT_TRUE(w.saveTo(path));
+  }
+  // The file holds it as the CLI's options would give it, and the CLI's sweep reads it.
+  const Scenario saved = parse_scenario(read_text_file(path.toStdString(), 1 << 20));
+  ASSERT_TRUE(saved.sweep.given);
+  EXPECT_EQ(saved.sweep.first.param, "plan.stage1.alpha_step_deg");
+  EXPECT_EQ(saved.sweep.first.range, "15:75:15");
+  ASSERT_TRUE(saved.sweep.second.has_value());
+  EXPECT_EQ(saved.sweep.second->values, (std::vector<double>{0.1, 0.5, 1}));
+  EXPECT_EQ(stored_sweep_spec(saved)->first.values.size(), 5u);
+
+  MainWindow w;  // starts with the panel's own set-up, then opens the file
+  ASSERT_TRUE(w.openFile(path));
+  widgets::SweepPanel* sweep = w.sweepPanel();
+  EXPECT_EQ(sweep->first()->fieldBox()->currentData().toString(), QStringLiteral("plan.stage1.alpha_step_deg"));
+  EXPECT_EQ(sweep->first()->modeBox()->currentIndex(), 1);
+  EXPECT_EQ(sweep->first()->valuesEdit()->text(), QStringLiteral("15:75:15"));
+  EXPECT_TRUE(sweep->secondEnabled()->isChecked());
+  EXPECT_EQ(sweep->second()->fieldBox()->currentData().toString(), QStringLiteral("errors.gyro_deg"));
+  EXPECT_EQ(sweep->second()->valuesEdit()->text(), QStringLiteral("0.1, 0.5, 1"));
+  EXPECT_FALSE(w.model()->isModified());  // opened, not edited
+  QString error;
+  const auto spec = sweep->spec(&error);
+  ASSERT_TRUE(spec.has_value()) << error.toStdString();
+  EXPECT_EQ(spec->first.values, (std::vector<double>{15, 30, 45, 60, 75}));
+}
+
+TEST(SweepSetUp, AnEditIsUndoableAndLeavesTheResultsCurrent) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("ideal"));
+  type_into(w, "trials", QStringLiteral("200"));
+  w.runBar()->runButton()->click();
+  ASSERT_TRUE(wait_idle(w));
+  ASSERT_EQ(w.results()->kind(), widgets::ResultModel::Kind::Run);
+  EXPECT_FALSE(w.results()->isStale());
+
+  QLineEdit* values = w.sweepPanel()->first()->valuesEdit();
+  const QString before = values->text();
+  values->selectAll();
+  QTest::keyClicks(values, QStringLiteral("30, 60"));  // keystrokes in one field: one step
+  EXPECT_EQ(w.model()->scenario().sweep.first.values, (std::vector<double>{30, 60}));
+  EXPECT_FALSE(w.results()->isStale());  // no result depends on the sweep set-up
+  EXPECT_TRUE(w.undoAction()->isEnabled());
+  EXPECT_TRUE(w.undoAction()->text().contains(QStringLiteral("sweep set-up"))) << w.undoAction()->text().toStdString();
+  w.undoAction()->trigger();
+  EXPECT_EQ(values->text(), before);
+  EXPECT_FALSE(w.results()->isStale());
+  w.redoAction()->trigger();
+  EXPECT_EQ(values->text(), QStringLiteral("30, 60"));
+  // A field's edit is still what makes them stale.
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.1"));
+  EXPECT_TRUE(w.results()->isStale());
+}
+
+TEST(Sections, FoldToTheirHeaderStayFoldedAndUnfoldForAFieldThatNeedsAttention) {
+  {
+    MainWindow w;
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    widgets::ScenarioPanel* errors = section(w, QStringLiteral("Instrument errors"));
+    ASSERT_TRUE(errors);
+    QLineEdit* gyro = w.findChild<QLineEdit*>(QStringLiteral("errors.gyro_deg"));
+    const int open_height = errors->height();
+    EXPECT_TRUE(gyro->isVisible());
+    QTest::mouseClick(errors->headerButton(), Qt::LeftButton);
+    QCoreApplication::processEvents();
+    EXPECT_TRUE(errors->isCollapsed());
+    EXPECT_FALSE(gyro->isVisible());
+    EXPECT_TRUE(errors->headerButton()->isVisible());
+    EXPECT_LT(errors->sizeHint().height(), open_height / 3);
+  }
+  MainWindow w;  // the next session
+  widgets::ScenarioPanel* errors = section(w, QStringLiteral("Instrument errors"));
+  EXPECT_TRUE(errors->isCollapsed());
+  EXPECT_FALSE(section(w, QStringLiteral("Truth"))->isCollapsed());
+  // A refusal in a folded section unfolds it, so that Run's "fix the marked fields" can be done.
+  w.model()->setField("errors.gyro_deg", QStringLiteral("-1"));
+  EXPECT_FALSE(errors->isCollapsed());
+  // So does plan advice: the stage-1 step of a degenerate plan, in a folded stage-1 section.
+  widgets::ScenarioPanel* stage1 = section(w, QStringLiteral("Plan, stage 1: DFM turns, no source"));
+  ASSERT_TRUE(stage1);
+  w.model()->setField("errors.gyro_deg", QStringLiteral("0.5"));
+  stage1->setCollapsed(true);
+  type_into(w, "plan.stage1.alpha_step_deg", QStringLiteral("90"));
+  EXPECT_FALSE(stage1->isCollapsed());
+  QSettings().remove(QStringLiteral("layout/collapsedSections"));
+}
+
+// docs/gui.md, "Layout": the sweep set-up beside the Run bar does not widen the window: in every
+// language and with every preset, the sweep's second axis on, the window fits the 1600-px screen
+// of issue 13 with room for the Best plan dock's own width beside the scenario and the plots.
+TEST(Layout, TheSweepSetUpDoesNotWidenTheWindow) {
+  for (const char* language : {"en", "uk", "ru"}) {
+    MainWindow w;
+    w.setLanguage(QString::fromLatin1(language));
+    QCoreApplication::processEvents();
+    w.sweepPanel()->secondEnabled()->setChecked(true);
+    for (const auto& preset : preset_list()) {
+      w.loadPreset(QString::fromStdString(preset.name));
+      QCoreApplication::processEvents();
+      // The sweep set-up is never the widest thing on its side: the plots' own controls are.
+      EXPECT_LE(w.sweepPanel()->minimumSizeHint().width(), w.tabs()->minimumSizeHint().width())
+          << language << " " << preset.name;
+      EXPECT_LE(w.minimumSizeHint().width(), 1600) << language << " " << preset.name;
+      EXPECT_LE(w.minimumSizeHint().height(), 1000 - 30) << language << " " << preset.name;
+    }
+    w.setLanguage(QStringLiteral("en"));
+  }
+}
