@@ -1415,12 +1415,12 @@ limit %4 %</source>
         <location line="-23"/>
         <source>No sweep yet.
 
-In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
+In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
 give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo
 study, and the error of each quantity appears here against that parameter.</source>
         <translation>Развёртки ещё нет.
 
-В панели «Развёртка» (слева внизу) выберите параметр, скажем шаг α этапа 1,
+В панели «Развёртка» (под этой вкладкой, над «Запустить») выберите параметр, скажем шаг α этапа 1,
 задайте его значения, напр. 15, 30, 45, 60, 75, и нажмите «Развёртка»: для каждого значения
 выполняется исследование Монте-Карло, и здесь появляется погрешность каждой величины в зависимости от параметра.</translation>
     </message>

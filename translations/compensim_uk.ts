@@ -1415,12 +1415,12 @@ limit %4 %</source>
         <location line="-23"/>
         <source>No sweep yet.
 
-In the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,
+In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
 give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo
 study, and the error of each quantity appears here against that parameter.</source>
         <translation>Розгортки ще немає.
 
-У панелі «Розгортка» (ліворуч унизу) виберіть параметр, скажімо крок α етапу 1,
+У панелі «Розгортка» (під цією вкладкою, над «Запустити») виберіть параметр, скажімо крок α етапу 1,
 задайте його значення, напр. 15, 30, 45, 60, 75, і натисніть «Розгортка»: для кожного значення
 виконується дослідження Монте-Карло, і тут з&apos;являється похибка кожної величини залежно від параметра.</translation>
     </message>

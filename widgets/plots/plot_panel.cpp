@@ -136,7 +136,7 @@ void PlotPanel::redraw() {
 
 QString PlotPanel::hintText() const {
   return tr(
-      "No sweep yet.\n\nIn the Sweep panel (bottom left) pick a parameter, say the stage-1 α step,\n"
+      "No sweep yet.\n\nIn the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,\n"
       "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
       "study, and the error of each quantity appears here against that parameter.");
 }
