@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+143"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+301"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -50,9 +50,232 @@
     </message>
 </context>
 <context>
+    <name>compensim::FieldHelp</name>
+    <message>
+        <location filename="../core/src/scenario_fields.cpp" line="-207"/>
+        <source>What carries the magnetometer. A small object (a UAV) holds still while it is measured; a large object (a ship) keeps moving, so every reading is taken at another carrier angle.</source>
+        <translation>Что несёт магнитометр. Малый объект (БПЛА) во время измерений неподвижен; большой объект (судно) движется, поэтому каждый отсчёт взят при другом угле носителя.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The horizontal component of the Earth&apos;s magnetic field at the place: one of the two unknowns the method finds. About 20 µT at mid-latitudes.</source>
+        <translation>Горизонтальная составляющая магнитного поля Земли в месте измерений: одна из двух неизвестных, которые находит метод. Около 20 мкТл в средних широтах.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The vertical component of the Earth&apos;s magnetic field, positive downwards: the other unknown the method finds. About 46 µT at mid-latitudes.</source>
+        <translation>Вертикальная составляющая магнитного поля Земли, положительная вниз: вторая неизвестная, которую находит метод. Около 46 мкТл в средних широтах.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in.</source>
+        <translation>Геомагнитная модель, дающая H и Z для места и даты вместо ввода их вручную.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Geodetic latitude of the place, degrees north (negative: south).</source>
+        <translation>Геодезическая широта места, градусы к северу (отрицательная — к югу).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longitude of the place, degrees east (negative: west).</source>
+        <translation>Долгота места, градусы к востоку (отрицательная — к западу).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Height of the magnetometer above the WGS84 ellipsoid, about its height above sea level.</source>
+        <translation>Высота магнитометра над эллипсоидом WGS84, примерно его высота над уровнем моря.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The day the field is taken for: the Earth&apos;s field drifts by tens of nT a year.</source>
+        <translation>День, на который берётся поле: поле Земли меняется на десятки нТл в год.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How strongly the carrier&apos;s soft iron is magnetised by the Earth&apos;s field (Poisson&apos;s parameter of induced magnetisation): it adds a·(H cos j + Z sin j) to every reading.</source>
+        <translation>Насколько сильно мягкое железо носителя намагничивается полем Земли (параметр Пуассона индуцированной намагниченности): добавляет a·(H cos j + Z sin j) к каждому отсчёту.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The carrier&apos;s permanent (hard-iron) field along the magnetometer&apos;s axis: the same offset in every reading.</source>
+        <translation>Постоянное (жёсткое) поле носителя вдоль оси магнитометра: одинаковое смещение в каждом отсчёте.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How strongly the rotating additional ferromagnetic mass (DFM) is magnetised by the field it is in (its Poisson parameter). Stage 2 divides by it: a small aₘ amplifies every error.</source>
+        <translation>Насколько сильно вращающаяся дополнительная ферромагнитная масса (ДФМ) намагничивается полем, в котором находится (её параметр Пуассона). Этап 2 делит на него: малое aₘ усиливает каждую погрешность.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The DFM&apos;s own permanent field at the magnetometer; it turns with the mass (Pₘ cos α).</source>
+        <translation>Собственное постоянное поле ДФМ в месте магнитометра; оно вращается вместе с массой (Pₘ cos α).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The known field the reference source applies to the DFM in stage 2, with the source on. A stronger field makes stage 2 better conditioned.</source>
+        <translation>Известное поле, которое эталонный источник прикладывает к ДФМ на этапе 2, когда источник включён. Более сильное поле делает этап 2 лучше обусловленным.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How the instrument errors are drawn: uniform within ± the value given (the paper&apos;s convention), or Gaussian with the value as its σ.</source>
+        <translation>Как разыгрываются погрешности приборов: равномерно в пределах ± заданного значения (как в статье) или по Гауссу со значением как σ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The random error of each magnetometer reading, drawn anew for every output.</source>
+        <translation>Случайная погрешность каждого отсчёта магнитометра, разыгрывается заново для каждого выхода.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The error of the sensor that reads the DFM&apos;s angle α, drawn once per position of the mass.</source>
+        <translation>Погрешность датчика угла α ДФМ, разыгрывается раз на каждое положение массы.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The error of the gyro horizon that reads the carrier&apos;s angle j, drawn once per carrier attitude (for a moving ship, at every reading).</source>
+        <translation>Погрешность гироскопического горизонта, измеряющего угол носителя j, разыгрывается раз на каждое положение носителя (для движущегося судна — на каждый отсчёт).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial.</source>
+        <translation>Постоянная погрешность гироскопического горизонта: одинаковая в течение всего измерения, разыгрывается заново в каждом испытании.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A slowly wandering gyro-horizon error (a first-order Gauss–Markov process): its standard deviation. 0 turns it off.</source>
+        <translation>Медленно блуждающая погрешность гироскопического горизонта (гаусс-марковский процесс первого порядка): её стандартное отклонение. 0 отключает её.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>How long the wandering gyro error stays correlated: readings closer in time than τ share most of it.</source>
+        <translation>Как долго блуждающая погрешность гироскопа остаётся коррелированной: отсчёты, более близкие по времени, чем τ, имеют в основном ту же погрешность.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial.</source>
+        <translation>Постоянное смещение магнитометра, оставшееся после калибровки: одинаковое в течение всего измерения, разыгрывается заново в каждом испытании.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field. 0.001 is 0.1 %.</source>
+        <translation>Погрешность масштабного коэффициента магнитометра s: он показывает поле, умноженное на (1 + s). 0.001 — это 0,1 %.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The resolution of the encoder that reads α: the angle is rounded to steps of 2π/2^bits. 0: no encoder rounding.</source>
+        <translation>Разрешение энкодера, считывающего α: угол округляется до шага 2π/2^бит. 0 — без округления.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 1 (source off, carrier held): the DFM&apos;s first angle α relative to the carrier.</source>
+        <translation>Этап 1 (источник выключен, носитель неподвижен): первый угол α ДФМ относительно носителя.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 1: the DFM&apos;s last angle α, included in the grid.</source>
+        <translation>Этап 1: последний угол α ДФМ, входит в сетку.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 1: the step between the DFM&apos;s positions. Wider steps take fewer readings; some steps (90°, 120°) leave stage 1 unable to tell its unknowns apart.</source>
+        <translation>Этап 1: шаг между положениями ДФМ. Более широкий шаг — меньше отсчётов; при некоторых шагах (90°, 120°) этап 1 не может различить свои неизвестные.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The carrier&apos;s angle j in the magnetic meridian plane while stages 1 and 2 are measured (for a ship, its angle when the motion starts).</source>
+        <translation>Угол носителя j в плоскости магнитного меридиана во время этапов 1 и 2 (для судна — его угол в начале движения).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 2 (the reference source off and on at each position): the DFM&apos;s first angle α.</source>
+        <translation>Этап 2 (эталонный источник выключен и включён в каждом положении): первый угол α ДФМ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 2: the DFM&apos;s last angle α, included in the grid.</source>
+        <translation>Этап 2: последний угол α ДФМ, входит в сетку.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 2: the step between the DFM&apos;s positions, each read with the source off and on.</source>
+        <translation>Этап 2: шаг между положениями ДФМ, в каждом отсчёт с выключенным и включённым источником.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 3 (DFM parked): the first carrier angle j of the attitudes the carrier is turned through.</source>
+        <translation>Этап 3 (ДФМ запаркована): первый угол носителя j среди положений, через которые поворачивают носитель.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 3: the last carrier angle j, included in the grid.</source>
+        <translation>Этап 3: последний угол носителя j, входит в сетку.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 3: the step between the carrier&apos;s attitudes.</source>
+        <translation>Этап 3: шаг между положениями носителя.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where the DFM is parked in stage 3: at 90° its field&apos;s projection on the magnetometer&apos;s axis vanishes.</source>
+        <translation>Где паркуют ДФМ на этапе 3: при 90° проекция её поля на ось магнитометра исчезает.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How the ship&apos;s angle changes while it is measured: a steady turn (ramp, the paper&apos;s) or a roll about its starting angle.</source>
+        <translation>Как меняется угол судна во время измерений: равномерный поворот (линейный, как в статье) или качка вокруг начального угла.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The ship&apos;s turn rate ω during stages 1 and 2.</source>
+        <translation>Угловая скорость поворота судна ω на этапах 1 и 2.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How many times faster the DFM turns than the ship: a high ratio means the ship moves little between readings.</source>
+        <translation>Во сколько раз ДФМ вращается быстрее судна: большое отношение означает, что между отсчётами судно почти не движется.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The roll&apos;s amplitude A: the angle swings between j0 − A and j0 + A.</source>
+        <translation>Амплитуда качки A: угол колеблется между j0 − A и j0 + A.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The period T of one roll.</source>
+        <translation>Период T одного колебания качки.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How fast the DFM is turned between positions on a still carrier: with the other two, it sets the times at which a drifting error is read.</source>
+        <translation>Как быстро поворачивают ДФМ между положениями на неподвижном носителе: вместе с двумя другими задаёт моменты, в которые считывается дрейфующая погрешность.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How fast the still carrier is turned to and between its stage-3 attitudes.</source>
+        <translation>Как быстро неподвижный носитель поворачивают к положениям этапа 3 и между ними.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The wait after every turn before the reading is taken.</source>
+        <translation>Ожидание после каждого поворота перед отсчётом.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Monte Carlo trials: each draws every error anew and runs the estimators once. The confidence interval narrows as 1/√trials.</source>
+        <translation>Испытания Монте-Карло: в каждом все погрешности разыгрываются заново, и оценщики работают один раз. Доверительный интервал сужается как 1/√испытаний.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The seed of the random draws: the same seed gives the same numbers, whatever the number of threads.</source>
+        <translation>Зерно случайных розыгрышей: то же зерно даёт те же числа при любом числе потоков.</translation>
+    </message>
+</context>
+<context>
     <name>compensim::FieldLabels</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-37"/>
+        <location line="+25"/>
         <source>Earth field H</source>
         <translation>МПЗ, составляющая H</translation>
     </message>
@@ -242,17 +465,17 @@
         <translation>Время успокоения перед отсчётом</translation>
     </message>
     <message>
-        <location line="-208"/>
+        <location line="-366"/>
         <source>Trials</source>
         <translation>Число испытаний</translation>
     </message>
     <message>
-        <location line="+210"/>
+        <location line="+368"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+76"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+89"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
@@ -483,7 +706,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+175"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+179"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
@@ -662,7 +885,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Units</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="-28"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="-41"/>
         <source>µT</source>
         <translation>мкТл</translation>
     </message>
@@ -1784,7 +2007,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioPanel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="-82"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-86"/>
         <source>Click to fold or unfold this section</source>
         <translation>Щёлкните, чтобы свернуть или развернуть этот раздел</translation>
     </message>
@@ -1846,7 +2069,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+58"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+59"/>
         <source>values v1, v2, …</source>
         <translation>значения v1, v2, …</translation>
     </message>
@@ -1866,7 +2089,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-21"/>
         <source>one value: %1</source>
         <translation>одно значение: %1</translation>
     </message>
@@ -1879,7 +2102,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+108"/>
+        <location line="+109"/>
         <source>%1 × %2 (points: %3)</source>
         <translation>%1 × %2 (точек: %3)</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+143"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+301"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -50,9 +50,232 @@
     </message>
 </context>
 <context>
+    <name>compensim::FieldHelp</name>
+    <message>
+        <location filename="../core/src/scenario_fields.cpp" line="-207"/>
+        <source>What carries the magnetometer. A small object (a UAV) holds still while it is measured; a large object (a ship) keeps moving, so every reading is taken at another carrier angle.</source>
+        <translation>Що несе магнітометр. Малий об&apos;єкт (БПЛА) під час вимірювань нерухомий; великий об&apos;єкт (судно) рухається, тож кожен відлік узято за іншого кута носія.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The horizontal component of the Earth&apos;s magnetic field at the place: one of the two unknowns the method finds. About 20 µT at mid-latitudes.</source>
+        <translation>Горизонтальна складова магнітного поля Землі в місці вимірювань: одна з двох невідомих, які знаходить метод. Близько 20 мкТл у середніх широтах.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The vertical component of the Earth&apos;s magnetic field, positive downwards: the other unknown the method finds. About 46 µT at mid-latitudes.</source>
+        <translation>Вертикальна складова магнітного поля Землі, додатна донизу: друга невідома, яку знаходить метод. Близько 46 мкТл у середніх широтах.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in.</source>
+        <translation>Геомагнітна модель, що дає H і Z для місця й дати замість того, щоб вводити їх вручну.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Geodetic latitude of the place, degrees north (negative: south).</source>
+        <translation>Геодезична широта місця, градуси на північ (від&apos;ємна — на південь).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longitude of the place, degrees east (negative: west).</source>
+        <translation>Довгота місця, градуси на схід (від&apos;ємна — на захід).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Height of the magnetometer above the WGS84 ellipsoid, about its height above sea level.</source>
+        <translation>Висота магнітометра над еліпсоїдом WGS84, приблизно його висота над рівнем моря.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The day the field is taken for: the Earth&apos;s field drifts by tens of nT a year.</source>
+        <translation>День, на який береться поле: поле Землі змінюється на десятки нТл за рік.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How strongly the carrier&apos;s soft iron is magnetised by the Earth&apos;s field (Poisson&apos;s parameter of induced magnetisation): it adds a·(H cos j + Z sin j) to every reading.</source>
+        <translation>Наскільки сильно м&apos;яке залізо носія намагнічується полем Землі (параметр Пуассона індукованої намагніченості): додає a·(H cos j + Z sin j) до кожного відліку.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The carrier&apos;s permanent (hard-iron) field along the magnetometer&apos;s axis: the same offset in every reading.</source>
+        <translation>Постійне (жорстке) поле носія вздовж осі магнітометра: однаковий зсув у кожному відліку.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How strongly the rotating additional ferromagnetic mass (DFM) is magnetised by the field it is in (its Poisson parameter). Stage 2 divides by it: a small aₘ amplifies every error.</source>
+        <translation>Наскільки сильно обертова додаткова феромагнітна маса (ДФМ) намагнічується полем, у якому перебуває (її параметр Пуассона). Етап 2 ділить на нього: мале aₘ підсилює кожну похибку.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The DFM&apos;s own permanent field at the magnetometer; it turns with the mass (Pₘ cos α).</source>
+        <translation>Власне постійне поле ДФМ у місці магнітометра; воно обертається разом із масою (Pₘ cos α).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The known field the reference source applies to the DFM in stage 2, with the source on. A stronger field makes stage 2 better conditioned.</source>
+        <translation>Відоме поле, яке еталонне джерело прикладає до ДФМ на етапі 2, коли джерело ввімкнене. Сильніше поле робить етап 2 краще обумовленим.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How the instrument errors are drawn: uniform within ± the value given (the paper&apos;s convention), or Gaussian with the value as its σ.</source>
+        <translation>Як розігруються похибки приладів: рівномірно в межах ± заданого значення (як у статті) або за Гауссом зі значенням як σ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The random error of each magnetometer reading, drawn anew for every output.</source>
+        <translation>Випадкова похибка кожного відліку магнітометра, розігрується заново для кожного виходу.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The error of the sensor that reads the DFM&apos;s angle α, drawn once per position of the mass.</source>
+        <translation>Похибка датчика кута α ДФМ, розігрується раз на кожне положення маси.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The error of the gyro horizon that reads the carrier&apos;s angle j, drawn once per carrier attitude (for a moving ship, at every reading).</source>
+        <translation>Похибка гіроскопічного горизонту, що вимірює кут носія j, розігрується раз на кожне положення носія (для судна в русі — на кожен відлік).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial.</source>
+        <translation>Стала похибка гіроскопічного горизонту: однакова протягом усього вимірювання, розігрується заново в кожному випробуванні.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A slowly wandering gyro-horizon error (a first-order Gauss–Markov process): its standard deviation. 0 turns it off.</source>
+        <translation>Повільно блукаюча похибка гіроскопічного горизонту (гаусс-марковський процес першого порядку): її стандартне відхилення. 0 вимикає її.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>How long the wandering gyro error stays correlated: readings closer in time than τ share most of it.</source>
+        <translation>Як довго блукаюча похибка гіроскопа лишається скорельованою: відліки, ближчі в часі за τ, мають здебільшого ту саму похибку.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial.</source>
+        <translation>Сталий зсув магнітометра, що лишився після калібрування: однаковий протягом усього вимірювання, розігрується заново в кожному випробуванні.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field. 0.001 is 0.1 %.</source>
+        <translation>Похибка масштабного коефіцієнта магнітометра s: він показує поле, помножене на (1 + s). 0.001 — це 0,1 %.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The resolution of the encoder that reads α: the angle is rounded to steps of 2π/2^bits. 0: no encoder rounding.</source>
+        <translation>Роздільність енкодера, що зчитує α: кут округлюється до кроку 2π/2^біт. 0 — без округлення.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 1 (source off, carrier held): the DFM&apos;s first angle α relative to the carrier.</source>
+        <translation>Етап 1 (джерело вимкнене, носій нерухомий): перший кут α ДФМ відносно носія.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 1: the DFM&apos;s last angle α, included in the grid.</source>
+        <translation>Етап 1: останній кут α ДФМ, входить до сітки.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 1: the step between the DFM&apos;s positions. Wider steps take fewer readings; some steps (90°, 120°) leave stage 1 unable to tell its unknowns apart.</source>
+        <translation>Етап 1: крок між положеннями ДФМ. Ширший крок — менше відліків; за деяких кроків (90°, 120°) етап 1 не може розрізнити свої невідомі.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The carrier&apos;s angle j in the magnetic meridian plane while stages 1 and 2 are measured (for a ship, its angle when the motion starts).</source>
+        <translation>Кут носія j у площині магнітного меридіана під час етапів 1 і 2 (для судна — його кут на початку руху).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 2 (the reference source off and on at each position): the DFM&apos;s first angle α.</source>
+        <translation>Етап 2 (еталонне джерело вимкнене й увімкнене в кожному положенні): перший кут α ДФМ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 2: the DFM&apos;s last angle α, included in the grid.</source>
+        <translation>Етап 2: останній кут α ДФМ, входить до сітки.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 2: the step between the DFM&apos;s positions, each read with the source off and on.</source>
+        <translation>Етап 2: крок між положеннями ДФМ, у кожному відлік із вимкненим і ввімкненим джерелом.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 3 (DFM parked): the first carrier angle j of the attitudes the carrier is turned through.</source>
+        <translation>Етап 3 (ДФМ запаркована): перший кут носія j серед положень, через які повертають носій.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stage 3: the last carrier angle j, included in the grid.</source>
+        <translation>Етап 3: останній кут носія j, входить до сітки.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stage 3: the step between the carrier&apos;s attitudes.</source>
+        <translation>Етап 3: крок між положеннями носія.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where the DFM is parked in stage 3: at 90° its field&apos;s projection on the magnetometer&apos;s axis vanishes.</source>
+        <translation>Де паркують ДФМ на етапі 3: за 90° проєкція її поля на вісь магнітометра зникає.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How the ship&apos;s angle changes while it is measured: a steady turn (ramp, the paper&apos;s) or a roll about its starting angle.</source>
+        <translation>Як змінюється кут судна під час вимірювань: рівномірний поворот (лінійний, як у статті) або хитавиця навколо початкового кута.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The ship&apos;s turn rate ω during stages 1 and 2.</source>
+        <translation>Кутова швидкість повороту судна ω на етапах 1 і 2.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How many times faster the DFM turns than the ship: a high ratio means the ship moves little between readings.</source>
+        <translation>У скільки разів ДФМ обертається швидше за судно: велике відношення означає, що між відліками судно майже не рухається.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The roll&apos;s amplitude A: the angle swings between j0 − A and j0 + A.</source>
+        <translation>Амплітуда хитавиці A: кут коливається між j0 − A і j0 + A.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The period T of one roll.</source>
+        <translation>Період T одного коливання хитавиці.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How fast the DFM is turned between positions on a still carrier: with the other two, it sets the times at which a drifting error is read.</source>
+        <translation>Як швидко повертають ДФМ між положеннями на нерухомому носії: разом з іншими двома задає моменти, у які зчитується дрейфуюча похибка.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>How fast the still carrier is turned to and between its stage-3 attitudes.</source>
+        <translation>Як швидко нерухомий носій повертають до положень етапу 3 і між ними.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The wait after every turn before the reading is taken.</source>
+        <translation>Очікування після кожного повороту перед відліком.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Monte Carlo trials: each draws every error anew and runs the estimators once. The confidence interval narrows as 1/√trials.</source>
+        <translation>Випробування Монте-Карло: у кожному всі похибки розігруються заново, і оцінювачі працюють один раз. Довірчий інтервал звужується як 1/√випробувань.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The seed of the random draws: the same seed gives the same numbers, whatever the number of threads.</source>
+        <translation>Зерно випадкових розіграшів: те саме зерно дає ті самі числа за будь-якої кількості потоків.</translation>
+    </message>
+</context>
+<context>
     <name>compensim::FieldLabels</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-37"/>
+        <location line="+25"/>
         <source>Earth field H</source>
         <translation>МПЗ, складова H</translation>
     </message>
@@ -242,17 +465,17 @@
         <translation>Час заспокоєння перед відліком</translation>
     </message>
     <message>
-        <location line="-208"/>
+        <location line="-366"/>
         <source>Trials</source>
         <translation>Кількість випробувань</translation>
     </message>
     <message>
-        <location line="+210"/>
+        <location line="+368"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+76"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+89"/>
         <source>chained (whole method)</source>
         <translation>ланцюжок (весь метод)</translation>
     </message>
@@ -483,7 +706,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+175"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+179"/>
         <source>Object</source>
         <translation>Об&apos;єкт</translation>
     </message>
@@ -662,7 +885,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Units</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="-28"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="-41"/>
         <source>µT</source>
         <translation>мкТл</translation>
     </message>
@@ -1784,7 +2007,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioPanel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="-82"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="-86"/>
         <source>Click to fold or unfold this section</source>
         <translation>Клацніть, щоб згорнути або розгорнути цей розділ</translation>
     </message>
@@ -1846,7 +2069,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+58"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+59"/>
         <source>values v1, v2, …</source>
         <translation>значення v1, v2, …</translation>
     </message>
@@ -1866,7 +2089,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-21"/>
         <source>one value: %1</source>
         <translation>одне значення: %1</translation>
     </message>
@@ -1879,7 +2102,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+108"/>
+        <location line="+109"/>
         <source>%1 × %2 (points: %3)</source>
         <translation>%1 × %2 (точок: %3)</translation>
     </message>

@@ -21,6 +21,7 @@
 #include "gui_test_helpers.h"
 #include "plots/param_labels.h"
 #include "run/run_bar.h"
+#include "run/run_panels.h"
 #include "scenario/field_editors.h"
 #include "scenario/input_messages.h"
 #include "scenario/scenario_model.h"
@@ -119,7 +120,47 @@ TEST(Messages, FieldsAreNamedByTheirLabelsWithThePathInTheTooltip) {
   EXPECT_TRUE(status.contains(label + QStringLiteral(": must be greater than 0; you entered 0")))
       << status.toStdString();
   EXPECT_FALSE(status.contains(QStringLiteral("plan.stage1"))) << status.toStdString();
-  EXPECT_TRUE(editor->lineEdit()->toolTip().contains(QStringLiteral("(plan.stage1.alpha_step_deg)")));
+  EXPECT_TRUE(editor->lineEdit()->toolTip().contains(QStringLiteral("<tt>plan.stage1.alpha_step_deg</tt>")));
+}
+
+// Issue 13, item 14: every field's tooltip says what it means physically, in the interface's
+// language, after its label and before its path; its label's tooltip says the same.
+TEST(Tooltips, EveryFieldSaysWhatItMeansInEveryLanguage) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("large-object-paper"));  // the motion rows shown
+  std::size_t with_help = 0;
+  for (const ScenarioField& field : scenario_fields()) {
+    if (std::string_view(field.path) == "name") continue;  // not edited in the window
+    ASSERT_TRUE(field.help.text) << field.path;
+    ++with_help;
+  }
+  EXPECT_EQ(with_help, scenario_fields().size() - 1);
+  for (const char* code : {"en", "uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    QCoreApplication::processEvents();
+    std::size_t checked = 0;
+    for (const ScenarioField& field : scenario_fields()) {
+      if (!field.help.text) continue;
+      QWidget* editor = w.findChild<QWidget*>(QString::fromLatin1(field.path));
+      if (!editor) continue;  // the place's date and model have editors of the Truth panel's own
+      const QString help = QCoreApplication::translate(field.help.context, field.help.text);
+      if (std::string_view(code) != "en") EXPECT_NE(help, QString::fromUtf8(field.help.text)) << field.path;
+      const QString tip = editor->toolTip();
+      EXPECT_TRUE(tip.contains(help.toHtmlEscaped())) << code << " " << field.path << ": " << tip.toStdString();
+      EXPECT_LT(tip.indexOf(widgets::fieldLabel(field.path).name.toHtmlEscaped()), tip.indexOf(help.toHtmlEscaped()))
+          << field.path;
+      EXPECT_LT(tip.indexOf(help.toHtmlEscaped()), tip.indexOf(QString::fromLatin1(field.path))) << field.path;
+      ++checked;
+    }
+    EXPECT_GE(checked, 35u) << code;
+    // The sweep list's entries carry the same text.
+    QComboBox* sweep_field = w.sweepPanel()->first()->fieldBox();
+    const int step = sweep_field->findData(QStringLiteral("plan.stage1.alpha_step_deg"));
+    EXPECT_TRUE(sweep_field->itemData(step, Qt::ToolTipRole)
+                    .toString()
+                    .contains(widgets::fieldHelp("plan.stage1.alpha_step_deg").toHtmlEscaped()));
+  }
+  w.setLanguage(QStringLiteral("en"));
 }
 
 TEST(Messages, AreShownInTheInterfacesLanguageAndFollowASwitch) {

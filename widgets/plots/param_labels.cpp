@@ -40,6 +40,19 @@ FieldLabel fieldLabel(const std::string& path) {
   return {QString::fromStdString(path), unitFromSuffix(path)};
 }
 
+QString fieldHelp(const std::string& path) {
+  const ScenarioField* field = find_field(path);
+  return field && field->help.text ? QCoreApplication::translate(field->help.context, field->help.text) : QString();
+}
+
+QString fieldToolTip(const std::string& path) {
+  const QString help = fieldHelp(path);
+  return QStringLiteral("<p><b>%1</b></p>%2<p style=\"color:#666666\"><tt>%3</tt></p>")
+      .arg(fieldLabel(path).withUnit().toHtmlEscaped(),
+           help.isEmpty() ? QString() : QStringLiteral("<p>%1</p>").arg(help.toHtmlEscaped()),
+           QString::fromStdString(path).toHtmlEscaped());
+}
+
 QString quantityLabel(const std::string& q) {
   // The table of quantities holds each display name (docs/results.md).
   if (const QuantityInfo* info = find_quantity(q)) return QString::fromUtf8(info->label);

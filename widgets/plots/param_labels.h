@@ -25,6 +25,12 @@ struct FieldLabel {
 /// Label of a numeric scenario field, e.g. "plan.stage1.alpha_step_deg" → {"Stage-1 α step", "°"};
 /// an unknown path falls back to the path itself, its unit read from the suffix.
 FieldLabel fieldLabel(const std::string& path);
+/// What the field at `path` means physically, in the interface's language (the table's `help`);
+/// empty for a path the table lacks or has no help for.
+QString fieldHelp(const std::string& path);
+/// A field's tooltip (docs/gui.md, "Tooltips"): its label and unit, what it means, and its
+/// path in the scenario file as a secondary detail. Rich text.
+QString fieldToolTip(const std::string& path);
 /// A unit of the table of scenario fields ("µT", "s", …) in the interface's language ("мкТл",
 /// "с", …); empty for "".
 QString unitText(const char* unit);

@@ -100,7 +100,7 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   for (const std::string& path : sweepable_paths()) field_->addItem(QString(), QString::fromStdString(path));
   retranslate();
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
-          [this] { field_->setToolTip(field_->currentText()); });
+          [this] { field_->setToolTip(fieldToolTip(field_->currentData().toString().toStdString())); });
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(values_, &QLineEdit::textChanged, this, &SweepAxisEditor::changed);
@@ -121,9 +121,10 @@ void SweepAxisEditor::retranslate() {
   for (int i = 0; i < field_->count(); ++i) {
     const FieldLabel label = fieldLabel(field_->itemData(i).toString().toStdString());
     field_->setItemText(i, label.withUnit());
+    field_->setItemData(i, fieldToolTip(field_->itemData(i).toString().toStdString()), Qt::ToolTipRole);
   }
   field_->view()->setMinimumWidth(field_->view()->sizeHintForColumn(0) + 24);
-  field_->setToolTip(field_->currentText());
+  field_->setToolTip(fieldToolTip(field_->currentData().toString().toStdString()));
   const int mode = std::max(0, mode_->currentIndex());
   const QSignalBlocker block(mode_);
   mode_->clear();

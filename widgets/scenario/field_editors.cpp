@@ -74,8 +74,7 @@ void NumberEditor::changeEvent(QEvent* event) {
 }
 
 void NumberEditor::showError() {
-  edit_->setToolTip(
-      QStringLiteral("%1 (%2)").arg(fieldLabel(path_).withUnit(), QString::fromStdString(path_)));
+  edit_->setToolTip(fieldToolTip(path_));
   // Next to the field its label goes without saying; the core's message, path first, stays
   // in the tooltip (docs/gui.md, "Messages").
   const QString message = model_->fieldMessage(path_);
@@ -128,6 +127,7 @@ void ChoiceEditor::retranslate() {
     combo_->addItem(QCoreApplication::translate("compensim::Choices", label));
   // Qt 5's minimum size of a combo box ignores its items: ask for the longest one's width.
   combo_->setMinimumWidth(combo_->sizeHint().width());
+  combo_->setToolTip(fieldToolTip(path_));
   refresh();
 }
 

@@ -133,8 +133,10 @@ std::optional<QString> reworded(const std::string& path, const QString& rule) {
     const QRegularExpressionMatch m = rule_patterns()[k].match(rule);
     if (!m.hasMatch()) continue;
     QString text = QCoreApplication::translate("compensim::InputMessages", w.wording);
+    // A wording may leave a capture out (the object that computes a field is named in words).
     for (int i = 1; i <= m.lastCapturedIndex(); ++i)
-      text = text.arg(i == 1 && w.first_is_key ? labelOfKey(path, m.captured(i)) : m.captured(i));
+      if (text.contains(QLatin1Char('%') + QString::number(i)))
+        text = text.arg(i == 1 && w.first_is_key ? labelOfKey(path, m.captured(i)) : m.captured(i));
     return text.trimmed();
   }
   return std::nullopt;

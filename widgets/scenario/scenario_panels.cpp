@@ -147,9 +147,13 @@ void ScenarioPanel::updateVisibility() {
 void ScenarioPanel::retranslate() {
   header_->setText(QCoreApplication::translate("compensim::Panels", title_));
   header_->setToolTip(tr("Click to fold or unfold this section"));
-  for (const Row& row : rows_)
+  for (const Row& row : rows_) {
     row.label_widget->setText(row.label ? QCoreApplication::translate("compensim::Panels", row.label)
                                         : fieldLabel(row.path).name);
+    // The label says what the field means too (docs/gui.md, "Tooltips"); a row of the panel's
+    // own (not a field of the table) has no such text.
+    if (find_field(row.path)) row.label_widget->setToolTip(fieldToolTip(row.path));
+  }
 }
 
 void ScenarioPanel::changeEvent(QEvent* event) {

@@ -82,6 +82,9 @@ struct ScenarioField {
   /// field accepts (0: the rule's own) and the largest value any Number accepts.
   double number_min = 0;
   double number_max = std::numeric_limits<double>::infinity();
+  /// What the field means physically, one sentence or two for the GUI's tooltip
+  /// ({"compensim::FieldHelp", …}); null text only for `name`, which the window does not edit.
+  FieldText help = {nullptr, nullptr};
 
   bool numeric() const { return type == FieldType::Number || type == FieldType::Whole; }
   double number_value(const Scenario& s) const;  ///< Number or Whole, as a double
