@@ -392,9 +392,33 @@ class ReportWriter {
             (estimator ? "the full run with every source on." : "the full bound with every source in C.")};
   }
 
+  /// What a line figure marks beyond its curves, for its caption: the points where some
+  /// estimators have no number or an ill-conditioned one (the plot's note markers), and a y
+  /// axis cut above outliers, with the points above it (docs/cli.md, "Report figures").
+  static std::string figure_notes(const widgets::ErrorPlot& plot, const SweepResult& sweep) {
+    std::string notes;
+    const std::string unit = html_escape(fieldLabel(sweep.spec.first.path).unit.toStdString());
+    for (const auto& [x, text] : plot.noteMarkers())
+      notes += " At " + number(x) + (unit.empty() ? "" : " " + unit) + ": " + html_escape(text.toStdString()) + ".";
+    if (const auto clip = plot.yClip()) {
+      const auto& above = plot.clippedPoints();
+      const auto top = std::max_element(above.begin(), above.end(), [](const auto& a, const auto& b) {
+        return a.pct < b.pct;
+      });
+      notes += " The y axis is cut at " + number(*clip) + " % so that the other points can be read: " +
+               std::to_string(above.size()) + (above.size() == 1 ? " point lies" : " points lie") +
+               " above it (triangles on the top edge), the highest " + to_string(top->estimator) + " " +
+               html_escape(widgets::quantityLabel(top->quantity).toStdString()) + " at " + number(top->x) +
+               (unit.empty() ? "" : " " + unit) + ", " + number(top->pct) +
+               " %; the tables and results.csv hold every value.";
+    }
+    return notes;
+  }
+
   /// The line figure of a 1-D sweep (or the first slice of a 2-D one).
   Figure line_figure(const SweepResult& sweep, const std::string& id) {
     widgets::ErrorPlot plot;
+    plot.setClipOutliers(true);  // docs/cli.md, "Report figures"
     plot.setLogScale(true);
     plot.setLogX(widgets::ErrorPlot::spansDecades(sweep.spec.first.values));
     const std::vector<std::string> quantities = headline_quantities();
@@ -419,6 +443,7 @@ class ReportWriter {
                  number(sweep.spec.second->values[0]) + ".";
     if (!degenerate.empty())
       caption += " Degenerate plans (dashed vertical lines, not plotted): " + degenerate + ".";
+    caption += figure_notes(plot, sweep);
     return {file, caption};
   }
 

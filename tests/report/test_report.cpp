@@ -139,6 +139,23 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
       << best_text << " " << best_name;
   EXPECT_NE(html.find("the paper reports (100 trials)"), std::string::npos);
   EXPECT_LT(html.rfind("<img "), html.find("<h2>Appendix: tables</h2>"));
+
+  // No two figures are the same picture (a surface per estimator, a slice per sweep).
+  std::vector<std::pair<std::string, std::string>> pictures;
+  for (const auto& entry : fs::directory_iterator(dir_))
+    if (entry.path().extension() == ".png") pictures.emplace_back(entry.path().filename(), read(entry.path()));
+  for (std::size_t i = 0; i < pictures.size(); ++i)
+    for (std::size_t j = i + 1; j < pictures.size(); ++j)
+      EXPECT_NE(pictures[i].second, pictures[j].second) << pictures[i].first << " = " << pictures[j].first;
+
+  // docs/cli.md, "Report figures": the ship's stage-1 steps run into ill-conditioned plans near 90°;
+  // their points are cut off the axis, and the caption says so and names the highest. Points
+  // where an estimator has no number are named too.
+  if (preset == "large-object-paper") {
+    EXPECT_NE(html.find("The y axis is cut at "), std::string::npos);
+    EXPECT_NE(html.find("lie above it (triangles on the top edge), the highest"), std::string::npos);
+    EXPECT_NE(html.find("At 40 °: no paper-pm."), std::string::npos);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, Report, ::testing::Values("small-object-paper", "large-object-paper"),

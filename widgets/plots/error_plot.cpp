@@ -19,6 +19,7 @@
 #include <qwt_plot_renderer.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
+#include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
 #include <QBuffer>
@@ -31,6 +32,7 @@
 #include <QStringList>
 #include <QTemporaryDir>
 
+#include "plots/nice_range.h"
 #include "plots/param_labels.h"
 #include "plots/plot_style.h"
 #include "plots/write_bytes.h"
@@ -106,6 +108,11 @@ void ErrorPlot::removeSweepItems() {
   not_computed_markers_.clear();
   for (auto* m : note_markers_) delete m;
   note_markers_.clear();
+  for (auto* m : clipped_markers_) delete m;
+  clipped_markers_.clear();
+  clipped_.clear();
+  y_clip_.reset();
+  y_range_.reset();
 }
 
 void ErrorPlot::setEmptyText(const QString& text) {
@@ -144,6 +151,7 @@ void ErrorPlot::setSweep(const SweepResult& sweep, ResultView view,
   const std::vector<Series> all = sweep_series(sweep, view, quantities, points_ready, value2_index);
   for (const Series& s : all) addSeriesCurve(s);
   addPointMarkers(all);
+  fitYRange(all);
   showSweptRange(sweep, points_ready);
   setTitles(sweep, view, value2_index);
   showEmptyState(false);
@@ -238,6 +246,47 @@ void ErrorPlot::addPointMarkers(const std::vector<Series>& all) {
       not_computed_markers_.push_back(addMarker(x, tr("not computed"), Qt::DotLine));
 }
 
+void ErrorPlot::fitYRange(const std::vector<Series>& all) {
+  std::vector<double> values;
+  for (const Series& s : all)
+    for (const SeriesPoint& p : s.points)
+      if (!log_scale_ || p.rel_rms_pct > 0) values.push_back(p.rel_rms_pct);
+  y_clip_ = clip_outliers_ ? outlier_clip(values) : std::nullopt;
+  if (y_clip_)
+    for (const Series& s : all)
+      for (const SeriesPoint& p : s.points)
+        if (p.rel_rms_pct > *y_clip_) {
+          clipped_.push_back({s.estimator, s.quantity, p.x, p.rel_rms_pct});
+          auto* marker = new QwtPlotMarker;
+          const QColor colour = quantityColor(s.quantity);
+          marker->setSymbol(new QwtSymbol(QwtSymbol::UTriangle, QBrush(colour), QPen(colour), QSize(9, 9)));
+          marker->setValue(p.x, *y_clip_);
+          marker->attach(this);
+          clipped_markers_.push_back(marker);
+        }
+  // On a log axis the range is the items' own, so that its labels can be chosen (log_axis_ticks).
+  y_range_.reset();
+  if (!log_scale_) return;
+  const auto widen = [this](double v) {
+    if (!(v > 0) || !std::isfinite(v)) return;
+    y_range_ = y_range_ ? std::make_pair(std::min(y_range_->first, v), std::max(y_range_->second, v))
+                        : std::make_pair(v, v);
+  };
+  for (const CurveItems& c : curves_)
+    for (std::size_t i = 0; i < c.interval->dataSize(); ++i) {
+      const QwtIntervalSample sample = c.interval->sample(i);
+      widen(sample.interval.minValue());
+      if (!y_clip_ || sample.interval.maxValue() <= *y_clip_) widen(sample.interval.maxValue());
+    }
+  for (const auto& [quantity, curve] : bound_curves_)
+    for (std::size_t i = 0; i < curve->dataSize(); ++i) widen(curve->sample(i).y());
+  if (y_clip_) widen(*y_clip_);
+}
+
+QVector<double> ErrorPlot::yTicks() const {
+  return axisScaleDiv(QwtPlot::yLeft).ticks(QwtScaleDiv::MajorTick).toVector();
+}
+
 void ErrorPlot::showSweptRange(const SweepResult& sweep, std::size_t points_ready) {
   // The x range covers every swept value, degenerate ones included, so their markers show.
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
@@ -308,7 +357,28 @@ void ErrorPlot::updateAxes() {
   } else {
     setAxisAutoScale(QwtPlot::xBottom);
   }
-  setAxisAutoScale(QwtPlot::yLeft);
+  if (log_scale_ && y_range_) {
+    // Round ends (1, 2 or 5 × 10ⁿ) and labels between the decades while it spans few of them.
+    const double hi = y_clip_ ? *y_clip_ : nice_ceiling(y_range_->second);
+    double lo = std::pow(10.0, std::floor(std::log10(y_range_->first)));
+    for (double m : {5.0, 2.0})
+      if (lo * m <= y_range_->first) {
+        lo *= m;
+        break;
+      }
+    QList<double> majors, minors;
+    for (double tick : log_axis_ticks(lo, hi)) majors << tick;
+    for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= std::ceil(std::log10(hi)); ++e)
+      for (int m = 1; m <= 9; ++m) {
+        const double tick = m * std::pow(10.0, e);
+        if (tick > lo && tick < hi && !majors.contains(tick)) minors << tick;
+      }
+    setAxisScaleDiv(QwtPlot::yLeft, QwtScaleDiv(lo, hi, minors, {}, majors));
+  } else if (y_clip_) {
+    setAxisScale(QwtPlot::yLeft, 0, *y_clip_);
+  } else {
+    setAxisAutoScale(QwtPlot::yLeft);
+  }
   replot();
   if (zoomer_) zoomer_->setZoomBase();
 }

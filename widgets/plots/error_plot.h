@@ -72,6 +72,22 @@ class ErrorPlot : public QwtPlot {
   /// The accuracy limit's curve of `quantity` as plotted (empty when it has none or is hidden).
   QVector<QPointF> boundPoints(const std::string& quantity) const;
 
+  /// docs/cli.md, "Report figures": cut the y axis above the few points far above
+  /// the rest (outlier_clip), drawing each as a triangle on the top edge. Off by default (the
+  /// window zooms); the report turns it on and names the points in the caption.
+  void setClipOutliers(bool on) { clip_outliers_ = on; }
+  struct ClippedPoint {
+    EstimatorKind estimator;
+    std::string quantity;
+    double x;    ///< swept value
+    double pct;  ///< its relative RMS error, above the axis
+  };
+  /// The top of the cut axis, or nullopt while it holds every point.
+  std::optional<double> yClip() const { return y_clip_; }
+  const std::vector<ClippedPoint>& clippedPoints() const { return clipped_; }
+  /// The labelled ticks of the y axis as drawn.
+  QVector<double> yTicks() const;
+
   /// Whether the accuracy limit is drawn, a broad pale curve per quantity (on by default).
   void setBoundVisible(bool on);
   bool boundVisible() const { return bound_visible_; }
@@ -105,6 +121,8 @@ class ErrorPlot : public QwtPlot {
   void addPointMarkers(const std::vector<Series>& all);
   void showSweptRange(const SweepResult& sweep, std::size_t points_ready);
   void setTitles(const SweepResult& sweep, ResultView view, std::size_t value2_index);
+  /// The y range the points, their bars and the limit need, and the cut above outliers.
+  void fitYRange(const std::vector<Series>& all);
 
   std::vector<CurveItems> curves_;
   QwtPlotMarker* addMarker(double x, const QString& label, Qt::PenStyle style);
@@ -114,6 +132,11 @@ class ErrorPlot : public QwtPlot {
   std::vector<QwtPlotMarker*> markers_;               ///< degenerate points
   std::vector<QwtPlotMarker*> not_computed_markers_;  ///< points a cancelled sweep did not finish
   std::vector<QwtPlotMarker*> note_markers_;          ///< one estimator missing, or ill-conditioned
+  std::vector<QwtPlotMarker*> clipped_markers_;       ///< triangles on the top edge of a cut axis
+  bool clip_outliers_ = false;
+  std::optional<double> y_clip_;
+  std::vector<ClippedPoint> clipped_;
+  std::optional<std::pair<double, double>> y_range_;  ///< what the plotted items need (log axis)
   FieldLabel x_label_;
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;

@@ -56,4 +56,34 @@ NiceRange nice_range(double lo, double hi, int max_intervals) {
   }
 }
 
+double nice_ceiling(double x) {
+  return nice_step_at_least(x).times(1);
+}
+
+std::optional<double> outlier_clip(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
+               values.end());
+  if (values.size() < 4) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const double upper_quartile = values[(3 * (values.size() - 1)) / 4];
+  const double limit = kOutlierFactor * upper_quartile;
+  if (values.back() <= limit) return std::nullopt;
+  const double kept = *std::prev(std::upper_bound(values.begin(), values.end(), limit));
+  return nice_ceiling(1.5 * kept);
+}
+
+std::vector<double> log_axis_ticks(double lo, double hi) {
+  std::vector<double> ticks;
+  if (!(lo > 0) || !(hi > lo)) return ticks;
+  const bool between_decades = hi / lo <= 1000 * (1 + 1e-9);
+  for (int exponent = static_cast<int>(std::floor(std::log10(lo))); exponent <= std::ceil(std::log10(hi));
+       ++exponent)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double tick = Step{m, exponent}.times(1);
+      if ((m == 1.0 || between_decades) && tick >= lo * (1 - 1e-9) && tick <= hi * (1 + 1e-9))
+        ticks.push_back(tick);
+    }
+  return ticks;
+}
+
 }  // namespace compensim::widgets
