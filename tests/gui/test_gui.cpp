@@ -476,8 +476,13 @@ TEST(Gui, ScenarioColumnShowsItsRowsWholeInEveryLanguage) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   for (const char* code : {"en", "uk", "ru", "en"}) {
     w.setLanguage(QString::fromLatin1(code));
-    QTest::qWait(50);  // LanguageChange, then the layouts settle on the new labels
+    // LanguageChange, then the layouts settle on the new labels through the event loop, in as
+    // many passes as a loaded machine takes.
     const widgets::ColumnScrollArea* column = w.scenarioColumn();
+    for (int pass = 0; pass < 40; ++pass) {
+      QTest::qWait(25);
+      if (column->viewport()->width() >= column->widget()->minimumSizeHint().width()) break;
+    }
     EXPECT_GE(column->viewport()->width(), column->widget()->minimumSizeHint().width())
         << code << ": rows would be cut or scrolled sideways";
   }
