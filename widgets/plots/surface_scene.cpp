@@ -10,7 +10,9 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkAxisActor.h>
 #include <vtkCubeAxesActor.h>
+#include <vtkObjectFactory.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
@@ -28,6 +30,25 @@
 
 namespace compensim::widgets {
 namespace {
+
+/// vtkCubeAxesActor whose 2-D titles keep their distance from the tick labels: in 2-D mode
+/// VTK 9.1 places them by its axes' own 2-D offsets, not by SetTitleOffset, and keeps the axes
+/// to itself.
+class SpacedCubeAxes : public vtkCubeAxesActor {
+ public:
+  static SpacedCubeAxes* New();
+  vtkTypeMacro(SpacedCubeAxes, vtkCubeAxesActor);
+  /// `x_below_px` moves the x title down, `y_right_px` the y title right (the view's fixed
+  /// camera puts the x labels under the x axis and the y labels right of the y axis).
+  void spaceTitles(double x_below_px, double y_right_px) {
+    for (int i = 0; i < NUMBER_OF_ALIGNED_AXIS; ++i) {
+      XAxes[i]->SetVerticalOffsetXTitle2D(-x_below_px);
+      YAxes[i]->SetHorizontalOffsetYTitle2D(y_right_px);
+    }
+  }
+};
+vtkStandardNewMacro(SpacedCubeAxes);
+
 
 double normalise(double v, double lo, double hi) {
   return hi > lo ? (v - lo) / (hi - lo) : 0.5;
@@ -50,7 +71,7 @@ SurfaceScene::SurfaceScene()
       lut_(vtkSmartPointer<vtkLookupTable>::New()),
       mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
       actor_(vtkSmartPointer<vtkActor>::New()),
-      axes_(vtkSmartPointer<vtkCubeAxesActor>::New()),
+      axes_(vtkSmartPointer<SpacedCubeAxes>::New()),
       bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
       caption_(vtkSmartPointer<vtkTextActor>::New()) {
   renderer_->SetBackground(1, 1, 1);
@@ -82,6 +103,8 @@ SurfaceScene::SurfaceScene()
   }
   axes_->SetUse2DMode(true);  // screen-aligned FreeType text (the font above), not ASCII vector text
   axes_->SetScreenSize(8.0);  // smaller labels: ten ticks on a short axis stay apart
+  // The titles stand clear of the tick labels, whatever the axis' slant (issue 13, item 12).
+  static_cast<SpacedCubeAxes*>(axes_.Get())->spaceTitles(kXTitleBelow_px, kYTitleRight_px);
   axes_->SetXLabelFormat("%-#6.3g");
   axes_->SetYLabelFormat("%-#6.3g");
   axes_->SetZLabelFormat("%-#6.3g");

@@ -31,6 +31,10 @@ struct SurfaceTitles {
 class SurfaceScene {
  public:
   SurfaceScene();
+  /// How far the x title sits below its axis and the y title right of its axis, in pixels: clear
+  /// of the tick labels of the slanted axes of the fixed view.
+  static constexpr double kXTitleBelow_px = 40.0;
+  static constexpr double kYTitleRight_px = 45.0;
 
   /// Builds the surface of `quantity` in `view` for `estimator` over a 2-D sweep. Grid cells
   /// with a degenerate, failed or uncomputed corner (a cancelled sweep) are left out (a hole,
