@@ -13,6 +13,9 @@
 #include "plots/param_labels.h"
 #include "plots/surface_scene.h"
 
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
 using namespace compensim;
 
 namespace {
@@ -70,4 +73,27 @@ TEST(Surface, ASharedScaleSpansEveryEstimator) {
   widgets::SurfaceScene shared_joint;
   shared_joint.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", titles, true);
   EXPECT_EQ(shared_joint.colourRange(), shared.colourRange());  // the same scale whichever is shown
+}
+
+// A parameter swept over decades lies on a log axis in the 3-D view too, as in the plot: whole
+// decades at its ends, one label per decade, the swept values evenly apart when they are.
+TEST(Surface, AParameterSweptOverDecadesLiesOnALogAxis) {
+  Scenario s = *find_preset("uav-kyiv-2026");
+  s.trials = 50;
+  const SweepSpec spec{{"errors.gyro_markov_tau_s", {0.1, 1, 10, 100}}, SweepAxis{"errors.gyro_deg", {0.1, 0.5}}};
+  const SweepResult sweep = run_sweep(s, spec, {EstimatorKind::Joint});
+  widgets::SurfaceScene scene;
+  ASSERT_GT(scene.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", {"τ, s", "ΔG, °", "%"}), 0u);
+  EXPECT_TRUE(scene.logX());
+  EXPECT_FALSE(scene.logY());
+  EXPECT_EQ(scene.axisLabels(0), (std::vector<std::string>{"0.1", "1", "10", "100"}));
+  EXPECT_TRUE(scene.axisLabels(1).empty());  // VTK's own labels of a linear axis
+  // The plane's x of the points (float coordinates of the unit cube), one decade apart: 0, 1/3, 2/3, 1.
+  vtkPoints* points = scene.surface()->GetPoints();
+  for (vtkIdType i = 0; i < 4; ++i) EXPECT_NEAR(points->GetPoint(i * 2)[0], i / 3.0, 1e-6) << i;
+
+  const SweepResult linear = small_surface();
+  ASSERT_GT(scene.setSweep(linear, EstimatorKind::Joint, ResultView::Chained, "field", {"α, °", "ΔG, °", "%"}), 0u);
+  EXPECT_FALSE(scene.logX());
+  EXPECT_TRUE(scene.axisLabels(0).empty());
 }

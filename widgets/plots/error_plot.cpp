@@ -333,9 +333,7 @@ void ErrorPlot::setLogScale(bool on) {
 }
 
 bool ErrorPlot::spansDecades(const std::vector<double>& values) {
-  if (values.empty()) return false;
-  const auto [smallest, largest] = std::minmax_element(values.begin(), values.end());
-  return *smallest > 0 && *largest >= 50 * *smallest;
+  return spans_decades(values);
 }
 
 void ErrorPlot::setLogX(bool on) {

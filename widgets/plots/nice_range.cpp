@@ -56,6 +56,12 @@ NiceRange nice_range(double lo, double hi, int max_intervals) {
   }
 }
 
+bool spans_decades(const std::vector<double>& values) {
+  if (values.empty()) return false;
+  const auto [smallest, largest] = std::minmax_element(values.begin(), values.end());
+  return *smallest > 0 && *largest >= 50 * *smallest;
+}
+
 double nice_ceiling(double x) {
   return nice_step_at_least(x).times(1);
 }

@@ -30,6 +30,10 @@ double nice_ceiling(double x);
 inline constexpr double kOutlierFactor = 20.0;
 std::optional<double> outlier_clip(std::vector<double> values);
 
+/// Whether swept values span decades enough for a logarithmic axis: all positive, the largest
+/// at least 50 times the smallest (the plot, the 3-D view and the report share the rule).
+bool spans_decades(const std::vector<double>& values);
+
 /// Labelled ticks of a log axis over [lo, hi] (0 < lo < hi): 1, 2 and 5 × 10ⁿ when the axis
 /// spans at most three decades, so that it is labelled between the decades; only the decades
 /// beyond that (docs/cli.md, "Report figures").

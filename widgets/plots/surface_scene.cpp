@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -12,6 +13,7 @@
 #include <vtkCellArray.h>
 #include <vtkAxisActor.h>
 #include <vtkCubeAxesActor.h>
+#include <vtkStringArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
@@ -164,6 +166,35 @@ std::vector<double> grid_values(const SweepResult& sweep, EstimatorKind estimato
   return z;
 }
 
+/// One axis of the plane: linear over the swept values, or log10 over whole decades holding
+/// them when they span decades (spans_decades), labelled at each decade then.
+struct PlaneAxis {
+  bool log = false;
+  double lo = 0, hi = 1;                          ///< the axis' range: values, or log10 of them
+  vtkSmartPointer<vtkStringArray> labels;         ///< null: VTK's own labels of the range
+  double position(double v) const { return normalise(log ? std::log10(v) : v, lo, hi); }
+};
+
+PlaneAxis plane_axis(const std::vector<double>& values) {
+  PlaneAxis axis;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  if (!spans_decades(values)) {
+    axis.lo = *lo;
+    axis.hi = *hi;
+    return axis;
+  }
+  axis.log = true;
+  axis.lo = std::floor(std::log10(*lo) + 1e-9);
+  axis.hi = std::ceil(std::log10(*hi) - 1e-9);
+  axis.labels = vtkSmartPointer<vtkStringArray>::New();
+  for (int e = static_cast<int>(axis.lo); e <= static_cast<int>(axis.hi); ++e) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", std::pow(10.0, e));
+    axis.labels->InsertNextValue(text);
+  }
+  return axis;
+}
+
 }  // namespace
 
 std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
@@ -227,8 +258,6 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
                         static_cast<vtkProp*>(bar_), static_cast<vtkProp*>(caption_)})
     prop->SetVisibility(finite > 0);
   if (finite == 0) return 0;
-  const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
-  const auto [y_lo, y_hi] = std::minmax_element(ys.begin(), ys.end());
   // A round, steady z range: round tick and colour-bar labels, and while points stream in the
   // labels change only when a value crosses a step. Relabelling (FreeType text into textures)
   // costs more than the rest of a render under software OpenGL (docs/gui.md, "Timing").
@@ -237,10 +266,13 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   scalars->SetName("rel_rms_pct");
+  // A parameter swept over decades (a correlation time, a rate ratio) lies on a log axis, as in
+  // the plot: whole decades at its ends, one label per decade.
+  const PlaneAxis x_axis = plane_axis(xs), y_axis = plane_axis(ys);
   for (std::size_t i = 0; i < nx; ++i)
     for (std::size_t j = 0; j < ny; ++j) {
       const double v = z[i * ny + j];
-      points->InsertNextPoint(normalise(xs[i], *x_lo, *x_hi), normalise(ys[j], *y_lo, *y_hi),
+      points->InsertNextPoint(x_axis.position(xs[i]), y_axis.position(ys[j]),
                               std::isfinite(v) ? normalise(v, z_range.lo, z_range.hi) : 0.0);
       scalars->InsertNextValue(std::isfinite(v) ? v : z_lo);
     }
@@ -264,8 +296,12 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   mapper_->SetScalarRange(lut_->GetTableRange());
   bar_->SetNumberOfLabels(z_range.intervals() + 1);  // one label per step: 0.3, 0.4, …, 1.0
   bar_->SetLabelFormat(("%." + std::to_string(z_range.decimals()) + "f").c_str());
-  axes_->SetXAxisRange(*x_lo, *x_hi);
-  axes_->SetYAxisRange(*y_lo, *y_hi);
+  axes_->SetXAxisRange(x_axis.lo, x_axis.hi);
+  axes_->SetYAxisRange(y_axis.lo, y_axis.hi);
+  axes_->SetAxisLabels(0, x_axis.labels);
+  axes_->SetAxisLabels(1, y_axis.labels);
+  log_x_ = x_axis.log;
+  log_y_ = y_axis.log;
   axes_->SetZAxisRange(z_range.lo, z_range.hi);
   axes_->SetXTitle(titles.x.c_str());
   axes_->SetYTitle(titles.y.c_str());
@@ -284,6 +320,13 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
     camera_placed_ = true;
   }
   return finite;
+}
+
+std::vector<std::string> SurfaceScene::axisLabels(int axis) const {
+  std::vector<std::string> out;
+  if (vtkStringArray* labels = axes_->GetAxisLabels(axis))
+    for (vtkIdType i = 0; i < labels->GetNumberOfValues(); ++i) out.push_back(labels->GetValue(i));
+  return out;
 }
 
 vtkRenderer* SurfaceScene::renderer() const {

@@ -34,6 +34,11 @@ class SurfaceScene {
   /// How far the x title sits below its axis and the y title right of its axis, in pixels: clear
   /// of the tick labels of the slanted axes of the fixed view.
   static constexpr double kXTitleBelow_px = 40.0;
+  /// Whether the plane's x and y axes are logarithmic (their values span decades) and the
+  /// labels of a log axis, one per decade (empty for a linear axis: VTK's own).
+  bool logX() const { return log_x_; }
+  bool logY() const { return log_y_; }
+  std::vector<std::string> axisLabels(int axis) const;
   static constexpr double kYTitleRight_px = 45.0;
 
   /// Builds the surface of `quantity` in `view` for `estimator` over a 2-D sweep. Grid cells
@@ -73,6 +78,7 @@ class SurfaceScene {
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkCubeAxesActor> axes_;
+  bool log_x_ = false, log_y_ = false;
   vtkSmartPointer<vtkScalarBarActor> bar_;
   vtkSmartPointer<vtkTextActor> caption_;
   bool camera_placed_ = false;
