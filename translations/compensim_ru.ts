@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+301"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+302"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -14,12 +14,7 @@
         <translation>большой объект (судно), подвижный носитель</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>WMM2025, the World Magnetic Model (NOAA, BGS)</source>
-        <translation>WMM2025, Мировая магнитная модель (NOAA, BGS)</translation>
-    </message>
-    <message>
-        <location line="+98"/>
+        <location line="+106"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>линейный: j = j0 + ωt</translation>
     </message>
@@ -34,7 +29,12 @@
         <translation>равномерное (значение = ± полуширина)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-29"/>
+        <source>WMM2025 (NOAA, BGS)</source>
+        <translation>WMM2025 (NOAA, BGS)</translation>
+    </message>
+    <message>
+        <location line="+30"/>
         <source>gaussian (value = σ)</source>
         <translation>гауссово (значение = σ)</translation>
     </message>
@@ -68,11 +68,11 @@
     </message>
     <message>
         <location line="+4"/>
-        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in.</source>
-        <translation>Геомагнитная модель, дающая H и Z для места и даты вместо ввода их вручную.</translation>
+        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in: WMM2025, the World Magnetic Model of NOAA and the British Geological Survey, valid 2025 to 2030.</source>
+        <translation>Геомагнитная модель, дающая H и Z для места и даты вместо ввода их вручную: WMM2025, Мировая магнитная модель NOAA и Британской геологической службы, действующая с 2025 по 2030 год.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Geodetic latitude of the place, degrees north (negative: south).</source>
         <translation>Геодезическая широта места, градусы к северу (отрицательная — к югу).</translation>
     </message>
@@ -285,7 +285,7 @@
         <translation>МПЗ, составляющая Z</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона объекта a</translation>
     </message>
@@ -340,7 +340,7 @@
         <translation>Этап 1: шаг α</translation>
     </message>
     <message>
-        <location line="-92"/>
+        <location line="-91"/>
         <source>Carrier angle j</source>
         <translation>Угол объекта j</translation>
     </message>
@@ -350,7 +350,7 @@
         <translation>Дата (ГГГГ-ММ-ДД)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <source>Latitude</source>
         <translation>Широта</translation>
     </message>
@@ -676,7 +676,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>должно быть целым числом от %1 до %2</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <location line="+19"/>
         <location line="+5"/>
         <source>%1: %2</source>
@@ -711,7 +711,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Объект</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-134"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-133"/>
         <source>Carrier</source>
         <translation>Носитель</translation>
     </message>
@@ -721,7 +721,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Модель поля Земли</translation>
     </message>
     <message>
-        <location line="+99"/>
+        <location line="+98"/>
         <source>Motion profile</source>
         <translation>Закон движения</translation>
     </message>
@@ -1386,13 +1386,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+80"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+82"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+132"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
@@ -1407,7 +1407,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>плохо обусловлено: %1</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+172"/>
         <source>Hidden: click to show it again</source>
         <translation>Скрыто: щёлкните, чтобы показать снова</translation>
     </message>
@@ -1433,7 +1433,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-161"/>
+        <location line="-221"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
@@ -1443,7 +1443,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>%1 — предел (граница Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+225"/>
+        <location line="+285"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

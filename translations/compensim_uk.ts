@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+301"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+302"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -14,12 +14,7 @@
         <translation>великий об&apos;єкт (судно), рухомий носій</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>WMM2025, the World Magnetic Model (NOAA, BGS)</source>
-        <translation>WMM2025, Світова магнітна модель (NOAA, BGS)</translation>
-    </message>
-    <message>
-        <location line="+98"/>
+        <location line="+106"/>
         <source>ramp: j = j0 + ωt</source>
         <translation>лінійний: j = j0 + ωt</translation>
     </message>
@@ -34,7 +29,12 @@
         <translation>рівномірний (значення = ± півширина)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-29"/>
+        <source>WMM2025 (NOAA, BGS)</source>
+        <translation>WMM2025 (NOAA, BGS)</translation>
+    </message>
+    <message>
+        <location line="+30"/>
         <source>gaussian (value = σ)</source>
         <translation>гаусів (значення = σ)</translation>
     </message>
@@ -68,11 +68,11 @@
     </message>
     <message>
         <location line="+4"/>
-        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in.</source>
-        <translation>Геомагнітна модель, що дає H і Z для місця й дати замість того, щоб вводити їх вручну.</translation>
+        <source>The geomagnetic model that gives H and Z for a place and date, instead of typing them in: WMM2025, the World Magnetic Model of NOAA and the British Geological Survey, valid 2025 to 2030.</source>
+        <translation>Геомагнітна модель, що дає H і Z для місця й дати замість того, щоб вводити їх вручну: WMM2025, Світова магнітна модель NOAA і Британської геологічної служби, чинна з 2025 до 2030 року.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Geodetic latitude of the place, degrees north (negative: south).</source>
         <translation>Геодезична широта місця, градуси на північ (від&apos;ємна — на південь).</translation>
     </message>
@@ -285,7 +285,7 @@
         <translation>МПЗ, складова Z</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <source>Carrier Poisson parameter a</source>
         <translation>Параметр Пуассона об&apos;єкта a</translation>
     </message>
@@ -340,7 +340,7 @@
         <translation>Етап 1: крок α</translation>
     </message>
     <message>
-        <location line="-92"/>
+        <location line="-91"/>
         <source>Carrier angle j</source>
         <translation>Кут об&apos;єкта j</translation>
     </message>
@@ -350,7 +350,7 @@
         <translation>Дата (РРРР-ММ-ДД)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <source>Latitude</source>
         <translation>Широта</translation>
     </message>
@@ -676,7 +676,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <location line="+19"/>
         <location line="+5"/>
         <source>%1: %2</source>
@@ -711,7 +711,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Об&apos;єкт</translation>
     </message>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-134"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-133"/>
         <source>Carrier</source>
         <translation>Носій</translation>
     </message>
@@ -721,7 +721,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Модель поля Землі</translation>
     </message>
     <message>
-        <location line="+99"/>
+        <location line="+98"/>
         <source>Motion profile</source>
         <translation>Закон руху</translation>
     </message>
@@ -1386,13 +1386,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+80"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+82"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+132"/>
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
@@ -1407,7 +1407,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+172"/>
         <source>Hidden: click to show it again</source>
         <translation>Приховано: клацніть, щоб показати знову</translation>
     </message>
@@ -1433,7 +1433,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-161"/>
+        <location line="-221"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
@@ -1443,7 +1443,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+225"/>
+        <location line="+285"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

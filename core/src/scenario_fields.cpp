@@ -146,7 +146,8 @@ const FieldHelpText kFieldHelp[] = {
     {"truth.earth_field.model",
      QT_TRANSLATE_NOOP(
          "compensim::FieldHelp",
-         "The geomagnetic model that gives H and Z for a place and date, instead of typing them in.")},
+         "The geomagnetic model that gives H and Z for a place and date, instead of typing them in: WMM2025, "
+         "the World Magnetic Model of NOAA and the British Geological Survey, valid 2025 to 2030.")},
     {"truth.earth_field.lat_deg",
      QT_TRANSLATE_NOOP("compensim::FieldHelp",
                        "Geodetic latitude of the place, degrees north (negative: south).")},
@@ -307,8 +308,7 @@ std::vector<ScenarioField> make_table() {
       // truth.earth_field, an optional object (optional_objects() below, docs/earth-field.md).
       choice<&S::earth_field, &EarthFieldPlace::model>(
           "truth.earth_field.model", QT_TRANSLATE_NOOP("compensim::Panels", "Earth-field model"), G::Truth,
-          {{"WMM2025",
-            QT_TRANSLATE_NOOP("compensim::Choices", "WMM2025, the World Magnetic Model (NOAA, BGS)")}}),
+          {{"WMM2025", QT_TRANSLATE_NOOP("compensim::Choices", "WMM2025 (NOAA, BGS)")}}),
       ranged<&S::earth_field, &EarthFieldPlace::lat_deg>(
           "truth.earth_field.lat_deg", "°", QT_TRANSLATE_NOOP("compensim::FieldLabels", "Latitude"),
           kMinLatitude_deg, kMaxLatitude_deg),

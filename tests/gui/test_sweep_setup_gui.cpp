@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QLineEdit>
 #include <QPushButton>
@@ -164,10 +165,10 @@ TEST(Sections, FoldToTheirHeaderStayFoldedAndUnfoldForAFieldThatNeedsAttention) 
   QSettings().remove(QStringLiteral("layout/collapsedSections"));
 }
 
-// docs/gui.md, "Layout": the sweep set-up beside the Run bar does not widen the window: in every
-// language and with every preset, the sweep's second axis on, the window fits the 1600-px screen
-// of issue 13 with room for the Best plan dock's own width beside the scenario and the plots.
-TEST(Layout, TheSweepSetUpDoesNotWidenTheWindow) {
+// docs/gui.md, "Layout": in every language and with every preset, the sweep's second axis on,
+// the window fits a 1366-px laptop screen, and with the Best plan dock open the 1600-px screen
+// of issue 13; the sweep set-up beside the Run bar is never what widens it.
+TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
   for (const char* language : {"en", "uk", "ru"}) {
     MainWindow w;
     w.setLanguage(QString::fromLatin1(language));
@@ -179,8 +180,14 @@ TEST(Layout, TheSweepSetUpDoesNotWidenTheWindow) {
       // The sweep set-up is never the widest thing on its side: the plots' own controls are.
       EXPECT_LE(w.sweepPanel()->minimumSizeHint().width(), w.tabs()->minimumSizeHint().width())
           << language << " " << preset.name;
-      EXPECT_LE(w.minimumSizeHint().width(), 1600) << language << " " << preset.name;
-      EXPECT_LE(w.minimumSizeHint().height(), 1000 - 30) << language << " " << preset.name;
+      for (bool dock_open : {false, true}) {
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->setVisible(dock_open);
+        QCoreApplication::processEvents();
+        EXPECT_LE(w.minimumSizeHint().width(), dock_open ? 1600 : 1366) << language << " " << preset.name << " dock " << dock_open
+                                                     << ": column " << w.scenarioColumn()->minimumWidth()
+                                                     << ", plots " << w.tabs()->minimumSizeHint().width();
+        EXPECT_LE(w.minimumSizeHint().height(), 1000 - 30) << language << " " << preset.name;
+      }
     }
     w.setLanguage(QStringLiteral("en"));
   }

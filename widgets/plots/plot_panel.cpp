@@ -31,16 +31,21 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
       limit_(new QCheckBox),
       save_(new QPushButton),
       quantity_row_(new QHBoxLayout) {
+  // The caption shares its line with the axis options and Save, and the view and quantities
+  // have the line under it: the plot's controls never make the window wider than the scenario
+  // and the sweep set-up need (docs/gui.md, "Layout").
   auto* column = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  top->addWidget(caption_, 1);
+  top->addWidget(limit_);
+  top->addWidget(log_);
+  top->addWidget(save_);
   auto* controls = new QHBoxLayout;
   controls->addWidget(view_);
   controls->addLayout(quantity_row_);
   controls->addStretch(1);
   controls->addWidget(slice_);
-  controls->addWidget(limit_);
-  controls->addWidget(log_);
-  controls->addWidget(save_);
-  column->addWidget(caption_);
+  column->addLayout(top);
   column->addLayout(controls);
   column->addWidget(plot_, 1);
   caption_->setModel(results_);

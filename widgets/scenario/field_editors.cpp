@@ -1,5 +1,7 @@
 #include "scenario/field_editors.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QEvent>
@@ -25,8 +27,7 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   column->setSpacing(1);
   auto* row = new QHBoxLayout;
   row->addWidget(edit_, 1);
-  unit_->setText(fieldLabel(path_).unit);
-  unit_->setMinimumWidth(28);
+  showUnit();
   row->addWidget(unit_);
   column->addLayout(row);
   error_->setWordWrap(true);
@@ -67,10 +68,17 @@ bool NumberEditor::eventFilter(QObject* watched, QEvent* event) {
 
 void NumberEditor::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
-    unit_->setText(fieldLabel(path_).unit);
+    showUnit();
     showError();
   }
   QWidget::changeEvent(event);
+}
+
+void NumberEditor::showUnit() {
+  // The units line up in a column of at least 28 px, and a longer unit ("мкТл") is never cut
+  // by a narrow column.
+  unit_->setText(fieldLabel(path_).unit);
+  unit_->setMinimumWidth(std::max(28, unit_->sizeHint().width()));
 }
 
 void NumberEditor::showError() {

@@ -32,6 +32,7 @@ class NumberEditor : public QWidget {
 
  private:
   void refresh();
+  void showUnit();
   void showError();
 
   ScenarioModel* model_;

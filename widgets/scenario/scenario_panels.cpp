@@ -49,6 +49,9 @@ ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* p
   column->addWidget(body_);
   form_->setContentsMargins(6, 4, 0, 4);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  // A narrow column puts a long row's field under its label rather than widen the window
+  // (docs/gui.md, "Layout").
+  form_->setRowWrapPolicy(QFormLayout::WrapLongRows);
   connect(header_, &QToolButton::toggled, this, [this](bool open) {
     body_->setVisible(open);
     header_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
