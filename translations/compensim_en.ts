@@ -31,11 +31,11 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
-        <source>%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</source>
+        <location line="+8"/>
+        <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
-            <numerusform>%n candidate scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</numerusform>
-            <numerusform>%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</numerusform>
+            <numerusform>%n candidate ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>
+            <numerusform>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>
         </translation>
     </message>
 </context>

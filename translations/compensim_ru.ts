@@ -706,7 +706,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+179"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+182"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
@@ -1577,21 +1577,21 @@ limit %4 %</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
-        <source>%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.</source>
+        <location line="+8"/>
+        <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
-            <numerusform>Оценён %n кандидат; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
-            <numerusform>Оценено %n кандидата; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
-            <numerusform>Оценено %n кандидатов; пропущено вырожденных: %1, неидентифицируемых: %2; %3 с.</numerusform>
+            <numerusform>Упорядочен %n кандидат (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
+            <numerusform>Упорядочено %n кандидата (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
+            <numerusform>Упорядочено %n кандидатов (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-3"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Собственный план сценария не удалось оценить: %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
     </message>
@@ -1609,7 +1609,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+73"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+78"/>
         <location line="+2"/>
         <source>Save plot</source>
         <translation>Сохранить график</translation>

@@ -32,7 +32,10 @@ void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
   else
     out << *r.spec.budget.duration_s << " s";
   out << (r.cancelled ? " (cancelled)" : "") << "\n";
-  out << r.evaluated << " candidates scored, " << r.skipped_degenerate << " degenerate and "
+  // The count the own plan's rank is out of, then every scoring (a structure's screening and
+  // each refined optimum), so that "rank N of M" and this line agree (docs/cli.md, "optimize").
+  out << r.candidates_ranked << " candidates ranked (" << r.evaluated << " scorings, refined optima included), "
+      << r.skipped_degenerate << " degenerate and "
       << r.skipped_unidentifiable << " unidentifiable skipped, " << r.objective_calls << " objective calls, "
       << std::setprecision(3) << r.elapsed_s << " s\n\n";
   out << std::right << std::setw(4) << "rank" << std::setw(12) << "objective %" << std::setw(9) << "readings"

@@ -97,6 +97,7 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   column->addWidget(status_);
   stale_ = new QLabel;
   stale_->setObjectName(QStringLiteral("optimize-stale"));
+  status_->setObjectName(QStringLiteral("optimize-status"));
   stale_->setWordWrap(true);
   stale_->setStyleSheet(QStringLiteral("color: #9a5b00;"));  // the result captions' amber
   column->addWidget(stale_);
@@ -162,11 +163,14 @@ void OptimizePanel::retranslate() {
                   .arg(own.objective_pct, 0, 'g', 4)
             : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
     text +=
-        QLatin1Char(' ') + tr("%n candidates scored; skipped as degenerate: %1, as unidentifiable: %2; %3 s.",
-                              nullptr, pluralCount(r->evaluated))
-                               .arg(r->skipped_degenerate)
-                               .arg(r->skipped_unidentifiable)
-                               .arg(r->elapsed_s, 0, 'f', 2);
+        QLatin1Char(' ') +
+        tr("%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as "
+           "unidentifiable: %3; %4 s.",
+           nullptr, pluralCount(r->candidates_ranked))
+            .arg(r->evaluated)
+            .arg(r->skipped_degenerate)
+            .arg(r->skipped_unidentifiable)
+            .arg(r->elapsed_s, 0, 'f', 2);
     if (r->cancelled)
       text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);
