@@ -23,7 +23,7 @@
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+158"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+159"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n reading.</numerusform>

@@ -931,7 +931,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+235"/>
+        <location filename="../app/gui/main_window.cpp" line="+242"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -1163,12 +1163,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="-27"/>
+        <location line="-34"/>
         <source>3-D view saved to %1</source>
         <translation>Трёхмерный вид сохранён в %1</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+4"/>
+        <source>Plot exported to %1</source>
+        <translation>График экспортирован в %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Plot copied to the clipboard as an image</source>
+        <translation>График скопирован в буфер обмена как изображение</translation>
+    </message>
+    <message>
+        <location line="+140"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -1386,13 +1396,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+82"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+85"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+135"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
@@ -1417,7 +1427,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Щёлкните, чтобы скрыть эту кривую</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+39"/>
+        <source>95 % CI narrower than the markers at every point</source>
+        <translation>95 % ДИ уже маркеров во всех точках</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>95 % CI narrower than the markers at %1 of %2 points</source>
+        <translation>95 % ДИ уже маркеров в %1 из %2 точек</translation>
+    </message>
+    <message>
+        <location line="+64"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1433,17 +1453,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-221"/>
+        <location line="-280"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-84"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — предел (граница Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+285"/>
+        <location line="+347"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1478,7 +1498,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+140"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+141"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
@@ -1609,33 +1629,110 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+78"/>
-        <location line="+2"/>
-        <source>Save plot</source>
-        <translation>Сохранить график</translation>
-    </message>
-    <message>
-        <location line="-2"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+178"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+12"/>
+        <source>Export plot</source>
+        <translation>Экспорт графика</translation>
+    </message>
+    <message>
+        <location line="-12"/>
         <source>Cannot write %1</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+21"/>
+        <location line="+1"/>
+        <source> px</source>
+        <translation> пкс</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width</source>
+        <translation>Ширина</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height</source>
+        <translation>Высота</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Resolution</source>
+        <translation>Разрешение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure is 20 cm wide.</source>
+        <translation>Тексты и линии сохраняют размер в печати: при 300 dpi рисунок шириной 2400 пкс имеет ширину 20 см.</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Save plot…</source>
-        <translation>Сохранить график…</translation>
+        <source>Zoom</source>
+        <translation>Масштаб</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="+1"/>
+        <source>Drag a rectangle to zoom in; a right click steps back</source>
+        <translation>Обведите прямоугольник, чтобы увеличить; щелчок правой кнопкой возвращает на шаг назад</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan</source>
+        <translation>Сдвиг</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag to move the view (the middle button pans in either mode)</source>
+        <translation>Перетащите, чтобы сдвинуть вид (средняя кнопка сдвигает в любом режиме)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset</source>
+        <translation>Сбросить</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole sweep again</source>
+        <translation>Снова показать всю развёртку</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Copy</source>
+        <translation>Копировать</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Copy the plot as shown to the clipboard, as an image</source>
+        <translation>Скопировать график, как он показан, в буфер обмена как изображение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export…</source>
+        <translation>Экспорт…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the plot as PNG, SVG or PDF at a size and resolution you choose</source>
+        <translation>Сохранить график как PNG, SVG или PDF с выбранными размером и разрешением</translation>
+    </message>
+    <message>
+        <location line="-109"/>
         <source>No sweep yet.
 
 In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
@@ -1657,7 +1754,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+91"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>

@@ -931,7 +931,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+235"/>
+        <location filename="../app/gui/main_window.cpp" line="+242"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -1163,12 +1163,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
     <message>
-        <location line="-27"/>
+        <location line="-34"/>
         <source>3-D view saved to %1</source>
         <translation>Тривимірний вигляд збережено в %1</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+4"/>
+        <source>Plot exported to %1</source>
+        <translation>Графік експортовано до %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Plot copied to the clipboard as an image</source>
+        <translation>Графік скопійовано до буфера обміну як зображення</translation>
+    </message>
+    <message>
+        <location line="+140"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -1386,13 +1396,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+82"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+85"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+135"/>
         <source>degenerate</source>
         <translation>вироджений</translation>
     </message>
@@ -1417,7 +1427,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Клацніть, щоб приховати цю криву</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+39"/>
+        <source>95 % CI narrower than the markers at every point</source>
+        <translation>95 % ДІ вужчі за маркери в усіх точках</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>95 % CI narrower than the markers at %1 of %2 points</source>
+        <translation>95 % ДІ вужчі за маркери в %1 з %2 точок</translation>
+    </message>
+    <message>
+        <location line="+64"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1433,17 +1453,17 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-221"/>
+        <location line="-280"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-84"/>
         <source>%1 — limit (Cramér–Rao bound)</source>
         <translation>%1 — межа (межа Крамера–Рао)</translation>
     </message>
     <message>
-        <location line="+285"/>
+        <location line="+347"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1478,7 +1498,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+140"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+141"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -1609,33 +1629,110 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+78"/>
-        <location line="+2"/>
-        <source>Save plot</source>
-        <translation>Зберегти графік</translation>
-    </message>
-    <message>
-        <location line="-2"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+178"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+12"/>
+        <source>Export plot</source>
+        <translation>Експорт графіка</translation>
+    </message>
+    <message>
+        <location line="-12"/>
         <source>Cannot write %1</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+21"/>
+        <location line="+1"/>
+        <source> px</source>
+        <translation> пкс</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width</source>
+        <translation>Ширина</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height</source>
+        <translation>Висота</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Resolution</source>
+        <translation>Роздільність</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure is 20 cm wide.</source>
+        <translation>Тексти й лінії зберігають розмір у друці: за 300 dpi рисунок шириною 2400 пкс має ширину 20 см.</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Save plot…</source>
-        <translation>Зберегти графік…</translation>
+        <source>Zoom</source>
+        <translation>Масштаб</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="+1"/>
+        <source>Drag a rectangle to zoom in; a right click steps back</source>
+        <translation>Обведіть прямокутник, щоб збільшити; клацання правою кнопкою повертає на крок назад</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan</source>
+        <translation>Зсув</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag to move the view (the middle button pans in either mode)</source>
+        <translation>Перетягніть, щоб зсунути вигляд (середня кнопка зсуває в будь-якому режимі)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset</source>
+        <translation>Скинути</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole sweep again</source>
+        <translation>Знову показати всю розгортку</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Copy</source>
+        <translation>Копіювати</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Copy the plot as shown to the clipboard, as an image</source>
+        <translation>Скопіювати графік, як він показаний, до буфера обміну як зображення</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export…</source>
+        <translation>Експорт…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the plot as PNG, SVG or PDF at a size and resolution you choose</source>
+        <translation>Зберегти графік як PNG, SVG або PDF з вибраними розміром і роздільністю</translation>
+    </message>
+    <message>
+        <location line="-109"/>
         <source>No sweep yet.
 
 In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
@@ -1657,7 +1754,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+91"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>

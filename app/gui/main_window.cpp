@@ -149,6 +149,13 @@ void MainWindow::connectPanels() {
     statusBar()->showMessage(tr("3-D view saved to %1").arg(QDir::toNativeSeparators(path)),
                              widgets::kConfirmationTimeout_ms);
   });
+  connect(plot_, &widgets::PlotPanel::saved, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Plot exported to %1").arg(QDir::toNativeSeparators(path)),
+                             widgets::kConfirmationTimeout_ms);
+  });
+  connect(plot_, &widgets::PlotPanel::copied, this, [this] {
+    statusBar()->showMessage(tr("Plot copied to the clipboard as an image"), widgets::kConfirmationTimeout_ms);
+  });
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);

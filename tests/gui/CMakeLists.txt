@@ -1,7 +1,8 @@
 add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accuracy_limit_gui.cpp test_optimize_gui.cpp
                                    test_budget_gui.cpp test_earth_field_gui.cpp test_quantities_gui.cpp
                                    test_messages_gui.cpp test_history_gui.cpp test_surface_gui.cpp
-                                   test_sweep_setup_gui.cpp test_plot_axes.cpp)
+                                   test_sweep_setup_gui.cpp test_plot_axes.cpp
+                                   test_plot_toolbar.cpp)
 target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
 add_dependencies(compensim_gui_tests compensim_translations)
 # The version the About box must name, from project(VERSION …) independently of version.h.

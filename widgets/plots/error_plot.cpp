@@ -67,6 +67,9 @@ QString number(double v) {
   return QString::number(v, 'g', 4);
 }
 
+/// A legend entry's line sample: long enough for two periods of the dash-dot pattern.
+const QSize kLegendSample(40, 12);
+
 }  // namespace
 
 ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
@@ -166,6 +169,7 @@ void ErrorPlot::addBoundCurve(const BoundSeries& b) {
   curve->setPen(boundPen(b.quantity));
   curve->setRenderHint(QwtPlotItem::RenderAntialiased);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
+  curve->setLegendIconSize(kLegendSample);
   curve->setSamples(points);
   curve->setZ(curve->z() - 1);
   curve->attach(this);
@@ -191,6 +195,8 @@ void ErrorPlot::addSeriesCurve(const Series& s) {
   curve->setRenderHint(QwtPlotItem::RenderAntialiased);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol);
+  // A long line sample, so that the estimators' dash patterns can be told apart in the legend.
+  curve->setLegendIconSize(kLegendSample);
   curve->setSamples(points);
   curve->attach(this);
   auto* interval = new QwtPlotIntervalCurve;
@@ -385,8 +391,8 @@ void ErrorPlot::enableInteraction() {
   zoomer_ = new QwtPlotZoomer(canvas());
   zoomer_->setRubberBandPen(QPen(Qt::darkGray, 1, Qt::DashLine));
   zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
-  auto* panner = new QwtPlotPanner(canvas());
-  panner->setMouseButton(Qt::MiddleButton);
+  panner_ = new QwtPlotPanner(canvas());
+  panner_->setMouseButton(Qt::MiddleButton);
   picker_ = new PointPicker(this);
   picker_->setEnabled(!curves_.empty());
   // Legend entries toggle their curve (and its error bars).
@@ -412,6 +418,65 @@ void ErrorPlot::enableInteraction() {
     }
     replot();
   });
+}
+
+void ErrorPlot::setDragMode(DragMode mode) {
+  drag_mode_ = mode;
+  if (!zoomer_) return;
+  zoomer_->setEnabled(mode == DragMode::Zoom);
+  panner_->setMouseButton(mode == DragMode::Pan ? Qt::LeftButton : Qt::MiddleButton);
+}
+
+void ErrorPlot::resetZoom() {
+  if (zoomer_) {
+    zoomer_->zoom(0);
+  }
+  updateAxes();
+}
+
+std::pair<int, int> ErrorPlot::intervalsHiddenByMarkers() const {
+  const QwtScaleMap y = canvasMap(QwtPlot::yLeft);
+  int hidden = 0, drawn = 0;
+  for (const CurveItems& c : curves_) {
+    if (!c.curve->isVisible()) continue;
+    for (std::size_t i = 0; i < c.interval->dataSize(); ++i) {
+      const QwtIntervalSample sample = c.interval->sample(i);
+      ++drawn;
+      if (std::abs(y.transform(sample.interval.maxValue()) - y.transform(sample.interval.minValue())) <
+          kMarkerSize_px)
+        ++hidden;
+    }
+  }
+  return {hidden, drawn};
+}
+
+QString ErrorPlot::intervalNote() const {
+  const auto [hidden, drawn] = intervalsHiddenByMarkers();
+  if (hidden == 0) return {};
+  return hidden == drawn ? tr("95 % CI narrower than the markers at every point")
+                         : tr("95 % CI narrower than the markers at %1 of %2 points").arg(hidden).arg(drawn);
+}
+
+void ErrorPlot::replot() {
+  QwtPlot::replot();
+  // The note depends on the canvas as laid out, so it follows each replot (a resize, a zoom).
+  if (updating_note_) return;
+  const QString note = intervalNote();
+  const QString shown = interval_note_ ? interval_note_->text().text() : QString();
+  if (note == shown) return;
+  if (!interval_note_) {
+    interval_note_ = new QwtPlotTextLabel;
+    interval_note_->setZ(1000);
+    interval_note_->attach(this);
+  }
+  QwtText text(note);
+  text.setRenderFlags(Qt::AlignLeft | Qt::AlignBottom);
+  text.setColor(QColor(90, 90, 90));
+  text.setBackgroundBrush(QColor(255, 255, 255, 200));
+  interval_note_->setText(text);
+  updating_note_ = true;
+  QwtPlot::replot();
+  updating_note_ = false;
 }
 
 QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
@@ -524,7 +589,21 @@ QString ErrorPlot::withSansFallback(QString svg) {
   return svg.replace(family, QStringLiteral(R"re(font-family="\1, sans-serif")re"));
 }
 
-bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
+QImage ErrorPlot::toImage(QSize size_px, double dpi) const {
+  QImage image(size_px, QImage::Format_ARGB32);
+  const int dots_per_metre = static_cast<int>(std::lround(dpi / 0.0254));
+  image.setDotsPerMeterX(dots_per_metre);
+  image.setDotsPerMeterY(dots_per_metre);
+  image.fill(Qt::white);
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  QPainter painter(&image);
+  renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
+  return image;
+}
+
+bool ErrorPlot::exportTo(const QString& path, QSize size_px, double dpi) const {
   QwtPlotRenderer renderer;
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
@@ -535,7 +614,7 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
     QTemporaryDir scratch;
     if (!scratch.isValid()) return false;
     const QString rendered = scratch.filePath(QStringLiteral("plot.") + suffix);
-    const double dpi = 96.0;  // size_px at 96 dpi, in millimetres
+    // size_px at dpi, in millimetres
     renderer.renderDocument(const_cast<ErrorPlot*>(this), rendered, suffix,
                             QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
                             static_cast<int>(dpi));
@@ -547,13 +626,7 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px) const {
     if (suffix == QLatin1String("svg")) bytes = withSansFallback(QString::fromUtf8(bytes)).toUtf8();
     return writeBytes(path, bytes);
   }
-  QImage image(size_px, QImage::Format_ARGB32);
-  image.fill(Qt::white);
-  {
-    QPainter painter(&image);
-    renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
-  }
-  return writeBytes(path, pngBytes(image));
+  return writeBytes(path, pngBytes(toImage(size_px, dpi)));
 }
 
 }  // namespace compensim::widgets

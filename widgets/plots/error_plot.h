@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <qwt_plot.h>
+#include <QImage>
 #include <QPointF>
 #include <QVector>
 
@@ -21,6 +22,7 @@ class QwtPlotCurve;
 class QwtPlotIntervalCurve;
 class QwtPlotGrid;
 class QwtPlotMarker;
+class QwtPlotPanner;
 class QwtPlotPicker;
 class QwtPlotTextLabel;
 class QwtPlotZoomer;
@@ -56,6 +58,25 @@ class ErrorPlot : public QwtPlot {
   /// Zoom (left drag), pan (middle drag), a picker showing the values under the cursor and
   /// legend entries that toggle their curves: for the interactive window, not for files.
   void enableInteraction();
+  /// What a left drag does in the window (the plot toolbar, docs/gui.md "Plots"): draw a
+  /// rectangle to zoom into (right click steps back), or move the view; the middle button pans
+  /// either way.
+  enum class DragMode { Zoom, Pan };
+  void setDragMode(DragMode mode);
+  DragMode dragMode() const { return drag_mode_; }
+  /// Back to the whole sweep, however far it was zoomed or panned.
+  void resetZoom();
+  /// The plot as an image of `size_px` at `dpi` (texts and lines scale with it: 300 dpi draws
+  /// a print-sized figure), for the clipboard and PNG files.
+  QImage toImage(QSize size_px, double dpi = 96.0) const;
+
+  /// The points whose 95 % CI bar is shorter than the marker that covers it, on screen as
+  /// drawn, and the points drawn; the plot says so in its corner when any is (issue 13, item 11).
+  std::pair<int, int> intervalsHiddenByMarkers() const;
+  /// The corner note's text, empty when every bar shows.
+  QString intervalNote() const;
+  static constexpr int kMarkerSize_px = 7;
+  void replot() override;
 
   /// The (swept value, rel RMS %) points of one curve and the CI of each, as plotted (tests).
   QVector<QPointF> curvePoints(EstimatorKind estimator, const std::string& quantity) const;
@@ -98,8 +119,9 @@ class ErrorPlot : public QwtPlot {
   QString pointDescription(const QPoint& canvas_pos) const;
   static constexpr double kPickRadius_px = 12.0;
 
-  /// Writes the plot to `path`: PNG (exactly size_px), SVG or PDF (by suffix). false on error.
-  bool exportTo(const QString& path, QSize size_px) const;
+  /// Writes the plot to `path`: PNG (exactly size_px, at `dpi`), SVG or PDF (by suffix, size_px
+  /// at `dpi` as its physical size). false on error.
+  bool exportTo(const QString& path, QSize size_px, double dpi = 96.0) const;
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -141,6 +163,10 @@ class ErrorPlot : public QwtPlot {
   std::optional<std::pair<double, double>> x_range_;  ///< swept values shown, degenerate included
   bool log_scale_ = false, log_x_ = false;
   QwtPlotZoomer* zoomer_ = nullptr;
+  QwtPlotPanner* panner_ = nullptr;
+  DragMode drag_mode_ = DragMode::Zoom;
+  QwtPlotTextLabel* interval_note_ = nullptr;
+  bool updating_note_ = false;
   QwtPlotTextLabel* empty_label_ = nullptr;
   QwtPlotGrid* grid_ = nullptr;
   QwtPlotPicker* picker_ = nullptr;

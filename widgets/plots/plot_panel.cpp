@@ -2,14 +2,25 @@
 
 #include <algorithm>
 
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
 #include <QCheckBox>
+#include <QClipboard>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include "common/redraw_when_shown.h"
@@ -29,7 +40,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
       slice_(new QComboBox),
       log_(new QCheckBox),
       limit_(new QCheckBox),
-      save_(new QPushButton),
+      tools_(new QToolBar),
       quantity_row_(new QHBoxLayout) {
   // The caption shares its line with the axis options and Save, and the view and quantities
   // have the line under it: the plot's controls never make the window wider than the scenario
@@ -39,7 +50,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   top->addWidget(caption_, 1);
   top->addWidget(limit_);
   top->addWidget(log_);
-  top->addWidget(save_);
+  top->addWidget(tools_);
   auto* controls = new QHBoxLayout;
   controls->addWidget(view_);
   controls->addLayout(quantity_row_);
@@ -73,12 +84,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
     plot_->setLogScale(on);
     redraw();
   });
-  connect(save_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save plot"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
-    if (!path.isEmpty() && !saveTo(path))
-      QMessageBox::warning(this, tr("Save plot"), tr("Cannot write %1").arg(path));
-  });
+  buildToolbar();
   connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
 }
@@ -152,6 +158,83 @@ QString PlotPanel::runText() const {
       "Press Sweep to plot the error against a parameter here.");
 }
 
+void PlotPanel::buildToolbar() {
+  // docs/gui.md, "Plots": what the mouse does, said by the toolbar rather than left to be found.
+  tools_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  auto* drag = new QActionGroup(this);
+  zoom_ = tools_->addAction(QString(), this, [this] { plot_->setDragMode(ErrorPlot::DragMode::Zoom); });
+  pan_ = tools_->addAction(QString(), this, [this] { plot_->setDragMode(ErrorPlot::DragMode::Pan); });
+  for (QAction* mode : {zoom_, pan_}) {
+    mode->setCheckable(true);
+    drag->addAction(mode);
+  }
+  zoom_->setChecked(true);
+  reset_ = tools_->addAction(QString(), plot_, &ErrorPlot::resetZoom);
+  copy_ = tools_->addAction(QString(), this, &PlotPanel::copyToClipboard);
+  export_ = tools_->addAction(QString(), this, [this] {
+    const auto settings = askExportSettings();
+    if (!settings) return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export plot"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (path.isEmpty()) return;
+    const QString written = exportTo(path, settings->first, settings->second);
+    if (written.isEmpty())
+      QMessageBox::warning(this, tr("Export plot"), tr("Cannot write %1").arg(path));
+  });
+  zoom_->setObjectName(QStringLiteral("plot-zoom"));
+  pan_->setObjectName(QStringLiteral("plot-pan"));
+  reset_->setObjectName(QStringLiteral("plot-reset"));
+  copy_->setObjectName(QStringLiteral("plot-copy"));
+  export_->setObjectName(QStringLiteral("plot-export"));
+}
+
+std::optional<std::pair<QSize, double>> PlotPanel::askExportSettings() {
+  QSettings settings;
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Export plot"));
+  auto* form = new QFormLayout(&dialog);
+  auto* width = new QSpinBox, *height = new QSpinBox, *dpi = new QSpinBox;
+  // The report's own limits of a figure (docs/cli.md, --figure-size), and print resolutions.
+  for (QSpinBox* box : {width, height}) box->setRange(kMinExport_px, kMaxExport_px);
+  dpi->setRange(kMinExportDpi, kMaxExportDpi);
+  width->setValue(settings.value(QStringLiteral("plotExport/width_px"), plot_->width()).toInt());
+  height->setValue(settings.value(QStringLiteral("plotExport/height_px"), plot_->height()).toInt());
+  dpi->setValue(settings.value(QStringLiteral("plotExport/dpi"), 96).toInt());
+  width->setSuffix(tr(" px"));
+  height->setSuffix(tr(" px"));
+  dpi->setSuffix(tr(" dpi"));
+  form->addRow(tr("Width"), width);
+  form->addRow(tr("Height"), height);
+  form->addRow(tr("Resolution"), dpi);
+  auto* note = new QLabel(tr("Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure "
+                             "is 20 cm wide."));
+  note->setWordWrap(true);
+  form->addRow(note);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+  settings.setValue(QStringLiteral("plotExport/width_px"), width->value());
+  settings.setValue(QStringLiteral("plotExport/height_px"), height->value());
+  settings.setValue(QStringLiteral("plotExport/dpi"), dpi->value());
+  return std::make_pair(QSize(width->value(), height->value()), static_cast<double>(dpi->value()));
+}
+
+void PlotPanel::copyToClipboard() {
+  QApplication::clipboard()->setImage(plot_->toImage(plot_->size()));
+  emit copied();
+}
+
+QString PlotPanel::exportTo(const QString& requested_path, QSize size_px, double dpi) {
+  // A name typed without an extension is a PNG.
+  const QString path =
+      QFileInfo(requested_path).suffix().isEmpty() ? requested_path + QStringLiteral(".png") : requested_path;
+  if (!plot_->exportTo(path, size_px, dpi)) return {};
+  emit saved(path);
+  return path;
+}
+
 bool PlotPanel::saveTo(const QString& path) const {
   return plot_->exportTo(path, plot_->size().expandedTo({900, 560}));
 }
@@ -163,7 +246,16 @@ void PlotPanel::retranslate() {
   log_->setText(tr("log y"));
   limit_->setText(tr("limit"));
   limit_->setToolTip(boundExplanation());
-  save_->setText(tr("Save plot…"));
+  zoom_->setText(tr("Zoom"));
+  zoom_->setToolTip(tr("Drag a rectangle to zoom in; a right click steps back"));
+  pan_->setText(tr("Pan"));
+  pan_->setToolTip(tr("Drag to move the view (the middle button pans in either mode)"));
+  reset_->setText(tr("Reset"));
+  reset_->setToolTip(tr("Show the whole sweep again"));
+  copy_->setText(tr("Copy"));
+  copy_->setToolTip(tr("Copy the plot as shown to the clipboard, as an image"));
+  export_->setText(tr("Export…"));
+  export_->setToolTip(tr("Save the plot as PNG, SVG or PDF at a size and resolution you choose"));
   fillSliceLabels();
   redraw();
 }

@@ -1,9 +1,12 @@
 // The error-against-parameter plot with its controls: chained or per-stage view, which
-// quantities, log or linear y, the slice of a 2-D sweep, and Save as PNG/SVG/PDF. It plots the
+// quantities, log or linear y, the slice of a 2-D sweep, and a toolbar: zoom or pan, reset,
+// copy to the clipboard, export as PNG/SVG/PDF at a chosen size and resolution. It plots the
 // latest computation of a ResultModel when that is a sweep, and says what it is either way.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <QWidget>
@@ -14,7 +17,8 @@
 class QCheckBox;
 class QComboBox;
 class QHBoxLayout;
-class QPushButton;
+class QAction;
+class QToolBar;
 
 namespace compensim::widgets {
 
@@ -34,11 +38,32 @@ class PlotPanel : public QWidget {
   QCheckBox* limitBox() const { return limit_; }
   /// Save the plot to `path` (PNG/SVG/PDF by suffix); false on error.
   bool saveTo(const QString& path) const;
+  /// The toolbar's Export: `path` (".png" added to a name without an extension) at `size_px`
+  /// and `dpi`; the path written, or empty on error. Emits saved().
+  QString exportTo(const QString& path, QSize size_px, double dpi);
+  /// The toolbar's Copy: the plot as shown, as an image. Emits copied().
+  void copyToClipboard();
+  QAction* zoomAction() const { return zoom_; }
+  QAction* panAction() const { return pan_; }
+  QAction* resetAction() const { return reset_; }
+  QAction* copyAction() const { return copy_; }
+  QAction* exportAction() const { return export_; }
+  /// An export's limits: the report's own for a figure's side (docs/cli.md), and resolutions
+  /// from the screen's to a print's.
+  static constexpr int kMinExport_px = 200, kMaxExport_px = 8000;
+  static constexpr int kMinExportDpi = 72, kMaxExportDpi = 1200;
+
+ signals:
+  void saved(const QString& path);
+  void copied();
 
  protected:
   void changeEvent(QEvent* event) override;
 
  private:
+  void buildToolbar();
+  /// The export dialog: size in pixels and resolution, remembered; nullopt when cancelled.
+  std::optional<std::pair<QSize, double>> askExportSettings();
   void rebuildQuantityBoxes();
   /// The second parameter's values in the slice selector, in the current language.
   void fillSliceLabels();
@@ -59,7 +84,8 @@ class PlotPanel : public QWidget {
   QComboBox* slice_;
   QCheckBox* log_;
   QCheckBox* limit_;
-  QPushButton* save_;
+  QToolBar* tools_;
+  QAction *zoom_ = nullptr, *pan_ = nullptr, *reset_ = nullptr, *copy_ = nullptr, *export_ = nullptr;
   QHBoxLayout* quantity_row_;
   std::vector<std::pair<std::string, QCheckBox*>> quantity_boxes_;
 };

@@ -1,0 +1,146 @@
+// The plot's toolbar (issue 13, item 11; docs/gui.md "Plots"): zoom or pan with the left button,
+// reset, copy to the clipboard, export at a chosen size and resolution; the note on CI bars that
+// the markers hide; long legend samples.
+#include <gtest/gtest.h>
+
+#include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QFileInfo>
+#include <QImage>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "gui/main_window.h"
+#include "gui_test_helpers.h"
+#include "plots/error_plot.h"
+#include "plots/plot_panel.h"
+#include "run/run_bar.h"
+
+using namespace compensim;
+using namespace compensim::gui;
+using namespace compensim::gui::testing;
+
+namespace {
+
+/// A small sweep of the stage-1 step, shown in a real window.
+void sweep(MainWindow& w, const QString& trials) {
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", trials);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  QCoreApplication::processEvents();
+}
+
+std::pair<double, double> x_range(const widgets::ErrorPlot* plot) {
+  const QwtScaleDiv& div = plot->axisScaleDiv(QwtPlot::xBottom);
+  return {div.lowerBound(), div.upperBound()};
+}
+
+/// A left drag across the canvas, from `from` to `to` (fractions of its size).
+void drag(QWidget* canvas, QPointF from, QPointF to) {
+  const QPoint a(static_cast<int>(from.x() * canvas->width()), static_cast<int>(from.y() * canvas->height()));
+  const QPoint b(static_cast<int>(to.x() * canvas->width()), static_cast<int>(to.y() * canvas->height()));
+  QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, a);
+  for (int step = 1; step <= 5; ++step) {
+    QMouseEvent move(QEvent::MouseMove, a + (b - a) * step / 5, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas, &move);
+  }
+  QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, b);
+  QCoreApplication::processEvents();
+}
+
+}  // namespace
+
+TEST(PlotToolbar, ZoomPanAndResetDoWhatTheySay) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  sweep(w, QStringLiteral("300"));
+  widgets::PlotPanel* panel = w.plotPanel();
+  widgets::ErrorPlot* plot = panel->plot();
+  const auto whole = x_range(plot);
+  EXPECT_TRUE(panel->zoomAction()->isChecked());  // zoom is what a left drag does at first
+  drag(plot->canvas(), {0.3, 0.3}, {0.6, 0.7});
+  const auto zoomed = x_range(plot);
+  EXPECT_GT(zoomed.first, whole.first);
+  EXPECT_LT(zoomed.second, whole.second);
+  panel->resetAction()->trigger();
+  EXPECT_EQ(x_range(plot), whole);
+
+  panel->panAction()->trigger();
+  EXPECT_TRUE(panel->panAction()->isChecked());
+  EXPECT_FALSE(panel->zoomAction()->isChecked());
+  EXPECT_EQ(plot->dragMode(), widgets::ErrorPlot::DragMode::Pan);
+  drag(plot->canvas(), {0.6, 0.5}, {0.3, 0.5});  // the view moves right: both ends grow
+  const auto panned = x_range(plot);
+  EXPECT_GT(panned.first, whole.first);
+  EXPECT_GT(panned.second, whole.second);
+  EXPECT_NEAR(panned.second - panned.first, whole.second - whole.first, 1e-9 * (whole.second - whole.first));
+  panel->resetAction()->trigger();
+  EXPECT_EQ(x_range(plot), whole);
+}
+
+TEST(PlotToolbar, CopyAndExportWriteThePlotAndSaySo) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  sweep(w, QStringLiteral("300"));
+  widgets::PlotPanel* panel = w.plotPanel();
+  panel->copyAction()->trigger();
+  const QImage copied = QApplication::clipboard()->image();
+  EXPECT_EQ(copied.size(), panel->plot()->size());
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains(QStringLiteral("clipboard")));
+
+  QTemporaryDir dir;
+  // A print-sized PNG: 2400 × 1500 px at 300 dpi, the name given without its extension.
+  const QString written = panel->exportTo(dir.filePath(QStringLiteral("figure")), {2400, 1500}, 300);
+  EXPECT_EQ(written, dir.filePath(QStringLiteral("figure.png")));
+  const QImage png(written);
+  ASSERT_FALSE(png.isNull());
+  EXPECT_EQ(png.size(), QSize(2400, 1500));
+  EXPECT_NEAR(png.dotsPerMeterX() * 0.0254, 300, 0.5);
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains(QStringLiteral("figure.png")));
+  // The same plot at 96 dpi draws its texts smaller: fewer ink pixels at the same size.
+  const QImage screen = panel->plot()->toImage({2400, 1500}, 96);
+  const auto ink = [](const QImage& image) {
+    long dark = 0;
+    for (int y = 0; y < image.height(); y += 2)
+      for (int x = 0; x < image.width(); x += 2) dark += qGray(image.pixel(x, y)) < 128;
+    return dark;
+  };
+  EXPECT_GT(ink(png), ink(screen));
+  // SVG and PDF take the size at that resolution as their physical size.
+  EXPECT_FALSE(panel->exportTo(dir.filePath(QStringLiteral("figure.svg")), {2400, 1500}, 300).isEmpty());
+  EXPECT_TRUE(QFileInfo(dir.filePath(QStringLiteral("figure.svg"))).size() > 1000);
+}
+
+TEST(PlotToolbar, TheNoteSaysWhenTheMarkersHideTheConfidenceIntervals) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  // 20000 trials: the 95 % CI of each error is about ±1 % of it, well under a marker's 7 px on
+  // an axis of a few decades: every bar is hidden.
+  sweep(w, QStringLiteral("20000"));
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  const auto [hidden, drawn] = plot->intervalsHiddenByMarkers();
+  EXPECT_GT(drawn, 0);
+  EXPECT_EQ(hidden, drawn);
+  EXPECT_EQ(plot->intervalNote(), QStringLiteral("95 % CI narrower than the markers at every point"));
+  // 20 trials: the intervals are tens of % wide and most bars stand out.
+  sweep(w, QStringLiteral("20"));
+  const auto [hidden_few, drawn_few] = plot->intervalsHiddenByMarkers();
+  EXPECT_LT(hidden_few, drawn_few);
+  // Each curve's legend sample is long enough for its dash pattern.
+  for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
+    EXPECT_GE(item->legendIconSize().width(), 36) << item->title().text().toStdString();
+}
