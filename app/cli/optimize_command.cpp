@@ -34,8 +34,8 @@ void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
   out << (r.cancelled ? " (cancelled)" : "") << "\n";
   // The count the own plan's rank is out of, then every scoring (a structure's screening and
   // each refined optimum), so that "rank N of M" and this line agree (docs/cli.md, "optimize").
-  out << r.candidates_ranked << " candidates ranked (" << r.evaluated << " scorings, refined optima included), "
-      << r.skipped_degenerate << " degenerate and "
+  out << r.candidates_ranked << " candidates ranked (" << r.evaluated
+      << " scorings, refined optima included), " << r.skipped_degenerate << " degenerate and "
       << r.skipped_unidentifiable << " unidentifiable skipped, " << r.objective_calls << " objective calls, "
       << std::setprecision(3) << r.elapsed_s << " s\n\n";
   out << std::right << std::setw(4) << "rank" << std::setw(12) << "objective %" << std::setw(9) << "readings"

@@ -154,7 +154,8 @@ void MainWindow::connectPanels() {
                              widgets::kConfirmationTimeout_ms);
   });
   connect(plot_, &widgets::PlotPanel::copied, this, [this] {
-    statusBar()->showMessage(tr("Plot copied to the clipboard as an image"), widgets::kConfirmationTimeout_ms);
+    statusBar()->showMessage(tr("Plot copied to the clipboard as an image"),
+                             widgets::kConfirmationTimeout_ms);
   });
   connect(model_, &widgets::ScenarioModel::scenarioChanged, this, &MainWindow::updateAllowed);
   connect(model_, &widgets::ScenarioModel::fieldErrorChanged, this, &MainWindow::updateAllowed);

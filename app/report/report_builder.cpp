@@ -399,14 +399,15 @@ class ReportWriter {
     std::string notes;
     const std::string unit = html_escape(fieldLabel(sweep.spec.first.path).unit.toStdString());
     for (const auto& [x, text] : plot.noteMarkers())
-      notes += " At " + number(x) + (unit.empty() ? "" : " " + unit) + ": " + html_escape(text.toStdString()) + ".";
+      notes += " At " + number(x) + (unit.empty() ? "" : " " + unit) + ": " +
+               html_escape(text.toStdString()) + ".";
     if (const auto clip = plot.yClip()) {
       const auto& above = plot.clippedPoints();
-      const auto top = std::max_element(above.begin(), above.end(), [](const auto& a, const auto& b) {
-        return a.pct < b.pct;
-      });
-      notes += " The y axis is cut at " + number(*clip) + " % so that the other points can be read: " +
-               std::to_string(above.size()) + (above.size() == 1 ? " point lies" : " points lie") +
+      const auto top = std::max_element(above.begin(), above.end(),
+                                        [](const auto& a, const auto& b) { return a.pct < b.pct; });
+      notes += " The y axis is cut at " + number(*clip) +
+               " % so that the other points can be read: " + std::to_string(above.size()) +
+               (above.size() == 1 ? " point lies" : " points lie") +
                " above it (triangles on the top edge), the highest " + to_string(top->estimator) + " " +
                html_escape(widgets::quantityLabel(top->quantity).toStdString()) + " at " + number(top->x) +
                (unit.empty() ? "" : " " + unit) + ", " + number(top->pct) +

@@ -418,14 +418,15 @@ StoredSweepAxis read_stored_axis(ObjectReader& reader, const StoredAxisKeys& key
   axis.param = param->get<std::string>();
   const json* values = reader.find(keys.values);
   const json* range = reader.find(keys.range);
-  if (values && range) reject(child_path("sweep", keys.range), std::string("give ") + keys.values + " or " +
-                                                                   keys.range + ", not both");
+  if (values && range)
+    reject(child_path("sweep", keys.range),
+           std::string("give ") + keys.values + " or " + keys.range + ", not both");
   if (!values && !range)
     reject(param_path, std::string("needs its values: ") + keys.values + " (a list of numbers) or " +
                            keys.range + " (\"from:to:step\")");
   if (range) {
-    if (!range->is_string()) reject(child_path("sweep", keys.range), "must be a string \"from:to:step\", got " +
-                                                                   type_name(*range));
+    if (!range->is_string())
+      reject(child_path("sweep", keys.range), "must be a string \"from:to:step\", got " + type_name(*range));
     axis.range = range->get<std::string>();
     return axis;
   }
@@ -550,7 +551,8 @@ json field_value(const ScenarioField& f, const Scenario& scenario) {
 /// `scenario` object does not (it describes the study, which the set-up is not part of).
 enum class WrittenSweep { Included, Left };
 
-json write_scenario_document(const Scenario& s, WrittenKeys keys, WrittenSweep sweep = WrittenSweep::Included) {
+json write_scenario_document(const Scenario& s, WrittenKeys keys,
+                             WrittenSweep sweep = WrittenSweep::Included) {
   static const Scenario defaults;
   json document{{"schema", kScenarioSchema}};
   for (const ScenarioField& f : scenario_fields()) {

@@ -86,14 +86,16 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 namespace {
 
 /// One stored axis as a sweep axis; `param_key` and the values' keys name it in messages.
-SweepAxis stored_axis(const StoredSweepAxis& axis, const std::string& param_key, const std::string& values_key,
-                      const std::string& range_key) {
+SweepAxis stored_axis(const StoredSweepAxis& axis, const std::string& param_key,
+                      const std::string& values_key, const std::string& range_key) {
   const ScenarioField* field = find_field(axis.param);
   if (!field || !field->numeric())
-    throw InputError(param_key + ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
+    throw InputError(param_key +
+                     ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
                      quote_for_message(axis.param));
   if (!axis.range.empty() && !axis.values.empty())
-    throw InputError(range_key + ": give " + values_key.substr(6) + " or " + range_key.substr(6) + ", not both");
+    throw InputError(range_key + ": give " + values_key.substr(6) + " or " + range_key.substr(6) +
+                     ", not both");
   if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(range_key, axis.range)};
   if (axis.values.empty()) throw InputError(values_key + ": must list at least one value");
   if (axis.values.size() > kMaxGridPositions)
@@ -108,11 +110,13 @@ SweepAxis stored_axis(const StoredSweepAxis& axis, const std::string& param_key,
 
 std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   if (!scenario.sweep.given) return std::nullopt;
-  SweepSpec spec{stored_axis(scenario.sweep.first, "sweep.param", "sweep.values", "sweep.range"), std::nullopt};
+  SweepSpec spec{stored_axis(scenario.sweep.first, "sweep.param", "sweep.values", "sweep.range"),
+                 std::nullopt};
   if (scenario.sweep.second)
     spec.second = stored_axis(*scenario.sweep.second, "sweep.param2", "sweep.values2", "sweep.range2");
   if (second_axis_repeats_first(spec))
-    throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path + "); a surface needs two fields");
+    throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path +
+                     "); a surface needs two fields");
   return spec;
 }
 

@@ -146,10 +146,13 @@ TEST(Tooltips, EveryFieldSaysWhatItMeansInEveryLanguage) {
       const QString help = QCoreApplication::translate(field.help.context, field.help.text);
       if (std::string_view(code) != "en") EXPECT_NE(help, QString::fromUtf8(field.help.text)) << field.path;
       const QString tip = editor->toolTip();
-      EXPECT_TRUE(tip.contains(help.toHtmlEscaped())) << code << " " << field.path << ": " << tip.toStdString();
-      EXPECT_LT(tip.indexOf(widgets::fieldLabel(field.path).name.toHtmlEscaped()), tip.indexOf(help.toHtmlEscaped()))
+      EXPECT_TRUE(tip.contains(help.toHtmlEscaped()))
+          << code << " " << field.path << ": " << tip.toStdString();
+      EXPECT_LT(tip.indexOf(widgets::fieldLabel(field.path).name.toHtmlEscaped()),
+                tip.indexOf(help.toHtmlEscaped()))
           << field.path;
-      EXPECT_LT(tip.indexOf(help.toHtmlEscaped()), tip.indexOf(QString::fromLatin1(field.path))) << field.path;
+      EXPECT_LT(tip.indexOf(help.toHtmlEscaped()), tip.indexOf(QString::fromLatin1(field.path)))
+          << field.path;
       ++checked;
     }
     EXPECT_GE(checked, 35u) << code;

@@ -143,10 +143,10 @@ TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {
   // The own plan's rank and the count of candidates are out of the same number: "ranks k of
   // N + 1" beside "N candidates ranked", every scoring counted apart.
   const QString status = p->findChild<QLabel*>(QStringLiteral("optimize-status"))->text();
-  EXPECT_TRUE(status.contains(QStringLiteral(" of %1,").arg(core.candidates_ranked + 1))) << status.toStdString();
-  EXPECT_TRUE(status.contains(QStringLiteral("%1 candidates ranked (scorings: %2,")
-                                  .arg(core.candidates_ranked)
-                                  .arg(core.evaluated)))
+  EXPECT_TRUE(status.contains(QStringLiteral(" of %1,").arg(core.candidates_ranked + 1)))
+      << status.toStdString();
+  EXPECT_TRUE(status.contains(
+      QStringLiteral("%1 candidates ranked (scorings: %2,").arg(core.candidates_ranked).arg(core.evaluated)))
       << status.toStdString();
 }
 

@@ -49,20 +49,28 @@ void drag(QWidget* canvas, QPointF from, QPointF to) {
   const QPoint b(static_cast<int>(to.x() * canvas->width()), static_cast<int>(to.y() * canvas->height()));
   QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, a);
   for (int step = 1; step <= 5; ++step) {
-    QMouseEvent move(QEvent::MouseMove, a + (b - a) * step / 5, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, a + (b - a) * step / 5, Qt::LeftButton, Qt::LeftButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(canvas, &move);
   }
   QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, b);
   QCoreApplication::processEvents();
 }
 
+/// A window on screen, at a size where the plot has room.
+class PlotToolbar : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  }
+  MainWindow w;
+};
+
 }  // namespace
 
-TEST(PlotToolbar, ZoomPanAndResetDoWhatTheySay) {
-  MainWindow w;
-  w.resize(1400, 900);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+TEST_F(PlotToolbar, ZoomPanAndResetDoWhatTheySay) {
   sweep(w, QStringLiteral("300"));
   widgets::PlotPanel* panel = w.plotPanel();
   widgets::ErrorPlot* plot = panel->plot();
@@ -88,11 +96,7 @@ TEST(PlotToolbar, ZoomPanAndResetDoWhatTheySay) {
   EXPECT_EQ(x_range(plot), whole);
 }
 
-TEST(PlotToolbar, CopyAndExportWriteThePlotAndSaySo) {
-  MainWindow w;
-  w.resize(1400, 900);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+TEST_F(PlotToolbar, CopyAndExportWriteThePlotAndSaySo) {
   sweep(w, QStringLiteral("300"));
   widgets::PlotPanel* panel = w.plotPanel();
   panel->copyAction()->trigger();
@@ -123,11 +127,7 @@ TEST(PlotToolbar, CopyAndExportWriteThePlotAndSaySo) {
   EXPECT_TRUE(QFileInfo(dir.filePath(QStringLiteral("figure.svg"))).size() > 1000);
 }
 
-TEST(PlotToolbar, TheNoteSaysWhenTheMarkersHideTheConfidenceIntervals) {
-  MainWindow w;
-  w.resize(1400, 900);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+TEST_F(PlotToolbar, TheNoteSaysWhenTheMarkersHideTheConfidenceIntervals) {
   // 20000 trials: the 95 % CI of each error is about ±1 % of it, well under a marker's 7 px on
   // an axis of a few decades: every bar is hidden.
   sweep(w, QStringLiteral("20000"));

@@ -80,10 +80,12 @@ TEST(Surface, ASharedScaleSpansEveryEstimator) {
 TEST(Surface, AParameterSweptOverDecadesLiesOnALogAxis) {
   Scenario s = *find_preset("uav-kyiv-2026");
   s.trials = 50;
-  const SweepSpec spec{{"errors.gyro_markov_tau_s", {0.1, 1, 10, 100}}, SweepAxis{"errors.gyro_deg", {0.1, 0.5}}};
+  const SweepSpec spec{{"errors.gyro_markov_tau_s", {0.1, 1, 10, 100}},
+                       SweepAxis{"errors.gyro_deg", {0.1, 0.5}}};
   const SweepResult sweep = run_sweep(s, spec, {EstimatorKind::Joint});
   widgets::SurfaceScene scene;
-  ASSERT_GT(scene.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", {"τ, s", "ΔG, °", "%"}), 0u);
+  ASSERT_GT(scene.setSweep(sweep, EstimatorKind::Joint, ResultView::Chained, "field", {"τ, s", "ΔG, °", "%"}),
+            0u);
   EXPECT_TRUE(scene.logX());
   EXPECT_FALSE(scene.logY());
   EXPECT_EQ(scene.axisLabels(0), (std::vector<std::string>{"0.1", "1", "10", "100"}));
@@ -93,7 +95,8 @@ TEST(Surface, AParameterSweptOverDecadesLiesOnALogAxis) {
   for (vtkIdType i = 0; i < 4; ++i) EXPECT_NEAR(points->GetPoint(i * 2)[0], i / 3.0, 1e-6) << i;
 
   const SweepResult linear = small_surface();
-  ASSERT_GT(scene.setSweep(linear, EstimatorKind::Joint, ResultView::Chained, "field", {"α, °", "ΔG, °", "%"}), 0u);
+  ASSERT_GT(
+      scene.setSweep(linear, EstimatorKind::Joint, ResultView::Chained, "field", {"α, °", "ΔG, °", "%"}), 0u);
   EXPECT_FALSE(scene.logX());
   EXPECT_TRUE(scene.axisLabels(0).empty());
 }

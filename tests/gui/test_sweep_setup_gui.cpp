@@ -63,8 +63,8 @@ TEST(SweepSetUp, SitsBesideTheRunBarNotInTheScenarioColumn) {
   const QRect bar = QRect(w.runBar()->mapTo(&w, QPoint(0, 0)), w.runBar()->size());
   EXPECT_LE(panel.bottom(), bar.top());
   EXPECT_LT(bar.top() - panel.bottom(), 20);
-  EXPECT_TRUE(w.rect().contains(panel)) << panel.x() << "," << panel.y() << " " << panel.width() << "x"
-                                        << panel.height();
+  EXPECT_TRUE(w.rect().contains(panel))
+      << panel.x() << "," << panel.y() << " " << panel.width() << "x" << panel.height();
 }
 
 TEST(SweepSetUp, IsSavedWithTheScenarioAndRestoredOnOpen) {
@@ -91,7 +91,8 @@ TEST(SweepSetUp, IsSavedWithTheScenarioAndRestoredOnOpen) {
   MainWindow w;  // starts with the panel's own set-up, then opens the file
   ASSERT_TRUE(w.openFile(path));
   widgets::SweepPanel* sweep = w.sweepPanel();
-  EXPECT_EQ(sweep->first()->fieldBox()->currentData().toString(), QStringLiteral("plan.stage1.alpha_step_deg"));
+  EXPECT_EQ(sweep->first()->fieldBox()->currentData().toString(),
+            QStringLiteral("plan.stage1.alpha_step_deg"));
   EXPECT_EQ(sweep->first()->modeBox()->currentIndex(), 1);
   EXPECT_EQ(sweep->first()->valuesEdit()->text(), QStringLiteral("15:75:15"));
   EXPECT_TRUE(sweep->secondEnabled()->isChecked());
@@ -120,7 +121,8 @@ TEST(SweepSetUp, AnEditIsUndoableAndLeavesTheResultsCurrent) {
   EXPECT_EQ(w.model()->scenario().sweep.first.values, (std::vector<double>{30, 60}));
   EXPECT_FALSE(w.results()->isStale());  // no result depends on the sweep set-up
   EXPECT_TRUE(w.undoAction()->isEnabled());
-  EXPECT_TRUE(w.undoAction()->text().contains(QStringLiteral("sweep set-up"))) << w.undoAction()->text().toStdString();
+  EXPECT_TRUE(w.undoAction()->text().contains(QStringLiteral("sweep set-up")))
+      << w.undoAction()->text().toStdString();
   w.undoAction()->trigger();
   EXPECT_EQ(values->text(), before);
   EXPECT_FALSE(w.results()->isStale());
@@ -183,9 +185,9 @@ TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
       for (bool dock_open : {false, true}) {
         for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->setVisible(dock_open);
         QCoreApplication::processEvents();
-        EXPECT_LE(w.minimumSizeHint().width(), dock_open ? 1600 : 1366) << language << " " << preset.name << " dock " << dock_open
-                                                     << ": column " << w.scenarioColumn()->minimumWidth()
-                                                     << ", plots " << w.tabs()->minimumSizeHint().width();
+        EXPECT_LE(w.minimumSizeHint().width(), dock_open ? 1600 : 1366)
+            << language << " " << preset.name << " dock " << dock_open << ": column "
+            << w.scenarioColumn()->minimumWidth() << ", plots " << w.tabs()->minimumSizeHint().width();
         EXPECT_LE(w.minimumSizeHint().height(), 1000 - 30) << language << " " << preset.name;
       }
     }

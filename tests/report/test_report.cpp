@@ -143,7 +143,8 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
   // No two figures are the same picture (a surface per estimator, a slice per sweep).
   std::vector<std::pair<std::string, std::string>> pictures;
   for (const auto& entry : fs::directory_iterator(dir_))
-    if (entry.path().extension() == ".png") pictures.emplace_back(entry.path().filename(), read(entry.path()));
+    if (entry.path().extension() == ".png")
+      pictures.emplace_back(entry.path().filename(), read(entry.path()));
   for (std::size_t i = 0; i < pictures.size(); ++i)
     for (std::size_t j = i + 1; j < pictures.size(); ++j)
       EXPECT_NE(pictures[i].second, pictures[j].second) << pictures[i].first << " = " << pictures[j].first;

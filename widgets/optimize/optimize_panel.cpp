@@ -162,15 +162,14 @@ void OptimizePanel::retranslate() {
                   .arg(r->candidates_ranked + 1)
                   .arg(own.objective_pct, 0, 'g', 4)
             : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
-    text +=
-        QLatin1Char(' ') +
-        tr("%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as "
-           "unidentifiable: %3; %4 s.",
-           nullptr, pluralCount(r->candidates_ranked))
-            .arg(r->evaluated)
-            .arg(r->skipped_degenerate)
-            .arg(r->skipped_unidentifiable)
-            .arg(r->elapsed_s, 0, 'f', 2);
+    text += QLatin1Char(' ') +
+            tr("%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as "
+               "unidentifiable: %3; %4 s.",
+               nullptr, pluralCount(r->candidates_ranked))
+                .arg(r->evaluated)
+                .arg(r->skipped_degenerate)
+                .arg(r->skipped_unidentifiable)
+                .arg(r->elapsed_s, 0, 'f', 2);
     if (r->cancelled)
       text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);

@@ -67,8 +67,9 @@ double nice_ceiling(double x) {
 }
 
 std::optional<double> outlier_clip(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
+      values.end());
   if (values.size() < 4) return std::nullopt;
   std::sort(values.begin(), values.end());
   const double upper_quartile = values[(3 * (values.size() - 1)) / 4];

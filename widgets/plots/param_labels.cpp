@@ -42,7 +42,8 @@ FieldLabel fieldLabel(const std::string& path) {
 
 QString fieldHelp(const std::string& path) {
   const ScenarioField* field = find_field(path);
-  return field && field->help.text ? QCoreApplication::translate(field->help.context, field->help.text) : QString();
+  return field && field->help.text ? QCoreApplication::translate(field->help.context, field->help.text)
+                                   : QString();
 }
 
 QString fieldToolTip(const std::string& path) {

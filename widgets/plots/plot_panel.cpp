@@ -147,7 +147,8 @@ void PlotPanel::redraw() {
 
 QString PlotPanel::hintText() const {
   return tr(
-      "No sweep yet.\n\nIn the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,\n"
+      "No sweep yet.\n\nIn the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α "
+      "step,\n"
       "give its values, e.g. 15, 30, 45, 60, 75, and press Sweep: every value runs a Monte Carlo\n"
       "study, and the error of each quantity appears here against that parameter.");
 }
@@ -174,12 +175,12 @@ void PlotPanel::buildToolbar() {
   export_ = tools_->addAction(QString(), this, [this] {
     const auto settings = askExportSettings();
     if (!settings) return;
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export plot"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export plot"), QString(),
+                                     tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
     if (path.isEmpty()) return;
     const QString written = exportTo(path, settings->first, settings->second);
-    if (written.isEmpty())
-      QMessageBox::warning(this, tr("Export plot"), tr("Cannot write %1").arg(path));
+    if (written.isEmpty()) QMessageBox::warning(this, tr("Export plot"), tr("Cannot write %1").arg(path));
   });
   zoom_->setObjectName(QStringLiteral("plot-zoom"));
   pan_->setObjectName(QStringLiteral("plot-pan"));
@@ -193,7 +194,7 @@ std::optional<std::pair<QSize, double>> PlotPanel::askExportSettings() {
   QDialog dialog(this);
   dialog.setWindowTitle(tr("Export plot"));
   auto* form = new QFormLayout(&dialog);
-  auto* width = new QSpinBox, *height = new QSpinBox, *dpi = new QSpinBox;
+  auto *width = new QSpinBox, *height = new QSpinBox, *dpi = new QSpinBox;
   // The report's own limits of a figure (docs/cli.md, --figure-size), and print resolutions.
   for (QSpinBox* box : {width, height}) box->setRange(kMinExport_px, kMaxExport_px);
   dpi->setRange(kMinExportDpi, kMaxExportDpi);
@@ -206,8 +207,9 @@ std::optional<std::pair<QSize, double>> PlotPanel::askExportSettings() {
   form->addRow(tr("Width"), width);
   form->addRow(tr("Height"), height);
   form->addRow(tr("Resolution"), dpi);
-  auto* note = new QLabel(tr("Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure "
-                             "is 20 cm wide."));
+  auto* note =
+      new QLabel(tr("Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure "
+                    "is 20 cm wide."));
   note->setWordWrap(true);
   form->addRow(note);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);

@@ -9,20 +9,20 @@
 #include <vector>
 
 #include <vtkActor.h>
+#include <vtkAxisActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkAxisActor.h>
 #include <vtkCubeAxesActor.h>
-#include <vtkStringArray.h>
-#include <vtkObjectFactory.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -50,7 +50,6 @@ class SpacedCubeAxes : public vtkCubeAxesActor {
   }
 };
 vtkStandardNewMacro(SpacedCubeAxes);
-
 
 double normalise(double v, double lo, double hi) {
   return hi > lo ? (v - lo) / (hi - lo) : 0.5;
@@ -170,8 +169,8 @@ std::vector<double> grid_values(const SweepResult& sweep, EstimatorKind estimato
 /// them when they span decades (spans_decades), labelled at each decade then.
 struct PlaneAxis {
   bool log = false;
-  double lo = 0, hi = 1;                          ///< the axis' range: values, or log10 of them
-  vtkSmartPointer<vtkStringArray> labels;         ///< null: VTK's own labels of the range
+  double lo = 0, hi = 1;                   ///< the axis' range: values, or log10 of them
+  vtkSmartPointer<vtkStringArray> labels;  ///< null: VTK's own labels of the range
   double position(double v) const { return normalise(log ? std::log10(v) : v, lo, hi); }
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <QAbstractItemView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -11,7 +12,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QAbstractItemView>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QThread>
@@ -79,10 +79,7 @@ void MonteCarloPanel::changeEvent(QEvent* event) {
 }
 
 SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
-    : QWidget(parent),
-      field_(new QComboBox),
-      mode_(new QComboBox),
-      values_(new QLineEdit(default_values)) {
+    : QWidget(parent), field_(new QComboBox), mode_(new QComboBox), values_(new QLineEdit(default_values)) {
   // One line: the field, how its values are given, the values and what they expand to, so
   // that the set-up fits beside the Run bar (docs/gui.md, "Layout").
   auto* row = new QHBoxLayout(this);
@@ -169,8 +166,9 @@ void SweepAxisEditor::setStored(const StoredSweepAxis& axis) {
   mode_->setCurrentIndex(axis.range.empty() ? 0 : 1);
   QStringList values;
   for (double v : axis.values) values << QString::number(v, 'g', 12);
-  values_->setText(axis.range.empty() ? values.join(QStringLiteral(", ")) : QString::fromStdString(axis.range));
-  retranslate();  // the placeholder follows the mode
+  values_->setText(axis.range.empty() ? values.join(QStringLiteral(", "))
+                                      : QString::fromStdString(axis.range));
+  retranslate();  // the example text in the empty box follows the mode
 }
 
 SweepPanel::SweepPanel(QWidget* parent)
@@ -275,7 +273,8 @@ void SweepPanel::retranslate() {
          "Monte Carlo study. A second parameter gives a surface."));
   first_label_->setText(tr("Parameter"));
   use_second_->setText(tr("Second (surface)"));
-  use_second_->setToolTip(tr("A second parameter: every pair of values runs, and the 3-D tab shows the surface."));
+  use_second_->setToolTip(
+      tr("A second parameter: every pair of values runs, and the 3-D tab shows the surface."));
   first_->retranslate();
   second_->retranslate();
   showError();

@@ -82,7 +82,8 @@ void ScenarioHistory::recordEdit(const QString& path) {
   last_modified_ = model_->isModified();
   // A value typed back to what it was (after an invalid one, say) changes nothing: no step.
   if (to_json_text(before) == to_json_text(last_)) return;
-  const QString what = path == QLatin1String("sweep") ? tr("the sweep set-up") : fieldLabel(path.toStdString()).name;
+  const QString what =
+      path == QLatin1String("sweep") ? tr("the sweep set-up") : fieldLabel(path.toStdString()).name;
   stack_->push(new ScenarioCommand(model_, before, was_modified, last_, path, tr("edit %1").arg(what), true));
 }
 

@@ -15,15 +15,17 @@ bool same_sweep(const StoredSweep& a, const StoredSweep& b) {
   const auto same_axis = [](const StoredSweepAxis& x, const StoredSweepAxis& y) {
     return x.param == y.param && x.values == y.values && x.range == y.range;
   };
-  return a.given == b.given && (!a.given || (same_axis(a.first, b.first) && a.second.has_value() == b.second.has_value() &&
-                                             (!a.second || same_axis(*a.second, *b.second))));
+  return a.given == b.given &&
+         (!a.given || (same_axis(a.first, b.first) && a.second.has_value() == b.second.has_value() &&
+                       (!a.second || same_axis(*a.second, *b.second))));
 }
 
 }  // namespace
 
 void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_path) {
   // Only the sweep set-up differs (an undo of a sweep edit): the results stay current.
-  const bool only_sweep_differs = same_study(scenario_, scenario) && !same_sweep(scenario_.sweep, scenario.sweep);
+  const bool only_sweep_differs =
+      same_study(scenario_, scenario) && !same_sweep(scenario_.sweep, scenario.sweep);
   scenario_ = scenario;
   file_path_ = file_path;
   const auto had_errors = errors_;

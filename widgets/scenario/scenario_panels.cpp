@@ -70,7 +70,8 @@ ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* p
   // hidden in a folded section would leave Run off with nothing to see.
   const auto unfold_if_marked = [this] {
     for (const Row& row : rows_)
-      if (!model_->fieldError(row.path).isEmpty() || !model_->planMark(row.path).isEmpty()) setCollapsed(false);
+      if (!model_->fieldError(row.path).isEmpty() || !model_->planMark(row.path).isEmpty())
+        setCollapsed(false);
   };
   connect(model_, &ScenarioModel::fieldErrorChanged, this, unfold_if_marked);
   connect(model_, &ScenarioModel::planMarksChanged, this, unfold_if_marked);
