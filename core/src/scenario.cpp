@@ -917,6 +917,25 @@ Scenario with_overrides(const Scenario& scenario,
         parse_document(value, key, key, parsed, /*syntax_errors_throw=*/true);
       parsed = value;
     }
+    // The sweep set-up (docs/scenario.md, "The sweep set-up"): set whole (null leaves it out),
+    // or a key of one the scenario stores.
+    if (key == "sweep") {
+      if (parsed.is_null())
+        document.erase("sweep");
+      else
+        document["sweep"] = parsed;
+      continue;
+    }
+    if (key.rfind("sweep.", 0) == 0) {
+      if (!document.contains("sweep"))
+        reject(key,
+               "the scenario stores no sweep set-up; give it whole first (--set 'sweep={\"param\": …, "
+               "\"values\": […]}', docs/scenario.md)");
+      // One of its keys, new or not: the reader names a key it does not know, and a range
+      // given beside values.
+      document["sweep"][key.substr(std::string_view("sweep.").size())] = parsed;
+      continue;
+    }
     const OptionalObject* object = optional_object_of(key);
     if (!object) {
       node_at(document, key) = parsed;

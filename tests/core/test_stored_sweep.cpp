@@ -95,3 +95,22 @@ TEST(StoredSweep, ASetUpBuiltInCodeIsValidatedToo) {
   s.sweep.first.values = {0.1};
   EXPECT_NO_THROW(validate(s));
 }
+
+TEST(StoredSweep, SetIsGivenWholeOrByKeyOfOneStored) {
+  const Scenario plain = fixtures::preset("ideal");
+  const Scenario set = with_override(plain, "sweep", R"({"param": "errors.gyro_deg", "values": [0.1, 0.2]})");
+  ASSERT_TRUE(set.sweep.given);
+  EXPECT_EQ(set.sweep.first.values, (std::vector<double>{0.1, 0.2}));
+  // A key of the stored set-up changes as any field does, and is checked the same way.
+  EXPECT_EQ(with_override(set, "sweep.param", "errors.dfm_angle_rad").sweep.first.param,
+            "errors.dfm_angle_rad");
+  EXPECT_NE(message_of([&] {
+              with_override(set, "sweep.range", R"("0.1:0.5:0.1")");
+            }).find("sweep.range: give values or range, not both"),
+            std::string::npos);
+  EXPECT_FALSE(with_override(set, "sweep", "null").sweep.given);
+  EXPECT_NE(message_of([&] {
+              with_override(plain, "sweep.param", "errors.gyro_deg");
+            }).find("sweep.param: the scenario stores no sweep set-up; give it whole first"),
+            std::string::npos);
+}
