@@ -27,9 +27,17 @@ std::string point_label(const SweepSpec& spec, double v1, const double* v2) {
   return out.str();
 }
 
+/// The study of `s` alone, without the sweep set-up it stores (docs/scenario.md): every point is
+/// validated, and the set-up's own check (which expands its values) would otherwise run at each.
+Scenario study_of(const Scenario& s) {
+  Scenario study = s;
+  study.sweep = StoredSweep{};
+  return study;
+}
+
 Scenario point_scenario(const Scenario& base, const SweepSpec& spec, double v1, const double* v2) {
   try {
-    Scenario s = with_number(base, spec.first.path, v1);
+    Scenario s = with_number(study_of(base), spec.first.path, v1);
     if (v2) s = with_number(s, spec.second->path, *v2);
     return s;
   } catch (const InputError& e) {
@@ -216,7 +224,8 @@ namespace {
 
 /// Readings per trial of `base` with `path` set to each of `values`; a value the scenario refuses
 /// counts as the base's (sweep_scenarios names it later, with its point).
-std::vector<double> axis_readings(const Scenario& base, const SweepAxis& axis) {
+std::vector<double> axis_readings(const Scenario& scenario, const SweepAxis& axis) {
+  const Scenario base = study_of(scenario);
   std::vector<double> readings;
   readings.reserve(axis.values.size());
   const double base_readings = static_cast<double>(plan_readings(base));

@@ -114,3 +114,14 @@ TEST(StoredSweep, SetIsGivenWholeOrByKeyOfOneStored) {
             }).find("sweep.param: the scenario stores no sweep set-up; give it whole first"),
             std::string::npos);
 }
+
+TEST(StoredSweep, ASweepsPointsAreStudiesWithoutTheSetUp) {
+  // Each point is validated as a scenario of its own: without the set-up, whose check expands its
+  // values, a sweep's check would cost points × values (a 10⁵ × 10⁵ stored range).
+  const Scenario s = parse_scenario(with_sweep(R"({"param": "errors.gyro_deg", "range": "0.1:1:0.1"})"));
+  const SweepSpec spec = *stored_sweep_spec(s);
+  const Scenario point = sweep_point_scenario(s, spec, 3);
+  EXPECT_FALSE(point.sweep.given);
+  EXPECT_DOUBLE_EQ(point.errors.gyro_deg, spec.first.values[3]);
+  EXPECT_TRUE(same_study(point, with_number(s, "errors.gyro_deg", spec.first.values[3])));
+}
