@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
@@ -34,6 +35,7 @@
 #include "compensim/limits.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
+#include "compensim/sweep.h"
 #include "gui/translations.h"
 #include "gui/user_guide.h"
 #include "optimize/optimize_panel.h"
@@ -349,7 +351,20 @@ void MainWindow::updateAllowed() {
     return;
   }
   QString sweep_error;
-  const bool sweep_ok = sweep_panel_->spec(&sweep_error).has_value();
+  const auto sweep = sweep_panel_->spec(&sweep_error);
+  // The CLI's bound on a sweep's size (docs/cli.md, "Sweeps"), before any point is built; the
+  // window has no --allow-large.
+  if (sweep) {
+    const double readings = sweep_readings(model_->scenario(), *sweep);
+    if (readings > kMaxSweepReadings)
+      sweep_error = tr("%1 points × %2 trials take %3 simulated readings, over the limit of %4; use fewer "
+                       "points or trials")
+                        .arg(sweep_point_count(*sweep))
+                        .arg(model_->scenario().trials)
+                        .arg(readings, 0, 'g', 3)
+                        .arg(kMaxSweepReadings, 0, 'g', 3);
+  }
+  const bool sweep_ok = sweep && sweep_error.isEmpty();
   QString why;
   // One line naming the estimators, then what to do; the core's reasons in full in the tooltip,
   // so that the status line stays short whatever the number of estimators.
@@ -374,6 +389,7 @@ void MainWindow::startRun() {
 }
 
 void MainWindow::startSweep() {
+  if (!run_bar_->sweepButton()->isEnabled()) return;  // a shortcut while the sweep is refused
   QString error;
   const auto spec = sweep_panel_->spec(&error);
   if (!spec) return;

@@ -6,6 +6,7 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QLineEdit>
+#include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -193,4 +194,34 @@ TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
     }
     w.setLanguage(QStringLiteral("en"));
   }
+}
+
+// A sweep the window cannot hold, or the CLI would refuse as too large, is refused before it
+// starts, saying why, and no shortcut starts it (the review of issue 13: 10⁸ points froze the
+// window, 10¹⁰ crashed it).
+TEST(SweepSetUp, ASweepTooLargeForTheWindowIsRefusedBeforeItStarts) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  set_axis(w.sweepPanel()->first(), "plan.stage1.alpha_step_deg", 1, QStringLiteral("1:10000:1"));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  set_axis(w.sweepPanel()->second(), "errors.gyro_deg", 1, QStringLiteral("0.0001:1:0.0001"));
+  QString why;
+  EXPECT_FALSE(w.sweepPanel()->spec(&why).has_value());
+  EXPECT_TRUE(why.contains(QStringLiteral("100000000 points: the window runs at most 10000"))) << why.toStdString();
+  EXPECT_TRUE(w.sweepPanel()->readback().contains(QStringLiteral("at most 10000")));
+  EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
+  QTest::keyClick(&w, Qt::Key_R, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_FALSE(w.controller()->isRunning());
+
+  // Within the window's points, but over the CLI's bound on simulated readings (docs/cli.md).
+  w.sweepPanel()->secondEnabled()->setChecked(false);
+  set_axis(w.sweepPanel()->first(), "plan.stage1.alpha_step_deg", 1, QStringLiteral("10:60:1"));
+  type_into(w, "trials", QStringLiteral("1000000000"));
+  EXPECT_TRUE(w.sweepPanel()->spec(nullptr).has_value());
+  EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
+  EXPECT_TRUE(w.runBar()->statusLabel()->text().contains(QStringLiteral("over the limit of 1e+11")))
+      << w.runBar()->statusLabel()->text().toStdString();
+  EXPECT_TRUE(w.runBar()->runButton()->isEnabled());  // a single run of them is the user's call
+  type_into(w, "trials", QStringLiteral("100"));
+  EXPECT_TRUE(w.runBar()->sweepButton()->isEnabled());
 }

@@ -229,12 +229,25 @@ QString SweepPanel::readback() const {
   return error_->text();
 }
 
+bool SweepPanel::withinWindowLimit(const SweepSpec& spec, QString* error) {
+  const std::size_t points = sweep_point_count(spec);
+  if (points <= kMaxWindowPoints) return true;
+  if (error)
+    *error = tr("%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, "
+                "which streams its points to files")
+                 .arg(points)
+                 .arg(kMaxWindowPoints);
+  return false;
+}
+
 std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
   const auto first = first_->axis(error);
   if (!first) return std::nullopt;
   if (!use_second_->isChecked()) {
+    const SweepSpec spec{*first, std::nullopt};
+    if (!withinWindowLimit(spec, error)) return std::nullopt;
     if (error) error->clear();
-    return SweepSpec{*first, std::nullopt};
+    return spec;
   }
   const auto second = second_->axis(error);
   if (!second) return std::nullopt;
@@ -243,6 +256,7 @@ std::optional<SweepSpec> SweepPanel::spec(QString* error) const {
     if (error) *error = tr("The second parameter repeats the first.");
     return std::nullopt;
   }
+  if (!withinWindowLimit(spec, error)) return std::nullopt;
   if (error) error->clear();
   return spec;
 }

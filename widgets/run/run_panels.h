@@ -75,6 +75,10 @@ class SweepPanel : public QGroupBox {
   Q_OBJECT
 
  public:
+  /// The most points a sweep in the window may have (docs/gui.md, "Layout"; docs/limits.md): the
+  /// window keeps every point to draw it (a 100 × 100 surface at most); the CLI, which streams
+  /// them, takes more.
+  static constexpr std::size_t kMaxWindowPoints = 10000;
   explicit SweepPanel(QWidget* parent = nullptr);
   /// The sweep to run, or nullopt with the reason in `error`.
   std::optional<SweepSpec> spec(QString* error) const;
@@ -97,6 +101,8 @@ class SweepPanel : public QGroupBox {
  private:
   void retranslate();
   void showError();
+  /// At most kMaxWindowPoints points; else false with the reason in `error`.
+  static bool withinWindowLimit(const SweepSpec& spec, QString* error);
   SweepAxisEditor* first_;
   SweepAxisEditor* second_;
   QCheckBox* use_second_;
