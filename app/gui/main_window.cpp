@@ -470,7 +470,7 @@ void MainWindow::buildEditMenu() {
   reset_action_ = edit_menu_->addAction(QString(), this, [this] {
     // The preset itself, unmodified, unless the document has been saved to a file since.
     if (auto preset = find_preset(preset_origin_.toStdString()))
-      history_->replace(*preset, tr("reset to preset %1").arg(preset_origin_), !model_->filePath().isEmpty());
+      history_->replace(*preset, tr("reset to preset %1").arg(preset_origin_));
   });
   for (auto signal : {&QUndoStack::canUndoChanged, &QUndoStack::canRedoChanged})
     connect(stack, signal, this, &MainWindow::retranslateEditMenu);
@@ -528,6 +528,7 @@ bool MainWindow::saveTo(const QString& path) {
   }
   model_->setFilePath(path);
   model_->setModified(false);
+  history_->markSaved();
   rememberRecent(path);
   rememberSession();
   updateTitle();

@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QComboBox>
 #include <QLineEdit>
 #include <QSettings>
 #include <QStandardPaths>
@@ -16,6 +17,7 @@
 #include "compensim/presets.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
+#include "run/run_panels.h"
 #include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"
 
@@ -179,4 +181,60 @@ TEST(History, ResetToTheLoadedPresetLeavesTheDocumentUnmodified) {
   EXPECT_FALSE(w.windowTitle().contains(QStringLiteral("*"))) << w.windowTitle().toStdString();
   w.undoAction()->trigger();
   EXPECT_TRUE(w.model()->isModified());
+}
+
+// The review of issue 13: a save ends the run of keystrokes, and an undo across it shows the
+// document modified, one back to it unmodified; the sweep set-up's parts are steps of their own.
+TEST(History, ASaveEndsAStepAndUndoAcrossItShowsTheDocumentModified) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "plan.stage1.alpha_from_deg", QStringLiteral("5"));
+  ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("saved.json"))));
+  EXPECT_FALSE(w.model()->isModified());
+  type_into(w, "plan.stage1.alpha_from_deg", QStringLiteral("10"));
+  EXPECT_TRUE(w.model()->isModified());
+  w.undoAction()->trigger();  // back to the saved 5, not to the 0 before it
+  EXPECT_EQ(text_of(w, "plan.stage1.alpha_from_deg"), QStringLiteral("5"));
+  EXPECT_FALSE(w.model()->isModified());
+  EXPECT_FALSE(w.windowTitle().contains(QLatin1Char('*')));
+  w.undoAction()->trigger();  // before the save: the file holds 5, the window 0
+  EXPECT_EQ(text_of(w, "plan.stage1.alpha_from_deg"), QStringLiteral("0"));
+  EXPECT_TRUE(w.model()->isModified());
+  EXPECT_TRUE(w.windowTitle().contains(QLatin1Char('*')));
+  w.redoAction()->trigger();
+  EXPECT_FALSE(w.model()->isModified());
+}
+
+TEST(History, TheSweepSetUpsPartsAreStepsOfTheirOwnAndASaveEndsOne) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  widgets::SweepAxisEditor* axis = w.sweepPanel()->first();
+  const QString loaded = axis->valuesEdit()->text();
+  axis->valuesEdit()->setText(QStringLiteral("30, 60"));
+  axis->modeBox()->setCurrentIndex(1);
+  axis->valuesEdit()->setText(QStringLiteral("15:45:15"));
+  ASSERT_TRUE(w.saveTo(dir.filePath(QStringLiteral("sweep.json"))));
+  axis->valuesEdit()->setText(QStringLiteral("30:60:15"));
+  w.undoAction()->trigger();  // the saved 15:45:15
+  EXPECT_EQ(axis->valuesEdit()->text(), QStringLiteral("15:45:15"));
+  EXPECT_FALSE(w.model()->isModified());
+  // The values' edits before the save, the switch to a range among them, were one step.
+  w.undoAction()->trigger();
+  EXPECT_EQ(axis->modeBox()->currentIndex(), 0);
+  EXPECT_EQ(axis->valuesEdit()->text(), loaded);
+  EXPECT_TRUE(w.model()->isModified());
+  EXPECT_FALSE(w.undoAction()->isEnabled());
+  // The field swept is a part of its own: one step, apart from the values'.
+  w.redoAction()->trigger();
+  w.redoAction()->trigger();
+  EXPECT_EQ(axis->valuesEdit()->text(), QStringLiteral("30:60:15"));
+  axis->fieldBox()->setCurrentIndex(axis->fieldBox()->findData(QStringLiteral("plan.stage2.alpha_step_deg")));
+  axis->valuesEdit()->setText(QStringLiteral("90:180:90"));
+  w.undoAction()->trigger();
+  EXPECT_EQ(axis->valuesEdit()->text(), QStringLiteral("30:60:15"));
+  EXPECT_EQ(axis->fieldBox()->currentData().toString(), QStringLiteral("plan.stage2.alpha_step_deg"));
+  w.undoAction()->trigger();
+  EXPECT_EQ(axis->fieldBox()->currentData().toString(), QStringLiteral("plan.stage1.alpha_step_deg"));
 }

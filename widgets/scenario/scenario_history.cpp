@@ -9,20 +9,21 @@
 namespace compensim::widgets {
 namespace {
 
-/// One change of the scenario: the whole scenario before and after (nothing else can drift),
-/// and the modified flag before, so that undoing back to a saved state shows it saved.
+/// One change of the scenario: the whole scenario before and after (nothing else can drift).
+/// Whether the document is modified after an undo or redo is whether it then differs from the
+/// document as last loaded or saved (ScenarioHistory::differsFromSaved), so that an undo across
+/// a save shows the document modified, and one back to the saved state unmodified.
 class ScenarioCommand : public QUndoCommand {
  public:
-  ScenarioCommand(ScenarioModel* model, Scenario before, bool was_modified, Scenario after, QString path,
-                  const QString& text, bool applied, bool modified_after = true)
+  ScenarioCommand(ScenarioHistory* history, ScenarioModel* model, Scenario before, Scenario after,
+                  QString path, const QString& text, bool applied)
       : QUndoCommand(text),
+        history_(history),
         model_(model),
         before_(std::move(before)),
         after_(std::move(after)),
-        was_modified_(was_modified),
         path_(std::move(path)),
-        applied_(applied),
-        modified_after_(modified_after) {}
+        applied_(applied) {}
 
   void redo() override {
     // A field's edit is already on screen when it is recorded: its first redo is a no-op.
@@ -30,9 +31,9 @@ class ScenarioCommand : public QUndoCommand {
       applied_ = false;
       return;
     }
-    apply(after_, modified_after_);
+    apply(after_);
   }
-  void undo() override { apply(before_, was_modified_); }
+  void undo() override { apply(before_); }
 
   /// Keystrokes in one field are one command: the later edit of the same field extends this one.
   int id() const override { return path_.isEmpty() ? -1 : 1; }
@@ -46,17 +47,16 @@ class ScenarioCommand : public QUndoCommand {
   }
 
  private:
-  void apply(const Scenario& scenario, bool modified) {
+  void apply(const Scenario& scenario) {
     model_->setScenario(scenario, model_->filePath());
-    model_->setModified(modified);
+    model_->setModified(history_->differsFromSaved());
   }
 
+  ScenarioHistory* history_;
   ScenarioModel* model_;
   Scenario before_, after_;
-  bool was_modified_;
-  QString path_;  ///< the field edited; empty for a whole scenario put in at once
+  QString path_;  ///< the field (or part of the sweep set-up) edited; empty for a whole scenario
   bool applied_;
-  bool modified_after_;  ///< false for a reset to the very preset the document was loaded from
 };
 
 }  // namespace
@@ -71,31 +71,35 @@ ScenarioHistory::ScenarioHistory(ScenarioModel* model, QObject* parent)
   // A sweep set-up adopted quietly (a document without one takes the panel's) is part of the
   // state too, or undoing the next sweep edit would go back to no set-up at all.
   connect(model_, &ScenarioModel::sweepChanged, this, [this] { last_.sweep = model_->scenario().sweep; });
-  connect(model_, &ScenarioModel::modifiedChanged, this,
-          [this](bool modified) { last_modified_ = modified; });
 }
 
 void ScenarioHistory::recordEdit(const QString& path) {
   const Scenario before = last_;
-  const bool was_modified = last_modified_;
   last_ = model_->scenario();
-  last_modified_ = model_->isModified();
   // A value typed back to what it was (after an invalid one, say) changes nothing: no step.
   if (to_json_text(before) == to_json_text(last_)) return;
+  // Every part of the sweep set-up ("sweep.values", …) is named as the set-up.
   const QString what =
-      path == QLatin1String("sweep") ? tr("the sweep set-up") : fieldLabel(path.toStdString()).name;
-  stack_->push(new ScenarioCommand(model_, before, was_modified, last_, path, tr("edit %1").arg(what), true));
+      path.startsWith(QLatin1String("sweep")) ? tr("the sweep set-up") : fieldLabel(path.toStdString()).name;
+  stack_->push(new ScenarioCommand(this, model_, before, last_, path, tr("edit %1").arg(what), true));
 }
 
-void ScenarioHistory::replace(const Scenario& scenario, const QString& text, bool modified_after) {
-  stack_->push(new ScenarioCommand(model_, model_->scenario(), model_->isModified(), scenario, QString(),
-                                   text, false, modified_after));
+void ScenarioHistory::replace(const Scenario& scenario, const QString& text) {
+  stack_->push(new ScenarioCommand(this, model_, model_->scenario(), scenario, QString(), text, false));
 }
 
 void ScenarioHistory::clear() {
   stack_->clear();
-  last_ = model_->scenario();
-  last_modified_ = model_->isModified();
+  last_ = saved_ = model_->scenario();
+}
+
+void ScenarioHistory::markSaved() {
+  saved_ = model_->scenario();
+  stack_->setClean();  // QUndoStack merges no command into the one at its clean state
+}
+
+bool ScenarioHistory::differsFromSaved() const {
+  return to_json_text(model_->scenario()) != to_json_text(saved_);
 }
 
 }  // namespace compensim::widgets

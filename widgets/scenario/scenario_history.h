@@ -22,19 +22,24 @@ class ScenarioHistory : public QObject {
   explicit ScenarioHistory(ScenarioModel* model, QObject* parent = nullptr);
 
   QUndoStack* stack() const { return stack_; }
-  /// Replaces the whole scenario (keeping the file it belongs to) as one undoable command;
-  /// `modified_after` false when the result is the document as loaded (a reset to its preset).
-  void replace(const Scenario& scenario, const QString& text, bool modified_after = true);
-  /// Forgets every command: the scenario on screen is a new document.
+  /// Replaces the whole scenario (keeping the file it belongs to) as one undoable command.
+  void replace(const Scenario& scenario, const QString& text);
+  /// Forgets every command: the scenario on screen is a new document, as loaded.
   void clear();
+  /// The scenario on screen is now the file's (Save): an undo or redo that reaches it shows the
+  /// document unmodified, any other state modified, and the next edit starts a new step rather
+  /// than extend one from before the save.
+  void markSaved();
+  /// Whether the scenario on screen differs from the document as last loaded or saved.
+  bool differsFromSaved() const;
 
  private:
   void recordEdit(const QString& path);
 
   ScenarioModel* model_;
   QUndoStack* stack_;
-  Scenario last_;               ///< the scenario as the last command (or clear) left it
-  bool last_modified_ = false;  ///< and its modified flag
+  Scenario last_;   ///< the scenario as the last command (or clear) left it
+  Scenario saved_;  ///< the document as last loaded or saved
 };
 
 }  // namespace compensim::widgets

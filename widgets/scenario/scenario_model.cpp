@@ -41,9 +41,28 @@ void ScenarioModel::setScenario(const Scenario& scenario, const QString& file_pa
 
 void ScenarioModel::setSweep(const StoredSweep& sweep, bool as_edit) {
   if (same_sweep(scenario_.sweep, sweep)) return;
+  // The part edited names the step in the history, so that edits of one part merge and edits of
+  // another are steps of their own (docs/gui.md, "Undo").
+  const StoredSweep before = scenario_.sweep;
+  const auto axis_part = [](const StoredSweepAxis& a, const StoredSweepAxis& b, const char* param,
+                            const char* values) -> const char* {
+    if (a.param != b.param) return param;
+    if (a.values != b.values || a.range != b.range) return values;
+    return nullptr;
+  };
+  const char* part = "sweep";
+  if (before.given && sweep.given) {
+    if (const char* first = axis_part(before.first, sweep.first, "sweep.param", "sweep.values"))
+      part = first;
+    else if (before.second.has_value() != sweep.second.has_value())
+      part = "sweep.second";
+    else if (before.second)
+      if (const char* second = axis_part(*before.second, *sweep.second, "sweep.param2", "sweep.values2"))
+        part = second;
+  }
   scenario_.sweep = sweep;
   if (as_edit) {
-    emit fieldApplied(QStringLiteral("sweep"));
+    emit fieldApplied(QString::fromLatin1(part));
     setModified(true);
   }
   emit sweepChanged();
