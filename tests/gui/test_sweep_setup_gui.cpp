@@ -225,3 +225,30 @@ TEST(SweepSetUp, ASweepTooLargeForTheWindowIsRefusedBeforeItStarts) {
   type_into(w, "trials", QStringLiteral("100"));
   EXPECT_TRUE(w.runBar()->sweepButton()->isEnabled());
 }
+
+// The review of issue 13: in Russian on a 1366 × 768 screen, 0.001 read "001" in fields squeezed
+// to 25 px. Every field of the scenario shows its whole value, in every language, at that size.
+TEST(Layout, EveryFieldShowsItsWholeValueOnALaptopScreen) {
+  MainWindow w;
+  w.resize(1366, 740);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  for (const char* code : {"en", "uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    QStringList cut;
+    for (int pass = 0; pass < 40; ++pass) {  // the layouts settle through the event loop
+      QTest::qWait(25);
+      cut.clear();
+      for (QLineEdit* edit : w.scenarioColumn()->findChildren<QLineEdit*>()) {
+        if (!edit->isVisibleTo(&w) || edit->text().isEmpty()) continue;
+        const int needed = edit->fontMetrics().horizontalAdvance(edit->text()) + 8;
+        if (edit->width() < needed)
+          cut << QStringLiteral("%1 '%2': %3 < %4").arg(edit->objectName(), edit->text()).arg(edit->width()).arg(needed);
+      }
+      if (cut.isEmpty()) break;
+    }
+    EXPECT_TRUE(cut.isEmpty()) << code << ": " << cut.join(QStringLiteral("; ")).toStdString();
+  }
+  w.setLanguage(QStringLiteral("en"));
+}

@@ -26,6 +26,9 @@ NumberEditor::NumberEditor(ScenarioModel* model, std::string path, QWidget* pare
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(1);
   auto* row = new QHBoxLayout;
+  // Never narrower than a date or a number of eight digits and a sign: a narrow column wraps
+  // the row under its label instead (docs/gui.md, "Layout"), so that no value reads as another.
+  edit_->setMinimumWidth(edit_->fontMetrics().horizontalAdvance(QStringLiteral("-0.0000000")) + 12);
   row->addWidget(edit_, 1);
   showUnit();
   row->addWidget(unit_);
