@@ -31,7 +31,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>%n candidate ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>

@@ -475,7 +475,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+89"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="+90"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
@@ -706,7 +706,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../widgets/scenario/scenario_panels.cpp" line="+182"/>
+        <location filename="../widgets/scenario/scenario_panels.cpp" line="+183"/>
         <source>Object</source>
         <translation>Объект</translation>
     </message>
@@ -885,7 +885,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Units</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="-41"/>
+        <location filename="../widgets/plots/param_labels.cpp" line="-42"/>
         <source>µT</source>
         <translation>мкТл</translation>
     </message>
@@ -931,7 +931,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+242"/>
+        <location filename="../app/gui/main_window.cpp" line="+245"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -942,14 +942,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+3"/>
-        <location line="+233"/>
+        <location line="+247"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-244"/>
+        <location line="-258"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -1034,7 +1034,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Выберите хотя бы один алгоритм оценивания.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+10"/>
+        <source>%1 points × %2 trials take %3 simulated readings, over the limit of %4; use fewer points or trials</source>
+        <translation>%1 точек × %2 испытаний дают %3 смоделированных отсчётов, больше предела %4; уменьшите число точек или испытаний</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>What to do: %1</source>
         <translation>Что делать: %1</translation>
     </message>
@@ -1044,7 +1049,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Развёртка недоступна: %1</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+90"/>
         <source>reset to preset %1</source>
         <translation>сброс к шаблону %1</translation>
     </message>
@@ -1100,7 +1105,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+16"/>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
     </message>
@@ -1143,7 +1148,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-251"/>
+        <location line="-266"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -1163,7 +1168,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
     <message>
-        <location line="-34"/>
+        <location line="-35"/>
         <source>3-D view saved to %1</source>
         <translation>Трёхмерный вид сохранён в %1</translation>
     </message>
@@ -1178,7 +1183,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>График скопирован в буфер обмена как изображение</translation>
     </message>
     <message>
-        <location line="+140"/>
+        <location line="+141"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -1188,7 +1193,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;О программе compensim…</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+73"/>
         <source>Degenerate for %1, %2</source>
         <translation>Вырожден для %1, %2</translation>
     </message>
@@ -1198,14 +1203,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск выключен: план вырожден для %1 (причины — наведите сюда курсор).</translation>
     </message>
     <message>
-        <location line="+146"/>
+        <location line="+147"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
 %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Scenario saved to %1</source>
         <translation>Сценарий сохранён в %1</translation>
     </message>
@@ -1402,7 +1407,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+135"/>
+        <location line="+81"/>
+        <source>%1 — limit</source>
+        <translation>%1 — предел</translation>
+    </message>
+    <message>
+        <location line="+56"/>
         <source>degenerate</source>
         <translation>вырожден</translation>
     </message>
@@ -1458,12 +1468,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="-84"/>
-        <source>%1 — limit (Cramér–Rao bound)</source>
-        <translation>%1 — предел (граница Крамера–Рао)</translation>
-    </message>
-    <message>
-        <location line="+347"/>
+        <location line="+263"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1597,7 +1602,7 @@ limit %4 %</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>Упорядочен %n кандидат (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
@@ -1606,12 +1611,12 @@ limit %4 %</source>
         </translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-2"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Собственный план сценария не удалось оценить: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
     </message>
@@ -1629,12 +1634,12 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+178"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+180"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <location line="+4"/>
         <location line="+12"/>
         <source>Export plot</source>
@@ -1672,7 +1677,7 @@ limit %4 %</source>
         <translation>Разрешение</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Texts and lines keep their size in print: at 300 dpi a 2400 px wide figure is 20 cm wide.</source>
         <translation>Тексты и линии сохраняют размер в печати: при 300 dpi рисунок шириной 2400 пкс имеет ширину 20 см.</translation>
     </message>
@@ -1732,7 +1737,7 @@ limit %4 %</source>
         <translation>Сохранить график как PNG, SVG или PDF с выбранными размером и разрешением</translation>
     </message>
     <message>
-        <location line="-109"/>
+        <location line="-111"/>
         <source>No sweep yet.
 
 In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
@@ -1745,7 +1750,7 @@ study, and the error of each quantity appears here against that parameter.</sour
 выполняется исследование Монте-Карло, и здесь появляется погрешность каждой величины в зависимости от параметра.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>The latest computation is a single run: its numbers are in the Results table.
 
 Press Sweep to plot the error against a parameter here.</source>
@@ -1754,7 +1759,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+92"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
@@ -2078,7 +2083,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioHistory</name>
     <message>
-        <location filename="../widgets/scenario/scenario_history.cpp" line="+85"/>
+        <location filename="../widgets/scenario/scenario_history.cpp" line="+83"/>
         <source>the sweep set-up</source>
         <translation>настройка развёртки</translation>
     </message>
@@ -2091,7 +2096,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+119"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+140"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>
@@ -2166,7 +2171,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepAxisEditor</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+59"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+56"/>
         <source>values v1, v2, …</source>
         <translation>значения v1, v2, …</translation>
     </message>
@@ -2199,17 +2204,22 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+109"/>
+        <location line="+110"/>
         <source>%1 × %2 (points: %3)</source>
         <translation>%1 × %2 (точек: %3)</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+14"/>
+        <source>%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, which streams its points to files</source>
+        <translation>Точек: %1; окно выполняет не более %2 (поверхность 100 × 100); для большего воспользуйтесь compensim-cli sweep, который записывает точки в файлы потоком</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>The second parameter repeats the first.</source>
         <translation>Второй параметр повторяет первый.</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Sweep</source>
         <translation>Развёртка</translation>
     </message>
@@ -2229,7 +2239,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Второй (поверхность)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>A second parameter: every pair of values runs, and the 3-D tab shows the surface.</source>
         <translation>Второй параметр: вычисляется каждая пара значений, а вкладка 3-D показывает поверхность.</translation>
     </message>

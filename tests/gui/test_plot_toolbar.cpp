@@ -21,6 +21,11 @@
 #include "plots/error_plot.h"
 #include "plots/plot_panel.h"
 #include "run/run_bar.h"
+#include "run/run_panels.h"
+
+#include <QCheckBox>
+#include <QTabWidget>
+#include <qwt_abstract_legend.h>
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -143,4 +148,28 @@ TEST_F(PlotToolbar, TheNoteSaysWhenTheMarkersHideTheConfidenceIntervals) {
   // Each curve's legend sample is long enough for its dash pattern.
   for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
     EXPECT_GE(item->legendIconSize().width(), 36) << item->title().text().toStdString();
+}
+
+// The review of issue 13: after a two-parameter sweep the plot tab showed its slice in half the
+// area with no legend. The slice is drawn over the tab's width, with its legend, and the window
+// does not widen.
+TEST_F(PlotToolbar, ASliceOfATwoParameterSweepFillsThePlotTab) {
+  w.resize(1366, 740);
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("100"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60"));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.5"));
+  const int width_before = w.width();
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  w.tabs()->setCurrentWidget(w.plotPanel());
+  QTest::qWait(100);
+  widgets::ErrorPlot* plot = w.plotPanel()->plot();
+  EXPECT_GT(plot->width(), w.plotPanel()->width() * 9 / 10) << plot->width() << " of " << w.plotPanel()->width();
+  EXPECT_GT(plot->canvas()->width(), plot->width() / 2);
+  ASSERT_NE(plot->legend(), nullptr);
+  EXPECT_TRUE(plot->legend()->isVisible());
+  EXPECT_FALSE(plot->curvePoints(EstimatorKind::Paper, "H").isEmpty());
+  EXPECT_EQ(w.width(), width_before);
 }

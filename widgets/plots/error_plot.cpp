@@ -165,7 +165,9 @@ void ErrorPlot::addBoundCurve(const BoundSeries& b) {
   QVector<QPointF> points;
   for (const auto& [x, pct] : b.points)
     if (!log_scale_ || pct > 0) points.append({x, pct});
-  auto* curve = new QwtPlotCurve(tr("%1 — limit (Cramér–Rao bound)").arg(quantityLabel(b.quantity)));
+  // A short legend entry leaves the canvas its width in a narrow window; the picker and the
+  // "limit" check box say what the limit is.
+  auto* curve = new QwtPlotCurve(tr("%1 — limit").arg(quantityLabel(b.quantity)));
   curve->setPen(boundPen(b.quantity));
   curve->setRenderHint(QwtPlotItem::RenderAntialiased);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowLine);

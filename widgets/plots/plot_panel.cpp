@@ -48,6 +48,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   auto* column = new QVBoxLayout(this);
   auto* top = new QHBoxLayout;
   top->addWidget(caption_, 1);
+  top->addWidget(slice_);
   top->addWidget(limit_);
   top->addWidget(log_);
   top->addWidget(tools_);
@@ -55,7 +56,6 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   controls->addWidget(view_);
   controls->addLayout(quantity_row_);
   controls->addStretch(1);
-  controls->addWidget(slice_);
   column->addLayout(top);
   column->addLayout(controls);
   column->addWidget(plot_, 1);
