@@ -677,13 +677,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+44"/>
-        <location line="+19"/>
-        <location line="+5"/>
+        <location line="+26"/>
+        <location line="+40"/>
+        <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-21"/>
+        <location line="-67"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
@@ -693,15 +694,55 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>%1; ви ввели %2</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>At %1 = %2 of the sweep: %3</source>
-        <translation>У точці розгортки %1 = %2: %3</translation>
+        <location line="+15"/>
+        <source>At %1 of the sweep: %2</source>
+        <translation>У точці розгортки %1: %2</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>“%1” is not a number</source>
+        <translation>«%1» не є числом</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“%1” is too small to compute with; use 0 or a larger value</source>
+        <translation>«%1» замале для обчислень; введіть 0 або більше значення</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a range is from:to:step, e.g. 15:75:15</source>
+        <translation>діапазон задають як від:до:крок, напр. 15:75:15</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the step must be greater than 0</source>
+        <translation>крок має бути більшим за 0</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“from” (%1) must not exceed “to” (%2)</source>
+        <translation>«від» (%1) не може перевищувати «до» (%2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 values; at most %2 are allowed</source>
+        <translation>значень: %1; дозволено щонайбільше %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>more than %1 values</source>
+        <translation>більше ніж %1 значень</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>; for from:to:step, choose “range from:to:step” beside the values</source>
+        <translation>; для від:до:крок виберіть «діапазон від:до:крок» поруч зі значеннями</translation>
     </message>
 </context>
 <context>
     <name>compensim::Panels</name>
     <message>
-        <location filename="../widgets/run/run_panels.cpp" line="+27"/>
+        <location filename="../widgets/run/run_panels.cpp" line="+28"/>
         <source>Monte Carlo</source>
         <translation>Монте-Карло</translation>
     </message>
@@ -2204,7 +2245,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SweepPanel</name>
     <message>
-        <location line="+110"/>
+        <location line="+122"/>
         <source>%1 × %2 (points: %3)</source>
         <translation>%1 × %2 (точок: %3)</translation>
     </message>

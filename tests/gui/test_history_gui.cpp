@@ -3,10 +3,10 @@
 // Edit → Reset to preset is undoable, an invalid value records nothing, and a new document
 // starts a fresh history; the last scenario is reopened on restart.
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QComboBox>
 #include <QLineEdit>
 #include <QSettings>
 #include <QStandardPaths>

@@ -275,11 +275,64 @@ TEST(Messages, ASweepOfAFieldThePlaceComputesIsRefusedInTheWindowsWords) {
   ASSERT_TRUE(wait_idle(w));
   const QString status = w.statusBar()->currentMessage();  // the run bar goes back to the plan's state
   const QString label = widgets::fieldLabel("truth.H_uT").name;
-  EXPECT_EQ(status, QStringLiteral("At %1 = 19 of the sweep: %1: is computed from the place and date; choose "
-                                   "“H and Z given” to type it")
-                        .arg(label))
+  EXPECT_EQ(status,
+            QStringLiteral("At %1 = 19 µT of the sweep: %1: is computed from the place and date; choose "
+                           "“H and Z given” to type it")
+                .arg(label))
       << status.toStdString();
   EXPECT_FALSE(status.contains(QStringLiteral("--set"))) << status.toStdString();
+}
+
+// The review of issue 13: the sweep's values were refused with the core's English and the
+// field's path; a point of a two-parameter sweep mixed a label with a path.
+TEST(Messages, TheSweepsValuesAreRefusedInTheWindowsWords) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  widgets::SweepAxisEditor* axis = w.sweepPanel()->first();
+  const QString label = widgets::fieldLabel("plan.stage1.alpha_step_deg").name;
+  const auto refusal = [&](int mode, const QString& typed) {
+    axis->modeBox()->setCurrentIndex(mode);
+    axis->valuesEdit()->setText(typed);
+    QString why;
+    EXPECT_FALSE(axis->axis(&why).has_value()) << typed.toStdString();
+    return why;
+  };
+  EXPECT_EQ(refusal(0, QStringLiteral("15, abc")), label + QStringLiteral(": “abc” is not a number"));
+  EXPECT_EQ(refusal(1, QStringLiteral("75:15:15")),
+            label + QStringLiteral(": “from” (75) must not exceed “to” (15)"));
+  EXPECT_EQ(refusal(1, QStringLiteral("15:75:0")),
+            label + QStringLiteral(": the step must be greater than 0"));
+  EXPECT_EQ(refusal(1, QStringLiteral("15:75")),
+            label + QStringLiteral(": a range is from:to:step, e.g. 15:75:15"));
+  // A range typed as a list says which mode takes it.
+  EXPECT_TRUE(refusal(0, QStringLiteral("0:75:15"))
+                  .endsWith(QStringLiteral("choose “range from:to:step” beside the values")));
+  EXPECT_FALSE(refusal(0, QStringLiteral("0:75:15")).contains(QStringLiteral("plan.stage1")));
+
+  w.setLanguage(QStringLiteral("uk"));
+  QCoreApplication::processEvents();
+  const QString uk = refusal(0, QStringLiteral("15, abc"));
+  EXPECT_TRUE(uk.startsWith(widgets::fieldLabel("plan.stage1.alpha_step_deg").name + QStringLiteral(": ")))
+      << uk.toStdString();
+  EXPECT_FALSE(uk.contains(QStringLiteral("is not a number"))) << uk.toStdString();
+  // With semicolons between the values, the decimal comma reads as a point.
+  widgets::SweepAxisEditor* gyro = w.sweepPanel()->second();
+  gyro->modeBox()->setCurrentIndex(0);
+  gyro->valuesEdit()->setText(QStringLiteral("0,1; 0,5; 1"));
+  ASSERT_TRUE(gyro->axis(nullptr).has_value());
+  EXPECT_EQ(gyro->axis(nullptr)->values, (std::vector<double>{0.1, 0.5, 1}));
+  gyro->modeBox()->setCurrentIndex(1);
+  gyro->valuesEdit()->setText(QStringLiteral("0,1:0,3:0,1"));
+  ASSERT_TRUE(gyro->axis(nullptr).has_value());
+  EXPECT_EQ(gyro->axis(nullptr)->values.size(), 3u);
+  w.setLanguage(QStringLiteral("en"));
+
+  // A point of a two-parameter sweep is named by both labels, with their units.
+  EXPECT_EQ(widgets::refusalForPeople(
+                QStringLiteral("sweep point plan.stage1.alpha_step_deg=0, errors.gyro_deg=0.1: "
+                               "plan.stage1.alpha_step_deg: must be > 0, got 0")),
+            QStringLiteral("At %1 = 0 °, %2 = 0.1 ° of the sweep: %1: must be greater than 0")
+                .arg(label, widgets::fieldLabel("errors.gyro_deg").name));
 }
 
 TEST(Layout, NoTextIsCutInAnyLanguage) {

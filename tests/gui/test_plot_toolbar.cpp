@@ -23,9 +23,9 @@
 #include "run/run_bar.h"
 #include "run/run_panels.h"
 
+#include <qwt_abstract_legend.h>
 #include <QCheckBox>
 #include <QTabWidget>
-#include <qwt_abstract_legend.h>
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -166,7 +166,8 @@ TEST_F(PlotToolbar, ASliceOfATwoParameterSweepFillsThePlotTab) {
   w.tabs()->setCurrentWidget(w.plotPanel());
   QTest::qWait(100);
   widgets::ErrorPlot* plot = w.plotPanel()->plot();
-  EXPECT_GT(plot->width(), w.plotPanel()->width() * 9 / 10) << plot->width() << " of " << w.plotPanel()->width();
+  EXPECT_GT(plot->width(), w.plotPanel()->width() * 9 / 10)
+      << plot->width() << " of " << w.plotPanel()->width();
   EXPECT_GT(plot->canvas()->width(), plot->width() / 2);
   ASSERT_NE(plot->legend(), nullptr);
   EXPECT_TRUE(plot->legend()->isVisible());

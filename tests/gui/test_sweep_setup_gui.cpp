@@ -5,8 +5,8 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
-#include <QLineEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -207,7 +207,8 @@ TEST(SweepSetUp, ASweepTooLargeForTheWindowIsRefusedBeforeItStarts) {
   set_axis(w.sweepPanel()->second(), "errors.gyro_deg", 1, QStringLiteral("0.0001:1:0.0001"));
   QString why;
   EXPECT_FALSE(w.sweepPanel()->spec(&why).has_value());
-  EXPECT_TRUE(why.contains(QStringLiteral("100000000 points: the window runs at most 10000"))) << why.toStdString();
+  EXPECT_TRUE(why.contains(QStringLiteral("100000000 points: the window runs at most 10000")))
+      << why.toStdString();
   EXPECT_TRUE(w.sweepPanel()->readback().contains(QStringLiteral("at most 10000")));
   EXPECT_FALSE(w.runBar()->sweepButton()->isEnabled());
   QTest::keyClick(&w, Qt::Key_R, Qt::ControlModifier | Qt::ShiftModifier);
@@ -244,7 +245,10 @@ TEST(Layout, EveryFieldShowsItsWholeValueOnALaptopScreen) {
         if (!edit->isVisibleTo(&w) || edit->text().isEmpty()) continue;
         const int needed = edit->fontMetrics().horizontalAdvance(edit->text()) + 8;
         if (edit->width() < needed)
-          cut << QStringLiteral("%1 '%2': %3 < %4").arg(edit->objectName(), edit->text()).arg(edit->width()).arg(needed);
+          cut << QStringLiteral("%1 '%2': %3 < %4")
+                     .arg(edit->objectName(), edit->text())
+                     .arg(edit->width())
+                     .arg(needed);
       }
       if (cut.isEmpty()) break;
     }

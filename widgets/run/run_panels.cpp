@@ -20,6 +20,7 @@
 #include "compensim/errors.h"
 #include "compensim/scenario_fields.h"
 #include "plots/param_labels.h"
+#include "scenario/input_messages.h"
 
 namespace compensim::widgets {
 
@@ -134,14 +135,26 @@ void SweepAxisEditor::retranslate() {
 
 std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
   const std::string path = field_->currentData().toString().toStdString();
+  const bool range_mode = mode_->currentIndex() == 1;
   try {
-    const std::string text = values_->text().toStdString();
-    return SweepAxis{path, mode_->currentIndex() == 0 ? sweep_values_from_list(path, text)
-                                                      : sweep_values_from_range(path, text)};
+    return SweepAxis{path, range_mode ? sweep_values_from_range(path, coreText().toStdString())
+                                      : sweep_values_from_list(path, coreText().toStdString())};
   } catch (const InputError& e) {
-    if (error) *error = QString::fromUtf8(e.what());
+    // docs/gui.md, "Messages": the field's label and the rule in the interface's language.
+    if (error) *error = sweepValuesForPeople(path, QString::fromUtf8(e.what()), range_mode, values_->text());
     return std::nullopt;
   }
+}
+
+QString SweepAxisEditor::coreText() const {
+  // docs/gui.md, "Messages": a list separated by semicolons takes the decimal comma of Ukrainian
+  // and Russian ("0,1; 0,5; 1"); without one, the comma separates the values, as on the CLI.
+  QString text = values_->text();
+  if (mode_->currentIndex() == 0 && text.contains(QLatin1Char(';')))
+    text = withDecimalPoint(text).replace(QLatin1Char(';'), QLatin1Char(','));
+  else if (mode_->currentIndex() == 1)
+    text = withDecimalPoint(text);
+  return text;
 }
 
 std::optional<StoredSweepAxis> SweepAxisEditor::stored() const {
@@ -151,7 +164,7 @@ std::optional<StoredSweepAxis> SweepAxisEditor::stored() const {
   if (mode_->currentIndex() == 0)
     out.values = parsed->values;
   else
-    out.range = values_->text().trimmed().toStdString();
+    out.range = coreText().trimmed().toStdString();
   return out;
 }
 
@@ -233,10 +246,11 @@ bool SweepPanel::withinWindowLimit(const SweepSpec& spec, QString* error) {
   const std::size_t points = sweep_point_count(spec);
   if (points <= kMaxWindowPoints) return true;
   if (error)
-    *error = tr("%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, "
-                "which streams its points to files")
-                 .arg(points)
-                 .arg(kMaxWindowPoints);
+    *error =
+        tr("%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, "
+           "which streams its points to files")
+            .arg(points)
+            .arg(kMaxWindowPoints);
   return false;
 }
 

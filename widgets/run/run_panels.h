@@ -66,6 +66,8 @@ class SweepAxisEditor : public QWidget {
   void changed();
 
  private:
+  /// The values as the core's parser takes them (decimal points, commas between values).
+  QString coreText() const;
   QComboBox* field_;
   QComboBox* mode_;
   QLineEdit* values_;

@@ -164,18 +164,67 @@ QString fieldRuleForPeople(const std::string& path, const QString& core_message,
 }
 
 QString refusalForPeople(const QString& core_message) {
-  // A sweep's refusal names its point first (docs/cli.md): "sweep point PATH=VALUE: …".
-  static const QRegularExpression point(QStringLiteral(R"(^sweep point ([a-zA-Z_0-9.]+)=([^:]+): (.*)$)"));
-  if (const QRegularExpressionMatch m = point.match(core_message);
-      m.hasMatch() && find_field(m.captured(1).toStdString()))
-    return QCoreApplication::translate("compensim::InputMessages", "At %1 = %2 of the sweep: %3")
-        .arg(fieldLabel(m.captured(1).toStdString()).name, m.captured(2), refusalForPeople(m.captured(3)));
+  // A sweep's refusal names its point first (docs/cli.md): "sweep point PATH=VALUE[, PATH2=VALUE2]: …".
+  static const QRegularExpression point(QStringLiteral(R"(^sweep point (.+?): (.*)$)"));
+  static const QRegularExpression coordinate(QStringLiteral(R"(^([a-zA-Z_0-9.]+)=(.+)$)"));
+  if (const QRegularExpressionMatch m = point.match(core_message); m.hasMatch()) {
+    QStringList where;
+    for (const QString& part : m.captured(1).split(QStringLiteral(", "))) {
+      const QRegularExpressionMatch c = coordinate.match(part);
+      if (!c.hasMatch() || !find_field(c.captured(1).toStdString())) return core_message;
+      where << fieldLabel(c.captured(1).toStdString()).withValue(c.captured(2));
+    }
+    return QCoreApplication::translate("compensim::InputMessages", "At %1 of the sweep: %2")
+        .arg(where.join(QStringLiteral(", ")), refusalForPeople(m.captured(2)));
+  }
   const int colon = core_message.indexOf(QStringLiteral(": "));
   if (colon <= 0 || !find_field(core_message.left(colon).toStdString())) return core_message;
   const Refusal r = refusalOf(core_message.left(colon).toStdString(), core_message);
   const std::optional<QString> known = reworded(r.subject, r.rule);
   return QCoreApplication::translate("compensim::InputMessages", "%1: %2")
       .arg(fieldLabel(r.subject).name, known ? *known : r.rule);
+}
+
+QString sweepValuesForPeople(const std::string& path, const QString& core_message, bool range_mode,
+                             const QString& typed) {
+  // The parser's rules (core/src/sweep.cpp), after "PATH: ".
+  struct SweepWording {
+    const char* pattern;
+    const char* wording;
+  };
+  static const SweepWording kWordings[] = {
+      {R"re("(.*)" is not a finite decimal number)re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "“%1” is not a number")},
+      {R"re("(.*)" is smaller than the smallest normal number.*)re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages",
+                         "“%1” is too small to compute with; use 0 or a larger value")},
+      {R"re(expected from:to:step, got '(.*)')re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "a range is from:to:step, e.g. 15:75:15")},
+      {R"re(step must be > 0, got (.*))re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "the step must be greater than 0")},
+      {R"re(from \((.*)\) must be <= to \((.*)\))re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "“from” (%1) must not exceed “to” (%2)")},
+      {R"re((\d+) values; at most (\d+) are allowed.*)re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "%1 values; at most %2 are allowed")},
+      {R"re(more than (\d+) values.*)re",
+       QT_TRANSLATE_NOOP("compensim::InputMessages", "more than %1 values")},
+  };
+  const QString prefix = QString::fromStdString(path) + QStringLiteral(": ");
+  const QString rule = core_message.startsWith(prefix) ? core_message.mid(prefix.size()) : core_message;
+  QString text = rule;
+  for (const SweepWording& w : kWordings) {
+    const QRegularExpressionMatch m =
+        QRegularExpression(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern))).match(rule);
+    if (!m.hasMatch()) continue;
+    text = QCoreApplication::translate("compensim::InputMessages", w.wording);
+    for (int i = 1; i <= m.lastCapturedIndex(); ++i)
+      if (text.contains(QLatin1Char('%') + QString::number(i))) text = text.arg(m.captured(i));
+    break;
+  }
+  if (!range_mode && typed.contains(QLatin1Char(':')))
+    text += QCoreApplication::translate("compensim::InputMessages",
+                                        "; for from:to:step, choose “range from:to:step” beside the values");
+  return QCoreApplication::translate("compensim::InputMessages", "%1: %2").arg(fieldLabel(path).name, text);
 }
 
 QString fieldMessageForPeople(const std::string& path, const QString& core_message, const QString& typed) {

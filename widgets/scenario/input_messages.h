@@ -25,6 +25,13 @@ QString fieldMessageForPeople(const std::string& path, const QString& core_messa
 /// language. A message that names no field is returned as it is.
 QString refusalForPeople(const QString& core_message);
 
+/// A refusal of a sweep's values by the core's parser (sweep_values_from_list/range, `option`
+/// the swept field's path) for people: "Stage-1 α step: “abc” is not a number", in the
+/// interface's language; `range_mode` false adds, for a list typed as a range, which mode takes
+/// it.
+QString sweepValuesForPeople(const std::string& path, const QString& core_message, bool range_mode,
+                             const QString& typed);
+
 /// Whether fieldRuleForPeople knows the rule of `core_message` (for the tests that walk every
 /// refusal a field can give).
 bool isKnownRule(const std::string& path, const QString& core_message);
