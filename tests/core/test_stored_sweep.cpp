@@ -79,10 +79,12 @@ TEST(StoredSweep, EveryMistakeIsRefusedNamingItsKey) {
        "sweep.param2: repeats sweep.param"},
       {R"([1])", "sweep: must be an object"},
   };
-  for (const auto& [sweep, expected] : cases) {
+  for (const auto& [sweep_json, expected_text] : cases) {
+    // Copies: C++17 lambdas do not capture structured bindings.
+    const std::string sweep = sweep_json, expected = expected_text;
     SCOPED_TRACE(sweep);
-    EXPECT_NE(message_of([&] { parse_scenario(with_sweep(sweep)); }).find(expected), std::string::npos)
-        << message_of([&] { parse_scenario(with_sweep(sweep)); });
+    const std::string message = message_of([&] { parse_scenario(with_sweep(sweep)); });
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
   }
 }
 
