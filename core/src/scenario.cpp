@@ -412,12 +412,17 @@ constexpr StoredAxisKeys kSecondAxisKeys{"param2", "values2", "range2"};
 StoredSweepAxis read_stored_axis(ObjectReader& reader, const StoredAxisKeys& keys) {
   StoredSweepAxis axis;
   const std::string param_path = child_path("sweep", keys.param);
-  const json* param = reader.find(keys.param);
+  // docs/scenario.md, "The sweep set-up": a key given null is as if it were absent.
+  const auto given = [&reader](const char* key) {
+    const json* value = reader.find(key);
+    return value && !value->is_null() ? value : nullptr;
+  };
+  const json* param = given(keys.param);
   if (!param) reject(param_path, "missing; the sweep names the field it varies");
   if (!param->is_string()) reject(param_path, "must be a string, got " + type_name(*param));
   axis.param = param->get<std::string>();
-  const json* values = reader.find(keys.values);
-  const json* range = reader.find(keys.range);
+  const json* values = given(keys.values);
+  const json* range = given(keys.range);
   if (values && range)
     reject(child_path("sweep", keys.range),
            std::string("give ") + keys.values + " or " + keys.range + ", not both");
@@ -449,7 +454,9 @@ void read_stored_sweep(const json& object, Scenario& s) {
   s.sweep.given = true;
   s.sweep.first = read_stored_axis(reader, kFirstAxisKeys);
   for (const char* key : {kSecondAxisKeys.param, kSecondAxisKeys.values, kSecondAxisKeys.range})
-    if (object.contains(key)) {
+    reader.find(key);  // known keys, null or not
+  for (const char* key : {kSecondAxisKeys.param, kSecondAxisKeys.values, kSecondAxisKeys.range})
+    if (object.contains(key) && !object[key].is_null()) {
       s.sweep.second = read_stored_axis(reader, kSecondAxisKeys);
       break;
     }

@@ -57,8 +57,16 @@ TEST(StoredSweep, IsNotPartOfTheStudyNorOfAResultsScenario) {
   EXPECT_NE(to_json_text(plain), to_json_text(stored));
   EXPECT_FALSE(scenario_document(stored).contains("sweep"));
   EXPECT_FALSE(stored_sweep_spec(plain).has_value());
-  // null is as if the key were absent.
+  // null is as if the key were absent, for the whole object and for each of its keys.
   EXPECT_FALSE(parse_scenario(with_sweep("null")).sweep.given);
+  const Scenario nulls = parse_scenario(with_sweep(
+      R"({"param": "errors.gyro_deg", "values": null, "range": "0.1:0.3:0.1", "param2": null, "values2": null})"));
+  EXPECT_EQ(nulls.sweep.first.range, "0.1:0.3:0.1");
+  EXPECT_FALSE(nulls.sweep.second.has_value());
+  EXPECT_NE(message_of([&] {
+              parse_scenario(with_sweep(R"({"param": null, "values": [1]})"));
+            }).find("sweep.param: missing"),
+            std::string::npos);
 }
 
 TEST(StoredSweep, EveryMistakeIsRefusedNamingItsKey) {
