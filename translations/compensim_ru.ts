@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+302"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+304"/>
         <source>small object (UAV), still carrier</source>
         <translation>малый объект (БПЛА), неподвижный носитель</translation>
     </message>
@@ -52,7 +52,7 @@
 <context>
     <name>compensim::FieldHelp</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-207"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-209"/>
         <source>What carries the magnetometer. A small object (a UAV) holds still while it is measured; a large object (a ship) keeps moving, so every reading is taken at another carrier angle.</source>
         <translation>Что несёт магнитометр. Малый объект (БПЛА) во время измерений неподвижен; большой объект (судно) движется, поэтому каждый отсчёт взят при другом угле носителя.</translation>
     </message>
@@ -137,12 +137,7 @@
         <translation>Погрешность гироскопического горизонта, измеряющего угол носителя j, разыгрывается раз на каждое положение носителя (для движущегося судна — на каждый отсчёт).</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial.</source>
-        <translation>Постоянная погрешность гироскопического горизонта: одинаковая в течение всего измерения, разыгрывается заново в каждом испытании.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>A slowly wandering gyro-horizon error (a first-order Gauss–Markov process): its standard deviation. 0 turns it off.</source>
         <translation>Медленно блуждающая погрешность гироскопического горизонта (гаусс-марковский процесс первого порядка): её стандартное отклонение. 0 отключает её.</translation>
     </message>
@@ -152,27 +147,32 @@
         <translation>Как долго блуждающая погрешность гироскопа остаётся коррелированной: отсчёты, более близкие по времени, чем τ, имеют в основном ту же погрешность.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial.</source>
-        <translation>Постоянное смещение магнитометра, оставшееся после калибровки: одинаковое в течение всего измерения, разыгрывается заново в каждом испытании.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field. 0.001 is 0.1 %.</source>
-        <translation>Погрешность масштабного коэффициента магнитометра s: он показывает поле, умноженное на (1 + s). 0.001 — это 0,1 %.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+13"/>
         <source>The resolution of the encoder that reads α: the angle is rounded to steps of 2π/2^bits. 0: no encoder rounding.</source>
         <translation>Разрешение энкодера, считывающего α: угол округляется до шага 2π/2^бит. 0 — без округления.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Stage 1 (source off, carrier held): the DFM&apos;s first angle α relative to the carrier.</source>
-        <translation>Этап 1 (источник выключен, носитель неподвижен): первый угол α ДФМ относительно носителя.</translation>
+        <location line="-20"/>
+        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial with the distribution above (the value is its ± half-width or σ).</source>
+        <translation>Постоянная погрешность гироскопического горизонта: одинаковая в течение всего измерения, разыгрывается заново в каждом испытании по распределению выше (значение — её ± полуширина или σ).</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+11"/>
+        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial with the distribution above (the value is its ± half-width or σ).</source>
+        <translation>Постоянное смещение магнитометра, оставшееся после калибровки: одинаковое в течение всего измерения, разыгрывается заново в каждом испытании по распределению выше (значение — его ± полуширина или σ).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field, s drawn once per trial with the distribution above (the value is its ± half-width or σ). 0.001 is 0.1 %.</source>
+        <translation>Погрешность масштабного коэффициента магнитометра s: он показывает поле, умноженное на (1 + s); s разыгрывается раз на испытание по распределению выше (значение — её ± полуширина или σ). 0.001 — это 0,1 %.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stage 1 (reference source off): the DFM&apos;s first angle α relative to the carrier.</source>
+        <translation>Этап 1 (эталонный источник выключен): первый угол α ДФМ относительно носителя.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Stage 1: the DFM&apos;s last angle α, included in the grid.</source>
         <translation>Этап 1: последний угол α ДФМ, входит в сетку.</translation>
     </message>
@@ -465,12 +465,12 @@
         <translation>Время успокоения перед отсчётом</translation>
     </message>
     <message>
-        <location line="-366"/>
+        <location line="-368"/>
         <source>Trials</source>
         <translation>Число испытаний</translation>
     </message>
     <message>
-        <location line="+368"/>
+        <location line="+370"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
@@ -678,13 +678,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+44"/>
         <location line="+26"/>
-        <location line="+40"/>
+        <location line="+43"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-70"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле пустое</translation>
     </message>
@@ -709,12 +709,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>«%1» слишком мало для вычислений; введите 0 или большее значение</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>a range is from:to:step, e.g. 15:75:15</source>
         <translation>диапазон задают как от:до:шаг, напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>the step must be greater than 0</source>
         <translation>шаг должен быть больше 0</translation>
     </message>
@@ -729,7 +729,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>значений: %1; допускается не более %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>more than %1 values</source>
         <translation>больше %1 значений</translation>
     </message>
@@ -1468,7 +1468,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>плохо обусловлено: %1</translation>
     </message>
     <message>
-        <location line="+172"/>
+        <location line="+173"/>
         <source>Hidden: click to show it again</source>
         <translation>Скрыто: щёлкните, чтобы показать снова</translation>
     </message>
@@ -1504,12 +1504,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-280"/>
+        <location line="-281"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="+263"/>
+        <location line="+264"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -2250,7 +2250,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>%1 × %2 (точек: %3)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, which streams its points to files</source>
         <translation>Точек: %1; окно выполняет не более %2 (поверхность 100 × 100); для большего воспользуйтесь compensim-cli sweep, который записывает точки в файлы потоком</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>compensim::Choices</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="+302"/>
+        <location filename="../core/src/scenario_fields.cpp" line="+304"/>
         <source>small object (UAV), still carrier</source>
         <translation>малий об&apos;єкт (БПЛА), нерухомий носій</translation>
     </message>
@@ -52,7 +52,7 @@
 <context>
     <name>compensim::FieldHelp</name>
     <message>
-        <location filename="../core/src/scenario_fields.cpp" line="-207"/>
+        <location filename="../core/src/scenario_fields.cpp" line="-209"/>
         <source>What carries the magnetometer. A small object (a UAV) holds still while it is measured; a large object (a ship) keeps moving, so every reading is taken at another carrier angle.</source>
         <translation>Що несе магнітометр. Малий об&apos;єкт (БПЛА) під час вимірювань нерухомий; великий об&apos;єкт (судно) рухається, тож кожен відлік узято за іншого кута носія.</translation>
     </message>
@@ -137,12 +137,7 @@
         <translation>Похибка гіроскопічного горизонту, що вимірює кут носія j, розігрується раз на кожне положення носія (для судна в русі — на кожен відлік).</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial.</source>
-        <translation>Стала похибка гіроскопічного горизонту: однакова протягом усього вимірювання, розігрується заново в кожному випробуванні.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>A slowly wandering gyro-horizon error (a first-order Gauss–Markov process): its standard deviation. 0 turns it off.</source>
         <translation>Повільно блукаюча похибка гіроскопічного горизонту (гаусс-марковський процес першого порядку): її стандартне відхилення. 0 вимикає її.</translation>
     </message>
@@ -152,27 +147,32 @@
         <translation>Як довго блукаюча похибка гіроскопа лишається скорельованою: відліки, ближчі в часі за τ, мають здебільшого ту саму похибку.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial.</source>
-        <translation>Сталий зсув магнітометра, що лишився після калібрування: однаковий протягом усього вимірювання, розігрується заново в кожному випробуванні.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field. 0.001 is 0.1 %.</source>
-        <translation>Похибка масштабного коефіцієнта магнітометра s: він показує поле, помножене на (1 + s). 0.001 — це 0,1 %.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+13"/>
         <source>The resolution of the encoder that reads α: the angle is rounded to steps of 2π/2^bits. 0: no encoder rounding.</source>
         <translation>Роздільність енкодера, що зчитує α: кут округлюється до кроку 2π/2^біт. 0 — без округлення.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Stage 1 (source off, carrier held): the DFM&apos;s first angle α relative to the carrier.</source>
-        <translation>Етап 1 (джерело вимкнене, носій нерухомий): перший кут α ДФМ відносно носія.</translation>
+        <location line="-20"/>
+        <source>A constant gyro-horizon error: the same through the whole measurement, drawn anew for each trial with the distribution above (the value is its ± half-width or σ).</source>
+        <translation>Стала похибка гіроскопічного горизонту: однакова протягом усього вимірювання, розігрується заново в кожному випробуванні за розподілом вище (значення — її ± напівширина або σ).</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+11"/>
+        <source>A constant magnetometer offset left after calibration: the same through the whole measurement, drawn anew for each trial with the distribution above (the value is its ± half-width or σ).</source>
+        <translation>Сталий зсув магнітометра, що лишився після калібрування: однаковий протягом усього вимірювання, розігрується заново в кожному випробуванні за розподілом вище (значення — його ± напівширина або σ).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The magnetometer&apos;s scale-factor error s: it reads (1 + s) times the field, s drawn once per trial with the distribution above (the value is its ± half-width or σ). 0.001 is 0.1 %.</source>
+        <translation>Похибка масштабного коефіцієнта магнітометра s: він показує поле, помножене на (1 + s); s розігрується раз на випробування за розподілом вище (значення — її ± напівширина або σ). 0.001 — це 0,1 %.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stage 1 (reference source off): the DFM&apos;s first angle α relative to the carrier.</source>
+        <translation>Етап 1 (еталонне джерело вимкнене): перший кут α ДФМ відносно носія.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Stage 1: the DFM&apos;s last angle α, included in the grid.</source>
         <translation>Етап 1: останній кут α ДФМ, входить до сітки.</translation>
     </message>
@@ -465,12 +465,12 @@
         <translation>Час заспокоєння перед відліком</translation>
     </message>
     <message>
-        <location line="-366"/>
+        <location line="-368"/>
         <source>Trials</source>
         <translation>Кількість випробувань</translation>
     </message>
     <message>
-        <location line="+368"/>
+        <location line="+370"/>
         <source>Seed</source>
         <translation>Зерно генератора</translation>
     </message>
@@ -678,13 +678,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     <message>
         <location line="+44"/>
         <location line="+26"/>
-        <location line="+40"/>
+        <location line="+43"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-70"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
@@ -709,12 +709,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>«%1» замале для обчислень; введіть 0 або більше значення</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>a range is from:to:step, e.g. 15:75:15</source>
         <translation>діапазон задають як від:до:крок, напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>the step must be greater than 0</source>
         <translation>крок має бути більшим за 0</translation>
     </message>
@@ -729,7 +729,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>значень: %1; дозволено щонайбільше %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>more than %1 values</source>
         <translation>більше ніж %1 значень</translation>
     </message>
@@ -1468,7 +1468,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+172"/>
+        <location line="+173"/>
         <source>Hidden: click to show it again</source>
         <translation>Приховано: клацніть, щоб показати знову</translation>
     </message>
@@ -1504,12 +1504,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-280"/>
+        <location line="-281"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="+263"/>
+        <location line="+264"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -2250,7 +2250,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>%1 × %2 (точок: %3)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>%1 points: the window runs at most %2 (a 100 × 100 surface); for more, use compensim-cli sweep, which streams its points to files</source>
         <translation>Точок: %1; вікно виконує щонайбільше %2 (поверхня 100 × 100); для більшого скористайтеся compensim-cli sweep, що записує точки у файли потоком</translation>
     </message>

@@ -408,7 +408,7 @@ class ReportWriter {
       notes += " The y axis is cut at " + number(*clip) +
                " % so that the other points can be read: " + std::to_string(above.size()) +
                (above.size() == 1 ? " point lies" : " points lie") +
-               " above it (triangles on the top edge), the highest " + to_string(top->estimator) + " " +
+               " above it (stars on the top edge), the highest " + to_string(top->estimator) + " " +
                html_escape(widgets::quantityLabel(top->quantity).toStdString()) + " at " + number(top->x) +
                (unit.empty() ? "" : " " + unit) + ", " + number(top->pct) +
                " %; the tables and results.csv hold every value.";
@@ -430,9 +430,12 @@ class ReportWriter {
     save_atomically(file, [&](const std::string& path) {
       return plot.exportTo(QString::fromStdString(path), {o_.figure_width_px, o_.figure_height_px});
     });
+    const widgets::FieldLabel swept = fieldLabel(sweep.spec.first.path);
     std::string degenerate;
     for (const auto& p : sweep.points)
-      if (!p.degenerate.empty()) degenerate += (degenerate.empty() ? "" : ", ") + number(p.value);
+      if (!p.degenerate.empty())
+        degenerate += (degenerate.empty() ? "" : ", ") +
+                      html_escape(swept.valueText(QString::fromStdString(number(p.value))).toStdString());
     std::string caption = "Relative RMS error (log scale) of " + label_list(quantities) +
                           ", whole method (chained), against " +
                           html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
@@ -440,8 +443,11 @@ class ReportWriter {
                           std::to_string(sweep.base.seed) + "; estimators " + estimator_key(o_.estimators) +
                           ". Bars: 95 % confidence intervals. " + bound_caption(sweep) + ".";
     if (sweep.spec.second)
-      caption += " Slice at " + html_escape(fieldLabel(sweep.spec.second->path).name.toStdString()) + " = " +
-                 number(sweep.spec.second->values[0]) + ".";
+      caption += " Slice at " +
+                 html_escape(fieldLabel(sweep.spec.second->path)
+                                 .withValue(QString::fromStdString(number(sweep.spec.second->values[0])))
+                                 .toStdString()) +
+                 ".";
     if (!degenerate.empty())
       caption += " Degenerate plans (dashed vertical lines, not plotted): " + degenerate + ".";
     caption += figure_notes(plot, sweep);
@@ -456,14 +462,18 @@ class ReportWriter {
                                         widgets::quantityLabel("field").toStdString() + " error, %"};
     for (EstimatorKind kind : o_.estimators) {
       widgets::SurfaceScene scene;
-      if (scene.setSweep(sweep, kind, ResultView::Chained, "field", titles) == 0) continue;
+      const std::size_t finite = scene.setSweep(sweep, kind, ResultView::Chained, "field", titles);
+      if (finite == 0) continue;
+      // Holes only where some point has no number for this estimator (a degenerate or failed plan).
+      const std::string holes =
+          finite < sweep.points.size() ? ". Holes: plans degenerate for this estimator, or failed" : "";
       const std::string file = id + "-" + to_string(kind) + ".png";
       render_png_headless(scene.renderer(), o_.figure_width_px, o_.figure_height_px, (dir_ / file).string());
       figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " +
                                    std::string(to_string(kind)) + ", over " + html_escape(titles.x) + " × " +
                                    html_escape(titles.y) + ". " + std::to_string(sweep.base.trials) +
-                                   " trials per point, seed " + std::to_string(sweep.base.seed) +
-                                   ". Holes: degenerate plans. " + bound_range(sweep) + "."});
+                                   " trials per point, seed " + std::to_string(sweep.base.seed) + holes +
+                                   ". " + bound_range(sweep) + "."});
     }
     return figures;
   }

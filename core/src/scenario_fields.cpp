@@ -195,9 +195,10 @@ const FieldHelpText kFieldHelp[] = {
      QT_TRANSLATE_NOOP("compensim::FieldHelp",
                        "The error of the gyro horizon that reads the carrier's angle j, drawn once per "
                        "carrier attitude (for a moving ship, at every reading).")},
-    {"errors.gyro_bias_deg", QT_TRANSLATE_NOOP("compensim::FieldHelp",
-                                               "A constant gyro-horizon error: the same through the whole "
-                                               "measurement, drawn anew for each trial.")},
+    {"errors.gyro_bias_deg",
+     QT_TRANSLATE_NOOP("compensim::FieldHelp",
+                       "A constant gyro-horizon error: the same through the whole measurement, drawn anew "
+                       "for each trial with the distribution above (the value is its ± half-width or σ).")},
     {"errors.gyro_markov_sigma_deg",
      QT_TRANSLATE_NOOP("compensim::FieldHelp",
                        "A slowly wandering gyro-horizon error (a first-order Gauss–Markov process): its "
@@ -206,20 +207,21 @@ const FieldHelpText kFieldHelp[] = {
                                                    "How long the wandering gyro error stays correlated: "
                                                    "readings closer in time than τ share most of it.")},
     {"errors.magnetometer_bias_uT",
-     QT_TRANSLATE_NOOP("compensim::FieldHelp",
-                       "A constant magnetometer offset left after calibration: the same through the whole "
-                       "measurement, drawn anew for each trial.")},
+     QT_TRANSLATE_NOOP(
+         "compensim::FieldHelp",
+         "A constant magnetometer offset left after calibration: the same through the whole measurement, "
+         "drawn anew for each trial with the distribution above (the value is its ± half-width or σ).")},
     {"errors.magnetometer_scale",
      QT_TRANSLATE_NOOP(
          "compensim::FieldHelp",
-         "The magnetometer's scale-factor error s: it reads (1 + s) times the field. 0.001 is 0.1 %.")},
+         "The magnetometer's scale-factor error s: it reads (1 + s) times the field, s drawn once per trial "
+         "with the distribution above (the value is its ± half-width or σ). 0.001 is 0.1 %.")},
     {"errors.dfm_encoder_bits", QT_TRANSLATE_NOOP("compensim::FieldHelp",
                                                   "The resolution of the encoder that reads α: the angle is "
                                                   "rounded to steps of 2π/2^bits. 0: no encoder rounding.")},
     {"plan.stage1.alpha_from_deg",
-     QT_TRANSLATE_NOOP(
-         "compensim::FieldHelp",
-         "Stage 1 (source off, carrier held): the DFM's first angle α relative to the carrier.")},
+     QT_TRANSLATE_NOOP("compensim::FieldHelp",
+                       "Stage 1 (reference source off): the DFM's first angle α relative to the carrier.")},
     {"plan.stage1.alpha_to_deg",
      QT_TRANSLATE_NOOP("compensim::FieldHelp", "Stage 1: the DFM's last angle α, included in the grid.")},
     {"plan.stage1.alpha_step_deg",

@@ -154,7 +154,7 @@ TEST_P(Report, WritesEveryFileWithSizedNonBlankFiguresAndTheRunResult) {
   // where an estimator has no number are named too.
   if (preset == "large-object-paper") {
     EXPECT_NE(html.find("The y axis is cut at "), std::string::npos);
-    EXPECT_NE(html.find("lie above it (triangles on the top edge), the highest"), std::string::npos);
+    EXPECT_NE(html.find("lie above it (stars on the top edge), the highest"), std::string::npos);
     EXPECT_NE(html.find("At 40 °: no paper-pm."), std::string::npos);
   }
 }

@@ -267,7 +267,9 @@ void ErrorPlot::fitYRange(const std::vector<Series>& all) {
           clipped_.push_back({s.estimator, s.quantity, p.x, p.rel_rms_pct});
           auto* marker = new QwtPlotMarker;
           const QColor colour = quantityColor(s.quantity);
-          marker->setSymbol(new QwtSymbol(QwtSymbol::UTriangle, QBrush(colour), QPen(colour), QSize(9, 9)));
+          // A star: no estimator's marker (circle, square, triangle, diamond) looks like it.
+          marker->setSymbol(
+              new QwtSymbol(QwtSymbol::Star1, QBrush(colour), QPen(colour, 1.5), QSize(11, 11)));
           marker->setValue(p.x, *y_clip_);
           marker->attach(this);
           clipped_markers_.push_back(marker);

@@ -94,7 +94,7 @@ class ErrorPlot : public QwtPlot {
   QVector<QPointF> boundPoints(const std::string& quantity) const;
 
   /// docs/cli.md, "Report figures": cut the y axis above the few points far above
-  /// the rest (outlier_clip), drawing each as a triangle on the top edge. Off by default (the
+  /// the rest (outlier_clip), drawing each as a star on the top edge. Off by default (the
   /// window zooms); the report turns it on and names the points in the caption.
   void setClipOutliers(bool on) { clip_outliers_ = on; }
   struct ClippedPoint {
@@ -154,7 +154,7 @@ class ErrorPlot : public QwtPlot {
   std::vector<QwtPlotMarker*> markers_;               ///< degenerate points
   std::vector<QwtPlotMarker*> not_computed_markers_;  ///< points a cancelled sweep did not finish
   std::vector<QwtPlotMarker*> note_markers_;          ///< one estimator missing, or ill-conditioned
-  std::vector<QwtPlotMarker*> clipped_markers_;       ///< triangles on the top edge of a cut axis
+  std::vector<QwtPlotMarker*> clipped_markers_;       ///< stars on the top edge of a cut axis
   bool clip_outliers_ = false;
   std::optional<double> y_clip_;
   std::vector<ClippedPoint> clipped_;
