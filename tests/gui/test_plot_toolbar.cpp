@@ -12,6 +12,7 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -21,11 +22,15 @@
 #include "plots/error_plot.h"
 #include "plots/plot_panel.h"
 #include "run/run_bar.h"
+#include "run/run_controller.h"
 #include "run/run_panels.h"
 
 #include <qwt_abstract_legend.h>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QTabWidget>
+#include <QTableWidget>
+#include "results/results_panel.h"
 
 using namespace compensim;
 using namespace compensim::gui;
@@ -173,4 +178,56 @@ TEST_F(PlotToolbar, ASliceOfATwoParameterSweepFillsThePlotTab) {
   EXPECT_TRUE(plot->legend()->isVisible());
   EXPECT_FALSE(plot->curvePoints(EstimatorKind::Paper, "H").isEmpty());
   EXPECT_EQ(w.width(), width_before);
+}
+
+// The review of issue 13: after a sweep, the results table's numbers were cut ("0….").
+TEST_F(PlotToolbar, TheResultsTableOfASweepPointShowsWholeNumbers) {
+  w.resize(1100, 740);
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45"));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 1"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  w.tabs()->setCurrentWidget(w.resultsPanel());
+  QTest::qWait(100);
+  // And a cancelled sweep whose first points arrived while the table was on screen.
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))
+      ->setText(QStringLiteral("10, 15, 20, 30, 36, 45, 60, 72"));
+  type_into(w, "trials", QStringLiteral("20000"));
+  QSignalSpy points(w.controller(), &widgets::RunController::sweepPointReady);
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  w.tabs()->setCurrentWidget(w.resultsPanel());
+  ASSERT_TRUE(points.wait(30000));
+  w.controller()->cancel();
+  ASSERT_TRUE(wait_idle(w));
+  w.tabs()->setCurrentWidget(w.resultsPanel());
+  auto* point = w.resultsPanel()->findChild<QComboBox*>(QStringLiteral("point"));
+  ASSERT_TRUE(point);
+  for (int i = 0; i < point->count(); ++i)
+    if (!point->itemText(i).contains(QStringLiteral("not computed")) &&
+        !point->itemText(i).contains(QStringLiteral("cancelled"))) {
+      point->setCurrentIndex(i);
+      break;
+    }
+  QTest::qWait(100);
+  auto* table = w.resultsPanel()->findChild<QTableWidget*>(QStringLiteral("results-table"));
+  ASSERT_TRUE(table);
+  ASSERT_GT(table->rowCount(), 5);
+  QStringList cut;
+  for (int row = 0; row < table->rowCount(); ++row)
+    for (int column = 0; column < table->columnCount(); ++column) {
+      const QTableWidgetItem* item = table->item(row, column);
+      if (!item || table->columnSpan(row, column) > 1) continue;
+      const int needed = table->fontMetrics().horizontalAdvance(item->text());
+      if (table->columnWidth(column) < needed)
+        cut << QStringLiteral("(%1, %2) '%3': %4 < %5")
+                   .arg(row)
+                   .arg(column)
+                   .arg(item->text())
+                   .arg(table->columnWidth(column))
+                   .arg(needed);
+    }
+  EXPECT_TRUE(cut.isEmpty()) << cut.mid(0, 6).join(QStringLiteral("; ")).toStdString();
 }
