@@ -165,8 +165,11 @@ std::vector<double> grid_values(const SweepResult& sweep, EstimatorKind estimato
   return z;
 }
 
-/// One axis of the plane: linear over the swept values, or log10 over whole decades holding
-/// them when they span decades (spans_decades), labelled at each decade then.
+/// At most this many steps on a linear axis of the plane: more labels run into each other.
+constexpr int kPlaneAxisIntervals = 5;
+
+/// One axis of the plane: linear over round steps holding the swept values, or log10 over whole
+/// decades holding them when they span decades (spans_decades), labelled at each step or decade.
 struct PlaneAxis {
   bool log = false;
   double lo = 0, hi = 1;                   ///< the axis' range: values, or log10 of them
@@ -177,15 +180,23 @@ struct PlaneAxis {
 PlaneAxis plane_axis(const std::vector<double>& values) {
   PlaneAxis axis;
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  axis.labels = vtkSmartPointer<vtkStringArray>::New();
   if (!spans_decades(values)) {
-    axis.lo = *lo;
-    axis.hi = *hi;
+    // Round ends and at most kPlaneAxisIntervals steps, labelled by us: VTK's own choice crowds
+    // a short axis with labels that run into each other, and may leave out its first value.
+    const NiceRange range = nice_range(*lo, *hi, kPlaneAxisIntervals);
+    axis.lo = range.lo;
+    axis.hi = range.hi;
+    for (int k = 0; k <= range.intervals(); ++k) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.*f", range.decimals(), range.lo + k * range.step);
+      axis.labels->InsertNextValue(text);
+    }
     return axis;
   }
   axis.log = true;
   axis.lo = std::floor(std::log10(*lo) + 1e-9);
   axis.hi = std::ceil(std::log10(*hi) - 1e-9);
-  axis.labels = vtkSmartPointer<vtkStringArray>::New();
   for (int e = static_cast<int>(axis.lo); e <= static_cast<int>(axis.hi); ++e) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", std::pow(10.0, e));

@@ -34,8 +34,8 @@ class SurfaceScene {
   /// How far the x title sits below its axis and the y title right of its axis, in pixels: clear
   /// of the tick labels of the slanted axes of the fixed view.
   static constexpr double kXTitleBelow_px = 40.0;
-  /// Whether the plane's x and y axes are logarithmic (their values span decades) and the
-  /// labels of a log axis, one per decade (empty for a linear axis: VTK's own).
+  /// Whether the plane's x and y axes are logarithmic (their values span decades), and each
+  /// axis' labels: one per decade of a log axis, one per round step (at most 5) of a linear one.
   bool logX() const { return log_x_; }
   bool logY() const { return log_y_; }
   std::vector<std::string> axisLabels(int axis) const;
