@@ -89,7 +89,8 @@ TEST(Surface, AParameterSweptOverDecadesLiesOnALogAxis) {
   EXPECT_TRUE(scene.logX());
   EXPECT_FALSE(scene.logY());
   EXPECT_EQ(scene.axisLabels(0), (std::vector<std::string>{"0.1", "1", "10", "100"}));
-  // A linear axis: round steps over the values, at most 5 of them (0.1 … 0.5 in steps of 0.1).
+  // A linear axis: its values' ends, evenly apart in the steps that print shortest (0.1 … 0.5 in
+  // 4 steps of 0.1).
   EXPECT_EQ(scene.axisLabels(1), (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5"}));
   // The plane's x of the points (float coordinates of the unit cube), one decade apart: 0, 1/3, 2/3, 1.
   vtkPoints* points = scene.surface()->GetPoints();
@@ -99,9 +100,10 @@ TEST(Surface, AParameterSweptOverDecadesLiesOnALogAxis) {
   ASSERT_GT(
       scene.setSweep(linear, EstimatorKind::Joint, ResultView::Chained, "field", {"α, °", "ΔG, °", "%"}), 0u);
   EXPECT_FALSE(scene.logX());
-  // 30 … 60 ° in steps of 10, the first value labelled; the points lie at their values.
-  EXPECT_EQ(scene.axisLabels(0), (std::vector<std::string>{"30", "40", "50", "60"}));
-  EXPECT_EQ(scene.axisLabels(1), (std::vector<std::string>{"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
+  // 30 … 60 °: whole numbers in 3 or 5 steps, and the most steps win a tie (steps of 6);
+  // 0.1 … 1: one decimal in 3 steps of 0.3, two in 5 of 0.18. The points lie at their values.
+  EXPECT_EQ(scene.axisLabels(0), (std::vector<std::string>{"30", "36", "42", "48", "54", "60"}));
+  EXPECT_EQ(scene.axisLabels(1), (std::vector<std::string>{"0.1", "0.4", "0.7", "1.0"}));
   vtkPoints* plane = scene.surface()->GetPoints();
   EXPECT_NEAR(plane->GetPoint(1 * 3)[0], (45.0 - 30.0) / 30.0, 1e-6);  // α = 45° of 30 … 60, 3 ΔG values each
 }

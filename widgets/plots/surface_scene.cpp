@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -165,7 +166,7 @@ std::vector<double> grid_values(const SweepResult& sweep, EstimatorKind estimato
   return z;
 }
 
-/// At most this many steps on a linear axis of the plane: more labels run into each other.
+/// At most this many steps between labels on a linear axis of the plane: more run into each other.
 constexpr int kPlaneAxisIntervals = 5;
 
 /// One axis of the plane: linear over round steps holding the swept values, or log10 over whole
@@ -182,14 +183,32 @@ PlaneAxis plane_axis(const std::vector<double>& values) {
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   axis.labels = vtkSmartPointer<vtkStringArray>::New();
   if (!spans_decades(values)) {
-    // Round ends and at most kPlaneAxisIntervals steps, labelled by us: VTK's own choice crowds
-    // a short axis with labels that run into each other, and may leave out its first value.
-    const NiceRange range = nice_range(*lo, *hi, kPlaneAxisIntervals);
-    axis.lo = range.lo;
-    axis.hi = range.hi;
-    for (int k = 0; k <= range.intervals(); ++k) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.*f", range.decimals(), range.lo + k * range.step);
+    // The swept values' own ends, so that the surface fills the box, and the labels evenly apart
+    // between them, as VTK places given labels: the count of steps (2 to kPlaneAxisIntervals)
+    // whose labels print with the fewest digits (15 … 75 in 4 steps of 15), since VTK's own
+    // choice crowds a short axis and may leave out its first value.
+    axis.lo = *lo;
+    axis.hi = *hi;
+    const auto digits = [&](double v) {  // decimals that print v to 1e-9 of the span
+      for (int d = 0; d < 6; ++d) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.*f", d, v);
+        if (std::fabs(std::strtod(text, nullptr) - v) <= 1e-9 * std::max(1.0, *hi - *lo)) return d;
+      }
+      return 6;
+    };
+    int best_steps = 1, best_digits = 99;
+    for (int steps = kPlaneAxisIntervals; steps >= 1 && *hi > *lo; --steps) {
+      int worst = 0;
+      for (int k = 0; k <= steps; ++k) worst = std::max(worst, digits(*lo + (*hi - *lo) * k / steps));
+      if (worst < best_digits) {
+        best_digits = worst;
+        best_steps = steps;
+      }
+    }
+    for (int k = 0; k <= (*hi > *lo ? best_steps : 0); ++k) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.*f", std::min(best_digits, 6), *lo + (*hi - *lo) * k / best_steps);
       axis.labels->InsertNextValue(text);
     }
     return axis;
