@@ -197,8 +197,8 @@ PlaneAxis plane_axis(const std::vector<double>& values) {
       }
       return 6;
     };
-    int best_steps = 1, best_digits = 99;
-    for (int steps = kPlaneAxisIntervals; steps >= 1 && *hi > *lo; --steps) {
+    int best_steps = 2, best_digits = 99;
+    for (int steps = kPlaneAxisIntervals; steps >= 2 && *hi > *lo; --steps) {
       int worst = 0;
       for (int k = 0; k <= steps; ++k) worst = std::max(worst, digits(*lo + (*hi - *lo) * k / steps));
       if (worst < best_digits) {
@@ -206,7 +206,7 @@ PlaneAxis plane_axis(const std::vector<double>& values) {
         best_steps = steps;
       }
     }
-    for (int k = 0; k <= (*hi > *lo ? best_steps : 0); ++k) {
+    for (int k = 0; k <= (*hi > *lo ? best_steps : 0); ++k) {  // a single value: one label
       char text[64];
       std::snprintf(text, sizeof text, "%.*f", std::min(best_digits, 6), *lo + (*hi - *lo) * k / best_steps);
       axis.labels->InsertNextValue(text);
