@@ -671,20 +671,20 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>вычисляется по месту и дате; чтобы ввести его, выберите «H и Z заданы»</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+55"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>должно быть целым числом от %1 до %2</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+51"/>
         <location line="+26"/>
-        <location line="+43"/>
+        <location line="+13"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-70"/>
+        <location line="-40"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле пустое</translation>
     </message>
@@ -699,7 +699,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>В точке развёртки %1: %2</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="-118"/>
         <source>“%1” is not a number</source>
         <translation>«%1» не является числом</translation>
     </message>
@@ -729,12 +729,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>значений: %1; допускается не более %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>more than %1 values</source>
         <translation>больше %1 значений</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+124"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для от:до:шаг выберите «диапазон от:до:шаг» рядом со значениями</translation>
     </message>
@@ -1468,7 +1468,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>плохо обусловлено: %1</translation>
     </message>
     <message>
-        <location line="+173"/>
+        <location line="+174"/>
         <source>Hidden: click to show it again</source>
         <translation>Скрыто: щёлкните, чтобы показать снова</translation>
     </message>
@@ -1504,12 +1504,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-281"/>
+        <location line="-282"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="+264"/>
+        <location line="+265"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

@@ -671,20 +671,20 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>обчислюється з місця і дати; щоб ввести його, оберіть «H і Z задано»</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+55"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+51"/>
         <location line="+26"/>
-        <location line="+43"/>
+        <location line="+13"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-70"/>
+        <location line="-40"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
@@ -699,7 +699,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>У точці розгортки %1: %2</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="-118"/>
         <source>“%1” is not a number</source>
         <translation>«%1» не є числом</translation>
     </message>
@@ -729,12 +729,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>значень: %1; дозволено щонайбільше %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>more than %1 values</source>
         <translation>більше ніж %1 значень</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+124"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для від:до:крок виберіть «діапазон від:до:крок» поруч зі значеннями</translation>
     </message>
@@ -1468,7 +1468,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+173"/>
+        <location line="+174"/>
         <source>Hidden: click to show it again</source>
         <translation>Приховано: клацніть, щоб показати знову</translation>
     </message>
@@ -1504,12 +1504,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-281"/>
+        <location line="-282"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="+264"/>
+        <location line="+265"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

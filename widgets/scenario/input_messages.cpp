@@ -78,6 +78,24 @@ const RuleWording kRuleWordings[] = {
                        "is computed from the place and date; choose “H and Z given” to type it")},
 };
 
+// The sweep parser's rule texts (core/src/sweep.cpp), after "PATH: ".
+const RuleWording kSweepValueWordings[] = {
+    {R"re("(.*)" is not a finite decimal number)re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "“%1” is not a number")},
+    {R"re("(.*)" is smaller than the smallest normal number.*)re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "“%1” is too small to compute with; use 0 or a larger value")},
+    {R"re(expected from:to:step, got '(.*)')re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "a range is from:to:step, e.g. 15:75:15")},
+    {R"re(step must be > 0, got (.*))re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the step must be greater than 0")},
+    {R"re(from \((.*)\) must be <= to \((.*)\))re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "“from” (%1) must not exceed “to” (%2)")},
+    {R"re((\d+) values; at most (\d+) are allowed.*)re",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "%1 values; at most %2 are allowed")},
+    {R"re(more than (\d+) values.*)re", QT_TRANSLATE_NOOP("compensim::InputMessages", "more than %1 values")},
+};
+
 /// A refusal split into the field it names and its rule: the core's message after "path: " and
 /// before its last ", got …" (what was typed, which the GUI shows as the user typed it). A
 /// change can be refused on another field than the one typed into (a grid's "from" beyond its
@@ -116,30 +134,37 @@ std::optional<QString> wholeNumberRule(const std::string& path) {
       .arg(f->count_max);
 }
 
-/// kRuleWordings' patterns, compiled once.
-const std::vector<QRegularExpression>& rule_patterns() {
-  static const std::vector<QRegularExpression> patterns = [] {
-    std::vector<QRegularExpression> compiled;
-    for (const RuleWording& w : kRuleWordings)
-      compiled.emplace_back(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern)));
-    return compiled;
-  }();
-  return patterns;
-}
+/// A table of wordings with its patterns compiled once; `reword` finds a rule's wording.
+class Wordings {
+ public:
+  template <std::size_t N>
+  explicit Wordings(const RuleWording (&table)[N]) : rows_(table, table + N) {
+    for (const RuleWording& w : rows_)
+      patterns_.emplace_back(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern)));
+  }
+  /// `rule` of the field at `path` for people, or nullopt when no row knows it.
+  std::optional<QString> reword(const std::string& path, const QString& rule) const {
+    for (std::size_t k = 0; k < rows_.size(); ++k) {
+      const QRegularExpressionMatch m = patterns_[k].match(rule);
+      if (!m.hasMatch()) continue;
+      QString text = QCoreApplication::translate("compensim::InputMessages", rows_[k].wording);
+      // A wording may leave a capture out (the object that computes a field is named in words).
+      for (int i = 1; i <= m.lastCapturedIndex(); ++i)
+        if (text.contains(QLatin1Char('%') + QString::number(i)))
+          text = text.arg(i == 1 && rows_[k].first_is_key ? labelOfKey(path, m.captured(i)) : m.captured(i));
+      return text.trimmed();
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::vector<RuleWording> rows_;
+  std::vector<QRegularExpression> patterns_;
+};
 
 std::optional<QString> reworded(const std::string& path, const QString& rule) {
-  for (std::size_t k = 0; k < std::size(kRuleWordings); ++k) {
-    const RuleWording& w = kRuleWordings[k];
-    const QRegularExpressionMatch m = rule_patterns()[k].match(rule);
-    if (!m.hasMatch()) continue;
-    QString text = QCoreApplication::translate("compensim::InputMessages", w.wording);
-    // A wording may leave a capture out (the object that computes a field is named in words).
-    for (int i = 1; i <= m.lastCapturedIndex(); ++i)
-      if (text.contains(QLatin1Char('%') + QString::number(i)))
-        text = text.arg(i == 1 && w.first_is_key ? labelOfKey(path, m.captured(i)) : m.captured(i));
-    return text.trimmed();
-  }
-  return std::nullopt;
+  static const Wordings field_rules(kRuleWordings);
+  return field_rules.reword(path, rule);
 }
 
 }  // namespace
@@ -187,40 +212,10 @@ QString refusalForPeople(const QString& core_message) {
 
 QString sweepValuesForPeople(const std::string& path, const QString& core_message, bool range_mode,
                              const QString& typed) {
-  // The parser's rules (core/src/sweep.cpp), after "PATH: ".
-  struct SweepWording {
-    const char* pattern;
-    const char* wording;
-  };
-  static const SweepWording kWordings[] = {
-      {R"re("(.*)" is not a finite decimal number)re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "“%1” is not a number")},
-      {R"re("(.*)" is smaller than the smallest normal number.*)re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages",
-                         "“%1” is too small to compute with; use 0 or a larger value")},
-      {R"re(expected from:to:step, got '(.*)')re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "a range is from:to:step, e.g. 15:75:15")},
-      {R"re(step must be > 0, got (.*))re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "the step must be greater than 0")},
-      {R"re(from \((.*)\) must be <= to \((.*)\))re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "“from” (%1) must not exceed “to” (%2)")},
-      {R"re((\d+) values; at most (\d+) are allowed.*)re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "%1 values; at most %2 are allowed")},
-      {R"re(more than (\d+) values.*)re",
-       QT_TRANSLATE_NOOP("compensim::InputMessages", "more than %1 values")},
-  };
+  static const Wordings sweep_rules(kSweepValueWordings);
   const QString prefix = QString::fromStdString(path) + QStringLiteral(": ");
   const QString rule = core_message.startsWith(prefix) ? core_message.mid(prefix.size()) : core_message;
-  QString text = rule;
-  for (const SweepWording& w : kWordings) {
-    const QRegularExpressionMatch m =
-        QRegularExpression(QRegularExpression::anchoredPattern(QString::fromUtf8(w.pattern))).match(rule);
-    if (!m.hasMatch()) continue;
-    text = QCoreApplication::translate("compensim::InputMessages", w.wording);
-    for (int i = 1; i <= m.lastCapturedIndex(); ++i)
-      if (text.contains(QLatin1Char('%') + QString::number(i))) text = text.arg(m.captured(i));
-    break;
-  }
+  QString text = sweep_rules.reword(path, rule).value_or(rule);
   if (!range_mode && typed.contains(QLatin1Char(':')))
     text += QCoreApplication::translate("compensim::InputMessages",
                                         "; for from:to:step, choose “range from:to:step” beside the values");
