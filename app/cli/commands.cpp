@@ -96,7 +96,11 @@ int budget(const CliOptions& o, std::ostream& out) {
 /// The axes the command line gives, else the scenario's stored sweep (docs/cli.md, "Sweeps").
 SweepSpec sweep_to_run(const CliOptions& o, const Scenario& base) {
   if (o.param) return SweepSpec{*o.param, o.param2};
-  if (auto stored = stored_sweep_spec(base)) return *stored;
+  try {
+    if (auto stored = stored_sweep_spec(base)) return *stored;
+  } catch (const InputError& e) {  // named as a mistake in the file read, as when it was read
+    throw InputError(o.scenario + ": " + e.what());
+  }
   throw InputError("sweep: --param PATH is required (the scenario stores no sweep set-up)");
 }
 
@@ -105,7 +109,12 @@ SweepSpec sweep_to_run(const CliOptions& o, const Scenario& base) {
 int sweep(const CliOptions& o, std::ostream& out) {
   const Scenario base = resolve_scenario(o);
   const SweepSpec spec = sweep_to_run(o, base);
-  check_sweep_size(base, spec, o.allow_large);
+  SweepOutputs outputs;  // docs/limits.md, "Sweeps": what this sweep writes, for its size
+  outputs.json = o.json_path.has_value();
+  outputs.csv = o.csv_path.has_value();
+  outputs.table = human_output(o);
+  outputs.estimators = o.estimators.size();
+  check_sweep_size(base, spec, o.allow_large, outputs);
   std::optional<OutputFile> json_file, csv_file;
   if (o.json_path && *o.json_path != "-") json_file.emplace(*o.json_path);
   if (o.csv_path) csv_file.emplace(*o.csv_path);
@@ -136,7 +145,8 @@ int sweep(const CliOptions& o, std::ostream& out) {
           table->add(point);
         }
       },
-      SweepPoints::Stream);
+      SweepPoints::Stream,
+      [&progress](std::size_t done, std::size_t total) { progress.checked(done, total); });
   progress.finish();
   start();
   if (json) json->finish(result.elapsed_s, result.cancelled);

@@ -438,7 +438,14 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
   } catch (const CLI::ParseError& e) {
     throw InputError(parse_error_text(e));
   }
-  for (const std::string& extra : sub.remaining()) {
+  // docs/cli.md: `help` where SCENARIO (or preset's NAME) goes, or as presets' argument, is the
+  // command's --help; a scenario file of that name is given as ./help.
+  const std::vector<std::string> extras = sub.remaining();
+  if (r.scenario == "help" || (o.command == "presets" && extras.size() == 1 && extras[0] == "help")) {
+    o.command = "help";
+    return o;
+  }
+  for (const std::string& extra : extras) {
     if (extra.size() > 1 && extra[0] == '-')
       throw InputError("unknown option " + shown(extra) + " (see --help)");
     if (o.command == "presets") throw InputError("presets: takes no argument");

@@ -40,8 +40,8 @@ struct CliOptions {
   bool quantity_given = false, top_given = false;  ///< --quantity, --top on the command line
 };
 
-/// Parses argv[1..]; throws InputError. `--help`, `-h` and `help` (also after a command) give
-/// the command "help".
+/// Parses argv[1..]; throws InputError. `--help`, `-h` and `help` give the command "help", also
+/// after a command: `help` in the place of SCENARIO or NAME, or as presets' argument.
 CliOptions parse_command_line(const std::vector<std::string>& args);
 
 /// The scenario named on the command line with --set, --trials and --seed applied and validated.

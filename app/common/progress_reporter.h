@@ -15,15 +15,21 @@ class ProgressReporter {
   ProgressReporter(std::string label, bool quiet);
   /// Suitable as RunOptions::on_progress (calls are serialised by the engine).
   void update(const Progress& progress);
+  /// Suitable as run_sweep's on_check: the sweep's points checked before its first trial.
+  void checked(std::size_t done, std::size_t total);
   /// Ends the progress line.
   void finish();
   /// Erases a progress line drawn on the terminal, before other output; the next update redraws it.
   void clear_line();
 
  private:
+  /// Whether a line is due now, `elapsed_s` into the work: the same pace for every line.
+  bool due(bool done, double elapsed_s);
+
   std::string label_;
   bool quiet_, terminal_, drawn_ = false;
   std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point check_start_{};  ///< the first checked() call
   std::mutex mutex_;  ///< update() and clear_line() come from different threads
 };
 

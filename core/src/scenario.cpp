@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_set>
@@ -16,6 +17,8 @@
 #include "compensim/angle_grid.h"
 #include "compensim/earth_field.h"
 #include "compensim/errors.h"
+#include "compensim/file_io.h"
+#include "compensim/limits.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
 #include "compensim/sweep.h"
@@ -119,13 +122,11 @@ class DocumentBuilder {
     Frame& frame = stack_.back();
     // The document keeps keys in order in a vector (ordered_json), whose own lookup is linear:
     // a hash set of the keys read keeps a large object's parse linear (docs/limits.md).
-    if (!frame.keys.insert(key).second) {
-      duplicate_ = child_path(frame.path, key);
-      return false;
-    }
-    frame.key = key;
+    const bool repeated = !frame.keys.insert(key).second;
+    frame.key = std::move(key);
     frame.has_key = true;
-    return true;
+    if (repeated) duplicate_ = location();
+    return !repeated;
   }
   bool parse_error(std::size_t position, const std::string& token, const json::exception& error) {
     error_position_ = position;
@@ -138,6 +139,8 @@ class DocumentBuilder {
 
   json& document() { return root_; }
   const std::string& duplicate() const { return duplicate_; }
+  /// Set when the text nests deeper than kMaxScenarioDepth: the path of the container refused.
+  const std::optional<std::string>& too_deep() const { return too_deep_; }
   std::size_t error_position() const { return error_position_; }
   const std::string& error_token() const { return error_token_; }
   int error_id() const { return error_id_; }
@@ -145,19 +148,22 @@ class DocumentBuilder {
   const std::string& error_path() const { return error_path_; }
 
  private:
+  /// An open container. It holds its last key only, not its path: a path per frame would make
+  /// the memory grow with the square of the depth (docs/limits.md, "Scenario nesting").
   struct Frame {
     json* node;
-    std::string path;
     std::string key;
-    bool has_key = false;
+    bool has_key = false;  ///< the value of `key` is being read
     std::unordered_set<std::string> keys;
   };
 
-  /// The path of the value being read: the open object's last key, if its value is pending.
+  /// The path of the value being read, built only for a message: the key of every open object
+  /// whose value is pending (an array's elements share the array's path).
   std::string location() const {
-    if (stack_.empty()) return base_;
-    const Frame& frame = stack_.back();
-    return frame.has_key ? child_path(frame.path, frame.key) : frame.path;
+    std::string path = base_;
+    for (const Frame& frame : stack_)
+      if (frame.has_key) path = child_path(path, frame.key);
+    return path;
   }
 
   json* place(json value) {
@@ -182,8 +188,11 @@ class DocumentBuilder {
   }
   // A container's pointer stays valid while it is open: its parent gains no other child then.
   bool open(json value) {
-    const std::string path = location();
-    stack_.push_back({place(std::move(value)), path, {}, false, {}});
+    if (stack_.size() == kMaxScenarioDepth) {
+      too_deep_ = location();
+      return false;
+    }
+    stack_.push_back({place(std::move(value)), {}, false, {}});
     return true;
   }
   bool close() {
@@ -196,12 +205,44 @@ class DocumentBuilder {
   json root_;
   std::vector<Frame> stack_;
   std::string duplicate_;
+  std::optional<std::string> too_deep_;
   std::size_t error_position_ = 0;
   std::string error_token_;
   int error_id_ = 0;
   std::string error_text_;
   std::string error_path_;
 };
+
+/// "line L, column C" of the byte at `at`, both counted from 1.
+std::string line_column(std::string_view text, std::size_t at) {
+  std::size_t line = 1, line_begin = 0;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i)
+    if (text[i] == '\n') ++line, line_begin = i + 1;
+  return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
+}
+
+/// Where the JSON text first opens an object or array `depth` + 1 deep: read only once the
+/// parser has stopped there, so the text before it is well-formed JSON.
+std::size_t deeper_than_at(std::string_view text, std::size_t depth) {
+  std::size_t open = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;  // the escaped character cannot end the string
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      if (++open > depth) return i;
+    } else if (c == '}' || c == ']') {
+      --open;
+    }
+  }
+  return text.size();
+}
 
 /// What the parser met, in our words, from the kind of error it reports.
 std::string found_text(const std::string& library) {
@@ -254,22 +295,21 @@ bool parse_document(std::string_view text, const std::string& what, const std::s
     return true;
   }
   if (!builder.duplicate().empty()) reject(builder.duplicate(), "duplicate key");
+  if (const auto& path = builder.too_deep())
+    throw InputError(what + ": objects and arrays nested more than " + std::to_string(kMaxScenarioDepth) +
+                     " deep, at " + line_column(text, deeper_than_at(text, kMaxScenarioDepth)) +
+                     (path->empty() ? "" : " (in " + quote_for_message(*path) + ")") +
+                     "; a scenario nests 3 deep (docs/limits.md)");
   const std::string where = display(builder.error_path());
   if (builder.error_id() == 406) reject(where, "must be a finite number, got " + builder.error_token());
-  const auto line_column = [&](std::size_t at) {
-    std::size_t line = 1, line_begin = 0;
-    for (std::size_t i = 0; i < at && i < text.size(); ++i)
-      if (text[i] == '\n') ++line, line_begin = i + 1;
-    return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
-  };
   // The position counts the bytes read, up to the last byte of the token that is out of place
   // (the end of the text counts as one byte); the message points at that byte.
   const std::size_t read = builder.error_position();
   const std::size_t at = read > 0 ? read - 1 : 0;
   const std::size_t bad_utf8 = invalid_utf8_at(text);
   if (bad_utf8 != std::string_view::npos && bad_utf8 < read)
-    reject(where, "not valid UTF-8 text (" + line_column(bad_utf8) + ")");
-  const std::string place = line_column(at);
+    reject(where, "not valid UTF-8 text (" + line_column(text, bad_utf8) + ")");
+  const std::string place = line_column(text, at);
   if (!syntax_errors_throw) return false;
   const std::string& library = builder.error_text();
   const std::string expected = expected_text(library);
@@ -437,9 +477,6 @@ StoredSweepAxis read_stored_axis(ObjectReader& reader, const StoredAxisKeys& key
   }
   const std::string values_path = child_path("sweep", keys.values);
   if (!values->is_array()) reject(values_path, "must be a list of numbers, got " + type_name(*values));
-  if (values->size() > kMaxGridPositions)
-    reject(values_path, std::to_string(values->size()) + " values; at most " +
-                            std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
   for (std::size_t i = 0; i < values->size(); ++i) {
     const json& v = (*values)[i];
     if (!v.is_number())
@@ -872,7 +909,9 @@ void validate(const Scenario& s) {
       require_agreement(object, f, f.number_value(s), f.number_value(computed));
     }
   }
-  stored_sweep_spec(s);  // the sweep set-up's fields and values, last: it follows the document
+  // The sweep set-up is not part of the study (docs/scenario.md, "The sweep set-up"): only what a
+  // document can hold of it here; what it means is checked by `sweep`, which runs it.
+  check_stored_sweep_shape(s.sweep);
 }
 
 Scenario resolved(const Scenario& scenario) {

@@ -93,35 +93,54 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 
 namespace {
 
-/// One stored axis as a sweep axis; `param_key` and the values' keys name it in messages.
-SweepAxis stored_axis(const StoredSweepAxis& axis, const std::string& param_key,
-                      const std::string& values_key, const std::string& range_key) {
+/// The keys of one stored axis, as messages name them.
+struct StoredAxisKeys {
+  const char* param;
+  const char* values;
+  const char* range;
+};
+constexpr StoredAxisKeys kFirstAxisKeys{"sweep.param", "sweep.values", "sweep.range"};
+constexpr StoredAxisKeys kSecondAxisKeys{"sweep.param2", "sweep.values2", "sweep.range2"};
+
+/// What a document can hold of one axis: finite numbers, and a list or a range, not both.
+void check_axis_shape(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
+  if (!axis.range.empty() && !axis.values.empty())
+    throw InputError(std::string(keys.range) + ": give " + (keys.values + 6) + " or " + (keys.range + 6) +
+                     ", not both");
+  for (double v : axis.values)
+    if (!std::isfinite(v))
+      throw InputError(std::string(keys.values) + ": every value must be a finite number");
+}
+
+/// One stored axis as a sweep axis; `keys` name it in messages.
+SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
   const ScenarioField* field = find_field(axis.param);
   if (!field || !field->numeric())
-    throw InputError(param_key +
+    throw InputError(std::string(keys.param) +
                      ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
                      quote_for_message(axis.param));
-  if (!axis.range.empty() && !axis.values.empty())
-    throw InputError(range_key + ": give " + values_key.substr(6) + " or " + range_key.substr(6) +
-                     ", not both");
-  if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(range_key, axis.range)};
-  if (axis.values.empty()) throw InputError(values_key + ": must list at least one value");
+  check_axis_shape(axis, keys);
+  if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(keys.range, axis.range)};
+  if (axis.values.empty()) throw InputError(std::string(keys.values) + ": must list at least one value");
   if (axis.values.size() > kMaxGridPositions)
-    throw InputError(values_key + ": " + std::to_string(axis.values.size()) + " values; at most " +
-                     std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
-  for (double v : axis.values)
-    if (!std::isfinite(v)) throw InputError(values_key + ": every value must be a finite number");
+    throw InputError(std::string(keys.values) + ": " + std::to_string(axis.values.size()) +
+                     " values; at most " + std::to_string(kMaxGridPositions) +
+                     " are allowed (docs/limits.md)");
   return SweepAxis{axis.param, axis.values};
 }
 
 }  // namespace
 
+void check_stored_sweep_shape(const StoredSweep& sweep) {
+  if (!sweep.given) return;
+  check_axis_shape(sweep.first, kFirstAxisKeys);
+  if (sweep.second) check_axis_shape(*sweep.second, kSecondAxisKeys);
+}
+
 std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   if (!scenario.sweep.given) return std::nullopt;
-  SweepSpec spec{stored_axis(scenario.sweep.first, "sweep.param", "sweep.values", "sweep.range"),
-                 std::nullopt};
-  if (scenario.sweep.second)
-    spec.second = stored_axis(*scenario.sweep.second, "sweep.param2", "sweep.values2", "sweep.range2");
+  SweepSpec spec{stored_axis(scenario.sweep.first, kFirstAxisKeys), std::nullopt};
+  if (scenario.sweep.second) spec.second = stored_axis(*scenario.sweep.second, kSecondAxisKeys);
   if (second_axis_repeats_first(spec))
     throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path +
                      "); a surface needs two fields");
@@ -143,7 +162,8 @@ Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::
   return point_scenario(base, spec, v1, &spec.second->values[index % inner]);
 }
 
-std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec) {
+std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec,
+                               const SweepCheckProgress& on_check) {
   if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");
   if (spec.second && spec.second->values.empty())
     throw InputError(spec.second->path + ": the sweep has no values");
@@ -153,7 +173,14 @@ std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec) {
   if (spec.second) number_at(base, spec.second->path);
   // Every point is built and checked, none kept: a sweep's memory does not grow with its points.
   const std::size_t count = sweep_point_count(spec);
-  for (std::size_t i = 0; i < count; ++i) sweep_point_scenario(base, spec, i);
+  // Progress in steps of points that are each checked in microseconds: the callback's own cost
+  // (a clock read, a lock) stays small beside them.
+  constexpr std::size_t kProgressStep = 1024;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (on_check && i % kProgressStep == 0) on_check(i, count);
+    sweep_point_scenario(base, spec, i);
+  }
+  if (on_check) on_check(count, count);
   return count;
 }
 
@@ -165,8 +192,14 @@ class SweepStudies final : public StudySource {
   SweepStudies(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds)
       : base_(base), spec_(spec), kinds_(kinds), trials_vary_(axis_is_trials(spec)) {}
   std::size_t size() const override { return sweep_point_count(spec_); }
+  // A swept trial count is the axis's value: the point was checked to take it as a whole number,
+  // and the other axis is another field, so no point scenario is built for it again.
   std::uint64_t trials(std::size_t i) const override {
-    return trials_vary_ ? sweep_point_scenario(base_, spec_, i).trials : base_.trials;
+    if (!trials_vary_) return base_.trials;
+    const std::size_t inner = spec_.second ? spec_.second->values.size() : 1;
+    const double value =
+        spec_.first.path == "trials" ? spec_.first.values[i / inner] : spec_.second->values[i % inner];
+    return static_cast<std::uint64_t>(value);
   }
   std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const override {
     return std::make_shared<const PreparedStudy>(sweep_point_scenario(base_, spec_, i), kinds_,
@@ -187,9 +220,10 @@ class SweepStudies final : public StudySource {
 
 SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options,
-                      const std::function<void(std::size_t, const SweepPoint&)>& on_point, SweepPoints keep) {
+                      const std::function<void(std::size_t, const SweepPoint&)>& on_point, SweepPoints keep,
+                      const SweepCheckProgress& on_check) {
   const auto start = std::chrono::steady_clock::now();
-  const std::size_t count = check_sweep_points(base, spec);
+  const std::size_t count = check_sweep_points(base, spec, on_check);
 
   SweepResult sweep;
   sweep.spec = spec;
@@ -281,14 +315,44 @@ double sweep_readings(const Scenario& base, const SweepSpec& spec) {
   return total;
 }
 
-void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_large) {
-  if (allow_large) return;
-  const double readings = sweep_readings(base, spec);
-  if (!(readings > kMaxSweepReadings)) return;
+double sweep_output_bytes(double points, const SweepOutputs& outputs) {
+  // docs/limits.md, "Sweeps": a point's size measured on the presets with every estimator, per
+  // estimator and for what a point writes besides (its values and its bound), rounded up.
+  struct PerPoint {
+    double fixed, per_estimator;
+  };
+  constexpr PerPoint kJson{1500, 6000}, kCsv{600, 1800}, kTable{100, 110};
+  const double estimators = static_cast<double>(outputs.estimators);
+  double bytes = 0;
+  for (const auto& [written, size] :
+       {std::pair{outputs.json, kJson}, {outputs.csv, kCsv}, {outputs.table, kTable}})
+    if (written) bytes += size.fixed + size.per_estimator * estimators;
+  return points * bytes;
+}
+
+void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_large,
+                      const SweepOutputs& outputs) {
   const double points = static_cast<double>(spec.first.values.size()) *
                         static_cast<double>(spec.second ? spec.second->values.size() : 1);
   std::ostringstream text;
   text.precision(3);
+  // The points and the output first: they need no point's scenario, and --allow-large does not
+  // lift them.
+  if (points > kMaxSweepPoints) {
+    text << "sweep too large: " << points << " points, over the limit of "
+         << limit_value_text(kMaxSweepPoints) << " sweep points (docs/limits.md); use fewer values";
+    throw InputError(text.str());
+  }
+  if (const double bytes = sweep_output_bytes(points, outputs); bytes > kMaxSweepOutputBytes) {
+    text << "sweep output too large: " << points << " points would write about " << bytes
+         << " bytes, over the limit of " << limit_value_text(kMaxSweepOutputBytes)
+         << " bytes of sweep output (docs/limits.md); use fewer points, fewer estimators (--estimator) or "
+            "fewer outputs";
+    throw InputError(text.str());
+  }
+  if (allow_large) return;
+  const double readings = sweep_readings(base, spec);
+  if (!(readings > kMaxSweepReadings)) return;
   const bool trials_swept = spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
   text << "sweep too large: " << points << " points";
   if (trials_swept)

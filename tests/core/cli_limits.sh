@@ -77,6 +77,87 @@ if [ -x "$(dirname "$cli")/compensim-report" ]; then
     report ideal --out "$work/r" --figure-size 8000x8000
 fi
 
+# Scenario nesting (docs/limits.md): the issue's file of 200 000 levels (1.2 MB, inside the file
+# limit) once took the memory of the machine; it is refused where it goes 65 deep. Under 1 GB of
+# address space where the binary runs under a limit, so that a reader growing again fails here,
+# not the machine; a sanitizer build reads the 40 000 levels that took 1.6 GB instead.
+python3 -c "import sys; n=int(sys.argv[2]); open(sys.argv[1],'w').write('{\"a\":'*n+'1'+'}'*n)" "$work/deep.json" 200000
+python3 -c "import sys; n=int(sys.argv[2]); open(sys.argv[1],'w').write('{\"a\":'*n+'1'+'}'*n)" "$work/deep40k.json" 40000
+deep="scenario: objects and arrays nested more than 64 deep, at line 1, column 321"
+if (ulimit -v 1000000 && exec "$cli" --help) >/dev/null 2>&1; then
+  (ulimit -v 1000000 && exec "$cli" run "$work/deep.json" --quiet) >/dev/null 2>"$work/err"
+  status=$?
+  if [ "$status" = 2 ] && grep -qF "$deep" "$work/err" && [ "$(wc -l <"$work/err")" = 1 ]; then
+    echo "ok   nesting-200000-levels"
+  else
+    fail "nesting-200000-levels: exit $status"
+  fi
+else
+  check nesting-40000-levels 2 "$deep" -- run "$work/deep40k.json" --quiet
+fi
+check nesting-bound 2 "$deep" -- bound "$work/deep40k.json"
+check nesting-in-set 2 "--set sweep: objects and arrays nested more than 64 deep, at line 1, column 65" -- \
+  run ideal --set "sweep=$(printf '%065d' 0 | tr 0 '[')1$(printf '%065d' 0 | tr 0 ']')" --quiet
+
+# Sweep points (docs/limits.md): at most 10^6, --allow-large or not; the issue's 5 x 10^9 points
+# are refused before any point is built.
+check sweep-points-past-limit 2 "sweep too large: 5e+09 points, over the limit of 1000000 sweep points" -- \
+  sweep ideal --param truth.H_uT --range 1:100000:1 --param2 truth.Z_uT --range2 1:50000:1 --trials 1
+check sweep-points-allow-large 2 "over the limit of 1000000 sweep points" -- \
+  sweep ideal --param truth.H_uT --range 1:1001:1 --param2 truth.Z_uT --range2 1:1000:1 --trials 1 --allow-large
+# Sweep output (docs/limits.md): 10^6 points of every estimator's JSON are about 2.5 x 10^10 bytes;
+# nothing is written, not even the output file.
+check sweep-output-past-limit 2 "over the limit of 10000000000 bytes of sweep output" -- \
+  sweep ideal --param truth.H_uT --range 1:1000:1 --param2 truth.Z_uT --range2 1:1000:1 --trials 1 \
+  --json "$work/big.json" --allow-large
+[ -e "$work/big.json" ] && fail "sweep-output-past-limit: wrote $work/big.json"
+
+# While 2 x 10^5 points are checked (about a second, more on a loaded machine) the progress is
+# shown on stderr, and not with --quiet; the last point is refused, so no trial runs.
+values=$(python3 -c "print(','.join([str(i / 1000) for i in range(199)] + ['-1']))")
+"$cli" sweep ideal --param errors.gyro_deg --values "$values" --param2 truth.Z_uT --range2 1:1000:1 \
+  --trials 1 >/dev/null 2>"$work/err"
+status=$?
+if [ "$status" = 2 ] && grep -q "^sweep ideal: [0-9]*/200000 sweep points checked ([0-9]* %), .* s left" "$work/err" &&
+  grep -qF "sweep point errors.gyro_deg=-1, truth.Z_uT=1: errors.gyro_deg: must be >= 0" "$work/err"; then
+  echo "ok   sweep-check-progress"
+else
+  fail "sweep-check-progress: exit $status"
+fi
+check sweep-check-quiet 2 "sweep point errors.gyro_deg=-1" -- sweep ideal --param errors.gyro_deg --values "$values" \
+  --param2 truth.Z_uT --range2 1:1000:1 --trials 1 --quiet
+
+# A stored sweep set-up (docs/scenario.md): well-formed but meaningless, it blocks only `sweep`,
+# which runs it; every other command ignores it. A set-up the document cannot hold blocks all.
+"$cli" preset ideal >"$work/ideal.json"
+python3 - "$work/ideal.json" "$work/stored-bad.json" "$work/stored-shape.json" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+document["sweep"] = {"param": "nope", "values": [1]}
+json.dump(document, open(sys.argv[2], "w"))
+document["sweep"] = {"param": "trials", "values": [1], "colour": 1}
+json.dump(document, open(sys.argv[3], "w"))
+PY
+check stored-bad-run 0 "" -- run "$work/stored-bad.json" --trials 10 --quiet
+check stored-bad-bound 0 "" -- bound "$work/stored-bad.json"
+check stored-bad-budget 0 "" -- budget "$work/stored-bad.json" --trials 10 --quiet
+check stored-bad-sweep-param 0 "" -- sweep "$work/stored-bad.json" --param errors.gyro_deg --values 0.1 --trials 10 --quiet
+check stored-bad-sweep 2 "stored-bad.json: sweep.param: must name a numeric scenario field" -- \
+  sweep "$work/stored-bad.json" --trials 10 --quiet
+check stored-shape-run 2 "sweep.colour: unknown key" -- run "$work/stored-shape.json" --trials 10 --quiet
+
+# `help` after a command is its --help (docs/cli.md).
+for command in presets preset run sweep bound budget optimize; do
+  "$cli" "$command" help >"$work/help" 2>"$work/err"
+  status=$?
+  "$cli" "$command" --help >"$work/dash-help" 2>&1
+  if [ "$status" = 0 ] && [ -s "$work/help" ] && cmp -s "$work/help" "$work/dash-help"; then
+    echo "ok   help-after-$command"
+  else
+    fail "help-after-$command: exit $status"
+  fi
+done
+
 # Every write is checked, stdout included: to a full device each command exits 1 with a message.
 full_check() {  # full_check NAME -- ARGS...
   local name=$1

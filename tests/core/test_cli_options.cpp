@@ -249,6 +249,28 @@ TEST(CliOptions, OptionsAParserMustKeep) {
   EXPECT_EQ(parse_command_line({"--help"}).command, "help");
 }
 
+// docs/cli.md: `help` after a command is that command's --help, for every command; a scenario
+// file called help is given as ./help, and "help" as an option's value is that value.
+TEST(CliOptions, HelpAfterACommandIsItsHelp) {
+  for (const char* command : {"presets", "preset", "run", "sweep", "report", "bound", "budget", "optimize"}) {
+    SCOPED_TRACE(command);
+    EXPECT_EQ(parse_command_line({command, "help"}).command, "help");
+    EXPECT_EQ(parse_command_line({command, "--help"}).command, "help");
+  }
+  EXPECT_EQ(parse_command_line({"run", "--quiet", "help"}).command, "help");
+  const CliOptions file = parse_command_line({"run", "./help"});
+  EXPECT_EQ(file.command, "run");
+  EXPECT_EQ(file.scenario, "./help");
+  const CliOptions value = parse_command_line({"run", "ideal", "--json", "help"});
+  EXPECT_EQ(value.command, "run");
+  EXPECT_EQ(*value.json_path, "help");
+  std::ostringstream out, help_out;
+  EXPECT_EQ(run_command(parse_command_line({"bound", "help"}), out), 0);
+  EXPECT_EQ(run_command(parse_command_line({"bound", "--help"}), help_out), 0);
+  EXPECT_EQ(out.str(), help_out.str());
+  EXPECT_EQ(out.str(), usage());
+}
+
 // docs/cli.md: "each command refuses those it would ignore", by name.
 TEST(CliOptions, AnOptionACommandWouldIgnoreIsRefused) {
   EXPECT_EQ(rejection_of({"run", "ideal", "--top", "3"}),

@@ -407,3 +407,81 @@ TEST(ScenarioInput, NulBytesAndBrokenJsonValuesAreRefused) {
   EXPECT_THROW(with_override(base, "name", "\"\\ud800\""), InputError);
   EXPECT_EQ(with_override(base, "object", "large").object, ObjectKind::Large);  // a bare word still
 }
+
+namespace {
+
+/// `levels` objects inside each other, each under the key "a", around the number 1.
+std::string nested_objects(std::size_t levels) {
+  std::string text;
+  for (std::size_t i = 0; i < levels; ++i) text += R"({"a":)";
+  return text + "1" + std::string(levels, '}');
+}
+
+bool starts_with_text(const std::string& text, const std::string& start) {
+  return text.compare(0, start.size(), start) == 0;
+}
+
+}  // namespace
+
+// docs/limits.md, "Scenario nesting": text nested deeper than kMaxScenarioDepth is refused where
+// it goes too deep, naming the place, before the document grows any further.
+TEST(ScenarioInput, NestingPastTheLimitIsRefusedWhereItGoesTooDeep) {
+  ASSERT_EQ(kMaxScenarioDepth, 64u);
+  // At the limit the text is read, and refused as a scenario: it has no schema.
+  const std::string at_limit = message_of([] { parse_scenario(nested_objects(64)); });
+  EXPECT_TRUE(starts_with_text(at_limit, "schema: missing")) << at_limit;
+  // One past it: each level is the 5 bytes {"a":, so the 65th object opens at byte 5 × 64 + 1.
+  const std::string past = message_of([] { parse_scenario(nested_objects(65)); });
+  EXPECT_TRUE(starts_with_text(
+      past, "scenario: objects and arrays nested more than 64 deep, at line 1, column 321 (in \"a.a.a.a"))
+      << past;
+  EXPECT_NE(past.find("(docs/limits.md)"), std::string::npos) << past;
+  // The file of the issue: 200 000 levels are refused at the same place, not read to the end.
+  EXPECT_EQ(message_of([] { parse_scenario(nested_objects(200000)); }), past);
+}
+
+TEST(ScenarioInput, TheNestingLimitCountsArraysAndSkipsBracketsInStrings) {
+  const std::string brackets(64, '[');
+  // Line 2 is ` "plan": ` and the brackets: the root object is level 1, so level 65 is the 64th
+  // bracket, at column 10 + 63. Arrays add no key to the path.
+  const std::string two_lines = "{\"schema\": \"compensim.scenario/1\",\n \"plan\": " + brackets;
+  EXPECT_TRUE(starts_with_text(message_of([&] { parse_scenario(two_lines); }),
+                               "scenario: objects and arrays nested more than 64 deep, at line 2, column 73 "
+                               "(in \"plan\")"))
+      << message_of([&] { parse_scenario(two_lines); });
+  // A key holding an escaped quote and brackets: `{"x\"[{": ` is 10 bytes, so the 64th bracket
+  // after it is at column 11 + 63.
+  const std::string in_key = "{\"x\\\"[{\": " + brackets;
+  EXPECT_TRUE(starts_with_text(message_of([&] { parse_scenario(in_key); }),
+                               "scenario: objects and arrays nested more than 64 deep, at line 1, column 74"))
+      << message_of([&] { parse_scenario(in_key); });
+  // Brackets inside a string are text, not nesting.
+  EXPECT_EQ(
+      parse_scenario(R"({"schema": "compensim.scenario/1", "name": ")" + std::string(100, '[') + "\"}").name,
+      std::string(100, '['));
+  // A --set value is JSON text of its own, with the same limit; its path is the key set.
+  const Scenario base = fixtures::preset("ideal");
+  EXPECT_EQ(message_of([&] { with_override(base, "sweep", std::string(64, '[') + std::string(64, ']')); }),
+            "sweep: must be an object, got array");
+  EXPECT_TRUE(starts_with_text(
+      message_of([&] { with_override(base, "sweep", std::string(65, '[') + std::string(65, ']')); }),
+      "sweep: objects and arrays nested more than 64 deep, at line 1, column 65 (in \"sweep\")"));
+}
+
+TEST(ScenarioInput, AKeyPathBuiltForAMessageNamesEveryObjectAndNoArray) {
+  // The path of a message is built from the open objects' keys when it is needed; arrays on the
+  // way add no part.
+  EXPECT_EQ(
+      message_of([] {
+        parse_scenario(R"({"schema": "compensim.scenario/1", "sweep": {"values": [[{"k": 1, "k": 2}]]}})");
+      }),
+      "sweep.values.k: duplicate key");
+  EXPECT_EQ(
+      message_of([] {
+        parse_scenario(R"({"schema": "compensim.scenario/1", "plan": {"stage1": {"alpha_to_deg": 1e999}}})");
+      }),
+      "plan.stage1.alpha_to_deg: must be a finite number, got 1e999");
+  const Scenario base = fixtures::preset("ideal");
+  EXPECT_EQ(message_of([&] { with_override(base, "plan", R"({"stage2": {"x": [1, {"y": 1, "y": 1}]}})"); }),
+            "plan.stage2.x.y: duplicate key");
+}

@@ -69,22 +69,18 @@ TEST(StoredSweep, IsNotPartOfTheStudyNorOfAResultsScenario) {
             std::string::npos);
 }
 
-TEST(StoredSweep, EveryMistakeIsRefusedNamingItsKey) {
+// What a document cannot hold of a set-up (a wrong type, an unknown key, a missing param, both a
+// list and a range) is refused on reading, by every command.
+TEST(StoredSweep, AMistakeInTheDocumentIsRefusedOnReadingNamingItsKey) {
   const std::pair<const char*, const char*> cases[] = {
-      {R"({"param": "nope", "values": [1]})", "sweep.param: must name a numeric scenario field"},
-      {R"({"param": "name", "values": [1]})", "sweep.param: must name a numeric scenario field"},
       {R"({"param": 3, "values": [1]})", "sweep.param: must be a string"},
       {R"({"values": [1]})", "sweep.param: missing"},
       {R"({"param": "trials"})", "sweep.param: needs its values"},
-      {R"({"param": "trials", "values": []})", "sweep.values: must list at least one value"},
       {R"({"param": "trials", "values": [1, "2"]})", "sweep.values[1]: must be a number"},
       {R"({"param": "trials", "values": [1], "range": "1:2:1"})", "sweep.range: give values or range"},
-      {R"({"param": "trials", "range": "5:1:1"})", "sweep.range: from (5) must be <= to (1)"},
       {R"({"param": "trials", "range": [1, 2]})", "sweep.range: must be a string"},
       {R"({"param": "trials", "values": [1], "colour": 1})", "sweep.colour: unknown key"},
       {R"({"param": "trials", "values": [1], "values2": [2]})", "sweep.param2: missing"},
-      {R"({"param": "trials", "values": [1], "param2": "trials", "values2": [2]})",
-       "sweep.param2: repeats sweep.param"},
       {R"([1])", "sweep: must be an object"},
   };
   for (const auto& [sweep_json, expected_text] : cases) {
@@ -93,6 +89,35 @@ TEST(StoredSweep, EveryMistakeIsRefusedNamingItsKey) {
     SCOPED_TRACE(sweep);
     const std::string message = message_of([&] { parse_scenario(with_sweep(sweep)); });
     EXPECT_NE(message.find(expected), std::string::npos) << message;
+  }
+}
+
+// docs/scenario.md, "The sweep set-up": what a well-formed set-up means is the business of
+// `sweep` alone, which runs it; the scenario reads (for run, bound, budget, optimize and report)
+// and stored_sweep_spec refuses it, naming its key.
+TEST(StoredSweep, AMistakeInWhatItMeansIsRefusedOnlyWhenTheSweepIsRun) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"param": "nope", "values": [1]})", "sweep.param: must name a numeric scenario field"},
+      {R"({"param": "name", "values": [1]})", "sweep.param: must name a numeric scenario field"},
+      {R"({"param": "trials", "values": []})", "sweep.values: must list at least one value"},
+      {R"({"param": "trials", "range": "5:1:1"})", "sweep.range: from (5) must be <= to (1)"},
+      {R"({"param": "trials", "range": "1:2"})", "sweep.range: expected from:to:step"},
+      {R"({"param": "trials", "values": [1], "param2": "trials", "values2": [2]})",
+       "sweep.param2: repeats sweep.param"},
+  };
+  const Scenario plain = fixtures::preset("ideal");
+  for (const auto& [sweep_json, expected_text] : cases) {
+    const std::string sweep = sweep_json, expected = expected_text;
+    SCOPED_TRACE(sweep);
+    Scenario s;
+    ASSERT_NO_THROW(s = parse_scenario(with_sweep(sweep)));
+    EXPECT_TRUE(s.sweep.given);
+    EXPECT_TRUE(same_study(s, plain));
+    const std::string message = message_of([&] { stored_sweep_spec(s); });
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    // --set of the set-up is read the same way, and so is a --set of a field beside it.
+    EXPECT_NO_THROW(with_override(plain, "sweep", sweep));
+    EXPECT_NO_THROW(with_override(s, "errors.gyro_deg", "0.5"));
   }
 }
 

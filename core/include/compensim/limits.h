@@ -31,9 +31,21 @@ inline constexpr std::uint64_t kMaxFigurePixels = 4000000;
 /// Largest scenario file read: a scenario is a few kilobytes, so anything bigger is not one
 /// (docs/cli.md, "Input and output files").
 inline constexpr std::size_t kMaxScenarioFileBytes = 4u << 20;
+/// Deepest nesting of objects and arrays in a scenario's JSON text (a file, or a --set value):
+/// the schema nests 3 deep (truth.earth_field, sweep.values), so deeper text is not a scenario,
+/// and the reader's work stays linear in the text (docs/limits.md, "Scenario nesting").
+inline constexpr std::size_t kMaxScenarioDepth = 64;
 /// Largest sweep accepted without --allow-large: points × trials × readings per trial, the
 /// count of simulated readings (docs/cli.md, "Sweeps").
 inline constexpr double kMaxSweepReadings = 1e11;
+/// Most points of one sweep, whatever --allow-large says: a point takes at least about half a
+/// millisecond even at one trial and its check before the first trial some microseconds, so a
+/// million points are a quarter of an hour's work; more is a typing error (1000 x 1000 is finer
+/// than any figure shows), not a study (docs/limits.md, "Sweeps").
+inline constexpr double kMaxSweepPoints = 1e6;
+/// Largest estimated output of one sweep, its JSON, CSV and text table together, in bytes: ten
+/// gigabytes is more than a reader of the JSON holds in memory (docs/limits.md, "Sweeps").
+inline constexpr double kMaxSweepOutputBytes = 1e10;
 /// Smallest angular rate accepted, for the carrier (plan.motion.object_rate_deg_s) and for the
 /// DFM rate derived from it (× plan.motion.dfm_to_object_rate_ratio): the reading times are
 /// angles divided by these rates (METHOD.md §2), and a slower rate, one turn in about 11.4
