@@ -4,7 +4,7 @@
 # test replays the seed corpus only.
 set(COMPENSIM_FUZZ_SECONDS 60 CACHE STRING "Seconds of libFuzzer fuzzing per target in its test")
 
-set(fuzz_targets scenario override sweep_values cli_options)
+set(fuzz_targets scenario override sweep_values cli_options study)
 foreach(target IN LISTS fuzz_targets)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(COMPENSIM_LIBFUZZER)
