@@ -7,21 +7,19 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <optional>
 #include <set>
 #include <sstream>
-#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
 #include "compensim/angle_grid.h"
 #include "compensim/earth_field.h"
 #include "compensim/errors.h"
-#include "compensim/file_io.h"
 #include "compensim/limits.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
 #include "compensim/sweep.h"
+#include "scenario_json.h"
 
 namespace compensim {
 namespace {
@@ -59,263 +57,6 @@ std::string child_path(const std::string& parent, const std::string& key) {
 
 std::string display(const std::string& path) {
   return path.empty() ? "(document)" : path;
-}
-
-// --- UTF-8 ---------------------------------------------------------------------------------
-
-/// Index of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629: no
-/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
-std::size_t invalid_utf8_at(std::string_view text) {
-  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const unsigned char b = byte(i);
-    std::size_t length = 0;
-    unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
-    if (b < 0x80)
-      length = 1;
-    else if (b >= 0xC2 && b <= 0xDF)
-      length = 2;
-    else if (b >= 0xE0 && b <= 0xEF)
-      length = 3, low = b == 0xE0 ? 0xA0 : 0x80, high = b == 0xED ? 0x9F : 0xBF;
-    else if (b >= 0xF0 && b <= 0xF4)
-      length = 4, low = b == 0xF0 ? 0x90 : 0x80, high = b == 0xF4 ? 0x8F : 0xBF;
-    else
-      return i;
-    if (i + length > text.size()) return i;
-    for (std::size_t k = 1; k < length; ++k) {
-      const unsigned char c = byte(i + k);
-      if (k == 1 ? (c < low || c > high) : (c < 0x80 || c > 0xBF)) return i;
-    }
-    i += length;
-  }
-  return std::string_view::npos;
-}
-
-// --- JSON text to a document ---------------------------------------------------------------
-
-/// Builds the document from nlohmann's SAX events, so that a duplicate key is refused (the
-/// DOM parser keeps the last one) and an error can name the key path it happened under.
-class DocumentBuilder {
- public:
-  using number_integer_t = json::number_integer_t;
-  using number_unsigned_t = json::number_unsigned_t;
-  using number_float_t = json::number_float_t;
-  using string_t = json::string_t;
-  using binary_t = json::binary_t;
-
-  /// `base`: the path the parsed text stands at (an override's path; empty for a file).
-  explicit DocumentBuilder(std::string base) : base_(std::move(base)) {}
-
-  bool null() { return scalar(nullptr); }
-  bool boolean(bool value) { return scalar(value); }
-  bool number_integer(number_integer_t value) { return scalar(value); }
-  bool number_unsigned(number_unsigned_t value) { return scalar(value); }
-  bool number_float(number_float_t value, const string_t&) { return scalar(value); }
-  bool string(string_t& value) { return scalar(std::move(value)); }
-  bool binary(binary_t& value) { return scalar(json::binary(value)); }
-  bool start_object(std::size_t) { return open(json::object()); }
-  bool start_array(std::size_t) { return open(json::array()); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-  bool key(string_t& key) {
-    Frame& frame = stack_.back();
-    // The document keeps keys in order in a vector (ordered_json), whose own lookup is linear:
-    // a hash set of the keys read keeps a large object's parse linear (docs/limits.md).
-    const bool repeated = !frame.keys.insert(key).second;
-    frame.key = std::move(key);
-    frame.has_key = true;
-    if (repeated) duplicate_ = location();
-    return !repeated;
-  }
-  bool parse_error(std::size_t position, const std::string& token, const json::exception& error) {
-    error_position_ = position;
-    error_token_ = token;
-    error_id_ = error.id;
-    error_text_ = error.what();
-    error_path_ = location();
-    return false;
-  }
-
-  json& document() { return root_; }
-  const std::string& duplicate() const { return duplicate_; }
-  /// Set when the text nests deeper than kMaxScenarioDepth: the path of the container refused.
-  const std::optional<std::string>& too_deep() const { return too_deep_; }
-  std::size_t error_position() const { return error_position_; }
-  const std::string& error_token() const { return error_token_; }
-  int error_id() const { return error_id_; }
-  const std::string& error_text() const { return error_text_; }
-  const std::string& error_path() const { return error_path_; }
-
- private:
-  /// An open container. It holds its last key only, not its path: a path per frame would make
-  /// the memory grow with the square of the depth (docs/limits.md, "Scenario nesting").
-  struct Frame {
-    json* node;
-    std::string key;
-    bool has_key = false;  ///< the value of `key` is being read
-    std::unordered_set<std::string> keys;
-  };
-
-  /// The path of the value being read, built only for a message: the key of every open object
-  /// whose value is pending (an array's elements share the array's path).
-  std::string location() const {
-    std::string path = base_;
-    for (const Frame& frame : stack_)
-      if (frame.has_key) path = child_path(path, frame.key);
-    return path;
-  }
-
-  json* place(json value) {
-    if (stack_.empty()) {
-      root_ = std::move(value);
-      return &root_;
-    }
-    Frame& frame = stack_.back();
-    if (frame.node->is_array()) {
-      frame.node->push_back(std::move(value));
-      return &frame.node->back();
-    }
-    // The key is new (key() checked it): append without the vector map's linear search.
-    auto& entries = static_cast<json::object_t::Container&>(frame.node->get_ref<json::object_t&>());
-    entries.emplace_back(frame.key, std::move(value));
-    return &entries.back().second;
-  }
-  bool scalar(json value) {
-    place(std::move(value));
-    if (!stack_.empty()) stack_.back().has_key = false;
-    return true;
-  }
-  // A container's pointer stays valid while it is open: its parent gains no other child then.
-  bool open(json value) {
-    if (stack_.size() == kMaxScenarioDepth) {
-      too_deep_ = location();
-      return false;
-    }
-    stack_.push_back({place(std::move(value)), {}, false, {}});
-    return true;
-  }
-  bool close() {
-    stack_.pop_back();
-    if (!stack_.empty()) stack_.back().has_key = false;
-    return true;
-  }
-
-  std::string base_;
-  json root_;
-  std::vector<Frame> stack_;
-  std::string duplicate_;
-  std::optional<std::string> too_deep_;
-  std::size_t error_position_ = 0;
-  std::string error_token_;
-  int error_id_ = 0;
-  std::string error_text_;
-  std::string error_path_;
-};
-
-/// "line L, column C" of the byte at `at`, both counted from 1.
-std::string line_column(std::string_view text, std::size_t at) {
-  std::size_t line = 1, line_begin = 0;
-  for (std::size_t i = 0; i < at && i < text.size(); ++i)
-    if (text[i] == '\n') ++line, line_begin = i + 1;
-  return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
-}
-
-/// Where the JSON text first opens an object or array `depth` + 1 deep: read only once the
-/// parser has stopped there, so the text before it is well-formed JSON.
-std::size_t deeper_than_at(std::string_view text, std::size_t depth) {
-  std::size_t open = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;  // the escaped character cannot end the string
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '{' || c == '[') {
-      if (++open > depth) return i;
-    } else if (c == '}' || c == ']') {
-      --open;
-    }
-  }
-  return text.size();
-}
-
-/// What the parser met, in our words, from the kind of error it reports.
-std::string found_text(const std::string& library) {
-  const auto has = [&](const char* part) { return library.find(part) != std::string::npos; };
-  if (has("unexpected end of input")) return "the end of the text";
-  if (has("control character"))
-    return "a control character inside a string (write it as an escape, e.g. \\n)";
-  if (has("missing closing quote")) return "a string without its closing quote";
-  if (has("\\u") || has("surrogate")) return "an invalid \\u escape";
-  if (has("after backslash")) return "an unknown escape after a backslash";
-  if (has("invalid number")) return "a malformed number";
-  if (has("invalid literal")) return "an unknown word (the only words are true, false and null)";
-  if (has("unexpected string literal")) return "a string";
-  if (has("unexpected number literal")) return "a number";
-  if (has("unexpected true literal") || has("unexpected false literal") || has("unexpected null literal"))
-    return "a literal";
-  for (const char* token : {"'{'", "'}'", "'['", "']'", "':'", "','"})
-    if (has((std::string("unexpected ") + token).c_str())) return token;
-  return "an unexpected character";
-}
-
-/// What the parser expected there, in our words; empty when the text itself is malformed (a
-/// string or number cut wrong) rather than a token out of place.
-std::string expected_text(const std::string& library) {
-  const std::size_t at = library.rfind("; expected ");
-  if (at == std::string::npos && library.find("unexpected ") == std::string::npos) return {};
-  const std::string expected = at == std::string::npos ? std::string() : library.substr(at + 11);
-  if (expected == "end of input") return "the end of the document";
-  if (expected == "':'") return "':' after the key";
-  if (expected == "string literal") return "a key in double quotes";
-  if (expected == "'}'") return "',' or '}'";
-  if (expected == "']'") return "',' or ']'";
-  if (library.find("while parsing object key") != std::string::npos) return "a key in double quotes";
-  if (library.find("while parsing object separator") != std::string::npos) return "':' after the key";
-  if (library.find("while parsing object") != std::string::npos) return "',' or '}'";
-  if (library.find("while parsing array") != std::string::npos) return "',' or ']'";
-  return "a value (a number, a string, true, false, null, an object or an array)";
-}
-
-/// Parses JSON text standing at `base` (empty for a whole file). nlohmann's own messages never
-/// reach the user: a syntax error becomes "WHAT: not valid JSON at line L, column C: found …;
-/// expected …", invalid UTF-8 and numbers beyond double range name the key path, and a repeated
-/// key is refused with its path (METHOD.md §6). With `syntax_errors_throw` false, a syntax error
-/// returns false instead (an override's value may be a bare word).
-bool parse_document(std::string_view text, const std::string& what, const std::string& base, json& document,
-                    bool syntax_errors_throw = true) {
-  DocumentBuilder builder(base);
-  if (json::sax_parse(text.begin(), text.end(), &builder)) {
-    document = std::move(builder.document());
-    return true;
-  }
-  if (!builder.duplicate().empty()) reject(builder.duplicate(), "duplicate key");
-  if (const auto& path = builder.too_deep())
-    throw InputError(what + ": objects and arrays nested more than " + std::to_string(kMaxScenarioDepth) +
-                     " deep, at " + line_column(text, deeper_than_at(text, kMaxScenarioDepth)) +
-                     (path->empty() ? "" : " (in " + quote_for_message(*path) + ")") +
-                     "; a scenario nests 3 deep (docs/limits.md)");
-  const std::string where = display(builder.error_path());
-  if (builder.error_id() == 406) reject(where, "must be a finite number, got " + builder.error_token());
-  // The position counts the bytes read, up to the last byte of the token that is out of place
-  // (the end of the text counts as one byte); the message points at that byte.
-  const std::size_t read = builder.error_position();
-  const std::size_t at = read > 0 ? read - 1 : 0;
-  const std::size_t bad_utf8 = invalid_utf8_at(text);
-  if (bad_utf8 != std::string_view::npos && bad_utf8 < read)
-    reject(where, "not valid UTF-8 text (" + line_column(text, bad_utf8) + ")");
-  const std::string place = line_column(text, at);
-  if (!syntax_errors_throw) return false;
-  const std::string& library = builder.error_text();
-  const std::string expected = expected_text(library);
-  throw InputError(what + ": not valid JSON at " + place +
-                   (builder.error_path().empty() ? "" : " (in " + builder.error_path() + ")") + ": found " +
-                   found_text(library) + (expected.empty() ? "" : "; expected " + expected));
 }
 
 // --- reading -------------------------------------------------------------------------------
@@ -925,7 +666,7 @@ Scenario parse_scenario(std::string_view json_text) {
   if (const std::size_t nul = json_text.find('\0'); nul != std::string_view::npos)
     reject("scenario", "holds a NUL byte (byte " + std::to_string(nul + 1) + "); a scenario is JSON text");
   json document;
-  parse_document(json_text, "scenario", "", document);
+  parse_json_document(json_text, "scenario", "", document);
   Scenario s = read_scenario(document);
   validate(s);
   return s;
@@ -956,11 +697,11 @@ Scenario with_overrides(const Scenario& scenario,
                       " while the scenario gives it; to set " + key + " yourself, leave " + resolving->path +
                       " out first (--set " + resolving->path + "=null)");
     json parsed;
-    if (!parse_document(value, key, key, parsed, /*syntax_errors_throw=*/false)) {
+    if (!parse_json_document(value, key, key, parsed, /*syntax_errors_throw=*/false)) {
       // A value that starts as JSON text does ("abc, {…, […) is JSON with a mistake, named as
       // such; anything else is a bare word, e.g. --set object=large.
       if (!value.empty() && (value[0] == '"' || value[0] == '{' || value[0] == '['))
-        parse_document(value, key, key, parsed, /*syntax_errors_throw=*/true);
+        parse_json_document(value, key, key, parsed, /*syntax_errors_throw=*/true);
       parsed = value;
     }
     // The sweep set-up (docs/scenario.md, "The sweep set-up"): set whole (null leaves it out),

@@ -1,0 +1,23 @@
+// Scenario JSON text to a document (docs/scenario.md, "Input text"), for scenario.cpp: the one
+// reader of scenario files and --set values.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace compensim {
+
+/// Index of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629), or npos.
+std::size_t invalid_utf8_at(std::string_view text);
+
+/// Parses JSON text standing at `base` (empty for a whole file; `what` names it in a syntax
+/// error) into `document`. Throws InputError naming the key path and the rule; with
+/// `syntax_errors_throw` false a syntax error returns false instead (an override's value may be
+/// a bare word).
+bool parse_json_document(std::string_view text, const std::string& what, const std::string& base,
+                         nlohmann::ordered_json& document, bool syntax_errors_throw = true);
+
+}  // namespace compensim
