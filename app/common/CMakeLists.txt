@@ -9,6 +9,7 @@ add_library(compensim_app_common STATIC
   binary_dir.cpp
   cli_options.cpp
   exit_status.cpp
+  option_values.cpp
   progress_reporter.cpp
   result_outputs.cpp
   search_options.cpp

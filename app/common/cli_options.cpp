@@ -16,6 +16,7 @@
 #include <memory>
 #include <sstream>
 
+#include "common/option_values.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
@@ -27,8 +28,6 @@ namespace compensim::cli {
 namespace {
 
 constexpr std::uint64_t kAnyWhole = std::numeric_limits<std::uint64_t>::max();
-// docs/limits.md: the smallest figure that still has room for its axes.
-constexpr std::uint64_t kMinFigureWidthPx = 200, kMinFigureHeightPx = 150;
 
 const char* const kCommands[] = {"presets", "preset", "run",    "sweep",
                                  "report",  "bound",  "budget", "optimize"};
@@ -82,71 +81,6 @@ std::string replaced(std::string text, const std::string& name, const std::strin
 /// repeated (the shared rule of file_io.h).
 std::string shown(const std::string& text) {
   return quote_for_message(text);
-}
-
-/// Why `text` is not a whole number in [minimum, maximum], or "" with `*value` set. Decimal
-/// digits only (no sign, no base prefix, no spaces), and a number past 2^64 - 1 is above every
-/// maximum rather than wrapped (docs/limits.md).
-std::string whole_number_problem(const std::string& text, std::uint64_t minimum, std::uint64_t maximum,
-                                 std::uint64_t* value = nullptr) {
-  const std::string rule = "must be a whole number >= " + std::to_string(minimum) + ", got " + shown(text);
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return rule;
-  errno = 0;
-  const unsigned long long parsed = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno == ERANGE || parsed > maximum)
-    return "at most " + std::to_string(maximum) + ", got " +
-           (text.size() <= 40 ? text : shown(text));  // digits
-  if (parsed < minimum) return rule;
-  if (value) *value = parsed;
-  return "";
-}
-
-std::uint64_t parse_whole(const std::string& option, const std::string& text, std::uint64_t minimum,
-                          std::uint64_t maximum) {
-  std::uint64_t value = 0;
-  const std::string problem = whole_number_problem(text, minimum, maximum, &value);
-  if (!problem.empty()) throw InputError(option + ": " + problem);
-  return value;
-}
-
-std::string seconds_problem(const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  // Decimal, as sweep values and scenario numbers (docs/limits.md): strtod's hexadecimal and
-  // leading spaces are not a duration; a subnormal one is too small to be one.
-  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
-  if (text.empty() || !decimal || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value) || !(value > 0))
-    return "must be a decimal number of seconds > 0, got " + shown(text);
-  if (value > kMaxNumberMagnitude)
-    return "at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " + shown(text);
-  return "";
-}
-
-/// WIDTHxHEIGHT within docs/limits.md: each side, and their product.
-std::string figure_size_problem(const std::string& text, int* width_px = nullptr, int* height_px = nullptr) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return "expected WIDTHxHEIGHT in pixels, got " + shown(text);
-  std::uint64_t width = 0, height = 0;
-  std::string problem = whole_number_problem(text.substr(0, x), kMinFigureWidthPx,
-                                             static_cast<std::uint64_t>(kMaxFigureWidthPx), &width);
-  if (problem.empty())
-    problem = whole_number_problem(text.substr(x + 1), kMinFigureHeightPx,
-                                   static_cast<std::uint64_t>(kMaxFigureHeightPx), &height);
-  if (!problem.empty()) return problem;
-  if (width * height > kMaxFigurePixels)  // both at most 8000: the product cannot wrap
-    return "at most " + std::to_string(kMaxFigurePixels) + " pixels, got " + std::to_string(width) + "x" +
-           std::to_string(height) + " = " + std::to_string(width * height);
-  if (width_px) *width_px = static_cast<int>(width);
-  if (height_px) *height_px = static_cast<int>(height);
-  return "";
-}
-
-std::string assignment_problem(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) return "expected PATH=VALUE, got " + shown(text);
-  return "";
 }
 
 CLI::Validator whole_number(std::uint64_t minimum, std::uint64_t maximum) {
