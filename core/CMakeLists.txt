@@ -9,6 +9,7 @@ add_library(compensim_core STATIC
   src/error_budget.cpp
   src/errors.cpp
   src/file_io.cpp
+  src/output_paths.cpp
   src/least_squares.cpp
   src/monte_carlo.cpp
   src/nominal_plan.cpp

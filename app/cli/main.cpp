@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "common/binary_dir.h"
 #include "common/cli_options.h"
+#include "compensim/file_io.h"
 
 namespace {
 
@@ -27,7 +28,11 @@ namespace {
 
 int main(int argc, char** argv) {
   using namespace compensim;
+  // compensim-report sets up its own descriptors, and so tells a closed one apart too.
   if (argc > 1 && std::string(argv[1]) == "report") hand_over_report(argv);
+  // Before any file is opened: a closed stdout or stderr would otherwise be the number the
+  // next file gets, and the terminal's text would land in it (docs/cli.md).
+  open_closed_standard_descriptors();
   cli::register_binary_dir(argv[0]);  // an installed Earth-field model lies beside it
   // exit_status_of also flushes and checks stdout and stderr: output to a full device exits 1
   // (docs/cli.md).

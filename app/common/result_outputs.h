@@ -9,7 +9,9 @@
 
 namespace compensim::cli {
 
-/// An output that cannot be written fails before the study, not after it.
+/// An output that cannot be written fails before the study, not after it (exit 1), and so do
+/// (exit 2) two outputs into one standard stream or into the file a stream is redirected to,
+/// and an output to a standard stream that was closed at start-up.
 void check_outputs(const CliOptions& options);
 
 /// The JSON document's text to --json: `out` for "-", else the file (atomically when regular).

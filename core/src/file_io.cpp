@@ -6,24 +6,17 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <optional>
+
+#include "output_paths.h"
 
 namespace compensim {
 namespace {
 
+using detail::folder_of;
+
 constexpr mode_t kWriteBits = S_IWUSR | S_IWGRP | S_IWOTH;
-
-std::string folder_of(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string name_of(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
 
 [[noreturn]] void refuse_write(const std::string& path, const std::string& reason,
                                FileError::Reason why = FileError::Reason::Other) {
@@ -62,45 +55,61 @@ mode_t new_file_mode() {
 }
 
 /// An existing regular file the user has made read-only is refused, also for root (who could
-/// write it): write_file replaces content, and a write-protected file says not to.
-void check_existing_regular(const std::string& path, const struct stat& st) {
+/// write it): write_file replaces content, and a write-protected file says not to. `path` is
+/// the name the user gave, `file` the regular file it leads to.
+void check_existing_regular(const std::string& path, const std::string& file, const struct stat& st) {
   if ((st.st_mode & kWriteBits) == 0)
     refuse_write(path, std::string(std::strerror(EACCES)) + " (the file is read-only)",
                  FileError::Reason::Permission);
-  if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0) refuse_write_errno(path, errno);
+  if (faccessat(AT_FDCWD, file.c_str(), W_OK, AT_EACCESS) != 0) refuse_write_errno(path, errno);
 }
 
-enum class Target { Create, Replace, InPlace };
+enum class Target { Create, Replace, InPlace, Stream };
 
-/// How `path` is written: a new file or a regular file through a temporary file and a rename,
-/// anything else (a device, a FIFO, a symlink's target) in place. Throws for a folder, a
-/// read-only file, or a path whose folder is missing.
-Target plan_write(const std::string& path, struct stat& st) {
+/// How an output path is written (docs/cli.md, "Input and output files").
+struct WritePlan {
+  Target target;
+  std::string file;   ///< Create, Replace: the path renamed onto (a symlink's target)
+  struct stat st {};  ///< Replace: the file replaced
+  int stream = -1;    ///< Stream: descriptor 1 or 2
+};
+
+/// Standard output or standard error, named as /dev/stdout, /dev/fd/2 and the like: written
+/// through the open descriptor, so `>> log` keeps what log held (opening the name again would
+/// truncate it). It must be open for writing.
+WritePlan plan_stream(const std::string& path, int fd) {
+  const int flags = fcntl(fd, F_GETFL);
+  if (flags < 0) refuse_write_errno(path, errno);
+  if ((flags & O_ACCMODE) == O_RDONLY) refuse_write_errno(path, EBADF);
+  return {Target::Stream, path, {}, fd};
+}
+
+/// How `path` is written: a new file, or a regular file (also at the end of symbolic links),
+/// through a temporary file and a rename; stdout or stderr through its descriptor; anything
+/// else (a device, a FIFO, another descriptor) in place. Throws for a folder, a read-only file
+/// or a loop of links.
+WritePlan plan_write(const std::string& path) {
   if (path.empty()) refuse_write(path, "empty file name");
-  if (lstat(path.c_str(), &st) != 0) {
+  const std::optional<int> descriptor = detail::descriptor_named(path);
+  if (descriptor == 1 || descriptor == 2) return plan_stream(path, *descriptor);
+  if (descriptor) return {Target::InPlace, path};
+  const std::optional<std::string> end = detail::link_end(path);
+  if (!end) refuse_write_errno(path, ELOOP);
+  WritePlan plan{Target::Create, *end};
+  if (lstat(end->c_str(), &plan.st) != 0) {
     if (errno != ENOENT) refuse_write_errno(path, errno);
-    return Target::Create;
+    return plan;  // a new file, or a symlink's target that is not there yet
   }
-  if (S_ISDIR(st.st_mode)) refuse_write_errno(path, EISDIR);
-  if (S_ISREG(st.st_mode)) {
-    check_existing_regular(path, st);
-    return Target::Replace;
-  }
-  if (S_ISLNK(st.st_mode)) {
-    struct stat target {};
-    if (stat(path.c_str(), &target) == 0) {
-      if (S_ISDIR(target.st_mode)) refuse_write_errno(path, EISDIR);
-      if (S_ISREG(target.st_mode)) check_existing_regular(path, target);
-    }
-  }
-  return Target::InPlace;
+  if (S_ISDIR(plan.st.st_mode)) refuse_write_errno(path, EISDIR);
+  if (!S_ISREG(plan.st.st_mode)) return {Target::InPlace, path};
+  check_existing_regular(path, *end, plan.st);
+  plan.target = Target::Replace;
+  return plan;
 }
 
-int make_temporary(const std::string& path, std::string& temporary) {
-  std::string pattern = folder_of(path) + "/." + name_of(path) + ".tmp-XXXXXX";
-  const int fd = mkostemp(pattern.data(), O_CLOEXEC);
+int make_temporary(const std::string& path, const std::string& file, std::string& temporary) {
+  const int fd = detail::create_temporary_beside(file, temporary);
   if (fd < 0) refuse_write_errno(path, errno);
-  temporary = pattern;
   return fd;
 }
 
@@ -112,24 +121,50 @@ void sync_folder(const std::string& path) {
   close(fd);
 }
 
+/// Opens a device or a FIFO for writing. A FIFO with no reader would block with no word
+/// (docs/cli.md): it is opened non-blocking first, and, where no reader is there yet, the
+/// program says on stderr that it waits for one before it blocks.
+int open_in_place(const std::string& path) {
+  const int flags = O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY;
+  int fd = open(path.c_str(), flags | O_NONBLOCK);
+  if (fd < 0 && errno == ENXIO) {
+    std::fprintf(stderr, "compensim: waiting for a reader of the FIFO %s\n", printable_message(path).c_str());
+    std::fflush(stderr);
+    fd = open(path.c_str(), flags);
+  }
+  if (fd < 0) return fd;
+  // Writes block again: a FIFO whose reader is slow must be waited for, not fail with EAGAIN.
+  const int status = fcntl(fd, F_GETFL);
+  if (status >= 0) fcntl(fd, F_SETFL, status & ~O_NONBLOCK);
+  return fd;
+}
+
 }  // namespace
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
-  struct stat st {};
-  const Target target = plan_write(path, st);
-  if (target == Target::InPlace) {
+  const WritePlan plan = plan_write(path);
+  if (plan.target == Target::InPlace) {
+    // Opened at the first write: nothing reaches a device or a FIFO's reader until the work
+    // has been validated and its first result is there.
     in_place_ = true;
-    // O_TRUNC empties a symlink's regular target; devices and FIFOs ignore it.
-    fd_ = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOCTTY, 0666);
+    return;
+  }
+  if (plan.target == Target::Stream) {
+    in_place_ = true;
+    stream_ = plan.stream;
+    fd_ = fcntl(plan.stream, F_DUPFD_CLOEXEC, 3);
     if (fd_ < 0) refuse_write_errno(path, errno);
     return;
   }
-  fd_ = make_temporary(path, temporary_);
-  const mode_t mode = target == Target::Replace ? (st.st_mode & 07777) : new_file_mode();
+  target_ = plan.file;
+  fd_ = make_temporary(path, target_, temporary_);
+  // Keep the owner of a file replaced by another user (root); others cannot, and need not. The
+  // owner comes first: a change of owner clears the set-user-ID and set-group-ID bits, which
+  // fchmod then sets again.
+  if (plan.target == Target::Replace && (plan.st.st_uid != geteuid() || plan.st.st_gid != getegid()))
+    (void)!fchown(fd_, plan.st.st_uid, plan.st.st_gid);
+  const mode_t mode = plan.target == Target::Replace ? (plan.st.st_mode & 07777) : new_file_mode();
   if (fchmod(fd_, mode) != 0) fail(std::strerror(errno));
-  // Keep the owner of a file replaced by another user (root); others cannot, and need not.
-  if (target == Target::Replace && (st.st_uid != geteuid() || st.st_gid != getegid()))
-    (void)!fchown(fd_, st.st_uid, st.st_gid);
 }
 
 OutputFile::~OutputFile() {
@@ -140,13 +175,27 @@ OutputFile::~OutputFile() {
 void OutputFile::fail(const std::string& reason) {
   if (fd_ >= 0) close(fd_);
   fd_ = -1;
+  closed_ = true;
   if (!temporary_.empty()) unlink(temporary_.c_str());
   temporary_.clear();
   refuse_write(path_, reason);
 }
 
+void OutputFile::open_if_needed() {
+  if (closed_) refuse_write(path_, "the file is already closed");
+  if (fd_ >= 0) return;
+  fd_ = open_in_place(path_);
+  if (fd_ < 0) {
+    const int error = errno;
+    closed_ = true;
+    refuse_write_errno(path_, error);
+  }
+}
+
 void OutputFile::write(std::string_view bytes) {
-  if (fd_ < 0) refuse_write(path_, "the file is already closed");
+  open_if_needed();
+  // What the program printed to the same stream through stdio goes first, in its order.
+  if (stream_ >= 0) std::fflush(stream_ == 1 ? stdout : stderr);
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n < 0) {
@@ -158,21 +207,19 @@ void OutputFile::write(std::string_view bytes) {
 }
 
 void OutputFile::commit() {
-  if (fd_ < 0) refuse_write(path_, "the file is already closed");
+  open_if_needed();
   struct stat st {};
   const bool regular = fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);
+  // A regular file behind stdout is synced too: the shell's `> log` is a file like any other.
   if (regular && fsync(fd_) != 0) fail(std::strerror(errno));
   const int fd = fd_;
   fd_ = -1;
-  if (close(fd) != 0) {
-    const int error = errno;
-    fd_ = -1;
-    fail(std::strerror(error));
-  }
+  if (close(fd) != 0) fail(std::strerror(errno));
+  closed_ = true;
   if (in_place_) return;
-  if (rename(temporary_.c_str(), path_.c_str()) != 0) fail(std::strerror(errno));
+  if (rename(temporary_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
   temporary_.clear();
-  sync_folder(path_);
+  sync_folder(target_);
 }
 
 void write_file(const std::string& path, std::string_view content) {
@@ -182,25 +229,16 @@ void write_file(const std::string& path, std::string_view content) {
 }
 
 void check_writable(const std::string& path) {
-  struct stat st {};
-  const Target target = plan_write(path, st);
-  if (target == Target::InPlace) {
+  const WritePlan plan = plan_write(path);
+  if (plan.target == Target::Stream) return;  // plan_write has checked the descriptor
+  if (plan.target == Target::InPlace) {
     // A FIFO is not opened here: opening and closing it would give its reader an end of file.
-    if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) == 0) return;
-    const int error = errno;
-    if (error != ENOENT) refuse_write_errno(path, error);
-    // A symbolic link to nothing yet: the write creates its target, so the target's folder
-    // must exist and be writable now, not after the study (docs/cli.md).
-    std::error_code link_error;
-    std::filesystem::path target = std::filesystem::read_symlink(path, link_error);
-    if (link_error) return;
-    if (target.is_relative()) target = std::filesystem::path(path).parent_path() / target;
-    const std::string folder = target.has_parent_path() ? target.parent_path().string() : ".";
-    if (faccessat(AT_FDCWD, folder.c_str(), W_OK, AT_EACCESS) != 0) refuse_write_errno(path, errno);
+    if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0) refuse_write_errno(path, errno);
     return;
   }
+  // The folder of the file renamed onto (a symlink's target's folder) must take a new file.
   std::string temporary;
-  close(make_temporary(path, temporary));
+  close(make_temporary(path, plan.file, temporary));
   unlink(temporary.c_str());
 }
 

@@ -66,7 +66,7 @@ echo old >"$work/keep-mode.csv"
 chmod 0640 "$work/keep-mode.csv"
 if "$cli" "${quick[@]}" --csv "$work/keep-mode.csv" >/dev/null 2>"$work/err" &&
   [ "$(stat -c %a "$work/keep-mode.csv")" = 640 ] && [ "$(head -c 5 "$work/keep-mode.csv")" = value ] &&
-  [ -z "$(ls -A "$work" | grep -F keep-mode.csv. )" ]; then
+  [ -z "$(ls -A "$work" | grep '^\.compensim-')" ]; then
   ok regular-file-replaced
 else
   fail regular-file-replaced
@@ -223,6 +223,215 @@ assert rows[0].startswith("value,value2,estimator") and any(r.startswith("90,,bo
   ok sweep-streamed
 else
   fail sweep-streamed
+fi
+
+# --- issue 21, items 18-20 and 24: descriptors, symbolic links, named streams, temporary names.
+is_json() {  # is_json FILE [SCHEMA]: FILE holds one JSON document (of that schema)
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(sys.argv) < 3 or d["schema"]==sys.argv[2]' "$@" 2>/dev/null
+}
+hidden_files() {  # hidden_files DIR: the names starting with "." in DIR, one a line
+  ls -A "$1" | grep '^\.' || true
+}
+
+# With stderr closed, the progress line must not land in the output file (it took stderr's
+# number); with stdout closed, neither must the table.
+echo old >"$work/c.json"
+"$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" 2>&- >/dev/null
+status=$?
+if [ "$status" = 0 ] && is_json "$work/c.json" compensim.sweep/1; then
+  ok closed-stderr
+else
+  echo "exit $status; $(head -c 200 "$work/c.json")"
+  fail closed-stderr
+fi
+echo old >"$work/c.json"
+"$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" >&- 2>/dev/null
+status=$?
+if [ "$status" = 0 ] && is_json "$work/c.json" compensim.sweep/1; then
+  ok closed-stdout
+else
+  echo "exit $status; $(head -c 200 "$work/c.json")"
+  fail closed-stdout
+fi
+# ... and --json - into a closed stdout is refused (it would now go to /dev/null unseen).
+"$cli" run ideal --trials 20 --quiet --json - >&- 2>"$work/err"
+status=$?
+if [ "$status" = 2 ] && grep -qF "standard output is closed" "$work/err"; then
+  ok closed-stdout-json-refused
+else
+  echo "exit $status"
+  fail closed-stdout-json-refused
+fi
+
+# A symlinked output is untouched by a sweep refused at its points (exit 2): it used to be
+# emptied before any work.
+echo "old content" >"$work/sweep-target.json"
+ln -s sweep-target.json "$work/sweep-link.json"
+"$cli" sweep small-object-paper --param trials --values 10,0 --quiet --json "$work/sweep-link.json" >/dev/null 2>"$work/err"
+status=$?
+if [ "$status" = 2 ] && [ "$(cat "$work/sweep-target.json")" = "old content" ] && [ -L "$work/sweep-link.json" ]; then
+  ok symlink-untouched-when-refused
+else
+  echo "exit $status; target: $(head -c 100 "$work/sweep-target.json")"
+  fail symlink-untouched-when-refused
+fi
+
+# SIGINT mid-sweep leaves the symlink's target as it was (the sweep writes a temporary file
+# beside it), and the next write into that folder removes the temporary file the killed run
+# left. The signal is sent once the sweep has written its first point.
+mkdir "$work/interrupted"
+echo "old content" >"$work/interrupted/target.json"
+ln -s interrupted/target.json "$work/int-link.json"
+# A background job of a script ignores SIGINT; python3 gives the sweep the default action back.
+python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])' \
+  "$cli" sweep small-object-paper --param errors.gyro_deg --range 0.01:1:0.01 --trials 20000 --quiet --threads 1 \
+  --json "$work/int-link.json" >/dev/null 2>&1 &
+sweeper=$!
+for _ in $(seq 300); do
+  written=$(find "$work/interrupted" -type f -size +0 -newer "$work/int-link.json" | head -1)
+  if [ -n "$written" ] && [ "$(wc -c <"$written")" -gt 200 ]; then break; fi
+  sleep 0.1
+done
+kill -INT "$sweeper"
+wait "$sweeper" 2>/dev/null
+if [ "$(cat "$work/interrupted/target.json")" = "old content" ]; then
+  ok sigint-leaves-target
+else
+  echo "target: $(head -c 100 "$work/interrupted/target.json")"
+  fail sigint-leaves-target
+fi
+left=$(hidden_files "$work/interrupted")
+"$cli" run ideal --trials 20 --quiet --json "$work/interrupted/next.json" >/dev/null 2>"$work/err"
+if [ -n "$left" ] && [ -z "$(hidden_files "$work/interrupted")" ] && is_json "$work/interrupted/next.json"; then
+  ok stale-temporary-removed
+else
+  echo "left by the killed run: '$left'; after the next run: '$(hidden_files "$work/interrupted")'"
+  fail stale-temporary-removed
+fi
+
+# Two concurrent sweeps through one symlink: the target is one of the two documents, whole.
+echo old >"$work/both-target.json"
+ln -s both-target.json "$work/both-link.json"
+both=(sweep small-object-paper --param errors.gyro_deg --range 0.05:1:0.05 --trials 300 --quiet --threads 1)
+"$cli" "${both[@]}" --seed 1 --json "$work/both-link.json" >/dev/null 2>&1 &
+first=$!
+"$cli" "${both[@]}" --seed 2 --json "$work/both-link.json" >/dev/null 2>&1
+wait "$first"
+"$cli" "${both[@]}" --seed 1 --json "$work/seed1.json" >/dev/null 2>&1
+"$cli" "${both[@]}" --seed 2 --json "$work/seed2.json" >/dev/null 2>&1
+if [ -L "$work/both-link.json" ] && python3 - "$work/both-target.json" "$work/seed1.json" "$work/seed2.json" <<'PY'
+import json, sys
+def doc(path):
+    d = json.load(open(path))
+    d.pop("elapsed_s"); d.pop("threads", None)
+    return d
+target = doc(sys.argv[1])
+assert target in (doc(sys.argv[2]), doc(sys.argv[3]))
+PY
+then
+  ok concurrent-sweeps-through-symlink
+else
+  echo "target: $(head -c 100 "$work/both-target.json")"
+  fail concurrent-sweeps-through-symlink
+fi
+
+# A named stdout or stderr is written through its descriptor: `>> log` keeps what log held.
+for name in /dev/stdout /dev/fd/1 /proc/self/fd/1; do
+  echo "kept line" >"$work/log"
+  "$cli" run ideal --trials 20 --quiet --json "$name" >>"$work/log" 2>"$work/err"
+  if [ "$(head -1 "$work/log")" = "kept line" ] && grep -qF '"schema": "compensim.run/1"' "$work/log"; then
+    ok "append-through-$name"
+  else
+    fail "append-through-$name"
+  fi
+done
+echo "kept line" >"$work/log"
+"$cli" run ideal --trials 20 --quiet --csv /dev/stderr >/dev/null 2>>"$work/log"
+if [ "$(head -1 "$work/log")" = "kept line" ] && grep -q '^value,value2,estimator' "$work/log"; then
+  ok append-through-dev-stderr
+else
+  fail append-through-dev-stderr
+fi
+
+# Two outputs into one stream, or into the file a stream goes to, are refused before the work.
+same_stream() {  # same_stream NAME ARGS...: stdout and stderr are pipes, as on a terminal
+  local name=$1
+  shift
+  (
+    # 10^8 trials and a timeout: a refusal after the study would not come in time.
+    timeout 20 "$cli" run ideal --trials 100000000 --quiet "$@" 2>&1 >&3 3>&- | cat >"$work/err"
+    echo "${PIPESTATUS[0]}" >"$work/status"
+  ) 3>&1 | cat >"$work/stream-out"
+  local status
+  status=$(cat "$work/status")
+  if [ "$status" = 2 ] && grep -qF "give them different outputs" "$work/err" && [ ! -s "$work/stream-out" ]; then
+    ok "$name"
+  else
+    echo "exit $status"
+    fail "$name"
+  fi
+}
+same_stream same-stream-dev-stdout --json - --csv /dev/stdout
+same_stream same-stream-dev-fd-1 --json - --csv /dev/fd/1
+same_stream same-stream-proc-self-fd-1 --json - --csv /proc/self/fd/1
+same_stream same-stream-stderr --json /dev/stderr --csv /dev/fd/2
+timeout 20 "$cli" run ideal --trials 100000000 --quiet --json - --csv "$work/redirected.csv" >"$work/redirected.csv" 2>"$work/err"
+status=$?
+if [ "$status" = 2 ] && grep -qF "give them different outputs" "$work/err"; then
+  ok same-file-as-stdout
+else
+  echo "exit $status"
+  fail same-file-as-stdout
+fi
+echo x >"$work/one.json"
+ln "$work/one.json" "$work/hard-link.json"
+if "$cli" run ideal --trials 20 --quiet --json "$work/one.json" --csv "$work/hard-link.json" >/dev/null 2>"$work/err"; then
+  fail two-names-one-file
+else
+  grep -qF "the same file as --json" "$work/err" && ok two-names-one-file || fail two-names-one-file
+fi
+
+# Output names of up to NAME_MAX (255) bytes: the temporary name beside them is short.
+for length in 244 250 255; do
+  name=$(head -c $((length - 5)) /dev/zero | tr '\0' n).json
+  if "$cli" run ideal --trials 20 --quiet --json "$work/$name" >/dev/null 2>"$work/err" && is_json "$work/$name"; then
+    ok "name-of-$length-bytes"
+  else
+    fail "name-of-$length-bytes"
+  fi
+  rm -f "$work/$name"
+done
+
+# A FIFO with no reader: the program says that it waits for one (it used to block unseen); a
+# sweep refused at its points does not wait for it at all.
+mkfifo "$work/lonely"
+timeout 10 "$cli" run ideal --trials 20 --quiet --json "$work/lonely" >/dev/null 2>"$work/err"
+status=$?
+if [ "$status" = 124 ] && grep -qF "waiting for a reader of the FIFO $work/lonely" "$work/err"; then
+  ok fifo-waiting-said
+else
+  echo "exit $status"
+  fail fifo-waiting-said
+fi
+timeout 20 "$cli" sweep small-object-paper --param trials --values 10,0 --quiet --json "$work/lonely" >/dev/null 2>"$work/err"
+status=$?
+if [ "$status" = 2 ]; then ok fifo-untouched-when-refused; else echo "exit $status"; fail fifo-untouched-when-refused; fi
+
+# As root, replacing another user's set-user-ID file keeps its owner and its mode bits: the
+# owner is set before the mode, which a change of owner would clear.
+if [ "$(id -u)" = 0 ]; then
+  echo old >"$work/setid.json"
+  chown 12345:12345 "$work/setid.json"
+  chmod 6755 "$work/setid.json"
+  if "$cli" run ideal --trials 20 --quiet --json "$work/setid.json" >/dev/null 2>"$work/err" &&
+    [ "$(stat -c '%a %u %g' "$work/setid.json")" = "6755 12345 12345" ] && is_json "$work/setid.json"; then
+    ok setid-bits-kept
+  else
+    echo "now $(stat -c '%a %u %g' "$work/setid.json")"
+    fail setid-bits-kept
+  fi
+else
+  echo "skip setid-bits-kept (needs root)"
 fi
 
 echo "$failures failure(s)"

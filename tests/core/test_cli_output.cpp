@@ -81,3 +81,20 @@ TEST(CliOutput, TheRunSummaryListsEveryViewsQuantitiesThenTheField) {
   for (std::size_t i = 0; i < labels.size(); ++i)
     EXPECT_EQ(labels[i].substr(0, expected[i].size()), expected[i]);
 }
+
+// Where trials is an axis, no point runs the scenario's own count: the heading must not give it.
+TEST(CliOutput, ASweepOfTrialsDoesNotClaimTheScenariosTrialCount) {
+  Scenario s = fixtures::preset("ideal");
+  s.trials = 10000;
+  for (const SweepSpec& spec : {SweepSpec{{"trials", {1000, 2000}}},
+                                SweepSpec{{"errors.gyro_deg", {0.1}}, SweepAxis{"trials", {1000, 2000}}}}) {
+    std::ostringstream out;
+    cli::SweepTable table(out, s, spec);
+    const std::string heading = lines(out.str()).at(0);
+    EXPECT_EQ(heading.find("10000"), std::string::npos) << heading;
+    EXPECT_NE(heading.find("trials per point as swept"), std::string::npos) << heading;
+  }
+  std::ostringstream out;
+  cli::SweepTable table(out, s, SweepSpec{{"errors.gyro_deg", {0.1}}});
+  EXPECT_NE(lines(out.str()).at(0).find(", 10000 trials per point, seed "), std::string::npos) << out.str();
+}

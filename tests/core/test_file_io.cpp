@@ -12,8 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
@@ -98,6 +100,104 @@ TEST_F(FileIo, WritesThroughASymlinkWhichStaysASymlink) {
   write_file((dir_ / "link.json").string(), "through the link");
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
   EXPECT_EQ(slurp(dir_ / "target.json"), "through the link");
+}
+
+// issue 21, item 19: a symlink's regular target is written like the file itself, through a
+// temporary file in the target's folder and a rename, so that until commit() it keeps its old
+// content, and an output that is never committed leaves it whole.
+TEST_F(FileIo, ASymlinksRegularTargetIsReplacedByARenameInItsOwnFolder) {
+  fs::create_directories(dir_ / "elsewhere");
+  put(dir_ / "elsewhere" / "target.json", "old");
+  chmod((dir_ / "elsewhere" / "target.json").c_str(), 0604);
+  fs::create_symlink(dir_ / "elsewhere" / "target.json", dir_ / "link.json");
+  struct stat before {};
+  stat((dir_ / "elsewhere" / "target.json").c_str(), &before);
+  {
+    OutputFile out((dir_ / "link.json").string());
+    out.write("half of it");
+    EXPECT_EQ(slurp(dir_ / "elsewhere" / "target.json"), "old");
+    EXPECT_EQ(entries(), 2u) << "the temporary file is in the target's folder";
+  }
+  EXPECT_EQ(slurp(dir_ / "elsewhere" / "target.json"), "old");
+  OutputFile out((dir_ / "link.json").string());
+  out.write("new");
+  out.commit();
+  struct stat after {};
+  stat((dir_ / "elsewhere" / "target.json").c_str(), &after);
+  EXPECT_EQ(slurp(dir_ / "elsewhere" / "target.json"), "new");
+  EXPECT_NE(after.st_ino, before.st_ino);
+  EXPECT_EQ(after.st_mode & 07777, 0604u);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "elsewhere"), fs::directory_iterator()), 1);
+}
+
+// issue 21, item 24: a name of NAME_MAX (255) bytes can be written; the temporary name beside
+// it does not grow with it.
+TEST_F(FileIo, ANameOfTheLongestLengthCanBeWritten) {
+  for (const std::size_t length : {244u, 250u, 255u}) {
+    const fs::path file = dir_ / (std::string(length - 5, 'n') + ".json");
+    write_file(file.string(), "{}\n");
+    EXPECT_EQ(slurp(file), "{}\n") << length;
+    fs::remove(file);
+  }
+}
+
+// issue 21, item 24: root replacing another user's file keeps its owner and its set-user-ID and
+// set-group-ID bits (a change of owner clears them, so it must come before the mode).
+TEST_F(FileIo, RootKeepsTheOwnerAndTheSetIdBitsOfAFileItReplaces) {
+  if (geteuid() != 0) GTEST_SKIP() << "only root can give a file to another user";
+  const fs::path file = dir_ / "tool";
+  put(file, "old");
+  ASSERT_EQ(chown(file.c_str(), 12345, 12346), 0);
+  ASSERT_EQ(chmod(file.c_str(), 06755), 0);
+  write_file(file.string(), "new");
+  struct stat st {};
+  stat(file.c_str(), &st);
+  EXPECT_EQ(st.st_mode & 07777, 06755u);
+  EXPECT_EQ(st.st_uid, 12345u);
+  EXPECT_EQ(st.st_gid, 12346u);
+  EXPECT_EQ(slurp(file), "new");
+}
+
+// issue 21, item 20: the names of stdout and stderr, however spelt.
+TEST_F(FileIo, TheNamesOfStdoutAndStderrAreRecognised) {
+  const std::string pid = std::to_string(getpid());
+  const std::vector<std::string> out = {"/dev/stdout", "/dev/fd/1", "/proc/self/fd/1",
+                                        "/proc/" + pid + "/fd/1", "/proc/thread-self/fd/1"};
+  for (const std::string& name : out) EXPECT_EQ(standard_stream_named(name), std::optional<int>(1)) << name;
+  for (const char* name : {"/dev/stderr", "/dev/fd/2", "/proc/self/fd/2"})
+    EXPECT_EQ(standard_stream_named(name), std::optional<int>(2)) << name;
+  fs::create_symlink("/dev/stdout", dir_ / "out");
+  fs::create_symlink(dir_ / "out", dir_ / "out-again");
+  EXPECT_EQ(standard_stream_named((dir_ / "out-again").string()), std::optional<int>(1));
+  put(dir_ / "plain.json", "x");
+  const std::vector<std::string> others = {(dir_ / "plain.json").string(), "/dev/null", "/dev/fd/0",
+                                           "/proc/1/fd/1", "1"};
+  for (const std::string& name : others) EXPECT_EQ(standard_stream_named(name), std::nullopt) << name;
+}
+
+// issue 21, item 20: a named stdout is written through its descriptor, at its position: a file
+// opened for appending keeps what it held (opening the name again would truncate it).
+TEST_F(FileIo, ANamedStdoutIsWrittenThroughItsDescriptorWithoutTruncating) {
+  const fs::path log = dir_ / "log";
+  put(log, "kept\n");
+  std::fflush(stdout);
+  const int saved = dup(1);
+  const int appending = open(log.c_str(), O_WRONLY | O_APPEND);
+  ASSERT_GE(appending, 0);
+  dup2(appending, 1);
+  close(appending);
+  std::string error;
+  try {
+    write_file("/dev/stdout", "through fd 1\n");
+    write_file("/proc/self/fd/1", "again\n");
+  } catch (const FileError& e) {
+    error = e.what();
+  }
+  dup2(saved, 1);
+  close(saved);
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(slurp(log), "kept\nthrough fd 1\nagain\n");
 }
 
 TEST_F(FileIo, WritesAFifoInPlace) {

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -25,12 +26,17 @@ class FileError : public std::runtime_error {
   Reason reason_;
 };
 
-/// A file opened for writing. A regular file (or a path that does not exist yet) is written to a
-/// unique temporary file in the same folder and renamed over the path by commit(), so a reader
-/// sees the old content or the new, never half of it; the original's mode (and, where allowed,
-/// owner) is kept. A device, a FIFO or a symlink's target is written in place: /dev/null stays a
-/// device and a symlink stays a symlink. Every write, sync and close is checked; each failure
-/// throws FileError. Destroyed without commit(), a temporary file is removed.
+/// A file opened for writing (docs/cli.md, "Input and output files"). A regular file, a path
+/// where nothing is yet, or the regular file at the end of a symbolic link is written to a
+/// unique temporary file in that file's folder and renamed onto it by commit(), so a reader
+/// sees the old content or the new, never half of it, and a symlink stays a symlink; the
+/// original's mode (and, where allowed, owner) is kept. Standard output and standard error,
+/// named as /dev/stdout, /dev/fd/1, /proc/self/fd/2 and the like, are written through their
+/// open descriptor, never truncated. A device, a FIFO or another descriptor is written in
+/// place, opened at the first write (or at commit()), so that nothing reaches it before the
+/// work has its first result; a FIFO with no reader makes the program say on stderr that it
+/// waits for one. Every write, sync and close is checked; each failure throws FileError.
+/// Destroyed without commit(), a temporary file is removed.
 class OutputFile {
  public:
   explicit OutputFile(const std::string& path);
@@ -44,20 +50,39 @@ class OutputFile {
   const std::string& path() const { return path_; }
 
  private:
+  void open_if_needed();
   void fail(const std::string& reason);
-  std::string path_, temporary_;  ///< temporary_ empty when written in place
+  std::string path_;       ///< as given, for messages and to open in place
+  std::string target_;     ///< the regular file renamed onto: path_, or its symlink's target
+  std::string temporary_;  ///< empty when written in place
   int fd_ = -1;
+  int stream_ = -1;  ///< 1 or 2 when path_ names stdout or stderr
   bool in_place_ = false;
+  bool closed_ = false;  ///< committed or failed: no more writes
 };
 
 /// Writes `content` to `path` through an OutputFile.
 void write_file(const std::string& path, std::string_view content);
 
 /// Checks, before long work starts, that write_file(path, …) can succeed as far as can be known:
-/// the folder exists and takes a temporary file (created and removed again), and an existing
-/// file is writable. Neither creates nor truncates `path`, and never opens a FIFO (which would
+/// the folder of the file written (a symlink's target's) exists and takes a temporary file
+/// (created and removed again), an existing file is writable, a named stdout or stderr is open
+/// for writing. Neither creates nor truncates `path`, and never opens a FIFO (which would
 /// hand its reader an end of file). Throws FileError with the same message write_file would give.
 void check_writable(const std::string& path);
+
+/// Opens each of the descriptors 0, 1 and 2 that is closed on /dev/null, first thing in main():
+/// otherwise the next file opened takes its number, and text meant for the terminal lands in
+/// an output file (docs/cli.md).
+void open_closed_standard_descriptors();
+
+/// Whether descriptor `fd` (0 to 2) was closed when open_closed_standard_descriptors() ran.
+bool standard_descriptor_was_closed(int fd);
+
+/// 1 or 2 when `path` names this process's standard output or standard error through the
+/// descriptor names (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N, /proc/PID/fd/N, or
+/// a symbolic link that leads to one); otherwise nullopt.
+std::optional<int> standard_stream_named(const std::string& path);
 
 /// The content of the regular file at `path`, at most `max_bytes` long. Never blocks: FIFOs and
 /// devices are refused, as are directories. Distinct messages (FileError) for a missing file, an
