@@ -10,6 +10,7 @@ add_executable(compensim_core_tests
   test_simulator.cpp
   test_error_processes.cpp
   test_estimators.cpp
+  test_joint_convergence.cpp
   test_least_squares.cpp
   test_statistics.cpp
   test_monte_carlo.cpp

@@ -7,10 +7,14 @@
 
 namespace compensim {
 
-/// When the iteration stops (METHOD.md §7): a relative step below the tolerance converges;
-/// reaching the iteration limit first is a failed trial.
+/// When the iteration stops (METHOD.md §7; docs/estimators.md, "Convergence"): a relative step
+/// below the tolerance converges, and so does a step whose Gauss–Newton decrement gᵀF⁻¹g (its
+/// squared length in standard errors) is at most `negligible_decrement` and no smaller than the
+/// step before: the iteration has reached its rounding noise. Reaching the iteration limit first
+/// is a failed trial.
 struct JointSettings {
   double relative_step_tolerance = 1e-10;
+  double negligible_decrement = 1e-6;  ///< a step of 10⁻³ standard error
   int max_iterations = 30;
 };
 

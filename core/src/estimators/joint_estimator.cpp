@@ -1,9 +1,11 @@
-// `joint` (METHOD.md §7): minimise r(θ)ᵀ C(θ)⁻¹ r(θ), r = y − f(θ, 0), by Gauss–Newton steps on
-// the weighted normal equations with C re-evaluated at each new θ (iteratively reweighted GLS).
+// `joint` (METHOD.md §7; docs/estimators.md): minimise r(θ)ᵀ C(θ)⁻¹ r(θ), r = y − f(θ, 0), by
+// Gauss–Newton steps on the weighted normal equations with C re-evaluated at each new θ
+// (iteratively reweighted GLS).
 // The normal equations come from LinearisedModel in O(m), allocation-free.
 #include "compensim/joint_estimator.h"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 
@@ -36,6 +38,7 @@ class JointEstimator final : public Estimator {
 
     out.chained_ok = false;
     NormalEquations ne;
+    double previous_decrement = std::numeric_limits<double>::infinity();
     for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
       model_.normal_equations(theta, sigmas_, &readings, ne);
       // Equilibrated Cholesky of the 6 × 6 information: θ's entries differ in unit and size.
@@ -48,7 +51,16 @@ class JointEstimator final : public Estimator {
       const ParameterVector step = scale.asDiagonal() * llt.solve(scale.asDiagonal() * ne.gradient);
       if (!step.allFinite()) return;
       theta += step;
-      if (relative_step(step, theta) < settings_.relative_step_tolerance) {
+      // docs/estimators.md, "Convergence": gᵀF⁻¹g is the objective's predicted decrease, the
+      // step's squared length in standard errors. A converging iteration shrinks it; once it
+      // stops shrinking at a negligible size, the steps are the normal equations' rounding noise,
+      // which can lie above any fixed relative tolerance (many readings, or a C whose white part
+      // is far below its shared one).
+      const double decrement = step.dot(ne.gradient);
+      const bool at_rounding_floor =
+          decrement <= settings_.negligible_decrement && !(decrement < previous_decrement);
+      previous_decrement = decrement;
+      if (relative_step(step, theta) < settings_.relative_step_tolerance || at_rounding_floor) {
         out.chained = {theta(kParamH), theta(kParamZ),  theta(kParamA),
                        theta(kParamP), theta(kParamAm), theta(kParamPm)};
         out.chained_ok = theta.allFinite() && std::fabs(theta(kParamAm)) >= kMinAbsDfmPoisson;
