@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <sstream>
 
 #include "cli/output.h"
 #include "common/search_options.h"
@@ -20,6 +21,24 @@ std::string pct_text(double value_pct) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value_pct);
   return text;
+}
+
+/// The own plan's rank with what it is counted among (docs/cli.md, "optimize"): by Monte Carlo
+/// only the finalists are, so that rank is said to be of a short list, with the bound's rank
+/// among all candidates beside it.
+std::string own_rank_text(const OwnPlanStanding& own) {
+  std::ostringstream out;
+  const auto rank = [](std::size_t r) { return r ? std::to_string(r) : std::string("-"); };
+  if (own.pool == RankPool::AllCandidates) {
+    out << "rank " << rank(own.rank) << " of " << own.among
+        << " (all candidates by their screening bound, and itself)";
+  } else {
+    out << "rank " << rank(own.rank) << " of " << own.among << " among the " << own.among - 1
+        << " plans re-run with the full Monte Carlo trials and itself (a short list, not comparable with a "
+           "rank among all candidates); by the bound, rank "
+        << rank(own.bound_rank) << " of " << own.bound_among << " among all candidates";
+  }
+  return out.str();
 }
 
 }  // namespace
@@ -54,8 +73,7 @@ void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
   if (!own.unusable.empty())
     out << "not scored (" << own.unusable << ")\n";
   else
-    out << "rank " << own.rank << " of " << r.candidates_ranked + 1
-        << " (the candidates and itself), objective " << pct_text(own.objective_pct) << " %, " << own.readings
+    out << own_rank_text(own) << ", objective " << pct_text(own.objective_pct) << " %, " << own.readings
         << " readings" << (own.within_budget ? "" : " (over the budget)") << "\n";
   row(own.rank ? std::to_string(own.rank) : "-", own.objective_pct, own.readings, own.duration_s,
       own.mc_check_pct, plan_short_form(r.scenario));

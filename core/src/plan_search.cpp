@@ -4,6 +4,7 @@
 #include "compensim/plan_search.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -13,6 +14,7 @@
 #include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 #include "compensim/nominal_plan.h"
+#include "compensim/units.h"
 #include "plan_search/plan_objective.h"
 #include "plan_search/plan_refiner.h"
 #include "plan_search/plan_space.h"
@@ -28,11 +30,16 @@ using search::PlanStructure;
 /// Carrier and park angles each structure is screened at, as offsets from the scenario's: j
 /// enters the stage-1/2 designs through j + α and the park angle weighs the DFM's terms in
 /// stage 3, so a coarse grid of both tells a structure that is good somewhere from one that is
-/// good nowhere; NLopt then finds the optimum near the best grid points.
+/// good nowhere; NLopt then finds the optimum near the best grid points. The carrier angles
+/// where the field's projection is extremal are screened too (stationary_carrier_angles_deg).
 constexpr double kScreenAngleOffsetsDeg[] = {0, 60, 120, 180, 240, 300};
 constexpr double kScreenParkOffsetsDeg[] = {0, -60, 60};
-/// Structures refined with NLopt: at least this many, and at least 3 × the plans reported.
+/// Structures refined with NLopt: at least this many, and at least 3 × the plans reported;
+/// beyond that, every structure whose screening value could still reach the top (refine()).
 constexpr std::size_t kMinRefined = 32;
+/// How far below its screening value a structure's refined optimum may lie, as a multiple of
+/// the largest gap seen so far among the structures refined (refine()).
+constexpr double kScreenGapSafety = 2;
 /// NLopt starts per refined structure: its best screening points and the scenario's own angles.
 /// The bound has several basins in (j, park) (e.g. near j and j + 180°), so a local optimiser
 /// needs starts in more than one.
@@ -63,6 +70,16 @@ std::string format_deg(double value_deg) {
   out.precision(4);
   out << value_deg;
   return out.str();
+}
+
+/// The carrier angles where the carrier's term (1 + a)(H cos j + Z sin j) of the output is
+/// extremal (docs/model.md, "The magnetometer's output"): j = atan2(Z, H) and that + 180°. There
+/// a gyro error ΔG moves the output only to second order, so on a still carrier the bound has a
+/// dip there about σ_T / (|B| σ_G) wide (0.65° for the paper's errors), which a 60° screening
+/// grid steps over.
+std::array<double, 2> stationary_carrier_angles_deg(const Truth& truth) {
+  const double angle_deg = rad_to_deg(std::atan2(truth.Z_uT, truth.H_uT));
+  return {std::remainder(angle_deg, 360.0), std::remainder(angle_deg + 180.0, 360.0)};
 }
 
 class PlanSearch {
@@ -109,6 +126,12 @@ class PlanSearch {
   /// Phase 1: every structure at the scenario's continuous values, at a few carrier angles.
   void screen(PlanSearchResult& result) {
     const auto& structures = space_.structures();
+    std::vector<double> angle_offsets_deg(std::begin(kScreenAngleOffsetsDeg),
+                                          std::end(kScreenAngleOffsetsDeg));
+    // A ship turns through stages 1 and 2, so no one carrier angle is stationary for all its readings.
+    if (!space_.ship())
+      for (double angle_deg : stationary_carrier_angles_deg(scenario_.truth))
+        angle_offsets_deg.push_back(angle_deg - scenario_.plan.stage1.object_angle_deg);
     for (std::size_t i = 0; i < structures.size(); ++i) {
       if (cancelled()) break;
       if (i % 64 == 0) progress("screen", i, structures.size());
@@ -121,7 +144,7 @@ class PlanSearch {
         continue;
       }
       for (double park_offset_deg : kScreenParkOffsetsDeg)
-        for (double offset_deg : kScreenAngleOffsetsDeg) {
+        for (double offset_deg : angle_offsets_deg) {
           ContinuousPlan p = base;
           p.object_angle_deg = std::remainder(base.object_angle_deg + offset_deg, 360.0);
           // Reflected into [0°, 180°], the park angle's search box.
@@ -141,35 +164,82 @@ class PlanSearch {
       candidates_.push_back(std::move(c));
     }
     std::stable_sort(candidates_.begin(), candidates_.end(), better);
+    for (const Candidate& c : candidates_) screening_pct_.push_back(c.screened.front().first);
     publish_top();
   }
 
-  /// Phase 2: NLopt on the continuous values of the best structures (METHOD.md §9).
+  /// Phase 2: NLopt on the continuous values of the structures, best screening value first
+  /// (METHOD.md §9). The screen is no proof of where a structure's optimum lies, so refining
+  /// goes on past kMinRefined while a structure's screening value is within kScreenGapSafety ×
+  /// the largest screening-to-optimum gap seen so far of the `top`-th best refined value: a
+  /// structure that could still reach the top is refined.
   void refine(PlanSearchResult& result) {
-    const std::size_t count = std::min(candidates_.size(), std::max(kMinRefined, 3 * spec_.top));
     search::PlanRefiner refiner(
         space_, [this](const Scenario& s) { return bound_objective(s); }, options_.cancel);
-    for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t min_count = std::max(kMinRefined, 3 * spec_.top);
+    std::vector<double> refined_pct;  // every refined structure's value, for the top-th best
+    double largest_gap = 1;           // screening value / refined value
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
       if (cancelled()) break;
-      progress("refine", i, count);
+      const double reach_pct = refine_reach_pct(refined_pct, largest_gap);
+      if (i >= min_count && !(candidates_[i].screened.front().first <= reach_pct)) break;
+      progress("refine", i, std::max(min_count, screened_within(reach_pct)));
       Candidate& c = candidates_[i];
-      std::vector<ContinuousPlan> starts;
-      for (std::size_t k = 0; k < std::min(kScreenStarts, c.screened.size()); ++k)
-        starts.push_back(c.screened[k].second);
-      starts.push_back(space_.base_continuous(c.structure));
-      const auto outcome = refiner.refine(c.structure, starts);
-      if (!(outcome.value_pct < c.bound_pct)) continue;
+      const auto outcome = refiner.refine(c.structure, refine_starts(c));
       // The refined angles must keep the plan usable by the estimator (METHOD.md §3).
-      if (!search::degenerate_reason(space_.scenario_of(c.structure, outcome.best), spec_.estimator).empty())
-        continue;
-      c.best = outcome.best;
-      c.bound_pct = c.value_pct = outcome.value_pct;
-      ++result.evaluated;
-      std::stable_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(count), better);
-      publish_top();
+      if (outcome.value_pct < c.bound_pct &&
+          search::degenerate_reason(space_.scenario_of(c.structure, outcome.best), spec_.estimator).empty()) {
+        c.best = outcome.best;
+        c.bound_pct = c.value_pct = outcome.value_pct;
+        ++result.evaluated;
+      }
+      refined_pct.push_back(c.value_pct);
+      largest_gap = std::max(largest_gap, c.screened.front().first / c.value_pct);
+      if (options_.on_top) publish_sorted_top();
     }
     std::stable_sort(candidates_.begin(), candidates_.end(), better);
     publish_top();
+  }
+
+  /// NLopt's starts for a structure: its best screening points; the best at each screened park
+  /// angle, and at the park box's edges 0° and 180°, since the bound has basins in park that a
+  /// local optimiser does not cross (some optima lie on an edge); and the scenario's own angles.
+  std::vector<ContinuousPlan> refine_starts(const Candidate& c) const {
+    std::vector<ContinuousPlan> starts;
+    const auto add = [&](const ContinuousPlan& p) {
+      for (const ContinuousPlan& s : starts)
+        if (s.object_angle_deg == p.object_angle_deg && s.dfm_park_deg == p.dfm_park_deg) return;
+      starts.push_back(p);
+    };
+    for (std::size_t k = 0; k < std::min(kScreenStarts, c.screened.size()); ++k) add(c.screened[k].second);
+    std::vector<double> parks_deg{0, 180};
+    for (const auto& [value, p] : c.screened)
+      if (std::find(parks_deg.begin(), parks_deg.end(), p.dfm_park_deg) == parks_deg.end()) {
+        parks_deg.push_back(p.dfm_park_deg);
+        add(p);  // screened best first: the best at this park angle
+      }
+    for (double park_deg : {0.0, 180.0}) {
+      ContinuousPlan p = c.screened.front().second;
+      p.dfm_park_deg = park_deg;
+      add(p);
+    }
+    add(space_.base_continuous(c.structure));
+    return starts;
+  }
+
+  /// The largest screening value a structure may have and still reach the top after refining.
+  double refine_reach_pct(std::vector<double> refined_pct, double largest_gap) const {
+    if (refined_pct.size() < spec_.top) return std::numeric_limits<double>::infinity();
+    std::nth_element(refined_pct.begin(), refined_pct.begin() + static_cast<std::ptrdiff_t>(spec_.top - 1),
+                     refined_pct.end());
+    return refined_pct[spec_.top - 1] * (1 + kScreenGapSafety * (largest_gap - 1));
+  }
+
+  /// How many structures have a screening value up to `reach_pct` (the refine phase's total).
+  std::size_t screened_within(double reach_pct) const {
+    return static_cast<std::size_t>(
+        std::count_if(candidates_.begin(), candidates_.end(),
+                      [&](const Candidate& c) { return c.screened.front().first <= reach_pct; }));
   }
 
   /// Phase 3 (Monte Carlo objective): a short run over the best plans by the bound, then the full
@@ -212,6 +282,21 @@ class PlanSearch {
         rank, s.plan, c.value_pct, plan_readings(s), plan_duration_s(s), c.mc_check_pct, plan_short_form(s)};
   }
 
+  /// publish_top while refine() walks candidates_ in screening order: the top of a sorted copy.
+  void publish_sorted_top() {
+    std::vector<const Candidate*> order;
+    for (const Candidate& c : candidates_) order.push_back(&c);
+    const std::size_t top = std::min(spec_.top, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(top), order.end(),
+                      [](const Candidate* a, const Candidate* b) {
+                        return better(*a, *b) || (!better(*b, *a) && a < b);  // ties: screening order
+                      });
+    std::vector<RankedPlan> plans;
+    for (std::size_t i = 0; i < top && !std::isnan(order[i]->value_pct); ++i)
+      plans.push_back(ranked(*order[i], i + 1));
+    options_.on_top(plans);
+  }
+
   void publish_top() {
     if (!options_.on_top) return;
     std::vector<RankedPlan> top;
@@ -252,29 +337,41 @@ class PlanSearch {
       for (std::size_t k = 0; k < index.size(); ++k) candidates_[index[k]].mc_check_pct = pct[k];
       if (own.unusable.empty() && !cancelled()) own.mc_check_pct = pct.back();
     }
-    if (own.unusable.empty()) {
-      own.objective_pct =
-          spec_.objective == SearchObjective::Bound ? own_bound.rel_pct(spec_.quantity) : own.mc_check_pct;
-      // "Among all candidates evaluated". By the bound: against every structure's best value of
-      // the screening pass, which scores them all alike (the refinement reaches only the best
-      // few, as many as --top asks for, so counting refined values would make the rank depend
-      // on --top). By Monte Carlo: against the plans re-run with the full trials.
-      if (!std::isnan(own.objective_pct)) {
-        own.rank = 1;  // among the candidates and itself
-        for (const Candidate& c : candidates_) {
-          const double value = spec_.objective == SearchObjective::Bound
-                                   ? (c.screened.empty() ? kNaN : c.screened.front().first)
-                                   : c.value_pct;
-          if (!std::isnan(value) && value < own.objective_pct) ++own.rank;
-        }
-      }
-    }
+    result.candidates_ranked = std::count_if(candidates_.begin(), candidates_.end(),
+                                             [](const Candidate& c) { return !std::isnan(c.value_pct); });
+    rank_own_plan(own, own.unusable.empty() ? own_bound.rel_pct(spec_.quantity) : kNaN,
+                  result.candidates_ranked);
     for (std::size_t i = 0; i < top; ++i) {
       if (std::isnan(candidates_[i].value_pct)) break;
       result.best.push_back(ranked(candidates_[i], i + 1));
     }
-    result.candidates_ranked = std::count_if(candidates_.begin(), candidates_.end(),
-                                             [](const Candidate& c) { return !std::isnan(c.value_pct); });
+  }
+
+  /// The own plan's ranks. By the bound, against every structure's best value of the screening
+  /// pass, which scores them all alike (refinement reaches a number of structures that depends
+  /// on --top, so counting refined values would make the rank depend on --top). By Monte Carlo,
+  /// against the plans re-run with the full trials only, and said so (RankPool). An unusable
+  /// own plan (NaN) keeps rank 0.
+  void rank_own_plan(OwnPlanStanding& own, double own_bound_pct, std::size_t candidates_ranked) {
+    own.objective_pct = spec_.objective == SearchObjective::Bound ? own_bound_pct : own.mc_check_pct;
+    own.bound_among = screening_pct_.size() + 1;  // the candidates and itself
+    if (!std::isnan(own_bound_pct))
+      own.bound_rank =
+          1 + static_cast<std::size_t>(std::count_if(screening_pct_.begin(), screening_pct_.end(),
+                                                     [&](double v) { return v < own_bound_pct; }));
+    if (spec_.objective == SearchObjective::Bound) {
+      own.pool = RankPool::AllCandidates;
+      own.rank = own.bound_rank;
+      own.among = own.bound_among;
+      return;
+    }
+    own.pool = RankPool::MonteCarloFinalists;
+    own.among = candidates_ranked + 1;
+    if (std::isnan(own.objective_pct)) return;
+    own.rank = 1 + static_cast<std::size_t>(
+                       std::count_if(candidates_.begin(), candidates_.end(), [&](const Candidate& c) {
+                         return !std::isnan(c.value_pct) && c.value_pct < own.objective_pct;
+                       }));
   }
 
   std::string no_plan_message(const PlanSearchResult& r) const {
@@ -302,6 +399,7 @@ class PlanSearch {
   search::PlanSpace space_;
   search::MonteCarloScorer scorer_;
   std::vector<Candidate> candidates_;
+  std::vector<double> screening_pct_;  ///< every candidate's best screening value
   std::size_t objective_calls_ = 0;
 };
 
@@ -309,6 +407,10 @@ class PlanSearch {
 
 const char* to_string(SearchObjective objective) {
   return objective == SearchObjective::Bound ? "bound" : "mc";
+}
+
+const char* to_string(RankPool pool) {
+  return pool == RankPool::AllCandidates ? "all-candidates" : "monte-carlo-finalists";
 }
 
 std::size_t plan_readings(const Scenario& s) {

@@ -342,7 +342,10 @@ nlohmann::ordered_json optimize_document(const PlanSearchResult& r) {
              {"duration_s", own.duration_s},
              {"mc_check_pct", number(own.mc_check_pct)},
              {"within_budget", own.within_budget},
-             {"among", r.candidates_ranked + 1},  // the candidates and the own plan itself
+             {"among", own.among},  // the pool and the own plan itself
+             {"ranked_among", to_string(own.pool)},
+             {"bound_rank", own.bound_rank ? json(own.bound_rank) : json(nullptr)},
+             {"bound_among", own.bound_among},
              {"short", plan_short_form(r.scenario)}};
   if (!own.unusable.empty()) paper["unusable"] = own.unusable;
   json doc{{"schema", "compensim.optimize/1"},

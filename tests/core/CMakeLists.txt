@@ -19,6 +19,7 @@ add_executable(compensim_core_tests
   test_result_io.cpp
   test_cli_options.cpp
   test_plan_search.cpp
+  test_plan_search_brute_force.cpp
   test_file_io.cpp
   test_sweep_stream.cpp
   test_quantities.cpp

@@ -6,9 +6,11 @@
 //     360), and on a ship how many stage-3 attitudes — is enumerated exhaustively within the
 //     budget (PlanSpace). Each structure is screened by the bound at a few carrier angles.
 //     Structures degenerate for the estimator, or unidentifiable, are skipped and counted.
+//     The carrier angles where the field's projection is extremal are among the screened ones.
 //  2. The best structures' continuous angles (carrier angle j, DFM park angle; on a ship also
 //     the stage-3 range and the DFM rate ratio) are optimised with NLopt's derivative-free
-//     BOBYQA from a few starts (PlanRefiner), on the bound: it is smooth and costs microseconds.
+//     BOBYQA from a few starts and restarts (PlanRefiner), on the bound: it is smooth and costs
+//     microseconds. Every structure whose screening value could still reach the top is refined.
 //  3. With the Monte Carlo objective, the best plans by the bound are screened by a short Monte
 //     Carlo and the best of those re-run with the full trial count; every candidate uses the
 //     scenario's seed (common random numbers). The reported plans are re-checked by Monte Carlo
@@ -29,6 +31,11 @@ namespace compensim {
 
 enum class SearchObjective { Bound, MonteCarlo };
 const char* to_string(SearchObjective objective);
+
+/// The refiner's stated tolerance: a reported plan's value is its structure's local optimum to
+/// this relative amount (the refiner asks NLopt for a tenth of it, tests/core/
+/// test_plan_search_brute_force.cpp checks it against brute force).
+inline constexpr double kPlanSearchValueTolerance = 1e-5;
 
 /// Exactly one of the two is set (METHOD.md §9).
 struct SearchBudget {
@@ -69,15 +76,31 @@ struct RankedPlan {
   std::string short_form;
 };
 
+/// Which plans the own plan's rank is counted among.
+enum class RankPool {
+  /// Every candidate structure, by its best screening bound (the bound objective).
+  AllCandidates,
+  /// Only the plans re-run with the full Monte Carlo trials (the Monte Carlo objective): a
+  /// short list, so its rank is not comparable with a rank among all candidates.
+  MonteCarloFinalists,
+};
+const char* to_string(RankPool pool);  ///< "all-candidates", "monte-carlo-finalists"
+
 /// Where the scenario's own plan (the paper's, for the presets) stands among the candidates.
 struct OwnPlanStanding {
-  std::size_t rank = 0;  ///< 1 + candidates strictly better; 0 when it could not be scored
+  std::size_t rank = 0;  ///< 1 + plans of `pool` strictly better; 0 when it could not be scored
   double objective_pct = 0;
   std::size_t readings = 0;
   double duration_s = 0;
   bool within_budget = false;
   double mc_check_pct = 0;
   std::string unusable;  ///< why it could not be scored (degenerate or unidentifiable), or ""
+  RankPool pool = RankPool::AllCandidates;
+  std::size_t among = 0;  ///< how many plans `rank` is out of: the pool and the own plan itself
+  /// Its rank by the bound among all candidates (1 + structures whose best screening bound is
+  /// lower), out of `bound_among`, in either objective: the figure comparable across searches.
+  std::size_t bound_rank = 0;
+  std::size_t bound_among = 0;
 };
 
 struct SearchProgress {
@@ -105,7 +128,9 @@ struct PlanSearchResult {
   std::size_t objective_calls = 0;         ///< every evaluation of the objective, NLopt's included
   std::size_t skipped_degenerate = 0;      ///< structures degenerate for the estimator
   std::size_t skipped_unidentifiable = 0;  ///< structures whose bound is singular
-  std::size_t candidates_ranked = 0;  ///< candidates scored by the objective, the own plan ranked among them
+  /// Candidates scored by the objective, the own plan ranked among them (own_plan.among − 1;
+  /// with the Monte Carlo objective, only the finalists).
+  std::size_t candidates_ranked = 0;
   double elapsed_s = 0;
   bool cancelled = false;
 };
