@@ -1267,6 +1267,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>Results written to %1</source>
         <translation>Результаты записаны в %1</translation>
     </message>
+    <message>
+        <source>Not saved: fix the marked fields first: %1</source>
+        <translation>Не сохранено: сначала исправьте отмеченные поля: %1</translation>
+    </message>
+    <message>
+        <source>Not saved: fix the sweep set-up first: %1</source>
+        <translation>Не сохранено: сначала исправьте настройку развёртки: %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::BudgetChart</name>
@@ -2119,6 +2127,10 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+1"/>
         <source>Stop the computation between chunks of trials (Esc)</source>
         <translation>Остановить вычисление между порциями испытаний (Esc)</translation>
+    </message>
+    <message>
+        <source>starting…</source>
+        <translation>запуск…</translation>
     </message>
 </context>
 <context>

@@ -1267,6 +1267,14 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <source>Results written to %1</source>
         <translation>Результати записано у %1</translation>
     </message>
+    <message>
+        <source>Not saved: fix the marked fields first: %1</source>
+        <translation>Не збережено: спершу виправте позначені поля: %1</translation>
+    </message>
+    <message>
+        <source>Not saved: fix the sweep set-up first: %1</source>
+        <translation>Не збережено: спершу виправте налаштування розгортки: %1</translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::BudgetChart</name>
@@ -2119,6 +2127,10 @@ Press Sweep to plot the error against a parameter here.</source>
         <location line="+1"/>
         <source>Stop the computation between chunks of trials (Esc)</source>
         <translation>Зупинити обчислення між порціями випробувань (Esc)</translation>
+    </message>
+    <message>
+        <source>starting…</source>
+        <translation>запуск…</translation>
     </message>
 </context>
 <context>

@@ -10,6 +10,7 @@ function(compensim_add_qt_only_library target qt_widgets)
     ${dir}/common/column_scroll_area.cpp
     ${dir}/common/event_loop_probe.cpp
     ${dir}/common/redraw_when_shown.cpp
+    ${dir}/common/wheel_guard.cpp
     ${dir}/plots/opengl_renderer.cpp
     ${dir}/plots/param_labels.cpp
     ${dir}/plots/sweep_series.cpp

@@ -30,6 +30,7 @@
 #include "budget/budget_panel.h"
 #include "common/column_scroll_area.h"
 #include "common/gui_timing.h"
+#include "common/wheel_guard.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
@@ -38,6 +39,7 @@
 #include "compensim/sweep.h"
 #include "gui/translations.h"
 #include "gui/user_guide.h"
+#include "gui/window_geometry.h"
 #include "optimize/optimize_panel.h"
 #include "plots/param_labels.h"
 #include "plots/plot_panel.h"
@@ -82,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent)
       results_(new widgets::ResultsPanel(result_model_)),
       run_bar_(new widgets::RunBar),
       tabs_(new QTabWidget) {
+  widgets::WheelGuard::install(QCoreApplication::instance());  // before any field is polished
   auto* splitter = new QSplitter;
   splitter->addWidget(buildScenarioColumn());
   splitter->addWidget(buildResultsSide());
@@ -164,8 +167,8 @@ void MainWindow::connectPanels() {
   connect(model_, &widgets::ScenarioModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &widgets::ScenarioModel::scenarioReplaced, this,
           &MainWindow::updateTitle);  // New drops the file name
-  connect(model_, &widgets::ScenarioModel::scenarioChanged, result_model_,
-          &widgets::ResultModel::scenarioEdited);
+  connect(model_, &widgets::ScenarioModel::scenarioChanged, this,
+          [this] { result_model_->scenarioEdited(model_->scenario()); });
   connect(monte_carlo_, &widgets::MonteCarloPanel::estimatorsChanged, this, &MainWindow::updateAllowed);
   connect(sweep_panel_, &widgets::SweepPanel::changed, this, &MainWindow::updateAllowed);
   // docs/gui.md, "Files": the Sweep panel's set-up is the document's sweep (docs/scenario.md,
@@ -193,7 +196,7 @@ void MainWindow::connectPanels() {
 
 void MainWindow::connectController() {
   connect(controller_, &widgets::RunController::started, this, [this] {
-    result_model_->computationStarted();
+    result_model_->computationStarted(model_->scenario());
     run_bar_->setBusy(true);
     showStatus({});  // the last computation's "finished" is not this one's
   });
@@ -228,7 +231,10 @@ void MainWindow::connectController() {
 
 void MainWindow::restoreWindowGeometry() {
   QSettings settings;
-  if (restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) return;
+  if (restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
+    fitToScreen(this);  // saved on another screen, perhaps a larger one
+    return;
+  }
   // First start: most of the screen, centred, rather than the layouts' minimum (docs/gui.md).
   if (const QScreen* screen = QGuiApplication::primaryScreen()) {
     const QRect available = screen->availableGeometry();
@@ -518,6 +524,7 @@ bool MainWindow::openFile(const QString& path) {
 }
 
 bool MainWindow::saveTo(const QString& path) {
+  if (refuseInvalidSave()) return false;
   try {
     // Atomic for a regular file, in place for a symlink's target (docs/cli.md, "Input and output files").
     write_file(QFile::encodeName(path).toStdString(), to_json_text(model_->scenario()) + "\n");
@@ -537,7 +544,22 @@ bool MainWindow::saveTo(const QString& path) {
   return true;
 }
 
+bool MainWindow::refuseInvalidSave() {
+  // docs/gui.md, "Files": a file holds only values that are on screen and valid.
+  const auto why = [this]() -> QString {
+    if (model_->hasErrors())
+      return tr("Not saved: fix the marked fields first: %1").arg(model_->errorSummary());
+    if (!sweep_panel_->stored())
+      return tr("Not saved: fix the sweep set-up first: %1").arg(sweep_panel_->readback());
+    return {};
+  };
+  if (why().isEmpty()) return false;
+  showStatus(why);
+  return true;
+}
+
 bool MainWindow::saveAs() {
+  if (refuseInvalidSave()) return false;
   QString path =
       QFileDialog::getSaveFileName(this, tr("Save scenario"), startFolder(), tr("Scenario files (*.json)"));
   if (path.isEmpty()) return false;

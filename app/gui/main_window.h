@@ -104,6 +104,9 @@ class MainWindow : public QMainWindow {
   void showStatus(std::function<QString()> message);
   bool maybeSave();
   bool saveAs();
+  /// True, saying why in the status bar, while a field or the sweep set-up holds a value that
+  /// is refused: the file would hold the last valid value, not the one on screen.
+  bool refuseInvalidSave();
   void exportResults(bool json);
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();

@@ -2,7 +2,8 @@ add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accur
                                    test_budget_gui.cpp test_earth_field_gui.cpp test_quantities_gui.cpp
                                    test_messages_gui.cpp test_history_gui.cpp test_surface_gui.cpp
                                    test_sweep_setup_gui.cpp test_plot_axes.cpp
-                                   test_plot_toolbar.cpp)
+                                   test_plot_toolbar.cpp test_trust_gui_a.cpp
+                                   test_trust_gui_a_screen.cpp)
 target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
 add_dependencies(compensim_gui_tests compensim_translations)
 # The version the About box must name, from project(VERSION …) independently of version.h.
@@ -20,6 +21,12 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME gui.screenshot
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:compensim_gui_screenshot>)
 set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)
+# The window tests that need OpenGL and a real screen (the 3-D view's keys, a restored session
+# on a laptop's screen), skipped offscreen: under Xvfb at 1366 x 768.
+add_test(NAME gui.xvfb_trust
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1366x768x24" $<TARGET_FILE:compensim_gui_tests>
+                 --gtest_filter=TrustXvfb.*)
+set_tests_properties(gui.xvfb_trust PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 # Link rules that must hold: the GUI never links OSMesa (it renders through the window
 # system), and the plain CLI stays free of Qt and VTK (report hands over to compensim-report).

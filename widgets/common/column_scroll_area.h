@@ -1,7 +1,7 @@
 // A column of panels that scrolls up and down but never sideways: it stays as wide as its
 // widest row needs (labels, fields and units in full), also after a language switch makes the
-// labels longer. The mouse wheel scrolls the column: over a combo box or spin box it changes the
-// value only once that field has the focus (a click or Tab gives it).
+// labels longer. The mouse wheel scrolls the column, also over a field without the focus
+// (wheel_guard.h, the application's one rule for the wheel).
 #pragma once
 
 #include <QScrollArea>
@@ -20,8 +20,6 @@ class ColumnScrollArea : public QScrollArea {
 
  private:
   void fitWidth();
-  /// Routes the wheel of every combo box and spin box in the column through eventFilter.
-  void guardWheels();
 };
 
 }  // namespace compensim::widgets

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 
+#include <QVTKInteractor.h>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <QCheckBox>
 #include <QComboBox>
@@ -27,6 +31,30 @@
 #include "results/result_model.h"
 
 namespace compensim::widgets {
+namespace {
+
+/// VTK's trackball camera with only the keys docs/gui.md ("The 3-D view") names: r puts the
+/// view back where it opened. VTK's own keys (w wireframe, s surface, 3 stereo, e and q quit,
+/// f fly to, p pick, j and t joystick or trackball, u, c, a) would change the picture with
+/// nothing on screen to undo them, so they do nothing here.
+class SurfaceInteractorStyle : public vtkInteractorStyleTrackballCamera {
+ public:
+  static SurfaceInteractorStyle* New();
+  vtkTypeMacro(SurfaceInteractorStyle, vtkInteractorStyleTrackballCamera);
+  SurfaceScene* scene = nullptr;
+
+  void OnChar() override {
+    vtkRenderWindowInteractor* rwi = GetInteractor();
+    if (!rwi || !scene) return;
+    if (rwi->GetKeyCode() == 'r' || rwi->GetKeyCode() == 'R') {
+      scene->placeCamera();
+      rwi->Render();
+    }
+  }
+};
+vtkStandardNewMacro(SurfaceInteractorStyle);
+
+}  // namespace
 
 SurfacePanel::SurfacePanel(const ResultModel* results, QWidget* parent)
     : QWidget(parent),
@@ -81,6 +109,9 @@ void SurfacePanel::createView() {
   if (isSoftwareRenderer(defaultOpenGLRenderer())) window->SetMultiSamples(0);  // see opengl_renderer.h
   view_->setRenderWindow(window);
   view_->renderWindow()->AddRenderer(scene_.renderer());
+  vtkNew<SurfaceInteractorStyle> style;
+  style->scene = &scene_;
+  view_->interactor()->SetInteractorStyle(style);
   column_->addWidget(view_, 1);
   showHint(false);
 }

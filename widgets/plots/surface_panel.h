@@ -1,8 +1,8 @@
 // The 3-D error surface of a two-parameter sweep in a QVTKOpenGLNativeWidget (rotate: left
-// drag, zoom: wheel), with the estimator and quantity to show, and Save as PNG. The VTK widget
-// is created on first use, so windows that never show a surface never need OpenGL. It shows the
-// latest computation of a ResultModel when that is a two-parameter sweep, and says what it is
-// either way.
+// drag, zoom: wheel or right drag, pan: middle drag, r: the view it opened with), with the estimator and
+// quantity to show, and Save as PNG. The VTK widget is created on first use, so windows that never show a
+// surface never need OpenGL. It shows the latest computation of a ResultModel when that is a two-parameter
+// sweep, and says what it is either way.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +38,8 @@ class SurfacePanel : public QWidget {
   const SurfaceScene& scene() const { return scene_; }  ///< what the view shows (tests)
   QCheckBox* sharedScaleBox() const { return shared_scale_; }
   QComboBox* estimatorBox() const { return estimator_; }
+  /// The VTK view, once created (prepareView, or the first surface shown); else null.
+  QVTKOpenGLNativeWidget* view() const { return view_; }
   /// Creates the VTK view and paints it once now. OpenGL's first initialisation is slow under
   /// software rendering, so the window calls this when a two-parameter
   /// sweep is started — before the run, not in the middle of it — drawing the sweep's grid

@@ -105,6 +105,11 @@ SurfaceScene::SurfaceScene()
   }
   axes_->SetUse2DMode(true);  // screen-aligned FreeType text (the font above), not ASCII vector text
   axes_->SetScreenSize(8.0);  // smaller labels: ten ticks on a short axis stay apart
+  // VTK places the x labels under their ticks, bottom at one label height below, and the y labels
+  // beside theirs, centred on them: where the axes meet, nearest the camera, the last x label
+  // and the first y label overlapped. Hung from that line by its top instead, an x label lies
+  // a whole label height lower, below the y label's half (issue 21, item 11c).
+  axes_->GetLabelTextProperty(0)->SetVerticalJustificationToTop();
   // The titles stand clear of the tick labels, whatever the axis' slant (issue 13, item 12).
   static_cast<SpacedCubeAxes*>(axes_.Get())->spaceTitles(kXTitleBelow_px, kYTitleRight_px);
   axes_->SetXLabelFormat("%-#6.3g");
@@ -339,16 +344,18 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   axes_->SetZTitle("");
   bar_->SetTitle(titles.z.c_str());
 
-  if (!camera_placed_) {  // later redraws keep the user's rotation and zoom
-    vtkCamera* camera = renderer_->GetActiveCamera();
-    camera->SetFocalPoint(0.5, 0.5, 0.4);
-    camera->SetPosition(2.3, -1.6, 1.9);
-    camera->SetViewUp(0, 0, 1);
-    renderer_->ResetCamera();
-    camera->Zoom(0.75);
-    camera_placed_ = true;
-  }
+  if (!camera_placed_) placeCamera();  // later redraws keep the user's rotation and zoom
   return finite;
+}
+
+void SurfaceScene::placeCamera() {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->SetFocalPoint(0.5, 0.5, 0.4);
+  camera->SetPosition(2.3, -1.6, 1.9);
+  camera->SetViewUp(0, 0, 1);
+  renderer_->ResetCamera();
+  camera->Zoom(0.75);
+  camera_placed_ = true;
 }
 
 std::vector<std::string> SurfaceScene::axisLabels(int axis) const {

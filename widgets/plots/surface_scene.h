@@ -33,7 +33,7 @@ class SurfaceScene {
   SurfaceScene();
   /// How far the x title sits below its axis and the y title right of its axis, in pixels: clear
   /// of the tick labels of the slanted axes of the fixed view.
-  static constexpr double kXTitleBelow_px = 40.0;
+  static constexpr double kXTitleBelow_px = 54.0;  ///< the x labels hang a label height lower
   /// Whether the plane's x and y axes are logarithmic (their values span decades), and each
   /// axis' labels: one per decade of a log axis, one per round step (at most 5) of a linear one.
   bool logX() const { return log_x_; }
@@ -58,6 +58,9 @@ class SurfaceScene {
   /// A flat surface over the sweep's grid, titled as the real one will be: the same actors,
   /// shaders and fonts, so that rendering it once warms every cache before data arrives.
   void setFlatGrid(const SweepSpec& spec, const SurfaceTitles& titles);
+
+  /// Puts the camera where the view first opens (the 3-D view's r key, docs/gui.md).
+  void placeCamera();
 
   vtkRenderer* renderer() const;
   /// The surface geometry (tests): points in the unit cube, scalars = rel RMS %.

@@ -29,14 +29,16 @@ ResultModel::ResultModel(QObject* parent) : QObject(parent) {
   connect(&point_coalescing_, &QTimer::timeout, this, &ResultModel::changed);
 }
 
-void ResultModel::computationStarted() {
-  edits_at_start_ = edits_;
+void ResultModel::computationStarted(const Scenario& scenario) {
+  started_from_ = scenario;
+  on_screen_ = scenario;
 }
 
 void ResultModel::startComputation(Kind kind) {
   kind_ = kind;
   ++serial_;
-  stale_ = edits_ != edits_at_start_;  // edited while it ran: stale on arrival
+  shown_from_ = started_from_;
+  stale_ = !same_study(on_screen_, shown_from_);  // edited while it ran: stale on arrival
   point_coalescing_.stop();
 }
 
@@ -70,15 +72,16 @@ void ResultModel::finishSweep(const SweepResult& result) {
   *sweep_ = result;  // the same object: observers see more of the same sweep, not a new one
   points_arrived_ = result.points.size();
   sweep_finished_ = true;
-  stale_ = edits_ != edits_at_start_;
+  stale_ = !same_study(on_screen_, shown_from_);
   point_coalescing_.stop();
   emit changed();
 }
 
-void ResultModel::scenarioEdited() {
-  ++edits_;
-  if (kind_ == Kind::None || stale_) return;
-  stale_ = true;
+void ResultModel::scenarioEdited(const Scenario& scenario) {
+  on_screen_ = scenario;
+  const bool stale = kind_ != Kind::None && !same_study(on_screen_, shown_from_);
+  if (stale == stale_) return;
+  stale_ = stale;
   emit changed();
 }
 

@@ -33,7 +33,8 @@ class ResultModel : public QObject {
   std::size_t pointsArrived() const { return points_arrived_; }
   /// Counts the computations shown so far: an observer tells a new one from more points of the same.
   std::uint64_t serial() const { return serial_; }
-  /// The scenario has been edited (or replaced) since the shown computation was started.
+  /// The scenario on screen is not the one the shown computation was started from (an undo
+  /// back to that one makes the results current again).
   bool isStale() const { return stale_; }
   /// Trials run and asked for over the whole computation (every point of a sweep).
   std::uint64_t trialsDone() const;
@@ -46,13 +47,14 @@ class ResultModel : public QObject {
   /// The status bar's sentence for a finished or cancelled computation.
   QString endedMessage() const;
 
-  /// The window feeds these from the run controller and the scenario model.
-  void computationStarted();
+  /// The window feeds these from the run controller and the scenario model: the scenario a
+  /// computation starts from, and the scenario on screen after each change of it.
+  void computationStarted(const Scenario& scenario);
   void setRun(const StudyResult& result);
   void beginSweep(const SweepResult& frame);
   void addSweepPoint(int index, const SweepPoint& point);
   void finishSweep(const SweepResult& result);
-  void scenarioEdited();
+  void scenarioEdited(const Scenario& scenario);
 
  signals:
   /// What is shown changed: another computation, more points, or its staleness.
@@ -68,8 +70,9 @@ class ResultModel : public QObject {
   std::size_t points_arrived_ = 0;
   bool sweep_finished_ = false;
   std::uint64_t serial_ = 0;
-  /// Scenario edits so far, and at the start of the computation that is running or shown.
-  std::uint64_t edits_ = 0, edits_at_start_ = 0;
+  /// Compared as studies (same_study): the scenario on screen, the one the running (or last
+  /// started) computation started from, and the one the shown computation started from.
+  Scenario on_screen_, started_from_, shown_from_;
   bool stale_ = false;
   QTimer point_coalescing_;
 };

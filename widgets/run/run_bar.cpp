@@ -65,6 +65,10 @@ void RunBar::setBusy(bool busy) {
   ui_->run->setEnabled(!busy && run_allowed_);
   ui_->sweep->setEnabled(!busy && sweep_allowed_);
   ui_->cancel->setEnabled(busy);
+  if (!busy) return;
+  phase_ = Phase::Starting;
+  done_ = total_ = 0;
+  showPhase();
 }
 
 void RunBar::showProgress(quint64 done, quint64 total, double elapsed_s) {
@@ -93,6 +97,9 @@ void RunBar::showPhase() {
   switch (phase_) {
     case Phase::Idle:
       text = tr("idle");
+      break;
+    case Phase::Starting:
+      text = tr("starting…");
       break;
     case Phase::Running:
       text = tr("%1 / %n trials, %2 s left", nullptr, pluralCount(total_)).arg(done_).arg(left_s_, 0, 'f', 1);

@@ -31,6 +31,8 @@ class RunBar : public QWidget {
   /// Whether a run / a sweep may start, and why not (shown under the buttons).
   /// `details`, when given, is the status line's tooltip (the reasons in full, docs/gui.md).
   void setAllowed(bool run_allowed, bool sweep_allowed, const QString& why_not, const QString& details = {});
+  /// Busy: a computation has started, and the bar says so until its first progress (what an
+  /// earlier one ended with, "cancelled", is not this one's).
   void setBusy(bool busy);
   void showProgress(quint64 done, quint64 total, double elapsed_s);
   /// A computation ended after `done` of `total` trials, finished or cancelled.
@@ -59,7 +61,7 @@ class RunBar : public QWidget {
 
   std::unique_ptr<Ui::RunBar> ui_;
   bool busy_ = false, run_allowed_ = true, sweep_allowed_ = true;
-  enum class Phase { Idle, Running, Finished, Cancelled } phase_ = Phase::Idle;
+  enum class Phase { Idle, Starting, Running, Finished, Cancelled } phase_ = Phase::Idle;
   quint64 done_ = 0, total_ = 0;
   double left_s_ = 0;
 };
