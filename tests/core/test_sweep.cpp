@@ -255,7 +255,9 @@ TEST(SweepSize, AnOutputOverTheLimitIsRefusedNamingIt) {
   ASSERT_LT(fitting, 1000000u) << "the output limit must bind before the point limit here";
   const SweepSpec fits{{"truth.H_uT", std::vector<double>(fitting, 20.0)}, {}};
   const SweepSpec over{{"truth.H_uT", std::vector<double>(fitting + 1, 20.0)}, {}};
-  EXPECT_NO_THROW(check_sweep_size(base, fits, false));
+  // --allow-large spares the readings' count, which would build 3 x 10^5 point scenarios here;
+  // it does not lift the output limit (below).
+  EXPECT_NO_THROW(check_sweep_size(base, fits, true));
   for (const bool allow_large : {false, true}) {
     const std::string message = fixtures::message_of([&] { check_sweep_size(base, over, allow_large); });
     EXPECT_NE(message.find("sweep output too large"), std::string::npos) << message;
@@ -264,7 +266,7 @@ TEST(SweepSize, AnOutputOverTheLimitIsRefusedNamingIt) {
         << message;
   }
   // Without --json and --csv the same points write only the table, and fit.
-  EXPECT_NO_THROW(check_sweep_size(base, over, false, SweepOutputs{false, false, true, 4}));
+  EXPECT_NO_THROW(check_sweep_size(base, over, true, SweepOutputs{false, false, true, 4}));
 }
 
 // docs/cli.md, "Progress": the points' check reports as it goes, from 0 to all, in order.
