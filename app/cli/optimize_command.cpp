@@ -55,8 +55,10 @@ void print_optimize_summary(std::ostream& out, const PlanSearchResult& r) {
   // each refined optimum), so that "rank N of M" and this line agree (docs/cli.md, "optimize").
   out << r.candidates_ranked << " candidates ranked (" << r.evaluated
       << " scorings, refined optima included), " << r.skipped_degenerate << " degenerate and "
-      << r.skipped_unidentifiable << " unidentifiable skipped, " << r.objective_calls << " objective calls, "
-      << std::setprecision(3) << r.elapsed_s << " s\n\n";
+      << r.skipped_unidentifiable << " unidentifiable skipped, " << r.refined << " refined";
+  if (r.refine_left)
+    out << " (the cap: " << r.refine_left << " more could still have reached the top, unrefined)";
+  out << ", " << r.objective_calls << " objective calls, " << std::setprecision(3) << r.elapsed_s << " s\n\n";
   out << std::right << std::setw(4) << "rank" << std::setw(12) << "objective %" << std::setw(9) << "readings"
       << std::setw(12) << "duration s" << std::setw(11) << "MC check %"
       << "  plan\n";

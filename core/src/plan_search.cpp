@@ -37,6 +37,10 @@ constexpr double kScreenParkOffsetsDeg[] = {0, -60, 60};
 /// Structures refined with NLopt: at least this many, and at least 3 × the plans reported;
 /// beyond that, every structure whose screening value could still reach the top (refine()).
 constexpr std::size_t kMinRefined = 32;
+/// At most this many × the least count are refined, so that a screen that predicts its
+/// structures' optima poorly (a ship's: its stage-3 range and rate ratio are not screened) cannot
+/// turn the search into refining them all; the structures left are counted (refine_left).
+constexpr std::size_t kMaxRefinedFactor = 4;
 /// How far below its screening value a structure's refined optimum may lie, as a multiple of
 /// the largest gap seen so far among the structures refined (refine()).
 constexpr double kScreenGapSafety = 2;
@@ -177,13 +181,18 @@ class PlanSearch {
     search::PlanRefiner refiner(
         space_, [this](const Scenario& s) { return bound_objective(s); }, options_.cancel);
     const std::size_t min_count = std::max(kMinRefined, 3 * spec_.top);
+    const std::size_t max_count = kMaxRefinedFactor * min_count;
     std::vector<double> refined_pct;  // every refined structure's value, for the top-th best
     double largest_gap = 1;           // screening value / refined value
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
       if (cancelled()) break;
       const double reach_pct = refine_reach_pct(refined_pct, largest_gap);
       if (i >= min_count && !(candidates_[i].screened.front().first <= reach_pct)) break;
-      progress("refine", i, std::max(min_count, screened_within(reach_pct)));
+      if (i >= max_count) {
+        result.refine_left = screened_within(reach_pct) - i;
+        break;
+      }
+      progress("refine", i, std::min(candidates_.size(), std::max(min_count, screened_within(reach_pct))));
       Candidate& c = candidates_[i];
       const auto outcome = refiner.refine(c.structure, refine_starts(c));
       // The refined angles must keep the plan usable by the estimator (METHOD.md §3).
@@ -193,6 +202,7 @@ class PlanSearch {
         c.bound_pct = c.value_pct = outcome.value_pct;
         ++result.evaluated;
       }
+      ++result.refined;
       refined_pct.push_back(c.value_pct);
       largest_gap = std::max(largest_gap, c.screened.front().first / c.value_pct);
       if (options_.on_top) publish_sorted_top();

@@ -359,6 +359,8 @@ nlohmann::ordered_json optimize_document(const PlanSearchResult& r) {
            {"best", best},
            {"paper_plan", paper},
            {"objective_calls", r.objective_calls},
+           {"refined", r.refined},
+           {"refine_left", r.refine_left},
            {"skipped_degenerate", r.skipped_degenerate},
            {"skipped_unidentifiable", r.skipped_unidentifiable}};
   if (r.cancelled) doc["cancelled"] = true;

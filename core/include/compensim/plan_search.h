@@ -10,7 +10,8 @@
 //  2. The best structures' continuous angles (carrier angle j, DFM park angle; on a ship also
 //     the stage-3 range and the DFM rate ratio) are optimised with NLopt's derivative-free
 //     BOBYQA from a few starts and restarts (PlanRefiner), on the bound: it is smooth and costs
-//     microseconds. Every structure whose screening value could still reach the top is refined.
+//     microseconds. Every structure whose screening value could still reach the top is refined,
+//     up to a cap.
 //  3. With the Monte Carlo objective, the best plans by the bound are screened by a short Monte
 //     Carlo and the best of those re-run with the full trial count; every candidate uses the
 //     scenario's seed (common random numbers). The reported plans are re-checked by Monte Carlo
@@ -124,8 +125,12 @@ struct PlanSearchResult {
   PlanSearchSpec spec;
   std::vector<RankedPlan> best;
   OwnPlanStanding own_plan;
-  std::size_t evaluated = 0;               ///< candidate plans scored (each structure, each refined optimum)
-  std::size_t objective_calls = 0;         ///< every evaluation of the objective, NLopt's included
+  std::size_t evaluated = 0;        ///< candidate plans scored (each structure, each refined optimum)
+  std::size_t objective_calls = 0;  ///< every evaluation of the objective, NLopt's included
+  std::size_t refined = 0;          ///< structures refined with NLopt
+  /// Structures whose screening value could still reach the top but were not refined: the
+  /// refinement's cap (4 × the least count) was reached first.
+  std::size_t refine_left = 0;
   std::size_t skipped_degenerate = 0;      ///< structures degenerate for the estimator
   std::size_t skipped_unidentifiable = 0;  ///< structures whose bound is singular
   /// Candidates scored by the objective, the own plan ranked among them (own_plan.among − 1;
