@@ -336,27 +336,32 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
     outputs_.push_back({n.j_rad, n.alpha_rad, n.cos_j, n.sin_j, n.cos_alpha, n.sin_alpha, cos_sum, sin_sum,
                         source, gyro, dfm, -1, -1, n.instant});
   };
-  // METHOD.md §1: ΔG once per carrier attitude (one per still stage 1-2; per reading instant on
-  // a moving carrier, the stage-2 pair sharing its instant; per stage-3 attitude); ΔA once per
-  // DFM position (the stage-2 pair shares it; one for the parked DFM of stage 3).
-  const std::uint32_t still_gyro1 = moving ? 0 : add_nuisance(true, "gyro stage1");
+  // METHOD.md §1: ΔG once per carrier attitude (NominalReading::attitude: one per still stage
+  // 1-2, one per instant otherwise, so a stage-2 pair and a stage begun at the instant the one
+  // before ended share theirs); ΔA once per DFM position (the stage-2 pair shares it; one for
+  // the parked DFM of stage 3).
+  std::vector<std::uint32_t> gyro_of_attitude(plan.attitude_count(), ~std::uint32_t{0});
+  const auto gyro = [&](const NominalReading& n, const std::string& name) {
+    std::uint32_t& nu = gyro_of_attitude[n.attitude];
+    if (nu == ~std::uint32_t{0}) nu = add_nuisance(true, name);
+    return nu;
+  };
+  const auto at = [](std::size_t i) { return "[" + std::to_string(i) + "]"; };
+  if (!moving) gyro(plan.stage1().front(), "gyro stage1");
   for (std::size_t i = 0; i < stage1_count_; ++i) {
-    const std::string at = "[" + std::to_string(i) + "]";
-    const std::uint32_t gyro = moving ? add_nuisance(true, "gyro stage1" + at) : still_gyro1;
-    add_output(plan.stage1()[i], 0.0, gyro, add_nuisance(false, "dfm stage1" + at));
+    const std::uint32_t gyro1 = gyro(plan.stage1()[i], "gyro stage1" + at(i));  // before its ΔA
+    add_output(plan.stage1()[i], 0.0, gyro1, add_nuisance(false, "dfm stage1" + at(i)));
   }
-  const std::uint32_t still_gyro2 = moving ? 0 : add_nuisance(true, "gyro stage2");
+  if (!moving) gyro(plan.stage2().front(), "gyro stage2");
   std::vector<std::uint32_t> gyro2(stage2_count_), dfm2(stage2_count_);
   for (std::size_t i = 0; i < stage2_count_; ++i) {
-    const std::string at = "[" + std::to_string(i) + "]";
-    gyro2[i] = moving ? add_nuisance(true, "gyro stage2" + at) : still_gyro2;
-    dfm2[i] = add_nuisance(false, "dfm stage2" + at);
+    gyro2[i] = gyro(plan.stage2()[i], "gyro stage2" + at(i));
+    dfm2[i] = add_nuisance(false, "dfm stage2" + at(i));
   }
   for (std::size_t i = 0; i < stage2_count_; ++i) add_output(plan.stage2()[i], 0.0, gyro2[i], dfm2[i]);
   for (std::size_t i = 0; i < stage2_count_; ++i) add_output(plan.stage2()[i], 1.0, gyro2[i], dfm2[i]);
   std::vector<std::uint32_t> gyro3(stage3_count_);
-  for (std::size_t k = 0; k < stage3_count_; ++k)
-    gyro3[k] = add_nuisance(true, "gyro stage3[" + std::to_string(k) + "]");
+  for (std::size_t k = 0; k < stage3_count_; ++k) gyro3[k] = gyro(plan.stage3()[k], "gyro stage3" + at(k));
   const std::uint32_t park = add_nuisance(false, "dfm park");
   for (std::size_t k = 0; k < stage3_count_; ++k) add_output(plan.stage3()[k], 0.0, gyro3[k], park);
 
@@ -381,7 +386,9 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
   std::vector<int> slot(nuisance_count(), -1);
   for (std::size_t nu = 0; nu < nuisance_count(); ++nu)
     if (shared[nu]) slot[nu] = shared_count_++;
-  // By construction at most a still carrier's two stage ΔG and the park ΔA are shared.
+  // By construction at most three are shared: a still carrier's two stage ΔG (or one, where
+  // stage 2 begins at stage 1's last instant) and the park ΔA; a moving carrier's park ΔA and
+  // the ΔG of an instant two stages share (stages 1-2, stages 2-3).
   if (shared_count_ > kMaxSharedNuisances)
     throw std::logic_error("LinearisedModel: too many shared nuisances");
   for (Output& o : outputs_) {

@@ -71,20 +71,22 @@ Simulator::Simulator(const Scenario& scenario)
   p.magnetometer_bias_uT = e.magnetometer_bias_uT;
   p.magnetometer_scale = e.magnetometer_scale;
   if (e.dfm_encoder_bits > 0) {
-    // docs/error-processes.md: q = 2π/2^bits; the DFM stops where its encoder reads the code
-    // nearest the nominal angle, Q(α̂) = q·round(α̂/q), anywhere within that code's ±q/2.
+    // docs/error-processes.md: q = 2π/2^bits; the DFM stops where its encoder reads the code the
+    // plan's angle already is, anywhere within that code's ±q/2.
     p.quantum_rad = 2 * kPi / std::ldexp(1.0, static_cast<int>(e.dfm_encoder_bits));
-    const auto offset = [&](double alpha_rad) {
-      return p.quantum_rad * std::round(alpha_rad / p.quantum_rad) - alpha_rad;
-    };
-    for (const auto* stage : {&plan_.stage1(), &plan_.stage2()})
-      for (const NominalReading& r : *stage) p.quantisation_offset_rad.push_back(offset(r.alpha_rad));
-    p.quantisation_offset_rad.push_back(offset(plan_.stage3().front().alpha_rad));
+    p.dfm_positions = plan_.stage1().size() + plan_.stage2().size() + 1;
   }
+  // Attitudes are numbered stage by stage (NominalPlan::attitude_count): one below a stage's first
+  // is an earlier stage's, whose white ΔG a reading at its instant shares (docs/model.md).
+  first_attitude_[1] = plan_.stage1().back().attitude + 1;
+  first_attitude_[2] = std::max(first_attitude_[1], plan_.stage2().back().attitude + 1);
+  for (int stage = 1; stage < 3; ++stage)
+    for (const NominalReading& r : stage == 1 ? plan_.stage2() : plan_.stage3())
+      shared_attitudes_ = shared_attitudes_ || r.attitude < first_attitude_[stage];
   // Uniform draws lie in (−width, width), so a sum of them within the sum of the widths; the
-  // encoder's part, |Q(α̂) − α̂ + u|, is below q. The Gauss–Markov term is Gaussian: unbounded.
+  // encoder's part, |u|, is below q/2. The Gauss–Markov term is Gaussian: unbounded.
   const bool uniform = e.distribution == ErrorDistribution::Uniform;
-  tiny_dfm_ = uniform && e.dfm_angle_rad + p.quantum_rad <= kTinyAngleSeriesLimit_rad;
+  tiny_dfm_ = uniform && e.dfm_angle_rad + 0.5 * p.quantum_rad <= kTinyAngleSeriesLimit_rad;
   tiny_gyro_ = uniform && !p.markov() && gyro_rad_ + p.gyro_bias_rad <= kTinyAngleSeriesLimit_rad;
 }
 
@@ -268,9 +270,8 @@ void Simulator::draw_processes(Trial& t) const {
   if (p.quantum_rad > 0) {
     // u ~ U(−q/2, q/2) per DFM position: stage 1's, stage 2's (an off/on pair shares it), the park.
     TrialRng rng(scenario_.seed, t.index, kQuantisationStream);
-    resize_like(quantisation, p.quantisation_offset_rad.size());
-    for (std::size_t i = 0; i < quantisation.size(); ++i)
-      quantisation[i] = p.quantisation_offset_rad[i] + 0.5 * p.quantum_rad * rng.symmetric_unit();
+    resize_like(quantisation, p.dfm_positions);
+    for (double& u : quantisation) u = 0.5 * p.quantum_rad * rng.symmetric_unit();
   }
   if (t.record) {
     t.record->gyro_bias_rad = t.gyro_bias_rad;
@@ -290,6 +291,22 @@ void Simulator::add_gyro_processes(const Trial& t, const std::vector<NominalRead
     for (std::size_t i = 0; i < readings.size(); ++i) gyro_rad[i] += t.gyro_bias_rad;
   if (processes_.markov())
     for (std::size_t i = 0; i < readings.size(); ++i) gyro_rad[i] += t.d.markov_rad[readings[i].instant];
+}
+
+void Simulator::share_attitudes(Trial& t, int stage, const std::vector<NominalReading>& readings,
+                                double* gyro_white_rad) const {
+  // docs/model.md#instrument-errors: one white ΔG per attitude. A reading at an earlier stage's
+  // attitude takes that draw; its own draw, already made, goes unused so that no other moves.
+  if (!shared_attitudes_) return;
+  std::vector<double>& of_attitude = t.d.attitude_gyro_rad;
+  resize_like(of_attitude, plan_.attitude_count());
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    const std::uint32_t a = readings[i].attitude;
+    if (a < first_attitude_[stage])
+      gyro_white_rad[i] = of_attitude[a];
+    else
+      of_attitude[a] = gyro_white_rad[i];
+  }
 }
 
 namespace {
@@ -330,6 +347,7 @@ void Simulator::simulate_stage1(Trial& t, TrialReadings& out) const {
     d.dfm_rad[i] = draw<D>(t.rng, e.dfm_angle_rad);
     d.magnetometer_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
   }
+  share_attitudes(t, 0, plan_.stage1(), d.gyro_rad.data());
   if (t.record)
     record_white(t.record->stage1, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n1);
   add_gyro_processes(t, plan_.stage1(), d.gyro_rad.data());
@@ -364,6 +382,8 @@ void Simulator::simulate_stage2(Trial& t, TrialReadings& out) const {
     d.magnetometer_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
     d.magnetometer_on_uT[i] = draw<D>(t.rng, e.magnetometer_uT);
   }
+  share_attitudes(t, 1, plan_.stage2(), d.gyro_rad.data());
+  if (!moving) still_gyro2 = d.gyro_rad[0];  // stage 1's, when stage 2 begins at its last instant
   if (t.record) {
     record_white(t.record->stage2_off, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n2);
     record_white(t.record->stage2_on, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_on_uT.data(), n2);
@@ -398,6 +418,7 @@ void Simulator::simulate_stage3(Trial& t, TrialReadings& out) const {
     d.gyro_rad[k3] = draw<D>(t.rng, gyro_rad_);
     d.magnetometer_uT[k3] = draw<D>(t.rng, e.magnetometer_uT);
   }
+  share_attitudes(t, 2, plan_.stage3(), d.gyro_rad.data());
   if (t.record) {
     for (std::size_t k3 = 0; k3 < n3; ++k3) d.dfm_rad[k3] = park_white;
     record_white(t.record->stage3, d.gyro_rad.data(), d.dfm_rad.data(), d.magnetometer_uT.data(), n3);

@@ -275,13 +275,16 @@ TEST(AccuracyBound, AMagnetometerBiasAddsItsVarianceToPAndChangesNothingElse) {
 
 TEST(AccuracyBound, AnEncoderAddsQSquaredOverTwelveToEachPositionsAngleVariance) {
   // docs/error-processes.md: u ~ U(−q/2, q/2) per DFM position, shared as ΔA is, so the bound
-  // with an encoder equals the bound of a white ΔA of σ √(σ_A² + q²/12). 8 bits: q = 2π/256.
+  // with an encoder equals the bound of a white ΔA of σ √(σ_A² + q²/12) at the same angles, the
+  // encoder's codes. 8 bits: q = 2π/256.
   Scenario s = gaussian(fixtures::preset("small-object-paper"));
   s.errors.dfm_encoder_bits = 8;
   Scenario combined = gaussian(fixtures::preset("small-object-paper"));
   const double q = 2 * kPi / 256;
   combined.errors.dfm_angle_rad = std::sqrt(0.003 * 0.003 + q * q / 12);
-  const AccuracyBound a = accuracy_bound(s), b = accuracy_bound(combined);
+  const LinearisedModel at_codes(s, NominalPlan(s));
+  const AccuracyBound a = accuracy_bound(s),
+                      b = accuracy_bound(combined, at_codes, ErrorSigmas::of(combined.errors));
   EXPECT_TRUE(a.gaussian_equivalent);  // u is uniform whatever the distribution
   EXPECT_FALSE(b.gaussian_equivalent);
   for (int p = 0; p < kParameterCount; ++p)
@@ -504,8 +507,8 @@ TEST(JointEstimator, ComesWithin1point1OfTheBoundWithTheProcessesOnAMovingCarrie
 
 TEST(JointEstimator, ComesWithin1point1OfTheBoundWithAnEncoderOnItsCodes) {
   // The plan's DFM angles on the encoder's codes (8 bits, q = 1.40625°: 45° = 32 q, 90° = 64 q),
-  // so that Q(α̂) − α̂ = 0 and u is spread alone (docs/error-processes.md); u is uniform, the
-  // other errors gaussian.
+  // the angles the estimators read (docs/error-processes.md); u is uniform, the other errors
+  // gaussian.
   Scenario s = with_gaussian_processes(fixtures::preset("small-object-paper"));
   s.plan.stage1.alpha_step_deg = 45;
   s.errors.dfm_encoder_bits = 8;

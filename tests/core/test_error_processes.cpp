@@ -1,7 +1,8 @@
-// The error processes and a still carrier's reading times (docs/error-processes.md): the new
-// fields' validation and limits, the reading times against hand computation, every process's
-// statistics from recorded draws, biases that a differencing stage cancels, and results that
-// do not change while the processes are off.
+// The error processes (docs/error-processes.md): the new fields' validation and limits, readings
+// that share an instant (the reading times themselves are tested by hand in
+// test_simulator.cpp), every process's statistics from recorded draws, the encoder's code as
+// the estimators read it, biases that a differencing stage cancels, and results that do not
+// change while the processes are off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,35 +112,6 @@ TEST(ErrorProcessFields, TheProcessesAreReadFromAFileAndWrittenBack) {
 
 // --- reading times (docs/error-processes.md#reading-times) --------------------------------
 
-TEST(ReadingTimes, AStillCarriersTimesFollowTheTimingByHand) {
-  // small-object-paper with the default timing: DFM 20 °/s, carrier 10 °/s, settle 1 s.
-  // Stage 1, α = 0, 60, …, 360: t = 1, then +60/20 + 1 = 4 s per position: 1, 5, …, 25 s.
-  // Stage 2 starts at stage 1's last angle (360° ≡ 0°, no turn): t = 25 + 0 + 1 = 26, then
-  // +180/20 + 1 = 10 s: 26, 36, 46. Stage 3: the DFM turns 360° → 90° (90° at 20 °/s, 4.5 s),
-  // the carrier 30° → 0° (3 s), settle 1 s: t = 54.5; then +60/10 + 1 = 7 s per attitude.
-  const NominalPlan p(fixtures::preset("small-object-paper"));
-  ASSERT_EQ(p.stage1().size(), 7u);
-  for (std::size_t i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(p.stage1()[i].time_s, 1.0 + 4.0 * i) << i;
-  EXPECT_DOUBLE_EQ(p.stage2()[0].time_s, 26);
-  EXPECT_DOUBLE_EQ(p.stage2()[2].time_s, 46);
-  ASSERT_EQ(p.stage3().size(), 7u);
-  for (std::size_t k = 0; k < 7; ++k) EXPECT_DOUBLE_EQ(p.stage3()[k].time_s, 54.5 + 7.0 * k) << k;
-  // Every reading has its own instant: 7 + 3 + 7.
-  EXPECT_EQ(p.instants_s().size(), 17u);
-}
-
-TEST(ReadingTimes, AShipsStage3IsTimedAtItsRateAndItsStages1And2AreAsBefore) {
-  // METHOD.md §2's times for stages 1-2 (tested in test_simulator.cpp) and, from stage 2's
-  // end, stage 3's attitudes as the carrier passes them at ω = 1 °/s: −10° at t_end, −9.8° at
-  // t_end + 0.2 s, …, +10° at t_end + 20 s.
-  const NominalPlan p(fixtures::preset("large-object-paper"));
-  const double end2 = p.stage2().back().time_s;
-  EXPECT_DOUBLE_EQ(end2, 7.2);  // stage 1 ends at 360/100 s, stage 2 (0, 180, 360°) 3.6 s later
-  EXPECT_DOUBLE_EQ(p.stage3().front().time_s, end2);
-  EXPECT_NEAR(p.stage3()[1].time_s, end2 + 0.2, 1e-12);
-  EXPECT_NEAR(p.stage3().back().time_s, end2 + 20, 1e-12);
-}
-
 TEST(ReadingTimes, ReadingsAtOneInstantShareIt) {
   // evenly_timed: no settle time and no turn between stages 1 and 2 (360° ≡ 0°), so stage 2's
   // first position is read at stage 1's last instant; an off/on pair always shares one.
@@ -220,7 +192,7 @@ TEST(ErrorProcesses, SwitchingAProcessOnLeavesTheWhiteDrawsAsTheyWere) {
 
 TEST(ErrorProcesses, OutputsFollowTheModelWithTheRecordedProcesses) {
   // docs/error-processes.md: output = (1+s) · T(ĵ + ΔG, α̂ + ΔA) + b + ΔT, with ΔG = white +
-  // bias + GM(t) and ΔA = white + Q(α̂) − α̂ + u.
+  // bias + GM(t), α̂ the encoder's code and ΔA = white + u.
   for (const char* name : {"small-object-paper", "large-object-paper"}) {
     for (ErrorDistribution d : {ErrorDistribution::Uniform, ErrorDistribution::Gaussian}) {
       SCOPED_TRACE(std::string(name) + " " + to_string(d));
@@ -367,26 +339,31 @@ TEST(ErrorProcesses, GaussMarkovIsGaussianWhateverTheDistribution) {
   EXPECT_NEAR(m4 / (m2 * m2), 3.0, 0.3);
 }
 
-TEST(ErrorProcesses, QuantisationHasItsDeterministicOffsetAndAUniformSpread) {
-  // 6 bits: q = 360°/64 = 5.625°. The DFM stops at the code nearest the nominal angle:
-  // α̂ = 60° → 60/5.625 = 10.67 → code 11 = 61.875°, offset +1.875°; 120° → 21.33 → 21 =
-  // 118.125°, −1.875°; 0°, 180°, 360° and the 90° park are codes (32·5.625 = 180, 16·5.625 =
-  // 90): offset 0. Around it u ~ U(−q/2, q/2): mean 0, variance q²/12 (N = 10 000: the mean's
+TEST(ErrorProcesses, TheReadingsCarryTheEncodersCodeAndTheDfmStopsWithinIt) {
+  // 6 bits: q = 360°/64 = 5.625°. The DFM is driven to the code nearest the planned angle, and
+  // its encoder reports that code: α̂ = 60° → 60/5.625 = 10.67 → code 11 = 61.875°; 120° →
+  // 21.33 → 21 = 118.125°; 0°, 180°, 360° and the 90° park are codes (32·5.625 = 180, 16·5.625
+  // = 90). Around the code u ~ U(−q/2, q/2): mean 0, variance q²/12 (N = 10 000: the mean's
   // standard error q/√12/√N, the variance's relative one √(4/5 /N) = 0.9 %).
   constexpr int kTrials = 10000;
   Scenario s = without_white_errors(fixtures::preset("small-object-paper"));
   s.errors.dfm_encoder_bits = 6;
   const Simulator sim(s);
+  const double codes_deg[7] = {0, 61.875, 118.125, 180, 241.875, 298.125, 360};
+  for (int i = 0; i < 7; ++i)
+    EXPECT_NEAR(sim.plan().stage1()[static_cast<std::size_t>(i)].alpha_rad, deg_to_rad(codes_deg[i]), 1e-15);
+  EXPECT_NEAR(sim.plan().stage3()[0].alpha_rad, deg_to_rad(90), 1e-15);
+  s.errors.dfm_encoder_bits = 0;  // no encoder: the planned angles, bit for bit
+  EXPECT_EQ(NominalPlan(s).stage1()[1].alpha_rad, deg_to_rad(60.0));
   TrialReadings r;
   DrawnErrors e;
   const double q = deg_to_rad(5.625);
-  const double offsets_deg[7] = {0, 1.875, -1.875, 0, 1.875, -1.875, 0};
   double sum[7] = {}, sum_sq[7] = {}, park_sum_sq = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
     sim.simulate(static_cast<std::uint64_t>(trial), r, &e);
     for (int i = 0; i < 7; ++i) {
-      const double u = e.stage1[static_cast<std::size_t>(i)].dfm_rad - deg_to_rad(offsets_deg[i]);
-      ASSERT_LT(std::fabs(u), q / 2 + 1e-15);
+      const double u = e.stage1[static_cast<std::size_t>(i)].dfm_rad;
+      ASSERT_LT(std::fabs(u), q / 2);
       sum[i] += u;
       sum_sq[i] += u * u;
     }
@@ -394,7 +371,7 @@ TEST(ErrorProcesses, QuantisationHasItsDeterministicOffsetAndAUniformSpread) {
       ASSERT_EQ(e.stage2_on[i].dfm_rad, e.stage2_off[i].dfm_rad);  // one position, one stop
     for (const OutputErrors& o : e.stage3) ASSERT_EQ(o.dfm_rad, e.stage3[0].dfm_rad);  // parked once
     park_sum_sq += e.stage3[0].dfm_rad * e.stage3[0].dfm_rad;
-    ASSERT_NE(e.stage1[1].dfm_rad - deg_to_rad(1.875), e.stage1[4].dfm_rad - deg_to_rad(1.875));
+    ASSERT_NE(e.stage1[1].dfm_rad, e.stage1[4].dfm_rad);
   }
   const double sigma = q / std::sqrt(12.0);
   for (int i = 0; i < 7; ++i) {
@@ -402,6 +379,38 @@ TEST(ErrorProcesses, QuantisationHasItsDeterministicOffsetAndAUniformSpread) {
     EXPECT_NEAR(sum_sq[i] / kTrials, sigma * sigma, 0.05 * sigma * sigma) << i;
   }
   EXPECT_NEAR(park_sum_sq / kTrials, sigma * sigma, 0.05 * sigma * sigma);
+}
+
+TEST(ErrorProcesses, EveryEstimatorReadsTheEncodersCode) {
+  // Outputs of a DFM exactly at its codes (u = 0, no other error), computed here from the
+  // model: an estimator that reads the code is exact on them; one that took the planned angle
+  // (60° for 61.875°, …) would be off by the code's offset, a bias of several per cent.
+  Scenario s = without_white_errors(fixtures::preset("small-object-paper"));
+  s.errors.dfm_encoder_bits = 6;
+  const double q = 2 * kPi / 64;
+  const auto code = [&](double alpha_deg) { return q * std::round(deg_to_rad(alpha_deg) / q); };
+  TrialReadings r;
+  const double j1 = deg_to_rad(s.plan.stage1.object_angle_deg);
+  for (double a = 0; a <= 360; a += 60)
+    r.stage1_uT.push_back(model_output_uT(s.truth, 20, j1, code(a), false));
+  for (double a = 0; a <= 360; a += 180) {
+    r.stage2_off_uT.push_back(model_output_uT(s.truth, 20, j1, code(a), false));
+    r.stage2_on_uT.push_back(model_output_uT(s.truth, 20, j1, code(a), true));
+  }
+  for (double j = 0; j <= 360; j += 60)
+    r.stage3_uT.push_back(model_output_uT(s.truth, 20, deg_to_rad(j), code(90), false));
+  const NominalPlan plan(s);
+  for (EstimatorKind kind : all_estimators()) {
+    SCOPED_TRACE(to_string(kind));
+    TrialEstimate out;
+    make_estimator(kind, s, plan)->estimate(r, out);
+    ASSERT_TRUE(out.chained_ok);
+    const Quantities& c = out.chained;
+    const double truth[6] = {s.truth.H_uT, s.truth.Z_uT, s.truth.a,
+                             s.truth.P_uT, s.truth.a_m,  s.truth.P_m_uT};
+    const double got[6] = {c.H_uT, c.Z_uT, c.a, c.P_uT, c.a_m, c.P_m_uT};
+    for (int p = 0; p < 6; ++p) EXPECT_NEAR(got[p], truth[p], 1e-9 * std::fabs(truth[p])) << p;
+  }
 }
 
 // --- biases that a differencing stage cancels (docs/error-processes.md) ----------------------

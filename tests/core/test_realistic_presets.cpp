@@ -1,7 +1,8 @@
 // The realistic-instrument presets (docs/instruments.md): their truth is the shipped WMM2025's
 // at their place and date, every error process is on, and their error budgets name the dominant
 // process — the bound's by hand for the ship's scale factor, and the Monte Carlo's and the
-// bound's in agreement. Also the budget's "dominant" rule itself (METHOD.md §8).
+// bound's in agreement. Also the budget's "dominant" rule itself (METHOD.md §8), and a coarse
+// encoder whose code the estimators read (docs/error-processes.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,9 +10,13 @@
 #include <sstream>
 
 #include "cli/budget_output.h"
+#include "compensim/accuracy_limit.h"
 #include "compensim/earth_field.h"
 #include "compensim/error_budget.h"
+#include "compensim/estimator.h"
+#include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
+#include "compensim/units.h"
 #include "test_helpers.h"
 
 using namespace compensim;
@@ -131,5 +136,80 @@ TEST(RealisticPresets, TheMonteCarloBudgetAndTheBoundsNameTheSameDominantProcess
     ASSERT_NE(field_line, std::string::npos);
     const std::string line = table.substr(field_line + 1, table.find('\n', field_line + 1) - field_line - 1);
     EXPECT_NE(line.rfind(dominant), std::string::npos) << line;
+  }
+}
+
+namespace {
+
+/// The mean outputs at the plan's angles as the estimators read them (ĵ, α̂ = the encoder's
+/// code) when the DFM stops at α̂ + u + ΔA, u ~ U(±q/2), ΔA ~ U(±w), everything else zero-mean
+/// and additive or multiplicative (docs/error-processes.md). With κ₁ = E cos(u + ΔA) =
+/// sinc(q/2) sinc(w) and κ₂ = E cos 2(u + ΔA) = sinc(q) sinc(2w), METHOD.md §1's model averages
+/// to cos α → κ₁ cos α̂ and cos α cos(j+α) = ½(cos j + cos(j+2α)) → ½(cos ĵ + κ₂ cos(ĵ+2α̂)).
+/// (The gyro errors' own second-order shift, σ_G²/2 ≈ 2·10⁻⁵ of an output here, σ_G ≈ 0.32° with
+/// the bias and the drift, moves no estimate by a tenth of its standard error: left out.)
+TrialReadings mean_readings(const Scenario& s, const NominalPlan& plan, double q_rad) {
+  EXPECT_EQ(s.errors.distribution, ErrorDistribution::Uniform);  // ΔA on ±w
+  const auto sinc = [](double x) { return x == 0 ? 1.0 : std::sin(x) / x; };
+  const double w = s.errors.dfm_angle_rad;
+  const double k1 = sinc(q_rad / 2) * sinc(w), k2 = sinc(q_rad) * sinc(2 * w);
+  const Truth& t = s.truth;
+  const auto mean = [&](const NominalReading& n, bool on) {
+    const double earth = t.H_uT * n.cos_j + t.Z_uT * n.sin_j;
+    const double twice =
+        t.H_uT * std::cos(n.j_rad + 2 * n.alpha_rad) + t.Z_uT * std::sin(n.j_rad + 2 * n.alpha_rad);
+    const double source = on ? (1 + t.a_m) * s.reference_field_uT : 0.0;
+    return (1 + t.a) * earth + 0.5 * t.a_m * (earth + k2 * twice) + k1 * n.cos_alpha * (source + t.P_m_uT) +
+           t.P_uT;
+  };
+  TrialReadings y;
+  for (const NominalReading& n : plan.stage1()) y.stage1_uT.push_back(mean(n, false));
+  for (const NominalReading& n : plan.stage2()) {
+    y.stage2_off_uT.push_back(mean(n, false));
+    y.stage2_on_uT.push_back(mean(n, true));
+  }
+  for (const NominalReading& n : plan.stage3()) y.stage3_uT.push_back(mean(n, false));
+  return y;
+}
+
+}  // namespace
+
+TEST(RealisticPresets, ASixBitEncodersBiasIsWhatItsSpreadExplainsAndJointReachesTheLimit) {
+  // uav-kyiv-2026 with a 6-bit encoder (q = 5.625°), the case where the estimators took the
+  // planned angle: joint's H had bias/std 0.32 and an RMS 5 % above the limit. Reading the code,
+  // what remains is the stop's spread u around it, zero-mean: it biases the estimates only at
+  // second order, as the estimate from the mean outputs shows (a_m by 1 − sinc(q/2) ≈ q²/24, so
+  // H and Z by about (1+a_m)/a_m q²/24 = 0.8 %). Each bias must be that within 4 standard errors
+  // std/√N, and joint's RMS² the limit² (which counts u's variance q²/12) plus that bias²,
+  // within 4 standard errors of an RMS, 1/√(2N) relative (the error's spread about Gaussian).
+  // The sequential estimators' a divides by Ĥ, Ẑ, whose ~10 % spread adds a bias of its own
+  // (E[1/Ĥ] ≠ 1/E[Ĥ]) that the mean outputs cannot show: it is not compared.
+  Scenario s = fixtures::preset("uav-kyiv-2026");
+  s.errors.dfm_encoder_bits = 6;
+  s.trials = 10000;
+  const double N = static_cast<double>(s.trials);
+  const NominalPlan plan(s);
+  const TrialReadings y = mean_readings(s, plan, 2 * kPi / 64);
+  const StudyResult study = run_study(s, all_estimators());
+  for (const EstimatorResult& r : study.estimators) {
+    SCOPED_TRACE(to_string(r.kind));
+    ASSERT_EQ(r.failed_trials, 0u);
+    TrialEstimate explained;
+    make_estimator(r.kind, s, plan)->estimate(y, explained);
+    ASSERT_TRUE(explained.chained_ok);
+    const Quantities& e = explained.chained;
+    const ChainedStats& c = r.chained;
+    const QuantityStats* stats[6] = {&c.H, &c.Z, &c.a, &c.P, &c.a_m, &c.P_m};
+    const double expected[6] = {e.H_uT, e.Z_uT, e.a, e.P_uT, e.a_m, e.P_m_uT};
+    const bool joint = r.kind == EstimatorKind::Joint;
+    for (int p = 0; p < 6; ++p) {
+      if (p == kParamA && !joint) continue;
+      const QuantityStats& q = *stats[p];
+      const double explained_bias = expected[p] - q.truth;
+      EXPECT_NEAR(q.bias, explained_bias, 4 * q.std / std::sqrt(N)) << parameter_name(p);
+      if (!joint) continue;
+      const double limit_pct = std::hypot(study.bound.parameter[p].rel_pct, 100 * explained_bias / q.truth);
+      EXPECT_NEAR(q.rel_rms_pct, limit_pct, 4 * q.rel_rms_pct / std::sqrt(2 * N)) << parameter_name(p);
+    }
   }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "compensim/accuracy_limit.h"
 #include "compensim/fast_trig.h"
 #include "compensim/simulator.h"
 #include "compensim/units.h"
@@ -147,6 +148,79 @@ TEST(Simulator, MovingCarrierDrawsAGyroErrorAtEveryReading) {
   EXPECT_EQ(stage2_gyro.size(), e.stage2_on.size());
 }
 
+namespace {
+
+/// The white ΔG of every reading against its instant: readings at one instant must have one
+/// draw (METHOD.md §1, docs/model.md), so a moving carrier has as many distinct draws as
+/// instants; returns how many distinct draws there are.
+std::size_t expect_one_white_gyro_per_instant(const Simulator& sim, const DrawnErrors& e) {
+  const NominalPlan& p = sim.plan();
+  std::vector<std::set<double>> by_instant(p.instants_s().size());
+  std::set<double> all;
+  const auto add = [&](const std::vector<NominalReading>& readings, const std::vector<OutputErrors>& draws) {
+    for (std::size_t i = 0; i < readings.size(); ++i) {
+      by_instant[readings[i].instant].insert(draws[i].gyro_white_rad);
+      all.insert(draws[i].gyro_white_rad);
+    }
+  };
+  add(p.stage1(), e.stage1);
+  add(p.stage2(), e.stage2_off);
+  add(p.stage2(), e.stage2_on);
+  add(p.stage3(), e.stage3);
+  for (std::size_t k = 0; k < by_instant.size(); ++k) EXPECT_EQ(by_instant[k].size(), 1u) << "instant " << k;
+  return all.size();
+}
+
+}  // namespace
+
+TEST(Simulator, ReadingsAtOneInstantShareOneWhiteGyroDraw) {
+  // large-object-paper: stage 1 reads 360° at 3.6 s, and stage 2 starts there (360° ≡ 0°, no
+  // turn): three outputs at one instant, one attitude. 7 + 3 + 101 readings at 7 + 2 + 101
+  // instants (stage 3 after a turn of its own).
+  Scenario ship = fixtures::preset("large-object-paper");
+  ship.errors.distribution = ErrorDistribution::Gaussian;
+  const Simulator sim(ship);
+  TrialReadings r;
+  DrawnErrors e;
+  sim.simulate(4, r, &e);
+  EXPECT_EQ(sim.plan().instants_s().size(), 110u);
+  EXPECT_EQ(expect_one_white_gyro_per_instant(sim, e), 110u);
+  EXPECT_EQ(e.stage2_on[0].gyro_white_rad, e.stage1.back().gyro_white_rad);
+  EXPECT_NE(e.stage2_on[1].gyro_white_rad, e.stage1.back().gyro_white_rad);
+  expect_outputs_follow_recorded_errors(ship);
+  // A still carrier with no settle time reads stage 2's first position at stage 1's last
+  // instant (6 turns of 60° at 20 °/s: 18 s): one attitude, so one draw for both stages.
+  Scenario still = fixtures::preset("small-object-paper");
+  still.plan.timing.settle_s = 0;
+  const Simulator still_sim(still);
+  still_sim.simulate(4, r, &e);
+  EXPECT_DOUBLE_EQ(still_sim.plan().stage2().front().time_s, 18.0);
+  EXPECT_EQ(expect_one_white_gyro_per_instant(still_sim, e), 1u + 7u);  // stages 1-2, stage 3
+  for (const OutputErrors& d : e.stage2_off) EXPECT_EQ(d.gyro_white_rad, e.stage1[0].gyro_white_rad);
+  still.errors.gyro_deg = 5;
+  expect_outputs_follow_recorded_errors(still);
+}
+
+TEST(Simulator, TheLimitHasTheSimulatorsOneGyroErrorPerInstant) {
+  // docs/accuracy-limit.md: the bound's nuisances are the simulator's draws. large-object-paper:
+  // 7 + 2 + 101 attitudes, so 110 ΔG nuisances; stage 1's last (3.6 s) also moves stage 2's
+  // first pair (dense outputs 6, then 7 and 10: stage 1, stage-2 off, stage-2 on, stage 3).
+  const Scenario ship = fixtures::preset("large-object-paper");
+  const NominalPlan plan(ship);
+  const LinearisedModel model(ship, plan);
+  const std::vector<std::string> names = model.nuisance_names();
+  std::size_t gyro = 0, shared = names.size();
+  for (std::size_t nu = 0; nu < names.size(); ++nu) {
+    gyro += names[nu].rfind("gyro stage", 0) == 0;
+    if (names[nu] == "gyro stage1[6]") shared = nu;
+  }
+  EXPECT_EQ(gyro, 110u);
+  ASSERT_LT(shared, names.size());
+  const Eigen::MatrixXd G = model.jacobian_nuisance(parameters_of(ship.truth));
+  for (Eigen::Index o = 0; o < G.rows(); ++o)
+    EXPECT_EQ(G(o, static_cast<Eigen::Index>(shared)) != 0, o == 6 || o == 7 || o == 10) << o;
+}
+
 TEST(Simulator, UniformErrorsStayWithinTheirHalfWidthAndGaussianHaveTheirSigma) {
   Scenario s = fixtures::preset("small-object-paper");
   const Simulator uniform(s);
@@ -216,4 +290,50 @@ TEST(NominalPlan, RollProfileAndTurnBetweenStages) {
   EXPECT_NEAR(p.stage1().back().j_rad, deg_to_rad(10), 1e-15);
   EXPECT_DOUBLE_EQ(p.stage2()[0].time_s, 3.6);
   EXPECT_NEAR(p.stage2()[0].j_rad, deg_to_rad(10 * std::sin(2 * kPi * 3.6 / 12)), 1e-15);
+}
+
+// --- reading times (docs/error-processes.md#reading-times, docs/model.md) --------------------
+
+TEST(ReadingTimes, AStillCarriersTimesFollowTheTimingByHand) {
+  // small-object-paper with the default timing: DFM 20 °/s, carrier 10 °/s, settle 1 s.
+  // Stage 1, α = 0, 60, …, 360: t = 1, then +60/20 + 1 = 4 s per position: 1, 5, …, 25 s.
+  // Stage 2 starts at stage 1's last angle (360° ≡ 0°, no turn): t = 25 + 0 + 1 = 26, then
+  // +180/20 + 1 = 10 s: 26, 36, 46. Stage 3: the DFM turns 360° → 90° (90° at 20 °/s, 4.5 s),
+  // the carrier 30° → 0° (3 s), settle 1 s: t = 54.5; then +60/10 + 1 = 7 s per attitude.
+  const NominalPlan p(fixtures::preset("small-object-paper"));
+  ASSERT_EQ(p.stage1().size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(p.stage1()[i].time_s, 1.0 + 4.0 * i) << i;
+  EXPECT_DOUBLE_EQ(p.stage2()[0].time_s, 26);
+  EXPECT_DOUBLE_EQ(p.stage2()[2].time_s, 46);
+  ASSERT_EQ(p.stage3().size(), 7u);
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_DOUBLE_EQ(p.stage3()[k].time_s, 54.5 + 7.0 * k) << k;
+  // Every reading has its own instant: 7 + 3 + 7.
+  EXPECT_EQ(p.instants_s().size(), 17u);
+}
+
+TEST(ReadingTimes, AShipsStage3BeginsOnceTheCarrierHasTurnedToItsFirstAttitude) {
+  // docs/model.md, "A ship never stops", by hand for large-object-paper (ω = 1 °/s, Ω = 100 °/s):
+  // stage 2 ends at 7.2 s (stage 1 at 360/100 s, stage 2's 0..360° 3.6 s more) with j = 7.2°.
+  // The carrier turns from 7.2° to stage 3's −10°, 17.2 s, while the DFM turns 360° → 90°, 0.9 s:
+  // stage 3 reads −10° at 24.4 s, then an attitude each 0.2 s, +10° at 44.4 s.
+  Scenario s = fixtures::preset("large-object-paper");
+  const auto expect_stage3 = [](const NominalPlan& p, double first_s) {
+    const double end2 = p.stage2().back().time_s;
+    EXPECT_DOUBLE_EQ(end2, 7.2);
+    EXPECT_GT(p.stage3().front().time_s, end2);
+    for (std::size_t k = 0; k < p.stage3().size(); ++k)
+      EXPECT_NEAR(p.stage3()[k].time_s, first_s + 0.2 * static_cast<double>(k), 1e-9) << k;
+    const auto& t = p.instants_s();
+    for (std::size_t i = 1; i < t.size(); ++i) EXPECT_LT(t[i - 1], t[i]);
+  };
+  expect_stage3(NominalPlan(s), 7.2 + 17.2);
+  EXPECT_EQ(NominalPlan(s).stage3().size(), 101u);
+  // Stage 3 from 7.2°, where the carrier already is: the DFM's 0.9 s turn to its park is the gap.
+  s.plan.stage3.j_from_deg = 7.2;
+  s.plan.stage3.j_to_deg = 27.2;
+  expect_stage3(NominalPlan(s), 7.2 + 0.9);
+  // A roll, j(t) = 10° sin(2πt/12 s): at 7.2 s, 10° sin(1.2π) = −5.878°, 4.122° from −10°.
+  s = fixtures::preset("large-object-paper");
+  s.plan.motion.profile = MotionProfile::Roll;
+  expect_stage3(NominalPlan(s), 7.2 + std::fabs(-10 - 10 * std::sin(1.2 * kPi)));
 }

@@ -102,7 +102,8 @@ class LinearisedModel {
   Eigen::MatrixXd nuisance_covariance(const ErrorSigmas& sigmas) const;
 
   /// At most this many of METHOD.md §7's nuisances are shared between readings of different
-  /// blocks (a still carrier's ΔG of stages 1 and 2, the parked DFM's ΔA).
+  /// blocks (a still carrier's ΔG of stages 1 and 2, the parked DFM's ΔA, the ΔG of an instant
+  /// where one stage ends and the next begins).
   static constexpr int kMaxSharedNuisances = 3;
   /// The processes' biases, each shared by every reading: gyro bias, magnetometer bias and
   /// scale factor (docs/error-processes.md).

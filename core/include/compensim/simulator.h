@@ -24,6 +24,7 @@ struct TrialReadings {
   struct Draws {
     std::vector<double> gyro_rad, dfm_rad, magnetometer_uT, magnetometer_on_uT;
     std::vector<double> markov_rad, quantisation_rad;
+    std::vector<double> attitude_gyro_rad;  ///< the white ΔG per attitude, where stages share one
   } draws;
 };
 
@@ -32,13 +33,14 @@ struct OutputErrors {
   double gyro_rad;              ///< ΔG of the output: its attitude's white draw + bias + Gauss–Markov
   double dfm_rad;               ///< ΔA of the DFM position: white draw + quantisation
   double magnetometer_uT;       ///< ΔT of this output (white)
-  double gyro_white_rad;        ///< the white ΔG of the attitude (METHOD.md §1)
+  double gyro_white_rad;        ///< the white ΔG of the attitude (METHOD.md §1), one per instant
   double gyro_markov_rad;       ///< the Gauss–Markov term at the reading's instant
   double dfm_white_rad;         ///< the white ΔA of the position (METHOD.md §1)
-  double dfm_quantisation_rad;  ///< Q(α̂) − α̂ + u: where the encoder leaves the DFM
+  double dfm_quantisation_rad;  ///< u: where within its code the encoder leaves the DFM
 };
 /// Everything one trial drew (docs/error-processes.md). A true output is
-/// (1 + magnetometer_scale) · T(ĵ + gyro_rad, α̂ + dfm_rad) + magnetometer_bias_uT + magnetometer_uT.
+/// (1 + magnetometer_scale) · T(ĵ + gyro_rad, α̂ + dfm_rad) + magnetometer_bias_uT + magnetometer_uT,
+/// with ĵ, α̂ the plan's reported angles (NominalReading: α̂ is the encoder's code).
 struct DrawnErrors {
   std::vector<OutputErrors> stage1, stage2_off, stage2_on, stage3;
   double gyro_bias_rad = 0;             ///< the trial's constant gyro bias
@@ -88,6 +90,10 @@ class Simulator {
   void simulate_stage2(Trial& trial, TrialReadings& out) const;
   template <ErrorDistribution D>
   void simulate_stage3(Trial& trial, TrialReadings& out) const;
+  /// Gives a stage's readings at an earlier stage's attitude (`stage` 0, 1, 2) that one's white
+  /// ΔG, and keeps the stage's own for the stages after it.
+  void share_attitudes(Trial& trial, int stage, const std::vector<NominalReading>& readings,
+                       double* gyro_white_rad) const;
   /// Adds the gyro bias and the Gauss–Markov term at each reading's instant to its white ΔG.
   void add_gyro_processes(const Trial& trial, const std::vector<NominalReading>& readings,
                           double* gyro_rad) const;
@@ -100,9 +106,8 @@ class Simulator {
     std::vector<double> markov_decay;     ///< e^{−Δt/τ} from instant k−1 to k (k ≥ 1)
     std::vector<double> markov_step_rad;  ///< σ √(1 − e^{−2Δt/τ}) for the same step
     double magnetometer_bias_uT = 0, magnetometer_scale = 0;
-    double quantum_rad = 0;  ///< q = 2π/2^bits; 0 = no encoder
-    /// Q(α̂) − α̂ per DFM position: stage 1's, stage 2's, then the park angle.
-    std::vector<double> quantisation_offset_rad;
+    double quantum_rad = 0;         ///< q = 2π/2^bits; 0 = no encoder
+    std::size_t dfm_positions = 0;  ///< stage 1's, stage 2's and the park: one u each
     bool markov() const { return markov_sigma_rad > 0; }
   };
 
@@ -115,6 +120,8 @@ class Simulator {
   double gyro_rad_;   // ΔG width in radians
   StageTrig stage1_, stage2_, stage3_;
   Processes processes_;
+  std::uint32_t first_attitude_[3] = {0, 0, 0};  ///< each stage's first attitude of its own
+  bool shared_attitudes_ = false;                ///< whether a stage begins at an earlier one's
   // Whether every ΔA / ΔG deviation is within the four-term sine–cosine series (uniform draws
   // whose widths sum to ≤ kTinyAngleSeriesLimit_rad): the output loops then need no branch per
   // reading.
