@@ -11,10 +11,12 @@
 #include "common/binary_dir.h"
 #include "common/cli_options.h"
 #include "common/exit_status.h"
+#include "compensim/file_io.h"
 #include "report/report_builder.h"
 
 int main(int argc, char** argv) {
   using namespace compensim;
+  open_closed_standard_descriptors();  // before any file is opened (docs/cli.md)
   // No display needed: Qt draws the 2-D figures on its offscreen platform.
   qputenv("QT_QPA_PLATFORM", "offscreen");
   if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {  // Qt wants a private one (0700)

@@ -1,7 +1,5 @@
 #include "report/report_builder.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <algorithm>
@@ -35,6 +33,7 @@
 #include "plots/plot_style.h"
 #include "plots/surface_scene.h"
 #include "report/headless_vtk.h"
+#include "report/report_folder.h"
 
 namespace compensim::report {
 namespace {
@@ -170,164 +169,6 @@ std::vector<SweepStudy> default_sweeps(const Scenario& s) {
        {{"plan.stage1.alpha_step_deg", {15, 20, 30, 36, 45, 60}}, SweepAxis{"errors.gyro_deg", gyros}}});
   return sweeps;
 }
-
-/// The report's folder (docs/cli.md, "The report"): the report is built in a temporary folder
-/// next to DIR and moved into place whole by commit(), so DIR holds one complete report or none,
-/// never a mix of two runs or half of one. A lock on DIR.lock (flock) keeps a second report
-/// from writing the same DIR at the same time; it is refused with a message instead.
-class ReportFolder {
- public:
-  explicit ReportFolder(const fs::path& requested) {
-    fs::path target = requested;
-    while (target.has_relative_path() && !target.has_filename()) target = target.parent_path();  // "DIR/"
-    std::error_code error;
-    // Absolute, with "." and ".." and symlinks resolved: a symlinked DIR stays a link, its
-    // target folder is what gets replaced.
-    target_ = fs::weakly_canonical(fs::absolute(target, error), error);
-    if (error) target_ = fs::absolute(target).lexically_normal();
-    const fs::path parent = target_.parent_path();
-    const std::string cannot = "cannot create the report folder " + requested.string() + ": ";
-    fs::create_directories(parent, error);
-    if (!fs::is_directory(parent, error))
-      throw std::runtime_error(cannot + parent.string() + " is not a folder");
-    lock_path_ = target_.string() + ".lock";
-    lock(cannot);
-    try {
-      prepare_stage(cannot, parent);
-    } catch (...) {
-      release_lock();  // a refused report leaves no lock file behind
-      throw;
-    }
-  }
-
-  ~ReportFolder() {
-    std::error_code error;
-    if (!stage_.empty()) fs::remove_all(stage_, error);
-    release_lock();
-  }
-
-  /// Where the report's files are written until commit().
-  const fs::path& path() const { return stage_; }
-  const fs::path& target() const { return target_; }
-
- private:
-  /// Checks the target, clears what a killed report left and creates the temporary folder.
-  void prepare_stage(const std::string& cannot, const fs::path& parent) {
-    std::error_code error;
-    // A link still here after weakly_canonical points nowhere; it would fail the final rename,
-    // after the whole study.
-    if (fs::is_symlink(target_, error))
-      throw std::runtime_error(cannot + target_.string() + " is a symbolic link to " +
-                               fs::read_symlink(target_, error).string() +
-                               ", which does not exist; create that folder or choose another --out");
-    if (fs::exists(target_, error) && !fs::is_directory(target_, error))
-      throw std::runtime_error("cannot write the report into " + target_.string() + ": it is not a folder");
-    if (fs::is_directory(target_, error) && !fs::is_empty(target_, error) &&
-        !fs::exists(target_ / "report.html"))
-      throw std::runtime_error("cannot write the report into " + target_.string() +
-                               ": the folder holds files that are not a compensim report (no report.html); "
-                               "choose a new or empty folder");
-    remove_leftovers();
-    std::string pattern = (parent / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
-    if (!mkdtemp(pattern.data())) fail(cannot + "cannot create a temporary folder beside it", errno);
-    stage_ = pattern;
-    chmod(stage_.c_str(), 0777 & ~current_umask());  // mkdtemp makes 0700; a report folder is shared
-  }
-
-  void release_lock() {
-    if (lock_fd_ < 0) return;
-    unlink(lock_path_.c_str());  // while still held: see lock()
-    close(lock_fd_);             // releases the lock
-    lock_fd_ = -1;
-  }
-
-  /// Takes DIR.lock, or refuses a second writer. The lock file exists only while a report runs:
-  /// its holder removes it before releasing it. A writer that opened the file just before that
-  /// removal then locks a file no longer at the path, so it checks that the path still names the
-  /// file it locked, and tries again if not.
-  void lock(const std::string& cannot) {
-    for (;;) {
-      lock_fd_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-      if (lock_fd_ < 0) fail(cannot + "cannot create its lock file " + lock_path_, errno);
-      if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-        const int e = errno;
-        close(lock_fd_);
-        lock_fd_ = -1;
-        if (e == EWOULDBLOCK)
-          throw std::runtime_error("the report folder " + target_.string() +
-                                   " is being written by another report (it holds " + lock_path_ +
-                                   "); wait for it to end, or choose another --out");
-        fail(cannot + "cannot lock " + lock_path_, e);
-      }
-      struct stat held {
-      }, named{};
-      if (fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 &&
-          held.st_dev == named.st_dev && held.st_ino == named.st_ino)
-        return;
-      close(lock_fd_);
-      lock_fd_ = -1;
-    }
-  }
-
- public:
-  /// Moves the finished report into place: an empty or missing DIR is replaced by one rename; a
-  /// previous report is swapped with the new one in one step (renameat2 RENAME_EXCHANGE), or,
-  /// where the file system cannot, moved aside first; the old report is then removed.
-  void commit() {
-    std::error_code error;
-    const bool previous = fs::is_directory(target_, error) && !fs::is_empty(target_, error);
-    if (!previous) {
-      if (fs::is_directory(target_, error)) rmdir(target_.c_str());
-      if (rename(stage_.c_str(), target_.c_str()) != 0)
-        fail("cannot move the report into " + target_.string(), errno);
-      stage_.clear();
-      return;
-    }
-    if (renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
-      fs::remove_all(stage_, error);  // it now holds the previous report
-      stage_.clear();
-      return;
-    }
-    std::string aside =
-        (target_.parent_path() / ("." + target_.filename().string() + ".old-XXXXXX")).string();
-    if (!mkdtemp(aside.data())) fail("cannot move the previous report aside", errno);
-    const fs::path old = fs::path(aside) / "report";
-    if (rename(target_.c_str(), old.c_str()) != 0) fail("cannot move the previous report aside", errno);
-    if (rename(stage_.c_str(), target_.c_str()) != 0) {
-      const int e = errno;
-      rename(old.c_str(), target_.c_str());
-      fail("cannot move the report into " + target_.string(), e);
-    }
-    stage_.clear();
-    fs::remove_all(aside, error);
-  }
-
- private:
-  [[noreturn]] static void fail(const std::string& what, int error) {
-    throw std::runtime_error(what + ": " + std::strerror(error));
-  }
-
-  static mode_t current_umask() {
-    const mode_t mask = umask(022);
-    umask(mask);
-    return mask;
-  }
-
-  /// Temporary folders of reports killed before their commit; safe to remove under the lock.
-  void remove_leftovers() {
-    std::error_code error;
-    const std::string stem = "." + target_.filename().string() + ".";
-    for (const auto& entry : fs::directory_iterator(target_.parent_path(), error)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind(stem + "tmp-", 0) == 0 || name.rfind(stem + "old-", 0) == 0)
-        fs::remove_all(entry.path(), error);
-    }
-  }
-
-  fs::path target_, stage_;
-  std::string lock_path_;
-  int lock_fd_ = -1;
-};
 
 class ReportWriter {
  public:

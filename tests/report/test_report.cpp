@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,25 +20,11 @@
 #include <QImage>
 #include <nlohmann/json.hpp>
 
-namespace fs = std::filesystem;
+#include "report_test_support.h"
+
+using namespace report_test;
 
 namespace {
-
-const std::string kCli = COMPENSIM_CLI;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-int run(const std::string& args, const fs::path& stdout_file = "/dev/null") {
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " > " +
-                              stdout_file.string() + " 2>" + (stdout_file.string() + ".err");
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 struct PixelStats {
   double luminance_variance;
@@ -338,10 +325,6 @@ std::string report_args(const fs::path& dir, int seed) {
          " --figure-size 320x200 --quiet";
 }
 
-int exit_status(int status) {
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 }  // namespace
 
 // docs/cli.md, "The report": two reports into one --out never mix. The second either waits its
@@ -396,19 +379,4 @@ TEST(ReportFolder, AKilledReportLeavesThePreviousReportWhole) {
   fs::remove_all(dir);
   fs::remove(dir.string() + ".lock");
   fs::remove(pid_file);
-}
-
-// A folder that holds other files is not replaced by a report (it would delete them).
-TEST(ReportFolder, AFolderOfOtherFilesIsNotReplaced) {
-  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-foreign";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "thesis.tex") << "keep";
-  EXPECT_EQ(run(report_args(dir, 1), dir.string() + ".out"), 1);
-  EXPECT_NE(read(dir.string() + ".out.err").find("not a compensim report"), std::string::npos);
-  EXPECT_EQ(read(dir / "thesis.tex"), "keep");
-  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "a refused report leaves no lock file";
-  fs::remove_all(dir);
-  fs::remove(dir.string() + ".out");
-  fs::remove(dir.string() + ".out.err");
 }

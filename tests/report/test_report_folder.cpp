@@ -1,0 +1,142 @@
+// The report's folder (docs/cli.md, "The report"), issue 21, items 18, 23 and 24: a folder is
+// a previous report only by the manifest the report writes; anything else is refused and kept;
+// replacing a report removes only its listed files; the lock file follows no symbolic link;
+// closed standard descriptors land in no file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report_test_support.h"
+
+using namespace report_test;
+
+namespace {
+
+/// A quick report into `dir`: one small sweep, small figures.
+std::string quick_report_args(const fs::path& dir) {
+  return "report ideal --out " + dir.string() +
+         " --trials 50 --quiet --figure-size 320x200 --param errors.gyro_deg --values 0.1,0.2";
+}
+
+/// The names in `dir`, sorted.
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+// issue 21, item 23: a folder is a previous report only by the manifest a report writes, not by
+// a file called report.html. Any other folder is refused (exit 2), naming it, and kept whole.
+TEST(ReportFolder, AFolderOfOtherFilesIsNotReplaced) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-foreign";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "chapters");
+  std::ofstream(dir / "thesis.tex") << "keep";
+  std::ofstream(dir / "report.html") << "<p>my own report</p>";
+  std::ofstream(dir / "chapters" / "one.tex") << "keep too";
+  EXPECT_EQ(run(quick_report_args(dir), dir.string() + ".out"), 2);
+  const std::string err = read(dir.string() + ".out.err");
+  EXPECT_NE(err.find("cannot write the report into \"" + dir.string() + "\""), std::string::npos) << err;
+  EXPECT_NE(err.find("not a compensim report"), std::string::npos) << err;
+  EXPECT_EQ(read(dir / "thesis.tex"), "keep");
+  EXPECT_EQ(read(dir / "report.html"), "<p>my own report</p>");
+  EXPECT_EQ(read(dir / "chapters" / "one.tex"), "keep too");
+  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "a refused report leaves no lock file";
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".out");
+  fs::remove(dir.string() + ".out.err");
+}
+
+// A report lists its files in its manifest; a second report replaces it. A file added to a
+// report folder makes it a folder of other files: refused, naming the file, and kept.
+TEST(ReportFolder, AReportIsRecognisedByItsManifestAndAnAddedFileIsKept) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-manifest";
+  const std::string out = dir.string() + ".out";
+  fs::remove_all(dir);
+  ASSERT_EQ(run(quick_report_args(dir), out), 0) << read(out + ".err");
+  std::vector<std::string> expected = names_in(dir);
+  expected.erase(std::find(expected.begin(), expected.end(), "compensim-report.manifest"));
+  std::string listed = "compensim-report-manifest/1\n";
+  for (const std::string& name : expected) listed += name + "\n";
+  EXPECT_EQ(read(dir / "compensim-report.manifest"), listed);
+  EXPECT_NE(std::find(expected.begin(), expected.end(), "report.html"), expected.end());
+  ASSERT_EQ(run(quick_report_args(dir), out), 0) << read(out + ".err");  // a previous report
+  EXPECT_EQ(read(dir / "compensim-report.manifest"), listed);
+  std::ofstream(dir / "notes.txt") << "mine";
+  EXPECT_EQ(run(quick_report_args(dir), out), 2);
+  EXPECT_NE(read(out + ".err").find("\"notes.txt\""), std::string::npos) << read(out + ".err");
+  EXPECT_EQ(read(dir / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  fs::remove_all(dir);
+  fs::remove(out);
+  fs::remove(out + ".err");
+}
+
+// Replacing a previous report removes only what its manifest lists, and a listed name that is
+// a symbolic link is removed as a link: what it points to, outside the folder, stays.
+TEST(ReportFolder, ReplacingAReportRemovesOnlyItsListedFilesAndFollowsNoLink) {
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-listed";
+  const fs::path dir = base / "report", outside = base / "outside.txt";
+  fs::remove_all(base);
+  fs::create_directories(dir);
+  std::ofstream(outside) << "outside the folder";
+  fs::create_symlink(outside, dir / "fig-old.png");
+  std::ofstream(dir / "results.json") << "{}";
+  std::ofstream(dir / "compensim-report.manifest")
+      << "compensim-report-manifest/1\nfig-old.png\nresults.json\n";
+  ASSERT_EQ(run(quick_report_args(dir), base / "out"), 0) << read(base / "out.err");
+  EXPECT_EQ(read(outside), "outside the folder");
+  EXPECT_FALSE(fs::exists(dir / "fig-old.png"));
+  EXPECT_FALSE(fs::is_symlink(dir / "fig-old.png"));
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  for (const std::string& name : names_in(base))
+    EXPECT_TRUE(name == "report" || name == "outside.txt" || name == "out" || name == "out.err") << name;
+  fs::remove_all(base);
+}
+
+// issue 21, item 24: the lock file is opened without following a symbolic link put there.
+TEST(ReportFolder, TheLockFileFollowsNoSymbolicLink) {
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-lock-link";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  fs::create_symlink(base / "victim", base / "report.lock");
+  EXPECT_EQ(run(quick_report_args(base / "report"), base / "out"), 1);
+  EXPECT_NE(read(base / "out.err").find("is a symbolic link"), std::string::npos) << read(base / "out.err");
+  EXPECT_FALSE(fs::exists(base / "victim"));
+  EXPECT_TRUE(fs::is_symlink(base / "report.lock"));
+  EXPECT_FALSE(fs::exists(base / "report"));
+  fs::remove_all(base);
+}
+
+// issue 21, item 18: with stderr or stdout closed, no file of the report (nor --json) takes its
+// number, so the progress and the closing line land in none of them.
+TEST(ReportOptions, AClosedStdoutOrStderrLandsInNoFile) {
+  for (const std::string closed : {"2>&- >/dev/null", ">&- 2>/dev/null"}) {
+    SCOPED_TRACE(closed);
+    const fs::path dir = fs::temp_directory_path() / "compensim-report-test-closed";
+    const fs::path json = dir.string() + ".json";
+    fs::remove_all(dir);
+    const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " report ideal --out " +
+                                dir.string() +
+                                " --trials 50 --figure-size 320x200 --param errors.gyro_deg --values 0.1,0.2 "
+                                "--json " +
+                                json.string() + " " + closed;
+    EXPECT_EQ(exit_status(std::system(command.c_str())), 0);
+    EXPECT_EQ(nlohmann::json::parse(read(json))["schema"], "compensim.sweep/1");
+    EXPECT_EQ(nlohmann::json::parse(read(dir / "results.json"))["schema"], "compensim.sweep/1");
+    EXPECT_EQ(read(dir / "results.csv").rfind("value,value2,estimator", 0), 0u);
+    EXPECT_EQ(read(dir / "report.html").find("report: "), std::string::npos);
+    fs::remove_all(dir);
+    fs::remove(json);
+  }
+}
