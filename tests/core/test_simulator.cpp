@@ -323,8 +323,16 @@ TEST(ReadingTimes, AShipsStage3BeginsOnceTheCarrierHasTurnedToItsFirstAttitude) 
     EXPECT_GT(p.stage3().front().time_s, end2);
     for (std::size_t k = 0; k < p.stage3().size(); ++k)
       EXPECT_NEAR(p.stage3()[k].time_s, first_s + 0.2 * static_cast<double>(k), 1e-9) << k;
-    const auto& t = p.instants_s();
-    for (std::size_t i = 1; i < t.size(); ++i) EXPECT_LT(t[i - 1], t[i]);
+    // In reading order the times increase strictly, but for stage 2's first reading at stage 1's
+    // last instant (360° ≡ 0°: no turn between them).
+    std::vector<double> t;
+    for (const auto* stage : {&p.stage1(), &p.stage2(), &p.stage3()})
+      for (const NominalReading& r : *stage) t.push_back(r.time_s);
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (i == p.stage1().size())
+        EXPECT_EQ(t[i], t[i - 1]);
+      else
+        EXPECT_LT(t[i - 1], t[i]) << i;
   };
   expect_stage3(NominalPlan(s), 7.2 + 17.2);
   EXPECT_EQ(NominalPlan(s).stage3().size(), 101u);
