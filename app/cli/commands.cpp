@@ -41,7 +41,7 @@ RunOptions run_options(const CliOptions& o, ProgressReporter& progress) {
 }
 
 bool human_output(const CliOptions& o) {
-  return !(o.json_path && *o.json_path == "-");
+  return !output_takes_stdout(o);
 }
 
 int presets(std::ostream& out) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/output.h"
+#include "common/result_outputs.h"
 #include "common/search_options.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
@@ -114,7 +115,7 @@ int optimize_command(const CliOptions& o, std::ostream& out) {
     else
       write_file(*o.json_path, text);
   }
-  if (!(o.json_path && *o.json_path == "-")) print_optimize_summary(out, result);
+  if (!output_takes_stdout(o)) print_optimize_summary(out, result);
   return 0;
 }
 

@@ -59,6 +59,10 @@ void check_outputs(const CliOptions& o) {
   if (o.csv_path) check_writable(*o.csv_path);
 }
 
+bool output_takes_stdout(const CliOptions& o) {
+  return (o.json_path && stream_of(*o.json_path) == 1) || (o.csv_path && stream_of(*o.csv_path) == 1);
+}
+
 void emit_json(const CliOptions& o, const std::string& text, std::ostream& out) {
   if (!o.json_path) return;
   if (*o.json_path == "-")

@@ -14,6 +14,10 @@ namespace compensim::cli {
 /// and an output to a standard stream that was closed at start-up.
 void check_outputs(const CliOptions& options);
 
+/// Whether --json or --csv writes to stdout, as `-` or by a name of it (/dev/stdout, /dev/fd/1,
+/// …): then nothing else goes there, the human-readable text included (docs/cli.md).
+bool output_takes_stdout(const CliOptions& options);
+
 /// The JSON document's text to --json: `out` for "-", else the file (atomically when regular).
 void emit_json(const CliOptions& options, const std::string& text, std::ostream& out);
 

@@ -335,15 +335,20 @@ else
   fail concurrent-sweeps-through-symlink
 fi
 
-# A named stdout or stderr is written through its descriptor: `>> log` keeps what log held.
+# A named stdout or stderr is written through its descriptor: `>> log` keeps what log held. A
+# named stdout is `-`: nothing else goes there, so the rest of log is one JSON document.
 for name in /dev/stdout /dev/fd/1 /proc/self/fd/1; do
-  echo "kept line" >"$work/log"
-  "$cli" run ideal --trials 20 --quiet --json "$name" >>"$work/log" 2>"$work/err"
-  if [ "$(head -1 "$work/log")" = "kept line" ] && grep -qF '"schema": "compensim.run/1"' "$work/log"; then
-    ok "append-through-$name"
-  else
-    fail "append-through-$name"
-  fi
+  for command in "run ideal" "sweep ideal --param errors.gyro_deg --values 0.1,0.2"; do
+    echo "kept line" >"$work/log"
+    # shellcheck disable=SC2086
+    "$cli" $command --trials 20 --quiet --json "$name" >>"$work/log" 2>"$work/err"
+    tail -n +2 "$work/log" >"$work/appended.json"
+    if [ "$(head -1 "$work/log")" = "kept line" ] && is_json "$work/appended.json"; then
+      ok "append-through-$name-${command%% *}"
+    else
+      fail "append-through-$name-${command%% *}"
+    fi
+  done
 done
 echo "kept line" >"$work/log"
 "$cli" run ideal --trials 20 --quiet --csv /dev/stderr >/dev/null 2>>"$work/log"
