@@ -8,8 +8,11 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QGuiApplication>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -220,6 +223,31 @@ TEST(TrustRestore, AFrameIsShrunkToTheAvailableAreaAndMovedInsideIt) {
   // Off the left edge, and on a second screen to the right of a first.
   EXPECT_EQ(fittedFrame(QRect(-500, 100, 800, 600), QRect(0, 0, 1366, 768)), QRect(0, 100, 800, 600));
   EXPECT_EQ(fittedFrame(QRect(100, 100, 800, 600), QRect(1920, 0, 1280, 1024)), QRect(1920, 100, 800, 600));
+}
+
+// Item 3 on the offscreen platform's own screen: a session saved larger than the screen, and
+// off its top-left corner, comes back at the screen's corner, as large as the screen (or the
+// window's minimum, where that is larger), not at the size and place it was saved at.
+TEST(TrustRestore, ASessionSavedLargerThanTheScreenIsFittedToIt) {
+  const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+  QRect saved;
+  {
+    MainWindow first;
+    first.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+    // Larger than the screen and than the window's least size both.
+    const QSize large = available.size().expandedTo(first.minimumSize()) + QSize(300, 250);
+    saved = QRect(available.topLeft() + QPoint(160, 75), large);
+    first.setGeometry(saved);
+    QTest::qWait(20);
+    ASSERT_EQ(first.geometry(), saved);
+    QSettings().setValue(QStringLiteral("geometry"), first.saveGeometry());
+  }
+  MainWindow w;
+  const QSize expected = available.size().expandedTo(w.minimumSize());
+  EXPECT_EQ(w.size(), expected) << w.width() << " x " << w.height();
+  EXPECT_EQ(w.pos(), available.topLeft()) << w.x() << ", " << w.y();
+  QSettings().remove(QStringLiteral("geometry"));
 }
 
 // Item 11a: after Undo (or Redo) back to exactly the scenario the results were computed for,
