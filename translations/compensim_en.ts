@@ -23,7 +23,7 @@
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+159"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+201"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n reading.</numerusform>
@@ -31,18 +31,26 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>%n candidate ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>
             <numerusform>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+18"/>
+        <source>The scenario&apos;s own plan: %n readings, %1 s.</source>
+        <translation>
+            <numerusform>The scenario&apos;s own plan: %n reading, %1 s.</numerusform>
+            <numerusform>The scenario&apos;s own plan: %n readings, %1 s.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>compensim::widgets::ResultModel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/result_model.cpp" line="+116"/>
+        <location filename="../widgets/results/result_model.cpp" line="+119"/>
         <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
         <translation>
             <numerusform>Run of %1, cancelled: %2 of %n trial, seed %3, %4 s</numerusform>
@@ -117,7 +125,7 @@
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/results_panel.cpp" line="+115"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+127"/>
         <source>%1 (cancelled after %2 of %n trials)</source>
         <translation>
             <numerusform>%1 (cancelled after %2 of %n trial)</numerusform>
@@ -125,7 +133,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+55"/>
+        <location line="+57"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 of %n trial failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</numerusform>
@@ -144,7 +152,7 @@
 <context>
     <name>compensim::widgets::RunBar</name>
     <message numerus="yes">
-        <location filename="../widgets/run/run_bar.cpp" line="+98"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+105"/>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
             <numerusform>%1 / %n trial, %2 s left</numerusform>

@@ -531,7 +531,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::InputMessages</name>
     <message>
-        <location filename="../widgets/scenario/input_messages.cpp" line="+26"/>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+30"/>
         <source>must be a number</source>
         <translation>должно быть числом</translation>
     </message>
@@ -671,20 +671,160 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>вычисляется по месту и дате; чтобы ввести его, выберите «H и Z заданы»</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+27"/>
+        <source>the grid has %1 position(s); at least %2 are needed</source>
+        <translation>в сетке позиций: %1; нужно не меньше %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stage-1 grid has no α = %1° position, needed for Pₘ = (T(0°) − T(180°))/2</source>
+        <translation>в сетке этапа 1 нет положения α = %1°, нужного для Pₘ = (T(0°) − T(180°))/2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the grid has one position; formula (7) needs two</source>
+        <translation>в сетке одно положение; формуле (7) нужны два</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>every two consecutive positions have the same cos α, so formula (7) has no pair to use</source>
+        <translation>у каждых двух соседних положений одинаковый cos α, поэтому у формулы (7) нет пригодной пары</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>cos α = 0 at every position, so the reference field&apos;s term (1 + aₘ) Xₛ cos α vanishes</source>
+        <translation>cos α = 0 в каждом положении, поэтому слагаемое эталонного поля (1 + aₘ) Xₛ cos α обращается в нуль</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the attitude grid has %1 attitude(s); at least %2 are needed</source>
+        <translation>в сетке положений носителя положений: %1; нужно не меньше %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>only %1 equation(s) for %2 unknowns; the grid needs more positions</source>
+        <translation>лишь уравнений: %1 на неизвестных: %2; сетке нужно больше положений</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the column %1 is zero on this grid (rank %2 of %3)</source>
+        <translation>столбец %1 нулевой на этой сетке (ранг %2 из %3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the columns %1 are proportional on this grid (rank %2 of %3)</source>
+        <translation>столбцы %1 пропорциональны на этой сетке (ранг %2 из %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the columns %1 are linearly dependent on this grid (rank %2 of %3)</source>
+        <translation>столбцы %1 линейно зависимы на этой сетке (ранг %2 из %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the readings carry no information on the unknowns</source>
+        <translation>отсчёты не несут информации о неизвестных</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 does not change any reading of this plan</source>
+        <translation>%1 не меняет ни одного отсчёта этого плана</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the plan cannot tell %1 apart: one combination of them changes no reading (information rank %2 of %3)</source>
+        <translation>план не различает %1: одна их комбинация не меняет ни одного отсчёта (ранг информации %2 из %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>too small for any plan: the smallest has %1 readings, and on a ship too short for any DFM rate ratio up to 1000</source>
+        <translation>мал для любого плана: в наименьшем отсчётов: %1, а на судне короток для любого отношения скоростей ДФМ до 1000</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>too small for any plan: the smallest has %1 readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)</source>
+        <translation>мал для любого плана: в наименьшем отсчётов: %1 (4 положения этапа 1, 2 положения этапа 2, каждое дважды, 2 положения носителя этапа 3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no plan within this budget is usable by %1 (plan structures: %2, degenerate: %3, unidentifiable: %4)</source>
+        <translation>ни один план в пределах этого бюджета не годится для %1 (структур планов: %2, вырожденных: %3, неидентифицируемых: %4)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a duration budget is for a ship; for this carrier choose “readings at most”</source>
+        <translation>бюджет длительности — для судна; для этого носителя выберите «отсчётов не более»</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the duration budget must be a finite number of seconds over 0</source>
+        <translation>бюджет длительности должен быть конечным числом секунд больше 0</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the duration budget may be at most %1 s</source>
+        <translation>бюджет длительности — не более %1 с</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the readings budget may be at most %1 (the search&apos;s largest plan)</source>
+        <translation>бюджет отсчётов — не более %1 (наибольший план поиска)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>должно быть целым числом от %1 до %2</translation>
     </message>
     <message>
-        <location line="+51"/>
-        <location line="+26"/>
+        <location line="+93"/>
+        <source>stage %1</source>
+        <translation>этап %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>all stages</source>
+        <translation>все этапы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>degenerate plan: %1, estimator %2: %3</source>
+        <translation>вырожденный план: %1, оцениватель %2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 readings: %2</source>
+        <translation>бюджет отсчётов %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 s: %2</source>
+        <translation>бюджет %1 с: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it starts from refined, which is degenerate here: %1</source>
+        <translation>он начинает с refined, а тот здесь вырожден: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unidentifiable: %1</source>
+        <translation>неидентифицируем: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> and </source>
+        <translation> и </translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <location line="+27"/>
         <location line="+13"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-41"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле пустое</translation>
     </message>
@@ -699,7 +839,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>В точке развёртки %1: %2</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-261"/>
         <source>“%1” is not a number</source>
         <translation>«%1» не является числом</translation>
     </message>
@@ -734,7 +874,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>больше %1 значений</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+268"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для от:до:шаг выберите «диапазон от:до:шаг» рядом со значениями</translation>
     </message>
@@ -972,7 +1112,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+245"/>
+        <location filename="../app/gui/main_window.cpp" line="+251"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -1145,8 +1285,8 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 %2</translation>
     </message>
     <message>
-        <location line="+16"/>
         <location line="+17"/>
+        <location line="+32"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
     </message>
@@ -1189,7 +1329,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-266"/>
+        <location line="-282"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -1204,7 +1344,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-131"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
@@ -1224,7 +1364,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>График скопирован в буфер обмена как изображение</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+144"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -1244,7 +1384,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск выключен: план вырожден для %1 (причины — наведите сюда курсор).</translation>
     </message>
     <message>
-        <location line="+147"/>
+        <location line="+148"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -1256,7 +1396,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Сценарий сохранён в %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+47"/>
         <source>Cannot export the results:
 %1</source>
         <translation>Не удалось экспортировать результаты:
@@ -1268,10 +1408,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Результаты записаны в %1</translation>
     </message>
     <message>
+        <location line="-63"/>
         <source>Not saved: fix the marked fields first: %1</source>
         <translation>Не сохранено: сначала исправьте отмеченные поля: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Not saved: fix the sweep set-up first: %1</source>
         <translation>Не сохранено: сначала исправьте настройку развёртки: %1</translation>
     </message>
@@ -1279,7 +1421,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+95"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+151"/>
+        <source>No budget yet: run the budget to see each error source&apos;s part of the error here.</source>
+        <translation>Бюджета ещё нет: рассчитайте бюджет, чтобы увидеть здесь долю каждого источника в погрешности.</translation>
+    </message>
+    <message>
+        <location line="+128"/>
+        <source>Hatched below zero: a source whose run alone came out below the motion run alone, so it lowers the error (fixed errors interfere rather than add); the bar&apos;s net height is still the quadrature sum.</source>
+        <translation>Заштриховано ниже нуля: источник, расчёт только с которым дал меньшую погрешность, чем расчёт только с движением, то есть он уменьшает погрешность (постоянные погрешности интерферируют, а не складываются); чистая высота столбца — по-прежнему сумма в квадратуре.</translation>
+    </message>
+    <message>
+        <location line="-171"/>
         <source>magnetometer ΔT</source>
         <translation>магнитометр ΔT</translation>
     </message>
@@ -1324,17 +1476,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>гауссово-марковский дрейф гирогоризонта</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
         <translation>План не позволяет определить неизвестные, поэтому нет границы, которую можно разложить по источникам: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>This budget has no results for %1: run it with that estimator selected.</source>
         <translation>В этом бюджете нет результатов для %1: рассчитайте его, выбрав этот оцениватель.</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+130"/>
         <source>bound, all sources</source>
         <translation>граница, все источники</translation>
     </message>
@@ -1351,7 +1503,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 %1 (%2 %)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+21"/>
         <source>bound, relative %</source>
         <translation>граница, относительная, %</translation>
     </message>
@@ -1369,7 +1521,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
-        <location filename="../widgets/budget/budget_panel.cpp" line="+98"/>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+176"/>
+        <source>No budget yet.</source>
+        <translation>Бюджета ещё нет.</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>No budget: the last one was cancelled.</source>
+        <translation>Бюджета нет: последний отменён.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No budget: it could not be run.</source>
+        <translation>Бюджета нет: его не удалось рассчитать.</translation>
+    </message>
+    <message>
+        <location line="-77"/>
         <source>Budget</source>
         <translation>Бюджет погрешностей</translation>
     </message>
@@ -1407,7 +1574,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Бюджета ещё нет: нажмите «Рассчитать бюджет», чтобы запустить каждый источник погрешности отдельно рядом с полным расчётом.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+21"/>
         <source>Run budget</source>
         <translation>Рассчитать бюджет</translation>
     </message>
@@ -1450,13 +1617,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+85"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+117"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+83"/>
         <source>%1 — limit</source>
         <translation>%1 — предел</translation>
     </message>
@@ -1466,17 +1633,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>вырожден</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>no %1</source>
         <translation>нет %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>ill-conditioned: %1</source>
         <translation>плохо обусловлено: %1</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+86"/>
+        <source>At %1: %2</source>
+        <translation>При %1: %2</translation>
+    </message>
+    <message>
+        <location line="+106"/>
         <source>Hidden: click to show it again</source>
         <translation>Скрыто: щёлкните, чтобы показать снова</translation>
     </message>
@@ -1512,12 +1684,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-282"/>
+        <location line="-300"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location line="+265"/>
+        <location line="+283"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1552,7 +1724,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+141"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+185"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
@@ -1642,7 +1814,7 @@ limit %4 %</source>
         <translation>план</translation>
     </message>
     <message numerus="yes">
-        <location line="+5"/>
+        <location line="+3"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>Собственный план сценария занимает %1-е место из %2, критерий %3 %, %n отсчёт.</numerusform>
@@ -1651,7 +1823,7 @@ limit %4 %</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>Упорядочен %n кандидат (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
@@ -1660,22 +1832,56 @@ limit %4 %</source>
         </translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-3"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Собственный план сценария не удалось оценить: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
     </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>The scenario&apos;s own plan: %n readings, %1 s.</source>
+        <translation>
+            <numerusform>Собственный план сценария: %n отсчёт, %1 с.</numerusform>
+            <numerusform>Собственный план сценария: %n отсчёта, %1 с.</numerusform>
+            <numerusform>Собственный план сценария: %n отсчётов, %1 с.</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+65"/>
+        <location line="+68"/>
         <source>Use plan %1</source>
         <translation>Применение плана %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
+        <source>A search is running: wait for it to end, or cancel it, to use a plan.</source>
+        <translation>Идёт поиск: дождитесь его конца или отмените его, чтобы применить план.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Search first, then select one of the plans found to use it.</source>
+        <translation>Сначала выполните поиск, затем выберите один из найденных планов.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>These plans belong to other settings: search again to use one.</source>
+        <translation>Эти планы найдены для других настроек: повторите поиск, чтобы применить один из них.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select a plan in the table to use it.</source>
+        <translation>Выберите план в таблице, чтобы применить его.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Put the selected plan into the scenario (Edit → Undo takes it back)</source>
+        <translation>Применить выбранный план к сценарию (Правка → Отменить возвращает прежний)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
         <translation>Эти планы найдены для %1 с другими настройками (объект, истинные значения, погрешности или число испытаний): прежде чем применить план, повторите поиск.</translation>
     </message>
@@ -1683,7 +1889,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+180"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+183"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
@@ -1700,7 +1906,7 @@ limit %4 %</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <location line="+1"/>
         <source> px</source>
         <translation> пкс</translation>
@@ -1731,7 +1937,7 @@ limit %4 %</source>
         <translation>Тексты и линии сохраняют размер в печати: при 300 dpi рисунок шириной 2400 пкс имеет ширину 20 см.</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+49"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
@@ -1771,9 +1977,9 @@ limit %4 %</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Copy the plot as shown to the clipboard, as an image</source>
-        <translation>Скопировать график, как он показан, в буфер обмена как изображение</translation>
+        <location line="+2"/>
+        <source>Copy the plot to the clipboard as the image Export writes, at its size and resolution</source>
+        <translation>Копировать график в буфер обмена тем же изображением, что записывает Экспорт, с его размером и разрешением</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1786,7 +1992,7 @@ limit %4 %</source>
         <translation>Сохранить график как PNG, SVG или PDF с выбранными размером и разрешением</translation>
     </message>
     <message>
-        <location line="-111"/>
+        <location line="-125"/>
         <source>No sweep yet.
 
 In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
@@ -1808,7 +2014,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Нажмите «Развёртка», чтобы увидеть здесь погрешность в зависимости от параметра.</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+105"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
@@ -1816,7 +2022,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultModel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/result_model.cpp" line="+116"/>
+        <location filename="../widgets/results/result_model.cpp" line="+119"/>
         <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
         <translation>
             <numerusform>Расчёт %1 отменён: %2 из %n испытания, зерно %3, %4 с</numerusform>
@@ -1910,7 +2116,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+160"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+174"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
@@ -1980,7 +2186,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
     </message>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
+        <location filename="../widgets/results/results_panel.cpp" line="-50"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не вычислено)</translation>
     </message>
@@ -2009,7 +2215,7 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+55"/>
+        <location line="+57"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 из %n испытания не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
@@ -2028,7 +2234,7 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+42"/>
-        <location line="+10"/>
+        <location line="+12"/>
         <location line="+25"/>
         <source>limit</source>
         <translation>предел</translation>
@@ -2082,12 +2288,12 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Остановить</translation>
     </message>
     <message>
-        <location filename="../widgets/run/run_bar.cpp" line="+95"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+99"/>
         <source>idle</source>
         <translation>ожидание</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+6"/>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
             <numerusform>%1 / %n испытание, осталось %2 с</numerusform>
@@ -2129,6 +2335,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Остановить вычисление между порциями испытаний (Esc)</translation>
     </message>
     <message>
+        <location line="-30"/>
         <source>starting…</source>
         <translation>запуск…</translation>
     </message>
@@ -2149,12 +2356,12 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+140"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+141"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="+0"/>
         <source>all stages: %1</source>
         <translation>все этапы: %1</translation>
     </message>
@@ -2170,7 +2377,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+67"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+95"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>
@@ -2186,7 +2393,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Не удаётся записать %1</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>%1 error, %</source>
         <translation>%1, погрешность, %</translation>
     </message>

@@ -531,7 +531,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::InputMessages</name>
     <message>
-        <location filename="../widgets/scenario/input_messages.cpp" line="+26"/>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+30"/>
         <source>must be a number</source>
         <translation>має бути числом</translation>
     </message>
@@ -671,20 +671,160 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>обчислюється з місця і дати; щоб ввести його, оберіть «H і Z задано»</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+27"/>
+        <source>the grid has %1 position(s); at least %2 are needed</source>
+        <translation>сітка містить позицій: %1; потрібно щонайменше %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stage-1 grid has no α = %1° position, needed for Pₘ = (T(0°) − T(180°))/2</source>
+        <translation>сітка етапу 1 не має положення α = %1°, потрібного для Pₘ = (T(0°) − T(180°))/2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the grid has one position; formula (7) needs two</source>
+        <translation>сітка має одне положення; формулі (7) потрібні два</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>every two consecutive positions have the same cos α, so formula (7) has no pair to use</source>
+        <translation>кожні два сусідні положення мають однаковий cos α, тож формулі (7) нема придатної пари</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>cos α = 0 at every position, so the reference field&apos;s term (1 + aₘ) Xₛ cos α vanishes</source>
+        <translation>cos α = 0 у кожному положенні, тож доданок еталонного поля (1 + aₘ) Xₛ cos α зникає</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the attitude grid has %1 attitude(s); at least %2 are needed</source>
+        <translation>сітка положень носія містить положень: %1; потрібно щонайменше %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>only %1 equation(s) for %2 unknowns; the grid needs more positions</source>
+        <translation>лише рівнянь: %1 на невідомих: %2; сітці потрібно більше положень</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the column %1 is zero on this grid (rank %2 of %3)</source>
+        <translation>стовпець %1 нульовий на цій сітці (ранг %2 з %3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the columns %1 are proportional on this grid (rank %2 of %3)</source>
+        <translation>стовпці %1 пропорційні на цій сітці (ранг %2 з %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the columns %1 are linearly dependent on this grid (rank %2 of %3)</source>
+        <translation>стовпці %1 лінійно залежні на цій сітці (ранг %2 з %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the readings carry no information on the unknowns</source>
+        <translation>відліки не несуть інформації про невідомі</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 does not change any reading of this plan</source>
+        <translation>%1 не змінює жодного відліку цього плану</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the plan cannot tell %1 apart: one combination of them changes no reading (information rank %2 of %3)</source>
+        <translation>план не розрізняє %1: одна їхня комбінація не змінює жодного відліку (ранг інформації %2 з %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>too small for any plan: the smallest has %1 readings, and on a ship too short for any DFM rate ratio up to 1000</source>
+        <translation>замалий для будь-якого плану: найменший має відліків: %1, а на судні закороткий для будь-якого відношення швидкостей ДФМ до 1000</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>too small for any plan: the smallest has %1 readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)</source>
+        <translation>замалий для будь-якого плану: найменший має відліків: %1 (4 положення етапу 1, 2 положення етапу 2, кожне двічі, 2 положення носія етапу 3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no plan within this budget is usable by %1 (plan structures: %2, degenerate: %3, unidentifiable: %4)</source>
+        <translation>жоден план у межах цього бюджету не придатний для %1 (структур планів: %2, вироджених: %3, неідентифіковних: %4)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a duration budget is for a ship; for this carrier choose “readings at most”</source>
+        <translation>бюджет тривалості — для судна; для цього носія виберіть «відліків не більше»</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the duration budget must be a finite number of seconds over 0</source>
+        <translation>бюджет тривалості має бути скінченним числом секунд, більшим за 0</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the duration budget may be at most %1 s</source>
+        <translation>бюджет тривалості — щонайбільше %1 с</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the readings budget may be at most %1 (the search&apos;s largest plan)</source>
+        <translation>бюджет відліків — щонайбільше %1 (найбільший план пошуку)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
     <message>
-        <location line="+51"/>
-        <location line="+26"/>
+        <location line="+93"/>
+        <source>stage %1</source>
+        <translation>етап %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>all stages</source>
+        <translation>усі етапи</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>degenerate plan: %1, estimator %2: %3</source>
+        <translation>вироджений план: %1, оцінювач %2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 readings: %2</source>
+        <translation>бюджет відліків %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 s: %2</source>
+        <translation>бюджет %1 с: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it starts from refined, which is degenerate here: %1</source>
+        <translation>він починає з refined, а той тут вироджений: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unidentifiable: %1</source>
+        <translation>неідентифіковний: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> and </source>
+        <translation> і </translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <location line="+27"/>
         <location line="+13"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-41"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
@@ -699,7 +839,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>У точці розгортки %1: %2</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-261"/>
         <source>“%1” is not a number</source>
         <translation>«%1» не є числом</translation>
     </message>
@@ -734,7 +874,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>більше ніж %1 значень</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+268"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для від:до:крок виберіть «діапазон від:до:крок» поруч зі значеннями</translation>
     </message>
@@ -972,7 +1112,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+245"/>
+        <location filename="../app/gui/main_window.cpp" line="+251"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -1145,8 +1285,8 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 %2</translation>
     </message>
     <message>
-        <location line="+16"/>
         <location line="+17"/>
+        <location line="+32"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
     </message>
@@ -1189,7 +1329,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-266"/>
+        <location line="-282"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -1204,7 +1344,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-131"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
@@ -1224,7 +1364,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Графік скопійовано до буфера обміну як зображення</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+144"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -1244,7 +1384,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск вимкнено: план вироджений для %1 (причини — наведіть сюди курсор).</translation>
     </message>
     <message>
-        <location line="+147"/>
+        <location line="+148"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1256,7 +1396,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Сценарій збережено у %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+47"/>
         <source>Cannot export the results:
 %1</source>
         <translation>Не вдалося експортувати результати:
@@ -1268,10 +1408,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Результати записано у %1</translation>
     </message>
     <message>
+        <location line="-63"/>
         <source>Not saved: fix the marked fields first: %1</source>
         <translation>Не збережено: спершу виправте позначені поля: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Not saved: fix the sweep set-up first: %1</source>
         <translation>Не збережено: спершу виправте налаштування розгортки: %1</translation>
     </message>
@@ -1279,7 +1421,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+95"/>
+        <location filename="../widgets/plots/budget_chart.cpp" line="+151"/>
+        <source>No budget yet: run the budget to see each error source&apos;s part of the error here.</source>
+        <translation>Бюджету ще немає: обчисліть бюджет, щоб побачити тут частку кожного джерела в похибці.</translation>
+    </message>
+    <message>
+        <location line="+128"/>
+        <source>Hatched below zero: a source whose run alone came out below the motion run alone, so it lowers the error (fixed errors interfere rather than add); the bar&apos;s net height is still the quadrature sum.</source>
+        <translation>Заштриховано нижче нуля: джерело, розрахунок лише з яким дав меншу похибку, ніж розрахунок лише з рухом, тобто воно зменшує похибку (постійні похибки інтерферують, а не додаються); чиста висота стовпчика — і далі сума в квадратурі.</translation>
+    </message>
+    <message>
+        <location line="-171"/>
         <source>magnetometer ΔT</source>
         <translation>магнітометр ΔT</translation>
     </message>
@@ -1324,17 +1476,17 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>гауссово-марковський дрейф гірогоризонту</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>The plan is unidentifiable, so there is no bound to split by source: %1</source>
         <translation>План не дає змоги визначити невідомі, тож немає межі, яку можна розкласти за джерелами: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>This budget has no results for %1: run it with that estimator selected.</source>
         <translation>У цьому бюджеті немає результатів для %1: обчисліть його, вибравши цей оцінювач.</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+130"/>
         <source>bound, all sources</source>
         <translation>межа, усі джерела</translation>
     </message>
@@ -1351,7 +1503,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 %1 (%2 %)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+21"/>
         <source>bound, relative %</source>
         <translation>межа, відносна, %</translation>
     </message>
@@ -1369,7 +1521,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
-        <location filename="../widgets/budget/budget_panel.cpp" line="+98"/>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+176"/>
+        <source>No budget yet.</source>
+        <translation>Бюджету ще немає.</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>No budget: the last one was cancelled.</source>
+        <translation>Бюджету немає: останній скасовано.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No budget: it could not be run.</source>
+        <translation>Бюджету немає: його не вдалося обчислити.</translation>
+    </message>
+    <message>
+        <location line="-77"/>
         <source>Budget</source>
         <translation>Бюджет похибок</translation>
     </message>
@@ -1407,7 +1574,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Бюджету ще немає: натисніть «Обчислити бюджет», щоб запустити кожне джерело похибки окремо поряд із повним розрахунком.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+21"/>
         <source>Run budget</source>
         <translation>Обчислити бюджет</translation>
     </message>
@@ -1450,13 +1617,13 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+85"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+117"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+83"/>
         <source>%1 — limit</source>
         <translation>%1 — межа</translation>
     </message>
@@ -1466,17 +1633,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>вироджений</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>no %1</source>
         <translation>немає %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>ill-conditioned: %1</source>
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+86"/>
+        <source>At %1: %2</source>
+        <translation>При %1: %2</translation>
+    </message>
+    <message>
+        <location line="+106"/>
         <source>Hidden: click to show it again</source>
         <translation>Приховано: клацніть, щоб показати знову</translation>
     </message>
@@ -1512,12 +1684,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-282"/>
+        <location line="-300"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="+265"/>
+        <location line="+283"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -1552,7 +1724,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+141"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+185"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -1642,7 +1814,7 @@ limit %4 %</source>
         <translation>план</translation>
     </message>
     <message numerus="yes">
-        <location line="+5"/>
+        <location line="+3"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відлік.</numerusform>
@@ -1651,7 +1823,7 @@ limit %4 %</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>Упорядковано %n кандидата (оцінювань: %1, з уточненими оптимумами); пропущено вироджених: %2, неідентифіковних: %3; %4 с.</numerusform>
@@ -1660,22 +1832,56 @@ limit %4 %</source>
         </translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-3"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Власний план сценарію не вдалося оцінити: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
     </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>The scenario&apos;s own plan: %n readings, %1 s.</source>
+        <translation>
+            <numerusform>Власний план сценарію: %n відлік, %1 с.</numerusform>
+            <numerusform>Власний план сценарію: %n відліки, %1 с.</numerusform>
+            <numerusform>Власний план сценарію: %n відліків, %1 с.</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+65"/>
+        <location line="+68"/>
         <source>Use plan %1</source>
         <translation>Застосування плану %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
+        <source>A search is running: wait for it to end, or cancel it, to use a plan.</source>
+        <translation>Пошук триває: дочекайтеся його кінця або скасуйте його, щоб застосувати план.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Search first, then select one of the plans found to use it.</source>
+        <translation>Спершу виконайте пошук, потім виберіть один зі знайдених планів.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>These plans belong to other settings: search again to use one.</source>
+        <translation>Ці плани знайдено для інших налаштувань: повторіть пошук, щоб застосувати один із них.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select a plan in the table to use it.</source>
+        <translation>Виберіть план у таблиці, щоб застосувати його.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Put the selected plan into the scenario (Edit → Undo takes it back)</source>
+        <translation>Застосувати вибраний план до сценарію (Редагування → Скасувати повертає попередній)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>These plans were found for %1 with other settings (object, truth, errors or trials): search again before using one.</source>
         <translation>Ці плани знайдено для %1 з іншими налаштуваннями (об&apos;єкт, істинні значення, похибки чи кількість випробувань): перш ніж застосувати план, повторіть пошук.</translation>
     </message>
@@ -1683,7 +1889,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+180"/>
+        <location filename="../widgets/plots/plot_panel.cpp" line="+183"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
@@ -1700,7 +1906,7 @@ limit %4 %</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <location line="+1"/>
         <source> px</source>
         <translation> пкс</translation>
@@ -1731,7 +1937,7 @@ limit %4 %</source>
         <translation>Тексти й лінії зберігають розмір у друці: за 300 dpi рисунок шириною 2400 пкс має ширину 20 см.</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+49"/>
         <source>log y</source>
         <translation>лог. y</translation>
     </message>
@@ -1771,9 +1977,9 @@ limit %4 %</source>
         <translation>Копіювати</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Copy the plot as shown to the clipboard, as an image</source>
-        <translation>Скопіювати графік, як він показаний, до буфера обміну як зображення</translation>
+        <location line="+2"/>
+        <source>Copy the plot to the clipboard as the image Export writes, at its size and resolution</source>
+        <translation>Копіювати графік у буфер обміну тим самим зображенням, що його записує Експорт, з його розміром і роздільністю</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1786,7 +1992,7 @@ limit %4 %</source>
         <translation>Зберегти графік як PNG, SVG або PDF з вибраними розміром і роздільністю</translation>
     </message>
     <message>
-        <location line="-111"/>
+        <location line="-125"/>
         <source>No sweep yet.
 
 In the Sweep panel (under this tab, above Run) pick a parameter, say the stage-1 α step,
@@ -1808,7 +2014,7 @@ Press Sweep to plot the error against a parameter here.</source>
 Натисніть «Розгортка», щоб побачити тут похибку залежно від параметра.</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+105"/>
         <source>limit</source>
         <translation>межа</translation>
     </message>
@@ -1816,7 +2022,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultModel</name>
     <message numerus="yes">
-        <location filename="../widgets/results/result_model.cpp" line="+116"/>
+        <location filename="../widgets/results/result_model.cpp" line="+119"/>
         <source>Run of %1, cancelled: %2 of %n trials, seed %3, %4 s</source>
         <translation>
             <numerusform>Розрахунок %1 скасовано: %2 з %n випробування, зерно %3, %4 с</numerusform>
@@ -1910,7 +2116,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+160"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+174"/>
         <source>degenerate plan: %1</source>
         <translation>вироджений план: %1</translation>
     </message>
@@ -1980,7 +2186,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Копіювати таблицю в буфер обміну, з табуляціями, з повною точністю</translation>
     </message>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
+        <location filename="../widgets/results/results_panel.cpp" line="-50"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не обчислено)</translation>
     </message>
@@ -2009,7 +2215,7 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+55"/>
+        <location line="+57"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 з %n випробування не вдалися (%2 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
@@ -2028,7 +2234,7 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+42"/>
-        <location line="+10"/>
+        <location line="+12"/>
         <location line="+25"/>
         <source>limit</source>
         <translation>межа</translation>
@@ -2082,12 +2288,12 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Зупинити</translation>
     </message>
     <message>
-        <location filename="../widgets/run/run_bar.cpp" line="+95"/>
+        <location filename="../widgets/run/run_bar.cpp" line="+99"/>
         <source>idle</source>
         <translation>очікування</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+6"/>
         <source>%1 / %n trials, %2 s left</source>
         <translation>
             <numerusform>%1 / %n випробування, залишилось %2 с</numerusform>
@@ -2129,6 +2335,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Зупинити обчислення між порціями випробувань (Esc)</translation>
     </message>
     <message>
+        <location line="-30"/>
         <source>starting…</source>
         <translation>запуск…</translation>
     </message>
@@ -2149,12 +2356,12 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+140"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+141"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="+0"/>
         <source>all stages: %1</source>
         <translation>усі етапи: %1</translation>
     </message>
@@ -2170,7 +2377,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+67"/>
+        <location filename="../widgets/plots/surface_panel.cpp" line="+95"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Зберегти 3-D вигляд</translation>
@@ -2186,7 +2393,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Не вдається записати %1</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>%1 error, %</source>
         <translation>%1, похибка, %</translation>
     </message>

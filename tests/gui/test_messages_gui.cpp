@@ -4,21 +4,31 @@
 // accepted; a degenerate plan says what to do and marks the field to change; and no label,
 // button or combo box of the window is cut in any of the three languages.
 #include <algorithm>
+#include <set>
 
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
 
+#include "compensim/accuracy_limit.h"
+#include "compensim/errors.h"
+#include "compensim/estimator.h"
 #include "compensim/limits.h"
+#include "compensim/nominal_plan.h"
 #include "compensim/presets.h"
 #include "compensim/scenario_fields.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
+#include "optimize/optimize_controller.h"
+#include "optimize/optimize_panel.h"
 #include "plots/param_labels.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
@@ -383,6 +393,125 @@ TEST(Layout, NoTextIsCutInAnyLanguage) {
       EXPECT_TRUE(cut.isEmpty()) << preset << " " << code << ": "
                                  << cut.join(QStringLiteral("; ")).toStdString();
     }
+  }
+  w.setLanguage(QStringLiteral("en"));
+}
+
+namespace {
+
+/// English words of the core's plan reasons that no Ukrainian or Russian sentence holds (the
+/// estimators' names and the formulas' symbols aside).
+bool has_english_words(const QString& text) {
+  static const QRegularExpression words(
+      QStringLiteral(R"(\b(the|has|have|are|and|of|for|no|needs?|needed|grid|positions?|plan|stage|every|)"
+                     R"(only|unknowns|does|change|reading|readings|within|budget|degenerate|estimator|)"
+                     R"(starts|which|here|columns?|proportional|linearly|dependent|rank|information|)"
+                     R"(combination|apart|cannot|tell|least|attitudes?|equations?|zero|pair|same|small|)"
+                     R"(usable|structures|unidentifiable|vanishes|term)\b)"),
+      QRegularExpression::CaseInsensitiveOption);
+  return words.match(text).hasMatch();
+}
+
+/// A plan of small-object-paper, one of its grids changed (path, value pairs).
+Scenario plan_variant(std::initializer_list<std::pair<const char*, double>> changes) {
+  Scenario s = *find_preset("small-object-paper");
+  for (const auto& [path, value] : changes) s = with_override(s, path, QString::number(value).toStdString());
+  return s;
+}
+
+}  // namespace
+
+// Issue 21, item 6: "вырожденный план: stage 1: the stage-1 grid has no alpha = 180 deg
+// position…". Every reason the core gives for a degenerate or unidentifiable plan, reached here
+// through plans that break each rule of core/src/estimators and the accuracy limit, reads in
+// the interface's language in the run bar; and so do the plan search's refusals in the dock.
+TEST(Messages, EveryPlanReasonAndSearchRefusalIsInTheInterfacesLanguage) {
+  const std::vector<Scenario> plans = {
+      plan_variant({{"plan.stage1.alpha_step_deg", 50}}),   // no 180° position for paper-pm
+      plan_variant({{"plan.stage1.alpha_step_deg", 90}}),   // H, Z and Pₘ's columns dependent
+      plan_variant({{"plan.stage1.alpha_step_deg", 180}}),  // too few positions
+      plan_variant({{"plan.stage1.alpha_to_deg", 90}, {"plan.stage1.alpha_step_deg", 90}}),
+      plan_variant({{"plan.stage2.alpha_from_deg", 90},
+                    {"plan.stage2.alpha_to_deg", 270},
+                    {"plan.stage2.alpha_step_deg", 180}}),  // cos α = 0 everywhere
+      plan_variant({{"plan.stage2.alpha_from_deg", 60},
+                    {"plan.stage2.alpha_to_deg", 300},
+                    {"plan.stage2.alpha_step_deg", 240}}),  // the same cos α
+      plan_variant({{"plan.stage2.alpha_to_deg", 0}}),      // one position
+      plan_variant({{"plan.stage3.j_to_deg", 0}}),          // one attitude
+      plan_variant({{"plan.stage3.j_from_deg", 0},
+                    {"plan.stage3.j_to_deg", 360},
+                    {"plan.stage3.j_step_deg", 180}}),  // sin j = 0: Z's column is zero
+      plan_variant({{"plan.stage3.j_from_deg", 90},
+                    {"plan.stage3.j_to_deg", 270},
+                    {"plan.stage3.j_step_deg", 180}}),  // cos j = 0: H's column is zero
+  };
+  // Every reason the core gives for these plans, as it gives it, is one the window words.
+  std::set<std::string> reasons;
+  for (const Scenario& s : plans) {
+    for (const EstimatorInfo& e : estimator_registry()) try {
+        make_estimator(e.kind, s, NominalPlan(s));
+      } catch (const DegeneratePlanError& error) {
+        reasons.insert(error.what());
+        reasons.insert(error.reason());
+      }
+    const AccuracyBound bound = accuracy_bound(s);
+    if (!bound.valid()) reasons.insert("unidentifiable: " + bound.unidentifiable);
+  }
+  // The kinds of reason reached: each stage's rules, rank deficiency, the limit's.
+  for (const char* kind : {"no alpha = 180", "cos alpha = 0", "same cos alpha", "one position", "attitude(s)",
+                           "is zero on this grid", "are proportional", "position(s)", "unidentifiable: "}) {
+    EXPECT_TRUE(std::any_of(reasons.begin(), reasons.end(),
+                            [kind](const std::string& r) { return r.find(kind) != std::string::npos; }))
+        << "no plan here gives a reason with '" << kind << "'";
+  }
+  for (const std::string& reason : reasons)
+    EXPECT_TRUE(widgets::isKnownPlanMessage(QString::fromStdString(reason))) << reason;
+
+  MainWindow w;
+  for (const char* code : {"uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    for (const std::string& reason : reasons) {
+      const QString worded = widgets::planMessageForPeople(QString::fromStdString(reason));
+      EXPECT_FALSE(has_english_words(worded)) << code << ": " << worded.toStdString();
+    }
+    // In the window: the run bar's reasons for each plan.
+    for (const Scenario& s : plans) {
+      w.model()->setScenario(s);
+      QCoreApplication::processEvents();
+      const QString shown = w.runBar()->statusLabel()->toolTip();
+      EXPECT_FALSE(has_english_words(shown)) << code << ": " << shown.toStdString();
+    }
+  }
+  w.setLanguage(QStringLiteral("en"));
+}
+
+TEST(Messages, ThePlanSearchsRefusalsAreInTheInterfacesLanguage) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  auto* dock = w.findChild<widgets::OptimizePanel*>();
+  ASSERT_NE(dock, nullptr);
+  auto* status = dock->findChild<QLabel*>(QStringLiteral("optimize-status"));
+  ASSERT_NE(status, nullptr);
+  for (const char* code : {"uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    // A budget of a duration on a still carrier: refused before the search starts.
+    dock->budgetKindBox()->setCurrentIndex(1);
+    QTest::mouseClick(dock->searchButton(), Qt::LeftButton);
+    EXPECT_FALSE(dock->controller()->isRunning());
+    EXPECT_FALSE(status->text().isEmpty());
+    EXPECT_FALSE(status->text().contains(QStringLiteral("--duration"))) << status->text().toStdString();
+    EXPECT_FALSE(has_english_words(status->text())) << code << ": " << status->text().toStdString();
+    // Too few readings for any plan: the search ends refusing.
+    dock->budgetKindBox()->setCurrentIndex(0);
+    dock->budgetBox()->setValue(4);
+    QSignalSpy idle(dock->controller(), &widgets::OptimizeController::idle);
+    QTest::mouseClick(dock->searchButton(), Qt::LeftButton);
+    if (dock->controller()->isRunning()) {
+      ASSERT_TRUE(idle.wait(30000));
+    }
+    EXPECT_FALSE(status->text().isEmpty());
+    EXPECT_FALSE(has_english_words(status->text())) << code << ": " << status->text().toStdString();
   }
   w.setLanguage(QStringLiteral("en"));
 }

@@ -10,6 +10,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QTableWidget>
 
@@ -20,6 +21,7 @@
 #include "plots/param_labels.h"
 #include "plots/sweep_series.h"
 #include "results/result_model.h"
+#include "scenario/input_messages.h"
 #include "ui_results_panel.h"
 
 namespace compensim::widgets {
@@ -35,6 +37,13 @@ QTableWidgetItem* number_cell(double value, int precision) {
   return item;
 }
 
+/// docs/gui.md, "Results table": a number as Copy table writes it, the shortest text that reads
+/// back as the same double (0.1, not %.17g's 0.10000000000000001), and no value (the table's
+/// "–") as an empty cell, which a spreadsheet takes for a blank rather than for text.
+QString copiedNumber(double value) {
+  return std::isfinite(value) ? QString::number(value, 'g', QLocale::FloatingPointShortest) : QString();
+}
+
 QTableWidgetItem* text_cell(const QString& text) {
   auto* item = new QTableWidgetItem(text);
   item->setFlags(item->flags() & ~Qt::ItemIsEditable);
@@ -44,7 +53,10 @@ QTableWidgetItem* text_cell(const QString& text) {
 /// Each column as wide as its header and its own cells, not the rows spanning several columns (a
 /// degenerate plan's or a doubtful limit's sentence): those show in the span's width, the whole
 /// sentence in their tooltip, and the numbers need no sideways scrolling (issue 13, item 9).
+/// A cell is painted in its column less the grid line: a column of exactly its cells' size hint
+/// cut their last pixel, and elided the number ("21.6120…", issue 21, item 4).
 void fitColumnsToTheirOwnCells(QTableWidget* table) {
+  const int grid = table->showGrid() ? 1 : 0;
   for (int row = 0; row < table->rowCount(); ++row)
     for (int column = 0; column < table->columnCount(); ++column)
       if (table->columnSpan(row, column) > 1)
@@ -54,7 +66,7 @@ void fitColumnsToTheirOwnCells(QTableWidget* table) {
     for (int row = 0; row < table->rowCount(); ++row)
       if (table->columnSpan(row, column) == 1 && table->item(row, column))
         width = std::max(width, table->sizeHintForIndex(table->model()->index(row, column)).width());
-    table->setColumnWidth(column, width);
+    table->setColumnWidth(column, width + grid);
   }
 }
 
@@ -156,8 +168,10 @@ void ResultsPanel::fill(const StudyResult& result) {
       const int row = ui_->table->rowCount();
       ui_->table->insertRow(row);
       ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
-      ui_->table->setItem(row, 1,
-                          text_cell(tr("degenerate plan: %1").arg(QString::fromStdString(e.degenerate))));
+      ui_->table->setItem(
+          row, 1,
+          text_cell(
+              tr("degenerate plan: %1").arg(planMessageForPeople(QString::fromStdString(e.degenerate)))));
       ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
       continue;
     }
@@ -215,8 +229,10 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
   if (!result.bound.valid()) {
     ui_->table->insertRow(first);
     ui_->table->setItem(first, 0, text_cell(tr("limit")));
-    ui_->table->setItem(first, 1,
-                        text_cell(tr("none: %1").arg(QString::fromStdString(result.bound.unidentifiable))));
+    ui_->table->setItem(
+        first, 1,
+        text_cell(
+            tr("none: %1").arg(planMessageForPeople(QString::fromStdString(result.bound.unidentifiable)))));
     ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
     return;
   }
@@ -273,9 +289,8 @@ QString ResultsPanel::tableText() const {
       const QTableWidgetItem* item = ui_->table->item(r, c);
       QString cell;
       if (item)
-        cell = item->data(Qt::UserRole).isValid()
-                   ? QString::number(item->data(Qt::UserRole).value<double>(), 'g', 17)
-                   : item->text();
+        cell = item->data(Qt::UserRole).isValid() ? copiedNumber(item->data(Qt::UserRole).toDouble())
+                                                  : item->text();
       text += (c ? QStringLiteral("\t") : QString()) + cell;
     }
     text += QLatin1Char('\n');

@@ -1,7 +1,9 @@
 #include "scenario/input_messages.h"
 
+#include <cstring>
 #include <iterator>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <QCoreApplication>
@@ -18,7 +20,9 @@ namespace {
 struct RuleWording {
   const char* pattern;
   const char* wording;
-  bool first_is_key = false;  ///< %1 is a key of the same object ("alpha_to_deg"): shown as its label
+  /// Field rules: %1 is a key of the same object ("alpha_to_deg"), shown as its label. Plan
+  /// reasons: %1 is a list "A, B and C", its "and" in the interface's language.
+  bool first_is_key = false;
 };
 
 // Anchored whole-rule patterns, in the order they are tried (a more specific one first).
@@ -96,6 +100,76 @@ const RuleWording kSweepValueWordings[] = {
     {R"re(more than (\d+) values.*)re", QT_TRANSLATE_NOOP("compensim::InputMessages", "more than %1 values")},
 };
 
+// The reasons the core gives for a degenerate plan (core/src/estimators/stage1.cpp, stage2.cpp,
+// stage3.cpp, least_squares.cpp's rank_deficiency), an unidentifiable one (accuracy_limit.cpp's
+// unidentifiable_combination) and the plan search's refusals (plan_search.cpp), whole.
+const RuleWording kPlanWordings[] = {
+    {R"(the grid has (\d+) position\(s\); at least (\d+) are needed)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the grid has %1 position(s); at least %2 are needed")},
+    {R"(the stage-1 grid has no alpha = (0|180) deg position, needed for P_m = \(T\(0 deg\) - T\(180 deg\)\)/2)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the stage-1 grid has no α = %1° position, needed for Pₘ = (T(0°) − T(180°))/2")},
+    {R"(the grid has one position; formula \(7\) needs two)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the grid has one position; formula (7) needs two")},
+    {R"(every consecutive pair of positions has the same cos alpha, so formula \(7\) has no pair to use)",
+     QT_TRANSLATE_NOOP(
+         "compensim::InputMessages",
+         "every two consecutive positions have the same cos α, so formula (7) has no pair to use")},
+    {R"(cos alpha = 0 at every position, so the reference field's term \(1\+a_m\) X_s cos alpha vanishes)",
+     QT_TRANSLATE_NOOP(
+         "compensim::InputMessages",
+         "cos α = 0 at every position, so the reference field's term (1 + aₘ) Xₛ cos α vanishes")},
+    {R"(the attitude grid has (\d+) attitude\(s\); at least (\d+) are needed)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the attitude grid has %1 attitude(s); at least %2 are needed")},
+    {R"(only (\d+) equations? for (\d+) unknowns; the grid needs more positions)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "only %1 equation(s) for %2 unknowns; the grid needs more positions")},
+    {R"(the column (.+) is zero on this grid \(rank (\d+) of (\d+)\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the column %1 is zero on this grid (rank %2 of %3)")},
+    {R"(the columns (.+) are proportional on this grid \(rank (\d+) of (\d+)\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the columns %1 are proportional on this grid (rank %2 of %3)"),
+     true},
+    {R"(the columns (.+) are linearly dependent on this grid \(rank (\d+) of (\d+)\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the columns %1 are linearly dependent on this grid (rank %2 of %3)"),
+     true},
+    {R"(the readings carry no information on the unknowns)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the readings carry no information on the unknowns")},
+    {R"((\S+) does not change any reading of this plan)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "%1 does not change any reading of this plan")},
+    {R"(the plan cannot tell apart (.+): one combination of them changes no reading \(information rank (\d+) of (\d+)\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the plan cannot tell %1 apart: one combination of them changes no reading "
+                       "(information rank %2 of %3)"),
+     true},
+    {R"(too small for any plan; the search's smallest plan has (\d+) readings \(.*\), or on a ship, too short .*)",
+     QT_TRANSLATE_NOOP(
+         "compensim::InputMessages",
+         "too small for any plan: the smallest has %1 readings, and on a ship too short for any "
+         "DFM rate ratio up to 1000")},
+    {R"(too small for any plan; the search's smallest plan has (\d+) readings \(.*\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "too small for any plan: the smallest has %1 readings (4 stage-1 positions, 2 stage-2 "
+                       "positions read twice, 2 stage-3 attitudes)")},
+    {R"(no plan within this budget is usable by (\S+) \((\d+) plan structures: (\d+) degenerate, (\d+) unidentifiable\))",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "no plan within this budget is usable by %1 (plan structures: %2, degenerate: %3, "
+                       "unidentifiable: %4)")},
+    {R"(--duration: applies to a ship \(object large\); .*)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "a duration budget is for a ship; for this carrier choose “readings at most”")},
+    {R"(--duration: must be a finite number of seconds > 0)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the duration budget must be a finite number of seconds over 0")},
+    {R"(--duration: at most (\S+) s, got .*)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages", "the duration budget may be at most %1 s")},
+    {R"(--readings: at most (\d+) \(the search's largest plan\), got .*)",
+     QT_TRANSLATE_NOOP("compensim::InputMessages",
+                       "the readings budget may be at most %1 (the search's largest plan)")},
+};
+
 /// A refusal split into the field it names and its rule: the core's message after "path: " and
 /// before its last ", got …" (what was typed, which the GUI shows as the user typed it). A
 /// change can be refused on another field than the one typed into (a grid's "from" beyond its
@@ -144,6 +218,11 @@ class Wordings {
   }
   /// `rule` of the field at `path` for people, or nullopt when no row knows it.
   std::optional<QString> reword(const std::string& path, const QString& rule) const {
+    return reword(rule, [&path](const QString& key) { return labelOfKey(path, key); });
+  }
+  /// The same, a row's flagged first capture shown through `first`.
+  template <typename First>
+  std::optional<QString> reword(const QString& rule, First first) const {
     for (std::size_t k = 0; k < rows_.size(); ++k) {
       const QRegularExpressionMatch m = patterns_[k].match(rule);
       if (!m.hasMatch()) continue;
@@ -151,7 +230,7 @@ class Wordings {
       // A wording may leave a capture out (the object that computes a field is named in words).
       for (int i = 1; i <= m.lastCapturedIndex(); ++i)
         if (text.contains(QLatin1Char('%') + QString::number(i)))
-          text = text.arg(i == 1 && rows_[k].first_is_key ? labelOfKey(path, m.captured(i)) : m.captured(i));
+          text = text.arg(i == 1 && rows_[k].first_is_key ? first(m.captured(i)) : m.captured(i));
       return text.trimmed();
     }
     return std::nullopt;
@@ -167,7 +246,75 @@ std::optional<QString> reworded(const std::string& path, const QString& rule) {
   return field_rules.reword(path, rule);
 }
 
+/// A plan reason or search refusal (kPlanWordings) with the prefixes the core puts before it
+/// ("degenerate plan: stage 1, estimator paper-pm: …", "stage 1: …", "unidentifiable: …",
+/// "--readings 8: …"), each prefix worded too; nullopt when some part is not known.
+std::optional<QString> plan_reworded(const QString& message) {
+  static const Wordings plan_rules(kPlanWordings);
+  static const QRegularExpression degenerate(
+      QStringLiteral(R"(^degenerate plan: (.+?), estimator (\S+): (.*)$)"));
+  static const QRegularExpression staged(QStringLiteral(R"(^(stage (\d)|all stages): (.*)$)"));
+  static const QRegularExpression budget(QStringLiteral(R"(^--(readings|duration) (\S+): (.*)$)"));
+  static const QRegularExpression stage_only(QStringLiteral(R"(^stage (\d)$)"));
+  const auto say = [](const char* text) {
+    return QCoreApplication::translate("compensim::InputMessages", text);
+  };
+  const auto stage = [&say](const QString& label) {
+    const QRegularExpressionMatch m = stage_only.match(label);
+    return m.hasMatch() ? say("stage %1").arg(m.captured(1)) : say("all stages");
+  };
+  constexpr char kStarts[] = "it starts from refined, which is degenerate here: ";
+  constexpr char kUnidentifiable[] = "unidentifiable: ";
+  if (const auto m = degenerate.match(message); m.hasMatch()) {
+    const auto reason = plan_reworded(m.captured(3));
+    if (!reason) return std::nullopt;
+    return say("degenerate plan: %1, estimator %2: %3").arg(stage(m.captured(1)), m.captured(2), *reason);
+  }
+  if (const auto m = staged.match(message); m.hasMatch()) {
+    const auto reason = plan_reworded(m.captured(3));
+    if (!reason) return std::nullopt;
+    return say("%1: %2").arg(stage(m.captured(1)), *reason);
+  }
+  if (const auto m = budget.match(message); m.hasMatch()) {
+    const auto reason = plan_reworded(m.captured(3));
+    if (!reason) return std::nullopt;
+    return (m.captured(1) == QLatin1String("readings") ? say("a budget of %1 readings: %2")
+                                                       : say("a budget of %1 s: %2"))
+        .arg(m.captured(2), *reason);
+  }
+  for (const auto& [prefix, wording] :
+       {std::pair{kStarts, "it starts from refined, which is degenerate here: %1"},
+        std::pair{kUnidentifiable, "unidentifiable: %1"}})
+    if (message.startsWith(QLatin1String(prefix))) {
+      const auto reason = plan_reworded(message.mid(static_cast<int>(std::strlen(prefix))));
+      if (!reason) return std::nullopt;
+      return say(wording).arg(*reason);
+    }
+  return plan_rules.reword(
+      message, [&say](QString list) { return list.replace(QStringLiteral(" and "), say(" and ")); });
+}
+
+// The prefixes' wordings, for lupdate: plan_reworded translates them by their text.
+[[maybe_unused]] const char* const kPlanPrefixWordings[] = {
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "stage %1"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "all stages"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "degenerate plan: %1, estimator %2: %3"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "a budget of %1 readings: %2"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "a budget of %1 s: %2"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "it starts from refined, which is degenerate here: %1"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", "unidentifiable: %1"),
+    QT_TRANSLATE_NOOP("compensim::InputMessages", " and "),
+};
+
 }  // namespace
+
+QString planMessageForPeople(const QString& core_message) {
+  return plan_reworded(core_message).value_or(core_message);
+}
+
+bool isKnownPlanMessage(const QString& core_message) {
+  return plan_reworded(core_message).has_value();
+}
 
 bool isKnownRule(const std::string& path, const QString& core_message) {
   const Refusal r = refusalOf(path, core_message);
@@ -203,7 +350,8 @@ QString refusalForPeople(const QString& core_message) {
         .arg(where.join(QStringLiteral(", ")), refusalForPeople(m.captured(2)));
   }
   const int colon = core_message.indexOf(QStringLiteral(": "));
-  if (colon <= 0 || !find_field(core_message.left(colon).toStdString())) return core_message;
+  if (colon <= 0 || !find_field(core_message.left(colon).toStdString()))
+    return planMessageForPeople(core_message);
   const Refusal r = refusalOf(core_message.left(colon).toStdString(), core_message);
   const std::optional<QString> known = reworded(r.subject, r.rule);
   return QCoreApplication::translate("compensim::InputMessages", "%1: %2")

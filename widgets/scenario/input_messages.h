@@ -22,8 +22,17 @@ QString fieldMessageForPeople(const std::string& path, const QString& core_messa
 
 /// A refusal of the core that names a field ("truth.H_uT: is computed from …"), as the window
 /// shows it: "Earth field H: is computed from the place and date; …", in the interface's
-/// language. A message that names no field is returned as it is.
+/// language. A plan's reason is worded by planMessageForPeople; any other message is returned
+/// as it is.
 QString refusalForPeople(const QString& core_message);
+
+/// Why the core finds a plan degenerate or unidentifiable, or refuses a plan search
+/// ("degenerate plan: stage 1, estimator paper-pm: the stage-1 grid has no alpha = 180 deg
+/// position, …", "stage 3: …", "unidentifiable: …", "--readings 8: too small for any plan; …"),
+/// in the interface's language, every part of it; a message of another kind is returned as it is.
+QString planMessageForPeople(const QString& core_message);
+/// Whether planMessageForPeople knows every part of `core_message` (tests).
+bool isKnownPlanMessage(const QString& core_message);
 
 /// A refusal of a sweep's values by the core's parser (sweep_values_from_list/range, `option`
 /// the swept field's path) for people: "Stage-1 α step: “abc” is not a number", in the

@@ -135,9 +135,10 @@ std::vector<ScenarioModel::PlanDegeneracy> ScenarioModel::checkPlan(const std::v
     try {
       make_estimator(kind, scenario_, plan);
     } catch (const DegeneratePlanError& e) {
-      const QString reason = e.stage() == 0
-                                 ? tr("all stages: %1").arg(QString::fromStdString(e.reason()))
-                                 : tr("stage %1: %2").arg(e.stage()).arg(QString::fromStdString(e.reason()));
+      // The core's reason in the interface's language (docs/gui.md, "Messages").
+      const QString why = planMessageForPeople(QString::fromStdString(e.reason()));
+      const QString reason =
+          e.stage() == 0 ? tr("all stages: %1").arg(why) : tr("stage %1: %2").arg(e.stage()).arg(why);
       out.push_back({kind, reason, planAdvice(scenario_, e.stage(), e.reason())});
       const PlanAdvice& advice = out.back().advice;
       if (!advice.field.empty() && !marks.count(advice.field)) marks[advice.field] = advice.sentence;
