@@ -4,6 +4,8 @@ add_executable(compensim_gui_tests test_gui.cpp test_result_state.cpp test_accur
                                    test_sweep_setup_gui.cpp test_plot_axes.cpp
                                    test_plot_toolbar.cpp test_trust_gui_a.cpp
                                    test_trust_gui_a_screen.cpp)
+# Issue 21's results table and Best plan dock (items 4, 8, 11b, 11d).
+target_sources(compensim_gui_tests PRIVATE test_results_table_gui.cpp test_best_plan_dock_gui.cpp)
 target_link_libraries(compensim_gui_tests PRIVATE compensim_gui_lib Qt::Test GTest::gtest)
 add_dependencies(compensim_gui_tests compensim_translations)
 # The version the About box must name, from project(VERSION …) independently of version.h.
@@ -27,6 +29,13 @@ add_test(NAME gui.xvfb_trust
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1366x768x24" $<TARGET_FILE:compensim_gui_tests>
                  --gtest_filter=TrustXvfb.*)
 set_tests_properties(gui.xvfb_trust PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The window on a real X server's fonts (issue 21, item 2): its size with every dock, in every
+# language, at 1366 x 768 and 1600 x 1000 (the test sizes its windows itself).
+add_test(NAME gui.xvfb_layout
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:compensim_gui_tests>
+                 --gtest_filter=LayoutXvfb.*)
+set_tests_properties(gui.xvfb_layout PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 # Link rules that must hold: the GUI never links OSMesa (it renders through the window
 # system), and the plain CLI stays free of Qt and VTK (report hands over to compensim-report).

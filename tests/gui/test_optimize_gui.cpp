@@ -136,7 +136,8 @@ TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {
   for (int row = 0; row < table->rowCount(); ++row) {
     EXPECT_EQ(table->item(row, widgets::OptimizePanel::kObjective)->data(Qt::UserRole).toDouble(),
               core.best[static_cast<std::size_t>(row)].objective_pct);
-    EXPECT_EQ(table->item(row, widgets::OptimizePanel::kPlan)->text().toStdString(),
+    // One stage a line (issue 21, item 8), the core's one-line form in the tooltip.
+    EXPECT_EQ(table->item(row, widgets::OptimizePanel::kPlan)->toolTip().toStdString(),
               core.best[static_cast<std::size_t>(row)].short_form);
   }
   EXPECT_TRUE(p->searchButton()->isEnabled());

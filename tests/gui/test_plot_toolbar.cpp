@@ -4,14 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 #include <qwt_scale_div.h>
+#include <qwt_text_label.h>
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -30,6 +35,7 @@
 #include <QComboBox>
 #include <QTabWidget>
 #include <QTableWidget>
+#include "results/result_model.h"
 #include "results/results_panel.h"
 
 using namespace compensim;
@@ -230,4 +236,86 @@ TEST_F(PlotToolbar, TheResultsTableOfASweepPointShowsWholeNumbers) {
                    .arg(needed);
     }
   EXPECT_TRUE(cut.isEmpty()) << cut.mid(0, 6).join(QStringLiteral("; ")).toStdString();
+}
+
+// Issue 21, item 9: Copy put an image with a cut legend on the clipboard, drawn at the widget's
+// size, while Export drew another at its own. Copy is the PNG Export writes, pixel for pixel.
+TEST_F(PlotToolbar, CopyIsTheImageExportWrites) {
+  sweep(w, QStringLiteral("200"));
+  widgets::PlotPanel* panel = w.plotPanel();
+  QSettings settings;
+  settings.setValue(QStringLiteral("plotExport/width_px"), 1000);
+  settings.setValue(QStringLiteral("plotExport/height_px"), 640);
+  settings.setValue(QStringLiteral("plotExport/dpi"), 150);
+  QTemporaryDir dir;
+  const QString written = panel->exportTo(dir.filePath(QStringLiteral("plot.png")), {1000, 640}, 150);
+  ASSERT_FALSE(written.isEmpty());
+  panel->copyAction()->trigger();
+  const QImage copied = QApplication::clipboard()->image().convertToFormat(QImage::Format_ARGB32);
+  const QImage exported = QImage(written).convertToFormat(QImage::Format_ARGB32);
+  ASSERT_EQ(copied.size(), QSize(1000, 640));
+  ASSERT_EQ(exported.size(), copied.size());
+  long differing = 0;
+  for (int y = 0; y < copied.height(); ++y)
+    for (int x = 0; x < copied.width(); ++x) differing += copied.pixel(x, y) != exported.pixel(x, y);
+  EXPECT_EQ(differing, 0);
+  for (const char* key : {"plotExport/width_px", "plotExport/height_px", "plotExport/dpi"})
+    settings.remove(QString::fromLatin1(key));
+}
+
+// Issue 21, item 5: after a 2-D sweep with the stale note on, the caption wrapped into a column
+// 6 to 14 lines tall beside the toolbar, the plot shrank to about 230 px, the title lost both
+// ends, and the rotated "ill-conditioned" and "no paper-pm" labels lay over the curves.
+TEST_F(PlotToolbar, ATwoParameterSweepWithAStaleNoteKeepsThePlotsHeightAndItsWords) {
+  w.resize(1366, 708);
+  w.loadPreset(QStringLiteral("large-object-paper"));
+  type_into(w, "trials", QStringLiteral("100"));
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::Refined)->setChecked(false);
+  w.monteCarloPanel()->estimatorBox(EstimatorKind::Joint)->setChecked(false);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("60, 75"));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.5"));
+  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_idle(w));
+  type_into(w, "errors.gyro_deg", QStringLiteral("0.3"));  // the stale note
+  for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->show();
+  for (const char* code : {"en", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    w.tabs()->setCurrentWidget(w.plotPanel());
+    QTest::qWait(150);
+    widgets::PlotPanel* panel = w.plotPanel();
+    widgets::ErrorPlot* plot = panel->plot();
+    ASSERT_FALSE(w.results()->staleNote().isEmpty());
+    // The caption wraps over the tab's width: a few lines, not a column.
+    auto* caption = panel->findChild<QLabel*>(QStringLiteral("caption"));
+    ASSERT_NE(caption, nullptr);
+    EXPECT_LE(caption->height(), 4 * caption->fontMetrics().lineSpacing() + 12) << code;
+    // The canvas keeps at least a fifth of the tab's height, at 1366 × 708 with the sweep's two
+    // axes and the dock open, in Russian's longer words too (before: 0 of 393 px).
+    EXPECT_GE(plot->canvas()->height(), panel->height() / 5)
+        << code << ": canvas " << plot->canvas()->height() << " of " << panel->height();
+    // The title is whole: its label is as tall as its text needs at its width.
+    QwtTextLabel* title_label = plot->titleLabel();
+    const QwtText title = plot->title();
+    if (!(title.renderFlags() & Qt::TextWordWrap))
+      EXPECT_LE(QFontMetrics(title_label->font()).horizontalAdvance(title.text()), title_label->width())
+          << code;
+    EXPECT_GE(title_label->height(), title_label->heightForWidth(title_label->width())) << code;
+    EXPECT_GE(title_label->width(), 10);
+    // The legend names the curves.
+    ASSERT_NE(plot->legend(), nullptr);
+    EXPECT_TRUE(plot->legend()->isVisible());
+    EXPECT_FALSE(plot->legend()->isEmpty());
+    // The notes are in the footer, none up a line over the curves.
+    EXPECT_FALSE(plot->noteMarkers().isEmpty());
+    for (const QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotMarker)) {
+      const auto* marker = static_cast<const QwtPlotMarker*>(item);
+      const QString text = marker->label().text();
+      EXPECT_FALSE(text.contains(QStringLiteral("paper")) || text.contains(QStringLiteral("ill-cond")))
+          << text.toStdString();
+    }
+    for (const auto& [x, note] : plot->noteMarkers())
+      EXPECT_TRUE(plot->footer().text().contains(note)) << note.toStdString();
+  }
+  w.setLanguage(QStringLiteral("en"));
 }

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -190,6 +191,46 @@ TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
             << language << " " << preset.name << " dock " << dock_open << ": column "
             << w.scenarioColumn()->minimumWidth() << ", plots " << w.tabs()->minimumSizeHint().width();
         EXPECT_LE(w.minimumSizeHint().height(), 1000 - 30) << language << " " << preset.name;
+      }
+    }
+    w.setLanguage(QStringLiteral("en"));
+  }
+}
+
+// Issue 21, item 2: with the Best plan dock open the window grew to 1392 px, 1473 in Ukrainian
+// and 1689 in Russian, and kept 1689 after the switch back to English. The window's minimum and
+// its actual size, width and height, stay within a 1366 × 768 and a 1600 × 1000 screen in every
+// language with every dock open, and come back to the size it had. Under Xvfb (the CTest
+// gui.xvfb_layout): the offscreen platform's fonts are wider than an X server's, by a sixth.
+TEST(LayoutXvfb, TheWindowKeepsItsSizeOnTheScreenWithEveryDockInEveryLanguage) {
+  if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout)";
+  for (const QSize screen : {QSize(1366, 768), QSize(1600, 1000)}) {
+    // The screen less a panel and a title bar.
+    const QSize start(screen.width(), screen.height() - 60);
+    MainWindow w;
+    w.resize(start);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    w.sweepPanel()->secondEnabled()->setChecked(true);
+    for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
+      w.loadPreset(QString::fromLatin1(preset));
+      for (const char* language : {"en", "uk", "ru", "en"}) {
+        w.setLanguage(QString::fromLatin1(language));
+        for (bool dock_open : {true, false}) {
+          for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->setVisible(dock_open);
+          for (int pass = 0; pass < 4; ++pass) QTest::qWait(20);  // the layouts settle
+          const QString where = QStringLiteral("%1x%2 %3 %4 dock %5")
+                                    .arg(screen.width())
+                                    .arg(screen.height())
+                                    .arg(QString::fromLatin1(preset), QString::fromLatin1(language))
+                                    .arg(dock_open);
+          EXPECT_LE(w.minimumSizeHint().width(), screen.width()) << where.toStdString();
+          EXPECT_LE(w.minimumSizeHint().height(), start.height()) << where.toStdString();
+          EXPECT_LE(w.frameGeometry().width(), screen.width()) << where.toStdString();
+          EXPECT_LE(w.frameGeometry().height(), screen.height()) << where.toStdString();
+          EXPECT_EQ(w.size(), start) << where.toStdString() << ": " << w.width() << "x" << w.height();
+        }
       }
     }
     w.setLanguage(QStringLiteral("en"));

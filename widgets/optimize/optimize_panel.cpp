@@ -13,14 +13,18 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include "common/count_text.h"
 #include "compensim/estimator.h"
+#include "compensim/limits.h"
 #include "compensim/result_views.h"
 #include "optimize/optimize_controller.h"
 #include "plots/param_labels.h"
+#include "scenario/input_messages.h"
 #include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"
 
@@ -33,6 +37,24 @@ QTableWidgetItem* number_item(double value, int precision) {
   item->setData(Qt::UserRole, value);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
+}
+
+/// The scenario's name once a searched plan is put in: the plan is no longer the one the name
+/// (a preset's, a file's) stands for, so results and the title say which plan they have. A
+/// plan put in before is replaced, not added to: "uav-kyiv-2026 + best plan 3".
+std::string with_plan_name(const std::string& name, std::size_t rank) {
+  static const QRegularExpression earlier(QStringLiteral(R"( \+ best plan \d+$)"));
+  QString base = QString::fromStdString(name).remove(earlier);
+  const QString suffix = QStringLiteral(" + best plan %1").arg(rank);
+  // The name's limit (docs/limits.md, kMaxTextBytes): the base gives way, the suffix stays.
+  while (!base.isEmpty() && (base + suffix).toUtf8().size() > static_cast<int>(kMaxTextBytes)) base.chop(1);
+  return (base + suffix).toStdString();
+}
+
+/// A plan's short form one stage a line ("a1 0..360/60 j=30", "a2 …", "j3 … park=90"): a
+/// column a third as wide as the one-line form, shown whole (issue 21, item 8).
+QString stacked_plan(const std::string& short_form) {
+  return QString::fromStdString(short_form).replace(QStringLiteral(" | "), QStringLiteral("\n"));
 }
 
 }  // namespace
@@ -56,7 +78,9 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
       objective_label_(new QLabel),
       quantity_label_(new QLabel),
       estimator_label_(new QLabel),
-      status_(new QLabel) {
+      status_(new QLabel),
+      own_(new QLabel),
+      use_hint_(new QLabel) {
   setObjectName(QStringLiteral("optimize_panel"));
   budget_kind_->addItems({QString(), QString()});
   objective_->addItems({QString(), QString()});
@@ -74,6 +98,8 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   auto* body = new QWidget;
   auto* column = new QVBoxLayout(body);
   auto* form = new QFormLayout;
+  // A label over its field when the dock is narrow: the dock never widens the window.
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
   auto* budget_row = new QHBoxLayout;
   budget_row->addWidget(budget_kind_);
   budget_row->addWidget(budget_, 1);
@@ -91,8 +117,15 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
-  table_->horizontalHeader()->setStretchLastSection(true);
+  // Every column as wide as its cells, the plan's too: a stretched last column would be cut
+  // to what the dock leaves it, even when scrolled.
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->setWordWrap(false);
+  table_->setMinimumHeight(8 * table_->fontMetrics().height());
   column->addWidget(table_, 1);
+  own_->setObjectName(QStringLiteral("optimize-own-plan"));
+  own_->setWordWrap(true);
+  column->addWidget(own_);
   status_->setWordWrap(true);
   column->addWidget(status_);
   stale_ = new QLabel;
@@ -102,7 +135,17 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   stale_->setStyleSheet(QStringLiteral("color: #9a5b00;"));  // the result captions' amber
   column->addWidget(stale_);
   column->addWidget(use_);
-  setWidget(body);
+  use_hint_->setObjectName(QStringLiteral("optimize-use-hint"));
+  use_hint_->setWordWrap(true);
+  column->addWidget(use_hint_);
+  // The dock's content scrolls: in any language it takes the width the window leaves it, and
+  // the window never grows past its screen to hold it (issue 21, item 2).
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName(QStringLiteral("optimize-scroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(body);
+  setWidget(scroll);
 
   connect(search_, &QPushButton::clicked, this, &OptimizePanel::startSearch);
   connect(cancel_, &QPushButton::clicked, controller_, &OptimizeController::cancel);
@@ -124,10 +167,11 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   connect(controller_, &OptimizeController::failed, this, [this](const QString& message) {
     searched_.reset();  // nothing of a failed search to show or use
     table_->setRowCount(0);
-    status_->setText(message);
+    status_->setText(refusalForPeople(message));  // in the interface's language
     updateAllowed();
   });
   connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::updateAllowed);
+  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::showOwnPlan);
   connect(controller_, &OptimizeController::idle, this, &OptimizePanel::updateAllowed);
   connect(budget_kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int kind) {
     budget_->setDecimals(kind == 0 ? 0 : 1);  // a reading count is whole
@@ -154,14 +198,13 @@ void OptimizePanel::retranslate() {
                                      tr("Monte Carlo check, %"), tr("plan")});
   if (const PlanSearchResult* r = controller_->result()) {
     const OwnPlanStanding& own = r->own_plan;
-    QString text =
-        own.rank
-            ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %n readings.", nullptr,
-                 pluralCount(own.readings))
-                  .arg(own.rank)
-                  .arg(r->candidates_ranked + 1)
-                  .arg(own.objective_pct, 0, 'g', 4)
-            : tr("The scenario's own plan could not be scored: %1").arg(QString::fromStdString(own.unusable));
+    QString text = own.rank ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %n readings.",
+                                 nullptr, pluralCount(own.readings))
+                                  .arg(own.rank)
+                                  .arg(r->candidates_ranked + 1)
+                                  .arg(own.objective_pct, 0, 'g', 4)
+                            : tr("The scenario's own plan could not be scored: %1")
+                                  .arg(planMessageForPeople(QString::fromStdString(own.unusable)));
     text += QLatin1Char(' ') +
             tr("%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as "
                "unidentifiable: %3; %4 s.",
@@ -174,7 +217,15 @@ void OptimizePanel::retranslate() {
       text += QLatin1Char(' ') + tr("The search was cancelled: these are the best plans found so far.");
     status_->setText(text);
   }
+  showOwnPlan();
   if (stale_) updateAllowed();  // the note on plans of other settings follows the language too
+}
+
+void OptimizePanel::showOwnPlan() {
+  // What the search will be measured against, before any search (issue 21, item 8).
+  const Scenario& s = model_->scenario();
+  own_->setText(tr("The scenario's own plan: %n readings, %1 s.", nullptr, pluralCount(plan_readings(s)))
+                    .arg(plan_duration_s(s), 0, 'g', 4));
 }
 
 void OptimizePanel::changeEvent(QEvent* event) {
@@ -194,7 +245,7 @@ void OptimizePanel::startSearch() {
   try {
     validate_search(model_->scenario(), spec);
   } catch (const std::exception& e) {
-    status_->setText(QString::fromStdString(e.what()));  // the core's message: English by contract
+    status_->setText(refusalForPeople(QString::fromStdString(e.what())));  // in the interface's language
     return;
   }
   searched_ = model_->scenario();
@@ -222,8 +273,12 @@ void OptimizePanel::fillTable() {
     table_->setItem(row, kReadings, number_item(static_cast<double>(p.readings), 6));
     table_->setItem(row, kDuration, number_item(p.duration_s, 4));
     table_->setItem(row, kMonteCarlo, number_item(p.mc_check_pct, 4));
-    table_->setItem(row, kPlan, new QTableWidgetItem(QString::fromStdString(p.short_form)));
+    auto* plan = new QTableWidgetItem(stacked_plan(p.short_form));
+    plan->setToolTip(QString::fromStdString(p.short_form));
+    table_->setItem(row, kPlan, plan);
   }
+  table_->resizeColumnsToContents();
+  table_->resizeRowsToContents();
   updateAllowed();
 }
 
@@ -236,6 +291,7 @@ void OptimizePanel::useSelectedPlan() {
   // Undoable through the scenario's history (Edit → Undo), with the whole scenario before it.
   Scenario with_plan = model_->scenario();
   with_plan.plan = top[row].plan;
+  with_plan.name = with_plan_name(with_plan.name, top[row].rank);
   history_->replace(with_plan, tr("Use plan %1").arg(top[row].rank));
 }
 
@@ -244,7 +300,22 @@ void OptimizePanel::updateAllowed() {
   const bool fits = running || table_->rowCount() == 0 || resultsFitTheScenario();
   search_->setEnabled(!running);
   cancel_->setEnabled(running);
-  use_->setEnabled(!running && fits && !table_->selectionModel()->selectedRows().isEmpty());
+  const bool selected = !table_->selectionModel()->selectedRows().isEmpty();
+  use_->setEnabled(!running && fits && selected);
+  // Why "Use this plan" is off, under it and in its tooltip (issue 21, item 8).
+  QString why;
+  if (running)
+    why = tr("A search is running: wait for it to end, or cancel it, to use a plan.");
+  else if (table_->rowCount() == 0)
+    why = tr("Search first, then select one of the plans found to use it.");
+  else if (!fits)
+    why = tr("These plans belong to other settings: search again to use one.");
+  else if (!selected)
+    why = tr("Select a plan in the table to use it.");
+  use_hint_->setText(why);
+  use_hint_->setVisible(!why.isEmpty() && fits);  // the stale note below says it already
+  use_->setToolTip(why.isEmpty() ? tr("Put the selected plan into the scenario (Edit → Undo takes it back)")
+                                 : why);
   stale_->setVisible(!fits);
   stale_->setText(fits || !searched_
                       ? QString()

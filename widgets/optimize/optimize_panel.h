@@ -55,6 +55,8 @@ class OptimizePanel : public QDockWidget {
   void fillTable();
   void useSelectedPlan();
   void updateAllowed();
+  /// The scenario's own plan's readings and duration, shown before any search.
+  void showOwnPlan();
   /// Whether the plans shown were searched for the scenario on screen, its plan aside.
   bool resultsFitTheScenario() const;
 
@@ -67,6 +69,8 @@ class OptimizePanel : public QDockWidget {
   QProgressBar* progress_;
   QTableWidget* table_;
   QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
+  QLabel* own_;                       ///< the scenario's own plan, before and after a search
+  QLabel* use_hint_;                  ///< why "Use this plan" is off
   QLabel* stale_ = nullptr;           ///< says when the plans shown belong to other settings
   std::optional<Scenario> searched_;  ///< the scenario the plans shown were searched for
 };

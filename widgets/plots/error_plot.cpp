@@ -70,6 +70,38 @@ QString number(double v) {
 /// A legend entry's line sample: long enough for two periods of the dash-dot pattern.
 const QSize kLegendSample(40, 12);
 
+/// While an image or a document of `size_px` is rendered: the legend's entries in as many
+/// columns as that height needs. The window's legend scrolls; an image cannot, and cut its
+/// last entries (issue 21, item 9). Restored afterwards.
+class LegendFitsTheImage {
+ public:
+  LegendFitsTheImage(QwtPlot* plot, QSizeF size_px)
+      : plot_(plot), legend_(qobject_cast<QwtLegend*>(plot->legend())) {
+    if (!legend_ || legend_->isEmpty()) return;
+    const double one_column_px = legend_->sizeHint().height();
+    // The title, the axis and the footer take about a third of a small image's height.
+    const double room_px = std::max(1.0, size_px.height() * 2.0 / 3.0);
+    const auto needed = static_cast<uint>(std::ceil(one_column_px / room_px));
+    if (needed <= 1) return;
+    // Re-inserting the same legend keeps it and changes only its share of the width (qwt_plot.h).
+    plot->insertLegend(legend_, QwtPlot::RightLegend, 0.5);
+    legend_->setMaxColumns(needed);
+    changed_ = true;
+  }
+  ~LegendFitsTheImage() {
+    if (!changed_) return;
+    legend_->setMaxColumns(1);
+    plot_->insertLegend(legend_, QwtPlot::RightLegend);  // the window's one column, its default share
+  }
+  LegendFitsTheImage(const LegendFitsTheImage&) = delete;
+  LegendFitsTheImage& operator=(const LegendFitsTheImage&) = delete;
+
+ private:
+  QwtPlot* plot_;
+  QwtLegend* legend_;
+  bool changed_ = false;
+};
+
 }  // namespace
 
 ErrorPlot::ErrorPlot(QWidget* parent) : QwtPlot(parent) {
@@ -92,6 +124,7 @@ void ErrorPlot::changeEvent(QEvent* event) {
 
 void ErrorPlot::clearSweep() {
   removeSweepItems();
+  setFooter(QwtText());
   x_range_.reset();
   showEmptyState(true);
   replot();
@@ -111,6 +144,7 @@ void ErrorPlot::removeSweepItems() {
   not_computed_markers_.clear();
   for (auto* m : note_markers_) delete m;
   note_markers_.clear();
+  notes_.clear();
   for (auto* m : clipped_markers_) delete m;
   clipped_markers_.clear();
   clipped_.clear();
@@ -232,7 +266,8 @@ void ErrorPlot::addPointMarkers(const std::vector<Series>& all) {
       if (std::find(s.degenerate_x.begin(), s.degenerate_x.end(), x) != s.degenerate_x.end() &&
           !missing.contains(QString::fromLatin1(to_string(s.estimator))))
         missing << QString::fromLatin1(to_string(s.estimator));
-    note_markers_.push_back(addMarker(x, tr("no %1").arg(missing.join(QStringLiteral(", "))), Qt::DotLine));
+    note_markers_.push_back(addMarker(x, QString(), Qt::DotLine));
+    notes_.append({x, tr("no %1").arg(missing.join(QStringLiteral(", ")))});
   }
   // Points whose error exceeds 100 %: the estimate is no better than zero there.
   std::map<double, QStringList> ill;
@@ -242,12 +277,13 @@ void ErrorPlot::addPointMarkers(const std::vector<Series>& all) {
         ill[p.x] << QStringLiteral("%1 %2 %3 %")
                         .arg(QString::fromLatin1(to_string(s.estimator)), quantityLabel(s.quantity),
                              QString::number(p.rel_rms_pct, 'g', 3));
-  for (const auto& [x, what] : ill)
-    note_markers_.push_back(addMarker(x,
-                                      tr("ill-conditioned: %1")
-                                          .arg(what.mid(0, 3).join(QStringLiteral(", ")) +
-                                               (what.size() > 3 ? QStringLiteral(", …") : QString())),
-                                      Qt::DashDotLine));
+  // Their words go under the plot (setTitles), not up the line over the curves (issue 21, item 5).
+  for (const auto& [x, what] : ill) {
+    note_markers_.push_back(addMarker(x, QString(), Qt::DashDotLine));
+    notes_.append({x, tr("ill-conditioned: %1")
+                          .arg(what.mid(0, 3).join(QStringLiteral(", ")) +
+                               (what.size() > 3 ? QStringLiteral(", …") : QString()))});
+  }
   // The points a cancelled sweep did not finish are the same for every series.
   if (!all.empty())
     for (double x : all.front().not_computed_x)
@@ -316,7 +352,25 @@ void ErrorPlot::setTitles(const SweepResult& sweep, ResultView view, std::size_t
     const FieldLabel y = fieldLabel(sweep.spec.second->path);
     title += QStringLiteral("; ") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
   }
-  setTitle(QwtText(title));
+  // A long title (the view and a 2-D sweep's slice) wraps rather than lose both ends.
+  QwtText text(title);
+  text.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+  if (zoomer_) {  // in the window, the caption's size: the canvas keeps the tab's height
+    QFont bold = font();
+    bold.setBold(true);
+    text.setFont(bold);
+  }
+  setTitle(text);
+  // The note markers' words, by swept value, in the footer: "At 75 °: no paper-pm; …".
+  std::map<double, QStringList> by_x;
+  for (const auto& [x, note] : notes_) by_x[x] << note;
+  QStringList notes;
+  for (const auto& [x, words] : by_x)
+    notes << tr("At %1: %2").arg(x_label_.valueText(number(x)), words.join(QStringLiteral("; ")));
+  QwtText footer(notes.join(QStringLiteral(". ")));
+  footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+  footer.setColor(QColor(90, 90, 90));
+  setFooter(footer);
 }
 
 QwtPlotMarker* ErrorPlot::addMarker(double x, const QString& text, Qt::PenStyle style) {
@@ -577,9 +631,7 @@ QVector<double> ErrorPlot::degenerateMarkers() const {
 }
 
 QVector<QPair<double, QString>> ErrorPlot::noteMarkers() const {
-  QVector<QPair<double, QString>> out;
-  for (const auto* m : note_markers_) out.append({m->xValue(), m->label().text()});
-  return out;
+  return notes_;
 }
 
 QVector<double> ErrorPlot::notComputedMarkers() const {
@@ -602,6 +654,7 @@ QImage ErrorPlot::toImage(QSize size_px, double dpi) const {
   QwtPlotRenderer renderer;
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
   QPainter painter(&image);
   renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
   return image;
@@ -619,6 +672,7 @@ bool ErrorPlot::exportTo(const QString& path, QSize size_px, double dpi) const {
     if (!scratch.isValid()) return false;
     const QString rendered = scratch.filePath(QStringLiteral("plot.") + suffix);
     // size_px at dpi, in millimetres
+    const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
     renderer.renderDocument(const_cast<ErrorPlot*>(this), rendered, suffix,
                             QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
                             static_cast<int>(dpi));

@@ -154,6 +154,7 @@ class ErrorPlot : public QwtPlot {
   std::vector<QwtPlotMarker*> markers_;               ///< degenerate points
   std::vector<QwtPlotMarker*> not_computed_markers_;  ///< points a cancelled sweep did not finish
   std::vector<QwtPlotMarker*> note_markers_;          ///< one estimator missing, or ill-conditioned
+  QVector<QPair<double, QString>> notes_;             ///< what each note marker says, in the footer
   std::vector<QwtPlotMarker*> clipped_markers_;       ///< stars on the top edge of a cut axis
   bool clip_outliers_ = false;
   std::optional<double> y_clip_;

@@ -42,13 +42,16 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
       limit_(new QCheckBox),
       tools_(new QToolBar),
       quantity_row_(new QHBoxLayout) {
-  // The caption shares its line with the axis options and Save, and the view and quantities
-  // have the line under it: the plot's controls never make the window wider than the scenario
-  // and the sweep set-up need (docs/gui.md, "Layout").
+  // The caption has a line of its own, the whole width: beside the slice selector and the
+  // toolbar it wrapped into a column a dozen lines tall after a 2-D sweep with a stale note,
+  // and took the plot's height (issue 21, item 5). The axis options and the toolbar share the
+  // next line, the view and quantities the one under it: the plot's controls never make the
+  // window wider than the scenario and the sweep set-up need (docs/gui.md, "Layout").
   auto* column = new QVBoxLayout(this);
+  column->addWidget(caption_);
   auto* top = new QHBoxLayout;
-  top->addWidget(caption_, 1);
   top->addWidget(slice_);
+  top->addStretch(1);
   top->addWidget(limit_);
   top->addWidget(log_);
   top->addWidget(tools_);
@@ -198,9 +201,10 @@ std::optional<std::pair<QSize, double>> PlotPanel::askExportSettings() {
   // The report's own limits of a figure (docs/cli.md, --figure-size), and print resolutions.
   for (QSpinBox* box : {width, height}) box->setRange(kMinExport_px, kMaxExport_px);
   dpi->setRange(kMinExportDpi, kMaxExportDpi);
-  width->setValue(settings.value(QStringLiteral("plotExport/width_px"), plot_->width()).toInt());
-  height->setValue(settings.value(QStringLiteral("plotExport/height_px"), plot_->height()).toInt());
-  dpi->setValue(settings.value(QStringLiteral("plotExport/dpi"), 96).toInt());
+  const auto [size_px, dots_per_inch] = exportSettings();
+  width->setValue(size_px.width());
+  height->setValue(size_px.height());
+  dpi->setValue(static_cast<int>(dots_per_inch));
   width->setSuffix(tr(" px"));
   height->setSuffix(tr(" px"));
   dpi->setSuffix(tr(" dpi"));
@@ -223,8 +227,20 @@ std::optional<std::pair<QSize, double>> PlotPanel::askExportSettings() {
   return std::make_pair(QSize(width->value(), height->value()), static_cast<double>(dpi->value()));
 }
 
+std::pair<QSize, double> PlotPanel::exportSettings() const {
+  const QSettings settings;
+  const QSize size_px(settings.value(QStringLiteral("plotExport/width_px"), plot_->width()).toInt(),
+                      settings.value(QStringLiteral("plotExport/height_px"), plot_->height()).toInt());
+  return {size_px.expandedTo({kMinExport_px, kMinExport_px}).boundedTo({kMaxExport_px, kMaxExport_px}),
+          std::clamp(settings.value(QStringLiteral("plotExport/dpi"), 96).toDouble(), double{kMinExportDpi},
+                     double{kMaxExportDpi})};
+}
+
 void PlotPanel::copyToClipboard() {
-  QApplication::clipboard()->setImage(plot_->toImage(plot_->size()));
+  // The image Export writes to a PNG with its settings (issue 21, item 9): one rendering, at one
+  // size, not a second one at the widget's size.
+  const auto [size_px, dpi] = exportSettings();
+  QApplication::clipboard()->setImage(plot_->toImage(size_px, dpi));
   emit copied();
 }
 
@@ -255,7 +271,8 @@ void PlotPanel::retranslate() {
   reset_->setText(tr("Reset"));
   reset_->setToolTip(tr("Show the whole sweep again"));
   copy_->setText(tr("Copy"));
-  copy_->setToolTip(tr("Copy the plot as shown to the clipboard, as an image"));
+  copy_->setToolTip(
+      tr("Copy the plot to the clipboard as the image Export writes, at its size and resolution"));
   export_->setText(tr("Export…"));
   export_->setToolTip(tr("Save the plot as PNG, SVG or PDF at a size and resolution you choose"));
   fillSliceLabels();

@@ -41,8 +41,12 @@ class PlotPanel : public QWidget {
   /// The toolbar's Export: `path` (".png" added to a name without an extension) at `size_px`
   /// and `dpi`; the path written, or empty on error. Emits saved().
   QString exportTo(const QString& path, QSize size_px, double dpi);
-  /// The toolbar's Copy: the plot as shown, as an image. Emits copied().
+  /// The toolbar's Copy: the image the toolbar's Export writes to a PNG, at its size and
+  /// resolution (exportSettings()). Emits copied().
   void copyToClipboard();
+  /// Export's size and resolution as last chosen (the plot's own size at 96 dpi at first),
+  /// within the limits below.
+  std::pair<QSize, double> exportSettings() const;
   QAction* zoomAction() const { return zoom_; }
   QAction* panAction() const { return pan_; }
   QAction* resetAction() const { return reset_; }
