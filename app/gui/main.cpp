@@ -5,10 +5,14 @@
 #include <QSurfaceFormat>
 
 #include "compensim/earth_field.h"
+#include "compensim/file_io.h"
 #include "gui/main_window.h"
 #include "gui/translations.h"
 
 int main(int argc, char** argv) {
+  // A closed descriptor 0-2 would be reused by the first file opened, and Qt's and VTK's
+  // messages would land in it (docs/cli.md, "Input and output files").
+  compensim::open_closed_standard_descriptors();
   // VTK's Qt widget needs its OpenGL format before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
