@@ -512,7 +512,8 @@ bool MainWindow::openFile(const QString& path) {
     startDocument({});
   } catch (const InputError& e) {
     QMessageBox::warning(this, tr("Open scenario"),
-                         tr("%1 is not a valid scenario:\n%2").arg(path, QString::fromUtf8(e.what())));
+                         tr("%1 is not a valid scenario:\n%2")
+                             .arg(path, widgets::refusalForPeople(QString::fromUtf8(e.what()))));
     return false;
   } catch (const DataFileError& e) {  // its truth.earth_field needs the model (docs/earth-field.md)
     QMessageBox::warning(this, tr("Open scenario"),

@@ -7,16 +7,21 @@
 #include <set>
 
 #include <QAbstractButton>
+#include <QApplication>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
@@ -513,5 +518,37 @@ TEST(Messages, ThePlanSearchsRefusalsAreInTheInterfacesLanguage) {
     EXPECT_FALSE(status->text().isEmpty());
     EXPECT_FALSE(has_english_words(status->text())) << code << ": " << status->text().toStdString();
   }
+  w.setLanguage(QStringLiteral("en"));
+}
+
+// A file whose value the core refuses is named in the interface's language, field and rule, not
+// in the core's English ("plan.stage1.alpha_step_deg: must be > 0, got 0").
+TEST(Messages, AFileWithARefusedValueIsExplainedInTheInterfacesLanguage) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("bad.json"));
+  {
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    // The preset, its stage-1 step (the first α step in the file) made 0.
+    QString json = QString::fromStdString(to_json_text(*find_preset("small-object-paper")));
+    const QRegularExpression step(QStringLiteral(R"("alpha_step_deg": [0-9.]+)"));
+    const QRegularExpressionMatch first = step.match(json);
+    ASSERT_TRUE(first.hasMatch());
+    json.replace(first.capturedStart(), first.capturedLength(), QStringLiteral("\"alpha_step_deg\": 0"));
+    file.write(json.toUtf8());
+  }
+  MainWindow w;
+  w.setLanguage(QStringLiteral("uk"));
+  QString shown;
+  QTimer::singleShot(200, [&shown] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      shown = box->text();
+      box->accept();
+    }
+  });
+  EXPECT_FALSE(w.openFile(path));
+  EXPECT_TRUE(shown.contains(widgets::fieldLabel("plan.stage1.alpha_step_deg").name)) << shown.toStdString();
+  EXPECT_FALSE(shown.contains(QStringLiteral("plan.stage1.alpha_step_deg"))) << shown.toStdString();
+  EXPECT_FALSE(shown.contains(QStringLiteral("must be"))) << shown.toStdString();
   w.setLanguage(QStringLiteral("en"));
 }
