@@ -74,7 +74,10 @@ void print_budget(std::ostream& out, const ErrorBudget& b) {
     out << "motion = all instrument errors zero: the estimator's model error from the carrier's motion; it "
            "is in"
            "\nevery one-source run too, so each instrument's part is its run with the motion run removed in"
-           "\nquadrature (the runs as measured: run_rel_rms_pct in --json)\n";
+           "\nquadrature (the runs as measured: run_rel_rms_pct in --json). The parts are signed: fixed "
+           "errors"
+           "\ninterfere rather than add, and a negative part (and share) is a source whose run came out below"
+           "\nthe motion run, one that lowers the error: sign(run^2 - motion^2) * sqrt(|run^2 - motion^2|)\n";
   for (const EstimatorBudget& e : b.estimators) {
     out << "\n" << to_string(e.kind) << "  (failed trials: full " << e.full_failed_trials;
     for (std::size_t s = 0; s < b.sources.size(); ++s)

@@ -47,6 +47,7 @@ json budget_document(const ErrorBudget& b) {
     out["trials_requested"] = b.scenario.trials;
   }
   out["sources"] = sources;
+  if (moving) out["signed_parts"] = kSignedPartsOnAShip;
   json estimators = json::object();
   for (const EstimatorBudget& e : b.estimators) {
     json doc = json::object();

@@ -87,37 +87,6 @@ bool source_runs(const Scenario& scenario, ErrorSource source) {
   return source_value(scenario.errors, source) != 0;
 }
 
-/// Fills a line from the full value and each source's measured value (NaN = none).
-/// METHOD.md §8: share = rms_s² / Σ rms_s², quadrature = sqrt(Σ rms_s²).
-BudgetLine make_line(const std::string& quantity, double full_pct, const std::vector<ErrorSource>& sources,
-                     const std::vector<double>& run_pct) {
-  BudgetLine line;
-  line.quantity = quantity;
-  line.full_pct = full_pct;
-  line.run_pct = run_pct;
-  line.source_pct = run_pct;
-  // On a moving carrier the motion model error cannot be switched off: it is in every
-  // one-source run. Its mean square is removed from the instruments' so that the quadrature
-  // sum counts it once; a run that comes out below the motion run (an instrument error that
-  // partly cancels the model error) is shown as 0, its measured value kept in run_pct.
-  double motion_pct = kNaN;
-  for (std::size_t s = 0; s < sources.size(); ++s)
-    if (sources[s] == ErrorSource::Motion) motion_pct = run_pct[s];
-  if (std::isfinite(motion_pct))
-    for (std::size_t s = 0; s < sources.size(); ++s)
-      if (sources[s] != ErrorSource::Motion && std::isfinite(run_pct[s]))
-        line.source_pct[s] = std::sqrt(std::max(0.0, run_pct[s] * run_pct[s] - motion_pct * motion_pct));
-  double sum_of_squares = 0;
-  for (double v : line.source_pct)
-    if (std::isfinite(v)) sum_of_squares += v * v;
-  line.quadrature_pct = std::sqrt(sum_of_squares);
-  line.share.resize(sources.size(), kNaN);
-  for (std::size_t s = 0; s < sources.size(); ++s)
-    if (std::isfinite(line.source_pct[s]) && sum_of_squares > 0)
-      line.share[s] = line.source_pct[s] * line.source_pct[s] / sum_of_squares;
-  return line;
-}
-
 double summary_pct(const EstimatorResult& r, ResultView view, const std::string& quantity) {
   const auto summary = error_summary(r, view, quantity);
   return summary ? summary->rel_rms_pct : kNaN;
@@ -130,6 +99,47 @@ std::optional<std::size_t> BudgetLine::dominant() const {
   for (std::size_t s = 0; s < share.size(); ++s)
     if (std::isfinite(share[s]) && share[s] > 0 && (!largest || share[s] > share[*largest])) largest = s;
   return largest;
+}
+
+bool BudgetLine::has_negative_part() const {
+  for (double v : source_pct)
+    if (v < 0) return true;
+  return false;
+}
+
+BudgetLine make_budget_line(const std::string& quantity, double full_pct,
+                            const std::vector<ErrorSource>& sources, const std::vector<double>& run_pct) {
+  BudgetLine line;
+  line.quantity = quantity;
+  line.full_pct = full_pct;
+  line.run_pct = run_pct;
+  line.source_pct = run_pct;
+  // On a moving carrier the motion model error cannot be switched off: it is in every
+  // one-source run. Its mean square is removed from the instruments' so that the quadrature
+  // sum counts it once. The difference is signed: an instrument's fixed error can partly cancel
+  // the model error, and its run then comes out below the motion run.
+  double motion_pct = kNaN;
+  for (std::size_t s = 0; s < sources.size(); ++s)
+    if (sources[s] == ErrorSource::Motion) motion_pct = run_pct[s];
+  if (std::isfinite(motion_pct))
+    for (std::size_t s = 0; s < sources.size(); ++s)
+      if (sources[s] != ErrorSource::Motion && std::isfinite(run_pct[s])) {
+        const double removed = run_pct[s] * run_pct[s] - motion_pct * motion_pct;
+        line.source_pct[s] = std::copysign(std::sqrt(std::fabs(removed)), removed);
+      }
+  // Each part's mean square, with its sign: ±source_pct².
+  std::vector<double> mean_square(sources.size(), kNaN);
+  for (std::size_t s = 0; s < sources.size(); ++s)
+    if (std::isfinite(line.source_pct[s]))
+      mean_square[s] = std::copysign(line.source_pct[s] * line.source_pct[s], line.source_pct[s]);
+  double sum = 0;
+  for (double v : mean_square)
+    if (std::isfinite(v)) sum += v;
+  line.quadrature_pct = sum >= 0 ? std::sqrt(sum) : kNaN;
+  line.share.resize(sources.size(), kNaN);
+  for (std::size_t s = 0; s < sources.size(); ++s)
+    if (std::isfinite(mean_square[s]) && sum > 0) line.share[s] = mean_square[s] / sum;
+  return line;
 }
 
 const char* to_string(ErrorSource source) {
@@ -225,7 +235,7 @@ BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource
         pct[s] = one[s].rel_pct(q);
       else if (source_has_bound_term(sources[s]))
         pct[s] = 0.0;  // a zero-error instrument bounds nothing
-    out.lines.push_back(make_line(q, full.rel_pct(q), sources, pct));
+    out.lines.push_back(make_budget_line(q, full.rel_pct(q), sources, pct));
   }
   return out;
 }
@@ -281,7 +291,7 @@ ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<Estimat
         for (std::size_t s = 0; s < budget.sources.size(); ++s)
           if (study_of_source[s] >= 0)
             pct[s] = summary_pct(results[static_cast<std::size_t>(study_of_source[s])].estimators[e], v, q);
-        bv.lines.push_back(make_line(q, summary_pct(full.estimators[e], v, q), budget.sources, pct));
+        bv.lines.push_back(make_budget_line(q, summary_pct(full.estimators[e], v, q), budget.sources, pct));
       }
       eb.views.push_back(std::move(bv));
     }

@@ -97,7 +97,8 @@ for d in (small, large):
             v = e[q]
             parts = [s["rel_rms_pct"] for s in v["by_source"].values()]
             assert list(v["by_source"]) == d["sources"], (name, q)
-            assert abs(math.sqrt(sum(p * p for p in parts)) - v["quadrature_pct"]) <= 1e-12 * v["quadrature_pct"]
+            # docs/results.md, "The error budget's parts": each mean square keeps its part's sign.
+            assert abs(math.sqrt(sum(math.copysign(p * p, p) for p in parts)) - v["quadrature_pct"]) <= 1e-12 * v["quadrature_pct"]
             assert abs(sum(s["share"] for s in v["by_source"].values()) - 1) < 1e-12
             assert abs(v["difference_pct"] - (v["quadrature_pct"] - v["full_pct"])) < 1e-12
     for q in ("H", "field"):

@@ -176,12 +176,11 @@ TEST(ErrorBudget, MotionIsASourceOnlyOnAMovingCarrierAndHasNoBoundTerm) {
   const BudgetLine* H = lb.estimators[0].line(ResultView::Chained, "H");
   EXPECT_EQ(H->source_pct[m], reference.estimators[0].chained.H.rel_rms_pct);
   EXPECT_GT(H->source_pct[m], 0.0);  // paper's stage 1 assumes a still carrier
-  // Each instrument's part has the motion run removed in quadrature.
+  // Each instrument's part has the motion run removed in quadrature, keeping its sign.
   for (std::size_t s = 0; s < lb.sources.size(); ++s) {
     if (s == m) continue;
-    const double expected =
-        std::sqrt(std::max(0.0, H->run_pct[s] * H->run_pct[s] - H->run_pct[m] * H->run_pct[m]));
-    EXPECT_DOUBLE_EQ(H->source_pct[s], expected);
+    const double removed = H->run_pct[s] * H->run_pct[s] - H->run_pct[m] * H->run_pct[m];
+    EXPECT_DOUBLE_EQ(H->source_pct[s], (removed < 0 ? -1 : 1) * std::sqrt(std::fabs(removed)));
   }
   // No number is made up for motion in the bound's budget; the document says why.
   for (const BudgetLine& line : lb.bound.lines) EXPECT_TRUE(std::isnan(line.source_pct[m]));
@@ -301,4 +300,62 @@ TEST(ErrorBudget, TheTextTableKeepsEveryHeadingApart) {
     const std::string heading = std::string(" ") + to_string(source) + " % (share)";
     EXPECT_NE(text.str().find(heading), std::string::npos) << heading;
   }
+}
+
+TEST(ErrorBudget, ASourceThatLowersTheErrorOnAShipHasANegativePartAndShare) {
+  // Issue 21, item 13, with ship-black-sea-2026's paper H at 10 000 trials: the encoder alone
+  // 0.365 %, motion alone 0.381 %, the gyro alone 0.624 %. By hand: the encoder's part is
+  // −sqrt(0.381² − 0.365²) = −sqrt(0.011936) = −0.109252 %, the gyro's +sqrt(0.624² − 0.381²)
+  // = +sqrt(0.244215) = 0.494181 %; the signed mean squares sum to 0.145161 + 0.244215 −
+  // 0.011936 = 0.377440, so quadrature = 0.614362 % and the encoder's share is −0.011936 /
+  // 0.377440 = −3.1624 %.
+  const std::vector<ErrorSource> sources = {ErrorSource::DfmQuantisation, ErrorSource::Gyro,
+                                            ErrorSource::Motion};
+  const BudgetLine line = make_budget_line("H", 0.6, sources, {0.365, 0.624, 0.381});
+  EXPECT_NEAR(line.source_pct[0], -0.109252, 1e-6);
+  EXPECT_NEAR(line.source_pct[1], 0.494181, 1e-6);
+  EXPECT_EQ(line.source_pct[2], 0.381);
+  EXPECT_NEAR(line.quadrature_pct, 0.614362, 1e-6);
+  EXPECT_NEAR(line.share[0], -0.031624, 1e-6);
+  EXPECT_NEAR(line.share[0] + line.share[1] + line.share[2], 1.0, 1e-15);
+  EXPECT_TRUE(line.has_negative_part());
+  EXPECT_EQ(line.dominant(), 1u);  // the largest positive share
+
+  // On the preset itself every part keeps its sign, whichever source interferes (with the
+  // estimators fed the encoder's code, item 14, a bias's sample for refined's P), and every line
+  // adds up.
+  Scenario ship = fixtures::preset("ship-black-sea-2026");
+  ship.trials = 2000;
+  const ErrorBudget b = run_error_budget(ship, {EstimatorKind::Paper, EstimatorKind::Refined});
+  const std::size_t m = index_of(b, ErrorSource::Motion);
+  bool any_negative = false;
+  for (const EstimatorBudget& e : b.estimators)
+    for (const BudgetLine& l : e.views.front().lines) {
+      double sum = 0, shares = 0;
+      for (std::size_t s = 0; s < b.sources.size(); ++s) {
+        const double removed = l.run_pct[s] * l.run_pct[s] - l.run_pct[m] * l.run_pct[m];
+        if (s != m) {
+          EXPECT_DOUBLE_EQ(l.source_pct[s], (removed < 0 ? -1 : 1) * std::sqrt(std::fabs(removed)))
+              << l.quantity;
+        }
+        any_negative = any_negative || l.source_pct[s] < 0;
+        sum += (l.source_pct[s] < 0 ? -1 : 1) * l.source_pct[s] * l.source_pct[s];
+        shares += l.share[s];
+      }
+      EXPECT_NEAR(std::sqrt(sum), l.quadrature_pct, 1e-12 * l.quadrature_pct) << l.quantity;
+      EXPECT_NEAR(shares, 1.0, 1e-12) << l.quantity;
+    }
+  // The outputs say so: the JSON's explanation, the text's note.
+  const auto doc = budget_document(b);
+  EXPECT_EQ(doc["signed_parts"], kSignedPartsOnAShip);
+  std::ostringstream text;
+  cli::print_budget(text, b);
+  EXPECT_NE(text.str().find("The parts are signed"), std::string::npos);
+  if (any_negative) {
+    EXPECT_NE(text.str().find(" (-"), std::string::npos);  // a negative share
+  }
+  // A still carrier has no motion run to remove, hence no negative part and no such note.
+  Scenario still = fixtures::preset("small-object-paper");
+  still.trials = 200;
+  EXPECT_FALSE(budget_document(run_error_budget(still, {EstimatorKind::Paper})).contains("signed_parts"));
 }

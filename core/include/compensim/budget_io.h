@@ -14,4 +14,12 @@ nlohmann::ordered_json budget_document(const ErrorBudget& budget);
 inline constexpr const char* kMotionHasNoBoundTerm =
     "the bound assumes the estimator's model is exact, so it has no model error from motion";
 
+/// Why an instrument's part on a moving carrier can be negative (docs/results.md, "The error
+/// budget's parts"), in the words the outputs use: the JSON's "signed_parts", the text's note.
+inline constexpr const char* kSignedPartsOnAShip =
+    "an instrument's part is its run with the motion run removed in quadrature, "
+    "sign(run^2 - motion^2) * sqrt(|run^2 - motion^2|), and its share is that signed mean square over "
+    "their sum: a part is negative where the run came out below the motion run, since fixed errors "
+    "interfere rather than add and that source lowers the error";
+
 }  // namespace compensim

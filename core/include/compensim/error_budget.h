@@ -52,20 +52,35 @@ inline bool source_has_bound_term(ErrorSource source) {
 
 /// One quantity's budget. Vectors are index-aligned with ErrorBudget::sources.
 struct BudgetLine {
-  std::string quantity;            ///< schema name ("H" … "field", or an isolated stage's)
-  double full_pct = 0;             ///< the full run's relative RMS (or the full bound), %
-  std::vector<double> source_pct;  ///< each source's part, %; NaN where a source has none
+  std::string quantity;  ///< schema name ("H" … "field", or an isolated stage's)
+  double full_pct = 0;   ///< the full run's relative RMS (or the full bound), %
+  /// Each source's part, %; NaN where a source has none. Signed (docs/results.md, "The error
+  /// budget's parts"): on a moving carrier an instrument's part is its run with the motion run
+  /// removed in quadrature, sign(run² − motion²) · sqrt(|run² − motion²|), negative where the
+  /// run came out below the motion run (fixed errors interfere: that source lowers the error).
+  std::vector<double> source_pct;
   /// On a moving carrier, each instrument's one-source run as measured, %: its estimator's
   /// motion model error is in it too (it cannot be switched off), and source_pct removes it.
   std::vector<double> run_pct;
-  std::vector<double> share;  ///< source_pct² / Σ source_pct²; NaN when the sum is 0
-  double quadrature_pct = 0;  ///< sqrt(Σ source_pct²)
+  /// Each part's signed mean square over their sum, ±source_pct² / Σ ±source_pct² (negative
+  /// for a negative part; the shares add up to 1); NaN when the sum is not positive.
+  std::vector<double> share;
+  double quadrature_pct = 0;  ///< sqrt(Σ ±source_pct²); NaN when that sum is negative
   double difference_pct() const { return quadrature_pct - full_pct; }
+  /// Whether some source's part is negative (it lowers the error).
+  bool has_negative_part() const;
   /// The source with the largest share — the budget's answer to "which error dominates"
   /// (METHOD.md §8) — as an index into ErrorBudget::sources; nullopt when no share is positive
   /// (no errors at all, or no bound). Of equal shares, the first in the budget's order.
   std::optional<std::size_t> dominant() const;
 };
+
+/// One quantity's line from the full value and each source's measured one-source value (NaN =
+/// none), index-aligned with `sources`. METHOD.md §8: share = rms_s² / Σ rms_s², quadrature =
+/// sqrt(Σ rms_s²), with a moving carrier's motion run removed from each instrument's and each
+/// mean square signed (docs/results.md, "The error budget's parts").
+BudgetLine make_budget_line(const std::string& quantity, double full_pct,
+                            const std::vector<ErrorSource>& sources, const std::vector<double>& run_pct);
 
 /// One view's quantities (chained, or one stage isolated).
 struct BudgetView {
