@@ -4,6 +4,8 @@
 // source.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QFontMetrics>
 #include <QLabel>
 #include <QPushButton>
 #include <QRadioButton>
@@ -11,6 +13,10 @@
 #include <QTabWidget>
 #include <QTest>
 
+#include <qwt_scale_div.h>
+#include <qwt_scale_draw.h>
+#include <qwt_text.h>
+#include <qwt_text_label.h>
 #include "budget/budget_controller.h"
 #include "budget/budget_panel.h"
 #include "compensim/error_budget.h"
@@ -169,4 +175,158 @@ TEST(BudgetTab, AScenarioEditMarksTheBudgetStale) {
   EXPECT_FALSE(panel->isStale());
   EXPECT_TRUE(panel->caption()->text().startsWith(
       QStringLiteral("Budget of large-object-paper: 1200 trials per source")));
+}
+
+namespace {
+
+/// A budget of large-object-paper, paper only, its H line replaced by the issue's interfering
+/// case: the magnetometer's run below the motion run (0.365 % against 0.381 %).
+ErrorBudget budget_with_a_negative_part() {
+  Scenario s = *find_preset("large-object-paper");
+  s.trials = 200;
+  ErrorBudget b = run_error_budget(s, {EstimatorKind::Paper});
+  BudgetLine& H = b.estimators[0].views[0].lines[0];
+  EXPECT_EQ(H.quantity, "H");
+  EXPECT_EQ(b.sources.back(), ErrorSource::Motion);
+  H = make_budget_line("H", 0.6, b.sources, {0.365, 0.39, 0.624, 0.381});
+  return b;
+}
+
+}  // namespace
+
+TEST(BudgetChart, AnEmptyChartSaysThereIsNoBudgetAndDrawsNoAxis) {
+  // Issue 21, item 11: an empty chart showed a 0–1000 axis around nothing.
+  widgets::BudgetChart chart;
+  chart.resize(800, 500);
+  EXPECT_FALSE(chart.axisEnabled(QwtPlot::yLeft));
+  EXPECT_FALSE(chart.axisEnabled(QwtPlot::xBottom));
+  EXPECT_TRUE(chart.noteText().startsWith(QStringLiteral("No budget yet"))) << chart.noteText().toStdString();
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 200;
+  chart.setBudget(run_error_budget(s, {EstimatorKind::Paper}), EstimatorKind::Paper,
+                  widgets::BudgetBasis::MonteCarlo);
+  EXPECT_TRUE(chart.axisEnabled(QwtPlot::yLeft));
+  EXPECT_TRUE(chart.axisEnabled(QwtPlot::xBottom));
+  EXPECT_TRUE(chart.noteText().isEmpty());
+  chart.clearBudget();
+  EXPECT_FALSE(chart.axisEnabled(QwtPlot::yLeft));
+  EXPECT_FALSE(chart.noteText().isEmpty());
+
+  // In the window the tab's empty chart says the same as its caption, in short.
+  MainWindow w;
+  const widgets::BudgetChart* tab_chart = w.budgetPanel()->chart();
+  EXPECT_FALSE(tab_chart->axisEnabled(QwtPlot::yLeft));
+  EXPECT_EQ(tab_chart->noteText(), QStringLiteral("No budget yet."));
+}
+
+TEST(BudgetChart, TheAxisWritesAmAndPmWithTheirSubscriptGlyphs) {
+  // Issue 21, item 6: the axis showed "a_m, P_m", the schema's names, not the labels.
+  widgets::BudgetChart chart;
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 200;
+  chart.setBudget(run_error_budget(s, {EstimatorKind::Paper}), EstimatorKind::Paper,
+                  widgets::BudgetBasis::MonteCarlo);
+  const QStringList names = chart.quantities();
+  const QwtScaleDraw* axis = chart.axisScaleDraw(QwtPlot::xBottom);
+  const int a_m = names.indexOf(QStringLiteral("a_m")), P_m = names.indexOf(QStringLiteral("P_m"));
+  ASSERT_GE(a_m, 0);
+  ASSERT_GE(P_m, 0);
+  EXPECT_EQ(axis->label(a_m).text(), QStringLiteral("a\u2098"));
+  EXPECT_EQ(axis->label(P_m).text(), QStringLiteral("P\u2098"));
+  EXPECT_EQ(axis->label(names.indexOf(QStringLiteral("H"))).text(), QStringLiteral("H"));
+  // The axis font itself has the glyph (no fallback box).
+  EXPECT_TRUE(QFontMetrics(chart.axisFont(QwtPlot::xBottom)).inFontUcs4(0x2098));
+}
+
+TEST(BudgetChart, ANegativePartIsDrawnBelowZeroAndSaysWhatItMeans) {
+  // Issue 21, item 13: a source that lowers the error on a ship is a segment below zero, not 0.
+  widgets::BudgetChart chart;
+  chart.resize(900, 600);
+  const ErrorBudget b = budget_with_a_negative_part();
+  chart.setBudget(b, EstimatorKind::Paper, widgets::BudgetBasis::MonteCarlo);
+  const BudgetLine& H = b.estimators[0].views[0].lines[0];
+  // By hand: −sqrt(0.381² − 0.365²) = −0.109252 %, share −0.011936 / Σ ±part².
+  const double sum = 0.381 * 0.381 + (0.39 * 0.39 - 0.381 * 0.381) + (0.624 * 0.624 - 0.381 * 0.381) -
+                     (0.381 * 0.381 - 0.365 * 0.365);
+  EXPECT_NEAR(chart.segments()[0][0], -(0.381 * 0.381 - 0.365 * 0.365) / std::sqrt(sum), 1e-12);
+  EXPECT_DOUBLE_EQ(chart.segments()[0][0], H.share[0] * H.quadrature_pct);
+  EXPECT_TRUE(chart.hasNegativeSegments());
+  EXPECT_LT(chart.axisScaleDiv(QwtPlot::yLeft).lowerBound(), chart.segments()[0][0]);  // in view
+  EXPECT_TRUE(chart.footer().text().contains(QStringLiteral("below zero")))
+      << chart.footer().text().toStdString();
+  // Too small to see at the scale of the largest bar, the part is written under its bar.
+  ASSERT_EQ(chart.negativeLabels().size(), chart.quantities().size());
+  EXPECT_EQ(chart.negativeLabels()[0], QStringLiteral("\u2212%1 %").arg(-H.source_pct[0], 0, 'g', 3));
+  EXPECT_EQ(chart.negativeLabels()[0], QStringLiteral("\u22120.109 %"));
+  EXPECT_TRUE(chart.negativeLabels()[1].isEmpty());
+  // And a budget with no negative part has no zero-line note.
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 200;
+  chart.setBudget(run_error_budget(s, {EstimatorKind::Paper}), EstimatorKind::Paper,
+                  widgets::BudgetBasis::MonteCarlo);
+  EXPECT_FALSE(chart.hasNegativeSegments());
+  EXPECT_TRUE(chart.footer().text().isEmpty());
+  EXPECT_TRUE(chart.negativeLabels().isEmpty());
+  EXPECT_GE(chart.axisScaleDiv(QwtPlot::yLeft).lowerBound(), 0.0);
+}
+
+TEST(BudgetTab, FitsTheWindowInEveryLanguage) {
+  // Issue 21, item 6: the Budget tab was clipped in Ukrainian. At 1366 × 768, with a budget of
+  // uav-kyiv-2026 on screen (nine sources, the longest legend), every label, button and combo
+  // box of the tab is as wide as its text needs, and the chart keeps most of its width for the
+  // bars, in English, Ukrainian and Russian.
+  MainWindow w;
+  w.resize(1366, 768);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  type_into(w, "trials", QStringLiteral("200"));
+  widgets::BudgetPanel* panel = w.budgetPanel();
+  w.tabs()->setCurrentWidget(panel);
+  panel->startBudget();
+  ASSERT_TRUE(wait_budget_idle(panel));
+  ASSERT_TRUE(panel->budget().has_value());
+  for (const bool dock_open : {false, true})
+    for (const char* code : {"en", "uk", "ru"}) {
+      for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->setVisible(dock_open);
+      w.setLanguage(QString::fromLatin1(code));
+      QStringList cut;
+      for (int pass = 0; pass < 40; ++pass) {
+        QTest::qWait(25);
+        cut.clear();
+        for (QWidget* widget : panel->findChildren<QWidget*>()) {
+          if (!widget->isVisibleTo(panel)) continue;
+          const auto* label = qobject_cast<QLabel*>(widget);
+          const auto* button = qobject_cast<QAbstractButton*>(widget);
+          const auto* combo = qobject_cast<QComboBox*>(widget);
+          if (!label && !button && !combo) continue;
+          if (label && (label->wordWrap() || label->text().isEmpty())) continue;
+          if (widget->width() < widget->sizeHint().width())
+            cut << QStringLiteral("%1 %2 < %3")
+                       .arg(label    ? label->text()
+                            : button ? button->text()
+                                     : combo->currentText())
+                       .arg(widget->width())
+                       .arg(widget->sizeHint().width());
+        }
+        if (panel->width() > w.tabs()->width()) cut << QStringLiteral("the tab is wider than the window");
+        const widgets::BudgetChart* chart = panel->chart();
+        if (chart->canvas()->width() < chart->width() / 2)
+          cut << QStringLiteral("the bars have %1 of %2 px")
+                     .arg(chart->canvas()->width())
+                     .arg(chart->width());
+        // The title (the dominant source) fits its label: on one line, or wrapped to its width.
+        const QwtTextLabel* title = chart->titleLabel();
+        const QwtText text = chart->title();
+        const bool one_line = text.textSize(title->font()).width() <= title->contentsRect().width();
+        const bool wrapped = (text.renderFlags() & Qt::TextWordWrap) &&
+                             text.heightForWidth(title->contentsRect().width(), title->font()) <=
+                                 title->contentsRect().height() + 1;
+        if (!one_line && !wrapped) cut << QStringLiteral("the title: ") + text.text();
+        if (cut.isEmpty()) break;
+      }
+      EXPECT_TRUE(cut.isEmpty()) << code << (dock_open ? " with the docks open" : "") << ": "
+                                 << cut.join(QStringLiteral("; ")).toStdString();
+    }
+  w.setLanguage(QStringLiteral("en"));
 }

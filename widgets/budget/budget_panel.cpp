@@ -170,6 +170,10 @@ void BudgetPanel::refreshCaption() {
   } else {
     text = tr("No budget yet: press Run budget to run each error source alone beside the full run.");
   }
+  // The chart's empty state names the same state, in short.
+  chart_->setEmptyText(ended_ == Ended::Cancelled ? tr("No budget: the last one was cancelled.")
+                       : ended_ == Ended::Failed  ? tr("No budget: it could not be run.")
+                                                  : tr("No budget yet."));
   caption_->setText(note.isEmpty() ? text : text + QLatin1Char('\n') + note);
   // As the other result captions: stale numbers turn the label amber.
   caption_->setStyleSheet(note.isEmpty()

@@ -6,6 +6,7 @@
 #include <qwt_legend.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
+#include <qwt_plot_marker.h>
 #include <qwt_plot_multi_barchart.h>
 #include <qwt_plot_renderer.h>
 #include <qwt_plot_textlabel.h>
@@ -16,19 +17,21 @@
 #include <QImage>
 #include <QPainter>
 
+#include "plots/param_labels.h"
 #include "plots/write_bytes.h"
 
 namespace compensim::widgets {
 namespace {
 
-/// Quantity names under the bars, at x = 0, 1, 2, …
+/// Quantity names under the bars, at x = 0, 1, 2, …, as the table of quantities labels them
+/// (docs/results.md: aₘ, Pₘ with their subscript glyphs).
 class QuantityScaleDraw : public QwtScaleDraw {
  public:
   explicit QuantityScaleDraw(QStringList names) : names_(std::move(names)) {}
   QwtText label(double value) const override {
     const int i = static_cast<int>(std::lround(value));
     if (std::fabs(value - i) > 1e-9 || i < 0 || i >= names_.size()) return {};
-    return QwtText(names_[i]);
+    return QwtText(quantityLabel(names_[i].toStdString()));
   }
 
  private:
@@ -66,18 +69,28 @@ QColor sourceColor(ErrorSource source) {
 BudgetChart::BudgetChart(QWidget* parent)
     : QwtPlot(parent),
       bars_(new QwtPlotMultiBarChart),
+      negative_bars_(new QwtPlotMultiBarChart),
       full_markers_(new QwtPlotCurve),
-      note_(new QwtPlotTextLabel) {
+      note_(new QwtPlotTextLabel),
+      grid_(new QwtPlotGrid),
+      zero_line_(new QwtPlotMarker) {
   setCanvasBackground(Qt::white);
   insertLegend(new QwtLegend, QwtPlot::RightLegend);
-  auto* grid = new QwtPlotGrid;
-  grid->enableX(false);
-  grid->setMajorPen(QColor(0xdd, 0xdd, 0xdd), 0, Qt::DotLine);
-  grid->attach(this);
-  bars_->setStyle(QwtPlotMultiBarChart::Stacked);
-  bars_->setLayoutPolicy(QwtPlotMultiBarChart::ScaleSamplesToAxes);  // hint in x units: 0.6 of a slot
-  bars_->setLayoutHint(0.6);
-  bars_->attach(this);
+  grid_->enableX(false);
+  grid_->setMajorPen(QColor(0xdd, 0xdd, 0xdd), 0, Qt::DotLine);
+  grid_->attach(this);
+  for (QwtPlotMultiBarChart* chart : {bars_, negative_bars_}) {
+    chart->setStyle(QwtPlotMultiBarChart::Stacked);
+    chart->setLayoutPolicy(QwtPlotMultiBarChart::ScaleSamplesToAxes);  // hint in x units: 0.6 of a slot
+    chart->setLayoutHint(0.6);
+    chart->attach(this);
+  }
+  negative_bars_->setItemAttribute(QwtPlotItem::Legend, false);  // the sources are listed once
+  zero_line_->setLineStyle(QwtPlotMarker::HLine);
+  zero_line_->setLinePen(QColor(0x55, 0x55, 0x55), 1);
+  zero_line_->setYValue(0);
+  zero_line_->setZ(bars_->z() + 0.5);
+  zero_line_->attach(this);
   // The full run's value on each bar: a bold horizontal tick, drawn over the stack.
   full_markers_->setStyle(QwtPlotCurve::NoCurve);
   full_markers_->setSymbol(new QwtSymbol(QwtSymbol::HLine, QBrush(), QPen(Qt::black, 3), QSize(36, 3)));
@@ -130,73 +143,163 @@ void BudgetChart::setEmptyText(const QString& text) {
   redraw();
 }
 
-void BudgetChart::redraw() {
+QString BudgetChart::noteText() const {
+  return note_->text().text();
+}
+
+const std::vector<BudgetLine>* BudgetChart::shownLines(QString& note) const {
+  note = empty_text_.isEmpty() ? tr("No budget yet: run the budget to see each error source's part of the "
+                                    "error here.")
+                               : empty_text_;
+  if (!budget_) return nullptr;
+  if (basis_ == BudgetBasis::Bound) {
+    if (budget_->bound.unidentifiable.empty()) return &budget_->bound.lines;
+    note = tr("The plan is unidentifiable, so there is no bound to split by source: %1")
+               .arg(QString::fromStdString(budget_->bound.unidentifiable));
+    return nullptr;
+  }
+  if (const EstimatorBudget* e = budget_->estimator(estimator_)) {
+    if (const BudgetView* v = e->view(ResultView::Chained)) return &v->lines;
+    return nullptr;
+  }
+  note = tr("This budget has no results for %1: run it with that estimator selected.")
+             .arg(QString::fromUtf8(to_string(estimator_)));
+  return nullptr;
+}
+
+void BudgetChart::fillBars(const std::vector<BudgetLine>* lines) {
   quantities_.clear();
   sources_.clear();
   segments_.clear();
   full_.clear();
-  QString note = empty_text_;
-  const std::vector<BudgetLine>* lines = nullptr;
-  if (budget_) {
-    if (basis_ == BudgetBasis::Bound) {
-      if (!budget_->bound.unidentifiable.empty())
-        note = tr("The plan is unidentifiable, so there is no bound to split by source: %1")
-                   .arg(QString::fromStdString(budget_->bound.unidentifiable));
-      else
-        lines = &budget_->bound.lines;
-    } else if (const EstimatorBudget* e = budget_->estimator(estimator_)) {
-      if (const BudgetView* v = e->view(ResultView::Chained)) lines = &v->lines;
-    } else {
-      note = tr("This budget has no results for %1: run it with that estimator selected.")
-                 .arg(QString::fromUtf8(to_string(estimator_)));
-    }
-  }
-  std::vector<std::size_t> source_index;
+  has_negative_ = false;
+  QVector<QwtSetSample> up, down;
+  QVector<QPointF> markers;
   if (lines) {
-    note.clear();
+    std::vector<std::size_t> source_index;
     for (std::size_t s = 0; s < budget_->sources.size(); ++s)
       if (basis_ == BudgetBasis::MonteCarlo || source_has_bound_term(budget_->sources[s])) {
         sources_.push_back(budget_->sources[s]);
         source_index.push_back(s);
       }
-    QVector<QwtSetSample> samples;
-    QVector<QPointF> markers;
     for (std::size_t q = 0; q < lines->size(); ++q) {
       const BudgetLine& line = (*lines)[q];
       quantities_ << QString::fromStdString(line.quantity);
-      // METHOD.md §8: share_s = rms_s² / Σ rms_s²; stacked as share_s · quadrature, the
-      // segments add up to the quadrature sum.
-      QVector<double> stack;
+      // METHOD.md §8: share_s = ±rms_s² / Σ ±rms_s² (docs/results.md, "The error budget's
+      // parts"); stacked as share_s · quadrature, the segments add up to the quadrature sum, a
+      // negative one drawn down from zero.
+      QVector<double> stack, positive, negative;
       for (std::size_t s : source_index) {
         const double share = line.share[s];
-        stack << (std::isfinite(share) ? share * line.quadrature_pct : 0.0);
+        const double value =
+            std::isfinite(share) && std::isfinite(line.quadrature_pct) ? share * line.quadrature_pct : 0.0;
+        stack << value;
+        positive << std::max(value, 0.0);
+        negative << std::min(value, 0.0);
+        has_negative_ = has_negative_ || value < 0;
       }
       segments_ << stack;
       full_ << line.full_pct;
-      samples << QwtSetSample(static_cast<double>(q), stack);
+      up << QwtSetSample(static_cast<double>(q), positive);
+      down << QwtSetSample(static_cast<double>(q), negative);
       markers << QPointF(static_cast<double>(q), line.full_pct);
     }
-    bars_->setSamples(samples);
-    full_markers_->setSamples(markers);
-  } else {
-    bars_->setSamples(QVector<QwtSetSample>());
-    full_markers_->setSamples(QVector<QPointF>());
   }
+  bars_->setSamples(up);
+  negative_bars_->setSamples(has_negative_ ? down : QVector<QwtSetSample>());
+  full_markers_->setSamples(markers);
+}
+
+QStringList BudgetChart::negativeLabels() const {
+  QStringList labels;
+  for (const QwtPlotMarker* m : negative_labels_) labels << m->label().text();
+  return labels;
+}
+
+void BudgetChart::labelNegativeParts(const std::vector<BudgetLine>* lines) {
+  for (QwtPlotMarker* m : negative_labels_) {
+    m->detach();
+    delete m;
+  }
+  negative_labels_.clear();
+  if (!lines || !has_negative_) return;
+  // A part below 10⁻⁶ of the tallest bar is the rounding of two equal runs (a source that does not
+  // reach the quantity at all), not a source that lowers the error: it is not written.
+  double tallest = 0;
+  for (const BudgetLine& line : *lines)
+    if (std::isfinite(line.quadrature_pct)) tallest = std::max(tallest, line.quadrature_pct);
+  for (std::size_t q = 0; q < lines->size(); ++q) {
+    QStringList parts;
+    for (std::size_t s = 0; s < budget_->sources.size(); ++s)
+      if ((*lines)[q].source_pct[s] < -1e-6 * tallest)
+        parts << QString::number((*lines)[q].source_pct[s], 'g', 3) + QStringLiteral(" %");
+    auto* marker = new QwtPlotMarker;
+    QwtText text(parts.join(QLatin1Char('\n')).replace(QLatin1Char('-'), QChar(0x2212)));
+    text.setColor(QColor(0x8b, 0x1a, 0x1a));
+    marker->setLabel(text);
+    marker->setLabelAlignment(Qt::AlignHCenter | Qt::AlignBottom);  // under the zero line
+    marker->setValue(static_cast<double>(q), 0.0);
+    marker->setZ(full_markers_->z() + 1);
+    marker->setItemAttribute(QwtPlotItem::Legend, false);
+    marker->attach(this);
+    negative_labels_.push_back(marker);
+  }
+}
+
+void BudgetChart::setSourceSymbols() {
   QList<QwtText> titles;
   for (std::size_t k = 0; k < sources_.size(); ++k) {
     titles << QwtText(sourceLabel(sources_[k]));
+    const QColor colour = sourceColor(sources_[k]);
     auto* symbol = new QwtColumnSymbol(QwtColumnSymbol::Box);
     // No frame: a framed segment of zero height would still show as a band as thick as a few
     // per cent, making an absent source look present.
     symbol->setFrameStyle(QwtColumnSymbol::NoFrame);
-    symbol->setPalette(QPalette(sourceColor(sources_[k])));
+    symbol->setPalette(QPalette(colour));
     bars_->setSymbol(static_cast<int>(k), symbol);
+    // Below zero the same colour, hatched: a part that lowers the error is not mistaken for one
+    // that adds to it.
+    auto* hatched = new QwtColumnSymbol(QwtColumnSymbol::Box);
+    hatched->setFrameStyle(QwtColumnSymbol::NoFrame);
+    QPalette palette(colour);
+    palette.setBrush(QPalette::Window, QBrush(colour.darker(130), Qt::BDiagPattern));
+    hatched->setPalette(palette);
+    negative_bars_->setSymbol(static_cast<int>(k), hatched);
   }
   bars_->setBarTitles(titles);
+  negative_bars_->setBarTitles(titles);
   bars_->legendChanged();  // Qwt does not refresh the legend for new bar titles by itself
+}
+
+void BudgetChart::showFrame(bool bars) {
+  // An empty chart is a sentence, not an axis running 0 to 1000 around nothing.
+  enableAxis(QwtPlot::yLeft, bars);
+  enableAxis(QwtPlot::xBottom, bars);
+  grid_->setVisible(bars);
+  zero_line_->setVisible(bars && has_negative_);
+  full_markers_->setVisible(bars);
+  full_markers_->setItemAttribute(QwtPlotItem::Legend, bars);
+  if (legend()) legend()->setVisible(bars);
+  QwtText footer(has_negative_
+                     ? tr("Hatched below zero: a source whose run alone came out below the motion run alone, "
+                          "so it lowers the error (fixed errors interfere rather than add); the bar's net "
+                          "height is still the quadrature sum.")
+                     : QString());
+  footer.setFont(axisFont(QwtPlot::xBottom));
+  footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+  setFooter(footer);
+}
+
+void BudgetChart::redraw() {
+  QString note;
+  const std::vector<BudgetLine>* lines = shownLines(note);
+  if (lines) note.clear();
+  fillBars(lines);
+  labelNegativeParts(lines);
+  setSourceSymbols();
   full_markers_->setTitle(basis_ == BudgetBasis::Bound ? tr("bound, all sources")
                                                        : tr("full run, all sources"));
-  full_markers_->setVisible(lines != nullptr);
+  showFrame(lines != nullptr);
   // The budget's answer in words (METHOD.md §8): the source with the largest share of the field.
   QString dominant;
   if (lines)
@@ -208,10 +311,13 @@ void BudgetChart::redraw() {
                          .arg(100 * line.share[*s], 0, 'g', 3);
   QwtText title(dominant);
   title.setFont(axisTitle(QwtPlot::yLeft).font());
+  // A long source name (Ukrainian's Gauss–Markov drift) wraps rather than being cut at both ends.
+  title.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
   setTitle(title);
 
   QwtText text(note);
   text.setColor(Qt::darkGray);
+  text.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
   note_->setText(text);
   setAxisScaleDraw(QwtPlot::xBottom, new QuantityScaleDraw(quantities_));
   QList<double> ticks;

@@ -1,11 +1,15 @@
 // The error budget's chart (METHOD.md §8): one stacked bar per chained quantity, a segment per
 // error source. Segments stack the shares, share_s × quadrature, so a bar's height is the
 // quadrature sum sqrt(Σ rms_s²); the full run's value is a marker on each bar, so a gap between
-// the two is seen, not hidden. The same class draws on screen and into PNG for the report.
+// the two is seen, not hidden. A negative part (docs/results.md, "The error budget's parts": on
+// a ship a source can lower the error) is a hatched segment below zero, and the footer says what
+// it means; the bar's net height is still the quadrature sum. With no budget the chart shows no
+// axes, only a sentence saying so. The same class draws on screen and into PNG for the report.
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <qwt_plot.h>
 #include <QSize>
@@ -16,6 +20,8 @@
 #include "compensim/error_budget.h"
 
 class QwtPlotCurve;
+class QwtPlotGrid;
+class QwtPlotMarker;
 class QwtPlotMultiBarChart;
 class QwtPlotTextLabel;
 
@@ -43,6 +49,13 @@ class BudgetChart : public QwtPlot {
   QVector<QVector<double>> segments() const { return segments_; }
   QVector<double> fullValues() const { return full_; }
 
+  /// Whether some segment is below zero (a source that lowers the error).
+  bool hasNegativeSegments() const { return has_negative_; }
+  /// The labels under the bars with a negative part ("−0.109 %"), one per quantity ("" if none).
+  QStringList negativeLabels() const;
+  /// The text in the middle of the canvas: why there are no bars, or empty.
+  QString noteText() const;
+
   /// A source's name as the chart's legend writes it ("magnetometer ΔT").
   static QString sourceLabel(ErrorSource source);
 
@@ -54,6 +67,15 @@ class BudgetChart : public QwtPlot {
 
  private:
   void redraw();
+  /// The lines to draw for the budget, basis and estimator shown; null with `note` set to why not.
+  const std::vector<BudgetLine>* shownLines(QString& note) const;
+  /// Fills the bars and markers from `lines` (null: none).
+  void fillBars(const std::vector<BudgetLine>* lines);
+  void setSourceSymbols();
+  /// Writes each negative part under its bar (none without one).
+  void labelNegativeParts(const std::vector<BudgetLine>* lines);
+  /// The axes, the legend, the grid and the zero line: shown only with bars.
+  void showFrame(bool bars);
 
   std::optional<ErrorBudget> budget_;
   EstimatorKind estimator_ = EstimatorKind::Paper;
@@ -63,9 +85,15 @@ class BudgetChart : public QwtPlot {
   std::vector<ErrorSource> sources_;
   QVector<QVector<double>> segments_;
   QVector<double> full_;
-  QwtPlotMultiBarChart* bars_;
+  bool has_negative_ = false;
+  QwtPlotMultiBarChart* bars_;           ///< the positive parts, stacked up from zero
+  QwtPlotMultiBarChart* negative_bars_;  ///< the negative parts, stacked down from zero
   QwtPlotCurve* full_markers_;
   QwtPlotTextLabel* note_;
+  QwtPlotGrid* grid_;
+  QwtPlotMarker* zero_line_;
+  /// Under each bar with a negative part, its parts in words: a small one would be a line.
+  std::vector<QwtPlotMarker*> negative_labels_;
 };
 
 }  // namespace compensim::widgets
