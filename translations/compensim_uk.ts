@@ -1125,12 +1125,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+3"/>
         <location line="+247"/>
         <location line="+8"/>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-258"/>
+        <location line="-259"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -1271,21 +1271,21 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+11"/>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Cannot open %1:
 %2</source>
         <translation>Не вдалося відкрити %1:
 %2</translation>
     </message>
     <message>
-        <location line="-4"/>
+        <location line="-5"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не є коректним сценарієм:
 %2</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <location line="+32"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
@@ -1329,7 +1329,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-282"/>
+        <location line="-283"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -1384,7 +1384,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск вимкнено: план вироджений для %1 (причини — наведіть сюди курсор).</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+149"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1426,12 +1426,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Бюджету ще немає: обчисліть бюджет, щоб побачити тут частку кожного джерела в похибці.</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+133"/>
         <source>Hatched below zero: a source whose run alone came out below the motion run alone, so it lowers the error (fixed errors interfere rather than add); the bar&apos;s net height is still the quadrature sum.</source>
         <translation>Заштриховано нижче нуля: джерело, розрахунок лише з яким дав меншу похибку, ніж розрахунок лише з рухом, тобто воно зменшує похибку (постійні похибки інтерферують, а не додаються); чиста висота стовпчика — і далі сума в квадратурі.</translation>
     </message>
     <message>
-        <location line="-171"/>
+        <location line="-176"/>
         <source>magnetometer ΔT</source>
         <translation>магнітометр ΔT</translation>
     </message>
@@ -1486,7 +1486,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>У цьому бюджеті немає результатів для %1: обчисліть його, вибравши цей оцінювач.</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+135"/>
         <source>bound, all sources</source>
         <translation>межа, усі джерела</translation>
     </message>
@@ -1617,7 +1617,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+117"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="+76"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Відносна СКП, %</translation>
@@ -1643,7 +1643,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+82"/>
         <source>At %1: %2</source>
         <translation>При %1: %2</translation>
     </message>
@@ -1658,7 +1658,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Клацніть, щоб приховати цю криву</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location filename="../widgets/plots/error_plot_read.cpp" line="+46"/>
         <source>95 % CI narrower than the markers at every point</source>
         <translation>95 % ДІ вужчі за маркери в усіх точках</translation>
     </message>
@@ -1668,7 +1668,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>95 % ДІ вужчі за маркери в %1 з %2 точок</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+42"/>
         <source>%1 = %2
 error %3 %</source>
         <translation>%1 = %2
@@ -1684,12 +1684,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location line="-300"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="-181"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
     <message>
-        <location line="+283"/>
+        <location filename="../widgets/plots/error_plot_read.cpp" line="-17"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>

@@ -10,6 +10,8 @@ compensim_add_qt_only_library(compensim_qt_widgets Qt::Widgets)
 add_library(compensim_plots STATIC
   plots/budget_chart.cpp
   plots/error_plot.cpp
+  plots/error_plot_read.cpp
+  plots/error_plot_render.cpp
   plots/nice_range.cpp
   plots/plot_style.cpp
   plots/surface_scene.cpp

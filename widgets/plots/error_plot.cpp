@@ -16,26 +16,17 @@
 #include <qwt_plot_marker.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
-#include <qwt_plot_renderer.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
-#include <QBuffer>
 #include <QEvent>
-#include <QFile>
-#include <QFileInfo>
-#include <QImage>
-#include <QPainter>
-#include <QRegularExpression>
 #include <QStringList>
-#include <QTemporaryDir>
 
 #include "plots/nice_range.h"
 #include "plots/param_labels.h"
 #include "plots/plot_style.h"
-#include "plots/write_bytes.h"
 
 namespace compensim::widgets {
 namespace {
@@ -69,38 +60,6 @@ QString number(double v) {
 
 /// A legend entry's line sample: long enough for two periods of the dash-dot pattern.
 const QSize kLegendSample(40, 12);
-
-/// While an image or a document of `size_px` is rendered: the legend's entries in as many
-/// columns as that height needs. The window's legend scrolls; an image cannot, and cut its
-/// last entries (issue 21, item 9). Restored afterwards.
-class LegendFitsTheImage {
- public:
-  LegendFitsTheImage(QwtPlot* plot, QSizeF size_px)
-      : plot_(plot), legend_(qobject_cast<QwtLegend*>(plot->legend())) {
-    if (!legend_ || legend_->isEmpty()) return;
-    const double one_column_px = legend_->sizeHint().height();
-    // The title, the axis and the footer take about a third of a small image's height.
-    const double room_px = std::max(1.0, size_px.height() * 2.0 / 3.0);
-    const auto needed = static_cast<uint>(std::ceil(one_column_px / room_px));
-    if (needed <= 1) return;
-    // Re-inserting the same legend keeps it and changes only its share of the width (qwt_plot.h).
-    plot->insertLegend(legend_, QwtPlot::RightLegend, 0.5);
-    legend_->setMaxColumns(needed);
-    changed_ = true;
-  }
-  ~LegendFitsTheImage() {
-    if (!changed_) return;
-    legend_->setMaxColumns(1);
-    plot_->insertLegend(legend_, QwtPlot::RightLegend);  // the window's one column, its default share
-  }
-  LegendFitsTheImage(const LegendFitsTheImage&) = delete;
-  LegendFitsTheImage& operator=(const LegendFitsTheImage&) = delete;
-
- private:
-  QwtPlot* plot_;
-  QwtLegend* legend_;
-  bool changed_ = false;
-};
 
 }  // namespace
 
@@ -329,10 +288,6 @@ void ErrorPlot::fitYRange(const std::vector<Series>& all) {
   if (y_clip_) widen(*y_clip_);
 }
 
-QVector<double> ErrorPlot::yTicks() const {
-  return axisScaleDiv(QwtPlot::yLeft).ticks(QwtScaleDiv::MajorTick).toVector();
-}
-
 void ErrorPlot::showSweptRange(const SweepResult& sweep, std::size_t points_ready) {
   // The x range covers every swept value, degenerate ones included, so their markers show.
   const std::size_t inner = sweep.spec.second ? sweep.spec.second->values.size() : 1;
@@ -492,29 +447,6 @@ void ErrorPlot::resetZoom() {
   updateAxes();
 }
 
-std::pair<int, int> ErrorPlot::intervalsHiddenByMarkers() const {
-  const QwtScaleMap y = canvasMap(QwtPlot::yLeft);
-  int hidden = 0, drawn = 0;
-  for (const CurveItems& c : curves_) {
-    if (!c.curve->isVisible()) continue;
-    for (std::size_t i = 0; i < c.interval->dataSize(); ++i) {
-      const QwtIntervalSample sample = c.interval->sample(i);
-      ++drawn;
-      if (std::abs(y.transform(sample.interval.maxValue()) - y.transform(sample.interval.minValue())) <
-          kMarkerSize_px)
-        ++hidden;
-    }
-  }
-  return {hidden, drawn};
-}
-
-QString ErrorPlot::intervalNote() const {
-  const auto [hidden, drawn] = intervalsHiddenByMarkers();
-  if (hidden == 0) return {};
-  return hidden == drawn ? tr("95 % CI narrower than the markers at every point")
-                         : tr("95 % CI narrower than the markers at %1 of %2 points").arg(hidden).arg(drawn);
-}
-
 void ErrorPlot::replot() {
   QwtPlot::replot();
   // The note depends on the canvas as laid out, so it follows each replot (a resize, a zoom).
@@ -537,154 +469,8 @@ void ErrorPlot::replot() {
   updating_note_ = false;
 }
 
-QString ErrorPlot::pointDescription(const QPoint& canvas_pos) const {
-  if (curves_.empty()) return {};  // nothing plotted: no coordinates to read
-  const CurveItems* nearest = nullptr;
-  int index = -1;
-  double best_px = kPickRadius_px;
-  for (const auto& c : curves_) {
-    if (!c.curve->isVisible()) continue;
-    double distance_px = 0;
-    const int i = c.curve->closestPoint(canvas_pos, &distance_px);
-    if (i >= 0 && (nearest ? distance_px < best_px : distance_px <= best_px)) {  // a tie keeps the first
-      best_px = distance_px;
-      nearest = &c;
-      index = i;
-    }
-  }
-  // The limit's curves are read too, when no estimator's point is nearer.
-  const QwtPlotCurve* nearest_bound = nullptr;
-  std::string bound_quantity;
-  int bound_index = -1;
-  if (!nearest)
-    for (const auto& [quantity, curve] : bound_curves_) {
-      if (!curve->isVisible()) continue;
-      double distance_px = 0;
-      const int i = curve->closestPoint(canvas_pos, &distance_px);
-      if (i >= 0 && distance_px <= best_px) {
-        best_px = distance_px;
-        nearest_bound = curve;
-        bound_quantity = quantity;
-        bound_index = i;
-      }
-    }
-  if (nearest_bound) {
-    const QPointF p = nearest_bound->sample(bound_index);
-    return tr("%1 — limit (Cramér–Rao bound)\n%2 = %3\nlimit %4 %")
-        .arg(quantityLabel(bound_quantity), x_label_.name, x_label_.valueText(number(p.x())), number(p.y()));
-  }
-  if (!nearest) {
-    const double x = canvasMap(QwtPlot::xBottom).invTransform(canvas_pos.x());
-    const double y = canvasMap(QwtPlot::yLeft).invTransform(canvas_pos.y());
-    return tr("%1 = %2\nerror %3 %").arg(x_label_.name, x_label_.valueText(number(x)), number(y));
-  }
-  const QPointF p = nearest->curve->sample(index);
-  const QwtIntervalSample ci = nearest->interval->sample(index);
-  // Estimators with the very same value here (paper and paper-pm often agree) are named together.
-  QStringList estimators;
-  for (const auto& c : curves_)
-    if (c.curve->isVisible() && c.quantity == nearest->quantity)
-      for (size_t i = 0; i < c.curve->dataSize(); ++i)
-        if (c.curve->sample(static_cast<int>(i)) == p)
-          estimators << QString::fromLatin1(to_string(c.estimator));
-  return tr("%1 — %2\n%3 = %4\nRMS error %5 % (95 % CI %6…%7 %)")
-      .arg(quantityLabel(nearest->quantity), estimators.join(QStringLiteral(", ")), x_label_.name,
-           x_label_.valueText(number(p.x())), number(p.y()), number(ci.interval.minValue()),
-           number(ci.interval.maxValue()));
-}
-
-QVector<QPointF> ErrorPlot::curvePoints(EstimatorKind estimator, const std::string& quantity) const {
-  QVector<QPointF> out;
-  for (const auto& c : curves_)
-    if (c.estimator == estimator && c.quantity == quantity)
-      for (size_t i = 0; i < c.curve->dataSize(); ++i) out.append(c.curve->sample(static_cast<int>(i)));
-  return out;
-}
-
-QVector<QPointF> ErrorPlot::intervalBounds(EstimatorKind estimator, const std::string& quantity) const {
-  QVector<QPointF> out;
-  for (const auto& c : curves_)
-    if (c.estimator == estimator && c.quantity == quantity)
-      for (size_t i = 0; i < c.interval->dataSize(); ++i) {
-        const QwtIntervalSample s = c.interval->sample(static_cast<int>(i));
-        out.append({s.interval.minValue(), s.interval.maxValue()});
-      }
-  return out;
-}
-
-QVector<QPointF> ErrorPlot::boundPoints(const std::string& quantity) const {
-  QVector<QPointF> out;
-  for (const auto& [q, curve] : bound_curves_)
-    if (q == quantity)
-      for (size_t i = 0; i < curve->dataSize(); ++i) out.append(curve->sample(static_cast<int>(i)));
-  return out;
-}
-
 void ErrorPlot::setBoundVisible(bool on) {
   bound_visible_ = on;
-}
-
-QVector<double> ErrorPlot::degenerateMarkers() const {
-  QVector<double> out;
-  for (const auto* m : markers_) out.append(m->xValue());
-  return out;
-}
-
-QVector<QPair<double, QString>> ErrorPlot::noteMarkers() const {
-  return notes_;
-}
-
-QVector<double> ErrorPlot::notComputedMarkers() const {
-  QVector<double> out;
-  for (const auto* m : not_computed_markers_) out.append(m->xValue());
-  return out;
-}
-
-QString ErrorPlot::withSansFallback(QString svg) {
-  static const QRegularExpression family(QStringLiteral(R"re(font-family="([^"]*)")re"));
-  return svg.replace(family, QStringLiteral(R"re(font-family="\1, sans-serif")re"));
-}
-
-QImage ErrorPlot::toImage(QSize size_px, double dpi) const {
-  QImage image(size_px, QImage::Format_ARGB32);
-  const int dots_per_metre = static_cast<int>(std::lround(dpi / 0.0254));
-  image.setDotsPerMeterX(dots_per_metre);
-  image.setDotsPerMeterY(dots_per_metre);
-  image.fill(Qt::white);
-  QwtPlotRenderer renderer;
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
-  const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
-  QPainter painter(&image);
-  renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
-  return image;
-}
-
-bool ErrorPlot::exportTo(const QString& path, QSize size_px, double dpi) const {
-  QwtPlotRenderer renderer;
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix == QLatin1String("svg") || suffix == QLatin1String("pdf")) {
-    // Qwt renders documents to a file name only: render into a private folder, then write the
-    // bytes through the shared writer like every other save.
-    QTemporaryDir scratch;
-    if (!scratch.isValid()) return false;
-    const QString rendered = scratch.filePath(QStringLiteral("plot.") + suffix);
-    // size_px at dpi, in millimetres
-    const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
-    renderer.renderDocument(const_cast<ErrorPlot*>(this), rendered, suffix,
-                            QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
-                            static_cast<int>(dpi));
-    QFile file(rendered);
-    if (!file.open(QIODevice::ReadOnly)) return false;
-    QByteArray bytes = file.readAll();
-    // An SVG names its fonts only: each family gets the generic sans-serif after it, so that a
-    // viewer without the font shows a sans, not a serif, face.
-    if (suffix == QLatin1String("svg")) bytes = withSansFallback(QString::fromUtf8(bytes)).toUtf8();
-    return writeBytes(path, bytes);
-  }
-  return writeBytes(path, pngBytes(toImage(size_px, dpi)));
 }
 
 }  // namespace compensim::widgets

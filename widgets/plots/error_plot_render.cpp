@@ -1,0 +1,101 @@
+// ErrorPlot into images and files (error_plot.h): PNG at an exact size and resolution, SVG and
+// PDF of that physical size, through QwtPlotRenderer; the clipboard's Copy is the PNG's image.
+#include <cmath>
+
+#include <qwt_legend.h>
+#include <qwt_plot_renderer.h>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QPainter>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+#include "plots/error_plot.h"
+#include "plots/write_bytes.h"
+
+namespace compensim::widgets {
+namespace {
+
+/// While an image or a document of `size_px` is rendered: the legend's entries in as many
+/// columns as that height needs. The window's legend scrolls; an image cannot, and cut its
+/// last entries (issue 21, item 9). Restored afterwards.
+class LegendFitsTheImage {
+ public:
+  LegendFitsTheImage(QwtPlot* plot, QSizeF size_px)
+      : plot_(plot), legend_(qobject_cast<QwtLegend*>(plot->legend())) {
+    if (!legend_ || legend_->isEmpty()) return;
+    const double one_column_px = legend_->sizeHint().height();
+    // The title, the axis and the footer take about a third of a small image's height.
+    const double room_px = std::max(1.0, size_px.height() * 2.0 / 3.0);
+    const auto needed = static_cast<uint>(std::ceil(one_column_px / room_px));
+    if (needed <= 1) return;
+    // Re-inserting the same legend keeps it and changes only its share of the width (qwt_plot.h).
+    plot->insertLegend(legend_, QwtPlot::RightLegend, 0.5);
+    legend_->setMaxColumns(needed);
+    changed_ = true;
+  }
+  ~LegendFitsTheImage() {
+    if (!changed_) return;
+    legend_->setMaxColumns(1);
+    plot_->insertLegend(legend_, QwtPlot::RightLegend);  // the window's one column, its default share
+  }
+  LegendFitsTheImage(const LegendFitsTheImage&) = delete;
+  LegendFitsTheImage& operator=(const LegendFitsTheImage&) = delete;
+
+ private:
+  QwtPlot* plot_;
+  QwtLegend* legend_;
+  bool changed_ = false;
+};
+
+}  // namespace
+
+QString ErrorPlot::withSansFallback(QString svg) {
+  static const QRegularExpression family(QStringLiteral(R"re(font-family="([^"]*)")re"));
+  return svg.replace(family, QStringLiteral(R"re(font-family="\1, sans-serif")re"));
+}
+
+QImage ErrorPlot::toImage(QSize size_px, double dpi) const {
+  QImage image(size_px, QImage::Format_ARGB32);
+  const int dots_per_metre = static_cast<int>(std::lround(dpi / 0.0254));
+  image.setDotsPerMeterX(dots_per_metre);
+  image.setDotsPerMeterY(dots_per_metre);
+  image.fill(Qt::white);
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
+  QPainter painter(&image);
+  renderer.render(const_cast<ErrorPlot*>(this), &painter, QRectF(QPointF(0, 0), QSizeF(size_px)));
+  return image;
+}
+
+bool ErrorPlot::exportTo(const QString& path, QSize size_px, double dpi) const {
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == QLatin1String("svg") || suffix == QLatin1String("pdf")) {
+    // Qwt renders documents to a file name only: render into a private folder, then write the
+    // bytes through the shared writer like every other save.
+    QTemporaryDir scratch;
+    if (!scratch.isValid()) return false;
+    const QString rendered = scratch.filePath(QStringLiteral("plot.") + suffix);
+    // size_px at dpi, in millimetres
+    const LegendFitsTheImage fit(const_cast<ErrorPlot*>(this), QSizeF(size_px) * (96.0 / dpi));
+    renderer.renderDocument(const_cast<ErrorPlot*>(this), rendered, suffix,
+                            QSizeF(size_px.width() * 25.4 / dpi, size_px.height() * 25.4 / dpi),
+                            static_cast<int>(dpi));
+    QFile file(rendered);
+    if (!file.open(QIODevice::ReadOnly)) return false;
+    QByteArray bytes = file.readAll();
+    // An SVG names its fonts only: each family gets the generic sans-serif after it, so that a
+    // viewer without the font shows a sans, not a serif, face.
+    if (suffix == QLatin1String("svg")) bytes = withSansFallback(QString::fromUtf8(bytes)).toUtf8();
+    return writeBytes(path, bytes);
+  }
+  return writeBytes(path, pngBytes(toImage(size_px, dpi)));
+}
+
+}  // namespace compensim::widgets
