@@ -167,13 +167,9 @@ constexpr int kEstimatorWidth = 10, kQuantityWidth = 11;
 }  // namespace
 
 SweepTable::SweepTable(std::ostream& out, const Scenario& base, const SweepSpec& spec) : out_(out) {
-  // Where the trial count is an axis, the scenario's own count is run at no point.
-  const bool trials_swept = spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
   out << base.name << ": sweep of " << spec.first.path
       << (spec.second ? " x " + spec.second->path : std::string()) << ", "
-      << (trials_swept ? std::string("trials per point as swept")
-                       : std::to_string(base.trials) + " trials per point")
-      << ", seed " << base.seed
+      << trials_per_point_text(base, spec) << ", seed " << base.seed
       << "\nrelative RMS error, % (chained); bound = the accuracy limit of any unbiased estimator\n";
   // Each parameter column is as wide as its heading and its widest value, plus a space, so
   // that neither two headings nor two values run together.

@@ -280,7 +280,7 @@ class ReportWriter {
     std::string caption = "Relative RMS error (log scale) of " + label_list(quantities) +
                           ", whole method (chained), against " +
                           html_escape(fieldLabel(sweep.spec.first.path).withUnit().toStdString()) + ". " +
-                          std::to_string(sweep.base.trials) + " trials per point, seed " +
+                          trials_per_point_text(sweep.base, sweep.spec) + ", seed " +
                           std::to_string(sweep.base.seed) + "; estimators " + estimator_key(o_.estimators) +
                           ". Bars: 95 % confidence intervals. " + bound_caption(sweep) + ".";
     if (sweep.spec.second)
@@ -310,11 +310,11 @@ class ReportWriter {
           finite < sweep.points.size() ? ". Holes: plans degenerate for this estimator, or failed" : "";
       const std::string file = id + "-" + to_string(kind) + ".png";
       render_png_headless(scene.renderer(), o_.figure_width_px, o_.figure_height_px, (dir_ / file).string());
-      figures.push_back({file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " +
-                                   std::string(to_string(kind)) + ", over " + html_escape(titles.x) + " × " +
-                                   html_escape(titles.y) + ". " + std::to_string(sweep.base.trials) +
-                                   " trials per point, seed " + std::to_string(sweep.base.seed) + holes +
-                                   ". " + bound_range(sweep) + "."});
+      figures.push_back(
+          {file, "Earth-field vector error |(H, Z)| (relative RMS, %), estimator " +
+                     std::string(to_string(kind)) + ", over " + html_escape(titles.x) + " × " +
+                     html_escape(titles.y) + ". " + trials_per_point_text(sweep.base, sweep.spec) +
+                     ", seed " + std::to_string(sweep.base.seed) + holes + ". " + bound_range(sweep) + "."});
     }
     return figures;
   }
@@ -631,7 +631,7 @@ std::string sweep_summary(const SweepResult& sweep) {
                                    .toStdString());
     html += "<td>" + number(best_pct) + "</td><td>" + at + "</td></tr>\n";
   }
-  return html + "</table>\n<p>" + std::to_string(sweep.base.trials) + " trials per point, seed " +
+  return html + "</table>\n<p>" + trials_per_point_text(sweep.base, sweep.spec) + ", seed " +
          std::to_string(sweep.base.seed) + ".</p>\n";
 }
 

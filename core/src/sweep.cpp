@@ -151,6 +151,15 @@ bool second_axis_repeats_first(const SweepSpec& spec) {
   return spec.second && spec.second->path == spec.first.path;
 }
 
+bool sweeps_trials(const SweepSpec& spec) {
+  return spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
+}
+
+std::string trials_per_point_text(const Scenario& base, const SweepSpec& spec) {
+  return sweeps_trials(spec) ? std::string("trials per point as swept")
+                             : std::to_string(base.trials) + " trials per point";
+}
+
 std::size_t sweep_point_count(const SweepSpec& spec) {
   return spec.first.values.size() * (spec.second ? spec.second->values.size() : 1);
 }

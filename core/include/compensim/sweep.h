@@ -57,6 +57,13 @@ void check_stored_sweep_shape(const StoredSweep& sweep);
 /// The rule for two axes: the second may not sweep the field the first does.
 bool second_axis_repeats_first(const SweepSpec& spec);
 
+/// Whether `trials` is one of the sweep's axes: the scenario's own trial count then runs at no point.
+bool sweeps_trials(const SweepSpec& spec);
+
+/// The trial count of a sweep's points as a heading or caption says it: "N trials per point",
+/// or "trials per point as swept" where `trials` is an axis (docs/cli.md, "Sweeps").
+std::string trials_per_point_text(const Scenario& base, const SweepSpec& spec);
+
 /// Points of the sweep: the first axis's values times the second's.
 std::size_t sweep_point_count(const SweepSpec& spec);
 
