@@ -7,6 +7,8 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <set>
@@ -53,6 +55,17 @@ std::optional<std::vector<std::string>> manifest_names(const std::string& text) 
   return names;
 }
 
+/// The lock file's name for a DIR named `name`: fixed-length, so it fits beside a DIR of the full
+/// NAME_MAX bytes, and the same for every report into that DIR. FNV-1a 64: a name, not a secret;
+/// two DIRs of one folder that shared it would only have one report wait for the other.
+std::string lock_name(const std::string& name) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char c : name) hash = (hash ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return std::string(".compensim-lock-") + hex;
+}
+
 std::string name_list(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size() && i < 3; ++i)
@@ -76,7 +89,7 @@ ReportFolder::ReportFolder(const fs::path& requested) {
   fs::create_directories(parent, error);
   if (!fs::is_directory(parent, error))
     throw std::runtime_error(cannot + parent.string() + " is not a folder");
-  lock_path_ = target_.string() + ".lock";
+  lock_path_ = (parent / lock_name(target_.filename().string())).string();
   lock(cannot);
   try {
     prepare_stage(cannot, parent);
@@ -105,9 +118,11 @@ void ReportFolder::prepare_stage(const std::string& cannot, const fs::path& pare
     throw std::runtime_error("cannot write the report into " + target_.string() + ": it is not a folder");
   previous_report();  // refuses a folder that is not a report before any work
   remove_leftovers();
-  std::string pattern = (parent / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
-  if (!mkdtemp(pattern.data())) fail(cannot + "cannot create a temporary folder beside it", errno);
-  stage_ = pattern;
+  try {
+    stage_ = create_temporary_folder(parent.string());
+  } catch (const FileError& e) {
+    throw std::runtime_error(cannot + e.what());
+  }
   chmod(stage_.c_str(), 0777 & ~current_umask());  // mkdtemp makes 0700; a report folder is shared
 }
 
@@ -175,8 +190,7 @@ void ReportFolder::commit() {
     remove_old_report(old, *old_files);
     return;
   }
-  std::string aside = (target_.parent_path() / ("." + target_.filename().string() + ".old-XXXXXX")).string();
-  if (!mkdtemp(aside.data())) fail("cannot move the previous report aside", errno);
+  const std::string aside = create_temporary_folder(target_.parent_path().string());
   const fs::path old = fs::path(aside) / "report";
   if (rename(target_.c_str(), old.c_str()) != 0) fail("cannot move the previous report aside", errno);
   if (rename(stage_.c_str(), target_.c_str()) != 0) {
@@ -206,8 +220,8 @@ void ReportFolder::remove_old_report(const fs::path& old, const std::vector<std:
     close(dir);
   }
   if (rmdir(old.c_str()) == 0) return;
-  const fs::path kept =
-      target_.parent_path() / (target_.filename().string() + ".kept-" + std::to_string(getpid()));
+  // Not a temporary name, which a later report would remove; short, whatever DIR's length.
+  const fs::path kept = target_.parent_path() / ("compensim-report-kept-" + std::to_string(getpid()));
   const bool moved = rename(old.c_str(), kept.c_str()) == 0;
   std::cerr << "compensim-report: the previous report's folder held files that it had not written; they "
                "are kept in "
@@ -221,10 +235,10 @@ void ReportFolder::release_lock() {
   lock_fd_ = -1;
 }
 
-/// Takes DIR.lock, or refuses a second writer. The lock file exists only while a report runs:
+/// Takes the lock file, or refuses a second writer. The lock file exists only while a report runs:
 /// its holder removes it before releasing it. A writer that opened the file just before that
 /// removal then locks a file no longer at the path, so it checks that the path still names the
-/// file it locked, and tries again if not. O_NOFOLLOW: a symbolic link put at DIR.lock would
+/// file it locked, and tries again if not. O_NOFOLLOW: a symbolic link put at its name would
 /// have the report create or lock a file elsewhere.
 void ReportFolder::lock(const std::string& cannot) {
   for (;;) {
@@ -253,15 +267,10 @@ void ReportFolder::lock(const std::string& cannot) {
   }
 }
 
-/// Temporary folders of reports killed before their commit; safe to remove under the lock.
+/// Temporary folders of reports killed before their commit, into DIR or beside it: a folder of
+/// the temporary pattern whose process no longer runs has no report to finish.
 void ReportFolder::remove_leftovers() const {
-  std::error_code error;
-  const std::string stem = "." + target_.filename().string() + ".";
-  for (const auto& entry : fs::directory_iterator(target_.parent_path(), error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(stem + "tmp-", 0) == 0 || name.rfind(stem + "old-", 0) == 0)
-      fs::remove_all(entry.path(), error);
-  }
+  remove_stale_temporary_folders(target_.parent_path().string());
 }
 
 }  // namespace compensim::report

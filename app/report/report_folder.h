@@ -17,7 +17,8 @@ inline constexpr const char* kManifestHeading = "compensim-report-manifest/1";
 
 /// The report is built in a temporary folder next to DIR and moved into place whole by
 /// commit(), so DIR holds one complete report or none, never a mix of two runs or half of one.
-/// A lock on DIR.lock (flock) keeps a second report from writing the same DIR at the same time;
+/// A lock (flock) on a file beside DIR, `.compensim-lock-HASH`, keeps a second report from
+/// writing the same DIR at the same time;
 /// it is refused with a message instead. A DIR that holds anything but a previous report is
 /// refused (InputError), naming it; a previous report is replaced, and of it only the files its
 /// manifest lists are removed.

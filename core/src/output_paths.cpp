@@ -12,6 +12,8 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -86,13 +88,11 @@ pid_t owner_pid(const std::string& name, const std::string& tag) {
 /// it was killed: its PID no longer runs. A PID reused since only keeps a stale file, never
 /// removes a live one.
 void remove_stale_temporaries(const std::string& folder) {
-  const std::string& tag = process_tag();
-  DIR* dir = tag.empty() ? nullptr : opendir(folder.c_str());
+  DIR* dir = process_tag().empty() ? nullptr : opendir(folder.c_str());
   if (!dir) return;
   while (const dirent* entry = readdir(dir)) {
     const std::string name = entry->d_name;
-    const pid_t pid = owner_pid(name, tag);
-    if (pid <= 0 || pid == getpid() || kill(pid, 0) == 0 || errno != ESRCH) continue;
+    if (!left_by_a_killed_run(name)) continue;
     struct stat st {};
     if (fstatat(dirfd(dir), name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) continue;
     if (S_ISREG(st.st_mode) && st.st_uid == geteuid()) unlinkat(dirfd(dir), name.c_str(), 0);
@@ -101,6 +101,17 @@ void remove_stale_temporaries(const std::string& folder) {
 }
 
 }  // namespace
+
+std::string temporary_name_pattern() {
+  const std::string& tag = process_tag();
+  return kPrefix + (tag.empty() ? std::string(kTagLength, '0') : tag) + "-" + std::to_string(getpid()) + "-" +
+         std::string(kRandomLength, 'X');
+}
+
+bool left_by_a_killed_run(const std::string& name) {
+  const pid_t pid = owner_pid(name, process_tag());
+  return pid > 0 && pid != getpid() && kill(pid, 0) != 0 && errno == ESRCH;
+}
 
 std::string folder_of(const std::string& path) {
   const std::size_t slash = path.rfind('/');
@@ -142,9 +153,7 @@ std::optional<std::string> link_end(const std::string& path) {
 int create_temporary_beside(const std::string& target, std::string& temporary) {
   const std::string folder = folder_of(target);
   remove_stale_temporaries(folder);
-  const std::string& tag = process_tag();
-  std::string pattern = folder + "/" + kPrefix + (tag.empty() ? std::string(kTagLength, '0') : tag) + "-" +
-                        std::to_string(getpid()) + "-" + std::string(kRandomLength, 'X');
+  std::string pattern = folder + "/" + temporary_name_pattern();
   const int fd = mkostemp(pattern.data(), O_CLOEXEC);
   if (fd >= 0) temporary = pattern;
   return fd;
@@ -182,6 +191,25 @@ std::optional<int> standard_stream_named(const std::string& path) {
   const std::optional<int> fd = detail::descriptor_named(path);
   if (fd == 1 || fd == 2) return fd;
   return std::nullopt;
+}
+
+std::string create_temporary_folder(const std::string& parent) {
+  std::string pattern = parent + "/" + detail::temporary_name_pattern();
+  if (mkdtemp(pattern.data())) return pattern;
+  const int error = errno;
+  throw FileError(
+      "cannot create a temporary folder in " + quote_for_message(parent, 200) + ": " + std::strerror(error),
+      error == EACCES ? FileError::Reason::Permission : FileError::Reason::Other);
+}
+
+void remove_stale_temporary_folders(const std::string& parent) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(parent, error)) {
+    const std::string name = entry.path().filename().string();
+    struct stat st {};
+    if (!detail::left_by_a_killed_run(name) || lstat(entry.path().c_str(), &st) != 0) continue;
+    if (S_ISDIR(st.st_mode) && st.st_uid == geteuid()) std::filesystem::remove_all(entry.path(), error);
+  }
 }
 
 }  // namespace compensim

@@ -31,6 +31,13 @@ std::optional<std::string> link_end(const std::string& path);
 /// errno set when the file cannot be created.
 int create_temporary_beside(const std::string& target, std::string& temporary);
 
+/// This process's temporary name for mkostemp or mkdtemp: `.compensim-TAG-PID-XXXXXX`.
+std::string temporary_name_pattern();
+
+/// Whether `name` is a temporary name of this boot and PID namespace whose process no longer
+/// runs: what a killed run left.
+bool left_by_a_killed_run(const std::string& name);
+
 /// Whether `name` is one of create_temporary_beside's names (of any process).
 bool is_temporary_name(const std::string& name);
 

@@ -4,11 +4,14 @@
 
 #include <sys/wait.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace report_test {
 
@@ -21,6 +24,25 @@ inline std::string read(const fs::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// The lock file a report into a DIR named `name` holds beside it (docs/cli.md, "The report"):
+/// `.compensim-lock-` and the FNV-1a 64-bit hash of the name in 16 hex digits.
+inline std::string lock_name(const std::string& name) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV's offset basis and prime, as published
+  for (const unsigned char c : name) hash = (hash ^ c) * 0x100000001b3ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return std::string(".compensim-lock-") + hex;
+}
+
+/// The names under `folder` that a report writes beside its DIR while it runs: its lock file and
+/// temporary folders.
+inline std::vector<std::string> report_leftovers(const fs::path& folder) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.path().filename().string().rfind(".compensim-", 0) == 0) found.push_back(entry.path().string());
+  return found;
 }
 
 /// The exit status of std::system's `status`; -1 when the command did not exit (a signal).

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -168,6 +169,28 @@ TEST(ReportOptions, ASweepReplacesTheDefaultStudies) {
   fs::remove_all(dir);
 }
 
+// docs/cli.md, "Sweeps": where trials is an axis, the scenario's own count runs at no point, so no
+// caption or summary of the report may name it; each says the count is the swept one.
+TEST(ReportOptions, ASweepOfTrialsDoesNotClaimTheScenariosTrialCount) {
+  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-trials-swept";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("report small-object-paper --out " + dir.string() +
+                " --quiet --figure-size 320x200 --param trials --values 200,400 --param2 errors.gyro_deg "
+                "--values2 0.2,0.4"),
+            0);
+  const std::string html = read(dir / "report.html");
+  const std::string phrase = "trials per point";
+  std::size_t said = 0;
+  for (std::size_t at = html.find(phrase); at != std::string::npos; at = html.find(phrase, at + 1), ++said) {
+    EXPECT_EQ(html.compare(at, phrase.size() + 9, phrase + " as swept"), 0) << html.substr(at, 40);
+    EXPECT_TRUE(at == 0 || !std::isdigit(static_cast<unsigned char>(html[at - 2])))
+        << html.substr(at < 12 ? 0 : at - 12, 40);
+  }
+  // The line figure, a surface per estimator with numbers, and the summary's best points.
+  EXPECT_GE(said, 3u) << html;
+  fs::remove_all(dir);
+}
+
 // docs/cli.md: report takes --json and --csv like run and sweep, and writes results.json and
 // results.csv to them too, once the report is in place.
 TEST(ReportOptions, JsonAndCsvGetTheResultsFiles) {
@@ -204,7 +227,7 @@ TEST(ReportOptions, ADanglingLinkIsRefusedBeforeTheStudy) {
             1);
   EXPECT_NE(read(err.string() + ".err").find("which does not exist"), std::string::npos)
       << read(err.string() + ".err");
-  EXPECT_FALSE(fs::exists(base / "link.lock"));
+  EXPECT_TRUE(report_leftovers(base).empty()) << report_leftovers(base).front();
   fs::remove_all(base);
 }
 
@@ -346,7 +369,8 @@ TEST(ReportFolder, TwoConcurrentReportsIntoOneFolderNeverMix) {
       EXPECT_NE(read(err).find("is being written by another report"), std::string::npos) << read(err);
     }
   whole_report_seed(dir);
-  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "the lock file is removed when the report ends";
+  EXPECT_FALSE(fs::exists(dir.parent_path() / lock_name(dir.filename().string())))
+      << "the lock file is removed when the report ends";
   fs::remove_all(dir);
   fs::remove(err1);
   fs::remove(err2);
@@ -354,13 +378,14 @@ TEST(ReportFolder, TwoConcurrentReportsIntoOneFolderNeverMix) {
 
 // A report killed midway (kill -9) leaves the previous report whole, not a mix of the two.
 TEST(ReportFolder, AKilledReportLeavesThePreviousReportWhole) {
-  const fs::path dir = fs::temp_directory_path() / "compensim-report-test-killed";
-  fs::remove_all(dir);
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-killed", dir = base / "report";
+  fs::remove_all(base);
+  fs::create_directories(base);
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run(report_args(dir, 1)), 0);
   const auto duration = std::chrono::steady_clock::now() - start;
   ASSERT_EQ(whole_report_seed(dir), 1u);
-  const fs::path pid_file = dir.string() + ".pid";
+  const fs::path pid_file = base.string() + ".pid";
   const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + report_args(dir, 2) +
                               " >/dev/null 2>&1 & echo $! > " + pid_file.string();
   ASSERT_EQ(std::system(command.c_str()), 0);
@@ -370,13 +395,13 @@ TEST(ReportFolder, AKilledReportLeavesThePreviousReportWhole) {
   for (int i = 0; i < 100 && kill(pid, 0) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_EQ(whole_report_seed(dir), 1u) << "the killed report must not have replaced any file";
-  // The next report replaces the previous one whole, and clears what the killed one left.
+  // The next report replaces the previous one whole, and clears what the killed one left: its
+  // temporary folder (its process is gone) and its lock file (taken over, removed at the end).
   ASSERT_EQ(run(report_args(dir, 3)), 0);
   EXPECT_EQ(whole_report_seed(dir), 3u);
-  for (const auto& entry : fs::directory_iterator(dir.parent_path()))
-    EXPECT_NE(entry.path().filename().string().rfind("." + dir.filename().string() + ".tmp", 0), 0u)
-        << entry.path();
-  fs::remove_all(dir);
-  fs::remove(dir.string() + ".lock");
+  std::vector<std::string> beside;
+  for (const auto& entry : fs::directory_iterator(base)) beside.push_back(entry.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"report"});
+  fs::remove_all(base);
   fs::remove(pid_file);
 }

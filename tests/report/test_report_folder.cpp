@@ -51,7 +51,8 @@ TEST(ReportFolder, AFolderOfOtherFilesIsNotReplaced) {
   EXPECT_EQ(read(dir / "thesis.tex"), "keep");
   EXPECT_EQ(read(dir / "report.html"), "<p>my own report</p>");
   EXPECT_EQ(read(dir / "chapters" / "one.tex"), "keep too");
-  EXPECT_FALSE(fs::exists(dir.string() + ".lock")) << "a refused report leaves no lock file";
+  EXPECT_FALSE(fs::exists(dir.parent_path() / lock_name(dir.filename().string())))
+      << "a refused report leaves no lock file";
   fs::remove_all(dir);
   fs::remove(dir.string() + ".out");
   fs::remove(dir.string() + ".out.err");
@@ -109,13 +110,46 @@ TEST(ReportFolder, TheLockFileFollowsNoSymbolicLink) {
   const fs::path base = fs::temp_directory_path() / "compensim-report-test-lock-link";
   fs::remove_all(base);
   fs::create_directories(base);
-  fs::create_symlink(base / "victim", base / "report.lock");
+  fs::create_symlink(base / "victim", base / lock_name("report"));
   EXPECT_EQ(run(quick_report_args(base / "report"), base / "out"), 1);
   EXPECT_NE(read(base / "out.err").find("is a symbolic link"), std::string::npos) << read(base / "out.err");
   EXPECT_FALSE(fs::exists(base / "victim"));
-  EXPECT_TRUE(fs::is_symlink(base / "report.lock"));
+  EXPECT_TRUE(fs::is_symlink(base / lock_name("report")));
   EXPECT_FALSE(fs::exists(base / "report"));
   fs::remove_all(base);
+}
+
+// The lock file's name follows the published FNV-1a 64-bit test vectors ("" and "a"), so the
+// tests that name it name the file the report takes.
+TEST(ReportFolder, TheLockNameIsTheDocumentedHash) {
+  EXPECT_EQ(lock_name(""), ".compensim-lock-cbf29ce484222325");
+  EXPECT_EQ(lock_name("a"), ".compensim-lock-af63dc4c8601ec8c");
+}
+
+// issue 21, item 24: an --out name of 244 to 255 bytes (NAME_MAX) is written and replaced, and
+// nothing is left beside it: the temporary folder's and the lock file's names do not grow with
+// DIR's.
+TEST(ReportFolder, AnOutNameUpToNameMaxIsWrittenAndReplaced) {
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-long-names";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const fs::path out = base.string() + ".out";
+  for (const std::size_t length : {244u, 250u, 255u}) {
+    SCOPED_TRACE(length);
+    const fs::path dir = base / std::string(length, 'r');
+    for (int pass = 0; pass < 2; ++pass) {  // a new report, then its replacement
+      if (run(quick_report_args(dir), out) != 0) {  // each length reported, not only the first
+        ADD_FAILURE() << read(out.string() + ".err");
+        break;
+      }
+      EXPECT_EQ(nlohmann::json::parse(read(dir / "results.json"))["points"].size(), 2u);
+      EXPECT_EQ(names_in(base), std::vector<std::string>{dir.filename().string()});
+    }
+    fs::remove_all(dir);
+  }
+  fs::remove_all(base);
+  fs::remove(out);
+  fs::remove(out.string() + ".err");
 }
 
 // issue 21, item 18: with stderr or stdout closed, no file of the report (nor --json) takes its

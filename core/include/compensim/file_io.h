@@ -71,6 +71,15 @@ void write_file(const std::string& path, std::string_view content);
 /// hand its reader an end of file). Throws FileError with the same message write_file would give.
 void check_writable(const std::string& path);
 
+/// A new folder in `parent` named as the temporary files are, `.compensim-TAG-PID-XXXXXX`
+/// (docs/cli.md, "Input and output files"): its name's length never depends on an output's, so
+/// an output of the full 255 bytes fits beside it. Mode 0700. Returns its path; throws FileError.
+std::string create_temporary_folder(const std::string& parent);
+
+/// Removes, each whole, the folders in `parent` of that pattern that killed runs left: this
+/// TAG, owned by this user, a folder (not a link to one), and no process PID.
+void remove_stale_temporary_folders(const std::string& parent);
+
 /// Opens each of the descriptors 0, 1 and 2 that is closed on /dev/null, first thing in main():
 /// otherwise the next file opened takes its number, and text meant for the terminal lands in
 /// an output file (docs/cli.md).
