@@ -17,14 +17,12 @@
 
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
+#include "compensim/limits.h"
 
 namespace compensim::report {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A manifest is a list of names; a few thousand bytes for a report of every option.
-constexpr std::size_t kMaxManifestBytes = 1 << 20;
 
 [[noreturn]] void fail(const std::string& what, int error) {
   throw std::runtime_error(what + ": " + std::strerror(error));

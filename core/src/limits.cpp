@@ -26,6 +26,8 @@ const std::vector<LimitInfo>& limit_table() {
       {"figure pixels (width x height)", static_cast<double>(kMaxFigurePixels), "px", "report --figure-size"},
       {"scenario file size", static_cast<double>(kMaxScenarioFileBytes), "bytes",
        "SCENARIO files (CLI, GUI)"},
+      {"report manifest size", static_cast<double>(kMaxManifestBytes), "bytes",
+       "report --out DIR/compensim-report.manifest (a bigger file is no manifest)"},
       {"scenario nesting: objects and arrays inside each other", static_cast<double>(kMaxScenarioDepth),
        "levels", "SCENARIO files (CLI, GUI), --set values"},
       {"sweep size: points x trials x readings per trial", kMaxSweepReadings, "readings",

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compensim/limits.h"
 #include "report_test_support.h"
 
 using namespace report_test;
@@ -137,7 +138,7 @@ TEST(ReportFolder, AnOutNameUpToNameMaxIsWrittenAndReplaced) {
   for (const std::size_t length : {244u, 250u, 255u}) {
     SCOPED_TRACE(length);
     const fs::path dir = base / std::string(length, 'r');
-    for (int pass = 0; pass < 2; ++pass) {  // a new report, then its replacement
+    for (int pass = 0; pass < 2; ++pass) {          // a new report, then its replacement
       if (run(quick_report_args(dir), out) != 0) {  // each length reported, not only the first
         ADD_FAILURE() << read(out.string() + ".err");
         break;
@@ -150,6 +151,46 @@ TEST(ReportFolder, AnOutNameUpToNameMaxIsWrittenAndReplaced) {
   fs::remove_all(base);
   fs::remove(out);
   fs::remove(out.string() + ".err");
+}
+
+// The manifest's read limit is the stated one (docs/limits.md, "report manifest size": 1 MiB =
+// 2^20 bytes): a manifest of exactly that size is read and its folder replaced; one byte more
+// is no manifest, and the folder is refused before any work, exit 2.
+TEST(ReportFolder, TheManifestIsReadUpToItsStatedLimit) {
+  const auto& table = compensim::limit_table();
+  const auto row = std::find_if(table.begin(), table.end(), [](const compensim::LimitInfo& limit) {
+    return std::string(limit.name) == "report manifest size";
+  });
+  ASSERT_NE(row, table.end()) << "the limit table has no report manifest row";
+  EXPECT_EQ(row->value, 1048576.0);
+  EXPECT_EQ(std::string(row->unit), "bytes");
+
+  const fs::path base = fs::temp_directory_path() / "compensim-report-test-manifest-limit",
+                 dir = base / "report";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const fs::path out = base / "out";
+  ASSERT_EQ(run(quick_report_args(dir), out), 0) << read(out.string() + ".err");
+  for (const std::size_t size : {std::size_t{1} << 20, (std::size_t{1} << 20) + 1}) {
+    SCOPED_TRACE(size);
+    // One more listed name (of no file there) pads the report's own manifest to `size` bytes.
+    std::string manifest = read(dir / "compensim-report.manifest");
+    ASSERT_LT(manifest.size() + 1, size);
+    manifest += std::string(size - manifest.size() - 1, 'n') + "\n";
+    std::ofstream(dir / "compensim-report.manifest", std::ios::binary | std::ios::trunc) << manifest;
+    ASSERT_EQ(fs::file_size(dir / "compensim-report.manifest"), size);
+    const int status = run(quick_report_args(dir), out);
+    const std::string err = read(out.string() + ".err");
+    if (size == std::size_t{1} << 20) {
+      EXPECT_EQ(status, 0) << err;
+      EXPECT_LT(fs::file_size(dir / "compensim-report.manifest"), 4096u) << "replaced by the new report's";
+    } else {
+      EXPECT_EQ(status, 2) << err;
+      EXPECT_NE(err.find("is not a compensim report"), std::string::npos) << err;
+      EXPECT_EQ(fs::file_size(dir / "compensim-report.manifest"), size) << "a refused folder is kept";
+    }
+  }
+  fs::remove_all(base);
 }
 
 // issue 21, item 18: with stderr or stdout closed, no file of the report (nor --json) takes its

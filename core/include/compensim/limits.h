@@ -31,6 +31,9 @@ inline constexpr std::uint64_t kMaxFigurePixels = 4000000;
 /// Largest scenario file read: a scenario is a few kilobytes, so anything bigger is not one
 /// (docs/cli.md, "Input and output files").
 inline constexpr std::size_t kMaxScenarioFileBytes = 4u << 20;
+/// Largest report manifest read (compensim-report.manifest, docs/cli.md "The report"): the list
+/// of a report's file names is a few kilobytes, so a bigger file is not a report's manifest.
+inline constexpr std::size_t kMaxManifestBytes = 1u << 20;
 /// Deepest nesting of objects and arrays in a scenario's JSON text (a file, or a --set value):
 /// the schema nests 3 deep (truth.earth_field, sweep.values), so deeper text is not a scenario,
 /// and the reader's work stays linear in the text (docs/limits.md, "Scenario nesting").
