@@ -23,7 +23,7 @@
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+201"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+202"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n reading.</numerusform>
@@ -31,7 +31,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+16"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>%n candidate ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</numerusform>

@@ -1724,7 +1724,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+185"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+186"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
@@ -1822,8 +1822,13 @@ limit %4 %</source>
             <numerusform>Собственный план сценария занимает %1-е место из %2, критерий %3 %, %n отсчётов.</numerusform>
         </translation>
     </message>
+    <message>
+        <location line="+11"/>
+        <source>That rank is among the plans re-run with the full Monte Carlo trials only; by the bound it ranks %1 of %2 among all candidates.</source>
+        <translation>Это место только среди планов, повторно рассчитанных с полным числом испытаний Монте-Карло; по пределу точности план занимает %1-е место из %2 среди всех кандидатов.</translation>
+    </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+5"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>Упорядочен %n кандидат (оценок: %1, с уточнёнными оптимумами); пропущено вырожденных: %2, неидентифицируемых: %3; %4 с.</numerusform>
@@ -1832,12 +1837,12 @@ limit %4 %</source>
         </translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-11"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Собственный план сценария не удалось оценить: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+19"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Поиск отменён: это лучшие планы, найденные к этому моменту.</translation>
     </message>

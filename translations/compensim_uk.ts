@@ -1724,7 +1724,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+185"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+186"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -1822,8 +1822,13 @@ limit %4 %</source>
             <numerusform>Власний план сценарію посідає %1-е місце з %2, критерій %3 %, %n відліків.</numerusform>
         </translation>
     </message>
+    <message>
+        <location line="+11"/>
+        <source>That rank is among the plans re-run with the full Monte Carlo trials only; by the bound it ranks %1 of %2 among all candidates.</source>
+        <translation>Це місце лише серед планів, повторно обчислених з повним числом випробувань Монте-Карло; за межею точності план посідає %1-е місце з %2 серед усіх кандидатів.</translation>
+    </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+5"/>
         <source>%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as unidentifiable: %3; %4 s.</source>
         <translation>
             <numerusform>Упорядковано %n кандидата (оцінювань: %1, з уточненими оптимумами); пропущено вироджених: %2, неідентифіковних: %3; %4 с.</numerusform>
@@ -1832,12 +1837,12 @@ limit %4 %</source>
         </translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-11"/>
         <source>The scenario&apos;s own plan could not be scored: %1</source>
         <translation>Власний план сценарію не вдалося оцінити: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+19"/>
         <source>The search was cancelled: these are the best plans found so far.</source>
         <translation>Пошук скасовано: це найкращі плани, знайдені до цього моменту.</translation>
     </message>

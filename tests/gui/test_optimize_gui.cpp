@@ -151,6 +151,36 @@ TEST(OptimizeGui, BoundSearchStreamsRowsIntoTheTable) {
       << status.toStdString();
 }
 
+TEST(OptimizeGui, AMonteCarloRankSaysItIsAmongTheFinalistsAndGivesTheBoundsRankAmongAll) {
+  // Issue 21, item 16: a rank among the plans re-run by Monte Carlo is out of that short list,
+  // and the bound's rank among all candidates stands beside it.
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  auto* p = panel_of(w);
+  ASSERT_NE(p, nullptr);
+  p->budgetBox()->setValue(20);
+  auto* objective = p->findChild<QComboBox*>(QStringLiteral("optimize-objective"));
+  ASSERT_NE(objective, nullptr);
+  objective->setCurrentIndex(1);  // Monte Carlo RMS
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_search(p));
+  const PlanSearchResult* r = p->controller()->result();
+  ASSERT_NE(r, nullptr);
+  const OwnPlanStanding& own = r->own_plan;
+  ASSERT_EQ(own.pool, RankPool::MonteCarloFinalists);
+  ASSERT_GT(own.rank, 0u);
+  // The finalists are a short list, far shorter than the candidates the bound ranked.
+  ASSERT_LT(own.among, own.bound_among);
+  const QString status = p->findChild<QLabel*>(QStringLiteral("optimize-status"))->text();
+  EXPECT_TRUE(status.contains(QStringLiteral("ranks %1 of %2,").arg(own.rank).arg(own.among)))
+      << status.toStdString();
+  EXPECT_TRUE(status.contains(QStringLiteral("by the bound it ranks %1 of %2 among all candidates")
+                                  .arg(own.bound_rank)
+                                  .arg(own.bound_among)))
+      << status.toStdString();
+}
+
 TEST(OptimizeGui, CancelStopsTheSearch) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));

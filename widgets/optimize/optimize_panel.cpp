@@ -82,6 +82,7 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
       own_(new QLabel),
       use_hint_(new QLabel) {
   setObjectName(QStringLiteral("optimize_panel"));
+  objective_->setObjectName(QStringLiteral("optimize-objective"));
   budget_kind_->addItems({QString(), QString()});
   objective_->addItems({QString(), QString()});
   // The quantities the accuracy limit has (docs/results.md), the field by default.
@@ -201,10 +202,18 @@ void OptimizePanel::retranslate() {
     QString text = own.rank ? tr("The scenario's own plan ranks %1 of %2, objective %3 %, %n readings.",
                                  nullptr, pluralCount(own.readings))
                                   .arg(own.rank)
-                                  .arg(r->candidates_ranked + 1)
+                                  .arg(own.among)
                                   .arg(own.objective_pct, 0, 'g', 4)
                             : tr("The scenario's own plan could not be scored: %1")
                                   .arg(planMessageForPeople(QString::fromStdString(own.unusable)));
+    // A rank among the Monte Carlo finalists alone cannot be compared with one among all
+    // candidates, so the bound's rank among all of them stands beside it (docs/cli.md, "optimize").
+    if (own.rank && own.pool == RankPool::MonteCarloFinalists)
+      text += QLatin1Char(' ') +
+              tr("That rank is among the plans re-run with the full Monte Carlo trials only; by the bound "
+                 "it ranks %1 of %2 among all candidates.")
+                  .arg(own.bound_rank)
+                  .arg(own.bound_among);
     text += QLatin1Char(' ') +
             tr("%n candidates ranked (scorings: %1, refined optima included); skipped as degenerate: %2, as "
                "unidentifiable: %3; %4 s.",
