@@ -719,10 +719,9 @@ std::string budget_section(ReportWriter& writer, const Scenario& s) {
     html +=
         " Motion: every instrument error zero, the estimator's model error from the carrier's motion; it is "
         "in "
-        "every one-source run, so each instrument's part has the motion run removed in quadrature. Motion "
-        "has no "
-        "bound term: " +
-        std::string(kMotionHasNoBoundTerm) + ".";
+        "every one-source run, so " +
+        std::string(kSignedPartsOnAShip) +
+        ". Motion has no bound term: " + std::string(kMotionHasNoBoundTerm) + ".";
   html += "</p>\n";
   for (const EstimatorBudget& e : budget.estimators) {
     html += "<h3>" + std::string(to_string(e.kind)) + "</h3>\n" +

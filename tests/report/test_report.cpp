@@ -21,6 +21,7 @@
 #include <QImage>
 #include <nlohmann/json.hpp>
 
+#include "compensim/budget_io.h"
 #include "report_test_support.h"
 
 using namespace report_test;
@@ -275,6 +276,8 @@ TEST(ReportOptions, BudgetAddsTheBudgetFiguresTablesAndDocument) {
   const std::string html = read(dir / "report.html");
   EXPECT_NE(html.find("<h2>Error budget</h2>"), std::string::npos);
   EXPECT_NE(html.find("Motion has no bound term"), std::string::npos);
+  // On a ship a part is signed, and the page says so in the words of the JSON (issue 21, item 13).
+  EXPECT_NE(html.find(compensim::kSignedPartsOnAShip), std::string::npos);
   for (const char* name : {"fig-budget-paper.png", "fig-budget-joint.png", "fig-budget-bound.png"}) {
     SCOPED_TRACE(name);
     const QImage image(QString::fromStdString((dir / name).string()));
