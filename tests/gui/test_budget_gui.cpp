@@ -24,6 +24,7 @@
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
 #include "plots/budget_chart.h"
+#include "run/run_bar.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"
 
@@ -104,6 +105,39 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
         title.endsWith(QStringLiteral(" (%1 %)").arg(100 * field->share[*field->dominant()], 0, 'g', 3)))
         << title.toStdString();
   }
+}
+
+// Qt hands a disabled button's focus to the next field in the tab order: the estimator box,
+// which would then take the wheel and the arrow keys though nobody chose it (issue 21, item 7,
+// found by the review). Run's focus goes to Cancel while the budget runs, and back to Run.
+TEST(BudgetTab, RunningHandsTheFocusToCancelAndBackNeverToTheEstimatorBox) {
+  MainWindow w;
+  prepare(w, QStringLiteral("300"));
+  widgets::BudgetPanel* panel = w.budgetPanel();
+  w.tabs()->setCurrentWidget(panel);
+  w.show();
+  panel->runButton()->setFocus(Qt::MouseFocusReason);
+  ASSERT_EQ(w.focusWidget(), panel->runButton());
+  QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(panel->controller()->isRunning());
+  EXPECT_EQ(w.focusWidget(), panel->cancelButton());
+  ASSERT_TRUE(wait_budget_idle(panel));
+  EXPECT_EQ(w.focusWidget(), panel->runButton());
+  EXPECT_NE(w.focusWidget(), panel->estimatorCombo());
+}
+
+// The same for the Run bar: Run's focus goes to Cancel while the study runs, and back to Run.
+TEST(RunBar, RunningHandsTheFocusToCancelAndBack) {
+  MainWindow w;
+  prepare(w, QStringLiteral("300"));
+  w.show();
+  widgets::RunBar* bar = w.runBar();
+  bar->runButton()->setFocus(Qt::MouseFocusReason);
+  ASSERT_EQ(w.focusWidget(), bar->runButton());
+  QTest::mouseClick(bar->runButton(), Qt::LeftButton);
+  EXPECT_EQ(w.focusWidget(), bar->cancelButton());
+  ASSERT_TRUE(wait_idle(w));
+  EXPECT_EQ(w.focusWidget(), bar->runButton());
 }
 
 TEST(BudgetTab, TheToggleSwitchesBetweenMonteCarloAndTheBound) {

@@ -12,6 +12,7 @@
 
 #include "budget/budget_controller.h"
 #include "common/count_text.h"
+#include "common/start_cancel_buttons.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"
 
@@ -184,8 +185,8 @@ void BudgetPanel::refreshCaption() {
 
 void BudgetPanel::updateAllowed() {
   const bool running = controller_->isRunning();
-  run_->setEnabled(!running && !model_->hasErrors() && !monte_carlo_->estimators().empty());
-  cancel_->setEnabled(running);
+  set_start_and_cancel_enabled(run_, !running && !model_->hasErrors() && !monte_carlo_->estimators().empty(),
+                               cancel_, running);
 }
 
 void BudgetPanel::retranslate() {

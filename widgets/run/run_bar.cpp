@@ -7,6 +7,7 @@
 #include <QShortcut>
 
 #include "common/count_text.h"
+#include "common/start_cancel_buttons.h"
 #include "compensim/time_left.h"
 #include "ui_run_bar.h"
 
@@ -62,9 +63,8 @@ void RunBar::setAllowed(bool run_allowed, bool sweep_allowed, const QString& why
 
 void RunBar::setBusy(bool busy) {
   busy_ = busy;
-  ui_->run->setEnabled(!busy && run_allowed_);
-  ui_->sweep->setEnabled(!busy && sweep_allowed_);
-  ui_->cancel->setEnabled(busy);
+  set_start_and_cancel_enabled({{ui_->run, !busy && run_allowed_}, {ui_->sweep, !busy && sweep_allowed_}},
+                               ui_->cancel, busy);
   if (!busy) return;
   phase_ = Phase::Starting;
   done_ = total_ = 0;
