@@ -47,18 +47,6 @@ std::string type_name(const json& value) {
   return std::string(value.type_name());
 }
 
-[[noreturn]] void reject(const std::string& path, const std::string& rule) {
-  throw InputError(path + ": " + rule);
-}
-
-std::string child_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string display(const std::string& path) {
-  return path.empty() ? "(document)" : path;
-}
-
 // --- reading -------------------------------------------------------------------------------
 
 /// Reads one JSON object, remembering which keys were read so that any other key is rejected.

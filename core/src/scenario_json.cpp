@@ -45,18 +45,6 @@ std::size_t invalid_utf8_at(std::string_view text) {
 
 namespace {
 
-[[noreturn]] void reject(const std::string& path, const std::string& rule) {
-  throw InputError(path + ": " + rule);
-}
-
-std::string child_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string display(const std::string& path) {
-  return path.empty() ? "(document)" : path;
-}
-
 // --- JSON text to a document ---------------------------------------------------------------
 
 /// Builds the document from nlohmann's SAX events, so that a duplicate key is refused (the

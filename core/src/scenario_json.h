@@ -8,7 +8,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compensim/errors.h"
+
 namespace compensim {
+
+// The key paths of messages (docs/scenario.md): "truth.H_uT", "(document)" for the whole file.
+[[noreturn]] inline void reject(const std::string& path, const std::string& rule) {
+  throw InputError(path + ": " + rule);
+}
+
+inline std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+inline std::string display(const std::string& path) {
+  return path.empty() ? "(document)" : path;
+}
 
 /// Index of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629), or npos.
 std::size_t invalid_utf8_at(std::string_view text);
