@@ -1,5 +1,6 @@
 #include "gui/main_window.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <QAction>
@@ -24,6 +25,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -147,6 +149,23 @@ void MainWindow::addOptimizeDock() {
   // Its text is the dock's (translated) title, which Qt keeps it in step with.
   show_optimize->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
   tools_menu_->addAction(show_optimize);
+  connect(show_optimize, &QAction::triggered, this, [this] { rememberWantedSize(); });
+  connect(optimize, &QDockWidget::visibilityChanged, this, [this] {
+    // Once the dock's layout request has run, which may have grown the window.
+    QTimer::singleShot(0, this, &MainWindow::keepOnScreen);
+  });
+}
+
+void MainWindow::rememberWantedSize() {
+  if (!settled_size_.isValid() || size() != settled_size_) wanted_size_ = size();
+}
+
+void MainWindow::keepOnScreen() {
+  if (!wanted_size_.isValid()) rememberWantedSize();
+  const int max_width = std::max(maxFrameWidth(this), wanted_size_.width());
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) fitDockToContent(dock, max_width);
+  settleOnScreen(this, wanted_size_);
+  settled_size_ = size();
 }
 
 void MainWindow::connectPanels() {
@@ -639,7 +658,10 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::setLanguage(const QString& code) {
+  rememberWantedSize();
   applyLanguage(code);
+  keepOnScreen();
+  QTimer::singleShot(0, this, &MainWindow::keepOnScreen);  // the texts polished late
   QSettings().setValue(QStringLiteral("language"), code);
   for (QAction* action : language_menu_->actions()) action->setChecked(action->data().toString() == code);
 }

@@ -85,6 +85,9 @@ class MainWindow : public QMainWindow {
   void connectPanels();
   void connectController();
   void restoreWindowGeometry();
+  /// The size the user chose is kept through language changes and dock toggles (docs/gui.md).
+  void rememberWantedSize();
+  void keepOnScreen();
   void buildMenus();
   void buildEditMenu();
   void retranslateEditMenu();
@@ -132,9 +135,11 @@ class MainWindow : public QMainWindow {
   QMenu* tools_menu_ = nullptr;
   QMenu* edit_menu_ = nullptr;
   QAction *undo_action_ = nullptr, *redo_action_ = nullptr, *reset_action_ = nullptr;
-  QString preset_origin_;                    ///< the preset the scenario on screen was loaded from, or empty
-  bool session_ready_ = false;               ///< false while the constructor loads its default: not a session
-  QString last_write_error_;                 ///< why the latest exportResultsTo() failed, for its message box
+  QString preset_origin_;       ///< the preset the scenario on screen was loaded from, or empty
+  QSize wanted_size_;           ///< the size the user (or the first start) chose
+  QSize settled_size_;          ///< the size keepOnScreen() left: another one is the user's resize
+  bool session_ready_ = false;  ///< false while the constructor loads its default: not a session
+  QString last_write_error_;    ///< why the latest exportResultsTo() failed, for its message box
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing
 };
 

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <QRect>
+#include <QSize>
 
+class QDockWidget;
 class QWidget;
 
 namespace compensim::gui {
@@ -16,5 +18,19 @@ QRect fittedFrame(const QRect& frame, const QRect& available);
 /// desktop) of the screen its centre is on, else of the primary screen. A maximised or full-
 /// screen window is the window system's to place.
 void fitToScreen(QWidget* window);
+
+/// The available width and height of the screen `window` is on (no limit without a screen).
+int maxFrameWidth(const QWidget* window);
+int maxFrameHeight(const QWidget* window);
+
+/// Gives a dock whose content is a scroll area the width of that content's minimum, so that its
+/// labels and fields are read without side-scrolling; the central area gives way instead. Where
+/// the window's frame would then be wider than `max_width`, the dock gives way by the excess.
+void fitDockToContent(QDockWidget* dock, int max_width);
+
+/// After a language change or a dock toggle: `window` at the size the user last chose (`wanted`),
+/// or larger if its new minimum needs it, then kept inside its screen's available area (unless
+/// `wanted` itself is larger than that area: the user's own choice).
+void settleOnScreen(QWidget* window, const QSize& wanted);
 
 }  // namespace compensim::gui

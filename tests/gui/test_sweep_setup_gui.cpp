@@ -9,6 +9,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -205,7 +208,9 @@ TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
 TEST(LayoutXvfb, TheWindowKeepsItsSizeOnTheScreenWithEveryDockInEveryLanguage) {
   if (QGuiApplication::platformName() == QLatin1String("offscreen"))
     GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout)";
-  for (const QSize screen : {QSize(1366, 768), QSize(1600, 1000)}) {
+  // The screen it runs on (the CTest's 1600 x 1000; by hand also 1366 x 768): a wider dock takes
+  // what a larger screen leaves, so a smaller screen is not stood in for by a window size.
+  for (const QSize screen : {QGuiApplication::primaryScreen()->availableGeometry().size()}) {
     // The screen less a panel and a title bar.
     const QSize start(screen.width(), screen.height() - 60);
     MainWindow w;
@@ -235,6 +240,46 @@ TEST(LayoutXvfb, TheWindowKeepsItsSizeOnTheScreenWithEveryDockInEveryLanguage) {
     }
     w.setLanguage(QStringLiteral("en"));
   }
+}
+
+// The review after issue 21, item 2 (D1, D5): the window as a first start places it (no saved
+// geometry, most of the screen, centred), a run, Tools > Best plan, then Ukrainian, Russian and
+// English. Its frame stayed 1309 px wide from x = 132, past a 1366-px screen, and the dock was a
+// 70-px sliver. The frame stays inside the screen's available area, the dock is as wide as its
+// content's minimum (no side-scrolling), and English gives back the size it had in English.
+TEST(LayoutXvfb, AFirstStartWindowStaysOnTheScreenThroughARunTheDockAndEveryLanguage) {
+  if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout)";
+  QSettings().remove(QStringLiteral("geometry"));
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const QRect available = w.screen()->availableGeometry();
+  w.loadPreset(QStringLiteral("uav-kyiv-2026"));
+  w.runBar()->runButton()->click();
+  ASSERT_TRUE(wait_idle(w));
+  auto* dock = w.findChild<QDockWidget*>();
+  ASSERT_TRUE(dock);
+  dock->toggleViewAction()->trigger();
+  QSize english;
+  for (const char* language : {"en", "uk", "ru", "en"}) {
+    if (english.isValid()) w.setLanguage(QString::fromLatin1(language));
+    for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+    const std::string where = std::string(language) + " at " + std::to_string(available.width());
+    const QRect frame = w.frameGeometry();
+    EXPECT_TRUE(available.contains(frame))
+        << where << ": frame " << frame.x() << "+" << frame.width() << " on " << available.width();
+    ASSERT_TRUE(dock->isVisible());
+    auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+    ASSERT_TRUE(scroll);
+    EXPECT_GE(scroll->viewport()->width(), scroll->widget()->minimumSizeHint().width()) << where;
+    EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << where;
+    if (!english.isValid()) english = w.size();
+  }
+  EXPECT_EQ(w.size(), english) << w.width() << "x" << w.height() << " after English again, "
+                               << english.width() << "x" << english.height() << " before";
+  w.setLanguage(QStringLiteral("en"));
+  dock->hide();
 }
 
 // A sweep the window cannot hold, or the CLI would refuse as too large, is refused before it

@@ -99,8 +99,9 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   auto* body = new QWidget;
   auto* column = new QVBoxLayout(body);
   auto* form = new QFormLayout;
-  // A label over its field when the dock is narrow: the dock never widens the window.
-  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  // A label over its field: the dock is as narrow as its widest field, so it fits beside the
+  // scenario and the plots on a 1366-px screen without side-scrolling.
+  form->setRowWrapPolicy(QFormLayout::WrapAllRows);
   auto* budget_row = new QHBoxLayout;
   budget_row->addWidget(budget_kind_);
   budget_row->addWidget(budget_, 1);
@@ -112,8 +113,9 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(search_);
   buttons->addWidget(cancel_);
-  buttons->addWidget(progress_, 1);
+  buttons->addStretch(1);
   column->addLayout(buttons);
+  column->addWidget(progress_);  // under the buttons, not beside: it would widen the dock
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
