@@ -1,8 +1,12 @@
 // The plot's toolbar (issue 13, item 11; docs/gui.md "Plots"): zoom or pan with the left button,
 // reset, copy to the clipboard, export at a chosen size and resolution; the note on CI bars that
 // the markers hide; long legend samples.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
+#include <qwt_legend.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_scale_div.h>
@@ -15,6 +19,8 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPainter>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -318,4 +324,100 @@ TEST_F(PlotToolbar, ATwoParameterSweepWithAStaleNoteKeepsThePlotsHeightAndItsWor
       EXPECT_TRUE(plot->footer().text().contains(note)) << note.toStdString();
   }
   w.setLanguage(QStringLiteral("en"));
+}
+
+namespace {
+
+/// What of the plot's title is not drawn: how far its words, drawn at its label's width with no
+/// limit of height, reach below the label's height (0 when whole). Qwt's layout measured the
+/// title as one line; the painter wrapped it into a second that had no room (D2). The words are
+/// drawn as the label draws them (QwtText::draw on a pixmap), and their lowest ink row counts.
+int title_cut_px(const widgets::ErrorPlot* plot) {
+  const QwtTextLabel* label = plot->titleLabel();
+  const QRect room = label->textRect();
+  QwtText title = plot->title();
+  title.setRenderFlags((title.renderFlags() & ~Qt::AlignVertical_Mask) | Qt::AlignTop);
+  QPixmap tall(room.width(), 20 * room.height() + 400);
+  tall.fill(Qt::white);
+  {
+    QPainter painter(&tall);
+    painter.setFont(label->font());
+    title.draw(&painter, QRectF(0, 0, tall.width(), tall.height()));
+  }
+  const QImage ink = tall.toImage();
+  int lowest = -1;
+  for (int y = 0; y < ink.height(); ++y)
+    for (int x = 0; x < ink.width(); ++x)
+      if (qGray(ink.pixel(x, y)) < 128) {
+        lowest = y;
+        break;
+      }
+  return std::max(0, lowest + 1 - room.height());
+}
+
+/// The legend's entries that a user sees: shown, of non-zero size, and inside the legend's viewport.
+int legend_entries_seen(widgets::ErrorPlot* plot) {
+  auto* legend = qobject_cast<QwtLegend*>(plot->legend());
+  if (!legend || !legend->isVisible() || legend->width() <= 0 || legend->height() <= 0) return 0;
+  QWidget* contents = legend->contentsWidget();
+  if (!contents || !contents->isVisible() || contents->width() <= 0) return 0;
+  QWidget* viewport = contents->parentWidget();
+  int seen = 0;
+  for (QWidget* entry : contents->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+    // An entry whose updates are off is never painted: the column stays white (D3).
+    if (!entry->isVisible() || !entry->updatesEnabled() || entry->width() <= 0 || entry->height() <= 0)
+      continue;
+    const QRect in_viewport(entry->mapTo(viewport, QPoint(0, 0)), entry->size());
+    if (viewport->rect().intersects(in_viewport)) ++seen;
+  }
+  return seen;
+}
+
+}  // namespace
+
+// The fresh-eyes review after issue 21, item 5 (D2, D3): after the sweep set-up's own 2-D sweep
+// (stage-1 α step × gyro error), the title ended at "…; Gyro-horizon error ΔG =" at 1600 × 1000
+// and at "…; Gyro-horizon" at 1366 × 768, and the legend beside the plot was blank white.
+TEST_F(PlotToolbar, TheSliceOfASweepSetUpsTwoDSweepShowsItsWholeTitleAndItsLegend) {
+  for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->show();  // the narrowest plot
+  for (const QSize size : {QSize(1600, 1000), QSize(1366, 768)}) {
+    w.resize(size);
+    w.loadPreset(QStringLiteral("small-object-paper"));
+    type_into(w, "trials", QStringLiteral("100"));
+    w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 30, 45"));
+    w.sweepPanel()->secondEnabled()->setChecked(true);
+    w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.5"));
+    QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
+    ASSERT_TRUE(wait_idle(w));
+    w.tabs()->setCurrentWidget(w.plotPanel());
+    QTest::qWait(200);
+    widgets::ErrorPlot* plot = w.plotPanel()->plot();
+    const QString where = QStringLiteral("%1 x %2").arg(size.width()).arg(size.height());
+    if (const QString shot = qEnvironmentVariable("COMPENSIM_TEST_SCREENSHOT"); !shot.isEmpty())
+      w.grab().save(shot + QStringLiteral("-%1x%2.png").arg(size.width()).arg(size.height()));
+    // The slice's value with its unit, from the sweep set-up's first value of the second axis.
+    const QString value = widgets::fieldLabel("errors.gyro_deg").withValue(QStringLiteral("0.1"));
+    EXPECT_TRUE(plot->title().text().contains(value)) << plot->title().text().toStdString();
+    EXPECT_EQ(title_cut_px(plot), 0) << where.toStdString() << ": '" << plot->title().text().toStdString()
+                                     << "' in " << plot->titleLabel()->textRect().width() << " x "
+                                     << plot->titleLabel()->textRect().height() << " px";
+    // Every curve of the slice has its entry, and the user sees them.
+    const int curves = static_cast<int>(plot->itemList(QwtPlotItem::Rtti_PlotCurve).size());
+    ASSERT_GT(curves, 0);
+    EXPECT_GT(legend_entries_seen(plot), 0) << where.toStdString();
+    // And the column as drawn in the window has their words: dark pixels, not white only.
+    const QImage drawn = plot->grab(plot->legend()->geometry()).toImage();
+    long dark = 0;
+    for (int y = 0; y < drawn.height(); ++y)
+      for (int x = 0; x < drawn.width() - 20; ++x)
+        dark += qGray(drawn.pixel(x, y)) < 100;  // not the scroll bar
+    EXPECT_GT(dark, 50) << where.toStdString();
+    auto* legend = qobject_cast<QwtLegend*>(plot->legend());
+    ASSERT_NE(legend, nullptr);
+    EXPECT_EQ(
+        static_cast<int>(
+            legend->contentsWidget()->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly).size()),
+        curves)
+        << where.toStdString();
+  }
 }

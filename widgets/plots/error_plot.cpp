@@ -305,9 +305,12 @@ void ErrorPlot::setTitles(const SweepResult& sweep, ResultView view, std::size_t
   QString title = viewLabel(view);
   if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
     const FieldLabel y = fieldLabel(sweep.spec.second->path);
-    title += QStringLiteral("; ") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
+    // The slice on a line of its own: Qwt's layout measured the one-line title with fractional
+    // metrics as fitting, the painter wrapped it by whole pixels into a second line that had no
+    // room, and the slice's value was cut (the review after issue 21, item 5: D2).
+    title += QStringLiteral("\n") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
   }
-  // A long title (the view and a 2-D sweep's slice) wraps rather than lose both ends.
+  // A line still too long for a narrow plot wraps rather than lose both ends.
   QwtText text(title);
   text.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
   if (zoomer_) {  // in the window, the caption's size: the canvas keeps the tab's height
@@ -448,6 +451,7 @@ void ErrorPlot::resetZoom() {
 }
 
 void ErrorPlot::replot() {
+  showLegendEntries();
   QwtPlot::replot();
   // The note depends on the canvas as laid out, so it follows each replot (a resize, a zoom).
   if (updating_note_) return;
@@ -467,6 +471,17 @@ void ErrorPlot::replot() {
   updating_note_ = true;
   QwtPlot::replot();
   updating_note_ = false;
+}
+
+void ErrorPlot::showLegendEntries() {
+  // Entries made while the tab is being switched to (QStackedLayout holds its page's updates off
+  // then) keep their updates off after QwtLegendLabel::setData, and are never painted: the column
+  // stayed white after a 2-D sweep (D3). Turning them on here lets the page's own switch back on
+  // reach them.
+  if (auto* legend = qobject_cast<QwtLegend*>(this->legend()))
+    for (QWidget* entry :
+         legend->contentsWidget()->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+      if (!entry->updatesEnabled()) entry->setUpdatesEnabled(true);
 }
 
 void ErrorPlot::setBoundVisible(bool on) {

@@ -134,6 +134,8 @@ class ErrorPlot : public QwtPlot {
     QwtPlotIntervalCurve* interval;
   };
   void updateAxes();
+  /// Every legend entry painted (an entry's updates can be left off, see replot).
+  void showLegendEntries();
   void removeSweepItems();
   void showEmptyState(bool empty);
   // The steps of setSweep.
