@@ -328,31 +328,24 @@ TEST_F(PlotToolbar, ATwoParameterSweepWithAStaleNoteKeepsThePlotsHeightAndItsWor
 
 namespace {
 
-/// What of the plot's title is not drawn: how far its words, drawn at its label's width with no
-/// limit of height, reach below the label's height (0 when whole). Qwt's layout measured the
-/// title as one line; the painter wrapped it into a second that had no room (D2). The words are
-/// drawn as the label draws them (QwtText::draw on a pixmap), and their lowest ink row counts.
-int title_cut_px(const widgets::ErrorPlot* plot) {
-  const QwtTextLabel* label = plot->titleLabel();
-  const QRect room = label->textRect();
-  QwtText title = plot->title();
-  title.setRenderFlags((title.renderFlags() & ~Qt::AlignVertical_Mask) | Qt::AlignTop);
-  QPixmap tall(room.width(), 20 * room.height() + 400);
-  tall.fill(Qt::white);
-  {
-    QPainter painter(&tall);
-    painter.setFont(label->font());
-    title.draw(&painter, QRectF(0, 0, tall.width(), tall.height()));
-  }
-  const QImage ink = tall.toImage();
-  int lowest = -1;
+/// What of the plot's title is not drawn: how much taller its words are, as its own label paints
+/// them at its width given room enough, than the label is (0 when whole). Qwt's layout measured
+/// the title as one line; the painter wrapped it into a second that had no room (D2).
+int title_cut_px(widgets::ErrorPlot* plot) {
+  QwtTextLabel* label = plot->titleLabel();
+  const QRect kept = label->geometry();
+  label->resize(kept.width(), 6 * kept.height() + 200);
+  const QImage ink = label->grab().toImage();
+  label->setGeometry(kept);
+  int top = -1, bottom = -1;
   for (int y = 0; y < ink.height(); ++y)
     for (int x = 0; x < ink.width(); ++x)
       if (qGray(ink.pixel(x, y)) < 128) {
-        lowest = y;
+        if (top < 0) top = y;
+        bottom = y;
         break;
       }
-  return std::max(0, lowest + 1 - room.height());
+  return top < 0 ? 0 : std::max(0, bottom - top + 1 - label->contentsRect().height());
 }
 
 /// The legend's entries that a user sees: shown, of non-zero size, and inside the legend's viewport.

@@ -317,6 +317,9 @@ void ErrorPlot::setTitles(const SweepResult& sweep, ResultView view, std::size_t
     QFont bold = font();
     bold.setBold(true);
     text.setFont(bold);
+    // The label paints in its own font where the layout measured the text's: one font for both,
+    // or the lines are taller than the room laid out for them (D2).
+    titleLabel()->setFont(bold);
   }
   setTitle(text);
   // The note markers' words, by swept value, in the footer: "At 75 °: no paper-pm; …".
