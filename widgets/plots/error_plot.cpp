@@ -305,9 +305,8 @@ void ErrorPlot::setTitles(const SweepResult& sweep, ResultView view, std::size_t
   QString title = viewLabel(view);
   if (sweep.spec.second && value2_index < sweep.spec.second->values.size()) {
     const FieldLabel y = fieldLabel(sweep.spec.second->path);
-    // The slice on a line of its own: Qwt's layout measured the one-line title with fractional
-    // metrics as fitting, the painter wrapped it by whole pixels into a second line that had no
-    // room, and the slice's value was cut (the review after issue 21, item 5: D2).
+    // The slice on a line of its own: a break after the view, not somewhere in the slice's
+    // name or before its value (the review after issue 21, item 5: D2).
     title += QStringLiteral("\n") + y.withValue(QString::number(sweep.spec.second->values[value2_index]));
   }
   // A line still too long for a narrow plot wraps rather than lose both ends.
