@@ -23,6 +23,8 @@ add_library(compensim_core STATIC
   src/result_views.cpp
   src/limits.cpp
   src/scenario.cpp
+  src/scenario_overrides.cpp
+  src/scenario_rules.cpp
   src/scenario_json.cpp
   src/scenario_fields.cpp
   src/simulator.cpp

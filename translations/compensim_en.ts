@@ -4,7 +4,7 @@
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/budget/budget_panel.cpp" line="+157"/>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+158"/>
         <source>Budget of %1: %n trials per source, seed %2, %3 s</source>
         <translation>
             <numerusform>Budget of %1: %n trial per source, seed %2, %3 s</numerusform>
@@ -23,7 +23,7 @@
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message numerus="yes">
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+202"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+205"/>
         <source>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n readings.</source>
         <translation>
             <numerusform>The scenario&apos;s own plan ranks %1 of %2, objective %3 %, %n reading.</numerusform>
@@ -133,7 +133,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+57"/>
+        <location line="+55"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 of %n trial failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</numerusform>

@@ -531,12 +531,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::InputMessages</name>
     <message>
-        <location filename="../widgets/scenario/input_messages.cpp" line="+30"/>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+31"/>
         <source>must be a number</source>
         <translation>должно быть числом</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+34"/>
         <source>must be a finite number</source>
         <translation>должно быть конечным числом</translation>
     </message>
@@ -552,43 +552,51 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
         <source>must be at least %1</source>
         <translation>должно быть не меньше %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+22"/>
         <source>must be at least %1 in size: stage 2 divides by it</source>
         <translation>по модулю должно быть не меньше %1: этап 2 делит на него</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>must be at most %1 %2</source>
-        <translation>должно быть не больше %1 %2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="-17"/>
         <source>must not exceed %1 (%2)</source>
         <translation>не может превышать «%1» (%2)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>must lie within ±%1 %2</source>
-        <translation>должно лежать в пределах ±%1 %2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>must lie between %1 and %2 %3</source>
-        <translation>должно лежать между %1 и %2 %3</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+15"/>
         <source>must not be 0: stage 2 divides by it</source>
         <translation>не может равняться 0: этап 2 делит на него</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-57"/>
         <source>must be one of %1</source>
         <translation>должно быть одним из %1</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>must be an object</source>
+        <translation>должно быть объектом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not a key of a scenario</source>
+        <translation>не является ключом сценария</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not a field</source>
+        <translation>не является полем</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a whole number, 0 or more</source>
+        <translation>должно быть целым числом, не меньшим 0</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -596,7 +604,93 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>должно быть текстом</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>is not a numeric field</source>
+        <translation>не является числовым полем</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is missing; %1 is given whole, with %2</source>
+        <translation>отсутствует; %1 задают целиком, с %2</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>is missing; it must be “%1”</source>
+        <translation>отсутствует; должно быть «%1»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be “%1”</source>
+        <translation>должно быть «%1»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is given twice</source>
+        <translation>задано дважды</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>holds a NUL byte (byte %1); a scenario is JSON text</source>
+        <translation>содержит нулевой байт (байт %1); сценарий — это текст JSON</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is not valid UTF-8 text (line %1, column %2)</source>
+        <translation>не является правильным текстом UTF-8 (строка %1, столбец %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the value is not valid UTF-8 text (byte %1)</source>
+        <translation>значение не является правильным текстом UTF-8 (байт %1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>nests objects and arrays more than %1 deep, at line %2, column %3; a scenario nests 3 deep</source>
+        <translation>вкладывает объекты и массивы глубже %1, в строке %2, столбце %3; сценарий имеет глубину 3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>nests objects and arrays more than %1 deep, at line %2, column %3 (in %4); a scenario nests 3 deep</source>
+        <translation>вкладывает объекты и массивы глубже %1, в строке %2, столбце %3 (в %4); сценарий имеет глубину 3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>is not valid JSON at line %1, column %2: found %3</source>
+        <translation>не является правильным JSON в строке %1, столбце %2: найдено %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not valid JSON at line %1, column %2 (in %3): found %4</source>
+        <translation>не является правильным JSON в строке %1, столбце %2 (в %3): найдено %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>is not valid JSON at line %1, column %2: found %3 where %4 was expected</source>
+        <translation>не является правильным JSON в строке %1, столбце %2: найдено %3 там, где ожидалось %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>is not valid JSON at line %1, column %2 (in %3): found %4 where %5 was expected</source>
+        <translation>не является правильным JSON в строке %1, столбце %2 (в %3): найдено %4 там, где ожидалось %5</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+1"/>
+        <source>must be at most %1</source>
+        <translation>должно быть не больше %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must lie within ±%1</source>
+        <translation>должно лежать в пределах ±%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must lie between %1 and %2</source>
+        <translation>должно лежать между %1 и %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>must not be empty</source>
         <translation>не может быть пустым</translation>
     </message>
@@ -611,52 +705,37 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>должно быть одной строкой текста без управляющих символов</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
         <source>gives %1 grid positions; at most %2 are allowed</source>
         <translation>даёт %1 положений сетки; допускается не более %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+16"/>
         <source>H and Z must not both be 0</source>
         <translation>H и Z не могут обе равняться 0</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>gives a DFM rate of %1 °/s; it must be finite and at least %2 °/s</source>
-        <translation>даёт скорость ДФМ %1 °/с; она должна быть конечной и не меньше %2 °/с</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>makes the stage-%1 turn at %2 °/s end at t = %3 s; it must end at a finite time</source>
-        <translation>поворот этапа %1 со скоростью %2 °/с заканчивается при t = %3 с; он должен заканчиваться в конечный момент</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>turns the carrier to %1° by the last reading; it must be finite</source>
         <translation>поворачивает носитель на %1° к последнему отсчёту; угол должен быть конечным</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>gives a roll phase of %1 rad at the last reading; it must be finite</source>
-        <translation>даёт фазу качки %1 рад на последнем отсчёте; она должна быть конечной</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-17"/>
         <source>must be a date written YYYY-MM-DD, e.g. %1</source>
         <translation>должно быть датой в виде ГГГГ-ММ-ДД, напр. %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>must be a date from year 0001 on</source>
         <translation>должно быть датой начиная с 0001 года</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>has no month %1 (months are 01 to 12)</source>
         <translation>нет месяца %1 (месяцы от 01 до 12)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>is not a calendar date: month %1 of %2 has days 01 to %3</source>
         <translation>не является календарной датой: в месяце %1 года %2 дни от 01 до %3</translation>
     </message>
@@ -666,12 +745,193 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>должно лежать в пределах действия WMM2025, от %1 до %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
+        <source>gives a DFM rate of %1; it must be finite and at least %2</source>
+        <translation>даёт скорость ДФМ %1; она должна быть конечной и не меньше %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>makes the stage-%1 turn at %2 end at t = %3; it must end at a finite time</source>
+        <translation>поворот этапа %1 со скоростью %2 заканчивается при t = %3; он должен заканчиваться в конечный момент</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>gives a roll phase of %1 at the last reading; it must be finite</source>
+        <translation>даёт фазу качки %1 на последнем отсчёте; она должна быть конечной</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 differs from the %2 that %3 gives by more than %4; leave the field out (it is computed), or leave %3 out to give it yourself</source>
+        <translation>%1 отличается от %2, которые даёт %3, более чем на %4; уберите поле (его вычисляют) или уберите %3, чтобы задать его самому</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>is computed from the place and date; choose “H and Z given” to type it</source>
         <translation>вычисляется по месту и дате; чтобы ввести его, выберите «H и Z заданы»</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+3"/>
+        <source>the scenario has no %1; give it whole first</source>
+        <translation>в сценарии нет %1; сначала задайте его целиком</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the scenario stores no sweep set-up; give it whole first</source>
+        <translation>сценарий не хранит настройку развёртки; сначала задайте её целиком</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a swept whole number must be at most %1 to be exact</source>
+        <translation>целое число развёртки должно быть не больше %1, чтобы быть точным</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is missing; the sweep names the field it varies</source>
+        <translation>отсутствует; развёртка называет поле, которое меняет</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>give %1 or %2, not both</source>
+        <translation>задайте %1 или %2, не оба</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>needs its values: %1 (a list of numbers) or %2 (“from:to:step”)</source>
+        <translation>нуждается в значениях: %1 (список чисел) или %2 («от:до:шаг»)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be text “from:to:step”</source>
+        <translation>должно быть текстом «от:до:шаг»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be a list of numbers</source>
+        <translation>должно быть списком чисел</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 is too small to compute with; use 0 or a larger value</source>
+        <translation>%1 слишком мало для вычислений; введите 0 или большее значение</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is not a number</source>
+        <translation>%1 не является числом</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>every value must be a finite number</source>
+        <translation>каждое значение должно быть конечным числом</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must name a numeric field of the scenario; it names %1</source>
+        <translation>должно называть числовое поле сценария; оно называет %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must list at least one value</source>
+        <translation>должно содержать хотя бы одно значение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>repeats the first swept field (%1); a surface needs two fields</source>
+        <translation>повторяет первое поле развёртки (%1); поверхности нужны два поля</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the sweep has no values</source>
+        <translation>у развёртки нет значений</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the second swept field repeats the first</source>
+        <translation>второе поле развёртки повторяет первое</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>At %1 of the sweep</source>
+        <translation>В точке развёртки %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the sweep has %1 points, over the limit of %2; use fewer values</source>
+        <translation>в развёртке точек: %1, сверх предела %2; возьмите меньше значений</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the sweep&apos;s %1 points would write about %2 bytes, over the limit of %3 bytes; use fewer points, fewer estimators or fewer outputs</source>
+        <translation>точки развёртки (%1) записали бы около %2 байт, сверх предела %3 байт; возьмите меньше точек, оценивателей или выводов</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the sweep&apos;s %1 points × %2 trials take %3 simulated readings, over the limit of %4; use fewer points or trials</source>
+        <translation>точки развёртки (%1) × испытания (%2) требуют %3 смоделированных отсчётов, сверх предела %4; возьмите меньше точек или испытаний</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the sweep&apos;s %1 points with the trials swept take %2 simulated readings, over the limit of %3; use fewer points or trials</source>
+        <translation>точки развёртки (%1) с развёрнутыми испытаниями требуют %2 смоделированных отсчётов, сверх предела %3; возьмите меньше точек или испытаний</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>may be at most %1</source>
+        <translation>может быть не более %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>may be at most %1 (the search&apos;s largest plan)</source>
+        <translation>может быть не более %1 (наибольший план поиска)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>give exactly one budget: readings or duration</source>
+        <translation>задайте ровно один бюджет: отсчёты или длительность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is for a ship; for this carrier choose “readings at most”</source>
+        <translation>предназначен для судна; для этого носителя выберите «отсчётов не более»</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must be a finite number of seconds over 0</source>
+        <translation>должен быть конечным числом секунд больше 0</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>has no quantity “%1”; use H, Z, a, P, aₘ, Pₘ or field</source>
+        <translation>не имеет величины «%1»; выберите H, Z, a, P, aₘ, Pₘ или field</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 readings</source>
+        <translation>бюджет отсчётов %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 s</source>
+        <translation>бюджет %1 с</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>degenerate plan: stage %1, estimator %2</source>
+        <translation>вырожденный план: этап %1, оцениватель %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>degenerate plan: all stages, estimator %1</source>
+        <translation>вырожденный план: все этапы, оцениватель %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it starts from refined, which is degenerate here</source>
+        <translation>он начинает с refined, а тот здесь вырожден</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>the grid has %1 position(s); at least %2 are needed</source>
         <translation>в сетке позиций: %1; нужно не меньше %2</translation>
     </message>
@@ -696,11 +956,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>cos α = 0 в каждом положении, поэтому слагаемое эталонного поля (1 + aₘ) Xₛ cos α обращается в нуль</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the attitude grid has %1 attitude(s); at least %2 are needed</source>
         <translation>в сетке положений носителя положений: %1; нужно не меньше %2</translation>
     </message>
     <message>
+        <location line="+2"/>
         <location line="+3"/>
         <source>only %1 equation(s) for %2 unknowns; the grid needs more positions</source>
         <translation>лишь уравнений: %1 на неизвестных: %2; сетке нужно больше положений</translation>
@@ -716,12 +977,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>столбцы %1 пропорциональны на этой сетке (ранг %2 из %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the columns %1 are linearly dependent on this grid (rank %2 of %3)</source>
         <translation>столбцы %1 линейно зависимы на этой сетке (ранг %2 из %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the readings carry no information on the unknowns</source>
         <translation>отсчёты не несут информации о неизвестных</translation>
     </message>
@@ -731,130 +992,158 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>%1 не меняет ни одного отсчёта этого плана</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>the plan cannot tell %1 apart: one combination of them changes no reading (information rank %2 of %3)</source>
         <translation>план не различает %1: одна их комбинация не меняет ни одного отсчёта (ранг информации %2 из %3)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-47"/>
         <source>too small for any plan: the smallest has %1 readings, and on a ship too short for any DFM rate ratio up to 1000</source>
         <translation>мал для любого плана: в наименьшем отсчётов: %1, а на судне короток для любого отношения скоростей ДФМ до 1000</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-4"/>
         <source>too small for any plan: the smallest has %1 readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)</source>
         <translation>мал для любого плана: в наименьшем отсчётов: %1 (4 положения этапа 1, 2 положения этапа 2, каждое дважды, 2 положения носителя этапа 3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>no plan within this budget is usable by %1 (plan structures: %2, degenerate: %3, unidentifiable: %4)</source>
         <translation>ни один план в пределах этого бюджета не годится для %1 (структур планов: %2, вырожденных: %3, неидентифицируемых: %4)</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>a duration budget is for a ship; for this carrier choose “readings at most”</source>
-        <translation>бюджет длительности — для судна; для этого носителя выберите «отсчётов не более»</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the duration budget must be a finite number of seconds over 0</source>
-        <translation>бюджет длительности должен быть конечным числом секунд больше 0</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the duration budget may be at most %1 s</source>
-        <translation>бюджет длительности — не более %1 с</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the readings budget may be at most %1 (the search&apos;s largest plan)</source>
-        <translation>бюджет отсчётов — не более %1 (наибольший план поиска)</translation>
-    </message>
-    <message>
-        <location line="+37"/>
+        <location line="+94"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>должно быть целым числом от %1 до %2</translation>
     </message>
     <message>
-        <location line="+93"/>
-        <source>stage %1</source>
-        <translation>этап %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>all stages</source>
-        <translation>все этапы</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>degenerate plan: %1, estimator %2: %3</source>
-        <translation>вырожденный план: %1, оцениватель %2: %3</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>a budget of %1 readings: %2</source>
-        <translation>бюджет отсчётов %1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>a budget of %1 s: %2</source>
-        <translation>бюджет %1 с: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>it starts from refined, which is degenerate here: %1</source>
-        <translation>он начинает с refined, а тот здесь вырожден: %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>unidentifiable: %1</source>
         <translation>неидентифицируем: %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-4"/>
         <source> and </source>
         <translation> и </translation>
     </message>
     <message>
-        <location line="+24"/>
-        <location line="+27"/>
-        <location line="+13"/>
-        <location line="+4"/>
+        <location line="-38"/>
+        <source>the end of the text</source>
+        <translation>конец текста</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a control character inside a string (write it as an escape, e.g. \n)</source>
+        <translation>управляющий символ внутри строки (запишите его экранированием, напр. \n)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a string without its closing quote</source>
+        <translation>строку без закрывающей кавычки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an invalid \u escape</source>
+        <translation>неправильное экранирование \u</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an unknown escape after a backslash</source>
+        <translation>неизвестное экранирование после обратной косой черты</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a malformed number</source>
+        <translation>неправильно записанное число</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an unknown word (the only words are true, false and null)</source>
+        <translation>неизвестное слово (есть только слова true, false и null)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a string</source>
+        <translation>строку</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a number</source>
+        <translation>число</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a literal</source>
+        <translation>литерал</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an unexpected character</source>
+        <translation>неожиданный символ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the end of the document</source>
+        <translation>конец документа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&apos;:&apos; after the key</source>
+        <translation>&apos;:&apos; после ключа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a key in double quotes</source>
+        <translation>ключ в двойных кавычках</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a value (a number, a string, true, false, null, an object or an array)</source>
+        <translation>значение (число, строка, true, false, null, объект или массив)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the duration budget</source>
+        <translation>бюджет длительности</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the readings budget</source>
+        <translation>бюджет отсчётов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>the scenario file</source>
+        <translation>файл сценария</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="+2"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле пустое</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>%1; you entered %2</source>
         <translation>%1; вы ввели %2</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+5"/>
         <source>At %1 of the sweep: %2</source>
         <translation>В точке развёртки %1: %2</translation>
     </message>
     <message>
-        <location line="-261"/>
-        <source>“%1” is not a number</source>
-        <translation>«%1» не является числом</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>“%1” is too small to compute with; use 0 or a larger value</source>
-        <translation>«%1» слишком мало для вычислений; введите 0 или большее значение</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-149"/>
         <source>a range is from:to:step, e.g. 15:75:15</source>
         <translation>диапазон задают как от:до:шаг, напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>the step must be greater than 0</source>
         <translation>шаг должен быть больше 0</translation>
     </message>
@@ -864,17 +1153,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>«от» (%1) не может превышать «до» (%2)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
         <source>%1 values; at most %2 are allowed</source>
         <translation>значений: %1; допускается не более %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>more than %1 values</source>
         <translation>больше %1 значений</translation>
     </message>
     <message>
-        <location line="+268"/>
+        <location line="+143"/>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для от:до:шаг выберите «диапазон от:до:шаг» рядом со значениями</translation>
     </message>
@@ -1112,7 +1406,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+251"/>
+        <location filename="../app/gui/main_window.cpp" line="+275"/>
         <source>&amp;New</source>
         <translation>&amp;Новый</translation>
     </message>
@@ -1125,12 +1419,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+3"/>
         <location line="+247"/>
         <location line="+8"/>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Open scenario</source>
         <translation>Открыть сценарий</translation>
     </message>
     <message>
-        <location line="-259"/>
+        <location line="-258"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файлы сценариев (*.json);;Все файлы (*)</translation>
     </message>
@@ -1271,21 +1565,21 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+11"/>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>Cannot open %1:
 %2</source>
         <translation>Не удалось открыть %1:
 %2</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="-4"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не является корректным сценарием:
 %2</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <location line="+32"/>
         <source>Save scenario</source>
         <translation>Сохранить сценарий</translation>
@@ -1329,7 +1623,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-283"/>
+        <location line="-282"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Предел точности…</translation>
     </message>
@@ -1344,7 +1638,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Инструменты</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-136"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблица скопирована в буфер обмена, через табуляцию (строк: %1)</translation>
     </message>
@@ -1364,7 +1658,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>График скопирован в буфер обмена как изображение</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+149"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Руководство пользователя…</translation>
     </message>
@@ -1384,7 +1678,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск выключен: план вырожден для %1 (причины — наведите сюда курсор).</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+148"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не удалось сохранить сценарий:
@@ -1521,7 +1815,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
-        <location filename="../widgets/budget/budget_panel.cpp" line="+176"/>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+177"/>
         <source>No budget yet.</source>
         <translation>Бюджета ещё нет.</translation>
     </message>
@@ -1643,7 +1937,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>плохо обусловлено: %1</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+87"/>
         <source>At %1: %2</source>
         <translation>При %1: %2</translation>
     </message>
@@ -1684,7 +1978,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="-181"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="-186"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
@@ -1724,7 +2018,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+186"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+189"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
@@ -2121,7 +2415,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+174"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+172"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
@@ -2191,7 +2485,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
     </message>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="-50"/>
+        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не вычислено)</translation>
     </message>
@@ -2220,7 +2514,7 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+57"/>
+        <location line="+55"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 из %n испытания не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
@@ -2239,7 +2533,7 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+42"/>
-        <location line="+12"/>
+        <location line="+9"/>
         <location line="+25"/>
         <source>limit</source>
         <translation>предел</translation>
@@ -2361,7 +2655,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+141"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+151"/>
         <source>stage %1: %2</source>
         <translation>этап %1: %2</translation>
     </message>

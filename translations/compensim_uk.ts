@@ -531,12 +531,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::InputMessages</name>
     <message>
-        <location filename="../widgets/scenario/input_messages.cpp" line="+30"/>
+        <location filename="../widgets/scenario/input_messages.cpp" line="+31"/>
         <source>must be a number</source>
         <translation>має бути числом</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+34"/>
         <source>must be a finite number</source>
         <translation>має бути скінченним числом</translation>
     </message>
@@ -552,43 +552,51 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
         <source>must be at least %1</source>
         <translation>має бути не меншим за %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+22"/>
         <source>must be at least %1 in size: stage 2 divides by it</source>
         <translation>за модулем має бути не меншим за %1: етап 2 ділить на нього</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>must be at most %1 %2</source>
-        <translation>має бути не більшим за %1 %2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="-17"/>
         <source>must not exceed %1 (%2)</source>
         <translation>не може перевищувати «%1» (%2)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>must lie within ±%1 %2</source>
-        <translation>має лежати в межах ±%1 %2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>must lie between %1 and %2 %3</source>
-        <translation>має лежати між %1 і %2 %3</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+15"/>
         <source>must not be 0: stage 2 divides by it</source>
         <translation>не може дорівнювати 0: етап 2 ділить на нього</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-57"/>
         <source>must be one of %1</source>
         <translation>має бути одним із %1</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>must be an object</source>
+        <translation>має бути об’єктом</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not a key of a scenario</source>
+        <translation>не є ключем сценарію</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not a field</source>
+        <translation>не є полем</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be a whole number, 0 or more</source>
+        <translation>має бути цілим числом, не меншим за 0</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -596,7 +604,93 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>має бути текстом</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>is not a numeric field</source>
+        <translation>не є числовим полем</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is missing; %1 is given whole, with %2</source>
+        <translation>відсутнє; %1 задають цілим, з %2</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>is missing; it must be “%1”</source>
+        <translation>відсутнє; має бути «%1»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be “%1”</source>
+        <translation>має бути «%1»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is given twice</source>
+        <translation>задано двічі</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>holds a NUL byte (byte %1); a scenario is JSON text</source>
+        <translation>містить нульовий байт (байт %1); сценарій — це текст JSON</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is not valid UTF-8 text (line %1, column %2)</source>
+        <translation>не є правильним текстом UTF-8 (рядок %1, стовпець %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the value is not valid UTF-8 text (byte %1)</source>
+        <translation>значення не є правильним текстом UTF-8 (байт %1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>nests objects and arrays more than %1 deep, at line %2, column %3; a scenario nests 3 deep</source>
+        <translation>вкладає об’єкти й масиви глибше ніж %1, у рядку %2, стовпці %3; сценарій має глибину 3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>nests objects and arrays more than %1 deep, at line %2, column %3 (in %4); a scenario nests 3 deep</source>
+        <translation>вкладає об’єкти й масиви глибше ніж %1, у рядку %2, стовпці %3 (у %4); сценарій має глибину 3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>is not valid JSON at line %1, column %2: found %3</source>
+        <translation>не є правильним JSON у рядку %1, стовпці %2: знайдено %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is not valid JSON at line %1, column %2 (in %3): found %4</source>
+        <translation>не є правильним JSON у рядку %1, стовпці %2 (у %3): знайдено %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>is not valid JSON at line %1, column %2: found %3 where %4 was expected</source>
+        <translation>не є правильним JSON у рядку %1, стовпці %2: знайдено %3 там, де очікувалося %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>is not valid JSON at line %1, column %2 (in %3): found %4 where %5 was expected</source>
+        <translation>не є правильним JSON у рядку %1, стовпці %2 (у %3): знайдено %4 там, де очікувалося %5</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+1"/>
+        <source>must be at most %1</source>
+        <translation>має бути не більшим за %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must lie within ±%1</source>
+        <translation>має лежати в межах ±%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must lie between %1 and %2</source>
+        <translation>має лежати між %1 і %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>must not be empty</source>
         <translation>не може бути порожнім</translation>
     </message>
@@ -611,52 +705,37 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>має бути одним рядком тексту без керівних символів</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
         <source>gives %1 grid positions; at most %2 are allowed</source>
         <translation>дає %1 положень сітки; дозволено щонайбільше %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+16"/>
         <source>H and Z must not both be 0</source>
         <translation>H і Z не можуть обидві дорівнювати 0</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>gives a DFM rate of %1 °/s; it must be finite and at least %2 °/s</source>
-        <translation>дає швидкість ДФМ %1 °/с; вона має бути скінченною і не меншою за %2 °/с</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>makes the stage-%1 turn at %2 °/s end at t = %3 s; it must end at a finite time</source>
-        <translation>поворот етапу %1 зі швидкістю %2 °/с закінчується при t = %3 с; він має закінчуватися в скінченний момент</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>turns the carrier to %1° by the last reading; it must be finite</source>
         <translation>повертає носій на %1° до останнього відліку; кут має бути скінченним</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>gives a roll phase of %1 rad at the last reading; it must be finite</source>
-        <translation>дає фазу хитавиці %1 рад на останньому відліку; вона має бути скінченною</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-17"/>
         <source>must be a date written YYYY-MM-DD, e.g. %1</source>
         <translation>має бути датою у вигляді РРРР-ММ-ДД, напр. %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>must be a date from year 0001 on</source>
         <translation>має бути датою, починаючи з 0001 року</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>has no month %1 (months are 01 to 12)</source>
         <translation>немає місяця %1 (місяці від 01 до 12)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>is not a calendar date: month %1 of %2 has days 01 to %3</source>
         <translation>не є календарною датою: місяць %1 року %2 має дні від 01 до %3</translation>
     </message>
@@ -666,12 +745,193 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>має лежати в межах чинності WMM2025, від %1 до %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
+        <source>gives a DFM rate of %1; it must be finite and at least %2</source>
+        <translation>дає швидкість ДФМ %1; вона має бути скінченною і не меншою за %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>makes the stage-%1 turn at %2 end at t = %3; it must end at a finite time</source>
+        <translation>поворот етапу %1 зі швидкістю %2 закінчується при t = %3; він має закінчуватися у скінченний момент</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>gives a roll phase of %1 at the last reading; it must be finite</source>
+        <translation>дає фазу хитавиці %1 на останньому відліку; вона має бути скінченною</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 differs from the %2 that %3 gives by more than %4; leave the field out (it is computed), or leave %3 out to give it yourself</source>
+        <translation>%1 відрізняється від %2, які дає %3, більш ніж на %4; приберіть поле (його обчислюють) або приберіть %3, щоб задати його самому</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>is computed from the place and date; choose “H and Z given” to type it</source>
         <translation>обчислюється з місця і дати; щоб ввести його, оберіть «H і Z задано»</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+3"/>
+        <source>the scenario has no %1; give it whole first</source>
+        <translation>у сценарії немає %1; спершу задайте його цілим</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the scenario stores no sweep set-up; give it whole first</source>
+        <translation>сценарій не зберігає налаштування розгортки; спершу задайте його цілим</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a swept whole number must be at most %1 to be exact</source>
+        <translation>ціле число розгортки має бути не більшим за %1, щоб бути точним</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is missing; the sweep names the field it varies</source>
+        <translation>відсутнє; розгортка називає поле, яке змінює</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>give %1 or %2, not both</source>
+        <translation>задайте %1 або %2, не обидва</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>needs its values: %1 (a list of numbers) or %2 (“from:to:step”)</source>
+        <translation>потребує значень: %1 (список чисел) або %2 («від:до:крок»)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must be text “from:to:step”</source>
+        <translation>має бути текстом «від:до:крок»</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must be a list of numbers</source>
+        <translation>має бути списком чисел</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 is too small to compute with; use 0 or a larger value</source>
+        <translation>%1 замале для обчислень; введіть 0 або більше значення</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is not a number</source>
+        <translation>%1 не є числом</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>every value must be a finite number</source>
+        <translation>кожне значення має бути скінченним числом</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>must name a numeric field of the scenario; it names %1</source>
+        <translation>має називати числове поле сценарію; воно називає %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>must list at least one value</source>
+        <translation>має містити хоча б одне значення</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>repeats the first swept field (%1); a surface needs two fields</source>
+        <translation>повторює перше поле розгортки (%1); поверхні потрібні два поля</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the sweep has no values</source>
+        <translation>розгортка не має значень</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the second swept field repeats the first</source>
+        <translation>друге поле розгортки повторює перше</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>At %1 of the sweep</source>
+        <translation>У точці розгортки %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the sweep has %1 points, over the limit of %2; use fewer values</source>
+        <translation>розгортка має точок: %1, понад межу %2; візьміть менше значень</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the sweep&apos;s %1 points would write about %2 bytes, over the limit of %3 bytes; use fewer points, fewer estimators or fewer outputs</source>
+        <translation>точки розгортки (%1) записали б близько %2 байтів, понад межу %3 байтів; візьміть менше точок, оцінювачів або виводів</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the sweep&apos;s %1 points × %2 trials take %3 simulated readings, over the limit of %4; use fewer points or trials</source>
+        <translation>точки розгортки (%1) × випробування (%2) потребують %3 змодельованих відліків, понад межу %4; візьміть менше точок або випробувань</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the sweep&apos;s %1 points with the trials swept take %2 simulated readings, over the limit of %3; use fewer points or trials</source>
+        <translation>точки розгортки (%1) з розгорнутими випробуваннями потребують %2 змодельованих відліків, понад межу %3; візьміть менше точок або випробувань</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>may be at most %1</source>
+        <translation>може бути щонайбільше %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>may be at most %1 (the search&apos;s largest plan)</source>
+        <translation>може бути щонайбільше %1 (найбільший план пошуку)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>give exactly one budget: readings or duration</source>
+        <translation>задайте рівно один бюджет: відліки або тривалість</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is for a ship; for this carrier choose “readings at most”</source>
+        <translation>призначений для судна; для цього носія виберіть «відліків не більше»</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>must be a finite number of seconds over 0</source>
+        <translation>має бути скінченним числом секунд, більшим за 0</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>has no quantity “%1”; use H, Z, a, P, aₘ, Pₘ or field</source>
+        <translation>не має величини «%1»; оберіть H, Z, a, P, aₘ, Pₘ або field</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 readings</source>
+        <translation>бюджет відліків %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a budget of %1 s</source>
+        <translation>бюджет %1 с</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>degenerate plan: stage %1, estimator %2</source>
+        <translation>вироджений план: етап %1, оцінювач %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>degenerate plan: all stages, estimator %1</source>
+        <translation>вироджений план: усі етапи, оцінювач %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it starts from refined, which is degenerate here</source>
+        <translation>він починає з refined, а той тут вироджений</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>the grid has %1 position(s); at least %2 are needed</source>
         <translation>сітка містить позицій: %1; потрібно щонайменше %2</translation>
     </message>
@@ -696,11 +956,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>cos α = 0 у кожному положенні, тож доданок еталонного поля (1 + aₘ) Xₛ cos α зникає</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the attitude grid has %1 attitude(s); at least %2 are needed</source>
         <translation>сітка положень носія містить положень: %1; потрібно щонайменше %2</translation>
     </message>
     <message>
+        <location line="+2"/>
         <location line="+3"/>
         <source>only %1 equation(s) for %2 unknowns; the grid needs more positions</source>
         <translation>лише рівнянь: %1 на невідомих: %2; сітці потрібно більше положень</translation>
@@ -716,12 +977,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>стовпці %1 пропорційні на цій сітці (ранг %2 з %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the columns %1 are linearly dependent on this grid (rank %2 of %3)</source>
         <translation>стовпці %1 лінійно залежні на цій сітці (ранг %2 з %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>the readings carry no information on the unknowns</source>
         <translation>відліки не несуть інформації про невідомі</translation>
     </message>
@@ -731,130 +992,158 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>%1 не змінює жодного відліку цього плану</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>the plan cannot tell %1 apart: one combination of them changes no reading (information rank %2 of %3)</source>
         <translation>план не розрізняє %1: одна їхня комбінація не змінює жодного відліку (ранг інформації %2 з %3)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-47"/>
         <source>too small for any plan: the smallest has %1 readings, and on a ship too short for any DFM rate ratio up to 1000</source>
         <translation>замалий для будь-якого плану: найменший має відліків: %1, а на судні закороткий для будь-якого відношення швидкостей ДФМ до 1000</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-4"/>
         <source>too small for any plan: the smallest has %1 readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)</source>
         <translation>замалий для будь-якого плану: найменший має відліків: %1 (4 положення етапу 1, 2 положення етапу 2, кожне двічі, 2 положення носія етапу 3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>no plan within this budget is usable by %1 (plan structures: %2, degenerate: %3, unidentifiable: %4)</source>
         <translation>жоден план у межах цього бюджету не придатний для %1 (структур планів: %2, вироджених: %3, неідентифіковних: %4)</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>a duration budget is for a ship; for this carrier choose “readings at most”</source>
-        <translation>бюджет тривалості — для судна; для цього носія виберіть «відліків не більше»</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the duration budget must be a finite number of seconds over 0</source>
-        <translation>бюджет тривалості має бути скінченним числом секунд, більшим за 0</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the duration budget may be at most %1 s</source>
-        <translation>бюджет тривалості — щонайбільше %1 с</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the readings budget may be at most %1 (the search&apos;s largest plan)</source>
-        <translation>бюджет відліків — щонайбільше %1 (найбільший план пошуку)</translation>
-    </message>
-    <message>
-        <location line="+37"/>
+        <location line="+94"/>
         <source>must be a whole number from %1 to %2</source>
         <translation>має бути цілим числом від %1 до %2</translation>
     </message>
     <message>
-        <location line="+93"/>
-        <source>stage %1</source>
-        <translation>етап %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>all stages</source>
-        <translation>усі етапи</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>degenerate plan: %1, estimator %2: %3</source>
-        <translation>вироджений план: %1, оцінювач %2: %3</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>a budget of %1 readings: %2</source>
-        <translation>бюджет відліків %1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>a budget of %1 s: %2</source>
-        <translation>бюджет %1 с: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>it starts from refined, which is degenerate here: %1</source>
-        <translation>він починає з refined, а той тут вироджений: %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>unidentifiable: %1</source>
         <translation>неідентифіковний: %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-4"/>
         <source> and </source>
         <translation> і </translation>
     </message>
     <message>
-        <location line="+24"/>
-        <location line="+27"/>
-        <location line="+13"/>
-        <location line="+4"/>
+        <location line="-38"/>
+        <source>the end of the text</source>
+        <translation>кінець тексту</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a control character inside a string (write it as an escape, e.g. \n)</source>
+        <translation>керівний символ усередині рядка (запишіть його екрануванням, напр. \n)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a string without its closing quote</source>
+        <translation>рядок без закривальної лапки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an invalid \u escape</source>
+        <translation>неправильне екранування \u</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an unknown escape after a backslash</source>
+        <translation>невідоме екранування після зворотної скісної риски</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a malformed number</source>
+        <translation>неправильно записане число</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an unknown word (the only words are true, false and null)</source>
+        <translation>невідоме слово (є лише слова true, false і null)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a string</source>
+        <translation>рядок</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a number</source>
+        <translation>число</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a literal</source>
+        <translation>літерал</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an unexpected character</source>
+        <translation>неочікуваний символ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the end of the document</source>
+        <translation>кінець документа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&apos;:&apos; after the key</source>
+        <translation>&apos;:&apos; після ключа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a key in double quotes</source>
+        <translation>ключ у подвійних лапках</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a value (a number, a string, true, false, null, an object or an array)</source>
+        <translation>значення (число, рядок, true, false, null, об’єкт або масив)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the duration budget</source>
+        <translation>бюджет тривалості</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the readings budget</source>
+        <translation>бюджет відліків</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>the scenario file</source>
+        <translation>файл сценарію</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="+2"/>
         <source>%1; the field is empty</source>
         <translation>%1; поле порожнє</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>%1; you entered %2</source>
         <translation>%1; ви ввели %2</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+5"/>
         <source>At %1 of the sweep: %2</source>
         <translation>У точці розгортки %1: %2</translation>
     </message>
     <message>
-        <location line="-261"/>
-        <source>“%1” is not a number</source>
-        <translation>«%1» не є числом</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>“%1” is too small to compute with; use 0 or a larger value</source>
-        <translation>«%1» замале для обчислень; введіть 0 або більше значення</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-149"/>
         <source>a range is from:to:step, e.g. 15:75:15</source>
         <translation>діапазон задають як від:до:крок, напр. 15:75:15</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>the step must be greater than 0</source>
         <translation>крок має бути більшим за 0</translation>
     </message>
@@ -864,17 +1153,22 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>«від» (%1) не може перевищувати «до» (%2)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
         <source>%1 values; at most %2 are allowed</source>
         <translation>значень: %1; дозволено щонайбільше %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>more than %1 values</source>
         <translation>більше ніж %1 значень</translation>
     </message>
     <message>
-        <location line="+268"/>
+        <location line="+143"/>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>; for from:to:step, choose “range from:to:step” beside the values</source>
         <translation>; для від:до:крок виберіть «діапазон від:до:крок» поруч зі значеннями</translation>
     </message>
@@ -1112,7 +1406,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+251"/>
+        <location filename="../app/gui/main_window.cpp" line="+275"/>
         <source>&amp;New</source>
         <translation>&amp;Новий</translation>
     </message>
@@ -1125,12 +1419,12 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <location line="+3"/>
         <location line="+247"/>
         <location line="+8"/>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Open scenario</source>
         <translation>Відкрити сценарій</translation>
     </message>
     <message>
-        <location line="-259"/>
+        <location line="-258"/>
         <source>Scenario files (*.json);;All files (*)</source>
         <translation>Файли сценаріїв (*.json);;Усі файли (*)</translation>
     </message>
@@ -1271,21 +1565,21 @@ In an isolated stage view the curve is the limit of the whole method, for refere
     </message>
     <message>
         <location line="+11"/>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>Cannot open %1:
 %2</source>
         <translation>Не вдалося відкрити %1:
 %2</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="-4"/>
         <source>%1 is not a valid scenario:
 %2</source>
         <translation>%1 не є коректним сценарієм:
 %2</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <location line="+32"/>
         <source>Save scenario</source>
         <translation>Зберегти сценарій</translation>
@@ -1329,7 +1623,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-283"/>
+        <location line="-282"/>
         <source>The &amp;accuracy limit…</source>
         <translation>&amp;Межа точності…</translation>
     </message>
@@ -1344,7 +1638,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>&amp;Інструменти</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-136"/>
         <source>Table copied to the clipboard, tab-separated (rows: %1)</source>
         <translation>Таблицю скопійовано в буфер обміну, через табуляцію (рядків: %1)</translation>
     </message>
@@ -1364,7 +1658,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Графік скопійовано до буфера обміну як зображення</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+149"/>
         <source>&amp;User guide…</source>
         <translation>&amp;Посібник користувача…</translation>
     </message>
@@ -1384,7 +1678,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Запуск вимкнено: план вироджений для %1 (причини — наведіть сюди курсор).</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+148"/>
         <source>Cannot save the scenario:
 %1</source>
         <translation>Не вдалося зберегти сценарій:
@@ -1521,7 +1815,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetPanel</name>
     <message>
-        <location filename="../widgets/budget/budget_panel.cpp" line="+176"/>
+        <location filename="../widgets/budget/budget_panel.cpp" line="+177"/>
         <source>No budget yet.</source>
         <translation>Бюджету ще немає.</translation>
     </message>
@@ -1643,7 +1937,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>погано обумовлено: %1</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+87"/>
         <source>At %1: %2</source>
         <translation>При %1: %2</translation>
     </message>
@@ -1684,7 +1978,7 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДІ %6…%7 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="-181"/>
+        <location filename="../widgets/plots/error_plot.cpp" line="-186"/>
         <source>not computed</source>
         <translation>не обчислено</translation>
     </message>
@@ -1724,7 +2018,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+186"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+189"/>
         <source>Best plan</source>
         <translation>Найкращий план</translation>
     </message>
@@ -2121,7 +2415,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+174"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+172"/>
         <source>degenerate plan: %1</source>
         <translation>вироджений план: %1</translation>
     </message>
@@ -2191,7 +2485,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Копіювати таблицю в буфер обміну, з табуляціями, з повною точністю</translation>
     </message>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="-50"/>
+        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не обчислено)</translation>
     </message>
@@ -2220,7 +2514,7 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+57"/>
+        <location line="+55"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 з %n випробування не вдалися (%2 не збіглися) й не входять до статистики; ефективність понад 1 може бути наслідком цього</numerusform>
@@ -2239,7 +2533,7 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message>
         <location line="+42"/>
-        <location line="+12"/>
+        <location line="+9"/>
         <location line="+25"/>
         <source>limit</source>
         <translation>межа</translation>
@@ -2361,7 +2655,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ScenarioModel</name>
     <message>
-        <location filename="../widgets/scenario/scenario_model.cpp" line="+141"/>
+        <location filename="../widgets/scenario/scenario_model.cpp" line="+151"/>
         <source>stage %1: %2</source>
         <translation>етап %1: %2</translation>
     </message>

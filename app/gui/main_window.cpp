@@ -235,13 +235,18 @@ void MainWindow::connectController() {
     result_model_->finishSweep(result);
     showEnded(result.cancelled);
   });
-  connect(controller_, &widgets::RunController::failed, this, [this](const QString& message) {
-    // A refusal naming a field (a swept value the scenario cannot take) in the window's words
-    // (docs/gui.md, "Messages"); anything else is the core's message, English by contract.
-    run_bar_->showIdle();
-    run_bar_->showMessage(widgets::refusalForPeople(message));
-    showStatus([message] { return widgets::refusalForPeople(message); });
-  });
+  connect(controller_, &widgets::RunController::failed, this,
+          [this](const QString& message, std::shared_ptr<const InputError> refusal) {
+            // An input refusal (a swept value the scenario cannot take, a sweep over its limits)
+            // in the window's words (docs/gui.md, "Messages"); any other failure is the core's
+            // message, English by contract.
+            const auto text = [message, refusal] {
+              return refusal ? widgets::refusalForPeople(*refusal) : message;
+            };
+            run_bar_->showIdle();
+            run_bar_->showMessage(text());
+            showStatus(text);
+          });
   connect(controller_, &widgets::RunController::idle, this, [this] {
     run_bar_->setBusy(false);
     updateAllowed();
@@ -531,8 +536,7 @@ bool MainWindow::openFile(const QString& path) {
     startDocument({});
   } catch (const InputError& e) {
     QMessageBox::warning(this, tr("Open scenario"),
-                         tr("%1 is not a valid scenario:\n%2")
-                             .arg(path, widgets::refusalForPeople(QString::fromUtf8(e.what()))));
+                         tr("%1 is not a valid scenario:\n%2").arg(path, widgets::refusalForPeople(e)));
     return false;
   } catch (const DataFileError& e) {  // its truth.earth_field needs the model (docs/earth-field.md)
     QMessageBox::warning(this, tr("Open scenario"),

@@ -680,38 +680,36 @@ Eigen::MatrixXd LinearisedModel::nuisance_covariance(const ErrorSigmas& sigmas) 
   return sigma;
 }
 
-std::string unidentifiable_combination(const InformationMatrix& F) {
+std::optional<Reason> unidentifiable_reason(const InformationMatrix& F) {
   // Scale to unit diagonal, so that the test is free of θ's units; then a (near-)zero
   // eigenvalue is a combination of θ that no reading moves.
   const double largest_diagonal = F.diagonal().maxCoeff();
-  std::ostringstream why;
-  if (!(largest_diagonal > 0) || !F.allFinite()) return "the readings carry no information on the unknowns";
+  if (!(largest_diagonal > 0) || !F.allFinite()) return Reason{Rule::NoInformation};
   for (int p = 0; p < kParameterCount; ++p)
-    if (!(F(p, p) > 1e-24 * largest_diagonal)) {
-      why << parameter_name(p) << " does not change any reading of this plan";
-      return why.str();
-    }
+    if (!(F(p, p) > 1e-24 * largest_diagonal)) return Reason{Rule::ParameterInert, {parameter_name(p)}};
   const ParameterVector scale = F.diagonal().cwiseSqrt().cwiseInverse();
   const InformationMatrix R = scale.asDiagonal() * F * scale.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<InformationMatrix> eigen(R);
   const auto& lambda = eigen.eigenvalues();      // ascending
   constexpr double kSingularEigenvalue = 1e-12;  // κ(R) > 10¹²: a design singular to ~1e-6
-  if (lambda(0) > kSingularEigenvalue * lambda(kParameterCount - 1)) return {};
+  if (lambda(0) > kSingularEigenvalue * lambda(kParameterCount - 1)) return std::nullopt;
   int rank = 0;
   for (int k = 0; k < kParameterCount; ++k)
     rank += lambda(k) > kSingularEigenvalue * lambda(kParameterCount - 1);
   const ParameterVector null = eigen.eigenvectors().col(0);
-  std::vector<const char*> involved;
+  std::vector<std::string> involved;
   for (int p = 0; p < kParameterCount; ++p)
     // A low threshold: an unknown whose column is large (aₘ's, say) has a small entry even when
     // its relative change in the combination is as large as the others'.
     if (std::fabs(null(p)) > 0.01 * null.cwiseAbs().maxCoeff()) involved.push_back(parameter_name(p));
-  why << "the plan cannot tell apart ";
-  for (std::size_t k = 0; k < involved.size(); ++k)
-    why << (k == 0 ? "" : k + 1 == involved.size() ? " and " : ", ") << involved[k];
-  why << ": one combination of them changes no reading (information rank " << rank << " of "
-      << kParameterCount << ")";
-  return why.str();
+  return Reason{
+      Rule::CannotTellApart,
+      {RuleArgument::list(std::move(involved)), std::to_string(rank), std::to_string(kParameterCount)}};
+}
+
+std::string unidentifiable_combination(const InformationMatrix& F) {
+  const std::optional<Reason> reason = unidentifiable_reason(F);
+  return reason ? reason->text() : std::string();
 }
 
 double efficiency(double limit_rel_pct, double rms_rel_pct) {
@@ -756,7 +754,8 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
                               : sigmas.magnetometer_uT > 0 ? second_order_uT / sigmas.magnetometer_uT
                                                            : std::numeric_limits<double>::infinity();
   // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
-  bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
+  bound.unidentifiable_reason = unidentifiable_reason(model.design_information(theta));
+  bound.unidentifiable = bound.unidentifiable_reason ? bound.unidentifiable_reason->text() : std::string();
   if (!bound.valid()) return bound;
   if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0 &&
       !sigmas.has_processes()) {

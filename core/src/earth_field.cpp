@@ -94,7 +94,7 @@ const std::string& EarthFieldModel::file() const {
   return model_->MagneticFile();
 }
 
-std::string calendar_date_problem(std::string_view date) {
+std::optional<Reason> calendar_date_problem(std::string_view date) {
   const auto digits = [&](std::size_t from, std::size_t count) {
     for (std::size_t i = from; i < from + count; ++i)
       if (date[i] < '0' || date[i] > '9') return false;
@@ -102,23 +102,23 @@ std::string calendar_date_problem(std::string_view date) {
   };
   if (date.size() != 10 || date[4] != '-' || date[7] != '-' || !digits(0, 4) || !digits(5, 2) ||
       !digits(8, 2))
-    return "must be a date written YYYY-MM-DD, e.g. 2026-05-14";
+    return Reason{Rule::DateFormat, {"2026-05-14"}};
   const auto number = [&](std::size_t from, std::size_t count) {
     int value = 0;
     for (std::size_t i = from; i < from + count; ++i) value = value * 10 + (date[i] - '0');
     return value;
   };
   const int year = number(0, 4), month = number(5, 2), day = number(8, 2);
-  if (year < 1) return "must be a date from year 0001 on";
-  if (month < 1 || month > 12) return "has no month " + std::to_string(month) + " (months are 01 to 12)";
+  if (year < 1) return Reason{Rule::DateBeforeYearOne};
+  if (month < 1 || month > 12) return Reason{Rule::NoSuchMonth, {std::to_string(month)}};
   // The Gregorian calendar: a leap year is divisible by 4, and by 400 if by 100.
   const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
   static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   const int days = kDays[month - 1] + (month == 2 && leap ? 1 : 0);
   if (day < 1 || day > days)
-    return "is not a calendar date: month " + std::string(date.substr(5, 2)) + " of " +
-           std::string(date.substr(0, 4)) + " has days 01 to " + std::to_string(days);
-  return {};
+    return Reason{Rule::NoSuchDay,
+                  {std::string(date.substr(5, 2)), std::string(date.substr(0, 4)), std::to_string(days)}};
+  return std::nullopt;
 }
 
 double decimal_year(std::string_view date) {

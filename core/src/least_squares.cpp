@@ -1,7 +1,6 @@
 #include "compensim/least_squares.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace compensim {
 
@@ -40,18 +39,16 @@ Eigen::MatrixXd times_forward_difference(const Eigen::MatrixXd& on_differences) 
   return on_outputs;
 }
 
-std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std::string>& column_names) {
+std::optional<Reason> rank_deficiency(const Eigen::MatrixXd& design,
+                                      const std::vector<std::string>& column_names) {
   const auto rows = design.rows(), cols = design.cols();
-  std::ostringstream why;
-  if (rows < cols) {
-    why << "only " << rows << " equation" << (rows == 1 ? "" : "s") << " for " << cols
-        << " unknowns; the grid needs more positions";
-    return why.str();
-  }
+  if (rows < cols)
+    return Reason{rows == 1 ? Rule::OneEquation : Rule::TooFewEquations,
+                  {std::to_string(rows), std::to_string(cols)}};
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(design, Eigen::ComputeFullV);
   const auto& sigma = svd.singularValues();
   const double largest = sigma(0);
-  if (largest > 0 && sigma(cols - 1) > kDegenerateSingularRatio * largest) return {};
+  if (largest > 0 && sigma(cols - 1) > kDegenerateSingularRatio * largest) return std::nullopt;
 
   int rank = 0;
   for (Eigen::Index k = 0; k < cols; ++k)
@@ -63,16 +60,10 @@ std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std
   for (Eigen::Index k = 0; k < cols; ++k)
     if (std::fabs(null(k)) > 0.1 * null.cwiseAbs().maxCoeff()) involved.push_back(column_names[k]);
 
-  if (involved.size() == 1) {
-    why << "the column " << involved[0] << " is zero on this grid";
-  } else {
-    why << "the columns ";
-    for (std::size_t k = 0; k < involved.size(); ++k)
-      why << (k == 0 ? "" : k + 1 == involved.size() ? " and " : ", ") << involved[k];
-    why << (involved.size() == 2 ? " are proportional" : " are linearly dependent") << " on this grid";
-  }
-  why << " (rank " << rank << " of " << cols << ")";
-  return why.str();
+  const Rule rule = involved.size() == 1   ? Rule::ColumnZero
+                    : involved.size() == 2 ? Rule::ColumnsProportional
+                                           : Rule::ColumnsDependent;
+  return Reason{rule, {RuleArgument::list(std::move(involved)), std::to_string(rank), std::to_string(cols)}};
 }
 
 }  // namespace compensim

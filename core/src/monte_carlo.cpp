@@ -170,7 +170,7 @@ bool PreparedStudy::all_degenerate() const {
 unsigned resolve_thread_count(unsigned requested) {
   // docs/limits.md: the pool never exceeds kMaxThreads, the default (all cores) included.
   if (requested > kMaxThreads)
-    throw InputError("threads: at most " + std::to_string(kMaxThreads) + ", got " +
+    throw InputError("threads", {Rule::AtMostCount, {std::to_string(kMaxThreads)}},
                      std::to_string(requested));
   if (requested > 0) return requested;
   return std::min(kMaxThreads, std::max(1u, std::thread::hardware_concurrency()));
@@ -183,7 +183,7 @@ std::uint64_t chunk_count(std::uint64_t trials) {
 
 void check_trial_count(std::uint64_t trials) {
   if (trials > kMaxTrials)
-    throw InputError("trials: at most " + std::to_string(kMaxTrials) + ", got " + std::to_string(trials));
+    throw InputError("trials", {Rule::AtMostCount, {std::to_string(kMaxTrials)}}, std::to_string(trials));
 }
 
 namespace {

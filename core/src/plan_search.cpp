@@ -100,11 +100,11 @@ class PlanSearch {
     PlanSearchResult result;
     result.scenario = scenario_;
     result.spec = spec_;
-    if (space_.structures().empty()) throw InputError(no_plan_message(result));
+    if (space_.structures().empty()) throw no_plan_error(result);
     screen(result);
     if (!cancelled()) refine(result);
     if (spec_.objective == SearchObjective::MonteCarlo && !cancelled()) monte_carlo(result);
-    if (candidates_.empty() && !cancelled()) throw InputError(no_plan_message(result));
+    if (candidates_.empty() && !cancelled()) throw no_plan_error(result);
     rank(result);
     result.cancelled = cancelled();
     result.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -384,23 +384,26 @@ class PlanSearch {
                        }));
   }
 
-  std::string no_plan_message(const PlanSearchResult& r) const {
-    std::ostringstream out;
+  InputError no_plan_error(const PlanSearchResult& r) const {
+    std::ostringstream budget;
     if (spec_.budget.readings)
-      out << "--readings " << *spec_.budget.readings;
+      budget << *spec_.budget.readings;
     else
-      out << "--duration " << *spec_.budget.duration_s;
-    if (space_.structures().empty()) {
-      out << ": too small for any plan; the search's smallest plan has " << search::kMinSearchReadings
-          << " readings (4 stage-1 positions, 2 stage-2 positions read twice, 2 stage-3 attitudes)";
-      if (space_.ship() && spec_.budget.duration_s)
-        out << ", or on a ship, too short for any DFM rate ratio up to 1000";
-    } else {
-      out << ": no plan within this budget is usable by " << to_string(spec_.estimator) << " ("
-          << space_.structures().size() << " plan structures: " << r.skipped_degenerate << " degenerate, "
-          << r.skipped_unidentifiable << " unidentifiable)";
-    }
-    return out.str();
+      budget << *spec_.budget.duration_s;
+    const Reason context{spec_.budget.readings ? Rule::ReadingsBudget : Rule::DurationBudget, {budget.str()}};
+    const std::string smallest = std::to_string(search::kMinSearchReadings);
+    if (space_.structures().empty())
+      return InputError(
+          std::nullopt, context,
+          InputError(std::nullopt, {space_.ship() && spec_.budget.duration_s ? Rule::TooSmallForAnyPlanShip
+                                                                             : Rule::TooSmallForAnyPlan,
+                                    {smallest}}));
+    return InputError(
+        std::nullopt, context,
+        InputError(std::nullopt,
+                   {Rule::NoUsablePlan,
+                    {to_string(spec_.estimator), std::to_string(space_.structures().size()),
+                     std::to_string(r.skipped_degenerate), std::to_string(r.skipped_unidentifiable)}}));
   }
 
   Scenario scenario_;
@@ -455,28 +458,24 @@ std::string plan_short_form(const Scenario& s) {
 
 void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
   if (spec.budget.readings.has_value() == spec.budget.duration_s.has_value())
-    throw InputError("optimize: give exactly one budget, --readings N or --duration S");
+    throw InputError("optimize", {Rule::OneBudget});
   if (spec.budget.duration_s) {
-    if (scenario.object != ObjectKind::Large)
-      throw InputError(
-          "--duration: applies to a ship (object large); a still carrier's plan search budgets its "
-          "readings (METHOD.md §9), use --readings");
+    if (scenario.object != ObjectKind::Large) throw InputError("--duration", {Rule::DurationNeedsShip});
     if (!(*spec.budget.duration_s > 0) || !std::isfinite(*spec.budget.duration_s))
-      throw InputError("--duration: must be a finite number of seconds > 0");
+      throw InputError("--duration", {Rule::DurationPositive});
   }
   if (!is_bounded_quantity(spec.quantity))
-    throw InputError("--quantity: unknown quantity '" + spec.quantity +
-                     "'; use H, Z, a, P, a_m, P_m or field");
-  if (spec.top < 1) throw InputError("--top: must be >= 1");
+    throw InputError("--quantity", {Rule::UnknownQuantity, {spec.quantity}});
+  if (spec.top < 1) throw InputError("--top", {Rule::AtLeast, {"1"}});
   if (spec.budget.duration_s && *spec.budget.duration_s > kMaxNumberMagnitude)
-    throw InputError("--duration: at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " +
+    throw InputError("--duration", {Rule::AtMostCount, {{limit_value_text(kMaxNumberMagnitude), "s"}}},
                      std::to_string(*spec.budget.duration_s));
   // A stated limit, refused before work starts rather than silently capped (docs: README, Best plan).
   if (spec.budget.readings && *spec.budget.readings > spec.max_readings)
-    throw InputError("--readings: at most " + std::to_string(spec.max_readings) +
-                     " (the search's largest plan), got " + std::to_string(*spec.budget.readings));
+    throw InputError("--readings", {Rule::ReadingsAtMost, {std::to_string(spec.max_readings)}},
+                     std::to_string(*spec.budget.readings));
   if (spec.max_readings < search::kMinSearchReadings)
-    throw InputError("max_readings: must be >= " + std::to_string(search::kMinSearchReadings));
+    throw InputError("max_readings", {Rule::AtLeast, {std::to_string(search::kMinSearchReadings)}});
   validate(scenario);
 }
 

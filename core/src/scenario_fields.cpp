@@ -516,13 +516,13 @@ const ScenarioField& field_at(std::string_view path) {
   if (const ScenarioField* f = find_field(path)) return *f;
   // Name the first part of the path that the document does not have, as a reader would.
   const auto is_leaf = [](std::string_view p) { return p == "schema" || find_field(p) != nullptr; };
-  const auto unknown = [](std::string_view p) { return InputError(std::string(p) + ": unknown key"); };
+  const auto unknown = [](std::string_view p) { return InputError(std::string(p), {Rule::UnknownKey}); };
   std::size_t start = 0;
   for (;;) {
     const std::size_t dot = std::min(path.find('.', start), path.size());
     const std::string_view prefix = path.substr(0, dot);
     if (!is_leaf(prefix) && !is_object_path(prefix)) throw unknown(prefix);
-    if (dot == path.size()) throw InputError(std::string(path) + ": is not a field");
+    if (dot == path.size()) throw InputError(std::string(path), {Rule::NotAField});
     if (is_leaf(prefix)) throw unknown(path.substr(0, std::min(path.find('.', dot + 1), path.size())));
     start = dot + 1;
   }

@@ -166,12 +166,12 @@ class DocumentBuilder {
   std::string error_path_;
 };
 
-/// "line L, column C" of the byte at `at`, both counted from 1.
-std::string line_column(std::string_view text, std::size_t at) {
+/// The line and the column of the byte at `at`, both counted from 1, as a rule's two arguments.
+std::vector<RuleArgument> line_column(std::string_view text, std::size_t at) {
   std::size_t line = 1, line_begin = 0;
   for (std::size_t i = 0; i < at && i < text.size(); ++i)
     if (text[i] == '\n') ++line, line_begin = i + 1;
-  return "line " + std::to_string(line) + ", column " + std::to_string(at - line_begin + 1);
+  return {std::to_string(line), std::to_string(at - line_begin + 1)};
 }
 
 /// Where the JSON text first opens an object or array `depth` + 1 deep: read only once the
@@ -197,42 +197,79 @@ std::size_t deeper_than_at(std::string_view text, std::size_t depth) {
   return text.size();
 }
 
-/// What the parser met, in our words, from the kind of error it reports.
-std::string found_text(const std::string& library) {
-  const auto has = [&](const char* part) { return library.find(part) != std::string::npos; };
-  if (has("unexpected end of input")) return "the end of the text";
-  if (has("control character"))
-    return "a control character inside a string (write it as an escape, e.g. \\n)";
-  if (has("missing closing quote")) return "a string without its closing quote";
-  if (has("\\u") || has("surrogate")) return "an invalid \\u escape";
-  if (has("after backslash")) return "an unknown escape after a backslash";
-  if (has("invalid number")) return "a malformed number";
-  if (has("invalid literal")) return "an unknown word (the only words are true, false and null)";
-  if (has("unexpected string literal")) return "a string";
-  if (has("unexpected number literal")) return "a number";
-  if (has("unexpected true literal") || has("unexpected false literal") || has("unexpected null literal"))
-    return "a literal";
-  for (const char* token : {"'{'", "'}'", "'['", "']'", "':'", "','"})
-    if (has((std::string("unexpected ") + token).c_str())) return token;
-  return "an unexpected character";
+/// A fixed phrase of a JSON syntax error: its identifier (the GUI words it anew) and its English.
+struct Phrase {
+  const char* id;
+  const char* english;
+};
+RuleArgument phrase(const Phrase& p) {
+  return RuleArgument::fixed_phrase(p.id, p.english);
 }
 
-/// What the parser expected there, in our words; empty when the text itself is malformed (a
+/// What the parser met, in our words, from the kind of error it reports.
+RuleArgument found_text(const std::string& library) {
+  const auto has = [&](const char* part) { return library.find(part) != std::string::npos; };
+  if (has("unexpected end of input")) return phrase({"found_end", "the end of the text"});
+  if (has("control character"))
+    return phrase({"found_control", "a control character inside a string (write it as an escape, e.g. \\n)"});
+  if (has("missing closing quote"))
+    return phrase({"found_unclosed_string", "a string without its closing quote"});
+  if (has("\\u") || has("surrogate")) return phrase({"found_bad_u_escape", "an invalid \\u escape"});
+  if (has("after backslash")) return phrase({"found_bad_escape", "an unknown escape after a backslash"});
+  if (has("invalid number")) return phrase({"found_bad_number", "a malformed number"});
+  if (has("invalid literal"))
+    return phrase({"found_unknown_word", "an unknown word (the only words are true, false and null)"});
+  if (has("unexpected string literal")) return phrase({"found_string", "a string"});
+  if (has("unexpected number literal")) return phrase({"found_number", "a number"});
+  if (has("unexpected true literal") || has("unexpected false literal") || has("unexpected null literal"))
+    return phrase({"found_literal", "a literal"});
+  for (const char* token : {"'{'", "'}'", "'['", "']'", "':'", "','"})
+    if (has((std::string("unexpected ") + token).c_str())) return RuleArgument(token);  // a token, as it is
+  return phrase({"found_unexpected", "an unexpected character"});
+}
+
+/// What the parser expected there, in our words; nullopt when the text itself is malformed (a
 /// string or number cut wrong) rather than a token out of place.
-std::string expected_text(const std::string& library) {
+std::optional<RuleArgument> expected_text(const std::string& library) {
+  constexpr Phrase kEnd{"expected_end", "the end of the document"};
+  constexpr Phrase kColon{"expected_colon", "':' after the key"};
+  constexpr Phrase kKey{"expected_key", "a key in double quotes"};
+  const RuleArgument object_end("',' or '}'"), array_end("',' or ']'");  // tokens, as they are
   const std::size_t at = library.rfind("; expected ");
-  if (at == std::string::npos && library.find("unexpected ") == std::string::npos) return {};
+  if (at == std::string::npos && library.find("unexpected ") == std::string::npos) return std::nullopt;
   const std::string expected = at == std::string::npos ? std::string() : library.substr(at + 11);
-  if (expected == "end of input") return "the end of the document";
-  if (expected == "':'") return "':' after the key";
-  if (expected == "string literal") return "a key in double quotes";
-  if (expected == "'}'") return "',' or '}'";
-  if (expected == "']'") return "',' or ']'";
-  if (library.find("while parsing object key") != std::string::npos) return "a key in double quotes";
-  if (library.find("while parsing object separator") != std::string::npos) return "':' after the key";
-  if (library.find("while parsing object") != std::string::npos) return "',' or '}'";
-  if (library.find("while parsing array") != std::string::npos) return "',' or ']'";
-  return "a value (a number, a string, true, false, null, an object or an array)";
+  const auto has = [&](const char* part) { return library.find(part) != std::string::npos; };
+  if (expected == "end of input") return phrase(kEnd);
+  if (expected == "':'") return phrase(kColon);
+  if (expected == "string literal") return phrase(kKey);
+  if (expected == "'}'") return object_end;
+  if (expected == "']'") return array_end;
+  if (has("while parsing object key")) return phrase(kKey);
+  if (has("while parsing object separator")) return phrase(kColon);
+  if (has("while parsing object")) return object_end;
+  if (has("while parsing array")) return array_end;
+  return phrase({"expected_value", "a value (a number, a string, true, false, null, an object or an array)"});
+}
+
+/// The rule and arguments of a syntax error at `place` (line, column), `path` the key it is under.
+Reason syntax_error(std::vector<RuleArgument> place, const std::string& path, const std::string& library) {
+  Reason reason{path.empty() ? Rule::JsonSyntax : Rule::JsonSyntaxIn, std::move(place)};
+  if (!path.empty()) reason.arguments.emplace_back(path);
+  reason.arguments.push_back(found_text(library));
+  if (std::optional<RuleArgument> expected = expected_text(library)) {
+    reason.rule = path.empty() ? Rule::JsonSyntaxExpected : Rule::JsonSyntaxExpectedIn;
+    reason.arguments.push_back(std::move(*expected));
+  }
+  return reason;
+}
+
+/// Nesting past kMaxScenarioDepth, at `place` (line, column), under the key `path` ("" none).
+Reason too_deep(std::vector<RuleArgument> place, const std::string& path) {
+  Reason reason{path.empty() ? Rule::NestingTooDeep : Rule::NestingTooDeepIn,
+                {std::to_string(kMaxScenarioDepth)}};
+  reason.arguments.insert(reason.arguments.end(), place.begin(), place.end());
+  if (!path.empty()) reason.arguments.emplace_back(quote_for_message(path));
+  return reason;
 }
 
 }  // namespace
@@ -249,28 +286,20 @@ bool parse_json_document(std::string_view text, const std::string& what, const s
     document = std::move(builder.document());
     return true;
   }
-  if (!builder.duplicate().empty()) reject(builder.duplicate(), "duplicate key");
+  if (!builder.duplicate().empty()) reject(builder.duplicate(), {Rule::DuplicateKey});
   if (const auto& path = builder.too_deep())
-    throw InputError(what + ": objects and arrays nested more than " + std::to_string(kMaxScenarioDepth) +
-                     " deep, at " + line_column(text, deeper_than_at(text, kMaxScenarioDepth)) +
-                     (path->empty() ? "" : " (in " + quote_for_message(*path) + ")") +
-                     "; a scenario nests 3 deep (docs/limits.md)");
+    reject(what, too_deep(line_column(text, deeper_than_at(text, kMaxScenarioDepth)), *path));
   const std::string where = display(builder.error_path());
-  if (builder.error_id() == 406) reject(where, "must be a finite number, got " + builder.error_token());
+  if (builder.error_id() == 406) reject(where, {Rule::NotFinite}, builder.error_token());
   // The position counts the bytes read, up to the last byte of the token that is out of place
   // (the end of the text counts as one byte); the message points at that byte.
   const std::size_t read = builder.error_position();
   const std::size_t at = read > 0 ? read - 1 : 0;
   const std::size_t bad_utf8 = invalid_utf8_at(text);
   if (bad_utf8 != std::string_view::npos && bad_utf8 < read)
-    reject(where, "not valid UTF-8 text (" + line_column(text, bad_utf8) + ")");
-  const std::string place = line_column(text, at);
+    reject(where, {Rule::NotUtf8, line_column(text, bad_utf8)});
   if (!syntax_errors_throw) return false;
-  const std::string& library = builder.error_text();
-  const std::string expected = expected_text(library);
-  throw InputError(what + ": not valid JSON at " + place +
-                   (builder.error_path().empty() ? "" : " (in " + builder.error_path() + ")") + ": found " +
-                   found_text(library) + (expected.empty() ? "" : "; expected " + expected));
+  reject(what, syntax_error(line_column(text, at), builder.error_path(), builder.error_text()));
 }
 
 }  // namespace compensim

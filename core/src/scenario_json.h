@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -12,9 +13,11 @@
 
 namespace compensim {
 
-// The key paths of messages (docs/scenario.md): "truth.H_uT", "(document)" for the whole file.
-[[noreturn]] inline void reject(const std::string& path, const std::string& rule) {
-  throw InputError(path + ": " + rule);
+// The key paths of messages (docs/scenario.md): "truth.H_uT", "(document)" for the whole file;
+// `got` what was given, as the message echoes it.
+[[noreturn]] inline void reject(const std::string& path, Reason reason,
+                                std::optional<std::string> got = std::nullopt) {
+  throw InputError(path, std::move(reason), std::move(got));
 }
 
 inline std::string child_path(const std::string& parent, const std::string& key) {

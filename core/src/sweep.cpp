@@ -19,12 +19,16 @@
 namespace compensim {
 namespace {
 
-std::string point_label(const SweepSpec& spec, double v1, const double* v2) {
-  std::ostringstream out;
-  out.precision(12);
-  out << "sweep point " << spec.first.path << "=" << v1;
-  if (v2) out << ", " << spec.second->path << "=" << *v2;
-  return out.str();
+/// The point a refusal happened at: its coordinates, 12 significant digits.
+Reason point_label(const SweepSpec& spec, double v1, const double* v2) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+  };
+  if (!v2) return {Rule::SweepPoint, {spec.first.path, text(v1)}};
+  return {Rule::SweepPoint2, {spec.first.path, text(v1), spec.second->path, text(*v2)}};
 }
 
 /// The study of `s` alone, without the sweep set-up it stores (docs/scenario.md): every point is
@@ -41,7 +45,7 @@ Scenario point_scenario(const Scenario& base, const SweepSpec& spec, double v1, 
     if (v2) s = with_number(s, spec.second->path, *v2);
     return s;
   } catch (const InputError& e) {
-    throw InputError(point_label(spec, v1, v2) + ": " + e.what());
+    throw InputError(std::nullopt, point_label(spec, v1, v2), e);
   }
 }
 
@@ -53,13 +57,12 @@ double parse_value(const std::string& option, const std::string& text) {
   // strtod's ERANGE covers both ends: a subnormal or underflowing value is finite but too small
   // to compute with, and says so (docs/limits.md), rather than "not a finite number".
   if (whole_text && errno == ERANGE && std::fabs(value) < DBL_MIN)
-    throw InputError(option + ": " + quote_for_message(text) +
-                     " is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
+    throw InputError(option, {Rule::ValueSubnormal, {quote_for_message(text)}});
   // Decimal numbers only, as a scenario file writes them (docs/limits.md): strtod's hexadecimal
   // ("0x10"), leading spaces, "inf" and "nan" are not sweep values.
   const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   if (!whole_text || !decimal || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": " + quote_for_message(text) + " is not a finite decimal number");
+    throw InputError(option, {Rule::NotADecimal, {quote_for_message(text)}});
   return value;
 }
 
@@ -69,8 +72,8 @@ std::vector<double> sweep_values_from_list(const std::string& option, const std:
   const std::vector<std::string> parts = split(text, ',');
   // docs/limits.md: a list is a sweep axis like a range, with the same most positions.
   if (parts.size() > kMaxGridPositions)
-    throw InputError(option + ": " + std::to_string(parts.size()) + " values; at most " +
-                     std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
+    throw InputError(
+        option, {Rule::TooManyValues, {std::to_string(parts.size()), std::to_string(kMaxGridPositions)}});
   std::vector<double> values;
   for (const std::string& part : parts) values.push_back(parse_value(option, part));
   return values;
@@ -78,16 +81,15 @@ std::vector<double> sweep_values_from_list(const std::string& option, const std:
 
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text) {
   const auto parts = split(text, ':');
-  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
+  if (parts.size() != 3) throw InputError(option, {Rule::NotARange, {text}});
   const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]),
                step = parse_value(option, parts[2]);
-  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
-  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
+  if (!(step > 0)) throw InputError(option, {Rule::RangeStep}, parts[2]);
+  if (from > to) throw InputError(option, {Rule::RangeReversed, {parts[0], parts[1]}});
   // grid_size saturates instead of wrapping, so 0:1e300:1 is refused here, not converted
   // (docs/limits.md).
   if (grid_size(from, to, step) > kMaxGridPositions)
-    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) +
-                     " values (docs/limits.md)");
+    throw InputError(option, {Rule::RangeTooManyValues, {std::to_string(kMaxGridPositions)}});
   return grid_values(from, to, step);
 }
 
@@ -105,27 +107,22 @@ constexpr StoredAxisKeys kSecondAxisKeys{"sweep.param2", "sweep.values2", "sweep
 /// What a document can hold of one axis: finite numbers, and a list or a range, not both.
 void check_axis_shape(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
   if (!axis.range.empty() && !axis.values.empty())
-    throw InputError(std::string(keys.range) + ": give " + (keys.values + 6) + " or " + (keys.range + 6) +
-                     ", not both");
+    throw InputError(keys.range, {Rule::ListOrRange, {keys.values + 6, keys.range + 6}});
   for (double v : axis.values)
-    if (!std::isfinite(v))
-      throw InputError(std::string(keys.values) + ": every value must be a finite number");
+    if (!std::isfinite(v)) throw InputError(keys.values, {Rule::ValuesNotFinite});
 }
 
 /// One stored axis as a sweep axis; `keys` name it in messages.
 SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
   const ScenarioField* field = find_field(axis.param);
   if (!field || !field->numeric())
-    throw InputError(std::string(keys.param) +
-                     ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
-                     quote_for_message(axis.param));
+    throw InputError(keys.param, {Rule::NotANumericFieldName, {quote_for_message(axis.param)}});
   check_axis_shape(axis, keys);
   if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(keys.range, axis.range)};
-  if (axis.values.empty()) throw InputError(std::string(keys.values) + ": must list at least one value");
+  if (axis.values.empty()) throw InputError(keys.values, {Rule::NoValuesListed});
   if (axis.values.size() > kMaxGridPositions)
-    throw InputError(std::string(keys.values) + ": " + std::to_string(axis.values.size()) +
-                     " values; at most " + std::to_string(kMaxGridPositions) +
-                     " are allowed (docs/limits.md)");
+    throw InputError(keys.values, {Rule::TooManyValues,
+                                   {std::to_string(axis.values.size()), std::to_string(kMaxGridPositions)}});
   return SweepAxis{axis.param, axis.values};
 }
 
@@ -142,8 +139,7 @@ std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   SweepSpec spec{stored_axis(scenario.sweep.first, kFirstAxisKeys), std::nullopt};
   if (scenario.sweep.second) spec.second = stored_axis(*scenario.sweep.second, kSecondAxisKeys);
   if (second_axis_repeats_first(spec))
-    throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path +
-                     "); a surface needs two fields");
+    throw InputError("sweep.param2", {Rule::Param2Repeats, {spec.first.path}});
   return spec;
 }
 
@@ -173,11 +169,9 @@ Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::
 
 std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec,
                                const SweepCheckProgress& on_check) {
-  if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");
-  if (spec.second && spec.second->values.empty())
-    throw InputError(spec.second->path + ": the sweep has no values");
-  if (second_axis_repeats_first(spec))
-    throw InputError(spec.second->path + ": the second sweep parameter repeats the first");
+  if (spec.first.values.empty()) throw InputError(spec.first.path, {Rule::SweepNoValues});
+  if (spec.second && spec.second->values.empty()) throw InputError(spec.second->path, {Rule::SweepNoValues});
+  if (second_axis_repeats_first(spec)) throw InputError(spec.second->path, {Rule::SecondRepeatsFirst});
   number_at(base, spec.first.path);  // names an unknown or non-numeric path up front
   if (spec.second) number_at(base, spec.second->path);
   // Every point is built and checked, none kept: a sweep's memory does not grow with its points.
@@ -343,34 +337,31 @@ void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_la
                       const SweepOutputs& outputs) {
   const double points = static_cast<double>(spec.first.values.size()) *
                         static_cast<double>(spec.second ? spec.second->values.size() : 1);
-  std::ostringstream text;
-  text.precision(3);
+  // Counts as messages write them: 3 significant digits.
+  const auto shown = [](auto value) {
+    std::ostringstream text;
+    text.precision(3);
+    text << value;
+    return text.str();
+  };
   // The points and the output first: they need no point's scenario, and --allow-large does not
   // lift them.
-  if (points > kMaxSweepPoints) {
-    text << "sweep too large: " << points << " points, over the limit of "
-         << limit_value_text(kMaxSweepPoints) << " sweep points (docs/limits.md); use fewer values";
-    throw InputError(text.str());
-  }
-  if (const double bytes = sweep_output_bytes(points, outputs); bytes > kMaxSweepOutputBytes) {
-    text << "sweep output too large: " << points << " points would write about " << bytes
-         << " bytes, over the limit of " << limit_value_text(kMaxSweepOutputBytes)
-         << " bytes of sweep output (docs/limits.md); use fewer points, fewer estimators (--estimator) or "
-            "fewer outputs";
-    throw InputError(text.str());
-  }
+  if (points > kMaxSweepPoints)
+    throw InputError(std::nullopt,
+                     {Rule::SweepTooManyPoints, {shown(points), limit_value_text(kMaxSweepPoints)}});
+  if (const double bytes = sweep_output_bytes(points, outputs); bytes > kMaxSweepOutputBytes)
+    throw InputError(std::nullopt, {Rule::SweepOutputTooLarge,
+                                    {shown(points), shown(bytes), limit_value_text(kMaxSweepOutputBytes)}});
   if (allow_large) return;
   const double readings = sweep_readings(base, spec);
   if (!(readings > kMaxSweepReadings)) return;
   const bool trials_swept = spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
-  text << "sweep too large: " << points << " points";
   if (trials_swept)
-    text << " with trials swept";
-  else
-    text << " x " << base.trials << " trials";
-  text << " take " << readings << " simulated readings, over the limit of " << kMaxSweepReadings
-       << "; use fewer points or trials, or --allow-large to run it anyway";
-  throw InputError(text.str());
+    throw InputError(std::nullopt, {Rule::SweepTooManyReadingsSwept,
+                                    {shown(points), shown(readings), shown(kMaxSweepReadings)}});
+  throw InputError(std::nullopt,
+                   {Rule::SweepTooManyReadings,
+                    {shown(points), shown(base.trials), shown(readings), shown(kMaxSweepReadings)}});
 }
 
 }  // namespace compensim

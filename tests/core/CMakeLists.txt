@@ -5,6 +5,7 @@ add_executable(compensim_core_tests
   test_earth_field.cpp
   test_scenario.cpp
   test_scenario_earth_field.cpp
+  test_scenario_errors.cpp
   test_realistic_presets.cpp
   test_scenario_fields.cpp
   test_simulator.cpp

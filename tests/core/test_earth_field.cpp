@@ -151,24 +151,28 @@ TEST(EarthField, DecimalYearIsTheDayOfTheYearOverTheDaysInIt) {
   EXPECT_EQ(decimal_year("2030-01-01"), kEarthFieldEndYear);
 }
 
+namespace {
+/// The English text of a date's problem, "" for a real date.
+std::string date_problem_text(const char* date) {
+  const std::optional<Reason> problem = calendar_date_problem(date);
+  return problem ? problem->text() : std::string();
+}
+}  // namespace
+
 TEST(EarthField, OnlyRealDatesWrittenYyyyMmDdAreDates) {
   for (const char* date : {"2025-01-01", "2028-02-29", "2000-02-29", "2029-12-31", "0001-01-01"})
-    EXPECT_EQ(calendar_date_problem(date), "") << date;
+    EXPECT_EQ(date_problem_text(date), "") << date;
   const std::string format = "must be a date written YYYY-MM-DD, e.g. 2026-05-14";
   for (const char* date : {"2025-1-01", "2025-01-1", "20250101", " 2025-01-01", "2025-01-01 ", "2025/01/01",
                            "2025-01-0a", "", "+025-01-01", "2025.5"})
-    EXPECT_EQ(calendar_date_problem(date), format) << date;
-  EXPECT_EQ(calendar_date_problem("0000-01-01"), "must be a date from year 0001 on");
-  EXPECT_EQ(calendar_date_problem("2025-13-01"), "has no month 13 (months are 01 to 12)");
-  EXPECT_EQ(calendar_date_problem("2025-00-10"), "has no month 0 (months are 01 to 12)");
-  EXPECT_EQ(calendar_date_problem("2025-02-29"),
-            "is not a calendar date: month 02 of 2025 has days 01 to 28");
-  EXPECT_EQ(calendar_date_problem("2100-02-29"),
-            "is not a calendar date: month 02 of 2100 has days 01 to 28");
-  EXPECT_EQ(calendar_date_problem("2025-04-31"),
-            "is not a calendar date: month 04 of 2025 has days 01 to 30");
-  EXPECT_EQ(calendar_date_problem("2025-04-00"),
-            "is not a calendar date: month 04 of 2025 has days 01 to 30");
+    EXPECT_EQ(date_problem_text(date), format) << date;
+  EXPECT_EQ(date_problem_text("0000-01-01"), "must be a date from year 0001 on");
+  EXPECT_EQ(date_problem_text("2025-13-01"), "has no month 13 (months are 01 to 12)");
+  EXPECT_EQ(date_problem_text("2025-00-10"), "has no month 0 (months are 01 to 12)");
+  EXPECT_EQ(date_problem_text("2025-02-29"), "is not a calendar date: month 02 of 2025 has days 01 to 28");
+  EXPECT_EQ(date_problem_text("2100-02-29"), "is not a calendar date: month 02 of 2100 has days 01 to 28");
+  EXPECT_EQ(date_problem_text("2025-04-31"), "is not a calendar date: month 04 of 2025 has days 01 to 30");
+  EXPECT_EQ(date_problem_text("2025-04-00"), "is not a calendar date: month 04 of 2025 has days 01 to 30");
 }
 
 TEST(EarthField, AMissingModelFileIsNamed) {

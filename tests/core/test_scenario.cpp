@@ -99,16 +99,16 @@ TEST(Scenario, InvalidJsonIsAnInputError) {
 
 // Every validation rule of METHOD.md §6, applied as an override of a valid scenario so that
 // --set goes through the same validation: (path, JSON value, the exact message expected).
-struct Rule {
+struct RuleCase {
   const char* path;
   const char* value;
   const char* message;
 };
 
-class ValidationRule : public ::testing::TestWithParam<Rule> {};
+class ValidationRule : public ::testing::TestWithParam<RuleCase> {};
 
 TEST_P(ValidationRule, IsRejectedWithPathAndRule) {
-  const Rule rule = GetParam();
+  const RuleCase rule = GetParam();
   const Scenario base = fixtures::preset("small-object-paper");
   EXPECT_EQ(message_of([&] { with_override(base, rule.path, rule.value); }), rule.message);
 }
@@ -116,40 +116,40 @@ TEST_P(ValidationRule, IsRejectedWithPathAndRule) {
 INSTANTIATE_TEST_SUITE_P(
     Scenario, ValidationRule,
     ::testing::Values(
-        Rule{"plan.stage1.alpha_step_deg", "0", "plan.stage1.alpha_step_deg: must be > 0, got 0"},
-        Rule{"plan.stage2.alpha_step_deg", "-5", "plan.stage2.alpha_step_deg: must be > 0, got -5"},
-        Rule{"plan.stage3.j_step_deg", "0", "plan.stage3.j_step_deg: must be > 0, got 0"},
-        Rule{"plan.stage1.alpha_from_deg", "400",
+        RuleCase{"plan.stage1.alpha_step_deg", "0", "plan.stage1.alpha_step_deg: must be > 0, got 0"},
+        RuleCase{"plan.stage2.alpha_step_deg", "-5", "plan.stage2.alpha_step_deg: must be > 0, got -5"},
+        RuleCase{"plan.stage3.j_step_deg", "0", "plan.stage3.j_step_deg: must be > 0, got 0"},
+        RuleCase{"plan.stage1.alpha_from_deg", "400",
              "plan.stage1.alpha_from_deg: must be <= alpha_to_deg (360), got 400"},
-        Rule{"plan.stage3.j_from_deg", "361", "plan.stage3.j_from_deg: must be <= j_to_deg (360), got 361"},
-        Rule{"plan.stage1.alpha_step_deg", "0.001",
+        RuleCase{"plan.stage3.j_from_deg", "361", "plan.stage3.j_from_deg: must be <= j_to_deg (360), got 361"},
+        RuleCase{"plan.stage1.alpha_step_deg", "0.001",
              "plan.stage1.alpha_step_deg: gives 360001 positions; at most 100000 are allowed"},
-        Rule{"errors.magnetometer_uT", "-0.1", "errors.magnetometer_uT: must be >= 0, got -0.1"},
-        Rule{"errors.dfm_angle_rad", "-1", "errors.dfm_angle_rad: must be >= 0, got -1"},
-        Rule{"errors.gyro_deg", "-0.5", "errors.gyro_deg: must be >= 0, got -0.5"},
-        Rule{"errors.gyro_deg", "1e999", "errors.gyro_deg: must be a finite number, got 1e999"},
-        Rule{"errors.distribution", "\"cauchy\"",
+        RuleCase{"errors.magnetometer_uT", "-0.1", "errors.magnetometer_uT: must be >= 0, got -0.1"},
+        RuleCase{"errors.dfm_angle_rad", "-1", "errors.dfm_angle_rad: must be >= 0, got -1"},
+        RuleCase{"errors.gyro_deg", "-0.5", "errors.gyro_deg: must be >= 0, got -0.5"},
+        RuleCase{"errors.gyro_deg", "1e999", "errors.gyro_deg: must be a finite number, got 1e999"},
+        RuleCase{"errors.distribution", "\"cauchy\"",
              "errors.distribution: must be one of \"uniform\", \"gaussian\", got string \"cauchy\""},
-        Rule{"object", "medium", "object: must be one of \"small\", \"large\", got string \"medium\""},
-        Rule{"truth.H_uT", "\"twenty\"", "truth.H_uT: must be a number, got string \"twenty\""},
-        Rule{"truth.a_m", "0", "truth.a_m: must be != 0 (stage 2 divides by it, paper eq. (8)), got 0"},
-        Rule{"reference_field_uT", "0", "reference_field_uT: must be > 0, got 0"},
-        Rule{"plan.motion.object_rate_deg_s", "0", "plan.motion.object_rate_deg_s: must be > 0, got 0"},
-        Rule{"plan.motion.dfm_to_object_rate_ratio", "-1",
+        RuleCase{"object", "medium", "object: must be one of \"small\", \"large\", got string \"medium\""},
+        RuleCase{"truth.H_uT", "\"twenty\"", "truth.H_uT: must be a number, got string \"twenty\""},
+        RuleCase{"truth.a_m", "0", "truth.a_m: must be != 0 (stage 2 divides by it, paper eq. (8)), got 0"},
+        RuleCase{"reference_field_uT", "0", "reference_field_uT: must be > 0, got 0"},
+        RuleCase{"plan.motion.object_rate_deg_s", "0", "plan.motion.object_rate_deg_s: must be > 0, got 0"},
+        RuleCase{"plan.motion.dfm_to_object_rate_ratio", "-1",
              "plan.motion.dfm_to_object_rate_ratio: must be > 0, got -1"},
-        Rule{"plan.motion.roll_amplitude_deg", "-2", "plan.motion.roll_amplitude_deg: must be >= 0, got -2"},
-        Rule{"plan.motion.roll_period_s", "0", "plan.motion.roll_period_s: must be > 0, got 0"},
-        Rule{"plan.motion.profile", "\"sine\"",
+        RuleCase{"plan.motion.roll_amplitude_deg", "-2", "plan.motion.roll_amplitude_deg: must be >= 0, got -2"},
+        RuleCase{"plan.motion.roll_period_s", "0", "plan.motion.roll_period_s: must be > 0, got 0"},
+        RuleCase{"plan.motion.profile", "\"sine\"",
              "plan.motion.profile: must be one of \"ramp\", \"roll\", got string \"sine\""},
-        Rule{"trials", "0", "trials: must be >= 1, got 0"},
-        Rule{"trials", "2.5", "trials: must be a whole number >= 0, got number 2.5"},
-        Rule{"seed", "-1", "seed: must be a whole number >= 0, got number -1"},
-        Rule{"name", "\"\"", "name: must not be empty"},
-        Rule{"name", "5", "name: must be a string, got number 5"},
-        Rule{"plan.stage1", "7", "plan.stage1: must be an object, got number 7"},
-        Rule{"plan.stage9", "{}", "plan.stage9: unknown key"},
-        Rule{"truth.H_uT.x", "1", "truth.H_uT.x: unknown key"}),
-    [](const ::testing::TestParamInfo<Rule>& info) {
+        RuleCase{"trials", "0", "trials: must be >= 1, got 0"},
+        RuleCase{"trials", "2.5", "trials: must be a whole number >= 0, got number 2.5"},
+        RuleCase{"seed", "-1", "seed: must be a whole number >= 0, got number -1"},
+        RuleCase{"name", "\"\"", "name: must not be empty"},
+        RuleCase{"name", "5", "name: must be a string, got number 5"},
+        RuleCase{"plan.stage1", "7", "plan.stage1: must be an object, got number 7"},
+        RuleCase{"plan.stage9", "{}", "plan.stage9: unknown key"},
+        RuleCase{"truth.H_uT.x", "1", "truth.H_uT.x: unknown key"}),
+    [](const ::testing::TestParamInfo<RuleCase>& info) {
       std::string name = std::to_string(info.index) + "_" + info.param.path;
       for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

@@ -4,6 +4,7 @@
 // accepted; a degenerate plan says what to do and marks the field to change; and no label,
 // button or combo box of the window is cut in any of the three languages.
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <QAbstractButton>
@@ -29,7 +30,9 @@
 #include "compensim/limits.h"
 #include "compensim/nominal_plan.h"
 #include "compensim/presets.h"
+#include "compensim/scenario.h"
 #include "compensim/scenario_fields.h"
+#include "compensim/sweep.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
 #include "optimize/optimize_controller.h"
@@ -78,8 +81,11 @@ TEST(Messages, EveryRefusalOfEveryFieldIsRewordedFromTheTable) {
         const QString error = model.fieldError(f.path);
         if (error.isEmpty()) continue;
         ++refusals;
-        EXPECT_TRUE(widgets::isKnownRule(f.path, error))
-            << preset << " " << f.path << " = " << value << ": " << error.toStdString();
+        // The refusal, and every refusal it holds, is of a rule the window words.
+        for (const InputError* e = model.fieldRefusal(f.path); e; e = e->cause())
+          EXPECT_TRUE(widgets::hasWording(e->rule()))
+              << preset << " " << f.path << " = " << value << ": " << error.toStdString();
+        EXPECT_NE(model.fieldRefusal(f.path), nullptr) << f.path;
         const QString shown = model.fieldMessage(f.path);
         EXPECT_FALSE(shown.contains(QString::fromLatin1(f.path))) << shown.toStdString();
         EXPECT_FALSE(shown.contains(QStringLiteral("docs/limits.md"))) << shown.toStdString();
@@ -312,7 +318,7 @@ TEST(Messages, TheSweepsValuesAreRefusedInTheWindowsWords) {
     EXPECT_FALSE(axis->axis(&why).has_value()) << typed.toStdString();
     return why;
   };
-  EXPECT_EQ(refusal(0, QStringLiteral("15, abc")), label + QStringLiteral(": “abc” is not a number"));
+  EXPECT_EQ(refusal(0, QStringLiteral("15, abc")), label + QStringLiteral(": \"abc\" is not a number"));
   EXPECT_EQ(refusal(1, QStringLiteral("75:15:15")),
             label + QStringLiteral(": “from” (75) must not exceed “to” (15)"));
   EXPECT_EQ(refusal(1, QStringLiteral("15:75:0")),
@@ -343,9 +349,10 @@ TEST(Messages, TheSweepsValuesAreRefusedInTheWindowsWords) {
   w.setLanguage(QStringLiteral("en"));
 
   // A point of a two-parameter sweep is named by both labels, with their units.
-  EXPECT_EQ(widgets::refusalForPeople(
-                QStringLiteral("sweep point plan.stage1.alpha_step_deg=0, errors.gyro_deg=0.1: "
-                               "plan.stage1.alpha_step_deg: must be > 0, got 0")),
+  const InputError step("plan.stage1.alpha_step_deg", {Rule::Positive}, "0");
+  EXPECT_EQ(widgets::refusalForPeople(InputError(
+                std::nullopt,
+                {Rule::SweepPoint2, {"plan.stage1.alpha_step_deg", "0", "errors.gyro_deg", "0.1"}}, step)),
             QStringLiteral("At %1 = 0 °, %2 = 0.1 ° of the sweep: %1: must be greater than 0")
                 .arg(label, widgets::fieldLabel("errors.gyro_deg").name));
 }
@@ -451,17 +458,22 @@ TEST(Messages, EveryPlanReasonAndSearchRefusalIsInTheInterfacesLanguage) {
                     {"plan.stage3.j_to_deg", 270},
                     {"plan.stage3.j_step_deg", 180}}),  // cos j = 0: H's column is zero
   };
-  // Every reason the core gives for these plans, as it gives it, is one the window words.
+  // Every reason the core gives for these plans is of a rule the window words.
+  std::vector<DegeneratePlanError> degenerate;
+  std::vector<AccuracyBound> unidentifiable;
   std::set<std::string> reasons;
   for (const Scenario& s : plans) {
     for (const EstimatorInfo& e : estimator_registry()) try {
         make_estimator(e.kind, s, NominalPlan(s));
       } catch (const DegeneratePlanError& error) {
+        degenerate.push_back(error);
         reasons.insert(error.what());
-        reasons.insert(error.reason());
       }
     const AccuracyBound bound = accuracy_bound(s);
-    if (!bound.valid()) reasons.insert("unidentifiable: " + bound.unidentifiable);
+    if (!bound.valid()) {
+      unidentifiable.push_back(bound);
+      reasons.insert("unidentifiable: " + bound.unidentifiable);
+    }
   }
   // The kinds of reason reached: each stage's rules, rank deficiency, the limit's.
   for (const char* kind : {"no alpha = 180", "cos alpha = 0", "same cos alpha", "one position", "attitude(s)",
@@ -470,14 +482,23 @@ TEST(Messages, EveryPlanReasonAndSearchRefusalIsInTheInterfacesLanguage) {
                             [kind](const std::string& r) { return r.find(kind) != std::string::npos; }))
         << "no plan here gives a reason with '" << kind << "'";
   }
-  for (const std::string& reason : reasons)
-    EXPECT_TRUE(widgets::isKnownPlanMessage(QString::fromStdString(reason))) << reason;
+  for (const DegeneratePlanError& e : degenerate)
+    for (const InputError* part = &e; part; part = part->cause())
+      EXPECT_TRUE(widgets::hasWording(part->rule())) << e.what();
+  for (const AccuracyBound& b : unidentifiable) {
+    ASSERT_TRUE(b.unidentifiable_reason.has_value());
+    EXPECT_TRUE(widgets::hasWording(b.unidentifiable_reason->rule)) << b.unidentifiable;
+  }
 
   MainWindow w;
   for (const char* code : {"uk", "ru"}) {
     w.setLanguage(QString::fromLatin1(code));
-    for (const std::string& reason : reasons) {
-      const QString worded = widgets::planMessageForPeople(QString::fromStdString(reason));
+    for (const DegeneratePlanError& e : degenerate) {
+      const QString worded = widgets::refusalForPeople(e);
+      EXPECT_FALSE(has_english_words(worded)) << code << ": " << worded.toStdString();
+    }
+    for (const AccuracyBound& b : unidentifiable) {
+      const QString worded = widgets::unidentifiableForPeople(b);
       EXPECT_FALSE(has_english_words(worded)) << code << ": " << worded.toStdString();
     }
     // In the window: the run bar's reasons for each plan.
@@ -550,5 +571,60 @@ TEST(Messages, AFileWithARefusedValueIsExplainedInTheInterfacesLanguage) {
   EXPECT_TRUE(shown.contains(widgets::fieldLabel("plan.stage1.alpha_step_deg").name)) << shown.toStdString();
   EXPECT_FALSE(shown.contains(QStringLiteral("plan.stage1.alpha_step_deg"))) << shown.toStdString();
   EXPECT_FALSE(shown.contains(QStringLiteral("must be"))) << shown.toStdString();
+  w.setLanguage(QStringLiteral("en"));
+}
+
+// Issue 22, item 4: the window words every rule of the core's table (compensim/errors.h) in
+// each language, from the rule and its arguments; the command line's own refusals alone are
+// never the window's.
+TEST(Messages, EveryRuleTheCoreCanRaiseHasAUkrainianAndARussianWording) {
+  MainWindow w;
+  std::map<Rule, QString> english;
+  for (const RuleRow& row : input_rules()) {
+    if (row.rule == Rule::CommandLine) continue;
+    EXPECT_TRUE(widgets::hasWording(row.rule)) << row.id;
+    english[row.rule] = widgets::ruleWording(row.rule);
+  }
+  for (const char* code : {"uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    for (const auto& [rule, text] : english) {
+      const QString worded = widgets::ruleWording(rule);
+      EXPECT_FALSE(worded.isEmpty()) << code << " " << rule_row(rule).id;
+      EXPECT_NE(worded, text) << code << " " << rule_row(rule).id << " is not translated";
+    }
+  }
+  w.setLanguage(QStringLiteral("en"));
+}
+
+// A refused field in Russian: its label, the rule in Russian with the rule's own values (the
+// latitude's bounds, ±90° in docs/limits.md) and what was typed.
+TEST(Messages, ARefusedFieldReadsInRussianWithTheValuesOfItsRule) {
+  MainWindow w;
+  w.setLanguage(QStringLiteral("ru"));
+  widgets::ScenarioModel model;
+  model.setScenario(*find_preset("uav-kyiv-2026"));
+  model.setField("truth.earth_field.lat_deg", QStringLiteral("100"));
+  EXPECT_EQ(model.fieldMessage("truth.earth_field.lat_deg"),
+            QStringLiteral("должно лежать между -90 и 90 °; вы ввели 100"));
+  // The sweep's limits and the nesting depth, English in the window before, read in Russian too.
+  std::vector<double> thousand(1000, 1.0), thousand_and_one(1001, 1.0);
+  const SweepSpec points{{"truth.H_uT", thousand}, SweepAxis{"truth.Z_uT", thousand_and_one}};
+  try {
+    check_sweep_size(*find_preset("small-object-paper"), points, false, {false, false, false, 1});
+    ADD_FAILURE() << "a sweep of 1001000 points was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(widgets::refusalForPeople(e),
+              QStringLiteral("в развёртке точек: 1e+06, сверх предела 1000000; возьмите меньше значений"));
+  }
+  std::string deep;
+  for (int i = 0; i < 65; ++i) deep += "[";
+  try {
+    parse_scenario(deep + std::string(65, ']'));
+    ADD_FAILURE() << "65 levels were read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(widgets::refusalForPeople(e),
+              QStringLiteral("файл сценария: вкладывает объекты и массивы глубже 64, в строке 1, столбце 65; "
+                             "сценарий имеет глубину 3"));
+  }
   w.setLanguage(QStringLiteral("en"));
 }

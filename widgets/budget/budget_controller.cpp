@@ -29,7 +29,8 @@ void BudgetController::start(const Scenario& scenario, const std::vector<Estimat
   worker_.start(
       this, [this] { emit started(); },
       [this, scenario, kinds, options] { emit finished(run_error_budget(scenario, kinds, options)); },
-      [this](const QString& message) { emit failed(message); }, [this] { emit idle(); });
+      [this](const QString& message, const std::shared_ptr<const InputError>&) { emit failed(message); },
+      [this] { emit idle(); });
 }
 
 void BudgetController::cancel() {

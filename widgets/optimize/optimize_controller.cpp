@@ -63,9 +63,12 @@ void OptimizeController::start(const Scenario& scenario, const PlanSearchSpec& s
       });
     } catch (const std::exception& e) {
       const QString message = QString::fromStdString(e.what());
-      post([this, message] {
+      const auto* input = dynamic_cast<const InputError*>(&e);
+      std::shared_ptr<const InputError> refusal =
+          input ? std::make_shared<const InputError>(*input) : nullptr;
+      post([this, message, refusal] {
         running_ = false;
-        emit failed(message);
+        emit failed(message, refusal);
         emit idle();
       });
     }

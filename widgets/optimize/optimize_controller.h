@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QString>
 
+#include "compensim/errors.h"
 #include "compensim/plan_search.h"
 
 namespace compensim::widgets {
@@ -37,7 +38,8 @@ class OptimizeController : public QObject {
   void topChanged();
   void progress(const QString& phase, int done, int total);
   void finished(bool cancelled);
-  void failed(const QString& message);  ///< the core's message (English by contract)
+  /// The core's message (English by contract) and, for an input refusal, the refusal itself.
+  void failed(const QString& message, std::shared_ptr<const compensim::InputError> refusal);
   void idle();
 
  private:

@@ -167,12 +167,13 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
     progress_->setValue(progress_->maximum());  // the last phase's report may come before its end
     retranslate();
   });
-  connect(controller_, &OptimizeController::failed, this, [this](const QString& message) {
-    searched_.reset();  // nothing of a failed search to show or use
-    table_->setRowCount(0);
-    status_->setText(refusalForPeople(message));  // in the interface's language
-    updateAllowed();
-  });
+  connect(controller_, &OptimizeController::failed, this,
+          [this](const QString& message, std::shared_ptr<const InputError> refusal) {
+            searched_.reset();  // nothing of a failed search to show or use
+            table_->setRowCount(0);
+            status_->setText(refusal ? refusalForPeople(*refusal) : message);  // in the interface's language
+            updateAllowed();
+          });
   connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::updateAllowed);
   connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::showOwnPlan);
   connect(controller_, &OptimizeController::idle, this, &OptimizePanel::updateAllowed);
@@ -207,7 +208,7 @@ void OptimizePanel::retranslate() {
                                   .arg(own.among)
                                   .arg(own.objective_pct, 0, 'g', 4)
                             : tr("The scenario's own plan could not be scored: %1")
-                                  .arg(planMessageForPeople(QString::fromStdString(own.unusable)));
+                                  .arg(unusablePlanForPeople(r->scenario, r->spec.estimator));
     // A rank among the Monte Carlo finalists alone cannot be compared with one among all
     // candidates, so the bound's rank among all of them stands beside it (docs/cli.md, "optimize").
     if (own.rank && own.pool == RankPool::MonteCarloFinalists)
@@ -255,8 +256,8 @@ void OptimizePanel::startSearch() {
   spec.estimator = static_cast<EstimatorKind>(estimator_->currentData().toInt());
   try {
     validate_search(model_->scenario(), spec);
-  } catch (const std::exception& e) {
-    status_->setText(refusalForPeople(QString::fromStdString(e.what())));  // in the interface's language
+  } catch (const InputError& e) {
+    status_->setText(refusalForPeople(e));  // in the interface's language
     return;
   }
   searched_ = model_->scenario();

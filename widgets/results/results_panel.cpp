@@ -169,9 +169,7 @@ void ResultsPanel::fill(const StudyResult& result) {
       ui_->table->insertRow(row);
       ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
       ui_->table->setItem(
-          row, 1,
-          text_cell(
-              tr("degenerate plan: %1").arg(planMessageForPeople(QString::fromStdString(e.degenerate)))));
+          row, 1, text_cell(tr("degenerate plan: %1").arg(degeneracyForPeople(result.scenario, e.kind))));
       ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
       continue;
     }
@@ -229,10 +227,7 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
   if (!result.bound.valid()) {
     ui_->table->insertRow(first);
     ui_->table->setItem(first, 0, text_cell(tr("limit")));
-    ui_->table->setItem(
-        first, 1,
-        text_cell(
-            tr("none: %1").arg(planMessageForPeople(QString::fromStdString(result.bound.unidentifiable)))));
+    ui_->table->setItem(first, 1, text_cell(tr("none: %1").arg(unidentifiableForPeople(result.bound))));
     ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
     return;
   }

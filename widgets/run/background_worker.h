@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <utility>
 
@@ -12,6 +13,7 @@
 #include <QObject>
 #include <QString>
 
+#include "compensim/errors.h"
 #include "run/background_priority.h"
 
 namespace compensim::widgets {
@@ -33,7 +35,8 @@ class BackgroundWorker {
   }
 
   /// Unless a computation runs: `started()` on this (GUI) thread, then `work()` on the worker
-  /// thread, whose exception text goes to `failed(message)` there (emit queued signals only);
+  /// thread, whose exception text goes to `failed(message, refusal)` there, `refusal` the input
+  /// refusal when it is one, else null (emit queued signals only);
   /// last, `idle()` back on `owner`'s thread. Returns whether it started.
   template <class Started, class Work, class Failed, class Idle>
   bool start(QObject* owner, Started started, Work work, Failed failed, Idle idle) {
@@ -47,8 +50,10 @@ class BackgroundWorker {
           lowerCurrentThreadPriority();  // the core's pool, spawned from here, inherits it
           try {
             work();
+          } catch (const InputError& e) {
+            failed(QString::fromUtf8(e.what()), std::make_shared<const InputError>(e));
           } catch (const std::exception& e) {
-            failed(QString::fromUtf8(e.what()));
+            failed(QString::fromUtf8(e.what()), std::shared_ptr<const InputError>());
           }
           QMetaObject::invokeMethod(
               owner,

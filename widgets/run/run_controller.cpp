@@ -11,6 +11,7 @@
 Q_DECLARE_METATYPE(compensim::StudyResult)
 Q_DECLARE_METATYPE(compensim::SweepResult)
 Q_DECLARE_METATYPE(compensim::SweepPoint)
+Q_DECLARE_METATYPE(std::shared_ptr<const compensim::InputError>)
 
 namespace compensim::widgets {
 
@@ -18,6 +19,8 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<compensim::StudyResult>("compensim::StudyResult");
   qRegisterMetaType<compensim::SweepResult>("compensim::SweepResult");
   qRegisterMetaType<compensim::SweepPoint>("compensim::SweepPoint");
+  qRegisterMetaType<std::shared_ptr<const compensim::InputError>>(
+      "std::shared_ptr<const compensim::InputError>");
 }
 
 RunController::~RunController() {
@@ -51,7 +54,10 @@ template <class Work>
 void RunController::launch(Work work) {
   worker_.start(
       this, [this] { emit started(); }, std::move(work),
-      [this](const QString& message) { emit failed(message); }, [this] { emit idle(); });
+      [this](const QString& message, std::shared_ptr<const InputError> refusal) {
+        emit failed(message, refusal);
+      },
+      [this] { emit idle(); });
 }
 
 void RunController::startRun(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,

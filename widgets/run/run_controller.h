@@ -44,7 +44,8 @@ class RunController : public QObject {
   void sweepStarted(const compensim::SweepResult& frame);
   void sweepPointReady(int index, const compensim::SweepPoint& point);
   void sweepFinished(const compensim::SweepResult& result);
-  void failed(const QString& message);
+  /// `refusal` the structured input refusal, null for another failure (the window words it).
+  void failed(const QString& message, std::shared_ptr<const compensim::InputError> refusal);
   /// After every run, finished, cancelled or failed: the controller can start again.
   void idle();
 

@@ -141,7 +141,7 @@ std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
                                       : sweep_values_from_list(path, coreText().toStdString())};
   } catch (const InputError& e) {
     // docs/gui.md, "Messages": the field's label and the rule in the interface's language.
-    if (error) *error = sweepValuesForPeople(path, QString::fromUtf8(e.what()), range_mode, values_->text());
+    if (error) *error = sweepValuesForPeople(path, e, range_mode, values_->text());
     return std::nullopt;
   }
 }

@@ -71,8 +71,10 @@ void ScenarioModel::setSweep(const StoredSweep& sweep, bool as_edit) {
 void ScenarioModel::setField(const std::string& path, const QString& text) {
   const bool had_error = errors_.erase(path) > 0;
   const Scenario before = scenario_;
-  const auto refuse = [&](const char* message) {
-    errors_[path] = {text, QString::fromUtf8(message)};
+  const auto refuse = [&](const std::exception& e) {
+    const auto* input = dynamic_cast<const InputError*>(&e);
+    errors_[path] = {text, QString::fromUtf8(e.what()),
+                     input ? std::make_shared<const InputError>(*input) : nullptr};
     emit fieldErrorChanged(QString::fromStdString(path));
   };
   // docs/gui.md, "Messages": a number may be typed with the decimal comma of the interface's
@@ -82,9 +84,9 @@ void ScenarioModel::setField(const std::string& path, const QString& text) {
   try {
     scenario_ = with_override(scenario_, path, value.trimmed().toStdString());
   } catch (const InputError& e) {
-    return refuse(e.what());
+    return refuse(e);
   } catch (const DataFileError& e) {  // the Earth-field model cannot be read (docs/earth-field.md)
-    return refuse(e.what());
+    return refuse(e);
   }
   if (had_error) emit fieldErrorChanged(QString::fromStdString(path));
   for (const ScenarioField& field : scenario_fields())
@@ -96,7 +98,7 @@ void ScenarioModel::setField(const std::string& path, const QString& text) {
 }
 
 QString ScenarioModel::fieldText(const std::string& path) const {
-  if (auto it = errors_.find(path); it != errors_.end()) return it->second.first;
+  if (auto it = errors_.find(path); it != errors_.end()) return it->second.typed;
   try {
     return QString::fromStdString(text_at(scenario_, path));
   } catch (const InputError&) {
@@ -106,18 +108,26 @@ QString ScenarioModel::fieldText(const std::string& path) const {
 
 QString ScenarioModel::fieldError(const std::string& path) const {
   auto it = errors_.find(path);
-  return it == errors_.end() ? QString() : it->second.second;
+  return it == errors_.end() ? QString() : it->second.message;
+}
+
+const InputError* ScenarioModel::fieldRefusal(const std::string& path) const {
+  auto it = errors_.find(path);
+  return it == errors_.end() ? nullptr : it->second.error.get();
 }
 
 QString ScenarioModel::fieldMessage(const std::string& path) const {
   auto it = errors_.find(path);
-  return it == errors_.end() ? QString() : fieldRuleForPeople(path, it->second.second, it->second.first);
+  if (it == errors_.end()) return {};
+  const FieldRefusal& r = it->second;
+  return r.error ? fieldRuleForPeople(path, *r.error, r.typed) : r.message;
 }
 
 QString ScenarioModel::errorSummary() const {
   QString summary;
   for (const auto& [path, error] : errors_)
-    summary += (summary.isEmpty() ? "" : "; ") + fieldMessageForPeople(path, error.second, error.first);
+    summary += (summary.isEmpty() ? "" : "; ") +
+               (error.error ? fieldMessageForPeople(path, *error.error, error.typed) : error.message);
   return summary;
 }
 
@@ -136,7 +146,7 @@ std::vector<ScenarioModel::PlanDegeneracy> ScenarioModel::checkPlan(const std::v
       make_estimator(kind, scenario_, plan);
     } catch (const DegeneratePlanError& e) {
       // The core's reason in the interface's language (docs/gui.md, "Messages").
-      const QString why = planMessageForPeople(QString::fromStdString(e.reason()));
+      const QString why = refusalForPeople(*e.cause());
       const QString reason =
           e.stage() == 0 ? tr("all stages: %1").arg(why) : tr("stage %1: %2").arg(e.stage()).arg(why);
       out.push_back({kind, reason, planAdvice(scenario_, e.stage(), e.reason())});

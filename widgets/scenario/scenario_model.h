@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <QObject>
 #include <QString>
 
+#include "compensim/errors.h"
 #include "compensim/estimator.h"
 #include "compensim/scenario.h"
 #include "scenario/plan_advice.h"
@@ -40,6 +42,9 @@ class ScenarioModel : public QObject {
   QString fieldText(const std::string& path) const;
   /// The core's message for an invalid field ("plan.stage1.alpha_step_deg: must be > 0, got 0"), or empty.
   QString fieldError(const std::string& path) const;
+  /// The core's refusal of the value typed into the field at `path`, or null (none, or the
+  /// Earth-field model could not be read).
+  const InputError* fieldRefusal(const std::string& path) const;
   /// The same refusal for people, in the interface's language, with what was typed
   /// ("must be greater than 0; you entered 0", docs/gui.md "Messages"), or empty.
   QString fieldMessage(const std::string& path) const;
@@ -81,8 +86,15 @@ class ScenarioModel : public QObject {
 
  private:
   Scenario scenario_;
-  std::map<std::string, std::pair<QString, QString>> errors_;  ///< path → (pending text, message)
-  std::map<std::string, QString> plan_marks_;                  ///< path → advice, from the last checkPlan
+  /// A refused value: what was typed, the core's message, and the refusal itself (none when the
+  /// Earth-field model could not be read, whose message is shown as it is).
+  struct FieldRefusal {
+    QString typed;
+    QString message;
+    std::shared_ptr<const InputError> error;
+  };
+  std::map<std::string, FieldRefusal> errors_;  ///< path → its refusal
+  std::map<std::string, QString> plan_marks_;   ///< path → advice, from the last checkPlan
   bool modified_ = false;
   QString file_path_;
 };

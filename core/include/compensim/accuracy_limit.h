@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "compensim/errors.h"
 #include "compensim/nominal_plan.h"
 #include "compensim/scenario.h"
 #include "compensim/simulator.h"
@@ -152,6 +154,9 @@ struct QuantityBound {
 struct AccuracyBound {
   /// Non-empty when the plan cannot identify θ at all: names the combination.
   std::string unidentifiable;
+  /// The same as a rule and its arguments (errors.h), for a window that words it anew; none for
+  /// a bound read back from a file.
+  std::optional<Reason> unidentifiable_reason;
   /// True for uniform errors: the bound of Gaussian errors with the same σ, not a strict limit.
   bool gaussian_equivalent = false;
   /// The angle errors' second-order effect on an output over the magnetometer's σ (∞ for a
@@ -189,7 +194,9 @@ AccuracyBound accuracy_bound(const Scenario& scenario);
 AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& model,
                              const ErrorSigmas& sigmas);
 
-/// Why F is singular (names the combination of θ no plan reading can tell apart), or "".
+/// Why F is singular (names the combination of θ no plan reading can tell apart), or nullopt.
+std::optional<Reason> unidentifiable_reason(const InformationMatrix& information);
+/// The same reason's English text, or "".
 std::string unidentifiable_combination(const InformationMatrix& information);
 
 }  // namespace compensim

@@ -4,9 +4,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "compensim/errors.h"
 
 namespace GeographicLib {
 class MagneticModel;
@@ -47,11 +50,11 @@ class EarthFieldModel {
 };
 
 /// Why `date` is not a calendar date written strictly as YYYY-MM-DD (four-digit year from 0001,
-/// two-digit month and day, a day that exists in that month of the Gregorian calendar), or an
-/// empty string when it is one.
-std::string calendar_date_problem(std::string_view date);
+/// two-digit month and day, a day that exists in that month of the Gregorian calendar), or
+/// nullopt when it is one.
+std::optional<Reason> calendar_date_problem(std::string_view date);
 
-/// The decimal year of the calendar date `date` (calendar_date_problem(date) must be empty), at
+/// The decimal year of the calendar date `date` (calendar_date_problem(date) must be nullopt), at
 /// 00:00 of that day: year + (day of the year − 1) / (days in the year), GeographicLib's
 /// Utility::fractionalyear (docs/earth-field.md): 2025-01-01 → 2025.0, 2025-07-02 → 2025 + 182/365.
 double decimal_year(std::string_view date);

@@ -2,10 +2,13 @@
 // degenerate plans (METHOD.md §3).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
+
+#include "compensim/errors.h"
 
 namespace compensim {
 
@@ -23,8 +26,9 @@ Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design);
 /// an operator on consecutive differences turned into one on the m outputs, without forming D.
 Eigen::MatrixXd times_forward_difference(const Eigen::MatrixXd& on_differences);
 
-/// Why a design is unusable, or an empty string when it has full column rank.
-/// `column_names` label A's columns in the message.
-std::string rank_deficiency(const Eigen::MatrixXd& design, const std::vector<std::string>& column_names);
+/// Why a design is unusable, or nullopt when it has full column rank.
+/// `column_names` label A's columns in the reason.
+std::optional<Reason> rank_deficiency(const Eigen::MatrixXd& design,
+                                      const std::vector<std::string>& column_names);
 
 }  // namespace compensim

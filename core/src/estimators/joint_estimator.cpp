@@ -98,14 +98,14 @@ std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const 
   // The noise-free design of joint is the whole linearised model: refused when the plan cannot
   // identify θ (METHOD.md §3's rule, applied to all stages at once).
   const LinearisedModel model(scenario, plan);
-  const std::string why = unidentifiable_combination(model.design_information(parameters_of(scenario.truth)));
-  if (!why.empty()) throw DegeneratePlanError(name, 0, why);
+  if (const std::optional<Reason> why =
+          unidentifiable_reason(model.design_information(parameters_of(scenario.truth))))
+    throw DegeneratePlanError(name, 0, *why);
   std::unique_ptr<Estimator> start;
   try {
     start = make_estimator(EstimatorKind::Refined, scenario, plan);
   } catch (const DegeneratePlanError& e) {
-    throw DegeneratePlanError(name, e.stage(),
-                              "it starts from refined, which is degenerate here: " + e.reason());
+    throw DegeneratePlanError(name, e.stage(), {Rule::StartsFromRefined}, *e.cause());
   }
   return std::make_unique<JointEstimator>(scenario, plan, std::move(start), settings);
 }

@@ -29,9 +29,9 @@ const std::vector<std::string> kDifferenceColumns = {
 
 void require_positions(const NominalPlan& plan, std::size_t minimum, const char* estimator) {
   if (plan.stage1().size() < minimum)
-    throw DegeneratePlanError(estimator, 1,
-                              "the grid has " + std::to_string(plan.stage1().size()) +
-                                  " position(s); at least " + std::to_string(minimum) + " are needed");
+    throw DegeneratePlanError(
+        estimator, 1,
+        {Rule::TooFewPositions, {std::to_string(plan.stage1().size()), std::to_string(minimum)}});
 }
 
 /// The difference rows of eq. (3)/(11): row i is reading i+1 minus reading i (§3.1's matrix A).
@@ -55,8 +55,8 @@ Eigen::VectorXd difference_column(std::size_t outputs, Eigen::Index j) {
 
 void require_full_rank(const Eigen::MatrixXd& design, const std::vector<std::string>& names,
                        const char* estimator) {
-  const std::string why = rank_deficiency(design, names);
-  if (!why.empty()) throw DegeneratePlanError(estimator, 1, why);
+  if (const std::optional<Reason> why = rank_deficiency(design, names))
+    throw DegeneratePlanError(estimator, 1, *why);
 }
 
 /// Index of the first nominal DFM angle equal to `target_rad` modulo 2π, or −1.
@@ -83,9 +83,7 @@ Stage1Operator paper_pm_stage1(const NominalPlan& plan, const char* estimator) {
   require_positions(plan, 2, estimator);
   const long at_0 = find_angle(plan, 0.0), at_180 = find_angle(plan, kPi);
   if (at_0 < 0 || at_180 < 0)
-    throw DegeneratePlanError(estimator, 1,
-                              std::string("the stage-1 grid has no alpha = ") + (at_0 < 0 ? "0" : "180") +
-                                  " deg position, needed for P_m = (T(0 deg) - T(180 deg))/2");
+    throw DegeneratePlanError(estimator, 1, {Rule::NoAlphaPosition, {at_0 < 0 ? "0" : "180"}});
   const auto n = static_cast<Eigen::Index>(plan.stage1().size());
   const Eigen::MatrixXd A = difference_design(plan);
   const Eigen::MatrixXd A2 = A.leftCols(2);

@@ -17,10 +17,7 @@ Stage2Weights paper_stage2(const NominalPlan& plan, double reference_field_uT, c
   for (std::size_t i = 0; i + 1 < s2.size(); ++i)
     if (std::fabs(s2[i].cos_alpha - s2[i + 1].cos_alpha) > 1e-9) ++pairs;
   if (pairs == 0)
-    throw DegeneratePlanError(estimator, 2,
-                              s2.size() < 2 ? "the grid has one position; formula (7) needs two"
-                                            : "every consecutive pair of positions has the same cos alpha, "
-                                              "so formula (7) has no pair to use");
+    throw DegeneratePlanError(estimator, 2, {s2.size() < 2 ? Rule::OnePosition : Rule::SameCosAlpha});
   for (std::size_t i = 0; i + 1 < s2.size(); ++i) {
     const double delta_cos = s2[i].cos_alpha - s2[i + 1].cos_alpha;
     if (std::fabs(delta_cos) <= 1e-9) continue;
@@ -38,9 +35,7 @@ Stage2Weights refined_stage2(const NominalPlan& plan, double reference_field_uT,
   double sum_cos2 = 0;
   for (const auto& r : s2) sum_cos2 += r.cos_alpha * r.cos_alpha;
   if (sum_cos2 <= 1e-12 * static_cast<double>(s2.size()))
-    throw DegeneratePlanError(estimator, 2,
-                              "cos alpha = 0 at every position, so the reference field's term "
-                              "(1+a_m) X_s cos alpha vanishes");
+    throw DegeneratePlanError(estimator, 2, {Rule::CosAlphaZero});
   Stage2Weights v(static_cast<Eigen::Index>(s2.size()));
   for (std::size_t i = 0; i < s2.size(); ++i)
     v(static_cast<Eigen::Index>(i)) = s2[i].cos_alpha / (sum_cos2 * reference_field_uT);

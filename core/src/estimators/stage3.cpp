@@ -11,9 +11,9 @@ namespace {
 
 void require_positions(const NominalPlan& plan, std::size_t minimum, const char* estimator) {
   if (plan.stage3().size() < minimum)
-    throw DegeneratePlanError(estimator, 3,
-                              "the attitude grid has " + std::to_string(plan.stage3().size()) +
-                                  " attitude(s); at least " + std::to_string(minimum) + " are needed");
+    throw DegeneratePlanError(
+        estimator, 3,
+        {Rule::TooFewAttitudes, {std::to_string(plan.stage3().size()), std::to_string(minimum)}});
 }
 
 }  // namespace
@@ -28,8 +28,8 @@ PaperStage3::PaperStage3(const NominalPlan& plan, const Truth& truth, const char
     B.row(k) << r.cos_j, r.sin_j, 1.0;
     noise_free.row(k) << truth.H_uT * r.cos_j, truth.Z_uT * r.sin_j, 1.0;  // A_j of §3.1
   }
-  const std::string why = rank_deficiency(noise_free, {"H cos j", "Z sin j", "1 [P]"});
-  if (!why.empty()) throw DegeneratePlanError(estimator, 3, why);
+  if (const std::optional<Reason> why = rank_deficiency(noise_free, {"H cos j", "Z sin j", "1 [P]"}))
+    throw DegeneratePlanError(estimator, 3, *why);
   pinv_ = least_squares_operator(B);
 }
 
@@ -59,8 +59,8 @@ RefinedStage3::RefinedStage3(const NominalPlan& plan, const Truth& truth, const 
     sum_cos += r.cos_j;
     sum_sin += r.sin_j;
   }
-  const std::string why = rank_deficiency(noise_free, {"H cos j + Z sin j", "1 [P]"});
-  if (!why.empty()) throw DegeneratePlanError(estimator, 3, why);
+  if (const std::optional<Reason> why = rank_deficiency(noise_free, {"H cos j + Z sin j", "1 [P]"}))
+    throw DegeneratePlanError(estimator, 3, *why);
   inverse_count_ = 1.0 / static_cast<double>(n);
   mean_cos_ = sum_cos * inverse_count_;
   mean_sin_ = sum_sin * inverse_count_;
