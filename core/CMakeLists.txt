@@ -22,6 +22,9 @@ add_library(compensim_core STATIC
   src/result_io.cpp
   src/result_views.cpp
   src/limits.cpp
+  src/accuracy_limit/error_sigmas.cpp
+  src/accuracy_limit/linearised_model.cpp
+  src/accuracy_limit/normal_equations.cpp
   src/scenario.cpp
   src/scenario_json.cpp
   src/scenario_fields.cpp

@@ -121,6 +121,16 @@ class LinearisedModel {
   };
   enum class Nuisance : std::uint8_t { Gyro, Dfm, GyroBias, MagnetometerBias, MagnetometerScale, GyroMarkov };
 
+  // The constructor's steps, in this order: the plan's outputs with their ΔG and ΔA, which of
+  // those nuisances are shared between covariance blocks, the processes' nuisances, and the
+  // check that the normal equations will meet the outputs in time order.
+  void add_plan_outputs(const NominalPlan& plan);
+  void assign_shared_slots();
+  void add_process_nuisances(const NominalPlan& plan);
+  void check_time_order() const;
+  std::uint32_t add_nuisance(Nuisance kind, std::string name);  ///< its index into ε
+  void add_output(const NominalReading& reading, double source, std::uint32_t gyro, std::uint32_t dfm);
+
   /// The blocks of C_L in the readings' order (docs/accuracy-limit.md): each stage-1 and stage-3
   /// output alone, `single(output, reading or nullptr)`, and each stage-2 off/on pair,
   /// `pair(off, on, reading_off, reading_on)`; both normal-equation paths walk them so.

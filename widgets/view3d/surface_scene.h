@@ -4,6 +4,7 @@
 // render the same scene.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@ class vtkCubeAxesActor;
 class vtkLookupTable;
 class vtkPolyData;
 class vtkPolyDataMapper;
+class vtkProp;
 class vtkRenderer;
 class vtkScalarBarActor;
 class vtkTextActor;
@@ -72,6 +74,14 @@ class SurfaceScene {
   std::size_t build(const std::vector<double>& xs, const std::vector<double>& ys,
                     const std::vector<double>& z, const SurfaceTitles& titles,
                     const std::vector<double>* z_span = nullptr);
+
+  // The constructor's parts: the look of the surface, the axes, the colour bar and the caption.
+  void styleSurface();
+  void styleAxes();
+  void styleBar();
+  void styleCaption();
+  /// The scene's props, shown together once there is something to show.
+  std::array<vtkProp*, 4> props() const;
 
   // Created once and updated in place: re-creating the axes and the scalar bar would lay out
   // and rasterise their text again at every redraw, and reset the user's camera.

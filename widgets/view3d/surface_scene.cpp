@@ -1,6 +1,7 @@
-#include "plots/surface_scene.h"
+#include "view3d/surface_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,9 +28,9 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
-#include "plots/nice_range.h"
-#include "plots/param_labels.h"
-#include "plots/sweep_series.h"
+#include "common/nice_range.h"
+#include "common/param_labels.h"
+#include "common/sweep_series.h"
 
 namespace compensim::widgets {
 namespace {
@@ -77,6 +78,22 @@ SurfaceScene::SurfaceScene()
       bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
       caption_(vtkSmartPointer<vtkTextActor>::New()) {
   renderer_->SetBackground(1, 1, 1);
+  styleSurface();
+  styleAxes();
+  styleBar();
+  styleCaption();
+  renderer_->AddActor(actor_);
+  renderer_->AddActor(axes_);
+  renderer_->AddActor2D(bar_);
+  renderer_->AddActor2D(caption_);
+  for (vtkProp* prop : props()) prop->SetVisibility(false);
+}
+
+std::array<vtkProp*, 4> SurfaceScene::props() const {
+  return {actor_, axes_, bar_, caption_};
+}
+
+void SurfaceScene::styleSurface() {
   lut_->SetHueRange(0.667, 0.0);  // blue (small error) to red (large)
   mapper_->SetInputData(surface_);
   mapper_->SetLookupTable(lut_);
@@ -85,7 +102,9 @@ SurfaceScene::SurfaceScene()
   actor_->GetProperty()->SetEdgeVisibility(true);
   actor_->GetProperty()->SetEdgeColor(0.25, 0.25, 0.25);
   actor_->GetProperty()->SetLineWidth(0.5);
+}
 
+void SurfaceScene::styleAxes() {
   // Geometry lives in the unit cube and the axes carry the real ranges, so parameters of
   // different units and magnitudes share one well-proportioned view.
   axes_->SetBounds(0, 1, 0, 1, 0, 1);
@@ -119,7 +138,9 @@ SurfaceScene::SurfaceScene()
                   axes_->GetZAxesLinesProperty(), axes_->GetXAxesGridlinesProperty(),
                   axes_->GetYAxesGridlinesProperty(), axes_->GetZAxesGridlinesProperty()})
     p->SetColor(0.45, 0.45, 0.45);
+}
 
+void SurfaceScene::styleBar() {
   bar_->SetLookupTable(lut_);
   bar_->GetTitleTextProperty()->SetColor(0, 0, 0);
   bar_->GetLabelTextProperty()->SetColor(0, 0, 0);
@@ -133,7 +154,9 @@ SurfaceScene::SurfaceScene()
   bar_->SetWidth(0.1);
   bar_->SetHeight(0.6);
   bar_->SetPosition(0.87, 0.2);
+}
 
+void SurfaceScene::styleCaption() {
   caption_->GetTextProperty()->SetColor(0, 0, 0);
   caption_->GetTextProperty()->SetFontSize(15);
   caption_->GetTextProperty()->BoldOn();
@@ -141,14 +164,6 @@ SurfaceScene::SurfaceScene()
   caption_->GetTextProperty()->SetVerticalJustificationToTop();
   caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   caption_->SetPosition(0.02, 0.97);
-
-  renderer_->AddActor(actor_);
-  renderer_->AddActor(axes_);
-  renderer_->AddActor2D(bar_);
-  renderer_->AddActor2D(caption_);
-  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_),
-                        static_cast<vtkProp*>(bar_), static_cast<vtkProp*>(caption_)})
-    prop->SetVisibility(false);
 }
 
 namespace {
@@ -229,6 +244,66 @@ PlaneAxis plane_axis(const std::vector<double>& values) {
   return axis;
 }
 
+/// The range of z's finite values, widened to `span`'s when z has any, and their count.
+struct ZExtent {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::size_t finite = 0;
+};
+
+ZExtent z_extent(const std::vector<double>& z, const std::vector<double>* span) {
+  ZExtent e;
+  for (double v : z)
+    if (std::isfinite(v)) {
+      e.lo = std::min(e.lo, v);
+      e.hi = std::max(e.hi, v);
+      ++e.finite;
+    }
+  if (span && e.finite > 0)
+    for (double v : *span)
+      if (std::isfinite(v)) {
+        e.lo = std::min(e.lo, v);
+        e.hi = std::max(e.hi, v);
+      }
+  return e;
+}
+
+/// A swept parameter's values and the plane axis they lie on.
+struct GridAxis {
+  const std::vector<double>& values;
+  const PlaneAxis& axis;
+};
+
+/// The surface over x × y with z[i·ny + j] in the unit cube, scalars = z (z_lo where none), and a
+/// quad per grid cell whose four corners all have a value.
+void fill_surface(vtkPolyData* surface, const GridAxis& x, const GridAxis& y, const std::vector<double>& z,
+                  const NiceRange& z_range, double z_lo) {
+  const std::size_t nx = x.values.size(), ny = y.values.size();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  scalars->SetName("rel_rms_pct");
+  for (std::size_t i = 0; i < nx; ++i)
+    for (std::size_t j = 0; j < ny; ++j) {
+      const double v = z[i * ny + j];
+      points->InsertNextPoint(x.axis.position(x.values[i]), y.axis.position(y.values[j]),
+                              std::isfinite(v) ? normalise(v, z_range.lo, z_range.hi) : 0.0);
+      scalars->InsertNextValue(std::isfinite(v) ? v : z_lo);
+    }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  const auto id = [ny](std::size_t i, std::size_t j) { return static_cast<vtkIdType>(i * ny + j); };
+  for (std::size_t i = 0; i + 1 < nx; ++i)
+    for (std::size_t j = 0; j + 1 < ny; ++j) {
+      if (!(std::isfinite(z[i * ny + j]) && std::isfinite(z[(i + 1) * ny + j]) &&
+            std::isfinite(z[i * ny + j + 1]) && std::isfinite(z[(i + 1) * ny + j + 1])))
+        continue;  // a degenerate or failed corner: a hole, not a number
+      const vtkIdType quad[4] = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
+      cells->InsertNextCell(4, quad);
+    }
+  surface->SetPoints(points);
+  surface->SetPolys(cells);
+  surface->GetPointData()->SetScalars(scalars);
+  surface->Modified();
+}
+
 }  // namespace
 
 std::size_t SurfaceScene::setSweep(const SweepResult& sweep, EstimatorKind estimator, ResultView view,
@@ -273,57 +348,17 @@ void SurfaceScene::setFlatGrid(const SweepSpec& spec, const SurfaceTitles& title
 std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector<double>& ys,
                                 const std::vector<double>& z, const SurfaceTitles& titles,
                                 const std::vector<double>* z_span) {
-  const std::size_t nx = xs.size(), ny = ys.size();
-  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
-  std::size_t finite = 0;
-  for (double v : z)
-    if (std::isfinite(v)) {
-      z_lo = std::min(z_lo, v);
-      z_hi = std::max(z_hi, v);
-      ++finite;
-    }
-  if (z_span && finite > 0)
-    for (double v : *z_span)
-      if (std::isfinite(v)) {
-        z_lo = std::min(z_lo, v);
-        z_hi = std::max(z_hi, v);
-      }
-  for (vtkProp* prop : {static_cast<vtkProp*>(actor_), static_cast<vtkProp*>(axes_),
-                        static_cast<vtkProp*>(bar_), static_cast<vtkProp*>(caption_)})
-    prop->SetVisibility(finite > 0);
-  if (finite == 0) return 0;
+  const ZExtent extent = z_extent(z, z_span);
+  for (vtkProp* prop : props()) prop->SetVisibility(extent.finite > 0);
+  if (extent.finite == 0) return 0;
   // A round, steady z range: round tick and colour-bar labels, and while points stream in the
   // labels change only when a value crosses a step. Relabelling (FreeType text into textures)
   // costs more than the rest of a render under software OpenGL (docs/gui.md, "Timing").
-  const NiceRange z_range = nice_range(z_lo, z_hi);
-
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
-  scalars->SetName("rel_rms_pct");
+  const NiceRange z_range = nice_range(extent.lo, extent.hi);
   // A parameter swept over decades (a correlation time, a rate ratio) lies on a log axis, as in
   // the plot: whole decades at its ends, one label per decade.
   const PlaneAxis x_axis = plane_axis(xs), y_axis = plane_axis(ys);
-  for (std::size_t i = 0; i < nx; ++i)
-    for (std::size_t j = 0; j < ny; ++j) {
-      const double v = z[i * ny + j];
-      points->InsertNextPoint(x_axis.position(xs[i]), y_axis.position(ys[j]),
-                              std::isfinite(v) ? normalise(v, z_range.lo, z_range.hi) : 0.0);
-      scalars->InsertNextValue(std::isfinite(v) ? v : z_lo);
-    }
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  const auto id = [ny](std::size_t i, std::size_t j) { return static_cast<vtkIdType>(i * ny + j); };
-  for (std::size_t i = 0; i + 1 < nx; ++i)
-    for (std::size_t j = 0; j + 1 < ny; ++j) {
-      if (!(std::isfinite(z[i * ny + j]) && std::isfinite(z[(i + 1) * ny + j]) &&
-            std::isfinite(z[i * ny + j + 1]) && std::isfinite(z[(i + 1) * ny + j + 1])))
-        continue;  // a degenerate or failed corner: a hole, not a number
-      const vtkIdType quad[4] = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
-      cells->InsertNextCell(4, quad);
-    }
-  surface_->SetPoints(points);
-  surface_->SetPolys(cells);
-  surface_->GetPointData()->SetScalars(scalars);
-  surface_->Modified();
+  fill_surface(surface_, {xs, x_axis}, {ys, y_axis}, z, z_range, extent.lo);
 
   lut_->SetTableRange(z_range.lo, z_range.hi);
   lut_->Build();
@@ -345,7 +380,7 @@ std::size_t SurfaceScene::build(const std::vector<double>& xs, const std::vector
   bar_->SetTitle(titles.z.c_str());
 
   if (!camera_placed_) placeCamera();  // later redraws keep the user's rotation and zoom
-  return finite;
+  return extent.finite;
 }
 
 void SurfaceScene::placeCamera() {
