@@ -10,6 +10,15 @@ failures=0
 ok() { echo "ok   $1"; }
 fail() { echo "FAIL $1"; [ -f "$work/err" ] && cat "$work/err"; failures=$((failures + 1)); }
 quick=(run ideal --trials 20 --quiet --threads 1)
+# timed COMMAND...: runs COMMAND with stdout discarded and stderr in $work/err; sets status and
+# elapsed_ms, for the checks that a refusal comes before the work.
+timed() {
+  local start
+  start=$(date +%s%N)
+  "$@" >/dev/null 2>"$work/err"
+  status=$?
+  elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+}
 
 # A symlink is written through: it stays a symlink and its target gets the JSON.
 echo old >"$work/target.json"
@@ -85,10 +94,7 @@ for option in --csv --json; do
 done
 
 # An unwritable output fails before the study: a study of 10^8 trials takes minutes.
-start=$(date +%s%N)
-timeout 20 "$cli" run ideal --trials 100000000 --quiet --threads 1 --json "$work/no-such-dir/out.json" >/dev/null 2>"$work/err"
-status=$?
-elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+timed timeout 20 "$cli" run ideal --trials 100000000 --quiet --threads 1 --json "$work/no-such-dir/out.json"
 if [ "$status" = 1 ] && [ "$elapsed_ms" -lt 1000 ] && grep -qF "cannot write $work/no-such-dir/out.json" "$work/err"; then
   ok unwritable-fails-first
 else
@@ -98,11 +104,8 @@ fi
 # ... also for a sweep's CSV, and the check neither creates nor truncates the final file.
 echo kept >"$work/ro.csv"
 chmod 0444 "$work/ro.csv"
-start=$(date +%s%N)
-timeout 20 "$cli" sweep ideal --param errors.gyro_deg --values 0.1,0.2 --trials 100000000 --quiet --threads 1 \
-  --json "$work/sweep-new.json" --csv "$work/ro.csv" >/dev/null 2>"$work/err"
-status=$?
-elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+timed timeout 20 "$cli" sweep ideal --param errors.gyro_deg --values 0.1,0.2 --trials 100000000 --quiet --threads 1 \
+  --json "$work/sweep-new.json" --csv "$work/ro.csv"
 if [ "$status" = 1 ] && [ "$elapsed_ms" -lt 1000 ] && [ ! -e "$work/sweep-new.json" ] && [ "$(cat "$work/ro.csv")" = kept ]; then
   ok sweep-unwritable-fails-first
 else
@@ -115,15 +118,18 @@ fi
 # timeouts alone bound the checks.
 memory_cap_kb=4000000
 (ulimit -v "$memory_cap_kb"; exec "$cli" presets) >/dev/null 2>&1 || memory_cap_kb=unlimited
+capped() {  # capped SECONDS ARGS...: the CLI under the memory cap and a timeout
+  (
+    ulimit -v "$memory_cap_kb"
+    exec timeout "$1" "$cli" "${@:2}"
+  )
+}
 
 # Scenario files: regular files only, never blocking, a distinct message per reason (exit 2).
 check_input() {  # check_input NAME PATTERN SCENARIO
   local name=$1 pattern=$2
-  # ulimit -v: a reader of /dev/zero would otherwise fill the memory until the timeout.
-  (
-    ulimit -v "$memory_cap_kb"
-    exec timeout 10 "$cli" run "$3" --trials 10 --quiet
-  ) >/dev/null 2>"$work/err"
+  # The cap: a reader of /dev/zero would otherwise fill the memory until the timeout.
+  capped 10 run "$3" --trials 10 --quiet >/dev/null 2>"$work/err"
   local status=$?
   if [ "$status" = 2 ] && grep -qF -- "$pattern" "$work/err" && [ "$(wc -l <"$work/err")" = 1 ]; then
     ok "$name"
@@ -162,10 +168,7 @@ fi
 
 # The sweep size limit (points x trials x readings), refused before any work with exit 2,
 # naming the limit and the override: 1000 points x 10^8 trials x the ideal plan's readings.
-start=$(date +%s%N)
-timeout 20 "$cli" sweep ideal --param errors.gyro_deg --range 0.001:1:0.001 --trials 100000000 --quiet --threads 1 >/dev/null 2>"$work/err"
-status=$?
-elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+timed timeout 20 "$cli" sweep ideal --param errors.gyro_deg --range 0.001:1:0.001 --trials 100000000 --quiet --threads 1
 if [ "$status" = 2 ] && [ "$elapsed_ms" -lt 5000 ] && grep -qF "sweep too large" "$work/err" &&
   grep -qF -- "--allow-large" "$work/err" && grep -qF "1e+11" "$work/err"; then
   ok sweep-limit
@@ -174,15 +177,9 @@ else
   fail sweep-limit
 fi
 # A 2-D sweep of 10^4 x 10^4 points is refused before its 10^8 points are built.
-start=$(date +%s%N)
-# ulimit -v: a sweep that builds its points would otherwise take the machine's memory.
-(
-  ulimit -v "$memory_cap_kb"
-  exec timeout 60 "$cli" sweep ideal --param errors.gyro_deg --range 0.0001:1:0.0001 \
-    --param2 errors.magnetometer_uT --range2 0.0001:1:0.0001 --trials 1000 --quiet --threads 1
-) >/dev/null 2>"$work/err"
-status=$?
-elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+# The cap: a sweep that builds its points would otherwise take the machine's memory.
+timed capped 60 sweep ideal --param errors.gyro_deg --range 0.0001:1:0.0001 \
+  --param2 errors.magnetometer_uT --range2 0.0001:1:0.0001 --trials 1000 --quiet --threads 1
 if [ "$status" = 2 ] && grep -qF "sweep too large" "$work/err"; then
   ok sweep-limit-2d
 else
@@ -235,24 +232,21 @@ hidden_files() {  # hidden_files DIR: the names starting with "." in DIR, one a 
 
 # With stderr closed, the progress line must not land in the output file (it took stderr's
 # number); with stdout closed, neither must the table.
-echo old >"$work/c.json"
-"$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" 2>&- >/dev/null
-status=$?
-if [ "$status" = 0 ] && is_json "$work/c.json" compensim.sweep/1; then
-  ok closed-stderr
-else
-  echo "exit $status; $(head -c 200 "$work/c.json")"
-  fail closed-stderr
-fi
-echo old >"$work/c.json"
-"$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" >&- 2>/dev/null
-status=$?
-if [ "$status" = 0 ] && is_json "$work/c.json" compensim.sweep/1; then
-  ok closed-stdout
-else
-  echo "exit $status; $(head -c 200 "$work/c.json")"
-  fail closed-stdout
-fi
+for closed in stderr stdout; do
+  echo old >"$work/c.json"
+  if [ "$closed" = stderr ]; then
+    "$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" 2>&- >/dev/null
+  else
+    "$cli" sweep small-object-paper --param trials --values 1000,2000 --json "$work/c.json" >&- 2>/dev/null
+  fi
+  status=$?
+  if [ "$status" = 0 ] && is_json "$work/c.json" compensim.sweep/1; then
+    ok "closed-$closed"
+  else
+    echo "exit $status; $(head -c 200 "$work/c.json")"
+    fail "closed-$closed"
+  fi
+done
 # ... and --json - into a closed stdout is refused (it would now go to /dev/null unseen).
 "$cli" run ideal --trials 20 --quiet --json - >&- 2>"$work/err"
 status=$?

@@ -68,6 +68,26 @@ ParameterVector dense_gls(const Scenario& s, const LinearisedModel& model, const
   return theta;
 }
 
+/// Runs joint on trials 0 … trials − 1 of `s` and hands each converged one to
+/// `check(trial, readings, estimate)`; returns how many did not converge.
+template <class Check>
+std::uint64_t unconverged_trials(const Scenario& s, const Simulator& sim, std::uint64_t trials,
+                                 Check&& check) {
+  const auto joint = make_joint_estimator(s, sim.plan());
+  TrialReadings r;
+  TrialEstimate e;
+  std::uint64_t failed = 0;
+  for (std::uint64_t trial = 0; trial < trials; ++trial) {
+    sim.simulate(trial, r);
+    joint->estimate(r, e);
+    if (e.chained_ok)
+      check(trial, r, e);
+    else
+      ++failed;
+  }
+  return failed;
+}
+
 /// Every one of `trials` converges; the first few equal the dense iteration's estimate to
 /// 10⁻² of the bound's standard deviation (their rounding noise is far below that, a wrong
 /// stationary point far above).
@@ -76,19 +96,10 @@ void expect_every_trial_converges(const Scenario& s, std::uint64_t trials) {
   const LinearisedModel model(s, sim.plan());
   const AccuracyBound bound = accuracy_bound(s);
   ASSERT_TRUE(bound.valid()) << s.name;
-  const auto joint = make_joint_estimator(s, sim.plan());
   const auto refined = make_estimator(EstimatorKind::Refined, s, sim.plan());
-  TrialReadings r;
-  TrialEstimate e, start;
-  std::uint64_t failed = 0;
-  for (std::uint64_t trial = 0; trial < trials; ++trial) {
-    sim.simulate(trial, r);
-    joint->estimate(r, e);
-    if (!e.chained_ok) {
-      ++failed;
-      continue;
-    }
-    if (trial >= 5) continue;
+  TrialEstimate start;
+  const auto near_dense = [&](std::uint64_t trial, const TrialReadings& r, const TrialEstimate& e) {
+    if (trial >= 5) return;
     refined->estimate(r, start);
     const ParameterVector dense = dense_gls(s, model, r, theta_of(start.chained));
     const ParameterVector estimate = theta_of(e.chained);
@@ -96,7 +107,8 @@ void expect_every_trial_converges(const Scenario& s, std::uint64_t trials) {
       EXPECT_LT(std::fabs(estimate(p) - dense(p)), 1e-2 * bound.parameter[p].sd)
           << s.name << " trial " << trial << " " << parameter_name(p) << ": joint " << estimate(p)
           << ", dense " << dense(p);
-  }
+  };
+  const std::uint64_t failed = unconverged_trials(s, sim, trials, near_dense);
   EXPECT_EQ(failed, 0u) << s.name << ": " << failed << " of " << trials << " trials failed";
 }
 
@@ -150,13 +162,12 @@ TEST(JointConvergence, RecoversTheTruthWhenEveryWhiteSourceAndProcessIsZero) {
     s.errors.gyro_bias_deg = s.errors.gyro_markov_sigma_deg = 0;
     s.errors.dfm_encoder_bits = 0;
     const Simulator sim(s);
-    const auto joint = make_joint_estimator(s, sim.plan());
-    TrialReadings r;
-    TrialEstimate e;
-    sim.simulate(0, r);
-    joint->estimate(r, e);
-    ASSERT_TRUE(e.chained_ok) << preset;
-    const ParameterVector estimate = theta_of(e.chained), truth = parameters_of(s.truth);
+    ParameterVector estimate;
+    const auto keep = [&](std::uint64_t, const TrialReadings&, const TrialEstimate& e) {
+      estimate = theta_of(e.chained);
+    };
+    ASSERT_EQ(unconverged_trials(s, sim, 1, keep), 0u) << preset;
+    const ParameterVector truth = parameters_of(s.truth);
     for (int p = 0; p < kParameterCount; ++p)
       EXPECT_LT(fixtures::relative_error(estimate(p), truth(p)), 1e-10) << preset << " " << parameter_name(p);
   }
@@ -172,22 +183,13 @@ void expect_converges_with_stage1_step(double step_deg, std::size_t positions, s
   ASSERT_EQ(sim.plan().stage1().size(), positions);
   const LinearisedModel model(s, sim.plan());
   const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
-  const auto joint = make_joint_estimator(s, sim.plan());
-  TrialReadings r;
-  TrialEstimate e;
-  std::uint64_t failed = 0;
-  for (std::uint64_t trial = 0; trial < trials; ++trial) {
-    sim.simulate(trial, r);
-    joint->estimate(r, e);
-    if (!e.chained_ok) {
-      ++failed;
-      continue;
-    }
+  const auto at_rest = [&](std::uint64_t trial, const TrialReadings& r, const TrialEstimate& e) {
     NormalEquations ne;
     model.normal_equations(theta_of(e.chained), sigmas, &r, ne);
     const ParameterVector step = ne.information.ldlt().solve(ne.gradient);
     EXPECT_LT(step.dot(ne.information * step), 1e-6) << "step " << step_deg << " trial " << trial;
-  }
+  };
+  const std::uint64_t failed = unconverged_trials(s, sim, trials, at_rest);
   EXPECT_EQ(failed, 0u) << "stage-1 step " << step_deg << " deg: " << failed << " of " << trials;
 }
 

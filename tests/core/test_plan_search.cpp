@@ -12,6 +12,7 @@
 #include "compensim/nominal_plan.h"
 #include "compensim/plan_search.h"
 #include "compensim/result_io.h"
+#include "plan_structures.h"
 #include "test_helpers.h"
 
 using namespace compensim;
@@ -34,19 +35,6 @@ Scenario quick(const std::string& preset, std::uint64_t trials = 500) {
   return s;
 }
 
-bool degenerate_for(EstimatorKind estimator, const Scenario& s) {
-  try {
-    make_estimator(estimator, s, NominalPlan(s));
-    return false;
-  } catch (const DegeneratePlanError&) {
-    return true;
-  }
-}
-
-std::size_t count_positions(double from, double to, double step) {
-  return static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
-}
-
 }  // namespace
 
 // Brute force on a budget small enough to enumerate by hand: every grid that closes the circle
@@ -59,30 +47,15 @@ TEST(PlanSearch, FindsTheBruteForceOptimumOnASmallBudget) {
   constexpr std::size_t kBudget = 14;
   double brute_best = std::numeric_limits<double>::infinity();
   Plan brute_plan;
-  for (int s1 = 1; s1 <= 180; ++s1)
-    for (int s2 = 1; s2 <= 180; ++s2)
-      for (int s3 = 1; s3 <= 180; ++s3) {
-        if (360 % s1 || 360 % s2 || 360 % s3) continue;
-        for (int closed = 0; closed < 8; ++closed) {
-          Scenario s = base;
-          s.plan.stage1 = {0, closed & 1 ? 360.0 : 360.0 - s1, double(s1), 30};
-          s.plan.stage2 = {0, closed & 2 ? 360.0 : 360.0 - s2, double(s2)};
-          s.plan.stage3 = {0, closed & 4 ? 360.0 : 360.0 - s3, double(s3), 90};
-          const std::size_t n1 = count_positions(0, s.plan.stage1.alpha_to_deg, s1);
-          const std::size_t n2 = count_positions(0, s.plan.stage2.alpha_to_deg, s2);
-          const std::size_t n3 = count_positions(0, s.plan.stage3.j_to_deg, s3);
-          if (n1 + 2 * n2 + n3 > kBudget || n2 < 2 || n3 < 2 || n1 < 4) continue;
-          if (degenerate_for(EstimatorKind::Joint, s)) continue;
-          for (double j = -180; j < 180; j += 3)
-            for (double park = 0; park <= 180; park += 15) {
-              s.plan.stage1.object_angle_deg = j;
-              s.plan.stage3.dfm_park_deg = park;
-              const AccuracyBound b = accuracy_bound(s);
-              if (b.valid() && b.field_rel_pct < brute_best) {
-                brute_best = b.field_rel_pct;
-                brute_plan = s.plan;
-              }
-            }
+  for (Scenario s : fixtures::closed_circle_structures(base, kBudget))
+    for (double j = -180; j < 180; j += 3)
+      for (double park = 0; park <= 180; park += 15) {
+        s.plan.stage1.object_angle_deg = j;
+        s.plan.stage3.dfm_park_deg = park;
+        const AccuracyBound b = accuracy_bound(s);
+        if (b.valid() && b.field_rel_pct < brute_best) {
+          brute_best = b.field_rel_pct;
+          brute_plan = s.plan;
         }
       }
   ASSERT_TRUE(std::isfinite(brute_best));
@@ -149,7 +122,7 @@ TEST(PlanSearch, DegenerateStepsAreSkippedAndCounted) {
   for (double step : {90.0, 120.0}) {
     Scenario s = base;
     s.plan.stage1.alpha_step_deg = step;
-    EXPECT_TRUE(degenerate_for(EstimatorKind::Paper, s)) << step;
+    EXPECT_TRUE(fixtures::degenerate_for(EstimatorKind::Paper, s)) << step;
   }
   const PlanSearchResult r = search_best_plan(base, bound_search(24, EstimatorKind::Paper, 400));
   EXPECT_GT(r.skipped_degenerate, 0u);
@@ -159,7 +132,7 @@ TEST(PlanSearch, DegenerateStepsAreSkippedAndCounted) {
     EXPECT_NE(p.plan.stage1.alpha_step_deg, 120.0) << p.short_form;
     Scenario s = base;
     s.plan = p.plan;
-    EXPECT_FALSE(degenerate_for(EstimatorKind::Paper, s)) << p.short_form;
+    EXPECT_FALSE(fixtures::degenerate_for(EstimatorKind::Paper, s)) << p.short_form;
   }
 }
 

@@ -18,6 +18,7 @@
 #include "compensim/nominal_plan.h"
 #include "compensim/plan_search.h"
 #include "compensim/result_io.h"
+#include "plan_structures.h"
 #include "test_helpers.h"
 
 using namespace compensim;
@@ -97,36 +98,14 @@ BruteOptimum structure_optimum(Scenario s) {
   return best;
 }
 
-std::size_t positions(double to_deg, double step_deg) {
-  return static_cast<std::size_t>(std::floor(to_deg / step_deg + 1e-9)) + 1;
-}
-
-/// Every structure of METHOD.md §9 within `budget` readings (grids from 0° whose step divides
-/// 360, closed at 360° or one step short), usable by joint, with its optimum: best first.
+/// Every structure of METHOD.md §9 within `budget` readings (plan_structures.h), with its
+/// optimum: best first.
 std::vector<std::pair<BruteOptimum, Plan>> brute_force(const Scenario& base, std::size_t budget) {
   std::vector<std::pair<BruteOptimum, Plan>> out;
-  for (int s1 = 1; s1 <= 180; ++s1)
-    for (int s2 = 1; s2 <= 180; ++s2)
-      for (int s3 = 1; s3 <= 180; ++s3) {
-        if (360 % s1 || 360 % s2 || 360 % s3) continue;
-        for (int closed = 0; closed < 8; ++closed) {
-          Scenario s = base;
-          s.plan.stage1 = {0, closed & 1 ? 360.0 : 360.0 - s1, double(s1), 30};
-          s.plan.stage2 = {0, closed & 2 ? 360.0 : 360.0 - s2, double(s2)};
-          s.plan.stage3 = {0, closed & 4 ? 360.0 : 360.0 - s3, double(s3), 90};
-          const std::size_t n1 = positions(s.plan.stage1.alpha_to_deg, s1);
-          const std::size_t n2 = positions(s.plan.stage2.alpha_to_deg, s2);
-          const std::size_t n3 = positions(s.plan.stage3.j_to_deg, s3);
-          if (n1 + 2 * n2 + n3 > budget || n1 < 4 || n2 < 2 || n3 < 2) continue;
-          try {
-            make_estimator(EstimatorKind::Joint, s, NominalPlan(s));
-          } catch (const DegeneratePlanError&) {
-            continue;
-          }
-          const BruteOptimum best = structure_optimum(s);
-          if (std::isfinite(best.field_pct)) out.emplace_back(best, s.plan);
-        }
-      }
+  for (const Scenario& s : fixtures::closed_circle_structures(base, budget)) {
+    const BruteOptimum best = structure_optimum(s);
+    if (std::isfinite(best.field_pct)) out.emplace_back(best, s.plan);
+  }
   std::sort(out.begin(), out.end(),
             [](const auto& a, const auto& b) { return a.first.field_pct < b.first.field_pct; });
   return out;
