@@ -9,6 +9,56 @@ import pathlib, re, sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
+# The widgets' folders by library (widgets/CMakeLists.txt): a Qwt folder includes nothing of VTK
+# and a VTK folder nothing of Qwt, neither their headers nor the other folder's.
+SYSTEM_INCLUDE = re.compile(r'^\s*#\s*include\s+<([^>]+)>', re.M)
+LIBRARY_HEADERS = {'Qwt': re.compile(r'qwt'), 'VTK': re.compile(r'(vtk|QVTK)')}
+FOLDER_LIBRARY = {'plots_qwt': 'Qwt', 'view3d': 'VTK'}
+QT_ONLY_SOURCE = re.compile(r'\$\{dir\}/(\S+\.cpp)')
+
+
+def included(path, widgets):
+    """The system headers and the project headers under widgets/ that `path` includes."""
+    text = path.read_text(encoding='utf-8')
+    project = [widgets / n for n in INCLUDE.findall(text) if (widgets / n).is_file()]
+    return SYSTEM_INCLUDE.findall(text), project
+
+
+def library_problems(root):
+    widgets = root / 'widgets'
+    problems = []
+    for folder, library in FOLDER_LIBRARY.items():
+        for other_folder, other in FOLDER_LIBRARY.items():
+            if other == library:
+                continue
+            for path in sorted((widgets / folder).glob('*')):
+                system, project = included(path, widgets)
+                where = path.relative_to(root)
+                problems += [f'{where}: <{h}> is {other}, which {folder}/ ({library}) must not include'
+                             for h in system if LIBRARY_HEADERS[other].match(h)]
+                problems += [f'{where}: "{h.relative_to(widgets)}" is {other_folder}/ ({other}), which '
+                             f'{folder}/ ({library}) must not include'
+                             for h in project if h.relative_to(widgets).parts[0] == other_folder]
+    # The Qt-only library (qt_only.cmake, built against Qt 6 too) reaches neither Qwt nor VTK,
+    # through no project header either.
+    sources = QT_ONLY_SOURCE.findall((widgets / 'qt_only.cmake').read_text(encoding='utf-8'))
+    for source in sources:
+        seen, todo = set(), [widgets / source]
+        while todo:
+            path = todo.pop()
+            if path in seen:
+                continue
+            seen.add(path)
+            system, project = included(path, widgets)
+            for h in system:
+                for library, pattern in LIBRARY_HEADERS.items():
+                    if pattern.match(h):
+                        problems.append(f'{path.relative_to(root)}: <{h}> is {library}, which the Qt-only '
+                                        f'library (widgets/qt_only.cmake, through {source}) must not include')
+            todo += project
+    return problems
+
+
 def main():
     root = pathlib.Path(sys.argv[1])
     roots = {'core': root / 'core' / 'include', 'widgets': root / 'widgets', 'app': root / 'app'}
@@ -37,6 +87,7 @@ def main():
                     problems.append(f'{where}: the report includes nothing of the CLI (app/common is shared)')
                 elif not found and part in ('widgets', 'app') and name.endswith('.h') and '/' not in name:
                     problems.append(f'{where} is not a path from an include root')
+    problems += library_problems(root)
     for p in problems:
         print(p)
     print(f'{len(problems)} problem(s)')

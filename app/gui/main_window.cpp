@@ -32,6 +32,7 @@
 #include "budget/budget_panel.h"
 #include "common/column_scroll_area.h"
 #include "common/gui_timing.h"
+#include "common/param_labels.h"
 #include "common/wheel_guard.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
@@ -43,9 +44,7 @@
 #include "gui/user_guide.h"
 #include "gui/window_geometry.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
-#include "plots/plot_panel.h"
-#include "plots/surface_panel.h"
+#include "plots_qwt/plot_panel.h"
 #include "results/result_model.h"
 #include "results/results_panel.h"
 #include "run/run_bar.h"
@@ -55,6 +54,7 @@
 #include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"
 #include "scenario/scenario_panels.h"
+#include "view3d/surface_panel.h"
 
 namespace compensim::gui {
 namespace {

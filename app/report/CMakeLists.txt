@@ -1,7 +1,7 @@
 # The headless report: Qwt figures on Qt's offscreen platform, VTK figures through OSMesa.
 add_library(compensim_report_lib STATIC headless_vtk.cpp report_builder.cpp report_folder.cpp)
 target_include_directories(compensim_report_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(compensim_report_lib PUBLIC compensim_plots compensim_app_common ${OSMESA_LIBRARY}
+target_link_libraries(compensim_report_lib PUBLIC compensim_plots_qwt compensim_view3d compensim_app_common ${OSMESA_LIBRARY}
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOImage)
 
 # OSMesa before VTK, and the glX shim in this executable only (README, "Headless rendering").

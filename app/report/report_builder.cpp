@@ -16,6 +16,7 @@
 #include <QImage>
 #include <QString>
 
+#include "common/param_labels.h"
 #include "common/progress_reporter.h"
 #include "common/result_outputs.h"
 #include "common/search_options.h"
@@ -27,13 +28,12 @@
 #include "compensim/result_io.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
-#include "plots/budget_chart.h"
-#include "plots/error_plot.h"
-#include "plots/param_labels.h"
-#include "plots/plot_style.h"
-#include "plots/surface_scene.h"
+#include "plots_qwt/budget_chart.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_style.h"
 #include "report/headless_vtk.h"
 #include "report/report_folder.h"
+#include "view3d/surface_scene.h"
 
 namespace compensim::report {
 namespace {

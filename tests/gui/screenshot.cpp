@@ -17,14 +17,14 @@
 #include "common/event_loop_probe.h"
 #include "gui/main_window.h"
 #include "gui_test_main.h"
-#include "plots/error_plot.h"
-#include "plots/opengl_renderer.h"
-#include "plots/plot_panel.h"
-#include "plots/surface_panel.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "run/run_bar.h"
 #include "run/run_controller.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"
+#include "view3d/opengl_renderer.h"
+#include "view3d/surface_panel.h"
 
 using namespace compensim::gui;
 

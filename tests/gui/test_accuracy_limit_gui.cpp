@@ -17,13 +17,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "common/param_labels.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/presets.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "plots/error_plot.h"
-#include "plots/param_labels.h"
-#include "plots/plot_panel.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "results/results_panel.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"

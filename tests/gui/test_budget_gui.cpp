@@ -23,7 +23,7 @@
 #include "compensim/presets.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "plots/budget_chart.h"
+#include "plots_qwt/budget_chart.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"

@@ -41,6 +41,7 @@
 
 #include "common/column_scroll_area.h"
 #include "common/event_loop_probe.h"
+#include "common/nice_range.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
@@ -49,10 +50,8 @@
 #include "gui/user_guide.h"
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
-#include "plots/error_plot.h"
-#include "plots/nice_range.h"
-#include "plots/opengl_renderer.h"
-#include "plots/plot_panel.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "results/result_model.h"
 #include "results/results_panel.h"
 #include "run/background_priority.h"
@@ -62,6 +61,7 @@
 #include "scenario/field_editors.h"
 #include "scenario/scenario_model.h"
 #include "scenario/scenario_panels.h"
+#include "view3d/opengl_renderer.h"
 
 using namespace compensim;
 using namespace compensim::gui;

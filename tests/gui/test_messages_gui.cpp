@@ -23,6 +23,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include "common/param_labels.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
 #include "compensim/estimator.h"
@@ -34,7 +35,6 @@
 #include "gui_test_helpers.h"
 #include "optimize/optimize_controller.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
 #include "scenario/field_editors.h"

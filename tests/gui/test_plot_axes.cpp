@@ -6,11 +6,11 @@
 
 #include <QString>
 
+#include "common/nice_range.h"
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
 #include "compensim/sweep.h"
-#include "plots/error_plot.h"
-#include "plots/nice_range.h"
+#include "plots_qwt/error_plot.h"
 
 using namespace compensim;
 using namespace compensim::widgets;

@@ -30,8 +30,8 @@
 
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
-#include "plots/error_plot.h"
-#include "plots/plot_panel.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "run/run_bar.h"
 #include "run/run_controller.h"
 #include "run/run_panels.h"

@@ -15,6 +15,7 @@
 
 #include <qwt_symbol.h>
 
+#include "common/param_labels.h"
 #include "compensim/estimator.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
@@ -22,8 +23,7 @@
 #include "gui/translations.h"
 #include "gui_test_helpers.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
-#include "plots/plot_style.h"
+#include "plots_qwt/plot_style.h"
 #include "run/run_panels.h"
 #include "scenario/field_editors.h"
 

@@ -26,15 +26,15 @@
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
 #include "gui_test_main.h"
-#include "plots/error_plot.h"
-#include "plots/plot_panel.h"
-#include "plots/surface_panel.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "results/result_model.h"
 #include "results/results_panel.h"
 #include "run/run_bar.h"
 #include "run/run_controller.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"
+#include "view3d/surface_panel.h"
 
 using namespace compensim;
 using namespace compensim::gui;

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/param_labels.h"
 #include "compensim/presets.h"
 #include "compensim/result_views.h"
 #include "compensim/sweep.h"
 #include "gui_test_helpers.h"
-#include "plots/param_labels.h"
-#include "plots/surface_scene.h"
+#include "view3d/surface_scene.h"
 
 #include <vtkPoints.h>
 #include <vtkPolyData.h>

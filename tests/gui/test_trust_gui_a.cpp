@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
+#include "common/param_labels.h"
 #include "compensim/scenario.h"
 #include "gui/window_geometry.h"
 #include "gui_test_helpers.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
 #include "results/result_model.h"
 #include "results/results_panel.h"
 #include "run/run_bar.h"

@@ -31,10 +31,10 @@
 
 #include "gui_test_helpers.h"
 #include "optimize/optimize_panel.h"
-#include "plots/surface_panel.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
 #include "scenario/scenario_model.h"
+#include "view3d/surface_panel.h"
 
 using namespace compensim;
 using namespace compensim::gui;

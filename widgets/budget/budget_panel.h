@@ -9,7 +9,7 @@
 #include <QWidget>
 
 #include "compensim/error_budget.h"
-#include "plots/budget_chart.h"
+#include "plots_qwt/budget_chart.h"
 
 class QComboBox;
 class QLabel;

@@ -1,4 +1,4 @@
-#include "plots/nice_range.h"
+#include "common/nice_range.h"
 
 #include <algorithm>
 #include <cmath>

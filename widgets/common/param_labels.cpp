@@ -1,4 +1,4 @@
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
 
 #include <QCoreApplication>
 

@@ -1,4 +1,4 @@
-#include "plots/sweep_series.h"
+#include "common/sweep_series.h"
 
 #include <cmath>
 

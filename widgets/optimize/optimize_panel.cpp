@@ -19,11 +19,11 @@
 #include <QVBoxLayout>
 
 #include "common/count_text.h"
+#include "common/param_labels.h"
 #include "compensim/estimator.h"
 #include "compensim/limits.h"
 #include "compensim/result_views.h"
 #include "optimize/optimize_controller.h"
-#include "plots/param_labels.h"
 #include "scenario/input_messages.h"
 #include "scenario/scenario_history.h"
 #include "scenario/scenario_model.h"

@@ -1,4 +1,4 @@
-#include "plots/budget_chart.h"
+#include "plots_qwt/budget_chart.h"
 
 #include <cmath>
 
@@ -17,8 +17,8 @@
 #include <QImage>
 #include <QPainter>
 
-#include "plots/param_labels.h"
-#include "plots/write_bytes.h"
+#include "common/param_labels.h"
+#include "common/write_bytes.h"
 
 namespace compensim::widgets {
 namespace {

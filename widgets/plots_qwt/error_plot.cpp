@@ -1,4 +1,4 @@
-#include "plots/error_plot.h"
+#include "plots_qwt/error_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,9 +24,9 @@
 #include <QEvent>
 #include <QStringList>
 
-#include "plots/nice_range.h"
-#include "plots/param_labels.h"
-#include "plots/plot_style.h"
+#include "common/nice_range.h"
+#include "common/param_labels.h"
+#include "plots_qwt/plot_style.h"
 
 namespace compensim::widgets {
 namespace {

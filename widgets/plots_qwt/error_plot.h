@@ -14,9 +14,9 @@
 #include <QPointF>
 #include <QVector>
 
+#include "common/param_labels.h"
+#include "common/sweep_series.h"
 #include "compensim/sweep.h"
-#include "plots/param_labels.h"
-#include "plots/sweep_series.h"
 
 class QwtPlotCurve;
 class QwtPlotIntervalCurve;

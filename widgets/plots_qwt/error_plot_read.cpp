@@ -8,8 +8,8 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_map.h>
 
-#include "plots/error_plot.h"
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
+#include "plots_qwt/error_plot.h"
 
 namespace compensim::widgets {
 namespace {

@@ -11,8 +11,8 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
-#include "plots/error_plot.h"
-#include "plots/write_bytes.h"
+#include "common/write_bytes.h"
+#include "plots_qwt/error_plot.h"
 
 namespace compensim::widgets {
 namespace {

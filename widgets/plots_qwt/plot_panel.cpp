@@ -1,4 +1,4 @@
-#include "plots/plot_panel.h"
+#include "plots_qwt/plot_panel.h"
 
 #include <algorithm>
 
@@ -23,8 +23,8 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "common/param_labels.h"
 #include "common/redraw_when_shown.h"
-#include "plots/param_labels.h"
 #include "results/result_caption.h"
 #include "results/result_model.h"
 
@@ -42,26 +42,7 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
       limit_(new QCheckBox),
       tools_(new QToolBar),
       quantity_row_(new QHBoxLayout) {
-  // The caption has a line of its own, the whole width: beside the slice selector and the
-  // toolbar it wrapped into a column a dozen lines tall after a 2-D sweep with a stale note,
-  // and took the plot's height (issue 21, item 5). The axis options and the toolbar share the
-  // next line, the view and quantities the one under it: the plot's controls never make the
-  // window wider than the scenario and the sweep set-up need (docs/gui.md, "Layout").
-  auto* column = new QVBoxLayout(this);
-  column->addWidget(caption_);
-  auto* top = new QHBoxLayout;
-  top->addWidget(slice_);
-  top->addStretch(1);
-  top->addWidget(limit_);
-  top->addWidget(log_);
-  top->addWidget(tools_);
-  auto* controls = new QHBoxLayout;
-  controls->addWidget(view_);
-  controls->addLayout(quantity_row_);
-  controls->addStretch(1);
-  column->addLayout(top);
-  column->addLayout(controls);
-  column->addWidget(plot_, 1);
+  layOut();
   caption_->setModel(results_);
   plot_->enableInteraction();
   plot_->setObjectName(QStringLiteral("error-plot"));
@@ -90,6 +71,29 @@ PlotPanel::PlotPanel(const ResultModel* results, QWidget* parent)
   buildToolbar();
   connect(results_, &ResultModel::changed, redraw_, &RedrawWhenShown::request);
   retranslate();
+}
+
+void PlotPanel::layOut() {
+  // The caption has a line of its own, the whole width: beside the slice selector and the
+  // toolbar it wrapped into a column a dozen lines tall after a 2-D sweep with a stale note,
+  // and took the plot's height (issue 21, item 5). The axis options and the toolbar share the
+  // next line, the view and quantities the one under it: the plot's controls never make the
+  // window wider than the scenario and the sweep set-up need (docs/gui.md, "Layout").
+  auto* column = new QVBoxLayout(this);
+  column->addWidget(caption_);
+  auto* top = new QHBoxLayout;
+  top->addWidget(slice_);
+  top->addStretch(1);
+  top->addWidget(limit_);
+  top->addWidget(log_);
+  top->addWidget(tools_);
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(view_);
+  controls->addLayout(quantity_row_);
+  controls->addStretch(1);
+  column->addLayout(top);
+  column->addLayout(controls);
+  column->addWidget(plot_, 1);
 }
 
 void PlotPanel::rebuildQuantityBoxes() {

@@ -12,7 +12,7 @@
 #include <QWidget>
 
 #include "compensim/sweep.h"
-#include "plots/error_plot.h"
+#include "plots_qwt/error_plot.h"
 
 class QCheckBox;
 class QComboBox;
@@ -65,6 +65,7 @@ class PlotPanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  void layOut();  ///< the caption, the controls' two lines and the plot, in a column
   void buildToolbar();
   /// The export dialog: size in pixels and resolution, remembered; nullopt when cancelled.
   std::optional<std::pair<QSize, double>> askExportSettings();

@@ -1,4 +1,4 @@
-#include "plots/plot_style.h"
+#include "plots_qwt/plot_style.h"
 
 #include <iterator>
 

@@ -5,7 +5,7 @@
 
 #include "common/count_text.h"
 #include "common/gui_timing.h"
-#include "plots/sweep_series.h"
+#include "common/sweep_series.h"
 
 namespace compensim::widgets {
 namespace {

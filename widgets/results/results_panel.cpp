@@ -15,11 +15,11 @@
 #include <QTableWidget>
 
 #include "common/count_text.h"
+#include "common/param_labels.h"
 #include "common/redraw_when_shown.h"
+#include "common/sweep_series.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/result_views.h"
-#include "plots/param_labels.h"
-#include "plots/sweep_series.h"
 #include "results/result_model.h"
 #include "scenario/input_messages.h"
 #include "ui_results_panel.h"

@@ -17,9 +17,9 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "common/param_labels.h"
 #include "compensim/errors.h"
 #include "compensim/scenario_fields.h"
-#include "plots/param_labels.h"
 #include "scenario/input_messages.h"
 
 namespace compensim::widgets {

@@ -11,7 +11,7 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
 
 namespace compensim::widgets {
 

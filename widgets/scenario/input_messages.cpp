@@ -9,8 +9,8 @@
 #include <QCoreApplication>
 #include <QRegularExpression>
 
+#include "common/param_labels.h"
 #include "compensim/scenario_fields.h"
-#include "plots/param_labels.h"
 
 namespace compensim::widgets {
 namespace {

@@ -3,7 +3,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
 #include "scenario/scenario_model.h"
 
 namespace compensim::widgets {

@@ -12,8 +12,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "common/param_labels.h"
 #include "compensim/scenario_fields.h"
-#include "plots/param_labels.h"
 #include "scenario/earth_field_editors.h"
 #include "scenario/field_editors.h"
 

@@ -1,4 +1,4 @@
-#include "plots/opengl_renderer.h"
+#include "view3d/opengl_renderer.h"
 
 #include <QOffscreenSurface>
 #include <QOpenGLContext>

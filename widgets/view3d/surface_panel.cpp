@@ -1,4 +1,4 @@
-#include "plots/surface_panel.h"
+#include "view3d/surface_panel.h"
 
 #include <algorithm>
 
@@ -23,12 +23,12 @@
 #include <QVBoxLayout>
 
 #include "common/gui_timing.h"
+#include "common/param_labels.h"
 #include "common/redraw_when_shown.h"
-#include "plots/opengl_renderer.h"
-#include "plots/param_labels.h"
-#include "plots/write_bytes.h"
+#include "common/write_bytes.h"
 #include "results/result_caption.h"
 #include "results/result_model.h"
+#include "view3d/opengl_renderer.h"
 
 namespace compensim::widgets {
 namespace {

@@ -13,7 +13,7 @@
 #include <QWidget>
 
 #include "compensim/sweep.h"
-#include "plots/surface_scene.h"
+#include "view3d/surface_scene.h"
 
 class QCheckBox;
 class QComboBox;
