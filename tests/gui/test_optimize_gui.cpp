@@ -202,6 +202,56 @@ TEST(OptimizeGui, CancelStopsTheSearch) {
   EXPECT_TRUE(p->controller()->result()->cancelled);
 }
 
+// Qt hands a disabled button's focus to the next field in the tab order (the results table
+// here): Search's focus goes to Cancel while the search runs, and back to Search, as the Run
+// bar's and the budget's do (common/start_cancel_buttons.h).
+TEST(OptimizeGui, SearchingHandsTheFocusToCancelAndBack) {
+  MainWindow w;
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  auto* p = panel_of(w);
+  w.show();
+  p->toggleViewAction()->trigger();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  p->budgetBox()->setValue(20);
+  p->searchButton()->setFocus(Qt::MouseFocusReason);
+  ASSERT_EQ(w.focusWidget(), p->searchButton());
+  QTest::mouseClick(p->searchButton(), Qt::LeftButton);
+  ASSERT_TRUE(p->controller()->isRunning());
+  EXPECT_EQ(w.focusWidget(), p->cancelButton());
+  ASSERT_TRUE(wait_search(p));
+  EXPECT_EQ(w.focusWidget(), p->searchButton());
+}
+
+// The controller on the GUI's shared worker (run/background_worker.h): a search the core
+// refuses reports the core's message once, on the GUI thread, then idle; the next one runs.
+TEST(OptimizeGui, ARefusedSearchReportsItsMessageGoesIdleAndTheNextOneRuns) {
+  widgets::OptimizeController controller;
+  QSignalSpy failed(&controller, &widgets::OptimizeController::failed);
+  QSignalSpy finished(&controller, &widgets::OptimizeController::finished);
+  QSignalSpy idle(&controller, &widgets::OptimizeController::idle);
+  Scenario s = *find_preset("small-object-paper");
+  s.trials = 200;
+  controller.start(s, PlanSearchSpec{});  // no budget: validate_search refuses it
+  EXPECT_TRUE(controller.isRunning());
+  ASSERT_TRUE(idle.wait(60000));
+  EXPECT_FALSE(controller.isRunning());
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_EQ(failed.front().front().toString().toStdString(),
+            "optimize: give exactly one budget, --readings N or --duration S");
+  EXPECT_EQ(finished.count(), 0);
+  EXPECT_EQ(controller.result(), nullptr);
+  PlanSearchSpec spec;
+  spec.budget.readings = 20;
+  controller.start(s, spec);
+  ASSERT_TRUE(idle.wait(60000));
+  ASSERT_EQ(finished.count(), 1);
+  EXPECT_FALSE(finished.front().front().toBool());
+  ASSERT_NE(controller.result(), nullptr);
+  EXPECT_EQ(controller.top().size(), search_best_plan(s, spec).best.size());
+  EXPECT_EQ(failed.count(), 1);
+}
+
 TEST(OptimizeGui, UseThisPlanChangesThePlanFieldsAndUndoRestoresThem) {
   MainWindow w;
   w.loadPreset(QStringLiteral("small-object-paper"));

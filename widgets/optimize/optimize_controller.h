@@ -3,15 +3,14 @@
 // and a Monte Carlo run never wait for each other's thread.
 #pragma once
 
-#include <atomic>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include <QObject>
 #include <QString>
 
 #include "compensim/plan_search.h"
+#include "run/background_worker.h"
 
 namespace compensim::widgets {
 
@@ -22,7 +21,7 @@ class OptimizeController : public QObject {
   explicit OptimizeController(QObject* parent = nullptr);
   ~OptimizeController() override;  ///< cancels and joins a running search
 
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return worker_.isRunning(); }
   /// Starts a search of `scenario`'s plan; ignored while one runs.
   void start(const Scenario& scenario, const PlanSearchSpec& spec);
   void cancel();
@@ -41,13 +40,15 @@ class OptimizeController : public QObject {
   void idle();
 
  private:
-  void join();
+  /// Runs `call` on this object's (the GUI) thread, after what the worker posted before it.
+  template <class Call>
+  void post(Call&& call) {
+    QMetaObject::invokeMethod(this, std::forward<Call>(call), Qt::QueuedConnection);
+  }
 
-  std::thread worker_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
   std::vector<RankedPlan> top_;
   std::unique_ptr<PlanSearchResult> result_;
+  BackgroundWorker worker_;  ///< last: it joins the search before the members above go
 };
 
 }  // namespace compensim::widgets

@@ -1,6 +1,7 @@
 #include "optimize/optimize_panel.h"
 
 #include <cmath>
+#include <utility>
 
 #include <QAction>
 #include <QComboBox>
@@ -80,10 +81,26 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
       estimator_label_(new QLabel),
       status_(new QLabel),
       own_(new QLabel),
-      use_hint_(new QLabel) {
+      use_hint_(new QLabel),
+      stale_(new QLabel) {
   setObjectName(QStringLiteral("optimize_panel"));
+  fillChoices();
+  // The dock's content scrolls: in any language it takes the width the window leaves it, and
+  // the window never grows past its screen to hold it (issue 21, item 2).
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName(QStringLiteral("optimize-scroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(buildBody());
+  setWidget(scroll);
+  connectControls();
+  connectController();
+  retranslate();
+}
+
+void OptimizePanel::fillChoices() {
   objective_->setObjectName(QStringLiteral("optimize-objective"));
-  budget_kind_->addItems({QString(), QString()});
+  budget_kind_->addItems({QString(), QString()});  // worded by retranslate()
   objective_->addItems({QString(), QString()});
   // The quantities the accuracy limit has (docs/results.md), the field by default.
   for (const std::string& q : view_quantities(ResultView::Chained))
@@ -95,7 +112,9 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   budget_->setDecimals(0);
   budget_->setRange(1, 100000);
   budget_->setValue(40);
+}
 
+QWidget* OptimizePanel::buildBody() {
   auto* body = new QWidget;
   auto* column = new QVBoxLayout(body);
   auto* form = new QFormLayout;
@@ -106,9 +125,9 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   budget_row->addWidget(budget_kind_);
   budget_row->addWidget(budget_, 1);
   form->addRow(budget_label_, budget_row);
-  form->addRow(objective_label_, objective_);
-  form->addRow(quantity_label_, quantity_);
-  form->addRow(estimator_label_, estimator_);
+  const std::pair<QLabel*, QWidget*> rows[] = {
+      {objective_label_, objective_}, {quantity_label_, quantity_}, {estimator_label_, estimator_}};
+  for (const auto& [label, field] : rows) form->addRow(label, field);
   column->addLayout(form);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(search_);
@@ -116,6 +135,24 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   buttons->addStretch(1);
   column->addLayout(buttons);
   column->addWidget(progress_);  // under the buttons, not beside: it would widen the dock
+  setUpTable();
+  column->addWidget(table_, 1);
+  // Under the table, in this order: the notes, each wrapped, with "Use this plan" and its hint.
+  const std::pair<QWidget*, const char*> below[] = {{own_, "optimize-own-plan"},
+                                                    {status_, "optimize-status"},
+                                                    {stale_, "optimize-stale"},
+                                                    {use_, nullptr},
+                                                    {use_hint_, "optimize-use-hint"}};
+  for (const auto& [widget, name] : below) {
+    if (name) widget->setObjectName(QString::fromLatin1(name));
+    if (auto* note = qobject_cast<QLabel*>(widget)) note->setWordWrap(true);
+    column->addWidget(widget);
+  }
+  stale_->setStyleSheet(QStringLiteral("color: #9a5b00;"));  // the result captions' amber
+  return body;
+}
+
+void OptimizePanel::setUpTable() {
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -125,35 +162,22 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
   table_->horizontalHeader()->setStretchLastSection(false);
   table_->setWordWrap(false);
   table_->setMinimumHeight(8 * table_->fontMetrics().height());
-  column->addWidget(table_, 1);
-  own_->setObjectName(QStringLiteral("optimize-own-plan"));
-  own_->setWordWrap(true);
-  column->addWidget(own_);
-  status_->setWordWrap(true);
-  column->addWidget(status_);
-  stale_ = new QLabel;
-  stale_->setObjectName(QStringLiteral("optimize-stale"));
-  status_->setObjectName(QStringLiteral("optimize-status"));
-  stale_->setWordWrap(true);
-  stale_->setStyleSheet(QStringLiteral("color: #9a5b00;"));  // the result captions' amber
-  column->addWidget(stale_);
-  column->addWidget(use_);
-  use_hint_->setObjectName(QStringLiteral("optimize-use-hint"));
-  use_hint_->setWordWrap(true);
-  column->addWidget(use_hint_);
-  // The dock's content scrolls: in any language it takes the width the window leaves it, and
-  // the window never grows past its screen to hold it (issue 21, item 2).
-  auto* scroll = new QScrollArea;
-  scroll->setObjectName(QStringLiteral("optimize-scroll"));
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setWidget(body);
-  setWidget(scroll);
+}
 
+void OptimizePanel::connectControls() {
   connect(search_, &QPushButton::clicked, this, &OptimizePanel::startSearch);
   connect(cancel_, &QPushButton::clicked, controller_, &OptimizeController::cancel);
   connect(use_, &QPushButton::clicked, this, &OptimizePanel::useSelectedPlan);
   connect(table_, &QTableWidget::itemSelectionChanged, this, &OptimizePanel::updateAllowed);
+  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::updateAllowed);
+  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::showOwnPlan);
+  connect(budget_kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int kind) {
+    budget_->setDecimals(kind == 0 ? 0 : 1);  // a reading count is whole
+    budget_->setValue(kind == 0 ? 40 : 60);
+  });
+}
+
+void OptimizePanel::connectController() {
   connect(controller_, &OptimizeController::topChanged, this, &OptimizePanel::fillTable);
   connect(controller_, &OptimizeController::started, this, [this] {
     status_->clear();
@@ -173,15 +197,7 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
     status_->setText(refusalForPeople(message));  // in the interface's language
     updateAllowed();
   });
-  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::updateAllowed);
-  connect(model_, &ScenarioModel::scenarioChanged, this, &OptimizePanel::showOwnPlan);
   connect(controller_, &OptimizeController::idle, this, &OptimizePanel::updateAllowed);
-  connect(budget_kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int kind) {
-    budget_->setDecimals(kind == 0 ? 0 : 1);  // a reading count is whole
-    budget_->setValue(kind == 0 ? 40 : 60);
-  });
-  retranslate();
-  updateAllowed();
 }
 
 void OptimizePanel::retranslate() {
@@ -229,7 +245,7 @@ void OptimizePanel::retranslate() {
     status_->setText(text);
   }
   showOwnPlan();
-  if (stale_) updateAllowed();  // the note on plans of other settings follows the language too
+  updateAllowed();  // the note on plans of other settings follows the language too
 }
 
 void OptimizePanel::showOwnPlan() {

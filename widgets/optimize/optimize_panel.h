@@ -50,6 +50,12 @@ class OptimizePanel : public QDockWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  // The constructor's parts: the combo boxes' items, the dock's content, the connections.
+  void fillChoices();
+  QWidget* buildBody();
+  void setUpTable();
+  void connectControls();
+  void connectController();
   void retranslate();
   void startSearch();
   void fillTable();
@@ -71,7 +77,7 @@ class OptimizePanel : public QDockWidget {
   QLabel *budget_label_, *objective_label_, *quantity_label_, *estimator_label_, *status_;
   QLabel* own_;                       ///< the scenario's own plan, before and after a search
   QLabel* use_hint_;                  ///< why "Use this plan" is off
-  QLabel* stale_ = nullptr;           ///< says when the plans shown belong to other settings
+  QLabel* stale_;                     ///< says when the plans shown belong to other settings
   std::optional<Scenario> searched_;  ///< the scenario the plans shown were searched for
 };
 
