@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Side by side with the numpy peer (../shared/bench/peer_numpy.py), whole processes, same
+# Side by side with the numpy peer (peer_numpy.py, an independent study that is not part of this
+# repository: COMPENSIM_PEER names it), whole processes, same
 # machine, same sitting: throughput ratio, the cost of --estimator all, peak memory against the
 # trial count, and a 20×20 sweep. Needs a build (scripts/compensim.sh build), python3-numpy, time.
-# usage: bench/compare_peer.sh [TRIALS]   (default 2000000)
+# usage: COMPENSIM_PEER=PATH/peer_numpy.py bench/compare_peer.sh [TRIALS]   (default 2000000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cli=${COMPENSIM_CLI:-$root/build/bin/compensim-cli}
-peer=${COMPENSIM_PEER:-$root/../shared/bench/peer_numpy.py}
+peer=${COMPENSIM_PEER:?set COMPENSIM_PEER to the numpy peer, peer_numpy.py}
 trials=${1:-2000000}
 python=/usr/bin/python3  # Debian's, which has python3-numpy
 

@@ -10,7 +10,7 @@
 
 and prints one Markdown table per preset: the relative RMS error of the field |(H,Z)| and of P per
 estimator, the accuracy limit (bound), and the dominant source of the best estimator's field error
-(the error budget's largest share, METHOD.md §8).
+(the error budget's largest share, docs/budget.md §3).
 
 Usage: bench/white_vs_processes.py [build/bin/compensim-cli] [trials]
 """

@@ -41,7 +41,7 @@ target_link_libraries(compensim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohman
 find_package(Threads REQUIRED)
 target_link_libraries(compensim_core PUBLIC Threads::Threads)
 # NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first: the
-# best-plan search's optimiser (METHOD.md §9). Found here, so that every project that adds core
+# best-plan search's optimiser (docs/plan-search.md §1). Found here, so that every project that adds core
 # (tests/qt6 too) links it.
 find_package(NLopt REQUIRED)
 target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})

@@ -17,3 +17,8 @@ set_tests_properties(qt6.qt_only_half PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
 # (README, "Layout").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py ${PROJECT_SOURCE_DIR})
+
+# The repository cites only itself: no file names the specification outside it, every
+# `docs/PAGE.md §N` the code cites exists, every link and anchor of README.md and docs/ resolves.
+add_test(NAME docs.citations COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_citations.py
+                                     ${PROJECT_SOURCE_DIR})

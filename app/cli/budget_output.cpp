@@ -17,13 +17,13 @@ std::string percent(double v, int precision = 4) {
   return text.str();
 }
 
-/// "0.1234 (56 %)": a source's part and its share rms_s² / Σ rms_s² (METHOD.md §8).
+/// "0.1234 (56 %)": a source's part and its share rms_s² / Σ rms_s² (docs/budget.md §3).
 std::string part(double pct, double share) {
   if (!std::isfinite(pct)) return "-";
   return percent(pct) + " (" + (std::isfinite(share) ? percent(100 * share, 3) : std::string("-")) + " %)";
 }
 
-/// "gyro_markov (86 %)": the source with the largest share (METHOD.md §8), or "-" when none.
+/// "gyro_markov (86 %)": the source with the largest share (docs/budget.md §3), or "-" when none.
 std::string dominant_text(const BudgetLine& line, const std::vector<ErrorSource>& sources) {
   const auto s = line.dominant();
   if (!s) return "-";

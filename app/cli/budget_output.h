@@ -1,4 +1,4 @@
-// `budget`'s text output (METHOD.md §8): a table per estimator, then the bound's budget.
+// `budget`'s text output (docs/budget.md §5): a table per estimator, then the bound's budget.
 #pragma once
 
 #include <ostream>

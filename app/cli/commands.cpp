@@ -71,7 +71,7 @@ int run(const CliOptions& o, std::ostream& out) {
 int bound(const CliOptions& o, std::ostream& out) {
   const Scenario scenario = resolve_scenario(o);
   const AccuracyBound b = accuracy_bound(scenario);
-  // CLI.md: an unidentifiable plan exits 2, naming the combination.
+  // docs/cli.md: an unidentifiable plan exits 2, naming the combination.
   if (!b.valid()) throw InputError("unidentifiable plan: " + b.unidentifiable);
   emit_json_document(o,
                      nlohmann::ordered_json{{"schema", "compensim.bound/1"},

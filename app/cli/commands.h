@@ -1,4 +1,4 @@
-// compensim-cli's commands (CLI.md). Each returns the process exit status.
+// compensim-cli's commands (docs/cli.md). Each returns the process exit status.
 #pragma once
 
 #include <functional>

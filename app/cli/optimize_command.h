@@ -1,4 +1,4 @@
-// compensim-cli optimize (CLI.md; METHOD.md §9): the best plans under a budget.
+// compensim-cli optimize (docs/cli.md; docs/plan-search.md §1): the best plans under a budget.
 #pragma once
 
 #include <ostream>

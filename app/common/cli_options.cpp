@@ -103,7 +103,7 @@ std::vector<EstimatorKind> parse_estimators(const std::string& text) {
   return kinds;
 }
 
-/// optimize's options (docs/cli.md, METHOD.md §9); report --optimize takes the budget too.
+/// optimize's options (docs/cli.md, docs/plan-search.md §1); report --optimize takes the budget too.
 void check_optimize_options(const CliOptions& o) {
   const bool optimize = o.command == "optimize", report = o.command == "report";
   const bool search_allowed = optimize || (report && o.report_optimize);

@@ -29,10 +29,10 @@ struct CliOptions {
   bool allow_large = false;  ///< --allow-large: a sweep over kMaxSweepReadings runs anyway
   // report
   std::optional<std::string> out_dir;
-  bool budget = false;  ///< --budget: add the error budget's figure and table (METHOD.md §8)
+  bool budget = false;  ///< --budget: add the error budget's figure and table (docs/budget.md §5)
   int figure_width_px = 1000, figure_height_px = 620;
-  bool report_optimize = false;  ///< report --optimize: a best-plans table (METHOD.md §9)
-  // optimize (METHOD.md §9; CLI.md): the budget, and what is minimised
+  bool report_optimize = false;  ///< report --optimize: a best-plans table (docs/plan-search.md §1)
+  // optimize (docs/plan-search.md §1; docs/cli.md): the budget, and what is minimised
   std::optional<std::size_t> readings;
   std::optional<double> duration_s;
   std::string objective = "bound", quantity = "field";

@@ -1,4 +1,4 @@
-// The best-plan search the command line asks for (docs/cli.md `optimize`, METHOD.md §9), shared
+// The best-plan search the command line asks for (docs/cli.md `optimize`, docs/plan-search.md §1), shared
 // by `optimize` and `report --optimize`.
 #pragma once
 

@@ -137,7 +137,7 @@ QWidget* MainWindow::buildResultsSide() {
 }
 
 void MainWindow::addOptimizeDock() {
-  // The best-plan search (METHOD.md §9), a dock of its own; a plan it puts in is undoable.
+  // The best-plan search (docs/plan-search.md §1), a dock of its own; a plan it puts in is undoable.
   // It sits on the right, closed at first, so that the plot keeps the window's height; Tools →
   // Best plan opens and closes it.
   auto* optimize = new widgets::OptimizePanel(model_, history_, this);

@@ -1,4 +1,4 @@
-// compensim-report: the headless side of `compensim-cli report` (CLI.md). compensim-cli hands
+// compensim-report: the headless side of `compensim-cli report` (docs/cli.md). compensim-cli hands
 // `report` over to this program so that the plain CLI needs no Qt, Qwt or VTK at all.
 #include <sys/stat.h>
 #include <unistd.h>

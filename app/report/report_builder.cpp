@@ -226,7 +226,7 @@ class ReportWriter {
                   : std::string("accuracy limit (bound)");
     return {
         file,
-        "Error budget, " + what + ", by source (METHOD.md &sect;8), chained quantities. " +
+        "Error budget, " + what + ", by source (docs/budget.md &sect;3), chained quantities. " +
             std::to_string(budget.trials_done) + " trials per source, seed " +
             std::to_string(budget.scenario.seed) +
             ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
@@ -469,7 +469,7 @@ std::string sweep_table(const SweepResult& sweep) {
   return html + "</table>\n";
 }
 
-/// One budget table (METHOD.md §8): quantity, full, each source's part and share, quadrature, difference.
+/// One budget table (docs/budget.md §3): quantity, full, each source's part and share, quadrature, diff.
 std::string budget_table(const ErrorBudget& b, const std::vector<BudgetLine>& lines, bool bound) {
   std::string html =
       "<table><tr><th>quantity</th><th>" + std::string(bound ? "bound" : "full run") + " %</th>";
@@ -586,7 +586,7 @@ std::string run_summary(const StudyResult& r) {
     html += "</tr>\n";
   }
   if (paper) {
-    // METHOD.md §5: the paper's "Earth-field components" figure, set under H as the README does.
+    // docs/model.md §5: the paper's "Earth-field components" figure, set under H as the README does.
     html += "<tr><td><em>the paper reports (100 trials)</em></td><td><em>" + number(paper->earth_field_pct) +
             "</em></td><td></td><td></td><td><em>" + number(paper->a_pct) + "</em></td><td><em>" +
             number(paper->P_pct) + "</em></td></tr>\n";
@@ -653,8 +653,8 @@ std::string page(const std::string& title, const std::string& body) {
          "figcaption{font-size:0.9em;color:#444}</style></head><body>\n<h1>" +
          html_escape(title) + "</h1>\n<p>Generated " + stamp +
          " by compensim. Relative RMS error = 100&middot;sqrt(mean((q&#770; &minus; q)&sup2;))/|q| "
-         "(METHOD.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N isolated</em>: "
-         "that stage "
+         "(docs/model.md &sect;4). <em>Chained</em>: the whole three-stage method; "
+         "<em>stage N isolated</em>: that stage "
          "fed the truth of the stages before it. Machine-readable: <a "
          "href=\"results.json\">results.json</a>, "
          "<a href=\"results.csv\">results.csv</a>.</p>\n" +
@@ -662,7 +662,7 @@ std::string page(const std::string& title, const std::string& body) {
 }
 
 /// report --optimize: the best plans under the scenario's own budget (or --readings/--duration),
-/// by the bound (METHOD.md §9), against the scenario's own plan.
+/// by the bound (docs/plan-search.md §1), against the scenario's own plan.
 std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std::string& json_text) {
   cli::CliOptions bound_options = o;
   bound_options.objective = "bound";  // the report's table is the fast search; mc is the CLI's
@@ -673,7 +673,7 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
                                                   : number(*spec.budget.duration_s) + " s";
   std::string html =
       "<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) + " within " + budget +
-      " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
+      " (docs/plan-search.md &sect;1), each re-checked by a Monte Carlo run of " +
       html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
       std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
       " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +
@@ -703,7 +703,7 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
 
 }  // namespace
 
-/// report --budget: the error budget's figures and tables (METHOD.md §8), with the dominant source
+/// report --budget: the error budget's figures and tables (docs/budget.md §3), with the dominant source
 /// of the field named first.
 std::string budget_section(ReportWriter& writer, const Scenario& s) {
   const ErrorBudget budget = writer.run_budget();

@@ -1,4 +1,4 @@
-// `compensim-cli report SCENARIO --out DIR` (CLI.md): the scenario's own study plus the paper's
+// `compensim-cli report SCENARIO --out DIR` (docs/cli.md): the scenario's own study plus the paper's
 // plan studies, as figures (Qwt offscreen, VTK through OSMesa), report.html, results.json,
 // results.csv and one PNG per figure. No display needed.
 #pragma once

@@ -1,5 +1,5 @@
 // The linearised model, its normal equations and the Cramér–Rao bound
-// (docs/accuracy-limit.md; METHOD.md §7).
+// (docs/accuracy-limit.md §2).
 #include "compensim/accuracy_limit.h"
 
 #include <cmath>
@@ -19,7 +19,7 @@ struct ModelPoint {
   double H, Z, a, P, a_m, P_m, X_s;
 };
 
-/// One output's value and derivatives at ε = 0 (METHOD.md §1 model, §7 derivatives):
+/// One output's value and derivatives at ε = 0 (docs/model.md §1, docs/accuracy-limit.md §2):
 ///   f = (1+a)(H cos j + Z sin j) + a_m cos α (H cos(j+α) + Z sin(j+α)) + s (1+a_m) X_s cos α
 ///       + P + P_m cos α
 struct Row {
@@ -281,7 +281,7 @@ ParameterVector parameters_of(const Truth& t) {
 }
 
 ErrorSigmas ErrorSigmas::of(const InstrumentErrors& e) {
-  // METHOD.md §7: σ = the value for gaussian, half-width/√3 for uniform.
+  // docs/accuracy-limit.md §2: σ = the value for gaussian, half-width/√3 for uniform.
   const double scale = e.distribution == ErrorDistribution::Uniform ? 1.0 / std::sqrt(3.0) : 1.0;
   ErrorSigmas s;
   s.magnetometer_uT = scale * e.magnetometer_uT;
@@ -336,7 +336,7 @@ LinearisedModel::LinearisedModel(const Scenario& scenario, const NominalPlan& pl
     outputs_.push_back({n.j_rad, n.alpha_rad, n.cos_j, n.sin_j, n.cos_alpha, n.sin_alpha, cos_sum, sin_sum,
                         source, gyro, dfm, -1, -1, n.instant});
   };
-  // METHOD.md §1: ΔG once per carrier attitude (NominalReading::attitude: one per still stage
+  // docs/model.md §2: ΔG once per carrier attitude (NominalReading::attitude: one per still stage
   // 1-2, one per instant otherwise, so a stage-2 pair and a stage begun at the instant the one
   // before ended share theirs); ΔA once per DFM position (the stage-2 pair shares it; one for
   // the parked DFM of stage 3).
@@ -425,7 +425,7 @@ std::vector<std::string> LinearisedModel::nuisance_names() const {
 
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas) {
-  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1), with the
+  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (docs/model.md §1), with the
   // local angle errors only: the white ΔG, and ΔA with the encoder's stop. The processes shared
   // by many outputs (the gyro bias and drift, the magnetometer bias and scale factor,
   // docs/error-processes.md) enter C through their own columns; as a floor of the white σ_T
@@ -450,7 +450,7 @@ double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double refe
 namespace {
 
 /// The size of the angle errors' second-order effect on an output, µT: half the second
-/// derivatives of METHOD.md §1's model in j and α (bounded by the model's coefficients) times σ².
+/// derivatives of docs/model.md §1's model in j and α (bounded by the model's coefficients) times σ².
 double second_order_angle_effect_uT(const ParameterVector& theta, double reference_field_uT,
                                     const ErrorSigmas& s) {
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
@@ -547,7 +547,7 @@ void LinearisedModel::for_each_block(const TrialReadings* readings, Single&& sin
 
 void LinearisedModel::process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                                                const TrialReadings* readings, NormalEquations& out) const {
-  // docs/accuracy-limit.md, "Error processes": the shared slots are METHOD.md §7's (at most
+  // docs/accuracy-limit.md §4: the shared slots are the nuisances of docs/accuracy-limit.md §1 (at most
   // three) and then one per process bias; the Gauss–Markov term is eliminated instant by instant.
   constexpr int N = kMaxSharedNuisances + kProcessColumns;
   constexpr int kGyroBiasSlot = kMaxSharedNuisances, kMagnetometerBiasSlot = kMaxSharedNuisances + 1,
@@ -568,7 +568,7 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     if (o.gyro_shared >= 0) u(o.gyro_shared) += sigmas.gyro_rad * row.d_gyro;
     if (o.dfm_shared >= 0) u(o.dfm_shared) += sigma_A * row.d_dfm;
     u(kGyroBiasSlot) = sigmas.gyro_bias_rad * row.d_gyro;  // ∂f/∂b_G = ∂f/∂j
-    // ∂f/∂b_T = 1 is P's own column (METHOD.md §1: P enters every output with coefficient 1),
+    // ∂f/∂b_T = 1 is P's own column (docs/model.md §1: P enters every output with coefficient 1),
     // and a covariance along a column of G_θ changes neither the GLS estimate nor any other
     // parameter's bound: it only adds σ_b² to P's (accuracy_bound). Kept out of C, it cannot
     // swamp the information through the Woodbury term (docs/accuracy-limit.md, "Error processes").
@@ -755,7 +755,7 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   bound.linearisation_ratio = second_order_uT == 0         ? 0.0
                               : sigmas.magnetometer_uT > 0 ? second_order_uT / sigmas.magnetometer_uT
                                                            : std::numeric_limits<double>::infinity();
-  // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
+  // Identifiability is the noise-free design's (docs/accuracy-limit.md §6), not the weighted information's.
   bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
   if (!bound.valid()) return bound;
   if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0 &&
@@ -767,7 +767,7 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   }
   NormalEquations ne;
   model.normal_equations(theta, sigmas, nullptr, ne);
-  // METHOD.md §7: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.
+  // docs/accuracy-limit.md §2: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.
   const ParameterVector scale = ne.information.diagonal().cwiseSqrt().cwiseInverse();
   const InformationMatrix R = scale.asDiagonal() * ne.information * scale.asDiagonal();
   const InformationMatrix covariance =

@@ -5,7 +5,7 @@
 
 namespace compensim {
 
-// METHOD.md §2: inclusive within 1e-9 of a step.
+// docs/model.md §3: inclusive within 1e-9 of a step.
 double grid_positions(double from, double to, double step) {
   return std::floor((to - from) / step + 1e-9) + 1;
 }

@@ -1,4 +1,4 @@
-// compensim.budget/1 (CLI.md; METHOD.md §8).
+// compensim.budget/1 (docs/cli.md; docs/budget.md §5).
 #include "compensim/budget_io.h"
 
 #include <cmath>

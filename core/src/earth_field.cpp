@@ -71,7 +71,7 @@ EarthFieldComponents EarthFieldModel::at(double lat_deg, double lon_deg, double 
   double horizontal_nT = 0, total_nT = 0, declination_deg = 0, inclination_deg = 0;
   GeographicLib::MagneticModel::FieldComponents(east_nT, north_nT, up_nT, horizontal_nT, total_nT,
                                                 declination_deg, inclination_deg);
-  // METHOD.md §1's Z is the vertical component, down positive: minus GeographicLib's up.
+  // docs/model.md §1's Z is the vertical component, down positive: minus GeographicLib's up.
   return {horizontal_nT * kMicroteslaPerNanotesla, -up_nT * kMicroteslaPerNanotesla};
 }
 

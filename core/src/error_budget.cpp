@@ -1,4 +1,4 @@
-// The error budget (METHOD.md §8).
+// The error budget (docs/budget.md).
 #include "compensim/error_budget.h"
 
 #include <cmath>
@@ -17,7 +17,7 @@ constexpr ErrorSource kInstrumentSources[] = {
     ErrorSource::GyroBias,     ErrorSource::GyroMarkov,
 };
 
-/// Whether a source is one of METHOD.md §8's, listed even when its size is 0.
+/// Whether a source is one of docs/budget.md §1's, listed even when its size is 0.
 bool always_listed(ErrorSource source) {
   return source == ErrorSource::Magnetometer || source == ErrorSource::DfmAngle ||
          source == ErrorSource::Gyro;
@@ -81,7 +81,7 @@ void switch_off(InstrumentErrors& e, ErrorSource source) {
 }
 
 /// Whether the source's one-source study has to run. An instrument whose error is zero
-/// contributes exactly zero (METHOD.md §8: only that source on, and it is off); running it
+/// contributes exactly zero (docs/budget.md §2: only that source on, and it is off); running it
 /// would only measure the estimator's round-off, or on a ship repeat the motion run bit for bit.
 bool source_runs(const Scenario& scenario, ErrorSource source) {
   return source_value(scenario.errors, source) != 0;
@@ -218,7 +218,7 @@ BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource
     out.unidentifiable = full.unidentifiable;
     return out;
   }
-  // METHOD.md §8: the same F with only that source's term in C.
+  // docs/budget.md §4: the same F with only that source's term in C.
   std::vector<AccuracyBound> one(sources.size());
   std::vector<bool> has(sources.size(), false);
   for (std::size_t s = 0; s < sources.size(); ++s) {
@@ -245,7 +245,7 @@ ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<Estimat
   ErrorBudget budget;
   budget.sources = budget_sources(scenario);
   // Study 0 is the full run; then one per source that is on. Same seed and trials for all
-  // (METHOD.md §8), so every study draws the same random numbers and differs only in widths.
+  // (docs/budget.md §2), so every study draws the same random numbers and differs only in widths.
   std::vector<std::unique_ptr<PreparedStudy>> prepared;
   std::vector<int> study_of_source(budget.sources.size(), -1);
   prepared.push_back(std::make_unique<PreparedStudy>(scenario, kinds, /*refuse_degenerate=*/true));

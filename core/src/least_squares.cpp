@@ -13,7 +13,7 @@ Eigen::MatrixXd least_squares_operator(const Eigen::MatrixXd& design) {
   if (rank == 0) return pinv;
   // A P = Q R, so A⁺ = P R₁⁻¹ Q₁ᵀ with Q₁ the first `rank` columns of Q (thin Q) and R₁ the
   // leading triangle. Q₁ comes from applying the reflectors to an m × rank identity: storage and
-  // work are m·k, where solving against an m × m identity cost m² (METHOD.md §3: QR, never AᵀA).
+  // work are m·k, where solving against an m × m identity cost m² (docs/estimators.md §1: QR, never AᵀA).
   Eigen::MatrixXd thin_q = Eigen::MatrixXd::Identity(rows, rank);
   thin_q.applyOnTheLeft(qr.householderQ().setLength(rank));
   const Eigen::MatrixXd solved =

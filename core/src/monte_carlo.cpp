@@ -48,7 +48,7 @@ struct ChunkStats {
   std::vector<EstimatorSums> per_estimator;
 };
 
-/// Adds one trial's errors against the truth (METHOD.md §4): each view's quantities where the
+/// Adds one trial's errors against the truth (docs/model.md §4): each view's quantities where the
 /// trial gave that view's estimates, else one failed trial of that view. A Scalar quantity adds
 /// q̂ − q, a Vector one the squared norm of its components' errors. The tables are constant
 /// data: unrolled, the loop reads each estimate at a fixed place, as a hand-written one would.
@@ -148,7 +148,7 @@ PreparedStudy::PreparedStudy(const Scenario& scenario, const Scenario& estimated
                              const std::vector<EstimatorKind>& kinds, bool refuse_degenerate)
     : simulator_(scenario),
       kinds_(kinds),
-      // Once per scenario, never per trial (METHOD.md §7).
+      // Once per scenario, never per trial (docs/accuracy-limit.md §7).
       bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()),
                             ErrorSigmas::of(scenario.errors))) {
   for (EstimatorKind kind : kinds) {

@@ -15,7 +15,7 @@ NominalReading reading(double time_s, double j_deg, double alpha_deg, std::uint6
   return {time_s, j, alpha, std::cos(j), std::sin(j), std::cos(alpha), std::sin(alpha)};
 }
 
-/// METHOD.md §2: the large object's nominal carrier angle at time t.
+/// docs/model.md §3: the large object's nominal carrier angle at time t.
 double carrier_angle_deg(const Scenario& s, double time_s) {
   const Motion& m = s.plan.motion;
   const double j0_deg = s.plan.stage1.object_angle_deg;
@@ -23,7 +23,7 @@ double carrier_angle_deg(const Scenario& s, double time_s) {
   return j0_deg + m.roll_amplitude_deg * std::sin(2.0 * kPi * time_s / m.roll_period_s);
 }
 
-/// The DFM's turn from one angle forward to the next, mod 360° (METHOD.md §2's turn between
+/// The DFM's turn from one angle forward to the next, mod 360° (docs/model.md §3's turn between
 /// stages), degrees in [0, 360).
 double forward_turn_deg(double from_deg, double to_deg) {
   return std::fmod(std::fmod(to_deg - from_deg, 360.0) + 360.0, 360.0);
@@ -78,7 +78,7 @@ void NominalPlan::time_still_carrier(const Scenario& s, const Grids& g) {
 }
 
 void NominalPlan::time_moving_carrier(const Scenario& s, const Grids& g) {
-  // METHOD.md §2: t_i = (α_i − α_from)/Ω, Ω = ratio·ω. Stage 2 continues after stage 1: the
+  // docs/model.md §3: t_i = (α_i − α_from)/Ω, Ω = ratio·ω. Stage 2 continues after stage 1: the
   // DFM keeps turning at Ω from stage 1's last angle forward to stage 2's first (mod 360°).
   const auto& p = s.plan;
   const std::uint64_t bits = s.errors.dfm_encoder_bits;
@@ -119,7 +119,7 @@ void NominalPlan::number_instants() {
 }
 
 void NominalPlan::number_attitudes() {
-  // docs/model.md#instrument-errors: one attitude per instant, so a reading at an instant an
+  // docs/model.md §2: one attitude per instant, so a reading at an instant an
   // earlier one had (a stage starting where the one before ended) takes that one's; a still
   // carrier's stages 1 and 2 hold the attitude of their first reading throughout.
   constexpr std::uint32_t kNone = ~std::uint32_t{0};

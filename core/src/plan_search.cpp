@@ -1,4 +1,4 @@
-// The best-plan search (METHOD.md §9): enumerate the structures, screen them by the bound,
+// The best-plan search (docs/plan-search.md §2): enumerate the structures, screen them by the bound,
 // refine the best with NLopt, rank, and re-check by Monte Carlo. See plan_search.h for the
 // strategy and plan_search/ for its parts.
 #include "compensim/plan_search.h"
@@ -142,7 +142,7 @@ class PlanSearch {
       Candidate c;
       c.structure = structures[i];
       const ContinuousPlan base = space_.base_continuous(c.structure);
-      // METHOD.md §9: steps degenerate for the estimator are skipped (and counted).
+      // docs/plan-search.md §2: steps degenerate for the estimator are skipped (and counted).
       if (!search::degenerate_reason(space_.scenario_of(c.structure, base), spec_.estimator).empty()) {
         ++result.skipped_degenerate;
         continue;
@@ -173,7 +173,7 @@ class PlanSearch {
   }
 
   /// Phase 2: NLopt on the continuous values of the structures, best screening value first
-  /// (METHOD.md §9). The screen is no proof of where a structure's optimum lies, so refining
+  /// (docs/plan-search.md §2). The screen is no proof of where a structure's optimum lies, so refining
   /// goes on past kMinRefined while a structure's screening value is within kScreenGapSafety ×
   /// the largest screening-to-optimum gap seen so far of the `top`-th best refined value: a
   /// structure that could still reach the top is refined.
@@ -195,7 +195,7 @@ class PlanSearch {
       progress("refine", i, std::min(candidates_.size(), std::max(min_count, screened_within(reach_pct))));
       Candidate& c = candidates_[i];
       const auto outcome = refiner.refine(c.structure, refine_starts(c));
-      // The refined angles must keep the plan usable by the estimator (METHOD.md §3).
+      // The refined angles must keep the plan usable by the estimator (docs/estimators.md §1).
       if (outcome.value_pct < c.bound_pct &&
           search::degenerate_reason(space_.scenario_of(c.structure, outcome.best), spec_.estimator).empty()) {
         c.best = outcome.best;
@@ -253,7 +253,7 @@ class PlanSearch {
   }
 
   /// Phase 3 (Monte Carlo objective): a short run over the best plans by the bound, then the full
-  /// trials on the best of those; one seed for all (common random numbers, METHOD.md §9).
+  /// trials on the best of those; one seed for all (common random numbers, docs/plan-search.md §1).
   void monte_carlo(PlanSearchResult& result) {
     const std::size_t screened =
         std::min(candidates_.size(), std::max(kMinMonteCarloScreened, 4 * spec_.top));
@@ -425,7 +425,7 @@ const char* to_string(RankPool pool) {
 
 std::size_t plan_readings(const Scenario& s) {
   const Plan& p = s.plan;
-  // METHOD.md §9: n1 + 2·n2 + n3 (stage 2 reads each position with the source off and on).
+  // docs/plan-search.md §1: n1 + 2·n2 + n3 (stage 2 reads each position with the source off and on).
   return grid_size(p.stage1.alpha_from_deg, p.stage1.alpha_to_deg, p.stage1.alpha_step_deg) +
          2 * grid_size(p.stage2.alpha_from_deg, p.stage2.alpha_to_deg, p.stage2.alpha_step_deg) +
          grid_size(p.stage3.j_from_deg, p.stage3.j_to_deg, p.stage3.j_step_deg);
@@ -435,7 +435,7 @@ double plan_duration_s(const Scenario& s) {
   const NominalPlan plan(s);
   // docs/error-processes.md#reading-times: a still carrier's plan ends with its last reading.
   if (s.object == ObjectKind::Small) return plan.stage3().back().time_s;
-  // METHOD.md §2's reading times for stages 1–2, then stage 3's span at the carrier rate ω.
+  // docs/model.md §3's reading times for stages 1–2, then stage 3's span at the carrier rate ω.
   return plan.stage2().back().time_s +
          (s.plan.stage3.j_to_deg - s.plan.stage3.j_from_deg) / s.plan.motion.object_rate_deg_s;
 }
@@ -460,7 +460,7 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
     if (scenario.object != ObjectKind::Large)
       throw InputError(
           "--duration: applies to a ship (object large); a still carrier's plan search budgets its "
-          "readings (METHOD.md §9), use --readings");
+          "readings (docs/plan-search.md §1), use --readings");
     if (!(*spec.budget.duration_s > 0) || !std::isfinite(*spec.budget.duration_s))
       throw InputError("--duration: must be a finite number of seconds > 0");
   }

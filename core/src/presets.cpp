@@ -1,11 +1,11 @@
-// METHOD.md §5, the presets table, and the realistic-instrument presets of docs/instruments.md.
+// docs/model.md §5, the presets table, and the realistic-instrument presets of docs/instruments.md.
 #include "compensim/presets.h"
 
 namespace compensim {
 namespace {
 
 Scenario small_object(const char* name, double magnetometer_uT) {
-  Scenario s;  // defaults are the small-object paper plan (METHOD.md §5, §6)
+  Scenario s;  // defaults are the small-object paper plan (docs/model.md §5, §6)
   s.name = name;
   s.object = ObjectKind::Small;
   s.errors.magnetometer_uT = magnetometer_uT;
@@ -18,7 +18,7 @@ Scenario large_object(const char* name, double magnetometer_uT) {
   s.object = ObjectKind::Large;
   s.errors.magnetometer_uT = magnetometer_uT;
   s.errors.gyro_deg = 0.1;             // paper §3.2: ΔG = ±0.1°
-  s.plan.stage1.object_angle_deg = 0;  // METHOD.md §5: 0° for the large object
+  s.plan.stage1.object_angle_deg = 0;  // docs/model.md §5: 0° for the large object
   s.plan.stage3.j_from_deg = -10;      // paper §3.2: −10..10° step 0.2°
   s.plan.stage3.j_to_deg = 10;
   s.plan.stage3.j_step_deg = 0.2;
@@ -87,7 +87,7 @@ Scenario ideal() {
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> table = {
-      // METHOD.md §5, "What the paper reports": sections 3.1, 3.2 and the conclusions.
+      // docs/model.md §5, "What the paper reports": sections 3.1, 3.2 and the conclusions.
       {{"small-object-paper", "small object (UAV), paper section 3.1: dT 0.005 uT, dA 3e-3 rad, dG 0.5 deg",
         PaperReport{1.3, 8.2, 0.03}},
        [] { return small_object("small-object-paper", 0.005); }},

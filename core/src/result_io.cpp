@@ -45,7 +45,7 @@ bool has_limit(const ResultViewInfo& view, const ViewQuantity& q, const Accuracy
   return !view.isolated() && has_bound(*q.quantity) && bound.valid();
 }
 
-/// CLI.md: bound.rel_pct / rel_rms_pct, ≤ 1 for an unbiased estimator under Gaussian errors.
+/// docs/cli.md: bound.rel_pct / rel_rms_pct, ≤ 1 for an unbiased estimator under Gaussian errors.
 double efficiency(const AccuracyBound& bound, const std::string& quantity, double rel_rms_pct) {
   return compensim::efficiency(bound.rel_pct(quantity), rel_rms_pct);
 }

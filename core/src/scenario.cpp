@@ -1,4 +1,4 @@
-// Scenario JSON reading, writing and validation (METHOD.md §6), all derived from the table of
+// Scenario JSON reading, writing and validation (docs/scenario.md §2), all derived from the table of
 // fields in scenario_fields.cpp (docs/scenario.md).
 #include "compensim/scenario.h"
 
@@ -386,7 +386,7 @@ const ScenarioField& numeric_field(std::string_view path) {
   return field_at(path);  // throws, naming the first unknown part of the path
 }
 
-// --- validation (METHOD.md §6) -------------------------------------------------------------
+// --- validation (docs/scenario.md §2) -------------------------------------------------------------
 
 void require_finite(const std::string& path, double value) {
   if (!std::isfinite(value)) reject(path, "must be a finite number, got " + format_number(value));
@@ -436,7 +436,7 @@ std::string last_key(const ScenarioField& f) {
   return path.substr(path.rfind('.') + 1);
 }
 
-/// The inclusive grid (METHOD.md §2) of a step row: from <= to, and not too many positions.
+/// The inclusive grid (docs/model.md §3) of a step row: from <= to, and not too many positions.
 void require_grid(const ScenarioField& step_field, const Scenario& s) {
   const ScenarioField& from_field = sibling(step_field, FieldRule::GridFrom);
   const ScenarioField& to_field = sibling(step_field, FieldRule::GridTo);
@@ -556,7 +556,7 @@ void check_truth(const Scenario& s) {
   if (t.H_uT == 0 && t.Z_uT == 0) reject("truth.H_uT", "H and Z must not both be 0");
 }
 
-/// The quantities the motion derives from the fields (METHOD.md §2, as NominalPlan computes
+/// The quantities the motion derives from the fields (docs/model.md §3, as NominalPlan computes
 /// them): the DFM rate, the reading times and the carrier angle must all be finite numbers.
 void check_motion(const Scenario& s) {
   const auto& p = s.plan;

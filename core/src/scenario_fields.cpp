@@ -1,5 +1,5 @@
 // The table of scenario fields (docs/scenario.md). The rows are in the document's key order
-// (METHOD.md §6): the writer writes them in this order and the reader reads them in it.
+// (docs/model.md §6): the writer writes them in this order and the reader reads them in it.
 #include "compensim/scenario_fields.h"
 
 #include <set>
@@ -118,7 +118,7 @@ void resolve_earth_field(Scenario& s) {
   s.truth.Z_uT = field.Z_uT;
 }
 
-// METHOD.md §5: the stage-1 carrier angle defaults to 30° for a small object, 0° for a large.
+// docs/model.md §5: the stage-1 carrier angle defaults to 30° for a small object, 0° for a large.
 double default_object_angle_deg(const Scenario& s) {
   return s.object == ObjectKind::Small ? 30.0 : 0.0;
 }

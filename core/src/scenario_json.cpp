@@ -240,7 +240,7 @@ std::string expected_text(const std::string& library) {
 /// Parses JSON text standing at `base` (empty for a whole file). nlohmann's own messages never
 /// reach the user: a syntax error becomes "WHAT: not valid JSON at line L, column C: found …;
 /// expected …", invalid UTF-8 and numbers beyond double range name the key path, and a repeated
-/// key is refused with its path (METHOD.md §6). With `syntax_errors_throw` false, a syntax error
+/// key is refused with its path (docs/scenario.md §2). With `syntax_errors_throw` false, a syntax error
 /// returns false instead (an override's value may be a bare word).
 bool parse_json_document(std::string_view text, const std::string& what, const std::string& base,
                          json& document, bool syntax_errors_throw) {

@@ -12,7 +12,7 @@ namespace {
 
 template <ErrorDistribution D>
 double draw(TrialRng& rng, double width) {
-  // METHOD.md §1: `uniform` — the value is the half-width (±); `gaussian` — it is σ.
+  // docs/model.md §2: `uniform` — the value is the half-width (±); `gaussian` — it is σ.
   if constexpr (D == ErrorDistribution::Uniform)
     return width * rng.symmetric_unit();
   else
@@ -35,7 +35,7 @@ void resize_like(std::vector<double>& v, std::size_t n) {
 
 double model_output_uT(const Truth& t, double reference_field_uT, double j_rad, double alpha_rad,
                        bool source_on) {
-  // METHOD.md §1 (paper eqs. 2/5/10/13 corrected).
+  // docs/model.md §1 (paper eqs. 2/5/10/13 corrected).
   const double s = source_on ? 1.0 : 0.0;
   return (1 + t.a) * (t.H_uT * std::cos(j_rad) + t.Z_uT * std::sin(j_rad)) +
          t.a_m * std::cos(alpha_rad) *
@@ -127,7 +127,7 @@ inline SinCos deviation_trig(double x_rad) {
 /// The model's coefficients, for the output loops.
 struct Coefficients {
   double k_H, k_Z, m_H, m_Z, source, P, P_m;
-  // METHOD.md §1, expanded: T = (1+a)(H cos j + Z sin j)
+  // docs/model.md §1, expanded: T = (1+a)(H cos j + Z sin j)
   //   + cos α · [a_m (H cos(j+α) + Z sin(j+α)) + s (1+a_m) X_s + P_m] + P + ΔT.
   double output(Trig j, Trig alpha, double source_on, double magnetometer_uT) const {
     const double cos_sum = j.c * alpha.c - j.s * alpha.s;  // cos(j+α)
@@ -168,7 +168,7 @@ COMPENSIM_VECTOR_CLONES void attitude_stage_outputs(const Coefficients& k, const
         k.output(deviate(cos_j[i], sin_j[i], deviation_trig<TinyGyro>(gyro[i])), alpha, 0.0, magnetometer[i]);
 }
 
-/// One DFM stage's outputs, through the loop variant its deviations allow (METHOD.md §1).
+/// One DFM stage's outputs, through the loop variant its deviations allow (docs/model.md §1).
 void stage_outputs(const Coefficients& k, bool tiny_dfm, bool tiny_gyro, const Simulator::StageTrig& t,
                    const double* gyro, const Trig* still_j, const double* dfm, double source_on,
                    const double* magnetometer, double* result) {
@@ -213,7 +213,7 @@ enum ProcessStream : std::uint64_t {
 }  // namespace
 
 struct Simulator::Trial {
-  TrialRng rng;  // the white errors of METHOD.md §1, in their fixed order
+  TrialRng rng;  // the white errors of docs/model.md §2, in their fixed order
   std::uint64_t index;
   Coefficients k{};  // with this trial's magnetometer scale and bias
   double gyro_bias_rad = 0, magnetometer_bias_uT = 0, magnetometer_scale = 0;
@@ -226,7 +226,7 @@ void Simulator::simulate_with(std::uint64_t trial_index, TrialReadings& out, Dra
   Trial trial{TrialRng(scenario_.seed, trial_index), trial_index, {}, 0, 0, 0, out.draws, record};
   size_draws(trial.d, std::max({stage1_.size(), stage2_.size(), stage3_.size()}));
   draw_processes<D>(trial);
-  // METHOD.md §1's coefficients; the scale-factor error multiplies the whole true field and the
+  // docs/model.md §1's coefficients; the scale-factor error multiplies the whole true field and the
   // bias adds to it (docs/error-processes.md): output = (1+s)·T + b + ΔT.
   trial.k = {k_H_, k_Z_, m_H_, m_Z_, source_uT_, scenario_.truth.P_uT, scenario_.truth.P_m_uT};
   if (trial.magnetometer_scale != 0 || trial.magnetometer_bias_uT != 0) {
@@ -295,7 +295,7 @@ void Simulator::add_gyro_processes(const Trial& t, const std::vector<NominalRead
 
 void Simulator::share_attitudes(Trial& t, int stage, const std::vector<NominalReading>& readings,
                                 double* gyro_white_rad) const {
-  // docs/model.md#instrument-errors: one white ΔG per attitude. A reading at an earlier stage's
+  // docs/model.md §2: one white ΔG per attitude. A reading at an earlier stage's
   // attitude takes that draw; its own draw, already made, goes unused so that no other moves.
   if (!shared_attitudes_) return;
   std::vector<double>& of_attitude = t.d.attitude_gyro_rad;
@@ -335,7 +335,7 @@ void record_totals(std::vector<OutputErrors>& record, const double* gyro, const 
 template <ErrorDistribution D>
 void Simulator::simulate_stage1(Trial& t, TrialReadings& out) const {
   // ΔG once per stage for a still carrier, per reading for a moving one; ΔA and ΔT per
-  // position (METHOD.md §1).
+  // position (docs/model.md §1).
   const auto& e = scenario_.errors;
   const bool moving = plan_.moving_carrier();
   TrialReadings::Draws& d = t.d;

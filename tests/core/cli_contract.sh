@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI.md's contract, checked against the real binary: exit codes, one clear line on stderr
+# docs/cli.md's contract, checked against the real binary: exit codes, one clear line on stderr
 # for rejected input, nothing but JSON on stdout with --json -.
 set -u
 cli=$1
@@ -54,7 +54,7 @@ s = json.load(open(sys.argv[3]))
 assert s["points"][1]["bound"]["H"]["rel_pct"] > s["points"][0]["bound"]["H"]["rel_pct"]
 PY
 then echo "ok   bound-json"; else echo "FAIL bound-json"; failures=$((failures + 1)); fi
-# Best plan (METHOD.md §9): bad budgets exit 2 with one line; --json - is compensim.optimize/1
+# Best plan (docs/plan-search.md §1): bad budgets exit 2 with one line; --json - is compensim.optimize/1
 # and nothing else; every plan keeps the budget, ranks are 1..K in order, the paper's plan ranked.
 check optimize-two-budgets 2 "give one budget" -- optimize small-object-paper --readings 40 --duration 10
 check optimize-no-budget 2 "a budget is required" -- optimize small-object-paper
@@ -78,7 +78,7 @@ p = d["paper_plan"]
 assert p["readings"] == 20 and p["rank"] > 1 and p["objective_pct"] > d["best"][0]["objective_pct"]
 PY
 then echo "ok   optimize-json"; else echo "FAIL optimize-json"; cat "$work/opt.err"; failures=$((failures + 1)); fi
-# The error budget (METHOD.md §8): compensim.budget/1 on stdout alone; motion only on a ship,
+# The error budget (docs/budget.md §5): compensim.budget/1 on stdout alone; motion only on a ship,
 # with no bound term; rejected input exits 2 with one line.
 check budget-degenerate 2 "degenerate plan: stage 1, estimator paper" -- budget ideal --set plan.stage1.alpha_step_deg=90
 check budget-csv 2 "--csv: budget writes --json only" -- budget ideal --csv "$work/b.csv"

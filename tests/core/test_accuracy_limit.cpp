@@ -1,6 +1,6 @@
-// The accuracy limit and the joint estimator (METHOD.md §7): derivatives against finite
-// differences, the structured normal equations against a dense C⁻¹, the bound against the
-// specification's independent check values, and joint against the bound.
+// The accuracy limit (docs/accuracy-limit.md §2) and the joint estimator (docs/estimators.md §2):
+// derivatives against finite differences, the structured normal equations against a dense C⁻¹, the
+// bound against independent check values (docs/accuracy-limit.md §8), and joint against the bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -147,7 +147,7 @@ TEST_P(ModelCase, StructuredNormalEquationsEqualTheDenseOnes) {
 }
 
 TEST_P(ModelCase, AMagnetometerBiasOnlyAddsItsVarianceToPsAndLeavesTheStepAlone) {
-  // With C = C₀ + σ_b² 1 1ᵀ and 1 = ∂f/∂P (METHOD.md §1), the dense GLS gives
+  // With C = C₀ + σ_b² 1 1ᵀ and 1 = ∂f/∂P (docs/model.md §1), the dense GLS gives
   //   (Jᵀ C⁻¹ J)⁻¹ = (Jᵀ C₀⁻¹ J)⁻¹ + σ_b² e_P e_Pᵀ   and the same step (Jᵀ C⁻¹ J)⁻¹ Jᵀ C⁻¹ r:
   // the structured equations without the bias, and the bound with σ_b² added to P's variance.
   Scenario s = scenario();
@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Plans, ModelCase,
                                            "rolling-ship-processes"));
 
 TEST(AccuracyBound, GaussianSmallObjectPaperMatchesTheSpecificationsCheckValues) {
-  // METHOD.md §7: independent check values for the gaussian variant of small-object-paper.
+  // docs/accuracy-limit.md §8: independent check values for the gaussian variant of small-object-paper.
   const AccuracyBound b = accuracy_bound(gaussian(fixtures::preset("small-object-paper")));
   ASSERT_TRUE(b.valid()) << b.unidentifiable;
   EXPECT_STREQ(b.kind(), "gaussian");
@@ -245,7 +245,7 @@ TEST(AccuracyBound, MagnetometerOnlyBoundIsTheOrdinaryLeastSquaresCovariance) {
 
 TEST(AccuracyBound, TheProcessPathReproducesThePaperPathForAVanishingProcess) {
   // A gyro bias of 10⁻⁹° sends the bound through the processes' accumulation (dense shared
-  // vectors, six slots, the Gauss–Markov elimination off) instead of METHOD.md §7's: two
+  // vectors, six slots, the Gauss–Markov elimination off) instead of docs/accuracy-limit.md §2's: two
   // implementations of the same algebra, which must agree.
   for (const char* name : {"small-object-paper", "large-object-paper"}) {
     SCOPED_TRACE(name);
@@ -457,7 +457,7 @@ TEST(JointEstimator, HasNoIsolatedStagesAndIsListedByTheRegistry) {
   EXPECT_TRUE(estimator_info(EstimatorKind::Joint).iterative);
 }
 
-/// RMS of joint over `trials` against the bound, per quantity: within 1.1× (METHOD.md §7).
+/// RMS of joint over `trials` against the bound, per quantity: within 1.1× (docs/estimators.md §2).
 void expect_joint_reaches_the_bound(Scenario s, std::uint64_t trials) {
   s.errors.distribution = ErrorDistribution::Gaussian;
   s.trials = trials;

@@ -5,7 +5,7 @@
 using namespace compensim;
 
 TEST(AngleGrid, FullTurnIncludesBothEnds) {
-  // METHOD.md §2: 0..360 step 60 gives 7 positions, 360 repeating 0.
+  // docs/model.md §3: 0..360 step 60 gives 7 positions, 360 repeating 0.
   const auto v = grid_values(0, 360, 60);
   ASSERT_EQ(v.size(), 7u);
   EXPECT_DOUBLE_EQ(v.front(), 0);

@@ -1,4 +1,4 @@
-// The error budget (METHOD.md §8): the sources add up in quadrature at small errors, a source
+// The error budget (docs/budget.md §3): the sources add up in quadrature at small errors, a source
 // that is off contributes nothing, the bound's budget against an independent least-squares
 // covariance, and the motion source only on a moving carrier.
 #include <gtest/gtest.h>
@@ -108,7 +108,7 @@ TEST(ErrorBudget, AScenarioWithNoErrorsHasAnAllZeroBudget) {
   }
 }
 
-// METHOD.md §8 with §7: with only ΔT in C, C = σ_T² I and F = JᵀJ/σ_T², so the bound is the
+// docs/budget.md §4: with only ΔT in C, C = σ_T² I and F = JᵀJ/σ_T², so the bound is the
 // ordinary least-squares covariance σ_T·sqrt(diag((JᵀJ)⁻¹)) — computed here densely from J.
 TEST(ErrorBudget, TheMagnetometersBoundIsTheLeastSquaresCovariance) {
   for (const char* preset : {"small-object-paper", "large-object-paper"}) {

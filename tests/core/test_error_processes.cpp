@@ -443,7 +443,7 @@ TEST(ErrorProcesses, AMagnetometerBiasCancelsInTheDifferencesButMovesPOneForOne)
 namespace {
 
 /// Stage 3 of `refined` by an independent least-squares fit (Eigen's QR of the rows
-/// [H cos ĵ + Z sin ĵ, 1], METHOD.md §3) of noise-free outputs at true attitudes ĵ + b.
+/// [H cos ĵ + Z sin ĵ, 1], docs/estimators.md §1) of noise-free outputs at true attitudes ĵ + b.
 double refined_stage3_P_by_hand(const Scenario& s, double bias_rad) {
   const NominalPlan plan(s);
   const auto n = static_cast<Eigen::Index>(plan.stage3().size());

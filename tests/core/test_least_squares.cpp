@@ -1,4 +1,4 @@
-// The plan's least-squares operators (least_squares.h, METHOD.md §3) and the grid-position limit
+// The plan's least-squares operators (least_squares.h, docs/estimators.md §1) and the grid-position limit
 // (limits.h, docs/limits.md): a grid at the limit is prepared and run in memory linear in its
 // readings; one past it is refused.
 #include <gtest/gtest.h>

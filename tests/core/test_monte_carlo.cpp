@@ -111,7 +111,7 @@ TEST(MonteCarlo, PaperStage1RmsMatchesLeastSquaresCovariance) {
 }
 
 TEST(MonteCarlo, PaperSmallObjectIsInThePapersRange) {
-  // METHOD.md §5: the paper reports 1.3 % for the Earth-field components and 8.2 % for a
+  // docs/model.md §5: the paper reports 1.3 % for the Earth-field components and 8.2 % for a
   // (100 trials). Our 20 000-trial figures must be of that order (see README for the gap in P).
   Scenario s = fixtures::preset("small-object-paper");
   s.trials = 20000;
@@ -121,7 +121,7 @@ TEST(MonteCarlo, PaperSmallObjectIsInThePapersRange) {
 }
 
 TEST(MonteCarlo, FailedTrialsAreCountedAndExcluded) {
-  // a_m so small that â_m often falls within ±1e-6 of zero (METHOD.md §3: counted as failed).
+  // a_m so small that â_m often falls within ±1e-6 of zero (docs/estimators.md §1: counted as failed).
   Scenario s = fixtures::preset("small-object-paper");
   s.truth.a_m = 2e-6;
   s.trials = 20000;

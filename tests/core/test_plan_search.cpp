@@ -1,4 +1,4 @@
-// The best-plan search (METHOD.md §9). Reference numbers come from accuracy_bound and
+// The best-plan search (docs/plan-search.md §1). Reference numbers come from accuracy_bound and
 // make_estimator called directly on plans this file builds itself, never from the search.
 #include <gtest/gtest.h>
 
@@ -119,7 +119,7 @@ TEST(PlanSearch, ThePapersPlanIsRankedAndEveryPlanKeepsTheBudget) {
   const OwnPlanStanding& own = r.own_plan;
   EXPECT_TRUE(own.unusable.empty());
   EXPECT_TRUE(own.within_budget);
-  EXPECT_EQ(own.readings, 7u + 2 * 3u + 7u);  // METHOD.md §5: α 0..360/60, 0..360/180, j 0..360/60
+  EXPECT_EQ(own.readings, 7u + 2 * 3u + 7u);  // docs/model.md §5: α 0..360/60, 0..360/180, j 0..360/60
   EXPECT_DOUBLE_EQ(own.objective_pct, accuracy_bound(base).field_rel_pct);
   ASSERT_GE(own.rank, 2u);  // the search re-optimises j and park, so something beats it
   EXPECT_LE(own.rank, r.candidates_ranked + 1);
@@ -145,7 +145,7 @@ TEST(PlanSearch, TheOwnPlansRankDoesNotDependOnHowManyPlansAreAskedFor) {
 
 TEST(PlanSearch, DegenerateStepsAreSkippedAndCounted) {
   const Scenario base = quick("small-object-paper", 100);
-  // The reference: METHOD.md §3 names stage-1 steps 90° and 120° degenerate for paper.
+  // The reference: docs/estimators.md §1 names stage-1 steps 90° and 120° degenerate for paper.
   for (double step : {90.0, 120.0}) {
     Scenario s = base;
     s.plan.stage1.alpha_step_deg = step;
@@ -219,7 +219,7 @@ TEST(PlanSearch, AStillCarriersDurationIsItsLastReadingsTime) {
 
 TEST(PlanSearch, ShipDurationBudget) {
   const Scenario base = quick("large-object-paper", 200);
-  // METHOD.md §2 by hand for the paper's plan: stage 2 ends at (360 + 360)/(100·1°/s) = 7.2 s,
+  // docs/model.md §3 by hand for the paper's plan: stage 2 ends at (360 + 360)/(100·1°/s) = 7.2 s,
   // then the stage-3 span of 20° at 1°/s.
   EXPECT_NEAR(plan_duration_s(base), 7.2 + 20.0, 1e-9);
   PlanSearchSpec spec;

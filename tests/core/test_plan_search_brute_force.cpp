@@ -1,4 +1,4 @@
-// The best-plan search (METHOD.md §9) against brute force: every candidate of a small plan space
+// The best-plan search (docs/plan-search.md §1) against brute force: every candidate of a small plan space
 // scored by the bound, each structure's continuous optimum found by a dense grid and a compass
 // search that this file writes itself, knowing nothing of the search's screen or its NLopt
 // refiner. Reference numbers come from accuracy_bound called directly, never from the search.
@@ -101,7 +101,7 @@ std::size_t positions(double to_deg, double step_deg) {
   return static_cast<std::size_t>(std::floor(to_deg / step_deg + 1e-9)) + 1;
 }
 
-/// Every structure of METHOD.md §9 within `budget` readings (grids from 0° whose step divides
+/// Every structure of docs/plan-search.md §2 within `budget` readings (grids from 0° whose step divides
 /// 360, closed at 360° or one step short), usable by joint, with its optimum: best first.
 std::vector<std::pair<BruteOptimum, Plan>> brute_force(const Scenario& base, std::size_t budget) {
   std::vector<std::pair<BruteOptimum, Plan>> out;

@@ -32,7 +32,7 @@ TEST(Quantities, ViewsListTheSchemasQuantitiesInSchemaOrder) {
 TEST(Quantities, UnitsTruthsAndBoundsAreTheModels) {
   Truth t;
   t.H_uT = 21, t.Z_uT = 43, t.a = 0.2, t.P_uT = 6, t.a_m = 0.04, t.P_m_uT = 3;
-  // METHOD.md §1 and paper eq. (4): H1 = a_m H, Z1 = a_m Z.
+  // docs/model.md §1 and paper eq. (4): H1 = a_m H, Z1 = a_m Z.
   const std::map<std::string, double> truth = {{"H", 21},         {"Z", 43},        {"a", 0.2},
                                                {"P", 6},          {"a_m", 0.04},    {"P_m", 3},
                                                {"H1", 0.04 * 21}, {"Z1", 0.04 * 43}};
@@ -48,7 +48,7 @@ TEST(Quantities, UnitsTruthsAndBoundsAreTheModels) {
       EXPECT_EQ(q.truth(t), truth.at(q.name));
     else
       EXPECT_EQ(q.truth, nullptr);
-    // The limit is over θ and the field (METHOD.md §7), not over stage 1's products.
+    // The limit is over θ and the field (docs/accuracy-limit.md §2), not over stage 1's products.
     EXPECT_EQ(has_bound(q), q.name != std::string("H1") && q.name != std::string("Z1"));
   }
   EXPECT_EQ(find_quantity("nonsense"), nullptr);
@@ -57,7 +57,7 @@ TEST(Quantities, UnitsTruthsAndBoundsAreTheModels) {
 }
 
 TEST(Quantities, TheUnknownsComeFirstInThetasOrder) {
-  // quantities.h lists θ first (METHOD.md §7), so that the bound's entries and the table's rows agree.
+  // quantities.h lists θ first (docs/accuracy-limit.md §2), so the bound's entries and the table's agree.
   for (int p = 0; p < kParameterCount; ++p) EXPECT_STREQ(kQuantities[p].name, parameter_name(p)) << p;
   const ParameterVector theta = parameters_of(fixtures::preset("large-object-paper").truth);
   for (int p = 0; p < kParameterCount; ++p)
@@ -152,7 +152,7 @@ TEST(Quantities, TheMonteCarloAccumulatesEveryRowFromItsOwnEstimate) {
     EXPECT_NEAR(q->bias, sum.first / n, 1e-9 * std::sqrt(sum.second / n));
     EXPECT_NEAR(q->rel_rms_pct, 100 * std::sqrt(sum.second / n) / std::fabs(q->truth), 1e-9 * q->rel_rms_pct);
   }
-  // METHOD.md §4: 100·sqrt(mean((Ĥ−H)² + (Ẑ−Z)²))/sqrt(H² + Z²).
+  // docs/model.md §4: 100·sqrt(mean((Ĥ−H)² + (Ẑ−Z)²))/sqrt(H² + Z²).
   const double field = 100 * std::sqrt(field_sum / n) / std::hypot(t.H_uT, t.Z_uT);
   EXPECT_NEAR(r.chained.field.rel_rms_pct, field, 1e-9 * field);
 }

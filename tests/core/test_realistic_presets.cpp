@@ -1,7 +1,7 @@
 // The realistic-instrument presets (docs/instruments.md): their truth is the shipped WMM2025's
 // at their place and date, every error process is on, and their error budgets name the dominant
 // process — the bound's by hand for the ship's scale factor, and the Monte Carlo's and the
-// bound's in agreement. Also the budget's "dominant" rule itself (METHOD.md §8), and a coarse
+// bound's in agreement. Also the budget's "dominant" rule itself (docs/budget.md §3), and a coarse
 // encoder whose code the estimators read (docs/error-processes.md).
 #include <gtest/gtest.h>
 
@@ -93,7 +93,7 @@ TEST(RealisticPresets, HaveEveryErrorProcessOnAsItsOwnBudgetSource) {
 }
 
 TEST(RealisticPresets, TheShipsScaleFactorDominatesThroughStageTwo) {
-  // Stage 2 finds a_m from the slope (1+s)(1+a_m)X_s of T_on − T_off on cos α (METHOD.md §4,
+  // Stage 2 finds a_m from the slope (1+s)(1+a_m)X_s of T_on − T_off on cos α (docs/estimators.md §1,
   // docs/error-processes.md): a scale-factor error s becomes s(1+a_m) in a_m, amplified
   // (1+a_m)/a_m = 21 times in relative terms. H = H1/a_m with stage 1's H1 scaled by (1+s) too,
   // so H's relative error is s − s(1+a_m)/a_m = −s/a_m. The bound's parts (gaussian-equivalent:
@@ -144,7 +144,7 @@ namespace {
 /// The mean outputs at the plan's angles as the estimators read them (ĵ, α̂ = the encoder's
 /// code) when the DFM stops at α̂ + u + ΔA, u ~ U(±q/2), ΔA ~ U(±w), everything else zero-mean
 /// and additive or multiplicative (docs/error-processes.md). With κ₁ = E cos(u + ΔA) =
-/// sinc(q/2) sinc(w) and κ₂ = E cos 2(u + ΔA) = sinc(q) sinc(2w), METHOD.md §1's model averages
+/// sinc(q/2) sinc(w) and κ₂ = E cos 2(u + ΔA) = sinc(q) sinc(2w), docs/model.md §1's model averages
 /// to cos α → κ₁ cos α̂ and cos α cos(j+α) = ½(cos j + cos(j+2α)) → ½(cos ĵ + κ₂ cos(ĵ+2α̂)).
 /// (The gyro errors' own second-order shift, σ_G²/2 ≈ 2·10⁻⁵ of an output here, σ_G ≈ 0.32° with
 /// the bias and the drift, moves no estimate by a tenth of its standard error: left out.)

@@ -37,7 +37,7 @@ TEST(ResultIo, RunDocumentHasEveryFieldOfTheSchema) {
   }
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["chained"]["Z"]["true"].get<double>(), 46);
   EXPECT_DOUBLE_EQ(doc["estimators"]["paper"]["isolated"]["stage1"]["Z1"]["true"].get<double>(), 0.05 * 46);
-  // CLI.md "Beyond the paper": the bound beside the estimators, efficiency per chained quantity.
+  // docs/cli.md "Results": the bound beside the estimators, efficiency per chained quantity.
   const auto& bound = doc["bound"];
   EXPECT_EQ(bound["kind"], "gaussian-equivalent");
   for (const char* q : {"H", "Z", "a", "P", "a_m", "P_m"}) {

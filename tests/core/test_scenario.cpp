@@ -51,7 +51,7 @@ TEST(Scenario, EveryPresetRoundTripsAndMatchesItsShippedFile) {
 }
 
 TEST(Scenario, PresetsFollowMethodTable) {
-  // METHOD.md §5.
+  // docs/model.md §5.
   const Scenario small = fixtures::preset("small-object-paper");
   EXPECT_EQ(small.object, ObjectKind::Small);
   EXPECT_DOUBLE_EQ(small.errors.magnetometer_uT, 0.005);
@@ -70,7 +70,7 @@ TEST(Scenario, PresetsFollowMethodTable) {
 }
 
 TEST(Scenario, ThePapersReportGoesWithItsOwnPresetsAsShippedOnly) {
-  // METHOD.md §5, "What the paper reports".
+  // docs/model.md §5, "What the paper reports".
   Scenario s = fixtures::preset("small-object-paper");
   s.trials = 123;  // trials and seed are the run's, not the scenario's physics
   s.seed = 9;
@@ -97,7 +97,7 @@ TEST(Scenario, InvalidJsonIsAnInputError) {
   EXPECT_NE(message_of([] { parse_scenario("{\"schema\": "); }).find("not valid JSON"), std::string::npos);
 }
 
-// Every validation rule of METHOD.md §6, applied as an override of a valid scenario so that
+// Every validation rule of docs/scenario.md §2, applied as an override of a valid scenario so that
 // --set goes through the same validation: (path, JSON value, the exact message expected).
 struct Rule {
   const char* path;
@@ -196,7 +196,7 @@ TEST(Scenario, NumericPathsListEveryNumberAndNothingElse) {
   for (const auto& p : paths) EXPECT_NO_THROW(number_at(Scenario{}, p)) << p;
 }
 
-// --- input that must be refused with the key named (METHOD.md §6) ---------------------------
+// --- input that must be refused with the key named (docs/scenario.md §2) ---------------------------
 
 namespace {
 
@@ -326,7 +326,7 @@ TEST(ScenarioInput, SubnormalDivisorsAreOutOfRange) {
 
 TEST(ScenarioInput, DerivedReadingTimesAndAnglesMustBeFinite) {
   Scenario ship = fixtures::preset("large-object-paper");
-  // METHOD.md §2: stage-1 reading times are (α − α_from)/Ω; a span of 1e308° at the slowest
+  // docs/model.md §3: stage-1 reading times are (α − α_from)/Ω; a span of 1e308° at the slowest
   // DFM rate accepted ends after 1e314 s, beyond double range.
   ship = with_number(ship, "plan.motion.object_rate_deg_s", kMinRate_deg_s);
   ship = with_number(ship, "plan.motion.dfm_to_object_rate_ratio", 1.0);

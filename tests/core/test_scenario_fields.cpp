@@ -101,7 +101,7 @@ TEST(ScenarioFields, ChoicesMapToTheirEnumsBothWays) {
 }
 
 TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
-  // The schema spells each unit in its key (METHOD.md §6): _uT, _deg, _deg_s, _rad, _s.
+  // The schema spells each unit in its key (docs/model.md §6): _uT, _deg, _deg_s, _rad, _s.
   const auto ends = [](const std::string& path, const std::string& suffix) {
     return path.size() > suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -134,7 +134,7 @@ TEST(ScenarioFields, UnitsFollowThePathSuffixes) {
 }
 
 TEST(ScenarioFields, EveryRuleRejectsWhatItShould) {
-  // Each rule, checked on every row that carries it, against the values METHOD.md §6 refuses.
+  // Each rule, checked on every row that carries it, against the values docs/scenario.md §2 refuses.
   const Scenario base = fixtures::preset("large-object-paper");
   const Scenario with_place = with_override(
       base, "truth.earth_field",

@@ -12,7 +12,7 @@
 using namespace compensim;
 
 TEST(Model, HandComputedOutput) {
-  // METHOD.md §1 with the default truth at j = 30°, α = 0°, source off:
+  // docs/model.md §1 with the default truth at j = 30°, α = 0°, source off:
   // (1+a)(H cos j + Z sin j) + a_m·1·(H cos j + Z sin j) + P + P_m
   //   = 1.15 · (20·0.8660254037844386 + 46·0.5) + 5 + 2 = 1.15 · 40.32050807568877 + 7
   //   = 53.36858428704209
@@ -151,7 +151,7 @@ TEST(Simulator, MovingCarrierDrawsAGyroErrorAtEveryReading) {
 namespace {
 
 /// The white ΔG of every reading against its instant: readings at one instant must have one
-/// draw (METHOD.md §1, docs/model.md), so a moving carrier has as many distinct draws as
+/// draw (docs/model.md §2), so a moving carrier has as many distinct draws as
 /// instants; returns how many distinct draws there are.
 std::size_t expect_one_white_gyro_per_instant(const Simulator& sim, const DrawnErrors& e) {
   const NominalPlan& p = sim.plan();
@@ -263,7 +263,7 @@ TEST(Simulator, TrialStreamsDependOnlyOnSeedAndTrialIndex) {
 }
 
 TEST(NominalPlan, LargeObjectReadingTimesFollowTheDfmRate) {
-  // METHOD.md §2: t_i = (α_i − α_from)/Ω, Ω = ratio·ω = 100 °/s; ramp j(t) = j0 + ω t.
+  // docs/model.md §3: t_i = (α_i − α_from)/Ω, Ω = ratio·ω = 100 °/s; ramp j(t) = j0 + ω t.
   const Scenario s = fixtures::preset("large-object-paper");
   const NominalPlan p(s);
   ASSERT_EQ(p.stage1().size(), 7u);

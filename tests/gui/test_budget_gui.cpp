@@ -1,4 +1,4 @@
-// The Budget tab (METHOD.md §8): a budget run from the tab on large-object-paper shows the
+// The Budget tab (docs/budget.md §5): a budget run from the tab on large-object-paper shows the
 // core's numbers as stacked bars and full-run markers, cancel stops it, a scenario edit marks
 // it stale, and the Monte Carlo / bound toggle switches the values; the title names the dominant
 // source.

@@ -660,7 +660,7 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
     EXPECT_EQ(shown, expected->second) << panel->sectionTitle().toStdString();
   }
   EXPECT_EQ(panels, rows.size());
-  // METHOD.md §5: the large-object plan's stage-3 step and rate ratio, as the user reads them.
+  // docs/model.md §5: the large-object plan's stage-3 step and rate ratio, as the user reads them.
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.stage3.j_step_deg"))->text(), QStringLiteral("0.2"));
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.motion.dfm_to_object_rate_ratio"))->text(),
             QStringLiteral("100"));

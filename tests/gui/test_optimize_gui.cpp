@@ -1,4 +1,4 @@
-// The Optimise panel (METHOD.md §9): a bound search streams its best plans into the table from
+// The Optimise panel (docs/plan-search.md §1): a bound search streams its best plans into the table from
 // the worker thread, Cancel stops it, and "Use this plan" loads the plan into the scenario
 // panels, undoably.
 #include <QAction>

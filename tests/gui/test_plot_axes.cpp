@@ -37,7 +37,7 @@ TEST(AxisRules, LogAxesAreLabelledBetweenTheDecadesWhileTheySpanFew) {
 }
 
 TEST(Plot, TheReportsPlotCutsAnIllConditionedPointAndLabelsItsLogAxis) {
-  // METHOD.md §5's ship: stage 1 at 90° is ill-conditioned for the paper's estimators (errors of
+  // docs/model.md §5's ship: stage 1 at 90° is ill-conditioned for the paper's estimators (errors of
   // thousands of %), the other steps are tens of %.
   Scenario s = *find_preset("large-object-paper");
   s.trials = 400;

@@ -85,7 +85,8 @@ TEST(Gui, TheBestPlanSearchOffersTheQuantitiesTheLimitHasTheFieldFirstChosen) {
   QComboBox* box = w.findChild<widgets::OptimizePanel*>()->quantityBox();
   std::vector<std::string> offered;
   for (int i = 0; i < box->count(); ++i) offered.push_back(box->itemData(i).toString().toStdString());
-  EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));  // METHOD.md §7
+  // θ in docs/accuracy-limit.md §2's order, then the field.
+  EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));
   EXPECT_EQ(box->currentData().toString(), QStringLiteral("field"));
   EXPECT_EQ(box->itemText(box->findData(QStringLiteral("a_m"))), QStringLiteral("aₘ"));
 }

@@ -1,4 +1,4 @@
-// The headless report (CLI.md `report`), run as a user would, with DISPLAY and WAYLAND_DISPLAY
+// The headless report (docs/cli.md `report`), run as a user would, with DISPLAY and WAYLAND_DISPLAY
 // unset and no X server: files, figure sizes, non-blank figures, the 3-D surface, and
 // results.json equal to `run --json` for the same seed.
 #include <gtest/gtest.h>
@@ -264,7 +264,7 @@ TEST(ReportOptions, OptimizeAddsABestPlansTable) {
   fs::remove_all(dir);
 }
 
-// report --budget (METHOD.md §8): the Budget tab's chart per estimator and for the bound, as
+// report --budget (docs/budget.md §5): the Budget tab's chart per estimator and for the bound, as
 // sized non-blank PNGs in the page, beside a table, and budget.json equal to `budget --json`.
 TEST(ReportOptions, BudgetAddsTheBudgetFiguresTablesAndDocument) {
   const fs::path dir = fs::temp_directory_path() / "compensim-report-test-budget";

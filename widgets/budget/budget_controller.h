@@ -1,4 +1,4 @@
-// Runs an error budget (METHOD.md §8) on a worker thread, never on the GUI thread, at the
+// Runs an error budget (docs/budget.md §5) on a worker thread, never on the GUI thread, at the
 // lower priority of background work. Signals arrive on the GUI thread (queued). cancel()
 // stops the engine between chunks of trials.
 #pragma once

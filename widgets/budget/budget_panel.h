@@ -1,4 +1,4 @@
-// The "Budget" tab (METHOD.md §8): runs the error budget of the scenario on screen — each
+// The "Budget" tab (docs/budget.md §5): runs the error budget of the scenario on screen — each
 // source alone, beside the full run — and shows one estimator's budget, or the bound's, as a
 // stacked bar per quantity. Its caption says which computation it shows and, like the other
 // result panels, when the scenario has changed since (stale).

@@ -1,4 +1,4 @@
-// Runs the best-plan search (METHOD.md §9) on a worker thread and streams its ranking to the
+// Runs the best-plan search (docs/plan-search.md §1) on a worker thread and streams its ranking to the
 // GUI thread: the Optimise panel's controller. Independent of the run controller, so a search
 // and a Monte Carlo run never wait for each other's thread.
 #pragma once

@@ -1,4 +1,4 @@
-// The Optimise panel (METHOD.md §9): the budget, the objective, the quantity and the estimator;
+// The Optimise panel (docs/plan-search.md §1): the budget, the objective, the quantity and the estimator;
 // the best plans as the search finds them; progress and cancel; and "Use this plan", which
 // loads the selected plan into the scenario through the ScenarioModel, undoably.
 #pragma once

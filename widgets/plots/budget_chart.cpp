@@ -185,7 +185,7 @@ void BudgetChart::fillBars(const std::vector<BudgetLine>* lines) {
     for (std::size_t q = 0; q < lines->size(); ++q) {
       const BudgetLine& line = (*lines)[q];
       quantities_ << QString::fromStdString(line.quantity);
-      // METHOD.md §8: share_s = ±rms_s² / Σ ±rms_s² (docs/results.md, "The error budget's
+      // docs/budget.md §3: share_s = ±rms_s² / Σ ±rms_s² (docs/results.md, "The error budget's
       // parts"); stacked as share_s · quadrature, the segments add up to the quadrature sum, a
       // negative one drawn down from zero.
       QVector<double> stack, positive, negative;
@@ -300,7 +300,7 @@ void BudgetChart::redraw() {
   full_markers_->setTitle(basis_ == BudgetBasis::Bound ? tr("bound, all sources")
                                                        : tr("full run, all sources"));
   showFrame(lines != nullptr);
-  // The budget's answer in words (METHOD.md §8): the source with the largest share of the field.
+  // The budget's answer in words (docs/budget.md §3): the source with the largest share of the field.
   QString dominant;
   if (lines)
     for (const BudgetLine& line : *lines)

@@ -1,4 +1,4 @@
-// The error budget's chart (METHOD.md §8): one stacked bar per chained quantity, a segment per
+// The error budget's chart (docs/budget.md §5): one stacked bar per chained quantity, a segment per
 // error source. Segments stack the shares, share_s × quadrature, so a bar's height is the
 // quadrature sum sqrt(Σ rms_s²); the full run's value is a marker on each bar, so a gap between
 // the two is seen, not hidden. A negative part (docs/results.md, "The error budget's parts": on

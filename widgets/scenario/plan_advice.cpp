@@ -18,7 +18,7 @@ QString degrees(double value_deg) {
 PlanAdvice stage1_advice(const Scenario& s, const std::string& reason) {
   const Stage1Plan& p = s.plan.stage1;
   const int positions = static_cast<int>(NominalPlan(s).stage1().size());
-  if (has(reason, "no alpha = "))  // paper-pm's P_m = (T(0°) − T(180°))/2, METHOD.md §3
+  if (has(reason, "no alpha = "))  // paper-pm's P_m = (T(0°) − T(180°))/2, docs/estimators.md §1
     return {p.alpha_from_deg != 0 ? "plan.stage1.alpha_from_deg" : "plan.stage1.alpha_step_deg",
             QCoreApplication::translate(
                 "compensim::PlanAdvice",

@@ -1,4 +1,4 @@
-// What to do about a degenerate plan (METHOD.md §3; docs/gui.md, "Messages"). The core says
+// What to do about a degenerate plan (docs/estimators.md §1; docs/gui.md, "Messages"). The core says
 // why in linear algebra ("the columns a_m*H … are proportional on this grid"); the window adds
 // a sentence a user can act on and the field to change, which the panel marks.
 #pragma once

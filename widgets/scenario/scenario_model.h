@@ -53,7 +53,7 @@ class ScenarioModel : public QObject {
   QString filePath() const { return file_path_; }
   void setFilePath(const QString& path) { file_path_ = path; }
 
-  /// An estimator whose noise-free design is rank-deficient for this plan (METHOD.md §3).
+  /// An estimator whose noise-free design is rank-deficient for this plan (docs/estimators.md §1).
   struct PlanDegeneracy {
     EstimatorKind kind;
     QString reason;     ///< the core's, "stage 1: the columns … are proportional on this grid"

@@ -1,4 +1,4 @@
-// The accuracy limit (docs/accuracy-limit.md; METHOD.md §7): the linearised measurement model
+// The accuracy limit (docs/accuracy-limit.md §2): the linearised measurement model
 // of one plan, its weighted normal equations with the instrument errors marginalised, and the
 // Cramér–Rao bound they give. The joint estimator iterates the same normal equations.
 #pragma once
@@ -15,7 +15,7 @@
 
 namespace compensim {
 
-/// θ of METHOD.md §7, in this order: H (µT), Z (µT), a, P (µT), a_m, P_m (µT).
+/// θ of docs/accuracy-limit.md §2, in this order: H (µT), Z (µT), a, P (µT), a_m, P_m (µT).
 enum Parameter : int { kParamH, kParamZ, kParamA, kParamP, kParamAm, kParamPm };
 inline constexpr int kParameterCount = 6;
 using ParameterVector = Eigen::Matrix<double, kParameterCount, 1>;
@@ -25,7 +25,7 @@ using InformationMatrix = Eigen::Matrix<double, kParameterCount, kParameterCount
 const char* parameter_name(int parameter);
 ParameterVector parameters_of(const Truth& truth);
 
-/// The instrument errors as standard deviations (METHOD.md §7): the value itself for
+/// The instrument errors as standard deviations (docs/accuracy-limit.md §2): the value itself for
 /// `gaussian`, half-width/√3 for `uniform` (the σ of a uniform draw on ±half-width).
 struct ErrorSigmas {
   double magnetometer_uT = 0;  ///< σ of ΔT, µT
@@ -39,7 +39,7 @@ struct ErrorSigmas {
   double magnetometer_scale = 0;    ///< σ of the scale-factor error s
   double dfm_quantisation_rad = 0;  ///< σ of the encoder's u ~ U(−q/2, q/2): q/√12, rad
 
-  /// Whether any error process is on: the bound then has nuisances beyond METHOD.md §7's.
+  /// Whether any error process is on: the bound then has nuisances beyond docs/accuracy-limit.md §1's.
   bool has_processes() const;
   /// σ of a DFM position's angle error, white and encoder together: √(σ_A² + q²/12).
   double dfm_position_rad() const;
@@ -66,7 +66,7 @@ struct NormalEquations {
 };
 
 /// Every reading of one plan as a function of θ and of the nuisance vector ε, the ΔG and ΔA
-/// draws of METHOD.md §1 and the error processes' (docs/error-processes.md), linearised in ε at
+/// draws of docs/model.md §2 and the error processes' (docs/error-processes.md), linearised in ε at
 /// ε = 0 (docs/accuracy-limit.md). Immutable; the const calls may run on many threads at once
 /// and allocate nothing.
 class LinearisedModel {
@@ -87,7 +87,7 @@ class LinearisedModel {
   double reference_field_uT() const { return reference_field_uT_; }
 
   // Dense forms, for tests and diagnostics. Outputs in the order stage 1, stage-2 off,
-  // stage-2 on, stage 3; the nuisances in the order of nuisance_names(): METHOD.md §7's ΔG and
+  // stage-2 on, stage 3; the nuisances in the order of nuisance_names(): docs/accuracy-limit.md §1's ΔG and
   // ΔA, then every process's whether it is on or not (gyro bias, magnetometer bias, scale
   // factor, the Gauss–Markov term at each instant).
   std::size_t output_count() const { return outputs_.size(); }
@@ -101,7 +101,7 @@ class LinearisedModel {
   /// Σ_ε: diagonal but for the Gauss–Markov block σ² e^{−|tᵢ−tⱼ|/τ}.
   Eigen::MatrixXd nuisance_covariance(const ErrorSigmas& sigmas) const;
 
-  /// At most this many of METHOD.md §7's nuisances are shared between readings of different
+  /// At most this many of docs/accuracy-limit.md §1's nuisances are shared between readings of different
   /// blocks (a still carrier's ΔG of stages 1 and 2, the parked DFM's ΔA, the ΔG of an instant
   /// where one stage ends and the next begins).
   static constexpr int kMaxSharedNuisances = 3;
@@ -148,7 +148,7 @@ struct QuantityBound {
   double rel_pct = 0;  ///< 100 · sd / |q|; NaN when q = 0
 };
 
-/// The Cramér–Rao bound of one scenario (METHOD.md §7).
+/// The Cramér–Rao bound of one scenario (docs/accuracy-limit.md §2).
 struct AccuracyBound {
   /// Non-empty when the plan cannot identify θ at all: names the combination.
   std::string unidentifiable;

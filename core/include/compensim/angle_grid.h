@@ -1,4 +1,4 @@
-// Inclusive measurement grids (METHOD.md §2): from, from+step, … up to `to`, where `to` counts
+// Inclusive measurement grids (docs/model.md §3): from, from+step, … up to `to`, where `to` counts
 // as reached when it lies within 1e-9 of a step of the last point. `0..360 step 60` therefore
 // has 7 positions (360 repeats 0 as another reading).
 #pragma once

@@ -1,4 +1,4 @@
-// The error budget as JSON (CLI.md, schema "compensim.budget/1"), extended compatibly: the
+// The error budget as JSON (docs/cli.md, schema "compensim.budget/1"), extended compatibly: the
 // isolated stages under "isolated" per estimator, the bound's budget by source.
 #pragma once
 

@@ -14,7 +14,7 @@ class MagneticModel;
 
 namespace compensim {
 
-/// The two components of the field the method determines (METHOD.md §1), in µT.
+/// The two components of the field the method determines (docs/model.md §1), in µT.
 struct EarthFieldComponents {
   double H_uT;  ///< horizontal intensity, hypot(north, east), ≥ 0
   double Z_uT;  ///< vertical component, down positive (the northern hemisphere's Z > 0)

@@ -1,4 +1,4 @@
-// The error budget (METHOD.md §8): which error source dominates, per estimator and quantity.
+// The error budget (docs/budget.md): which error source dominates, per estimator and quantity.
 // Each source is run alone — the same Monte Carlo, same seed and trials, every other source
 // zero — beside the full run, all on one shared pool; the bound's budget is the same F with
 // only that source's term in C.
@@ -18,7 +18,7 @@
 
 namespace compensim {
 
-/// METHOD.md §8's sources and the error processes' (docs/error-processes.md).
+/// docs/budget.md §1's sources and the error processes' (docs/error-processes.md).
 enum class ErrorSource {
   Magnetometer,
   DfmAngle,
@@ -38,7 +38,7 @@ const char* to_string(ErrorSource source);
 /// The sources a scenario has, in the budget's order: the three white instrument errors, each
 /// followed by its instrument's processes that are on (a process of size 0 is not listed, so a
 /// scenario without them has the budget it always had), and `motion` for a large object only
-/// (a still carrier has no model error from motion, METHOD.md §8).
+/// (a still carrier has no model error from motion, docs/budget.md §1).
 std::vector<ErrorSource> budget_sources(const Scenario& scenario);
 
 /// The scenario with only `source` on: every other instrument error and process zero; `motion`
@@ -70,13 +70,13 @@ struct BudgetLine {
   /// Whether some source's part is negative (it lowers the error).
   bool has_negative_part() const;
   /// The source with the largest share — the budget's answer to "which error dominates"
-  /// (METHOD.md §8) — as an index into ErrorBudget::sources; nullopt when no share is positive
+  /// (docs/budget.md §3) — as an index into ErrorBudget::sources; nullopt when no share is positive
   /// (no errors at all, or no bound). Of equal shares, the first in the budget's order.
   std::optional<std::size_t> dominant() const;
 };
 
 /// One quantity's line from the full value and each source's measured one-source value (NaN =
-/// none), index-aligned with `sources`. METHOD.md §8: share = rms_s² / Σ rms_s², quadrature =
+/// none), index-aligned with `sources`. docs/budget.md §3: share = rms_s² / Σ rms_s², quadrature =
 /// sqrt(Σ rms_s²), with a moving carrier's motion run removed from each instrument's and each
 /// mean square signed (docs/results.md, "The error budget's parts").
 BudgetLine make_budget_line(const std::string& quantity, double full_pct,
@@ -117,11 +117,11 @@ struct ErrorBudget {
 };
 
 /// The bound's budget alone (no trial runs): the full bound and each instrument's one-source
-/// bound, METHOD.md §8.
+/// bound, docs/budget.md §4.
 BoundBudget bound_budget(const Scenario& scenario, const std::vector<ErrorSource>& sources);
 
 /// Runs the full study and one study per source over one pool, with progress and cancel.
-/// Throws DegeneratePlanError when the plan is degenerate for any estimator (METHOD.md §3).
+/// Throws DegeneratePlanError when the plan is degenerate for any estimator (docs/estimators.md §1).
 ErrorBudget run_error_budget(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                              const RunOptions& options = {});
 

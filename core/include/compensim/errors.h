@@ -26,7 +26,7 @@ class DataFileError : public std::runtime_error {
 /// "stage 2", or "all stages" for 0 (an estimator that solves every stage at once).
 std::string stage_label(int stage);
 
-/// A plan whose noise-free design matrix is rank-deficient for an estimator (METHOD.md §3);
+/// A plan whose noise-free design matrix is rank-deficient for an estimator (docs/estimators.md §1);
 /// `stage` 0 means the whole plan at once.
 class DegeneratePlanError : public InputError {
  public:

@@ -1,4 +1,4 @@
-// Estimators (METHOD.md §3): from one trial's readings — nominal angles and magnetometer
+// Estimators (docs/estimators.md §1): from one trial's readings — nominal angles and magnetometer
 // outputs of all three stages — to every unknown of the model.
 #pragma once
 
@@ -39,7 +39,7 @@ std::vector<EstimatorKind> all_estimators();
 /// "paper, paper-pm, refined, joint": for messages.
 std::string estimator_names();
 
-/// Every unknown of METHOD.md §1.
+/// Every unknown of docs/model.md §1.
 struct Quantities {
   double H_uT, Z_uT, a, P_uT, a_m, P_m_uT;
 };
@@ -71,7 +71,7 @@ class Estimator {
   virtual void estimate(const TrialReadings& readings, TrialEstimate& out) const = 0;
 };
 
-/// |â_m| below this counts as "a_m ≈ 0" (METHOD.md §3): H = H1/a_m is then meaningless.
+/// |â_m| below this counts as "a_m ≈ 0" (docs/estimators.md §1): H = H1/a_m is then meaningless.
 inline constexpr double kMinAbsDfmPoisson = 1e-6;
 
 /// Prepares `kind` for the scenario's plan. Throws DegeneratePlanError, naming the stage and

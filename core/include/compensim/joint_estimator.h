@@ -1,4 +1,4 @@
-// The `joint` estimator (docs/estimators.md; METHOD.md §7).
+// The `joint` estimator (docs/estimators.md §2).
 #pragma once
 
 #include <memory>
@@ -7,7 +7,7 @@
 
 namespace compensim {
 
-/// When the iteration stops (METHOD.md §7; docs/estimators.md, "Convergence"): a relative step
+/// When the iteration stops (docs/estimators.md §2, "Convergence"): a relative step
 /// below the tolerance converges, and so does a step whose Gauss–Newton decrement gᵀF⁻¹g (its
 /// squared length in standard errors) is at most `negligible_decrement` and no smaller than the
 /// step before: the iteration has reached its rounding noise. Reaching the iteration limit first

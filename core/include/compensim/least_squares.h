@@ -1,5 +1,5 @@
 // Least squares for designs fixed by the plan, and the rank diagnosis that refuses
-// degenerate plans (METHOD.md §3).
+// degenerate plans (docs/estimators.md §1).
 #pragma once
 
 #include <string>

@@ -51,7 +51,7 @@ inline constexpr double kMaxSweepPoints = 1e6;
 inline constexpr double kMaxSweepOutputBytes = 1e10;
 /// Smallest angular rate accepted, for the carrier (plan.motion.object_rate_deg_s) and for the
 /// DFM rate derived from it (× plan.motion.dfm_to_object_rate_ratio): the reading times are
-/// angles divided by these rates (METHOD.md §2), and a slower rate, one turn in about 11.4
+/// angles divided by these rates (docs/model.md §3), and a slower rate, one turn in about 11.4
 /// years, is a typing error rather than a plan. It also keeps subnormal rates out.
 inline constexpr double kMinRate_deg_s = 1e-6;
 

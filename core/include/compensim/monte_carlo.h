@@ -1,4 +1,4 @@
-// The Monte Carlo engine (METHOD.md §4): N trials of simulate → estimate, chained and
+// The Monte Carlo engine (docs/model.md §4): N trials of simulate → estimate, chained and
 // isolated per-stage statistics, multi-threaded over fixed chunks of trials whose statistics
 // merge in chunk order — so a seed gives bit-identical results for any thread count.
 #pragma once
@@ -26,7 +26,7 @@ struct ChainedStats {
   QuantityStats H, Z, a, P, a_m, P_m;
   FieldStats field;
 };
-/// Each stage fed the truth of the stages before it (METHOD.md §4 "isolated").
+/// Each stage fed the truth of the stages before it (docs/model.md §4 "isolated").
 struct IsolatedStats {
   QuantityStats stage1_H1, stage1_Z1, stage1_P_m;  ///< H1 = a_m H, Z1 = a_m Z, P_m
   QuantityStats stage2_a_m, stage2_H, stage2_Z;
@@ -51,19 +51,19 @@ struct StudyResult {
   double elapsed_s = 0;
   bool cancelled = false;
   std::vector<EstimatorResult> estimators;
-  AccuracyBound bound;  ///< the scenario's accuracy limit (METHOD.md §7)
+  AccuracyBound bound;  ///< the scenario's accuracy limit (docs/accuracy-limit.md §2)
 };
 
 /// One study ready to run: the simulator and the estimators prepared for its plan.
 class PreparedStudy {
  public:
   /// With `refuse_degenerate`, a plan degenerate for any estimator throws DegeneratePlanError
-  /// (METHOD.md §3: refused before any trial); otherwise that estimator is marked and skipped.
+  /// (docs/estimators.md §1: refused before any trial); otherwise that estimator is marked and skipped.
   PreparedStudy(const Scenario& scenario, const std::vector<EstimatorKind>& kinds, bool refuse_degenerate);
   /// Readings simulated from `simulated`, estimators prepared for `estimated_for` (same truth
   /// and plan, other instrument errors): an error budget's one-source runs keep the full
   /// scenario's estimators, so an estimator that weights by the errors (joint) is the same
-  /// estimator in every run (METHOD.md §8).
+  /// estimator in every run (docs/budget.md §2).
   PreparedStudy(const Scenario& simulated, const Scenario& estimated_for,
                 const std::vector<EstimatorKind>& kinds, bool refuse_degenerate);
 
@@ -118,7 +118,7 @@ void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOpti
 void run_studies(const StudySource& source, const RunOptions& options,
                  const std::function<void(std::size_t, StudyResult&&)>& on_done);
 
-/// One study; throws DegeneratePlanError for a degenerate plan (METHOD.md §3).
+/// One study; throws DegeneratePlanError for a degenerate plan (docs/estimators.md §1).
 StudyResult run_study(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options = {});
 

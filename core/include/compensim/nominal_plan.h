@@ -1,5 +1,5 @@
 // The measurement plan as the instruments report it: nominal carrier and DFM angles of every
-// reading (METHOD.md §2), the DFM's as its encoder reports it, with their trig precomputed once
+// reading (docs/model.md §3), the DFM's as its encoder reports it, with their trig precomputed once
 // per plan. Estimators see only this and the magnetometer outputs; the simulator adds the true
 // deviations.
 #pragma once
@@ -45,7 +45,7 @@ class NominalPlan {
   const std::vector<double>& instants_s() const { return instants_s_; }
   /// How many carrier attitudes, each with its own white ΔG, the readings are taken at: one per
   /// instant, and a still carrier holds one through stage 1 and one through stage 2
-  /// (docs/model.md#instrument-errors). Numbered in reading order, stage by stage.
+  /// (docs/model.md §2). Numbered in reading order, stage by stage.
   std::uint32_t attitude_count() const { return attitude_count_; }
 
  private:

@@ -1,7 +1,7 @@
-// The best-plan search (METHOD.md §9): the measurement plan with the smallest error of one
+// The best-plan search (docs/plan-search.md §1): the measurement plan with the smallest error of one
 // quantity under a reading budget (a still carrier) or a total duration (a ship).
 //
-// How it searches (METHOD.md §9 leaves the strategy open; README "Best plan"):
+// How it searches (docs/plan-search.md §2):
 //  1. The discrete part of a plan — which grids close the circle, with which steps (divisors of
 //     360), and on a ship how many stage-3 attitudes — is enumerated exhaustively within the
 //     budget (PlanSpace). Each structure is screened by the bound at a few carrier angles.
@@ -38,7 +38,7 @@ const char* to_string(SearchObjective objective);
 /// test_plan_search_brute_force.cpp checks it against brute force).
 inline constexpr double kPlanSearchValueTolerance = 1e-5;
 
-/// Exactly one of the two is set (METHOD.md §9).
+/// Exactly one of the two is set (docs/plan-search.md §1).
 struct SearchBudget {
   std::optional<std::size_t> readings;  ///< n1 + 2·n2 + n3 ≤ readings
   std::optional<double> duration_s;     ///< a ship's plan_duration_s ≤ duration_s
@@ -58,9 +58,9 @@ struct PlanSearchSpec {
 /// Magnetometer outputs of a plan: n1 + 2·n2 + n3 (stage 2 reads every position twice).
 std::size_t plan_readings(const Scenario& scenario);
 /// How long a plan takes, s. A still carrier: its last reading's time on the timeline of
-/// plan.timing (docs/error-processes.md#reading-times); shown, not budgeted (METHOD.md §9
-/// budgets its readings). A ship: the last stage-2 reading time of §2 plus the stage-3 attitude
-/// span turned at the carrier rate ω (§2 times stage 3 by its attitudes only; without this
+/// plan.timing (docs/error-processes.md#reading-times); shown, not budgeted (docs/plan-search.md §1
+/// budgets its readings). A ship: the last stage-2 reading time of docs/model.md §3 plus the stage-3
+/// attitude span turned at the carrier rate ω (the plan times stage 3 by its attitudes only; without this
 /// convention a ship's stage 3 would cost nothing and the search would always take the whole circle).
 double plan_duration_s(const Scenario& scenario);
 /// One line per plan, e.g. "α 0..360/60, j 30° | α 0..360/180 | j 0..360/60, park 90°".

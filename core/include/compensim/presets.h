@@ -1,4 +1,4 @@
-// Built-in scenarios of METHOD.md §5. The same documents ship as files in
+// Built-in scenarios of docs/model.md §5. The same documents ship as files in
 // resources/scenarios/ (a test keeps the two equal).
 #pragma once
 
@@ -11,7 +11,7 @@
 
 namespace compensim {
 
-/// What the paper reports for a preset's scenario (METHOD.md §5: relative RMS, 100 trials):
+/// What the paper reports for a preset's scenario (docs/model.md §5: relative RMS, 100 trials):
 /// its "Earth-field components", Poisson parameter a and hard iron P, in %.
 struct PaperReport {
   double earth_field_pct;

@@ -14,7 +14,7 @@
 
 namespace compensim {
 
-/// How a quantity's error is accumulated and summarised (METHOD.md §4).
+/// How a quantity's error is accumulated and summarised (docs/model.md §4).
 enum class ErrorKind {
   Scalar,  ///< q̂ − q: mean, bias, std and the relative RMS error against |q|
   Vector,  ///< the Earth field's vector error (Ĥ − H, Ẑ − Z): the relative RMS error only
@@ -38,14 +38,14 @@ struct QuantityInfo {
 
 // clang-format off
 inline constexpr QuantityInfo kQuantities[] = {
-    // METHOD.md §1: the unknowns, in θ's order (METHOD.md §7).
+    // docs/model.md §1: the unknowns, in θ's order (docs/accuracy-limit.md §2).
     {"H",     "uT", "H",        "H",             0, true,  ErrorKind::Scalar, [](const Truth& t) { return t.H_uT; }},
     {"Z",     "uT", "Z",        "Z",             1, true,  ErrorKind::Scalar, [](const Truth& t) { return t.Z_uT; }},
     {"a",     "",   "a",        "a",             2, true,  ErrorKind::Scalar, [](const Truth& t) { return t.a; }},
     {"P",     "uT", "P",        "P",             3, true,  ErrorKind::Scalar, [](const Truth& t) { return t.P_uT; }},
     {"a_m",   "",   "aₘ",       "a_m",           4, false, ErrorKind::Scalar, [](const Truth& t) { return t.a_m; }},
     {"P_m",   "uT", "Pₘ",       "P_m",           5, false, ErrorKind::Scalar, [](const Truth& t) { return t.P_m_uT; }},
-    // METHOD.md §4: 100·sqrt(mean((Ĥ−H)² + (Ẑ−Z)²))/sqrt(H² + Z²).
+    // docs/model.md §4: 100·sqrt(mean((Ĥ−H)² + (Ẑ−Z)²))/sqrt(H² + Z²).
     {"field", "",   "|(H, Z)|", "field |(H,Z)|", 6, false, ErrorKind::Vector, nullptr, {"H", "Z"}},
     // Stage 1's unknowns, paper eq. (4): H1 = a_m H, Z1 = a_m Z.
     {"H1",    "uT", "H₁",       "H1",            0, false, ErrorKind::Scalar, [](const Truth& t) { return t.a_m * t.H_uT; }},

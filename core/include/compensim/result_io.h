@@ -1,4 +1,4 @@
-// Machine-readable results (CLI.md): JSON schemas "compensim.run/1" and "compensim.sweep/1",
+// Machine-readable results (docs/cli.md): JSON schemas "compensim.run/1" and "compensim.sweep/1",
 // and the flat CSV table (one row per sweep point × estimator × view × quantity).
 #pragma once
 
@@ -14,10 +14,10 @@
 
 namespace compensim {
 
-/// The scenario document of METHOD.md §6, every key written, in schema order.
+/// The scenario document of docs/model.md §6, every key written, in schema order.
 nlohmann::ordered_json scenario_document(const Scenario& scenario);
 
-/// CLI.md "bound": {"kind", per quantity {"sd", "rel_pct"}, "field": {"rel_pct"}}, or
+/// docs/cli.md "Results", `bound`: {"kind", per quantity {"sd", "rel_pct"}, "field": {"rel_pct"}}, or
 /// {"unidentifiable": why}.
 nlohmann::ordered_json bound_document(const AccuracyBound& bound);
 /// The sentences every output gives when the linearised limit is in doubt
@@ -25,8 +25,8 @@ nlohmann::ordered_json bound_document(const AccuracyBound& bound);
 std::vector<std::string> bound_warnings(const AccuracyBound& bound);
 nlohmann::ordered_json run_document(const StudyResult& result);
 nlohmann::ordered_json sweep_document(const SweepResult& result);
-/// CLI.md "optimize --json", schema "compensim.optimize/1" (METHOD.md §9), extended compatibly
-/// with the skipped counts, "cancelled" and the own plan's short form and budget fit.
+/// docs/cli.md "Results": `optimize --json`, schema "compensim.optimize/1" (docs/plan-search.md §1),
+/// extended compatibly with the skipped counts, "cancelled" and the own plan's short form and budget fit.
 nlohmann::ordered_json optimize_document(const PlanSearchResult& result);
 /// The "plan" object of the scenario document for a plan of `scenario`'s object.
 nlohmann::ordered_json plan_document(const Scenario& scenario, const Plan& plan);

@@ -36,9 +36,9 @@ struct ResultViewInfo {
 // clang-format off
 /// In schema order, and in the order of ResultView.
 inline constexpr ResultViewInfo kResultViews[] = {
-    // The whole method (METHOD.md §4 "chained").
+    // The whole method (docs/model.md §4 "chained").
     {ResultView::Chained, "chained", 0, &TrialEstimate::chained_ok, [](EstimatorResult& r) -> std::uint64_t& { return r.failed_trials; }},
-    // Each stage fed the truth of the stages before it (METHOD.md §4 "isolated").
+    // Each stage fed the truth of the stages before it (docs/model.md §4 "isolated").
     {ResultView::Stage1,  "stage1",  1, &TrialEstimate::stage1_ok,  [](EstimatorResult& r) -> std::uint64_t& { return r.isolated.failed_trials[0]; }},
     {ResultView::Stage2,  "stage2",  2, &TrialEstimate::stage2_ok,  [](EstimatorResult& r) -> std::uint64_t& { return r.isolated.failed_trials[1]; }},
     {ResultView::Stage3,  "stage3",  3, &TrialEstimate::stage3_ok,  [](EstimatorResult& r) -> std::uint64_t& { return r.isolated.failed_trials[2]; }},

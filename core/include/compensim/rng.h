@@ -1,6 +1,6 @@
 // Random numbers for the Monte Carlo engine. Every trial owns a stream derived from
 // (seed, trial index) alone, so a trial's draws never depend on which thread runs it or in
-// which order: results are bit-identical for any thread count (METHOD.md §4).
+// which order: results are bit-identical for any thread count (docs/model.md §4).
 #pragma once
 
 #include <cmath>
@@ -22,7 +22,7 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
 /// xoshiro256+ (Blackman & Vigna 2018) seeded per trial; the upper 53 bits feed doubles.
 class TrialRng {
  public:
-  /// `stream` 0 is the trial's white instrument errors (METHOD.md §1); the error processes draw
+  /// `stream` 0 is the trial's white instrument errors (docs/model.md §2); the error processes draw
   /// from streams of their own (docs/error-processes.md), so that switching one on leaves every
   /// other draw of the trial as it was (common random numbers).
   TrialRng(std::uint64_t seed, std::uint64_t trial, std::uint64_t stream = 0) {

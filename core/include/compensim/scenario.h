@@ -1,4 +1,4 @@
-// The scenario: everything one Monte Carlo study needs (METHOD.md §6, schema
+// The scenario: everything one Monte Carlo study needs (docs/model.md §6, schema
 // "compensim.scenario/1"). A plain struct tree; JSON in and out with full validation.
 #pragma once
 
@@ -15,9 +15,9 @@ namespace compensim {
 
 enum class ObjectKind { Small, Large };              ///< small UAV (still carrier) / large ship (moving)
 enum class ErrorDistribution { Uniform, Gaussian };  ///< uniform: value = half-width; gaussian: σ
-enum class MotionProfile { Ramp, Roll };             ///< METHOD.md §2, large object only
+enum class MotionProfile { Ramp, Roll };             ///< docs/model.md §3, large object only
 
-/// Unknown truth of the model (METHOD.md §1). Defaults: METHOD.md §5 mid-latitude values.
+/// Unknown truth of the model (docs/model.md §1). Defaults: docs/model.md §5 mid-latitude values.
 struct Truth {
   double H_uT = 20.0;   ///< Earth field, horizontal component, µT
   double Z_uT = 46.0;   ///< Earth field, vertical component, µT
@@ -27,7 +27,7 @@ struct Truth {
   double P_m_uT = 2.0;  ///< DFM hard-iron field, µT
 };
 
-/// Instrument errors (METHOD.md §1): a half-width for `uniform`, a σ for `gaussian`.
+/// Instrument errors (docs/model.md §2): a half-width for `uniform`, a σ for `gaussian`.
 struct InstrumentErrors {
   ErrorDistribution distribution = ErrorDistribution::Uniform;
   double magnetometer_uT = 0.005;  ///< ΔT, µT, drawn per magnetometer output
@@ -54,7 +54,7 @@ struct Stage3Plan {  ///< DFM parked; carrier through the attitude grid
   double j_from_deg = 0, j_to_deg = 360, j_step_deg = 60;
   double dfm_park_deg = 90;  ///< where the DFM's field projection vanishes
 };
-struct Motion {  ///< large object only (METHOD.md §2)
+struct Motion {  ///< large object only (docs/model.md §3)
   MotionProfile profile = MotionProfile::Ramp;
   double object_rate_deg_s = 1;           ///< ω, carrier angular rate, °/s
   double dfm_to_object_rate_ratio = 100;  ///< Ω/ω, DFM rate over carrier rate
@@ -121,7 +121,7 @@ struct Scenario {
 inline constexpr const char* kScenarioSchema = "compensim.scenario/1";
 
 /// Parses and validates a scenario document. Keys missing from the document take the defaults
-/// above (the carrier angle defaults to 30° for a small object, 0° for a large one, METHOD.md §5).
+/// above (the carrier angle defaults to 30° for a small object, 0° for a large one, docs/model.md §5).
 /// Throws InputError naming the key path and the rule.
 Scenario parse_scenario(std::string_view json_text);
 

@@ -22,7 +22,7 @@ enum class FieldType {
   Choice,  ///< one of a fixed list of strings, stored as an enum
 };
 
-/// The validation rule of one field (METHOD.md §6).
+/// The validation rule of one field (docs/scenario.md §2).
 enum class FieldRule {
   None,         ///< any value of the type
   Finite,       ///< a finite number
@@ -72,7 +72,7 @@ struct ScenarioField {
   std::uint64_t count_min = 0, count_max = UINT64_MAX;  ///< FieldRule::Count
   double range_min = 0, range_max = 0;                  ///< FieldRule::Range, in `unit`
   /// For a Number whose default depends on a field read before it (the stage-1 carrier angle
-  /// on the object, METHOD.md §5): the default when the document leaves the field out.
+  /// on the object, docs/model.md §5): the default when the document leaves the field out.
   double (*default_from)(const Scenario&) = nullptr;
   /// A key the paper's schema did not have (docs/error-processes.md): the writer leaves it out
   /// while it holds its default, so that an older scenario is written, and its results are,

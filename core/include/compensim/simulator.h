@@ -1,4 +1,4 @@
-// The magnetometer simulator: METHOD.md §1's corrected model evaluated at the true angles,
+// The magnetometer simulator: docs/model.md §1's corrected model evaluated at the true angles,
 // with instrument errors drawn exactly as §1 prescribes.
 #pragma once
 
@@ -33,9 +33,9 @@ struct OutputErrors {
   double gyro_rad;              ///< ΔG of the output: its attitude's white draw + bias + Gauss–Markov
   double dfm_rad;               ///< ΔA of the DFM position: white draw + quantisation
   double magnetometer_uT;       ///< ΔT of this output (white)
-  double gyro_white_rad;        ///< the white ΔG of the attitude (METHOD.md §1), one per instant
+  double gyro_white_rad;        ///< the white ΔG of the attitude (docs/model.md §2), one per instant
   double gyro_markov_rad;       ///< the Gauss–Markov term at the reading's instant
-  double dfm_white_rad;         ///< the white ΔA of the position (METHOD.md §1)
+  double dfm_white_rad;         ///< the white ΔA of the position (docs/model.md §2)
   double dfm_quantisation_rad;  ///< u: where within its code the encoder leaves the DFM
 };
 /// Everything one trial drew (docs/error-processes.md). A true output is
@@ -49,7 +49,7 @@ struct DrawnErrors {
   std::vector<double> gyro_markov_rad;  ///< the Gauss–Markov term at each of the plan's instants
 };
 
-/// METHOD.md §1 (paper eqs. 2, 5, 10, 13 corrected): the magnetometer output at true carrier
+/// docs/model.md §1 (paper eqs. 2, 5, 10, 13 corrected): the magnetometer output at true carrier
 /// angle j and true DFM angle α, with the reference source off (false) or on (true); no ΔT.
 /// Plain trig: the reference the fast path is tested against.
 double model_output_uT(const Truth& truth, double reference_field_uT, double j_rad, double alpha_rad,
@@ -83,7 +83,7 @@ class Simulator {
   /// The trial's error processes, each from its own stream (docs/error-processes.md).
   template <ErrorDistribution D>
   void draw_processes(Trial& trial) const;
-  /// METHOD.md §1's draws of each stage, the processes added, and the stage's outputs.
+  /// docs/model.md §2's draws of each stage, the processes added, and the stage's outputs.
   template <ErrorDistribution D>
   void simulate_stage1(Trial& trial, TrialReadings& out) const;
   template <ErrorDistribution D>
@@ -113,7 +113,7 @@ class Simulator {
 
   Scenario scenario_;
   NominalPlan plan_;
-  // Model coefficients of METHOD.md §1, expanded once.
+  // Model coefficients of docs/model.md §1, expanded once.
   double k_H_, k_Z_;  // (1+a)H, (1+a)Z
   double m_H_, m_Z_;  // a_m H, a_m Z
   double source_uT_;  // (1+a_m) X_s

@@ -1,4 +1,4 @@
-// Streaming statistics of estimation errors (METHOD.md §4). Memory is constant in the number
+// Streaming statistics of estimation errors (docs/model.md §4). Memory is constant in the number
 // of trials; partial results merge in a fixed order, so totals do not depend on threads.
 #pragma once
 
@@ -35,7 +35,7 @@ class PowerSums {
   double shift_ = 0, s1_ = 0, s2_ = 0, s3_ = 0, s4_ = 0;
 };
 
-/// A quantity's summary (METHOD.md §4): q̂ over the successful trials against the truth q.
+/// A quantity's summary (docs/model.md §4): q̂ over the successful trials against the truth q.
 struct QuantityStats {
   std::uint64_t count = 0;                     ///< trials averaged (failed ones excluded)
   double truth = 0;                            ///< q
@@ -51,7 +51,7 @@ struct QuantityStats {
 /// through the square root.
 QuantityStats summarize_errors(const Moments& errors, double truth);
 
-/// The vector error of the Earth field (METHOD.md §4 `field`):
+/// The vector error of the Earth field (docs/model.md §4 `field`):
 /// 100 · sqrt(mean((Ĥ−H)² + (Ẑ−Z)²)) / sqrt(H² + Z²), from the moments of the squared error.
 struct FieldStats {
   std::uint64_t count = 0;

@@ -1,4 +1,4 @@
-// Sweeps (CLI.md `sweep`): a study at every value of one or two numeric scenario fields.
+// Sweeps (docs/cli.md `sweep`): a study at every value of one or two numeric scenario fields.
 #pragma once
 
 #include <functional>
@@ -38,7 +38,7 @@ struct SweepResult {
 };
 
 /// Sweep values from text, as the CLI and the GUI take them; `option` names the source in
-/// messages. A list "v1,v2,…", or an inclusive range "from:to:step" (METHOD.md §2's grid rule,
+/// messages. A list "v1,v2,…", or an inclusive range "from:to:step" (docs/model.md §3's grid rule,
 /// at most 100 000 values). Throws InputError.
 std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text);
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text);

@@ -1,5 +1,5 @@
 // Unit conversions at the edges of the core. Inside the core every angle is in radians;
-// scenario files and user interfaces speak degrees (METHOD.md §6).
+// scenario files and user interfaces speak degrees (docs/model.md §6).
 #pragma once
 
 namespace compensim {

@@ -1,4 +1,4 @@
-// `joint` (METHOD.md §7; docs/estimators.md): minimise r(θ)ᵀ C(θ)⁻¹ r(θ), r = y − f(θ, 0), by
+// `joint` (docs/estimators.md §2): minimise r(θ)ᵀ C(θ)⁻¹ r(θ), r = y − f(θ, 0), by
 // Gauss–Newton steps on the weighted normal equations with C re-evaluated at each new θ
 // (iteratively reweighted GLS).
 // The normal equations come from LinearisedModel in O(m), allocation-free.
@@ -96,7 +96,7 @@ std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const 
                                                 const JointSettings& settings) {
   const char* name = to_string(EstimatorKind::Joint);
   // The noise-free design of joint is the whole linearised model: refused when the plan cannot
-  // identify θ (METHOD.md §3's rule, applied to all stages at once).
+  // identify θ (docs/estimators.md §1's rule, applied to all stages at once).
   const LinearisedModel model(scenario, plan);
   const std::string why = unidentifiable_combination(model.design_information(parameters_of(scenario.truth)));
   if (!why.empty()) throw DegeneratePlanError(name, 0, why);

@@ -1,4 +1,4 @@
-// The three-stage estimators `paper`, `paper-pm` and `refined` (METHOD.md §3): stage 1 gives
+// The three-stage estimators `paper`, `paper-pm` and `refined` (docs/estimators.md §1): stage 1 gives
 // H1 = a_m H, Z1 = a_m Z, P_m; stage 2 gives a_m and so H, Z (eq. (8)/(16)); stage 3 gives a, P.
 #include <cmath>
 
@@ -77,7 +77,7 @@ class SequentialEstimator final : public Estimator {
 #define QT_TRANSLATE_NOOP(context, text) text
 
 const std::vector<EstimatorInfo>& estimator_registry() {
-  // METHOD.md §3 (paper, paper-pm, refined) and §7 (joint).
+  // docs/estimators.md §1 (paper, paper-pm, refined) and §2 (joint).
   static const std::vector<EstimatorInfo> registry = {
       {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally", 0,
        QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's three-stage algorithm, literally")},

@@ -1,4 +1,4 @@
-// Stage 1 of the sequential estimators (METHOD.md §3; paper eqs. (3), (4), (11), (12), §3.1).
+// Stage 1 of the sequential estimators (docs/estimators.md §1; paper eqs. (3), (4), (11), (12), §3.1).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -119,7 +119,7 @@ Stage1Operator refined_stage1(const NominalPlan& plan, const char* estimator) {
   const auto columns = static_cast<Eigen::Index>(names.size());
   require_positions(plan, static_cast<std::size_t>(columns), estimator);
 
-  // METHOD.md §3 `refined` stage 1: rows [1, (ĵ_i − ĵ_1), cos(ĵ+α̂)cos α̂, sin(ĵ+α̂)cos α̂, cos α̂].
+  // docs/estimators.md §1 `refined` stage 1: rows [1, (ĵ_i − ĵ_1), cos(ĵ+α̂)cos α̂, sin(ĵ+α̂)cos α̂, cos α̂].
   Eigen::MatrixXd A(static_cast<Eigen::Index>(s1.size()), columns);
   for (std::size_t i = 0; i < s1.size(); ++i) {
     const auto x = regressors(s1[i]);

@@ -1,4 +1,4 @@
-// Stage 2 of the sequential estimators (METHOD.md §3; paper eqs. (5)–(8), (13)–(16)).
+// Stage 2 of the sequential estimators (docs/estimators.md §1; paper eqs. (5)–(8), (13)–(16)).
 #include <cmath>
 #include <string>
 
@@ -33,7 +33,7 @@ Stage2Weights paper_stage2(const NominalPlan& plan, double reference_field_uT, c
 
 Stage2Weights refined_stage2(const NominalPlan& plan, double reference_field_uT, const char* estimator) {
   const auto& s2 = plan.stage2();
-  // T_on,i − T_off,i = (1 + a_m) X_s cos α_i + noise (METHOD.md §1: the pair shares its
+  // T_on,i − T_off,i = (1 + a_m) X_s cos α_i + noise (docs/model.md §2: the pair shares its
   // instant, so everything else cancels): slope = Σ cos α̂_i d_i / Σ cos² α̂_i.
   double sum_cos2 = 0;
   for (const auto& r : s2) sum_cos2 += r.cos_alpha * r.cos_alpha;

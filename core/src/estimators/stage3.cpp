@@ -1,4 +1,4 @@
-// Stage 3 of the sequential estimators (METHOD.md §3; paper eqs. (9), (17), §3.1 matrix A_j).
+// Stage 3 of the sequential estimators (docs/estimators.md §1; paper eqs. (9), (17), §3.1 matrix A_j).
 #include <cmath>
 #include <string>
 
@@ -42,7 +42,7 @@ bool PaperStage3::solve(const Projection& y, double H_uT, double Z_uT, double& a
   const double scale = std::fabs(H_uT) + std::fabs(Z_uT);
   if (!(std::fabs(H_uT) > 1e-9 * scale && std::fabs(Z_uT) > 1e-9 * scale)) return false;
   const double x1 = y(0) / H_uT, x2 = y(1) / Z_uT;
-  a = 0.5 * (x1 + x2) - 1.0;  // METHOD.md §3: a = (x1 + x2)/2 − 1
+  a = 0.5 * (x1 + x2) - 1.0;  // docs/estimators.md §1: a = (x1 + x2)/2 − 1
   P_uT = y(2);                // P = x3
   return std::isfinite(a) && std::isfinite(P_uT);
 }

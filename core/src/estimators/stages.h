@@ -1,4 +1,4 @@
-// The stages of the sequential estimators (METHOD.md §3). Stages 1 and 2 are linear in the
+// The stages of the sequential estimators (docs/estimators.md §1). Stages 1 and 2 are linear in the
 // magnetometer outputs with coefficients fixed by the nominal plan, so each is prepared once as
 // a linear operator (by QR, least_squares.h); stage 3 depends on the estimated H, Z and is
 // solved per trial in a form exact for that dependence.
@@ -27,7 +27,7 @@ using Stage2Weights = Eigen::VectorXd;
 /// `paper`: mean over consecutive pairs of formula (7)/(15).
 Stage2Weights paper_stage2(const NominalPlan& plan, double reference_field_uT, const char* estimator);
 /// `refined`: least-squares slope of T_on − T_off on cos α̂ (through the origin: the model's
-/// difference has no constant term, METHOD.md §1).
+/// difference has no constant term, docs/model.md §1).
 Stage2Weights refined_stage2(const NominalPlan& plan, double reference_field_uT, const char* estimator);
 
 /// Stage 3 runs in two steps so that the chained and the isolated solves of one trial share

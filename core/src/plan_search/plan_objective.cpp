@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The chained statistic METHOD.md §4 defines for `quantity`; NaN where no trial gave one.
+/// The chained statistic docs/model.md §4 defines for `quantity`; NaN where no trial gave one.
 double chained_rms_pct(const EstimatorResult& r, const std::string& quantity) {
   const auto summary = error_summary(r, ResultView::Chained, quantity);
   return summary && summary->count ? summary->rel_rms_pct : kNaN;

@@ -1,4 +1,4 @@
-// The objectives of the best-plan search (METHOD.md §9): the accuracy limit of one quantity,
+// The objectives of the best-plan search (docs/plan-search.md §1): the accuracy limit of one quantity,
 // and the Monte Carlo RMS of one quantity for one estimator with common random numbers.
 #pragma once
 
@@ -12,14 +12,14 @@
 
 namespace compensim::search {
 
-/// Why the plan is degenerate for the estimator (METHOD.md §3), or "".
+/// Why the plan is degenerate for the estimator (docs/estimators.md §1), or "".
 std::string degenerate_reason(const Scenario& scenario, EstimatorKind estimator);
 
-/// The bound of `quantity` (METHOD.md §7), %; NaN when the plan is unidentifiable.
+/// The bound of `quantity` (docs/accuracy-limit.md §6), %; NaN when the plan is unidentifiable.
 double bound_pct(const Scenario& scenario, const std::string& quantity);
 
 /// Monte Carlo RMS of one quantity for one estimator over many plans at once, each with the
-/// scenario's own seed (METHOD.md §9: common random numbers), on one shared pool.
+/// scenario's own seed (docs/plan-search.md §1: common random numbers), on one shared pool.
 class MonteCarloScorer {
  public:
   MonteCarloScorer(EstimatorKind estimator, std::string quantity, unsigned threads,

@@ -1,4 +1,4 @@
-// The continuous half of the best-plan search (METHOD.md §9): a structure's angles (and on a
+// The continuous half of the best-plan search (docs/plan-search.md §2): a structure's angles (and on a
 // ship its stage-3 range and DFM rate ratio) optimised with NLopt, not a hand-written optimiser.
 #pragma once
 

@@ -35,7 +35,7 @@ std::vector<CircleGrid> circle_grids(std::size_t min_positions, std::size_t max_
 PlanSpace::PlanSpace(const Scenario& base, const SearchBudget& budget, std::size_t max_readings)
     : base_(base), budget_(budget), ship_(base.object == ObjectKind::Large) {
   const std::size_t limit = std::min(budget.readings.value_or(max_readings), max_readings);
-  // METHOD.md §9: the budget counts n1 + 2·n2 + n3 outputs.
+  // docs/plan-search.md §1: the budget counts n1 + 2·n2 + n3 outputs.
   for (const CircleGrid& g1 : circle_grids(kMinStage1, limit))
     for (const CircleGrid& g2 : circle_grids(kMinStage2, limit)) {
       const std::size_t used = g1.positions() + 2 * g2.positions();
@@ -55,7 +55,7 @@ PlanSpace::PlanSpace(const Scenario& base, const SearchBudget& budget, std::size
 
 double PlanSpace::smallest_ratio(const PlanStructure& s) const {
   if (!budget_.duration_s) return kMinRateRatio;
-  // METHOD.md §2: stage 2's last reading is at (360 + stage-2 end)/Ω, Ω = ratio·ω (stage 1
+  // docs/model.md §3: stage 2's last reading is at (360 + stage-2 end)/Ω, Ω = ratio·ω (stage 1
   // ends at its last angle, the DFM turns on to 0° and through stage 2). Leave room for stage 3.
   const double dfm_turn_deg = 360.0 + s.stage2.to_deg();
   const double ratio = dfm_turn_deg / (*budget_.duration_s * base_.plan.motion.object_rate_deg_s);

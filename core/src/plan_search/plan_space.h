@@ -1,4 +1,4 @@
-// The search space of the best-plan search (METHOD.md §9): the discrete structures a budget
+// The search space of the best-plan search (docs/plan-search.md §2): the discrete structures a budget
 // admits, and the continuous angles that complete a structure into a scenario's plan.
 #pragma once
 
@@ -11,7 +11,7 @@
 
 namespace compensim::search {
 
-/// A grid from 0° that closes the circle (METHOD.md §9): its step divides 360, and it ends at
+/// A grid from 0° that closes the circle (docs/plan-search.md §2): its step divides 360, and it ends at
 /// 360° (closed: 0° is read again, as the paper's plans do) or one step short (open).
 struct CircleGrid {
   double step_deg = 60;
@@ -27,7 +27,7 @@ struct PlanStructure {
   std::size_t stage3_count = 0;  ///< ship only
 };
 
-/// The continuous part of a plan (METHOD.md §9: "angles are continuous").
+/// The continuous part of a plan (docs/plan-search.md §1: angles are searched as real numbers).
 struct ContinuousPlan {
   double object_angle_deg = 30;
   double dfm_park_deg = 90;
@@ -41,7 +41,7 @@ inline constexpr double kMinRateRatio = 10, kMaxRateRatio = 1000;
 /// A ship's stage-3 attitude counts (the paper's plan has 101).
 inline constexpr std::size_t kShipStage3Counts[] = {3, 5, 11, 21, 51, 101};
 /// Fewest positions a stage can use at all: stage 1 solves three unknowns from differences
-/// (four positions), stage 2 needs a pair, stage 3 two attitudes (METHOD.md §3). Fewer can only
+/// (four positions), stage 2 needs a pair, stage 3 two attitudes (docs/estimators.md §1). Fewer can only
 /// be degenerate, so they are not enumerated (the estimator's own check does the rest).
 inline constexpr std::size_t kMinStage1 = 4, kMinStage2 = 2, kMinStage3 = 2;
 inline constexpr std::size_t kMinSearchReadings = kMinStage1 + 2 * kMinStage2 + kMinStage3;
