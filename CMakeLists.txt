@@ -22,7 +22,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
-# The sanitizer build (README, "Sanitizers and fuzzing"): ASan + UBSan over everything built, any
+# The sanitizer build (docs/testing.md): ASan + UBSan over everything built, any
 # finding fatal. COMPENSIM_LIBFUZZER (clang only) adds libFuzzer's coverage instrumentation so
 # that tests/fuzz builds fuzzers instead of corpus replayers.
 option(COMPENSIM_SANITIZE "Build with -fsanitize=address,undefined, every finding fatal" OFF)
@@ -46,7 +46,7 @@ if(COMPENSIM_BUILD_GUI)
                RenderingAnnotation RenderingFreeType IOImage InteractionStyle GUISupportQt)
   # One process holds one Qt: the one VTK's Qt module is built for (VTK_QT_VERSION), so Qt 6
   # where VTK is built for Qt 6, and Qt 5.15 on Debian 12/13, even with qt6-base-dev installed
-  # beside it (README, "Qt 5 and Qt 6"). Qwt must then be a build for the same Qt.
+  # beside it (docs/code.md §2). Qwt must then be a build for the same Qt.
   set(QT_VERSION_MAJOR ${VTK_QT_VERSION})
   find_package(QT NAMES Qt${QT_VERSION_MAJOR} REQUIRED COMPONENTS Widgets)
   find_package(Qt${QT_VERSION_MAJOR} 5.15 REQUIRED COMPONENTS Widgets Svg PrintSupport Test LinguistTools)

@@ -1,6 +1,6 @@
 // Cost of a plan's preparation and of a short study against the stage-1 grid size
-// (docs/estimators.md §1: the operators are prepared once per plan by QR). README.md ("Grid size: time and
-// memory") quotes the figures of
+// (docs/estimators.md §1: the operators are prepared once per plan by QR). docs/performance.md
+// ("Grid size: time and memory") quotes the figures of
 //   build/bin/compensim-bench --benchmark_filter=GridSize
 // peak_MiB is the largest heap in use during one iteration above what was in use before it,
 // counted by the malloc wrappers below (Eigen allocates with malloc, not operator new).

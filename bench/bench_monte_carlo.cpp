@@ -1,4 +1,4 @@
-// Throughput of the Monte Carlo engine. Figures in README.md come from
+// Throughput of the Monte Carlo engine. Figures in docs/performance.md come from
 //   build/bin/compensim-bench --benchmark_min_time=1
 // items_per_second = trials per second.
 #include <benchmark/benchmark.h>

@@ -7,7 +7,7 @@
 #                                  below (what .ci/run calls)
 #   scripts/compensim.sh sanitize  only the sanitizer checks: the core, the CLI and their tests
 #                                  (CLI contract and fuzz targets included) built with ASan + UBSan
-#                                  into build-asan/ (README, "Sanitizers and fuzzing")
+#                                  into build-asan/ (docs/testing.md)
 #   scripts/compensim.sh build     build only
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

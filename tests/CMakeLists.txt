@@ -14,7 +14,7 @@ add_test(NAME qt6.qt_only_half COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-qt6.s
 set_tests_properties(qt6.qt_only_half PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # Every include names one file by its path from an include root, and app -> widgets -> core
-# (README, "Layout").
+# (docs/code.md §4).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py ${PROJECT_SOURCE_DIR})
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The folders show the targets (README, "Layout"): every quoted include of a project header names
+"""The folders show the targets (docs/code.md §4): every quoted include of a project header names
 exactly one file by its path from one include root (core/include, widgets/, app/; core/src and
 the tests may include a file beside them), and the dependencies point app -> widgets -> core: the
 core includes nothing of widgets/ or app/, widgets/ nothing of app/, and the report nothing of the

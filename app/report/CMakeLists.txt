@@ -4,7 +4,7 @@ target_include_directories(compensim_report_lib PUBLIC ${PROJECT_SOURCE_DIR}/app
 target_link_libraries(compensim_report_lib PUBLIC compensim_plots compensim_app_common ${OSMESA_LIBRARY}
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOImage)
 
-# OSMesa before VTK, and the glX shim in this executable only (README, "Headless rendering").
+# OSMesa before VTK, and the glX shim in this executable only (docs/report.md, "Headless rendering").
 add_executable(compensim-report main.cpp osmesa_glx_shim.cpp)
 target_link_libraries(compensim-report PRIVATE ${OSMESA_LIBRARY} compensim_report_lib)
 vtk_module_autoinit(TARGETS compensim_report_lib MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

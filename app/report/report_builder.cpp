@@ -586,7 +586,7 @@ std::string run_summary(const StudyResult& r) {
     html += "</tr>\n";
   }
   if (paper) {
-    // docs/model.md §5: the paper's "Earth-field components" figure, set under H as the README does.
+    // docs/model.md §5: the paper's "Earth-field components" figure, set under H as docs/findings.md §1 does.
     html += "<tr><td><em>the paper reports (100 trials)</em></td><td><em>" + number(paper->earth_field_pct) +
             "</em></td><td></td><td></td><td><em>" + number(paper->a_pct) + "</em></td><td><em>" +
             number(paper->P_pct) + "</em></td></tr>\n";
@@ -595,7 +595,7 @@ std::string run_summary(const StudyResult& r) {
   if (paper)
     html +=
         "<p>The paper's figures are its \"Earth-field components\", Poisson parameter and hard iron, "
-        "from 100 trials; the README (\"What the numbers say\") explains where and why they differ.</p>\n";
+        "from 100 trials; docs/findings.md (section 1) explains where and why they differ.</p>\n";
   return html;
 }
 

@@ -471,7 +471,7 @@ void validate_search(const Scenario& scenario, const PlanSearchSpec& spec) {
   if (spec.budget.duration_s && *spec.budget.duration_s > kMaxNumberMagnitude)
     throw InputError("--duration: at most " + limit_value_text(kMaxNumberMagnitude) + " s, got " +
                      std::to_string(*spec.budget.duration_s));
-  // A stated limit, refused before work starts rather than silently capped (docs: README, Best plan).
+  // A stated limit, refused before work starts rather than silently capped (docs/plan-search.md §3).
   if (spec.budget.readings && *spec.budget.readings > spec.max_readings)
     throw InputError("--readings: at most " + std::to_string(spec.max_readings) +
                      " (the search's largest plan), got " + std::to_string(*spec.budget.readings));

@@ -112,7 +112,7 @@ TEST(MonteCarlo, PaperStage1RmsMatchesLeastSquaresCovariance) {
 
 TEST(MonteCarlo, PaperSmallObjectIsInThePapersRange) {
   // docs/model.md §5: the paper reports 1.3 % for the Earth-field components and 8.2 % for a
-  // (100 trials). Our 20 000-trial figures must be of that order (see README for the gap in P).
+  // (100 trials). Our 20 000-trial figures must be of that order (docs/findings.md §1: the gap in P).
   Scenario s = fixtures::preset("small-object-paper");
   s.trials = 20000;
   const StudyResult r = run_study(s, {EstimatorKind::Paper});

@@ -1,4 +1,4 @@
-# Fuzz targets (README, "Sanitizers and fuzzing"). With COMPENSIM_LIBFUZZER (clang, in the
+# Fuzz targets (docs/testing.md, "Sanitizers and fuzzing"). With COMPENSIM_LIBFUZZER (clang, in the
 # sanitizer build) each target is a libFuzzer binary and its test replays the seed corpus, then
 # fuzzes for COMPENSIM_FUZZ_SECONDS; otherwise the same harness links a corpus replayer and its
 # test replays the seed corpus only.

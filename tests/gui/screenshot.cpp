@@ -1,5 +1,5 @@
-// Takes the README's screenshots in a real window (run under xvfb-run by CTest): the main
-// window after a stage-1 step sweep over 15…75°, then after a two-parameter sweep with its
+// Takes the screenshots of the README and docs/gui.md in a real window (run under xvfb-run by
+// CTest): the main window after a stage-1 step sweep over 15…75°, then after a two-parameter sweep with its
 // error surface. Saves build/artifacts/main-window-sweep.png and main-window-surface.png.
 #include <functional>
 
@@ -78,7 +78,7 @@ TEST(Screenshot, MainWindowAfterSweeps) {
       ->setText(QStringLiteral("15, 20, 30, 36, 45, 60, 72, 75"));
   sweep_and_save(w, QStringLiteral("main-window-sweep.png"), [&w] { hover_point(w, "a", 45); });
   // Long enough (≈ 2.5 s) for the surface to redraw several times as its points stream in. The
-  // stage-wise estimators only: that is the load the README's responsiveness figures were
+  // stage-wise estimators only: that is the load docs/gui.md's responsiveness figures were
   // measured under, and joint's iterations would make the sweep some thirty times longer.
   w.monteCarloPanel()->estimatorBox(compensim::EstimatorKind::Joint)->setChecked(false);
   w.model()->setField("trials", QStringLiteral("200000"));

@@ -210,7 +210,7 @@ TEST(Gui, CancelEndsTheRunAndTheWindowStaysResponsive) {
   EXPECT_LT(w.results()->run()->trials_done, 500000000u);
   EXPECT_GT(w.results()->run()->trials_done, 0u);
   EXPECT_TRUE(w.runBar()->runButton()->isEnabled());
-  // Figures for the README (measured, not asserted: wall-clock limits make flaky tests).
+  // Figures for docs/gui.md, "Responsiveness" (measured, not asserted: wall-clock limits make flaky tests).
   std::printf("[probe] cancel to idle: %.1f ms; longest event-loop gap during the run: %.1f ms\n", cancel_ms,
               probe.longestGapMs());
 }
@@ -265,7 +265,7 @@ TEST(NiceRange, RoundStepsHoldTheDataWithinTenIntervals) {
     double lo, hi, want_lo, want_hi, want_step;
   };
   for (const Case& c :
-       {Case{0.32, 0.94, 0.3, 1.0, 0.1},  // the README's surface
+       {Case{0.32, 0.94, 0.3, 1.0, 0.1},  // docs/gui.md's surface
         Case{1.2, 8.7, 1, 9, 1}, Case{0.00123, 0.00456, 0.001, 0.005, 0.0005}, Case{3, 97, 0, 100, 10},
         Case{-2.5, 7.5, -4, 8, 2},      // 1 per step would need 11 intervals
         Case{0.3, 0.9, 0.3, 0.9, 0.1},  // already round: kept

@@ -1,4 +1,4 @@
-# The Qt-only half of the GUI, built against Qt 6: evidence for the README's "Qt 6-ready".
+# The Qt-only half of the GUI, built against Qt 6: evidence for "Qt 6-ready" (docs/code.md §2).
 # A project of its own, because one process (and one CMake build) holds one Qt, and the main
 # build takes VTK's (Qt 5 on Debian). Qwt and VTK are left out: Debian builds them for Qt 5
 # only. Run by scripts/check-qt6.sh (CTest: qt6.qt_only_half), skipped without Qt 6.

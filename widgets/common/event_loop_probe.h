@@ -1,5 +1,5 @@
 // Measures how responsive the GUI thread is: a 5 ms timer records the longest gap between its
-// ticks (an event-loop stall shows as a long gap). Used by the tests and the README's figures.
+// ticks (an event-loop stall shows as a long gap). Used by the tests and docs/gui.md's figures.
 #pragma once
 
 #include <QElapsedTimer>
