@@ -1,6 +1,6 @@
 // The Cramér–Rao bound of a scenario from the linearised model's normal equations (accuracy_limit/),
-// and what the bound says of a plan: which unknowns it cannot identify (docs/accuracy-limit.md;
-// METHOD.md §7).
+// and what the bound says of a plan: which unknowns it cannot identify (docs/accuracy-limit.md
+// §2, §6).
 #include "compensim/accuracy_limit.h"
 
 #include <cmath>
@@ -16,7 +16,7 @@ namespace compensim {
 namespace {
 
 /// The size of the angle errors' second-order effect on an output, µT: half the second
-/// derivatives of METHOD.md §1's model in j and α (bounded by the model's coefficients) times σ².
+/// derivatives of docs/model.md §1's model in j and α (bounded by the model's coefficients) times σ².
 double second_order_angle_effect_uT(const ParameterVector& theta, double reference_field_uT,
                                     const ErrorSigmas& s) {
   const double earth_uT = std::hypot(theta(kParamH), theta(kParamZ));
@@ -117,7 +117,7 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   bound.linearisation_ratio = second_order_uT == 0         ? 0.0
                               : sigmas.magnetometer_uT > 0 ? second_order_uT / sigmas.magnetometer_uT
                                                            : std::numeric_limits<double>::infinity();
-  // Identifiability is the noise-free design's (METHOD.md §7), not the weighted information's.
+  // Identifiability is the noise-free design's (docs/accuracy-limit.md §6), not the weighted information's.
   bound.unidentifiable = unidentifiable_combination(model.design_information(theta));
   if (!bound.valid()) return bound;
   if (sigmas.magnetometer_uT == 0 && sigmas.dfm_angle_rad == 0 && sigmas.gyro_rad == 0 &&
@@ -129,7 +129,7 @@ AccuracyBound accuracy_bound(const Scenario& scenario, const LinearisedModel& mo
   }
   NormalEquations ne;
   model.normal_equations(theta, sigmas, nullptr, ne);
-  // METHOD.md §7: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.
+  // docs/accuracy-limit.md §2: the bound on q is sqrt((F⁻¹)_qq); F is inverted equilibrated for accuracy.
   const ParameterVector scale = ne.information.diagonal().cwiseSqrt().cwiseInverse();
   const InformationMatrix R = scale.asDiagonal() * ne.information * scale.asDiagonal();
   const InformationMatrix covariance =

@@ -1,4 +1,4 @@
-// The best-plan search (METHOD.md §9) against brute force: every candidate of a small plan space
+// The best-plan search (docs/plan-search.md §1) against brute force: every candidate of a small plan space
 // scored by the bound, each structure's continuous optimum found by a dense grid and a compass
 // search that this file writes itself, knowing nothing of the search's screen or its NLopt
 // refiner. Reference numbers come from accuracy_bound called directly, never from the search.
@@ -98,8 +98,8 @@ BruteOptimum structure_optimum(Scenario s) {
   return best;
 }
 
-/// Every structure of METHOD.md §9 within `budget` readings (plan_structures.h), with its
-/// optimum: best first.
+/// Every structure of docs/plan-search.md §2 within `budget` readings (plan_structures.h), with
+/// its optimum: best first.
 std::vector<std::pair<BruteOptimum, Plan>> brute_force(const Scenario& base, std::size_t budget) {
   std::vector<std::pair<BruteOptimum, Plan>> out;
   for (const Scenario& s : fixtures::closed_circle_structures(base, budget)) {

@@ -1,5 +1,5 @@
 // The instrument errors as standard deviations, and the magnetometer σ the weighting uses
-// (docs/accuracy-limit.md; METHOD.md §7).
+// (docs/accuracy-limit.md §2).
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +9,7 @@
 namespace compensim {
 
 ErrorSigmas ErrorSigmas::of(const InstrumentErrors& e) {
-  // METHOD.md §7: σ = the value for gaussian, half-width/√3 for uniform.
+  // docs/accuracy-limit.md §2: σ = the value for gaussian, half-width/√3 for uniform.
   const double scale = e.distribution == ErrorDistribution::Uniform ? 1.0 / std::sqrt(3.0) : 1.0;
   ErrorSigmas s;
   s.magnetometer_uT = scale * e.magnetometer_uT;
@@ -46,7 +46,7 @@ double ErrorSigmas::gyro_reading_rad() const {
 
 double weighting_magnetometer_sigma_uT(const ParameterVector& theta, double reference_field_uT,
                                        const ErrorSigmas& sigmas) {
-  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (METHOD.md §1), with the
+  // A bound on |∂f/∂j| σ_G + |∂f/∂α| σ_A from the model's coefficients (docs/model.md §1), with the
   // local angle errors only: the white ΔG, and ΔA with the encoder's stop. The processes shared
   // by many outputs (the gyro bias and drift, the magnetometer bias and scale factor,
   // docs/error-processes.md) enter C through their own columns; as a floor of the white σ_T

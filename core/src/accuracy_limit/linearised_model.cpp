@@ -42,7 +42,7 @@ void LinearisedModel::add_output(const NominalReading& n, double source, std::ui
 
 void LinearisedModel::add_plan_outputs(const NominalPlan& plan) {
   const bool moving = plan.moving_carrier();
-  // METHOD.md §1: ΔG once per carrier attitude (NominalReading::attitude: one per still stage
+  // docs/model.md §2: ΔG once per carrier attitude (NominalReading::attitude: one per still stage
   // 1-2, one per instant otherwise, so a stage-2 pair and a stage begun at the instant the one
   // before ended share theirs); ΔA once per DFM position (the stage-2 pair shares it; one for
   // the parked DFM of stage 3).

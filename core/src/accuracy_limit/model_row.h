@@ -13,7 +13,7 @@ struct ModelPoint {
   double H, Z, a, P, a_m, P_m, X_s;
 };
 
-/// One output's value and derivatives at ε = 0 (METHOD.md §1 model, §7 derivatives):
+/// One output's value and derivatives at ε = 0 (docs/model.md §1, docs/accuracy-limit.md §2):
 ///   f = (1+a)(H cos j + Z sin j) + a_m cos α (H cos(j+α) + Z sin(j+α)) + s (1+a_m) X_s cos α
 ///       + P + P_m cos α
 struct Row {

@@ -102,7 +102,7 @@ void LinearisedModel::for_each_block(const TrialReadings* readings, Single&& sin
 
 void LinearisedModel::process_normal_equations(const ParameterVector& theta, const ErrorSigmas& sigmas,
                                                const TrialReadings* readings, NormalEquations& out) const {
-  // docs/accuracy-limit.md, "Error processes": the shared slots are METHOD.md §7's (at most
+  // docs/accuracy-limit.md §4: the shared slots are the nuisances of docs/accuracy-limit.md §1 (at most
   // three) and then one per process bias; the Gauss–Markov term is eliminated instant by instant.
   constexpr int N = kMaxSharedNuisances + kProcessColumns;
   constexpr int kGyroBiasSlot = kMaxSharedNuisances, kMagnetometerBiasSlot = kMaxSharedNuisances + 1,
@@ -123,7 +123,7 @@ void LinearisedModel::process_normal_equations(const ParameterVector& theta, con
     if (o.gyro_shared >= 0) u(o.gyro_shared) += sigmas.gyro_rad * row.d_gyro;
     if (o.dfm_shared >= 0) u(o.dfm_shared) += sigma_A * row.d_dfm;
     u(kGyroBiasSlot) = sigmas.gyro_bias_rad * row.d_gyro;  // ∂f/∂b_G = ∂f/∂j
-    // ∂f/∂b_T = 1 is P's own column (METHOD.md §1: P enters every output with coefficient 1),
+    // ∂f/∂b_T = 1 is P's own column (docs/model.md §1: P enters every output with coefficient 1),
     // and a covariance along a column of G_θ changes neither the GLS estimate nor any other
     // parameter's bound: it only adds σ_b² to P's (accuracy_bound). Kept out of C, it cannot
     // swamp the information through the Woodbury term (docs/accuracy-limit.md, "Error processes").
