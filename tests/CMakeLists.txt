@@ -22,3 +22,9 @@ add_test(NAME layout.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOUR
 # `docs/PAGE.md §N` the code cites exists, every link and anchor of README.md and docs/ resolves.
 add_test(NAME docs.citations COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_citations.py
                                      ${PROJECT_SOURCE_DIR})
+
+# No product source file over 500 lines, no function over 60 (docs/code.md), but for the listed
+# offenders, which may only go (tests/check_size.py). Functions are found by Universal Ctags
+# (scripts/debian-packages.txt).
+find_program(COMPENSIM_CTAGS NAMES ctags-universal universal-ctags ctags)
+add_test(NAME layout.size COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_size.py ${PROJECT_SOURCE_DIR} ${COMPENSIM_CTAGS})
