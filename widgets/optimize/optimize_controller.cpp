@@ -13,7 +13,7 @@ void OptimizeController::cancel() {
 }
 
 void OptimizeController::start(const Scenario& scenario, const PlanSearchSpec& spec) {
-  const auto started = [this] {
+  const auto begin = [this] {
     top_.clear();
     result_.reset();
     emit started();
@@ -42,8 +42,10 @@ void OptimizeController::start(const Scenario& scenario, const PlanSearchSpec& s
       emit finished(result_->cancelled);
     });
   };
-  const auto failed = [this](const QString& message) { post([this, message] { emit failed(message); }); };
-  worker_.start(this, started, work, failed, [this] { emit idle(); });
+  const auto report_failure = [this](const QString& message) {
+    post([this, message] { emit failed(message); });
+  };
+  worker_.start(this, begin, work, report_failure, [this] { emit idle(); });
 }
 
 }  // namespace compensim::widgets
