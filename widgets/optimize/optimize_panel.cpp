@@ -21,6 +21,7 @@
 
 #include "common/count_text.h"
 #include "common/param_labels.h"
+#include "common/start_cancel_buttons.h"
 #include "compensim/estimator.h"
 #include "compensim/limits.h"
 #include "compensim/result_views.h"
@@ -325,8 +326,8 @@ void OptimizePanel::useSelectedPlan() {
 void OptimizePanel::updateAllowed() {
   const bool running = controller_->isRunning();
   const bool fits = running || table_->rowCount() == 0 || resultsFitTheScenario();
-  search_->setEnabled(!running);
-  cancel_->setEnabled(running);
+  // The focus of a Search button disabled under the user's click goes to Cancel, and back.
+  set_start_and_cancel_enabled(search_, !running, cancel_, running);
   const bool selected = !table_->selectionModel()->selectedRows().isEmpty();
   use_->setEnabled(!running && fits && selected);
   // Why "Use this plan" is off, under it and in its tooltip (issue 21, item 8).
