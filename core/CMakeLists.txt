@@ -20,6 +20,7 @@ add_library(compensim_core STATIC
   src/presets.cpp
   src/quantities.cpp
   src/result_io.cpp
+  src/result_table.cpp
   src/result_views.cpp
   src/limits.cpp
   src/scenario.cpp

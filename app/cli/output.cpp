@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <cstring>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "compensim/result_io.h"
+#include "compensim/result_table.h"
 #include "compensim/result_views.h"
 
 namespace compensim::cli {
@@ -24,72 +26,58 @@ std::string row_label(ResultView view, const QuantityInfo& q) {
   return label;
 }
 
-/// The bound and efficiency columns of a chained quantity (blank where there is no bound).
-void print_bound_columns(std::ostream& out, const AccuracyBound& bound, const std::string& quantity,
-                         double rms_pct) {
-  if (!bound.valid()) return;
-  const double limit = bound.rel_pct(quantity);
-  const double efficiency = compensim::efficiency(limit, rms_pct);
-  out << " " << std::setw(10) << std::setprecision(4) << limit << " " << std::setw(7);
-  if (std::isfinite(efficiency))
-    out << std::fixed << std::setprecision(3) << efficiency << std::defaultfloat;
-  else
-    out << "-";
+/// A value column's heading: "rel. RMS, %"; the quantity's own unit is in the row's label.
+std::string column_heading(const ResultColumnInfo& c) {
+  return std::string(c.heading) + (c.unit && *c.unit ? std::string(", ") + c.unit : std::string());
 }
 
-void print_estimator(std::ostream& out, const EstimatorResult& r, const AccuracyBound& bound) {
-  out << "\n" << to_string(r.kind);
-  if (!r.degenerate.empty()) {
-    out << ": degenerate plan (" << r.degenerate << ")\n";
-    return;
-  }
-  out << "  (failed trials: " << r.failed_trials;
-  if (estimator_info(r.kind).iterative) out << ", of them not converged: " << r.unconverged_trials;
-  out << ")\n";
-  if (r.failed_trials > 0 && bound.valid())
-    out << "  note: the statistics are over the trials that did not fail; an efficiency above 1 can come "
-           "from "
-           "leaving the failed ones out\n";
-  out << "  " << std::left << std::setw(16) << "quantity" << std::right << std::setw(13) << "true"
-      << std::setw(15) << "mean" << std::setw(13) << "bias" << std::setw(13) << "std" << std::setw(12)
-      << "rel RMS %" << std::left << std::setw(22) << "   95 % CI of RMS %" << std::right;
-  if (bound.valid()) out << std::setw(11) << "bound %" << std::setw(8) << "eff.";
+/// As wide as its heading or its widest number ("-1.2345678e-100" for 8 significant digits),
+/// plus a space, so that neither two headings nor two numbers run together.
+int column_width(const ResultColumnInfo& c) {
+  const int widest = c.format == 'g' ? c.precision + 7 : c.precision + 5;
+  return std::max(widest, static_cast<int>(column_heading(c).size())) + 1;
+}
+
+constexpr int kLabelWidth = 16;
+
+void print_heading(std::ostream& out, const std::string& what) {
+  out << "\n" << what << "\n  " << std::left << std::setw(kLabelWidth) << "quantity" << std::right;
+  for (const ResultColumnInfo& c : kResultColumns) out << std::setw(column_width(c)) << column_heading(c);
   out << "\n";
-  const auto ci = [](double low, double high) {
-    std::ostringstream text;
-    text << std::setprecision(4) << "   [" << low << ", " << high << "]";
-    return text.str();
-  };
-  // Every view's scalar quantities, then the field, whose row has no true, mean, bias or std.
-  for (const ResultViewInfo& view : kResultViews)
-    for (const ViewQuantity* row : quantities_of(view.view)) {
-      const QuantityStats* q = quantity_stats(r, *row);
-      if (!q) continue;
-      out << "  " << std::left << std::setw(16) << row_label(view.view, *row->quantity) << std::right
-          << std::setprecision(6) << std::setw(13) << q->truth << std::setw(15) << q->mean << std::setw(13)
-          << q->bias << std::setw(13) << q->std << std::setw(12) << std::setprecision(4) << q->rel_rms_pct
-          << std::left << std::setw(22) << ci(q->ci95_low_pct, q->ci95_high_pct) << std::right;
-      if (!view.isolated() && has_bound(*row->quantity))
-        print_bound_columns(out, bound, row->quantity->name, q->rel_rms_pct);
-      out << "\n";
+}
+
+/// One row of the results table (compensim/result_table.h), "-" where a value cannot be computed.
+void print_row(std::ostream& out, const ResultRow& row) {
+  out << "  " << std::left << std::setw(kLabelWidth) << row_label(row.view, *row.quantity) << std::right;
+  for (const ResultColumnInfo& c : kResultColumns)
+    out << std::setw(column_width(c)) << cell_text(row.cell(c.column), c.column).value_or("-");
+  out << "\n";
+}
+
+/// The results table, an estimator's rows under its name, the limit's under "limit".
+void print_result_table(std::ostream& out, const StudyResult& r) {
+  std::optional<EstimatorKind> shown;
+  bool limit_shown = false;
+  for (const ResultRow& row : result_table(r)) {
+    if (row.kind == ResultRow::Kind::Degenerate) {
+      out << "\n" << to_string(*row.estimator) << ": degenerate plan (" << row.reason << ")\n";
+      continue;
     }
-  for (const ResultViewInfo& view : kResultViews)
-    for (const ViewQuantity* row : quantities_of(view.view)) {
-      const FieldStats* f = field_stats(r, *row);
-      if (!f) continue;
-      out << "  " << std::left << std::setw(16) << row_label(view.view, *row->quantity) << std::right
-          << std::setw(66) << std::setprecision(4) << f->rel_rms_pct << std::left << std::setw(22)
-          << ci(f->ci95_low_pct, f->ci95_high_pct) << std::right;
-      if (!view.isolated() && has_bound(*row->quantity))
-        print_bound_columns(out, bound, row->quantity->name, f->rel_rms_pct);
-      out << "\n";
-    }
+    if (row.kind == ResultRow::Kind::NoLimit) continue;  // print_bound_line said why
+    if (row.estimator && row.estimator != shown) print_heading(out, to_string(*row.estimator));
+    if (!row.estimator && !limit_shown) print_heading(out, std::string("limit (") + r.bound.kind() + ")");
+    shown = row.estimator;
+    limit_shown = !row.estimator;
+    if (row.kind == ResultRow::Kind::FailedTrials)
+      out << "  note: " << failed_trials_text(row.failed) << "\n";
+    else
+      print_row(out, row);
+  }
 }
 
 const char* kBoundExplanation =
-    "bound % = the accuracy limit (Cramer-Rao bound) of any unbiased estimator with these instruments and "
-    "this "
-    "plan; eff. = bound / RMS (1 = reaches it)";
+    "limit = the accuracy limit (Cramer-Rao bound) of any unbiased estimator with these instruments and "
+    "this plan; efficiency = limit / RMS (1 = reaches it)";
 
 void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
   if (!bound.valid()) {
@@ -110,7 +98,7 @@ void print_run_summary(std::ostream& out, const StudyResult& r) {
       << " thread(s), " << std::setprecision(3) << r.elapsed_s << " s" << (r.cancelled ? " (cancelled)" : "")
       << "\nchained = the whole method; stageN = that stage fed the truth of the stages before it\n";
   print_bound_line(out, r.bound);
-  for (const auto& e : r.estimators) print_estimator(out, e, r.bound);
+  print_result_table(out, r);
 }
 
 void print_bound(std::ostream& out, const Scenario& scenario, const AccuracyBound& bound) {

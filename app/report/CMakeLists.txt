@@ -1,5 +1,6 @@
 # The headless report: Qwt figures on Qt's offscreen platform, VTK figures through OSMesa.
-add_library(compensim_report_lib STATIC headless_vtk.cpp report_builder.cpp report_folder.cpp)
+add_library(compensim_report_lib STATIC headless_vtk.cpp report_builder.cpp report_folder.cpp report_html.cpp
+            report_studies.cpp report_tables.cpp)
 target_include_directories(compensim_report_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(compensim_report_lib PUBLIC compensim_plots compensim_app_common ${OSMESA_LIBRARY}
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOImage)

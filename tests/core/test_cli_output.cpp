@@ -62,7 +62,9 @@ TEST(CliOutput, TheWidestValuesOfTwoParametersStayApart) {
   EXPECT_EQ(text.at(3).find("-2.5e-300"), text.at(2).find("trials"));
 }
 
-TEST(CliOutput, TheRunSummaryListsEveryViewsQuantitiesThenTheField) {
+// The rows of the results table (compensim/result_table.h): each view's quantities in schema
+// order, the field in the chained view's place, then the limit's own rows.
+TEST(CliOutput, TheRunSummaryListsEveryViewsQuantitiesInSchemaOrderThenTheLimit) {
   Scenario s = fixtures::preset("small-object-paper");
   s.trials = 200;
   const StudyResult r = run_study(s, {EstimatorKind::Paper});
@@ -73,10 +75,14 @@ TEST(CliOutput, TheRunSummaryListsEveryViewsQuantitiesThenTheField) {
     if (line.rfind("  ", 0) == 0 && line.find("quantity") == std::string::npos &&
         line.find("note:") == std::string::npos)
       labels.push_back(line.substr(2, 16));
-  const std::vector<std::string> expected = {
-      "H [uT]         ", "Z [uT]         ", "a              ", "P [uT]         ", "a_m            ",
-      "P_m [uT]       ", "stage1 H1 [uT] ", "stage1 Z1 [uT] ", "stage1 P_m [uT]", "stage2 a_m     ",
-      "stage2 H [uT]  ", "stage2 Z [uT]  ", "stage3 a       ", "stage3 P [uT]  ", "field |(H,Z)|  "};
+  const std::vector<std::string> chained = {"H [uT]         ", "Z [uT]         ", "a              ",
+                                            "P [uT]         ", "a_m            ", "P_m [uT]       ",
+                                            "field |(H,Z)|  "};
+  std::vector<std::string> expected = chained;
+  for (const char* isolated : {"stage1 H1 [uT] ", "stage1 Z1 [uT] ", "stage1 P_m [uT]", "stage2 a_m     ",
+                               "stage2 H [uT]  ", "stage2 Z [uT]  ", "stage3 a       ", "stage3 P [uT]  "})
+    expected.push_back(isolated);
+  expected.insert(expected.end(), chained.begin(), chained.end());  // the limit's rows
   ASSERT_EQ(labels.size(), expected.size());
   for (std::size_t i = 0; i < labels.size(); ++i)
     EXPECT_EQ(labels[i].substr(0, expected[i].size()), expected[i]);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include <QApplication>
 #include <QClipboard>
@@ -17,6 +19,7 @@
 #include "common/count_text.h"
 #include "common/redraw_when_shown.h"
 #include "compensim/accuracy_limit.h"
+#include "compensim/result_table.h"
 #include "compensim/result_views.h"
 #include "plots/param_labels.h"
 #include "plots/sweep_series.h"
@@ -27,10 +30,11 @@
 namespace compensim::widgets {
 namespace {
 
-/// A cell showing `value` rounded, holding the exact double under Qt::UserRole (tests, copy).
-QTableWidgetItem* number_cell(double value, int precision) {
-  auto* item = new QTableWidgetItem(std::isfinite(value) ? QString::number(value, 'g', precision)
-                                                         : QStringLiteral("–"));
+/// A cell showing `value` as the core's results table writes it (compensim/result_table.h),
+/// "–" where it cannot be computed, holding the exact double under Qt::UserRole (tests, copy).
+QTableWidgetItem* number_cell(double value, ResultColumn column) {
+  const std::optional<std::string> text = cell_text(value, column);
+  auto* item = new QTableWidgetItem(text ? QString::fromStdString(*text) : QStringLiteral("–"));
   item->setData(Qt::UserRole, value);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   item->setFlags(item->flags() & ~Qt::ItemIsEditable);
@@ -161,94 +165,66 @@ void ResultsPanel::fillNote(const QString& note) {
 }
 
 void ResultsPanel::fill(const StudyResult& result) {
-  ui_->table->clearSpans();
-  ui_->table->setRowCount(0);
-  for (const EstimatorResult& e : result.estimators) {
-    if (!e.degenerate.empty()) {
-      const int row = ui_->table->rowCount();
-      ui_->table->insertRow(row);
-      ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
-      ui_->table->setItem(
-          row, 1,
-          text_cell(
-              tr("degenerate plan: %1").arg(planMessageForPeople(QString::fromStdString(e.degenerate)))));
-      ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
+  QTableWidget* table = ui_->table;
+  table->clearSpans();
+  table->setRowCount(0);
+  // The .ui's headings name the estimator, the view, the quantity and then the core's columns.
+  Q_ASSERT(table->columnCount() == kFirstValueColumn + static_cast<int>(kResultColumnCount));
+  int first_limit_row = -1;
+  for (const ResultRow& row : result_table(result)) {
+    const int r = table->rowCount();
+    table->insertRow(r);
+    if (!row.estimator && first_limit_row < 0) first_limit_row = r;
+    table->setItem(r, 0,
+                   text_cell(row.estimator ? QString::fromLatin1(to_string(*row.estimator)) : tr("limit")));
+    if (const QString note = rowNote(row); !note.isEmpty()) {
+      table->setItem(r, 1, text_cell(note));
+      table->setSpan(r, 1, 1, table->columnCount() - 1);
       continue;
     }
-    if (e.failed_trials > 0) {  // left out of the statistics: said, never hidden
-      const int row = ui_->table->rowCount();
-      ui_->table->insertRow(row);
-      ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
-      const QString note =
-          estimator_info(e.kind).iterative
-              ? tr("%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an "
-                   "efficiency above 1 can come from leaving them out",
-                   nullptr, pluralCount(result.trials_done))
-                    .arg(e.failed_trials)
-                    .arg(e.unconverged_trials)
-              : tr("%1 of %n trials failed and are left out of the statistics; an efficiency above 1 can "
-                   "come from leaving them out",
-                   nullptr, pluralCount(result.trials_done))
-                    .arg(e.failed_trials);
-      ui_->table->setItem(row, 1, text_cell(note));
-      ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
-    }
-    for (ResultView view : all_views())
-      for (const std::string& q : view_quantities(view)) {
-        const auto summary = error_summary(e, view, q);
-        if (!summary) continue;
-        const QuantityStats* s = quantity_stats(e, view, q);
-        const int row = ui_->table->rowCount();
-        ui_->table->insertRow(row);
-        const QString unit = quantityUnit(q);
-        ui_->table->setItem(row, 0, text_cell(QString::fromLatin1(to_string(e.kind))));
-        ui_->table->setItem(row, 1, text_cell(viewLabel(view)));
-        ui_->table->setItem(
-            row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
-        const double nan = std::nan("");
-        ui_->table->setItem(row, 3, number_cell(s ? s->truth : nan, 8));
-        ui_->table->setItem(row, 4, number_cell(s ? s->mean : nan, 8));
-        ui_->table->setItem(row, 5, number_cell(s ? s->bias : nan, 4));
-        ui_->table->setItem(row, 6, number_cell(s ? s->std : nan, 4));
-        ui_->table->setItem(row, 7, number_cell(summary->rel_rms_pct, 4));
-        ui_->table->setItem(row, 8, number_cell(summary->ci95_low_pct, 4));
-        ui_->table->setItem(row, 9, number_cell(summary->ci95_high_pct, 4));
-        // The accuracy limit belongs to the whole method's quantities (docs/accuracy-limit.md).
-        const double limit = view == ResultView::Chained ? result.bound.rel_pct(q) : nan;
-        ui_->table->setItem(row, 10, number_cell(limit, 4));
-        ui_->table->setItem(row, 11, number_cell(efficiency(limit, summary->rel_rms_pct), 3));
-      }
+    const QString unit = quantityUnit(row.quantity->name);
+    table->setItem(r, 1, text_cell(viewLabel(row.view)));
+    table->setItem(r, 2,
+                   text_cell(quantityLabel(row.quantity->name) +
+                             (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
+    for (const ResultColumnInfo& c : kResultColumns)
+      if (row.kind == ResultRow::Kind::Quantity || std::isfinite(row.cell(c.column)))
+        table->setItem(r, kFirstValueColumn + static_cast<int>(c.column),
+                       number_cell(row.cell(c.column), c.column));
+    if (row.kind == ResultRow::Kind::Limit) table->item(r, kLimitColumn)->setToolTip(boundExplanation());
   }
-  fillLimitRows(result);
-  fitColumnsToTheirOwnCells(ui_->table);
+  markLimitInDoubt(result, first_limit_row);
+  fitColumnsToTheirOwnCells(table);
 }
 
-void ResultsPanel::fillLimitRows(const StudyResult& result) {
-  // The limit's own rows: it exists even where every estimator is degenerate.
-  const int first = ui_->table->rowCount();
-  if (!result.bound.valid()) {
-    ui_->table->insertRow(first);
-    ui_->table->setItem(first, 0, text_cell(tr("limit")));
-    ui_->table->setItem(
-        first, 1,
-        text_cell(
-            tr("none: %1").arg(planMessageForPeople(QString::fromStdString(result.bound.unidentifiable)))));
-    ui_->table->setSpan(first, 1, 1, ui_->table->columnCount() - 1);
-    return;
+QString ResultsPanel::rowNote(const ResultRow& row) const {
+  switch (row.kind) {
+    case ResultRow::Kind::Degenerate:
+      return tr("degenerate plan: %1").arg(planMessageForPeople(QString::fromStdString(row.reason)));
+    case ResultRow::Kind::NoLimit:
+      return tr("none: %1").arg(planMessageForPeople(QString::fromStdString(row.reason)));
+    case ResultRow::Kind::FailedTrials: {
+      // The core's note (failed_trials_text), worded in the window's language.
+      const FailedTrialsNote& n = row.failed;
+      if (n.iterative)
+        return tr("%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an "
+                  "efficiency above 1 can come from leaving them out",
+                  nullptr, pluralCount(n.trials))
+            .arg(n.failed)
+            .arg(n.unconverged);
+      return tr("%1 of %n trials failed and are left out of the statistics; an efficiency above 1 can "
+                "come from leaving them out",
+                nullptr, pluralCount(n.trials))
+          .arg(n.failed);
+    }
+    case ResultRow::Kind::Quantity:
+    case ResultRow::Kind::Limit:
+      break;
   }
-  for (const std::string& q : view_quantities(ResultView::Chained)) {
-    const int row = ui_->table->rowCount();
-    ui_->table->insertRow(row);
-    const QString unit = quantityUnit(q);
-    ui_->table->setItem(row, 0, text_cell(tr("limit")));
-    ui_->table->setItem(row, 1, text_cell(viewLabel(ResultView::Chained)));
-    ui_->table->setItem(
-        row, 2, text_cell(quantityLabel(q) + (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
-    if (const QuantityInfo* info = find_quantity(q); info->truth)
-      ui_->table->setItem(row, 3, number_cell(info->truth(result.scenario.truth), 8));
-    ui_->table->setItem(row, kLimitColumn, number_cell(result.bound.rel_pct(q), 4));
-    ui_->table->item(row, kLimitColumn)->setToolTip(boundExplanation());
-  }
+  return {};
+}
+
+void ResultsPanel::markLimitInDoubt(const StudyResult& result, int first_limit_row) {
   // docs/accuracy-limit.md, "When the linearisation is in doubt": said as the CLI and the report
   // say it, in a row of its own across the table, and the limit's cells marked.
   QStringList doubts;
@@ -261,16 +237,18 @@ void ResultsPanel::fillLimitRows(const StudyResult& result) {
                  "need reach the limit and it is not a strict floor here")
                   .arg(result.bound.parameter[kParamAm].rel_pct, 0, 'g', 3);
   if (doubts.isEmpty()) return;
-  for (int row = first; row < ui_->table->rowCount(); ++row)
-    ui_->table->item(row, kLimitColumn)->setBackground(QColor(0xff, 0xf3, 0xcd));
-  const int row = ui_->table->rowCount();
-  ui_->table->insertRow(row);
-  ui_->table->setItem(row, 0, text_cell(tr("limit")));
+  QTableWidget* table = ui_->table;
+  for (int row = first_limit_row; row >= 0 && row < table->rowCount(); ++row)
+    if (QTableWidgetItem* limit = table->item(row, kLimitColumn))
+      limit->setBackground(QColor(0xff, 0xf3, 0xcd));
+  const int row = table->rowCount();
+  table->insertRow(row);
+  table->setItem(row, 0, text_cell(tr("limit")));
   QTableWidgetItem* doubt = text_cell(tr("in doubt: %1").arg(doubts.join(QStringLiteral("; "))));
   doubt->setBackground(QColor(0xff, 0xf3, 0xcd));
   doubt->setToolTip(doubt->text());
-  ui_->table->setItem(row, 1, doubt);
-  ui_->table->setSpan(row, 1, 1, ui_->table->columnCount() - 1);
+  table->setItem(row, 1, doubt);
+  table->setSpan(row, 1, 1, table->columnCount() - 1);
 }
 
 void ResultsPanel::retranslateTips() {

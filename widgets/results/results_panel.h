@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include "compensim/monte_carlo.h"
+#include "compensim/result_table.h"
 
 class QTableWidget;
 
@@ -29,8 +30,12 @@ class ResultsPanel : public QWidget {
   QTableWidget* table() const;
   /// The table as tab-separated text (what Copy puts on the clipboard).
   QString tableText() const;
+  /// The core's results table's columns (compensim/result_table.h) start after the estimator,
+  /// the view and the quantity.
+  static constexpr int kFirstValueColumn = 3;
   /// The accuracy limit (%) and the efficiency (limit / RMS) of the chained rows.
-  static constexpr int kLimitColumn = 10, kEfficiencyColumn = 11;
+  static constexpr int kLimitColumn = kFirstValueColumn + static_cast<int>(ResultColumn::Limit),
+                       kEfficiencyColumn = kFirstValueColumn + static_cast<int>(ResultColumn::Efficiency);
 
  signals:
   /// Copy table put `rows` rows on the clipboard.
@@ -47,8 +52,10 @@ class ResultsPanel : public QWidget {
   /// A row across the table in place of numbers (a point a cancelled sweep never reached).
   void fillNote(const QString& note);
   void retranslateTips();
-  /// Rows of the accuracy limit itself, after the estimators'.
-  void fillLimitRows(const StudyResult& result);
+  /// A row's sentence across the table (a degenerate plan, failed trials, no limit), or empty.
+  QString rowNote(const ResultRow& row) const;
+  /// A limit in doubt: its cells marked, and a row saying why.
+  void markLimitInDoubt(const StudyResult& result, int first_limit_row);
 
   std::unique_ptr<Ui::ResultsPanel> ui_;
   const ResultModel* results_;
