@@ -21,6 +21,7 @@ add_library(compensim_core STATIC
   src/quantities.cpp
   src/result_io.cpp
   src/result_table.cpp
+  src/run_info.cpp
   src/result_views.cpp
   src/limits.cpp
   src/scenario.cpp
@@ -30,6 +31,7 @@ add_library(compensim_core STATIC
   src/statistics.cpp
   src/sweep.cpp
   src/time_left.cpp
+  src/utf8.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "compensim/budget_io.h"
+#include "compensim/run_info.h"
 
 namespace compensim::cli {
 namespace {
@@ -63,9 +64,8 @@ void print_line(std::ostream& out, const std::string& label, const BudgetLine& l
 
 void print_budget(std::ostream& out, const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
-  out << b.scenario.name << ": error budget, " << b.trials_done << " trials per source, seed "
-      << b.scenario.seed << ", " << b.threads << " thread(s), " << std::setprecision(3) << b.elapsed_s << " s"
-      << (b.cancelled ? " (cancelled: incomplete)" : "")
+  out << b.scenario.name << ": error budget, "
+      << run_info_text(run_info("compensim.budget/1", b), "trials per source")
       << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source "
          "zero);"
          "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full;"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "compensim/result_io.h"
+#include "compensim/run_info.h"
 
 namespace compensim {
 namespace {
@@ -39,13 +39,7 @@ json budget_document(const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
   json sources = json::array();
   for (ErrorSource s : b.sources) sources.push_back(to_string(s));
-  json out{{"schema", "compensim.budget/1"}, {"scenario", scenario_document(b.scenario)},
-           {"trials", b.trials_done},        {"seed", b.scenario.seed},
-           {"threads", b.threads},           {"elapsed_s", b.elapsed_s}};
-  if (b.cancelled) {
-    out["cancelled"] = true;
-    out["trials_requested"] = b.scenario.trials;
-  }
+  json out = run_info_document(run_info("compensim.budget/1", b));
   out["sources"] = sources;
   if (moving) out["signed_parts"] = kSignedPartsOnAShip;
   json estimators = json::object();

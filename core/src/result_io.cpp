@@ -7,6 +7,7 @@
 #include <string>
 
 #include "compensim/result_views.h"
+#include "compensim/run_info.h"
 
 namespace compensim {
 namespace {
@@ -206,13 +207,7 @@ json bound_document(const AccuracyBound& bound) {
 }
 
 json run_document(const StudyResult& result) {
-  json out{{"schema", "compensim.run/1"},  {"scenario", scenario_document(result.scenario)},
-           {"trials", result.trials_done}, {"seed", result.scenario.seed},
-           {"threads", result.threads},    {"elapsed_s", result.elapsed_s}};
-  if (result.cancelled) {
-    out["cancelled"] = true;
-    out["trials_requested"] = result.scenario.trials;
-  }
+  json out = run_info_document(run_info("compensim.run/1", result));
   out["estimators"] = estimators(result);
   out["bound"] = bound_document(result.bound);
   return out;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "compensim/result_io.h"
+#include "compensim/run_info.h"
 #include "compensim/sweep.h"
 #include "test_helpers.h"
 
@@ -113,4 +114,30 @@ TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {
   EXPECT_NE(csv.str().find("120,,,,,,,,,,,,,\"paper: stage 1: the columns a_m*H"), std::string::npos)
       << csv.str();
   EXPECT_EQ(csv.str().back(), '\n');
+}
+
+// One RunInfo header (compensim/run_info.h): a cancelled run's text says what it ran of what
+// was asked, as its document's trials and trials_requested do.
+TEST(ResultIo, ACancelledRunsHeadingSaysHowManyOfItsTrialsRan) {
+  StudyResult r;
+  r.scenario = fixtures::preset("ideal");
+  r.scenario.trials = 200;
+  r.scenario.seed = 7;
+  r.trials_done = 120;
+  r.threads = 2;
+  r.elapsed_s = 1.5;
+  r.cancelled = true;
+  const RunInfo info = run_info("compensim.run/1", r);
+  EXPECT_EQ(run_info_text(info, "trials"),
+            "120 trials, seed 7, 2 thread(s), 1.5 s (cancelled: 120 of 200 trials)");
+  const auto doc = run_info_document(info);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : doc.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"schema", "scenario", "trials", "seed", "threads", "elapsed_s",
+                                            "cancelled", "trials_requested"}));
+  EXPECT_EQ(doc["trials"], 120);
+  EXPECT_EQ(doc["trials_requested"], 200);
+  r.cancelled = false;
+  EXPECT_EQ(run_info_text(run_info("compensim.run/1", r), "trials"),
+            "120 trials, seed 7, 2 thread(s), 1.5 s");
 }
