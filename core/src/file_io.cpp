@@ -9,6 +9,7 @@
 #include <fstream>
 #include <optional>
 
+#include "compensim/utf8.h"
 #include "output_paths.h"
 
 namespace compensim {
@@ -286,30 +287,6 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
 
 namespace {
 
-/// Length of the valid UTF-8 sequence at text[i], or 0 where the byte starts none.
-std::size_t utf8_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  std::size_t n = 0;
-  unsigned char low = 0x80, high = 0xBF;  // the second byte's range (excludes overlongs, surrogates)
-  if (lead >= 0xC2 && lead <= 0xDF)
-    n = 2;
-  else if (lead >= 0xE0 && lead <= 0xEF)
-    n = 3, low = lead == 0xE0 ? 0xA0 : 0x80, high = lead == 0xED ? 0x9F : 0xBF;
-  else if (lead >= 0xF0 && lead <= 0xF4)
-    n = 4, low = lead == 0xF0 ? 0x90 : 0x80, high = lead == 0xF4 ? 0x8F : 0xBF;
-  else
-    return 0;
-  if (i + n > text.size() || byte(i + 1) < low || byte(i + 1) > high) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  return n;
-}
-
-}  // namespace
-
-namespace {
-
 /// `text` with control characters and bytes that are not UTF-8 escaped (\n, \t, \r, \xNN), and,
 /// when `quoting`, its quotes and backslashes too; at most `max_chars` characters of it.
 /// `*whole` says whether all of it fitted.
@@ -319,7 +296,7 @@ std::string escaped(std::string_view text, std::size_t max_chars, bool quoting, 
   for (; i < text.size() && chars < max_chars; ++chars) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c >= 0x80) {
-      if (const std::size_t n = utf8_length(text, i)) {
+      if (const std::size_t n = utf8_sequence_length(text, i)) {
         out.append(text.substr(i, n));
         i += n;
         continue;

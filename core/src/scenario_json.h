@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compensim/errors.h"
+#include "compensim/utf8.h"  // invalid_utf8_at, for the scenario reader
 
 namespace compensim {
 
@@ -24,9 +25,6 @@ inline std::string child_path(const std::string& parent, const std::string& key)
 inline std::string display(const std::string& path) {
   return path.empty() ? "(document)" : path;
 }
-
-/// Index of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629), or npos.
-std::size_t invalid_utf8_at(std::string_view text);
 
 /// Parses JSON text standing at `base` (empty for a whole file; `what` names it in a syntax
 /// error) into `document`. Throws InputError naming the key path and the rule; with

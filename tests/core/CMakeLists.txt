@@ -25,6 +25,7 @@ add_executable(compensim_core_tests
   test_quantities.cpp
   test_cli_output.cpp
   test_result_table.cpp
+  test_utf8.cpp
 )
 target_link_libraries(compensim_core_tests PRIVATE compensim::core compensim_cli_lib GTest::gtest_main)
 # Python runs tests/core/wmm_reference.py, the independent evaluation of the Earth-field model.
