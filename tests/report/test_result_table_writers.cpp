@@ -87,8 +87,7 @@ std::vector<ShownRow> html_rows(const StudyResult& r) {
   return rows;
 }
 
-/// The GUI's table: the estimator (or "limit") in column 0, the cells from column 3 on; a
-/// limit row leaves its statistics' cells empty, which it means as "–".
+/// The GUI's table: the estimator (or "limit") in column 0, the cells from column 3 on.
 std::vector<ShownRow> gui_rows(const StudyResult& r) {
   widgets::ResultModel model;
   model.setRun(r);
@@ -100,7 +99,7 @@ std::vector<ShownRow> gui_rows(const StudyResult& r) {
     ShownRow shown{table->item(row, 0)->text().toStdString(), {}};
     for (int c = widgets::ResultsPanel::kFirstValueColumn; c < table->columnCount(); ++c) {
       const QTableWidgetItem* item = table->item(row, c);
-      shown.cells.push_back(item ? item->text().toStdString() : kDash);
+      shown.cells.push_back(item ? item->text().toStdString() : "(no cell)");
     }
     rows.push_back(shown);
   }
@@ -109,7 +108,7 @@ std::vector<ShownRow> gui_rows(const StudyResult& r) {
 
 void expect_same_cells(const StudyResult& r) {
   const std::vector<ShownRow> cli = cli_rows(r), html = html_rows(r), gui = gui_rows(r);
-  ASSERT_FALSE(cli.empty());
+  ASSERT_GT(cli.size(), 20u);  // two estimators' rows and the limit's
   for (const ShownRow& row : cli) ASSERT_EQ(row.cells.size(), kResultColumnCount) << row;
   ASSERT_EQ(cli.size(), html.size());
   ASSERT_EQ(cli.size(), gui.size());

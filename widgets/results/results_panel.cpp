@@ -188,9 +188,8 @@ void ResultsPanel::fill(const StudyResult& result) {
                    text_cell(quantityLabel(row.quantity->name) +
                              (unit.isEmpty() ? QString() : QStringLiteral(", ") + unit)));
     for (const ResultColumnInfo& c : kResultColumns)
-      if (row.kind == ResultRow::Kind::Quantity || std::isfinite(row.cell(c.column)))
-        table->setItem(r, kFirstValueColumn + static_cast<int>(c.column),
-                       number_cell(row.cell(c.column), c.column));
+      table->setItem(r, kFirstValueColumn + static_cast<int>(c.column),
+                     number_cell(row.cell(c.column), c.column));
     if (row.kind == ResultRow::Kind::Limit) table->item(r, kLimitColumn)->setToolTip(boundExplanation());
   }
   markLimitInDoubt(result, first_limit_row);
