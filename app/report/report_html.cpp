@@ -86,7 +86,8 @@ std::string page(const std::string& title, const std::string& body) {
          "figcaption{font-size:0.9em;color:#444}</style></head><body>\n<h1>" +
          html_escape(title) + "</h1>\n<p>Generated " + stamp +
          " by compensim. Relative RMS error = 100&middot;sqrt(mean((q&#770; &minus; q)&sup2;))/|q| "
-         "(METHOD.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N isolated</em>: "
+         "(docs/model.md &sect;4). <em>Chained</em>: the whole three-stage method; <em>stage N "
+         "isolated</em>: "
          "that stage "
          "fed the truth of the stages before it. Machine-readable: <a "
          "href=\"results.json\">results.json</a>, "

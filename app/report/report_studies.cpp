@@ -180,7 +180,7 @@ Figure ReportWriter::budget_figure(const ErrorBudget& budget, std::optional<Esti
                 : std::string("accuracy limit (bound)");
   return {
       file,
-      "Error budget, " + what + ", by source (METHOD.md &sect;8), chained quantities. " +
+      "Error budget, " + what + ", by source (docs/budget.md &sect;3), chained quantities. " +
           std::to_string(budget.trials_done) + " trials per source, seed " +
           std::to_string(budget.scenario.seed) +
           ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
@@ -258,7 +258,7 @@ std::string best_plans_section(const cli::CliOptions& o, const Scenario& s, std:
                                                   : number(*spec.budget.duration_s) + " s";
   std::string html =
       "<p>The plans with the smallest accuracy limit of " + html_escape(spec.quantity) + " within " + budget +
-      " (METHOD.md &sect;9), each re-checked by a Monte Carlo run of " +
+      " (docs/plan-search.md &sect;1), each re-checked by a Monte Carlo run of " +
       html_escape(to_string(spec.estimator)) + " (" + std::to_string(s.trials) + " trials, seed " +
       std::to_string(s.seed) + "), against the scenario's own plan. " + std::to_string(r.evaluated) +
       " candidates scored; " + std::to_string(r.skipped_degenerate) + " degenerate and " +

@@ -65,10 +65,10 @@ class ReportWriter {
 };
 
 /// report --optimize: the best plans under the scenario's own budget (or --readings/--duration),
-/// by the bound (METHOD.md §9), against the scenario's own plan; `json_text` gets their document.
+/// by the bound (docs/plan-search.md §1), against the scenario's own plan; `json_text` gets their document.
 std::string best_plans_section(const cli::CliOptions& options, const Scenario& scenario,
                                std::string& json_text);
-/// report --budget: the error budget's figures and tables (METHOD.md §8), with the dominant
+/// report --budget: the error budget's figures and tables (docs/budget.md §3), with the dominant
 /// source of the field named first.
 std::string budget_section(ReportWriter& writer, const Scenario& scenario);
 

@@ -27,7 +27,7 @@ std::string limit_table(const StudyResult& result);
 /// A sweep's table: its columns are the chained view's quantities, in the order of the CLI's
 /// sweep table and of the result schema.
 std::string sweep_table(const SweepResult& sweep);
-/// One budget table (METHOD.md §8): quantity, full, each source's part and share, quadrature,
+/// One budget table (docs/budget.md §3): quantity, full, each source's part and share, quadrature,
 /// difference.
 std::string budget_table(const ErrorBudget& budget, const std::vector<BudgetLine>& lines, bool bound);
 std::string scenario_table(const Scenario& scenario);
