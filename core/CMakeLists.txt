@@ -21,7 +21,6 @@ add_library(compensim_core STATIC
   src/quantities.cpp
   src/result_io.cpp
   src/result_table.cpp
-  src/run_info.cpp
   src/result_views.cpp
   src/limits.cpp
   src/scenario.cpp

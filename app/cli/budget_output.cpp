@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "compensim/budget_io.h"
-#include "compensim/run_info.h"
+#include "compensim/result_io.h"
 
 namespace compensim::cli {
 namespace {
@@ -64,8 +64,7 @@ void print_line(std::ostream& out, const std::string& label, const BudgetLine& l
 
 void print_budget(std::ostream& out, const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
-  out << b.scenario.name << ": error budget, "
-      << run_info_text(run_info("compensim.budget/1", b), "trials per source")
+  out << b.scenario.name << ": error budget, " << run_info_text(run_info(b), "trials per source")
       << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source "
          "zero);"
          "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full;"

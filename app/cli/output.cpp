@@ -14,7 +14,6 @@
 #include "compensim/result_io.h"
 #include "compensim/result_table.h"
 #include "compensim/result_views.h"
-#include "compensim/run_info.h"
 
 namespace compensim::cli {
 namespace {
@@ -95,7 +94,7 @@ void print_bound_line(std::ostream& out, const AccuracyBound& bound) {
 }  // namespace
 
 void print_run_summary(std::ostream& out, const StudyResult& r) {
-  out << r.scenario.name << ": " << run_info_text(run_info("compensim.run/1", r), "trials")
+  out << r.scenario.name << ": " << run_info_text(run_info(r), "trials")
       << "\nchained = the whole method; stageN = that stage fed the truth of the stages before it\n";
   print_bound_line(out, r.bound);
   print_result_table(out, r);

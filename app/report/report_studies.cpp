@@ -181,8 +181,7 @@ Figure ReportWriter::budget_figure(const ErrorBudget& budget, std::optional<Esti
   return {
       file,
       "Error budget, " + what + ", by source (docs/budget.md &sect;3), chained quantities. " +
-          std::to_string(budget.trials_done) + " trials per source, seed " +
-          std::to_string(budget.scenario.seed) +
+          run_info_counts(run_info(budget), "trials per source") +
           ". Each bar stacks the sources' shares, so its height is the quadrature sum; the black tick is " +
           (estimator ? "the full run with every source on." : "the full bound with every source in C.")};
 }

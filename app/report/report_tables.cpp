@@ -230,8 +230,7 @@ std::string run_summary(const StudyResult& r) {
     for (const auto& e : r.estimators)
       if (e.kind == EstimatorKind::Paper && &e != best)
         html += "; the paper's method gives " + number(field_pct(e), 3) + " %";
-    html +=
-        ". " + std::to_string(r.trials_done) + " trials, seed " + std::to_string(r.scenario.seed) + ".</p>\n";
+    html += ". " + run_info_counts(run_info(r), "trials") + ".</p>\n";
   } else {
     html += "<p><strong>No estimator has a result for this plan</strong> (see the appendix for why).</p>\n";
   }

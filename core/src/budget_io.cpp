@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "compensim/run_info.h"
+#include "compensim/result_io.h"
 
 namespace compensim {
 namespace {
@@ -39,7 +39,7 @@ json budget_document(const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
   json sources = json::array();
   for (ErrorSource s : b.sources) sources.push_back(to_string(s));
-  json out = run_info_document(run_info("compensim.budget/1", b));
+  json out = run_info_document(run_info(b));
   out["sources"] = sources;
   if (moving) out["signed_parts"] = kSignedPartsOnAShip;
   json estimators = json::object();

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "compensim/result_io.h"
-#include "compensim/run_info.h"
 #include "compensim/sweep.h"
 #include "test_helpers.h"
 
@@ -116,7 +115,7 @@ TEST(ResultIo, SweepCsvQuotesDegenerateReasons) {
   EXPECT_EQ(csv.str().back(), '\n');
 }
 
-// One RunInfo header (compensim/run_info.h): a cancelled run's text says what it ran of what
+// One RunInfo header (compensim/result_io.h): a cancelled run's text says what it ran of what
 // was asked, as its document's trials and trials_requested do.
 TEST(ResultIo, ACancelledRunsHeadingSaysHowManyOfItsTrialsRan) {
   StudyResult r;
@@ -127,7 +126,7 @@ TEST(ResultIo, ACancelledRunsHeadingSaysHowManyOfItsTrialsRan) {
   r.threads = 2;
   r.elapsed_s = 1.5;
   r.cancelled = true;
-  const RunInfo info = run_info("compensim.run/1", r);
+  const RunInfo info = run_info(r);
   EXPECT_EQ(run_info_text(info, "trials"),
             "120 trials, seed 7, 2 thread(s), 1.5 s (cancelled: 120 of 200 trials)");
   const auto doc = run_info_document(info);
@@ -138,6 +137,5 @@ TEST(ResultIo, ACancelledRunsHeadingSaysHowManyOfItsTrialsRan) {
   EXPECT_EQ(doc["trials"], 120);
   EXPECT_EQ(doc["trials_requested"], 200);
   r.cancelled = false;
-  EXPECT_EQ(run_info_text(run_info("compensim.run/1", r), "trials"),
-            "120 trials, seed 7, 2 thread(s), 1.5 s");
+  EXPECT_EQ(run_info_text(run_info(r), "trials"), "120 trials, seed 7, 2 thread(s), 1.5 s");
 }
