@@ -6,7 +6,7 @@
 
 #include "common/result_outputs.h"
 #include "compensim/result_io.h"
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
 #include "report/report_folder.h"
 #include "report/report_html.h"
 #include "report/report_studies.h"

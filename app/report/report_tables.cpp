@@ -13,7 +13,7 @@
 #include "compensim/result_table.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
-#include "plots/param_labels.h"
+#include "common/param_labels.h"
 #include "report/report_html.h"
 
 namespace compensim::report {
