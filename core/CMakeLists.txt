@@ -20,6 +20,7 @@ add_library(compensim_core STATIC
   src/presets.cpp
   src/quantities.cpp
   src/result_io.cpp
+  src/result_table.cpp
   src/result_views.cpp
   src/limits.cpp
   src/accuracy_limit/error_sigmas.cpp
@@ -32,6 +33,7 @@ add_library(compensim_core STATIC
   src/statistics.cpp
   src/sweep.cpp
   src/time_left.cpp
+  src/utf8.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp
