@@ -20,8 +20,12 @@ add_library(compensim_core STATIC
   src/presets.cpp
   src/quantities.cpp
   src/result_io.cpp
+  src/result_table.cpp
   src/result_views.cpp
   src/limits.cpp
+  src/accuracy_limit/error_sigmas.cpp
+  src/accuracy_limit/linearised_model.cpp
+  src/accuracy_limit/normal_equations.cpp
   src/scenario.cpp
   src/scenario_overrides.cpp
   src/scenario_rules.cpp
@@ -31,6 +35,7 @@ add_library(compensim_core STATIC
   src/statistics.cpp
   src/sweep.cpp
   src/time_left.cpp
+  src/utf8.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp
@@ -43,7 +48,7 @@ target_link_libraries(compensim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohman
 find_package(Threads REQUIRED)
 target_link_libraries(compensim_core PUBLIC Threads::Threads)
 # NLopt::nlopt_cxx (libnlopt-cxx-dev) or NLopt::nlopt, whichever config CMake finds first: the
-# best-plan search's optimiser (METHOD.md §9). Found here, so that every project that adds core
+# best-plan search's optimiser (docs/plan-search.md §1). Found here, so that every project that adds core
 # (tests/qt6 too) links it.
 find_package(NLopt REQUIRED)
 target_link_libraries(compensim_core PRIVATE ${NLOPT_LIBRARIES})

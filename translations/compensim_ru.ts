@@ -475,7 +475,7 @@
         <translation>Зерно генератора</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="+90"/>
+        <location filename="../widgets/common/param_labels.cpp" line="+90"/>
         <source>chained (whole method)</source>
         <translation>цепочка (весь метод)</translation>
     </message>
@@ -1360,7 +1360,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::Units</name>
     <message>
-        <location filename="../widgets/plots/param_labels.cpp" line="-42"/>
+        <location filename="../widgets/common/param_labels.cpp" line="-42"/>
         <source>µT</source>
         <translation>мкТл</translation>
     </message>
@@ -1715,7 +1715,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::BudgetChart</name>
     <message>
-        <location filename="../widgets/plots/budget_chart.cpp" line="+151"/>
+        <location filename="../widgets/plots_qwt/budget_chart.cpp" line="+151"/>
         <source>No budget yet: run the budget to see each error source&apos;s part of the error here.</source>
         <translation>Бюджета ещё нет: рассчитайте бюджет, чтобы увидеть здесь долю каждого источника в погрешности.</translation>
     </message>
@@ -1911,7 +1911,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
 <context>
     <name>compensim::widgets::ErrorPlot</name>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="+76"/>
+        <location filename="../widgets/plots_qwt/error_plot.cpp" line="+76"/>
         <location line="+4"/>
         <source>Relative RMS error, %</source>
         <translation>Относительная СКП, %</translation>
@@ -1952,7 +1952,7 @@ In an isolated stage view the curve is the limit of the whole method, for refere
         <translation>Щёлкните, чтобы скрыть эту кривую</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/error_plot_read.cpp" line="+46"/>
+        <location filename="../widgets/plots_qwt/error_plot_read.cpp" line="+46"/>
         <source>95 % CI narrower than the markers at every point</source>
         <translation>95 % ДИ уже маркеров во всех точках</translation>
     </message>
@@ -1978,12 +1978,12 @@ RMS error %5 % (95 % CI %6…%7 %)</source>
 СКП %5 % (95 % ДИ %6…%7 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/error_plot.cpp" line="-186"/>
+        <location filename="../widgets/plots_qwt/error_plot.cpp" line="-186"/>
         <source>not computed</source>
         <translation>не вычислено</translation>
     </message>
     <message>
-        <location filename="../widgets/plots/error_plot_read.cpp" line="-17"/>
+        <location filename="../widgets/plots_qwt/error_plot_read.cpp" line="-17"/>
         <source>%1 — limit (Cramér–Rao bound)
 %2 = %3
 limit %4 %</source>
@@ -2018,7 +2018,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::OptimizePanel</name>
     <message>
-        <location filename="../widgets/optimize/optimize_panel.cpp" line="+189"/>
+        <location filename="../widgets/optimize/optimize_panel.cpp" line="+206"/>
         <source>Best plan</source>
         <translation>Лучший план</translation>
     </message>
@@ -2188,7 +2188,7 @@ limit %4 %</source>
 <context>
     <name>compensim::widgets::PlotPanel</name>
     <message>
-        <location filename="../widgets/plots/plot_panel.cpp" line="+183"/>
+        <location filename="../widgets/plots_qwt/plot_panel.cpp" line="+187"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
@@ -2415,7 +2415,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::ResultsPanel</name>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="+172"/>
+        <location filename="../widgets/results/results_panel.cpp" line="+203"/>
         <source>degenerate plan: %1</source>
         <translation>вырожденный план: %1</translation>
     </message>
@@ -2485,7 +2485,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>Копировать таблицу в буфер обмена, с табуляциями, с полной точностью</translation>
     </message>
     <message>
-        <location filename="../widgets/results/results_panel.cpp" line="-48"/>
+        <location filename="../widgets/results/results_panel.cpp" line="-75"/>
         <source>%1 (not computed)</source>
         <translation>%1 (не вычислено)</translation>
     </message>
@@ -2514,7 +2514,7 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+55"/>
+        <location line="+79"/>
         <source>%1 of %n trials failed (%2 did not converge) and are left out of the statistics; an efficiency above 1 can come from leaving them out</source>
         <translation>
             <numerusform>%1 из %n испытания не удались (%2 не сошлись) и не входят в статистику; эффективность выше 1 может быть следствием этого</numerusform>
@@ -2532,19 +2532,18 @@ Press Sweep to plot the error against a parameter here.</source>
         </translation>
     </message>
     <message>
-        <location line="+42"/>
-        <location line="+9"/>
-        <location line="+25"/>
+        <location line="-36"/>
+        <location line="+67"/>
         <source>limit</source>
         <translation>предел</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-41"/>
         <source>none: %1</source>
         <translation>нет: %1</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+27"/>
         <source>the angle errors&apos; second-order effect exceeds the magnetometer&apos;s σ, so no estimator need reach the limit and it is not a strict floor here</source>
         <translation>эффект второго порядка погрешностей углов превышает σ магнитометра, поэтому ни одна оценка не обязана достигать предела, и здесь он не является строгой нижней границей</translation>
     </message>
@@ -2554,7 +2553,7 @@ Press Sweep to plot the error against a parameter here.</source>
         <translation>предел для aₘ составляет %1 %: H и Z делятся на aₘ, поэтому при таких больших погрешностях ни одна оценка не обязана достигать предела, и здесь он не является строгой нижней границей</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>in doubt: %1</source>
         <translation>под сомнением: %1</translation>
     </message>
@@ -2676,7 +2675,7 @@ Press Sweep to plot the error against a parameter here.</source>
 <context>
     <name>compensim::widgets::SurfacePanel</name>
     <message>
-        <location filename="../widgets/plots/surface_panel.cpp" line="+95"/>
+        <location filename="../widgets/view3d/surface_panel.cpp" line="+95"/>
         <location line="+2"/>
         <source>Save 3-D view</source>
         <translation>Сохранить 3-D вид</translation>

@@ -125,8 +125,8 @@ const std::vector<RuleRow> kRules = {
     {R::ReadingsAtMost, "readings_at_most", "at most {1} (the search's largest plan)"},
     {R::OneBudget, "one_budget", "give exactly one budget, --readings N or --duration S"},
     {R::DurationNeedsShip, "duration_needs_ship",
-     "applies to a ship (object large); a still carrier's plan search budgets its readings (METHOD.md "
-     "§9), use --readings"},
+     "applies to a ship (object large); a still carrier's plan search budgets its readings "
+     "(docs/plan-search.md §1), use --readings"},
     {R::DurationPositive, "duration_positive", "must be a finite number of seconds > 0"},
     {R::UnknownQuantity, "unknown_quantity", "unknown quantity '{1}'; use H, Z, a, P, a_m, P_m or field"},
     {R::ReadingsBudget, "readings_budget", "--readings {1}"},

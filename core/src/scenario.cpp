@@ -1,4 +1,4 @@
-// Scenario JSON reading and writing (METHOD.md §6), all derived from the table of fields in
+// Scenario JSON reading and writing (docs/scenario.md §2), all derived from the table of fields in
 // scenario_fields.cpp (docs/scenario.md); the rules are in scenario_rules.cpp, the changes
 // (--set, sweeps) in scenario_overrides.cpp.
 #include "compensim/scenario.h"

@@ -1,4 +1,4 @@
-// The scenario's validation rules (METHOD.md §6, docs/limits.md): each field's rule from its row
+// The scenario's validation rules (docs/scenario.md §2, docs/limits.md): each field's rule from its row
 // of the table (scenario_fields.cpp), and the checks that combine fields.
 #include <cfloat>
 #include <cmath>
@@ -72,7 +72,7 @@ std::string last_key(const ScenarioField& f) {
   return path.substr(path.rfind('.') + 1);
 }
 
-/// The inclusive grid (METHOD.md §2) of a step row: from <= to, and not too many positions.
+/// The inclusive grid (docs/model.md §3) of a step row: from <= to, and not too many positions.
 void require_grid(const ScenarioField& step_field, const Scenario& s) {
   const ScenarioField& from_field = sibling(step_field, FieldRule::GridFrom);
   const ScenarioField& to_field = sibling(step_field, FieldRule::GridTo);
@@ -149,7 +149,7 @@ double last_position_deg(double from_deg, double to_deg, double step_deg) {
   return from_deg + static_cast<double>(grid_size(from_deg, to_deg, step_deg) - 1) * step_deg;
 }
 
-/// The quantities the motion derives from the fields (METHOD.md §2, as NominalPlan computes
+/// The quantities the motion derives from the fields (docs/model.md §3, as NominalPlan computes
 /// them): the DFM rate, the reading times and the carrier angle must all be finite numbers.
 void check_motion(const Scenario& s) {
   const auto& p = s.plan;

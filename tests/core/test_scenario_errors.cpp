@@ -96,7 +96,7 @@ TEST(InputRules, ASweepPointsRefusalHoldsTheFieldsRefusal) {
 }
 
 TEST(InputRules, ADegeneratePlanHoldsItsReasonAsARule) {
-  // paper-pm needs α = 0° and 180° in stage 1 (METHOD.md §3): a grid from 10° by 45° has neither.
+  // paper-pm needs α = 0° and 180° in stage 1 (docs/estimators.md §1): a grid from 10° by 45° has neither.
   const Scenario s =
       with_overrides(*find_preset("small-object-paper"),
                      {{"plan.stage1.alpha_from_deg", "10"}, {"plan.stage1.alpha_step_deg", "45"}});

@@ -1,11 +1,9 @@
-// Runs the best-plan search (METHOD.md §9) on a worker thread and streams its ranking to the
+// Runs the best-plan search (docs/plan-search.md §1) on a worker thread and streams its ranking to the
 // GUI thread: the Optimise panel's controller. Independent of the run controller, so a search
 // and a Monte Carlo run never wait for each other's thread.
 #pragma once
 
-#include <atomic>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include <QObject>
@@ -13,6 +11,7 @@
 
 #include "compensim/errors.h"
 #include "compensim/plan_search.h"
+#include "run/background_worker.h"
 
 namespace compensim::widgets {
 
@@ -23,7 +22,7 @@ class OptimizeController : public QObject {
   explicit OptimizeController(QObject* parent = nullptr);
   ~OptimizeController() override;  ///< cancels and joins a running search
 
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return worker_.isRunning(); }
   /// Starts a search of `scenario`'s plan; ignored while one runs.
   void start(const Scenario& scenario, const PlanSearchSpec& spec);
   void cancel();
@@ -43,13 +42,15 @@ class OptimizeController : public QObject {
   void idle();
 
  private:
-  void join();
+  /// Runs `call` on this object's (the GUI) thread, after what the worker posted before it.
+  template <class Call>
+  void post(Call&& call) {
+    QMetaObject::invokeMethod(this, std::forward<Call>(call), Qt::QueuedConnection);
+  }
 
-  std::thread worker_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
   std::vector<RankedPlan> top_;
   std::unique_ptr<PlanSearchResult> result_;
+  BackgroundWorker worker_;  ///< last: it joins the search before the members above go
 };
 
 }  // namespace compensim::widgets

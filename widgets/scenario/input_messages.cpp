@@ -6,9 +6,9 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include "common/param_labels.h"
 #include "compensim/nominal_plan.h"
 #include "compensim/scenario_fields.h"
-#include "plots/param_labels.h"
 
 namespace compensim::widgets {
 namespace {

@@ -108,7 +108,7 @@ enum class Rule {
   TooSmallForAnyPlan,
   TooSmallForAnyPlanShip,
   NoUsablePlan,
-  // why a plan is degenerate or unidentifiable (METHOD.md §3)
+  // why a plan is degenerate or unidentifiable (docs/estimators.md §1)
   DegeneratePlanStage,
   DegeneratePlanAll,
   StartsFromRefined,
@@ -208,7 +208,7 @@ class DataFileError : public std::runtime_error {
 /// "stage 2", or "all stages" for 0 (an estimator that solves every stage at once).
 std::string stage_label(int stage);
 
-/// A plan whose noise-free design matrix is rank-deficient for an estimator (METHOD.md §3);
+/// A plan whose noise-free design matrix is rank-deficient for an estimator (docs/estimators.md §1);
 /// `stage` 0 means the whole plan at once. Its rule is DegeneratePlanStage or DegeneratePlanAll,
 /// and its cause the reason.
 class DegeneratePlanError : public InputError {
