@@ -27,16 +27,22 @@ struct Sums {
   SharedVector Ur = SharedVector::Zero();            // Ũᵀ C_L⁻¹ r
   SharedMatrix UU = SharedMatrix::Zero();            // Ũᵀ C_L⁻¹ Ũ
 
+  /// An output's own terms with its weight w = 1/variance (JJ, Jr, rr); returns w J.
+  ParameterVector add_own(const Row& row, double residual, double w) {
+    const ParameterVector wJ = w * row.d_theta;
+    add_lower(wJ, row.d_theta);
+    Jr += residual * wJ;
+    rr += (w * residual) * residual;
+    return wJ;
+  }
+
   /// One output whose nuisances no other output in its block shares: C_L's entry is a scalar.
   /// Its shared part has at most two entries, (slot_g, u_g) and (slot_a, u_a); slot −1 = none.
   void add_single(const Row& row, double residual, double variance, int slot_g, double u_g, int slot_a,
                   double u_a) {
     const double w = 1.0 / variance;
-    const ParameterVector wJ = w * row.d_theta;
-    add_lower(wJ, row.d_theta);
+    const ParameterVector wJ = add_own(row, residual, w);
     const double wr = w * residual;
-    Jr += residual * wJ;
-    rr += wr * residual;
     if (slot_g >= 0) {
       UJ.row(slot_g) += u_g * wJ.transpose();
       Ur(slot_g) += u_g * wr;
@@ -56,11 +62,8 @@ struct Sums {
   /// One output as add_single, its shared part a dense vector (the processes' path).
   void add_single(const Row& row, double residual, double variance, const SharedVector& u) {
     const double w = 1.0 / variance;
-    const ParameterVector wJ = w * row.d_theta;
-    add_lower(wJ, row.d_theta);
+    const ParameterVector wJ = add_own(row, residual, w);
     const double wr = w * residual;
-    Jr += residual * wJ;
-    rr += wr * residual;
     UJ.noalias() += u * wJ.transpose();
     Ur += wr * u;
     UU.noalias() += (w * u) * u.transpose();
