@@ -169,6 +169,14 @@
     </message>
     <message numerus="yes">
         <location line="+3"/>
+        <source>%1 / %n trials, done in %2 s</source>
+        <translation>
+            <numerusform>%1 / %n trial, done in %2 s</numerusform>
+            <numerusform>%1 / %n trials, done in %2 s</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
         <source>%1 / %n trials, cancelled</source>
         <translation>
             <numerusform>%1 / %n trial, cancelled</numerusform>

@@ -2317,6 +2317,15 @@ Press Sweep to plot the error against a parameter here.</source>
     </message>
     <message numerus="yes">
         <location line="+3"/>
+        <source>%1 / %n trials, done in %2 s</source>
+        <translation>
+            <numerusform>%1 / %n випробування, завершено за %2 с</numerusform>
+            <numerusform>%1 / %n випробування, завершено за %2 с</numerusform>
+            <numerusform>%1 / %n випробувань, завершено за %2 с</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
         <source>%1 / %n trials, cancelled</source>
         <translation>
             <numerusform>%1 / %n випробування, скасовано</numerusform>

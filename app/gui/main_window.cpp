@@ -120,7 +120,9 @@ QWidget* MainWindow::buildScenarioColumn() {
 }
 
 QWidget* MainWindow::buildResultsSide() {
-  // The results, over the sweep set-up and the run bar.
+  // The results, over the sweep set-up and the run bar. Every tab's title is read whole: the
+  // tab bar's width is part of the window's minimum, never scrolled (docs/gui.md, "Layout").
+  tabs_->setUsesScrollButtons(false);
   tabs_->addTab(plot_, QString());
   tabs_->addTab(surface_, QString());
   tabs_->addTab(results_, QString());
@@ -166,6 +168,7 @@ void MainWindow::keepOnScreen() {
   for (QDockWidget* dock : findChildren<QDockWidget*>()) fitDockToContent(dock, max_width);
   settleOnScreen(this, wanted_size_);
   settled_size_ = size();
+  settled_minimum_ = minimumSizeHint();
 }
 
 void MainWindow::connectPanels() {
@@ -348,6 +351,15 @@ void MainWindow::retranslate() {
   if (status_message_) statusBar()->showMessage(status_message_());
   updateTitle();
   updateAllowed();
+}
+
+bool MainWindow::event(QEvent* event) {
+  // A minimum that changes after the window settled (a language's texts polished late) settles
+  // it again, at the size wanted; a size the user chose since is left alone.
+  if (event->type() == QEvent::LayoutRequest && settled_size_.isValid() && size() == settled_size_ &&
+      minimumSizeHint() != settled_minimum_)
+    QTimer::singleShot(0, this, &MainWindow::keepOnScreen);
+  return QMainWindow::event(event);
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -76,6 +76,7 @@ class MainWindow : public QMainWindow {
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void changeEvent(QEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   // The steps of the constructor: the panels laid out, the menus, the wiring.
@@ -138,6 +139,7 @@ class MainWindow : public QMainWindow {
   QString preset_origin_;       ///< the preset the scenario on screen was loaded from, or empty
   QSize wanted_size_;           ///< the size the user (or the first start) chose
   QSize settled_size_;          ///< the size keepOnScreen() left: another one is the user's resize
+  QSize settled_minimum_;       ///< the window's minimum then
   bool session_ready_ = false;  ///< false while the constructor loads its default: not a session
   QString last_write_error_;    ///< why the latest exportResultsTo() failed, for its message box
   std::function<QString()> status_message_;  ///< what the status bar says; empty: nothing

@@ -31,11 +31,14 @@ add_test(NAME gui.xvfb_trust
 set_tests_properties(gui.xvfb_trust PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 # The window on a real X server's fonts (issue 21, item 2): its size with every dock, in every
-# language, at 1366 x 768 and 1600 x 1000 (the test sizes its windows itself).
-add_test(NAME gui.xvfb_layout
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:compensim_gui_tests>
-                 --gtest_filter=LayoutXvfb.*)
-set_tests_properties(gui.xvfb_layout PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+# language, on a 1600 x 1000 screen and on a laptop's 1366 x 768 one (a first start sizes its
+# window from the screen, so each screen is a run of its own).
+foreach(screen 1600x1000 1366x768)
+  add_test(NAME gui.xvfb_layout_${screen}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 ${screen}x24" $<TARGET_FILE:compensim_gui_tests>
+                   --gtest_filter=LayoutXvfb.*)
+  set_tests_properties(gui.xvfb_layout_${screen} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
 
 # Link rules that must hold: the GUI never links OSMesa (it renders through the window
 # system), and the plain CLI stays free of Qt and VTK (report hands over to compensim-report).

@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFontMetrics>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSignalSpy>
@@ -105,6 +106,29 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
         title.endsWith(QStringLiteral(" (%1 %)").arg(100 * field->share[*field->dominant()], 0, 'g', 3)))
         << title.toStdString();
   }
+}
+
+// The review after issue 21, item 3: after a budget the tab's progress bar was a full bar with no
+// text. Like the Run bar's, it says what was done: the trials of every study (the full run and
+// each source alone, METHOD.md §8: the same trials each), that it finished, and in what time.
+TEST(BudgetTab, TheProgressBarSaysWhatTheBudgetDid) {
+  MainWindow w;
+  prepare(w, QStringLiteral("300"));
+  widgets::BudgetPanel* panel = w.budgetPanel();
+  panel->startBudget();
+  ASSERT_TRUE(wait_budget_idle(panel));
+  ASSERT_TRUE(panel->budget().has_value());
+  const ErrorBudget& budget = *panel->budget();
+  // large-object-paper: a ship, every source of its budget on (the chart shows four).
+  ASSERT_EQ(budget.sources.size(), 4u);
+  const int studies_trials = 300 * (1 + 4);
+  auto* bar = panel->findChild<QProgressBar*>();
+  ASSERT_TRUE(bar);
+  EXPECT_TRUE(bar->isTextVisible());
+  EXPECT_EQ(bar->text(), QStringLiteral("%1 / %1 trials, done in %2 s")
+                             .arg(studies_trials)
+                             .arg(QString::number(budget.elapsed_s, 'f', 2)));
+  EXPECT_EQ(bar->value(), bar->maximum());
 }
 
 // Qt hands a disabled button's focus to the next field in the tab order: the estimator box,
@@ -307,8 +331,8 @@ TEST(BudgetChart, ANegativePartIsDrawnBelowZeroAndSaysWhatItMeans) {
 TEST(BudgetTab, FitsTheWindowInEveryLanguage) {
   // Issue 21, item 6: the Budget tab was clipped in Ukrainian. At 1366 × 768, with a budget of
   // uav-kyiv-2026 on screen (nine sources, the longest legend), every label, button and combo
-  // box of the tab is as wide as its text needs, and the chart keeps most of its width for the
-  // bars, in English, Ukrainian and Russian.
+  // box of the tab is as wide as its text needs, and the chart keeps a good part of its width
+  // for the bars, in English, Ukrainian and Russian.
   MainWindow w;
   w.resize(1366, 768);
   w.show();
@@ -345,7 +369,10 @@ TEST(BudgetTab, FitsTheWindowInEveryLanguage) {
         }
         if (panel->width() > w.tabs()->width()) cut << QStringLiteral("the tab is wider than the window");
         const widgets::BudgetChart* chart = panel->chart();
-        if (chart->canvas()->width() < chart->width() / 2)
+        // The bars keep a good part of the chart: in Ukrainian and Russian the legend of nine
+        // sources stands in two columns beside them once the window no longer grows past a
+        // 1366-px screen to hold the tab's controls on one line (the review after issue 21).
+        if (chart->canvas()->width() < chart->width() / 3)
           cut << QStringLiteral("the bars have %1 of %2 px")
                      .arg(chart->canvas()->width())
                      .arg(chart->width());

@@ -32,6 +32,7 @@
 #include "compensim/scenario_fields.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
+#include "layout_checks.h"
 #include "optimize/optimize_controller.h"
 #include "optimize/optimize_panel.h"
 #include "plots/param_labels.h"
@@ -351,55 +352,34 @@ TEST(Messages, TheSweepsValuesAreRefusedInTheWindowsWords) {
 }
 
 TEST(Layout, NoTextIsCutInAnyLanguage) {
-  // Issue 13, item 7: every label, button, check box and combo box of the window, at a common
-  // screen size, is as wide as its text needs, in English, Ukrainian and Russian.
-  MainWindow w;
-  w.resize(1600, 1000);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  // The widgets whose text does not fit, each as "class 'name' text: width < needed".
-  const auto cut_widgets = [&w] {
-    QStringList cut;
-    for (QWidget* widget : w.findChildren<QWidget*>()) {
-      if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
-      const auto* label = qobject_cast<QLabel*>(widget);
-      const auto* button = qobject_cast<QAbstractButton*>(widget);
-      const auto* combo = qobject_cast<QComboBox*>(widget);
-      if (!label && !button && !combo) continue;
-      if (label && (label->wordWrap() || label->text().isEmpty())) continue;
-      // A combo box needs its current text's width and its arrow, at most its size hint (that
-      // of its longest item, by Qt's own measure); a label or a button its size hint.
-      const int needed = combo ? std::min(widget->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
-                                          widget->sizeHint().width())
-                               : widget->sizeHint().width();
-      if (widget->width() < needed)
-        cut << QStringLiteral("%1 '%2' %3: %4 < %5")
-                   .arg(QString::fromLatin1(widget->metaObject()->className()), widget->objectName(),
-                        label    ? label->text()
-                        : button ? button->text()
-                                 : combo->currentText())
-                   .arg(widget->width())
-                   .arg(needed);
-    }
-    return cut;
-  };
-  for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
-    w.loadPreset(QString::fromLatin1(preset));
-    for (const char* code : {"en", "uk", "ru"}) {
-      w.setLanguage(QString::fromLatin1(code));
-      // The layouts settle on the new texts through the event loop: wait for them (a loaded
-      // machine may take several passes).
-      QStringList cut;
-      for (int pass = 0; pass < 40; ++pass) {
-        QTest::qWait(25);
-        cut = cut_widgets();
-        if (cut.isEmpty()) break;
+  // Issue 13, item 7: every label, button, check box and combo box of the window, at a laptop's
+  // and a common screen size, is as wide as its text needs, in English, Ukrainian and Russian.
+  // The review after issue 21 (item 2): in Russian at 1366 × 768 the Truth panel's "H = … мкТл,
+  // Z = …" and the units stood past the scenario column's right edge; everything in the column
+  // is inside it, left to right.
+  for (const QSize size : {QSize(1366, 768), QSize(1600, 1000)}) {
+    MainWindow w;
+    w.resize(size);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
+      w.loadPreset(QString::fromLatin1(preset));
+      for (const char* code : {"en", "uk", "ru"}) {
+        w.setLanguage(QString::fromLatin1(code));
+        // The layouts settle on the new texts through the event loop: wait for them (a loaded
+        // machine may take several passes).
+        QStringList cut;
+        for (int pass = 0; pass < 40; ++pass) {
+          QTest::qWait(25);
+          cut = cut_widgets(w) + outside_the_column(w);
+          if (cut.isEmpty()) break;
+        }
+        EXPECT_TRUE(cut.isEmpty()) << size.width() << "x" << size.height() << " " << preset << " " << code
+                                   << ": " << cut.join(QStringLiteral("; ")).toStdString();
       }
-      EXPECT_TRUE(cut.isEmpty()) << preset << " " << code << ": "
-                                 << cut.join(QStringLiteral("; ")).toStdString();
     }
+    w.setLanguage(QStringLiteral("en"));
   }
-  w.setLanguage(QStringLiteral("en"));
 }
 
 namespace {

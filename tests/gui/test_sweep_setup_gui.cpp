@@ -25,6 +25,7 @@
 #include "compensim/sweep.h"
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
+#include "layout_checks.h"
 #include "results/result_model.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
@@ -204,11 +205,11 @@ TEST(Layout, TheWindowFitsALaptopScreenAndWithTheDockA1600PxOne) {
 // and 1689 in Russian, and kept 1689 after the switch back to English. The window's minimum and
 // its actual size, width and height, stay within a 1366 × 768 and a 1600 × 1000 screen in every
 // language with every dock open, and come back to the size it had. Under Xvfb (the CTest
-// gui.xvfb_layout): the offscreen platform's fonts are wider than an X server's, by a sixth.
+// gui.xvfb_layout_*): the offscreen platform's fonts are wider than an X server's, by a sixth.
 TEST(LayoutXvfb, TheWindowKeepsItsSizeOnTheScreenWithEveryDockInEveryLanguage) {
   if (QGuiApplication::platformName() == QLatin1String("offscreen"))
-    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout)";
-  // The screen it runs on (the CTest's 1600 x 1000; by hand also 1366 x 768): a wider dock takes
+    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout_*)";
+  // The screen it runs on (the CTests' 1600 x 1000 and 1366 x 768): a wider dock takes
   // what a larger screen leaves, so a smaller screen is not stood in for by a window size.
   for (const QSize screen : {QGuiApplication::primaryScreen()->availableGeometry().size()}) {
     // The screen less a panel and a title bar.
@@ -246,10 +247,12 @@ TEST(LayoutXvfb, TheWindowKeepsItsSizeOnTheScreenWithEveryDockInEveryLanguage) {
 // geometry, most of the screen, centred), a run, Tools > Best plan, then Ukrainian, Russian and
 // English. Its frame stayed 1309 px wide from x = 132, past a 1366-px screen, and the dock was a
 // 70-px sliver. The frame stays inside the screen's available area, the dock is as wide as its
-// content's minimum (no side-scrolling), and English gives back the size it had in English.
+// content's minimum (no side-scrolling), and English gives back the size it had in English. The
+// next review: at 1366 × 768 the dock was still 20 px (Ukrainian) and 81 px (Russian) narrower
+// than its content, and in Russian "H = … мкТл, Z = …" was cut; on every tab, nothing is cut.
 TEST(LayoutXvfb, AFirstStartWindowStaysOnTheScreenThroughARunTheDockAndEveryLanguage) {
   if (QGuiApplication::platformName() == QLatin1String("offscreen"))
-    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout)";
+    GTEST_SKIP() << "a real screen's fonts: run under xvfb-run (CTest gui.xvfb_layout_*)";
   QSettings().remove(QStringLiteral("geometry"));
   MainWindow w;
   w.show();
@@ -264,22 +267,71 @@ TEST(LayoutXvfb, AFirstStartWindowStaysOnTheScreenThroughARunTheDockAndEveryLang
   QSize english;
   for (const char* language : {"en", "uk", "ru", "en"}) {
     if (english.isValid()) w.setLanguage(QString::fromLatin1(language));
-    for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
-    const std::string where = std::string(language) + " at " + std::to_string(available.width());
-    const QRect frame = w.frameGeometry();
-    EXPECT_TRUE(available.contains(frame))
-        << where << ": frame " << frame.x() << "+" << frame.width() << " on " << available.width();
-    ASSERT_TRUE(dock->isVisible());
-    auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
-    ASSERT_TRUE(scroll);
-    EXPECT_GE(scroll->viewport()->width(), scroll->widget()->minimumSizeHint().width()) << where;
-    EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << where;
+    // Every tab in turn, the Budget tab's controls too (in Russian they made the window 1464 px
+    // wide on a 1366-px screen), and the first again.
+    for (int tab = 0; tab <= w.tabs()->count(); ++tab) {
+      w.tabs()->setCurrentIndex(tab % w.tabs()->count());
+      for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+      const std::string where = std::string(language) + " at " + std::to_string(available.width()) +
+                                ", tab " + std::to_string(tab % w.tabs()->count());
+      const QRect frame = w.frameGeometry();
+      EXPECT_TRUE(available.contains(frame))
+          << where << ": frame " << frame.x() << "+" << frame.width() << " on " << available.width();
+      ASSERT_TRUE(dock->isVisible());
+      auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+      ASSERT_TRUE(scroll);
+      EXPECT_GE(scroll->viewport()->width(), scroll->widget()->minimumSizeHint().width()) << where;
+      EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << where;
+      // Nothing cut, in the scenario column or elsewhere (the review after issue 21, item 2); the
+      // dock's own fields are the Best plan dock's tests'.
+      const QStringList cut = cut_widgets(w, dock) + outside_the_column(w);
+      EXPECT_TRUE(cut.isEmpty()) << where << ": " << cut.join(QStringLiteral("; ")).toStdString();
+    }
     if (!english.isValid()) english = w.size();
   }
   EXPECT_EQ(w.size(), english) << w.width() << "x" << w.height() << " after English again, "
                                << english.width() << "x" << english.height() << " before";
   w.setLanguage(QStringLiteral("en"));
   dock->hide();
+}
+
+// The review after issue 21, item 3: in Ukrainian and Russian at 1366 × 768 the sweep's values
+// box was narrower than its list and showed the list's end ("0, 30, 36, 45, 60, 72"), its first
+// values hidden. A box the user is not typing in shows its list from the first value, after a
+// language switch, a file's set-up, and once the user has typed and moved on.
+TEST(Layout, TheSweepsValuesShowTheirFirstValueInEveryLanguage) {
+  MainWindow w;
+  w.resize(1366, 740);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.sweepPanel()->secondEnabled()->setChecked(true);
+  QLineEdit* first = w.sweepPanel()->first()->valuesEdit();
+  QLineEdit* second = w.sweepPanel()->second()->valuesEdit();
+  const auto start_hidden = [&] {
+    QStringList hidden;
+    for (QLineEdit* edit : {first, second}) {
+      const bool whole = edit->width() >= edit->fontMetrics().horizontalAdvance(edit->text()) + 8;
+      if (!whole && edit->cursorPosition() != 0)
+        hidden << QStringLiteral("%1 '%2' (%3 px)").arg(edit->objectName(), edit->text()).arg(edit->width());
+    }
+    return hidden.join(QStringLiteral("; ")).toStdString();
+  };
+  for (const char* code : {"en", "uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);
+    EXPECT_EQ(start_hidden(), "") << code;
+  }
+  StoredSweep stored = *w.sweepPanel()->stored();
+  stored.first.values = {15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85};
+  w.sweepPanel()->setStored(stored);
+  EXPECT_EQ(start_hidden(), "") << "a file's set-up";
+  first->setFocus();
+  set_axis(w.sweepPanel()->first(), "plan.stage1.alpha_step_deg", 0,
+           QStringLiteral("10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80"));
+  QTest::keyClick(first, Qt::Key_Tab);  // on to the next field
+  EXPECT_FALSE(first->hasFocus());
+  EXPECT_EQ(start_hidden(), "") << "typed";
+  w.setLanguage(QStringLiteral("en"));
 }
 
 // A sweep the window cannot hold, or the CLI would refuse as too large, is refused before it

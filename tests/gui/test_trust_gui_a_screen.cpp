@@ -133,16 +133,24 @@ void expect_same_view(const ViewState& a, const ViewState& b, const std::string&
   EXPECT_EQ(a.style, b.style) << "after " << after << ": interactor style (j, t)";
 }
 
-/// A small two-parameter sweep shown in the 3-D tab.
-void show_surface(MainWindow& w) {
-  w.loadPreset(QStringLiteral("small-object-paper"));
-  type_into(w, "trials", QStringLiteral("200"));
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("30, 45, 60"));
+/// The two-parameter sweep of `first` by `second` values, shown in the 3-D tab once rendered.
+void sweep_surface(MainWindow& w, const QString& first, const QString& second) {
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(first);
   w.sweepPanel()->secondEnabled()->setChecked(true);
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("0.1, 0.5, 1"));
+  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(second);
   QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
   ASSERT_TRUE(wait_idle(w));
   QTest::qWait(300);  // the surface's render
+}
+
+/// A laptop-sized window, shown, with a small two-parameter sweep in the 3-D tab.
+void show_surface(MainWindow& w) {
+  w.resize(1366, 740);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));  // Xvfb has no window manager to activate it
+  w.loadPreset(QStringLiteral("small-object-paper"));
+  type_into(w, "trials", QStringLiteral("200"));
+  sweep_surface(w, QStringLiteral("30, 45, 60"), QStringLiteral("0.1, 0.5, 1"));
 }
 
 }  // namespace
@@ -152,9 +160,6 @@ void show_surface(MainWindow& w) {
 TEST(TrustXvfb, VtksDefaultKeysLeaveTheThreeDViewAsItWasAndROpensItAgain) {
   if (needs_real_screen()) GTEST_SKIP() << "the 3-D view needs OpenGL; gui.xvfb_trust runs this";
   MainWindow w;
-  w.resize(1366, 740);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));  // Xvfb has no window manager to activate it
   show_surface(w);
   QVTKOpenGLNativeWidget* view = w.surfacePanel()->view();
   ASSERT_NE(view, nullptr);
@@ -273,19 +278,12 @@ void expect_corner_apart(MainWindow& w, const char* which) {
 TEST(TrustXvfb, TheTwoAxesLabelsDoNotTouchWhereTheAxesMeet) {
   if (needs_real_screen()) GTEST_SKIP() << "the 3-D view needs OpenGL; gui.xvfb_trust runs this";
   MainWindow w;
-  w.resize(1366, 740);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));  // Xvfb has no window manager to activate it
   show_surface(w);
   expect_corner_apart(w, "30 … 60 by 0.1 … 1");
   // Longer labels on both axes: five steps of a decimal range, and a second field's decades.
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values"))->setText(QStringLiteral("15, 30, 45, 60, 75"));
   auto* second = w.findChild<QComboBox*>(QStringLiteral("sweep-param2"));
   second->setCurrentIndex(second->findData(QStringLiteral("errors.gyro_markov_tau_s")));
-  w.findChild<QLineEdit*>(QStringLiteral("sweep-values2"))->setText(QStringLiteral("1, 10, 100, 1000"));
   w.model()->setField("errors.gyro_markov_sigma_deg", QStringLiteral("0.05"));
-  QTest::mouseClick(w.runBar()->sweepButton(), Qt::LeftButton);
-  ASSERT_TRUE(wait_idle(w));
-  QTest::qWait(300);
+  sweep_surface(w, QStringLiteral("15, 30, 45, 60, 75"), QStringLiteral("1, 10, 100, 1000"));
   expect_corner_apart(w, "15 … 75 by 1 … 1000 s");
 }

@@ -1,24 +1,26 @@
 #include "budget/budget_panel.h"
 
+#include <algorithm>
+
+#include <QBoxLayout>
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QResizeEvent>
 #include <QVBoxLayout>
 
 #include "budget/budget_controller.h"
 #include "common/count_text.h"
 #include "common/start_cancel_buttons.h"
 #include "run/run_panels.h"
+#include "run/trials_progress_bar.h"
 #include "scenario/scenario_model.h"
 
 namespace compensim::widgets {
-namespace {}  // namespace
-
 BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWidget* parent)
     : QWidget(parent),
       model_(model),
@@ -30,7 +32,7 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
       bound_button_(new QRadioButton),
       run_(new QPushButton),
       cancel_(new QPushButton),
-      progress_(new QProgressBar),
+      progress_(new TrialsProgressBar),
       estimator_label_(new QLabel),
       show_label_(new QLabel),
       caption_(new QLabel),
@@ -41,28 +43,36 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
   basis->addButton(monte_carlo_button_);
   basis->addButton(bound_button_);
   monte_carlo_button_->setChecked(true);
-  progress_->setRange(0, 1000);
-  progress_->setValue(0);
-  progress_->setTextVisible(false);
   cancel_->setEnabled(false);
   caption_->setObjectName(QStringLiteral("budgetCaption"));
   caption_->setWordWrap(true);
   caption_->setTextFormat(Qt::PlainText);  // scenario names are the user's text, not markup
   legend_note_->setWordWrap(true);
 
-  auto* controls = new QHBoxLayout;
-  controls->addWidget(run_);
-  controls->addWidget(cancel_);
-  controls->addWidget(progress_, 1);
-  controls->addSpacing(12);
-  controls->addWidget(estimator_label_);
-  controls->addWidget(estimator_);
-  controls->addSpacing(12);
-  controls->addWidget(show_label_);
-  controls->addWidget(monte_carlo_button_);
-  controls->addWidget(bound_button_);
+  // What runs it and what it shows: on one line where the tab is wide enough, else on two, so
+  // that the tab is never what widens the window in a language of longer words, and the chart
+  // keeps its height where it can (docs/gui.md, "Layout").
+  auto* run = new QHBoxLayout;
+  run->setContentsMargins(0, 0, 0, 0);
+  run->addWidget(run_);
+  run->addWidget(cancel_);
+  run->addWidget(progress_, 1);
+  auto* view = new QHBoxLayout;
+  view->setContentsMargins(0, 0, 0, 0);
+  view->addWidget(estimator_label_);
+  view->addWidget(estimator_);
+  view->addSpacing(12);
+  view->addWidget(show_label_);
+  view->addWidget(monte_carlo_button_);
+  view->addWidget(bound_button_);
+  view->addStretch(1);
+  controls_box_ = new QWidget;
+  controls_ = new QBoxLayout(QBoxLayout::TopToBottom, controls_box_);
+  controls_->setContentsMargins(0, 0, 0, 0);
+  controls_->addLayout(run, 1);
+  controls_->addLayout(view);
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(controls);
+  layout->addWidget(controls_box_);
   layout->addWidget(caption_);
   layout->addWidget(chart_, 1);
   layout->addWidget(legend_note_);
@@ -77,17 +87,22 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
   connect(monte_carlo_, &MonteCarloPanel::estimatorsChanged, this, &BudgetPanel::updateAllowed);
   connect(controller_, &BudgetController::started, this, [this] {
     edits_at_start_ = edits_;
-    progress_->setValue(0);
+    done_ = total_ = 0;
+    progress_->showStarting();
     updateAllowed();
   });
-  connect(controller_, &BudgetController::progress, this, [this](quint64 done, quint64 total, double) {
-    progress_->setValue(total ? static_cast<int>(1000 * done / total) : 0);
-  });
+  connect(controller_, &BudgetController::progress, this,
+          [this](quint64 done, quint64 total, double elapsed_s) {
+            done_ = done;
+            total_ = total;
+            progress_->showProgress(done, total, elapsed_s);
+          });
   connect(controller_, &BudgetController::finished, this, &BudgetPanel::finished);
   connect(controller_, &BudgetController::failed, this, [this](const QString& message) {
     budget_.reset();
     ended_ = Ended::Failed;
     failure_ = message;
+    progress_->showIdle();
     showBudget();
   });
   connect(controller_, &BudgetController::idle, this, &BudgetPanel::updateAllowed);
@@ -130,7 +145,9 @@ void BudgetPanel::finished(const ErrorBudget& budget) {
       estimator_->setCurrentIndex(index);
     }
   }
-  progress_->setValue(progress_->maximum());
+  // Every study's trials, the full run's and each source's, as they were counted while it ran.
+  if (total_ == 0) done_ = total_ = budget.trials_done;
+  progress_->showEnded(budget.cancelled ? done_ : total_, total_, budget.cancelled, budget.elapsed_s);
   showBudget();
 }
 
@@ -206,8 +223,30 @@ void BudgetPanel::retranslate() {
   refreshCaption();
 }
 
+void BudgetPanel::resizeEvent(QResizeEvent* event) {
+  flowControls();
+  QWidget::resizeEvent(event);
+}
+
+void BudgetPanel::flowControls() {
+  // The box's minimum is that of the two lines, whichever way they stand: one line is taken
+  // only where the tab already has its width.
+  const QLayoutItem* run = controls_->itemAt(0);
+  const QLayoutItem* view = controls_->itemAt(1);
+  const int one_line = run->minimumSize().width() + controls_->spacing() + view->sizeHint().width();
+  controls_box_->setMinimumWidth(std::max(run->minimumSize().width(), view->minimumSize().width()));
+  const auto direction =
+      width() - layout()->contentsMargins().left() - layout()->contentsMargins().right() >= one_line
+          ? QBoxLayout::LeftToRight
+          : QBoxLayout::TopToBottom;
+  if (controls_->direction() != direction) controls_->setDirection(direction);
+}
+
 void BudgetPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
+  if (event->type() == QEvent::LanguageChange) {
+    retranslate();
+    flowControls();
+  }
   QWidget::changeEvent(event);
 }
 

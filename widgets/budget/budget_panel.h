@@ -11,9 +11,9 @@
 #include "compensim/error_budget.h"
 #include "plots/budget_chart.h"
 
+class QBoxLayout;
 class QComboBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QRadioButton;
 
@@ -22,6 +22,7 @@ namespace compensim::widgets {
 class BudgetController;
 class MonteCarloPanel;
 class ScenarioModel;
+class TrialsProgressBar;
 
 class BudgetPanel : public QWidget {
   Q_OBJECT
@@ -44,15 +45,19 @@ class BudgetPanel : public QWidget {
   QPushButton* runButton() const { return run_; }
   QPushButton* cancelButton() const { return cancel_; }
   QLabel* caption() const { return caption_; }
+  TrialsProgressBar* progressBar() const { return progress_; }
   /// The budget on screen, if any.
   const std::optional<ErrorBudget>& budget() const { return budget_; }
   bool isStale() const { return stale_; }
 
  protected:
   void changeEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void retranslate();
+  /// The controls on one line or two, by the tab's width.
+  void flowControls();
   void updateAllowed();
   void showBudget();
   void refreshCaption();
@@ -68,11 +73,13 @@ class BudgetPanel : public QWidget {
   QRadioButton* bound_button_;
   QPushButton* run_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
+  TrialsProgressBar* progress_;
   QLabel* estimator_label_;
   QLabel* show_label_;
   QLabel* caption_;
   QLabel* legend_note_;
+  QWidget* controls_box_;
+  QBoxLayout* controls_;
 
   std::optional<ErrorBudget> budget_;
   /// What the caption says when no budget is shown: nothing yet, cancelled or failed.
@@ -82,6 +89,8 @@ class BudgetPanel : public QWidget {
   QString cancelled_name_;
   /// Scenario edits so far and at the start of the budget running or shown (as ResultModel).
   std::uint64_t edits_ = 0, edits_at_start_ = 0;
+  /// The latest progress: trials done of all the budget's studies.
+  quint64 done_ = 0, total_ = 0;
   bool stale_ = false;
 };
 

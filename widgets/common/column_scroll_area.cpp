@@ -19,6 +19,10 @@ bool ColumnScrollArea::eventFilter(QObject* watched, QEvent* event) {
   return QScrollArea::eventFilter(watched, event);
 }
 
+QSize ColumnScrollArea::sizeHint() const {
+  return {minimumWidth(), QScrollArea::sizeHint().height()};
+}
+
 void ColumnScrollArea::fitWidth() {
   // The vertical scroll bar is counted always: the width does not jump when it appears.
   setMinimumWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +

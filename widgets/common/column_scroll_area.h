@@ -14,6 +14,9 @@ class ColumnScrollArea : public QScrollArea {
  public:
   /// Takes ownership of `column`.
   explicit ColumnScrollArea(QWidget* column, QWidget* parent = nullptr);
+  /// As wide as the column's widest row needs, no wider: the window's spare width goes to the
+  /// plots beside it (the user may still drag the splitter).
+  QSize sizeHint() const override;
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

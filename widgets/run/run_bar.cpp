@@ -2,13 +2,11 @@
 
 #include <QEvent>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QShortcut>
 
-#include "common/count_text.h"
 #include "common/start_cancel_buttons.h"
-#include "compensim/time_left.h"
+#include "run/trials_progress_bar.h"
 #include "ui_run_bar.h"
 
 namespace compensim::widgets {
@@ -65,60 +63,19 @@ void RunBar::setBusy(bool busy) {
   busy_ = busy;
   set_start_and_cancel_enabled({{ui_->run, !busy && run_allowed_}, {ui_->sweep, !busy && sweep_allowed_}},
                                ui_->cancel, busy);
-  if (!busy) return;
-  phase_ = Phase::Starting;
-  done_ = total_ = 0;
-  showPhase();
+  if (busy) ui_->progress->showStarting();
 }
 
 void RunBar::showProgress(quint64 done, quint64 total, double elapsed_s) {
-  phase_ = Phase::Running;
-  done_ = done;
-  total_ = total;
-  left_s_ = seconds_left(done, total, elapsed_s);
-  showPhase();
+  ui_->progress->showProgress(done, total, elapsed_s);
 }
 
 void RunBar::showEnded(quint64 done, quint64 total, bool cancelled) {
-  phase_ = cancelled ? Phase::Cancelled : Phase::Finished;
-  done_ = done;
-  total_ = total;
-  showPhase();
+  ui_->progress->showEnded(done, total, cancelled);
 }
 
 void RunBar::showIdle() {
-  phase_ = Phase::Idle;
-  done_ = total_ = 0;
-  showPhase();
-}
-
-void RunBar::showPhase() {
-  QString text;
-  switch (phase_) {
-    case Phase::Idle:
-      text = tr("idle");
-      break;
-    case Phase::Starting:
-      text = tr("starting…");
-      break;
-    case Phase::Running:
-      text = tr("%1 / %n trials, %2 s left", nullptr, pluralCount(total_)).arg(done_).arg(left_s_, 0, 'f', 1);
-      break;
-    case Phase::Finished:
-      text = tr("%1 / %n trials, done", nullptr, pluralCount(total_)).arg(done_);
-      break;
-    case Phase::Cancelled:
-      text = tr("%1 / %n trials, cancelled", nullptr, pluralCount(total_)).arg(done_);
-      break;
-  }
-  const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
-  // QProgressBar::setValue repaints at once, outside the event loop's coalescing, and with an
-  // OpenGL widget in the window every paint recomposes the whole window, which is costly with
-  // software OpenGL. Updates held off, the new text and value arrive as one ordinary update.
-  ui_->progress->setUpdatesEnabled(false);
-  ui_->progress->setFormat(text);
-  ui_->progress->setValue(static_cast<int>(1000 * fraction));
-  ui_->progress->setUpdatesEnabled(true);  // schedules the one update
+  ui_->progress->showIdle();
 }
 
 void RunBar::showMessage(const QString& message) {
@@ -130,7 +87,6 @@ void RunBar::retranslate() {
   ui_->run->setToolTip(tr("Run one Monte Carlo study of the scenario (F5 or Ctrl+R)"));
   ui_->sweep->setToolTip(tr("Run a study at every value of the sweep (Ctrl+Shift+R)"));
   ui_->cancel->setToolTip(tr("Stop the computation between chunks of trials (Esc)"));
-  showPhase();  // the progress text follows the language too
 }
 
 void RunBar::changeEvent(QEvent* event) {

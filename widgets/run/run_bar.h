@@ -51,8 +51,6 @@ class RunBar : public QWidget {
 
  private:
   void retranslate();
-  /// The progress bar's text and value for the state below, in the current language.
-  void showPhase();
 
   /// Lines of text the message above the buttons may take before the bar grows (one line per
   /// degenerate estimator is common): the buttons sit at the bottom and never move, and the
@@ -61,9 +59,6 @@ class RunBar : public QWidget {
 
   std::unique_ptr<Ui::RunBar> ui_;
   bool busy_ = false, run_allowed_ = true, sweep_allowed_ = true;
-  enum class Phase { Idle, Starting, Running, Finished, Cancelled } phase_ = Phase::Idle;
-  quint64 done_ = 0, total_ = 0;
-  double left_s_ = 0;
 };
 
 }  // namespace compensim::widgets

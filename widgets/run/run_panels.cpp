@@ -89,11 +89,12 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   // common window size), its list opens as wide as the longest label, and its tooltip holds
   // the current one in full, so that the window still fits a laptop screen.
   field_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  field_->setMinimumContentsLength(16);
+  field_->setMinimumContentsLength(12);
   row->addWidget(field_, 2);
   mode_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // never cut, in any language
   row->addWidget(mode_);
-  values_->setMinimumWidth(values_->fontMetrics().horizontalAdvance(QStringLiteral("0.1, 0.25, 0.5")));
+  // Room for two values at the least: a longer list shows from its start (showValuesFromTheStart).
+  values_->setMinimumWidth(values_->fontMetrics().horizontalAdvance(QStringLiteral("0.1, 0.25")));
   row->addWidget(values_, 2);
   for (const std::string& path : sweepable_paths()) field_->addItem(QString(), QString::fromStdString(path));
   retranslate();
@@ -102,6 +103,13 @@ SweepAxisEditor::SweepAxisEditor(const QString& default_values, QWidget* parent)
   connect(field_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &SweepAxisEditor::changed);
   connect(values_, &QLineEdit::textChanged, this, &SweepAxisEditor::changed);
+  // A list longer than the box shows its start, not the cursor's end, once the user has typed
+  // it and moved on, a file has set it, or a language has left the box less room (retranslate).
+  connect(values_, &QLineEdit::editingFinished, this, &SweepAxisEditor::showValuesFromTheStart);
+}
+
+void SweepAxisEditor::showValuesFromTheStart() {
+  if (!values_->hasFocus()) values_->setCursorPosition(0);
 }
 
 QString SweepAxisEditor::summary() const {
@@ -131,6 +139,7 @@ void SweepAxisEditor::retranslate() {
   mode_->setMinimumWidth(mode_->sizeHint().width());  // Qt 5's minimum ignores the items
   mode_->setCurrentIndex(mode);
   values_->setPlaceholderText(mode == 0 ? tr("e.g. 15, 30, 45, 60") : tr("e.g. 15:75:15"));
+  showValuesFromTheStart();
 }
 
 std::optional<SweepAxis> SweepAxisEditor::axis(QString* error) const {
@@ -181,7 +190,7 @@ void SweepAxisEditor::setStored(const StoredSweepAxis& axis) {
   for (double v : axis.values) values << QString::number(v, 'g', 12);
   values_->setText(axis.range.empty() ? values.join(QStringLiteral(", "))
                                       : QString::fromStdString(axis.range));
-  retranslate();  // the example text in the empty box follows the mode
+  retranslate();  // the example text in the empty box follows the mode; the list from its start
 }
 
 SweepPanel::SweepPanel(QWidget* parent)

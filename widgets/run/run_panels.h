@@ -68,6 +68,8 @@ class SweepAxisEditor : public QWidget {
  private:
   /// The values as the core's parser takes them (decimal points, commas between values).
   QString coreText() const;
+  /// The values' box scrolled to its first character, unless the user is typing in it.
+  void showValuesFromTheStart();
   QComboBox* field_;
   QComboBox* mode_;
   QLineEdit* values_;

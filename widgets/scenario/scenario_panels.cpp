@@ -6,8 +6,11 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMouseEvent>
+#include <QResizeEvent>
 #include <QSettings>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -24,6 +27,34 @@ namespace {
 /// The sections folded in the last session, by their untranslated titles (docs/gui.md, "Layout").
 constexpr const char* kCollapsedKey = "layout/collapsedSections";
 
+/// A row label's text on one line.
+int oneLineWidth(const QLabel* label) {
+  return label->fontMetrics().horizontalAdvance(label->text()) + 2 * label->margin() + 1;
+}
+
+/// A row's label: beside its field it keeps its one line, as a plain label does; over its field
+/// in a column too narrow for it, it breaks into lines rather than set the column's width
+/// (docs/gui.md, "Layout"). QFormLayout gives a row's label its size hint's width and height, so
+/// the hint is the one line, or, where the form is narrower than that, the form's width and the
+/// lines' height; the panel asks again when the form's width changes.
+class RowLabel : public QLabel {
+ public:
+  RowLabel() { setWordWrap(true); }
+  QSize sizeHint() const override {
+    int width = oneLineWidth(this);
+    if (const QWidget* form = parentWidget(); form && form->layout() && form->width() > 0) {
+      const QMargins around = form->layout()->contentsMargins();
+      width = std::max(minimumSizeHint().width(),
+                       std::min(width, form->width() - around.left() - around.right()));
+    }
+    return {width, heightForWidth(width)};
+  }
+};
+
+QLabel* rowLabel() {
+  return new RowLabel;
+}
+
 }  // namespace
 
 ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* parent)
@@ -31,21 +62,31 @@ ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* p
       model_(model),
       title_(title),
       header_(new QToolButton),
+      title_label_(rowLabel()),
       body_(new QWidget),
       form_(new QFormLayout(body_)) {
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(4, 2, 4, 2);
   column->setSpacing(0);
+  // The fold arrow, and beside it the title, which breaks onto a second line in a narrow column
+  // rather than set the column's width (docs/gui.md, "Layout"); a click on either folds.
+  auto* header = new QHBoxLayout;
+  header->setContentsMargins(0, 0, 0, 0);
   header_->setObjectName(QStringLiteral("section-header"));
   header_->setCheckable(true);
   header_->setChecked(true);
   header_->setAutoRaise(true);
-  header_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  header_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-  QFont bold = header_->font();
+  header_->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  header->addWidget(header_);
+  QFont bold = title_label_->font();
   bold.setBold(true);
-  header_->setFont(bold);
-  column->addWidget(header_);
+  title_label_->setFont(bold);
+  title_label_->setWordWrap(true);
+  title_label_->setObjectName(QStringLiteral("section-title"));
+  title_label_->installEventFilter(this);
+  body_->installEventFilter(this);
+  header->addWidget(title_label_, 1);
+  column->addLayout(header);
   column->addWidget(body_);
   form_->setContentsMargins(6, 4, 0, 4);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -78,7 +119,22 @@ ScenarioPanel::ScenarioPanel(ScenarioModel* model, const char* title, QWidget* p
 }
 
 QString ScenarioPanel::sectionTitle() const {
-  return header_->text();
+  return title_label_->text();
+}
+
+bool ScenarioPanel::eventFilter(QObject* watched, QEvent* event) {
+  // The rows' labels measure themselves against the form's width (RowLabel).
+  if (watched == body_ && event->type() == QEvent::Resize &&
+      static_cast<QResizeEvent*>(event)->oldSize().width() != body_->width()) {
+    for (const Row& row : rows_) row.label_widget->updateGeometry();
+    updateRowWrap();
+  }
+  if (watched == title_label_ && event->type() == QEvent::MouseButtonRelease &&
+      static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton) {
+    header_->toggle();
+    return true;
+  }
+  return QGroupBox::eventFilter(watched, event);
 }
 
 void ScenarioPanel::setCollapsed(bool collapsed) {
@@ -90,7 +146,7 @@ bool ScenarioPanel::isCollapsed() const {
 }
 
 void ScenarioPanel::addNumber(const std::string& path) {
-  auto* label = new QLabel;
+  QLabel* label = rowLabel();
   auto* editor = new NumberEditor(model_, path);
   label->setBuddy(editor->lineEdit());
   form_->addRow(label, editor);
@@ -100,7 +156,7 @@ void ScenarioPanel::addNumber(const std::string& path) {
 
 void ScenarioPanel::addChoice(const std::string& path, const char* label_text,
                               std::vector<std::pair<std::string, const char*>> options) {
-  auto* label = new QLabel;
+  QLabel* label = rowLabel();
   auto* editor = new ChoiceEditor(model_, path, std::move(options));
   label->setBuddy(editor->comboBox());
   form_->addRow(label, editor);
@@ -112,7 +168,7 @@ void ScenarioPanel::insertRow(const std::string& before, std::string key, const 
                               QWidget* editor) {
   const auto at =
       std::find_if(rows_.begin(), rows_.end(), [&](const Row& row) { return row.path == before; });
-  auto* label = new QLabel;
+  QLabel* label = rowLabel();
   label->setBuddy(editor);
   form_->insertRow(static_cast<int>(at - rows_.begin()), label, editor);
   rows_.insert(at, {std::move(key), label_text, label, editor});
@@ -149,8 +205,11 @@ void ScenarioPanel::updateVisibility() {
 }
 
 void ScenarioPanel::retranslate() {
-  header_->setText(QCoreApplication::translate("compensim::Panels", title_));
+  title_label_->setText(QCoreApplication::translate("compensim::Panels", title_));
+  header_->setAccessibleName(title_label_->text());
   header_->setToolTip(tr("Click to fold or unfold this section"));
+  title_label_->setToolTip(header_->toolTip());
+  updateRowWrap();
   for (const Row& row : rows_) {
     row.label_widget->setText(row.label ? QCoreApplication::translate("compensim::Panels", row.label)
                                         : fieldLabel(row.path).name);
@@ -158,6 +217,21 @@ void ScenarioPanel::retranslate() {
     // own (not a field of the table) has no such text.
     if (find_field(row.path)) row.label_widget->setToolTip(fieldToolTip(row.path));
   }
+}
+
+void ScenarioPanel::updateRowWrap() {
+  // Every label beside its field where all of them fit so, else every label over its field: a
+  // form that wraps only its longest rows squeezes the labels beside their fields instead.
+  int labels = 0, fields = 0;
+  for (const Row& row : rows_) {
+    labels = std::max(labels, oneLineWidth(row.label_widget));
+    fields = std::max(fields, row.editor->minimumSizeHint().width());
+  }
+  const QMargins around = form_->contentsMargins();
+  const int room = body_->width() - around.left() - around.right();
+  const auto policy = room < labels + form_->horizontalSpacing() + fields ? QFormLayout::WrapAllRows
+                                                                          : QFormLayout::WrapLongRows;
+  if (form_->rowWrapPolicy() != policy) form_->setRowWrapPolicy(policy);
 }
 
 void ScenarioPanel::changeEvent(QEvent* event) {

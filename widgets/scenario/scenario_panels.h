@@ -43,12 +43,14 @@ class ScenarioPanel : public QGroupBox {
   /// docs/gui.md, "Layout": a section folds to its header, and stays folded in the next session.
   void setCollapsed(bool collapsed);
   bool isCollapsed() const;
+  /// The fold arrow; the title beside it (a label that wraps) folds on a click too.
   QToolButton* headerButton() const { return header_; }
   /// The rows' form (labels and editors), inside the foldable body.
   QFormLayout* form() const { return form_; }
 
  protected:
   void changeEvent(QEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void addNumber(const std::string& path);
@@ -67,10 +69,13 @@ class ScenarioPanel : public QGroupBox {
   };
   void retranslate();
   void updateVisibility();
+  /// Labels beside their fields, or over them when the form is too narrow for that.
+  void updateRowWrap();
 
   ScenarioModel* model_;
   const char* title_;
   QToolButton* header_;
+  QLabel* title_label_;
   QWidget* body_;
   QFormLayout* form_;
   std::vector<Row> rows_;

@@ -1,0 +1,95 @@
+// What a layout test asks of the window in any language and at any size: no text is cut, and
+// nothing in the scenario column stands outside it (docs/gui.md, "Layout").
+#pragma once
+
+#include <algorithm>
+
+#include <QAbstractButton>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QStringList>
+#include <QTabBar>
+
+#include "common/column_scroll_area.h"
+#include "gui/main_window.h"
+
+namespace compensim::gui::testing {
+
+/// The widgets whose text does not fit, each as "class 'name' text: width < needed", and the
+/// tabs whose titles the tab bar does not show whole; none inside `except` (a panel another test
+/// covers).
+inline QStringList cut_widgets(MainWindow& w, const QWidget* except = nullptr) {
+  QStringList cut;
+  for (QWidget* widget : w.findChildren<QWidget*>()) {
+    if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
+    if (except && except->isAncestorOf(widget)) continue;
+    if (const auto* bar = qobject_cast<QTabBar*>(widget)) {
+      for (int i = 0; i < bar->count(); ++i)
+        if (!bar->rect().contains(bar->tabRect(i)))
+          cut << QStringLiteral("the tab '%1'").arg(bar->tabText(i));
+      continue;
+    }
+    const auto* label = qobject_cast<QLabel*>(widget);
+    const auto* button = qobject_cast<QAbstractButton*>(widget);
+    const auto* combo = qobject_cast<QComboBox*>(widget);
+    if (!label && !button && !combo) continue;
+    if (label && (label->wordWrap() || label->text().isEmpty())) continue;
+    if (button && button->text().isEmpty()) continue;  // an icon's (a dock's float and close)
+    // A combo box needs its current text's width and its arrow, at most its size hint (that
+    // of its longest item, by Qt's own measure); a label or a button its size hint.
+    const int needed = combo ? std::min(widget->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
+                                        widget->sizeHint().width())
+                             : widget->sizeHint().width();
+    if (widget->width() < needed)
+      cut << QStringLiteral("%1 '%2' %3: %4 < %5")
+                 .arg(QString::fromLatin1(widget->metaObject()->className()), widget->objectName(),
+                      label    ? label->text()
+                      : button ? button->text()
+                               : combo->currentText())
+                 .arg(widget->width())
+                 .arg(needed);
+  }
+  return cut;
+}
+
+/// The scenario column's labels, fields, units and buttons that are not wholly inside its
+/// viewport from left to right (they would need the side-scrolling the column does not have), or
+/// that a panel around them cuts off; a label that wraps, also when it has fewer lines' height
+/// than its text needs at its width.
+inline QStringList outside_the_column(MainWindow& w) {
+  QStringList cut;
+  QWidget* viewport = w.scenarioColumn()->viewport();
+  for (QWidget* widget : w.scenarioColumn()->widget()->findChildren<QWidget*>()) {
+    const auto* label = qobject_cast<QLabel*>(widget);
+    if (!widget->isVisibleTo(&w) || widget->width() <= 0) continue;
+    if (!label && !qobject_cast<QLineEdit*>(widget) && !qobject_cast<QComboBox*>(widget) &&
+        !qobject_cast<QAbstractButton*>(widget))
+      continue;
+    const int left = widget->mapTo(viewport, QPoint(0, 0)).x(), right = left + widget->width();
+    int shown_left = std::max(left, 0), shown_right = std::min(right, viewport->width());
+    for (QWidget* around = widget->parentWidget(); around && around != viewport;
+         around = around->parentWidget()) {
+      const int around_left = around->mapTo(viewport, QPoint(0, 0)).x();
+      shown_left = std::max(shown_left, around_left);
+      shown_right = std::min(shown_right, around_left + around->width());
+    }
+    const QString name = label ? label->text() : widget->objectName();
+    if (shown_left > left || shown_right < right)
+      cut << QStringLiteral("%1 '%2': %3..%4 shown of %5..%6 in a %7-px column")
+                 .arg(QString::fromLatin1(widget->metaObject()->className()), name)
+                 .arg(shown_left)
+                 .arg(shown_right)
+                 .arg(left)
+                 .arg(right)
+                 .arg(viewport->width());
+    else if (label && label->wordWrap() && widget->height() < label->heightForWidth(widget->width()))
+      cut << QStringLiteral("'%1': %2 px high of %3")
+                 .arg(name)
+                 .arg(widget->height())
+                 .arg(label->heightForWidth(widget->width()));
+  }
+  return cut;
+}
+
+}  // namespace compensim::gui::testing
