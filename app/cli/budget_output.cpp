@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "compensim/budget_io.h"
+#include "compensim/result_io.h"
 
 namespace compensim::cli {
 namespace {
@@ -17,13 +18,13 @@ std::string percent(double v, int precision = 4) {
   return text.str();
 }
 
-/// "0.1234 (56 %)": a source's part and its share rms_s² / Σ rms_s² (METHOD.md §8).
+/// "0.1234 (56 %)": a source's part and its share rms_s² / Σ rms_s² (docs/budget.md §3).
 std::string part(double pct, double share) {
   if (!std::isfinite(pct)) return "-";
   return percent(pct) + " (" + (std::isfinite(share) ? percent(100 * share, 3) : std::string("-")) + " %)";
 }
 
-/// "gyro_markov (86 %)": the source with the largest share (METHOD.md §8), or "-" when none.
+/// "gyro_markov (86 %)": the source with the largest share (docs/budget.md §3), or "-" when none.
 std::string dominant_text(const BudgetLine& line, const std::vector<ErrorSource>& sources) {
   const auto s = line.dominant();
   if (!s) return "-";
@@ -63,9 +64,7 @@ void print_line(std::ostream& out, const std::string& label, const BudgetLine& l
 
 void print_budget(std::ostream& out, const ErrorBudget& b) {
   const bool moving = b.scenario.object == ObjectKind::Large;
-  out << b.scenario.name << ": error budget, " << b.trials_done << " trials per source, seed "
-      << b.scenario.seed << ", " << b.threads << " thread(s), " << std::setprecision(3) << b.elapsed_s << " s"
-      << (b.cancelled ? " (cancelled: incomplete)" : "")
+  out << b.scenario.name << ": error budget, " << run_info_text(run_info(b), "trials per source")
       << "\nrelative RMS error, %, of the full run and of each source alone (same seed, every other source "
          "zero);"
          "\nshare = rms_s^2 / sum rms_s^2; quadrature = sqrt(sum rms_s^2); difference = quadrature - full;"

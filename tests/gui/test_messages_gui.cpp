@@ -23,6 +23,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include "common/param_labels.h"
 #include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
 #include "compensim/estimator.h"
@@ -35,7 +36,6 @@
 #include "layout_checks.h"
 #include "optimize/optimize_controller.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
 #include "scenario/field_editors.h"
