@@ -44,38 +44,8 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
   basis->addButton(bound_button_);
   monte_carlo_button_->setChecked(true);
   cancel_->setEnabled(false);
-  caption_->setObjectName(QStringLiteral("budgetCaption"));
-  caption_->setWordWrap(true);
-  caption_->setTextFormat(Qt::PlainText);  // scenario names are the user's text, not markup
-  legend_note_->setWordWrap(true);
 
-  // What runs it and what it shows: on one line where the tab is wide enough, else on two, so
-  // that the tab is never what widens the window in a language of longer words, and the chart
-  // keeps its height where it can (docs/gui.md, "Layout").
-  auto* run = new QHBoxLayout;
-  run->setContentsMargins(0, 0, 0, 0);
-  run->addWidget(run_);
-  run->addWidget(cancel_);
-  run->addWidget(progress_, 1);
-  auto* view = new QHBoxLayout;
-  view->setContentsMargins(0, 0, 0, 0);
-  view->addWidget(estimator_label_);
-  view->addWidget(estimator_);
-  view->addSpacing(12);
-  view->addWidget(show_label_);
-  view->addWidget(monte_carlo_button_);
-  view->addWidget(bound_button_);
-  view->addStretch(1);
-  controls_box_ = new QWidget;
-  controls_ = new QBoxLayout(QBoxLayout::TopToBottom, controls_box_);
-  controls_->setContentsMargins(0, 0, 0, 0);
-  controls_->addLayout(run, 1);
-  controls_->addLayout(view);
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(controls_box_);
-  layout->addWidget(caption_);
-  layout->addWidget(chart_, 1);
-  layout->addWidget(legend_note_);
+  layOut();
 
   connect(run_, &QPushButton::clicked, this, &BudgetPanel::startBudget);
   connect(cancel_, &QPushButton::clicked, this, &BudgetPanel::cancelBudget);
@@ -108,6 +78,40 @@ BudgetPanel::BudgetPanel(ScenarioModel* model, MonteCarloPanel* monte_carlo, QWi
   connect(controller_, &BudgetController::idle, this, &BudgetPanel::updateAllowed);
   retranslate();
   updateAllowed();
+}
+
+void BudgetPanel::layOut() {
+  caption_->setObjectName(QStringLiteral("budgetCaption"));
+  caption_->setWordWrap(true);
+  caption_->setTextFormat(Qt::PlainText);  // scenario names are the user's text, not markup
+  legend_note_->setWordWrap(true);
+  // What runs it and what it shows: on one line where the tab is wide enough, else on two, so
+  // that the tab is never what widens the window in a language of longer words, and the chart
+  // keeps its height where it can (docs/gui.md, "Layout").
+  auto* run = new QHBoxLayout;
+  run->setContentsMargins(0, 0, 0, 0);
+  run->addWidget(run_);
+  run->addWidget(cancel_);
+  run->addWidget(progress_, 1);
+  auto* view = new QHBoxLayout;
+  view->setContentsMargins(0, 0, 0, 0);
+  view->addWidget(estimator_label_);
+  view->addWidget(estimator_);
+  view->addSpacing(12);
+  view->addWidget(show_label_);
+  view->addWidget(monte_carlo_button_);
+  view->addWidget(bound_button_);
+  view->addStretch(1);
+  controls_box_ = new QWidget;
+  controls_ = new QBoxLayout(QBoxLayout::TopToBottom, controls_box_);
+  controls_->setContentsMargins(0, 0, 0, 0);
+  controls_->addLayout(run, 1);
+  controls_->addLayout(view);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(controls_box_);
+  layout->addWidget(caption_);
+  layout->addWidget(chart_, 1);
+  layout->addWidget(legend_note_);
 }
 
 QString BudgetPanel::title() {

@@ -55,6 +55,8 @@ class BudgetPanel : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The controls over the caption, the chart and its note.
+  void layOut();
   void retranslate();
   /// The controls on one line or two, by the tab's width.
   void flowControls();
