@@ -6,6 +6,8 @@ add_library(compensim_core STATIC
   src/angle_grid.cpp
   src/budget_io.cpp
   src/earth_field.cpp
+  src/engine/scheduler.cpp
+  src/engine/study.cpp
   src/error_budget.cpp
   src/errors.cpp
   src/file_io.cpp

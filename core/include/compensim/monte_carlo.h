@@ -1,6 +1,7 @@
-// The Monte Carlo engine (METHOD.md §4): N trials of simulate → estimate, chained and
-// isolated per-stage statistics, multi-threaded over fixed chunks of trials whose statistics
-// merge in chunk order — so a seed gives bit-identical results for any thread count.
+// The magnetic method's Monte Carlo study (METHOD.md §4): N trials of simulate → estimate, and
+// each estimator's chained and isolated per-stage statistics. It runs on the engine
+// (compensim/engine/scheduler.h), which cuts it into chunks, runs them on a pool and merges them
+// in chunk order, so a seed gives bit-identical results for any thread count.
 #pragma once
 
 #include <atomic>
@@ -11,16 +12,13 @@
 #include <vector>
 
 #include "compensim/accuracy_limit.h"
+#include "compensim/engine/scheduler.h"
 #include "compensim/estimator.h"
 #include "compensim/scenario.h"
 #include "compensim/simulator.h"
 #include "compensim/statistics.h"
 
 namespace compensim {
-
-/// Trials per chunk: the unit of work and of ordered merging. A constant, not an option —
-/// changing it changes the rounding of the merged statistics.
-inline constexpr std::uint64_t kChunkTrials = 4096;
 
 struct ChainedStats {
   QuantityStats H, Z, a, P, a_m, P_m;
@@ -54,8 +52,10 @@ struct StudyResult {
   AccuracyBound bound;  ///< the scenario's accuracy limit (METHOD.md §7)
 };
 
-/// One study ready to run: the simulator and the estimators prepared for its plan.
-class PreparedStudy {
+/// The magnetic method's study on the engine (docs/architecture.md): the simulator and the
+/// estimators prepared for its plan, and its accuracy limit. Its sums hold, for each estimator,
+/// one row per entry of kViewQuantities (result_views.h) and its failed trials per view.
+class PreparedStudy final : public engine::Study {
  public:
   /// With `refuse_degenerate`, a plan degenerate for any estimator throws DegeneratePlanError
   /// (METHOD.md §3: refused before any trial); otherwise that estimator is marked and skipped.
@@ -75,40 +75,33 @@ class PreparedStudy {
   bool all_degenerate() const;
   const AccuracyBound& bound() const { return bound_; }
 
+  std::uint64_t trials() const override { return simulator_.scenario().trials; }
+  bool runs_trials() const override { return !all_degenerate(); }
+  engine::SumsLayout layout() const override;
+  void run_trials(std::uint64_t first, std::uint64_t last, engine::ChunkSums& sums) const override;
+
+  /// The statistics of every estimator from what the engine merged.
+  StudyResult result(const engine::FinishedStudy& finished) const;
+
  private:
   Simulator simulator_;
   std::vector<EstimatorKind> kinds_;
   AccuracyBound bound_;
   std::vector<std::unique_ptr<Estimator>> estimators_;
   std::vector<std::string> degenerate_;
+  std::vector<double> row_truth_;  ///< each result row's true value (0 for a Vector row)
 };
 
-struct Progress {
-  std::uint64_t trials_done = 0, trials_total = 0;
-  std::size_t studies_done = 0, studies_total = 0;
-  double elapsed_s = 0;
-};
+using engine::check_trial_count;
+using engine::chunk_count;
+using engine::kChunkTrials;
+using engine::Progress;
+using engine::resolve_thread_count;
+using engine::RunOptions;
 
-struct RunOptions {
-  unsigned threads = 0;  ///< worker threads; 0 = all cores. Results never depend on it.
-  /// Called after each merged chunk, serialised, from whichever thread merged it: keep it short.
-  std::function<void(const Progress&)> on_progress;
-  /// Checked between chunks (a chunk is kChunkTrials trials): set it to stop early.
-  const std::atomic<bool>* cancel = nullptr;
-};
-
-/// Studies made on demand: run_studies prepares each one when its first chunk is due and releases
-/// it once its result is out, so the memory of a long sweep does not grow with its points
-/// (docs/limits.md, "Sweeps"). The calls come one at a time, from any worker thread.
-class StudySource {
- public:
-  virtual ~StudySource() = default;
-  virtual std::size_t size() const = 0;
-  /// Study i's trial count, without preparing it (progress and the trial limit need all of them
-  /// before any work starts).
-  virtual std::uint64_t trials(std::size_t i) const = 0;
-  virtual std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const = 0;
-};
+/// Magnetic studies made on demand (engine::StudySource): made when their first chunk is due,
+/// released once their result is out.
+using StudySource = engine::TypedStudySource<PreparedStudy>;
 
 /// Runs the studies over one shared pool (chunks of all studies interleave, so no core idles
 /// while one study ends). `on_done(i, result)` is called in study order, serialised.
@@ -121,16 +114,5 @@ void run_studies(const StudySource& source, const RunOptions& options,
 /// One study; throws DegeneratePlanError for a degenerate plan (METHOD.md §3).
 StudyResult run_study(const Scenario& scenario, const std::vector<EstimatorKind>& kinds,
                       const RunOptions& options = {});
-
-/// The pool's size: `requested`, or all cores for 0, capped at kMaxThreads (docs/limits.md);
-/// throws InputError for more than kMaxThreads.
-unsigned resolve_thread_count(unsigned requested);
-
-/// Chunks of kChunkTrials for `trials`, the last one partial; exact up to 2^64 - 1.
-std::uint64_t chunk_count(std::uint64_t trials);
-
-/// Throws InputError("trials: at most …") above kMaxTrials (docs/limits.md); run_studies checks
-/// every study with it before any trial runs.
-void check_trial_count(std::uint64_t trials);
 
 }  // namespace compensim
