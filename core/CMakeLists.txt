@@ -29,8 +29,10 @@ add_library(compensim_core STATIC
   src/scenario_fields.cpp
   src/simulator.cpp
   src/statistics.cpp
+  src/stored_sweep.cpp
   src/sweep.cpp
   src/time_left.cpp
+  src/estimators/estimator_registry.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp

@@ -3,11 +3,67 @@
 exactly one file by its path from one include root (core/include, widgets/, app/; core/src and
 the tests may include a file beside them), and the dependencies point app -> widgets -> core: the
 core includes nothing of widgets/ or app/, widgets/ nothing of app/, and the report nothing of the
-CLI's internals (app/cli/).
+CLI's internals (app/cli/). Inside the core, the engine (compensim/engine/, core/src/engine/)
+reaches, through every include it follows, nothing but itself and the method-free headers below
+it: never a method's model, simulator, estimators, scenario or accuracy limit
+(docs/architecture.md). And an estimator's own files never reach the registry that lists them
+(compensim/estimator.h): its rows call them, so a call back would close a circle.
 usage: check_includes.py SOURCE_DIR"""
 import pathlib, re, sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+
+# What the engine may reach besides itself: headers that know of no method.
+ENGINE_MAY_REACH = {'compensim/errors.h', 'compensim/limits.h', 'compensim/statistics.h'}
+REGISTRY = 'compensim/estimator.h'
+
+
+def resolve(path, name, include_root):
+    """The file a quoted include names: beside the includer, else under core/include."""
+    for candidate in (path.parent / name, include_root / name):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def reached(start, include_root):
+    """Every project file that `start` reaches through its quoted includes, with the chain that
+    reaches it (for the message)."""
+    seen, todo = {}, [(start, [])]
+    while todo:
+        path, chain = todo.pop()
+        for name in INCLUDE.findall(path.read_text(encoding='utf-8')):
+            target = resolve(path, name, include_root)
+            if target is not None and target not in seen:
+                seen[target] = chain + [name]
+                todo.append((target, chain + [name]))
+    return seen
+
+
+def core_layers(root):
+    """The engine and the estimators' own files, each held to what it may reach."""
+    include_root = root / 'core' / 'include'
+    engine_dirs = [include_root / 'compensim' / 'engine', root / 'core' / 'src' / 'engine']
+    problems = []
+    for folder in engine_dirs:
+        for path in sorted(folder.rglob('*')):
+            if path.suffix not in ('.h', '.cpp'):
+                continue
+            for target, chain in reached(path, include_root).items():
+                inside = any(target.is_relative_to(d) for d in engine_dirs)
+                name = target.relative_to(include_root).as_posix() if target.is_relative_to(include_root) else None
+                if not inside and name not in ENGINE_MAY_REACH:
+                    problems.append(f'{path.relative_to(root)}: reaches {target.relative_to(root)} '
+                                    f'(through {" -> ".join(chain)}); the engine includes no method')
+    for path in sorted((root / 'core' / 'src' / 'estimators').glob('*')):
+        if path.suffix not in ('.h', '.cpp') or path.name == 'estimator_registry.cpp':
+            continue
+        for target, chain in reached(path, include_root).items():
+            if target == include_root / REGISTRY:
+                problems.append(f'{path.relative_to(root)}: reaches the registry {REGISTRY} '
+                                f'(through {" -> ".join(chain)}); an estimator is told its name by its row')
+    return problems
+
 
 def main():
     root = pathlib.Path(sys.argv[1])
@@ -37,6 +93,7 @@ def main():
                     problems.append(f'{where}: the report includes nothing of the CLI (app/common is shared)')
                 elif not found and part in ('widgets', 'app') and name.endswith('.h') and '/' not in name:
                     problems.append(f'{where} is not a path from an include root')
+    problems += core_layers(root)
     for p in problems:
         print(p)
     print(f'{len(problems)} problem(s)')

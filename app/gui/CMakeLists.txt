@@ -24,7 +24,7 @@ add_dependencies(compensim compensim_translations)
 # (QT_TRANSLATE_NOOP) and translated here.
 set(COMPENSIM_TR_SOURCES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/app/gui
                          ${PROJECT_SOURCE_DIR}/core/src/scenario_fields.cpp
-                         ${PROJECT_SOURCE_DIR}/core/src/estimators/sequential_estimator.cpp)
+                         ${PROJECT_SOURCE_DIR}/core/src/estimators/estimator_registry.cpp)
 # lupdate reads the classes (and so the contexts) through the includes: the libraries' include roots.
 set(COMPENSIM_TR_INCLUDES -I ${PROJECT_SOURCE_DIR}/widgets -I ${PROJECT_SOURCE_DIR}/app)
 add_custom_target(compensim_lupdate

@@ -19,7 +19,8 @@ constexpr std::size_t kUnconvergedCounter = kViewCount;
 /// trial of that view. A Scalar quantity adds q̂ − q, a Vector one the squared norm of its
 /// components' errors. The tables are constant data: unrolled, the loop reads each estimate at a
 /// fixed place, as a hand-written one would.
-inline void accumulate(const TrialEstimate& e, const double* truth, PowerSums* rows, std::uint64_t* counters) {
+inline void accumulate(const TrialEstimate& e, const double* truth, PowerSums* rows,
+                       std::uint64_t* counters) {
   bool ok[kViewCount];
   for (std::size_t v = 0; v < kViewCount; ++v) {
     ok[v] = e.*kResultViews[v].ok;
@@ -94,7 +95,8 @@ PreparedStudy::PreparedStudy(const Scenario& scenario, const Scenario& estimated
   }
   // The errors are taken against the simulated truth, the same for every trial.
   for (std::size_t k = 0; k < kViewQuantityCount; ++k)
-    if (const auto truth = kViewQuantities[k].quantity->truth) row_truth_[k] = truth(simulator_.scenario().truth);
+    if (const auto truth = kViewQuantities[k].quantity->truth)
+      row_truth_[k] = truth(simulator_.scenario().truth);
 }
 
 bool PreparedStudy::all_degenerate() const {
@@ -137,20 +139,19 @@ StudyResult PreparedStudy::result(const engine::FinishedStudy& finished) const {
       result.estimators.push_back(r);
       continue;
     }
-    result.estimators.push_back(summarize(kinds_[e], *estimators_[e],
-                                          &finished.totals.rows[e * kViewQuantityCount],
-                                          &finished.totals.counters[e * kCountersPerEstimator],
-                                          result.scenario.truth));
+    result.estimators.push_back(
+        summarize(kinds_[e], *estimators_[e], &finished.totals.rows[e * kViewQuantityCount],
+                  &finished.totals.counters[e * kCountersPerEstimator], result.scenario.truth));
   }
   return result;
 }
 
 void run_studies(const StudySource& source, const RunOptions& options,
                  const std::function<void(std::size_t, StudyResult&&)>& on_done) {
-  engine::run_typed_studies(source, options,
-                            [&on_done](std::size_t i, const PreparedStudy& study, engine::FinishedStudy&& done) {
-                              on_done(i, study.result(done));
-                            });
+  engine::run_typed_studies(
+      source, options, [&on_done](std::size_t i, const PreparedStudy& study, engine::FinishedStudy&& done) {
+        on_done(i, study.result(done));
+      });
 }
 
 void run_studies(const std::vector<const PreparedStudy*>& studies, const RunOptions& options,

@@ -18,7 +18,7 @@
 #include "compensim/limits.h"
 #include "compensim/result_io.h"
 #include "compensim/scenario_fields.h"
-#include "compensim/sweep.h"
+#include "compensim/stored_sweep.h"
 #include "scenario_json.h"
 
 namespace compensim {

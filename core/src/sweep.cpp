@@ -93,33 +93,14 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 
 namespace {
 
-/// The keys of one stored axis, as messages name them.
-struct StoredAxisKeys {
-  const char* param;
-  const char* values;
-  const char* range;
-};
-constexpr StoredAxisKeys kFirstAxisKeys{"sweep.param", "sweep.values", "sweep.range"};
-constexpr StoredAxisKeys kSecondAxisKeys{"sweep.param2", "sweep.values2", "sweep.range2"};
-
-/// What a document can hold of one axis: finite numbers, and a list or a range, not both.
-void check_axis_shape(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
-  if (!axis.range.empty() && !axis.values.empty())
-    throw InputError(std::string(keys.range) + ": give " + (keys.values + 6) + " or " + (keys.range + 6) +
-                     ", not both");
-  for (double v : axis.values)
-    if (!std::isfinite(v))
-      throw InputError(std::string(keys.values) + ": every value must be a finite number");
-}
-
 /// One stored axis as a sweep axis; `keys` name it in messages.
-SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
+SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeyPaths& keys) {
   const ScenarioField* field = find_field(axis.param);
   if (!field || !field->numeric())
     throw InputError(std::string(keys.param) +
                      ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
                      quote_for_message(axis.param));
-  check_axis_shape(axis, keys);
+  check_stored_axis_shape(axis, keys);
   if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(keys.range, axis.range)};
   if (axis.values.empty()) throw InputError(std::string(keys.values) + ": must list at least one value");
   if (axis.values.size() > kMaxGridPositions)
@@ -131,16 +112,10 @@ SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeys& keys) {
 
 }  // namespace
 
-void check_stored_sweep_shape(const StoredSweep& sweep) {
-  if (!sweep.given) return;
-  check_axis_shape(sweep.first, kFirstAxisKeys);
-  if (sweep.second) check_axis_shape(*sweep.second, kSecondAxisKeys);
-}
-
 std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   if (!scenario.sweep.given) return std::nullopt;
-  SweepSpec spec{stored_axis(scenario.sweep.first, kFirstAxisKeys), std::nullopt};
-  if (scenario.sweep.second) spec.second = stored_axis(*scenario.sweep.second, kSecondAxisKeys);
+  SweepSpec spec{stored_axis(scenario.sweep.first, kFirstAxisKeyPaths), std::nullopt};
+  if (scenario.sweep.second) spec.second = stored_axis(*scenario.sweep.second, kSecondAxisKeyPaths);
   if (second_axis_repeats_first(spec))
     throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path +
                      "); a surface needs two fields");

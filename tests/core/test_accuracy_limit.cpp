@@ -522,8 +522,8 @@ TEST(JointEstimator, ATrialThatDoesNotConvergeIsMarkedFailed) {
   const Simulator sim(s);
   JointSettings two_steps;
   two_steps.max_iterations = 2;
-  const auto limited = make_joint_estimator(s, sim.plan(), two_steps);
-  const auto normal = make_joint_estimator(s, sim.plan());
+  const auto limited = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint), two_steps);
+  const auto normal = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
   TrialReadings r;
   TrialEstimate e;
   for (std::uint64_t trial = 0; trial < 20; ++trial) {

@@ -76,7 +76,7 @@ void expect_every_trial_converges(const Scenario& s, std::uint64_t trials) {
   const LinearisedModel model(s, sim.plan());
   const AccuracyBound bound = accuracy_bound(s);
   ASSERT_TRUE(bound.valid()) << s.name;
-  const auto joint = make_joint_estimator(s, sim.plan());
+  const auto joint = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
   const auto refined = make_estimator(EstimatorKind::Refined, s, sim.plan());
   TrialReadings r;
   TrialEstimate e, start;
@@ -150,7 +150,7 @@ TEST(JointConvergence, RecoversTheTruthWhenEveryWhiteSourceAndProcessIsZero) {
     s.errors.gyro_bias_deg = s.errors.gyro_markov_sigma_deg = 0;
     s.errors.dfm_encoder_bits = 0;
     const Simulator sim(s);
-    const auto joint = make_joint_estimator(s, sim.plan());
+    const auto joint = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
     TrialReadings r;
     TrialEstimate e;
     sim.simulate(0, r);
@@ -172,7 +172,7 @@ void expect_converges_with_stage1_step(double step_deg, std::size_t positions, s
   ASSERT_EQ(sim.plan().stage1().size(), positions);
   const LinearisedModel model(s, sim.plan());
   const ErrorSigmas sigmas = ErrorSigmas::of(s.errors);
-  const auto joint = make_joint_estimator(s, sim.plan());
+  const auto joint = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
   TrialReadings r;
   TrialEstimate e;
   std::uint64_t failed = 0;
@@ -207,8 +207,9 @@ TEST(JointConvergence, AFastConvergingTrialStopsWhereTheRelativeStepDid) {
   const Simulator sim(s);
   JointSettings relative_only;
   relative_only.negligible_decrement = 0;
-  const auto with_rule = make_joint_estimator(s, sim.plan());
-  const auto without_rule = make_joint_estimator(s, sim.plan(), relative_only);
+  const auto with_rule = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
+  const auto without_rule =
+      make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint), relative_only);
   TrialReadings r;
   TrialEstimate a, b;
   for (std::uint64_t trial = 0; trial < 200; ++trial) {

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "compensim/estimator.h"
+#include "compensim/estimator_interface.h"
 
 namespace compensim {
 
@@ -19,9 +19,10 @@ struct JointSettings {
 };
 
 /// Maximum likelihood of θ from all readings at once, the angle errors marginalised at the
-/// linearisation, iterated from the `refined` estimate. Throws DegeneratePlanError (naming
-/// `joint`) when refined cannot start it or the plan cannot identify θ.
+/// linearisation, iterated from the `refined` estimate. `name` is its registry name
+/// (estimator.h), for its messages. Throws DegeneratePlanError (naming it) when refined cannot
+/// start it or the plan cannot identify θ.
 std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const NominalPlan& plan,
-                                                const JointSettings& settings = {});
+                                                const char* name, const JointSettings& settings = {});
 
 }  // namespace compensim

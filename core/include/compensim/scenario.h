@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compensim/limits.h"
+#include "compensim/stored_sweep.h"
 
 namespace compensim {
 
@@ -87,22 +88,6 @@ struct EarthFieldPlace {
   double lon_deg = 0;               ///< longitude, degrees east
   double height_m = 0;              ///< height above the WGS84 ellipsoid, m
   std::string date = "2026-01-01";  ///< calendar date, strictly YYYY-MM-DD, taken at 00:00
-};
-
-/// One axis of the sweep set-up stored with a scenario (docs/scenario.md, "The sweep set-up"):
-/// a numeric field and its values, given as the CLI's --values or --range would give them.
-struct StoredSweepAxis {
-  std::string param;           ///< dotted path of a numeric scenario field
-  std::vector<double> values;  ///< the values listed, in the field's unit; empty when `range` holds them
-  std::string range;           ///< "from:to:step" as --range takes it; empty when `values` holds them
-};
-
-/// `sweep`, optional: the sweep set-up saved with the scenario, so that a file reopens with the
-/// sweep it was studied with. `run` and every study ignore it; `sweep` without --param runs it.
-struct StoredSweep {
-  bool given = false;
-  StoredSweepAxis first;
-  std::optional<StoredSweepAxis> second;  ///< a surface's second axis
 };
 
 struct Scenario {

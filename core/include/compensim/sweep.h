@@ -50,10 +50,6 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 /// `sweep` calls it: every other command ignores the set-up.
 std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario);
 
-/// What validate() requires of a stored set-up, whatever it means: what a document can hold
-/// (finite numbers; a list or a range, not both). Throws InputError naming the key.
-void check_stored_sweep_shape(const StoredSweep& sweep);
-
 /// The rule for two axes: the second may not sweep the field the first does.
 bool second_axis_repeats_first(const SweepSpec& spec);
 

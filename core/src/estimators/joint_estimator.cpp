@@ -11,6 +11,7 @@
 
 #include "compensim/accuracy_limit.h"
 #include "compensim/errors.h"
+#include "sequential_estimator.h"
 
 namespace compensim {
 namespace {
@@ -93,8 +94,7 @@ class JointEstimator final : public Estimator {
 }  // namespace
 
 std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const NominalPlan& plan,
-                                                const JointSettings& settings) {
-  const char* name = to_string(EstimatorKind::Joint);
+                                                const char* name, const JointSettings& settings) {
   // The noise-free design of joint is the whole linearised model: refused when the plan cannot
   // identify θ (METHOD.md §3's rule, applied to all stages at once).
   const LinearisedModel model(scenario, plan);
@@ -102,7 +102,8 @@ std::unique_ptr<Estimator> make_joint_estimator(const Scenario& scenario, const 
   if (!why.empty()) throw DegeneratePlanError(name, 0, why);
   std::unique_ptr<Estimator> start;
   try {
-    start = make_estimator(EstimatorKind::Refined, scenario, plan);
+    // Its messages are rewritten below, under joint's own name.
+    start = make_refined_estimator(scenario, plan, name);
   } catch (const DegeneratePlanError& e) {
     throw DegeneratePlanError(name, e.stage(),
                               "it starts from refined, which is degenerate here: " + e.reason());

@@ -2,9 +2,8 @@
 // H1 = a_m H, Z1 = a_m Z, P_m; stage 2 gives a_m and so H, Z (eq. (8)/(16)); stage 3 gives a, P.
 #include <cmath>
 
-#include "compensim/errors.h"
-#include "compensim/estimator.h"
-#include "compensim/joint_estimator.h"
+#include "sequential_estimator.h"
+
 #include "stages.h"
 
 namespace compensim {
@@ -69,87 +68,29 @@ class SequentialEstimator final : public Estimator {
 
 }  // namespace
 
-// The tooltips are English source texts that the GUI translates; Qt's marker lets lupdate find
-// them here, although the core does not use Qt.
-#ifdef QT_TRANSLATE_NOOP
-#undef QT_TRANSLATE_NOOP
-#endif
-#define QT_TRANSLATE_NOOP(context, text) text
-
-const std::vector<EstimatorInfo>& estimator_registry() {
-  // METHOD.md §3 (paper, paper-pm, refined) and §7 (joint).
-  static const std::vector<EstimatorInfo> registry = {
-      {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally", 0,
-       QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's three-stage algorithm, literally")},
-      {EstimatorKind::PaperPm, "paper-pm", true, false,
-       "the paper's variant: P_m from the 0 deg and 180 deg outputs, then as paper", 1,
-       QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's variant: Pₘ from the 0° and 180° outputs")},
-      {EstimatorKind::Refined, "refined", true, false,
-       "the same readings with better algebra: raw outputs with an intercept, a slope for a_m, two unknowns "
-       "in stage 3",
-       2, QT_TRANSLATE_NOOP("compensim::FieldLabels", "Same readings, better algebra, stage by stage")},
-      {EstimatorKind::Joint, "joint", false, true,
-       "all readings of all stages at once: iteratively reweighted GLS with the angle errors marginalised, "
-       "started from refined",
-       3,
-       QT_TRANSLATE_NOOP("compensim::FieldLabels",
-                         "All readings of all stages at once, with the angle errors' correlations taken into "
-                         "account; it reaches the accuracy limit. No isolated stage results.")},
-  };
-  return registry;
-}
-
-const EstimatorInfo& estimator_info(EstimatorKind kind) {
-  for (const EstimatorInfo& info : estimator_registry())
-    if (info.kind == kind) return info;
-  throw std::logic_error("estimator missing from the registry");
-}
-
-const char* to_string(EstimatorKind kind) {
-  return estimator_info(kind).name;
-}
-
-std::optional<EstimatorKind> estimator_from_string(std::string_view name) {
-  for (const EstimatorInfo& info : estimator_registry())
-    if (name == info.name) return info.kind;
-  return std::nullopt;
-}
-
-std::vector<EstimatorKind> all_estimators() {
-  std::vector<EstimatorKind> kinds;
-  for (const EstimatorInfo& info : estimator_registry()) kinds.push_back(info.kind);
-  return kinds;
-}
-
-std::string estimator_names() {
-  std::string names;
-  for (const EstimatorInfo& info : estimator_registry())
-    names += (names.empty() ? "" : ", ") + std::string(info.name);
-  return names;
-}
-
-std::unique_ptr<Estimator> make_estimator(EstimatorKind kind, const Scenario& scenario,
-                                          const NominalPlan& plan) {
-  const char* name = to_string(kind);
-  const double X_s = scenario.reference_field_uT;
+std::unique_ptr<Estimator> make_paper_estimator(const Scenario& scenario, const NominalPlan& plan,
+                                                const char* name) {
   const Truth& truth = scenario.truth;
-  switch (kind) {
-    case EstimatorKind::Paper:
-      return std::make_unique<SequentialEstimator<stages::PaperStage3>>(
-          kind, truth, stages::paper_stage1(plan, name), stages::paper_stage2(plan, X_s, name),
-          stages::PaperStage3(plan, truth, name));
-    case EstimatorKind::PaperPm:
-      return std::make_unique<SequentialEstimator<stages::PaperStage3>>(
-          kind, truth, stages::paper_pm_stage1(plan, name), stages::paper_stage2(plan, X_s, name),
-          stages::PaperStage3(plan, truth, name));
-    case EstimatorKind::Refined:
-      return std::make_unique<SequentialEstimator<stages::RefinedStage3>>(
-          kind, truth, stages::refined_stage1(plan, name), stages::refined_stage2(plan, X_s, name),
-          stages::RefinedStage3(plan, truth, name));
-    case EstimatorKind::Joint:
-      return make_joint_estimator(scenario, plan);
-  }
-  throw std::logic_error("unknown estimator");
+  return std::make_unique<SequentialEstimator<stages::PaperStage3>>(
+      EstimatorKind::Paper, truth, stages::paper_stage1(plan, name),
+      stages::paper_stage2(plan, scenario.reference_field_uT, name), stages::PaperStage3(plan, truth, name));
+}
+
+std::unique_ptr<Estimator> make_paper_pm_estimator(const Scenario& scenario, const NominalPlan& plan,
+                                                   const char* name) {
+  const Truth& truth = scenario.truth;
+  return std::make_unique<SequentialEstimator<stages::PaperStage3>>(
+      EstimatorKind::PaperPm, truth, stages::paper_pm_stage1(plan, name),
+      stages::paper_stage2(plan, scenario.reference_field_uT, name), stages::PaperStage3(plan, truth, name));
+}
+
+std::unique_ptr<Estimator> make_refined_estimator(const Scenario& scenario, const NominalPlan& plan,
+                                                  const char* name) {
+  const Truth& truth = scenario.truth;
+  return std::make_unique<SequentialEstimator<stages::RefinedStage3>>(
+      EstimatorKind::Refined, truth, stages::refined_stage1(plan, name),
+      stages::refined_stage2(plan, scenario.reference_field_uT, name),
+      stages::RefinedStage3(plan, truth, name));
 }
 
 }  // namespace compensim

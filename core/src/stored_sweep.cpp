@@ -1,0 +1,25 @@
+#include "compensim/stored_sweep.h"
+
+#include <cmath>
+
+#include "compensim/errors.h"
+
+namespace compensim {
+
+void check_stored_axis_shape(const StoredSweepAxis& axis, const StoredAxisKeyPaths& keys) {
+  // keys.values + 6 and keys.range + 6: the keys without their "sweep." prefix.
+  if (!axis.range.empty() && !axis.values.empty())
+    throw InputError(std::string(keys.range) + ": give " + (keys.values + 6) + " or " + (keys.range + 6) +
+                     ", not both");
+  for (double v : axis.values)
+    if (!std::isfinite(v))
+      throw InputError(std::string(keys.values) + ": every value must be a finite number");
+}
+
+void check_stored_sweep_shape(const StoredSweep& sweep) {
+  if (!sweep.given) return;
+  check_stored_axis_shape(sweep.first, kFirstAxisKeyPaths);
+  if (sweep.second) check_stored_axis_shape(*sweep.second, kSecondAxisKeyPaths);
+}
+
+}  // namespace compensim
