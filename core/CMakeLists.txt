@@ -8,6 +8,7 @@ add_library(compensim_core STATIC
   src/earth_field.cpp
   src/engine/scheduler.cpp
   src/engine/study.cpp
+  src/engine/sweep_grid.cpp
   src/error_budget.cpp
   src/errors.cpp
   src/file_io.cpp

@@ -14,7 +14,8 @@ import pathlib, re, sys
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 # What the engine may reach besides itself: headers that know of no method.
-ENGINE_MAY_REACH = {'compensim/errors.h', 'compensim/limits.h', 'compensim/statistics.h'}
+ENGINE_MAY_REACH = {'compensim/errors.h', 'compensim/limits.h', 'compensim/statistics.h', 'compensim/angle_grid.h',
+                    'compensim/file_io.h', 'compensim/text.h'}
 REGISTRY = 'compensim/estimator.h'
 
 

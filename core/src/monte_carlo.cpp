@@ -108,16 +108,19 @@ engine::SumsLayout PreparedStudy::layout() const {
 }
 
 void PreparedStudy::run_trials(std::uint64_t first, std::uint64_t last, engine::ChunkSums& sums) const {
-  // A chunk's buffers, reused by each of its trials: no allocation per trial.
+  // A chunk's buffers, reused by each of its trials: no allocation per trial. The truths are
+  // copied to the stack so the compiler knows that adding to the sums never changes them.
   TrialReadings readings;
   TrialEstimate estimate;
+  double truth[kViewQuantityCount];
+  std::copy(row_truth_.begin(), row_truth_.end(), truth);
   for (std::uint64_t trial = first; trial < last; ++trial) {
     simulator_.simulate(trial, readings);
     for (std::size_t e = 0; e < estimators_.size(); ++e) {
       const Estimator* estimator = estimators_[e].get();
       if (!estimator) continue;
       estimator->estimate(readings, estimate);
-      accumulate(estimate, row_truth_.data(), &sums.rows[e * kViewQuantityCount],
+      accumulate(estimate, truth, &sums.rows[e * kViewQuantityCount],
                  &sums.counters[e * kCountersPerEstimator]);
     }
   }

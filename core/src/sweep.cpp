@@ -1,20 +1,14 @@
 #include "compensim/sweep.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cfloat>
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
 
-#include "compensim/angle_grid.h"
 #include "compensim/errors.h"
 #include "compensim/file_io.h"
 #include "compensim/limits.h"
 #include "compensim/plan_search.h"
 #include "compensim/scenario_fields.h"
-#include "compensim/text.h"
 
 namespace compensim {
 namespace {
@@ -45,51 +39,7 @@ Scenario point_scenario(const Scenario& base, const SweepSpec& spec, double v1, 
   }
 }
 
-double parse_value(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  const bool whole_text = !text.empty() && end == text.c_str() + text.size();
-  // strtod's ERANGE covers both ends: a subnormal or underflowing value is finite but too small
-  // to compute with, and says so (docs/limits.md), rather than "not a finite number".
-  if (whole_text && errno == ERANGE && std::fabs(value) < DBL_MIN)
-    throw InputError(option + ": " + quote_for_message(text) +
-                     " is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
-  // Decimal numbers only, as a scenario file writes them (docs/limits.md): strtod's hexadecimal
-  // ("0x10"), leading spaces, "inf" and "nan" are not sweep values.
-  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
-  if (!whole_text || !decimal || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": " + quote_for_message(text) + " is not a finite decimal number");
-  return value;
-}
-
 }  // namespace
-
-std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text) {
-  const std::vector<std::string> parts = split(text, ',');
-  // docs/limits.md: a list is a sweep axis like a range, with the same most positions.
-  if (parts.size() > kMaxGridPositions)
-    throw InputError(option + ": " + std::to_string(parts.size()) + " values; at most " +
-                     std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
-  std::vector<double> values;
-  for (const std::string& part : parts) values.push_back(parse_value(option, part));
-  return values;
-}
-
-std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text) {
-  const auto parts = split(text, ':');
-  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
-  const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]),
-               step = parse_value(option, parts[2]);
-  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
-  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
-  // grid_size saturates instead of wrapping, so 0:1e300:1 is refused here, not converted
-  // (docs/limits.md).
-  if (grid_size(from, to, step) > kMaxGridPositions)
-    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) +
-                     " values (docs/limits.md)");
-  return grid_values(from, to, step);
-}
 
 namespace {
 
@@ -122,10 +72,6 @@ std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   return spec;
 }
 
-bool second_axis_repeats_first(const SweepSpec& spec) {
-  return spec.second && spec.second->path == spec.first.path;
-}
-
 bool sweeps_trials(const SweepSpec& spec) {
   return spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
 }
@@ -135,15 +81,9 @@ std::string trials_per_point_text(const Scenario& base, const SweepSpec& spec) {
                              : std::to_string(base.trials) + " trials per point";
 }
 
-std::size_t sweep_point_count(const SweepSpec& spec) {
-  return spec.first.values.size() * (spec.second ? spec.second->values.size() : 1);
-}
-
 Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::size_t index) {
-  const std::size_t inner = spec.second ? spec.second->values.size() : 1;
-  const double v1 = spec.first.values[index / inner];
-  if (!spec.second) return point_scenario(base, spec, v1, nullptr);
-  return point_scenario(base, spec, v1, &spec.second->values[index % inner]);
+  const SweepPointValues point = sweep_point_values(spec, index);
+  return point_scenario(base, spec, point.value, point.value2 ? &*point.value2 : nullptr);
 }
 
 std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec,
@@ -180,10 +120,8 @@ class SweepStudies final : public StudySource {
   // and the other axis is another field, so no point scenario is built for it again.
   std::uint64_t trials(std::size_t i) const override {
     if (!trials_vary_) return base_.trials;
-    const std::size_t inner = spec_.second ? spec_.second->values.size() : 1;
-    const double value =
-        spec_.first.path == "trials" ? spec_.first.values[i / inner] : spec_.second->values[i % inner];
-    return static_cast<std::uint64_t>(value);
+    const SweepPointValues point = sweep_point_values(spec_, i);
+    return static_cast<std::uint64_t>(spec_.first.path == "trials" ? point.value : *point.value2);
   }
   std::shared_ptr<const PreparedStudy> prepare(std::size_t i) const override {
     return std::make_shared<const PreparedStudy>(sweep_point_scenario(base_, spec_, i), kinds_,
@@ -214,11 +152,11 @@ SweepResult run_sweep(const Scenario& base, const SweepSpec& spec, const std::ve
   sweep.base = base;
   sweep.threads = resolve_thread_count(options.threads);
   if (keep == SweepPoints::Keep) sweep.points.resize(count);
-  const std::size_t inner = spec.second ? spec.second->values.size() : 1;
   run_studies(SweepStudies(base, spec, kinds), options, [&](std::size_t i, StudyResult&& result) {
     SweepPoint point;
-    point.value = spec.first.values[i / inner];
-    if (spec.second) point.value2 = spec.second->values[i % inner];
+    const SweepPointValues values = sweep_point_values(spec, i);
+    point.value = values.value;
+    point.value2 = values.value2;
     // A point's estimators are all degenerate exactly when each carries a reason.
     const bool all_degenerate = std::all_of(result.estimators.begin(), result.estimators.end(),
                                             [](const EstimatorResult& e) { return !e.degenerate.empty(); });

@@ -14,6 +14,7 @@ add_executable(compensim_core_tests
   test_least_squares.cpp
   test_statistics.cpp
   test_monte_carlo.cpp
+  test_monte_carlo_engine.cpp
   test_stored_sweep.cpp
   test_sweep.cpp
   test_result_io.cpp

@@ -1,4 +1,5 @@
-// Sweeps (CLI.md `sweep`): a study at every value of one or two numeric scenario fields.
+// Sweeps (CLI.md `sweep`): a magnetic study at every point of a grid (engine/sweep_grid.h) of one
+// or two numeric scenario fields, the points' studies run by the engine.
 #pragma once
 
 #include <functional>
@@ -6,19 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "compensim/engine/sweep_grid.h"
 #include "compensim/monte_carlo.h"
 
 namespace compensim {
 
-struct SweepAxis {
-  std::string path;            ///< dotted scenario path, e.g. "plan.stage1.alpha_step_deg"
-  std::vector<double> values;  ///< in the field's own unit
-};
-
-struct SweepSpec {
-  SweepAxis first;
-  std::optional<SweepAxis> second;  ///< a 2-D sweep runs every (first, second) pair
-};
+using engine::second_axis_repeats_first;
+using engine::sweep_point_count;
+using engine::sweep_point_values;
+using engine::sweep_values_from_list;
+using engine::sweep_values_from_range;
+using engine::SweepAxis;
+using engine::SweepPointValues;
+using engine::SweepSpec;
 
 struct SweepPoint {
   double value = 0;
@@ -37,12 +38,6 @@ struct SweepResult {
   std::vector<SweepPoint> points;  ///< first axis outer, second inner
 };
 
-/// Sweep values from text, as the CLI and the GUI take them; `option` names the source in
-/// messages. A list "v1,v2,…", or an inclusive range "from:to:step" (METHOD.md §2's grid rule,
-/// at most 100 000 values). Throws InputError.
-std::vector<double> sweep_values_from_list(const std::string& option, const std::string& text);
-std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text);
-
 /// The sweep set-up the scenario stores (docs/scenario.md, "The sweep set-up") as a sweep to
 /// run, or nullopt when it stores none. Throws InputError naming the `sweep` key at fault: a
 /// param that is not a numeric field, a list or range the CLI would refuse, a second axis
@@ -50,18 +45,12 @@ std::vector<double> sweep_values_from_range(const std::string& option, const std
 /// `sweep` calls it: every other command ignores the set-up.
 std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario);
 
-/// The rule for two axes: the second may not sweep the field the first does.
-bool second_axis_repeats_first(const SweepSpec& spec);
-
 /// Whether `trials` is one of the sweep's axes: the scenario's own trial count then runs at no point.
 bool sweeps_trials(const SweepSpec& spec);
 
 /// The trial count of a sweep's points as a heading or caption says it: "N trials per point",
 /// or "trials per point as swept" where `trials` is an axis (docs/cli.md, "Sweeps").
 std::string trials_per_point_text(const Scenario& base, const SweepSpec& spec);
-
-/// Points of the sweep: the first axis's values times the second's.
-std::size_t sweep_point_count(const SweepSpec& spec);
 
 /// The scenario of point `index` (first axis outer, second inner); InputError naming the point.
 Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::size_t index);
