@@ -14,7 +14,7 @@ constexpr std::size_t kViewCount = std::size(kResultViews);
 constexpr std::size_t kCountersPerEstimator = kViewCount + 1;
 constexpr std::size_t kUnconvergedCounter = kViewCount;
 
-/// Adds one trial's errors against the truth (METHOD.md §4) to one estimator's rows and
+/// Adds one trial's errors against the truth (docs/model.md §4) to one estimator's rows and
 /// counters: each view's quantities where the trial gave that view's estimates, else one failed
 /// trial of that view. A Scalar quantity adds q̂ − q, a Vector one the squared norm of its
 /// components' errors. The tables are constant data: unrolled, the loop reads each estimate at a
@@ -79,7 +79,7 @@ PreparedStudy::PreparedStudy(const Scenario& scenario, const Scenario& estimated
                              const std::vector<EstimatorKind>& kinds, bool refuse_degenerate)
     : simulator_(scenario),
       kinds_(kinds),
-      // Once per scenario, never per trial (METHOD.md §7).
+      // Once per scenario, never per trial (docs/accuracy-limit.md §7).
       bound_(accuracy_bound(scenario, LinearisedModel(scenario, simulator_.plan()),
                             ErrorSigmas::of(scenario.errors))),
       row_truth_(kViewQuantityCount, 0.0) {

@@ -6,11 +6,11 @@
 
 #include <QString>
 
+#include "common/nice_range.h"
 #include "compensim/monte_carlo.h"
 #include "compensim/presets.h"
 #include "compensim/sweep.h"
-#include "plots/error_plot.h"
-#include "plots/nice_range.h"
+#include "plots_qwt/error_plot.h"
 
 using namespace compensim;
 using namespace compensim::widgets;
@@ -37,7 +37,7 @@ TEST(AxisRules, LogAxesAreLabelledBetweenTheDecadesWhileTheySpanFew) {
 }
 
 TEST(Plot, TheReportsPlotCutsAnIllConditionedPointAndLabelsItsLogAxis) {
-  // METHOD.md §5's ship: stage 1 at 90° is ill-conditioned for the paper's estimators (errors of
+  // docs/model.md §5's ship: stage 1 at 90° is ill-conditioned for the paper's estimators (errors of
   // thousands of %), the other steps are tens of %.
   Scenario s = *find_preset("large-object-paper");
   s.trials = 400;

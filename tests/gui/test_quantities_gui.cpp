@@ -15,6 +15,7 @@
 
 #include <qwt_symbol.h>
 
+#include "common/param_labels.h"
 #include "compensim/estimator.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
@@ -22,8 +23,7 @@
 #include "gui/translations.h"
 #include "gui_test_helpers.h"
 #include "optimize/optimize_panel.h"
-#include "plots/param_labels.h"
-#include "plots/plot_style.h"
+#include "plots_qwt/plot_style.h"
 #include "run/run_panels.h"
 #include "scenario/field_editors.h"
 
@@ -85,7 +85,8 @@ TEST(Gui, TheBestPlanSearchOffersTheQuantitiesTheLimitHasTheFieldFirstChosen) {
   QComboBox* box = w.findChild<widgets::OptimizePanel*>()->quantityBox();
   std::vector<std::string> offered;
   for (int i = 0; i < box->count(); ++i) offered.push_back(box->itemData(i).toString().toStdString());
-  EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));  // METHOD.md §7
+  // θ in docs/accuracy-limit.md §2's order, then the field.
+  EXPECT_EQ(offered, (std::vector<std::string>{"H", "Z", "a", "P", "a_m", "P_m", "field"}));
   EXPECT_EQ(box->currentData().toString(), QStringLiteral("field"));
   EXPECT_EQ(box->itemText(box->findData(QStringLiteral("a_m"))), QStringLiteral("aₘ"));
 }

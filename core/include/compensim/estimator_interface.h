@@ -1,4 +1,4 @@
-// What an estimator is (METHOD.md §3): from one trial's readings — nominal angles and
+// What an estimator is (docs/estimators.md §1): from one trial's readings — nominal angles and
 // magnetometer outputs of all three stages — to every unknown of the model. The estimators'
 // own files include this alone; the registry of them is compensim/estimator.h.
 #pragma once
@@ -13,7 +13,7 @@ namespace compensim {
 
 enum class EstimatorKind { Paper, PaperPm, Refined, Joint };
 
-/// Every unknown of METHOD.md §1.
+/// Every unknown of docs/model.md §1.
 struct Quantities {
   double H_uT, Z_uT, a, P_uT, a_m, P_m_uT;
 };
@@ -45,7 +45,7 @@ class Estimator {
   virtual void estimate(const TrialReadings& readings, TrialEstimate& out) const = 0;
 };
 
-/// |â_m| below this counts as "a_m ≈ 0" (METHOD.md §3): H = H1/a_m is then meaningless.
+/// |â_m| below this counts as "a_m ≈ 0" (docs/estimators.md §1): H = H1/a_m is then meaningless.
 inline constexpr double kMinAbsDfmPoisson = 1e-6;
 
 /// Makes one estimator for the scenario's plan; `name` is its registry name (estimator.h), for

@@ -1,4 +1,4 @@
-// Sweeps (CLI.md `sweep`): a magnetic study at every point of a grid (engine/sweep_grid.h) of one
+// Sweeps (docs/cli.md `sweep`): a magnetic study at every point of a grid (engine/sweep_grid.h) of one
 // or two numeric scenario fields, the points' studies run by the engine.
 #pragma once
 

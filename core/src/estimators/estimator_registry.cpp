@@ -16,7 +16,7 @@ namespace compensim {
 #define QT_TRANSLATE_NOOP(context, text) text
 
 const std::vector<EstimatorInfo>& estimator_registry() {
-  // METHOD.md §3 (paper, paper-pm, refined) and §7 (joint).
+  // docs/estimators.md §1 (paper, paper-pm, refined) and §2 (joint).
   static const std::vector<EstimatorInfo> registry = {
       {EstimatorKind::Paper, "paper", true, false, "the paper's three-stage algorithm, literally", 0,
        QT_TRANSLATE_NOOP("compensim::FieldLabels", "The paper's three-stage algorithm, literally"),

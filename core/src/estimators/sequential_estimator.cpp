@@ -1,4 +1,4 @@
-// The three-stage estimators `paper`, `paper-pm` and `refined` (METHOD.md §3): stage 1 gives
+// The three-stage estimators `paper`, `paper-pm` and `refined` (docs/estimators.md §1): stage 1 gives
 // H1 = a_m H, Z1 = a_m Z, P_m; stage 2 gives a_m and so H, Z (eq. (8)/(16)); stage 3 gives a, P.
 #include <cmath>
 

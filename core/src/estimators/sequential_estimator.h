@@ -1,4 +1,4 @@
-// The three-stage estimators `paper`, `paper-pm` and `refined` (METHOD.md §3), made by their
+// The three-stage estimators `paper`, `paper-pm` and `refined` (docs/estimators.md §1), made by their
 // rows of the registry (estimator_registry.cpp); `joint` starts from `refined`.
 #pragma once
 
