@@ -30,6 +30,8 @@ add_library(compensim_core STATIC
   src/accuracy_limit/linearised_model.cpp
   src/accuracy_limit/normal_equations.cpp
   src/scenario.cpp
+  src/scenario_overrides.cpp
+  src/scenario_rules.cpp
   src/scenario_json.cpp
   src/scenario_fields.cpp
   src/simulator.cpp

@@ -9,11 +9,9 @@ namespace compensim {
 void check_stored_axis_shape(const StoredSweepAxis& axis, const StoredAxisKeyPaths& keys) {
   // keys.values + 6 and keys.range + 6: the keys without their "sweep." prefix.
   if (!axis.range.empty() && !axis.values.empty())
-    throw InputError(std::string(keys.range) + ": give " + (keys.values + 6) + " or " + (keys.range + 6) +
-                     ", not both");
+    throw InputError(keys.range, {Rule::ListOrRange, {keys.values + 6, keys.range + 6}});
   for (double v : axis.values)
-    if (!std::isfinite(v))
-      throw InputError(std::string(keys.values) + ": every value must be a finite number");
+    if (!std::isfinite(v)) throw InputError(keys.values, {Rule::ValuesNotFinite});
 }
 
 void check_stored_sweep_shape(const StoredSweep& sweep) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "compensim/errors.h"
@@ -13,12 +14,16 @@
 namespace compensim {
 namespace {
 
-std::string point_label(const SweepSpec& spec, double v1, const double* v2) {
-  std::ostringstream out;
-  out.precision(12);
-  out << "sweep point " << spec.first.path << "=" << v1;
-  if (v2) out << ", " << spec.second->path << "=" << *v2;
-  return out.str();
+/// The point a refusal happened at: its coordinates, 12 significant digits.
+Reason point_label(const SweepSpec& spec, double v1, const double* v2) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+  };
+  if (!v2) return {Rule::SweepPoint, {spec.first.path, text(v1)}};
+  return {Rule::SweepPoint2, {spec.first.path, text(v1), spec.second->path, text(*v2)}};
 }
 
 /// The study of `s` alone, without the sweep set-up it stores (docs/scenario.md): every point is
@@ -35,7 +40,7 @@ Scenario point_scenario(const Scenario& base, const SweepSpec& spec, double v1, 
     if (v2) s = with_number(s, spec.second->path, *v2);
     return s;
   } catch (const InputError& e) {
-    throw InputError(point_label(spec, v1, v2) + ": " + e.what());
+    throw InputError(std::nullopt, point_label(spec, v1, v2), e);
   }
 }
 
@@ -47,16 +52,13 @@ namespace {
 SweepAxis stored_axis(const StoredSweepAxis& axis, const StoredAxisKeyPaths& keys) {
   const ScenarioField* field = find_field(axis.param);
   if (!field || !field->numeric())
-    throw InputError(std::string(keys.param) +
-                     ": must name a numeric scenario field, e.g. plan.stage1.alpha_step_deg; got " +
-                     quote_for_message(axis.param));
+    throw InputError(keys.param, {Rule::NotANumericFieldName, {quote_for_message(axis.param)}});
   check_stored_axis_shape(axis, keys);
   if (!axis.range.empty()) return SweepAxis{axis.param, sweep_values_from_range(keys.range, axis.range)};
-  if (axis.values.empty()) throw InputError(std::string(keys.values) + ": must list at least one value");
+  if (axis.values.empty()) throw InputError(keys.values, {Rule::NoValuesListed});
   if (axis.values.size() > kMaxGridPositions)
-    throw InputError(std::string(keys.values) + ": " + std::to_string(axis.values.size()) +
-                     " values; at most " + std::to_string(kMaxGridPositions) +
-                     " are allowed (docs/limits.md)");
+    throw InputError(keys.values, {Rule::TooManyValues,
+                                   {std::to_string(axis.values.size()), std::to_string(kMaxGridPositions)}});
   return SweepAxis{axis.param, axis.values};
 }
 
@@ -67,8 +69,7 @@ std::optional<SweepSpec> stored_sweep_spec(const Scenario& scenario) {
   SweepSpec spec{stored_axis(scenario.sweep.first, kFirstAxisKeyPaths), std::nullopt};
   if (scenario.sweep.second) spec.second = stored_axis(*scenario.sweep.second, kSecondAxisKeyPaths);
   if (second_axis_repeats_first(spec))
-    throw InputError("sweep.param2: repeats sweep.param (" + spec.first.path +
-                     "); a surface needs two fields");
+    throw InputError("sweep.param2", {Rule::Param2Repeats, {spec.first.path}});
   return spec;
 }
 
@@ -88,11 +89,9 @@ Scenario sweep_point_scenario(const Scenario& base, const SweepSpec& spec, std::
 
 std::size_t check_sweep_points(const Scenario& base, const SweepSpec& spec,
                                const SweepCheckProgress& on_check) {
-  if (spec.first.values.empty()) throw InputError(spec.first.path + ": the sweep has no values");
-  if (spec.second && spec.second->values.empty())
-    throw InputError(spec.second->path + ": the sweep has no values");
-  if (second_axis_repeats_first(spec))
-    throw InputError(spec.second->path + ": the second sweep parameter repeats the first");
+  if (spec.first.values.empty()) throw InputError(spec.first.path, {Rule::SweepNoValues});
+  if (spec.second && spec.second->values.empty()) throw InputError(spec.second->path, {Rule::SweepNoValues});
+  if (second_axis_repeats_first(spec)) throw InputError(spec.second->path, {Rule::SecondRepeatsFirst});
   number_at(base, spec.first.path);  // names an unknown or non-numeric path up front
   if (spec.second) number_at(base, spec.second->path);
   // Every point is built and checked, none kept: a sweep's memory does not grow with its points.
@@ -256,34 +255,31 @@ void check_sweep_size(const Scenario& base, const SweepSpec& spec, bool allow_la
                       const SweepOutputs& outputs) {
   const double points = static_cast<double>(spec.first.values.size()) *
                         static_cast<double>(spec.second ? spec.second->values.size() : 1);
-  std::ostringstream text;
-  text.precision(3);
+  // Counts as messages write them: 3 significant digits.
+  const auto shown = [](auto value) {
+    std::ostringstream text;
+    text.precision(3);
+    text << value;
+    return text.str();
+  };
   // The points and the output first: they need no point's scenario, and --allow-large does not
   // lift them.
-  if (points > kMaxSweepPoints) {
-    text << "sweep too large: " << points << " points, over the limit of "
-         << limit_value_text(kMaxSweepPoints) << " sweep points (docs/limits.md); use fewer values";
-    throw InputError(text.str());
-  }
-  if (const double bytes = sweep_output_bytes(points, outputs); bytes > kMaxSweepOutputBytes) {
-    text << "sweep output too large: " << points << " points would write about " << bytes
-         << " bytes, over the limit of " << limit_value_text(kMaxSweepOutputBytes)
-         << " bytes of sweep output (docs/limits.md); use fewer points, fewer estimators (--estimator) or "
-            "fewer outputs";
-    throw InputError(text.str());
-  }
+  if (points > kMaxSweepPoints)
+    throw InputError(std::nullopt,
+                     {Rule::SweepTooManyPoints, {shown(points), limit_value_text(kMaxSweepPoints)}});
+  if (const double bytes = sweep_output_bytes(points, outputs); bytes > kMaxSweepOutputBytes)
+    throw InputError(std::nullopt, {Rule::SweepOutputTooLarge,
+                                    {shown(points), shown(bytes), limit_value_text(kMaxSweepOutputBytes)}});
   if (allow_large) return;
   const double readings = sweep_readings(base, spec);
   if (!(readings > kMaxSweepReadings)) return;
   const bool trials_swept = spec.first.path == "trials" || (spec.second && spec.second->path == "trials");
-  text << "sweep too large: " << points << " points";
   if (trials_swept)
-    text << " with trials swept";
-  else
-    text << " x " << base.trials << " trials";
-  text << " take " << readings << " simulated readings, over the limit of " << kMaxSweepReadings
-       << "; use fewer points or trials, or --allow-large to run it anyway";
-  throw InputError(text.str());
+    throw InputError(std::nullopt, {Rule::SweepTooManyReadingsSwept,
+                                    {shown(points), shown(readings), shown(kMaxSweepReadings)}});
+  throw InputError(std::nullopt,
+                   {Rule::SweepTooManyReadings,
+                    {shown(points), shown(base.trials), shown(readings), shown(kMaxSweepReadings)}});
 }
 
 }  // namespace compensim

@@ -42,8 +42,8 @@ void OptimizeController::start(const Scenario& scenario, const PlanSearchSpec& s
       emit finished(result_->cancelled);
     });
   };
-  const auto report_failure = [this](const QString& message) {
-    post([this, message] { emit failed(message); });
+  const auto report_failure = [this](const QString& message, std::shared_ptr<const InputError> refusal) {
+    post([this, message, refusal] { emit failed(message, refusal); });
   };
   worker_.start(this, begin, work, report_failure, [this] { emit idle(); });
 }

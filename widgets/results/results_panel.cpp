@@ -177,7 +177,7 @@ void ResultsPanel::fill(const StudyResult& result) {
     if (!row.estimator && first_limit_row < 0) first_limit_row = r;
     table->setItem(r, 0,
                    text_cell(row.estimator ? QString::fromLatin1(to_string(*row.estimator)) : tr("limit")));
-    if (const QString note = rowNote(row); !note.isEmpty()) {
+    if (const QString note = rowNote(result, row); !note.isEmpty()) {
       table->setItem(r, 1, text_cell(note));
       table->setSpan(r, 1, 1, table->columnCount() - 1);
       continue;
@@ -196,12 +196,13 @@ void ResultsPanel::fill(const StudyResult& result) {
   fitColumnsToTheirOwnCells(table);
 }
 
-QString ResultsPanel::rowNote(const ResultRow& row) const {
+QString ResultsPanel::rowNote(const StudyResult& result, const ResultRow& row) const {
   switch (row.kind) {
     case ResultRow::Kind::Degenerate:
-      return tr("degenerate plan: %1").arg(planMessageForPeople(QString::fromStdString(row.reason)));
+      // The reason worded from its rule, found again for the study's scenario (docs/gui.md, "Messages").
+      return tr("degenerate plan: %1").arg(degeneracyForPeople(result.scenario, *row.estimator));
     case ResultRow::Kind::NoLimit:
-      return tr("none: %1").arg(planMessageForPeople(QString::fromStdString(row.reason)));
+      return tr("none: %1").arg(unidentifiableForPeople(result.bound));
     case ResultRow::Kind::FailedTrials: {
       // The core's note (failed_trials_text), worded in the window's language.
       const FailedTrialsNote& n = row.failed;

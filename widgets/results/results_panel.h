@@ -53,7 +53,7 @@ class ResultsPanel : public QWidget {
   void fillNote(const QString& note);
   void retranslateTips();
   /// A row's sentence across the table (a degenerate plan, failed trials, no limit), or empty.
-  QString rowNote(const ResultRow& row) const;
+  QString rowNote(const StudyResult& result, const ResultRow& row) const;
   /// A limit in doubt: its cells marked, and a row saying why.
   void markLimitInDoubt(const StudyResult& result, int first_limit_row);
 

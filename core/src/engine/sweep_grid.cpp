@@ -22,13 +22,12 @@ double parse_value(const std::string& option, const std::string& text) {
   // strtod's ERANGE covers both ends: a subnormal or underflowing value is finite but too small
   // to compute with, and says so (docs/limits.md), rather than "not a finite number".
   if (whole_text && errno == ERANGE && std::fabs(value) < DBL_MIN)
-    throw InputError(option + ": " + quote_for_message(text) +
-                     " is smaller than the smallest normal number (2.2e-308); use 0 or a larger value");
+    throw InputError(option, {Rule::ValueSubnormal, {quote_for_message(text)}});
   // Decimal numbers only, as a scenario file writes them (docs/limits.md): strtod's hexadecimal
   // ("0x10"), leading spaces, "inf" and "nan" are not sweep values.
   const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   if (!whole_text || !decimal || errno == ERANGE || !std::isfinite(value))
-    throw InputError(option + ": " + quote_for_message(text) + " is not a finite decimal number");
+    throw InputError(option, {Rule::NotADecimal, {quote_for_message(text)}});
   return value;
 }
 
@@ -38,8 +37,8 @@ std::vector<double> sweep_values_from_list(const std::string& option, const std:
   const std::vector<std::string> parts = split(text, ',');
   // docs/limits.md: a list is a sweep axis like a range, with the same most positions.
   if (parts.size() > kMaxGridPositions)
-    throw InputError(option + ": " + std::to_string(parts.size()) + " values; at most " +
-                     std::to_string(kMaxGridPositions) + " are allowed (docs/limits.md)");
+    throw InputError(
+        option, {Rule::TooManyValues, {std::to_string(parts.size()), std::to_string(kMaxGridPositions)}});
   std::vector<double> values;
   for (const std::string& part : parts) values.push_back(parse_value(option, part));
   return values;
@@ -47,16 +46,15 @@ std::vector<double> sweep_values_from_list(const std::string& option, const std:
 
 std::vector<double> sweep_values_from_range(const std::string& option, const std::string& text) {
   const auto parts = split(text, ':');
-  if (parts.size() != 3) throw InputError(option + ": expected from:to:step, got '" + text + "'");
+  if (parts.size() != 3) throw InputError(option, {Rule::NotARange, {text}});
   const double from = parse_value(option, parts[0]), to = parse_value(option, parts[1]),
                step = parse_value(option, parts[2]);
-  if (!(step > 0)) throw InputError(option + ": step must be > 0, got " + parts[2]);
-  if (from > to) throw InputError(option + ": from (" + parts[0] + ") must be <= to (" + parts[1] + ")");
+  if (!(step > 0)) throw InputError(option, {Rule::RangeStep}, parts[2]);
+  if (from > to) throw InputError(option, {Rule::RangeReversed, {parts[0], parts[1]}});
   // grid_size saturates instead of wrapping, so 0:1e300:1 is refused here, not converted
   // (docs/limits.md).
   if (grid_size(from, to, step) > kMaxGridPositions)
-    throw InputError(option + ": more than " + std::to_string(kMaxGridPositions) +
-                     " values (docs/limits.md)");
+    throw InputError(option, {Rule::RangeTooManyValues, {std::to_string(kMaxGridPositions)}});
   return grid_values(from, to, step);
 }
 
