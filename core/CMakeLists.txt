@@ -6,6 +6,9 @@ add_library(compensim_core STATIC
   src/angle_grid.cpp
   src/budget_io.cpp
   src/earth_field.cpp
+  src/engine/scheduler.cpp
+  src/engine/study.cpp
+  src/engine/sweep_grid.cpp
   src/error_budget.cpp
   src/errors.cpp
   src/file_io.cpp
@@ -33,9 +36,11 @@ add_library(compensim_core STATIC
   src/scenario_fields.cpp
   src/simulator.cpp
   src/statistics.cpp
+  src/stored_sweep.cpp
   src/sweep.cpp
   src/time_left.cpp
   src/utf8.cpp
+  src/estimators/estimator_registry.cpp
   src/estimators/joint_estimator.cpp
   src/estimators/sequential_estimator.cpp
   src/estimators/stage1.cpp

@@ -10,7 +10,7 @@
 #include "compensim/limits.h"
 #include "compensim/scenario.h"
 #include "compensim/scenario_fields.h"
-#include "compensim/sweep.h"
+#include "compensim/stored_sweep.h"
 #include "scenario_internal.h"
 #include "scenario_json.h"
 

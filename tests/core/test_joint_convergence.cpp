@@ -73,7 +73,7 @@ ParameterVector dense_gls(const Scenario& s, const LinearisedModel& model, const
 template <class Check>
 std::uint64_t unconverged_trials(const Scenario& s, const Simulator& sim, std::uint64_t trials,
                                  Check&& check) {
-  const auto joint = make_joint_estimator(s, sim.plan());
+  const auto joint = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
   TrialReadings r;
   TrialEstimate e;
   std::uint64_t failed = 0;
@@ -209,8 +209,9 @@ TEST(JointConvergence, AFastConvergingTrialStopsWhereTheRelativeStepDid) {
   const Simulator sim(s);
   JointSettings relative_only;
   relative_only.negligible_decrement = 0;
-  const auto with_rule = make_joint_estimator(s, sim.plan());
-  const auto without_rule = make_joint_estimator(s, sim.plan(), relative_only);
+  const auto with_rule = make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint));
+  const auto without_rule =
+      make_joint_estimator(s, sim.plan(), to_string(EstimatorKind::Joint), relative_only);
   TrialReadings r;
   TrialEstimate a, b;
   for (std::uint64_t trial = 0; trial < 200; ++trial) {
