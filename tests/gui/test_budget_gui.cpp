@@ -110,7 +110,7 @@ TEST(BudgetTab, IsATabBesideTheResultsAndShowsTheCoresNumbers) {
 
 // The review after issue 21, item 3: after a budget the tab's progress bar was a full bar with no
 // text. Like the Run bar's, it says what was done: the trials of every study (the full run and
-// each source alone, METHOD.md §8: the same trials each), that it finished, and in what time.
+// each source alone, docs/budget.md §2: the same trials each), that it finished, and in what time.
 TEST(BudgetTab, TheProgressBarSaysWhatTheBudgetDid) {
   MainWindow w;
   prepare(w, QStringLiteral("300"));
