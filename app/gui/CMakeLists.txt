@@ -1,5 +1,5 @@
 # The desktop application. It links Qt, Qwt and VTK's Qt widget — never OSMesa.
-add_library(compensim_gui_lib STATIC main_window.cpp translations.cpp user_guide.cpp window_geometry.cpp
+add_library(compensim_gui_lib STATIC main_window.cpp main_window_files.cpp main_window_menus.cpp translations.cpp user_guide.cpp window_geometry.cpp
             ${PROJECT_SOURCE_DIR}/resources/guide/guide.qrc)
 target_include_directories(compensim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(compensim_gui_lib PUBLIC compensim_widgets)

@@ -90,6 +90,8 @@ class MainWindow : public QMainWindow {
   void rememberWantedSize();
   void keepOnScreen();
   void buildMenus();
+  void buildFileMenu();
+  void buildLanguageAndHelpMenus();
   void buildEditMenu();
   void retranslateEditMenu();
   /// The scenario on screen is a new document (New, Open, a preset): a fresh history, and the
