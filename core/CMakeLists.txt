@@ -34,6 +34,7 @@ add_library(compensim_core STATIC
   src/scenario_rules.cpp
   src/scenario_json.cpp
   src/scenario_fields.cpp
+  src/scenario_field_help.cpp
   src/simulator.cpp
   src/statistics.cpp
   src/stored_sweep.cpp

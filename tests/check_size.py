@@ -17,11 +17,9 @@ SUFFIXES = ('.cpp', '.h')
 
 # Files over FILE_LIMIT lines, by path from the source folder.
 KNOWN_LONG_FILES = {
-    'core/src/scenario_fields.cpp',  # the field table becomes data of the method descriptor
 }
 # Functions over FUNCTION_LIMIT lines: (file, qualified name; an anonymous namespace is "(anon)").
 KNOWN_LONG_FUNCTIONS = {
-    ('core/src/scenario_fields.cpp', 'compensim::(anon)::make_table'),
 }
 
 ANONYMOUS = re.compile(r'__anon[0-9a-f]+')

@@ -12,6 +12,7 @@ def main():
     lupdate, root = sys.argv[1], pathlib.Path(sys.argv[2])
     # The same sources as the compensim_lupdate target (app/gui/CMakeLists.txt).
     sources = [str(root / 'widgets'), str(root / 'app' / 'gui'), str(root / 'core' / 'src' / 'scenario_fields.cpp'),
+               str(root / 'core' / 'src' / 'scenario_field_help.cpp'),
                str(root / 'core' / 'src' / 'estimators' / 'estimator_registry.cpp')]
     problems = []
     with tempfile.TemporaryDirectory() as tmp:
