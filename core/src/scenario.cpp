@@ -293,16 +293,15 @@ Scenario read_scenario(const json& document) {
 namespace {
 
 json field_value(const ScenarioField& f, const Scenario& scenario) {
-  auto& s = const_cast<Scenario&>(scenario);  // the accessors only read here
   switch (f.type) {
     case FieldType::Number:
-      return f.number(s);
+      return f.number_of(scenario);
     case FieldType::Whole:
-      return f.whole(s);
+      return f.whole_of(scenario);
     case FieldType::Text:
-      return f.text(s);
+      return f.text_of(scenario);
     case FieldType::Choice:
-      return f.choices[static_cast<std::size_t>(f.choice_get(s))].value;
+      return f.choices[static_cast<std::size_t>(f.choice_get(scenario))].value;
   }
   return nullptr;
 }

@@ -29,6 +29,10 @@ template <typename T, auto... Members>
 T& member(Scenario& s) {
   return (s.*....*Members);
 }
+template <typename T, auto... Members>
+const T& member_of(const Scenario& s) {
+  return (s.*....*Members);
+}
 template <auto... Members>
 int enum_get(const Scenario& s) {
   return static_cast<int>((s.*....*Members));
@@ -48,6 +52,7 @@ template <auto... Members>
 ScenarioField number(const char* path, FieldRule rule, const char* unit, FieldText label, FieldGroup group) {
   ScenarioField f = row(path, FieldType::Number, rule, unit, label, group, /*sweepable=*/true);
   f.number = &member<double, Members...>;
+  f.number_of = &member_of<double, Members...>;
   return f;
 }
 
@@ -55,6 +60,7 @@ template <auto... Members>
 ScenarioField whole(const char* path, FieldRule rule, FieldText label, std::uint64_t minimum) {
   ScenarioField f = row(path, FieldType::Whole, rule, "", label, FieldGroup::Run, /*sweepable=*/false);
   f.whole = &member<std::uint64_t, Members...>;
+  f.whole_of = &member_of<std::uint64_t, Members...>;
   f.count_min = minimum;
   return f;
 }
@@ -75,6 +81,7 @@ ScenarioField count(const char* path, FieldText label, FieldGroup group, std::ui
                     std::uint64_t maximum, const char* unit) {
   ScenarioField f = row(path, FieldType::Whole, FieldRule::Count, unit, label, group, /*sweepable=*/true);
   f.whole = &member<std::uint64_t, Members...>;
+  f.whole_of = &member_of<std::uint64_t, Members...>;
   f.count_min = minimum;
   f.count_max = maximum;
   return f;
@@ -131,9 +138,11 @@ std::vector<ScenarioField> document_and_truth_fields() {
   using R = FieldRule;
   ScenarioField name = row("name", FieldType::Text, R::NonEmpty, "", {nullptr, nullptr}, G::Document, false);
   name.text = &member<std::string, &S::name>;
+  name.text_of = &member_of<std::string, &S::name>;
   ScenarioField date = row("truth.earth_field.date", FieldType::Text, R::ModelDate, "",
                            QT_TRANSLATE_NOOP("compensim::FieldLabels", "Date (YYYY-MM-DD)"), G::Truth, false);
   date.text = &member<std::string, &S::earth_field, &EarthFieldPlace::date>;
+  date.text_of = &member_of<std::string, &S::earth_field, &EarthFieldPlace::date>;
   return {
       name,
       choice<&S::object>(
@@ -328,8 +337,7 @@ const std::set<std::string, std::less<>>& object_paths() {
 }  // namespace
 
 double ScenarioField::number_value(const Scenario& s) const {
-  auto& scenario = const_cast<Scenario&>(s);  // the accessors only read here
-  return type == FieldType::Number ? number(scenario) : static_cast<double>(whole(scenario));
+  return type == FieldType::Number ? number_of(s) : static_cast<double>(whole_of(s));
 }
 
 const std::vector<ScenarioField>& scenario_fields() {
@@ -347,6 +355,7 @@ const std::vector<OptionalObject>& optional_objects() {
   static const std::vector<OptionalObject> objects = {
       {"truth.earth_field",
        &member<bool, &Scenario::earth_field, &EarthFieldPlace::given>,
+       &member_of<bool, &Scenario::earth_field, &EarthFieldPlace::given>,
        {"truth.H_uT", "truth.Z_uT"},
        kEarthFieldAgreement_uT,
        &resolve_earth_field},
@@ -373,7 +382,7 @@ const OptionalObject* resolving_object(std::string_view path) {
 
 bool field_present(const Scenario& scenario, const ScenarioField& field) {
   const OptionalObject* object = optional_object_of(field.path);
-  return !object || object->given(const_cast<Scenario&>(scenario));  // the accessor only reads here
+  return !object || object->is_given(scenario);
 }
 
 const ScenarioField* find_field(std::string_view path) {
@@ -405,20 +414,19 @@ const ScenarioField& field_at(std::string_view path) {
 std::string text_at(const Scenario& scenario, std::string_view path) {
   if (path == "schema") return kScenarioSchema;
   const ScenarioField& f = field_at(path);
-  auto& s = const_cast<Scenario&>(scenario);  // the accessors only read here
   switch (f.type) {
     case FieldType::Number: {
       std::ostringstream out;
       out.precision(12);
-      out << f.number(s);
+      out << f.number_of(scenario);
       return out.str();
     }
     case FieldType::Whole:
-      return std::to_string(f.whole(s));
+      return std::to_string(f.whole_of(scenario));
     case FieldType::Text:
-      return f.text(s);
+      return f.text_of(scenario);
     case FieldType::Choice:
-      return f.choices[static_cast<std::size_t>(f.choice_get(s))].value;
+      return f.choices[static_cast<std::size_t>(f.choice_get(scenario))].value;
   }
   return {};
 }

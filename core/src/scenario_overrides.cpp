@@ -38,7 +38,7 @@ void refuse_computed(const std::string& path, const OptionalObject& object) {
 
 void refuse_resolved_change(const Scenario& s, const std::string& path) {
   const OptionalObject* object = resolving_object(path);
-  if (object && object->given(const_cast<Scenario&>(s))) refuse_computed(path, *object);
+  if (object && object->is_given(s)) refuse_computed(path, *object);
 }
 
 /// A field inside an optional object can be changed only while the object is given.
@@ -47,7 +47,7 @@ void refuse_missing_object(const std::string& path, const OptionalObject& object
 }
 
 void require_given_unless_whole(const OptionalObject& object, const Scenario& s, const std::string& path) {
-  if (path != object.path && !object.given(const_cast<Scenario&>(s))) refuse_missing_object(path, object);
+  if (path != object.path && !object.is_given(s)) refuse_missing_object(path, object);
 }
 
 const ScenarioField& numeric_field(std::string_view path) {
@@ -127,8 +127,7 @@ Scenario with_overrides(const Scenario& scenario,
   // "Optional objects"): a change inside one needs it given, a change of what it resolves needs
   // it left out.
   std::map<const OptionalObject*, bool> given;
-  for (const OptionalObject& object : optional_objects())
-    given[&object] = object.given(const_cast<Scenario&>(scenario));
+  for (const OptionalObject& object : optional_objects()) given[&object] = object.is_given(scenario);
   for (const auto& [key, value] : sets) {
     if (const std::size_t bad = invalid_utf8_at(value); bad != std::string_view::npos)
       reject(key, {Rule::OverrideNotUtf8, {std::to_string(bad + 1)}});

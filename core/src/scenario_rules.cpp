@@ -220,13 +220,13 @@ void validate_field(const ScenarioField& f, const Scenario& s) {
       require_positive(path, f.number_value(s));
       return require_grid(f, s);
     case FieldRule::NonEmpty:
-      return require_one_line_name(path, f.text(const_cast<Scenario&>(s)));
+      return require_one_line_name(path, f.text_of(s));
     case FieldRule::Count:
-      return require_count(f, f.whole(const_cast<Scenario&>(s)));
+      return require_count(f, f.whole_of(s));
     case FieldRule::Range:
       return require_in_range(f, f.number_value(s));
     case FieldRule::ModelDate:
-      return require_model_date(path, f.text(const_cast<Scenario&>(s)));
+      return require_model_date(path, f.text_of(s));
   }
 }
 
@@ -254,7 +254,7 @@ void validate(const Scenario& s) {
   // What a given optional object resolves must be what it resolves to (a scenario built in code
   // may have changed the object and not the fields).
   for (const OptionalObject& object : optional_objects()) {
-    if (!object.given(const_cast<Scenario&>(s))) continue;
+    if (!object.is_given(s)) continue;
     Scenario computed = s;
     object.resolve(computed);
     for (const char* path : object.resolves) {

@@ -21,7 +21,7 @@ namespace {
 constexpr const char* kObject = "truth.earth_field";
 
 bool given(const Scenario& s) {
-  return optional_object_of(kObject)->given(const_cast<Scenario&>(s));  // the accessor only reads here
+  return optional_object_of(kObject)->is_given(s);
 }
 
 /// truth.earth_field of `s` as the scenario writes it (the table's keys, exact numbers).

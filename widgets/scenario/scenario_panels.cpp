@@ -288,9 +288,7 @@ ScenarioPanel* makeTruthPanel(ScenarioModel* model, QWidget* parent) {
   panel->insertRow(after_place_rows, "#earth-field-resolved",
                    QT_TRANSLATE_NOOP("compensim::Panels", "H, Z from the model"),
                    new ResolvedFieldLabel(model));
-  const auto given = [&earth_field](const Scenario& s) {
-    return earth_field.given(const_cast<Scenario&>(s));
-  };
+  const auto given = [&earth_field](const Scenario& s) { return earth_field.is_given(s); };
   panel->setRowsVisibleWhen(place_rows, given);
   panel->setRowsVisibleWhen(given_rows, [given](const Scenario& s) { return !given(s); });
   return panel;

@@ -62,10 +62,14 @@ struct ScenarioField {
   FieldText label;   ///< e.g. {"compensim::FieldLabels", "Stage-1 α step"}
   FieldGroup group;
   bool sweepable;  ///< offered in the GUI's sweep list (every Number or Whole field sweeps on the CLI)
-  // Access to the member; exactly the one matching `type` is set.
+  // Access to the member; exactly the one matching `type` is set, with its reading twin, so a
+  // const scenario is read without casting its constness away.
   double& (*number)(Scenario&) = nullptr;
   std::uint64_t& (*whole)(Scenario&) = nullptr;
   std::string& (*text)(Scenario&) = nullptr;
+  const double& (*number_of)(const Scenario&) = nullptr;
+  const std::uint64_t& (*whole_of)(const Scenario&) = nullptr;
+  const std::string& (*text_of)(const Scenario&) = nullptr;
   int (*choice_get)(const Scenario&) = nullptr;  ///< index into `choices`
   void (*choice_set)(Scenario&, int) = nullptr;
   std::vector<FieldChoice> choices = {};
@@ -101,6 +105,7 @@ const std::vector<ScenarioField>& scenario_fields();
 struct OptionalObject {
   const char* path;  ///< "truth.earth_field"
   bool& (*given)(Scenario&);
+  const bool& (*is_given)(const Scenario&);  ///< `given`, read from a const scenario
   std::vector<const char*> resolves;  ///< numeric fields computed from it, e.g. "truth.H_uT"
   double agreement;                   ///< largest |given − computed| of those fields, their unit (limits.h)
   void (*resolve)(Scenario&);         ///< computes `resolves` from the object's valid fields
