@@ -18,15 +18,12 @@ SUFFIXES = ('.cpp', '.h')
 # Files over FILE_LIMIT lines, by path from the source folder.
 KNOWN_LONG_FILES = {
     'app/gui/main_window.cpp',      # shrunk by the window's split (issue 22, "Size")
-    'core/src/scenario.cpp',        # the scenario layer's split
     'core/src/scenario_fields.cpp',  # the field table becomes data of the method descriptor
 }
 # Functions over FUNCTION_LIMIT lines: (file, qualified name; an anonymous namespace is "(anon)").
 KNOWN_LONG_FUNCTIONS = {
     ('app/gui/main_window.cpp', 'compensim::gui::MainWindow::buildMenus'),
-    ('core/src/scenario.cpp', 'compensim::with_overrides'),
     ('core/src/scenario_fields.cpp', 'compensim::(anon)::make_table'),
-    ('widgets/budget/budget_panel.cpp', 'compensim::widgets::BudgetPanel::BudgetPanel'),
 }
 
 ANONYMOUS = re.compile(r'__anon[0-9a-f]+')
