@@ -6,13 +6,18 @@
 
 #include <QAbstractButton>
 #include <QComboBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QStringList>
+#include <QStyle>
 #include <QTabBar>
+#include <utility>
+#include <vector>
 
 #include "common/column_scroll_area.h"
 #include "gui/main_window.h"
+#include "scenario/scenario_panels.h"
 
 namespace compensim::gui::testing {
 
@@ -90,6 +95,44 @@ inline QStringList outside_the_column(MainWindow& w) {
                  .arg(label->heightForWidth(widget->width()));
   }
   return cut;
+}
+
+/// The scenario sections whose visible rows stand further apart than the form's vertical
+/// spacing (a hidden row that still holds its place), each as "section: gap px after y of
+/// spacing px"; the rows' labels and fields as they stand on screen, a label beside its field
+/// and a label over it alike.
+inline QStringList row_gaps(MainWindow& w) {
+  QStringList gaps;
+  for (QFormLayout* form : w.scenarioColumn()->widget()->findChildren<QFormLayout*>()) {
+    QWidget* body = form->parentWidget();
+    if (!body || !body->isVisibleTo(&w)) continue;
+    const auto* section = qobject_cast<const widgets::ScenarioPanel*>(body->parentWidget());
+    int spacing = form->verticalSpacing();
+    if (spacing < 0) spacing = body->style()->pixelMetric(QStyle::PM_LayoutVerticalSpacing);
+    std::vector<std::pair<int, int>> spans;  // top, bottom of each visible label and field
+    for (QWidget* widget : body->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+      if (widget->isVisibleTo(&w) && form->indexOf(widget) >= 0)
+        spans.emplace_back(widget->y(), widget->y() + widget->height());
+    std::sort(spans.begin(), spans.end());
+    int bottom = spans.empty() ? 0 : spans.front().second;
+    for (const auto& [top, end] : spans) {
+      if (top - bottom > spacing)
+        gaps << QStringLiteral("%1: %2 px after y %3 of spacing %4")
+                    .arg(section ? section->sectionTitle() : QString())
+                    .arg(top - bottom)
+                    .arg(bottom)
+                    .arg(spacing);
+      bottom = std::max(bottom, end);
+    }
+    // Hidden rows at the end would leave their band under the last visible one.
+    const int end_gap = body->height() - form->contentsMargins().bottom() - bottom;
+    if (!spans.empty() && end_gap > spacing)
+      gaps << QStringLiteral("%1: %2 px under the last row of spacing %3")
+                  .arg(section ? section->sectionTitle() : QString())
+                  .arg(end_gap)
+                  .arg(spacing);
+  }
+  return gaps;
 }
 
 }  // namespace compensim::gui::testing

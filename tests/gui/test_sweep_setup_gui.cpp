@@ -1,10 +1,18 @@
 // The sweep set-up beside the Run bar and in the scenario file, and the foldable scenario
 // sections (docs/gui.md, "Layout" and "Files").
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_textlabel.h>
+#include <qwt_text.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
+#include <QFontMetrics>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QLineEdit>
@@ -26,6 +34,8 @@
 #include "gui/main_window.h"
 #include "gui_test_helpers.h"
 #include "layout_checks.h"
+#include "plots_qwt/error_plot.h"
+#include "plots_qwt/plot_panel.h"
 #include "results/result_model.h"
 #include "run/run_bar.h"
 #include "run/run_panels.h"
@@ -391,6 +401,87 @@ TEST(Layout, EveryFieldShowsItsWholeValueOnALaptopScreen) {
       if (cut.isEmpty()) break;
     }
     EXPECT_TRUE(cut.isEmpty()) << code << ": " << cut.join(QStringLiteral("; ")).toStdString();
+  }
+  w.setLanguage(QStringLiteral("en"));
+}
+
+// The review after issue 21 (item 1 of its second round): at 1366 x 768, where the labels sit over
+// their fields, the Object section of a small object and the Truth section with H and Z given
+// left empty bands where the motion and place rows were hidden: Qt 5's QFormLayout keeps a hidden
+// row's spacing then. In every language, beside and over, with rows hidden and shown, no two
+// visible rows of a section stand further apart than the form's spacing.
+TEST(Layout, HiddenRowsLeaveNoGapInTheScenarioSections) {
+  for (const int width : {1366, 1920}) {
+    MainWindow w;
+    w.resize(width, 740);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    for (const char* code : {"en", "uk", "ru"}) {
+      w.setLanguage(QString::fromLatin1(code));
+      for (const char* preset : {"small-object-paper", "large-object-paper", "uav-kyiv-2026"}) {
+        w.loadPreset(QString::fromLatin1(preset));
+        for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+        const QStringList gaps = row_gaps(w);
+        EXPECT_TRUE(gaps.isEmpty()) << width << " " << code << " " << preset << ": "
+                                    << gaps.join(QStringLiteral("; ")).toStdString();
+      }
+    }
+    w.setLanguage(QStringLiteral("en"));
+  }
+}
+
+// The review after issue 21 (item 3 of its second round): a first start (no saved geometry) gave
+// a window of about 820-850 px on a 1366-px screen. It opens at four fifths of the screen's
+// available width and 17/20 of its height, or at its minimum where that is larger, centred
+// (docs/gui.md, "Session"), and keeps that size once it shows.
+TEST(LayoutXvfb, AFirstStartWindowTakesFourFifthsOfTheScreen) {
+  if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+    GTEST_SKIP() << "a real screen: run under xvfb-run (CTest gui.xvfb_layout_*)";
+  QSettings().remove(QStringLiteral("geometry"));
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+  const QRect available = w.screen()->availableGeometry();
+  const QSize decoration = w.frameGeometry().size() - w.size();
+  const QSize expected = QSize(available.width() * 4 / 5, available.height() * 17 / 20)
+                             .expandedTo(w.minimumSizeHint())
+                             .boundedTo(available.size() - decoration);
+  EXPECT_EQ(w.size(), expected) << w.width() << "x" << w.height() << " on " << available.width() << "x"
+                                << available.height();
+  EXPECT_LE(std::abs(w.frameGeometry().center().x() - available.center().x()), 1 + decoration.width());
+}
+
+// The same review: at the first start's width the empty error plot's help cut its Russian lines
+// at both ends. In every language, at the window's minimum width, the help is laid out inside
+// the plot's canvas, as wide and as high as the canvas leaves it.
+TEST(Layout, TheEmptyPlotsHelpWrapsInsideThePlotInEveryLanguage) {
+  MainWindow w;
+  w.resize(w.minimumSizeHint().width(), 700);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.tabs()->setCurrentWidget(w.plotPanel());
+  for (const char* code : {"en", "uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+    widgets::ErrorPlot* plot = w.plotPanel()->plot();
+    const QwtPlotItemList labels = plot->itemList(QwtPlotItem::Rtti_PlotTextLabel);
+    ASSERT_EQ(labels.size(), 1);
+    const auto* label = static_cast<const QwtPlotTextLabel*>(labels.front());
+    ASSERT_TRUE(label->isVisible());
+    const QwtText text = label->text();
+    const QRect canvas = plot->canvas()->contentsRect().adjusted(label->margin(), label->margin(),
+                                                                 -label->margin(), -label->margin());
+    // The help's longest line is wider than the canvas here, so that the check can fail.
+    int longest_px = 0;
+    for (const QString& line : text.text().split(QLatin1Char('\n')))
+      longest_px = std::max(longest_px, QFontMetrics(text.font()).horizontalAdvance(line));
+    if (std::string(code) == "ru") ASSERT_GT(longest_px, canvas.width()) << "canvas " << canvas.width();
+    // As QwtText draws it: QPainter::drawText into the canvas with the text's flags.
+    const QRect laid_out = QFontMetrics(text.font()).boundingRect(canvas, text.renderFlags(), text.text());
+    EXPECT_TRUE(canvas.contains(laid_out))
+        << code << ": text " << laid_out.width() << "x" << laid_out.height() << " at " << laid_out.x() << ","
+        << laid_out.y() << " in a canvas of " << canvas.width() << "x" << canvas.height();
   }
   w.setLanguage(QStringLiteral("en"));
 }

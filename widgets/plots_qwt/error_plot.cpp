@@ -117,6 +117,8 @@ void ErrorPlot::setEmptyText(const QString& text) {
     empty_label_->attach(this);
   }
   QwtText label(text);
+  // Its lines break inside the canvas: a narrow first-start window cut them at both ends.
+  label.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
   label.setColor(QColor(90, 90, 90));
   QFont font = label.font();
   font.setPointSizeF(font.pointSizeF() * 1.15);

@@ -170,7 +170,8 @@ void ScenarioPanel::insertRow(const std::string& before, std::string key, const 
       std::find_if(rows_.begin(), rows_.end(), [&](const Row& row) { return row.path == before; });
   QLabel* label = rowLabel();
   label->setBuddy(editor);
-  form_->insertRow(static_cast<int>(at - rows_.begin()), label, editor);
+  const auto form_row = std::count_if(rows_.begin(), at, [](const Row& row) { return row.in_form; });
+  form_->insertRow(static_cast<int>(form_row), label, editor);
   rows_.insert(at, {std::move(key), label_text, label, editor});
   retranslate();
 }
@@ -182,16 +183,15 @@ void ScenarioPanel::setRowsVisibleWhen(std::vector<std::string> paths,
 }
 
 void ScenarioPanel::updateVisibility() {
+  std::vector<bool> shown(rows_.size(), true);
   for (const VisibilityRule& rule : visibility_) {
     const bool on = rule.visible(model_->scenario());
     bool every_row_conditional = true;
-    for (const Row& row : rows_)
-      if (std::find(rule.paths.begin(), rule.paths.end(), row.path) != rule.paths.end()) {
-        row.label_widget->setVisible(on);
-        row.editor->setVisible(on);
-      } else {
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      if (std::find(rule.paths.begin(), rule.paths.end(), rows_[i].path) != rule.paths.end())
+        shown[i] = shown[i] && on;
+      else
         every_row_conditional = false;
-      }
     // A panel of conditional rows only (a still carrier's timing) goes with them, rather than
     // standing empty. A panel not yet placed in a window is only ever hidden here: showing it
     // would open it as a window of its own.
@@ -201,6 +201,30 @@ void ScenarioPanel::updateVisibility() {
       else if (parentWidget())
         show();
     }
+  }
+  placeRows(shown);
+}
+
+void ScenarioPanel::placeRows(const std::vector<bool>& shown) {
+  // Qt 5's QFormLayout keeps a hidden row's spacing where labels sit over their fields, which
+  // leaves an empty band per hidden row (docs/gui.md, "Layout"): a hidden row leaves the form.
+  int form_row = 0;
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    Row& row = rows_[i];
+    if (shown[i] && !row.in_form) {
+      form_->insertRow(form_row, row.label_widget, row.editor);
+      row.label_widget->show();
+      row.editor->show();
+      row.in_form = true;
+    } else if (!shown[i] && row.in_form) {
+      const QFormLayout::TakeRowResult taken = form_->takeRow(form_row);
+      delete taken.labelItem;  // the layout's wrappers; the widgets stay the panel's
+      delete taken.fieldItem;
+      row.label_widget->hide();
+      row.editor->hide();
+      row.in_form = false;
+    }
+    if (row.in_form) ++form_row;
   }
 }
 

@@ -62,6 +62,7 @@ class ScenarioPanel : public QGroupBox {
     const char* label;  ///< untranslated; null: the field's own label
     QLabel* label_widget;
     QWidget* editor;
+    bool in_form = true;  ///< a hidden row is taken out of the form (updateVisibility)
   };
   struct VisibilityRule {
     std::vector<std::string> paths;
@@ -69,6 +70,8 @@ class ScenarioPanel : public QGroupBox {
   };
   void retranslate();
   void updateVisibility();
+  /// Puts the rows `shown` in the form, in their order, and takes the others out of it.
+  void placeRows(const std::vector<bool>& shown);
   /// Labels beside their fields, or over them when the form is too narrow for that.
   void updateRowWrap();
 
