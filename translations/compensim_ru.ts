@@ -2030,7 +2030,7 @@ limit %4 %</source>
     <message>
         <location line="+1"/>
         <source>duration at most, s (ship)</source>
-        <translation>длительность не более, с (судно)</translation>
+        <translation>время ≤, с (судно)</translation>
     </message>
     <message>
         <location line="+1"/>

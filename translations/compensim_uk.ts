@@ -2030,7 +2030,7 @@ limit %4 %</source>
     <message>
         <location line="+1"/>
         <source>duration at most, s (ship)</source>
-        <translation>тривалість не більше, с (судно)</translation>
+        <translation>час ≤, с (судно)</translation>
     </message>
     <message>
         <location line="+1"/>

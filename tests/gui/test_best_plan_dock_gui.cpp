@@ -1,7 +1,10 @@
 // The Best plan dock (issue 21, items 8 and 11b): its plan column shows every plan whole, "Use
 // this plan" says why it is off, the scenario's own plan's readings show before any search, and
 // a scenario with a searched plan put in says so in its name.
+#include <algorithm>
+
 #include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -161,4 +164,35 @@ TEST_F(BestPlanDock, AScenarioWithASearchedPlanSaysSoInItsName) {
   p->undoStack()->undo();
   p->undoStack()->undo();
   EXPECT_EQ(w.model()->scenario().name, "small-object-paper");
+}
+
+// The review after issue 21 (item 2 of its second round): "readings at most" was cut in every
+// language, the budget's kind squeezed beside its value in the narrow dock. Every field of the
+// dock shows its text whole (a combo box its current item and its arrow, as cut_widgets asks),
+// in every language and for both kinds of budget.
+TEST_F(BestPlanDock, EveryFieldsTextFitsItsWidthInEveryLanguage) {
+  for (const char* code : {"en", "uk", "ru"}) {
+    w.setLanguage(QString::fromLatin1(code));
+    for (int kind = 0; kind < 2; ++kind) {
+      auto* budget_kind = p->findChild<QComboBox*>(QStringLiteral("optimize-budget-kind"));
+      EXPECT_TRUE(budget_kind);
+      if (budget_kind) budget_kind->setCurrentIndex(kind);
+      for (int pass = 0; pass < 10; ++pass) QTest::qWait(20);  // the layouts settle
+      QStringList cut;
+      for (QComboBox* combo : p->findChildren<QComboBox*>()) {
+        const int needed = std::min(combo->fontMetrics().horizontalAdvance(combo->currentText()) + 24,
+                                    combo->sizeHint().width());
+        if (combo->isVisibleTo(p) && combo->width() < needed)
+          cut << QStringLiteral("'%1': %2 < %3").arg(combo->currentText()).arg(combo->width()).arg(needed);
+      }
+      for (QLineEdit* edit : p->findChildren<QLineEdit*>()) {
+        const int needed = edit->fontMetrics().horizontalAdvance(edit->text()) + 8;
+        if (edit->isVisibleTo(p) && edit->width() < needed)
+          cut << QStringLiteral("'%1': %2 < %3").arg(edit->text()).arg(edit->width()).arg(needed);
+      }
+      EXPECT_TRUE(cut.isEmpty()) << code << " kind " << kind << ": "
+                                 << cut.join(QStringLiteral("; ")).toStdString();
+    }
+  }
+  w.setLanguage(QStringLiteral("en"));
 }

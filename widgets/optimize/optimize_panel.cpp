@@ -101,6 +101,7 @@ OptimizePanel::OptimizePanel(ScenarioModel* model, ScenarioHistory* history, QWi
 
 void OptimizePanel::fillChoices() {
   objective_->setObjectName(QStringLiteral("optimize-objective"));
+  budget_kind_->setObjectName(QStringLiteral("optimize-budget-kind"));
   budget_kind_->addItems({QString(), QString()});  // worded by retranslate()
   objective_->addItems({QString(), QString()});
   // The quantities the accuracy limit has (docs/results.md), the field by default.
@@ -122,9 +123,11 @@ QWidget* OptimizePanel::buildBody() {
   // A label over its field: the dock is as narrow as its widest field, so it fits beside the
   // scenario and the plots on a 1366-px screen without side-scrolling.
   form->setRowWrapPolicy(QFormLayout::WrapAllRows);
-  auto* budget_row = new QHBoxLayout;
+  // The kind over its value: beside it, the narrow dock cut the kind's text in every language.
+  budget_kind_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  auto* budget_row = new QVBoxLayout;
   budget_row->addWidget(budget_kind_);
-  budget_row->addWidget(budget_, 1);
+  budget_row->addWidget(budget_);
   form->addRow(budget_label_, budget_row);
   const std::pair<QLabel*, QWidget*> rows[] = {
       {objective_label_, objective_}, {quantity_label_, quantity_}, {estimator_label_, estimator_}};
