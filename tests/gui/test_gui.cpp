@@ -604,16 +604,17 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
   MainWindow w;
   w.loadPreset(QStringLiteral("large-object-paper"));
   // The rows of each panel, titled by its English source text, as the panels listed them by hand.
-  const std::map<std::string, std::vector<std::string>> rows = {
+  // A row that does not apply is out of the form (docs/gui.md, "Layout"): the large object has no
+  // reading times and gives H and Z; uav-kyiv-2026 below, a still carrier, takes them from a place.
+  std::map<std::string, std::vector<std::string>> rows = {
       {"Object",
        {"object", "plan.motion.profile", "plan.motion.object_rate_deg_s",
         "plan.motion.dfm_to_object_rate_ratio", "plan.motion.roll_amplitude_deg",
         "plan.motion.roll_period_s"}},
       // "#own": a row of the panel's own, the earth field's source, place and model values.
       {"Truth",
-       {"#own", "truth.H_uT", "truth.Z_uT", "#own", "truth.earth_field.model", "truth.earth_field.lat_deg",
-        "truth.earth_field.lon_deg", "truth.earth_field.height_m", "truth.earth_field.date", "#own",
-        "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT", "reference_field_uT"}},
+       {"#own", "truth.H_uT", "truth.Z_uT", "truth.a", "truth.P_uT", "truth.a_m", "truth.P_m_uT",
+        "reference_field_uT"}},
       {"Instrument errors",
        {"errors.distribution", "errors.magnetometer_uT", "errors.dfm_angle_rad", "errors.gyro_deg",
         "errors.gyro_bias_deg", "errors.gyro_markov_sigma_deg", "errors.gyro_markov_tau_s",
@@ -626,40 +627,61 @@ TEST(Gui, ScenarioPanelsKeepTheirRowsAndShowTheTablesLabels) {
       {"Plan, stage 3: carrier turns, DFM parked",
        {"plan.stage3.j_from_deg", "plan.stage3.j_to_deg", "plan.stage3.j_step_deg",
         "plan.stage3.dfm_park_deg"}},
-      {"Plan, timing: turn rates and settle time",
-       {"plan.timing.dfm_rate_deg_s", "plan.timing.carrier_turn_rate_deg_s", "plan.timing.settle_s"}},
+      {"Plan, timing: turn rates and settle time", {}},
   };
   std::size_t panels = 0;
-  for (auto* panel : w.findChildren<widgets::ScenarioPanel*>()) {
-    const auto expected = rows.find(panel->sectionTitle().toStdString());
-    if (expected == rows.end()) continue;  // the Monte Carlo panel holds the run settings
-    ++panels;
-    auto* form = panel->form();
-    ASSERT_TRUE(form);
-    std::vector<std::string> shown;
-    for (int row = 0; row < form->rowCount(); ++row) {
-      QWidget* editor = form->itemAt(row, QFormLayout::FieldRole)->widget();
-      auto* label = qobject_cast<QLabel*>(form->itemAt(row, QFormLayout::LabelRole)->widget());
-      ASSERT_TRUE(editor && label);
-      std::string path;
-      if (auto* number = qobject_cast<widgets::NumberEditor*>(editor)) {
-        path = number->path();
-        // The value shown is the scenario's own, as text.
-        EXPECT_EQ(number->lineEdit()->text().toStdString(), text_at(w.model()->scenario(), path));
-      } else if (auto* choice = qobject_cast<widgets::ChoiceEditor*>(editor)) {
-        path = choice->comboBox()->objectName().toStdString();
-      } else {
-        shown.push_back("#own");
-        continue;
-      }
-      shown.push_back(path);
-      const ScenarioField* field = find_field(path);
-      ASSERT_TRUE(field) << path;
-      EXPECT_EQ(label->text(), QString::fromUtf8(field->label.text)) << path;
+  for (const char* preset : {"large-object-paper", "uav-kyiv-2026"}) {
+    if (std::string(preset) == "uav-kyiv-2026") {
+      w.loadPreset(QString::fromLatin1(preset));
+      rows["Object"] = {"object"};
+      rows["Truth"] = {"#own",
+                       "#own",
+                       "truth.earth_field.model",
+                       "truth.earth_field.lat_deg",
+                       "truth.earth_field.lon_deg",
+                       "truth.earth_field.height_m",
+                       "truth.earth_field.date",
+                       "#own",
+                       "truth.a",
+                       "truth.P_uT",
+                       "truth.a_m",
+                       "truth.P_m_uT",
+                       "reference_field_uT"};
+      rows["Plan, timing: turn rates and settle time"] = {
+          "plan.timing.dfm_rate_deg_s", "plan.timing.carrier_turn_rate_deg_s", "plan.timing.settle_s"};
     }
-    EXPECT_EQ(shown, expected->second) << panel->sectionTitle().toStdString();
+    for (auto* panel : w.findChildren<widgets::ScenarioPanel*>()) {
+      const auto expected = rows.find(panel->sectionTitle().toStdString());
+      if (expected == rows.end()) continue;  // the Monte Carlo panel holds the run settings
+      ++panels;
+      auto* form = panel->form();
+      ASSERT_TRUE(form);
+      std::vector<std::string> shown;
+      for (int row = 0; row < form->rowCount(); ++row) {
+        QWidget* editor = form->itemAt(row, QFormLayout::FieldRole)->widget();
+        auto* label = qobject_cast<QLabel*>(form->itemAt(row, QFormLayout::LabelRole)->widget());
+        ASSERT_TRUE(editor && label);
+        std::string path;
+        if (auto* number = qobject_cast<widgets::NumberEditor*>(editor)) {
+          path = number->path();
+          // The value shown is the scenario's own, as text.
+          EXPECT_EQ(number->lineEdit()->text().toStdString(), text_at(w.model()->scenario(), path));
+        } else if (auto* choice = qobject_cast<widgets::ChoiceEditor*>(editor)) {
+          path = choice->comboBox()->objectName().toStdString();
+        } else {
+          shown.push_back("#own");
+          continue;
+        }
+        shown.push_back(path);
+        const ScenarioField* field = find_field(path);
+        ASSERT_TRUE(field) << path;
+        EXPECT_EQ(label->text(), QString::fromUtf8(field->label.text)) << path;
+      }
+      EXPECT_EQ(shown, expected->second) << preset << " " << panel->sectionTitle().toStdString();
+    }
   }
-  EXPECT_EQ(panels, rows.size());
+  EXPECT_EQ(panels, 2 * rows.size());
+  w.loadPreset(QStringLiteral("large-object-paper"));
   // docs/model.md §5: the large-object plan's stage-3 step and rate ratio, as the user reads them.
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.stage3.j_step_deg"))->text(), QStringLiteral("0.2"));
   EXPECT_EQ(w.findChild<QLineEdit*>(QStringLiteral("plan.motion.dfm_to_object_rate_ratio"))->text(),
