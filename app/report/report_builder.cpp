@@ -4,9 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/param_labels.h"
 #include "common/result_outputs.h"
 #include "compensim/result_io.h"
-#include "common/param_labels.h"
 #include "report/report_folder.h"
 #include "report/report_html.h"
 #include "report/report_studies.h"

@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QString>
 
+#include "common/param_labels.h"
 #include "common/search_options.h"
 #include "compensim/budget_io.h"
 #include "compensim/file_io.h"
@@ -14,11 +15,10 @@
 #include "compensim/result_views.h"
 #include "plots_qwt/budget_chart.h"
 #include "plots_qwt/error_plot.h"
-#include "common/param_labels.h"
 #include "plots_qwt/plot_style.h"
-#include "view3d/surface_scene.h"
 #include "report/headless_vtk.h"
 #include "report/report_tables.h"
+#include "view3d/surface_scene.h"
 
 namespace compensim::report {
 namespace {

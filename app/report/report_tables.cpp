@@ -8,12 +8,12 @@
 
 #include <QString>
 
+#include "common/param_labels.h"
 #include "compensim/presets.h"
 #include "compensim/result_io.h"
 #include "compensim/result_table.h"
 #include "compensim/result_views.h"
 #include "compensim/scenario_fields.h"
-#include "common/param_labels.h"
 #include "report/report_html.h"
 
 namespace compensim::report {

@@ -10,15 +10,7 @@
 #include "compensim/limits.h"
 #include "scenario_field_help.h"
 
-// The labels are English source texts that the GUI translates in the context given. Spelling
-// them with Qt's marker lets lupdate find them here, although the core does not use Qt.
-#ifdef QT_TRANSLATE_NOOP
-#undef QT_TRANSLATE_NOOP
-#endif
-#define QT_TRANSLATE_NOOP(context, text) \
-  FieldText {                            \
-    context, text                        \
-  }
+#include "field_text_marker.h"  // last: it redefines QT_TRANSLATE_NOOP
 
 namespace compensim {
 namespace {

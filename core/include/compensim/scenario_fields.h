@@ -106,9 +106,9 @@ struct OptionalObject {
   const char* path;  ///< "truth.earth_field"
   bool& (*given)(Scenario&);
   const bool& (*is_given)(const Scenario&);  ///< `given`, read from a const scenario
-  std::vector<const char*> resolves;  ///< numeric fields computed from it, e.g. "truth.H_uT"
-  double agreement;                   ///< largest |given − computed| of those fields, their unit (limits.h)
-  void (*resolve)(Scenario&);         ///< computes `resolves` from the object's valid fields
+  std::vector<const char*> resolves;         ///< numeric fields computed from it, e.g. "truth.H_uT"
+  double agreement;            ///< largest |given − computed| of those fields, their unit (limits.h)
+  void (*resolve)(Scenario&);  ///< computes `resolves` from the object's valid fields
 };
 
 /// Every optional object of the document.
