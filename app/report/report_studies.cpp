@@ -142,26 +142,37 @@ RunOptions ReportWriter::run_options(cli::ProgressReporter& progress) const {
   return options;
 }
 
-StudyResult ReportWriter::run_scenario() {
-  cli::ProgressReporter progress("report: " + scenario_.name, o_.quiet);
-  StudyResult r = run_study(scenario_, o_.estimators, run_options(progress));
+namespace {
+
+/// One study of the report with its progress line on stderr: the line is closed when it ends.
+template <typename Run>
+auto with_progress(const std::string& label, bool quiet, const Run& run) {
+  cli::ProgressReporter progress("report: " + label, quiet);
+  auto result = run(progress);
   progress.finish();
-  return r;
+  return result;
+}
+
+}  // namespace
+
+StudyResult ReportWriter::run_scenario() {
+  return with_progress(scenario_.name, o_.quiet, [&](cli::ProgressReporter& progress) {
+    return run_study(scenario_, o_.estimators, run_options(progress));
+  });
 }
 
 SweepResult ReportWriter::run(const SweepStudy& study, std::size_t index, std::size_t count) {
-  cli::ProgressReporter progress(
-      "report: sweep " + std::to_string(index + 1) + "/" + std::to_string(count) + " " + study.id, o_.quiet);
-  SweepResult r = run_sweep(scenario_, study.spec, o_.estimators, run_options(progress));
-  progress.finish();
-  return r;
+  const std::string label =
+      "sweep " + std::to_string(index + 1) + "/" + std::to_string(count) + " " + study.id;
+  return with_progress(label, o_.quiet, [&](cli::ProgressReporter& progress) {
+    return run_sweep(scenario_, study.spec, o_.estimators, run_options(progress));
+  });
 }
 
 ErrorBudget ReportWriter::run_budget() {
-  cli::ProgressReporter progress("report: budget " + scenario_.name, o_.quiet);
-  ErrorBudget b = run_error_budget(scenario_, o_.estimators, run_options(progress));
-  progress.finish();
-  return b;
+  return with_progress("budget " + scenario_.name, o_.quiet, [&](cli::ProgressReporter& progress) {
+    return run_error_budget(scenario_, o_.estimators, run_options(progress));
+  });
 }
 
 /// The budget chart (the GUI's Budget tab) of one estimator, or of the bound, as PNG.
